@@ -1,0 +1,25 @@
+// exorehab-cli: the headless face of ExoRehab (simulation, replay, demo).
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/cli/commands.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"ExoRehab: passive-motion rehabilitation on a 2-DOF upper-limb exoskeleton"};
+    app.require_subcommand(1);
+    exo::cli::addSimulateCommand(app);
+    exo::cli::addReplayCommand(app);
+    exo::cli::addDemoCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "exorehab-cli: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,152 @@
+#include "core/config/run_config.h"
+
+#include <fmt/format.h>
+
+#include "core/config/yaml_fields.h"
+
+namespace exo {
+namespace {
+
+void applyController(const YAML::Node& node, const YamlFields& f, RunConfig& config) {
+    const std::string key = "controller";
+    f.allowOnly(node, key,
+                {"kind", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta",
+                 "hidden", "learning_rate", "freeze_below_delta"});
+    f.read(node, key, "kind", config.controller_kind);
+    if (config.controller_kind != "nn-itsm") {
+        f.fail(node["kind"], fmt::format("controller.kind '{}' is not known (known: nn-itsm)",
+                                         config.controller_kind));
+    }
+    auto& p = config.nn_itsm;
+    f.read(node, key, "alpha", p.alpha);
+    f.read(node, key, "beta", p.beta);
+    f.read(node, key, "gamma1", p.gamma1);
+    f.read(node, key, "gamma2", p.gamma2);
+    f.read(node, key, "delta", p.delta);
+    f.read(node, key, "K", p.K);
+    f.read(node, key, "gamma_theta", p.gamma_theta);
+    f.read(node, key, "freeze_below_delta", p.freeze_below_delta);
+    if (const auto hidden = node["hidden"]) {
+        f.allowOnly(hidden, "controller.hidden", {"M", "C", "G", "D"});
+        f.read(hidden, "controller.hidden", "M", p.hidden.M);
+        f.read(hidden, "controller.hidden", "C", p.hidden.C);
+        f.read(hidden, "controller.hidden", "G", p.hidden.G);
+        f.read(hidden, "controller.hidden", "D", p.hidden.D);
+    }
+    if (const auto lr = node["learning_rate"]) {
+        const std::string k = "controller.learning_rate";
+        f.allowOnly(lr, k, {"M1", "M2", "C1", "C2", "G1", "G2", "D1", "D2"});
+        auto& r = p.learning_rate;
+        f.read(lr, k, "M1", r.M1);
+        f.read(lr, k, "M2", r.M2);
+        f.read(lr, k, "C1", r.C1);
+        f.read(lr, k, "C2", r.C2);
+        f.read(lr, k, "G1", r.G1);
+        f.read(lr, k, "G2", r.G2);
+        f.read(lr, k, "D1", r.D1);
+        f.read(lr, k, "D2", r.D2);
+    }
+}
+
+void applyJoint(const YAML::Node& node, const std::string& key, const YamlFields& f,
+                PlantParams& plant, int j) {
+    f.allowOnly(node, key, {"link", "actuator", "friction", "passive", "limits"});
+    if (const auto n = node["link"]) {
+        const std::string k = key + ".link";
+        f.allowOnly(n, k, {"mass", "com", "inertia_com", "length"});
+        auto& l = plant.links[j];
+        f.read(n, k, "mass", l.mass);
+        f.read(n, k, "com", l.com);
+        f.read(n, k, "inertia_com", l.inertia_com);
+        f.read(n, k, "length", l.length);
+    }
+    if (const auto n = node["actuator"]) {
+        const std::string k = key + ".actuator";
+        f.allowOnly(n, k, {"torque_constant", "gear_ratio", "efficiency", "current_limit",
+                           "rotor_inertia"});
+        auto& a = plant.actuators[j];
+        f.read(n, k, "torque_constant", a.torque_constant);
+        f.read(n, k, "gear_ratio", a.gear_ratio);
+        f.read(n, k, "efficiency", a.efficiency);
+        f.read(n, k, "current_limit", a.current_limit);
+        f.read(n, k, "rotor_inertia", a.rotor_inertia);
+    }
+    if (const auto n = node["friction"]) {
+        const std::string k = key + ".friction";
+        f.allowOnly(n, k, {"viscous", "coulomb", "smoothing_velocity"});
+        auto& fr = plant.friction[j];
+        f.read(n, k, "viscous", fr.viscous);
+        f.read(n, k, "coulomb", fr.coulomb);
+        f.read(n, k, "smoothing_velocity", fr.smoothing_velocity);
+    }
+    if (const auto n = node["passive"]) {
+        const std::string k = key + ".passive";
+        f.allowOnly(n, k, {"stiffness", "damping", "rest_angle"});
+        auto& p = plant.passive[j];
+        f.read(n, k, "stiffness", p.stiffness);
+        f.read(n, k, "damping", p.damping);
+        f.read(n, k, "rest_angle", p.rest_angle);
+    }
+    if (const auto n = node["limits"]) {
+        const std::string k = key + ".limits";
+        f.allowOnly(n, k, {"position_min", "position_max", "velocity_max", "acceleration_max"});
+        auto& l = plant.limits[j];
+        f.read(n, k, "position_min", l.position_min);
+        f.read(n, k, "position_max", l.position_max);
+        f.read(n, k, "velocity_max", l.velocity_max);
+        f.read(n, k, "acceleration_max", l.acceleration_max);
+    }
+}
+
+void applyPlant(const YAML::Node& node, const YamlFields& f, PlantParams& plant) {
+    const std::string key = "plant";
+    f.allowOnly(node, key,
+                {"gravity", "substeps", "shoulder", "elbow", "sensor", "disturbance"});
+    f.read(node, key, "gravity", plant.gravity);
+    f.read(node, key, "substeps", plant.substeps);
+    for (int j = 0; j < kJoints; ++j) {
+        if (const auto n = node[kJointNames[j]]) {
+            applyJoint(n, key + "." + kJointNames[j], f, plant, j);
+        }
+    }
+    if (const auto n = node["sensor"]) {
+        const std::string k = "plant.sensor";
+        f.allowOnly(n, k, {"encoder_counts_per_motor_rev", "velocity_filter_cutoff_hz",
+                           "velocity_noise_sigma"});
+        f.read(n, k, "encoder_counts_per_motor_rev", plant.sensor.encoder_counts_per_motor_rev);
+        f.read(n, k, "velocity_filter_cutoff_hz", plant.sensor.velocity_filter_cutoff_hz);
+        f.read(n, k, "velocity_noise_sigma", plant.sensor.velocity_noise_sigma);
+    }
+    if (const auto n = node["disturbance"]) {
+        const std::string k = "plant.disturbance";
+        f.allowOnly(n, k, {"offset", "amplitude", "frequency_hz", "start_time"});
+        f.read(n, k, "offset", plant.disturbance.offset);
+        f.read(n, k, "amplitude", plant.disturbance.amplitude);
+        f.read(n, k, "frequency_hz", plant.disturbance.frequency_hz);
+        f.read(n, k, "start_time", plant.disturbance.start_time);
+    }
+}
+
+}  // namespace
+
+void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig& config) {
+    const YamlFields f(source);
+    if (!root || root.IsNull()) return;  // an empty file changes nothing
+    f.allowOnly(root, "", {"controller", "plant"});
+    if (const auto n = root["controller"]) applyController(n, f, config);
+    if (const auto n = root["plant"]) applyPlant(n, f, config.plant);
+    try {
+        config.nn_itsm.validate();
+        config.plant.validate();
+    } catch (const std::invalid_argument& e) {
+        throw ConfigError(fmt::format("{}: {}", source, e.what()));
+    }
+}
+
+RunConfig loadRunConfig(const std::string& path) {
+    RunConfig config;
+    applyRunConfig(loadYamlFile(path), path, config);
+    return config;
+}
+
+}  // namespace exo

@@ -1,0 +1,44 @@
+#pragma once
+// A sinusoidal passive exercise: per joint q_d = A + B sin(omega t + phi).
+#include <array>
+#include <optional>
+#include <string>
+
+#include "core/math/types.h"
+#include "core/model/plant_params.h"
+
+namespace exo {
+
+struct JointSinusoid {
+    double A = 0.0;      // rad, centre
+    double B = 0.0;      // rad, amplitude
+    double omega = 0.0;  // rad/s
+    double phi = 0.0;    // rad
+};
+
+struct Exercise {
+    std::string name;
+    std::array<JointSinusoid, kJoints> joints{};
+    double duration = 0.0;  // s
+    // Where the arm starts; the desired trajectory's value at t = 0 when not given.
+    std::optional<Vec2> start_position;
+};
+
+struct DesiredState {
+    Vec2 q = Vec2::Zero();
+    Vec2 dq = Vec2::Zero();
+    Vec2 ddq = Vec2::Zero();
+};
+
+DesiredState desiredAt(const Exercise& exercise, double t) noexcept;
+Vec2 startPosition(const Exercise& exercise) noexcept;
+
+// Seed 000, section 5.2: A = (pi/10, pi/4), B = pi/10, omega = (0.4, 0.5) rad/s,
+// phi = (0, -pi/2), starting at q = (0, pi/4) at rest; 40 s.
+Exercise paperProtocol();
+
+// Throws std::invalid_argument naming the joint, the limit and the value when the
+// exercise leaves the range of motion or exceeds a velocity or acceleration limit.
+void validateExercise(const Exercise& exercise, const std::array<JointLimits, kJoints>& limits);
+
+}  // namespace exo

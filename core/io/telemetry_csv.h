@@ -1,0 +1,29 @@
+#pragma once
+// The per-step CSV of a run. Required columns first, in this order:
+//   t, q_1, q_2, dq_1, dq_2, q_des_1, q_des_2, u_1, u_2, u_nn_1, u_nn_2, u_sm_1, u_sm_2,
+//   s_norm, w_norm, <label>_1 .. <label>_p   (label "theta" for NN-ITSM)
+// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2.
+// q and dq are the measured values the controller saw, so the file replays exactly;
+// u is the torque applied after the limits, u_cmd the controller's command.
+// Numbers use the shortest text that reads back to the same double.
+#include <string>
+#include <string_view>
+
+#include "core/io/csv_file.h"
+#include "core/sim/closed_loop.h"
+
+namespace exo {
+
+class TelemetryCsvWriter final : public StepObserver {
+public:
+    TelemetryCsvWriter(const std::string& path, std::string_view parameter_label,
+                       int parameter_count);
+    void onStep(const StepRecord& r) override;
+    void close() { file_.close(); }
+
+private:
+    CsvFile file_;
+    int parameter_count_;
+};
+
+}  // namespace exo

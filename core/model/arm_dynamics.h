@@ -1,0 +1,53 @@
+#pragma once
+// Rigid-body dynamics of the exoskeleton + subject arm in the sagittal plane:
+//   M(q) ddq + C(q, dq) dq + P(q) + D(dq) = u + tau_ext
+// q = (shoulder, elbow) measured from the downward vertical (q = 0: arm hanging),
+// the elbow angle relative to the upper arm. P(q) = dV/dq is gravity plus the
+// subject's passive joint springs; D(dq) is gearbox friction plus passive damping.
+// C is built from Christoffel symbols, so dM/dt - 2C is skew symmetric.
+#include <optional>
+
+#include "core/math/types.h"
+#include "core/model/body_segments.h"
+#include "core/model/plant_params.h"
+
+namespace exo {
+
+// The two links with exoskeleton and subject segments lumped together.
+struct LumpedArm {
+    double l1 = 0.0;    // m, shoulder to elbow
+    double m1c1 = 0.0;  // kg m, first moment of link 1 about the shoulder
+    double m2 = 0.0;    // kg, mass of link 2
+    double m2c2 = 0.0;  // kg m, first moment of link 2 about the elbow
+    double j1 = 0.0;    // kg m^2, link 1 about the shoulder
+    double j2 = 0.0;    // kg m^2, link 2 about the elbow
+    Vec2 rotor = Vec2::Zero();  // kg m^2, reflected motor inertia on each joint
+};
+
+LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject);
+
+class ArmDynamics {
+public:
+    ArmDynamics(const PlantParams& plant, const std::optional<Anthropometry>& subject);
+
+    Mat2 inertia(const Vec2& q) const noexcept;
+    Mat2 coriolis(const Vec2& q, const Vec2& dq) const noexcept;
+    Vec2 potentialTorque(const Vec2& q) const noexcept;  // gravity + passive springs
+    Vec2 dissipation(const Vec2& dq) const noexcept;     // friction + passive damping
+    Vec2 acceleration(const Vec2& q, const Vec2& dq, const Vec2& tau) const noexcept;
+
+    double kineticEnergy(const Vec2& q, const Vec2& dq) const noexcept;
+    double potentialEnergy(const Vec2& q) const noexcept;
+
+    const LumpedArm& lumped() const noexcept { return arm_; }
+    bool hasSubject() const noexcept { return has_subject_; }
+
+private:
+    LumpedArm arm_;
+    double gravity_;
+    bool has_subject_;
+    std::array<JointFriction, kJoints> friction_;
+    std::array<PassiveJoint, kJoints> passive_;
+};
+
+}  // namespace exo

@@ -1,0 +1,28 @@
+#pragma once
+// A subject's upper arm and forearm+hand from body mass and height, using Winter's
+// anthropometric tables (Winter, Biomechanics and Motor Control of Human Movement).
+#include <string>
+
+namespace exo {
+
+struct Segment {
+    double mass = 0.0;         // kg
+    double length = 0.0;       // m, proximal joint to distal joint
+    double com = 0.0;          // m, centre of mass from the proximal joint
+    double inertia_com = 0.0;  // kg m^2, about the centre of mass, normal to the plane
+};
+
+struct Anthropometry {
+    double body_mass = 0.0;  // kg
+    double height = 0.0;     // m
+};
+
+struct ArmSegments {
+    Segment upper_arm;
+    Segment forearm_hand;
+};
+
+// Throws std::invalid_argument when mass or height is outside a human range.
+ArmSegments armSegmentsFromAnthropometry(const Anthropometry& body);
+
+}  // namespace exo

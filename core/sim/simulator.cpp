@@ -1,0 +1,69 @@
+#include "core/sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace exo {
+
+Simulator::Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt,
+                     std::uint64_t seed)
+    : dynamics_(plant, subject.body),
+      sensor_(plant, dt, seed),
+      disturbance_(plant.disturbance),
+      torque_limits_(plant.torqueLimits()),
+      dt_(dt),
+      substeps_(plant.substeps) {}
+
+void Simulator::reset(const Vec2& q0, const Vec2& dq0) noexcept {
+    q_ = q0;
+    dq_ = dq0;
+    time_ = 0.0;
+    braked_ = false;
+    sensor_.reset(q0, dq0);
+}
+
+Measurement Simulator::measure() noexcept { return sensor_.sample(q_); }
+
+void Simulator::setBrake(bool engaged) noexcept {
+    braked_ = engaged;
+    if (engaged) dq_.setZero();
+}
+
+Vec2 Simulator::disturbance(double t) const noexcept {
+    if (t < disturbance_.start_time) return Vec2::Zero();
+    const double phase = 2.0 * std::numbers::pi * disturbance_.frequency_hz *
+                         (t - disturbance_.start_time);
+    return disturbance_.offset + disturbance_.amplitude * std::sin(phase);
+}
+
+Vec2 Simulator::step(const Vec2& u_command) noexcept {
+    Vec2 u;
+    for (int j = 0; j < kJoints; ++j) {
+        // A non-finite command never reaches the motors.
+        const double command = std::isfinite(u_command[j]) ? u_command[j] : 0.0;
+        u[j] = std::clamp(command, -torque_limits_[j], torque_limits_[j]);
+    }
+    if (braked_) {
+        time_ += dt_;
+        return Vec2::Zero();
+    }
+    const Vec2 tau = u + disturbance(time_);  // disturbance sampled with the same hold
+    const double h = dt_ / substeps_;
+    for (int i = 0; i < substeps_; ++i) {
+        const Vec2 k1q = dq_;
+        const Vec2 k1v = dynamics_.acceleration(q_, dq_, tau);
+        const Vec2 k2q = dq_ + 0.5 * h * k1v;
+        const Vec2 k2v = dynamics_.acceleration(q_ + 0.5 * h * k1q, k2q, tau);
+        const Vec2 k3q = dq_ + 0.5 * h * k2v;
+        const Vec2 k3v = dynamics_.acceleration(q_ + 0.5 * h * k2q, k3q, tau);
+        const Vec2 k4q = dq_ + h * k3v;
+        const Vec2 k4v = dynamics_.acceleration(q_ + h * k3q, k4q, tau);
+        q_ += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
+        dq_ += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    }
+    time_ += dt_;
+    return u;
+}
+
+}  // namespace exo

@@ -1,0 +1,50 @@
+#pragma once
+// The simulated plant: ArmDynamics integrated by classical RK4 at a sub-step of the
+// control period, the torque held constant over the period (zero-order hold) after
+// the actuators' torque limits, plus the sensor model and a disturbance torque.
+#include <cstdint>
+
+#include "core/math/types.h"
+#include "core/model/arm_dynamics.h"
+#include "core/model/plant_params.h"
+#include "core/sim/sensor_model.h"
+
+namespace exo {
+
+class Simulator {
+public:
+    Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt,
+              std::uint64_t seed);
+
+    void reset(const Vec2& q0, const Vec2& dq0) noexcept;
+    // The sensors' reading at the current time.
+    Measurement measure() noexcept;
+    // Saturates the command, holds it for one control period and integrates.
+    // Returns the torque actually applied.
+    Vec2 step(const Vec2& u_command) noexcept;
+    // The safe state: the brakes hold the joints where they are.
+    void setBrake(bool engaged) noexcept;
+
+    double time() const noexcept { return time_; }
+    const Vec2& position() const noexcept { return q_; }
+    const Vec2& velocity() const noexcept { return dq_; }
+    const Vec2& torqueLimits() const noexcept { return torque_limits_; }
+    const ArmDynamics& dynamics() const noexcept { return dynamics_; }
+    double dt() const noexcept { return dt_; }
+
+private:
+    Vec2 disturbance(double t) const noexcept;
+
+    ArmDynamics dynamics_;
+    SensorModel sensor_;
+    Disturbance disturbance_;
+    Vec2 torque_limits_;
+    double dt_;
+    int substeps_;
+    double time_ = 0.0;
+    bool braked_ = false;
+    Vec2 q_ = Vec2::Zero();
+    Vec2 dq_ = Vec2::Zero();
+};
+
+}  // namespace exo

@@ -1,0 +1,48 @@
+# ExoRehab: every controller and plant parameter with its default.
+# A config file given with --config may hold only some of these keys; the rest keep
+# the values below. Units: SI (rad, s, N m, kg, m, A).
+
+controller:
+  kind: nn-itsm
+  # Sliding surface (13): s = de + alpha int sig(e)^gamma1 + beta int sig(de)^gamma2 + eta
+  alpha: [1.0, 1.0]
+  beta: [2.0, 2.0]
+  gamma1: 0.5555555555555556   # 5/9
+  gamma2: 0.7142857142857143   # 5/7
+  # Boundary layer of u_SM (62) and the adaptation dead zone: no adaptation while ||s|| < delta.
+  delta: 0.2
+  K: [1.0, 1.0]
+  gamma_theta: 1.0
+  hidden: {M: 5, C: 5, G: 5, D: 5}
+  # Gamma_{1N}, Gamma_{2N} of the adaptation laws (56), N = M, C, G, D.
+  learning_rate: {M1: 2.0, M2: 2.0, C1: 2.0, C2: 2.0, G1: 2.0, G2: 2.0, D1: 2.0, D2: 2.0}
+  freeze_below_delta: true
+
+plant:
+  gravity: 9.81
+  substeps: 4                  # RK4 sub-steps per 1 ms control period
+  shoulder:
+    # Exoskeleton upper link (the subject's upper arm is added from Winter's tables;
+    # with a subject the link length follows the subject's upper arm).
+    link: {mass: 1.6, com: 0.14, inertia_com: 0.015, length: 0.30}
+    # Maxon RE40-class motor, 160:1 gear; torque limit = kt * N * efficiency * current_limit.
+    actuator: {torque_constant: 0.0302, gear_ratio: 160.0, efficiency: 0.72, current_limit: 12.0, rotor_inertia: 1.34e-5}
+    friction: {viscous: 0.3, coulomb: 0.6, smoothing_velocity: 0.01}
+    # Relaxed shoulder of the subject (only when a subject wears the exoskeleton).
+    passive: {stiffness: 10.8, damping: 0.76, rest_angle: 0.0}
+    limits: {position_min: -0.5, position_max: 2.6, velocity_max: 2.0, acceleration_max: 10.0}
+  elbow:
+    link: {mass: 1.0, com: 0.12, inertia_com: 0.006, length: 0.28}
+    actuator: {torque_constant: 0.0302, gear_ratio: 100.0, efficiency: 0.72, current_limit: 12.0, rotor_inertia: 1.34e-5}
+    friction: {viscous: 0.2, coulomb: 0.4, smoothing_velocity: 0.01}
+    passive: {stiffness: 8.7, damping: 0.61, rest_angle: 0.0}
+    limits: {position_min: 0.0, position_max: 2.4, velocity_max: 2.0, acceleration_max: 10.0}
+  sensor:
+    encoder_counts_per_motor_rev: 2000.0   # 500 lines, quadrature
+    velocity_filter_cutoff_hz: 50.0
+    velocity_noise_sigma: 0.0
+  disturbance:
+    offset: [0.0, 0.0]
+    amplitude: [0.0, 0.0]
+    frequency_hz: 0.0
+    start_time: 0.0

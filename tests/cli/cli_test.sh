@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# cli_test.sh CASE CLI WORKDIR: one end-to-end check of exorehab-cli.
+set -uo pipefail
+case_name=$1
+cli=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect_error "text in stderr" args...: the command must exit non-zero and say why.
+expect_error() {
+    local needle=$1
+    shift
+    if "$cli" "$@" >out.txt 2>err.txt; then fail "'$*' exited 0"; fi
+    grep -qF -- "$needle" err.txt || fail "'$*' did not say '$needle'; stderr: $(cat err.txt)"
+}
+
+case $case_name in
+unknown_option)
+    expect_error "--bogus" simulate --bogus 1
+    ;;
+unknown_subject)
+    expect_error "MASS:HEIGHT" simulate --subject s9
+    ;;
+bad_config_key)
+    printf 'controller:\n  delta: 0.2\n  detla: 0.1\n' >bad.yaml
+    expect_error "bad.yaml:3: unknown key 'controller.detla'" simulate --config bad.yaml
+    printf 'controller:\n  K: [1.0, -2.0]\n' >neg.yaml
+    expect_error "controller.K[1] must be a positive number" simulate --config neg.yaml
+    ;;
+bad_exercise)
+    cat >wide.yaml <<'YAML'
+exercise:
+  name: too-wide
+  duration: 10
+  shoulder: {A: 0.3, B: 0.3, omega: 0.4, phi: 0}
+  elbow: {A: 2.2, B: 0.5, omega: 0.5, phi: 0}
+YAML
+    expect_error "joint 2 (elbow)" simulate --exercise wide.yaml
+    expect_error "above the range-of-motion maximum" simulate --exercise wide.yaml
+    expect_error "cannot read 'nope.yaml'" simulate --exercise nope.yaml
+    ;;
+missing_weights)
+    expect_error "--weights-in nothing.bin" simulate --weights-in nothing.bin --duration 1
+    ;;
+simulate_outputs)
+    "$cli" simulate --subject s1 --duration 2 --csv run.csv --json run.json --weights-out w.bin \
+        >out.txt 2>err.txt || fail "simulate failed: $(cat err.txt)"
+    required="t,q_1,q_2,dq_1,dq_2,q_des_1,q_des_2,u_1,u_2,u_nn_1,u_nn_2,u_sm_1,u_sm_2,s_norm,w_norm,theta_1,theta_2,theta_3,theta_4,theta_5,theta_6,theta_7,theta_8"
+    head -1 run.csv | grep -q "^$required" || fail "CSV header: $(head -1 run.csv)"
+    rows=$(($(wc -l <run.csv) - 1))
+    [ "$rows" -eq 2000 ] || fail "expected 2000 rows, got $rows"
+    for key in rms_error rms_error_after_10s max_abs_error peak_abs_u last_time_s_above_delta \
+        peak_s_norm integral_s_norm final_w_norm steps wall_time_s; do
+        grep -q "\"$key\"" run.json || fail "JSON lacks $key"
+    done
+    [ -s w.bin ] || fail "no weights written"
+    ;;
+replay_reproduces_simulate)
+    "$cli" simulate --subject s2 --duration 3 --csv run.csv >/dev/null 2>err.txt ||
+        fail "simulate failed: $(cat err.txt)"
+    "$cli" replay --exercise paper --in run.csv --out replay.csv >/dev/null 2>err.txt ||
+        fail "replay failed: $(cat err.txt)"
+    # Same measurements in, same controller: u_nn .. theta_8 must match to the digit.
+    cut -d, -f10-23 run.csv >expected.csv
+    cut -d, -f2-15 replay.csv >got.csv
+    diff -q expected.csv got.csv >/dev/null || fail "replay differs: $(diff expected.csv got.csv | head -5)"
+    printf 't,q_1,q_2,dq_1,dq_2\n0,0,0.78,0,0\n0.002,0,0.78,0,0\n' >gap.csv
+    expect_error "one row per 0.001 s" replay --in gap.csv --out x.csv
+    printf 't,q_1,dq_1\n0,0,0\n' >cols.csv
+    expect_error "missing column 'q_2'" replay --in cols.csv --out x.csv
+    ;;
+mismatched_weights_refused)
+    "$cli" simulate --subject s2 --duration 1 --weights-out w.bin >/dev/null 2>err.txt ||
+        fail "simulate failed: $(cat err.txt)"
+    printf 'controller:\n  hidden: {M: 8}\n' >big.yaml
+    expect_error "hidden sizes M=5, C=5, G=5, D=5; this controller has M=8" \
+        simulate --config big.yaml --weights-in w.bin --duration 1
+    head -c 40 w.bin >cut.bin
+    expect_error "truncated" simulate --weights-in cut.bin --duration 1
+    ;;
+*)
+    fail "unknown case $case_name"
+    ;;
+esac
+echo "PASS: $case_name"
