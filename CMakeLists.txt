@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 set(EXOREHAB_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 
 add_subdirectory(core)
+add_subdirectory(hal)
 add_subdirectory(app)
 
 if(EXOREHAB_BUILD_TESTS)

@@ -17,6 +17,7 @@ add_library(exorehab_core STATIC
   io/csv_file.cpp
   io/telemetry_csv.cpp
   io/measurement_csv.cpp
+  runtime/session_types.cpp
 )
 target_include_directories(exorehab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ZLIB::ZLIB exorehab_warnings)

@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libboost-dev
   libgtest-dev libbenchmark-dev
 )
 missing=()

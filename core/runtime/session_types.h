@@ -1,0 +1,82 @@
+#pragma once
+// What crosses the real-time boundary of a session: one telemetry sample per control
+// cycle and the session's events. Plain fixed-size structs: the real-time thread fills
+// them without allocating; consumers (recorder, plots, log) read them on their threads.
+#include <array>
+#include <cstdint>
+
+#include "core/math/types.h"
+
+namespace exo {
+
+inline constexpr int kMaxLoggedParameters = 16;
+
+enum class SessionState : std::uint8_t {
+    Idle,
+    Preparing,  // drives being enabled, start posture checked
+    Running,
+    Pausing,    // desired trajectory slowing to a hold
+    Paused,
+    Stopping,   // smooth return to rest
+    Completed,
+    Aborted,    // safe state after a fault or an emergency stop
+};
+
+const char* toString(SessionState state) noexcept;
+
+// Bits of TelemetrySample::flags.
+enum TelemetryFlag : std::uint32_t {
+    kFlagTorqueSaturated = 1u << 0,
+    kFlagAdaptationFrozen = 1u << 1,
+    kFlagOverrun = 1u << 2,
+    kFlagSafeState = 1u << 3,
+};
+
+struct TelemetrySample {
+    std::uint64_t cycle = 0;
+    double t = 0.0;  // s since the session started
+    Vec2 q = Vec2::Zero();
+    Vec2 dq = Vec2::Zero();
+    Vec2 q_des = Vec2::Zero();
+    Vec2 dq_des = Vec2::Zero();
+    Vec2 u = Vec2::Zero();      // applied (after limits)
+    Vec2 u_cmd = Vec2::Zero();  // commanded by the controller
+    Vec2 u_nn = Vec2::Zero();   // model part
+    Vec2 u_sm = Vec2::Zero();   // robust part
+    double s_norm = 0.0;
+    double w_norm = 0.0;
+    std::array<double, kMaxLoggedParameters> parameters{};
+    std::uint8_t parameter_count = 0;
+    SessionState state = SessionState::Idle;
+    std::uint32_t flags = 0;
+};
+
+enum class EventCode : std::uint16_t {
+    StateChanged = 1,
+    SafeStateReached,
+    // Safety trips
+    PositionLimit = 100,
+    VelocityLimit,
+    TorqueSaturation,
+    TrackingError,
+    NonFinite,
+    HardwareFault,
+    Overruns,
+    CommandWatchdog,
+    EmergencyStop,
+    // Recorder / persistence
+    TelemetryDropped = 200,
+    WriteFailed,
+};
+
+const char* toString(EventCode code) noexcept;
+
+struct SessionEvent {
+    double t = 0.0;
+    EventCode code = EventCode::StateChanged;
+    int joint = -1;                       // -1 when not joint-specific
+    std::array<double, 2> values{};       // e.g. measured value, limit
+    std::array<char, 160> message{};      // NUL-terminated
+};
+
+}  // namespace exo

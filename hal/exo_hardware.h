@@ -1,0 +1,83 @@
+#pragma once
+// The exoskeleton as the session runtime sees it, whatever is behind it: the simulator,
+// or two EPOS2 drives on a CAN bus. read() and write() are called on the real-time
+// thread once per control period: noexcept, no allocation, no locks, no logging.
+//
+// Lifecycle and what each state means physically:
+//   Unconfigured  nothing set up; amplifiers off, brakes engaged.
+//   Configured    communication up and drives parameterised (PDO mapping, current
+//                 mode); amplifiers disabled ("switched on" at most), brakes engaged.
+//   Active        amplifiers enabled ("operation enabled"), brakes released: joint
+//                 torque commands are applied.
+//   Error         a fault was detected: amplifiers disabled, zero current, brakes
+//                 engaged (the safe state); the reason is kept until configure().
+// configure(): Unconfigured|Error -> Configured; activate(): Configured -> Active;
+// deactivate(): any -> Configured (or Unconfigured if not configured), safe state.
+#include <array>
+#include <cstdint>
+
+#include "core/math/types.h"
+
+namespace exo::hal {
+
+enum class HardwareState : std::uint8_t { Unconfigured, Configured, Active, Error };
+
+enum class HwStatus : std::uint8_t {
+    Ok,
+    NotActive,  // write() refused: commands are taken only in the Active state
+    Fault,      // the hardware is in (or just went to) the Error state; see fault()
+};
+
+enum class FaultCode : std::uint16_t {
+    None = 0,
+    DriveFault,         // a drive reported a fault (statusword / EMCY)
+    DriveEmergency,     // EMCY frame
+    HeartbeatLost,      // a drive's heartbeat timed out
+    MissingFeedback,    // TPDOs missing for too many cycles
+    BusOff,             // CAN controller bus-off / interface down
+    EncoderJump,        // implausible position step
+    NonFiniteCommand,   // NaN / inf torque command
+    Communication,      // any other transport failure
+};
+
+// Fixed-size so that the real-time thread can fill it without allocating.
+struct HardwareFault {
+    FaultCode code = FaultCode::None;
+    int joint = -1;        // 0-based, -1 when not joint-specific
+    double time = 0.0;     // s, session clock of the detection
+    std::uint32_t detail = 0;  // e.g. EMCY error code, statusword
+    std::array<char, 160> message{};  // NUL-terminated, human readable
+};
+
+struct HardwareReading {
+    double time = 0.0;              // s, hardware clock of the sample
+    Vec2 q = Vec2::Zero();          // rad, joint side
+    Vec2 dq = Vec2::Zero();         // rad/s
+    Vec2 current = Vec2::Zero();    // A, motor current (actual)
+    std::array<std::uint16_t, kJoints> statusword{};  // CiA 402 statusword (0 for the simulator)
+};
+
+class ExoHardware {
+public:
+    virtual ~ExoHardware() = default;
+
+    // Non-real-time lifecycle; throw std::runtime_error with a reason on failure.
+    virtual void configure() = 0;
+    virtual void activate() = 0;
+    // Safe state from any state; never throws.
+    virtual void deactivate() noexcept = 0;
+    virtual HardwareState state() const noexcept = 0;
+    virtual const HardwareFault& fault() const noexcept = 0;
+
+    // Real-time: one sample per control period.
+    virtual HwStatus read(HardwareReading& out) noexcept = 0;
+    // Real-time: joint torques (N m), applied until the next write. Refused outside Active.
+    virtual HwStatus write(const Vec2& torque) noexcept = 0;
+    // Real-time: the safe state now (zero current, amplifiers off, brakes on) -> Error
+    // with the given reason, or Configured when code is None (an orderly stop).
+    virtual void enterSafeState(FaultCode code, const char* reason) noexcept = 0;
+
+    virtual Vec2 torqueLimits() const noexcept = 0;
+};
+
+}  // namespace exo::hal

@@ -1,0 +1,73 @@
+#include "hal/simulated_exo.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace exo::hal {
+
+SimulatedExo::SimulatedExo(const PlantParams& plant, const SubjectSpec& subject, double dt,
+                           std::uint64_t seed, const Vec2& initial_position)
+    : sim_(plant, subject, dt, seed), initial_position_(initial_position) {}
+
+void SimulatedExo::configure() {
+    sim_.reset(initial_position_, Vec2::Zero());
+    sim_.setBrake(true);
+    held_torque_.setZero();
+    sampled_once_ = false;
+    fault_ = HardwareFault{};
+    state_ = HardwareState::Configured;
+}
+
+void SimulatedExo::activate() {
+    if (state_ != HardwareState::Configured) {
+        throw std::runtime_error("simulated exoskeleton: activate() needs the Configured state");
+    }
+    sim_.setBrake(false);
+    state_ = HardwareState::Active;
+}
+
+void SimulatedExo::deactivate() noexcept {
+    held_torque_.setZero();
+    sim_.setBrake(true);
+    if (state_ != HardwareState::Unconfigured) state_ = HardwareState::Configured;
+}
+
+HwStatus SimulatedExo::read(HardwareReading& out) noexcept {
+    if (sampled_once_) applied_torque_ = sim_.step(held_torque_);
+    sampled_once_ = true;
+    const Measurement m = sim_.measure();
+    out.time = sim_.time();
+    out.q = m.q;
+    out.dq = m.dq;
+    out.current = Vec2::Zero();
+    out.statusword = {};
+    return state_ == HardwareState::Error ? HwStatus::Fault : HwStatus::Ok;
+}
+
+HwStatus SimulatedExo::write(const Vec2& torque) noexcept {
+    if (state_ == HardwareState::Error) return HwStatus::Fault;
+    if (state_ != HardwareState::Active) return HwStatus::NotActive;
+    if (!torque.allFinite()) {
+        enterSafeState(FaultCode::NonFiniteCommand, "non-finite torque command");
+        return HwStatus::Fault;
+    }
+    held_torque_ = torque;
+    return HwStatus::Ok;
+}
+
+void SimulatedExo::enterSafeState(FaultCode code, const char* reason) noexcept {
+    held_torque_.setZero();
+    sim_.setBrake(true);
+    if (code == FaultCode::None) {
+        if (state_ != HardwareState::Unconfigured) state_ = HardwareState::Configured;
+        return;
+    }
+    fault_.code = code;
+    fault_.time = sim_.time();
+    std::strncpy(fault_.message.data(), reason, fault_.message.size() - 1);
+    fault_.message.back() = '\0';
+    state_ = HardwareState::Error;
+}
+
+}  // namespace exo::hal
