@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "core/sim/simulator.h"
-#include "hal/exo_hardware.h"
+#include "core/hardware/exo_hardware.h"
 
 namespace exo::hal {
 

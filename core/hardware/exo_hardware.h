@@ -1,6 +1,7 @@
 #pragma once
 // The exoskeleton as the session runtime sees it, whatever is behind it: the simulator,
-// or two EPOS2 drives on a CAN bus. read() and write() are called on the real-time
+// or two EPOS2 drives on a CAN bus. The interface lives in core (the runtime consumes
+// it); hal/ implements it, so the dependency arrow stays core <- hal. read() and write() are called on the real-time
 // thread once per control period: noexcept, no allocation, no locks, no logging.
 //
 // Lifecycle and what each state means physically:
@@ -18,7 +19,7 @@
 
 #include "core/math/types.h"
 
-namespace exo::hal {
+namespace exo {
 
 enum class HardwareState : std::uint8_t { Unconfigured, Configured, Active, Error };
 
@@ -80,4 +81,4 @@ public:
     virtual Vec2 torqueLimits() const noexcept = 0;
 };
 
-}  // namespace exo::hal
+}  // namespace exo
