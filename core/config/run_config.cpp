@@ -7,16 +7,70 @@
 namespace exo {
 namespace {
 
+void readEstimate(const YAML::Node& node, const std::string& key, const char* name,
+                  const YamlFields& f, ModelEstimate& out) {
+    std::string text = modelEstimateName(out);
+    f.read(node, key, name, text);
+    try {
+        out = parseModelEstimate(text);
+    } catch (const std::invalid_argument& e) {
+        f.fail(node[name], fmt::format("{}.{}: {}", key, name, e.what()));
+    }
+}
+
+void applyBerghuis(const YAML::Node& node, const std::string& key, bool adaptive,
+                   const YamlFields& f, BerghuisParams& p) {
+    if (adaptive) {
+        f.allowOnly(node, key, {"kp", "kd", "lambda0", "gamma", "initial_estimate"});
+        f.read(node, key, "gamma", p.gamma);
+        readEstimate(node, key, "initial_estimate", f, p.initial_estimate);
+    } else {
+        f.allowOnly(node, key, {"kp", "kd", "lambda0"});
+    }
+    f.read(node, key, "kp", p.kp);
+    f.read(node, key, "kd", p.kd);
+    f.read(node, key, "lambda0", p.lambda0);
+}
+
+void applySeed001Controllers(const YAML::Node& node, const YamlFields& f, RunConfig& config) {
+    if (const auto n = node["berghuis"]) {
+        applyBerghuis(n, "controller.berghuis", true, f, config.berghuis);
+    }
+    if (const auto n = node["berghuis-known"]) {
+        applyBerghuis(n, "controller.berghuis-known", false, f, config.berghuis_known);
+    }
+    if (const auto n = node["slotine-li"]) {
+        const std::string k = "controller.slotine-li";
+        f.allowOnly(n, k, {"kd", "lambda0", "gamma", "initial_estimate"});
+        auto& p = config.slotine_li;
+        f.read(n, k, "kd", p.kd);
+        f.read(n, k, "lambda0", p.lambda0);
+        f.read(n, k, "gamma", p.gamma);
+        readEstimate(n, k, "initial_estimate", f, p.initial_estimate);
+    }
+    if (const auto n = node["pd"]) {
+        const std::string k = "controller.pd";
+        f.allowOnly(n, k, {"kp", "kd", "gravity_model"});
+        f.read(n, k, "kp", config.pd.kp);
+        f.read(n, k, "kd", config.pd.kd);
+        readEstimate(n, k, "gravity_model", f, config.pd.gravity_model);
+    }
+}
+
 void applyController(const YAML::Node& node, const YamlFields& f, RunConfig& config) {
     const std::string key = "controller";
+    // The NN-ITSM keys sit directly under "controller"; the others in their kind's section.
     f.allowOnly(node, key,
                 {"kind", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta",
-                 "hidden", "learning_rate", "freeze_below_delta"});
+                 "hidden", "learning_rate", "freeze_below_delta", "berghuis", "berghuis-known",
+                 "slotine-li", "pd"});
     f.read(node, key, "kind", config.controller_kind);
-    if (config.controller_kind != "nn-itsm") {
-        f.fail(node["kind"], fmt::format("controller.kind '{}' is not known (known: nn-itsm)",
-                                         config.controller_kind));
+    try {
+        requireKnownControllerKind(config.controller_kind);
+    } catch (const std::invalid_argument& e) {
+        f.fail(node["kind"], e.what());
     }
+    applySeed001Controllers(node, f, config);
     auto& p = config.nn_itsm;
     f.read(node, key, "alpha", p.alpha);
     f.read(node, key, "beta", p.beta);
@@ -129,14 +183,29 @@ void applyPlant(const YAML::Node& node, const YamlFields& f, PlantParams& plant)
 
 }  // namespace
 
+void requireKnownControllerKind(const std::string& kind) {
+    for (const char* known : kControllerKinds) {
+        if (kind == known) return;
+    }
+    throw std::invalid_argument(fmt::format(
+        "controller.kind '{}' is not known (known: nn-itsm, berghuis, berghuis-known, "
+        "slotine-li, pd)",
+        kind));
+}
+
 void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig& config) {
     const YamlFields f(source);
     if (!root || root.IsNull()) return;  // an empty file changes nothing
-    f.allowOnly(root, "", {"controller", "plant"});
+    // "session" and "safety" belong to the session runtime (core/config/session_config.h).
+    f.allowOnly(root, "", {"controller", "plant", "session", "safety"});
     if (const auto n = root["controller"]) applyController(n, f, config);
     if (const auto n = root["plant"]) applyPlant(n, f, config.plant);
     try {
         config.nn_itsm.validate();
+        config.berghuis.validate("berghuis");
+        config.berghuis_known.validate("berghuis-known");
+        config.slotine_li.validate();
+        config.pd.validate();
         config.plant.validate();
     } catch (const std::invalid_argument& e) {
         throw ConfigError(fmt::format("{}: {}", source, e.what()));

@@ -6,14 +6,26 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/control/model_based_params.h"
 #include "core/control/nn_itsm_params.h"
 #include "core/model/plant_params.h"
 
 namespace exo {
 
+// nn-itsm|berghuis|berghuis-known|slotine-li|pd
+inline constexpr const char* kControllerKinds[] = {"nn-itsm", "berghuis", "berghuis-known",
+                                                   "slotine-li", "pd"};
+// Throws std::invalid_argument listing the known kinds when `kind` is none of them.
+void requireKnownControllerKind(const std::string& kind);
+
 struct RunConfig {
     std::string controller_kind = "nn-itsm";
     NnItsmParams nn_itsm;
+    // The seed-001 controllers, each in its own section of "controller" (its kind's name).
+    BerghuisParams berghuis;
+    BerghuisParams berghuis_known;
+    SlotineLiParams slotine_li;
+    PdGravityParams pd;
     PlantParams plant;
 };
 

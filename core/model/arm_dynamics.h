@@ -9,6 +9,7 @@
 
 #include "core/math/types.h"
 #include "core/model/body_segments.h"
+#include "core/model/plant_dynamics.h"
 #include "core/model/plant_params.h"
 
 namespace exo {
@@ -26,18 +27,22 @@ struct LumpedArm {
 
 LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject);
 
-class ArmDynamics {
+class ArmDynamics final : public PlantDynamics {
 public:
     ArmDynamics(const PlantParams& plant, const std::optional<Anthropometry>& subject);
 
-    Mat2 inertia(const Vec2& q) const noexcept;
-    Mat2 coriolis(const Vec2& q, const Vec2& dq) const noexcept;
-    Vec2 potentialTorque(const Vec2& q) const noexcept;  // gravity + passive springs
-    Vec2 dissipation(const Vec2& dq) const noexcept;     // friction + passive damping
-    Vec2 acceleration(const Vec2& q, const Vec2& dq, const Vec2& tau) const noexcept;
+    Mat2 inertia(const Vec2& q) const noexcept override;
+    Mat2 coriolis(const Vec2& q, const Vec2& dq) const noexcept override;
+    Vec2 potentialTorque(const Vec2& q) const noexcept override;  // gravity + passive springs
+    Vec2 dissipation(const Vec2& dq) const noexcept override;     // friction + passive damping
+    Vec2 acceleration(const Vec2& q, const Vec2& dq, const Vec2& tau) const noexcept override;
 
-    double kineticEnergy(const Vec2& q, const Vec2& dq) const noexcept;
-    double potentialEnergy(const Vec2& q) const noexcept;
+    double kineticEnergy(const Vec2& q, const Vec2& dq) const noexcept override;
+    double potentialEnergy(const Vec2& q) const noexcept override;
+
+    double gravity() const noexcept { return gravity_; }
+    const std::array<JointFriction, kJoints>& friction() const noexcept { return friction_; }
+    const std::array<PassiveJoint, kJoints>& passive() const noexcept { return passive_; }
 
     const LumpedArm& lumped() const noexcept { return arm_; }
     bool hasSubject() const noexcept { return has_subject_; }

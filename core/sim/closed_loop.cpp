@@ -6,7 +6,12 @@ namespace exo {
 
 long runClosedLoop(Simulator& sim, Controller& controller, const Exercise& exercise,
                    double duration, std::span<StepObserver* const> observers) {
-    sim.reset(startPosition(exercise), Vec2::Zero());
+    return runClosedLoop(sim, controller, ExerciseTrajectory(exercise), duration, observers);
+}
+
+long runClosedLoop(Simulator& sim, Controller& controller, const Trajectory& trajectory,
+                   double duration, std::span<StepObserver* const> observers) {
+    sim.reset(trajectory.start(), Vec2::Zero());
     controller.reset();
     const long steps = std::lround(duration / sim.dt());
     StepRecord record;
@@ -14,7 +19,7 @@ long runClosedLoop(Simulator& sim, Controller& controller, const Exercise& exerc
         record.index = k;
         record.t = static_cast<double>(k) * sim.dt();
         record.measured = sim.measure();
-        record.desired = desiredAt(exercise, record.t);
+        record.desired = trajectory.at(record.t);
         record.control = controller.step({record.t, record.measured.q, record.measured.dq,
                                           record.desired});
         record.u_applied = sim.step(record.control.u);

@@ -5,6 +5,7 @@
 
 #include "core/control/controller.h"
 #include "core/exercise/exercise.h"
+#include "core/exercise/trajectory.h"
 #include "core/sim/sensor_model.h"
 #include "core/sim/simulator.h"
 
@@ -30,6 +31,9 @@ public:
 // integrators (its learned state is kept), then runs `duration` seconds.
 // Returns the number of steps.
 long runClosedLoop(Simulator& sim, Controller& controller, const Exercise& exercise,
+                   double duration, std::span<StepObserver* const> observers);
+// The same along any trajectory, from its start at rest.
+long runClosedLoop(Simulator& sim, Controller& controller, const Trajectory& trajectory,
                    double duration, std::span<StepObserver* const> observers);
 
 }  // namespace exo

@@ -16,13 +16,35 @@ SensorModel::SensorModel(const PlantParams& plant, double dt, std::uint64_t seed
     filter_gain_ = dt / (tau + dt);
 }
 
+SensorModel::SensorModel(double dt, std::uint64_t seed, double velocity_noise_sigma)
+    : resolution_(Vec2::Zero()),
+      dt_(dt),
+      filter_gain_(1.0),
+      noise_sigma_(velocity_noise_sigma),
+      ideal_(true),
+      rng_(seed) {}
+
+SensorModel SensorModel::ideal(double velocity_noise_sigma, double dt, std::uint64_t seed) {
+    return SensorModel(dt, seed, velocity_noise_sigma);
+}
+
 double SensorModel::quantize(double q, int joint) const noexcept {
+    if (ideal_) return q;
     return std::round(q / resolution_[joint]) * resolution_[joint];
 }
 
 void SensorModel::reset(const Vec2& q, const Vec2& dq) noexcept {
     for (int j = 0; j < kJoints; ++j) last_q_[j] = quantize(q[j], j);
     filtered_dq_ = dq;
+}
+
+Measurement SensorModel::sample(const Vec2& q_true, const Vec2& dq_true) noexcept {
+    if (!ideal_) return sample(q_true);
+    Measurement m{q_true, dq_true};
+    if (noise_sigma_ > 0.0) {
+        for (int j = 0; j < kJoints; ++j) m.dq[j] += noise_sigma_ * normal_(rng_);
+    }
+    return m;
 }
 
 Measurement SensorModel::sample(const Vec2& q_true) noexcept {

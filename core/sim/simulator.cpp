@@ -8,12 +8,38 @@ namespace exo {
 
 Simulator::Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt,
                      std::uint64_t seed)
-    : dynamics_(plant, subject.body),
+    : dynamics_(std::make_shared<const ArmDynamics>(plant, subject.body)),
       sensor_(plant, dt, seed),
       disturbance_(plant.disturbance),
       torque_limits_(plant.torqueLimits()),
       dt_(dt),
       substeps_(plant.substeps) {}
+
+namespace {
+
+SensorModel sensorFor(const PlantChoice& plant, double dt, std::uint64_t seed) {
+    if (plant.kind == PlantKind::PayloadArm) {
+        return SensorModel::ideal(plant.params.sensor.velocity_noise_sigma, dt, seed);
+    }
+    return SensorModel(plant.params, dt, seed);
+}
+
+Vec2 torqueLimitsFor(const PlantChoice& plant) {
+    if (plant.kind == PlantKind::PayloadArm) {
+        return Vec2::Constant(plant.payload_arm.torque_limit);
+    }
+    return plant.params.torqueLimits();
+}
+
+}  // namespace
+
+Simulator::Simulator(const PlantChoice& plant, double dt, std::uint64_t seed)
+    : dynamics_(makeDynamics(plant)),
+      sensor_(sensorFor(plant, dt, seed)),
+      disturbance_(plant.params.disturbance),
+      torque_limits_(torqueLimitsFor(plant)),
+      dt_(dt),
+      substeps_(plant.params.substeps) {}
 
 void Simulator::reset(const Vec2& q0, const Vec2& dq0) noexcept {
     q_ = q0;
@@ -23,7 +49,7 @@ void Simulator::reset(const Vec2& q0, const Vec2& dq0) noexcept {
     sensor_.reset(q0, dq0);
 }
 
-Measurement Simulator::measure() noexcept { return sensor_.sample(q_); }
+Measurement Simulator::measure() noexcept { return sensor_.sample(q_, dq_); }
 
 void Simulator::setBrake(bool engaged) noexcept {
     braked_ = engaged;
@@ -50,15 +76,16 @@ Vec2 Simulator::step(const Vec2& u_command) noexcept {
     }
     const Vec2 tau = u + disturbance(time_);  // disturbance sampled with the same hold
     const double h = dt_ / substeps_;
+    const PlantDynamics& dynamics = *dynamics_;
     for (int i = 0; i < substeps_; ++i) {
         const Vec2 k1q = dq_;
-        const Vec2 k1v = dynamics_.acceleration(q_, dq_, tau);
+        const Vec2 k1v = dynamics.acceleration(q_, dq_, tau);
         const Vec2 k2q = dq_ + 0.5 * h * k1v;
-        const Vec2 k2v = dynamics_.acceleration(q_ + 0.5 * h * k1q, k2q, tau);
+        const Vec2 k2v = dynamics.acceleration(q_ + 0.5 * h * k1q, k2q, tau);
         const Vec2 k3q = dq_ + 0.5 * h * k2v;
-        const Vec2 k3v = dynamics_.acceleration(q_ + 0.5 * h * k2q, k3q, tau);
+        const Vec2 k3v = dynamics.acceleration(q_ + 0.5 * h * k2q, k3q, tau);
         const Vec2 k4q = dq_ + h * k3v;
-        const Vec2 k4v = dynamics_.acceleration(q_ + h * k3q, k4q, tau);
+        const Vec2 k4v = dynamics.acceleration(q_ + h * k3q, k4q, tau);
         q_ += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
         dq_ += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
     }

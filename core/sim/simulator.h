@@ -1,11 +1,14 @@
 #pragma once
-// The simulated plant: ArmDynamics integrated by classical RK4 at a sub-step of the
-// control period, the torque held constant over the period (zero-order hold) after
-// the actuators' torque limits, plus the sensor model and a disturbance torque.
+// The simulated plant: a PlantDynamics (the exoskeleton + subject, or the payload arm
+// of seed 001) integrated by classical RK4 at a sub-step of the control period, the
+// torque held constant over the period (zero-order hold) after the actuators' torque
+// limits, plus the sensor model and a disturbance torque.
 #include <cstdint>
+#include <memory>
 
 #include "core/math/types.h"
 #include "core/model/arm_dynamics.h"
+#include "core/model/plant_choice.h"
 #include "core/model/plant_params.h"
 #include "core/sim/sensor_model.h"
 
@@ -15,6 +18,9 @@ class Simulator {
 public:
     Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt,
               std::uint64_t seed);
+    // Either plant. The payload arm reads an ideal sensor (true angles, true velocity plus
+    // plant.params.sensor.velocity_noise_sigma) and has payload_arm.torque_limit.
+    Simulator(const PlantChoice& plant, double dt, std::uint64_t seed);
 
     void reset(const Vec2& q0, const Vec2& dq0) noexcept;
     // The sensors' reading at the current time.
@@ -29,13 +35,13 @@ public:
     const Vec2& position() const noexcept { return q_; }
     const Vec2& velocity() const noexcept { return dq_; }
     const Vec2& torqueLimits() const noexcept { return torque_limits_; }
-    const ArmDynamics& dynamics() const noexcept { return dynamics_; }
+    const PlantDynamics& dynamics() const noexcept { return *dynamics_; }
     double dt() const noexcept { return dt_; }
 
 private:
     Vec2 disturbance(double t) const noexcept;
 
-    ArmDynamics dynamics_;
+    std::shared_ptr<const PlantDynamics> dynamics_;  // immutable: copies may share it
     SensorModel sensor_;
     Disturbance disturbance_;
     Vec2 torque_limits_;
