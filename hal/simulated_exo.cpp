@@ -10,6 +10,10 @@ SimulatedExo::SimulatedExo(const PlantParams& plant, const SubjectSpec& subject,
                            std::uint64_t seed, const Vec2& initial_position)
     : sim_(plant, subject, dt, seed), initial_position_(initial_position) {}
 
+SimulatedExo::SimulatedExo(const PlantChoice& plant, double dt, std::uint64_t seed,
+                           const Vec2& initial_position)
+    : sim_(plant, dt, seed), initial_position_(initial_position) {}
+
 void SimulatedExo::configure() {
     sim_.reset(initial_position_, Vec2::Zero());
     sim_.setBrake(true);

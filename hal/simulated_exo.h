@@ -5,6 +5,7 @@
 // SYNC-driven drive cycle.
 #include <cstdint>
 
+#include "core/model/plant_choice.h"
 #include "core/sim/simulator.h"
 #include "core/hardware/exo_hardware.h"
 
@@ -14,6 +15,9 @@ class SimulatedExo final : public ExoHardware {
 public:
     SimulatedExo(const PlantParams& plant, const SubjectSpec& subject, double dt,
                  std::uint64_t seed, const Vec2& initial_position);
+    // Any plant the simulator knows (the exoskeleton + subject, the payload arm).
+    SimulatedExo(const PlantChoice& plant, double dt, std::uint64_t seed,
+                 const Vec2& initial_position);
 
     void configure() override;
     void activate() override;

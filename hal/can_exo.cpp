@@ -1,0 +1,175 @@
+// CanExo's lifecycle (not real-time: SDO, may throw) and its safe state.
+#include "hal/can_exo.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <ctime>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "hal/canopen/cob_id.h"
+#include "hal/canopen/nmt.h"
+#include "hal/canopen/pdo_mapping.h"
+#include "hal/epos2/epos2_objects.h"
+
+namespace exo::hal {
+namespace {
+
+double monotonicNow() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+CanExo::CanExo(CanBus& bus, const DriveConfig& config, double dt)
+    : bus_(bus), config_(config), dt_(dt) {
+    config_.validate();
+}
+
+std::string CanExo::driveName(int joint) const {
+    return fmt::format("drive {} (node {})", kJointNames[joint], config_.joints[joint].node_id);
+}
+
+Vec2 CanExo::torqueLimits() const noexcept {
+    Vec2 limits;
+    for (int j = 0; j < kJoints; ++j) {
+        limits[j] = config_.joints[j].torquePerAmp() * config_.joints[j].current_limit;
+    }
+    return limits;
+}
+
+// Walks the drive's CiA 402 state machine by SDO, one transition per round trip,
+// driven by the statusword it reads back.
+void CanExo::runStateMachine(int joint, cia402::Target target) {
+    canopen::SdoClient sdo(bus_, config_.joints[joint].node_id, config_.sdo_timeout_s);
+    cia402::Driver driver(config_.state_transition_timeout_s);
+    driver.setTarget(target, monotonicNow());
+    for (;;) {
+        const auto sw = static_cast<std::uint16_t>(sdo.readUnsigned(epos2::kStatusword, 0, 2));
+        const std::uint16_t cw = driver.update(sw, monotonicNow());
+        if (driver.reached()) return;
+        if (driver.timedOut()) {
+            throw std::runtime_error(fmt::format(
+                "{}: CiA 402 transition timed out: still in '{}' after {:.2f} s (statusword "
+                "0x{:04X})",
+                driveName(joint), cia402::stateName(driver.stuckIn()), driver.transitionTimeout(),
+                sw));
+        }
+        sdo.writeU16(epos2::kControlword, 0, cw);
+    }
+}
+
+void CanExo::configure() {
+    if (state_ == HardwareState::Active) deactivate();
+    heartbeat_.stop();
+    bus_.setFilters(nullptr, 0);
+    for (int j = 0; j < kJoints; ++j) {
+        const int node = config_.joints[j].node_id;
+        try {
+            if (bus_.send(canopen::makeNmtFrame(canopen::NmtCommand::EnterPreOperational, node)) !=
+                CanStatus::Ok) {
+                throw std::runtime_error("cannot send NMT enter-pre-operational (CAN bus error)");
+            }
+            canopen::SdoClient sdo(bus_, node, config_.sdo_timeout_s);
+            identity_[j] = epos2::readIdentity(sdo);
+            epos2::configureDrive(sdo, config_.heartbeat_producer_ms);
+            sdo.writeU16(epos2::kCurrentModeSetpoint, 0, 0);
+            runStateMachine(j, cia402::Target::ReadyToSwitchOn);
+            if (bus_.send(canopen::makeNmtFrame(canopen::NmtCommand::Start, node)) !=
+                CanStatus::Ok) {
+                throw std::runtime_error("cannot send NMT start (CAN bus error)");
+            }
+        } catch (const canopen::SdoError& e) {
+            throw std::runtime_error(
+                fmt::format("{}: configuration failed: {}", driveName(j), e.what()));
+        }
+    }
+    channels_ = {};
+    counters_ = {};
+    fault_ = HardwareFault{};
+    now_ = 0.0;
+    heartbeat_.start({config_.joints[0].node_id, config_.joints[1].node_id},
+                     config_.heartbeat_consumer_timeout_ms * 1e-3, now_);
+    state_ = HardwareState::Configured;
+}
+
+void CanExo::activate() {
+    if (state_ != HardwareState::Configured) {
+        throw std::runtime_error("CAN exoskeleton: activate() needs the Configured state");
+    }
+    for (int j = 0; j < kJoints; ++j) {
+        try {
+            runStateMachine(j, cia402::Target::OperationEnabled);
+        } catch (const canopen::SdoError& e) {
+            throw std::runtime_error(
+                fmt::format("{}: enabling failed: {}", driveName(j), e.what()));
+        }
+    }
+    state_ = HardwareState::Active;
+}
+
+void CanExo::deactivate() noexcept {
+    if (state_ == HardwareState::Unconfigured) return;
+    for (int j = 0; j < kJoints; ++j) sendRpdo(j, cia402::kShutdown, 0);
+    state_ = HardwareState::Configured;
+}
+
+void CanExo::sendRpdo(int joint, std::uint16_t controlword, std::int16_t current_ma) noexcept {
+    const std::uint32_t values[2] = {controlword, canopen::asRaw(current_ma, 16)};
+    const CanFrame frame =
+        epos2::kRpdo1Mapping.encode(canopen::rpdoId(0, config_.joints[joint].node_id), values);
+    checkSend(bus_.send(frame));
+}
+
+// False when the frame did not go out; bus-off trips the hardware.
+bool CanExo::checkSend(CanStatus status) noexcept {
+    if (status == CanStatus::Ok) return true;
+    if (status == CanStatus::WouldBlock) {
+        ++counters_.send_would_block;
+        return false;
+    }
+    if (status == CanStatus::BusOff) {
+        trip(FaultCode::BusOff, -1, 0, "CAN bus-off (or interface down) while sending");
+    } else {
+        trip(FaultCode::Communication, -1, 0, "CAN transport error while sending");
+    }
+    return false;
+}
+
+void CanExo::enterSafeState(FaultCode code, const char* reason) noexcept {
+    // Zero current and amplifiers off ("shutdown"); the brakes engage with them.
+    if (state_ != HardwareState::Unconfigured) {
+        for (int j = 0; j < kJoints; ++j) {
+            const std::uint32_t values[2] = {cia402::kShutdown, 0};
+            bus_.send(
+                epos2::kRpdo1Mapping.encode(canopen::rpdoId(0, config_.joints[j].node_id), values));
+        }
+    }
+    if (code == FaultCode::None) {
+        if (state_ != HardwareState::Unconfigured) state_ = HardwareState::Configured;
+        return;
+    }
+    if (state_ == HardwareState::Error) return;  // the first reason stays
+    fault_.code = code;
+    fault_.time = now_;
+    std::snprintf(fault_.message.data(), fault_.message.size(), "%s", reason);
+    state_ = HardwareState::Error;
+}
+
+void CanExo::trip(FaultCode code, int joint, std::uint32_t detail, const char* format,
+                  ...) noexcept {
+    if (state_ == HardwareState::Error) return;
+    std::array<char, 160> text{};
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(text.data(), text.size(), format, args);
+    va_end(args);
+    enterSafeState(code, text.data());
+    fault_.joint = joint;
+    fault_.detail = detail;
+}
+
+}  // namespace exo::hal

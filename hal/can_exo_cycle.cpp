@@ -1,0 +1,195 @@
+// CanExo's real-time cycle: SYNC, TPDO collection, decoding, supervision, RPDOs.
+// Everything here is noexcept and allocation-free.
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+
+#include "hal/can_exo.h"
+#include "hal/canopen/cob_id.h"
+#include "hal/canopen/emcy.h"
+#include "hal/canopen/nmt.h"
+#include "hal/epos2/epos2_objects.h"
+
+namespace exo::hal {
+namespace {
+
+double monotonicNow() noexcept {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+constexpr std::uint8_t kCanErrorBusOff = 0x40;  // SocketCAN CAN_ERR_BUSOFF class bit
+
+}  // namespace
+
+int CanExo::jointOfNode(int node) const noexcept {
+    for (int j = 0; j < kJoints; ++j) {
+        if (config_.joints[j].node_id == node) return j;
+    }
+    return -1;
+}
+
+void CanExo::dispatch(const CanFrame& f) noexcept {
+    if (f.error) {
+        ++counters_.error_frames;
+        if ((f.id & kCanErrorBusOff) != 0)
+            trip(FaultCode::BusOff, -1, f.id, "CAN controller bus-off");
+        return;
+    }
+    const int joint = f.extended || f.rtr ? -1 : jointOfNode(canopen::nodeOf(f.id));
+    if (f.id == canopen::kSyncId || f.id == canopen::kNmtId) return;  // our own kind of traffic
+    if (joint < 0) {
+        ++counters_.unknown_cob_id;
+        return;
+    }
+    Channel& c = channels_[joint];
+    const int node = config_.joints[joint].node_id;
+    std::uint32_t values[canopen::PdoMapping::kMaxEntries];
+    if (f.id == canopen::tpdoId(0, node)) {
+        if (!epos2::kTpdo1Mapping.decode(f, values)) {
+            ++counters_.wrong_length;
+            return;
+        }
+        c.statusword = static_cast<std::uint16_t>(values[0]);
+        c.position = canopen::asSigned(values[1], 32);
+        c.got_status_position = true;
+    } else if (f.id == canopen::tpdoId(1, node)) {
+        if (!epos2::kTpdo2Mapping.decode(f, values)) {
+            ++counters_.wrong_length;
+            return;
+        }
+        c.velocity = canopen::asSigned(values[0], 32);
+        c.current = static_cast<std::int16_t>(canopen::asSigned(values[1], 16));
+        c.got_velocity_current = true;
+    } else if (f.id == canopen::emcyId(node)) {
+        const auto emcy = canopen::decodeEmcy(f);
+        if (!emcy) {
+            ++counters_.wrong_length;
+            return;
+        }
+        ++counters_.emcy;
+        if (emcy->isErrorReset() || state_ == HardwareState::Unconfigured) return;
+        trip(FaultCode::DriveEmergency, joint, emcy->error_code,
+             "drive %s (node %d): EMCY 0x%04X %s (error register 0x%02X)", kJointNames[joint], node,
+             emcy->error_code, canopen::emcyErrorText(emcy->error_code), emcy->error_register);
+    } else if (f.id == canopen::heartbeatId(node)) {
+        if (f.dlc != 1) {
+            ++counters_.wrong_length;
+            return;
+        }
+        heartbeat_.onHeartbeat(node, f.data[0], now_);
+        if (f.data[0] != static_cast<std::uint8_t>(canopen::NmtState::Operational)) {
+            trip(FaultCode::Communication, joint, f.data[0], "drive %s (node %d): NMT state %s",
+                 kJointNames[joint], node, canopen::nmtStateName(f.data[0]));
+        }
+    } else if (f.id != canopen::sdoResponseId(node)) {
+        ++counters_.unknown_cob_id;  // a late SDO answer is expected traffic; others are not
+    }
+}
+
+void CanExo::collectFeedback() noexcept {
+    for (Channel& c : channels_) c.got_status_position = c.got_velocity_current = false;
+    auto complete = [this] {
+        for (const Channel& c : channels_) {
+            if (!c.got_status_position || !c.got_velocity_current) return false;
+        }
+        return true;
+    };
+    const double deadline = monotonicNow() + config_.tpdo_wait_s;
+    bool waiting = true;
+    for (;;) {
+        CanFrame frame;
+        // Once the TPDOs are in, only what is already queued (EMCY, heartbeats) is read.
+        const CanStatus status = bus_.receive(frame, waiting ? deadline : 0.0);
+        if (status == CanStatus::Ok) {
+            dispatch(frame);
+            if (waiting && complete()) waiting = false;
+            continue;
+        }
+        if (status == CanStatus::BusOff) {
+            trip(FaultCode::BusOff, -1, 0, "CAN bus-off (or interface down) while receiving");
+        } else if (status != CanStatus::WouldBlock) {
+            trip(FaultCode::Communication, -1, 0, "CAN transport error while receiving");
+        }
+        return;
+    }
+}
+
+void CanExo::supervise(HardwareReading& out) noexcept {
+    for (int j = 0; j < kJoints; ++j) {
+        Channel& c = channels_[j];
+        const DriveJointConfig& d = config_.joints[j];
+        if (!c.got_status_position || !c.got_velocity_current) {
+            ++counters_.missed_feedback;
+            if (++c.missing_cycles >= config_.missing_tpdo_cycles) {
+                trip(FaultCode::MissingFeedback, j, static_cast<std::uint32_t>(c.missing_cycles),
+                     "drive %s (node %d): no TPDOs for %d cycles", kJointNames[j], d.node_id,
+                     c.missing_cycles);
+            }
+        } else {
+            c.missing_cycles = 0;
+        }
+        const double q = c.position / d.countsPerRadian();
+        if (c.got_status_position && c.have_position &&
+            std::abs(q - c.last_q) > d.max_position_step) {
+            trip(FaultCode::EncoderJump, j, static_cast<std::uint32_t>(c.position),
+                 "drive %s (node %d): encoder jump of %.3f rad in one period", kJointNames[j],
+                 d.node_id, q - c.last_q);
+        }
+        if (c.got_status_position) {
+            c.last_q = q;
+            c.have_position = true;
+        }
+        const cia402::State s = cia402::decodeStatusword(c.statusword);
+        if (c.have_position && cia402::isFault(s)) {
+            trip(FaultCode::DriveFault, j, c.statusword,
+                 "drive %s (node %d): CiA 402 state '%s' (statusword 0x%04X)", kJointNames[j],
+                 d.node_id, cia402::stateName(s), c.statusword);
+        } else if (state_ == HardwareState::Active && s != cia402::State::OperationEnabled) {
+            trip(FaultCode::DriveFault, j, c.statusword,
+                 "drive %s (node %d): left 'Operation enabled' for '%s' (statusword 0x%04X)",
+                 kJointNames[j], d.node_id, cia402::stateName(s), c.statusword);
+        }
+        out.q[j] = q;
+        out.dq[j] = c.velocity / d.rpmPerRadPerSecond();
+        out.current[j] = c.current * 1e-3;
+        out.statusword[j] = c.statusword;
+    }
+    const int lost = heartbeat_.expired(now_);
+    if (lost >= 0) {
+        trip(FaultCode::HeartbeatLost, lost, 0,
+             "drive %s (node %d): heartbeat lost (none for %.0f ms, timeout %d ms)",
+             kJointNames[lost], config_.joints[lost].node_id,
+             (now_ - heartbeat_.lastHeartbeat(lost)) * 1e3, config_.heartbeat_consumer_timeout_ms);
+    }
+}
+
+HwStatus CanExo::read(HardwareReading& out) noexcept {
+    if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
+    ++counters_.cycles;
+    if (checkSend(bus_.send(canopen::makeSyncFrame()))) collectFeedback();
+    supervise(out);
+    out.time = now_;
+    now_ += dt_;
+    return state_ == HardwareState::Error ? HwStatus::Fault : HwStatus::Ok;
+}
+
+HwStatus CanExo::write(const Vec2& torque) noexcept {
+    if (state_ == HardwareState::Error) return HwStatus::Fault;
+    if (state_ != HardwareState::Active) return HwStatus::NotActive;
+    if (!torque.allFinite()) {
+        enterSafeState(FaultCode::NonFiniteCommand, "non-finite torque command");
+        return HwStatus::Fault;
+    }
+    for (int j = 0; j < kJoints; ++j) {
+        const DriveJointConfig& d = config_.joints[j];
+        const double amps =
+            std::clamp(torque[j] / d.torquePerAmp(), -d.current_limit, d.current_limit);
+        sendRpdo(j, cia402::kEnableOperation,
+                 static_cast<std::int16_t>(std::lround(amps * 1000.0)));
+    }
+    return state_ == HardwareState::Error ? HwStatus::Fault : HwStatus::Ok;
+}
+
+}  // namespace exo::hal

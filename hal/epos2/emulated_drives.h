@@ -1,0 +1,44 @@
+#pragma once
+// The `can-emulated` hardware: a virtual CAN network with the simulated plant behind
+// two emulated EPOS2 drives, and one free endpoint for the master (CanExo). Faults by
+// name go to a drive (all but bus-off) or to the network (bus-off).
+#include <array>
+#include <memory>
+
+#include "hal/can/virtual_can_bus.h"
+#include "hal/epos2/drive_config.h"
+#include "hal/epos2/emulated_fault.h"
+#include "hal/epos2/emulated_plant.h"
+#include "hal/epos2/epos2_emulator.h"
+
+namespace exo::hal {
+
+class EmulatedDrives {
+  public:
+    EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
+                   std::uint64_t seed, const Vec2& initial_position, const DriveConfig& drives);
+    ~EmulatedDrives();
+    EmulatedDrives(const EmulatedDrives&) = delete;
+    EmulatedDrives& operator=(const EmulatedDrives&) = delete;
+
+    CanBus& masterBus() noexcept { return *master_; }
+    VirtualCanNetwork& network() noexcept { return network_; }
+    Epos2Emulator& drive(int joint) noexcept { return *drives_[joint]; }
+    const EmulatedPlant& plant() const noexcept { return plant_; }
+
+    // Now, or at session time `at` (seconds; the drives' SYNC clock). bus-off acts on
+    // the network; a scheduled bus-off starts at the first SYNC at or after `at`.
+    void inject(EmulatedFault fault, int joint = 0) noexcept;
+    void schedule(EmulatedFault fault, double at, int joint = 0);
+
+  private:
+    class BusOffTrigger;
+
+    VirtualCanNetwork network_;
+    EmulatedPlant plant_;
+    VirtualCanEndpoint* master_ = nullptr;
+    std::array<std::unique_ptr<Epos2Emulator>, kJoints> drives_;
+    std::unique_ptr<BusOffTrigger> bus_off_;
+};
+
+}  // namespace exo::hal

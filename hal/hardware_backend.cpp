@@ -1,0 +1,86 @@
+#include "hal/hardware_backend.h"
+
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "hal/can/socket_can_bus.h"
+#include "hal/can_exo.h"
+#include "hal/epos2/emulated_drives.h"
+#include "hal/epos2/emulated_fault_injector.h"
+#include "hal/simulated_exo.h"
+
+namespace exo::hal {
+namespace {
+
+// The master's bus, optionally behind a recorder, and CanExo on it.
+struct CanMaster {
+    CanMaster(CanBus& bus, const HardwareBackendOptions& o, double dt)
+        : recorder(o.record_frames ? std::make_unique<RecordingCanBus>(bus, o.ring_capacity)
+                                   : nullptr),
+          exo(recorder ? static_cast<CanBus&>(*recorder) : bus, o.drives, dt) {}
+    std::unique_ptr<RecordingCanBus> recorder;
+    CanExo exo;
+};
+
+struct EmulatedSetup {
+    EmulatedSetup(const HardwareBackendOptions& o, const PlantParams& plant,
+                  const SubjectSpec& subject, double dt, std::uint64_t seed, const Vec2& start)
+        : drives(plant, subject, dt, seed, start, o.drives),
+          injector(drives),
+          master(drives.masterBus(), o, dt) {}
+    EmulatedDrives drives;
+    EmulatedFaultInjector injector;
+    CanMaster master;
+};
+
+struct SocketSetup {
+    SocketSetup(const std::string& iface, const HardwareBackendOptions& o, double dt)
+        : bus(iface), master(bus, o, dt) {}
+    SocketCanBus bus;
+    CanMaster master;
+};
+
+}  // namespace
+
+HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const PlantChoice& plant,
+                                    double dt, std::uint64_t seed, const Vec2& start_position) {
+    HardwareBackend b;
+    if (o.name == "sim") {
+        auto exo = std::make_shared<SimulatedExo>(plant, dt, seed, start_position);
+        b.hardware = exo.get();
+        b.owner = exo;
+        return b;
+    }
+    const bool can = o.name == "can-emulated" || o.name.rfind("can:", 0) == 0;
+    if (can && plant.kind != PlantKind::Exo) {
+        throw std::invalid_argument(fmt::format(
+            "--backend {}: the CAN backends drive the exoskeleton's two EPOS2 drives; use "
+            "--plant exo (or --backend sim)",
+            o.name));
+    }
+    if (o.name == "can-emulated") {
+        auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed,
+                                                     start_position);
+        b.hardware = &setup->master.exo;
+        b.injector = &setup->injector;
+        if (setup->master.recorder) b.frames = &setup->master.recorder->ring();
+        b.interface_name = o.drives.log_interface;
+        b.owner = setup;
+        return b;
+    }
+    if (o.name.rfind("can:", 0) == 0 && o.name.size() > 4) {
+        const std::string iface = o.name.substr(4);
+        auto setup = std::make_shared<SocketSetup>(iface, o, dt);
+        b.hardware = &setup->master.exo;
+        if (setup->master.recorder) b.frames = &setup->master.recorder->ring();
+        b.interface_name = iface;
+        b.owner = setup;
+        return b;
+    }
+    throw std::invalid_argument(fmt::format(
+        "unknown backend '{}': expected sim, can-emulated or can:IFACE (e.g. can:can0)", o.name));
+}
+
+}  // namespace exo::hal

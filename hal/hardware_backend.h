@@ -1,0 +1,39 @@
+#pragma once
+// The hardware a session runs against, by name: "sim" (SimulatedExo), "can-emulated"
+// (CanExo over the virtual bus, two emulated EPOS2 drives on the simulated plant) or
+// "can:IFACE" (CanExo over SocketCAN). For the CAN backends every frame the master
+// sends or receives can be recorded for a candump log.
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "core/hardware/exo_hardware.h"
+#include "core/hardware/fault_injector.h"
+#include "core/model/plant_choice.h"
+#include "hal/can/candump_log.h"
+#include "hal/epos2/drive_config.h"
+
+namespace exo::hal {
+
+struct HardwareBackendOptions {
+    std::string name = "sim";
+    DriveConfig drives;                   // CAN backends: nodes, units, supervision
+    bool record_frames = false;           // CAN backends: fill `frames`
+    std::size_t ring_capacity = 1 << 16;  // frames between two drains
+};
+
+struct HardwareBackend {
+    std::shared_ptr<void> owner;  // keeps the bus, drives and hardware alive
+    ExoHardware* hardware = nullptr;
+    FaultInjector* injector = nullptr;  // can-emulated only
+    CanFrameRing* frames = nullptr;     // when recording
+    std::string interface_name;         // for the candump log
+};
+
+// The CAN backends emulate or drive the exoskeleton (PlantKind::Exo) only.
+// Throws std::invalid_argument for an unknown name, std::runtime_error when the
+// transport cannot be opened (e.g. no SocketCAN support in the kernel).
+HardwareBackend makeHardwareBackend(const HardwareBackendOptions& options, const PlantChoice& plant,
+                                    double dt, std::uint64_t seed, const Vec2& start_position);
+
+}  // namespace exo::hal

@@ -1,0 +1,26 @@
+add_executable(exorehab_hal_tests
+  test_virtual_can_bus.cpp
+  test_pdo_sdo_encoding.cpp
+  test_cia402.cpp
+  test_can_exo.cpp
+  test_can_exo_faults.cpp
+  test_backend_tracking.cpp
+  test_candump_log.cpp
+  test_drive_config.cpp
+)
+target_link_libraries(exorehab_hal_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
+target_compile_definitions(exorehab_hal_tests
+  PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")
+gtest_discover_tests(exorehab_hal_tests PROPERTIES LABELS hal)
+
+# Its own executable: it replaces the global operator new to count allocations.
+add_executable(exorehab_hal_no_alloc_tests test_hal_no_allocation.cpp)
+target_link_libraries(exorehab_hal_no_alloc_tests PRIVATE exorehab_hal exorehab_alloc_counter
+  GTest::gtest_main exorehab_warnings)
+gtest_discover_tests(exorehab_hal_no_alloc_tests PROPERTIES LABELS hal)
+
+# SocketCanBus on the build machine: the clear errors here, live-interface tests skipped
+# without kernel CAN (they run in the VM test, tests/vm).
+add_executable(exorehab_socket_can_tests test_socket_can_bus.cpp)
+target_link_libraries(exorehab_socket_can_tests PRIVATE exorehab_hal GTest::gtest_main exorehab_warnings)
+gtest_discover_tests(exorehab_socket_can_tests PROPERTIES LABELS hal)

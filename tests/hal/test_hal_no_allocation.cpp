@@ -1,0 +1,71 @@
+// Proves that CanExo's real-time path (read: SYNC, TPDO collection and decoding,
+// supervision; write: RPDOs), the virtual bus, the emulated drives, the frame
+// recorder and SimulatedExo never touch the heap, faults included.
+
+#include <gtest/gtest.h>
+
+#include "tests/support/allocation_counter.h"
+
+#include "hal/can/candump_log.h"
+#include "hal/can_exo.h"
+#include "hal/epos2/emulated_drives.h"
+#include "hal/simulated_exo.h"
+
+
+namespace exo::hal {
+namespace {
+
+TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
+    const DriveConfig config = driveConfigFor(PlantParams{});
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config);
+    RecordingCanBus recorder(drives.masterBus(), 1 << 16);
+    CanExo exo(recorder, config, 0.001);
+    exo.configure();
+    exo.activate();
+    LoggedCanFrame drained;
+    while (recorder.ring().pop(drained)) {
+    }
+    HardwareReading reading;
+    long good = 0;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    for (int k = 0; k < 2000; ++k) {
+        if (k == 500) drives.inject(EmulatedFault::CorruptFrame, 0);
+        if (k == 1500) drives.inject(EmulatedFault::EmcyOverCurrent, 1);
+        if (exo.read(reading) == HwStatus::Ok && exo.write(Vec2(3.0, -2.0)) == HwStatus::Ok) ++good;
+        while (recorder.ring().pop(drained)) {
+        }
+    }
+    test::countAllocations(false);
+    EXPECT_EQ(good, 1500);
+    EXPECT_EQ(exo.fault().code, FaultCode::DriveEmergency);
+    EXPECT_EQ(test::allocationCount(), 0);
+}
+
+TEST(HalNoAllocation, SimulatedExoAllocatesNothing) {
+    SimulatedExo exo(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8));
+    exo.configure();
+    exo.activate();
+    HardwareReading reading;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    for (int k = 0; k < 1000; ++k) {
+        exo.read(reading);
+        exo.write(Vec2(3.0, -2.0));
+    }
+    exo.enterSafeState(FaultCode::EmergencyStop, "test");
+    test::countAllocations(false);
+    EXPECT_EQ(test::allocationCount(), 0);
+}
+
+TEST(HalNoAllocation, TheCounterSeesAnAllocation) {
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    auto* p = new std::vector<double>(100);
+    test::countAllocations(false);
+    delete p;
+    EXPECT_GE(test::allocationCount(), 1);
+}
+
+}  // namespace
+}  // namespace exo::hal
