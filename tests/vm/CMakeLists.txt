@@ -1,0 +1,17 @@
+# SocketCAN end to end on the real Linux CAN stack inside a QEMU VM (vm), skipped where
+# QEMU or a kernel image is missing. The unit tests of SocketCanBus are in tests/hal.
+
+# Runs inside the VM on vcan0 (needs root there: it takes the link down, adds a qdisc).
+add_executable(exorehab_vm_guest_tests
+  guest_socket_can_test.cpp
+  guest_session_test.cpp
+  guest_no_allocation_test.cpp
+  vcan_control.cpp
+)
+target_link_libraries(exorehab_vm_guest_tests PRIVATE exorehab_hal exorehab_alloc_counter GTest::gtest_main
+  exorehab_warnings)
+
+add_test(NAME vm.socketcan_on_real_kernel
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vm_test.sh $<TARGET_FILE:exorehab_vm_guest_tests>
+          ${CMAKE_CURRENT_BINARY_DIR}/vm-log)
+set_tests_properties(vm.socketcan_on_real_kernel PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300)
