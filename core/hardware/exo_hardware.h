@@ -39,6 +39,8 @@ enum class FaultCode : std::uint16_t {
     EncoderJump,        // implausible position step
     NonFiniteCommand,   // NaN / inf torque command
     Communication,      // any other transport failure
+    SafetyTrip,         // the session's safety supervisor tripped (limits, tracking, ...)
+    EmergencyStop,      // the operator's emergency stop
 };
 
 // Fixed-size so that the real-time thread can fill it without allocating.

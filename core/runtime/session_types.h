@@ -27,9 +27,8 @@ const char* toString(SessionState state) noexcept;
 // Bits of TelemetrySample::flags.
 enum TelemetryFlag : std::uint32_t {
     kFlagTorqueSaturated = 1u << 0,
-    kFlagAdaptationFrozen = 1u << 1,
-    kFlagOverrun = 1u << 2,
-    kFlagSafeState = 1u << 3,
+    kFlagOverrun = 1u << 1,
+    kFlagSafeState = 1u << 2,
 };
 
 struct TelemetrySample {

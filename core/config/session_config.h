@@ -1,0 +1,21 @@
+#pragma once
+// The "session" and "safety" sections of a config file into SessionParams:
+//   session: {pause_ramp_time, return_speed, rest_hold_time, realtime_priority,
+//             telemetry_capacity, event_capacity}
+//   safety:  {position_margin, velocity_limit: [.., ..], tracking_error_limit,
+//             saturation_cycles_limit, max_consecutive_overruns, watchdog_timeout}
+// The range of motion comes from the plant's joint limits (or the subject's record).
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/runtime/session_params.h"
+
+namespace exo {
+
+void applySessionConfig(const YAML::Node& root, const std::string& source, SessionParams& params);
+// Defaults, then the file's sections when path is not empty.
+SessionParams loadSessionParams(const std::string& path,
+                                const std::array<JointLimits, kJoints>& range_of_motion);
+
+}  // namespace exo

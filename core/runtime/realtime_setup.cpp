@@ -1,0 +1,44 @@
+#include "core/runtime/realtime_setup.h"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+namespace exo {
+
+bool lockProcessMemory(std::string& why_not) {
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return true;
+    why_not = fmt::format("mlockall failed: {} (needs CAP_IPC_LOCK or a higher RLIMIT_MEMLOCK)",
+                          std::strerror(errno));
+    return false;
+}
+
+bool useFifoScheduling(int priority, std::string& why_not) {
+    sched_param param{};
+    param.sched_priority = priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+    if (rc == 0) return true;
+    why_not = fmt::format("SCHED_FIFO priority {} refused: {} (needs CAP_SYS_NICE or an "
+                          "rtprio limit)",
+                          priority, std::strerror(rc));
+    return false;
+}
+
+RealtimeSetup setUpRealtimeThread(int priority) {
+    RealtimeSetup r;
+    std::string lock_error, fifo_error;
+    r.memory_locked = lockProcessMemory(lock_error);
+    r.fifo_scheduling = useFifoScheduling(priority, fifo_error);
+    r.message = fmt::format("real-time thread: memory {}, scheduling {}",
+                            r.memory_locked ? "locked" : "NOT locked (" + lock_error + ")",
+                            r.fifo_scheduling ? fmt::format("SCHED_FIFO {}", priority)
+                                              : "normal (" + fifo_error + ")");
+    return r;
+}
+
+}  // namespace exo

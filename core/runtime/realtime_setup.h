@@ -1,0 +1,20 @@
+#pragma once
+// Real-time privileges for the session thread, where the process may have them.
+#include <string>
+
+namespace exo {
+
+struct RealtimeSetup {
+    bool memory_locked = false;
+    bool fifo_scheduling = false;
+    std::string message;  // one line for the log: what was and was not granted
+};
+
+// mlockall(MCL_CURRENT | MCL_FUTURE) for the process.
+bool lockProcessMemory(std::string& why_not);
+// SCHED_FIFO at `priority` for the calling thread.
+bool useFifoScheduling(int priority, std::string& why_not);
+// Both, with one log line that says what happened.
+RealtimeSetup setUpRealtimeThread(int priority);
+
+}  // namespace exo

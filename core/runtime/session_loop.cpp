@@ -1,0 +1,272 @@
+#include "core/runtime/session_loop.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace exo {
+namespace {
+
+// How far the measured start posture may be from the exercise's declared one.
+constexpr double kStartPostureTolerance = 0.15;  // rad
+
+FaultCode faultCodeFor(EventCode code) noexcept {
+    switch (code) {
+        case EventCode::NonFinite: return FaultCode::NonFiniteCommand;
+        case EventCode::HardwareFault: return FaultCode::DriveFault;
+        default: return FaultCode::SafetyTrip;
+    }
+}
+
+}  // namespace
+
+SessionLoop::SessionLoop(ExoHardware& hardware, Controller& controller, const Exercise& exercise,
+                         double duration, const SessionParams& params, TelemetryRing& telemetry,
+                         EventRing& events, CommandMailbox& commands, FaultInjector* injector,
+                         const InjectionPlan& plan)
+    : hardware_(hardware),
+      controller_(controller),
+      params_(params),
+      trajectory_(exercise, duration, params.pause_ramp_time, params.return_speed,
+                  startPosition(exercise)),
+      safety_(params.safety, hardware.torqueLimits()),
+      telemetry_(telemetry),
+      events_(events),
+      commands_(commands),
+      injector_(injector),
+      plan_(plan),
+      start_posture_(startPosition(exercise)),
+      exercise_limits_(params.safety.range_of_motion),
+      pacer_(params.period, params.realtime) {
+    params_.validate();
+    validateExercise(exercise, params.safety.range_of_motion);
+}
+
+bool SessionLoop::finished() const noexcept {
+    const SessionState s = state();
+    return s == SessionState::Completed || s == SessionState::Aborted;
+}
+
+void SessionLoop::emit(const SessionEvent& e) noexcept { events_.push(e); }
+
+void SessionLoop::setState(SessionState next, double t) noexcept {
+    const SessionState previous = state_.load(std::memory_order_relaxed);
+    if (previous == next) return;
+    state_.store(next, std::memory_order_release);
+    emit(makeEvent(t, EventCode::StateChanged, -1, static_cast<double>(previous),
+                   static_cast<double>(next), "%s -> %s", toString(previous), toString(next)));
+}
+
+void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
+    hardware_.enterSafeState(code, reason.message.data());
+    aborted_ = true;
+    abort_event_ = reason;
+    emit(reason);
+    emit(makeEvent(reason.t, EventCode::SafeStateReached, -1, 0.0, 0.0,
+                   "safe state: zero current, amplifiers off, brakes on"));
+    setState(SessionState::Aborted, reason.t);
+}
+
+void SessionLoop::prepare() {
+    setState(SessionState::Preparing, 0.0);
+    try {
+        hardware_.configure();
+        HardwareReading reading;
+        if (hardware_.read(reading) != HwStatus::Ok) {
+            throw std::runtime_error(fmt::format("the hardware reports a fault before start: {}",
+                                                 hardware_.fault().message.data()));
+        }
+        for (int j = 0; j < kJoints; ++j) {
+            const auto& rom = params_.safety.range_of_motion[j];
+            if (reading.q[j] < rom.position_min || reading.q[j] > rom.position_max) {
+                throw std::runtime_error(fmt::format(
+                    "start posture: joint {} ({}) is at {:.3f} rad, outside the subject's range "
+                    "of motion [{:.3f}, {:.3f}] rad",
+                    j + 1, kJointNames[j], reading.q[j], rom.position_min, rom.position_max));
+            }
+            if (std::fabs(reading.q[j] - start_posture_[j]) > kStartPostureTolerance) {
+                throw std::runtime_error(fmt::format(
+                    "start posture: joint {} ({}) is at {:.3f} rad but the exercise starts at "
+                    "{:.3f} rad (tolerance {:.2f} rad); move the arm to the start posture",
+                    j + 1, kJointNames[j], reading.q[j], start_posture_[j],
+                    kStartPostureTolerance));
+            }
+        }
+        hardware_.activate();
+    } catch (const std::exception& e) {
+        SessionEvent reason = makeEvent(0.0, EventCode::HardwareFault, -1, 0.0, 0.0, "%s", e.what());
+        abort(reason, FaultCode::Communication);
+        throw std::runtime_error(e.what());
+    }
+    controller_.reset();
+    setState(SessionState::Running, 0.0);
+}
+
+void SessionLoop::handleCommands(double t) noexcept {
+    SessionCommand command;
+    while (commands_.take(command)) {
+        switch (command) {
+            case SessionCommand::Pause: trajectory_.pause(); break;
+            case SessionCommand::Resume: trajectory_.resume(); break;
+            case SessionCommand::Stop: trajectory_.stop(); break;
+            case SessionCommand::EmergencyStop:
+                abort(makeEvent(t, EventCode::EmergencyStop, -1, 0.0, 0.0, "emergency stop"),
+                      FaultCode::EmergencyStop);
+                return;
+        }
+    }
+}
+
+void SessionLoop::applyInjections(double t) noexcept {
+    for (int i = 0; i < plan_.count; ++i) {
+        const Injection& inj = plan_.items[i];
+        if (injected_[i] || t + 1e-9 < inj.time) continue;
+        injected_[i] = true;
+        switch (inj.kind) {
+            case Injection::Kind::EmergencyStop: commands_.post(SessionCommand::EmergencyStop); break;
+            case Injection::Kind::NonFiniteTorque: nan_injected_ = true; break;
+            case Injection::Kind::Hardware:
+                if (injector_ != nullptr) injector_->inject(inj.fault_id);
+                break;
+        }
+    }
+}
+
+void SessionLoop::followTrajectoryPhase(double t) noexcept {
+    switch (trajectory_.phase()) {
+        case TrajectoryPhase::Running:
+        case TrajectoryPhase::Resuming: setState(SessionState::Running, t); break;
+        case TrajectoryPhase::Pausing: setState(SessionState::Pausing, t); break;
+        case TrajectoryPhase::Paused: setState(SessionState::Paused, t); break;
+        case TrajectoryPhase::Decelerating:
+        case TrajectoryPhase::Returning: setState(SessionState::Stopping, t); break;
+        case TrajectoryPhase::AtRest:
+            setState(SessionState::Stopping, t);
+            if (rest_reached_at_ < 0.0) rest_reached_at_ = t;
+            break;
+    }
+}
+
+void SessionLoop::publish(double t, const HardwareReading& r, const DesiredState& d,
+                          const ControlOutput& out, std::uint32_t flags) noexcept {
+    TelemetrySample s;
+    s.cycle = cycle_;
+    s.t = t;
+    s.q = r.q;
+    s.dq = r.dq;
+    s.q_des = d.q;
+    s.dq_des = d.dq;
+    s.u_cmd = out.u;
+    const Vec2 limits = hardware_.torqueLimits();
+    s.u = aborted_ ? Vec2::Zero() : Vec2(out.u.cwiseMax(-limits).cwiseMin(limits));
+    s.u_nn = out.u_model;
+    s.u_sm = out.u_robust;
+    s.s_norm = out.s_norm;
+    s.w_norm = out.w_norm;
+    const auto params = controller_.parameters();
+    s.parameter_count = static_cast<std::uint8_t>(
+        std::min<std::size_t>(params.size(), kMaxLoggedParameters));
+    for (int i = 0; i < s.parameter_count; ++i) s.parameters[i] = params[i];
+    s.state = state();
+    s.flags = flags;
+    telemetry_.push(s);
+}
+
+bool SessionLoop::cycle() noexcept {
+    if (finished()) return false;
+    if (cycle_ == 0) {
+        pacer_.start();
+        last_heartbeats_ = commands_.heartbeats();
+    }
+    const WakeUp wake = pacer_.waitNextCycle();
+    if (cycle_ > 0) period_stats_.add((wake.woke - last_wake_) * 1e6);
+    last_wake_ = wake.woke;
+    if (params_.realtime) latency_stats_.add((wake.woke - wake.deadline) * 1e6);
+    const long missed = wake.overrun ? 1 + wake.skipped : 0;
+    consecutive_overruns_ = missed > 0 ? consecutive_overruns_ + static_cast<int>(missed) : 0;
+    overruns_ += static_cast<std::uint64_t>(missed);
+    schedule_index_ += static_cast<std::uint64_t>(wake.skipped);
+
+    // Session time follows the schedule, skipped deadlines included.
+    const double t = static_cast<double>(schedule_index_) * params_.period;
+    HardwareReading reading;
+    const HwStatus read_status = hardware_.read(reading);
+    applyInjections(t);
+    handleCommands(t);
+    if (finished()) {  // emergency stop
+        publish(t, reading, DesiredState{reading.q}, ControlOutput{}, kFlagSafeState);
+        compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
+        ++cycle_;
+        ++schedule_index_;
+        return false;
+    }
+    const DesiredState desired = trajectory_.next(params_.period);
+    followTrajectoryPhase(t);
+    ControlOutput out = controller_.step({t, reading.q, reading.dq, desired});
+    if (nan_injected_) out.u.setConstant(std::numeric_limits<double>::quiet_NaN());
+
+    const std::uint64_t beats = commands_.heartbeats();
+    if (beats != last_heartbeats_) {
+        last_heartbeats_ = beats;
+        heartbeat_cycle_ = schedule_index_;
+    }
+    CycleSignals signals;
+    signals.t = t;
+    signals.q = reading.q;
+    signals.dq = reading.dq;
+    signals.q_des = desired.q;
+    signals.u_cmd = out.u;
+    signals.hardware_fault =
+        read_status == HwStatus::Fault || hardware_.state() == HardwareState::Error;
+    signals.fault = &hardware_.fault();
+    signals.consecutive_overruns = consecutive_overruns_;
+    signals.heartbeat_age =
+        static_cast<double>(schedule_index_ - heartbeat_cycle_) * params_.period;
+
+    std::uint32_t flags = wake.overrun ? kFlagOverrun : 0u;
+    if (const auto trip = safety_.check(signals)) {
+        abort(*trip, faultCodeFor(trip->code));
+        flags |= kFlagSafeState;
+    } else if (hardware_.write(out.u) == HwStatus::Fault) {
+        abort(makeEvent(t, EventCode::HardwareFault, hardware_.fault().joint, 0.0, 0.0,
+                        "hardware: %s", hardware_.fault().message.data()),
+              FaultCode::DriveFault);
+        flags |= kFlagSafeState;
+    }
+    if (safety_.saturatedNow()) flags |= kFlagTorqueSaturated;
+    publish(t, reading, desired, out, flags);
+
+    if (!aborted_ && rest_reached_at_ >= 0.0 && t - rest_reached_at_ >= params_.rest_hold_time) {
+        hardware_.enterSafeState(FaultCode::None, "session completed");
+        setState(SessionState::Completed, t);
+    }
+    compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
+    ++cycle_;
+    ++schedule_index_;
+    return !finished();
+}
+
+void SessionLoop::run() noexcept {
+    while (cycle()) {
+    }
+}
+
+SessionResult SessionLoop::result() const {
+    SessionResult r;
+    r.final_state = state();
+    r.cycles = cycle_;
+    r.period_us = period_stats_.figures();
+    r.wakeup_latency_us = latency_stats_.figures();
+    r.compute_us = compute_stats_.figures();
+    r.overruns = overruns_;
+    r.saturated_cycles = safety_.saturatedCycles();
+    r.telemetry_dropped = telemetry_.dropped();
+    r.events_dropped = events_.dropped();
+    r.aborted = aborted_;
+    r.abort_event = abort_event_;
+    return r;
+}
+
+}  // namespace exo

@@ -1,0 +1,111 @@
+#pragma once
+// One session's real-time loop: read -> controller step -> safety check -> write, at
+// the control period, with the session state machine
+//   idle -> preparing -> running <-> pausing/paused -> stopping -> completed
+//   any fault or emergency stop -> aborted (safe state, with the reason).
+// prepare() runs on the application thread (it may throw); run()/cycle() on the
+// real-time thread: noexcept, no allocation, no locks, no logging. Everything the
+// loop has to say goes out through the telemetry and event rings.
+#include <array>
+#include <atomic>
+#include <cstdint>
+
+#include "core/control/controller.h"
+#include "core/hardware/exo_hardware.h"
+#include "core/hardware/fault_injector.h"
+#include "core/runtime/command_mailbox.h"
+#include "core/runtime/loop_pacer.h"
+#include "core/runtime/safety_supervisor.h"
+#include "core/runtime/session_params.h"
+#include "core/runtime/session_trajectory.h"
+#include "core/runtime/spsc_ring.h"
+#include "core/runtime/timing_stats.h"
+
+namespace exo {
+
+struct Injection {
+    enum class Kind : std::uint8_t { EmergencyStop, NonFiniteTorque, Hardware };
+    double time = 0.0;
+    Kind kind = Kind::EmergencyStop;
+    int fault_id = -1;  // for Kind::Hardware, from FaultInjector::faultId
+};
+
+struct InjectionPlan {
+    std::array<Injection, 8> items{};
+    int count = 0;
+};
+
+struct SessionResult {
+    SessionState final_state = SessionState::Idle;
+    std::uint64_t cycles = 0;
+    TimingFigures period_us, wakeup_latency_us, compute_us;
+    std::uint64_t overruns = 0;
+    long saturated_cycles = 0;
+    std::uint64_t telemetry_dropped = 0;
+    std::uint64_t events_dropped = 0;
+    bool aborted = false;
+    SessionEvent abort_event;  // why, when aborted
+};
+
+class SessionLoop {
+public:
+    SessionLoop(ExoHardware& hardware, Controller& controller, const Exercise& exercise,
+                double duration, const SessionParams& params, TelemetryRing& telemetry,
+                EventRing& events, CommandMailbox& commands,
+                FaultInjector* injector = nullptr, const InjectionPlan& plan = {});
+
+    // Configure and enable the drives, check the start posture against the exercise
+    // and the range of motion. Throws std::runtime_error with the reason (the hardware
+    // is then in the safe state and the session Aborted).
+    void prepare();
+    // Cycles until completed or aborted.
+    void run() noexcept;
+    // One cycle; false once the session has ended.
+    bool cycle() noexcept;
+
+    SessionState state() const noexcept { return state_.load(std::memory_order_acquire); }
+    bool finished() const noexcept;
+    // Valid once finished() (read from the application thread after join).
+    SessionResult result() const;
+
+private:
+    void setState(SessionState next, double t) noexcept;
+    void emit(const SessionEvent& e) noexcept;
+    void abort(const SessionEvent& reason, FaultCode code) noexcept;
+    void handleCommands(double t) noexcept;
+    void applyInjections(double t) noexcept;
+    void followTrajectoryPhase(double t) noexcept;
+    void publish(double t, const HardwareReading& r, const DesiredState& d,
+                 const ControlOutput& out, std::uint32_t flags) noexcept;
+
+    ExoHardware& hardware_;
+    Controller& controller_;
+    SessionParams params_;
+    SessionTrajectory trajectory_;
+    SafetySupervisor safety_;
+    TelemetryRing& telemetry_;
+    EventRing& events_;
+    CommandMailbox& commands_;
+    FaultInjector* injector_;
+    InjectionPlan plan_;
+    std::array<bool, 8> injected_{};
+    Vec2 start_posture_;
+    std::array<JointLimits, kJoints> exercise_limits_;
+
+    LoopPacer pacer_;
+    TimingStats period_stats_, latency_stats_, compute_stats_;
+    std::atomic<SessionState> state_{SessionState::Idle};
+    std::uint64_t cycle_ = 0;
+    std::uint64_t schedule_index_ = 0;  // cycles plus skipped deadlines
+    double last_wake_ = 0.0;
+    int consecutive_overruns_ = 0;
+    std::uint64_t overruns_ = 0;
+    std::uint64_t last_heartbeats_ = 0;
+    std::uint64_t heartbeat_cycle_ = 0;
+    bool nan_injected_ = false;
+    double rest_reached_at_ = -1.0;
+    bool aborted_ = false;
+    SessionEvent abort_event_;
+};
+
+}  // namespace exo

@@ -1,0 +1,56 @@
+#include "core/runtime/session_params.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace exo {
+namespace {
+
+void requirePositive(double value, const std::string& key) {
+    if (!std::isfinite(value) || value <= 0.0) {
+        throw std::invalid_argument(fmt::format("{} must be a positive number (got {})", key, value));
+    }
+}
+
+}  // namespace
+
+void SafetyLimits::validate() const {
+    for (int j = 0; j < kJoints; ++j) {
+        const auto& r = range_of_motion[j];
+        if (!(r.position_min < r.position_max)) {
+            throw std::invalid_argument(fmt::format(
+                "safety: range of motion of joint {} ({}) is empty: {} .. {} rad", j + 1,
+                kJointNames[j], r.position_min, r.position_max));
+        }
+        requirePositive(velocity_limit[j], fmt::format("safety.velocity_limit[{}]", j));
+    }
+    if (!std::isfinite(position_margin) || position_margin < 0.0) {
+        throw std::invalid_argument("safety.position_margin must be zero or positive");
+    }
+    requirePositive(tracking_error_limit, "safety.tracking_error_limit");
+    if (saturation_cycles_limit < 1) {
+        throw std::invalid_argument("safety.saturation_cycles_limit must be at least 1");
+    }
+    if (max_consecutive_overruns < 1) {
+        throw std::invalid_argument("safety.max_consecutive_overruns must be at least 1");
+    }
+    requirePositive(watchdog_timeout, "safety.watchdog_timeout");
+}
+
+void SessionParams::validate() const {
+    requirePositive(period, "session.period");
+    requirePositive(pause_ramp_time, "session.pause_ramp_time");
+    requirePositive(return_speed, "session.return_speed");
+    if (!std::isfinite(rest_hold_time) || rest_hold_time < 0.0) {
+        throw std::invalid_argument("session.rest_hold_time must be zero or positive");
+    }
+    if (telemetry_capacity < 16 || event_capacity < 16) {
+        throw std::invalid_argument("session ring capacities must be at least 16");
+    }
+    safety.validate();
+}
+
+}  // namespace exo

@@ -1,0 +1,124 @@
+#include "core/runtime/session_trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace exo {
+namespace {
+
+double smoothstep(double u) noexcept { return u * u * (3.0 - 2.0 * u); }
+double smoothstepSlope(double u) noexcept { return 6.0 * u * (1.0 - u); }
+
+}  // namespace
+
+SessionTrajectory::SessionTrajectory(const Exercise& exercise, double duration, double ramp_time,
+                                     double return_speed, const Vec2& rest)
+    : exercise_(exercise),
+      duration_(duration),
+      ramp_time_(ramp_time),
+      return_speed_(return_speed),
+      rest_(rest) {}
+
+void SessionTrajectory::startRamp(double target) noexcept {
+    ramp_from_ = rate_;
+    ramp_to_ = target;
+    ramp_elapsed_ = 0.0;
+    ramping_ = true;
+}
+
+void SessionTrajectory::pause() noexcept {
+    if (phase_ == TrajectoryPhase::Running || phase_ == TrajectoryPhase::Resuming) {
+        phase_ = TrajectoryPhase::Pausing;
+        startRamp(0.0);
+    }
+}
+
+void SessionTrajectory::resume() noexcept {
+    if (phase_ == TrajectoryPhase::Paused || phase_ == TrajectoryPhase::Pausing) {
+        phase_ = TrajectoryPhase::Resuming;
+        startRamp(1.0);
+    }
+}
+
+void SessionTrajectory::stop() noexcept {
+    switch (phase_) {
+        case TrajectoryPhase::Running:
+        case TrajectoryPhase::Resuming:
+        case TrajectoryPhase::Pausing:
+            phase_ = TrajectoryPhase::Decelerating;
+            startRamp(0.0);
+            break;
+        case TrajectoryPhase::Paused:
+            beginReturn(warped().q);
+            break;
+        default:
+            break;
+    }
+}
+
+DesiredState SessionTrajectory::warped() const noexcept {
+    const DesiredState f = desiredAt(exercise_, tau_);
+    double rate_slope = 0.0;
+    if (ramping_ && ramp_time_ > 0.0) {
+        rate_slope = (ramp_to_ - ramp_from_) * smoothstepSlope(ramp_elapsed_ / ramp_time_) /
+                     ramp_time_;
+    }
+    DesiredState d;
+    d.q = f.q;
+    d.dq = rate_ * f.dq;
+    d.ddq = rate_ * rate_ * f.ddq + rate_slope * f.dq;
+    return d;
+}
+
+void SessionTrajectory::beginReturn(const Vec2& from) noexcept {
+    return_from_ = from;
+    const double distance = (rest_ - from).cwiseAbs().maxCoeff();
+    // A quintic's peak speed is 1.875 distance / T.
+    return_time_ = std::max(2.0, 1.875 * distance / return_speed_);
+    return_elapsed_ = 0.0;
+    phase_ = TrajectoryPhase::Returning;
+}
+
+DesiredState SessionTrajectory::returning() const noexcept {
+    const double T = return_time_;
+    const double u = std::clamp(return_elapsed_ / T, 0.0, 1.0);
+    const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    const double ds = 30.0 * u * u * (1.0 - u) * (1.0 - u) / T;
+    const double dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T);
+    const Vec2 delta = rest_ - return_from_;
+    DesiredState d;
+    d.q = return_from_ + s * delta;
+    d.dq = ds * delta;
+    d.ddq = dds * delta;
+    return d;
+}
+
+DesiredState SessionTrajectory::next(double dt) noexcept {
+    if (phase_ == TrajectoryPhase::Running && tau_ >= duration_) stop();
+    if (phase_ == TrajectoryPhase::Returning || phase_ == TrajectoryPhase::AtRest) {
+        const DesiredState d = returning();
+        if (phase_ == TrajectoryPhase::Returning) {
+            return_elapsed_ += dt;
+            if (return_elapsed_ >= return_time_) phase_ = TrajectoryPhase::AtRest;
+        }
+        return d;
+    }
+    const DesiredState d = warped();
+    const double rate_before = rate_;
+    if (ramping_) {
+        ramp_elapsed_ = std::min(ramp_elapsed_ + dt, ramp_time_);
+        const double u = ramp_time_ > 0.0 ? ramp_elapsed_ / ramp_time_ : 1.0;
+        rate_ = ramp_from_ + (ramp_to_ - ramp_from_) * smoothstep(u);
+        if (u >= 1.0) {
+            ramping_ = false;
+            rate_ = ramp_to_;
+            if (phase_ == TrajectoryPhase::Pausing) phase_ = TrajectoryPhase::Paused;
+            if (phase_ == TrajectoryPhase::Resuming) phase_ = TrajectoryPhase::Running;
+        }
+    }
+    tau_ += 0.5 * (rate_before + rate_) * dt;  // trapezoid: tau follows r smoothly
+    if (phase_ == TrajectoryPhase::Decelerating && !ramping_) beginReturn(warped().q);
+    return d;
+}
+
+}  // namespace exo

@@ -1,0 +1,92 @@
+#pragma once
+// A recording wrapper around SimulatedExo for runtime tests: counts writes, remembers
+// the cycle of the safe state, and can fail read() from a given cycle on.
+#include <vector>
+
+#include "core/control/nn_itsm_controller.h"
+#include "core/runtime/session_loop.h"
+#include "hal/simulated_exo.h"
+
+namespace exo::test {
+
+class RecordingExo final : public ExoHardware {
+public:
+    explicit RecordingExo(const PlantParams& plant = PlantParams{},
+                          const char* subject = "s2")
+        : sim_(plant, parseSubject(subject), 0.001, 1, startPosition(paperProtocol())) {}
+
+    void configure() override { sim_.configure(); }
+    void activate() override { sim_.activate(); }
+    void deactivate() noexcept override { sim_.deactivate(); }
+    HardwareState state() const noexcept override { return sim_.state(); }
+    const HardwareFault& fault() const noexcept override { return sim_.fault(); }
+    HwStatus read(HardwareReading& out) noexcept override {
+        ++reads;
+        const HwStatus s = sim_.read(out);
+        if (fail_from_read >= 0 && reads >= fail_from_read && sim_.state() == HardwareState::Active) {
+            sim_.enterSafeState(FaultCode::DriveFault, "drive 2 reports a fault (test)");
+            return HwStatus::Fault;
+        }
+        return s;
+    }
+    HwStatus write(const Vec2& torque) noexcept override {
+        ++writes;
+        return sim_.write(torque);
+    }
+    void enterSafeState(FaultCode code, const char* reason) noexcept override {
+        safe_state_at_read = reads;
+        safe_code = code;
+        sim_.enterSafeState(code, reason);
+    }
+    Vec2 torqueLimits() const noexcept override { return sim_.torqueLimits(); }
+    const Simulator& simulator() const { return sim_.simulator(); }
+
+    long reads = 0;
+    long writes = 0;
+    long fail_from_read = -1;
+    long safe_state_at_read = -1;
+    FaultCode safe_code = FaultCode::None;
+
+private:
+    hal::SimulatedExo sim_;
+};
+
+inline SessionParams defaultSessionParams() {
+    SessionParams p;
+    p.safety.range_of_motion = PlantParams{}.limits;
+    return p;
+}
+
+// Everything a session test needs, wired together.
+struct SessionRig {
+    explicit SessionRig(const SessionParams& p = defaultSessionParams(), double duration = 12.0,
+                        const InjectionPlan& plan = {}, const PlantParams& plant = PlantParams{})
+        : hw(plant),
+          controller(NnItsmParams{}),
+          telemetry(p.telemetry_capacity),
+          events(p.event_capacity),
+          loop(hw, controller, paperProtocol(), duration, p, telemetry, events, commands,
+               nullptr, plan) {}
+
+    std::vector<TelemetrySample> drainTelemetry() {
+        std::vector<TelemetrySample> all;
+        TelemetrySample s;
+        while (telemetry.pop(s)) all.push_back(s);
+        return all;
+    }
+    std::vector<SessionEvent> drainEvents() {
+        std::vector<SessionEvent> all;
+        SessionEvent e;
+        while (events.pop(e)) all.push_back(e);
+        return all;
+    }
+
+    RecordingExo hw;
+    NnItsmController controller;
+    TelemetryRing telemetry;
+    EventRing events;
+    CommandMailbox commands;
+    SessionLoop loop;
+};
+
+}  // namespace exo::test
