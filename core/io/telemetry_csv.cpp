@@ -16,20 +16,30 @@ TelemetryCsvWriter::TelemetryCsvWriter(const std::string& path, std::string_view
 }
 
 void TelemetryCsvWriter::onStep(const StepRecord& r) {
-    auto out = std::back_inserter(file_.buffer());
     const auto& m = r.measured;
     const auto& d = r.desired;
     const auto& c = r.control;
-    fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.t, m.q[0], m.q[1],
-                   m.dq[0], m.dq[1], d.q[0], d.q[1], r.u_applied[0], r.u_applied[1],
-                   c.u_model[0], c.u_model[1], c.u_robust[0], c.u_robust[1], c.s_norm,
-                   c.w_norm);
+    writeRow({r.t, c.s_norm, c.w_norm, m.q, m.dq, d.q, d.dq, r.u_applied, c.u_model, c.u_robust,
+              c.u, r.parameters});
+}
+
+void TelemetryCsvWriter::writeSample(const TelemetrySample& s) {
+    writeRow({s.t, s.s_norm, s.w_norm, s.q, s.dq, s.q_des, s.dq_des, s.u, s.u_nn, s.u_sm, s.u_cmd,
+              std::span<const double>(s.parameters.data(), s.parameter_count)});
+}
+
+void TelemetryCsvWriter::writeRow(const Row& r) {
+    auto out = std::back_inserter(file_.buffer());
+    fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.t, r.q[0], r.q[1],
+                   r.dq[0], r.dq[1], r.q_des[0], r.q_des[1], r.u[0], r.u[1], r.u_nn[0],
+                   r.u_nn[1], r.u_sm[0], r.u_sm[1], r.s_norm, r.w_norm);
     for (int i = 0; i < parameter_count_; ++i) {
         const double value = i < static_cast<int>(r.parameters.size()) ? r.parameters[i] : 0.0;
         fmt::format_to(out, ",{}", value);
     }
-    const Vec2 e = d.q - m.q;
-    fmt::format_to(out, ",{},{},{},{},{},{}\n", d.dq[0], d.dq[1], e[0], e[1], c.u[0], c.u[1]);
+    const Vec2 e = r.q_des - r.q;
+    fmt::format_to(out, ",{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1], r.u_cmd[0],
+                   r.u_cmd[1]);
     file_.rowDone();
 }
 

@@ -6,10 +6,12 @@
 // q and dq are the measured values the controller saw, so the file replays exactly;
 // u is the torque applied after the limits, u_cmd the controller's command.
 // Numbers use the shortest text that reads back to the same double.
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "core/io/csv_file.h"
+#include "core/runtime/session_types.h"
 #include "core/sim/closed_loop.h"
 
 namespace exo {
@@ -19,9 +21,18 @@ public:
     TelemetryCsvWriter(const std::string& path, std::string_view parameter_label,
                        int parameter_count);
     void onStep(const StepRecord& r) override;
+    // The same row from a session's telemetry (`session export --csv`).
+    void writeSample(const TelemetrySample& s);
     void close() { file_.close(); }
 
 private:
+    struct Row {
+        double t, s_norm, w_norm;
+        const Vec2 &q, &dq, &q_des, &dq_des, &u, &u_nn, &u_sm, &u_cmd;
+        std::span<const double> parameters;
+    };
+    void writeRow(const Row& r);
+
     CsvFile file_;
     int parameter_count_;
 };

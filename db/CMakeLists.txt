@@ -1,0 +1,24 @@
+find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# SQLite persistence and the session recorder (a non-real-time thread). No Qt.
+add_library(exorehab_db STATIC
+  connection.cpp
+  statement.cpp
+  migrations.cpp
+  database.cpp
+  subject_repository.cpp
+  exercise_repository.cpp
+  exercise_snapshot.cpp
+  session_repository.cpp
+  telemetry_chunk_codec.cpp
+  telemetry_log.cpp
+  weights_repository.cpp
+  session_recorder.cpp
+  session_recording.cpp
+)
+target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(exorehab_db
+  PUBLIC exorehab_config SQLite::SQLite3 Threads::Threads
+  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json exorehab_warnings)

@@ -1,0 +1,50 @@
+#pragma once
+// An open SQLite database file (RAII over sqlite3*). One connection per thread: the
+// recorder thread owns its own. Settings applied on every open (why in connection.cpp).
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+struct sqlite3;
+
+namespace exo::db {
+
+class Statement;
+
+class Connection {
+public:
+    enum class Mode { ReadWriteCreate, ReadWrite, ReadOnly };
+
+    // Opens (and with ReadWriteCreate creates) the file; sets foreign keys and the busy
+    // timeout only: journal mode and synchronous are set by configureForWriting(), after
+    // the caller has checked that the file is ours (so a foreign file is never changed).
+    Connection(const std::string& path, Mode mode);
+    ~Connection();
+    Connection(Connection&& other) noexcept;
+    Connection& operator=(Connection&& other) noexcept;
+    Connection(const Connection&) = delete;
+    Connection& operator=(const Connection&) = delete;
+
+    // WAL journal, synchronous=FULL.
+    void configureForWriting();
+
+    void exec(std::string_view sql);
+    Statement prepare(std::string_view sql);
+    // The single integer a query such as "PRAGMA user_version" returns.
+    std::int64_t queryInt(std::string_view sql);
+    std::int64_t lastInsertId() const;
+    int changes() const;
+
+    const std::string& path() const { return path_; }
+    sqlite3* handle() const { return db_; }
+    // "FILE: what failed: SQLite's message", with the current error code.
+    [[noreturn]] void fail(std::string_view what, int code) const;
+
+private:
+    void close() noexcept;
+
+    sqlite3* db_ = nullptr;
+    std::string path_;
+};
+
+}  // namespace exo::db

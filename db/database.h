@@ -1,0 +1,41 @@
+#pragma once
+// Opening the ExoRehab file: refuse what is not ours or is newer, migrate what is
+// older, then mark sessions a crash left `running` as `interrupted`.
+#include <string>
+
+#include "db/connection.h"
+
+namespace exo::db {
+
+// ($XDG_DATA_HOME or ~/.local/share)/exorehab/exorehab.sqlite, its folder created.
+// Throws DbError when neither XDG_DATA_HOME nor HOME is set or the folder cannot be made.
+std::string defaultDatabasePath();
+
+struct OpenReport {
+    int version_before = 0;  // 0: a new file
+    int version_after = 0;
+    int sessions_interrupted = 0;  // left `running` by a crash, now `interrupted`
+};
+
+class Database {
+public:
+    // Creates the file (and its folder) on first use. Throws DbError, leaving the file
+    // byte for byte as it was, when it is not an SQLite file, not ours, or newer.
+    explicit Database(const std::string& path);
+
+    Connection& connection() { return connection_; }
+    const std::string& path() const { return connection_.path(); }
+    const OpenReport& openReport() const { return report_; }
+    // A second connection to the same file, for another thread (the recorder).
+    Connection openAnotherConnection() const;
+
+private:
+    Connection connection_;
+    OpenReport report_;
+};
+
+// Throws DbError when the file behind `connection` is not ours or is newer than this
+// build reads; returns its schema version. Only reads.
+int checkOwnershipAndVersion(Connection& connection);
+
+}  // namespace exo::db

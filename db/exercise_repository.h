@@ -1,0 +1,46 @@
+#pragma once
+// Exercises: per-joint sinusoids, duration, ramp-in. The paper's protocol is the
+// preset named `paper`, seeded by the first migration.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/exercise/exercise.h"
+#include "db/connection.h"
+
+namespace exo::db {
+
+struct ExerciseRecord {
+    std::int64_t id = 0;     // 0 until stored
+    Exercise exercise;       // exercise.name is the record's unique name
+    double ramp_in_s = 0.0;  // amplitude ramps from 0 to full over this time
+    std::string notes;
+    bool is_preset = false;
+    std::string created_at;
+};
+
+// Throws ValidationError naming the field, the value and what is accepted.
+void validateExerciseRecord(const ExerciseRecord& r,
+                            const std::array<JointLimits, kJoints>& device_limits);
+
+// The row and its joints, unvalidated (for migrations); returns the id.
+std::int64_t insertExerciseRow(Connection& c, const ExerciseRecord& r);
+
+class ExerciseRepository {
+public:
+    explicit ExerciseRepository(Connection& connection) : c_(connection) {}
+
+    // Validates, refuses a name in use, stores in one transaction; returns the id.
+    std::int64_t add(const ExerciseRecord& r,
+                     const std::array<JointLimits, kJoints>& device_limits);
+    std::vector<ExerciseRecord> list() const;
+    std::optional<ExerciseRecord> findByName(const std::string& name) const;
+    // Throws ValidationError when no exercise has this name.
+    ExerciseRecord getByName(const std::string& name) const;
+
+private:
+    Connection& c_;
+};
+
+}  // namespace exo::db

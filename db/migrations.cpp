@@ -1,0 +1,165 @@
+#include "db/migrations.h"
+
+#include <fmt/format.h>
+
+#include "db/db_error.h"
+#include "db/exercise_repository.h"
+#include "db/transaction.h"
+
+namespace exo::db {
+namespace {
+
+// Version 1: who is treated and what they do.
+void createSubjectsAndExercises(Connection& c) {
+    c.exec(R"sql(
+CREATE TABLE subject (
+  id            INTEGER PRIMARY KEY,
+  code          TEXT NOT NULL UNIQUE,  -- pseudonymous: never a name
+  sex           TEXT NOT NULL CHECK (sex IN ('F', 'M')),
+  birth_year    INTEGER NOT NULL,
+  body_mass_kg  REAL NOT NULL,
+  height_m      REAL NOT NULL,
+  dominant_side TEXT CHECK (dominant_side IN ('left', 'right')),
+  -- range of motion the therapist allows, rad; NULL: the device's own limits
+  rom_shoulder_min REAL, rom_shoulder_max REAL,
+  rom_elbow_min    REAL, rom_elbow_max    REAL,
+  notes         TEXT NOT NULL DEFAULT '',
+  archived      INTEGER NOT NULL DEFAULT 0 CHECK (archived IN (0, 1)),
+  created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  updated_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+CREATE TABLE exercise (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL UNIQUE,
+  duration_s  REAL NOT NULL CHECK (duration_s > 0),
+  ramp_in_s   REAL NOT NULL DEFAULT 0 CHECK (ramp_in_s >= 0),
+  start_q1    REAL, start_q2 REAL,  -- rad; NULL: the trajectory's value at t = 0
+  is_preset   INTEGER NOT NULL DEFAULT 0 CHECK (is_preset IN (0, 1)),
+  notes       TEXT NOT NULL DEFAULT '',
+  created_at  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+-- q_d = A + B sin(omega t + phi), per joint (0 shoulder, 1 elbow)
+CREATE TABLE exercise_joint (
+  exercise_id INTEGER NOT NULL REFERENCES exercise(id) ON DELETE CASCADE,
+  joint       INTEGER NOT NULL CHECK (joint IN (0, 1)),
+  a_rad       REAL NOT NULL,
+  b_rad       REAL NOT NULL,
+  omega_rad_s REAL NOT NULL,
+  phi_rad     REAL NOT NULL,
+  PRIMARY KEY (exercise_id, joint)
+);
+)sql");
+    ExerciseRecord paper;
+    paper.exercise = paperProtocol();
+    paper.exercise.name = "paper";
+    paper.notes = "Seed 000, section 5.2 (Jebri et al. 2020)";
+    paper.is_preset = true;
+    insertExerciseRow(c, paper);
+}
+
+// Version 2: what happened in each session, at the full rate.
+void createSessionsAndLog(Connection& c) {
+    c.exec(R"sql(
+CREATE TABLE session (
+  id                INTEGER PRIMARY KEY,
+  subject_id        INTEGER NOT NULL REFERENCES subject(id),
+  exercise_id       INTEGER REFERENCES exercise(id) ON DELETE SET NULL,
+  exercise_name     TEXT NOT NULL,
+  exercise_snapshot TEXT NOT NULL,  -- YAML, the exercise file format
+  controller_kind   TEXT NOT NULL,
+  config_snapshot   TEXT NOT NULL,  -- YAML: controller, plant and drive parameters
+  backend           TEXT NOT NULL,
+  realtime          INTEGER NOT NULL CHECK (realtime IN (0, 1)),
+  started_at        TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  ended_at          TEXT,
+  status            TEXT NOT NULL
+                    CHECK (status IN ('running', 'completed', 'aborted', 'interrupted')),
+  end_reason        TEXT,
+  timing_json       TEXT,  -- periods, overruns, wall time
+  metrics_json      TEXT,  -- tracking figures (summary JSON of simulate)
+  -- who records it: a `running` session whose process is gone was interrupted
+  owner_pid         INTEGER,
+  owner_boot_id     TEXT
+);
+CREATE INDEX session_by_status ON session(status);
+CREATE INDEX session_by_subject ON session(subject_id);
+-- The 1 kHz log, about one second per row; data layout in db/telemetry_chunk_codec.h.
+CREATE TABLE telemetry_chunk (
+  id             INTEGER PRIMARY KEY,
+  session_id     INTEGER NOT NULL REFERENCES session(id) ON DELETE CASCADE,
+  seq            INTEGER NOT NULL,  -- 0, 1, 2... in time order
+  first_cycle    INTEGER NOT NULL,
+  sample_count   INTEGER NOT NULL CHECK (sample_count > 0),
+  t_first        REAL NOT NULL,
+  t_last         REAL NOT NULL,
+  layout_version INTEGER NOT NULL,
+  data           BLOB NOT NULL,
+  UNIQUE (session_id, seq)
+);
+CREATE TABLE session_event (
+  id         INTEGER PRIMARY KEY,
+  session_id INTEGER NOT NULL REFERENCES session(id) ON DELETE CASCADE,
+  t          REAL NOT NULL,
+  code       INTEGER NOT NULL,  -- exo::EventCode
+  code_name  TEXT NOT NULL,
+  joint      INTEGER,           -- NULL when not joint-specific
+  value1     REAL NOT NULL,
+  value2     REAL NOT NULL,
+  message    TEXT NOT NULL
+);
+CREATE INDEX session_event_by_session ON session_event(session_id, t);
+)sql");
+}
+
+// Version 3: what each subject's controller learned, and which set a session started from.
+void createLearnedWeights(Connection& c) {
+    c.exec(R"sql(
+CREATE TABLE learned_weights (
+  id              INTEGER PRIMARY KEY,
+  subject_id      INTEGER NOT NULL REFERENCES subject(id),
+  controller_kind TEXT NOT NULL,
+  version         INTEGER NOT NULL CHECK (version >= 1),  -- per subject and kind
+  session_id      INTEGER REFERENCES session(id),         -- the session that produced it
+  blob            BLOB NOT NULL,  -- core/control/learned_state_blob.h
+  created_at      TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  UNIQUE (subject_id, controller_kind, version)
+);
+ALTER TABLE session ADD COLUMN initial_weights_id INTEGER REFERENCES learned_weights(id);
+)sql");
+}
+
+const Migration kMigrations[] = {
+    {1, "subjects and exercises (with the 'paper' preset)", createSubjectsAndExercises},
+    {2, "sessions, their 1 kHz log and events", createSessionsAndLog},
+    {3, "learned weights per subject and controller", createLearnedWeights},
+};
+
+}  // namespace
+
+std::span<const Migration> migrations() { return kMigrations; }
+
+int latestSchemaVersion() { return kMigrations[std::size(kMigrations) - 1].version; }
+
+int migrate(Connection& connection, int target) {
+    int version = static_cast<int>(connection.queryInt("PRAGMA user_version"));
+    for (const Migration& m : kMigrations) {
+        if (m.version <= version || m.version > target) continue;
+        Transaction tx(connection);
+        try {
+            m.apply(connection);
+        } catch (const std::exception& e) {
+            throw DbError(
+                fmt::format("database '{}': migration to version {} ({}) failed, the "
+                            "file stays at version {}: {}",
+                            connection.path(), m.version, m.description, version, e.what()));
+        }
+        if (version == 0)
+            connection.exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
+        connection.exec(fmt::format("PRAGMA user_version = {}", m.version));
+        tx.commit();
+        version = m.version;
+    }
+    return version;
+}
+
+}  // namespace exo::db

@@ -1,0 +1,87 @@
+#pragma once
+// The recorder: a non-real-time thread that drains the runtime's telemetry and event
+// rings into the database, ~1 s of samples per chunk, each chunk (with the events that
+// came with it) committed in its own transaction, so a crash loses at most the chunk
+// being filled. A write failure (disk full, file removed, I/O error) stops recording:
+// failed() turns true for the runtime to poll and stop the session safely, the reason
+// says why, and every chunk committed before stays readable.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/runtime/spsc_ring.h"
+#include "db/connection.h"
+
+namespace exo::db {
+
+struct RecorderOptions {
+    std::size_t samples_per_chunk = 1000;  // 1 s at 1 kHz
+    // How long the thread sleeps when both rings are empty: a 1 kHz producer fills
+    // 2 samples meanwhile, far below any ring's capacity.
+    std::chrono::microseconds idle_sleep{2000};
+    // Called on the recorder thread with everything popped, written or not (live
+    // metrics, the log); read what they build after stop().
+    std::function<void(const TelemetrySample&)> on_sample;
+    std::function<void(const SessionEvent&)> on_event;
+};
+
+struct RecorderStats {
+    std::uint64_t samples_written = 0;  // committed
+    std::uint64_t chunks_written = 0;
+    std::uint64_t events_written = 0;
+    std::uint64_t samples_lost = 0;       // popped after a failure, or in the failed chunk
+    std::uint64_t telemetry_dropped = 0;  // the ring was full (the producer counts them)
+};
+
+class SessionRecorder {
+public:
+    // `connection` becomes the recorder thread's own (SQLite connections are not shared
+    // between threads here); it must be configured for writing.
+    SessionRecorder(Connection connection, std::int64_t session_id, TelemetryRing& telemetry,
+                    EventRing& events, RecorderOptions options = {});
+    ~SessionRecorder();
+    SessionRecorder(const SessionRecorder&) = delete;
+    SessionRecorder& operator=(const SessionRecorder&) = delete;
+
+    void start();
+    // Call once the producer has stopped: drains both rings, commits the rest, joins.
+    RecorderStats stop();
+
+    // Polled by the runtime; lock-free.
+    bool failed() const noexcept { return failed_.load(std::memory_order_acquire); }
+    std::string failureReason() const;
+    int failureSqliteCode() const;
+    RecorderStats stats() const;
+
+private:
+    void run();
+    // Pops what is there; returns whether anything was popped.
+    bool drainOnce();
+    void commitChunk();
+    void fail(const std::string& reason, int sqlite_code);
+
+    Connection connection_;
+    std::int64_t session_id_;
+    TelemetryRing& telemetry_;
+    EventRing& events_;
+    RecorderOptions options_;
+    std::vector<TelemetrySample> chunk_;
+    std::vector<SessionEvent> pending_events_;
+    class TelemetryLogWriter* log_ = nullptr;  // the thread's, while it runs
+
+    std::thread thread_;
+    std::atomic<bool> stop_requested_{false};
+    std::atomic<bool> failed_{false};
+    mutable std::mutex failure_mutex_;
+    std::string failure_reason_;
+    int failure_code_ = 0;
+    std::atomic<std::uint64_t> samples_written_{0}, chunks_written_{0}, events_written_{0},
+        samples_lost_{0};
+};
+
+}  // namespace exo::db

@@ -1,0 +1,118 @@
+#include "db/session_recording.h"
+
+#include <exception>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "db/db_error.h"
+#include "db/exercise_snapshot.h"
+
+namespace exo::db {
+namespace {
+
+void startFromLatestWeights(Database& db, const SessionRequest& request, Controller& controller,
+                            RecordedSession& out) {
+    WeightsLookup lookup =
+        WeightsRepository(db.connection()).latestMatching(request.subject.id, controller);
+    out.weights_refused = std::move(lookup.refused);
+    if (!lookup.match) return;
+    try {
+        controller.loadLearnedState(lookup.match->blob);
+    } catch (const std::exception& e) {
+        throw DbError(
+            fmt::format("learned weights version {} of subject {} could not be loaded: "
+                        "{}; start without --reuse-weights",
+                        lookup.match->version, request.subject.code, e.what()));
+    }
+    out.initial_weights = std::move(lookup.match);
+}
+
+// The runtime's timing figures with the recorder's added under "recorder".
+std::string timingWithRecorder(const std::string& timing_json, const RecorderStats& s) {
+    nlohmann::json j = timing_json.empty() ? nlohmann::json::object()
+                                           : nlohmann::json::parse(timing_json, nullptr, false);
+    if (!j.is_object()) j = nlohmann::json{{"runtime_timing_unparsable", timing_json}};
+    j["recorder"] = {{"samples_written", s.samples_written},
+                     {"chunks_written", s.chunks_written},
+                     {"events_written", s.events_written},
+                     {"samples_lost", s.samples_lost},
+                     {"telemetry_dropped", s.telemetry_dropped}};
+    return j.dump();
+}
+
+}  // namespace
+
+RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,
+                              TelemetryRing& telemetry, EventRing& events,
+                              const SessionBody& body) {
+    if (request.subject.id <= 0) throw DbError("recordSession: the subject must be stored first");
+    if (request.subject.archived) {
+        throw ValidationError(
+            fmt::format("subject '{}' is archived: no new sessions (unarchive it first)",
+                        request.subject.code));
+    }
+    RecordedSession out;
+    if (request.reuse_weights) startFromLatestWeights(db, request, controller, out);
+
+    SessionStart start;
+    start.subject_id = request.subject.id;
+    if (request.exercise.id > 0) start.exercise_id = request.exercise.id;
+    start.exercise_name = request.exercise.exercise.name;
+    start.exercise_snapshot = exerciseSnapshotYaml(request.exercise);
+    start.controller_kind = std::string(controller.kind());
+    start.config_snapshot = request.config_snapshot;
+    start.backend = request.backend;
+    start.realtime = request.realtime;
+    if (out.initial_weights) start.initial_weights_id = out.initial_weights->id;
+    SessionRepository sessions(db.connection());
+    out.session_id = sessions.begin(start);
+
+    SessionOutcome outcome;
+    {
+        SessionRecorder recorder(db.openAnotherConnection(), out.session_id, telemetry, events,
+                                 request.recorder);
+        recorder.start();
+        try {
+            outcome = body(controller, telemetry, events, recorder);
+        } catch (const std::exception& e) {
+            outcome.status = SessionStatus::Aborted;
+            outcome.end_reason = fmt::format("the runtime failed: {}", e.what());
+        }
+        out.recorder = recorder.stop();
+        if (outcome.metrics_after_recording)
+            outcome.metrics_json = outcome.metrics_after_recording();
+        if (recorder.failed()) {
+            outcome.status = SessionStatus::Aborted;
+            outcome.end_reason = outcome.end_reason.empty()
+                                     ? recorder.failureReason()
+                                     : outcome.end_reason + "; " + recorder.failureReason();
+        }
+    }
+    if (outcome.status == SessionStatus::Running || outcome.status == SessionStatus::Interrupted) {
+        outcome.status = SessionStatus::Aborted;  // the runtime must say how it ended
+    }
+    out.status = outcome.status;
+    out.end_reason = outcome.end_reason;
+    try {
+        sessions.finish(out.session_id, {outcome.status, outcome.end_reason,
+                                         timingWithRecorder(outcome.timing_json, out.recorder),
+                                         outcome.metrics_json});
+        // Only a completed session's weights are offered next time: an aborted one may
+        // have adapted to a fault.
+        if (outcome.status == SessionStatus::Completed) {
+            out.saved_weights = WeightsRepository(db.connection())
+                                    .save(request.subject.id, controller.kind(),
+                                          controller.saveLearnedState(), out.session_id);
+        }
+    } catch (const DbError& e) {
+        throw DbError(
+            fmt::format("session {} ({}: {}) could not be closed in the file: {}; it "
+                        "will show as interrupted, with its log, on the next start",
+                        out.session_id, toString(outcome.status), outcome.end_reason, e.what()),
+            e.sqliteCode());
+    }
+    return out;
+}
+
+}  // namespace exo::db

@@ -1,0 +1,64 @@
+#pragma once
+// A session end to end, on the persistence side: pick the weights it starts from,
+// open its row, run the recorder thread while the runtime runs, then close the row
+// with status, reason, timing and metrics, and store what the controller learned.
+// The runtime itself comes in as `SessionBody`, so the same function serves the
+// real-time runtime, the headless simulation and the tests.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/control/controller.h"
+#include "db/database.h"
+#include "db/exercise_repository.h"
+#include "db/session_recorder.h"
+#include "db/session_repository.h"
+#include "db/subject_repository.h"
+#include "db/weights_repository.h"
+
+namespace exo::db {
+
+struct SessionRequest {
+    Subject subject;  // stored (id set)
+    ExerciseRecord exercise;
+    std::string config_snapshot;  // YAML: controller, plant, drive parameters
+    std::string backend;
+    bool realtime = false;
+    bool reuse_weights = false;  // start from the subject's latest matching learned set
+    RecorderOptions recorder;
+};
+
+// What the runtime reports when it has stopped (it must have stopped producing).
+struct SessionOutcome {
+    SessionStatus status = SessionStatus::Completed;  // Completed or Aborted
+    std::string end_reason;
+    std::string timing_json;   // JSON object
+    std::string metrics_json;  // JSON object
+    // When set, replaces metrics_json and is called once the recorder has drained the
+    // rings: for metrics the recorder's on_sample builds.
+    std::function<std::string()> metrics_after_recording;
+};
+
+// Runs the session: pushes into the rings, polls recorder.failed() and stops the
+// session safely when it turns true. An exception from it aborts the session with
+// its message.
+using SessionBody = std::function<SessionOutcome(Controller&, TelemetryRing&, EventRing&,
+                                                 const SessionRecorder& recorder)>;
+
+struct RecordedSession {
+    std::int64_t session_id = 0;
+    SessionStatus status = SessionStatus::Completed;
+    std::string end_reason;
+    std::optional<WeightsRecord> initial_weights;  // what it started from
+    std::vector<std::string> weights_refused;      // newer sets passed over, and why
+    std::optional<WeightsRecord> saved_weights;    // what it learned (completed sessions)
+    RecorderStats recorder;
+};
+
+// Throws DbError when the session cannot be opened or closed in the file (a session
+// that cannot be closed shows as `interrupted` on the next open).
+RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,
+                              TelemetryRing& telemetry, EventRing& events, const SessionBody& body);
+
+}  // namespace exo::db

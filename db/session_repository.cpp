@@ -1,0 +1,162 @@
+#include "db/session_repository.h"
+
+#include <cerrno>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include "db/db_error.h"
+#include "db/statement.h"
+
+namespace exo::db {
+namespace {
+
+constexpr const char* kSelect =
+    "SELECT s.id, s.subject_id, subj.code, s.exercise_id, s.exercise_name, s.exercise_snapshot, "
+    "s.controller_kind, s.config_snapshot, s.backend, s.realtime, s.started_at, s.ended_at, "
+    "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id "
+    "FROM session s JOIN subject subj ON subj.id = s.subject_id ";
+
+SessionRecord readSession(const Statement& st) {
+    SessionRecord r;
+    r.id = st.getInt(0);
+    r.subject_id = st.getInt(1);
+    r.subject_code = st.getText(2);
+    r.exercise_id = st.getOptionalInt(3);
+    r.exercise_name = st.getText(4);
+    r.exercise_snapshot = st.getText(5);
+    r.controller_kind = st.getText(6);
+    r.config_snapshot = st.getText(7);
+    r.backend = st.getText(8);
+    r.realtime = st.getInt(9) != 0;
+    r.started_at = st.getText(10);
+    r.ended_at = st.getOptionalText(11);
+    r.status = parseSessionStatus(st.getText(12));
+    r.end_reason = st.getOptionalText(13);
+    r.timing_json = st.getOptionalText(14);
+    r.metrics_json = st.getOptionalText(15);
+    r.initial_weights_id = st.getOptionalInt(16);
+    return r;
+}
+
+// Changes at each boot: a pid recorded before a reboot says nothing about now.
+std::string bootId() {
+    std::ifstream in("/proc/sys/kernel/random/boot_id");
+    std::string id;
+    std::getline(in, id);
+    return id;
+}
+
+bool processIsAlive(std::int64_t pid) {
+    if (pid <= 0) return false;
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+}  // namespace
+
+const char* toString(SessionStatus status) noexcept {
+    switch (status) {
+        case SessionStatus::Running:
+            return "running";
+        case SessionStatus::Completed:
+            return "completed";
+        case SessionStatus::Aborted:
+            return "aborted";
+        case SessionStatus::Interrupted:
+            return "interrupted";
+    }
+    return "unknown";
+}
+
+SessionStatus parseSessionStatus(const std::string& text) {
+    for (auto s : {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Aborted,
+                   SessionStatus::Interrupted}) {
+        if (text == toString(s)) return s;
+    }
+    throw DbError(
+        fmt::format("unknown session status '{}' (expected running, completed, "
+                    "aborted or interrupted)",
+                    text));
+}
+
+std::int64_t SessionRepository::begin(const SessionStart& s) {
+    Statement st = c_.prepare(
+        "INSERT INTO session (subject_id, exercise_id, exercise_name, exercise_snapshot, "
+        "controller_kind, config_snapshot, backend, realtime, status, initial_weights_id, "
+        "owner_pid, owner_boot_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'running', ?, ?, ?)");
+    st.bind(1, s.subject_id).bind(2, s.exercise_id).bind(3, s.exercise_name);
+    st.bind(4, s.exercise_snapshot).bind(5, s.controller_kind).bind(6, s.config_snapshot);
+    st.bind(7, s.backend).bind(8, s.realtime ? 1 : 0).bind(9, s.initial_weights_id);
+    st.bind(10, static_cast<std::int64_t>(::getpid())).bind(11, bootId());
+    st.run();
+    return c_.lastInsertId();
+}
+
+void SessionRepository::finish(std::int64_t id, const SessionEnd& end) {
+    if (end.status == SessionStatus::Running) {
+        throw DbError(fmt::format("session {}: cannot finish with status 'running'", id));
+    }
+    Statement st = c_.prepare(
+        "UPDATE session SET status = ?, end_reason = ?, timing_json = ?, metrics_json = ?, "
+        "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status = 'running'");
+    st.bind(1, toString(end.status)).bind(2, end.end_reason);
+    st.bind(3, end.timing_json.empty() ? "{}" : end.timing_json);
+    st.bind(4, end.metrics_json.empty() ? "{}" : end.metrics_json);
+    st.bind(5, id).run();
+    if (c_.changes() != 1) {
+        throw DbError(fmt::format("database '{}': session {} is unknown or no longer running",
+                                  c_.path(), id));
+    }
+}
+
+std::vector<SessionRecord> SessionRepository::list() const {
+    Statement st = c_.prepare(std::string(kSelect) + "ORDER BY s.id");
+    std::vector<SessionRecord> out;
+    while (st.step()) out.push_back(readSession(st));
+    return out;
+}
+
+std::optional<SessionRecord> SessionRepository::find(std::int64_t id) const {
+    Statement st = c_.prepare(std::string(kSelect) + "WHERE s.id = ?");
+    st.bind(1, id);
+    if (!st.step()) return std::nullopt;
+    return readSession(st);
+}
+
+SessionRecord SessionRepository::get(std::int64_t id) const {
+    auto r = find(id);
+    if (!r)
+        throw ValidationError(
+            fmt::format("no session with id {} (see `exorehab-cli session list`)", id));
+    return *r;
+}
+
+int markRunningSessionsInterrupted(Connection& c) {
+    const std::string this_boot = bootId();
+    std::vector<std::int64_t> orphans;
+    {
+        Statement st =
+            c.prepare("SELECT id, owner_pid, owner_boot_id FROM session WHERE status = 'running'");
+        while (st.step()) {
+            const auto pid = st.getOptionalInt(1);
+            const auto boot = st.getOptionalText(2);
+            const bool owner_alive = pid && boot && *boot == this_boot && processIsAlive(*pid);
+            if (!owner_alive) orphans.push_back(st.getInt(0));
+        }
+    }
+    Statement mark = c.prepare(
+        "UPDATE session SET status = 'interrupted', end_reason = "
+        "'the program ended while the session ran (crash, kill or power cut); the log holds "
+        "what was committed, up to t = ' || printf('%.3f', coalesce((SELECT max(t_last) FROM "
+        "telemetry_chunk WHERE session_id = session.id), 0)) || ' s' "
+        "WHERE id = ? AND status = 'running'");
+    for (auto id : orphans) {
+        mark.reset();
+        mark.bind(1, id).run();
+    }
+    return static_cast<int>(orphans.size());
+}
+
+}  // namespace exo::db

@@ -1,0 +1,79 @@
+#pragma once
+// Session rows: what ran (snapshots of the exercise and of the controller, plant and
+// drive parameters), on what, when, how it ended. The log is in telemetry_log.h.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/connection.h"
+
+namespace exo::db {
+
+enum class SessionStatus { Running, Completed, Aborted, Interrupted };
+
+const char* toString(SessionStatus status) noexcept;
+// Throws DbError for a text that is none of running, completed, aborted, interrupted.
+SessionStatus parseSessionStatus(const std::string& text);
+
+struct SessionStart {
+    std::int64_t subject_id = 0;
+    std::optional<std::int64_t> exercise_id;
+    std::string exercise_name;
+    std::string exercise_snapshot;  // YAML (the exercise file format)
+    std::string controller_kind;
+    std::string config_snapshot;  // YAML: controller, plant, drive parameters
+    std::string backend;
+    bool realtime = false;
+    std::optional<std::int64_t> initial_weights_id;  // the learned set it started from
+};
+
+struct SessionEnd {
+    SessionStatus status = SessionStatus::Completed;
+    std::string end_reason;
+    std::string timing_json;   // JSON object
+    std::string metrics_json;  // JSON object
+};
+
+struct SessionRecord {
+    std::int64_t id = 0;
+    std::int64_t subject_id = 0;
+    std::string subject_code;
+    std::optional<std::int64_t> exercise_id;
+    std::string exercise_name;
+    std::string exercise_snapshot;
+    std::string controller_kind;
+    std::string config_snapshot;
+    std::string backend;
+    bool realtime = false;
+    std::string started_at;
+    std::optional<std::string> ended_at;
+    SessionStatus status = SessionStatus::Running;
+    std::optional<std::string> end_reason;
+    std::optional<std::string> timing_json;
+    std::optional<std::string> metrics_json;
+    std::optional<std::int64_t> initial_weights_id;
+};
+
+class SessionRepository {
+public:
+    explicit SessionRepository(Connection& connection) : c_(connection) {}
+
+    // A new row, status running, owned by this process; returns its id.
+    std::int64_t begin(const SessionStart& start);
+    // Throws DbError when the session is unknown or no longer running.
+    void finish(std::int64_t id, const SessionEnd& end);
+    std::vector<SessionRecord> list() const;
+    std::optional<SessionRecord> find(std::int64_t id) const;
+    // Throws ValidationError when there is no such session.
+    SessionRecord get(std::int64_t id) const;
+
+private:
+    Connection& c_;
+};
+
+// Sessions left `running` by a process that is gone (crash, SIGKILL, power cut) become
+// `interrupted`, with what was committed kept. Returns how many.
+int markRunningSessionsInterrupted(Connection& connection);
+
+}  // namespace exo::db

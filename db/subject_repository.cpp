@@ -1,0 +1,152 @@
+#include "db/subject_repository.h"
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "db/db_error.h"
+#include "db/statement.h"
+
+namespace exo::db {
+namespace {
+
+constexpr const char* kColumns =
+    "id, code, sex, birth_year, body_mass_kg, height_m, dominant_side, rom_shoulder_min, "
+    "rom_shoulder_max, rom_elbow_min, rom_elbow_max, notes, archived, created_at, updated_at";
+
+int currentYear() {
+    const auto today = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
+    return static_cast<int>(std::chrono::year_month_day(today).year());
+}
+
+Subject readSubject(const Statement& s) {
+    Subject r;
+    r.id = s.getInt(0);
+    r.code = s.getText(1);
+    r.sex = s.getText(2).empty() ? '?' : s.getText(2)[0];
+    r.birth_year = static_cast<int>(s.getInt(3));
+    r.body_mass_kg = s.getDouble(4);
+    r.height_m = s.getDouble(5);
+    r.dominant_side = s.getOptionalText(6);
+    for (int j = 0; j < kJoints; ++j) {
+        const auto lo = s.getOptionalDouble(7 + 2 * j);
+        const auto hi = s.getOptionalDouble(8 + 2 * j);
+        if (lo && hi) r.rom[j] = RangeOfMotion{*lo, *hi};
+    }
+    r.notes = s.getText(11);
+    r.archived = s.getInt(12) != 0;
+    r.created_at = s.getText(13);
+    r.updated_at = s.getText(14);
+    return r;
+}
+
+}  // namespace
+
+void validateSubject(const Subject& s, const std::array<JointLimits, kJoints>& device_limits) {
+    if (s.code.empty() || s.code.size() > 32) {
+        throw ValidationError(fmt::format(
+            "subject code '{}' must have 1 to 32 characters (letters, digits, '-', '_')", s.code));
+    }
+    for (char ch : s.code) {
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') {
+            throw ValidationError(
+                fmt::format("subject code '{}' has '{}': use letters, digits, '-' and '_' only (a "
+                            "pseudonymous code, never a name)",
+                            s.code, ch));
+        }
+    }
+    if (s.sex != 'F' && s.sex != 'M') {
+        throw ValidationError(fmt::format("subject sex '{}' must be F or M", s.sex));
+    }
+    const int year = currentYear();
+    if (s.birth_year < 1900 || s.birth_year > year) {
+        throw ValidationError(
+            fmt::format("subject birth year {} must be between 1900 and {}", s.birth_year, year));
+    }
+    if (s.dominant_side && *s.dominant_side != "left" && *s.dominant_side != "right") {
+        throw ValidationError(
+            fmt::format("subject dominant side '{}' must be left or right", *s.dominant_side));
+    }
+    try {
+        armSegmentsFromAnthropometry(s.body());  // says which range mass and height must be in
+    } catch (const std::invalid_argument& e) {
+        throw ValidationError(fmt::format("subject {}: {}", s.code, e.what()));
+    }
+    for (int j = 0; j < kJoints; ++j) {
+        if (!s.rom[j]) continue;
+        const RangeOfMotion& r = *s.rom[j];
+        const JointLimits& d = device_limits[j];
+        if (!std::isfinite(r.min) || !std::isfinite(r.max) || r.min >= r.max) {
+            throw ValidationError(
+                fmt::format("range of motion of joint {} ({}): min {} rad must be below max {} rad",
+                            j + 1, kJointNames[j], r.min, r.max));
+        }
+        if (r.min < d.position_min || r.max > d.position_max) {
+            throw ValidationError(fmt::format(
+                "range of motion of joint {} ({}) [{}, {}] rad must lie inside the device's "
+                "range [{}, {}] rad",
+                j + 1, kJointNames[j], r.min, r.max, d.position_min, d.position_max));
+        }
+    }
+}
+
+std::int64_t SubjectRepository::add(const Subject& s,
+                                    const std::array<JointLimits, kJoints>& device_limits) {
+    validateSubject(s, device_limits);
+    if (findByCode(s.code)) {
+        throw ValidationError(fmt::format(
+            "a subject with code '{}' already exists: codes are unique, choose another", s.code));
+    }
+    Statement st = c_.prepare(
+        "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m, dominant_side, "
+        "rom_shoulder_min, rom_shoulder_max, rom_elbow_min, rom_elbow_max, notes) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    st.bind(1, s.code).bind(2, std::string(1, s.sex)).bind(3, s.birth_year);
+    st.bind(4, s.body_mass_kg).bind(5, s.height_m).bind(6, s.dominant_side);
+    for (int j = 0; j < kJoints; ++j) {
+        if (s.rom[j]) {
+            st.bind(7 + 2 * j, s.rom[j]->min).bind(8 + 2 * j, s.rom[j]->max);
+        } else {
+            st.bindNull(7 + 2 * j).bindNull(8 + 2 * j);
+        }
+    }
+    st.bind(11, s.notes);
+    st.run();
+    return c_.lastInsertId();
+}
+
+std::vector<Subject> SubjectRepository::list(bool include_archived) const {
+    Statement st = c_.prepare(fmt::format("SELECT {} FROM subject {} ORDER BY code", kColumns,
+                                          include_archived ? "" : "WHERE archived = 0"));
+    std::vector<Subject> out;
+    while (st.step()) out.push_back(readSubject(st));
+    return out;
+}
+
+std::optional<Subject> SubjectRepository::findByCode(const std::string& code) const {
+    Statement st = c_.prepare(fmt::format("SELECT {} FROM subject WHERE code = ?", kColumns));
+    st.bind(1, code);
+    if (!st.step()) return std::nullopt;
+    return readSubject(st);
+}
+
+Subject SubjectRepository::getByCode(const std::string& code) const {
+    auto s = findByCode(code);
+    if (!s) {
+        throw ValidationError(
+            fmt::format("no subject with code '{}' (see `exorehab-cli subject list`)", code));
+    }
+    return *s;
+}
+
+void SubjectRepository::setArchived(const std::string& code, bool archived) {
+    getByCode(code);
+    Statement st = c_.prepare(
+        "UPDATE subject SET archived = ?, updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') "
+        "WHERE code = ?");
+    st.bind(1, archived ? 1 : 0).bind(2, code).run();
+}
+
+}  // namespace exo::db

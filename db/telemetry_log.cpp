@@ -1,0 +1,105 @@
+#include "db/telemetry_log.h"
+
+#include <cstring>
+
+#include "db/telemetry_chunk_codec.h"
+
+namespace exo::db {
+
+TelemetryLogWriter::TelemetryLogWriter(Connection& c, std::int64_t session_id)
+    : session_id_(session_id),
+      insert_chunk_(c.prepare(
+          "INSERT INTO telemetry_chunk (session_id, seq, first_cycle, sample_count, t_first, "
+          "t_last, layout_version, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")),
+      insert_event_(c.prepare(
+          "INSERT INTO session_event (session_id, t, code, code_name, joint, value1, value2, "
+          "message) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")) {
+    // Continue the sequence when a writer is made again for a session with chunks.
+    Statement st =
+        c.prepare("SELECT coalesce(max(seq) + 1, 0) FROM telemetry_chunk WHERE session_id = ?");
+    st.bind(1, session_id);
+    st.step();
+    next_seq_ = st.getInt(0);
+}
+
+void TelemetryLogWriter::appendChunk(std::span<const TelemetrySample> samples) {
+    if (samples.empty()) return;
+    const std::vector<std::uint8_t> blob = encodeTelemetryChunk(samples);
+    insert_chunk_.reset();
+    insert_chunk_.bind(1, session_id_).bind(2, next_seq_);
+    insert_chunk_.bind(3, static_cast<std::int64_t>(samples.front().cycle));
+    insert_chunk_.bind(4, static_cast<std::int64_t>(samples.size()));
+    insert_chunk_.bind(5, samples.front().t).bind(6, samples.back().t);
+    insert_chunk_.bind(7, static_cast<int>(kTelemetryLayoutVersion));
+    insert_chunk_.bind(8, std::span<const std::uint8_t>(blob));
+    insert_chunk_.run();
+    ++next_seq_;
+}
+
+void TelemetryLogWriter::appendEvent(const SessionEvent& e) {
+    // The message is NUL-terminated within its array; never read past it.
+    const std::size_t length = strnlen(e.message.data(), e.message.size());
+    insert_event_.reset();
+    insert_event_.bind(1, session_id_).bind(2, e.t).bind(3, static_cast<int>(e.code));
+    insert_event_.bind(4, toString(e.code));
+    if (e.joint >= 0) {
+        insert_event_.bind(5, e.joint);
+    } else {
+        insert_event_.bindNull(5);
+    }
+    insert_event_.bind(6, e.values[0]).bind(7, e.values[1]);
+    insert_event_.bind(8, std::string_view(e.message.data(), length));
+    insert_event_.run();
+}
+
+void TelemetryLogReader::forEachChunk(
+    std::int64_t session_id,
+    const std::function<void(std::span<const TelemetrySample>)>& chunk) const {
+    Statement st = c_.prepare("SELECT data FROM telemetry_chunk WHERE session_id = ? ORDER BY seq");
+    st.bind(1, session_id);
+    while (st.step()) {
+        const std::vector<TelemetrySample> samples = decodeTelemetryChunk(st.getBlob(0));
+        chunk(samples);
+    }
+}
+
+std::vector<TelemetrySample> TelemetryLogReader::readAll(std::int64_t session_id) const {
+    std::vector<TelemetrySample> all;
+    forEachChunk(session_id, [&](std::span<const TelemetrySample> s) {
+        all.insert(all.end(), s.begin(), s.end());
+    });
+    return all;
+}
+
+std::vector<StoredEvent> TelemetryLogReader::events(std::int64_t session_id) const {
+    Statement st = c_.prepare(
+        "SELECT t, code, code_name, joint, value1, value2, message FROM session_event "
+        "WHERE session_id = ? ORDER BY t, id");
+    st.bind(1, session_id);
+    std::vector<StoredEvent> out;
+    while (st.step()) {
+        StoredEvent e;
+        e.t = st.getDouble(0);
+        e.code = static_cast<int>(st.getInt(1));
+        e.code_name = st.getText(2);
+        if (!st.isNull(3)) e.joint = static_cast<int>(st.getInt(3));
+        e.value1 = st.getDouble(4);
+        e.value2 = st.getDouble(5);
+        e.message = st.getText(6);
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
+TelemetryLogReader::Totals TelemetryLogReader::totals(std::int64_t session_id) const {
+    Statement st = c_.prepare(
+        "SELECT count(*), coalesce(sum(sample_count), 0), coalesce(sum(length(data)), 0), "
+        "coalesce(max(t_last), 0), coalesce(min(first_cycle), 0), "
+        "coalesce(max(first_cycle + sample_count - 1), -1) "
+        "FROM telemetry_chunk WHERE session_id = ?");
+    st.bind(1, session_id);
+    st.step();
+    return {st.getInt(0), st.getInt(1), st.getInt(2), st.getDouble(3), st.getInt(4), st.getInt(5)};
+}
+
+}  // namespace exo::db

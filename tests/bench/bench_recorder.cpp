@@ -1,0 +1,161 @@
+// The session recorder: how many samples per second it commits (the runtime makes
+// 1000; the target is at least 50 times that), and how many bytes a 10-minute session
+// takes in the file. The telemetry is a real closed-loop run (NN-ITSM, subject s2,
+// the paper's protocol), so the compression figures are those of real signals.
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "core/control/nn_itsm_controller.h"
+#include "core/sim/closed_loop.h"
+#include "db/database.h"
+#include "db/session_recorder.h"
+#include "db/session_repository.h"
+#include "db/subject_repository.h"
+#include "db/telemetry_chunk_codec.h"
+
+namespace {
+
+using namespace exo;
+
+class Collect final : public StepObserver {
+public:
+    void onStep(const StepRecord& r) override {
+        TelemetrySample s;
+        s.cycle = static_cast<std::uint64_t>(r.index);
+        s.t = r.t;
+        s.q = r.measured.q;
+        s.dq = r.measured.dq;
+        s.q_des = r.desired.q;
+        s.dq_des = r.desired.dq;
+        s.u = r.u_applied;
+        s.u_cmd = r.control.u;
+        s.u_nn = r.control.u_model;
+        s.u_sm = r.control.u_robust;
+        s.s_norm = r.control.s_norm;
+        s.w_norm = r.control.w_norm;
+        s.parameter_count = static_cast<std::uint8_t>(r.parameters.size());
+        for (std::size_t i = 0; i < r.parameters.size(); ++i) s.parameters[i] = r.parameters[i];
+        s.state = SessionState::Running;
+        samples.push_back(s);
+    }
+    std::vector<TelemetrySample> samples;
+};
+
+const std::vector<TelemetrySample>& paperRun() {
+    static const std::vector<TelemetrySample> samples = [] {
+        NnItsmController controller{NnItsmParams{}};
+        Simulator sim(PlantParams{}, parseSubject("s2"), 0.001, 1);
+        Collect collect;
+        StepObserver* observers[] = {&collect};
+        runClosedLoop(sim, controller, paperProtocol(), 40.0, observers);
+        return collect.samples;
+    }();
+    return samples;
+}
+
+struct BenchFile {
+    std::filesystem::path dir;
+    std::string path;
+    BenchFile() {
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "exorehab-bench-XXXXXX").string();
+        dir = ::mkdtemp(pattern.data());
+        path = (dir / "bench.sqlite").string();
+    }
+    ~BenchFile() { std::filesystem::remove_all(dir); }
+};
+
+// One recorded session: the file, its row, the rings and the recorder thread.
+struct Recording {
+    BenchFile file;
+    db::Database database{file.path};
+    TelemetryRing telemetry{std::size_t{1} << 16};
+    EventRing events{64};
+    std::optional<db::SessionRecorder> recorder;
+
+    Recording() {
+        db::Subject subject;
+        subject.code = "BENCH";
+        subject.sex = 'M';
+        subject.birth_year = 1980;
+        subject.body_mass_kg = 95.0;
+        subject.height_m = 1.88;
+        db::SessionStart start;
+        start.subject_id =
+            db::SubjectRepository(database.connection()).add(subject, PlantParams{}.limits);
+        start.exercise_name = "paper";
+        start.controller_kind = "nn-itsm";
+        start.backend = "bench";
+        const auto session = db::SessionRepository(database.connection()).begin(start);
+        recorder.emplace(database.openAnotherConnection(), session, telemetry, events);
+        recorder->start();
+    }
+    // Pushes `count` samples (the paper run repeated, time running on) as fast as the
+    // recorder takes them (waiting for room: nothing is dropped), then stops it.
+    db::RecorderStats record(std::uint64_t count) {
+        const auto& run = paperRun();
+        for (std::uint64_t k = 0; k < count; ++k) {
+            TelemetrySample s = run[k % run.size()];
+            s.cycle = k;
+            s.t = static_cast<double>(k) * 1e-3;
+            while (!telemetry.push(s)) std::this_thread::yield();
+        }
+        return recorder->stop();
+    }
+};
+
+void BM_RecorderThroughput(benchmark::State& state) {
+    const auto count = static_cast<std::uint64_t>(state.range(0));
+    paperRun();
+    std::uint64_t total = 0;
+    for (auto _ : state) {
+        state.PauseTiming();  // creating the file and the session is not recording
+        auto recording = std::make_unique<Recording>();
+        state.ResumeTiming();
+        const auto stats = recording->record(count);
+        state.PauseTiming();
+        if (stats.samples_written != count) state.SkipWithError("not every sample was written");
+        total += stats.samples_written;
+        recording.reset();
+        state.ResumeTiming();
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(total));
+    state.counters["x_1kHz"] =
+        benchmark::Counter(static_cast<double>(total) / 1000.0, benchmark::Counter::kIsRate);
+}
+// 2 min of session per iteration, each chunk committed with a full fsync (synchronous=FULL).
+BENCHMARK(BM_RecorderThroughput)->Arg(120000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StoragePer10Minutes(benchmark::State& state) {
+    constexpr std::uint64_t kSamples = 600000;  // 10 min at 1 kHz
+    paperRun();
+    for (auto _ : state) {
+        Recording recording;
+        recording.record(kSamples);
+        recording.database.connection().exec("PRAGMA wal_checkpoint(TRUNCATE)");
+        const auto bytes = static_cast<double>(std::filesystem::file_size(recording.file.path));
+        state.counters["file_bytes"] = bytes;
+        state.counters["bytes_per_sample"] = bytes / static_cast<double>(kSamples);
+        state.counters["raw_bytes_per_sample"] = 16.0 + 8.0 * 18 + 1 + 8.0 * 8 + 1 + 4;
+    }
+}
+BENCHMARK(BM_StoragePer10Minutes)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The codec alone (byte shuffle + zlib level 1), to tell its share from SQLite's.
+void BM_EncodeChunk(benchmark::State& state) {
+    const std::span<const TelemetrySample> chunk(paperRun().data() + 20000, 1000);
+    for (auto _ : state) benchmark::DoNotOptimize(db::encodeTelemetryChunk(chunk));
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
+}
+BENCHMARK(BM_EncodeChunk)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

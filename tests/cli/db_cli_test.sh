@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# db_cli_test.sh CASE CLI WORKDIR: one end-to-end check of the database commands.
+set -uo pipefail
+case_name=$1
+cli=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+db=clinic.sqlite
+
+fail() { echo "FAIL: $*"; exit 1; }
+run() { "$cli" "$@" --db "$db" >out.txt 2>err.txt || fail "'$*' failed: $(cat err.txt)"; }
+expect_error() {
+    local needle=$1
+    shift
+    if "$cli" "$@" >out.txt 2>err.txt; then fail "'$*' exited 0"; fi
+    grep -qF -- "$needle" err.txt || fail "'$*' did not say '$needle'; stderr: $(cat err.txt)"
+}
+# json_number KEY FILE: the first number after "KEY": in FILE.
+json_number() { grep -o "\"$1\": *[-0-9.e+]*" "$2" | head -1 | sed 's/.*: *//'; }
+add_s2() { run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88; }
+
+case $case_name in
+db_subjects_exercises)
+    run db init
+    grep -q "schema version" out.txt || fail "db init: $(cat out.txt)"
+    add_s2
+    expect_error "already exists" subject add --db $db --code S2 --sex F --birth-year 1990 --mass 60 --height 1.6
+    expect_error "pseudonymous code" subject add --db $db --code "Ann Smith" --sex F --birth-year 1990 --mass 60 --height 1.6
+    expect_error "--sex" subject add --db $db --code S3 --sex X --birth-year 1990 --mass 60 --height 1.6
+    expect_error "birth year 1850" subject add --db $db --code S3 --sex F --birth-year 1850 --mass 60 --height 1.6
+    expect_error "device's range" subject add --db $db --code S3 --sex F --birth-year 1990 --mass 60 --height 1.6 --rom-elbow -1 2
+    run subject list
+    grep -q "^S2 " out.txt || fail "subject list: $(cat out.txt)"
+    grep -q "S3" out.txt && fail "a refused subject was stored"
+    run subject show --code S2
+    grep -q '"body_mass_kg": 95' out.txt || fail "subject show: $(cat out.txt)"
+    run subject archive --code S2
+    run subject list
+    grep -q "^S2 " out.txt && fail "archived subject still listed"
+    cat >wide.yaml <<'YAML'
+exercise:
+  name: too-wide
+  duration: 10
+  shoulder: {A: 0.3, B: 0.3, omega: 0.4, phi: 0}
+  elbow: {A: 2.2, B: 0.5, omega: 0.5, phi: 0}
+YAML
+    expect_error "joint 2 (elbow)" exercise add --db $db --name wide --file wide.yaml
+    sed 's/A: 2.2/A: 1.2/' wide.yaml >ok.yaml
+    run exercise add --name reach --file ok.yaml --ramp-in 2
+    expect_error "already exists" exercise add --db $db --name reach --file ok.yaml
+    run exercise list
+    grep -q "^paper " out.txt || fail "no paper preset: $(cat out.txt)"
+    grep -q "^reach " out.txt || fail "no reach: $(cat out.txt)"
+    grep -q "^wide " out.txt && fail "a refused exercise was stored"
+    ;;
+db_foreign_file_refused)
+    printf 'not a database, just text %.0s' $(seq 1 40) >notes.txt
+    cp notes.txt before.txt
+    expect_error "is not an ExoRehab database" db init --db notes.txt
+    cmp -s notes.txt before.txt || fail "the foreign file was changed"
+    ;;
+db_session_export)
+    add_s2
+    run session run --subject S2 --exercise paper --duration 3
+    "$cli" simulate --subject s2 --duration 1 --csv sim.csv >/dev/null 2>&1 || fail "simulate failed"
+    run session export --id 1 --csv session.csv
+    [ "$(head -1 session.csv)" = "$(head -1 sim.csv)" ] || fail "columns differ: $(head -1 session.csv)"
+    run session show --id 1 --json
+    samples=$(json_number samples out.txt)
+    [ "$(($(wc -l <session.csv) - 1))" -eq "$samples" ] || fail "CSV rows != $samples samples"
+    run session list --json
+    for key in id subject exercise status started_at ended_at end_reason; do
+        grep -q "\"$key\"" out.txt || fail "session list --json lacks $key"
+    done
+    grep -q '"status": "completed"' out.txt || fail "not completed: $(cat out.txt)"
+    expect_error "no exercise named 'nope'" session run --db $db --subject S2 --exercise nope
+    expect_error "no subject with code 'S9'" session run --db $db --subject S9
+    ;;
+db_weight_reuse)
+    add_s2
+    run session run --subject S2 --exercise paper
+    run session run --subject S2 --exercise paper --reuse-weights
+    grep -q "started from learned weights version 1" out.txt || fail "no reuse: $(cat out.txt)"
+    run session show --id 1 --json
+    first=$(json_number peak_s_norm out.txt)
+    run session show --id 2 --json
+    second=$(json_number peak_s_norm out.txt)
+    awk -v a="$first" -v b="$second" 'BEGIN { exit !(b <= 0.3 * a) }' ||
+        fail "peak ||s|| with reused weights $second > 0.3 x $first"
+    echo "peak ||s||: first $first, with reused weights $second"
+    ;;
+db_crash_sigkill)
+    add_s2
+    # A loaded build machine misses deadlines: this test is about the kill, not pacing.
+    printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 5\n' >lenient.yaml
+    "$cli" session run --db $db --subject S2 --exercise paper --realtime --config lenient.yaml \
+        >run.txt 2>&1 &
+    pid=$!
+    sleep 10
+    kill -9 $pid
+    killed_at=$(date +%s.%N)
+    wait $pid 2>/dev/null
+    run db init
+    grep -q "integrity check: ok" out.txt || fail "integrity: $(cat out.txt)"
+    grep -q "now interrupted" err.txt || fail "no interrupted note: $(cat err.txt)"
+    run session show --id 1 --json
+    grep -q '"status": "interrupted"' out.txt || fail "status: $(grep status out.txt)"
+    started=$(grep -o '"started_at": "[^"]*"' out.txt | sed 's/.*: "//; s/"$//')
+    t_last=$(json_number t_last out.txt)
+    samples=$(json_number samples out.txt)
+    at_kill=$(awk -v k="$killed_at" -v s="$(date -d "$started" +%s.%N)" 'BEGIN { print k - s }')
+    awk -v t="$t_last" -v k="$at_kill" 'BEGIN { exit !(t >= k - 1.5) }' ||
+        fail "log ends at $t_last s, the kill was at $at_kill s"
+    first=$(json_number first_cycle out.txt)
+    last=$(json_number last_cycle out.txt)
+    [ "$samples" -eq $((last - first + 1)) ] ||
+        fail "$samples samples for cycles $first..$last: some are missing"
+    echo "killed at $at_kill s into the session; log holds $samples samples up to $t_last s"
+    ;;
+*)
+    fail "unknown case $case_name"
+    ;;
+esac
+echo "ok: $case_name"

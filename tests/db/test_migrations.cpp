@@ -1,0 +1,150 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "db/db_error.h"
+#include "db/exercise_repository.h"
+#include "db/migrations.h"
+#include "db/statement.h"
+#include "db_test_support.h"
+
+namespace exo::db {
+namespace {
+
+using test::TempDir;
+
+std::int64_t count(Connection& c, const std::string& table) {
+    return c.queryInt("SELECT count(*) FROM " + table);
+}
+
+TEST(Migrations, EmptyFileReachesTheLatestVersionWithThePaperPreset) {
+    TempDir dir;
+    Database db(dir.file("new/exorehab.sqlite"));  // the folder is created too
+    EXPECT_EQ(db.openReport().version_before, 0);
+    EXPECT_EQ(db.openReport().version_after, latestSchemaVersion());
+    EXPECT_EQ(db.connection().queryInt("PRAGMA user_version"), latestSchemaVersion());
+    EXPECT_EQ(db.connection().queryInt("PRAGMA application_id"), kApplicationId);
+    EXPECT_EQ(db.connection().queryInt("PRAGMA foreign_keys"), 1);
+    const auto paper = ExerciseRepository(db.connection()).getByName("paper");
+    EXPECT_TRUE(paper.is_preset);
+    const Exercise expected = paperProtocol();
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_EQ(paper.exercise.joints[j].A, expected.joints[j].A);
+        EXPECT_EQ(paper.exercise.joints[j].phi, expected.joints[j].phi);
+    }
+    EXPECT_EQ(paper.exercise.duration, expected.duration);
+    EXPECT_EQ(paper.exercise.start_position.has_value(), expected.start_position.has_value());
+}
+
+TEST(Migrations, ReopeningTheLatestVersionChangesNothing) {
+    TempDir dir;
+    const std::string path = dir.file("db.sqlite");
+    { Database db(path); }
+    Database again(path);
+    EXPECT_EQ(again.openReport().version_before, latestSchemaVersion());
+    EXPECT_EQ(count(again.connection(), "exercise"), 1);
+}
+
+// A file made by each earlier build (migrations up to `from`, with data of that
+// version) is brought to the latest version with its data kept.
+TEST(Migrations, EveryEarlierVersionIsMigratedKeepingItsData) {
+    for (int from = 1; from < latestSchemaVersion(); ++from) {
+        SCOPED_TRACE("from version " + std::to_string(from));
+        TempDir dir;
+        const std::string path = dir.file("old.sqlite");
+        {
+            Connection c(path, Connection::Mode::ReadWriteCreate);
+            ASSERT_EQ(migrate(c, from), from);
+            c.exec(
+                "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m) "
+                "VALUES ('OLD-1', 'F', 1970, 60, 1.6)");
+            if (from >= 2) {
+                c.exec(
+                    "INSERT INTO session (subject_id, exercise_name, exercise_snapshot, "
+                    "controller_kind, config_snapshot, backend, realtime, status, ended_at) "
+                    "VALUES (1, 'paper', '', 'nn-itsm', '', 'sim', 0, 'completed', 'x')");
+            }
+        }
+        Database db(path);
+        EXPECT_EQ(db.openReport().version_before, from);
+        EXPECT_EQ(db.openReport().version_after, latestSchemaVersion());
+        EXPECT_TRUE(SubjectRepository(db.connection()).findByCode("OLD-1").has_value());
+        EXPECT_EQ(count(db.connection(), "exercise"), 1);  // the preset, seeded once
+        EXPECT_EQ(count(db.connection(), "learned_weights"), 0);
+        EXPECT_EQ(count(db.connection(), "session"), from >= 2 ? 1 : 0);
+        EXPECT_EQ(db.connection().queryInt("SELECT count(*) FROM pragma_foreign_key_check"), 0);
+    }
+}
+
+TEST(Migrations, MigrationsAreNumberedInOrder) {
+    int expected = 1;
+    for (const Migration& m : migrations()) EXPECT_EQ(m.version, expected++);
+}
+
+void expectRefusedAndUntouched(const std::string& path, const std::string& needle) {
+    const auto before = test::fileBytes(path);
+    try {
+        Database db(path);
+        FAIL() << "opening " << path << " was not refused";
+    } catch (const DbError& e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("left untouched"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(test::fileBytes(path), before);
+}
+
+TEST(Migrations, NewerVersionIsRefusedAndLeftUntouched) {
+    TempDir dir;
+    const std::string path = dir.file("newer.sqlite");
+    {
+        Database db(path);
+        db.connection().exec("PRAGMA user_version = 99");
+    }
+    expectRefusedAndUntouched(path, "schema version 99, newer than this build reads");
+}
+
+TEST(Migrations, AnotherApplicationsSqliteFileIsRefusedAndLeftUntouched) {
+    TempDir dir;
+    const std::string path = dir.file("other.sqlite");
+    {
+        Connection c(path, Connection::Mode::ReadWriteCreate);
+        c.exec("PRAGMA application_id = 1234; CREATE TABLE notes (text TEXT)");
+    }
+    expectRefusedAndUntouched(path, "another application");
+}
+
+TEST(Migrations, AnSqliteFileWithTablesButNoApplicationIdIsRefused) {
+    TempDir dir;
+    const std::string path = dir.file("plain.sqlite");
+    {
+        Connection c(path, Connection::Mode::ReadWriteCreate);
+        c.exec("CREATE TABLE subject (name TEXT)");
+    }
+    expectRefusedAndUntouched(path, "another application");
+}
+
+TEST(Migrations, AFileThatIsNotSqliteIsRefusedAndLeftUntouched) {
+    TempDir dir;
+    const std::string path = dir.file("notes.txt");
+    std::ofstream(path) << "patient notes, not a database, long enough to have a header......"
+                           "......................................................................";
+    expectRefusedAndUntouched(path, "is not an ExoRehab database");
+}
+
+TEST(DefaultPath, IsUnderXdgDataHomeAndItsFolderIsCreated) {
+    TempDir dir;
+    const char* old_xdg = std::getenv("XDG_DATA_HOME");
+    const std::string saved = old_xdg ? old_xdg : "";
+    ::setenv("XDG_DATA_HOME", dir.file("data").c_str(), 1);
+    const std::string path = defaultDatabasePath();
+    EXPECT_EQ(path, dir.file("data/exorehab/exorehab.sqlite"));
+    EXPECT_TRUE(std::filesystem::is_directory(dir.file("data/exorehab")));
+    if (old_xdg) {
+        ::setenv("XDG_DATA_HOME", saved.c_str(), 1);
+    } else {
+        ::unsetenv("XDG_DATA_HOME");
+    }
+}
+
+}  // namespace
+}  // namespace exo::db

@@ -1,0 +1,188 @@
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include "db/db_error.h"
+#include "db/session_recorder.h"
+#include "db/session_repository.h"
+#include "db/statement.h"
+#include "db/telemetry_log.h"
+#include "db_test_support.h"
+
+namespace exo::db {
+namespace {
+
+using test::TempDir;
+
+SessionStart startFor(std::int64_t subject) {
+    SessionStart start;
+    start.subject_id = subject;
+    start.exercise_name = "paper";
+    start.exercise_snapshot = "exercise: {}";
+    start.controller_kind = "nn-itsm";
+    start.config_snapshot = "{}";
+    start.backend = "sim";
+    return start;
+}
+
+std::int64_t beginSession(Database& db) {
+    const auto subject =
+        SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
+    return SessionRepository(db.connection()).begin(startFor(subject));
+}
+
+// The producer side of a test: pushes, waiting for room (never drops).
+void pushAll(TelemetryRing& ring, std::uint64_t first, std::uint64_t count,
+             const SessionRecorder* stop_on_failure = nullptr) {
+    for (std::uint64_t k = first; k < first + count; ++k) {
+        const TelemetrySample s = test::sampleAt(k);
+        while (ring.readAvailable() > 4000) {
+            if (stop_on_failure && stop_on_failure->failed()) return;
+            std::this_thread::yield();
+        }
+        ring.push(s);
+    }
+}
+
+SessionEvent eventAt(double t, EventCode code, const char* message) {
+    SessionEvent e;
+    e.t = t;
+    e.code = code;
+    e.joint = 1;
+    e.values = {0.5, 2.4};
+    std::snprintf(e.message.data(), e.message.size(), "%s", message);
+    return e;
+}
+
+TEST(SessionRecorder, WritesEverySampleAndEventInChunks) {
+    TempDir dir;
+    Database db(dir.file("db.sqlite"));
+    const auto id = beginSession(db);
+    TelemetryRing telemetry(8192);
+    EventRing events(64);
+    SessionRecorder recorder(db.openAnotherConnection(), id, telemetry, events);
+    recorder.start();
+    events.push(eventAt(0.0, EventCode::StateChanged, "idle -> running"));
+    pushAll(telemetry, 0, 2500);
+    events.push(eventAt(2.4, EventCode::PositionLimit, "elbow at 2.5 rad beyond 2.4"));
+    const RecorderStats stats = recorder.stop();
+    EXPECT_FALSE(recorder.failed());
+    EXPECT_EQ(stats.samples_written, 2500u);
+    EXPECT_EQ(stats.chunks_written, 3u);  // 1000 + 1000 + 500
+    EXPECT_EQ(stats.events_written, 2u);
+
+    TelemetryLogReader reader(db.connection());
+    const auto back = reader.readAll(id);
+    ASSERT_EQ(back.size(), 2500u);
+    for (std::uint64_t k = 0; k < back.size(); ++k)
+        test::expectSameSample(back[k], test::sampleAt(k));
+    const auto stored = reader.events(id);
+    ASSERT_EQ(stored.size(), 2u);
+    EXPECT_EQ(stored[1].code_name, "position_limit");
+    EXPECT_EQ(stored[1].joint, std::optional<int>(1));
+    EXPECT_EQ(stored[1].value2, 2.4);
+    EXPECT_EQ(stored[1].message, "elbow at 2.5 rad beyond 2.4");
+    const auto totals = reader.totals(id);
+    EXPECT_EQ(totals.chunks, 3);
+    EXPECT_EQ(totals.samples, 2500);
+    EXPECT_EQ(totals.first_cycle, 0);
+    EXPECT_EQ(totals.last_cycle, 2499);
+    EXPECT_EQ(totals.t_last, 2.499);
+}
+
+TEST(SessionRecorder, AFullDiskStopsRecordingWithTheReasonAndKeepsCommittedChunks) {
+    TempDir dir;
+    Database db(dir.file("db.sqlite"));
+    const auto id = beginSession(db);
+    Connection limited = db.openAnotherConnection();
+    // SQLite's stand-in for a full disk: the file may not grow past this many pages.
+    const auto pages = limited.queryInt("PRAGMA page_count");
+    limited.exec("PRAGMA max_page_count = " + std::to_string(pages + 60));
+    TelemetryRing telemetry(8192);
+    EventRing events(16);
+    SessionRecorder recorder(std::move(limited), id, telemetry, events);
+    recorder.start();
+    pushAll(telemetry, 0, 200000, &recorder);
+    const RecorderStats stats = recorder.stop();
+    ASSERT_TRUE(recorder.failed());
+    EXPECT_EQ(recorder.failureSqliteCode(), 13);  // SQLITE_FULL
+    EXPECT_NE(recorder.failureReason().find("recording stopped at t = "), std::string::npos)
+        << recorder.failureReason();
+    EXPECT_NE(recorder.failureReason().find("full"), std::string::npos) << recorder.failureReason();
+    EXPECT_GT(stats.samples_written, 0u);
+    EXPECT_LT(stats.samples_written, 200000u);
+
+    // What was committed before the failure reads back intact from another connection.
+    Database reopened(dir.file("db.sqlite"));
+    EXPECT_EQ(reopened.connection().queryInt("SELECT count(*) FROM pragma_integrity_check "
+                                             "WHERE integrity_check != 'ok'"),
+              0);
+    const auto back = TelemetryLogReader(reopened.connection()).readAll(id);
+    ASSERT_EQ(back.size(), stats.samples_written);
+    for (std::uint64_t k = 0; k < back.size(); k += 97)
+        test::expectSameSample(back[k], test::sampleAt(k));
+}
+
+TEST(CrashRecovery, RunningSessionsOfAGoneProcessBecomeInterruptedWithTheirLog) {
+    TempDir dir;
+    const std::string path = dir.file("db.sqlite");
+    std::int64_t crashed = 0, live = 0;
+    {
+        Database db(path);
+        crashed = beginSession(db);
+        live = SessionRepository(db.connection()).begin(startFor(1));
+        {
+            TelemetryLogWriter writer(db.connection(), crashed);
+            std::vector<TelemetrySample> chunk;
+            for (std::uint64_t k = 0; k < 1500; ++k) chunk.push_back(test::sampleAt(k));
+            writer.appendChunk(chunk);
+        }
+        // The first session's owner: a process that has exited.
+        const pid_t child = ::fork();
+        if (child == 0) ::_exit(0);
+        ::waitpid(child, nullptr, 0);
+        Statement st = db.connection().prepare("UPDATE session SET owner_pid = ? WHERE id = ?");
+        st.bind(1, static_cast<std::int64_t>(child)).bind(2, crashed).run();
+    }
+    Database db(path);
+    EXPECT_EQ(db.openReport().sessions_interrupted, 1);
+    SessionRepository sessions(db.connection());
+    const SessionRecord r = sessions.get(crashed);
+    EXPECT_EQ(r.status, SessionStatus::Interrupted);
+    ASSERT_TRUE(r.end_reason.has_value());
+    EXPECT_NE(r.end_reason->find("up to t = 1.499 s"), std::string::npos) << *r.end_reason;
+    EXPECT_EQ(TelemetryLogReader(db.connection()).readAll(crashed).size(), 1500u);
+    // This process still owns the other one: it is running, not interrupted.
+    EXPECT_EQ(sessions.get(live).status, SessionStatus::Running);
+}
+
+TEST(CrashRecovery, ASessionFromBeforeARebootIsInterrupted) {
+    TempDir dir;
+    const std::string path = dir.file("db.sqlite");
+    {
+        Database db(path);
+        const auto id = beginSession(db);
+        Statement st =
+            db.connection().prepare("UPDATE session SET owner_boot_id = 'old' WHERE id = ?");
+        st.bind(1, id).run();
+    }
+    Database db(path);
+    EXPECT_EQ(db.openReport().sessions_interrupted, 1);
+}
+
+TEST(Sessions, FinishIsRefusedForASessionThatIsNotRunning) {
+    TempDir dir;
+    Database db(dir.file("db.sqlite"));
+    const auto id = beginSession(db);
+    SessionRepository sessions(db.connection());
+    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}"});
+    EXPECT_THROW(sessions.finish(id, {SessionStatus::Aborted, "again", "{}", "{}"}), DbError);
+    EXPECT_EQ(sessions.get(id).status, SessionStatus::Completed);
+    EXPECT_TRUE(sessions.get(id).ended_at.has_value());
+}
+
+}  // namespace
+}  // namespace exo::db

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include "db/db_error.h"
+#include "db/telemetry_chunk_codec.h"
+#include "db_test_support.h"
+
+namespace exo::db {
+namespace {
+
+std::vector<TelemetrySample> samples(std::size_t n, std::uint64_t first = 0) {
+    std::vector<TelemetrySample> out;
+    for (std::size_t k = 0; k < n; ++k) out.push_back(test::sampleAt(first + k));
+    return out;
+}
+
+TEST(TelemetryChunkCodec, RoundTripIsExactSampleForSample) {
+    auto in = samples(1000, 5000);
+    in[3].parameter_count = 2;  // fewer parameters than the others
+    in[4].state = SessionState::Aborted;
+    in[4].flags = 0xffffffffu;
+    const auto blob = encodeTelemetryChunk(in);
+    const auto out = decodeTelemetryChunk(blob);
+    ASSERT_EQ(out.size(), in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) test::expectSameSample(in[i], out[i]);
+    EXPECT_EQ(out[3].parameters[2], 0.0);  // past its count: zero, not another sample's value
+}
+
+TEST(TelemetryChunkCodec, HeaderIsDocumentedLittleEndian) {
+    const auto blob = encodeTelemetryChunk(samples(3));
+    ASSERT_GE(blob.size(), 16u);
+    EXPECT_EQ(std::string(blob.begin(), blob.begin() + 4), "EXTC");
+    EXPECT_EQ(blob[4] | (blob[5] << 8), kTelemetryLayoutVersion);
+    EXPECT_EQ(blob[6], 8);  // parameter columns
+    EXPECT_EQ(blob[8], 3);  // samples
+}
+
+TEST(TelemetryChunkCodec, ForeignTruncatedOrNewerBlobsAreRefused) {
+    auto blob = encodeTelemetryChunk(samples(100));
+    auto newer = blob;
+    newer[4] = 2;
+    EXPECT_THROW(
+        {
+            try {
+                decodeTelemetryChunk(newer);
+            } catch (const DbError& e) {
+                EXPECT_NE(std::string(e.what()).find("layout version 2 is not supported"),
+                          std::string::npos);
+                throw;
+            }
+        },
+        DbError);
+    auto truncated = blob;
+    truncated.resize(blob.size() / 2);
+    EXPECT_THROW(decodeTelemetryChunk(truncated), DbError);
+    auto corrupt = blob;
+    corrupt[20] ^= 0xff;
+    EXPECT_THROW(decodeTelemetryChunk(corrupt), DbError);
+    const std::vector<std::uint8_t> foreign = {'E', 'X', 'O', 'W', 1, 0};
+    EXPECT_THROW(decodeTelemetryChunk(foreign), DbError);
+}
+
+}  // namespace
+}  // namespace exo::db
