@@ -18,9 +18,21 @@ add_library(exorehab_core STATIC
   io/telemetry_csv.cpp
   io/measurement_csv.cpp
   runtime/session_types.cpp
+  runtime/timing_stats.cpp
+  runtime/loop_pacer.cpp
+  runtime/realtime_setup.cpp
+  runtime/session_trajectory.cpp
+  runtime/session_params.cpp
+  runtime/safety_supervisor.cpp
+  runtime/session_loop.cpp
+  runtime/session_runner.cpp
+  runtime/log_setup.cpp
+  io/app_paths.cpp
 )
 target_include_directories(exorehab_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(exorehab_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ZLIB::ZLIB exorehab_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(exorehab_core PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads
+  PRIVATE ZLIB::ZLIB exorehab_warnings)
 
 # YAML configuration files (controller, plant, exercises) into core types.
 add_library(exorehab_config STATIC
@@ -28,5 +40,23 @@ add_library(exorehab_config STATIC
   config/run_config.cpp
   config/exercise_file.cpp
   config/controller_factory.cpp
+  config/session_config.cpp
 )
 target_link_libraries(exorehab_config PUBLIC exorehab_core yaml-cpp PRIVATE exorehab_warnings)
+
+# The seed-001 controllers (Berghuis-Ortega-Nijmeijer, Slotine-Li, PD + gravity), the
+# plants they run on and their linear-in-parameters models.
+target_sources(exorehab_core PRIVATE
+  model/payload_arm.cpp
+  model/exo_regressor.cpp
+  model/payload_arm_regressor.cpp
+  model/plant_choice.cpp
+  exercise/line_trajectory.cpp
+  control/model_based_params.cpp
+  control/learned_parameters.cpp
+  control/berghuis_controller.cpp
+  control/slotine_li_controller.cpp
+  control/pd_gravity_controller.cpp
+  control/gain_conditions.cpp
+  metrics/parameter_drift.cpp
+)

@@ -1,5 +1,26 @@
 # Hardware abstraction: the ExoHardware interface and its backends. No Qt.
 add_library(exorehab_hal STATIC
   simulated_exo.cpp
+  can/socket_can_bus.cpp
+  can/virtual_can_bus.cpp
+  can/candump_log.cpp
+  canopen/pdo_mapping.cpp
+  canopen/sdo_protocol.cpp
+  canopen/sdo_client.cpp
+  canopen/sdo_server.cpp
+  canopen/emcy.cpp
+  cia402/cia402_state.cpp
+  cia402/cia402_driver.cpp
+  cia402/cia402_device.cpp
+  epos2/drive_config.cpp
+  epos2/epos2_setup.cpp
+  epos2/epos2_object_dictionary.cpp
+  epos2/emulated_plant.cpp
+  epos2/epos2_emulator.cpp
+  epos2/emulated_drives.cpp
+  can_exo.cpp
+  can_exo_cycle.cpp
+  hardware_loop.cpp
+  hardware_backend.cpp
 )
-target_link_libraries(exorehab_hal PUBLIC exorehab_core PRIVATE exorehab_warnings)
+target_link_libraries(exorehab_hal PUBLIC exorehab_core PRIVATE exorehab_config exorehab_warnings)

@@ -5,7 +5,9 @@ packages=(
   build-essential cmake
   libeigen3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libboost-dev
+  libsqlite3-dev zlib1g-dev  # db/: the session database
   libgtest-dev libbenchmark-dev
+  qemu-system-x86 linux-image-amd64 busybox-static cpio  # tests/vm: SocketCAN on a real kernel
 )
 missing=()
 for p in "${packages[@]}"; do

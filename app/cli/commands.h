@@ -7,5 +7,14 @@ namespace exo::cli {
 void addSimulateCommand(CLI::App& app);
 void addReplayCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+// The seed-001 gain conditions (4) and (7) of the Berghuis controller.
+void addCheckGainsCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
+void addTimingBaselineCommand(CLI::App& app);
+// The database: db init; subject ...; exercise ...; session run|list|show|export.
+void addDbCommand(CLI::App& app);
+void addSubjectCommand(CLI::App& app);
+void addExerciseCommand(CLI::App& app);
+void addSessionCommand(CLI::App& app);
 
 }  // namespace exo::cli

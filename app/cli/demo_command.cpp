@@ -33,7 +33,7 @@ void runDemo(const std::string& config_path) {
         o.subject = subject;
         o.config_path = config_path;
         const ResolvedRun run = resolveRun(o);
-        auto controller = makeController(run.config);
+        auto controller = makeController(run.config, run.plant);
         printRow(subject, simulateRun(run, *controller, o.seed, ""));
         if (std::string(subject) == "s2") s2_weights = controller->saveLearnedState();
     }
@@ -41,7 +41,7 @@ void runDemo(const std::string& config_path) {
     o.subject = "s2";
     o.config_path = config_path;
     const ResolvedRun run = resolveRun(o);
-    auto controller = makeController(run.config);
+    auto controller = makeController(run.config, run.plant);
     controller->loadLearnedState(s2_weights);
     printRow("s2, reusing weights", simulateRun(run, *controller, o.seed, ""));
     fmt::print("\nMore: exorehab-cli simulate --help\n");

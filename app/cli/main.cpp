@@ -13,6 +13,13 @@ int main(int argc, char** argv) {
     exo::cli::addSimulateCommand(app);
     exo::cli::addReplayCommand(app);
     exo::cli::addDemoCommand(app);
+    exo::cli::addCheckGainsCommand(app);
+    exo::cli::addRunCommand(app);
+    exo::cli::addTimingBaselineCommand(app);
+    exo::cli::addDbCommand(app);
+    exo::cli::addSubjectCommand(app);
+    exo::cli::addExerciseCommand(app);
+    exo::cli::addSessionCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@
 
 #include "core/config/run_config.h"
 #include "core/exercise/exercise.h"
+#include "core/model/plant_choice.h"
 #include "core/model/plant_params.h"
 
 namespace exo::cli {
@@ -23,10 +24,22 @@ struct RunOptions {
     std::string weights_out;
     std::string csv_path;
     std::string json_path;
+    // simulate only (--backend, --can-log, --drives): the hardware behind the session.
+    std::string backend = "sim";
+    std::string can_log_path;
+    std::string drives_path;
+    // simulate only (addPlantOptions): the seed-001 controllers and plants.
+    std::optional<std::string> controller;
+    std::string plant = "exo";
+    std::optional<std::string> trajectory;
+    std::optional<double> payload;
+    std::optional<double> drift_from;
 };
 
 void addExerciseOptions(CLI::App& cmd, RunOptions& o);
 void addSimulationOptions(CLI::App& cmd, RunOptions& o);
+// --controller, --plant, --trajectory, --payload, --drift-from.
+void addPlantOptions(CLI::App& cmd, RunOptions& o);
 
 // What the options resolve to, validated: throws std::invalid_argument or ConfigError.
 struct ResolvedRun {
@@ -34,6 +47,9 @@ struct ResolvedRun {
     SubjectSpec subject;
     Exercise exercise;
     double duration = 0.0;
+    PlantChoice plant;             // the plant simulated (exo: config.plant + subject)
+    bool line_trajectory = false;  // the payload arm's straight line instead of the exercise
+    double drift_from = 10.0;      // s: where the parameter drift rate starts
 };
 
 ResolvedRun resolveRun(const RunOptions& o);

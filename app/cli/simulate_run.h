@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/run_options.h"
 #include "core/control/controller.h"
@@ -15,6 +16,8 @@ struct SimulationResult {
     double wall_time_s = 0.0;
     double delta = 0.0;
     Vec2 torque_limits = Vec2::Zero();
+    std::vector<double> parameter_drift;  // per parameter, per s, from run.drift_from on
+    std::vector<double> final_parameters;
 };
 
 // Runs `run` with `controller` (its learned state as given); writes the CSV when

@@ -17,6 +17,20 @@ controller:
   # Gamma_{1N}, Gamma_{2N} of the adaptation laws (56), N = M, C, G, D.
   learning_rate: {M1: 2.0, M2: 2.0, C1: 2.0, C2: 2.0, G1: 2.0, G2: 2.0, D1: 2.0, D2: 2.0}
   freeze_below_delta: true
+  # The seed-001 controllers (Berghuis, Ortega, Nijmeijer 1993), e = q - q_d; the defaults
+  # are the paper's simulation study on the payload arm. Gains for the exoskeleton:
+  # berghuis-exo.yaml, berghuis-known-exo.yaml, slotine-li-exo.yaml, pd-exo.yaml.
+  # Estimates (initial_estimate, gravity_model): zero, device (the device without its
+  # load: no subject / no payload) or plant (the plant as simulated).
+  # (30)-(31): tau = Y(q, dq - lambda e, dq_d, ddq_d) theta_hat - Kd de - Kp e,
+  # lambda = lambda0 / (1 + ||e||), dtheta_hat = -gamma Y^T s, s = de + lambda e.
+  berghuis: {kp: [75.0, 75.0], kd: [40.0, 40.0], lambda0: 0.5, gamma: 15.0, initial_estimate: device}
+  # (2)-(3): the same torque with the plant's parameters, nothing adapted.
+  berghuis-known: {kp: [75.0, 75.0], kd: [40.0, 40.0], lambda0: 0.5}
+  # tau = Y(q, dq, dq_r, ddq_r) theta_hat - Kd s, s = de + lambda0 e.
+  slotine-li: {kd: [25.0, 25.0], lambda0: 1.0, gamma: 15.0, initial_estimate: device}
+  # tau = G_hat(q) - Kp e - Kd de.
+  pd: {kp: [75.0, 75.0], kd: [40.0, 40.0], gravity_model: plant}
 
 plant:
   gravity: 9.81
@@ -46,3 +60,22 @@ plant:
     amplitude: [0.0, 0.0]
     frequency_hz: 0.0
     start_time: 0.0
+
+# The session runtime (exorehab-cli run, the GUI).
+session:
+  pause_ramp_time: 1.5          # s to slow to a hold on pause, or back up on resume
+  return_speed: 0.3             # rad/s peak speed of the return to rest on stop
+  rest_hold_time: 0.5           # s held at rest before the session completes
+  realtime_priority: 80         # SCHED_FIFO priority when permitted
+  telemetry_capacity: 65536     # samples in the real-time -> consumers ring (65 s)
+  event_capacity: 1024
+
+# Checked every control cycle; a trip puts the hardware in the safe state at once.
+# The range of motion is the plant's joint limits (or the subject's, from the database).
+safety:
+  position_margin: 0.1          # rad beyond the range of motion
+  velocity_limit: [2.5, 2.5]    # rad/s
+  tracking_error_limit: 0.6     # rad
+  saturation_cycles_limit: 1000 # consecutive cycles at the torque limit
+  max_consecutive_overruns: 10
+  watchdog_timeout: 0.5         # s without a heartbeat from the application (paced sessions)

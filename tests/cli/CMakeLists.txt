@@ -1,10 +1,37 @@
 # End-to-end checks of exorehab-cli: each case is its own CTest test.
 set(cli_cases
   unknown_option unknown_subject bad_config_key bad_exercise missing_weights
-  simulate_outputs replay_reproduces_simulate mismatched_weights_refused)
+  simulate_outputs replay_reproduces_simulate mismatched_weights_refused
+  seed001_payload_arm_csv seed001_bad_options check_gains)
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# The database commands (db/, issue 6).
+set(db_cli_cases
+  db_subjects_exercises db_foreign_file_refused db_session_export db_weight_reuse db_crash_sigkill)
+foreach(case IN LISTS db_cli_cases)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db")
+endforeach()
+
+# `run` and `timing-baseline` (the session runtime).
+foreach(case IN ITEMS run_completes run_estop run_nan run_bad_injection timing_baseline)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# The CAN backends (hal/, issue 4).
+foreach(case IN ITEMS can_backend_without_kernel_support can_emulated_session)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;hal")
 endforeach()

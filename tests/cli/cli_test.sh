@@ -80,6 +80,62 @@ mismatched_weights_refused)
     head -c 40 w.bin >cut.bin
     expect_error "truncated" simulate --weights-in cut.bin --duration 1
     ;;
+seed001_payload_arm_csv)
+    "$cli" simulate --plant payload-arm --controller berghuis --payload 1.5 --velocity-noise 0.05 \
+        --seed 3 --csv run.csv --json run.json >out.txt 2>err.txt ||
+        fail "simulate failed: $(cat err.txt)"
+    head -1 run.csv | grep -q ",s_norm,w_norm,param_1,dq_des_1," || fail "CSV header: $(head -1 run.csv)"
+    rows=$(($(wc -l <run.csv) - 1))
+    [ "$rows" -eq 6000 ] || fail "expected 6000 rows (6 s), got $rows"
+    for key in '"plant": "payload-arm"' '"trajectory": "line"' '"payload": 1.5' \
+        '"parameter_drift_per_s"' '"controller": "berghuis"'; do
+        grep -qF "$key" run.json || fail "JSON lacks $key"
+    done
+    printf 'controller:\n  kind: pd\n  pd: {kp: [150, 100], kd: [30, 20]}\n' >pd.yaml
+    "$cli" simulate --subject s2 --config pd.yaml --duration 1 --csv pd.csv >/dev/null 2>err.txt ||
+        fail "pd failed: $(cat err.txt)"
+    head -1 pd.csv | grep -q ",w_norm,dq_des_1," || fail "PD has no parameters: $(head -1 pd.csv)"
+    ;;
+seed001_bad_options)
+    expect_error "berghuis-known" simulate --controller pid
+    expect_error "--plant payload-arm" simulate --trajectory line
+    expect_error "--payload is for --plant payload-arm" simulate --payload 1
+    expect_error "unknown plant 'arm'" simulate --plant arm
+    ;;
+check_gains)
+    "$cli" check-gains --plant payload-arm --payload-range 0:2 --lambda0 0.5 --kp 75 --kd 40 \
+        >out.txt 2>err.txt || fail "the paper's settings failed: $(cat out.txt err.txt)"
+    grep -q "M_M = 19\.[0-9]*, C_M = 4\.[0-9]*" out.txt || fail "bounds: $(cat out.txt)"
+    grep -q "^(4) .*: holds" out.txt || fail "(4): $(cat out.txt)"
+    grep -q "^(7) .*: holds" out.txt || fail "(7): $(cat out.txt)"
+    expect_error "gain condition (4) fails" check-gains --plant payload-arm --payload-range 0:2 \
+        --lambda0 1 --kp 75 --kd 40
+    expect_error "MIN:MAX" check-gains --payload-range 2:0
+    ;;
+can_backend_without_kernel_support)
+    start=$(date +%s%N)
+    if "$cli" simulate --duration 1 --backend can:can0 >out.txt 2>err.txt; then fail "can:can0 exited 0"; fi
+    elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+    grep -qE "kernel has no SocketCAN support|no CAN interface 'can0'" err.txt ||
+        fail "no clear reason; stderr: $(cat err.txt)"
+    [ "$elapsed_ms" -lt 1000 ] || fail "took $elapsed_ms ms (more than a second)"
+    expect_error "expected sim, can-emulated or can:IFACE" simulate --backend canbus
+    expect_error "--can-log needs a CAN backend" simulate --can-log x.log --duration 1
+    ;;
+can_emulated_session)
+    "$cli" simulate --subject s2 --duration 2 --backend can-emulated --can-log run.log \
+        --json run.json >out.txt 2>err.txt || fail "can-emulated failed: $(cat err.txt)"
+    grep -qF '"backend": "can-emulated"' run.json || fail "JSON lacks the backend"
+    bad=$(grep -cvE '^\([0-9]+\.[0-9]{6}\) can0 [0-9A-F]{3}#([0-9A-F]{2})*$' run.log)
+    [ "$bad" -eq 0 ] || fail "$bad lines not in candump format: $(grep -vE '#' run.log | head -2)"
+    syncs=$(grep -c ' can0 080#$' run.log)
+    [ "$syncs" -eq 2000 ] || fail "expected 2000 SYNC frames, got $syncs"
+    grep -q ' can0 181#' run.log || fail "no TPDO1 of node 1"
+    grep -q ' can0 202#' run.log || fail "no RPDO1 of node 2"
+    grep -q ' can0 701#05$' run.log || fail "no heartbeat of node 1"
+    printf 'drives:\n  elbow:\n    node_id: 7\n    gear_raito: 2\n' >typo.yaml
+    expect_error "unknown key 'drives.elbow.gear_raito'" simulate --backend can-emulated --drives typo.yaml
+    ;;
 *)
     fail "unknown case $case_name"
     ;;
