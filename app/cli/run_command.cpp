@@ -124,7 +124,8 @@ void runSession(const RunCommandOptions& o) {
     while (!runner.finished()) {
         commands.heartbeat();
         consumer.drain();
-        std::this_thread::sleep_for(std::chrono::milliseconds(o.realtime ? 5 : 1));
+        // Paced: wake the consumers rarely, the ring holds a minute of samples.
+        std::this_thread::sleep_for(std::chrono::milliseconds(o.realtime ? 20 : 1));
     }
     runner.join();
     backend.hardware->deactivate();

@@ -26,7 +26,10 @@ nlohmann::json timingJson(const TimingFigures& f) {
 }
 
 void runBaseline(const BaselineOptions& o) {
-    const RealtimeSetup setup = setUpRealtimeThread(o.priority);
+    RealtimeSetup setup = setUpRealtimeThread(o.priority);
+    // Same placement as a session's thread, for a like-for-like comparison.
+    const int cpu = pinToLastCpu();
+    setup.message += cpu >= 0 ? fmt::format("; pinned to CPU {}", cpu) : "; not pinned";
     LoopPacer pacer(o.period, true);
     TimingStats latency, period;
     std::uint64_t overruns = 0;

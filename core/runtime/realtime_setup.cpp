@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -27,6 +28,16 @@ bool useFifoScheduling(int priority, std::string& why_not) {
                           "rtprio limit)",
                           priority, std::strerror(rc));
     return false;
+}
+
+int pinToLastCpu() noexcept {
+    const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    if (cpus < 2) return -1;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(static_cast<int>(cpus - 1), &set);
+    if (pthread_setaffinity_np(pthread_self(), sizeof(set), &set) != 0) return -1;
+    return static_cast<int>(cpus - 1);
 }
 
 RealtimeSetup setUpRealtimeThread(int priority) {

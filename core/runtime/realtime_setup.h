@@ -14,6 +14,9 @@ struct RealtimeSetup {
 bool lockProcessMemory(std::string& why_not);
 // SCHED_FIFO at `priority` for the calling thread.
 bool useFifoScheduling(int priority, std::string& why_not);
+// Pins the calling thread to the machine's last CPU, away from the consumers that the
+// scheduler tends to start on CPU 0. Returns the CPU, or -1 when refused.
+int pinToLastCpu() noexcept;
 // Both, with one log line that says what happened.
 RealtimeSetup setUpRealtimeThread(int priority);
 

@@ -29,6 +29,7 @@ void SessionRunner::start() {
             if (!useFifoScheduling(params_.realtime_priority, why_not)) {
                 fifo_refused_ = why_not;
             }
+            pinned_cpu_ = pinToLastCpu();
         }
         started_.store(true, std::memory_order_release);
         loop_.run();
@@ -38,6 +39,8 @@ void SessionRunner::start() {
         realtime_report_ += fifo_refused_.empty()
                                 ? fmt::format("; SCHED_FIFO priority {}", params_.realtime_priority)
                                 : "; normal scheduling: " + fifo_refused_;
+        realtime_report_ += pinned_cpu_ >= 0 ? fmt::format("; pinned to CPU {}", pinned_cpu_)
+                                             : std::string("; not pinned");
     }
     spdlog::info("session thread: {}", realtime_report_);
 }

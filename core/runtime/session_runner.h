@@ -29,6 +29,7 @@ private:
     std::thread thread_;
     std::string realtime_report_;
     std::string fifo_refused_;  // written by the thread before `started_`
+    int pinned_cpu_ = -1;       // likewise
     std::atomic<bool> started_{false};
 };
 
