@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
+#include "app/cli/db_cli.h"
 #include "app/cli/simulate_run.h"
 #include "core/config/controller_factory.h"
+#include "db/session_repository.h"
 
 namespace exo::cli {
 namespace {
@@ -20,9 +22,13 @@ void printRow(const std::string& label, const SimulationResult& r) {
                s.peak_abs_u[1], s.peak_s_norm, last_text, s.duration / r.wall_time_s);
 }
 
-void runDemo(const std::string& config_path) {
-    fmt::print("ExoRehab demo: NN-ITSM on the simulated exoskeleton, the protocol of seed 000 "
-               "(40 s)\n\n");
+void runDemo(const std::string& config_path, const std::string& db_path) {
+    // The application's session database, created on first start in the user's data folder.
+    db::Database database = openDatabase(db_path);
+    const auto sessions = db::SessionRepository(database.connection()).list();
+    fmt::print("ExoRehab: session database {} ({} sessions recorded)\n", database.path(),
+               sessions.size());
+    fmt::print("Demo: NN-ITSM on the simulated exoskeleton, the protocol of seed 000 (40 s)\n\n");
     fmt::print("{:<22} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "case", "rms e1", "rms e2",
                "|u1|max", "|u2|max", "||s||max", "last>=d", "speed");
     fmt::print("{:<22} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9}\n", "", "(>10 s)", "(>10 s)", "N m",
@@ -44,16 +50,20 @@ void runDemo(const std::string& config_path) {
     auto controller = makeController(run.config, run.plant);
     controller->loadLearnedState(s2_weights);
     printRow("s2, reusing weights", simulateRun(run, *controller, o.seed, ""));
-    fmt::print("\nMore: exorehab-cli simulate --help\n");
+    fmt::print("\nRecord a session in the database: exorehab-cli subject add ..., then "
+               "exorehab-cli session run --subject CODE --exercise paper\n"
+               "More: exorehab-cli --help\n");
 }
 
 }  // namespace
 
 void addDemoCommand(CLI::App& app) {
     auto config_path = std::make_shared<std::string>();
+    auto db_path = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand("demo", "the paper's protocol on exo, s1 and s2, then weight reuse");
     cmd->add_option("--config", *config_path, "FILE.yaml with controller and plant parameters");
-    cmd->callback([config_path] { runDemo(*config_path); });
+    addDbOption(*cmd, *db_path);
+    cmd->callback([config_path, db_path] { runDemo(*config_path, *db_path); });
 }
 
 }  // namespace exo::cli
