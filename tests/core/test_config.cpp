@@ -113,3 +113,22 @@ TEST(ExerciseFile, MissingAndUnknownKeys) {
 }
 
 }  // namespace exo
+
+namespace exo {
+
+TEST(ExerciseFile, ShippedPaperFileIsThePreset) {
+    const Exercise file =
+        loadExerciseFile(std::string(EXOREHAB_RESOURCE_DIR) + "/exercises/paper.yaml");
+    const Exercise preset = paperProtocol();
+    EXPECT_EQ(file.name, preset.name);
+    EXPECT_DOUBLE_EQ(file.duration, preset.duration);
+    EXPECT_DOUBLE_EQ((*file.start_position)[1], (*preset.start_position)[1]);
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_DOUBLE_EQ(file.joints[j].A, preset.joints[j].A);
+        EXPECT_DOUBLE_EQ(file.joints[j].B, preset.joints[j].B);
+        EXPECT_DOUBLE_EQ(file.joints[j].omega, preset.joints[j].omega);
+        EXPECT_DOUBLE_EQ(file.joints[j].phi, preset.joints[j].phi);
+    }
+}
+
+}  // namespace exo
