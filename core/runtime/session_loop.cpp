@@ -60,7 +60,14 @@ void SessionLoop::setState(SessionState next, double t) noexcept {
 }
 
 void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
-    hardware_.enterSafeState(code, reason.message.data());
+    if (hardware_.state() == HardwareState::Error) {
+        // The hardware found the fault itself: keep its own code and message (copied:
+        // enterSafeState writes the message it is given into the same record).
+        const HardwareFault own = hardware_.fault();
+        hardware_.enterSafeState(own.code, own.message.data());
+    } else {
+        hardware_.enterSafeState(code, reason.message.data());
+    }
     aborted_ = true;
     abort_event_ = reason;
     emit(reason);
