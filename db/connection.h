@@ -12,7 +12,7 @@ namespace exo::db {
 class Statement;
 
 class Connection {
-public:
+  public:
     enum class Mode { ReadWriteCreate, ReadWrite, ReadOnly };
 
     // Opens (and with ReadWriteCreate creates) the file; sets foreign keys and the busy
@@ -40,7 +40,7 @@ public:
     // "FILE: what failed: SQLite's message", with the current error code.
     [[noreturn]] void fail(std::string_view what, int code) const;
 
-private:
+  private:
     void close() noexcept;
 
     sqlite3* db_ = nullptr;

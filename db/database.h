@@ -18,7 +18,7 @@ struct OpenReport {
 };
 
 class Database {
-public:
+  public:
     // Creates the file (and its folder) on first use. Throws DbError, leaving the file
     // byte for byte as it was, when it is not an SQLite file, not ours, or newer.
     explicit Database(const std::string& path);
@@ -29,7 +29,7 @@ public:
     // A second connection to the same file, for another thread (the recorder).
     Connection openAnotherConnection() const;
 
-private:
+  private:
     Connection connection_;
     OpenReport report_;
 };

@@ -8,20 +8,20 @@
 namespace exo::db {
 
 class DbError : public std::runtime_error {
-public:
+  public:
     explicit DbError(const std::string& message, int sqlite_code = 0)
         : std::runtime_error(message), sqlite_code_(sqlite_code) {}
     // The primary result code (extended code & 0xff); 0 when not from SQLite.
     int sqliteCode() const noexcept { return sqlite_code_ & 0xff; }
 
-private:
+  private:
     int sqlite_code_;
 };
 
 // Bad input to a repository (a subject's mass out of range, a duplicate name...):
 // nothing was written.
 class ValidationError : public std::invalid_argument {
-public:
+  public:
     using std::invalid_argument::invalid_argument;
 };
 

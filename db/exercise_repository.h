@@ -28,7 +28,7 @@ void validateExerciseRecord(const ExerciseRecord& r,
 std::int64_t insertExerciseRow(Connection& c, const ExerciseRecord& r);
 
 class ExerciseRepository {
-public:
+  public:
     explicit ExerciseRepository(Connection& connection) : c_(connection) {}
 
     // Validates, refuses a name in use, stores in one transaction; returns the id.
@@ -39,7 +39,7 @@ public:
     // Throws ValidationError when no exercise has this name.
     ExerciseRecord getByName(const std::string& name) const;
 
-private:
+  private:
     Connection& c_;
 };
 

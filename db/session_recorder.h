@@ -39,7 +39,7 @@ struct RecorderStats {
 };
 
 class SessionRecorder {
-public:
+  public:
     // `connection` becomes the recorder thread's own (SQLite connections are not shared
     // between threads here); it must be configured for writing.
     SessionRecorder(Connection connection, std::int64_t session_id, TelemetryRing& telemetry,
@@ -58,7 +58,7 @@ public:
     int failureSqliteCode() const;
     RecorderStats stats() const;
 
-private:
+  private:
     void run();
     // Pops what is there; returns whether anything was popped.
     bool drainOnce();

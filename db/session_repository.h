@@ -56,7 +56,7 @@ struct SessionRecord {
 };
 
 class SessionRepository {
-public:
+  public:
     explicit SessionRepository(Connection& connection) : c_(connection) {}
 
     // A new row, status running, owned by this process; returns its id.
@@ -68,7 +68,7 @@ public:
     // Throws ValidationError when there is no such session.
     SessionRecord get(std::int64_t id) const;
 
-private:
+  private:
     Connection& c_;
 };
 

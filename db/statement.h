@@ -15,7 +15,7 @@ namespace exo::db {
 class Connection;
 
 class Statement {
-public:
+  public:
     Statement(const Connection& connection, sqlite3_stmt* stmt) noexcept
         : connection_(&connection), stmt_(stmt) {}
     ~Statement();
@@ -51,7 +51,7 @@ public:
     std::optional<std::int64_t> getOptionalInt(int column) const;
     std::vector<std::uint8_t> getBlob(int column) const;
 
-private:
+  private:
     void check(int rc, const char* what) const;
 
     const Connection* connection_;

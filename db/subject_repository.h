@@ -42,7 +42,7 @@ struct Subject {
 void validateSubject(const Subject& s, const std::array<JointLimits, kJoints>& device_limits);
 
 class SubjectRepository {
-public:
+  public:
     explicit SubjectRepository(Connection& connection) : c_(connection) {}
 
     // Validates, then stores; returns the id. Throws ValidationError for a duplicate code.
@@ -53,7 +53,7 @@ public:
     Subject getByCode(const std::string& code) const;
     void setArchived(const std::string& code, bool archived);
 
-private:
+  private:
     Connection& c_;
 };
 

@@ -27,7 +27,7 @@ auto vectorsOf(Sample& s) {
 
 // Writes or reads one column at a time, byte-shuffled.
 class ColumnBlock {
-public:
+  public:
     ColumnBlock(std::size_t n, std::vector<std::uint8_t> bytes) : n_(n), bytes_(std::move(bytes)) {}
 
     template <typename T, typename Get>
@@ -60,7 +60,7 @@ public:
     std::vector<std::uint8_t>& bytes() { return bytes_; }
     std::size_t position() const { return pos_; }
 
-private:
+  private:
     std::size_t n_;
     std::vector<std::uint8_t> bytes_;
     std::size_t pos_ = 0;
@@ -78,7 +78,7 @@ void walkColumns(Access&& a, int parameter_columns) {
     a.template column<double>([](auto& s) -> auto& { return s.t; });
     for (int v = 0; v < kVectorColumns; ++v) {
         for (int j = 0; j < kJoints; ++j) {
-            a.template column<double>([v, j](auto& s) -> auto& { return (*vectorsOf(s)[v])[j]; });
+            a.template column<double>([ v, j ](auto& s) -> auto& { return (*vectorsOf(s)[v])[j]; });
         }
     }
     a.template column<double>([](auto& s) -> auto& { return s.s_norm; });

@@ -25,7 +25,7 @@ struct StoredEvent {
 
 // Writes one session's log; statements prepared once (the recorder calls it every second).
 class TelemetryLogWriter {
-public:
+  public:
     TelemetryLogWriter(Connection& connection, std::int64_t session_id);
 
     // Within the caller's transaction.
@@ -33,7 +33,7 @@ public:
     void appendEvent(const SessionEvent& event);
     std::int64_t chunksWritten() const { return next_seq_; }
 
-private:
+  private:
     std::int64_t session_id_;
     std::int64_t next_seq_ = 0;
     Statement insert_chunk_;
@@ -41,7 +41,7 @@ private:
 };
 
 class TelemetryLogReader {
-public:
+  public:
     explicit TelemetryLogReader(Connection& connection) : c_(connection) {}
 
     // Calls `chunk` with each chunk's samples in time order. Throws DbError for a bad chunk.
@@ -59,7 +59,7 @@ public:
     };
     Totals totals(std::int64_t session_id) const;
 
-private:
+  private:
     Connection& c_;
 };
 

@@ -6,7 +6,7 @@
 namespace exo::db {
 
 class Transaction {
-public:
+  public:
     explicit Transaction(Connection& connection) : connection_(connection) {
         connection_.exec("BEGIN IMMEDIATE");
     }
@@ -26,7 +26,7 @@ public:
         done_ = true;
     }
 
-private:
+  private:
     Connection& connection_;
     bool done_ = false;
 };

@@ -28,7 +28,7 @@ struct WeightsLookup {
 };
 
 class WeightsRepository {
-public:
+  public:
     explicit WeightsRepository(Connection& connection) : c_(connection) {}
 
     // Stores the blob as the next version for (subject, kind); returns the record.
@@ -41,7 +41,7 @@ public:
     // not fit are listed with the reason (never loaded blindly).
     WeightsLookup latestMatching(std::int64_t subject_id, const Controller& controller) const;
 
-private:
+  private:
     Connection& c_;
 };
 

@@ -5,14 +5,14 @@
 // SYNC-driven drive cycle.
 #include <cstdint>
 
+#include "core/hardware/exo_hardware.h"
 #include "core/model/plant_choice.h"
 #include "core/sim/simulator.h"
-#include "core/hardware/exo_hardware.h"
 
 namespace exo::hal {
 
 class SimulatedExo final : public ExoHardware {
-public:
+  public:
     SimulatedExo(const PlantParams& plant, const SubjectSpec& subject, double dt,
                  std::uint64_t seed, const Vec2& initial_position);
     // Any plant the simulator knows (the exoskeleton + subject, the payload arm).
@@ -33,7 +33,7 @@ public:
     // For tests and diagnostics: the plant's true state.
     const Simulator& simulator() const noexcept { return sim_; }
 
-private:
+  private:
     Simulator sim_;
     Vec2 initial_position_;
     HardwareState state_ = HardwareState::Unconfigured;

@@ -50,9 +50,10 @@ void runDemo(const std::string& config_path, const std::string& db_path) {
     auto controller = makeController(run.config, run.plant);
     controller->loadLearnedState(s2_weights);
     printRow("s2, reusing weights", simulateRun(run, *controller, o.seed, ""));
-    fmt::print("\nRecord a session in the database: exorehab-cli subject add ..., then "
-               "exorehab-cli session run --subject CODE --exercise paper\n"
-               "More: exorehab-cli --help\n");
+    fmt::print(
+        "\nRecord a session in the database: exorehab-cli subject add ..., then "
+        "exorehab-cli session run --subject CODE --exercise paper\n"
+        "More: exorehab-cli --help\n");
 }
 
 }  // namespace
@@ -60,7 +61,8 @@ void runDemo(const std::string& config_path, const std::string& db_path) {
 void addDemoCommand(CLI::App& app) {
     auto config_path = std::make_shared<std::string>();
     auto db_path = std::make_shared<std::string>();
-    CLI::App* cmd = app.add_subcommand("demo", "the paper's protocol on exo, s1 and s2, then weight reuse");
+    CLI::App* cmd =
+        app.add_subcommand("demo", "the paper's protocol on exo, s1 and s2, then weight reuse");
     cmd->add_option("--config", *config_path, "FILE.yaml with controller and plant parameters");
     addDbOption(*cmd, *db_path);
     cmd->callback([config_path, db_path] { runDemo(*config_path, *db_path); });

@@ -43,8 +43,8 @@ void runReplay(const ReplayOptions& o) {
     for (const auto& row : rows) {
         const ControlOutput c =
             controller->step({row.t, row.q, row.dq, desiredAt(exercise, row.t)});
-        fmt::format_to(it, "{},{},{},{},{},{},{}", row.t, c.u_model[0], c.u_model[1],
-                       c.u_robust[0], c.u_robust[1], c.s_norm, c.w_norm);
+        fmt::format_to(it, "{},{},{},{},{},{},{}", row.t, c.u_model[0], c.u_model[1], c.u_robust[0],
+                       c.u_robust[1], c.s_norm, c.w_norm);
         for (double p : controller->parameters()) fmt::format_to(it, ",{}", p);
         fmt::format_to(it, ",{},{}\n", c.u[0], c.u[1]);
         out.rowDone();
@@ -58,12 +58,13 @@ void runReplay(const ReplayOptions& o) {
 void addReplayCommand(CLI::App& app) {
     auto options = std::make_shared<ReplayOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "replay", "run the controller open loop on recorded measurements (t, q_1, q_2, dq_1, dq_2)");
+        "replay",
+        "run the controller open loop on recorded measurements (t, q_1, q_2, dq_1, dq_2)");
     addExerciseOptions(*cmd, options->run);
     cmd->add_option("--in", options->in_path, "STATES.csv, one row per 1 ms step")->required();
-    cmd->add_option("--out", options->out_path, "OUT.csv for the controller's outputs")
-        ->required();
-    cmd->add_option("--weights-in", options->run.weights_in, "start from the learned state in FILE");
+    cmd->add_option("--out", options->out_path, "OUT.csv for the controller's outputs")->required();
+    cmd->add_option("--weights-in", options->run.weights_in,
+                    "start from the learned state in FILE");
     cmd->callback([options] { runReplay(*options); });
 }
 

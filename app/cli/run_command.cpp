@@ -44,7 +44,7 @@ nlohmann::json eventJson(const SessionEvent& e) {
 
 // Drains both rings: events to the log and the JSON list, samples to the observers.
 class SessionConsumer {
-public:
+  public:
     SessionConsumer(TelemetryRing& telemetry, EventRing& events,
                     std::vector<StepObserver*> observers)
         : telemetry_(telemetry), events_(events), observers_(std::move(observers)) {}
@@ -69,7 +69,7 @@ public:
     }
     nlohmann::json events() const { return events_json_; }
 
-private:
+  private:
     TelemetryRing& telemetry_;
     EventRing& events_;
     std::vector<StepObserver*> observers_;
@@ -87,7 +87,8 @@ void runSession(const RunCommandOptions& o) {
         try {
             controller->loadLearnedState(readBinaryFile(o.run.weights_in));
         } catch (const std::exception& e) {
-            throw std::runtime_error(fmt::format("--weights-in {}: {}", o.run.weights_in, e.what()));
+            throw std::runtime_error(
+                fmt::format("--weights-in {}: {}", o.run.weights_in, e.what()));
         }
     }
     SessionBackend backend = makeSessionBackend(o.run.backend, run, o.run.seed, o.run.drives_path,
@@ -97,9 +98,10 @@ void runSession(const RunCommandOptions& o) {
     TelemetryRing telemetry(params.telemetry_capacity);
     EventRing events(params.event_capacity);
     CommandMailbox commands;
-    SessionLoop loop(*backend.hardware, *controller, run.exercise, run.duration, params,
-                     telemetry, events, commands, backend.injector, plan);
-    TrackingMetrics metrics(params.period, run.config.nn_itsm.delta, backend.hardware->torqueLimits());
+    SessionLoop loop(*backend.hardware, *controller, run.exercise, run.duration, params, telemetry,
+                     events, commands, backend.injector, plan);
+    TrackingMetrics metrics(params.period, run.config.nn_itsm.delta,
+                            backend.hardware->torqueLimits());
     std::vector<StepObserver*> observers{&metrics};
     std::optional<TelemetryCsvWriter> csv;
     if (!o.run.csv_path.empty()) {
@@ -130,19 +132,23 @@ void runSession(const RunCommandOptions& o) {
     runner.join();
     backend.hardware->deactivate();
     consumer.drain();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (csv) csv->close();
     if (can_log) can_log->close();
-    if (!o.run.weights_out.empty()) writeBinaryFile(o.run.weights_out, controller->saveLearnedState());
+    if (!o.run.weights_out.empty())
+        writeBinaryFile(o.run.weights_out, controller->saveLearnedState());
 
     const SessionResult r = loop.result();
     const TrackingSummary summary = metrics.summary();
     fmt::print("session {}: {} cycles in {:.3f} s{}; RMS error after 10 s {:.5f} / {:.5f} rad\n",
                toString(r.final_state), r.cycles, wall, o.realtime ? " (real time)" : "",
                summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
-    if (r.aborted) fmt::print("  aborted at {:.3f} s: {}\n", r.abort_event.t, r.abort_event.message.data());
+    if (r.aborted)
+        fmt::print("  aborted at {:.3f} s: {}\n", r.abort_event.t, r.abort_event.message.data());
     if (!o.run.json_path.empty()) {
-        nlohmann::json j = summaryToJson(summary, run.config.nn_itsm.delta, backend.hardware->torqueLimits());
+        nlohmann::json j =
+            summaryToJson(summary, run.config.nn_itsm.delta, backend.hardware->torqueLimits());
         j["command"] = "run";
         j["backend"] = o.run.backend;
         j["realtime"] = o.realtime;

@@ -66,8 +66,8 @@ void resolvePlant(const RunOptions& o, ResolvedRun& run) {
     run.plant.payload_arm.validate();
     const std::string trajectory = o.trajectory ? *o.trajectory : (arm ? "line" : "exercise");
     if (trajectory != "line" && trajectory != "exercise") {
-        throw std::invalid_argument(fmt::format(
-            "unknown trajectory '{}': expected line or exercise", trajectory));
+        throw std::invalid_argument(
+            fmt::format("unknown trajectory '{}': expected line or exercise", trajectory));
     }
     if (trajectory == "line" && !arm) {
         throw std::invalid_argument(

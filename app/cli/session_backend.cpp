@@ -20,8 +20,7 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
         throw std::invalid_argument(
             "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");
     }
-    const Vec2 start =
-        run.line_trajectory ? LineTrajectory().start() : startPosition(run.exercise);
+    const Vec2 start = run.line_trajectory ? LineTrajectory().start() : startPosition(run.exercise);
     return hal::makeHardwareBackend(b, run.plant, run.config.nn_itsm.dt, seed, start);
 }
 
@@ -29,11 +28,11 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
     InjectionPlan plan;
     for (const std::string& text : texts) {
         const auto at = text.find('@');
-        const auto seconds = at == std::string::npos ? std::nullopt
-                                                     : parseWholeNumber(text.substr(at + 1));
+        const auto seconds =
+            at == std::string::npos ? std::nullopt : parseWholeNumber(text.substr(at + 1));
         if (!seconds || *seconds < 0.0) {
-            throw std::invalid_argument(fmt::format(
-                "--inject '{}': expected NAME@SECONDS, e.g. estop@2.5 or nan@3", text));
+            throw std::invalid_argument(
+                fmt::format("--inject '{}': expected NAME@SECONDS, e.g. estop@2.5 or nan@3", text));
         }
         if (plan.count == static_cast<int>(plan.items.size())) {
             throw std::invalid_argument(

@@ -22,8 +22,7 @@ namespace exo::cli {
 namespace {
 
 // The hardware behind a session (--backend sim|can-emulated|can:IFACE), its CAN log.
-hal::HardwareBackend makeBackend(const ResolvedRun& run, std::uint64_t seed,
-                                 const RunOptions& o) {
+hal::HardwareBackend makeBackend(const ResolvedRun& run, std::uint64_t seed, const RunOptions& o) {
     return makeSessionBackend(o.backend, run, seed, o.drives_path, !o.can_log_path.empty());
 }
 
@@ -99,17 +98,18 @@ void printDrift(const ResolvedRun& run, const SimulationResult& r) {
 
 void printSummary(const std::string& subject, const SimulationResult& r) {
     const auto& s = r.summary;
-    fmt::print("{}: {} steps in {:.3f} s ({:.0f}x real time)\n", subject, s.steps,
-               r.wall_time_s, s.duration / r.wall_time_s);
+    fmt::print("{}: {} steps in {:.3f} s ({:.0f}x real time)\n", subject, s.steps, r.wall_time_s,
+               s.duration / r.wall_time_s);
     fmt::print("  RMS error after 10 s: shoulder {:.5f} rad, elbow {:.5f} rad\n",
                s.rms_error_after_settle[0], s.rms_error_after_settle[1]);
     fmt::print("  max |e|: shoulder {:.5f} rad, elbow {:.5f} rad\n", s.max_abs_error[0],
                s.max_abs_error[1]);
     const double last = s.last_time_s_at_or_above_delta;
-    fmt::print("  peak |u|: {:.2f} / {:.2f} N m (limits {:.1f} / {:.1f}); peak ||s|| {:.3f}; "
-               "last ||s|| >= delta: {}\n",
-               s.peak_abs_u[0], s.peak_abs_u[1], r.torque_limits[0], r.torque_limits[1],
-               s.peak_s_norm, last < 0.0 ? std::string("never") : fmt::format("{:.3f} s", last));
+    fmt::print(
+        "  peak |u|: {:.2f} / {:.2f} N m (limits {:.1f} / {:.1f}); peak ||s|| {:.3f}; "
+        "last ||s|| >= delta: {}\n",
+        s.peak_abs_u[0], s.peak_abs_u[1], r.torque_limits[0], r.torque_limits[1], s.peak_s_norm,
+        last < 0.0 ? std::string("never") : fmt::format("{:.3f} s", last));
 }
 
 void runSimulate(const RunOptions& o) {
@@ -153,7 +153,8 @@ void runSimulate(const RunOptions& o) {
 void addSimulateCommand(CLI::App& app) {
     auto options = std::make_shared<RunOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "simulate", "run an exercise on the simulated exoskeleton, headless, faster than real time");
+        "simulate",
+        "run an exercise on the simulated exoskeleton, headless, faster than real time");
     addSimulationOptions(*cmd, *options);
     addPlantOptions(*cmd, *options);
     cmd->add_option("--backend", options->backend,

@@ -45,9 +45,10 @@ void runBaseline(const BaselineOptions& o) {
     }
     const TimingFigures l = latency.figures();
     const TimingFigures p = period.figures();
-    fmt::print("bare loop, {} cycles of {:.0f} us ({}): wake-up latency mean {:.1f} us, p99 {:.1f} "
-               "us, max {:.1f} us; period p99 {:.1f} us, max {:.1f} us; overruns {}\n",
-               cycles, o.period * 1e6, setup.message, l.mean, l.p99, l.max, p.p99, p.max, overruns);
+    fmt::print(
+        "bare loop, {} cycles of {:.0f} us ({}): wake-up latency mean {:.1f} us, p99 {:.1f} "
+        "us, max {:.1f} us; period p99 {:.1f} us, max {:.1f} us; overruns {}\n",
+        cycles, o.period * 1e6, setup.message, l.mean, l.p99, l.max, p.p99, p.max, overruns);
     if (!o.json_path.empty()) {
         nlohmann::json j;
         j["command"] = "timing-baseline";
@@ -66,7 +67,8 @@ void addTimingBaselineCommand(CLI::App& app) {
     auto options = std::make_shared<BaselineOptions>();
     CLI::App* cmd = app.add_subcommand(
         "timing-baseline", "the bare loop sleeping to absolute deadlines: the machine's latency");
-    cmd->add_option("--duration", options->duration, "seconds")->check(CLI::PositiveNumber)
+    cmd->add_option("--duration", options->duration, "seconds")
+        ->check(CLI::PositiveNumber)
         ->capture_default_str();
     cmd->add_option("--json", options->json_path, "write the figures to FILE");
     cmd->callback([options] { runBaseline(*options); });

@@ -14,8 +14,7 @@ namespace exo::cli {
 std::vector<std::uint8_t> readBinaryFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw std::runtime_error(
-            fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
+        throw std::runtime_error(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
     }
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -32,7 +31,8 @@ void writeBinaryFile(const std::string& path, const std::vector<std::uint8_t>& b
     if (!written || !closed || std::rename(temporary.c_str(), path.c_str()) != 0) {
         const int error = errno;
         std::remove(temporary.c_str());
-        throw std::runtime_error(fmt::format("writing '{}' failed: {}", path, std::strerror(error)));
+        throw std::runtime_error(
+            fmt::format("writing '{}' failed: {}", path, std::strerror(error)));
     }
 }
 

@@ -60,10 +60,10 @@ void applySeed001Controllers(const YAML::Node& node, const YamlFields& f, RunCon
 void applyController(const YAML::Node& node, const YamlFields& f, RunConfig& config) {
     const std::string key = "controller";
     // The NN-ITSM keys sit directly under "controller"; the others in their kind's section.
-    f.allowOnly(node, key,
-                {"kind", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta",
-                 "hidden", "learning_rate", "freeze_below_delta", "berghuis", "berghuis-known",
-                 "slotine-li", "pd"});
+    f.allowOnly(
+        node, key,
+        {"kind", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta", "hidden",
+         "learning_rate", "freeze_below_delta", "berghuis", "berghuis-known", "slotine-li", "pd"});
     f.read(node, key, "kind", config.controller_kind);
     try {
         requireKnownControllerKind(config.controller_kind);
@@ -116,8 +116,9 @@ void applyJoint(const YAML::Node& node, const std::string& key, const YamlFields
     }
     if (const auto n = node["actuator"]) {
         const std::string k = key + ".actuator";
-        f.allowOnly(n, k, {"torque_constant", "gear_ratio", "efficiency", "current_limit",
-                           "rotor_inertia"});
+        f.allowOnly(
+            n, k,
+            {"torque_constant", "gear_ratio", "efficiency", "current_limit", "rotor_inertia"});
         auto& a = plant.actuators[j];
         f.read(n, k, "torque_constant", a.torque_constant);
         f.read(n, k, "gear_ratio", a.gear_ratio);
@@ -154,8 +155,7 @@ void applyJoint(const YAML::Node& node, const std::string& key, const YamlFields
 
 void applyPlant(const YAML::Node& node, const YamlFields& f, PlantParams& plant) {
     const std::string key = "plant";
-    f.allowOnly(node, key,
-                {"gravity", "substeps", "shoulder", "elbow", "sensor", "disturbance"});
+    f.allowOnly(node, key, {"gravity", "substeps", "shoulder", "elbow", "sensor", "disturbance"});
     f.read(node, key, "gravity", plant.gravity);
     f.read(node, key, "substeps", plant.substeps);
     for (int j = 0; j < kJoints; ++j) {
@@ -165,8 +165,9 @@ void applyPlant(const YAML::Node& node, const YamlFields& f, PlantParams& plant)
     }
     if (const auto n = node["sensor"]) {
         const std::string k = "plant.sensor";
-        f.allowOnly(n, k, {"encoder_counts_per_motor_rev", "velocity_filter_cutoff_hz",
-                           "velocity_noise_sigma"});
+        f.allowOnly(
+            n, k,
+            {"encoder_counts_per_motor_rev", "velocity_filter_cutoff_hz", "velocity_noise_sigma"});
         f.read(n, k, "encoder_counts_per_motor_rev", plant.sensor.encoder_counts_per_motor_rev);
         f.read(n, k, "velocity_filter_cutoff_hz", plant.sensor.velocity_filter_cutoff_hz);
         f.read(n, k, "velocity_noise_sigma", plant.sensor.velocity_noise_sigma);
@@ -187,10 +188,10 @@ void requireKnownControllerKind(const std::string& kind) {
     for (const char* known : kControllerKinds) {
         if (kind == known) return;
     }
-    throw std::invalid_argument(fmt::format(
-        "controller.kind '{}' is not known (known: nn-itsm, berghuis, berghuis-known, "
-        "slotine-li, pd)",
-        kind));
+    throw std::invalid_argument(
+        fmt::format("controller.kind '{}' is not known (known: nn-itsm, berghuis, berghuis-known, "
+                    "slotine-li, pd)",
+                    kind));
 }
 
 void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig& config) {

@@ -11,8 +11,9 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
     if (!root || !root.IsMap()) return;
     if (const auto n = root["session"]) {
         const std::string k = "session";
-        f.allowOnly(n, k, {"pause_ramp_time", "return_speed", "rest_hold_time",
-                           "realtime_priority", "telemetry_capacity", "event_capacity"});
+        f.allowOnly(n, k,
+                    {"pause_ramp_time", "return_speed", "rest_hold_time", "realtime_priority",
+                     "telemetry_capacity", "event_capacity"});
         f.read(n, k, "pause_ramp_time", params.pause_ramp_time);
         f.read(n, k, "return_speed", params.return_speed);
         f.read(n, k, "rest_hold_time", params.rest_hold_time);
@@ -30,9 +31,9 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
     if (const auto n = root["safety"]) {
         const std::string k = "safety";
         auto& s = params.safety;
-        f.allowOnly(n, k, {"position_margin", "velocity_limit", "tracking_error_limit",
-                           "saturation_cycles_limit", "max_consecutive_overruns",
-                           "watchdog_timeout"});
+        f.allowOnly(n, k,
+                    {"position_margin", "velocity_limit", "tracking_error_limit",
+                     "saturation_cycles_limit", "max_consecutive_overruns", "watchdog_timeout"});
         f.read(n, k, "position_margin", s.position_margin);
         f.read(n, k, "velocity_limit", s.velocity_limit);
         f.read(n, k, "tracking_error_limit", s.tracking_error_limit);

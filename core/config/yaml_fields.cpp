@@ -52,8 +52,8 @@ void YamlFields::read(const YAML::Node& map, const std::string& key, const char*
     try {
         out = node.as<double>();
     } catch (const YAML::Exception&) {
-        fail(node, fmt::format("'{}' must be a number (got '{}')", joinKey(key, name),
-                               scalarText(node)));
+        fail(node,
+             fmt::format("'{}' must be a number (got '{}')", joinKey(key, name), scalarText(node)));
     }
 }
 
@@ -102,8 +102,8 @@ void YamlFields::read(const YAML::Node& map, const std::string& key, const char*
         try {
             out[j] = node[j].as<double>();
         } catch (const YAML::Exception&) {
-            fail(node[j], fmt::format("'{}[{}]' must be a number (got '{}')", joinKey(key, name),
-                                      j, scalarText(node[j])));
+            fail(node[j], fmt::format("'{}[{}]' must be a number (got '{}')", joinKey(key, name), j,
+                                      scalarText(node[j])));
         }
     }
 }

@@ -13,12 +13,12 @@
 namespace exo {
 
 class ConfigError : public std::invalid_argument {
-public:
+  public:
     using std::invalid_argument::invalid_argument;
 };
 
 class YamlFields {
-public:
+  public:
     explicit YamlFields(std::string source) : source_(std::move(source)) {}
 
     [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const;
@@ -36,7 +36,7 @@ public:
 
     const std::string& source() const { return source_; }
 
-private:
+  private:
     std::string source_;
 };
 

@@ -15,7 +15,7 @@
 namespace exo {
 
 struct ControlInput {
-    double t = 0.0;        // s since the start of the session
+    double t = 0.0;          // s since the start of the session
     Vec2 q = Vec2::Zero();   // measured joint angles, rad
     Vec2 dq = Vec2::Zero();  // measured joint velocities, rad/s
     DesiredState desired;
@@ -30,7 +30,7 @@ struct ControlOutput {
 };
 
 class Controller {
-public:
+  public:
     virtual ~Controller() = default;
 
     // Identifies the controller in configs, learned-state blobs and logs ("nn-itsm").

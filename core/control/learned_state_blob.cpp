@@ -15,7 +15,7 @@ static_assert(std::endian::native == std::endian::little,
               "the learned-state format is little-endian; add byte swapping for this target");
 
 class Writer {
-public:
+  public:
     template <typename T>
     void put(T value) {
         const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
@@ -29,7 +29,7 @@ public:
 };
 
 class Reader {
-public:
+  public:
     explicit Reader(std::span<const std::uint8_t> data) : data_(data) {}
     template <typename T>
     T get(const char* what) {
@@ -48,14 +48,13 @@ public:
     }
     std::size_t position() const { return pos_; }
 
-private:
+  private:
     std::span<const std::uint8_t> data_;
     std::size_t pos_ = 0;
 };
 
 std::uint32_t crc32Of(std::span<const std::uint8_t> bytes) {
-    return static_cast<std::uint32_t>(
-        ::crc32(0L, bytes.data(), static_cast<uInt>(bytes.size())));
+    return static_cast<std::uint32_t>(::crc32(0L, bytes.data(), static_cast<uInt>(bytes.size())));
 }
 
 }  // namespace
@@ -110,9 +109,9 @@ LearnedState decodeLearnedState(std::span<const std::uint8_t> blob) {
     state.values.resize(value_count);
     r.getBytes(state.values.data(), value_count * sizeof(double), "values");
     if (r.position() + 4 != blob.size()) {
-        throw LearnedStateError(fmt::format(
-            "learned-state blob has {} bytes where its header announces {}", blob.size(),
-            r.position() + 4));
+        throw LearnedStateError(
+            fmt::format("learned-state blob has {} bytes where its header announces {}",
+                        blob.size(), r.position() + 4));
     }
     if (stored_crc != expected_crc) {
         throw LearnedStateError(fmt::format(

@@ -22,7 +22,7 @@ struct LearnedState {
 };
 
 class LearnedStateError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

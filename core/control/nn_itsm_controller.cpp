@@ -95,8 +95,8 @@ ControlOutput NnItsmController::step(const ControlInput& in) noexcept {
     held.dq = in.dq;
     held.s = de + integral_terms;
     held.dq_r = in.desired.dq + integral_terms;
-    held.ddq_r = in.desired.ddq + params_.alpha.cwiseProduct(e_power) +
-                 params_.beta.cwiseProduct(de_power);
+    held.ddq_r =
+        in.desired.ddq + params_.alpha.cwiseProduct(e_power) + params_.beta.cwiseProduct(de_power);
     const double s_norm = held.s.norm();
 
     NetActivations act;
@@ -131,8 +131,8 @@ std::vector<std::uint8_t> NnItsmController::saveLearnedState() const {
 void NnItsmController::loadLearnedState(std::span<const std::uint8_t> blob) {
     const LearnedState s = decodeLearnedState(blob);
     if (s.kind != kKind) {
-        throw LearnedStateError(fmt::format(
-            "learned state is for controller '{}', not '{}'", s.kind, kKind));
+        throw LearnedStateError(
+            fmt::format("learned state is for controller '{}', not '{}'", s.kind, kKind));
     }
     if (s.joints != kJoints) {
         throw LearnedStateError(fmt::format(
@@ -148,8 +148,8 @@ void NnItsmController::loadLearnedState(std::span<const std::uint8_t> blob) {
             found += fmt::format("{}{}={}", i ? ", " : "", "MCGD"[i % 4], s.shape[i]);
         }
         throw LearnedStateError(fmt::format(
-            "learned state has hidden sizes {}; this controller has M={}, C={}, G={}, D={}",
-            found, h.M, h.C, h.G, h.D));
+            "learned state has hidden sizes {}; this controller has M={}, C={}, G={}, D={}", found,
+            h.M, h.C, h.G, h.D));
     }
     if (static_cast<int>(s.values.size()) != nets_.stateSize()) {
         throw LearnedStateError(fmt::format("learned state holds {} values where {} are needed",
@@ -161,8 +161,8 @@ void NnItsmController::loadLearnedState(std::span<const std::uint8_t> blob) {
                 fmt::format("learned state holds a non-finite value at index {}", i));
         }
     }
-    for (std::size_t i = 0; i < s.values.size(); ++i) state_[static_cast<Eigen::Index>(i)] =
-        s.values[i];
+    for (std::size_t i = 0; i < s.values.size(); ++i)
+        state_[static_cast<Eigen::Index>(i)] = s.values[i];
 }
 
 }  // namespace exo

@@ -17,7 +17,7 @@
 namespace exo {
 
 class NnItsmController final : public Controller {
-public:
+  public:
     static constexpr std::string_view kKind = "nn-itsm";
 
     // Throws std::invalid_argument when the parameters are invalid.
@@ -40,7 +40,7 @@ public:
     static Eigen::Matrix<double, kThetaSize, 1> psi(const HeldSignals& held,
                                                     double weight_norm) noexcept;
 
-private:
+  private:
     bool adaptationFrozen(double s_norm) const noexcept;
     // dx/dt of weights and theta_hat at x; act holds the hidden layer at x.
     void rate(const AdaptiveState& x, const HeldSignals& held, const NetActivations& act,

@@ -15,8 +15,8 @@ using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
 NnItsmNetworks::NnItsmNetworks(const NnItsmParams& params) {
     const auto& h = params.hidden;
     const auto& lr = params.learning_rate;
-    const std::array<int, kNetCount> inputs{kJoints, kJoints, 2 * kJoints, 2 * kJoints, kJoints,
-                                            kJoints};
+    const std::array<int, kNetCount> inputs{kJoints,     kJoints, 2 * kJoints,
+                                            2 * kJoints, kJoints, kJoints};
     const std::array<int, kNetCount> hidden{h.M, h.M, h.C, h.C, h.G, h.D};
     const std::array<double, kNetCount> rate1{lr.M1, lr.M1, lr.C1, lr.C1, lr.G1, lr.D1};
     const std::array<double, kNetCount> rate2{lr.M2, lr.M2, lr.C2, lr.C2, lr.G2, lr.D2};
@@ -53,11 +53,16 @@ NetInput NnItsmNetworks::inputOf(int net, const HeldSignals& held) const noexcep
 
 double NnItsmNetworks::scaleOf(int net, const HeldSignals& held) noexcept {
     switch (net) {
-        case kM1: return held.ddq_r[0];
-        case kM2: return held.ddq_r[1];
-        case kC1: return held.dq_r[0];
-        case kC2: return held.dq_r[1];
-        default: return 1.0;
+        case kM1:
+            return held.ddq_r[0];
+        case kM2:
+            return held.ddq_r[1];
+        case kC1:
+            return held.dq_r[0];
+        case kC2:
+            return held.dq_r[1];
+        default:
+            return 1.0;
     }
 }
 
@@ -98,8 +103,8 @@ void NnItsmNetworks::weightRate(const AdaptiveState& x, const HeldSignals& held,
         const HiddenVector& z = act.z[n];
         const HiddenVector& s = act.S[n];
         const HiddenVector slope = s.cwiseProduct((1.0 - s.array()).matrix());  // S'
-        const HiddenVector back = slope.cwiseProduct(w2 * held.s);                // S' .* (W2 s)
-        const HiddenVector linearised = s - slope.cwiseProduct(z);                // S - S' z
+        const HiddenVector back = slope.cwiseProduct(w2 * held.s);              // S' .* (W2 s)
+        const HiddenVector linearised = s - slope.cwiseProduct(z);              // S - S' z
         const NetInput input = inputOf(n, held);
         dw1.noalias() = (b.rate1 * r) * input * back.transpose();
         dw2.noalias() = (b.rate2 * r) * linearised * held.s.transpose();

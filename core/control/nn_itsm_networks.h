@@ -23,9 +23,9 @@ namespace exo {
 inline constexpr int kNetCount = 6;
 inline constexpr int kMaxNetInput = 2 * kJoints;
 inline constexpr int kMaxWeightCount =
-    2 * (kJoints * kMaxHidden + kMaxHidden * kJoints) +          // M_1, M_2
-    2 * (kMaxNetInput * kMaxHidden + kMaxHidden * kJoints) +     // C_1, C_2
-    2 * (kJoints * kMaxHidden + kMaxHidden * kJoints);           // G, D
+    2 * (kJoints * kMaxHidden + kMaxHidden * kJoints) +       // M_1, M_2
+    2 * (kMaxNetInput * kMaxHidden + kMaxHidden * kJoints) +  // C_1, C_2
+    2 * (kJoints * kMaxHidden + kMaxHidden * kJoints);        // G, D
 inline constexpr int kMaxAdaptiveState = kMaxWeightCount + kThetaSize;
 
 // Runtime-sized but with fixed capacity: lives inline, never on the heap.
@@ -48,7 +48,7 @@ struct NetActivations {
 };
 
 class NnItsmNetworks {
-public:
+  public:
     explicit NnItsmNetworks(const NnItsmParams& params);
 
     int weightCount() const noexcept { return weight_count_; }
@@ -65,7 +65,7 @@ public:
     // ||W_hat||_F over all eight weight matrices together.
     double weightNorm(const AdaptiveState& x) const noexcept;
 
-private:
+  private:
     struct Block {
         int inputs = 0;
         int hidden = 0;

@@ -18,16 +18,16 @@ void requirePositive(double value, const std::string& key) {
 
 void requireHidden(int value, const char* key) {
     if (value < 1 || value > kMaxHidden) {
-        throw std::invalid_argument(fmt::format(
-            "controller.hidden.{} must be between 1 and {} neurons (got {})", key, kMaxHidden,
-            value));
+        throw std::invalid_argument(
+            fmt::format("controller.hidden.{} must be between 1 and {} neurons (got {})", key,
+                        kMaxHidden, value));
     }
 }
 
 void requireFractionalPower(double value, const char* key) {
     if (!std::isfinite(value) || value <= 0.0 || value > 1.0) {
-        throw std::invalid_argument(fmt::format(
-            "controller.{} must be in (0, 1], e.g. 5/9 or 5/7 (got {})", key, value));
+        throw std::invalid_argument(
+            fmt::format("controller.{} must be in (0, 1], e.g. 5/9 or 5/7 (got {})", key, value));
     }
 }
 

@@ -45,9 +45,9 @@ std::string jointLabel(int j) { return fmt::format("joint {} ({})", j + 1, kJoin
 
 void validateExercise(const Exercise& exercise, const std::array<JointLimits, kJoints>& limits) {
     if (!std::isfinite(exercise.duration) || exercise.duration <= 0.0) {
-        throw std::invalid_argument(fmt::format(
-            "exercise '{}': duration must be a positive number of seconds (got {})",
-            exercise.name, exercise.duration));
+        throw std::invalid_argument(
+            fmt::format("exercise '{}': duration must be a positive number of seconds (got {})",
+                        exercise.name, exercise.duration));
     }
     for (int j = 0; j < kJoints; ++j) {
         const auto& s = exercise.joints[j];
@@ -59,17 +59,18 @@ void validateExercise(const Exercise& exercise, const std::array<JointLimits, kJ
         }
         if (s.omega < 0.0) {
             throw std::invalid_argument(fmt::format(
-                "{}: omega must be zero or positive (got {} rad/s); use phi for the phase",
-                who, s.omega));
+                "{}: omega must be zero or positive (got {} rad/s); use phi for the phase", who,
+                s.omega));
         }
         const double amplitude = std::fabs(s.B);
         const double lowest = s.A - amplitude;
         const double highest = s.A + amplitude;
         if (lowest < lim.position_min) {
-            throw std::invalid_argument(fmt::format(
-                "{}: the desired angle goes down to {:.4f} rad (A - |B|), below the range-of-motion "
-                "minimum {:.4f} rad",
-                who, lowest, lim.position_min));
+            throw std::invalid_argument(
+                fmt::format("{}: the desired angle goes down to {:.4f} rad (A - |B|), below the "
+                            "range-of-motion "
+                            "minimum {:.4f} rad",
+                            who, lowest, lim.position_min));
         }
         if (highest > lim.position_max) {
             throw std::invalid_argument(fmt::format(
@@ -94,10 +95,10 @@ void validateExercise(const Exercise& exercise, const std::array<JointLimits, kJ
         if (exercise.start_position) {
             const double q0 = (*exercise.start_position)[j];
             if (!std::isfinite(q0) || q0 < lim.position_min || q0 > lim.position_max) {
-                throw std::invalid_argument(fmt::format(
-                    "{}: start position {:.4f} rad is outside the range of motion "
-                    "[{:.4f}, {:.4f}] rad",
-                    who, q0, lim.position_min, lim.position_max));
+                throw std::invalid_argument(
+                    fmt::format("{}: start position {:.4f} rad is outside the range of motion "
+                                "[{:.4f}, {:.4f}] rad",
+                                who, q0, lim.position_min, lim.position_max));
             }
         }
     }

@@ -1,8 +1,8 @@
 #pragma once
 // The exoskeleton as the session runtime sees it, whatever is behind it: the simulator,
 // or two EPOS2 drives on a CAN bus. The interface lives in core (the runtime consumes
-// it); hal/ implements it, so the dependency arrow stays core <- hal. read() and write() are called on the real-time
-// thread once per control period: noexcept, no allocation, no locks, no logging.
+// it); hal/ implements it, so the dependency arrow stays core <- hal. read() and write() are called
+// on the real-time thread once per control period: noexcept, no allocation, no locks, no logging.
 //
 // Lifecycle and what each state means physically:
 //   Unconfigured  nothing set up; amplifiers off, brakes engaged.
@@ -31,37 +31,37 @@ enum class HwStatus : std::uint8_t {
 
 enum class FaultCode : std::uint16_t {
     None = 0,
-    DriveFault,         // a drive reported a fault (statusword / EMCY)
-    DriveEmergency,     // EMCY frame
-    HeartbeatLost,      // a drive's heartbeat timed out
-    MissingFeedback,    // TPDOs missing for too many cycles
-    BusOff,             // CAN controller bus-off / interface down
-    EncoderJump,        // implausible position step
-    NonFiniteCommand,   // NaN / inf torque command
-    Communication,      // any other transport failure
-    SafetyTrip,         // the session's safety supervisor tripped (limits, tracking, ...)
-    EmergencyStop,      // the operator's emergency stop
+    DriveFault,        // a drive reported a fault (statusword / EMCY)
+    DriveEmergency,    // EMCY frame
+    HeartbeatLost,     // a drive's heartbeat timed out
+    MissingFeedback,   // TPDOs missing for too many cycles
+    BusOff,            // CAN controller bus-off / interface down
+    EncoderJump,       // implausible position step
+    NonFiniteCommand,  // NaN / inf torque command
+    Communication,     // any other transport failure
+    SafetyTrip,        // the session's safety supervisor tripped (limits, tracking, ...)
+    EmergencyStop,     // the operator's emergency stop
 };
 
 // Fixed-size so that the real-time thread can fill it without allocating.
 struct HardwareFault {
     FaultCode code = FaultCode::None;
-    int joint = -1;        // 0-based, -1 when not joint-specific
-    double time = 0.0;     // s, session clock of the detection
-    std::uint32_t detail = 0;  // e.g. EMCY error code, statusword
+    int joint = -1;                   // 0-based, -1 when not joint-specific
+    double time = 0.0;                // s, session clock of the detection
+    std::uint32_t detail = 0;         // e.g. EMCY error code, statusword
     std::array<char, 160> message{};  // NUL-terminated, human readable
 };
 
 struct HardwareReading {
-    double time = 0.0;              // s, hardware clock of the sample
-    Vec2 q = Vec2::Zero();          // rad, joint side
-    Vec2 dq = Vec2::Zero();         // rad/s
-    Vec2 current = Vec2::Zero();    // A, motor current (actual)
+    double time = 0.0;                                // s, hardware clock of the sample
+    Vec2 q = Vec2::Zero();                            // rad, joint side
+    Vec2 dq = Vec2::Zero();                           // rad/s
+    Vec2 current = Vec2::Zero();                      // A, motor current (actual)
     std::array<std::uint16_t, kJoints> statusword{};  // CiA 402 statusword (0 for the simulator)
 };
 
 class ExoHardware {
-public:
+  public:
     virtual ~ExoHardware() = default;
 
     // Non-real-time lifecycle; throw std::runtime_error with a reason on failure.

@@ -7,7 +7,7 @@
 namespace exo {
 
 class FaultInjector {
-public:
+  public:
     virtual ~FaultInjector() = default;
     // The id of a named fault, or -1 when this backend does not know it.
     virtual int faultId(std::string_view name) const noexcept = 0;

@@ -17,15 +17,15 @@ std::string appDataDir() {
     } else if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
         base = fs::path(home) / ".local" / "share";
     } else {
-        throw std::runtime_error("neither XDG_DATA_HOME nor HOME is set: no application-data folder");
+        throw std::runtime_error(
+            "neither XDG_DATA_HOME nor HOME is set: no application-data folder");
     }
     const fs::path dir = base / "exorehab";
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) {
-        throw std::runtime_error(
-            fmt::format("cannot create the application-data folder '{}': {}", dir.string(),
-                        ec.message()));
+        throw std::runtime_error(fmt::format("cannot create the application-data folder '{}': {}",
+                                             dir.string(), ec.message()));
     }
     return dir.string();
 }

@@ -10,7 +10,7 @@
 namespace exo {
 
 class CsvFile {
-public:
+  public:
     explicit CsvFile(const std::string& path);
     ~CsvFile();
     CsvFile(const CsvFile&) = delete;
@@ -23,7 +23,7 @@ public:
     void close();
     const std::string& path() const { return path_; }
 
-private:
+  private:
     void flushBuffer();
 
     std::string path_;

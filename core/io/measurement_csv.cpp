@@ -62,9 +62,8 @@ std::vector<MeasuredRow> readMeasurementCsv(const std::string& path, double dt) 
         std::array<double, 5> v{};
         for (std::size_t n = 0; n < kNeeded.size(); ++n) {
             if (column[n] >= fields.size()) {
-                throw std::runtime_error(fmt::format("{}:{}: the row has {} fields, no '{}'",
-                                                     path, line_number, fields.size(),
-                                                     kNeeded[n]));
+                throw std::runtime_error(fmt::format("{}:{}: the row has {} fields, no '{}'", path,
+                                                     line_number, fields.size(), kNeeded[n]));
             }
             const auto text = trim(fields[column[n]]);
             const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v[n]);

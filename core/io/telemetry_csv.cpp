@@ -31,8 +31,8 @@ void TelemetryCsvWriter::writeSample(const TelemetrySample& s) {
 void TelemetryCsvWriter::writeRow(const Row& r) {
     auto out = std::back_inserter(file_.buffer());
     fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.t, r.q[0], r.q[1],
-                   r.dq[0], r.dq[1], r.q_des[0], r.q_des[1], r.u[0], r.u[1], r.u_nn[0],
-                   r.u_nn[1], r.u_sm[0], r.u_sm[1], r.s_norm, r.w_norm);
+                   r.dq[0], r.dq[1], r.q_des[0], r.q_des[1], r.u[0], r.u[1], r.u_nn[0], r.u_nn[1],
+                   r.u_sm[0], r.u_sm[1], r.s_norm, r.w_norm);
     for (int i = 0; i < parameter_count_; ++i) {
         const double value = i < static_cast<int>(r.parameters.size()) ? r.parameters[i] : 0.0;
         fmt::format_to(out, ",{}", value);

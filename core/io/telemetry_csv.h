@@ -17,7 +17,7 @@
 namespace exo {
 
 class TelemetryCsvWriter final : public StepObserver {
-public:
+  public:
     TelemetryCsvWriter(const std::string& path, std::string_view parameter_label,
                        int parameter_count);
     void onStep(const StepRecord& r) override;
@@ -25,7 +25,7 @@ public:
     void writeSample(const TelemetrySample& s);
     void close() { file_.close(); }
 
-private:
+  private:
     struct Row {
         double t, s_norm, w_norm;
         const Vec2 &q, &dq, &q_des, &dq_des, &u, &u_nn, &u_sm, &u_cmd;

@@ -30,7 +30,7 @@ struct TrackingSummary {
 };
 
 class TrackingMetrics final : public StepObserver {
-public:
+  public:
     static constexpr double kSettleTolerance = 0.01;  // rad
 
     // delta: the dead-zone width of ||s||; settle_time: where "after" figures start.
@@ -39,7 +39,7 @@ public:
     void onStep(const StepRecord& r) override;
     TrackingSummary summary() const;
 
-private:
+  private:
     double dt_;
     double delta_;
     Vec2 torque_limits_;

@@ -16,19 +16,19 @@ namespace exo {
 
 // The two links with exoskeleton and subject segments lumped together.
 struct LumpedArm {
-    double l1 = 0.0;    // m, shoulder to elbow
-    double m1c1 = 0.0;  // kg m, first moment of link 1 about the shoulder
-    double m2 = 0.0;    // kg, mass of link 2
-    double m2c2 = 0.0;  // kg m, first moment of link 2 about the elbow
-    double j1 = 0.0;    // kg m^2, link 1 about the shoulder
-    double j2 = 0.0;    // kg m^2, link 2 about the elbow
+    double l1 = 0.0;            // m, shoulder to elbow
+    double m1c1 = 0.0;          // kg m, first moment of link 1 about the shoulder
+    double m2 = 0.0;            // kg, mass of link 2
+    double m2c2 = 0.0;          // kg m, first moment of link 2 about the elbow
+    double j1 = 0.0;            // kg m^2, link 1 about the shoulder
+    double j2 = 0.0;            // kg m^2, link 2 about the elbow
     Vec2 rotor = Vec2::Zero();  // kg m^2, reflected motor inertia on each joint
 };
 
 LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject);
 
 class ArmDynamics final : public PlantDynamics {
-public:
+  public:
     ArmDynamics(const PlantParams& plant, const std::optional<Anthropometry>& subject);
 
     Mat2 inertia(const Vec2& q) const noexcept override;
@@ -47,7 +47,7 @@ public:
     const LumpedArm& lumped() const noexcept { return arm_; }
     bool hasSubject() const noexcept { return has_subject_; }
 
-private:
+  private:
     LumpedArm arm_;
     double gravity_;
     bool has_subject_;

@@ -47,9 +47,9 @@ void PlantParams::validate() const {
         requireNonNegative(passive[j].damping, "passive" + idx + ".damping");
         const auto& l = limits[j];
         if (!(l.position_min < l.position_max)) {
-            throw std::invalid_argument(fmt::format(
-                "plant.limits{}: position_min ({}) must be below position_max ({})", idx,
-                l.position_min, l.position_max));
+            throw std::invalid_argument(
+                fmt::format("plant.limits{}: position_min ({}) must be below position_max ({})",
+                            idx, l.position_min, l.position_max));
         }
         requirePositive(l.velocity_max, "limits" + idx + ".velocity_max");
         requirePositive(l.acceleration_max, "limits" + idx + ".acceleration_max");
@@ -96,10 +96,10 @@ SubjectSpec parseSubject(const std::string& text) {
             return {text, body};
         }
     }
-    throw std::invalid_argument(fmt::format(
-        "unknown subject '{}': expected exo, s1 (72 kg, 1.69 m), s2 (95 kg, 1.88 m) or "
-        "MASS:HEIGHT in kg and m, e.g. 80:1.75",
-        text));
+    throw std::invalid_argument(
+        fmt::format("unknown subject '{}': expected exo, s1 (72 kg, 1.69 m), s2 (95 kg, 1.88 m) or "
+                    "MASS:HEIGHT in kg and m, e.g. 80:1.75",
+                    text));
 }
 
 }  // namespace exo

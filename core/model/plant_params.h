@@ -27,7 +27,7 @@ struct JointActuator {
     double torque_constant = 0.0302;  // N m / A (motor side)
     double gear_ratio = 160.0;
     double efficiency = 0.72;
-    double current_limit = 12.0;   // A, the amplifier's limit
+    double current_limit = 12.0;     // A, the amplifier's limit
     double rotor_inertia = 1.34e-5;  // kg m^2, motor side
 
     double torquePerAmp() const { return torque_constant * gear_ratio * efficiency; }
@@ -39,8 +39,8 @@ struct JointActuator {
 
 // Gearbox friction: viscous plus Coulomb, the sign function smoothed by tanh(v / v_s).
 struct JointFriction {
-    double viscous = 0.0;            // N m s / rad
-    double coulomb = 0.0;            // N m
+    double viscous = 0.0;              // N m s / rad
+    double coulomb = 0.0;              // N m
     double smoothing_velocity = 0.01;  // rad/s
 
     bool operator==(const JointFriction&) const = default;

@@ -11,7 +11,7 @@ namespace exo {
 enum class SessionCommand : std::uint8_t { Pause, Resume, Stop, EmergencyStop };
 
 class CommandMailbox {
-public:
+  public:
     // Application side (one thread). False when 64 commands are already waiting.
     bool post(SessionCommand command) noexcept { return queue_.push(command); }
     void heartbeat() noexcept { heartbeats_.fetch_add(1, std::memory_order_relaxed); }
@@ -22,7 +22,7 @@ public:
         return heartbeats_.load(std::memory_order_relaxed);
     }
 
-private:
+  private:
     SpscRing<SessionCommand> queue_{64};
     std::atomic<std::uint64_t> heartbeats_{0};
 };

@@ -21,8 +21,8 @@ std::string setUpLogging(bool verbose_console) {
     auto rotating =
         std::make_shared<spdlog::sinks::rotating_file_sink_mt>(file, 5 * 1024 * 1024, 5);
     rotating->set_level(spdlog::level::debug);
-    auto logger = std::make_shared<spdlog::logger>(
-        "exorehab", spdlog::sinks_init_list{console, rotating});
+    auto logger =
+        std::make_shared<spdlog::logger>("exorehab", spdlog::sinks_init_list{console, rotating});
     logger->set_level(spdlog::level::debug);
     logger->set_pattern("%Y-%m-%d %H:%M:%S.%e [%l] %v");
     spdlog::set_default_logger(logger);

@@ -20,7 +20,7 @@ struct WakeUp {
 };
 
 class LoopPacer {
-public:
+  public:
     LoopPacer(double period, bool wall_clock) noexcept;
     // Call once before the first cycle.
     void start() noexcept;
@@ -29,7 +29,7 @@ public:
     bool wallClock() const noexcept { return wall_clock_; }
     double period() const noexcept { return period_; }
 
-private:
+  private:
     double period_;
     bool wall_clock_;
     double next_deadline_ = 0.0;

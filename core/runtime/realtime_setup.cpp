@@ -24,9 +24,10 @@ bool useFifoScheduling(int priority, std::string& why_not) {
     param.sched_priority = priority;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
     if (rc == 0) return true;
-    why_not = fmt::format("SCHED_FIFO priority {} refused: {} (needs CAP_SYS_NICE or an "
-                          "rtprio limit)",
-                          priority, std::strerror(rc));
+    why_not = fmt::format(
+        "SCHED_FIFO priority {} refused: {} (needs CAP_SYS_NICE or an "
+        "rtprio limit)",
+        priority, std::strerror(rc));
     return false;
 }
 
@@ -45,10 +46,10 @@ RealtimeSetup setUpRealtimeThread(int priority) {
     std::string lock_error, fifo_error;
     r.memory_locked = lockProcessMemory(lock_error);
     r.fifo_scheduling = useFifoScheduling(priority, fifo_error);
-    r.message = fmt::format("real-time thread: memory {}, scheduling {}",
-                            r.memory_locked ? "locked" : "NOT locked (" + lock_error + ")",
-                            r.fifo_scheduling ? fmt::format("SCHED_FIFO {}", priority)
-                                              : "normal (" + fifo_error + ")");
+    r.message = fmt::format(
+        "real-time thread: memory {}, scheduling {}",
+        r.memory_locked ? "locked" : "NOT locked (" + lock_error + ")",
+        r.fifo_scheduling ? fmt::format("SCHED_FIFO {}", priority) : "normal (" + fifo_error + ")");
     return r;
 }
 

@@ -34,8 +34,8 @@ std::optional<SessionEvent> SafetySupervisor::check(const CycleSignals& s) noexc
     if (s.hardware_fault) {
         const char* reason = s.fault != nullptr ? s.fault->message.data() : "hardware fault";
         return makeEvent(s.t, EventCode::HardwareFault, s.fault ? s.fault->joint : -1,
-                         s.fault ? static_cast<double>(s.fault->detail) : 0.0, 0.0,
-                         "hardware: %s", reason);
+                         s.fault ? static_cast<double>(s.fault->detail) : 0.0, 0.0, "hardware: %s",
+                         reason);
     }
     for (int j = 0; j < kJoints; ++j) {
         const auto& rom = limits_.range_of_motion[j];
@@ -63,8 +63,7 @@ std::optional<SessionEvent> SafetySupervisor::check(const CycleSignals& s) noexc
     saturated_run_ = saturated ? saturated_run_ + 1 : 0;
     if (saturated) ++saturated_total_;
     if (saturated_run_ > limits_.saturation_cycles_limit) {
-        return makeEvent(s.t, EventCode::TorqueSaturation, -1,
-                         static_cast<double>(saturated_run_),
+        return makeEvent(s.t, EventCode::TorqueSaturation, -1, static_cast<double>(saturated_run_),
                          static_cast<double>(limits_.saturation_cycles_limit),
                          "torque at the actuator limit for %ld consecutive cycles", saturated_run_);
     }

@@ -22,7 +22,7 @@ struct CycleSignals {
 };
 
 class SafetySupervisor {
-public:
+  public:
     SafetySupervisor(const SafetyLimits& limits, const Vec2& torque_limits) noexcept;
 
     // The trip event, or nothing when every check passes. Counts saturated cycles.
@@ -31,7 +31,7 @@ public:
     long saturatedCycles() const noexcept { return saturated_total_; }
     bool saturatedNow() const noexcept { return saturated_run_ > 0; }
 
-private:
+  private:
     SafetyLimits limits_;
     Vec2 torque_limits_;
     long saturated_run_ = 0;

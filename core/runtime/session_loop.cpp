@@ -14,9 +14,12 @@ constexpr double kStartPostureTolerance = 0.15;  // rad
 
 FaultCode faultCodeFor(EventCode code) noexcept {
     switch (code) {
-        case EventCode::NonFinite: return FaultCode::NonFiniteCommand;
-        case EventCode::HardwareFault: return FaultCode::DriveFault;
-        default: return FaultCode::SafetyTrip;
+        case EventCode::NonFinite:
+            return FaultCode::NonFiniteCommand;
+        case EventCode::HardwareFault:
+            return FaultCode::DriveFault;
+        default:
+            return FaultCode::SafetyTrip;
     }
 }
 
@@ -103,7 +106,8 @@ void SessionLoop::prepare() {
         }
         hardware_.activate();
     } catch (const std::exception& e) {
-        SessionEvent reason = makeEvent(0.0, EventCode::HardwareFault, -1, 0.0, 0.0, "%s", e.what());
+        SessionEvent reason =
+            makeEvent(0.0, EventCode::HardwareFault, -1, 0.0, 0.0, "%s", e.what());
         abort(reason, FaultCode::Communication);
         throw std::runtime_error(e.what());
     }
@@ -115,9 +119,15 @@ void SessionLoop::handleCommands(double t) noexcept {
     SessionCommand command;
     while (commands_.take(command)) {
         switch (command) {
-            case SessionCommand::Pause: trajectory_.pause(); break;
-            case SessionCommand::Resume: trajectory_.resume(); break;
-            case SessionCommand::Stop: trajectory_.stop(); break;
+            case SessionCommand::Pause:
+                trajectory_.pause();
+                break;
+            case SessionCommand::Resume:
+                trajectory_.resume();
+                break;
+            case SessionCommand::Stop:
+                trajectory_.stop();
+                break;
             case SessionCommand::EmergencyStop:
                 abort(makeEvent(t, EventCode::EmergencyStop, -1, 0.0, 0.0, "emergency stop"),
                       FaultCode::EmergencyStop);
@@ -132,8 +142,12 @@ void SessionLoop::applyInjections(double t) noexcept {
         if (injected_[i] || t + 1e-9 < inj.time) continue;
         injected_[i] = true;
         switch (inj.kind) {
-            case Injection::Kind::EmergencyStop: commands_.post(SessionCommand::EmergencyStop); break;
-            case Injection::Kind::NonFiniteTorque: nan_injected_ = true; break;
+            case Injection::Kind::EmergencyStop:
+                commands_.post(SessionCommand::EmergencyStop);
+                break;
+            case Injection::Kind::NonFiniteTorque:
+                nan_injected_ = true;
+                break;
             case Injection::Kind::Hardware:
                 if (injector_ != nullptr) injector_->inject(inj.fault_id);
                 break;
@@ -144,11 +158,19 @@ void SessionLoop::applyInjections(double t) noexcept {
 void SessionLoop::followTrajectoryPhase(double t) noexcept {
     switch (trajectory_.phase()) {
         case TrajectoryPhase::Running:
-        case TrajectoryPhase::Resuming: setState(SessionState::Running, t); break;
-        case TrajectoryPhase::Pausing: setState(SessionState::Pausing, t); break;
-        case TrajectoryPhase::Paused: setState(SessionState::Paused, t); break;
+        case TrajectoryPhase::Resuming:
+            setState(SessionState::Running, t);
+            break;
+        case TrajectoryPhase::Pausing:
+            setState(SessionState::Pausing, t);
+            break;
+        case TrajectoryPhase::Paused:
+            setState(SessionState::Paused, t);
+            break;
         case TrajectoryPhase::Decelerating:
-        case TrajectoryPhase::Returning: setState(SessionState::Stopping, t); break;
+        case TrajectoryPhase::Returning:
+            setState(SessionState::Stopping, t);
+            break;
         case TrajectoryPhase::AtRest:
             setState(SessionState::Stopping, t);
             if (rest_reached_at_ < 0.0) rest_reached_at_ = t;
@@ -173,8 +195,8 @@ void SessionLoop::publish(double t, const HardwareReading& r, const DesiredState
     s.s_norm = out.s_norm;
     s.w_norm = out.w_norm;
     const auto params = controller_.parameters();
-    s.parameter_count = static_cast<std::uint8_t>(
-        std::min<std::size_t>(params.size(), kMaxLoggedParameters));
+    s.parameter_count =
+        static_cast<std::uint8_t>(std::min<std::size_t>(params.size(), kMaxLoggedParameters));
     for (int i = 0; i < s.parameter_count; ++i) s.parameters[i] = params[i];
     s.state = state();
     s.flags = flags;

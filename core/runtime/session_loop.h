@@ -48,11 +48,11 @@ struct SessionResult {
 };
 
 class SessionLoop {
-public:
+  public:
     SessionLoop(ExoHardware& hardware, Controller& controller, const Exercise& exercise,
                 double duration, const SessionParams& params, TelemetryRing& telemetry,
-                EventRing& events, CommandMailbox& commands,
-                FaultInjector* injector = nullptr, const InjectionPlan& plan = {});
+                EventRing& events, CommandMailbox& commands, FaultInjector* injector = nullptr,
+                const InjectionPlan& plan = {});
 
     // Configure and enable the drives, check the start posture against the exercise
     // and the range of motion. Throws std::runtime_error with the reason (the hardware
@@ -68,7 +68,7 @@ public:
     // Valid once finished() (read from the application thread after join).
     SessionResult result() const;
 
-private:
+  private:
     void setState(SessionState next, double t) noexcept;
     void emit(const SessionEvent& e) noexcept;
     void abort(const SessionEvent& reason, FaultCode code) noexcept;

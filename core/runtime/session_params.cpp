@@ -11,7 +11,8 @@ namespace {
 
 void requirePositive(double value, const std::string& key) {
     if (!std::isfinite(value) || value <= 0.0) {
-        throw std::invalid_argument(fmt::format("{} must be a positive number (got {})", key, value));
+        throw std::invalid_argument(
+            fmt::format("{} must be a positive number (got {})", key, value));
     }
 }
 
@@ -21,9 +22,9 @@ void SafetyLimits::validate() const {
     for (int j = 0; j < kJoints; ++j) {
         const auto& r = range_of_motion[j];
         if (!(r.position_min < r.position_max)) {
-            throw std::invalid_argument(fmt::format(
-                "safety: range of motion of joint {} ({}) is empty: {} .. {} rad", j + 1,
-                kJointNames[j], r.position_min, r.position_max));
+            throw std::invalid_argument(
+                fmt::format("safety: range of motion of joint {} ({}) is empty: {} .. {} rad",
+                            j + 1, kJointNames[j], r.position_min, r.position_max));
         }
         requirePositive(velocity_limit[j], fmt::format("safety.velocity_limit[{}]", j));
     }

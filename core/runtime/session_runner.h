@@ -10,7 +10,7 @@
 namespace exo {
 
 class SessionRunner {
-public:
+  public:
     SessionRunner(SessionLoop& loop, const SessionParams& params);
     ~SessionRunner();
     SessionRunner(const SessionRunner&) = delete;
@@ -23,7 +23,7 @@ public:
     // What real-time privileges the thread got (set before the loop's first cycle).
     const std::string& realtimeReport() const noexcept { return realtime_report_; }
 
-private:
+  private:
     SessionLoop& loop_;
     SessionParams params_;
     std::thread thread_;

@@ -60,8 +60,8 @@ DesiredState SessionTrajectory::warped() const noexcept {
     const DesiredState f = desiredAt(exercise_, tau_);
     double rate_slope = 0.0;
     if (ramping_ && ramp_time_ > 0.0) {
-        rate_slope = (ramp_to_ - ramp_from_) * smoothstepSlope(ramp_elapsed_ / ramp_time_) /
-                     ramp_time_;
+        rate_slope =
+            (ramp_to_ - ramp_from_) * smoothstepSlope(ramp_elapsed_ / ramp_time_) / ramp_time_;
     }
     DesiredState d;
     d.q = f.q;

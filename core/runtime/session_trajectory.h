@@ -11,7 +11,7 @@ namespace exo {
 enum class TrajectoryPhase { Running, Pausing, Paused, Resuming, Decelerating, Returning, AtRest };
 
 class SessionTrajectory {
-public:
+  public:
     SessionTrajectory(const Exercise& exercise, double duration, double ramp_time,
                       double return_speed, const Vec2& rest);
 
@@ -25,7 +25,7 @@ public:
     TrajectoryPhase phase() const noexcept { return phase_; }
     double exerciseTime() const noexcept { return tau_; }
 
-private:
+  private:
     void startRamp(double target) noexcept;
     DesiredState warped() const noexcept;
     DesiredState returning() const noexcept;

@@ -15,11 +15,11 @@ enum class SessionState : std::uint8_t {
     Idle,
     Preparing,  // drives being enabled, start posture checked
     Running,
-    Pausing,    // desired trajectory slowing to a hold
+    Pausing,  // desired trajectory slowing to a hold
     Paused,
-    Stopping,   // smooth return to rest
+    Stopping,  // smooth return to rest
     Completed,
-    Aborted,    // safe state after a fault or an emergency stop
+    Aborted,  // safe state after a fault or an emergency stop
 };
 
 const char* toString(SessionState state) noexcept;
@@ -73,9 +73,9 @@ const char* toString(EventCode code) noexcept;
 struct SessionEvent {
     double t = 0.0;
     EventCode code = EventCode::StateChanged;
-    int joint = -1;                       // -1 when not joint-specific
-    std::array<double, 2> values{};       // e.g. measured value, limit
-    std::array<char, 160> message{};      // NUL-terminated
+    int joint = -1;                   // -1 when not joint-specific
+    std::array<double, 2> values{};   // e.g. measured value, limit
+    std::array<char, 160> message{};  // NUL-terminated
 };
 
 }  // namespace exo

@@ -13,7 +13,7 @@ namespace exo {
 
 template <typename T>
 class SpscRing {
-public:
+  public:
     explicit SpscRing(std::size_t capacity) : queue_(capacity) {}
 
     // Producer side (real-time): false when full; the drop is counted.
@@ -27,7 +27,7 @@ public:
     std::size_t readAvailable() const noexcept { return queue_.read_available(); }
     std::uint64_t dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
 
-private:
+  private:
     boost::lockfree::spsc_queue<T> queue_;
     std::atomic<std::uint64_t> dropped_{0};
 };

@@ -15,7 +15,7 @@ struct TimingFigures {
 };
 
 class TimingStats {
-public:
+  public:
     // Resolution 0.5 us up to `range_us`; longer samples count in the last bin (and max).
     explicit TimingStats(double range_us = 20000.0);
 
@@ -23,7 +23,7 @@ public:
     TimingFigures figures() const;
     void clear() noexcept;
 
-private:
+  private:
     static constexpr double kBinWidthUs = 0.5;
     std::vector<std::uint32_t> bins_;
     double sum_ = 0.0;

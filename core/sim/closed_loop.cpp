@@ -20,8 +20,8 @@ long runClosedLoop(Simulator& sim, Controller& controller, const Trajectory& tra
         record.t = static_cast<double>(k) * sim.dt();
         record.measured = sim.measure();
         record.desired = trajectory.at(record.t);
-        record.control = controller.step({record.t, record.measured.q, record.measured.dq,
-                                          record.desired});
+        record.control =
+            controller.step({record.t, record.measured.q, record.measured.dq, record.desired});
         record.u_applied = sim.step(record.control.u);
         record.parameters = controller.parameters();
         for (StepObserver* o : observers) o->onStep(record);

@@ -22,7 +22,7 @@ struct StepRecord {
 };
 
 class StepObserver {
-public:
+  public:
     virtual ~StepObserver() = default;
     virtual void onStep(const StepRecord& record) = 0;
 };

@@ -16,7 +16,7 @@ struct Measurement {
 };
 
 class SensorModel {
-public:
+  public:
     SensorModel(const PlantParams& plant, double dt, std::uint64_t seed);
     static SensorModel ideal(double velocity_noise_sigma, double dt, std::uint64_t seed);
 
@@ -27,11 +27,11 @@ public:
     Measurement sample(const Vec2& q_true, const Vec2& dq_true) noexcept;
     double resolution(int joint) const noexcept { return resolution_[joint]; }
 
-private:
+  private:
     SensorModel(double dt, std::uint64_t seed, double velocity_noise_sigma);
     double quantize(double q, int joint) const noexcept;
 
-    Vec2 resolution_;     // rad per encoder count at the joint
+    Vec2 resolution_;  // rad per encoder count at the joint
     double dt_;
     double filter_gain_;  // first-order low-pass: v += a (v_raw - v)
     double noise_sigma_;

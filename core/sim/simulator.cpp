@@ -58,8 +58,8 @@ void Simulator::setBrake(bool engaged) noexcept {
 
 Vec2 Simulator::disturbance(double t) const noexcept {
     if (t < disturbance_.start_time) return Vec2::Zero();
-    const double phase = 2.0 * std::numbers::pi * disturbance_.frequency_hz *
-                         (t - disturbance_.start_time);
+    const double phase =
+        2.0 * std::numbers::pi * disturbance_.frequency_hz * (t - disturbance_.start_time);
     return disturbance_.offset + disturbance_.amplitude * std::sin(phase);
 }
 

@@ -15,9 +15,8 @@
 namespace exo {
 
 class Simulator {
-public:
-    Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt,
-              std::uint64_t seed);
+  public:
+    Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt, std::uint64_t seed);
     // Either plant. The payload arm reads an ideal sensor (true angles, true velocity plus
     // plant.params.sensor.velocity_noise_sigma) and has payload_arm.torque_limit.
     Simulator(const PlantChoice& plant, double dt, std::uint64_t seed);
@@ -38,7 +37,7 @@ public:
     const PlantDynamics& dynamics() const noexcept { return *dynamics_; }
     double dt() const noexcept { return dt_; }
 
-private:
+  private:
     Vec2 disturbance(double t) const noexcept;
 
     std::shared_ptr<const PlantDynamics> dynamics_;  // immutable: copies may share it

@@ -11,10 +11,10 @@ namespace exo::hal {
 
 enum class CanStatus : std::uint8_t {
     Ok,
-    WouldBlock,   // nothing to receive before the deadline / transmit queue full (ENOBUFS)
-    BusOff,       // controller bus-off or interface down
-    Closed,       // not open
-    Error,        // any other failure (errno kept by the implementation)
+    WouldBlock,  // nothing to receive before the deadline / transmit queue full (ENOBUFS)
+    BusOff,      // controller bus-off or interface down
+    Closed,      // not open
+    Error,       // any other failure (errno kept by the implementation)
 };
 
 struct CanFilter {
@@ -27,11 +27,11 @@ struct CanBusCounters {
     std::uint64_t received = 0;
     std::uint64_t send_would_block = 0;  // ENOBUFS / full queue
     std::uint64_t error_frames = 0;
-    std::uint64_t dropped = 0;           // frames the transport lost or filtered out
+    std::uint64_t dropped = 0;  // frames the transport lost or filtered out
 };
 
 class CanBus {
-public:
+  public:
     virtual ~CanBus() = default;
     virtual CanStatus send(const CanFrame& frame) noexcept = 0;
     // Waits until a frame arrives or `deadline` (CLOCK_MONOTONIC, seconds) passes;

@@ -60,8 +60,9 @@ int checkInterface(int fd, const std::string& name) {
     ifreq request = interfaceRequest(name);
     if (ioctl(fd, SIOCGIFINDEX, &request) != 0) {
         if (errno == ENODEV) {
-            throw std::runtime_error("no CAN interface '" + name + "' (create it, e.g. ip link add dev " +
-                                     name + " type vcan, or use --backend can-emulated)");
+            throw std::runtime_error("no CAN interface '" + name +
+                                     "' (create it, e.g. ip link add dev " + name +
+                                     " type vcan, or use --backend can-emulated)");
         }
         throw std::runtime_error(describe(name, "cannot look the interface up", errno));
     }
@@ -75,8 +76,8 @@ int checkInterface(int fd, const std::string& name) {
         throw std::runtime_error(describe(name, "cannot read the interface flags", errno));
     }
     if ((request.ifr_flags & IFF_UP) == 0) {
-        throw std::runtime_error("CAN interface '" + name + "' is down; bring it up with: ip link set " +
-                                 name + " up");
+        throw std::runtime_error("CAN interface '" + name +
+                                 "' is down; bring it up with: ip link set " + name + " up");
     }
     return index;
 }
@@ -151,13 +152,14 @@ SocketCanBus::SocketCanBus(const std::string& interface_name) : interface_name_(
                 "': this kernel has no SocketCAN support (modules can, can-raw); load them or "
                 "use --backend can-emulated");
         }
-        throw std::runtime_error(describe(interface_name, "cannot open a raw CAN socket", error_number));
+        throw std::runtime_error(
+            describe(interface_name, "cannot open a raw CAN socket", error_number));
     }
     try {
         if_index_ = checkInterface(fd_, interface_name);
         const can_err_mask_t all_errors = CAN_ERR_MASK;
-        setOption(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &all_errors, sizeof all_errors, interface_name,
-                  "cannot enable error frames");
+        setOption(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &all_errors, sizeof all_errors,
+                  interface_name, "cannot enable error frames");
         const int on = 1;
         setOption(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on, interface_name,
                   "cannot enable receive timestamps");

@@ -24,9 +24,9 @@ struct CanErrorInfo {
     bool bus_off = false;
     bool bus_error = false;
     bool restarted = false;
-    bool error_warning = false;    // controller reached the warning level (96 errors)
-    bool error_passive = false;    // controller reached error-passive (128 errors)
-    bool rx_overflow = false;      // controller lost received frames
+    bool error_warning = false;  // controller reached the warning level (96 errors)
+    bool error_passive = false;  // controller reached error-passive (128 errors)
+    bool rx_overflow = false;    // controller lost received frames
     bool tx_overflow = false;
     std::uint8_t tx_error_count = 0;
     std::uint8_t rx_error_count = 0;
@@ -56,7 +56,7 @@ struct SocketCanErrorCounters {
 };
 
 class SocketCanBus final : public CanBus {
-public:
+  public:
     static constexpr int kMaxFilters = 512;  // CAN_RAW_FILTER_MAX
 
     // Opens a raw CAN socket bound to `interface_name`. Throws std::runtime_error naming the
@@ -82,7 +82,7 @@ public:
     // The socket, for an event loop that waits on several buses at once (poll for POLLIN).
     int fileDescriptor() const noexcept { return fd_; }
 
-private:
+  private:
     CanStatus readOne(CanFrame& frame) noexcept;
     CanStatus noteError(int error_number) noexcept;
     void noteErrorFrame(const CanFrame& frame) noexcept;

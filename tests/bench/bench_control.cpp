@@ -22,7 +22,8 @@ void BM_NnItsmStepAdapting(benchmark::State& state) {
     for (auto _ : state) {
         const double t = static_cast<double>(k % 1000) * 0.001;
         const Vec2 dq(-0.8 + 0.1 * std::sin(t), 0.6);
-        const ControlOutput out = controller.step({t, Vec2(0.0, 0.785), dq, desiredAt(exercise, t)});
+        const ControlOutput out =
+            controller.step({t, Vec2(0.0, 0.785), dq, desiredAt(exercise, t)});
         adapting = adapting && out.s_norm >= p.delta;
         benchmark::DoNotOptimize(out);
         if (++k % 1000 == 0) {

@@ -25,7 +25,7 @@ namespace {
 using namespace exo;
 
 class Collect final : public StepObserver {
-public:
+  public:
     void onStep(const StepRecord& r) override {
         TelemetrySample s;
         s.cycle = static_cast<std::uint64_t>(r.index);

@@ -56,7 +56,8 @@ TEST(ArmDynamics, PotentialTorqueIsTheGradientOfPotentialEnergy) {
     for (int j = 0; j < kJoints; ++j) {
         Vec2 dq = Vec2::Zero();
         dq[j] = h;
-        const double numeric = (arm.potentialEnergy(q + dq) - arm.potentialEnergy(q - dq)) / (2 * h);
+        const double numeric =
+            (arm.potentialEnergy(q + dq) - arm.potentialEnergy(q - dq)) / (2 * h);
         EXPECT_NEAR(arm.potentialTorque(q)[j], numeric, 1e-6);
     }
 }

@@ -65,8 +65,7 @@ TEST(RunConfig, WrongTypesAndInvalidValues) {
     EXPECT_NE(configError("controller: {K: [1.0]}").find("list of 2 numbers"), std::string::npos);
     EXPECT_NE(configError("controller: {gamma_theta: -1}").find("controller.gamma_theta"),
               std::string::npos);
-    EXPECT_NE(configError("controller: {kind: pid}").find("'pid' is not known"),
-              std::string::npos);
+    EXPECT_NE(configError("controller: {kind: pid}").find("'pid' is not known"), std::string::npos);
     EXPECT_NE(configError("plant: {shoulder: {actuator: {efficiency: 1.5}}}").find("efficiency"),
               std::string::npos);
     EXPECT_NE(configError("plant: {substeps: 0}").find("substeps"), std::string::npos);

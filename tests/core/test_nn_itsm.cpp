@@ -27,7 +27,7 @@ std::string paramsError(const NnItsmParams& p) {
 TEST(NnItsm, StartsOnTheSlidingSurfaceWithZeroTorque) {
     NnItsmController c(NnItsmParams{});
     const ControlOutput out = c.step(inputAt(0.0, Vec2(0.0, 0.785), Vec2::Zero()));
-    EXPECT_EQ(out.s_norm, 0.0);  // eta = -de(0)
+    EXPECT_EQ(out.s_norm, 0.0);    // eta = -de(0)
     EXPECT_EQ(out.u.norm(), 0.0);  // all weights and theta_hat start at zero
     EXPECT_EQ(out.u, out.u_model + out.u_robust);
 }

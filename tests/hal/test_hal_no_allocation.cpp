@@ -11,7 +11,6 @@
 #include "hal/epos2/emulated_drives.h"
 #include "hal/simulated_exo.h"
 
-
 namespace exo::hal {
 namespace {
 

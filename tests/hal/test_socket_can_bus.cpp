@@ -134,7 +134,8 @@ TEST(SocketCanBusErrors, InvalidInterfaceNameIsRefused) {
 
 TEST(SocketCanBusErrors, NoKernelSupportNamesTheModulesQuickly) {
     if (kernelHasSocketCan()) {
-        GTEST_SKIP() << "this kernel has SocketCAN support: the no-support error cannot happen here";
+        GTEST_SKIP()
+            << "this kernel has SocketCAN support: the no-support error cannot happen here";
     }
     const auto start = std::chrono::steady_clock::now();
     const std::string message = constructionError("can0");

@@ -58,8 +58,9 @@ PlantChoice protocolPlant() {
 // Serves both emulated drives from their sockets until stopped: one thread, as the
 // drives share the plant.
 class DriveThread {
-public:
-    DriveThread(std::array<Epos2Emulator*, kJoints> drives, std::array<SocketCanBus*, kJoints> buses)
+  public:
+    DriveThread(std::array<Epos2Emulator*, kJoints> drives,
+                std::array<SocketCanBus*, kJoints> buses)
         : drives_(drives), buses_(buses), thread_([this] { run(); }) {}
     ~DriveThread() { stop(); }
     void stop() {
@@ -67,7 +68,7 @@ public:
         if (thread_.joinable()) thread_.join();
     }
 
-private:
+  private:
     void run() {
         std::array<pollfd, kJoints> fds{};
         for (int j = 0; j < kJoints; ++j) fds[j] = {buses_[j]->fileDescriptor(), POLLIN, 0};
@@ -87,7 +88,7 @@ private:
 // Puts error frames on the bus from a socket of its own at given steps: first an
 // error-passive report (counted, not a reason to stop), then bus-off.
 class ErrorFrameInjector final : public StepObserver {
-public:
+  public:
     ErrorFrameInjector(long passive_step, long bus_off_step)
         : bus_(kInterface), passive_step_(passive_step), bus_off_step_(bus_off_step) {}
     void onStep(const StepRecord& r) override {
@@ -99,7 +100,7 @@ public:
     }
     double bus_off_sent_at = 0.0;
 
-private:
+  private:
     void send(std::uint32_t error_class, std::uint8_t controller) {
         CanFrame f;
         f.error = true;
@@ -148,9 +149,11 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
         const auto node = static_cast<std::uint32_t>(drives.joints[j].node_id);
         drive_buses[j] = std::make_unique<SocketCanBus>(kInterface);
         // The kernel keeps the other drive's traffic away: NMT, SYNC and this node's COB-IDs.
-        const CanFilter mine[] = {{canopen::kNmtId, 0x7FF}, {canopen::kSyncId, 0x7FF}, {node, 0x07F}};
+        const CanFilter mine[] = {
+            {canopen::kNmtId, 0x7FF}, {canopen::kSyncId, 0x7FF}, {node, 0x07F}};
         drive_buses[j]->setFilters(mine, 3);
-        drive[j] = std::make_unique<Epos2Emulator>(*drive_buses[j], static_cast<int>(node), j, emulated);
+        drive[j] =
+            std::make_unique<Epos2Emulator>(*drive_buses[j], static_cast<int>(node), j, emulated);
     }
     if (faults.drive_fault) drive[0]->schedule(*faults.drive_fault, faults.drive_fault_at);
     SocketCanBus master_bus(kInterface);
@@ -158,7 +161,8 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
 
     SocketSession out;
     {
-        DriveThread thread({drive[0].get(), drive[1].get()}, {drive_buses[0].get(), drive_buses[1].get()});
+        DriveThread thread({drive[0].get(), drive[1].get()},
+                           {drive_buses[0].get(), drive_buses[1].get()});
         NnItsmController controller(params);
         TrackingMetrics metrics(dt, params.delta, exo.torqueLimits());
         std::optional<ErrorFrameInjector> injector;
@@ -168,10 +172,12 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
             observers.push_back(&*injector);
         }
         const double start = monotonicNow();
-        out.loop = runHardwareLoop(exo, controller, ExerciseTrajectory(exercise), duration, dt, observers);
+        out.loop =
+            runHardwareLoop(exo, controller, ExerciseTrajectory(exercise), duration, dt, observers);
         const double end = monotonicNow();
         out.wall_s = end - start;
-        if (injector && injector->bus_off_sent_at > 0.0) out.bus_off_wall_reaction_s = end - injector->bus_off_sent_at;
+        if (injector && injector->bus_off_sent_at > 0.0)
+            out.bus_off_wall_reaction_s = end - injector->bus_off_sent_at;
         out.summary = metrics.summary();
         thread.stop();
     }
@@ -200,25 +206,27 @@ TrackingSummary runOverVirtualBus(double duration) {
     NnItsmController controller(params);
     TrackingMetrics metrics(params.dt, params.delta, backend.hardware->torqueLimits());
     StepObserver* observers[] = {&metrics};
-    const HardwareLoopResult loop = runHardwareLoop(*backend.hardware, controller,
-                                                    ExerciseTrajectory(exercise), duration,
-                                                    params.dt, observers);
+    const HardwareLoopResult loop =
+        runHardwareLoop(*backend.hardware, controller, ExerciseTrajectory(exercise), duration,
+                        params.dt, observers);
     EXPECT_FALSE(loop.faulted) << loop.fault.message.data();
     return metrics.summary();
 }
 
 void printSession(const char* name, const SocketSession& s) {
-    std::printf("[session] %s: %ld cycles in %.2f s wall (%.0f us/cycle), %ld SYNCs seen by the "
-                "drives; master sent %llu / received %llu frames, drives sent %llu / received "
-                "%llu; missed feedback %llu, error frames %llu, unknown COB-IDs %llu\n",
-                name, s.loop.steps, s.wall_s, 1e6 * s.wall_s / static_cast<double>(std::max(1L, s.loop.steps)),
-                s.syncs, static_cast<unsigned long long>(s.master.sent),
-                static_cast<unsigned long long>(s.master.received),
-                static_cast<unsigned long long>(s.drives.sent),
-                static_cast<unsigned long long>(s.drives.received),
-                static_cast<unsigned long long>(s.exo.missed_feedback),
-                static_cast<unsigned long long>(s.exo.error_frames),
-                static_cast<unsigned long long>(s.exo.unknown_cob_id));
+    std::printf(
+        "[session] %s: %ld cycles in %.2f s wall (%.0f us/cycle), %ld SYNCs seen by the "
+        "drives; master sent %llu / received %llu frames, drives sent %llu / received "
+        "%llu; missed feedback %llu, error frames %llu, unknown COB-IDs %llu\n",
+        name, s.loop.steps, s.wall_s,
+        1e6 * s.wall_s / static_cast<double>(std::max(1L, s.loop.steps)), s.syncs,
+        static_cast<unsigned long long>(s.master.sent),
+        static_cast<unsigned long long>(s.master.received),
+        static_cast<unsigned long long>(s.drives.sent),
+        static_cast<unsigned long long>(s.drives.received),
+        static_cast<unsigned long long>(s.exo.missed_feedback),
+        static_cast<unsigned long long>(s.exo.error_frames),
+        static_cast<unsigned long long>(s.exo.unknown_cob_id));
 }
 
 bool inSafeState(cia402::State s) {
@@ -231,7 +239,7 @@ TEST(GuestSession, SeedZeroProtocolOverSocketCanTracksAsTheVirtualBus) {
     ASSERT_FALSE(s.loop.faulted) << s.loop.fault.message.data();
     const long cycles = std::lround(kTrackingSeconds / NnItsmParams{}.dt);
     EXPECT_EQ(s.loop.steps, cycles);
-    EXPECT_GE(s.syncs, cycles);                      // one SYNC per cycle
+    EXPECT_GE(s.syncs, cycles);                                             // one SYNC per cycle
     EXPECT_GE(s.master.received, 4u * static_cast<std::uint64_t>(cycles));  // 2 TPDOs per drive
     EXPECT_GE(s.master.sent, 3u * static_cast<std::uint64_t>(cycles));      // SYNC + 2 RPDOs
     // A cycle whose TPDOs came after the wait is counted; the session must not depend on it.
@@ -241,9 +249,11 @@ TEST(GuestSession, SeedZeroProtocolOverSocketCanTracksAsTheVirtualBus) {
     for (int j = 0; j < kJoints; ++j) {
         const double vm = s.summary.rms_error[j];
         const double in_process = virtual_bus.rms_error[j];
-        std::printf("[session] joint %d tracking RMS over %.0f s: SocketCAN (VM) %.6f rad, "
-                    "can-emulated %.6f rad, difference %.2f %%\n", j + 1, kTrackingSeconds, vm,
-                    in_process, 100.0 * std::abs(vm - in_process) / in_process);
+        std::printf(
+            "[session] joint %d tracking RMS over %.0f s: SocketCAN (VM) %.6f rad, "
+            "can-emulated %.6f rad, difference %.2f %%\n",
+            j + 1, kTrackingSeconds, vm, in_process,
+            100.0 * std::abs(vm - in_process) / in_process);
         EXPECT_NEAR(vm, in_process, 0.10 * in_process) << "joint " << j + 1;
     }
 }
@@ -261,12 +271,14 @@ TEST(GuestSession, HeartbeatLossEndsInTheSafeStateWithinTheConsumerTimeout) {
     const DriveConfig d = driveConfigFor(protocolPlant().params);
     EXPECT_GT(reaction, 0.0);
     EXPECT_LE(reaction, (d.heartbeat_consumer_timeout_ms + d.heartbeat_producer_ms) * 1e-3 + 1e-9);
-    for (int j = 0; j < kJoints; ++j) EXPECT_TRUE(inSafeState(s.drive_state[j])) << "joint " << j + 1;
-    std::printf("[fault] heartbeat-loss at %.3f s: %s at %.3f s, reaction %.1f ms of session time "
-                "(consumer timeout %d ms, heartbeat %d ms); drives left in '%s' / '%s'\n", kAt,
-                s.loop.fault.message.data(), s.loop.fault.time, reaction * 1e3,
-                d.heartbeat_consumer_timeout_ms, d.heartbeat_producer_ms,
-                cia402::stateName(s.drive_state[0]), cia402::stateName(s.drive_state[1]));
+    for (int j = 0; j < kJoints; ++j)
+        EXPECT_TRUE(inSafeState(s.drive_state[j])) << "joint " << j + 1;
+    std::printf(
+        "[fault] heartbeat-loss at %.3f s: %s at %.3f s, reaction %.1f ms of session time "
+        "(consumer timeout %d ms, heartbeat %d ms); drives left in '%s' / '%s'\n",
+        kAt, s.loop.fault.message.data(), s.loop.fault.time, reaction * 1e3,
+        d.heartbeat_consumer_timeout_ms, d.heartbeat_producer_ms,
+        cia402::stateName(s.drive_state[0]), cia402::stateName(s.drive_state[1]));
 }
 
 TEST(GuestSession, BusOffErrorFrameEndsInTheSafeStateWithinThreeCycles) {
@@ -290,12 +302,14 @@ TEST(GuestSession, BusOffErrorFrameEndsInTheSafeStateWithinThreeCycles) {
     const double sent_at = 1000 * dt;  // the step after which the bus-off frame went out
     const double reaction = s.loop.fault.time - sent_at;
     EXPECT_LE(reaction, 3 * dt + 1e-9);
-    std::printf("[fault] error frames: error-passive at step 900 counted, bus-off after step 1000: "
-                "%s at %.3f s, reaction %.0f cycle(s) (%.1f ms session, %.1f ms wall until the "
-                "loop stopped); drives (not told: the master is bus-off) left in "
-                "'%s' / '%s'\n", s.loop.fault.message.data(),
-                s.loop.fault.time, reaction / dt, reaction * 1e3, s.bus_off_wall_reaction_s * 1e3,
-                cia402::stateName(s.drive_state[0]), cia402::stateName(s.drive_state[1]));
+    std::printf(
+        "[fault] error frames: error-passive at step 900 counted, bus-off after step 1000: "
+        "%s at %.3f s, reaction %.0f cycle(s) (%.1f ms session, %.1f ms wall until the "
+        "loop stopped); drives (not told: the master is bus-off) left in "
+        "'%s' / '%s'\n",
+        s.loop.fault.message.data(), s.loop.fault.time, reaction / dt, reaction * 1e3,
+        s.bus_off_wall_reaction_s * 1e3, cia402::stateName(s.drive_state[0]),
+        cia402::stateName(s.drive_state[1]));
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ CanFrame dataFrame(std::uint32_t id, std::uint8_t first_byte = 0) {
     return frame;
 }
 
-CanFrame errorFrame(std::uint32_t error_class, std::uint8_t controller = 0, std::uint8_t tx_errors = 0) {
+CanFrame errorFrame(std::uint32_t error_class, std::uint8_t controller = 0,
+                    std::uint8_t tx_errors = 0) {
     CanFrame frame;
     frame.error = true;
     frame.id = error_class;
@@ -92,8 +93,10 @@ TEST(GuestSocketCan, FramesTimestampsAndTheDeadline) {
     EXPECT_LT(waited, 0.5);
     EXPECT_EQ(a.counters().sent, static_cast<std::uint64_t>(kFrames));
     EXPECT_EQ(b.counters().received, static_cast<std::uint64_t>(kFrames));
-    std::printf("[vcan] %d frames a->b in order, kernel timestamps monotonic; empty receive waited "
-                "%.1f ms for a 50 ms deadline\n", kFrames, waited * 1e3);
+    std::printf(
+        "[vcan] %d frames a->b in order, kernel timestamps monotonic; empty receive waited "
+        "%.1f ms for a 50 ms deadline\n",
+        kFrames, waited * 1e3);
 }
 
 TEST(GuestSocketCan, KernelFiltersKeepOnlyMatchingIdentifiers) {
@@ -121,8 +124,9 @@ TEST(GuestSocketCan, KernelFiltersKeepOnlyMatchingIdentifiers) {
     EXPECT_EQ(got[3], 0x1FFu);
     EXPECT_EQ(got[4], 0x80000181u);
     EXPECT_EQ(drain(everything), 9);
-    std::printf("[vcan] kernel filters: 5 of 9 frames passed {0x180/0x780, 0x701/0x7FF}; an "
-                "unfiltered socket got all 9\n");
+    std::printf(
+        "[vcan] kernel filters: 5 of 9 frames passed {0x180/0x780, 0x701/0x7FF}; an "
+        "unfiltered socket got all 9\n");
 }
 
 TEST(GuestSocketCan, ErrorFramesAreDecodedAndBusOffReported) {
@@ -173,9 +177,10 @@ TEST(GuestSocketCan, ErrorFramesAreDecodedAndBusOffReported) {
     close(plain);
     EXPECT_EQ(plain_frames, 1);  // the 0x201 data frame only
     EXPECT_EQ(plain_error_frames, 0);
-    std::printf("[vcan] error frames: error-passive (tx errors 130), bus-off (seen after %.2f ms, "
-                "send refused), restarted; a socket without CAN_RAW_ERR_FILTER saw none\n",
-                reaction * 1e3);
+    std::printf(
+        "[vcan] error frames: error-passive (tx errors 130), bus-off (seen after %.2f ms, "
+        "send refused), restarted; a socket without CAN_RAW_ERR_FILTER saw none\n",
+        reaction * 1e3);
 }
 
 TEST(GuestSocketCan, FullTransmitQueueGivesEnobufsWithoutBlocking) {
@@ -201,9 +206,11 @@ TEST(GuestSocketCan, FullTransmitQueueGivesEnobufsWithoutBlocking) {
     EXPECT_LT(slowest, 0.05);
     EXPECT_EQ(sender.send(dataFrame(0x301)), CanStatus::Ok);  // default queue back
     const int received = drain(receiver);
-    std::printf("[vcan] full queue: %d frames queued, %d refused with ENOBUFS -> WouldBlock, "
-                "slowest send %.3f ms (never blocked); receiver got %d (local echo of the queued "
-                "frames + 1)\n", accepted, refused, slowest * 1e3, received);
+    std::printf(
+        "[vcan] full queue: %d frames queued, %d refused with ENOBUFS -> WouldBlock, "
+        "slowest send %.3f ms (never blocked); receiver got %d (local echo of the queued "
+        "frames + 1)\n",
+        accepted, refused, slowest * 1e3, received);
 }
 
 TEST(GuestSocketCan, SlowReaderLosesFramesAtItsOwnQueue) {
@@ -226,10 +233,11 @@ TEST(GuestSocketCan, SlowReaderLosesFramesAtItsOwnQueue) {
     EXPECT_EQ(static_cast<std::uint64_t>(queued) + dropped,
               static_cast<std::uint64_t>(kFrames - would_block));
     EXPECT_EQ(would_block, 0);  // vcan: the sender never notices
-    std::printf("[vcan] %d frames to a reader that did not read: %d fit its socket queue, the "
-                "kernel dropped %llu there (SO_RXQ_OVFL, reported only with the next frame); "
-                "sender refused %d\n", kFrames, queued, static_cast<unsigned long long>(dropped),
-                would_block);
+    std::printf(
+        "[vcan] %d frames to a reader that did not read: %d fit its socket queue, the "
+        "kernel dropped %llu there (SO_RXQ_OVFL, reported only with the next frame); "
+        "sender refused %d\n",
+        kFrames, queued, static_cast<unsigned long long>(dropped), would_block);
 }
 
 TEST(GuestSocketCan, InterfaceTakenDownMidSession) {
@@ -261,9 +269,11 @@ TEST(GuestSocketCan, InterfaceTakenDownMidSession) {
     EXPECT_EQ(frame.id, 0x182u);
     EXPECT_EQ(a.errorCounters().interface_down, 1u);
     EXPECT_EQ(b.errorCounters().interface_down, 1u);
-    std::printf("[vcan] interface down mid-session: a receive waiting on a 2 s deadline returned "
-                "BusOff %.2f ms after the link went down; send -> BusOff (ENETDOWN); after link "
-                "up both sockets work again\n", (woke_at - down_at) * 1e3);
+    std::printf(
+        "[vcan] interface down mid-session: a receive waiting on a 2 s deadline returned "
+        "BusOff %.2f ms after the link went down; send -> BusOff (ENETDOWN); after link "
+        "up both sockets work again\n",
+        (woke_at - down_at) * 1e3);
 }
 
 TEST(GuestSocketCan, ClearErrorsForMissingAndNonCanInterfaces) {

@@ -20,14 +20,16 @@ namespace {
 }
 
 class FileDescriptor {
-public:
+  public:
     explicit FileDescriptor(int fd) : fd_(fd) {}
-    ~FileDescriptor() { if (fd_ >= 0) close(fd_); }
+    ~FileDescriptor() {
+        if (fd_ >= 0) close(fd_);
+    }
     FileDescriptor(const FileDescriptor&) = delete;
     FileDescriptor& operator=(const FileDescriptor&) = delete;
     int get() const { return fd_; }
 
-private:
+  private:
     int fd_;
 };
 
@@ -43,7 +45,8 @@ void addAttribute(QdiscRequest& request, unsigned short type, const void* data, 
     attribute->rta_type = type;
     attribute->rta_len = static_cast<unsigned short>(RTA_LENGTH(size));
     std::memcpy(RTA_DATA(attribute), data, size);
-    request.header.nlmsg_len = NLMSG_ALIGN(request.header.nlmsg_len) + RTA_ALIGN(attribute->rta_len);
+    request.header.nlmsg_len =
+        NLMSG_ALIGN(request.header.nlmsg_len) + RTA_ALIGN(attribute->rta_len);
 }
 
 // Sends one rtnetlink request and waits for its acknowledgement.
@@ -82,7 +85,8 @@ void setLinkUp(const std::string& interface_name, bool up) {
     ifreq request{};
     std::strncpy(request.ifr_name, interface_name.c_str(), IFNAMSIZ - 1);
     if (ioctl(fd.get(), SIOCGIFFLAGS, &request) != 0) fail("SIOCGIFFLAGS " + interface_name, errno);
-    request.ifr_flags = static_cast<short>(up ? (request.ifr_flags | IFF_UP) : (request.ifr_flags & ~IFF_UP));
+    request.ifr_flags =
+        static_cast<short>(up ? (request.ifr_flags | IFF_UP) : (request.ifr_flags & ~IFF_UP));
     if (ioctl(fd.get(), SIOCSIFFLAGS, &request) != 0) fail("SIOCSIFFLAGS " + interface_name, errno);
 }
 

@@ -10,9 +10,8 @@
 namespace exo::test {
 
 class RecordingExo final : public ExoHardware {
-public:
-    explicit RecordingExo(const PlantParams& plant = PlantParams{},
-                          const char* subject = "s2")
+  public:
+    explicit RecordingExo(const PlantParams& plant = PlantParams{}, const char* subject = "s2")
         : sim_(plant, parseSubject(subject), 0.001, 1, startPosition(paperProtocol())) {}
 
     void configure() override { sim_.configure(); }
@@ -23,7 +22,8 @@ public:
     HwStatus read(HardwareReading& out) noexcept override {
         ++reads;
         const HwStatus s = sim_.read(out);
-        if (fail_from_read >= 0 && reads >= fail_from_read && sim_.state() == HardwareState::Active) {
+        if (fail_from_read >= 0 && reads >= fail_from_read &&
+            sim_.state() == HardwareState::Active) {
             sim_.enterSafeState(FaultCode::DriveFault, "drive 2 reports a fault (test)");
             return HwStatus::Fault;
         }
@@ -47,7 +47,7 @@ public:
     long safe_state_at_read = -1;
     FaultCode safe_code = FaultCode::None;
 
-private:
+  private:
     hal::SimulatedExo sim_;
 };
 
@@ -65,8 +65,8 @@ struct SessionRig {
           controller(NnItsmParams{}),
           telemetry(p.telemetry_capacity),
           events(p.event_capacity),
-          loop(hw, controller, paperProtocol(), duration, p, telemetry, events, commands,
-               nullptr, plan) {}
+          loop(hw, controller, paperProtocol(), duration, p, telemetry, events, commands, nullptr,
+               plan) {}
 
     std::vector<TelemetrySample> drainTelemetry() {
         std::vector<TelemetrySample> all;

@@ -71,7 +71,8 @@ TEST(SessionLoop, PauseHoldsAndResumesWithoutAJump) {
     const auto samples = rig.drainTelemetry();
     double worst_q = 0.0, worst_dq = 0.0;
     for (std::size_t i = 1; i < samples.size(); ++i) {
-        worst_q = std::max(worst_q, (samples[i].q_des - samples[i - 1].q_des).cwiseAbs().maxCoeff());
+        worst_q =
+            std::max(worst_q, (samples[i].q_des - samples[i - 1].q_des).cwiseAbs().maxCoeff());
         worst_dq =
             std::max(worst_dq, (samples[i].dq_des - samples[i - 1].dq_des).cwiseAbs().maxCoeff());
     }

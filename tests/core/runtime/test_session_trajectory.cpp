@@ -9,7 +9,6 @@ namespace {
 
 constexpr double kDt = 0.001;
 
-
 }  // namespace
 
 TEST(SessionTrajectory, FollowsTheExerciseWhileRunning) {
