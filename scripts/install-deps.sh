@@ -7,6 +7,10 @@ packages=(
   libboost-dev
   libsqlite3-dev zlib1g-dev  # db/: the session database
   libgtest-dev libbenchmark-dev
+  qt6-base-dev qt6-tools-dev qt6-l10n-tools  # ui/, app/gui: Widgets, Test, linguist tools
+  fonts-dejavu-core  # text on the offscreen platform (fontconfig)
+  xvfb xauth imagemagick poppler-utils  # screenshots (xvfb-run, import), PDF checks
+  clang-format-14  # the formatting test
   qemu-system-x86 linux-image-amd64 busybox-static cpio  # tests/vm: SocketCAN on a real kernel
 )
 missing=()
