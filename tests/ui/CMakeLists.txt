@@ -1,0 +1,3 @@
+# Qt Test tests of ui/ on the offscreen platform (CTest label `ui`).
+add_subdirectory(plot)
+add_subdirectory(app)

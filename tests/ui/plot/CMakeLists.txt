@@ -1,0 +1,1 @@
+# Qt Test tests of ui/plot

@@ -1,0 +1,1 @@
+# exorehab_ui (ui/app): pages, models, main window, translations

@@ -1,0 +1,1 @@
+# exorehab_ui_plot (ui/plot): filled in by the plot component
