@@ -1,1 +1,2 @@
+add_subdirectory(services)
 add_subdirectory(cli)

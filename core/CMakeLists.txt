@@ -7,7 +7,6 @@ add_library(exorehab_core STATIC
   model/arm_dynamics.cpp
   sim/sensor_model.cpp
   sim/simulator.cpp
-  sim/closed_loop.cpp
   exercise/exercise.cpp
   control/learned_state_blob.cpp
   control/nn_itsm_params.cpp

@@ -17,12 +17,14 @@ static_assert(std::endian::native == std::endian::little,
 
 constexpr char kMagic[4] = {'E', 'X', 'T', 'C'};
 constexpr std::size_t kHeaderSize = 16;
-constexpr int kVectorColumns = 8;  // q, dq, q_des, dq_des, u, u_cmd, u_nn, u_sm
+// q, dq, q_des, dq_des, u, u_cmd, u_model, u_robust; version 2 adds u_meas.
+constexpr int vectorColumns(std::uint16_t version) { return version >= 2 ? 9 : 8; }
 
 // The Vec2 members in column order; the same list serves both directions.
 template <typename Sample>
 auto vectorsOf(Sample& s) {
-    return std::array{&s.q, &s.dq, &s.q_des, &s.dq_des, &s.u, &s.u_cmd, &s.u_nn, &s.u_sm};
+    return std::array{&s.q,     &s.dq,      &s.q_des,    &s.dq_des, &s.u,
+                      &s.u_cmd, &s.u_model, &s.u_robust, &s.u_meas};
 }
 
 // Writes or reads one column at a time, byte-shuffled.
@@ -66,17 +68,17 @@ class ColumnBlock {
     std::size_t pos_ = 0;
 };
 
-std::size_t columnBytes(std::size_t n, int parameter_columns) {
-    return n * (8 + 8 + 8 * (kVectorColumns * kJoints + 2) + 1 +
+std::size_t columnBytes(std::size_t n, int vector_columns, int parameter_columns) {
+    return n * (8 + 8 + 8 * (static_cast<std::size_t>(vector_columns) * kJoints + 2) + 1 +
                 8 * static_cast<std::size_t>(parameter_columns) + 1 + 4);
 }
 
 // Both directions walk the same column list, so the layout is written down once.
 template <typename Access>
-void walkColumns(Access&& a, int parameter_columns) {
+void walkColumns(Access&& a, int vector_columns, int parameter_columns) {
     a.template column<std::uint64_t>([](auto& s) -> auto& { return s.cycle; });
     a.template column<double>([](auto& s) -> auto& { return s.t; });
-    for (int v = 0; v < kVectorColumns; ++v) {
+    for (int v = 0; v < vector_columns; ++v) {
         for (int j = 0; j < kJoints; ++j) {
             a.template column<double>([ v, j ](auto& s) -> auto& { return (*vectorsOf(s)[v])[j]; });
         }
@@ -139,9 +141,10 @@ std::vector<std::uint8_t> encodeTelemetryChunk(std::span<const TelemetrySample> 
         parameter_columns =
             std::max(parameter_columns, std::min<int>(s.parameter_count, kMaxLoggedParameters));
     }
-    const std::size_t raw_size = columnBytes(samples.size(), parameter_columns);
+    const int vectors = vectorColumns(kTelemetryLayoutVersion);
+    const std::size_t raw_size = columnBytes(samples.size(), vectors, parameter_columns);
     Encoder enc{samples, ColumnBlock(samples.size(), std::vector<std::uint8_t>(raw_size))};
-    walkColumns(enc, parameter_columns);
+    walkColumns(enc, vectors, parameter_columns);
     const std::vector<std::uint8_t>& raw = enc.block.bytes();
 
     std::vector<std::uint8_t> out;
@@ -168,11 +171,13 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
         throw DbError("not a telemetry chunk: it does not start with the 'EXTC' header");
     }
     const auto version = get<std::uint16_t>(blob, 4);
-    if (version != kTelemetryLayoutVersion) {
+    if (version < 1 || version > kTelemetryLayoutVersion) {
         throw DbError(fmt::format(
-            "telemetry chunk layout version {} is not supported (this build reads version {})",
+            "telemetry chunk layout version {} is not supported (this build reads versions 1 to "
+            "{})",
             version, kTelemetryLayoutVersion));
     }
+    const int vectors = vectorColumns(version);
     const int parameter_columns = get<std::uint8_t>(blob, 6);
     const auto n = get<std::uint32_t>(blob, 8);
     const auto raw_size = get<std::uint32_t>(blob, 12);
@@ -180,7 +185,7 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
         throw DbError(fmt::format("telemetry chunk is corrupt: {} parameter columns (at most {})",
                                   parameter_columns, kMaxLoggedParameters));
     }
-    const std::size_t expected = columnBytes(n, parameter_columns);
+    const std::size_t expected = columnBytes(n, vectors, parameter_columns);
     if (raw_size != expected) {
         throw DbError(
             fmt::format("telemetry chunk is corrupt: {} bytes of columns for {} samples "
@@ -197,7 +202,7 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
     }
     std::vector<TelemetrySample> samples(n);
     Decoder dec{samples, ColumnBlock(n, std::move(raw))};
-    walkColumns(dec, parameter_columns);
+    walkColumns(dec, vectors, parameter_columns);
     for (const auto& s : samples) {
         if (static_cast<std::uint8_t>(s.state) > static_cast<std::uint8_t>(SessionState::Aborted) ||
             s.parameter_count > parameter_columns) {

@@ -20,7 +20,6 @@ add_library(exorehab_hal STATIC
   epos2/emulated_drives.cpp
   can_exo.cpp
   can_exo_cycle.cpp
-  hardware_loop.cpp
   hardware_backend.cpp
 )
 target_link_libraries(exorehab_hal PUBLIC exorehab_core PRIVATE exorehab_config exorehab_warnings)

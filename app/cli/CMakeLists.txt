@@ -1,23 +1,19 @@
 add_library(exorehab_cli_commands STATIC
   run_options.cpp
-  summary_json.cpp
   weights_file.cpp
   simulate_command.cpp
   replay_command.cpp
   demo_command.cpp
   check_gains_command.cpp
   run_command.cpp
-  session_backend.cpp
   timing_baseline_command.cpp
 )
 target_include_directories(exorehab_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_cli_commands
-  PUBLIC exorehab_config exorehab_hal CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC exorehab_services exorehab_config exorehab_hal CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE exorehab_warnings)
-target_compile_definitions(exorehab_cli_commands
-  PRIVATE EXOREHAB_DEFAULT_CONFIG="${EXOREHAB_RESOURCE_DIR}/config/default.yaml")
 
-# The database commands (db/, issue 6).
+# The database commands.
 target_sources(exorehab_cli_commands PRIVATE
   db_cli.cpp
   db_command.cpp
@@ -25,7 +21,6 @@ target_sources(exorehab_cli_commands PRIVATE
   exercise_command.cpp
   session_command.cpp
   session_run_command.cpp
-  session_runtime_body.cpp
 )
 target_link_libraries(exorehab_cli_commands PUBLIC exorehab_db)
 

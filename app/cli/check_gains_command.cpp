@@ -28,8 +28,8 @@ struct CheckGainsOptions {
 std::pair<double, double> parseRange(const std::string& text) {
     const auto colon = text.find(':');
     if (colon != std::string::npos) {
-        const auto lo = parseWholeNumber(text.substr(0, colon));
-        const auto hi = parseWholeNumber(text.substr(colon + 1));
+        const auto lo = parseNumberText(text.substr(0, colon));
+        const auto hi = parseNumberText(text.substr(colon + 1));
         if (lo && hi && *lo >= 0.0 && *lo <= *hi) return {*lo, *hi};
     }
     throw std::invalid_argument(fmt::format(

@@ -6,14 +6,15 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
-#include "app/cli/simulate_run.h"
+#include "app/cli/run_options.h"
+#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
 
 namespace exo::cli {
 namespace {
 
-void printRow(const std::string& label, const SimulationResult& r) {
+void printRow(const std::string& label, const services::SessionReport& r) {
     const auto& s = r.summary;
     const double last = s.last_time_s_at_or_above_delta;
     const std::string last_text = last < 0.0 ? "never" : fmt::format("{:.3f}", last);
@@ -34,22 +35,28 @@ void runDemo(const std::string& config_path, const std::string& db_path) {
     fmt::print("{:<22} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9}\n", "", "(>10 s)", "(>10 s)", "N m",
                "N m", "", "s");
     std::vector<std::uint8_t> s2_weights;
+    const auto simulate = [&](Controller& controller, const services::ResolvedRun& run) {
+        services::SessionOptions session;
+        session.command = "demo";
+        services::SessionControl control;
+        return services::runSession(run, controller, session, control);
+    };
     for (const char* subject : {"exo", "s1", "s2"}) {
-        RunOptions o;
-        o.subject = subject;
-        o.config_path = config_path;
-        const ResolvedRun run = resolveRun(o);
+        services::RunRequest request;
+        request.subject = subject;
+        request.config_path = config_path;
+        const services::ResolvedRun run = services::resolveRun(request);
         auto controller = makeController(run.config, run.plant);
-        printRow(subject, simulateRun(run, *controller, o.seed, ""));
+        printRow(subject, simulate(*controller, run));
         if (std::string(subject) == "s2") s2_weights = controller->saveLearnedState();
     }
-    RunOptions o;
-    o.subject = "s2";
-    o.config_path = config_path;
-    const ResolvedRun run = resolveRun(o);
+    services::RunRequest request;
+    request.subject = "s2";
+    request.config_path = config_path;
+    const services::ResolvedRun run = services::resolveRun(request);
     auto controller = makeController(run.config, run.plant);
     controller->loadLearnedState(s2_weights);
-    printRow("s2, reusing weights", simulateRun(run, *controller, o.seed, ""));
+    printRow("s2, reusing weights", simulate(*controller, run));
     fmt::print(
         "\nRecord a session in the database: exorehab-cli subject add ..., then "
         "exorehab-cli session run --subject CODE --exercise paper\n"

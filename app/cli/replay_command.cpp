@@ -24,13 +24,14 @@ struct ReplayOptions {
 
 void runReplay(const ReplayOptions& o) {
     RunConfig config;
-    if (!o.run.config_path.empty()) config = loadRunConfig(o.run.config_path);
-    const Exercise exercise =
-        o.run.exercise == "paper" ? paperProtocol() : loadExerciseFile(o.run.exercise);
+    if (!o.run.request.config_path.empty()) config = loadRunConfig(o.run.request.config_path);
+    const Exercise exercise = o.run.request.exercise == "paper"
+                                  ? paperProtocol()
+                                  : loadExerciseFile(o.run.request.exercise);
     validateExercise(exercise, config.plant.limits);
     auto controller = makeController(config);
     if (!o.run.weights_in.empty()) controller->loadLearnedState(readBinaryFile(o.run.weights_in));
-    const auto rows = readMeasurementCsv(o.in_path, config.nn_itsm.dt);
+    const auto rows = readMeasurementCsv(o.in_path, config.period);
 
     CsvFile out(o.out_path);
     auto it = std::back_inserter(out.buffer());
@@ -60,7 +61,7 @@ void addReplayCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "replay",
         "run the controller open loop on recorded measurements (t, q_1, q_2, dq_1, dq_2)");
-    addExerciseOptions(*cmd, options->run);
+    addExerciseOptions(*cmd, options->run.request);
     cmd->add_option("--in", options->in_path, "STATES.csv, one row per 1 ms step")->required();
     cmd->add_option("--out", options->out_path, "OUT.csv for the controller's outputs")->required();
     cmd->add_option("--weights-in", options->run.weights_in,

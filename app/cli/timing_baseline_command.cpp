@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
-#include "app/cli/summary_json.h"
+#include "app/services/session_json.h"
 #include "core/runtime/loop_pacer.h"
 #include "core/runtime/realtime_setup.h"
 #include "core/runtime/timing_stats.h"
@@ -57,7 +57,7 @@ void runBaseline(const BaselineOptions& o) {
         j["timing"] = {{"period_us", timingJson(p)},
                        {"wakeup_latency_us", timingJson(l)},
                        {"overruns", overruns}};
-        writeJsonFile(o.json_path, j);
+        services::writeJsonFile(o.json_path, j);
     }
 }
 

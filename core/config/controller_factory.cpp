@@ -31,22 +31,26 @@ std::unique_ptr<Controller> makeController(const RunConfig& config) {
 
 std::unique_ptr<Controller> makeController(const RunConfig& config, const PlantChoice& plant) {
     const std::string& kind = config.controller_kind;
-    if (kind == NnItsmController::kKind) return std::make_unique<NnItsmController>(config.nn_itsm);
+    if (kind == NnItsmController::kKind) {
+        NnItsmParams p = config.nn_itsm;
+        p.dt = config.period;
+        return std::make_unique<NnItsmController>(p);
+    }
     std::shared_ptr<const LinearModel> model = makeLinearModel(plant);
     if (kind == BerghuisController::kAdaptiveKind) {
         BerghuisParams p = config.berghuis;
-        p.dt = config.nn_itsm.dt;
+        p.dt = config.period;
         return std::make_unique<BerghuisController>(
             p, model, modelParameters(p.initial_estimate, plant), true);
     }
     if (kind == BerghuisController::kKnownKind) {
         BerghuisParams p = config.berghuis_known;
-        p.dt = config.nn_itsm.dt;
+        p.dt = config.period;
         return std::make_unique<BerghuisController>(p, model, trueParameters(plant), false);
     }
     if (kind == SlotineLiController::kKind) {
         SlotineLiParams p = config.slotine_li;
-        p.dt = config.nn_itsm.dt;
+        p.dt = config.period;
         return std::make_unique<SlotineLiController>(p, model,
                                                      modelParameters(p.initial_estimate, plant));
     }

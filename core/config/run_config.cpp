@@ -62,7 +62,7 @@ void applyController(const YAML::Node& node, const YamlFields& f, RunConfig& con
     // The NN-ITSM keys sit directly under "controller"; the others in their kind's section.
     f.allowOnly(
         node, key,
-        {"kind", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta", "hidden",
+        {"kind", "dt", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta", "hidden",
          "learning_rate", "freeze_below_delta", "berghuis", "berghuis-known", "slotine-li", "pd"});
     f.read(node, key, "kind", config.controller_kind);
     try {
@@ -199,7 +199,26 @@ void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig
     if (!root || root.IsNull()) return;  // an empty file changes nothing
     // "session" and "safety" belong to the session runtime (core/config/session_config.h).
     f.allowOnly(root, "", {"controller", "plant", "session", "safety"});
+    if (const auto session = root["session"]; session && session.IsMap() && session["period"]) {
+        f.read(session, "session", "period", config.period);
+        if (!(config.period > 0.0) || config.period > 0.1) {
+            f.fail(session["period"],
+                   fmt::format("session.period must be in (0, 0.1] s (got {})", config.period));
+        }
+    }
     if (const auto n = root["controller"]) applyController(n, f, config);
+    if (const auto n = root["controller"]; n && n.IsMap() && n["dt"]) {
+        // The period is declared once; a controller step of its own would be a second clock.
+        double dt = 0.0;
+        f.read(n, "controller", "dt", dt);
+        if (dt != config.period) {
+            f.fail(n["dt"], fmt::format("controller.dt ({} s) differs from session.period ({} s): "
+                                        "the control period is set once, in session.period; "
+                                        "remove controller.dt",
+                                        dt, config.period));
+        }
+    }
+    config.nn_itsm.dt = config.period;
     if (const auto n = root["plant"]) applyPlant(n, f, config.plant);
     try {
         config.nn_itsm.validate();

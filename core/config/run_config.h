@@ -19,6 +19,9 @@ inline constexpr const char* kControllerKinds[] = {"nn-itsm", "berghuis", "bergh
 void requireKnownControllerKind(const std::string& kind);
 
 struct RunConfig {
+    // The control period, s: declared once (`session.period`); the controllers, the
+    // plant, the drives and the metrics all take it from here.
+    double period = 0.001;
     std::string controller_kind = "nn-itsm";
     NnItsmParams nn_itsm;
     // The seed-001 controllers, each in its own section of "controller" (its kind's name).
@@ -29,8 +32,9 @@ struct RunConfig {
     PlantParams plant;
 };
 
-// Applies the keys present in `root` (sections "controller" and "plant"); throws
-// ConfigError for unknown keys, wrong types, or values that fail validation.
+// Applies the keys present in `root` (sections "controller" and "plant", and
+// `session.period`); throws ConfigError for unknown keys, wrong types, values that fail
+// validation, or a `controller.dt` that differs from `session.period`.
 void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig& config);
 RunConfig loadRunConfig(const std::string& path);
 

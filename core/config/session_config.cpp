@@ -12,8 +12,8 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
     if (const auto n = root["session"]) {
         const std::string k = "session";
         f.allowOnly(n, k,
-                    {"pause_ramp_time", "return_speed", "rest_hold_time", "realtime_priority",
-                     "telemetry_capacity", "event_capacity"});
+                    {"period", "pause_ramp_time", "return_speed", "rest_hold_time",
+                     "realtime_priority", "telemetry_capacity", "event_capacity"});
         f.read(n, k, "pause_ramp_time", params.pause_ramp_time);
         f.read(n, k, "return_speed", params.return_speed);
         f.read(n, k, "rest_hold_time", params.rest_hold_time);
@@ -50,9 +50,10 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
     }
 }
 
-SessionParams loadSessionParams(const std::string& path,
+SessionParams loadSessionParams(const std::string& path, double period,
                                 const std::array<JointLimits, kJoints>& range_of_motion) {
     SessionParams params;
+    params.period = period;
     params.safety.range_of_motion = range_of_motion;
     if (!path.empty()) applySessionConfig(loadYamlFile(path), path, params);
     params.validate();

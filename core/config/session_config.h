@@ -1,6 +1,7 @@
 #pragma once
 // The "session" and "safety" sections of a config file into SessionParams:
-//   session: {pause_ramp_time, return_speed, rest_hold_time, realtime_priority,
+//   session: {period (read into RunConfig::period and passed in here), pause_ramp_time,
+//   return_speed, rest_hold_time, realtime_priority,
 //             telemetry_capacity, event_capacity}
 //   safety:  {position_margin, velocity_limit: [.., ..], tracking_error_limit,
 //             saturation_cycles_limit, max_consecutive_overruns, watchdog_timeout}
@@ -14,8 +15,8 @@
 namespace exo {
 
 void applySessionConfig(const YAML::Node& root, const std::string& source, SessionParams& params);
-// Defaults, then the file's sections when path is not empty.
-SessionParams loadSessionParams(const std::string& path,
+// Defaults, then the file's sections when path is not empty. `period`: RunConfig::period.
+SessionParams loadSessionParams(const std::string& path, double period,
                                 const std::array<JointLimits, kJoints>& range_of_motion);
 
 }  // namespace exo

@@ -1,6 +1,9 @@
 #pragma once
-// A desired joint trajectory for the headless closed loop: an exercise (sinusoids in
-// joint space) or the payload arm's Cartesian straight line of seed 001.
+// A desired joint trajectory for a session: an exercise (sinusoids in joint space) or the
+// payload arm's Cartesian straight line of seed 001. SessionTrajectory adds pause, stop
+// and the return to rest on top of it.
+#include <utility>
+
 #include "core/exercise/exercise.h"
 
 namespace exo {
@@ -15,12 +18,13 @@ class Trajectory {
 
 class ExerciseTrajectory final : public Trajectory {
   public:
-    explicit ExerciseTrajectory(const Exercise& exercise) : exercise_(exercise) {}
+    explicit ExerciseTrajectory(Exercise exercise) : exercise_(std::move(exercise)) {}
     DesiredState at(double t) const noexcept override { return desiredAt(exercise_, t); }
     Vec2 start() const noexcept override { return startPosition(exercise_); }
+    const Exercise& exercise() const noexcept { return exercise_; }
 
   private:
-    const Exercise& exercise_;
+    Exercise exercise_;  // a copy: the trajectory outlives whatever it was made from
 };
 
 }  // namespace exo

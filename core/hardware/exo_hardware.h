@@ -53,10 +53,13 @@ struct HardwareFault {
 };
 
 struct HardwareReading {
-    double time = 0.0;                                // s, hardware clock of the sample
-    Vec2 q = Vec2::Zero();                            // rad, joint side
-    Vec2 dq = Vec2::Zero();                           // rad/s
-    Vec2 current = Vec2::Zero();                      // A, motor current (actual)
+    double time = 0.0;            // s, hardware clock of the sample
+    Vec2 q = Vec2::Zero();        // rad, joint side
+    Vec2 dq = Vec2::Zero();       // rad/s
+    Vec2 current = Vec2::Zero();  // A, motor current (actual)
+    // N m, joint side: the drives' measured current as torque (the simulator: the torque
+    // the plant received).
+    Vec2 torque_measured = Vec2::Zero();
     std::array<std::uint16_t, kJoints> statusword{};  // CiA 402 statusword (0 for the simulator)
 };
 

@@ -12,7 +12,7 @@ TelemetryCsvWriter::TelemetryCsvWriter(const std::string& path, std::string_view
                    "t,q_1,q_2,dq_1,dq_2,q_des_1,q_des_2,u_1,u_2,u_nn_1,u_nn_2,u_sm_1,u_sm_2,"
                    "s_norm,w_norm");
     for (int i = 1; i <= parameter_count; ++i) fmt::format_to(out, ",{}_{}", parameter_label, i);
-    fmt::format_to(out, ",dq_des_1,dq_des_2,e_1,e_2,u_cmd_1,u_cmd_2\n");
+    fmt::format_to(out, ",dq_des_1,dq_des_2,e_1,e_2,u_cmd_1,u_cmd_2,u_meas_1,u_meas_2\n");
 }
 
 void TelemetryCsvWriter::onStep(const StepRecord& r) {
@@ -20,26 +20,26 @@ void TelemetryCsvWriter::onStep(const StepRecord& r) {
     const auto& d = r.desired;
     const auto& c = r.control;
     writeRow({r.t, c.s_norm, c.w_norm, m.q, m.dq, d.q, d.dq, r.u_applied, c.u_model, c.u_robust,
-              c.u, r.parameters});
+              c.u, r.u_measured, r.parameters});
 }
 
 void TelemetryCsvWriter::writeSample(const TelemetrySample& s) {
-    writeRow({s.t, s.s_norm, s.w_norm, s.q, s.dq, s.q_des, s.dq_des, s.u, s.u_nn, s.u_sm, s.u_cmd,
-              std::span<const double>(s.parameters.data(), s.parameter_count)});
+    writeRow({s.t, s.s_norm, s.w_norm, s.q, s.dq, s.q_des, s.dq_des, s.u, s.u_model, s.u_robust,
+              s.u_cmd, s.u_meas, std::span<const double>(s.parameters.data(), s.parameter_count)});
 }
 
 void TelemetryCsvWriter::writeRow(const Row& r) {
     auto out = std::back_inserter(file_.buffer());
     fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.t, r.q[0], r.q[1],
-                   r.dq[0], r.dq[1], r.q_des[0], r.q_des[1], r.u[0], r.u[1], r.u_nn[0], r.u_nn[1],
-                   r.u_sm[0], r.u_sm[1], r.s_norm, r.w_norm);
+                   r.dq[0], r.dq[1], r.q_des[0], r.q_des[1], r.u[0], r.u[1], r.u_model[0],
+                   r.u_model[1], r.u_robust[0], r.u_robust[1], r.s_norm, r.w_norm);
     for (int i = 0; i < parameter_count_; ++i) {
         const double value = i < static_cast<int>(r.parameters.size()) ? r.parameters[i] : 0.0;
         fmt::format_to(out, ",{}", value);
     }
     const Vec2 e = r.q_des - r.q;
-    fmt::format_to(out, ",{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1], r.u_cmd[0],
-                   r.u_cmd[1]);
+    fmt::format_to(out, ",{},{},{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1],
+                   r.u_cmd[0], r.u_cmd[1], r.u_meas[0], r.u_meas[1]);
     file_.rowDone();
 }
 

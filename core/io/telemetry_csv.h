@@ -2,9 +2,13 @@
 // The per-step CSV of a run. Required columns first, in this order:
 //   t, q_1, q_2, dq_1, dq_2, q_des_1, q_des_2, u_1, u_2, u_nn_1, u_nn_2, u_sm_1, u_sm_2,
 //   s_norm, w_norm, <label>_1 .. <label>_p   (label "theta" for NN-ITSM)
-// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2.
+// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2, u_meas_1, u_meas_2.
 // q and dq are the measured values the controller saw, so the file replays exactly;
-// u is the torque applied after the limits, u_cmd the controller's command.
+// u is the torque applied after the limits, u_cmd the controller's command, u_meas what
+// the drives measured (their current as joint torque; the simulator: what the plant got),
+// all N m. u_nn/u_sm keep the names of seed 000: the controller's model part and its
+// robust part (for the seed-001 controllers: the regressor term Y theta_hat and the
+// feedback terms).
 // Numbers use the shortest text that reads back to the same double.
 #include <span>
 #include <string>
@@ -12,7 +16,7 @@
 
 #include "core/io/csv_file.h"
 #include "core/runtime/session_types.h"
-#include "core/sim/closed_loop.h"
+#include "core/runtime/step_observer.h"
 
 namespace exo {
 
@@ -28,7 +32,7 @@ class TelemetryCsvWriter final : public StepObserver {
   private:
     struct Row {
         double t, s_norm, w_norm;
-        const Vec2 &q, &dq, &q_des, &dq_des, &u, &u_nn, &u_sm, &u_cmd;
+        const Vec2 &q, &dq, &q_des, &dq_des, &u, &u_model, &u_robust, &u_cmd, &u_meas;
         std::span<const double> parameters;
     };
     void writeRow(const Row& r);

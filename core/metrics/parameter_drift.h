@@ -5,7 +5,7 @@
 // velocity noise; the Berghuis one does not.
 #include <vector>
 
-#include "core/sim/closed_loop.h"
+#include "core/runtime/step_observer.h"
 
 namespace exo {
 

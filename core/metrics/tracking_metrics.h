@@ -1,7 +1,7 @@
 #pragma once
 // Figures of one run, accumulated step by step: what the JSON summary reports.
 #include "core/math/types.h"
-#include "core/sim/closed_loop.h"
+#include "core/runtime/step_observer.h"
 
 namespace exo {
 

@@ -72,7 +72,7 @@ Vec2 PlantParams::torqueLimits() const {
     return Vec2(actuators[0].torqueLimit(), actuators[1].torqueLimit());
 }
 
-std::optional<double> parseWholeNumber(const std::string& text) {
+std::optional<double> parseNumberText(const std::string& text) {
     try {
         std::size_t used = 0;
         const double value = std::stod(text, &used);
@@ -88,8 +88,8 @@ SubjectSpec parseSubject(const std::string& text) {
     if (text == "s2") return {"s2", Anthropometry{95.0, 1.88}};
     const auto colon = text.find(':');
     if (colon != std::string::npos) {
-        const auto mass = parseWholeNumber(text.substr(0, colon));
-        const auto height = parseWholeNumber(text.substr(colon + 1));
+        const auto mass = parseNumberText(text.substr(0, colon));
+        const auto height = parseNumberText(text.substr(colon + 1));
         if (mass && height) {
             const Anthropometry body{*mass, *height};
             armSegmentsFromAnthropometry(body);  // throws with the valid range

@@ -113,7 +113,7 @@ struct SubjectSpec {
 // Throws std::invalid_argument with the accepted forms when the text is none of them.
 SubjectSpec parseSubject(const std::string& text);
 
-// The whole text as a number, or nothing (no trailing characters allowed).
-std::optional<double> parseWholeNumber(const std::string& text);
+// The whole text as a (real) number, e.g. "2.5"; nothing when any character is left over.
+std::optional<double> parseNumberText(const std::string& text);
 
 }  // namespace exo

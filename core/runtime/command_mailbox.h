@@ -1,10 +1,12 @@
 #pragma once
-// Commands from the application (UI, CLI) to the real-time thread, and the heartbeat
-// the command watchdog watches. Lock-free: the application never blocks the loop.
+// Commands from the application (UI, CLI, the session service) to the real-time thread,
+// and the heartbeat the command watchdog watches. Lock-free and multi-producer: the
+// GUI thread posts an emergency stop directly while the service's thread posts its own
+// (a smooth stop when recording fails); neither ever blocks the loop.
 #include <atomic>
 #include <cstdint>
 
-#include "core/runtime/spsc_ring.h"
+#include <boost/lockfree/queue.hpp>
 
 namespace exo {
 
@@ -12,18 +14,19 @@ enum class SessionCommand : std::uint8_t { Pause, Resume, Stop, EmergencyStop };
 
 class CommandMailbox {
   public:
-    // Application side (one thread). False when 64 commands are already waiting.
-    bool post(SessionCommand command) noexcept { return queue_.push(command); }
+    // Any application thread. False when 64 commands are already waiting.
+    bool post(SessionCommand command) noexcept { return queue_.bounded_push(command); }
     void heartbeat() noexcept { heartbeats_.fetch_add(1, std::memory_order_relaxed); }
 
-    // Real-time side.
+    // Real-time side (one consumer).
     bool take(SessionCommand& command) noexcept { return queue_.pop(command); }
     std::uint64_t heartbeats() const noexcept {
         return heartbeats_.load(std::memory_order_relaxed);
     }
 
   private:
-    SpscRing<SessionCommand> queue_{64};
+    // Fixed capacity: storage inside the object, nothing allocated after construction.
+    boost::lockfree::queue<SessionCommand, boost::lockfree::capacity<64>> queue_;
     std::atomic<std::uint64_t> heartbeats_{0};
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -29,22 +30,41 @@ SessionLoop::SessionLoop(ExoHardware& hardware, Controller& controller, const Ex
                          double duration, const SessionParams& params, TelemetryRing& telemetry,
                          EventRing& events, CommandMailbox& commands, FaultInjector* injector,
                          const InjectionPlan& plan)
-    : hardware_(hardware),
+    : SessionLoop(
+          [&] {
+              validateExercise(exercise, params.safety.range_of_motion);
+              return std::make_unique<const ExerciseTrajectory>(exercise);
+          }(),
+          hardware, controller, nullptr, duration, params, telemetry, events, commands, injector,
+          plan) {}
+
+SessionLoop::SessionLoop(ExoHardware& hardware, Controller& controller,
+                         const Trajectory& trajectory, double duration, const SessionParams& params,
+                         TelemetryRing& telemetry, EventRing& events, CommandMailbox& commands,
+                         FaultInjector* injector, const InjectionPlan& plan)
+    : SessionLoop(nullptr, hardware, controller, &trajectory, duration, params, telemetry, events,
+                  commands, injector, plan) {}
+
+SessionLoop::SessionLoop(std::unique_ptr<const Trajectory> owned, ExoHardware& hardware,
+                         Controller& controller, const Trajectory* trajectory, double duration,
+                         const SessionParams& params, TelemetryRing& telemetry, EventRing& events,
+                         CommandMailbox& commands, FaultInjector* injector,
+                         const InjectionPlan& plan)
+    : owned_trajectory_(std::move(owned)),
+      hardware_(hardware),
       controller_(controller),
       params_(params),
-      trajectory_(exercise, duration, params.pause_ramp_time, params.return_speed,
-                  startPosition(exercise)),
+      trajectory_(owned_trajectory_ ? *owned_trajectory_ : *trajectory, duration,
+                  params.pause_ramp_time, params.return_speed),
       safety_(params.safety, hardware.torqueLimits()),
       telemetry_(telemetry),
       events_(events),
       commands_(commands),
       injector_(injector),
       plan_(plan),
-      start_posture_(startPosition(exercise)),
-      exercise_limits_(params.safety.range_of_motion),
+      start_posture_((owned_trajectory_ ? *owned_trajectory_ : *trajectory).start()),
       pacer_(params.period, params.realtime) {
     params_.validate();
-    validateExercise(exercise, params.safety.range_of_motion);
 }
 
 bool SessionLoop::finished() const noexcept {
@@ -190,8 +210,9 @@ void SessionLoop::publish(double t, const HardwareReading& r, const DesiredState
     s.u_cmd = out.u;
     const Vec2 limits = hardware_.torqueLimits();
     s.u = aborted_ ? Vec2::Zero() : Vec2(out.u.cwiseMax(-limits).cwiseMin(limits));
-    s.u_nn = out.u_model;
-    s.u_sm = out.u_robust;
+    s.u_model = out.u_model;
+    s.u_robust = out.u_robust;
+    s.u_meas = r.torque_measured;
     s.s_norm = out.s_norm;
     s.w_norm = out.w_norm;
     const auto params = controller_.parameters();
@@ -200,7 +221,12 @@ void SessionLoop::publish(double t, const HardwareReading& r, const DesiredState
     for (int i = 0; i < s.parameter_count; ++i) s.parameters[i] = params[i];
     s.state = state();
     s.flags = flags;
+    if (params_.wait_for_consumers) waitForTelemetryRoom();
     telemetry_.push(s);
+}
+
+void SessionLoop::waitForTelemetryRoom() noexcept {
+    while (telemetry_.writeAvailable() == 0) std::this_thread::yield();
 }
 
 bool SessionLoop::cycle() noexcept {
@@ -208,6 +234,7 @@ bool SessionLoop::cycle() noexcept {
     if (cycle_ == 0) {
         pacer_.start();
         last_heartbeats_ = commands_.heartbeats();
+        last_heartbeat_at_ = monotonicSeconds();
     }
     const WakeUp wake = pacer_.waitNextCycle();
     if (cycle_ > 0) period_stats_.add((wake.woke - last_wake_) * 1e6);
@@ -239,7 +266,7 @@ bool SessionLoop::cycle() noexcept {
     const std::uint64_t beats = commands_.heartbeats();
     if (beats != last_heartbeats_) {
         last_heartbeats_ = beats;
-        heartbeat_cycle_ = schedule_index_;
+        last_heartbeat_at_ = wake.woke;
     }
     CycleSignals signals;
     signals.t = t;
@@ -251,8 +278,7 @@ bool SessionLoop::cycle() noexcept {
         read_status == HwStatus::Fault || hardware_.state() == HardwareState::Error;
     signals.fault = &hardware_.fault();
     signals.consecutive_overruns = consecutive_overruns_;
-    signals.heartbeat_age =
-        static_cast<double>(schedule_index_ - heartbeat_cycle_) * params_.period;
+    signals.heartbeat_age = wake.woke - last_heartbeat_at_;
 
     std::uint32_t flags = wake.overrun ? kFlagOverrun : 0u;
     if (const auto trip = safety_.check(signals)) {

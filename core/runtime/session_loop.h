@@ -1,6 +1,8 @@
 #pragma once
 // One session's real-time loop: read -> controller step -> safety check -> write, at
-// the control period, with the session state machine
+// the control period, with the session state machine. It is the only code that closes
+// the loop: paced by the wall clock (`realtime`) or free-running as fast as the
+// consumers allow (simulations, tests).
 //   idle -> preparing -> running <-> pausing/paused -> stopping -> completed
 //   any fault or emergency stop -> aborted (safe state, with the reason).
 // prepare() runs on the application thread (it may throw); run()/cycle() on the
@@ -9,8 +11,10 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 
 #include "core/control/controller.h"
+#include "core/exercise/trajectory.h"
 #include "core/hardware/exo_hardware.h"
 #include "core/hardware/fault_injector.h"
 #include "core/runtime/command_mailbox.h"
@@ -49,7 +53,13 @@ struct SessionResult {
 
 class SessionLoop {
   public:
+    // An exercise, checked against the range of motion (throws std::invalid_argument).
     SessionLoop(ExoHardware& hardware, Controller& controller, const Exercise& exercise,
+                double duration, const SessionParams& params, TelemetryRing& telemetry,
+                EventRing& events, CommandMailbox& commands, FaultInjector* injector = nullptr,
+                const InjectionPlan& plan = {});
+    // Any trajectory (the caller checked it); `trajectory` must outlive the loop.
+    SessionLoop(ExoHardware& hardware, Controller& controller, const Trajectory& trajectory,
                 double duration, const SessionParams& params, TelemetryRing& telemetry,
                 EventRing& events, CommandMailbox& commands, FaultInjector* injector = nullptr,
                 const InjectionPlan& plan = {});
@@ -78,6 +88,15 @@ class SessionLoop {
     void publish(double t, const HardwareReading& r, const DesiredState& d,
                  const ControlOutput& out, std::uint32_t flags) noexcept;
 
+    // Exactly one of `owned` and `trajectory` is set.
+    SessionLoop(std::unique_ptr<const Trajectory> owned, ExoHardware& hardware,
+                Controller& controller, const Trajectory* trajectory, double duration,
+                const SessionParams& params, TelemetryRing& telemetry, EventRing& events,
+                CommandMailbox& commands, FaultInjector* injector, const InjectionPlan& plan);
+    // Free-running: wait (never drop) while the consumers catch up.
+    void waitForTelemetryRoom() noexcept;
+
+    std::unique_ptr<const Trajectory> owned_trajectory_;  // when made from an Exercise
     ExoHardware& hardware_;
     Controller& controller_;
     SessionParams params_;
@@ -90,7 +109,6 @@ class SessionLoop {
     InjectionPlan plan_;
     std::array<bool, 8> injected_{};
     Vec2 start_posture_;
-    std::array<JointLimits, kJoints> exercise_limits_;
 
     LoopPacer pacer_;
     TimingStats period_stats_, latency_stats_, compute_stats_;
@@ -101,7 +119,7 @@ class SessionLoop {
     int consecutive_overruns_ = 0;
     std::uint64_t overruns_ = 0;
     std::uint64_t last_heartbeats_ = 0;
-    std::uint64_t heartbeat_cycle_ = 0;
+    double last_heartbeat_at_ = 0.0;  // monotonic s: the watchdog measures time, not cycles
     bool nan_injected_ = false;
     double rest_reached_at_ = -1.0;
     bool aborted_ = false;

@@ -43,6 +43,10 @@ void SafetyLimits::validate() const {
 
 void SessionParams::validate() const {
     requirePositive(period, "session.period");
+    if (realtime && wait_for_consumers) {
+        throw std::invalid_argument(
+            "a paced (real-time) session never waits for its consumers: it drops and counts");
+    }
     requirePositive(pause_ramp_time, "session.pause_ramp_time");
     requirePositive(return_speed, "session.return_speed");
     if (!std::isfinite(rest_hold_time) || rest_hold_time < 0.0) {

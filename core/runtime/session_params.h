@@ -24,8 +24,12 @@ struct SafetyLimits {
 };
 
 struct SessionParams {
-    double period = 0.001;         // s
-    bool realtime = false;         // paced by the wall clock
+    double period = 0.001;  // s: the control period, `session.period`; every part
+                            // (controller, plant, drives, metrics) takes it from here
+    bool realtime = false;  // paced by the wall clock
+    // Free-running only: the loop waits for the consumers instead of dropping samples, so
+    // a simulation records every cycle. Never with `realtime`.
+    bool wait_for_consumers = false;
     int realtime_priority = 80;    // SCHED_FIFO priority when permitted
     double pause_ramp_time = 1.5;  // s to slow to a hold or speed back up
     double return_speed = 0.3;     // rad/s peak speed of the return to rest

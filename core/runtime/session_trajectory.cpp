@@ -11,13 +11,13 @@ double smoothstepSlope(double u) noexcept { return 6.0 * u * (1.0 - u); }
 
 }  // namespace
 
-SessionTrajectory::SessionTrajectory(const Exercise& exercise, double duration, double ramp_time,
-                                     double return_speed, const Vec2& rest)
-    : exercise_(exercise),
+SessionTrajectory::SessionTrajectory(const Trajectory& source, double duration, double ramp_time,
+                                     double return_speed)
+    : source_(source),
       duration_(duration),
       ramp_time_(ramp_time),
       return_speed_(return_speed),
-      rest_(rest) {}
+      rest_(source.start()) {}
 
 void SessionTrajectory::startRamp(double target) noexcept {
     ramp_from_ = rate_;
@@ -57,7 +57,7 @@ void SessionTrajectory::stop() noexcept {
 }
 
 DesiredState SessionTrajectory::warped() const noexcept {
-    const DesiredState f = desiredAt(exercise_, tau_);
+    const DesiredState f = source_.at(tau_);
     double rate_slope = 0.0;
     if (ramping_ && ramp_time_ > 0.0) {
         rate_slope =
@@ -116,7 +116,14 @@ DesiredState SessionTrajectory::next(double dt) noexcept {
             if (phase_ == TrajectoryPhase::Resuming) phase_ = TrajectoryPhase::Running;
         }
     }
-    tau_ += 0.5 * (rate_before + rate_) * dt;  // trapezoid: tau follows r smoothly
+    if (!ramping_ && rate_before == rate_) {
+        ++steady_steps_;
+        tau_ = tau_anchor_ + static_cast<double>(steady_steps_) * rate_ * dt;
+    } else {
+        tau_ += 0.5 * (rate_before + rate_) * dt;  // trapezoid: tau follows r smoothly
+        tau_anchor_ = tau_;
+        steady_steps_ = 0;
+    }
     if (phase_ == TrajectoryPhase::Decelerating && !ramping_) beginReturn(warped().q);
     return d;
 }

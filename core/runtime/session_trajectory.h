@@ -1,10 +1,12 @@
 #pragma once
-// The desired trajectory of a session, with smooth pause, resume and stop. The exercise
-// runs on its own clock tau with tau' = r(t), the rate r moving between 1 and 0 by a
-// smoothstep over `ramp_time`, so q_d = f(tau), dq_d = r f'(tau) and
-// ddq_d = r^2 f''(tau) + r' f'(tau) stay continuous: no step in q_d or dq_d. A stop
+// The desired trajectory of a session, with smooth pause, resume and stop. The source
+// trajectory (an exercise, or the payload arm's line) runs on its own clock tau with tau' = r(t),
+// the rate r moving between 1 and 0 by a smoothstep over `ramp_time`, so q_d = f(tau), dq_d = r
+// f'(tau) and ddq_d = r^2 f''(tau) + r' f'(tau) stay continuous: no step in q_d or dq_d. A stop
 // first slows to a hold, then returns to the rest posture along a quintic.
-#include "core/exercise/exercise.h"
+#include <cstdint>
+
+#include "core/exercise/trajectory.h"
 
 namespace exo {
 
@@ -12,8 +14,9 @@ enum class TrajectoryPhase { Running, Pausing, Paused, Resuming, Decelerating, R
 
 class SessionTrajectory {
   public:
-    SessionTrajectory(const Exercise& exercise, double duration, double ramp_time,
-                      double return_speed, const Vec2& rest);
+    // `source` must outlive this object. The session rests where the source starts.
+    SessionTrajectory(const Trajectory& source, double duration, double ramp_time,
+                      double return_speed);
 
     // The desired state at the current time; then the clocks advance by dt.
     DesiredState next(double dt) noexcept;
@@ -31,13 +34,17 @@ class SessionTrajectory {
     DesiredState returning() const noexcept;
     void beginReturn(const Vec2& from) noexcept;
 
-    Exercise exercise_;
+    const Trajectory& source_;
     double duration_;
     double ramp_time_;
     double return_speed_;
     Vec2 rest_;
     TrajectoryPhase phase_ = TrajectoryPhase::Running;
     double tau_ = 0.0;
+    // While the rate is steady, tau = anchor + steps * rate * dt: exactly k * dt at full
+    // speed, so a recorded run replays on the same times (a running sum would drift).
+    double tau_anchor_ = 0.0;
+    std::int64_t steady_steps_ = 0;
     double rate_ = 1.0;
     // The current rate ramp.
     double ramp_from_ = 1.0, ramp_to_ = 1.0, ramp_elapsed_ = 0.0;

@@ -38,10 +38,11 @@ struct TelemetrySample {
     Vec2 dq = Vec2::Zero();
     Vec2 q_des = Vec2::Zero();
     Vec2 dq_des = Vec2::Zero();
-    Vec2 u = Vec2::Zero();      // applied (after limits)
-    Vec2 u_cmd = Vec2::Zero();  // commanded by the controller
-    Vec2 u_nn = Vec2::Zero();   // model part
-    Vec2 u_sm = Vec2::Zero();   // robust part
+    Vec2 u = Vec2::Zero();         // applied (after limits)
+    Vec2 u_cmd = Vec2::Zero();     // commanded by the controller
+    Vec2 u_model = Vec2::Zero();   // model part (NN-ITSM: u_NN; seed 001: the Y theta term)
+    Vec2 u_robust = Vec2::Zero();  // robust part (NN-ITSM: u_SM; seed 001: the feedback)
+    Vec2 u_meas = Vec2::Zero();    // what the drives measured, N m (simulator: plant input)
     double s_norm = 0.0;
     double w_norm = 0.0;
     std::array<double, kMaxLoggedParameters> parameters{};

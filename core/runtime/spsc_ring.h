@@ -25,6 +25,8 @@ class SpscRing {
     // Consumer side.
     bool pop(T& item) noexcept { return queue_.pop(item); }
     std::size_t readAvailable() const noexcept { return queue_.read_available(); }
+    // Producer side: how many pushes would succeed now.
+    std::size_t writeAvailable() const noexcept { return queue_.write_available(); }
     std::uint64_t dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
 
   private:

@@ -1,10 +1,10 @@
 #pragma once
-// A telemetry sample seen as a closed-loop step, so the consumers written for
-// `simulate` (TrackingMetrics, TelemetryCsvWriter) serve sessions unchanged.
+// A telemetry sample seen as one step by its consumers (TrackingMetrics,
+// TelemetryCsvWriter, ParameterDrift, the CAN log).
 #include <span>
 
 #include "core/runtime/session_types.h"
-#include "core/sim/closed_loop.h"
+#include "core/runtime/step_observer.h"
 
 namespace exo {
 
@@ -17,11 +17,12 @@ inline StepRecord toStepRecord(const TelemetrySample& s) {
     r.desired.q = s.q_des;
     r.desired.dq = s.dq_des;
     r.control.u = s.u_cmd;
-    r.control.u_model = s.u_nn;
-    r.control.u_robust = s.u_sm;
+    r.control.u_model = s.u_model;
+    r.control.u_robust = s.u_robust;
     r.control.s_norm = s.s_norm;
     r.control.w_norm = s.w_norm;
     r.u_applied = s.u;
+    r.u_measured = s.u_meas;
     r.parameters = std::span<const double>(s.parameters.data(), s.parameter_count);
     return r;
 }

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/runtime/spsc_ring.h"
-#include "core/sim/closed_loop.h"
+#include "core/runtime/step_observer.h"
 #include "hal/can/can_bus.h"
 
 namespace exo::hal {

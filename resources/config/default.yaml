@@ -61,8 +61,10 @@ plant:
     frequency_hz: 0.0
     start_time: 0.0
 
-# The session runtime (exorehab-cli run, the GUI).
+# The session runtime (every session: simulate, run, session run, the GUI).
 session:
+  period: 0.001                 # s, the control period: the one clock of the controllers,
+                                # the plant, the drives and the metrics
   pause_ramp_time: 1.5          # s to slow to a hold on pause, or back up on resume
   return_speed: 0.3             # rad/s peak speed of the return to rest on stop
   rest_hold_time: 0.5           # s held at rest before the session completes

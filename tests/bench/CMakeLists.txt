@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
-add_executable(exorehab_bench bench_control.cpp bench_seed001.cpp)
-target_link_libraries(exorehab_bench PRIVATE exorehab_core benchmark::benchmark exorehab_warnings)
+add_executable(exorehab_bench bench_control.cpp bench_seed001.cpp bench_session.cpp)
+target_link_libraries(exorehab_bench PRIVATE exorehab_services benchmark::benchmark exorehab_warnings)
 
 # Keeps the benchmark building and running; its timings are read by hand, never asserted.
 add_test(NAME bench.smoke COMMAND exorehab_bench --benchmark_min_time=0.01)
@@ -8,7 +8,7 @@ set_tests_properties(bench.smoke PROPERTIES LABELS bench)
 
 # The session recorder (db/): throughput and storage per 10 minutes of session.
 add_executable(exorehab_db_bench bench_recorder.cpp)
-target_link_libraries(exorehab_db_bench PRIVATE exorehab_db benchmark::benchmark exorehab_warnings)
+target_link_libraries(exorehab_db_bench PRIVATE exorehab_services benchmark::benchmark exorehab_warnings)
 add_test(NAME bench.db_smoke COMMAND exorehab_db_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.db_smoke PROPERTIES LABELS "bench;db")
 

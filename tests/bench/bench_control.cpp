@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/control/nn_itsm_controller.h"
-#include "core/sim/closed_loop.h"
+#include "core/sim/simulator.h"
 
 namespace exo {
 namespace {
@@ -60,19 +60,6 @@ void BM_PlantStep(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_PlantStep);
-
-// The whole protocol for subject 2, 40 s of simulated time per iteration.
-void BM_Simulate40s(benchmark::State& state) {
-    const PlantParams plant;
-    for (auto _ : state) {
-        NnItsmController controller(NnItsmParams{});
-        Simulator sim(plant, parseSubject("s2"), 0.001, 1);
-        benchmark::DoNotOptimize(runClosedLoop(sim, controller, paperProtocol(), 40.0, {}));
-    }
-    state.counters["realtime_factor"] = benchmark::Counter(
-        40.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_Simulate40s)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace exo

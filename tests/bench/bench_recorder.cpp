@@ -1,6 +1,6 @@
 // The session recorder: how many samples per second it commits (the runtime makes
 // 1000; the target is at least 50 times that), and how many bytes a 10-minute session
-// takes in the file. The telemetry is a real closed-loop run (NN-ITSM, subject s2,
+// takes in the file. The telemetry is a real session (free-running (NN-ITSM, subject s2,
 // the paper's protocol), so the compression figures are those of real signals.
 #include <benchmark/benchmark.h>
 
@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include "core/control/nn_itsm_controller.h"
-#include "core/sim/closed_loop.h"
+#include "app/services/session_service.h"
+#include "core/config/controller_factory.h"
 #include "db/database.h"
 #include "db/session_recorder.h"
 #include "db/session_repository.h"
@@ -24,37 +24,25 @@ namespace {
 
 using namespace exo;
 
-class Collect final : public StepObserver {
+// Keeps every sample the session publishes.
+class Collect final : public services::SessionListener {
   public:
-    void onStep(const StepRecord& r) override {
-        TelemetrySample s;
-        s.cycle = static_cast<std::uint64_t>(r.index);
-        s.t = r.t;
-        s.q = r.measured.q;
-        s.dq = r.measured.dq;
-        s.q_des = r.desired.q;
-        s.dq_des = r.desired.dq;
-        s.u = r.u_applied;
-        s.u_cmd = r.control.u;
-        s.u_nn = r.control.u_model;
-        s.u_sm = r.control.u_robust;
-        s.s_norm = r.control.s_norm;
-        s.w_norm = r.control.w_norm;
-        s.parameter_count = static_cast<std::uint8_t>(r.parameters.size());
-        for (std::size_t i = 0; i < r.parameters.size(); ++i) s.parameters[i] = r.parameters[i];
-        s.state = SessionState::Running;
-        samples.push_back(s);
-    }
+    void onSample(const TelemetrySample& s) override { samples.push_back(s); }
+    void onEvent(const SessionEvent&) override {}
     std::vector<TelemetrySample> samples;
 };
 
 const std::vector<TelemetrySample>& paperRun() {
     static const std::vector<TelemetrySample> samples = [] {
-        NnItsmController controller{NnItsmParams{}};
-        Simulator sim(PlantParams{}, parseSubject("s2"), 0.001, 1);
+        services::RunRequest request;
+        request.subject = "s2";
+        const services::ResolvedRun run = services::resolveRun(request);
+        auto controller = makeController(run.config, run.plant);
+        services::SessionOptions options;
+        options.command = "bench";
+        services::SessionControl control;
         Collect collect;
-        StepObserver* observers[] = {&collect};
-        runClosedLoop(sim, controller, paperProtocol(), 40.0, observers);
+        services::runSession(run, *controller, options, control, &collect);
         return collect.samples;
     }();
     return samples;

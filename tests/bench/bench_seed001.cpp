@@ -9,7 +9,7 @@
 #include "core/control/pd_gravity_controller.h"
 #include "core/control/slotine_li_controller.h"
 #include "core/exercise/line_trajectory.h"
-#include "core/sim/closed_loop.h"
+#include "core/model/plant_choice.h"
 
 namespace exo {
 namespace {
@@ -62,19 +62,6 @@ BENCHMARK(BM_BerghuisStep)->Arg(0)->Arg(1);
 BENCHMARK(BM_BerghuisKnownStep)->Arg(0)->Arg(1);
 BENCHMARK(BM_SlotineLiStep)->Arg(0)->Arg(1);
 BENCHMARK(BM_PdGravityStep)->Arg(0)->Arg(1);
-
-// The paper's 6 s study with Berghuis and velocity noise, per iteration.
-void BM_PayloadStudy6s(benchmark::State& state) {
-    PlantChoice plant = plantOf(1);
-    plant.params.sensor.velocity_noise_sigma = 0.05;
-    const LineTrajectory line;
-    for (auto _ : state) {
-        auto controller = make("berghuis", plant);
-        Simulator sim(plant, 0.001, 1);
-        benchmark::DoNotOptimize(runClosedLoop(sim, *controller, line, 6.0, {}));
-    }
-}
-BENCHMARK(BM_PayloadStudy6s)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace exo

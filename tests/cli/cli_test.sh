@@ -114,11 +114,16 @@ check_gains)
     ;;
 can_backend_without_kernel_support)
     start=$(date +%s%N)
-    if "$cli" simulate --duration 1 --backend can:can0 >out.txt 2>err.txt; then fail "can:can0 exited 0"; fi
+    if "$cli" run --realtime --duration 1 --backend can:can0 >out.txt 2>err.txt; then
+        fail "can:can0 exited 0"
+    fi
     elapsed_ms=$((($(date +%s%N) - start) / 1000000))
     grep -qE "kernel has no SocketCAN support|no CAN interface 'can0'" err.txt ||
         fail "no clear reason; stderr: $(cat err.txt)"
     [ "$elapsed_ms" -lt 1000 ] || fail "took $elapsed_ms ms (more than a second)"
+    # A real interface is never driven free-running: refused, with the command to use.
+    expect_error "only ever driven paced and supervised" simulate --duration 1 --backend can:can0
+    expect_error "exorehab-cli run --backend can:can0 --realtime" run --duration 1 --backend can:can0
     expect_error "expected sim, can-emulated or can:IFACE" simulate --backend canbus
     expect_error "--can-log needs a CAN backend" simulate --can-log x.log --duration 1
     ;;
@@ -128,8 +133,12 @@ can_emulated_session)
     grep -qF '"backend": "can-emulated"' run.json || fail "JSON lacks the backend"
     bad=$(grep -cvE '^\([0-9]+\.[0-9]{6}\) can0 [0-9A-F]{3}#([0-9A-F]{2})*$' run.log)
     [ "$bad" -eq 0 ] || fail "$bad lines not in candump format: $(grep -vE '#' run.log | head -2)"
+    # One SYNC per control cycle (the 2 s exercise, then the stop and the return to rest),
+    # and one for the start-posture check before the first cycle.
     syncs=$(grep -c ' can0 080#$' run.log)
-    [ "$syncs" -eq 2000 ] || fail "expected 2000 SYNC frames, got $syncs"
+    cycles=$(grep -o '"cycles": [0-9]*' run.json | head -1 | grep -o '[0-9]*$')
+    [ "$cycles" -gt 2000 ] || fail "expected more than 2000 cycles, got $cycles"
+    [ "$syncs" -eq $((cycles + 1)) ] || fail "expected $((cycles + 1)) SYNC frames, got $syncs"
     grep -q ' can0 181#' run.log || fail "no TPDO1 of node 1"
     grep -q ' can0 202#' run.log || fail "no RPDO1 of node 2"
     grep -q ' can0 701#05$' run.log || fail "no heartbeat of node 1"

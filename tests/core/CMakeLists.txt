@@ -7,7 +7,6 @@ add_executable(exorehab_core_tests
   test_nn_itsm.cpp
   test_learned_state.cpp
   test_config.cpp
-  test_protocol_regression.cpp
 )
 target_link_libraries(exorehab_core_tests PRIVATE exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_core_tests
@@ -41,8 +40,6 @@ add_executable(exorehab_seed001_tests
   test_regressors.cpp
   test_seed001_controllers.cpp
   test_gain_conditions.cpp
-  test_payload_study.cpp
-  test_seed001_protocol.cpp
   test_seed001_config.cpp
 )
 target_link_libraries(exorehab_seed001_tests PRIVATE exorehab_config GTest::gtest_main exorehab_warnings)

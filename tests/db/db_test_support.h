@@ -46,7 +46,8 @@ inline TelemetrySample sampleAt(std::uint64_t k) {
     const double t = static_cast<double>(k) * 1e-3;
     s.cycle = k;
     s.t = t;
-    Vec2* vectors[] = {&s.q, &s.dq, &s.q_des, &s.dq_des, &s.u, &s.u_cmd, &s.u_nn, &s.u_sm};
+    Vec2* vectors[] = {&s.q,     &s.dq,      &s.q_des,    &s.dq_des, &s.u,
+                       &s.u_cmd, &s.u_model, &s.u_robust, &s.u_meas};
     int i = 0;
     for (Vec2* v : vectors) {
         *v = Vec2(std::sin(0.4 * t + i), std::cos(0.5 * t - i) * (i + 1));
@@ -70,8 +71,9 @@ inline void expectSameSample(const TelemetrySample& a, const TelemetrySample& b)
     EXPECT_EQ(a.dq_des, b.dq_des);
     EXPECT_EQ(a.u, b.u);
     EXPECT_EQ(a.u_cmd, b.u_cmd);
-    EXPECT_EQ(a.u_nn, b.u_nn);
-    EXPECT_EQ(a.u_sm, b.u_sm);
+    EXPECT_EQ(a.u_model, b.u_model);
+    EXPECT_EQ(a.u_meas, b.u_meas);
+    EXPECT_EQ(a.u_robust, b.u_robust);
     EXPECT_EQ(a.s_norm, b.s_norm);
     EXPECT_EQ(a.w_norm, b.w_norm);
     ASSERT_EQ(a.parameter_count, b.parameter_count);

@@ -37,13 +37,13 @@ TEST(TelemetryChunkCodec, HeaderIsDocumentedLittleEndian) {
 TEST(TelemetryChunkCodec, ForeignTruncatedOrNewerBlobsAreRefused) {
     auto blob = encodeTelemetryChunk(samples(100));
     auto newer = blob;
-    newer[4] = 2;
+    newer[4] = static_cast<std::uint8_t>(kTelemetryLayoutVersion + 1);
     EXPECT_THROW(
         {
             try {
                 decodeTelemetryChunk(newer);
             } catch (const DbError& e) {
-                EXPECT_NE(std::string(e.what()).find("layout version 2 is not supported"),
+                EXPECT_NE(std::string(e.what()).find("layout version 3 is not supported"),
                           std::string::npos);
                 throw;
             }

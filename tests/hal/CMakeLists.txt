@@ -4,7 +4,6 @@ add_executable(exorehab_hal_tests
   test_cia402.cpp
   test_can_exo.cpp
   test_can_exo_faults.cpp
-  test_backend_tracking.cpp
   test_candump_log.cpp
   test_drive_config.cpp
 )

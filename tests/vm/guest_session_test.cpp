@@ -29,7 +29,7 @@
 #include "hal/epos2/emulated_plant.h"
 #include "hal/epos2/epos2_emulator.h"
 #include "hal/hardware_backend.h"
-#include "hal/hardware_loop.h"
+#include "supervised_run.h"
 
 namespace exo::hal {
 namespace {
@@ -115,7 +115,7 @@ class ErrorFrameInjector final : public StepObserver {
 };
 
 struct SocketSession {
-    HardwareLoopResult loop;
+    SupervisedRun loop;
     TrackingSummary summary;
     CanBusCounters master;
     CanBusCounters drives;  // both drive sockets together
@@ -172,8 +172,7 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
             observers.push_back(&*injector);
         }
         const double start = monotonicNow();
-        out.loop =
-            runHardwareLoop(exo, controller, ExerciseTrajectory(exercise), duration, dt, observers);
+        out.loop = runSupervised(exo, controller, exercise, duration, dt, observers);
         const double end = monotonicNow();
         out.wall_s = end - start;
         if (injector && injector->bus_off_sent_at > 0.0)
@@ -206,9 +205,8 @@ TrackingSummary runOverVirtualBus(double duration) {
     NnItsmController controller(params);
     TrackingMetrics metrics(params.dt, params.delta, backend.hardware->torqueLimits());
     StepObserver* observers[] = {&metrics};
-    const HardwareLoopResult loop =
-        runHardwareLoop(*backend.hardware, controller, ExerciseTrajectory(exercise), duration,
-                        params.dt, observers);
+    const SupervisedRun loop =
+        runSupervised(*backend.hardware, controller, exercise, duration, params.dt, observers);
     EXPECT_FALSE(loop.faulted) << loop.fault.message.data();
     return metrics.summary();
 }

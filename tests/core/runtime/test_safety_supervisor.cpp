@@ -98,7 +98,7 @@ namespace exo {
 TEST(SessionConfig, DefaultYamlHoldsTheBuiltInSessionDefaults) {
     const auto rom = PlantParams{}.limits;
     const SessionParams from_file =
-        loadSessionParams(std::string(EXOREHAB_RESOURCE_DIR) + "/config/default.yaml", rom);
+        loadSessionParams(std::string(EXOREHAB_RESOURCE_DIR) + "/config/default.yaml", 0.001, rom);
     SessionParams built_in;
     built_in.safety.range_of_motion = rom;
     EXPECT_EQ(from_file.pause_ramp_time, built_in.pause_ramp_time);

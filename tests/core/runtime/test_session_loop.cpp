@@ -200,18 +200,25 @@ TEST(SessionLoop, SaturationThatPersistsTrips) {
     EXPECT_GT(rig.loop.result().saturated_cycles, 50);
 }
 
+// The watchdog measures time on the monotonic clock, not cycles: paced at 1 kHz, the
+// heartbeats stop after 0.5 s and the loop trips once 0.2 s have passed without one.
 TEST(SessionLoop, CommandWatchdogTripsWithoutHeartbeats) {
     SessionParams p = defaultSessionParams();
+    p.realtime = true;
     p.safety.watchdog_enabled = true;
     p.safety.watchdog_timeout = 0.2;
+    p.safety.max_consecutive_overruns = 1000000;  // a loaded test machine may stall
     SessionRig rig(p, 8.0);
     rig.loop.prepare();
-    for (int k = 0; k < 1000 && rig.loop.cycle(); ++k) {
+    for (int k = 0; k < 3000 && rig.loop.cycle(); ++k) {
         if (k < 500) rig.commands.heartbeat();
     }
     const SessionResult r = rig.loop.result();
     EXPECT_EQ(r.abort_event.code, EventCode::CommandWatchdog);
-    EXPECT_NEAR(r.abort_event.t, 0.499 + 0.201, 0.002);
+    // Not before 0.2 s after the last heartbeat (session time follows the wall clock when
+    // paced); a late wake-up may only make it later.
+    EXPECT_GE(r.abort_event.t, 0.499 + 0.2 - 0.002);
+    EXPECT_LT(r.abort_event.t, 3.0);
 }
 
 TEST(SessionLoop, FullTelemetryRingIsCountedAndTheLoopGoesOn) {

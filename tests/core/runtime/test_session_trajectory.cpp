@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/exercise/trajectory.h"
 #include "core/runtime/session_trajectory.h"
 
 namespace exo {
@@ -13,18 +14,22 @@ constexpr double kDt = 0.001;
 
 TEST(SessionTrajectory, FollowsTheExerciseWhileRunning) {
     const Exercise e = paperProtocol();
-    SessionTrajectory traj(e, 40.0, 1.5, 0.3, startPosition(e));
+    const ExerciseTrajectory source(e);
+    SessionTrajectory traj(source, 40.0, 1.5, 0.3);
     for (int k = 0; k < 3000; ++k) {
         const DesiredState d = traj.next(kDt);
         const DesiredState ref = desiredAt(e, k * kDt);
-        ASSERT_LT((d.q - ref.q).norm(), 1e-12);
-        ASSERT_LT((d.dq - ref.dq).norm(), 1e-12);
+        // Exactly the exercise at k * dt (not a running sum of dt): a recorded run
+        // replays on the same times, digit for digit.
+        ASSERT_EQ(d.q, ref.q) << "step " << k;
+        ASSERT_EQ(d.dq, ref.dq) << "step " << k;
     }
 }
 
 TEST(SessionTrajectory, PauseAndResumeAreContinuous) {
     const Exercise e = paperProtocol();
-    SessionTrajectory traj(e, 40.0, 1.5, 0.3, startPosition(e));
+    const ExerciseTrajectory source(e);
+    SessionTrajectory traj(source, 40.0, 1.5, 0.3);
     DesiredState previous = traj.next(kDt);
     double worst_q = 0.0, worst_dq = 0.0;
     Vec2 held = Vec2::Zero();
@@ -52,8 +57,9 @@ TEST(SessionTrajectory, PauseAndResumeAreContinuous) {
 
 TEST(SessionTrajectory, StopSlowsThenReturnsToRest) {
     const Exercise e = paperProtocol();
+    const ExerciseTrajectory source(e);
     const Vec2 rest = startPosition(e);
-    SessionTrajectory traj(e, 40.0, 1.5, 0.3, rest);
+    SessionTrajectory traj(source, 40.0, 1.5, 0.3);
     DesiredState previous = traj.next(kDt);
     double worst_dq = 0.0;
     for (int k = 1; k < 20000; ++k) {
@@ -70,7 +76,8 @@ TEST(SessionTrajectory, StopSlowsThenReturnsToRest) {
 
 TEST(SessionTrajectory, EndOfTheExerciseStopsByItself) {
     const Exercise e = paperProtocol();
-    SessionTrajectory traj(e, 2.0, 0.5, 0.3, startPosition(e));
+    const ExerciseTrajectory source(e);
+    SessionTrajectory traj(source, 2.0, 0.5, 0.3);
     for (int k = 0; k < 2002; ++k) traj.next(kDt);
     EXPECT_EQ(traj.phase(), TrajectoryPhase::Decelerating);
 }

@@ -1,11 +1,12 @@
-#include "app/cli/summary_json.h"
+#include "app/services/session_json.h"
 
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-namespace exo::cli {
+namespace exo::services {
 namespace {
 
 nlohmann::json pair(const Vec2& v) { return nlohmann::json::array({v[0], v[1]}); }
@@ -38,11 +39,46 @@ nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2&
     return j;
 }
 
-void writeJsonFile(const std::string& path, const nlohmann::json& json) {
-    std::ofstream out(path);
-    out << json.dump(2) << '\n';
-    out.close();
-    if (!out) throw std::runtime_error(fmt::format("writing '{}' failed", path));
+nlohmann::json eventToJson(const SessionEvent& e) {
+    nlohmann::json j{{"t", e.t}, {"code", toString(e.code)}, {"message", e.message.data()}};
+    if (e.joint >= 0) j["joint"] = e.joint + 1;
+    return j;
 }
 
-}  // namespace exo::cli
+namespace {
+
+nlohmann::json figures(const TimingFigures& f) {
+    return {{"mean", f.mean}, {"p99", f.p99}, {"max", f.max}};
+}
+
+}  // namespace
+
+nlohmann::json timingToJson(const SessionResult& r) {
+    return {{"cycles", r.cycles},
+            {"period_us", figures(r.period_us)},
+            {"wakeup_latency_us", figures(r.wakeup_latency_us)},
+            {"compute_us", figures(r.compute_us)},
+            {"overruns", r.overruns},
+            {"saturated_cycles", r.saturated_cycles},
+            {"telemetry_dropped", r.telemetry_dropped},
+            {"events_dropped", r.events_dropped}};
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& json) {
+    const std::string temporary = path + ".part";
+    {
+        std::ofstream out(temporary);
+        out << json.dump(2) << '\n';
+        out.close();
+        if (!out) {
+            std::remove(temporary.c_str());
+            throw std::runtime_error(fmt::format("writing '{}' failed", path));
+        }
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        std::remove(temporary.c_str());
+        throw std::runtime_error(fmt::format("writing '{}' failed", path));
+    }
+}
+
+}  // namespace exo::services

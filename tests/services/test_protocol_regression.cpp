@@ -1,10 +1,10 @@
 // The paper's protocol (seed 000, section 5) in simulation with the default
-// configuration: the figures the foundation issue asks for.
+// configuration, through the supervised session (as `simulate` runs it): the figures
+// the foundation issue asks for.
 #include <gtest/gtest.h>
 
 #include "core/control/nn_itsm_controller.h"
-#include "core/metrics/tracking_metrics.h"
-#include "core/sim/closed_loop.h"
+#include "service_test_support.h"
 
 namespace exo {
 namespace {
@@ -15,19 +15,11 @@ struct ProtocolRun {
 };
 
 ProtocolRun runProtocol(const std::string& subject, NnItsmController& controller) {
-    const NnItsmParams& p = controller.params();
-    const PlantParams plant;
-    Simulator sim(plant, parseSubject(subject), p.dt, 1);
-    TrackingMetrics metrics(p.dt, p.delta, plant.torqueLimits());
-    struct FirstStep : StepObserver {
-        double model = -1.0;
-        void onStep(const StepRecord& r) override {
-            if (r.index == 0) model = r.control.u_model.norm();
-        }
-    } first;
-    StepObserver* observers[] = {&metrics, &first};
-    runClosedLoop(sim, controller, paperProtocol(), 40.0, observers);
-    return {metrics.summary(), first.model};
+    test::CollectingListener listener;
+    const services::SessionReport r =
+        test::simulate(test::resolve(subject.c_str()), controller, {}, &listener);
+    EXPECT_EQ(r.loop.final_state, SessionState::Completed) << r.end_reason;
+    return {r.summary, listener.samples.at(0).u_model.norm()};
 }
 
 class PaperProtocol : public ::testing::TestWithParam<const char*> {};

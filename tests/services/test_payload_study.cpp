@@ -5,11 +5,7 @@
 // Berghuis one does not. Without noise neither drifts.
 #include <gtest/gtest.h>
 
-#include "core/config/controller_factory.h"
-#include "core/exercise/line_trajectory.h"
-#include "core/metrics/parameter_drift.h"
-#include "core/metrics/tracking_metrics.h"
-#include "core/sim/closed_loop.h"
+#include "service_test_support.h"
 
 namespace exo {
 namespace {
@@ -20,19 +16,17 @@ struct StudyRun {
 };
 
 StudyRun runStudy(const char* kind, double sigma, std::uint64_t seed = 1) {
-    RunConfig config;  // the defaults are the paper's settings
-    config.controller_kind = kind;
-    PlantChoice plant;
-    plant.kind = PlantKind::PayloadArm;
-    plant.params.sensor.velocity_noise_sigma = sigma;
-    auto controller = makeController(config, plant);
+    services::RunRequest request;  // the defaults are the paper's settings
+    request.controller = kind;
+    request.plant = "payload-arm";
+    request.velocity_noise = sigma;
+    request.seed = seed;
+    const services::ResolvedRun run = services::resolveRun(request);
+    auto controller = makeController(run.config, run.plant);
     EXPECT_EQ(controller->parameters()[0], 0.0);  // the estimate starts at 0
-    Simulator sim(plant, 0.001, seed);
-    TrackingMetrics metrics(0.001, 0.2, sim.torqueLimits());
-    ParameterDrift drift(1.5);
-    StepObserver* observers[] = {&metrics, &drift};
-    runClosedLoop(sim, *controller, LineTrajectory{}, 6.0, observers);
-    return {metrics.summary(), drift.ratePerSecond().at(0)};
+    const services::SessionReport r = test::simulate(run, *controller);
+    EXPECT_EQ(r.loop.final_state, SessionState::Completed) << r.end_reason;
+    return {r.summary, r.parameter_drift.at(0)};
 }
 
 TEST(PayloadStudy, WithVelocityNoiseSlotineLiDriftsAndBerghuisDoesNot) {

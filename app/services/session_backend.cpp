@@ -1,4 +1,4 @@
-#include "app/cli/session_backend.h"
+#include "app/services/session_backend.h"
 
 #include <stdexcept>
 
@@ -6,7 +6,7 @@
 
 #include "core/exercise/line_trajectory.h"
 
-namespace exo::cli {
+namespace exo::services {
 
 SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& run,
                                   std::uint64_t seed, const std::string& drives_path,
@@ -21,7 +21,17 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
             "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");
     }
     const Vec2 start = run.line_trajectory ? LineTrajectory().start() : startPosition(run.exercise);
-    return hal::makeHardwareBackend(b, run.plant, run.config.nn_itsm.dt, seed, start);
+    return hal::makeHardwareBackend(b, run.plant, run.config.period, seed, start);
+}
+
+void requirePacedForRealHardware(const std::string& backend, bool realtime,
+                                 const std::string& command) {
+    if (realtime || backend.rfind("can:", 0) != 0) return;
+    throw std::invalid_argument(fmt::format(
+        "--backend {}: `{}` would drive the real drives on {} free-running, faster than real "
+        "time; a real CAN interface is only ever driven paced and supervised. Use: "
+        "exorehab-cli run --backend {} --realtime (or exorehab-cli session run ... --realtime)",
+        backend, command, backend.substr(4), backend));
 }
 
 InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector) {
@@ -29,7 +39,7 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
     for (const std::string& text : texts) {
         const auto at = text.find('@');
         const auto seconds =
-            at == std::string::npos ? std::nullopt : parseWholeNumber(text.substr(at + 1));
+            at == std::string::npos ? std::nullopt : parseNumberText(text.substr(at + 1));
         if (!seconds || *seconds < 0.0) {
             throw std::invalid_argument(
                 fmt::format("--inject '{}': expected NAME@SECONDS, e.g. estop@2.5 or nan@3", text));
@@ -63,4 +73,4 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
     return plan;
 }
 
-}  // namespace exo::cli
+}  // namespace exo::services

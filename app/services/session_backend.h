@@ -5,17 +5,18 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/run_options.h"
+#include "app/services/run_request.h"
 #include "core/hardware/exo_hardware.h"
 #include "core/hardware/fault_injector.h"
 #include "core/runtime/session_loop.h"
 #include "hal/hardware_backend.h"
 
-namespace exo::cli {
+namespace exo::services {
 
 using SessionBackend = hal::HardwareBackend;
 
-// sim, can-emulated or can:IFACE, for `simulate`, `run` and `session run` alike.
+// sim, can-emulated or can:IFACE, for every session alike; the hardware runs at the one
+// control period, run.config.period.
 // drives_path: a drive config instead of the plant's defaults; record_frames: keep every
 // CAN frame for --can-log (CAN backends only). Throws std::invalid_argument for an
 // unknown backend, std::runtime_error when the transport cannot be opened.
@@ -23,7 +24,12 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
                                   std::uint64_t seed, const std::string& drives_path = "",
                                   bool record_frames = false);
 
+// A real CAN interface drives motors: only ever paced and supervised. Throws with the
+// reason and the command to use when `backend` is can:IFACE and the session is not paced.
+void requirePacedForRealHardware(const std::string& backend, bool realtime,
+                                 const std::string& command);
+
 // "estop@2.5", "nan@3", or a backend fault name; throws with the accepted forms.
 InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector);
 
-}  // namespace exo::cli
+}  // namespace exo::services

@@ -1,0 +1,17 @@
+# The Qt-free application services the CLI and the GUI share: resolving a run, the
+# hardware behind it, running a (recorded) session through the supervised loop.
+add_library(exorehab_services STATIC
+  run_request.cpp
+  stored_run.cpp
+  session_backend.cpp
+  session_consumers.cpp
+  session_json.cpp
+  session_service.cpp
+  config_snapshot.cpp
+)
+target_include_directories(exorehab_services PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(exorehab_services
+  PUBLIC exorehab_config exorehab_hal exorehab_db nlohmann_json::nlohmann_json
+  PRIVATE exorehab_warnings)
+target_compile_definitions(exorehab_services
+  PRIVATE EXOREHAB_DEFAULT_CONFIG="${EXOREHAB_RESOURCE_DIR}/config/default.yaml")

@@ -1,0 +1,56 @@
+// configSnapshot (session_service.h): what a recorded session ran with.
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "app/services/session_service.h"
+
+namespace exo::services {
+namespace {
+
+std::string fileText(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return {};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+}  // namespace
+
+std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
+    const std::string source = run.config_path.empty() ? EXOREHAB_DEFAULT_CONFIG : run.config_path;
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    out << YAML::Key << "controller_kind" << YAML::Value << run.config.controller_kind;
+    out << YAML::Key << "backend" << YAML::Value << o.backend;
+    out << YAML::Key << "realtime" << YAML::Value << o.realtime;
+    out << YAML::Key << "period" << YAML::Value << run.config.period;
+    out << YAML::Key << "duration" << YAML::Value << run.duration;
+    out << YAML::Key << "seed" << YAML::Value << run.seed;
+    out << YAML::Key << "velocity_noise" << YAML::Value
+        << run.config.plant.sensor.velocity_noise_sigma;
+    if (run.subject.body) {
+        out << YAML::Key << "subject_body" << YAML::Value << YAML::Flow << YAML::BeginSeq
+            << run.subject.body->body_mass << run.subject.body->height << YAML::EndSeq;
+    }
+    out << YAML::Key << "range_of_motion" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& l : run.range_of_motion) {
+        out << YAML::Flow << YAML::BeginSeq << l.position_min << l.position_max << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+    out << YAML::Key << "injections" << YAML::Value << YAML::Flow << o.injections;
+    out << YAML::Key << "config_file" << YAML::Value << source;
+    const std::string text = fileText(source);
+    out << YAML::Key << "config" << YAML::Value;
+    if (text.empty()) {
+        out << "(built-in defaults: the file could not be read)";
+    } else {
+        out << YAML::Literal << text;
+    }
+    out << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace exo::services

@@ -1,0 +1,69 @@
+#include "app/services/run_request.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/config/exercise_file.h"
+
+namespace exo::services {
+namespace {
+
+void resolvePlant(const RunRequest& o, ResolvedRun& run) {
+    run.plant.kind = parsePlantKind(o.plant);
+    run.plant.params = run.config.plant;
+    run.plant.subject = run.subject;
+    const bool arm = run.plant.kind == PlantKind::PayloadArm;
+    if (o.payload) {
+        if (!arm) throw std::invalid_argument("--payload is for --plant payload-arm");
+        run.plant.payload_arm.payload = *o.payload;
+    }
+    run.plant.payload_arm.validate();
+    const std::string trajectory = o.trajectory ? *o.trajectory : (arm ? "line" : "exercise");
+    if (trajectory != "line" && trajectory != "exercise") {
+        throw std::invalid_argument(
+            fmt::format("unknown trajectory '{}': expected line or exercise", trajectory));
+    }
+    if (trajectory == "line" && !arm) {
+        throw std::invalid_argument(
+            "--trajectory line is the payload arm's (seed 001): add --plant payload-arm");
+    }
+    run.line_trajectory = trajectory == "line";
+    if (run.line_trajectory && !o.duration) run.duration = 6.0;  // the paper's study
+    run.drift_from = o.drift_from ? *o.drift_from : (run.line_trajectory ? 1.5 : 10.0);
+    if (arm) {
+        // The seed-001 arm is a simulated study robot, not the exoskeleton: its joints turn
+        // freely, so the range of motion is a full turn each way.
+        for (auto& l : run.range_of_motion) {
+            l.position_min = -2.0 * std::numbers::pi;
+            l.position_max = 2.0 * std::numbers::pi;
+        }
+    }
+}
+
+}  // namespace
+
+ResolvedRun resolveRun(const RunRequest& o) {
+    ResolvedRun run;
+    run.seed = o.seed;
+    run.config_path = o.config_path;
+    if (!o.config_path.empty()) run.config = loadRunConfig(o.config_path);
+    if (o.velocity_noise) run.config.plant.sensor.velocity_noise_sigma = *o.velocity_noise;
+    run.config.plant.validate();
+    if (o.controller) {
+        requireKnownControllerKind(*o.controller);
+        run.config.controller_kind = *o.controller;
+    }
+    run.subject = parseSubject(o.subject);
+    run.exercise = o.exercise == "paper" ? paperProtocol() : loadExerciseFile(o.exercise);
+    run.range_of_motion = run.config.plant.limits;
+    const bool arm = o.plant == "payload-arm";
+    if (!arm) validateExercise(run.exercise, run.range_of_motion);  // the exo's range
+    run.duration = o.duration ? *o.duration : run.exercise.duration;
+    resolvePlant(o, run);
+    return run;
+}
+
+}  // namespace exo::services

@@ -1,0 +1,50 @@
+#pragma once
+// What a session runs, as the therapist or the command line chose it, and what that
+// choice resolves to once checked: the config, the subject, the exercise, the plant.
+// One copy for `simulate`, `run`, `session run` and the GUI.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config/run_config.h"
+#include "core/exercise/exercise.h"
+#include "core/model/plant_choice.h"
+#include "core/model/plant_params.h"
+
+namespace exo::services {
+
+struct RunRequest {
+    std::string subject = "s2";      // exo, s1, s2 or MASS:HEIGHT
+    std::string exercise = "paper";  // paper or FILE.yaml
+    std::string config_path;         // empty: the built-in defaults
+    std::optional<double> duration;  // default: the exercise's
+    std::uint64_t seed = 1;
+    std::optional<double> velocity_noise;
+    // The controller and the plant (the seed-001 study runs on the payload arm).
+    std::optional<std::string> controller;  // default: the config's controller.kind
+    std::string plant = "exo";
+    std::optional<std::string> trajectory;  // line | exercise
+    std::optional<double> payload;
+    std::optional<double> drift_from;
+};
+
+// What a request resolves to, validated.
+struct ResolvedRun {
+    RunConfig config;
+    SubjectSpec subject;
+    Exercise exercise;
+    double duration = 0.0;
+    PlantChoice plant;             // the plant simulated (exo: config.plant + subject)
+    bool line_trajectory = false;  // the payload arm's straight line instead of the exercise
+    double drift_from = 10.0;      // s: where the parameter drift rate starts
+    // The range of motion the session may use: the device's, or the subject's narrower one.
+    std::array<JointLimits, kJoints> range_of_motion{};
+    std::uint64_t seed = 1;   // of the measurement noise
+    std::string config_path;  // where config came from (empty: the built-in defaults)
+};
+
+// Throws std::invalid_argument or ConfigError with what is wrong.
+ResolvedRun resolveRun(const RunRequest& request);
+
+}  // namespace exo::services

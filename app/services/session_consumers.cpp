@@ -1,0 +1,59 @@
+#include "app/services/session_consumers.h"
+
+#include <spdlog/spdlog.h>
+
+#include "app/services/session_json.h"
+#include "core/runtime/telemetry_record.h"
+
+namespace exo::services {
+
+bool duringExercise(const TelemetrySample& s) noexcept {
+    return s.state == SessionState::Running || s.state == SessionState::Pausing ||
+           s.state == SessionState::Paused;
+}
+
+SessionConsumers::SessionConsumers(const ConsumerOptions& o, hal::HardwareBackend& backend,
+                                   SessionListener* listener)
+    : options_(o),
+      metrics_(o.period, o.delta, o.torque_limits),
+      drift_(o.drift_from),
+      listener_(listener) {
+    if (!o.csv_path.empty()) csv_.emplace(o.csv_path, o.parameter_label, o.parameter_count);
+    if (!o.can_log_path.empty()) {
+        if (backend.frames == nullptr) {
+            throw std::invalid_argument(
+                "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");
+        }
+        can_log_.emplace(o.can_log_path, backend.interface_name, *backend.frames);
+    }
+}
+
+void SessionConsumers::onSample(const TelemetrySample& s) {
+    const StepRecord r = toStepRecord(s);
+    const bool exercise = duringExercise(s);
+    if (exercise) {
+        metrics_.onStep(r);
+        drift_.onStep(r);
+    }
+    if (csv_ && (exercise || !options_.csv_exercise_only)) csv_->onStep(r);
+    if (can_log_) can_log_->onStep(r);
+    if (listener_ != nullptr) listener_->onSample(s);
+}
+
+void SessionConsumers::onEvent(const SessionEvent& e) {
+    // Transitions are news; anything else (trips, faults, recording trouble) is a warning.
+    if (e.code == EventCode::StateChanged || e.code == EventCode::SafeStateReached) {
+        spdlog::info("t={:.3f} s {}", e.t, e.message.data());
+    } else {
+        spdlog::warn("t={:.3f} s {}: {}", e.t, toString(e.code), e.message.data());
+    }
+    events_.push_back(eventToJson(e));
+    if (listener_ != nullptr) listener_->onEvent(e);
+}
+
+void SessionConsumers::close() {
+    if (can_log_) can_log_->close();
+    if (csv_) csv_->close();
+}
+
+}  // namespace exo::services

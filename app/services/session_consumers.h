@@ -1,0 +1,60 @@
+#pragma once
+// Everything that reads a session's telemetry and events, in one place: the metrics and
+// the parameter drift (over the exercise itself, not the return to rest), the CSV, the
+// CAN log, the event list and its log lines, and the caller's listener. Fed on one
+// thread: the recorder's when the session is recorded, the service's otherwise.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/services/session_listener.h"
+#include "core/io/telemetry_csv.h"
+#include "core/metrics/parameter_drift.h"
+#include "core/metrics/tracking_metrics.h"
+#include "hal/can/candump_log.h"
+#include "hal/hardware_backend.h"
+
+namespace exo::services {
+
+struct ConsumerOptions {
+    double period = 0.001;
+    double delta = 0.2;  // the dead zone of ||s||, for the metrics
+    Vec2 torque_limits = Vec2::Zero();
+    double drift_from = 10.0;
+    std::string csv_path;            // empty: no CSV
+    bool csv_exercise_only = false;  // `simulate`: one row per step of the exercise
+    std::string parameter_label = "theta";
+    int parameter_count = 0;
+    std::string can_log_path;  // empty: no CAN log
+};
+
+class SessionConsumers {
+  public:
+    SessionConsumers(const ConsumerOptions& options, hal::HardwareBackend& backend,
+                     SessionListener* listener);
+
+    void onSample(const TelemetrySample& s);
+    void onEvent(const SessionEvent& e);
+    // Files closed (throws when one could not be written).
+    void close();
+
+    TrackingSummary summary() const { return metrics_.summary(); }
+    std::vector<double> parameterDrift() const { return drift_.ratePerSecond(); }
+    const nlohmann::json& events() const { return events_; }
+
+  private:
+    ConsumerOptions options_;
+    TrackingMetrics metrics_;
+    ParameterDrift drift_;
+    std::optional<TelemetryCsvWriter> csv_;
+    std::optional<hal::CandumpWriter> can_log_;
+    SessionListener* listener_;
+    nlohmann::json events_ = nlohmann::json::array();
+};
+
+// Whether a sample belongs to the exercise itself (before the stop and the return to rest).
+bool duringExercise(const TelemetrySample& s) noexcept;
+
+}  // namespace exo::services

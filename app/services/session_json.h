@@ -1,0 +1,21 @@
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/metrics/tracking_metrics.h"
+#include "core/runtime/session_loop.h"
+#include "core/runtime/session_types.h"
+
+namespace exo::services {
+
+// The JSON keys of a run summary (scripts read these names: keep them).
+nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2& torque_limits);
+// {t, code, message[, joint]}: one event of a session.
+nlohmann::json eventToJson(const SessionEvent& e);
+// {cycles, period_us, wakeup_latency_us, compute_us ({mean, p99, max}), overruns, ...}.
+nlohmann::json timingToJson(const SessionResult& r);
+// Writes to a temporary file then renames it: no half-written file on failure.
+void writeJsonFile(const std::string& path, const nlohmann::json& json);
+
+}  // namespace exo::services

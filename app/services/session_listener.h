@@ -1,0 +1,16 @@
+#pragma once
+// How a caller follows a running session: every telemetry sample and event, on the
+// session's consumer thread (the recorder's when recording). An implementation must not
+// block: a GUI copies into its own feed (services::LiveFeed) and reads that on its timer.
+#include "core/runtime/session_types.h"
+
+namespace exo::services {
+
+class SessionListener {
+  public:
+    virtual ~SessionListener() = default;
+    virtual void onSample(const TelemetrySample& sample) = 0;
+    virtual void onEvent(const SessionEvent& event) = 0;
+};
+
+}  // namespace exo::services

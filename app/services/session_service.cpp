@@ -1,0 +1,236 @@
+#include "app/services/session_service.h"
+
+#include <memory>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "app/services/session_backend.h"
+#include "app/services/session_consumers.h"
+#include "app/services/session_json.h"
+#include "core/config/session_config.h"
+#include "core/exercise/line_trajectory.h"
+#include "core/runtime/session_runner.h"
+
+namespace exo::services {
+namespace {
+
+// Everything a session is made of, built (and checked) before anything moves.
+struct Assembly {
+    SessionParams params;
+    hal::HardwareBackend backend;
+    InjectionPlan plan;
+    std::unique_ptr<Trajectory> trajectory;
+    std::unique_ptr<SessionConsumers> consumers;
+};
+
+Assembly assemble(const ResolvedRun& run, const Controller& controller, const SessionOptions& o,
+                  SessionListener* listener) {
+    requirePacedForRealHardware(o.backend, o.realtime, o.command);
+    Assembly a;
+    a.params = loadSessionParams(run.config_path, run.config.period, run.range_of_motion);
+    a.params.realtime = o.realtime;
+    a.params.safety.watchdog_enabled = o.realtime;
+    a.params.wait_for_consumers = !o.realtime;
+    if (run.plant.kind == PlantKind::PayloadArm) {
+        // Seed 001's study arm moves its tip 2.5 m in 1.5 s: joint speeds far beyond what
+        // a patient's arm may see, and no patient inside.
+        a.params.safety.velocity_limit = Vec2::Constant(20.0);
+    }
+    a.backend =
+        makeSessionBackend(o.backend, run, run.seed, o.drives_path, !o.can_log_path.empty());
+    a.plan = parseInjections(o.injections, a.backend.injector);
+    if (run.line_trajectory) {
+        a.trajectory = std::make_unique<LineTrajectory>();
+    } else {
+        a.trajectory = std::make_unique<ExerciseTrajectory>(run.exercise);
+    }
+    ConsumerOptions c;
+    c.period = run.config.period;
+    c.delta = run.config.nn_itsm.delta;
+    c.torque_limits = a.backend.hardware->torqueLimits();
+    c.drift_from = run.drift_from;
+    c.csv_path = o.csv_path;
+    c.csv_exercise_only = o.csv_exercise_only;
+    c.parameter_label = std::string(controller.parameterLabel());
+    c.parameter_count = static_cast<int>(controller.parameters().size());
+    c.can_log_path = o.can_log_path;
+    a.consumers = std::make_unique<SessionConsumers>(c, a.backend, listener);
+    return a;
+}
+
+void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers) {
+    SessionEvent e;
+    while (events.pop(e)) consumers.onEvent(e);
+    TelemetrySample s;
+    while (telemetry.pop(s)) consumers.onSample(s);
+    while (events.pop(e)) consumers.onEvent(e);
+}
+
+std::string endReason(const SessionResult& r) {
+    if (r.aborted) {
+        return fmt::format("{} at t = {:.3f} s: {}", toString(r.abort_event.code), r.abort_event.t,
+                           r.abort_event.message.data());
+    }
+    return fmt::format("{} after {} cycles", toString(r.final_state), r.cycles);
+}
+
+// Runs the loop on its real-time thread until it ends; this thread beats the watchdog,
+// publishes the state, drains the rings (unless the recorder does) and stops the session
+// smoothly when the recorder fails.
+SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& controller,
+                        SessionControl& control, TelemetryRing& telemetry, EventRing& events,
+                        const db::SessionRecorder* recorder) {
+    SessionLoop loop(*a.backend.hardware, controller, *a.trajectory, run.duration, a.params,
+                     telemetry, events, control.mailbox(), a.backend.injector, a.plan);
+    SessionRunner runner(loop, a.params);
+    const auto drain = [&] {
+        if (recorder == nullptr) drainRings(telemetry, events, *a.consumers);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        runner.start();  // throws with the reason when the drives or the posture are not ready
+    } catch (...) {
+        drain();
+        control.publishState(loop.state());
+        throw;
+    }
+    bool stop_sent = false;
+    while (!runner.finished()) {
+        control.mailbox().heartbeat();
+        control.publishState(loop.state());
+        drain();
+        if (recorder != nullptr && recorder->failed() && !stop_sent) {
+            // Without a record the session must not go on; a smooth stop is the safe end.
+            stop_sent = control.stop();
+        }
+        std::this_thread::sleep_for(kDrainInterval);
+    }
+    runner.join();
+    a.backend.hardware->deactivate();
+    drain();
+    control.publishState(loop.state());
+
+    SessionReport report;
+    report.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.loop = loop.result();
+    report.realtime_setup = runner.realtimeReport();
+    report.end_reason = stop_sent && !report.loop.aborted ? "stopped because recording failed"
+                                                          : endReason(report.loop);
+    report.delta = run.config.nn_itsm.delta;
+    report.torque_limits = a.backend.hardware->torqueLimits();
+    const auto parameters = controller.parameters();
+    report.final_parameters.assign(parameters.begin(), parameters.end());
+    return report;
+}
+
+// What the consumers built, once they have seen everything.
+void collect(SessionConsumers& consumers, SessionReport& report) {
+    consumers.close();
+    report.summary = consumers.summary();
+    report.parameter_drift = consumers.parameterDrift();
+    report.events = consumers.events();
+}
+
+nlohmann::json timingJson(const SessionReport& r) {
+    nlohmann::json j = timingToJson(r.loop);
+    j["wall_time_s"] = r.wall_time_s;
+    j["realtime_setup"] = r.realtime_setup;
+    return j;
+}
+
+}  // namespace
+
+SessionReport runSession(const ResolvedRun& run, Controller& controller,
+                         const SessionOptions& options, SessionControl& control,
+                         SessionListener* listener) {
+    Assembly a = assemble(run, controller, options, listener);
+    TelemetryRing telemetry(a.params.telemetry_capacity);
+    EventRing events(a.params.event_capacity);
+    SessionReport report;
+    try {
+        report = supervise(a, run, controller, control, telemetry, events, nullptr);
+    } catch (const std::exception& e) {
+        a.consumers->close();
+        throw std::runtime_error(fmt::format("the session could not start: {}", e.what()));
+    }
+    collect(*a.consumers, report);
+    return report;
+}
+
+RecordedReport runRecordedSession(db::Database& database, const StoredRun& stored,
+                                  bool reuse_weights, Controller& controller,
+                                  const SessionOptions& options, SessionControl& control,
+                                  SessionListener* listener) {
+    const ResolvedRun& run = stored.run;
+    Assembly a = assemble(run, controller, options, listener);
+    TelemetryRing telemetry(a.params.telemetry_capacity);
+    EventRing events(a.params.event_capacity);
+
+    db::SessionRequest request;
+    request.subject = stored.subject;
+    request.exercise = stored.exercise;
+    request.config_snapshot = configSnapshot(run, options);
+    request.backend = options.backend;
+    request.realtime = options.realtime;
+    request.reuse_weights = reuse_weights;
+    request.recorder.idle_sleep = kDrainInterval;
+    SessionConsumers& consumers = *a.consumers;
+    request.recorder.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };
+    request.recorder.on_event = [&consumers](const SessionEvent& e) { consumers.onEvent(e); };
+
+    RecordedReport out;
+    const db::SessionBody body = [&](Controller& c, TelemetryRing& t, EventRing& e,
+                                     const db::SessionRecorder& recorder) {
+        out.session = supervise(a, run, c, control, t, e, &recorder);
+        db::SessionOutcome outcome;
+        const bool recording_failed = recorder.failed();
+        outcome.status = out.session.aborted() || recording_failed ? db::SessionStatus::Aborted
+                                                                   : db::SessionStatus::Completed;
+        outcome.end_reason = out.session.end_reason;
+        outcome.timing_json = timingJson(out.session).dump();
+        const SessionReport& r = out.session;
+        outcome.metrics_after_recording = [&consumers, &r] {
+            return summaryToJson(consumers.summary(), r.delta, r.torque_limits).dump();
+        };
+        return outcome;
+    };
+    out.recorded = db::recordSession(database, request, controller, telemetry, events, body);
+    collect(consumers, out.session);
+    return out;
+}
+
+nlohmann::json SessionReport::toJson(const ResolvedRun& run, const SessionOptions& options,
+                                     const Controller& controller) const {
+    nlohmann::json j = summaryToJson(summary, delta, torque_limits);
+    j["command"] = options.command;
+    j["backend"] = options.backend;
+    j["realtime"] = options.realtime;
+    j["realtime_setup"] = realtime_setup;
+    j["subject"] = run.subject.label;
+    j["exercise"] = run.exercise.name;
+    j["controller"] = std::string(controller.kind());
+    j["plant"] = plantKindName(run.plant.kind);
+    j["trajectory"] = run.line_trajectory ? "line" : "exercise";
+    if (run.plant.kind == PlantKind::PayloadArm) j["payload"] = run.plant.payload_arm.payload;
+    j["final_parameters"] = final_parameters;
+    j["parameter_drift_from_s"] = run.drift_from;
+    j["parameter_drift_per_s"] = parameter_drift;
+    j["seed"] = run.seed;
+    j["velocity_noise"] = run.config.plant.sensor.velocity_noise_sigma;
+    j["period_s"] = run.config.period;
+    j["final_state"] = toString(loop.final_state);
+    j["end_reason"] = end_reason;
+    j["events"] = events;
+    j["timing"] = timingJson(*this);
+    j["can"] = can;
+    j["cycles"] = loop.cycles;
+    j["telemetry_dropped"] = loop.telemetry_dropped;
+    j["events_dropped"] = loop.events_dropped;
+    j["wall_time_s"] = wall_time_s;
+    j["realtime_factor"] = wall_time_s > 0.0 ? summary.duration / wall_time_s : 0.0;
+    return j;
+}
+
+}  // namespace exo::services

@@ -1,0 +1,81 @@
+#pragma once
+// Runs a session, the one way every caller does (`simulate`, `run`, `session run`, the
+// GUI): the chosen hardware, the supervised SessionLoop on its real-time thread (paced,
+// or free-running as fast as the consumers allow), the consumers drained at one rate,
+// a smooth stop when recording fails, the result. Blocking: the GUI calls it from a
+// worker thread and follows it through SessionControl and a SessionListener.
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/services/run_request.h"
+#include "app/services/session_control.h"
+#include "app/services/session_listener.h"
+#include "app/services/stored_run.h"
+#include "core/control/controller.h"
+#include "core/metrics/tracking_metrics.h"
+#include "core/runtime/session_loop.h"
+#include "db/database.h"
+#include "db/session_recording.h"
+
+namespace exo::services {
+
+// How often the service drains telemetry and events, beats the loop's watchdog and looks
+// at the recorder: one rate for every session.
+inline constexpr std::chrono::milliseconds kDrainInterval{10};
+
+struct SessionOptions {
+    std::string command = "run";          // who runs it, for messages
+    std::string backend = "sim";          // sim, can-emulated, can:IFACE
+    std::string drives_path;              // CAN backends: a drive config instead of the plant's
+    std::string can_log_path;             // CAN backends: every frame, candump format
+    bool realtime = false;                // paced by the wall clock; else free-running
+    std::vector<std::string> injections;  // NAME@SECONDS
+    std::string csv_path;
+    bool csv_exercise_only = false;  // one row per step of the exercise (replayable)
+};
+
+struct SessionReport {
+    SessionResult loop;       // final state, cycles, timing, the abort event
+    TrackingSummary summary;  // over the exercise itself
+    double delta = 0.0;
+    Vec2 torque_limits = Vec2::Zero();
+    std::vector<double> parameter_drift;
+    std::vector<double> final_parameters;
+    nlohmann::json events = nlohmann::json::array();
+    nlohmann::json can;  // the CAN backend's counters; null on the simulator
+    double wall_time_s = 0.0;
+    std::string realtime_setup;
+    std::string end_reason;  // in plain words
+
+    bool aborted() const noexcept { return loop.aborted; }
+    // The run's JSON: the summary keys, final_state, events, timing, can, ...
+    nlohmann::json toJson(const ResolvedRun& run, const SessionOptions& options,
+                          const Controller& controller) const;
+};
+
+// Throws std::invalid_argument / std::runtime_error when the session cannot start (an
+// unknown backend, a bad injection, drives not ready, the arm not at the start posture).
+SessionReport runSession(const ResolvedRun& run, Controller& controller,
+                         const SessionOptions& options, SessionControl& control,
+                         SessionListener* listener = nullptr);
+
+struct RecordedReport {
+    SessionReport session;
+    db::RecordedSession recorded;
+};
+
+// The same session recorded in the database: its row, the 1 kHz log, events, metrics,
+// the learned weights it starts from (`reuse_weights`) and those it learned.
+RecordedReport runRecordedSession(db::Database& database, const StoredRun& stored,
+                                  bool reuse_weights, Controller& controller,
+                                  const SessionOptions& options, SessionControl& control,
+                                  SessionListener* listener = nullptr);
+
+// What ran, as YAML: the choices that shape the run and the config file's text.
+std::string configSnapshot(const ResolvedRun& run, const SessionOptions& options);
+
+}  // namespace exo::services

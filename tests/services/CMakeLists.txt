@@ -1,0 +1,13 @@
+# The application services (app/services): every session through the supervised loop.
+add_executable(exorehab_services_tests
+  test_protocol_regression.cpp
+  test_seed001_protocol.cpp
+  test_payload_study.cpp
+  test_backend_tracking.cpp
+  test_session_service.cpp
+)
+target_link_libraries(exorehab_services_tests PRIVATE exorehab_services GTest::gtest_main
+  exorehab_warnings)
+target_compile_definitions(exorehab_services_tests
+  PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")
+gtest_discover_tests(exorehab_services_tests PROPERTIES LABELS services DISCOVERY_TIMEOUT 60)

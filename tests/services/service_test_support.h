@@ -1,0 +1,36 @@
+#pragma once
+// Runs a session the way `simulate` does (services::runSession, free-running) and keeps
+// what the tests look at.
+#include <vector>
+
+#include "app/services/run_request.h"
+#include "app/services/session_service.h"
+#include "core/config/controller_factory.h"
+
+namespace exo::test {
+
+// Keeps every sample and event a session publishes.
+class CollectingListener final : public services::SessionListener {
+  public:
+    void onSample(const TelemetrySample& s) override { samples.push_back(s); }
+    void onEvent(const SessionEvent& e) override { events.push_back(e); }
+    std::vector<TelemetrySample> samples;
+    std::vector<SessionEvent> events;
+};
+
+inline services::SessionReport simulate(const services::ResolvedRun& run, Controller& controller,
+                                        services::SessionOptions options = {},
+                                        services::SessionListener* listener = nullptr) {
+    options.command = "test";
+    services::SessionControl control;
+    return services::runSession(run, controller, options, control, listener);
+}
+
+inline services::ResolvedRun resolve(const char* subject, double duration = 40.0) {
+    services::RunRequest request;
+    request.subject = subject;
+    request.duration = duration;
+    return services::resolveRun(request);
+}
+
+}  // namespace exo::test
