@@ -1,6 +1,7 @@
 # Hardware abstraction: the ExoHardware interface and its backends. No Qt.
 add_library(exorehab_hal STATIC
   simulated_exo.cpp
+  clock/monotonic_clock.cpp
   can/socket_can_bus.cpp
   can/virtual_can_bus.cpp
   can/candump_log.cpp

@@ -3,7 +3,6 @@
 
 #include <cstdarg>
 #include <cstdio>
-#include <ctime>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,17 +15,30 @@
 namespace exo::hal {
 namespace {
 
-double monotonicNow() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+// A CiA 402 transition takes a few SDO round trips; this many means no progress, also
+// on a clock that does not move while the drive answers (the emulated backend's).
+constexpr int kMaxStateMachineRounds = 10000;
+
+const char* stateName(HardwareState s) {
+    switch (s) {
+        case HardwareState::Unconfigured:
+            return "Unconfigured";
+        case HardwareState::Configured:
+            return "Configured";
+        case HardwareState::Active:
+            return "Active";
+        case HardwareState::Error:
+            return "Error";
+    }
+    return "?";
 }
 
 }  // namespace
 
 CanExo::CanExo(CanBus& bus, const DriveConfig& config, double dt)
-    : bus_(bus), config_(config), dt_(dt) {
+    : bus_(bus), clock_(bus.clock()), config_(config), dt_(dt) {
     config_.validate();
+    if (!(dt > 0.0)) throw std::invalid_argument("CAN exoskeleton: the control period must be > 0");
 }
 
 std::string CanExo::driveName(int joint) const {
@@ -46,10 +58,10 @@ Vec2 CanExo::torqueLimits() const noexcept {
 void CanExo::runStateMachine(int joint, cia402::Target target) {
     canopen::SdoClient sdo(bus_, config_.joints[joint].node_id, config_.sdo_timeout_s);
     cia402::Driver driver(config_.state_transition_timeout_s);
-    driver.setTarget(target, monotonicNow());
-    for (;;) {
+    driver.setTarget(target, clock_.now());
+    for (int round = 0; round < kMaxStateMachineRounds; ++round) {
         const auto sw = static_cast<std::uint16_t>(sdo.readUnsigned(epos2::kStatusword, 0, 2));
-        const std::uint16_t cw = driver.update(sw, monotonicNow());
+        const std::uint16_t cw = driver.update(sw, clock_.now());
         if (driver.reached()) return;
         if (driver.timedOut()) {
             throw std::runtime_error(fmt::format(
@@ -60,11 +72,13 @@ void CanExo::runStateMachine(int joint, cia402::Target target) {
         }
         sdo.writeU16(epos2::kControlword, 0, cw);
     }
+    throw std::runtime_error(
+        fmt::format("{}: CiA 402 state machine made no progress in {} SDO "
+                    "round trips (still in '{}')",
+                    driveName(joint), kMaxStateMachineRounds, cia402::stateName(driver.state())));
 }
 
-void CanExo::configure() {
-    if (state_ == HardwareState::Active) deactivate();
-    heartbeat_.stop();
+void CanExo::configureDrives() {
     bus_.setFilters(nullptr, 0);
     for (int j = 0; j < kJoints; ++j) {
         const int node = config_.joints[j].node_id;
@@ -87,10 +101,24 @@ void CanExo::configure() {
                 fmt::format("{}: configuration failed: {}", driveName(j), e.what()));
         }
     }
+}
+
+void CanExo::configure() {
+    if (state_ == HardwareState::Active) deactivate();
+    heartbeat_.stop();
+    try {
+        configureDrives();
+    } catch (...) {
+        // Not configured; a fault stays until a configure() succeeds.
+        if (state_ != HardwareState::Error) state_ = HardwareState::Unconfigured;
+        throw;
+    }
     channels_ = {};
-    counters_ = {};
+    counters_.reset();
+    bus_dropped_seen_ = bus_.counters().dropped;
     fault_ = HardwareFault{};
-    now_ = 0.0;
+    epoch_ = now_ = clock_.now();
+    first_cycle_ = true;
     heartbeat_.start({config_.joints[0].node_id, config_.joints[1].node_id},
                      config_.heartbeat_consumer_timeout_ms * 1e-3, now_);
     state_ = HardwareState::Configured;
@@ -98,12 +126,15 @@ void CanExo::configure() {
 
 void CanExo::activate() {
     if (state_ != HardwareState::Configured) {
-        throw std::runtime_error("CAN exoskeleton: activate() needs the Configured state");
+        throw std::runtime_error(fmt::format(
+            "CAN exoskeleton: activate() needs the Configured state, not {}{}", stateName(state_),
+            state_ == HardwareState::Error ? " (configure() clears the fault first)" : ""));
     }
     for (int j = 0; j < kJoints; ++j) {
         try {
             runStateMachine(j, cia402::Target::OperationEnabled);
-        } catch (const canopen::SdoError& e) {
+        } catch (const std::exception& e) {
+            deactivate();  // a drive already enabled goes back off
             throw std::runtime_error(
                 fmt::format("{}: enabling failed: {}", driveName(j), e.what()));
         }
@@ -114,23 +145,31 @@ void CanExo::activate() {
 void CanExo::deactivate() noexcept {
     if (state_ == HardwareState::Unconfigured) return;
     for (int j = 0; j < kJoints; ++j) sendRpdo(j, cia402::kShutdown, 0);
-    state_ = HardwareState::Configured;
+    if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
 }
 
 void CanExo::sendRpdo(int joint, std::uint16_t controlword, std::int16_t current_ma) noexcept {
     const std::uint32_t values[2] = {controlword, canopen::asRaw(current_ma, 16)};
     const CanFrame frame =
         epos2::kRpdo1Mapping.encode(canopen::rpdoId(0, config_.joints[joint].node_id), values);
-    checkSend(bus_.send(frame));
+    checkSend(transmit(frame));
+}
+
+// Sends and counts; no supervision (the safe state uses it too).
+CanStatus CanExo::transmit(const CanFrame& frame) noexcept {
+    const CanStatus status = bus_.send(frame);
+    if (status == CanStatus::Ok) {
+        AtomicCanCounters::add(counters_.frames_sent);
+    } else if (status == CanStatus::WouldBlock) {
+        AtomicCanCounters::add(counters_.queue_drops);  // the transmit queue is full
+    }
+    return status;
 }
 
 // False when the frame did not go out; bus-off trips the hardware.
 bool CanExo::checkSend(CanStatus status) noexcept {
     if (status == CanStatus::Ok) return true;
-    if (status == CanStatus::WouldBlock) {
-        ++counters_.send_would_block;
-        return false;
-    }
+    if (status == CanStatus::WouldBlock) return false;
     if (status == CanStatus::BusOff) {
         trip(FaultCode::BusOff, -1, 0, "CAN bus-off (or interface down) while sending");
     } else {
@@ -144,17 +183,18 @@ void CanExo::enterSafeState(FaultCode code, const char* reason) noexcept {
     if (state_ != HardwareState::Unconfigured) {
         for (int j = 0; j < kJoints; ++j) {
             const std::uint32_t values[2] = {cia402::kShutdown, 0};
-            bus_.send(
+            transmit(
                 epos2::kRpdo1Mapping.encode(canopen::rpdoId(0, config_.joints[j].node_id), values));
         }
     }
     if (code == FaultCode::None) {
-        if (state_ != HardwareState::Unconfigured) state_ = HardwareState::Configured;
+        if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
         return;
     }
     if (state_ == HardwareState::Error) return;  // the first reason stays
+    fault_ = HardwareFault{};
     fault_.code = code;
-    fault_.time = now_;
+    fault_.time = now_ - epoch_;
     std::snprintf(fault_.message.data(), fault_.message.size(), "%s", reason);
     state_ = HardwareState::Error;
 }

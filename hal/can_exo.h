@@ -3,15 +3,23 @@
 // ExoHardware. configure()/activate() talk SDO (not real-time); read() sends SYNC and
 // collects both drives' TPDOs until a deadline, write() sends both RPDOs. Supervision
 // in read(): EMCY, a fault statusword, a drive leaving "Operation enabled", bus-off,
-// TPDOs missing for N cycles, heartbeat loss, an encoder jump: each puts the hardware
-// in the safe state with the reason, in the cycle it is seen. Malformed frames (wrong
-// length, unknown COB-ID) are counted and ignored. Works on any CanBus.
+// TPDOs missing for longer than missing_tpdo_cycles periods, heartbeat loss, an
+// encoder jump: each puts the hardware in the safe state with the reason, in the cycle
+// it is seen. Malformed frames (wrong length, unknown COB-ID) are counted and ignored.
+// Works on any CanBus.
+//
+// Time: every timeout (heartbeat consumer, missing TPDOs, SDO, CiA 402 transitions) is
+// measured on the bus's clock (CanBus::clock(): CLOCK_MONOTONIC on SocketCAN) with the
+// frames' receive timestamps, never counted in cycles: after a stall of the loop the
+// first read() sees how long the drives have been silent. Reading and fault times are
+// seconds on that clock since the last configure().
 #include <array>
 #include <cstdint>
 #include <string>
 
 #include "core/hardware/exo_hardware.h"
 #include "hal/can/can_bus.h"
+#include "hal/can/can_counters.h"
 #include "hal/canopen/heartbeat_monitor.h"
 #include "hal/cia402/cia402_driver.h"
 #include "hal/epos2/drive_config.h"
@@ -19,18 +27,9 @@
 
 namespace exo::hal {
 
-struct CanExoCounters {
-    std::uint64_t cycles = 0;
-    std::uint64_t wrong_length = 0;     // frames of a known COB-ID with a wrong length
-    std::uint64_t unknown_cob_id = 0;   // frames nobody here expects
-    std::uint64_t missed_feedback = 0;  // drive-cycles without both TPDOs
-    std::uint64_t emcy = 0;
-    std::uint64_t error_frames = 0;
-    std::uint64_t send_would_block = 0;
-};
-
 class CanExo final : public ExoHardware {
   public:
+    // `dt`: the control period; the missing-TPDO timeout is missing_tpdo_cycles of it.
     CanExo(CanBus& bus, const DriveConfig& config, double dt);
 
     void configure() override;
@@ -44,7 +43,10 @@ class CanExo final : public ExoHardware {
     void enterSafeState(FaultCode code, const char* reason) noexcept override;
     Vec2 torqueLimits() const noexcept override;
 
-    const CanExoCounters& counters() const noexcept { return counters_; }
+    // Any thread, any time (see can_counters.h). queue_drops: RPDO/SYNC sends refused
+    // because the transmit queue was full, plus the frames the transport's receive
+    // queue lost (CanBusCounters::dropped) since configure().
+    CanCounters counters() const noexcept { return counters_.snapshot(); }
     const epos2::DriveIdentity& identity(int joint) const { return identity_[joint]; }
 
   private:
@@ -56,15 +58,20 @@ class CanExo final : public ExoHardware {
         std::int32_t velocity = 0;
         std::int16_t current = 0;
         int missing_cycles = 0;
+        double last_feedback = 0.0;  // s, bus clock: the last cycle with both TPDOs
         bool have_position = false;
         double last_q = 0.0;
+        double last_q_time = 0.0;  // s, bus clock
     };
 
+    void configureDrives();
     void collectFeedback() noexcept;
     void dispatch(const CanFrame& frame) noexcept;
     int jointOfNode(int node) const noexcept;
     void supervise(HardwareReading& out) noexcept;
+    void superviseFeedback(int joint) noexcept;
     void sendRpdo(int joint, std::uint16_t controlword, std::int16_t current_ma) noexcept;
+    CanStatus transmit(const CanFrame& frame) noexcept;
     bool checkSend(CanStatus status) noexcept;
     [[gnu::format(printf, 5, 6)]] void trip(FaultCode code, int joint, std::uint32_t detail,
                                             const char* format, ...) noexcept;
@@ -72,14 +79,18 @@ class CanExo final : public ExoHardware {
     std::string driveName(int joint) const;
 
     CanBus& bus_;
+    const MonotonicClock& clock_;
     DriveConfig config_;
     double dt_;
     HardwareState state_ = HardwareState::Unconfigured;
     HardwareFault fault_;
-    double now_ = 0.0;  // session clock: the time of the next sample
+    double epoch_ = 0.0;  // s, bus clock at the last configure()
+    double now_ = 0.0;    // s, bus clock: the time of the current (last) sample
+    bool first_cycle_ = true;
+    std::uint64_t bus_dropped_seen_ = 0;  // CanBusCounters::dropped already counted
     std::array<Channel, kJoints> channels_{};
     canopen::HeartbeatMonitor<kJoints> heartbeat_;
-    CanExoCounters counters_;
+    AtomicCanCounters counters_;
     std::array<epos2::DriveIdentity, kJoints> identity_;
 };
 

@@ -2,7 +2,6 @@
 // Everything here is noexcept and allocation-free.
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 
 #include "hal/can_exo.h"
 #include "hal/canopen/cob_id.h"
@@ -12,12 +11,6 @@
 
 namespace exo::hal {
 namespace {
-
-double monotonicNow() noexcept {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 constexpr std::uint8_t kCanErrorBusOff = 0x40;  // SocketCAN CAN_ERR_BUSOFF class bit
 
@@ -32,7 +25,7 @@ int CanExo::jointOfNode(int node) const noexcept {
 
 void CanExo::dispatch(const CanFrame& f) noexcept {
     if (f.error) {
-        ++counters_.error_frames;
+        AtomicCanCounters::add(counters_.error_frames);
         if ((f.id & kCanErrorBusOff) != 0)
             trip(FaultCode::BusOff, -1, f.id, "CAN controller bus-off");
         return;
@@ -40,7 +33,7 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
     const int joint = f.extended || f.rtr ? -1 : jointOfNode(canopen::nodeOf(f.id));
     if (f.id == canopen::kSyncId || f.id == canopen::kNmtId) return;  // our own kind of traffic
     if (joint < 0) {
-        ++counters_.unknown_cob_id;
+        AtomicCanCounters::add(counters_.unknown_frames);
         return;
     }
     Channel& c = channels_[joint];
@@ -48,7 +41,7 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
     std::uint32_t values[canopen::PdoMapping::kMaxEntries];
     if (f.id == canopen::tpdoId(0, node)) {
         if (!epos2::kTpdo1Mapping.decode(f, values)) {
-            ++counters_.wrong_length;
+            AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
         c.statusword = static_cast<std::uint16_t>(values[0]);
@@ -56,7 +49,7 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
         c.got_status_position = true;
     } else if (f.id == canopen::tpdoId(1, node)) {
         if (!epos2::kTpdo2Mapping.decode(f, values)) {
-            ++counters_.wrong_length;
+            AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
         c.velocity = canopen::asSigned(values[0], 32);
@@ -65,26 +58,27 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
     } else if (f.id == canopen::emcyId(node)) {
         const auto emcy = canopen::decodeEmcy(f);
         if (!emcy) {
-            ++counters_.wrong_length;
+            AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
-        ++counters_.emcy;
+        AtomicCanCounters::add(counters_.emcy);
         if (emcy->isErrorReset() || state_ == HardwareState::Unconfigured) return;
         trip(FaultCode::DriveEmergency, joint, emcy->error_code,
              "drive %s (node %d): EMCY 0x%04X %s (error register 0x%02X)", kJointNames[joint], node,
              emcy->error_code, canopen::emcyErrorText(emcy->error_code), emcy->error_register);
     } else if (f.id == canopen::heartbeatId(node)) {
         if (f.dlc != 1) {
-            ++counters_.wrong_length;
+            AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
-        heartbeat_.onHeartbeat(node, f.data[0], now_);
+        heartbeat_.onHeartbeat(node, f.data[0], f.timestamp);
         if (f.data[0] != static_cast<std::uint8_t>(canopen::NmtState::Operational)) {
             trip(FaultCode::Communication, joint, f.data[0], "drive %s (node %d): NMT state %s",
                  kJointNames[joint], node, canopen::nmtStateName(f.data[0]));
         }
     } else if (f.id != canopen::sdoResponseId(node)) {
-        ++counters_.unknown_cob_id;  // a late SDO answer is expected traffic; others are not
+        AtomicCanCounters::add(
+            counters_.unknown_frames);  // a late SDO answer is expected traffic; others are not
     }
 }
 
@@ -96,13 +90,14 @@ void CanExo::collectFeedback() noexcept {
         }
         return true;
     };
-    const double deadline = monotonicNow() + config_.tpdo_wait_s;
+    const double deadline = now_ + config_.tpdo_wait_s;
     bool waiting = true;
     for (;;) {
         CanFrame frame;
         // Once the TPDOs are in, only what is already queued (EMCY, heartbeats) is read.
         const CanStatus status = bus_.receive(frame, waiting ? deadline : 0.0);
         if (status == CanStatus::Ok) {
+            if (!frame.error) AtomicCanCounters::add(counters_.frames_received);
             dispatch(frame);
             if (waiting && complete()) waiting = false;
             continue;
@@ -116,29 +111,43 @@ void CanExo::collectFeedback() noexcept {
     }
 }
 
+// Feedback missing for longer than missing_tpdo_cycles periods of the bus clock trips,
+// however few cycles that took (a stalled loop) or however many (a fast one).
+void CanExo::superviseFeedback(int j) noexcept {
+    Channel& c = channels_[j];
+    if (c.got_status_position && c.got_velocity_current) {
+        c.missing_cycles = 0;
+        c.last_feedback = now_;
+        return;
+    }
+    AtomicCanCounters::add(counters_.missed_feedback);
+    ++c.missing_cycles;
+    const double silent = now_ - c.last_feedback;
+    const double limit = config_.missing_tpdo_cycles * dt_;
+    if (silent >= limit - 1e-9) {
+        trip(FaultCode::MissingFeedback, j, static_cast<std::uint32_t>(c.missing_cycles),
+             "drive %s (node %d): no TPDOs for %d cycles (%.1f ms, limit %.1f ms)", kJointNames[j],
+             config_.joints[j].node_id, c.missing_cycles, silent * 1e3, limit * 1e3);
+    }
+}
+
 void CanExo::supervise(HardwareReading& out) noexcept {
     for (int j = 0; j < kJoints; ++j) {
         Channel& c = channels_[j];
         const DriveJointConfig& d = config_.joints[j];
-        if (!c.got_status_position || !c.got_velocity_current) {
-            ++counters_.missed_feedback;
-            if (++c.missing_cycles >= config_.missing_tpdo_cycles) {
-                trip(FaultCode::MissingFeedback, j, static_cast<std::uint32_t>(c.missing_cycles),
-                     "drive %s (node %d): no TPDOs for %d cycles", kJointNames[j], d.node_id,
-                     c.missing_cycles);
-            }
-        } else {
-            c.missing_cycles = 0;
-        }
+        superviseFeedback(j);
         const double q = c.position / d.countsPerRadian();
+        // The step allowed grows with the time since the last position (a stalled loop).
+        const double periods = c.have_position ? std::max(1.0, (now_ - c.last_q_time) / dt_) : 1.0;
         if (c.got_status_position && c.have_position &&
-            std::abs(q - c.last_q) > d.max_position_step) {
+            std::abs(q - c.last_q) > d.max_position_step * periods) {
             trip(FaultCode::EncoderJump, j, static_cast<std::uint32_t>(c.position),
-                 "drive %s (node %d): encoder jump of %.3f rad in one period", kJointNames[j],
-                 d.node_id, q - c.last_q);
+                 "drive %s (node %d): encoder jump of %.3f rad in %.1f period(s)", kJointNames[j],
+                 d.node_id, q - c.last_q, periods);
         }
         if (c.got_status_position) {
             c.last_q = q;
+            c.last_q_time = now_;
             c.have_position = true;
         }
         const cia402::State s = cia402::decodeStatusword(c.statusword);
@@ -154,6 +163,9 @@ void CanExo::supervise(HardwareReading& out) noexcept {
         out.q[j] = q;
         out.dq[j] = c.velocity / d.rpmPerRadPerSecond();
         out.current[j] = c.current * 1e-3;
+        // What the drive measured (0x6078), as the joint torque it makes: the setpoint's
+        // conversion inverted.
+        out.torque_measured[j] = out.current[j] * d.torquePerAmp();
         out.statusword[j] = c.statusword;
     }
     const int lost = heartbeat_.expired(now_);
@@ -167,11 +179,20 @@ void CanExo::supervise(HardwareReading& out) noexcept {
 
 HwStatus CanExo::read(HardwareReading& out) noexcept {
     if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
-    ++counters_.cycles;
-    if (checkSend(bus_.send(canopen::makeSyncFrame()))) collectFeedback();
+    // One time for the whole cycle: the frames this cycle brings in are newer than it.
+    now_ = clock_.now();
+    if (first_cycle_) {  // the grace for the TPDOs starts with the first SYNC
+        for (Channel& c : channels_) c.last_feedback = now_;
+        first_cycle_ = false;
+    }
+    if (checkSend(transmit(canopen::makeSyncFrame()))) collectFeedback();
     supervise(out);
-    out.time = now_;
-    now_ += dt_;
+    const std::uint64_t dropped = bus_.counters().dropped;
+    if (dropped > bus_dropped_seen_) {
+        AtomicCanCounters::add(counters_.queue_drops, dropped - bus_dropped_seen_);
+        bus_dropped_seen_ = dropped;
+    }
+    out.time = now_ - epoch_;
     return state_ == HardwareState::Error ? HwStatus::Fault : HwStatus::Ok;
 }
 

@@ -20,9 +20,21 @@ struct CanMaster {
         : recorder(o.record_frames ? std::make_unique<RecordingCanBus>(bus, o.ring_capacity)
                                    : nullptr),
           exo(recorder ? static_cast<CanBus&>(*recorder) : bus, o.drives, dt) {}
+    CanCounters counters() const noexcept {
+        CanCounters c = exo.counters();
+        if (recorder) c.queue_drops += recorder->ring().dropped();
+        return c;
+    }
     std::unique_ptr<RecordingCanBus> recorder;
     CanExo exo;
 };
+
+// Fills what both CAN backends share.
+void exposeMaster(HardwareBackend& b, CanMaster& master) {
+    b.hardware = &master.exo;
+    if (master.recorder) b.frames = &master.recorder->ring();
+    b.can_counters = [m = &master] { return m->counters(); };
+}
 
 struct EmulatedSetup {
     EmulatedSetup(const HardwareBackendOptions& o, const PlantParams& plant,
@@ -63,9 +75,8 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
     if (o.name == "can-emulated") {
         auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed,
                                                      start_position);
-        b.hardware = &setup->master.exo;
+        exposeMaster(b, setup->master);
         b.injector = &setup->injector;
-        if (setup->master.recorder) b.frames = &setup->master.recorder->ring();
         b.interface_name = o.drives.log_interface;
         b.owner = setup;
         return b;
@@ -73,8 +84,7 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
     if (o.name.rfind("can:", 0) == 0 && o.name.size() > 4) {
         const std::string iface = o.name.substr(4);
         auto setup = std::make_shared<SocketSetup>(iface, o, dt);
-        b.hardware = &setup->master.exo;
-        if (setup->master.recorder) b.frames = &setup->master.recorder->ring();
+        exposeMaster(b, setup->master);
         b.interface_name = iface;
         b.owner = setup;
         return b;

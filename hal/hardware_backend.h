@@ -4,12 +4,14 @@
 // "can:IFACE" (CanExo over SocketCAN). For the CAN backends every frame the master
 // sends or receives can be recorded for a candump log.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "core/hardware/exo_hardware.h"
 #include "core/hardware/fault_injector.h"
 #include "core/model/plant_choice.h"
+#include "hal/can/can_counters.h"
 #include "hal/can/candump_log.h"
 #include "hal/epos2/drive_config.h"
 
@@ -28,11 +30,17 @@ struct HardwareBackend {
     FaultInjector* injector = nullptr;  // can-emulated only
     CanFrameRing* frames = nullptr;     // when recording
     std::string interface_name;         // for the candump log
+    // CAN backends: the master's counters since configure(), any thread, during and
+    // after the session (queue_drops includes frames the candump ring dropped); empty
+    // for sim. Valid while `owner` lives.
+    std::function<CanCounters()> can_counters;
 };
 
 // The CAN backends emulate or drive the exoskeleton (PlantKind::Exo) only.
 // Throws std::invalid_argument for an unknown name, std::runtime_error when the
-// transport cannot be opened (e.g. no SocketCAN support in the kernel).
+// transport cannot be opened (e.g. no SocketCAN support in the kernel). `dt` is the
+// control period (session.period). Clocks: can:IFACE measures its CAN timeouts on
+// CLOCK_MONOTONIC; can-emulated on the emulated drives' time (one period per SYNC).
 HardwareBackend makeHardwareBackend(const HardwareBackendOptions& options, const PlantChoice& plant,
                                     double dt, std::uint64_t seed, const Vec2& start_position);
 

@@ -18,6 +18,7 @@ void SimulatedExo::configure() {
     sim_.reset(initial_position_, Vec2::Zero());
     sim_.setBrake(true);
     held_torque_.setZero();
+    applied_torque_.setZero();
     sampled_once_ = false;
     fault_ = HardwareFault{};
     state_ = HardwareState::Configured;
@@ -25,7 +26,11 @@ void SimulatedExo::configure() {
 
 void SimulatedExo::activate() {
     if (state_ != HardwareState::Configured) {
-        throw std::runtime_error("simulated exoskeleton: activate() needs the Configured state");
+        throw std::runtime_error(
+            state_ == HardwareState::Error
+                ? "simulated exoskeleton: activate() needs the Configured state, not Error "
+                  "(configure() clears the fault first)"
+                : "simulated exoskeleton: activate() needs the Configured state");
     }
     sim_.setBrake(false);
     state_ = HardwareState::Active;
@@ -34,10 +39,11 @@ void SimulatedExo::activate() {
 void SimulatedExo::deactivate() noexcept {
     held_torque_.setZero();
     sim_.setBrake(true);
-    if (state_ != HardwareState::Unconfigured) state_ = HardwareState::Configured;
+    if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
 }
 
 HwStatus SimulatedExo::read(HardwareReading& out) noexcept {
+    if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
     if (sampled_once_) applied_torque_ = sim_.step(held_torque_);
     sampled_once_ = true;
     const Measurement m = sim_.measure();
@@ -45,6 +51,7 @@ HwStatus SimulatedExo::read(HardwareReading& out) noexcept {
     out.q = m.q;
     out.dq = m.dq;
     out.current = Vec2::Zero();
+    out.torque_measured = applied_torque_;
     out.statusword = {};
     return state_ == HardwareState::Error ? HwStatus::Fault : HwStatus::Ok;
 }
@@ -64,9 +71,11 @@ void SimulatedExo::enterSafeState(FaultCode code, const char* reason) noexcept {
     held_torque_.setZero();
     sim_.setBrake(true);
     if (code == FaultCode::None) {
-        if (state_ != HardwareState::Unconfigured) state_ = HardwareState::Configured;
+        if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
         return;
     }
+    if (state_ == HardwareState::Error) return;  // the first reason stays
+    fault_ = HardwareFault{};
     fault_.code = code;
     fault_.time = sim_.time();
     std::strncpy(fault_.message.data(), reason, fault_.message.size() - 1);

@@ -2,7 +2,9 @@
 // The plant simulator behind the ExoHardware interface. Each read() first advances the
 // plant over the previous control period with the torque of the last write() (zero and
 // brakes engaged outside Active), then samples the sensors: the same timing as a
-// SYNC-driven drive cycle.
+// SYNC-driven drive cycle. Its clock is the plant's: reading and fault times are
+// simulated seconds since configure(). It follows ExoHardware's contract (a fault kept
+// until configure(), nothing sampled before it).
 #include <cstdint>
 
 #include "core/hardware/exo_hardware.h"

@@ -11,9 +11,27 @@
 //   Active        amplifiers enabled ("operation enabled"), brakes released: joint
 //                 torque commands are applied.
 //   Error         a fault was detected: amplifiers disabled, zero current, brakes
-//                 engaged (the safe state); the reason is kept until configure().
-// configure(): Unconfigured|Error -> Configured; activate(): Configured -> Active;
-// deactivate(): any -> Configured (or Unconfigured if not configured), safe state.
+//                 engaged (the safe state).
+//
+// The contract every backend keeps (tests/hal/test_hardware_contract.cpp checks it on
+// each of them):
+//   configure()      any state -> Configured (Active is deactivated first); the only way
+//                    out of Error: it clears fault(). On failure it throws with the
+//                    reason and leaves Unconfigured (Error stays Error, fault kept).
+//   activate()       Configured -> Active; any other state throws (from Error:
+//                    configure() first), the state unchanged.
+//   deactivate()     Active -> Configured, safe state; Unconfigured, Configured and
+//                    Error stay as they are (a fault is kept until configure()).
+//   read()           Unconfigured: HwStatus::NotActive, `out` untouched. Otherwise one
+//                    sample: Ok, or Fault when in Error (the sample is still filled).
+//   write()          Active: Ok (Fault if the command or the hardware failed);
+//                    Error: Fault; Unconfigured, Configured: NotActive. Never applied
+//                    outside Active. A non-finite torque -> Error (NonFiniteCommand).
+//   enterSafeState() zero torque from now on, from any state. With a code: Error with
+//                    the reason, unless already in Error. code None (an orderly stop):
+//                    Active -> Configured; other states unchanged (not out of Error).
+//   fault()          code None unless in Error; the first fault is kept: later trips
+//                    and enterSafeState() calls change neither its code nor its message.
 #include <array>
 #include <cstdint>
 
@@ -47,16 +65,24 @@ enum class FaultCode : std::uint16_t {
 struct HardwareFault {
     FaultCode code = FaultCode::None;
     int joint = -1;                   // 0-based, -1 when not joint-specific
-    double time = 0.0;                // s, session clock of the detection
+    double time = 0.0;                // s, the backend's clock (as HardwareReading::time)
     std::uint32_t detail = 0;         // e.g. EMCY error code, statusword
     std::array<char, 160> message{};  // NUL-terminated, human readable
 };
 
 struct HardwareReading {
-    double time = 0.0;                                // s, hardware clock of the sample
-    Vec2 q = Vec2::Zero();                            // rad, joint side
-    Vec2 dq = Vec2::Zero();                           // rad/s
-    Vec2 current = Vec2::Zero();                      // A, motor current (actual)
+    // s since the last configure(), on the backend's own clock: the plant's simulated
+    // time (SimulatedExo); the CAN bus's monotonic clock at the cycle's SYNC (CanExo:
+    // CLOCK_MONOTONIC on SocketCAN, the emulated drives' time on the virtual bus). Not
+    // the session clock, which the runtime keeps.
+    double time = 0.0;
+    Vec2 q = Vec2::Zero();        // rad, joint side
+    Vec2 dq = Vec2::Zero();       // rad/s
+    Vec2 current = Vec2::Zero();  // A, motor current (actual; 0 for the simulator)
+    // N m, joint side: the torque the actuators really gave over the last period. CanExo:
+    // the drives' measured current (EPOS2 0x6078) times kt * gear * efficiency;
+    // SimulatedExo: what the plant received, after the actuator limits (0 when braked).
+    Vec2 torque_measured = Vec2::Zero();
     std::array<std::uint16_t, kJoints> statusword{};  // CiA 402 statusword (0 for the simulator)
 };
 
@@ -75,6 +101,7 @@ class ExoHardware {
     // Real-time: one sample per control period.
     virtual HwStatus read(HardwareReading& out) noexcept = 0;
     // Real-time: joint torques (N m), applied until the next write. Refused outside Active.
+    // The backend clamps to torqueLimits().
     virtual HwStatus write(const Vec2& torque) noexcept = 0;
     // Real-time: the safe state now (zero current, amplifiers off, brakes on) -> Error
     // with the given reason, or Configured when code is None (an orderly stop).

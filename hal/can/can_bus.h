@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "hal/can/can_frame.h"
+#include "hal/clock/monotonic_clock.h"
 
 namespace exo::hal {
 
@@ -34,12 +35,15 @@ class CanBus {
   public:
     virtual ~CanBus() = default;
     virtual CanStatus send(const CanFrame& frame) noexcept = 0;
-    // Waits until a frame arrives or `deadline` (CLOCK_MONOTONIC, seconds) passes;
-    // a deadline in the past polls.
+    // Waits until a frame arrives or `deadline` (seconds on clock()) passes; a deadline
+    // in the past polls. A received frame carries its receive time on clock().
     virtual CanStatus receive(CanFrame& frame, double deadline) noexcept = 0;
     // Replaces the receive filters (empty: accept everything). Not real-time.
     virtual void setFilters(const CanFilter* filters, int count) = 0;
     virtual const CanBusCounters& counters() const noexcept = 0;
+    // The clock of receive deadlines and frame timestamps, which the CANopen master
+    // measures its timeouts on. CLOCK_MONOTONIC unless the transport says otherwise.
+    virtual const MonotonicClock& clock() const noexcept { return systemMonotonicClock(); }
 };
 
 }  // namespace exo::hal

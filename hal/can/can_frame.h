@@ -12,7 +12,7 @@ struct CanFrame {
     bool rtr = false;
     bool error = false;  // an error frame (SocketCAN CAN_ERR_FLAG); id holds the class
     std::array<std::uint8_t, 8> data{};
-    double timestamp = 0.0;  // s, set by the transport on receive (monotonic clock)
+    double timestamp = 0.0;  // s, receive time, set by the transport on its clock()
 };
 
 }  // namespace exo::hal

@@ -32,6 +32,7 @@ class RecordingCanBus final : public CanBus {
         inner_.setFilters(filters, count);
     }
     const CanBusCounters& counters() const noexcept override { return inner_.counters(); }
+    const MonotonicClock& clock() const noexcept override { return inner_.clock(); }
 
     CanFrameRing& ring() noexcept { return ring_; }
 

@@ -1,30 +1,25 @@
 #include "hal/can/virtual_can_bus.h"
 
-#include <ctime>
 #include <stdexcept>
 
 namespace exo::hal {
-namespace {
-
-double monotonicNow() noexcept {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
 
 CanStatus VirtualCanEndpoint::send(const CanFrame& frame) noexcept {
     return network_.transmit(index_, frame);
 }
 
-CanStatus VirtualCanEndpoint::receive(CanFrame& frame, double /*deadline*/) noexcept {
+CanStatus VirtualCanEndpoint::receive(CanFrame& frame, double deadline) noexcept {
     if (network_.bus_off_) return CanStatus::BusOff;
     if (count_ == 0 && responder_ == nullptr) network_.pump();
-    if (!pop(frame)) return CanStatus::WouldBlock;
+    if (!pop(frame)) {
+        if (network_.manual_ != nullptr) network_.manual_->advanceTo(deadline);
+        return CanStatus::WouldBlock;
+    }
     ++counters_.received;
     return CanStatus::Ok;
 }
+
+const MonotonicClock& VirtualCanEndpoint::clock() const noexcept { return network_.clock(); }
 
 void VirtualCanEndpoint::setFilters(const CanFilter* filters, int count) {
     if (count < 0 || count > static_cast<int>(filters_.size())) {
@@ -49,7 +44,7 @@ void VirtualCanEndpoint::enqueue(const CanFrame& frame, std::uint64_t sequence) 
     }
     Slot& slot = slots_[(head_ + count_) % kQueueCapacity];
     slot.frame = frame;
-    slot.frame.timestamp = monotonicNow();
+    slot.frame.timestamp = network_.clock_->now();
     slot.sequence = sequence;
     ++count_;
 }

@@ -4,7 +4,10 @@
 // thread-free: an endpoint that has a responder attached (a drive emulator) is served
 // synchronously by pump(), which the other endpoints call when they wait for a frame
 // and their queue is empty. Errors can be injected: bus-off, dropped or delayed frames.
-// Not thread-safe: one thread drives the whole network.
+// Frames are stamped on the network's clock when they are queued. On a ManualClock a
+// receive() that finds nothing (after pumping) moves the clock to its deadline: nothing
+// arrives by waiting, but the wait takes its time, so SDO timeouts end. Not thread-safe:
+// one thread drives the whole network.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "hal/can/can_bus.h"
+#include "hal/clock/manual_clock.h"
 
 namespace exo::hal {
 
@@ -33,10 +37,12 @@ class VirtualCanEndpoint final : public CanBus {
 
     CanStatus send(const CanFrame& frame) noexcept override;
     // Polls; when the queue is empty it pumps the responders once, then polls again.
-    // The deadline is not waited for: on a virtual bus nothing arrives by waiting.
+    // The deadline is not waited for (nothing arrives by waiting); a ManualClock is
+    // moved to it when nothing came.
     CanStatus receive(CanFrame& frame, double deadline) noexcept override;
     void setFilters(const CanFilter* filters, int count) override;
     const CanBusCounters& counters() const noexcept override { return counters_; }
+    const MonotonicClock& clock() const noexcept override;
 
     int queued() const noexcept { return count_; }
 
@@ -66,7 +72,10 @@ class VirtualCanNetwork {
   public:
     static constexpr int kMaxDelayed = 32;
 
+    // On CLOCK_MONOTONIC.
     VirtualCanNetwork() = default;
+    // On `clock` (it must outlive the network), which receive() moves to its deadlines.
+    explicit VirtualCanNetwork(ManualClock& clock) noexcept : clock_(&clock), manual_(&clock) {}
     VirtualCanNetwork(const VirtualCanNetwork&) = delete;
     VirtualCanNetwork& operator=(const VirtualCanNetwork&) = delete;
 
@@ -87,6 +96,7 @@ class VirtualCanNetwork {
     // The next `count` matching frames arrive after `frames_later` further frames.
     void delayFrames(std::uint32_t match, std::uint32_t mask, int count, int frames_later) noexcept;
     std::uint64_t framesSent() const noexcept { return sequence_; }
+    const MonotonicClock& clock() const noexcept { return *clock_; }
 
   private:
     friend class VirtualCanEndpoint;
@@ -109,6 +119,8 @@ class VirtualCanNetwork {
     void releaseDelayed() noexcept;
 
     std::vector<std::unique_ptr<VirtualCanEndpoint>> endpoints_;
+    const MonotonicClock* clock_ = &systemMonotonicClock();
+    ManualClock* manual_ = nullptr;
     bool bus_off_ = false;
     bool pumping_ = false;
     std::uint64_t sequence_ = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // Heartbeat consumer (CiA 301 object 0x1016 semantics) for a fixed set of nodes: a node
-// is lost when no heartbeat arrived for its consumer timeout. Real-time safe.
+// is lost when no heartbeat arrived for its consumer timeout. Times are seconds on the
+// bus's monotonic clock: a heartbeat's receive timestamp, the cycle's time. Real-time safe.
 #include <array>
 #include <cstdint>
 
@@ -34,7 +35,7 @@ class HeartbeatMonitor {
     int expired(double now) const noexcept {
         if (!running_) return -1;
         for (int i = 0; i < N; ++i) {
-            // A hair of tolerance: times are sums of periods, not exact.
+            // A hair of tolerance: emulated times are sums of periods, not exact.
             if (now - last_[i] >= timeout_s_ - 1e-9) return i;
         }
         return -1;

@@ -1,7 +1,6 @@
 #include "hal/canopen/sdo_client.h"
 
 #include <algorithm>
-#include <ctime>
 
 #include <fmt/format.h>
 
@@ -10,12 +9,6 @@
 
 namespace exo::hal::canopen {
 namespace {
-
-double monotonicNow() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 std::vector<std::uint8_t> littleEndian(std::uint32_t value, int bytes) {
     std::vector<std::uint8_t> out(static_cast<std::size_t>(bytes));
@@ -37,7 +30,7 @@ void SdoClient::fail(std::uint16_t index, std::uint8_t subindex, const std::stri
 CanFrame SdoClient::exchange(const CanFrame& request, std::uint16_t index, std::uint8_t subindex) {
     const CanStatus sent = bus_.send(request);
     if (sent != CanStatus::Ok) fail(index, subindex, "cannot send the request (CAN bus error)", 0);
-    const double deadline = monotonicNow() + timeout_s_;
+    const double deadline = bus_.clock().now() + timeout_s_;
     CanFrame response;
     for (;;) {
         const CanStatus status = bus_.receive(response, deadline);
@@ -55,7 +48,7 @@ CanFrame SdoClient::exchange(const CanFrame& request, std::uint16_t index, std::
         }
         if (status != CanStatus::WouldBlock)
             fail(index, subindex, "CAN bus error while waiting", 0);
-        if (monotonicNow() >= deadline) {
+        if (bus_.clock().now() >= deadline) {
             bus_.send(sdo::abortFrame(sdoRequestId(node_), index, subindex, sdo::kAbortTimeout));
             fail(index, subindex, fmt::format("no response within {:.0f} ms", timeout_s_ * 1000.0),
                  sdo::kAbortTimeout);

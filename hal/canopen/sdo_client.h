@@ -1,7 +1,8 @@
 #pragma once
 // A blocking SDO client (expedited and segmented transfers) for start-up and
 // diagnostics, never for the control loop: it allocates and throws. Frames other than
-// the server's SDO responses that arrive meanwhile are ignored.
+// the server's SDO responses that arrive meanwhile are ignored. The timeout runs on the
+// bus's clock.
 #include <cstdint>
 #include <span>
 #include <stdexcept>

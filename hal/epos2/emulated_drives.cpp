@@ -6,11 +6,14 @@
 
 namespace exo::hal {
 
-// Watches the SYNCs on its own endpoint and sets the network bus-off when due.
-class EmulatedDrives::BusOffTrigger final : public CanResponder {
+// Watches the SYNCs on its own endpoint: advances the emulated clock one period per
+// SYNC (after the drives have handled it: they see the SYNC at its own time) and sets
+// the network bus-off when due.
+class EmulatedDrives::SyncWatcher final : public CanResponder {
   public:
-    BusOffTrigger(EmulatedDrives& drives, VirtualCanEndpoint& endpoint, double dt)
-        : drives_(drives), endpoint_(endpoint), dt_(dt) {}
+    SyncWatcher(EmulatedDrives& drives, VirtualCanEndpoint& endpoint, double dt,
+                ManualClock* advanced)
+        : drives_(drives), endpoint_(endpoint), dt_(dt), advanced_(advanced) {}
     void arm(double at) noexcept {
         at_ = at;
         armed_ = true;
@@ -20,6 +23,7 @@ class EmulatedDrives::BusOffTrigger final : public CanResponder {
         if (endpoint_.receive(f, 0.0) != CanStatus::Ok) return false;
         if (f.id != canopen::kSyncId) return true;
         const double now = static_cast<double>(syncs_++) * dt_;
+        if (advanced_ != nullptr) advanced_->advance(dt_);
         if (armed_ && now >= at_ - 1e-9) {
             armed_ = false;
             drives_.inject(EmulatedFault::BusOff);
@@ -31,6 +35,7 @@ class EmulatedDrives::BusOffTrigger final : public CanResponder {
     EmulatedDrives& drives_;
     VirtualCanEndpoint& endpoint_;
     double dt_;
+    ManualClock* advanced_;
     long syncs_ = 0;
     double at_ = 0.0;
     bool armed_ = false;
@@ -38,8 +43,10 @@ class EmulatedDrives::BusOffTrigger final : public CanResponder {
 
 EmulatedDrives::EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
                                std::uint64_t seed, const Vec2& initial_position,
-                               const DriveConfig& drives)
-    : plant_(plant, subject, dt, seed, initial_position) {
+                               const DriveConfig& drives, ManualClock* clock)
+    : clock_(clock != nullptr ? clock : &own_clock_),
+      network_(*clock_),
+      plant_(plant, subject, dt, seed, initial_position) {
     master_ = &network_.addEndpoint();
     for (int j = 0; j < kJoints; ++j) {
         VirtualCanEndpoint& endpoint = network_.addEndpoint();
@@ -49,8 +56,9 @@ EmulatedDrives::EmulatedDrives(const PlantParams& plant, const SubjectSpec& subj
     VirtualCanEndpoint& watcher = network_.addEndpoint();
     const CanFilter sync_only{canopen::kSyncId, 0x7FF};
     watcher.setFilters(&sync_only, 1);
-    bus_off_ = std::make_unique<BusOffTrigger>(*this, watcher, dt);
-    network_.attachResponder(watcher, *bus_off_);
+    watcher_ =
+        std::make_unique<SyncWatcher>(*this, watcher, dt, clock != nullptr ? nullptr : &own_clock_);
+    network_.attachResponder(watcher, *watcher_);
 }
 
 EmulatedDrives::~EmulatedDrives() = default;
@@ -68,7 +76,7 @@ void EmulatedDrives::schedule(EmulatedFault fault, double at, int joint) {
     if (joint < 0 || joint >= kJoints)
         throw std::invalid_argument("fault injection: no such joint");
     if (fault == EmulatedFault::BusOff) {
-        bus_off_->arm(at);
+        watcher_->arm(at);
     } else if (!drives_[joint]->schedule(fault, at)) {
         throw std::invalid_argument("fault injection: at most 8 scheduled faults per drive");
     }

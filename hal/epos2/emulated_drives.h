@@ -2,10 +2,14 @@
 // The `can-emulated` hardware: a virtual CAN network with the simulated plant behind
 // two emulated EPOS2 drives, and one free endpoint for the master (CanExo). Faults by
 // name go to a drive (all but bus-off) or to the network (bus-off).
+// Time: by default the network runs on its own ManualClock advanced one control period
+// per SYNC, the time of the emulated plant (the emulated world has no wall-clock
+// stalls). A test passes its own ManualClock and moves it itself, e.g. to stall the loop.
 #include <array>
 #include <memory>
 
 #include "hal/can/virtual_can_bus.h"
+#include "hal/clock/manual_clock.h"
 #include "hal/epos2/drive_config.h"
 #include "hal/epos2/emulated_fault.h"
 #include "hal/epos2/emulated_plant.h"
@@ -16,13 +20,15 @@ namespace exo::hal {
 class EmulatedDrives {
   public:
     EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
-                   std::uint64_t seed, const Vec2& initial_position, const DriveConfig& drives);
+                   std::uint64_t seed, const Vec2& initial_position, const DriveConfig& drives,
+                   ManualClock* clock = nullptr);
     ~EmulatedDrives();
     EmulatedDrives(const EmulatedDrives&) = delete;
     EmulatedDrives& operator=(const EmulatedDrives&) = delete;
 
     CanBus& masterBus() noexcept { return *master_; }
     VirtualCanNetwork& network() noexcept { return network_; }
+    const ManualClock& clock() const noexcept { return *clock_; }
     Epos2Emulator& drive(int joint) noexcept { return *drives_[joint]; }
     const EmulatedPlant& plant() const noexcept { return plant_; }
 
@@ -32,13 +38,15 @@ class EmulatedDrives {
     void schedule(EmulatedFault fault, double at, int joint = 0);
 
   private:
-    class BusOffTrigger;
+    class SyncWatcher;
 
+    ManualClock own_clock_;
+    ManualClock* clock_;
     VirtualCanNetwork network_;
     EmulatedPlant plant_;
     VirtualCanEndpoint* master_ = nullptr;
     std::array<std::unique_ptr<Epos2Emulator>, kJoints> drives_;
-    std::unique_ptr<BusOffTrigger> bus_off_;
+    std::unique_ptr<SyncWatcher> watcher_;
 };
 
 }  // namespace exo::hal

@@ -197,9 +197,12 @@ void Epos2Emulator::onSync() noexcept {
     plant_.onSync(syncs_);
     refreshValues();
     if (nmt_ == canopen::NmtState::Operational && !sync_silent_) sendTpdos();
-    if (od_.heartbeat_producer_ms > 0 && !heartbeat_lost_ && now >= next_heartbeat_ - 1e-9) {
+    // The heartbeat runs on the bus's clock, as the master's consumer does: a stalled
+    // master sees a live drive's heartbeat with its first SYNC after the stall.
+    const double clock_now = bus_.clock().now();
+    if (od_.heartbeat_producer_ms > 0 && !heartbeat_lost_ && clock_now >= next_heartbeat_ - 1e-9) {
         send(canopen::makeHeartbeatFrame(node_, nmt_));
-        next_heartbeat_ = now + od_.heartbeat_producer_ms * 1e-3;
+        next_heartbeat_ = clock_now + od_.heartbeat_producer_ms * 1e-3;
     }
 }
 

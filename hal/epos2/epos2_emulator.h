@@ -2,8 +2,9 @@
 // An emulated EPOS2 drive: a CANopen slave on any CanBus (the virtual bus in tests and
 // `can-emulated`, SocketCAN in the VM test) with the object dictionary entries we use,
 // NMT, the CiA 402 state machine, an SDO server, heartbeat producer, EMCY and PDOs,
-// driving joint `joint` of an EmulatedPlant. Its clock is the SYNC: every SYNC is one
-// control period. Real-time safe after construction.
+// driving joint `joint` of an EmulatedPlant. The plant and scheduled faults run on the
+// SYNC (every SYNC is one control period); the heartbeat producer runs on the bus's
+// clock, checked at each SYNC. Real-time safe after construction.
 #include <array>
 #include <cstdint>
 
@@ -67,7 +68,7 @@ class Epos2Emulator final : public CanResponder {
     cia402::Device device_;
     canopen::NmtState nmt_ = canopen::NmtState::PreOperational;
     long syncs_ = 0;
-    double next_heartbeat_ = 0.0;
+    double next_heartbeat_ = 0.0;  // s, on bus_.clock()
     bool heartbeat_lost_ = false;
     bool sync_silent_ = false;
     bool corrupt_next_ = false;

@@ -82,14 +82,14 @@ TEST_F(CanExoFixture, HeartbeatLossWithinTheConsumerTimeout) {
 
 TEST_F(CanExoFixture, NoFaultWithoutInjection) {
     EXPECT_EQ(runUntilFault(kCycles), kCycles) << exo.fault().message.data();
-    EXPECT_EQ(exo.counters().wrong_length + exo.counters().unknown_cob_id, 0u);
+    EXPECT_EQ(exo.counters().wrong_length + exo.counters().unknown_frames, 0u);
 }
 
 TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     drives.schedule(EmulatedFault::CorruptFrame, kInjectAt, 0);
     EXPECT_EQ(runUntilFault(kCycles), kCycles) << exo.fault().message.data();
     EXPECT_EQ(exo.counters().wrong_length, 1u);
-    EXPECT_EQ(exo.counters().unknown_cob_id, 1u);
+    EXPECT_EQ(exo.counters().unknown_frames, 1u);
     EXPECT_EQ(exo.counters().missed_feedback, 1u);  // that cycle's TPDO1 was unusable
     EXPECT_EQ(exo.state(), HardwareState::Active);
 }
@@ -114,7 +114,7 @@ TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     stranger.send(extended);
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.counters().wrong_length, 3u);
-    EXPECT_EQ(exo.counters().unknown_cob_id, 3u);
+    EXPECT_EQ(exo.counters().unknown_frames, 3u);
     EXPECT_EQ(exo.counters().emcy, 0u);
     EXPECT_EQ(runUntilFault(50), 50);
 }

@@ -119,7 +119,7 @@ struct SocketSession {
     TrackingSummary summary;
     CanBusCounters master;
     CanBusCounters drives;  // both drive sockets together
-    CanExoCounters exo;
+    CanCounters exo;
     SocketCanErrorCounters master_errors;
     bool master_still_bus_off = false;
     std::array<cia402::State, kJoints> drive_state{};
@@ -226,7 +226,7 @@ void printSession(const char* name, const SocketSession& s) {
         static_cast<unsigned long long>(s.drives.received),
         static_cast<unsigned long long>(s.exo.missed_feedback),
         static_cast<unsigned long long>(s.exo.error_frames),
-        static_cast<unsigned long long>(s.exo.unknown_cob_id));
+        static_cast<unsigned long long>(s.exo.unknown_frames));
 }
 
 bool inSafeState(cia402::State s) {
