@@ -7,6 +7,8 @@ add_executable(exorehab_hal_tests
   test_backend_tracking.cpp
   test_candump_log.cpp
   test_drive_config.cpp
+  test_hardware_contract.cpp
+  test_can_exo_clock.cpp
 )
 target_link_libraries(exorehab_hal_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_hal_tests

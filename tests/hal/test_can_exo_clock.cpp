@@ -1,0 +1,116 @@
+// CanExo's timeouts run on the bus's monotonic clock, not in cycles: the loop is stalled
+// (a ManualClock moved 100 ms with no read) and the first read() after the stall sees
+// what happened meanwhile. Deterministic: nothing here waits for real time.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "hal/can_exo.h"
+#include "hal/canopen/cob_id.h"
+#include "hal/clock/manual_clock.h"
+#include "hal/epos2/emulated_drives.h"
+
+namespace exo::hal {
+namespace {
+
+constexpr double kDt = 0.001;
+constexpr double kStall = 0.100;
+
+DriveConfig config() { return driveConfigFor(PlantParams{}); }
+
+class StalledLoop : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        exo.configure();
+        exo.activate();
+        for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << exo.fault().message.data();
+    }
+    // One control period on time: read, write, then the period passes.
+    bool cycle() {
+        const bool ok =
+            exo.read(reading) == HwStatus::Ok && exo.write(Vec2(2.0, 1.0)) == HwStatus::Ok;
+        clock.advance(kDt);
+        return ok;
+    }
+    std::string message() const { return exo.fault().message.data(); }
+
+    ManualClock clock;
+    EmulatedDrives drives{PlantParams{},  parseSubject("s2"), kDt,   1,
+                          Vec2(0.2, 0.8), config(),           &clock};
+    CanExo exo{drives.masterBus(), config(), kDt};
+    HardwareReading reading;
+};
+
+TEST_F(StalledLoop, HeartbeatLossIsReportedByTheFirstReadAfterTheStall) {
+    const double last_good = reading.time;
+    drives.inject(EmulatedFault::HeartbeatLoss, 1);  // the elbow's drive falls silent
+    clock.advance(kStall);                           // the loop stalls: no read for 100 ms
+    ASSERT_EQ(exo.read(reading), HwStatus::Fault) << "the stall's end did not see the loss";
+    EXPECT_NEAR(reading.time - last_good, kDt + kStall, 1e-9);
+    EXPECT_EQ(exo.fault().code, FaultCode::HeartbeatLost) << message();
+    EXPECT_EQ(exo.fault().joint, 1);
+    EXPECT_NEAR(exo.fault().time, reading.time, 1e-12) << "reported later than the stall's end";
+    EXPECT_NE(message().find("heartbeat lost (none for 1"), std::string::npos) << message();
+}
+
+// The healthy drives' heartbeats and TPDOs of the first cycle after the stall are fresh:
+// a stall alone is no fault.
+TEST_F(StalledLoop, AStallWithLiveDrivesIsNoFault) {
+    clock.advance(kStall);
+    for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
+}
+
+TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
+    drives.inject(EmulatedFault::SyncSilence, 0);
+    clock.advance(kStall);
+    ASSERT_EQ(exo.read(reading), HwStatus::Fault);
+    EXPECT_EQ(exo.fault().code, FaultCode::MissingFeedback) << message();
+    EXPECT_EQ(exo.fault().joint, 0);
+    EXPECT_NE(message().find("no TPDOs for 1 cycles (101.0 ms, limit 3.0 ms)"), std::string::npos)
+        << message();
+}
+
+// Without a stall, lost TPDOs still need missing_tpdo_cycles periods of silence.
+TEST_F(StalledLoop, MissingTpdosOnTimeTripAfterTheLimit) {
+    drives.inject(EmulatedFault::SyncSilence, 0);
+    int good = 0;
+    while (cycle() && good < 50) ++good;
+    EXPECT_EQ(exo.fault().code, FaultCode::MissingFeedback) << message();
+    // Each silent cycle also waits tpdo_wait_s for the TPDOs: 1.5 ms per cycle on this clock.
+    EXPECT_EQ(good, 2);
+}
+
+TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
+    ManualClock clock(5.0);
+    DriveConfig c = config();
+    c.sdo_timeout_s = 0.02;
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), c, &clock);
+    c.joints[1].node_id = 9;  // nobody there
+    CanExo exo(drives.masterBus(), c, kDt);
+    EXPECT_THROW(exo.configure(), std::runtime_error);
+    EXPECT_EQ(exo.state(), HardwareState::Unconfigured);
+    EXPECT_NEAR(clock.now(), 5.02, 1e-12) << "the timeout was not waited for on the bus clock";
+}
+
+TEST(CanExoClock, FramesAreStampedOnTheNetworkClock) {
+    ManualClock clock(1.5);
+    VirtualCanNetwork net(clock);
+    VirtualCanEndpoint& a = net.addEndpoint();
+    VirtualCanEndpoint& b = net.addEndpoint();
+    CanFrame f;
+    f.id = 0x181;
+    a.send(f);
+    clock.advance(0.25);
+    CanFrame got;
+    ASSERT_EQ(b.receive(got, 0.0), CanStatus::Ok);
+    EXPECT_EQ(got.timestamp, 1.5);
+    EXPECT_EQ(&b.clock(), &clock);
+    // Nothing to receive: the wait takes until the deadline, and no longer.
+    EXPECT_EQ(b.receive(got, 2.0), CanStatus::WouldBlock);
+    EXPECT_EQ(clock.now(), 2.0);
+    EXPECT_EQ(b.receive(got, 1.0), CanStatus::WouldBlock);
+    EXPECT_EQ(clock.now(), 2.0);
+}
+
+}  // namespace
+}  // namespace exo::hal
