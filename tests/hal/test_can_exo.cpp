@@ -36,6 +36,10 @@ TEST_F(CanExoFixture, ReadsJointUnitsFromMotorUnits) {
     const double per_amp_1 = PlantParams{}.actuators[1].torquePerAmp();
     EXPECT_NEAR(reading.current[0], 3.479 / per_amp_0, 1e-3);
     EXPECT_NEAR(reading.current[1], 1.0 / per_amp_1, 1e-3);
+    // The measured current (0x6078) back as joint torque: the setpoint's conversion inverted.
+    EXPECT_NEAR(reading.torque_measured[0], reading.current[0] * per_amp_0, 1e-12);
+    EXPECT_NEAR(reading.torque_measured[1], reading.current[1] * per_amp_1, 1e-12);
+    EXPECT_NEAR(reading.torque_measured[0], 3.479, 0.5e-3 * per_amp_0);
     EXPECT_NEAR(reading.time, 2 * kDt, 1e-12);
 }
 

@@ -8,6 +8,7 @@
 
 #include "hal/can/candump_log.h"
 #include "hal/can_exo.h"
+#include "hal/clock/manual_clock.h"
 #include "hal/epos2/emulated_drives.h"
 #include "hal/simulated_exo.h"
 
@@ -41,8 +42,76 @@ TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
     EXPECT_EQ(test::allocationCount(), 0);
 }
 
+// The monotonic-clock paths: a stall, the heartbeat loss it reveals, missing TPDOs over
+// it, the counters read back, an orderly stop and the safe state.
+TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
+    const DriveConfig config = driveConfigFor(PlantParams{});
+    ManualClock clock;
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
+                          &clock);
+    CanExo exo(drives.masterBus(), config, 0.001);
+    exo.configure();
+    exo.activate();
+    HardwareReading reading;
+    CanCounters counters;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    for (int k = 0; k < 200; ++k) {
+        exo.read(reading);
+        exo.write(Vec2(3.0, -2.0));
+        counters = exo.counters();
+        clock.advance(0.001);
+    }
+    clock.advance(0.1);  // a stall with live drives
+    exo.read(reading);
+    exo.enterSafeState(FaultCode::None, "orderly stop");
+    exo.read(reading);
+    drives.inject(EmulatedFault::SyncSilence, 0);
+    clock.advance(0.1);
+    const HwStatus after_silence = exo.read(reading);
+    exo.enterSafeState(FaultCode::SafetyTrip, "a second reason, ignored");
+    exo.read(reading);
+    counters = exo.counters();
+    test::countAllocations(false);
+    EXPECT_EQ(after_silence, HwStatus::Fault);
+    EXPECT_EQ(exo.fault().code, FaultCode::MissingFeedback);
+    EXPECT_GT(counters.frames_sent, 600u);
+    EXPECT_EQ(test::allocationCount(), 0);
+}
+
+TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
+    const DriveConfig config = driveConfigFor(PlantParams{});
+    ManualClock clock;
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
+                          &clock);
+    CanExo exo(drives.masterBus(), config, 0.001);
+    exo.configure();
+    exo.activate();
+    HardwareReading reading;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    for (int k = 0; k < 50; ++k) {
+        exo.read(reading);
+        exo.write(Vec2(3.0, -2.0));
+        clock.advance(0.001);
+    }
+    drives.inject(EmulatedFault::HeartbeatLoss, 1);
+    clock.advance(0.1);
+    const HwStatus status = exo.read(reading);
+    test::countAllocations(false);
+    EXPECT_EQ(status, HwStatus::Fault);
+    EXPECT_EQ(exo.fault().code, FaultCode::HeartbeatLost);
+    EXPECT_EQ(test::allocationCount(), 0);
+}
+
 TEST(HalNoAllocation, SimulatedExoAllocatesNothing) {
     SimulatedExo exo(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8));
+    HardwareReading before;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    const HwStatus unconfigured = exo.read(before);
+    test::countAllocations(false);
+    EXPECT_EQ(unconfigured, HwStatus::NotActive);
     exo.configure();
     exo.activate();
     HardwareReading reading;
@@ -53,7 +122,10 @@ TEST(HalNoAllocation, SimulatedExoAllocatesNothing) {
         exo.write(Vec2(3.0, -2.0));
     }
     exo.enterSafeState(FaultCode::EmergencyStop, "test");
+    exo.enterSafeState(FaultCode::SafetyTrip, "a second reason, ignored");
+    exo.read(reading);
     test::countAllocations(false);
+    EXPECT_EQ(reading.torque_measured, Vec2::Zero());
     EXPECT_EQ(test::allocationCount(), 0);
 }
 
