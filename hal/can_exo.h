@@ -48,6 +48,8 @@ class CanExo final : public ExoHardware {
     // queue lost (CanBusCounters::dropped) since configure().
     CanCounters counters() const noexcept { return counters_.snapshot(); }
     const epos2::DriveIdentity& identity(int joint) const { return identity_[joint]; }
+    // The bus-clock time of the last configure(): reading and fault times count from it.
+    double clockEpoch() const noexcept { return epoch_; }
 
   private:
     struct Channel {

@@ -114,6 +114,19 @@ class ErrorFrameInjector final : public StepObserver {
     long bus_off_step_;
 };
 
+// Notes the monotonic time right after a given step (the step a drive fault is due).
+class StepClock final : public StepObserver {
+  public:
+    explicit StepClock(long step) : step_(step) {}
+    void onStep(const StepRecord& r) override {
+        if (r.index == step_) at = monotonicNow();
+    }
+    double at = -1.0;
+
+  private:
+    long step_;
+};
+
 struct SocketSession {
     HardwareLoopResult loop;
     TrackingSummary summary;
@@ -126,6 +139,8 @@ struct SocketSession {
     long syncs = 0;
     double wall_s = 0.0;
     double bus_off_wall_reaction_s = -1.0;
+    double drive_fault_due_mono = -1.0;  // CLOCK_MONOTONIC after the step the fault was due
+    double fault_mono = -1.0;            // CLOCK_MONOTONIC of the master's detection
 };
 
 struct Faults {
@@ -166,7 +181,8 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
         NnItsmController controller(params);
         TrackingMetrics metrics(dt, params.delta, exo.torqueLimits());
         std::optional<ErrorFrameInjector> injector;
-        std::vector<StepObserver*> observers{&metrics};
+        StepClock due(std::lround(faults.drive_fault_at / dt));
+        std::vector<StepObserver*> observers{&metrics, &due};
         if (faults.error_frames_step >= 0) {
             injector.emplace(faults.error_frames_step, faults.error_frames_step + 100);
             observers.push_back(&*injector);
@@ -179,6 +195,7 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
         if (injector && injector->bus_off_sent_at > 0.0)
             out.bus_off_wall_reaction_s = end - injector->bus_off_sent_at;
         out.summary = metrics.summary();
+        if (faults.drive_fault) out.drive_fault_due_mono = due.at;
         thread.stop();
     }
     out.master = master_bus.counters();
@@ -189,6 +206,7 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
         out.drive_state[j] = drive[j]->state();
     }
     out.exo = exo.counters();
+    if (out.loop.faulted) out.fault_mono = exo.clockEpoch() + out.loop.fault.time;
     out.master_still_bus_off = master_bus.busOff();
     out.syncs = drive[0]->syncCount();
     return out;
@@ -267,14 +285,20 @@ TEST(GuestSession, HeartbeatLossEndsInTheSafeStateWithinTheConsumerTimeout) {
     printSession("heartbeat-loss", s);
     ASSERT_TRUE(s.loop.faulted);
     EXPECT_EQ(s.loop.fault.code, FaultCode::HeartbeatLost) << s.loop.fault.message.data();
-    const double reaction = s.loop.fault.time - kAt;
+    // The consumer runs on CLOCK_MONOTONIC (the loop here is not paced): the reaction is
+    // measured there, from the step the drive fell silent to the master's detection.
+    ASSERT_GT(s.drive_fault_due_mono, 0.0);
+    const double reaction = s.fault_mono - s.drive_fault_due_mono;
     const DriveConfig d = driveConfigFor(protocolPlant().params);
     EXPECT_GT(reaction, 0.0);
-    EXPECT_LE(reaction, (d.heartbeat_consumer_timeout_ms + d.heartbeat_producer_ms) * 1e-3 + 1e-9);
+    // The last heartbeat came at most one producer period before; one cycle to see it.
+    const double cycle_allowance = 2.0 * kVmTpdoWait;
+    EXPECT_LE(reaction,
+              (d.heartbeat_consumer_timeout_ms + d.heartbeat_producer_ms) * 1e-3 + cycle_allowance);
     for (int j = 0; j < kJoints; ++j)
         EXPECT_TRUE(inSafeState(s.drive_state[j])) << "joint " << j + 1;
     std::printf(
-        "[fault] heartbeat-loss at %.3f s: %s at %.3f s, reaction %.1f ms of session time "
+        "[fault] heartbeat-loss at %.3f s: %s at %.3f s, reaction %.1f ms (CLOCK_MONOTONIC) "
         "(consumer timeout %d ms, heartbeat %d ms); drives left in '%s' / '%s'\n",
         kAt, s.loop.fault.message.data(), s.loop.fault.time, reaction * 1e3,
         d.heartbeat_consumer_timeout_ms, d.heartbeat_producer_ms,
@@ -299,9 +323,12 @@ TEST(GuestSession, BusOffErrorFrameEndsInTheSafeStateWithinThreeCycles) {
     // they keep their state until their own supervision acts.
     EXPECT_TRUE(s.master_still_bus_off);
     const double dt = NnItsmParams{}.dt;
-    const double sent_at = 1000 * dt;  // the step after which the bus-off frame went out
-    const double reaction = s.loop.fault.time - sent_at;
-    EXPECT_LE(reaction, 3 * dt + 1e-9);
+    // The bus-off frame went out after step 1000; the read that saw it is cycle
+    // steps + 1 (the loop counts completed steps), so the reaction is steps - 1000 cycles.
+    const long cycles = s.loop.steps - 1000;
+    const double reaction = static_cast<double>(cycles) * dt;
+    EXPECT_GE(cycles, 1);
+    EXPECT_LE(cycles, 3);
     std::printf(
         "[fault] error frames: error-passive at step 900 counted, bus-off after step 1000: "
         "%s at %.3f s, reaction %.0f cycle(s) (%.1f ms session, %.1f ms wall until the "
