@@ -196,14 +196,15 @@ void Epos2Emulator::onSync() noexcept {
     }
     plant_.onSync(syncs_);
     refreshValues();
-    if (nmt_ == canopen::NmtState::Operational && !sync_silent_) sendTpdos();
-    // The heartbeat runs on the bus's clock, as the master's consumer does: a stalled
-    // master sees a live drive's heartbeat with its first SYNC after the stall.
+    // The heartbeat runs on the bus's clock, as the master's consumer does, and goes out
+    // before the TPDOs: a master that stalled sees a live drive's heartbeat in the same
+    // cycle as its first TPDOs after the stall (a real drive's would already be queued).
     const double clock_now = bus_.clock().now();
     if (od_.heartbeat_producer_ms > 0 && !heartbeat_lost_ && clock_now >= next_heartbeat_ - 1e-9) {
         send(canopen::makeHeartbeatFrame(node_, nmt_));
         next_heartbeat_ = clock_now + od_.heartbeat_producer_ms * 1e-3;
     }
+    if (nmt_ == canopen::NmtState::Operational && !sync_silent_) sendTpdos();
 }
 
 }  // namespace exo::hal
