@@ -64,6 +64,13 @@ nlohmann::json timingToJson(const SessionResult& r) {
             {"events_dropped", r.events_dropped}};
 }
 
+nlohmann::json canCountersToJson(const hal::CanCounters& c) {
+    return {{"frames_sent", c.frames_sent},         {"frames_received", c.frames_received},
+            {"wrong_length", c.wrong_length},       {"unknown_frames", c.unknown_frames},
+            {"error_frames", c.error_frames},       {"queue_drops", c.queue_drops},
+            {"missed_feedback", c.missed_feedback}, {"emcy", c.emcy}};
+}
+
 void writeJsonFile(const std::string& path, const nlohmann::json& json) {
     const std::string temporary = path + ".part";
     {

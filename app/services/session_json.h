@@ -6,6 +6,7 @@
 #include "core/metrics/tracking_metrics.h"
 #include "core/runtime/session_loop.h"
 #include "core/runtime/session_types.h"
+#include "hal/can/can_counters.h"
 
 namespace exo::services {
 
@@ -15,6 +16,8 @@ nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2&
 nlohmann::json eventToJson(const SessionEvent& e);
 // {cycles, period_us, wakeup_latency_us, compute_us ({mean, p99, max}), overruns, ...}.
 nlohmann::json timingToJson(const SessionResult& r);
+// The CAN backend's counters: frames_sent, frames_received, wrong_length, ...
+nlohmann::json canCountersToJson(const hal::CanCounters& c);
 // Writes to a temporary file then renames it: no half-written file on failure.
 void writeJsonFile(const std::string& path, const nlohmann::json& json);
 

@@ -118,6 +118,7 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
     report.realtime_setup = runner.realtimeReport();
     report.end_reason = stop_sent && !report.loop.aborted ? "stopped because recording failed"
                                                           : endReason(report.loop);
+    if (a.backend.can_counters) report.can = canCountersToJson(a.backend.can_counters());
     report.delta = run.config.nn_itsm.delta;
     report.torque_limits = a.backend.hardware->torqueLimits();
     const auto parameters = controller.parameters();
@@ -137,6 +138,7 @@ nlohmann::json timingJson(const SessionReport& r) {
     nlohmann::json j = timingToJson(r.loop);
     j["wall_time_s"] = r.wall_time_s;
     j["realtime_setup"] = r.realtime_setup;
+    if (!r.can.is_null()) j["can"] = r.can;  // the session row keeps the bus's health too
     return j;
 }
 

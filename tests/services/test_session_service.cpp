@@ -1,6 +1,7 @@
 // The session service: one supervised loop for every caller, its stops, its refusals.
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <unistd.h>
@@ -73,8 +74,18 @@ class StopAt final : public services::SessionListener {
     bool sent_ = false;
 };
 
+// A free-running loop runs ahead of its consumers by at most the telemetry ring: with a
+// small ring, a command the listener posts at 1 s lands within 256 cycles.
+services::ResolvedRun withSmallRing(services::ResolvedRun run) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("exorehab-small-ring-" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(path) << "session: {telemetry_capacity: 256}\n";
+    run.config_path = path.string();
+    return run;
+}
+
 TEST(SessionService, StopFromTheCallerReturnsToRestAndCompletes) {
-    const services::ResolvedRun run = test::resolve("s1", 20.0);
+    const services::ResolvedRun run = withSmallRing(test::resolve("s1", 20.0));
     auto controller = makeController(run.config, run.plant);
     services::SessionOptions options;
     options.command = "test";
@@ -84,11 +95,12 @@ TEST(SessionService, StopFromTheCallerReturnsToRestAndCompletes) {
         services::runSession(run, *controller, options, control, &stop);
     EXPECT_EQ(r.loop.final_state, SessionState::Completed) << r.end_reason;
     EXPECT_EQ(control.state(), SessionState::Completed);
-    EXPECT_LT(r.summary.duration, 2.0);  // the exercise ended at the stop
+    EXPECT_GT(r.summary.duration, 1.0);
+    EXPECT_LT(r.summary.duration, 1.0 + 0.256 + 0.02);  // the exercise ended at the stop
 }
 
 TEST(SessionService, EmergencyStopFromTheCallerAborts) {
-    const services::ResolvedRun run = test::resolve("s1", 20.0);
+    const services::ResolvedRun run = withSmallRing(test::resolve("s1", 20.0));
     auto controller = makeController(run.config, run.plant);
     services::SessionOptions options;
     options.command = "test";
@@ -98,6 +110,7 @@ TEST(SessionService, EmergencyStopFromTheCallerAborts) {
         services::runSession(run, *controller, options, control, &estop);
     EXPECT_EQ(r.loop.final_state, SessionState::Aborted);
     EXPECT_EQ(r.loop.abort_event.code, EventCode::EmergencyStop);
+    EXPECT_LT(r.loop.abort_event.t, 1.0 + 0.256 + 0.02);
 }
 
 TEST(SessionService, ARealCanInterfaceIsNeverDrivenFreeRunning) {
