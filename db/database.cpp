@@ -1,5 +1,11 @@
 #include "db/database.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -12,16 +18,38 @@
 namespace exo::db {
 namespace {
 
-Connection openCreatingFolder(const std::string& path) {
-    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+// Health data: a folder we create is 0700 and a file we create 0600 (umask may only
+// narrow them). SQLite creates -wal and -shm with the database file's mode.
+void createPrivateFolders(const std::filesystem::path& folder) {
     std::error_code ec;
-    if (!parent.empty() && !std::filesystem::exists(parent, ec)) {
-        std::filesystem::create_directories(parent, ec);
-        if (ec) {
-            throw DbError(fmt::format("cannot create the folder '{}' for the database: {}",
-                                      parent.string(), ec.message()));
-        }
+    if (folder.empty() || std::filesystem::exists(folder, ec)) return;
+    createPrivateFolders(folder.parent_path());
+    if (::mkdir(folder.c_str(), S_IRWXU) != 0 && errno != EEXIST) {
+        throw DbError(fmt::format("cannot create the folder '{}' for the database: {}",
+                                  folder.string(), std::strerror(errno)));
     }
+}
+
+void createPrivateFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, S_IRUSR | S_IWUSR);
+    if (fd >= 0) ::close(fd);
+    // Any other failure (it exists, no permission...) is SQLite's to report on open.
+}
+
+// A file that is ours but readable by others (made before this rule) is narrowed to
+// 0600, with its -wal and -shm. Best effort: a file of another owner keeps its mode.
+void narrowToOwner(const std::string& path) {
+    for (const char* suffix : {"", "-wal", "-shm"}) {
+        const std::string file = path + suffix;
+        struct stat st {};
+        if (::stat(file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+        if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0) ::chmod(file.c_str(), S_IRUSR | S_IWUSR);
+    }
+}
+
+Connection openCreatingFolder(const std::string& path) {
+    createPrivateFolders(std::filesystem::path(path).parent_path());
+    createPrivateFile(path);
     return Connection(path, Connection::Mode::ReadWriteCreate);
 }
 
@@ -68,6 +96,7 @@ int checkOwnershipAndVersion(Connection& c) {
 
 Database::Database(const std::string& path) : connection_(openCreatingFolder(path)) {
     report_.version_before = checkOwnershipAndVersion(connection_);
+    narrowToOwner(path);  // only once the file is known to be ours
     connection_.configureForWriting();
     report_.version_after = migrate(connection_);
     report_.sessions_interrupted = markRunningSessionsInterrupted(connection_);

@@ -7,7 +7,7 @@
 
 namespace exo::db {
 
-// ($XDG_DATA_HOME or ~/.local/share)/exorehab/exorehab.sqlite, its folder created.
+// ($XDG_DATA_HOME or ~/.local/share)/exorehab/exorehab.sqlite, its folder created 0700.
 // Throws DbError when neither XDG_DATA_HOME nor HOME is set or the folder cannot be made.
 std::string defaultDatabasePath();
 
@@ -19,8 +19,9 @@ struct OpenReport {
 
 class Database {
   public:
-    // Creates the file (and its folder) on first use. Throws DbError, leaving the file
-    // byte for byte as it was, when it is not an SQLite file, not ours, or newer.
+    // Creates the file (0600) and its missing folders (0700) on first use: health data;
+    // an existing file of ours readable by others is narrowed to 0600. Throws DbError, leaving the
+    // file byte for byte as it was, when it is not an SQLite file, not ours, or newer.
     explicit Database(const std::string& path);
 
     Connection& connection() { return connection_; }

@@ -117,6 +117,28 @@ std::int64_t SubjectRepository::add(const Subject& s,
     return c_.lastInsertId();
 }
 
+void SubjectRepository::update(const Subject& s,
+                               const std::array<JointLimits, kJoints>& device_limits) {
+    validateSubject(s, device_limits);
+    getByCode(s.code);
+    Statement st = c_.prepare(
+        "UPDATE subject SET sex = ?, birth_year = ?, body_mass_kg = ?, height_m = ?, "
+        "dominant_side = ?, rom_shoulder_min = ?, rom_shoulder_max = ?, rom_elbow_min = ?, "
+        "rom_elbow_max = ?, notes = ?, updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') "
+        "WHERE code = ?");
+    st.bind(1, std::string(1, s.sex)).bind(2, s.birth_year);
+    st.bind(3, s.body_mass_kg).bind(4, s.height_m).bind(5, s.dominant_side);
+    for (int j = 0; j < kJoints; ++j) {
+        if (s.rom[j]) {
+            st.bind(6 + 2 * j, s.rom[j]->min).bind(7 + 2 * j, s.rom[j]->max);
+        } else {
+            st.bindNull(6 + 2 * j).bindNull(7 + 2 * j);
+        }
+    }
+    st.bind(10, s.notes).bind(11, s.code);
+    st.run();
+}
+
 std::vector<Subject> SubjectRepository::list(bool include_archived) const {
     Statement st = c_.prepare(fmt::format("SELECT {} FROM subject {} ORDER BY code", kColumns,
                                           include_archived ? "" : "WHERE archived = 0"));

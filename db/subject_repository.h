@@ -47,6 +47,9 @@ class SubjectRepository {
 
     // Validates, then stores; returns the id. Throws ValidationError for a duplicate code.
     std::int64_t add(const Subject& s, const std::array<JointLimits, kJoints>& device_limits);
+    // Validates, then replaces every field but the code (the key) and the archived flag.
+    // Throws ValidationError when no subject has s.code.
+    void update(const Subject& s, const std::array<JointLimits, kJoints>& device_limits);
     std::vector<Subject> list(bool include_archived) const;
     std::optional<Subject> findByCode(const std::string& code) const;
     // Throws ValidationError when no subject has this code.

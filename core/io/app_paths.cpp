@@ -27,6 +27,13 @@ std::string appDataDir() {
         throw std::runtime_error(fmt::format("cannot create the application-data folder '{}': {}",
                                              dir.string(), ec.message()));
     }
+    // It holds health data: the owner only, whatever the umask made of it.
+    fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
+    if (ec) {
+        throw std::runtime_error(
+            fmt::format("cannot make the application-data folder '{}' private (mode 0700): {}",
+                        dir.string(), ec.message()));
+    }
     return dir.string();
 }
 

@@ -5,7 +5,8 @@
 
 namespace exo {
 
-// Created on first use; throws std::runtime_error naming the folder when it cannot be.
+// Created on first use, owner only (0700: it holds health data); throws std::runtime_error naming
+// the folder when it cannot be.
 std::string appDataDir();
 
 }  // namespace exo
