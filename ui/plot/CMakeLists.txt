@@ -1,1 +1,12 @@
-# exorehab_ui_plot (ui/plot): filled in by the plot component
+# exorehab_ui_plot: the plot component (QPainter; paints into any QPainter: screen, QImage, PDF).
+add_library(exorehab_ui_plot STATIC
+  axis_range.cpp
+  bucket_history.cpp
+  plot_canvas.cpp
+  plot_widget.cpp
+  sample_ring.cpp
+  series_data.cpp
+  time_window.cpp)
+set_target_properties(exorehab_ui_plot PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_plot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_plot PUBLIC Qt6::Widgets PRIVATE exorehab_warnings)

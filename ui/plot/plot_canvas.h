@@ -1,0 +1,145 @@
+#pragma once
+// ExoRehab's plot component (ui/plot), on QPainter: no Qt Charts, no OpenGL.
+//
+//   SeriesData   one channel's samples: a fixed full-rate ring (60 s at 1 kHz by default)
+//                and a decimated whole-session history (min/max per 100 ms, 2 h). Feed it
+//                from the GUI thread: data.append(t, v) or data.append(span<const Sample>).
+//                SeriesData::fromPoints(points) makes a static series (exercise preview).
+//   PlotCanvas   one plot: title, y axis (label, unit, decimals; auto range with
+//                hysteresis or fixed), time axis (scrolling window, whole session or a fixed
+//                span), series (non-owning: each SeriesData must outlive the canvas),
+//                dashed horizontal markers with a label (e.g. delta), legend.
+//                paint(painter, rect) draws it into ANY QPainter: a widget, a QImage,
+//                a QPdfWriter (vectors; sizes are in 1/96 inch and scale with the device).
+//   PlotWidget   a QWidget showing canvases in a grid; call update() from a ~30 Hz timer.
+//
+// Each series is reduced to first/min/max/last per pixel column of the visible window
+// and drawn as one polyline from a reused buffer: no allocation per frame once warmed.
+// Tick counts and label formats are fixed; the time axis moves in whole steps and the
+// y range changes rarely, so the labels stay still while the curves scroll.
+// Antialiasing is off by default (it is what costs on live plots); turn it on for PDF.
+//
+//   exo::ui::SeriesData q1, q1des;
+//   exo::ui::PlotCanvas plot;
+//   plot.setTitle(tr("Shoulder angle"));
+//   plot.setYAxis(tr("angle"), tr("°"), 0);
+//   plot.addSeries(tr("desired"), q1des, {.dashed = true});
+//   plot.addSeries(tr("measured"), q1);
+//   plot.paint(painter, rect);  plot.lastDrawnPointCount(1);
+#include <QCoreApplication>
+#include <QFont>
+#include <QPen>
+#include <QPointF>
+#include <QRectF>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+#include "ui/plot/axis_range.h"
+#include "ui/plot/column_stats.h"
+#include "ui/plot/series_data.h"
+#include "ui/plot/time_window.h"
+
+class QPainter;
+
+namespace exo::ui {
+
+struct SeriesStyle {
+    int colorIndex = -1;  // into the colour-blind-safe palette; -1: the series' index
+    bool dashed = false;  // e.g. a desired trajectory next to the measured one
+};
+
+class PlotCanvas {
+    Q_DECLARE_TR_FUNCTIONS(exo::ui::PlotCanvas)
+
+  public:
+    PlotCanvas();
+
+    void setTitle(const QString& title) { title_ = title; }
+    // The y axis title reads "label (unit)"; tick labels have at least `decimals` decimals
+    // (more when the tick step needs them).
+    void setYAxis(const QString& label, const QString& unit, int decimals);
+    void setYRangeFixed(double lo, double hi);
+    // Auto range (the default); minimumSpan in the data's unit (e.g. 1 degree).
+    void setYRangeAuto(double minimumSpan);
+
+    void setTimeMode(TimeMode mode) { time_.mode = mode; }
+    TimeMode timeMode() const { return time_.mode; }
+    void setScrollingWindow(double seconds, double stepSeconds);
+    void setFixedTimeRange(double t0, double t1);  // also selects TimeMode::Fixed
+
+    // Returns the series' index. The canvas keeps a pointer: `data` must outlive it.
+    int addSeries(const QString& name, const SeriesData& data, SeriesStyle style = {});
+    int seriesCount() const { return static_cast<int>(series_.size()); }
+    // A dashed horizontal line at `value`, labelled; it is kept inside the y range.
+    int addMarker(const QString& label, double value);
+    void setMarkerValue(int marker, double value);
+
+    void setAntialiasing(bool on) { antialiasing_ = on; }
+
+    // Paints the whole plot into `rect` of `painter`; the painter's state is restored.
+    void paint(QPainter& painter, const QRectF& rect);
+
+    // What the last paint() drew: polyline points per series, the axes' ranges.
+    int lastDrawnPointCount(int series) const;
+    const AxisRange& lastYRange() const { return yRange_; }
+    const TimeWindow& lastTimeWindow() const { return window_; }
+    QRectF lastPlotArea() const;  // in the painter's coordinates
+
+  private:
+    struct Series {
+        QString name;
+        const SeriesData* data;
+        QPen pen;
+        std::vector<ColumnStats> columns;
+        int drawn = 0;
+    };
+    struct Marker {
+        QString label;
+        double value;
+    };
+
+    void layout(const QRectF& r);
+    bool reduceAll(int columns, double* lo, double* hi);
+    void updateYRange(bool hasData, double lo, double hi, double now);
+    void refreshLabels();
+    void drawAxes(QPainter& p) const;
+    void drawSeries(QPainter& p);
+    void drawMarkers(QPainter& p) const;
+    void drawHeader(QPainter& p) const;
+    double yToPixel(double v) const;
+
+    QString title_;
+    QString yLabel_;
+    QString yUnit_;
+    int yDecimals_ = 1;
+    bool yFixed_ = false;
+    AxisRange fixedY_{};
+    AutoRange autoY_{};
+    TimeWindowSettings time_{};
+    bool antialiasing_ = false;
+    std::vector<Series> series_;
+    std::vector<Marker> markers_;
+
+    // Per paint, kept to avoid allocating again.
+    QFont titleFont_;
+    QFont labelFont_;
+    std::vector<QPointF> points_;
+    AxisRange yRange_{};
+    TimeWindow window_{};
+    double scale_ = 1.0;  // device units per 1/96 inch
+    QPointF origin_;
+    QRectF outer_;
+    QRectF plotArea_;
+    QRectF header_;
+    bool legendOnOwnLine_ = false;
+    bool hasData_ = false;
+    // Tick labels, made again only when a range changes.
+    QStringList yLabels_;
+    QStringList xLabels_;
+    AxisRange labelledY_{0.0, 0.0, 0.0};
+    TimeWindow labelledX_{0.0, 0.0, 0.0, false};
+    double yLabelWidth_ = 0.0;
+};
+
+}  // namespace exo::ui

@@ -1,0 +1,55 @@
+#pragma once
+// The data of one plotted channel: the recent samples at full rate (SampleRing) and,
+// optionally, the whole session decimated (BucketHistory). Fed from the GUI thread in
+// batches; once built it allocates nothing. reduce() turns a time window into one
+// ColumnStats per pixel column, drawing from the full-rate ring when it covers the
+// window and from the history otherwise.
+#include <cstddef>
+#include <optional>
+#include <span>
+
+#include "ui/plot/bucket_history.h"
+#include "ui/plot/column_stats.h"
+#include "ui/plot/sample.h"
+#include "ui/plot/sample_ring.h"
+
+namespace exo::ui {
+
+struct SeriesCapacity {
+    std::size_t samples = 60'000;  // full rate: 60 s at 1 kHz
+    std::size_t buckets = 72'000;  // whole session: 2 h of 100 ms buckets; 0 = no history
+    double bucketSeconds = 0.1;
+};
+
+class SeriesData {
+  public:
+    explicit SeriesData(SeriesCapacity capacity = {});
+
+    // A static series (e.g. an exercise preview): exactly these points, no history.
+    // Throws std::invalid_argument when points is empty or its times go back.
+    static SeriesData fromPoints(std::span<const Sample> points);
+
+    // Throws std::invalid_argument when a time is not finite or goes back.
+    void append(double t, double value);
+    void append(std::span<const Sample> batch);
+    void clear() noexcept;
+
+    bool empty() const noexcept { return recent_.empty(); }
+    // The first time still held (history included) and the newest; 0 when empty.
+    double firstTime() const noexcept;
+    double lastTime() const noexcept;
+    const SampleRing& recent() const noexcept { return recent_; }
+
+    // Merges the samples with t0 <= t <= t1 into columns (columns.size() equal slices of
+    // [t0, t1]); columns are reset first. Non-finite values are skipped.
+    void reduce(double t0, double t1, std::span<ColumnStats> columns) const noexcept;
+
+  private:
+    void reduceRecent(double t0, double t1, std::span<ColumnStats> columns) const noexcept;
+    void reduceHistory(double t0, double t1, std::span<ColumnStats> columns) const noexcept;
+
+    SampleRing recent_;
+    std::optional<BucketHistory> history_;
+};
+
+}  // namespace exo::ui
