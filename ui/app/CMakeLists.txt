@@ -1,1 +1,33 @@
-# exorehab_ui (ui/app): pages, models, main window, translations
+# exorehab_ui (ui/app): the pages, their models, the main window, the translations.
+add_library(exorehab_ui STATIC
+  database_reads.cpp
+  exercise_check.cpp
+  exercise_editor.cpp
+  exercise_table_model.cpp
+  exercises_page.cpp
+  form_widgets.cpp
+  joint_sinusoid_editor.cpp
+  main_window.cpp
+  placeholder_page.cpp
+  session_history_model.cpp
+  subject_field_check.cpp
+  subject_form_dialog.cpp
+  subject_table_model.cpp
+  subjects_page.cpp
+  trajectory_preview.cpp
+  translation.cpp
+  units.cpp
+  weights_history_model.cpp
+)
+set_target_properties(exorehab_ui PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(exorehab_ui
+  PUBLIC Qt6::Widgets exorehab_db exorehab_ui_plot
+  PRIVATE exorehab_warnings)
+
+# French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and
+# embedded under :/i18n (translation.cpp loads it). Refresh the .ts with lupdate (see
+# resources/translations/README.md).
+qt_add_translations(exorehab_ui
+  TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/exorehab_fr.ts
+  RESOURCE_PREFIX /i18n)

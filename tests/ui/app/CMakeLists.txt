@@ -1,1 +1,25 @@
-# Qt Test tests of ui/app
+# Qt Test tests of ui/app on the offscreen platform, over a real database file in a
+# temporary HOME (CTest label `ui`).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Test)
+add_executable(exorehab_ui_app_tests
+  main.cpp
+  ui_app_tests.h
+  ui_app_fixture.cpp
+  test_subjects_page.cpp
+  test_exercises_page.cpp
+  test_main_window.cpp
+)
+set_target_properties(exorehab_ui_app_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_app_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+add_test(NAME ui.app COMMAND exorehab_ui_app_tests)
+set_tests_properties(ui.app PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
+# The executable's command line: --help, no display, a bad option.
+foreach(case IN ITEMS help no_display bad_option)
+  add_test(NAME ui.gui_cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_cli_test.sh ${case} $<TARGET_FILE:exorehab>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(ui.gui_cli.${case} PROPERTIES LABELS "ui;cli")
+endforeach()

@@ -1,0 +1,69 @@
+#include "app/gui/gui_options.h"
+
+#include <cstdlib>
+#include <string_view>
+
+namespace exo::gui {
+namespace {
+
+bool isEmpty(const char* value) { return value == nullptr || *value == '\0'; }
+
+}  // namespace
+
+std::string guiUsage() {
+    return "Usage: exorehab [--db FILE] [--lang en|fr]\n"
+           "\n"
+           "ExoRehab: passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.\n"
+           "\n"
+           "Options:\n"
+           "  --db FILE      the session database (default: the same file as exorehab-cli,\n"
+           "                 $XDG_DATA_HOME/exorehab/exorehab.sqlite, created on first start)\n"
+           "  --lang en|fr   the interface language (default: the system locale)\n"
+           "  --help         this text\n"
+           "\n"
+           "Without a display: xvfb-run ./build/app/gui/exorehab\n";
+}
+
+ParsedOptions parseGuiOptions(int argc, char** argv) {
+    ParsedOptions p;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        auto value = [&](std::string& out) {
+            if (const auto eq = arg.find('='); eq != std::string_view::npos) {
+                out = std::string(arg.substr(eq + 1));
+                return true;
+            }
+            if (i + 1 >= argc) return false;
+            out = argv[++i];
+            return true;
+        };
+        if (arg == "--help" || arg == "-h") {
+            p.options.help = true;
+        } else if (arg == "--db" || arg.starts_with("--db=")) {
+            if (!value(p.options.db) || p.options.db.empty()) {
+                p.error = "--db needs a FILE, e.g. --db ~/exorehab-test.sqlite";
+                return p;
+            }
+        } else if (arg == "--lang" || arg.starts_with("--lang=")) {
+            if (!value(p.options.lang) || (p.options.lang != "en" && p.options.lang != "fr")) {
+                p.error = "--lang takes en or fr (got '" + p.options.lang + "')";
+                return p;
+            }
+        } else {
+            p.error = "unknown option '" + std::string(arg) + "' (see exorehab --help)";
+            return p;
+        }
+    }
+    return p;
+}
+
+std::string missingDisplayMessage() {
+    const char* platform = std::getenv("QT_QPA_PLATFORM");
+    const bool x11 = isEmpty(platform) || std::string_view(platform).starts_with("xcb");
+    if (!x11) return {};  // offscreen, wayland, vnc...: Qt reports its own problems
+    if (!isEmpty(std::getenv("DISPLAY")) || !isEmpty(std::getenv("WAYLAND_DISPLAY"))) return {};
+    return "exorehab: no display available (DISPLAY is not set). Run it on a desktop, or "
+           "headless with: xvfb-run ./build/app/gui/exorehab\n";
+}
+
+}  // namespace exo::gui

@@ -1,0 +1,72 @@
+// `exorehab`: the therapist's desktop application. A thin caller: the options, the
+// display, the language and the database; the window is ui/app's MainWindow.
+#include <cstdio>
+#include <exception>
+#include <memory>
+
+#include <QApplication>
+#include <QMessageBox>
+
+#include "app/gui/gui_options.h"
+#include "db/database.h"
+#include "ui/app/app_context.h"
+#include "ui/app/main_window.h"
+#include "ui/app/translation.h"
+
+namespace {
+
+// The reason on stderr and in a dialog: the therapist may have started it from a menu.
+int failToOpen(const QString& path, const QString& reason) {
+    std::fprintf(stderr, "exorehab: cannot open the database '%s': %s\n",
+                 path.toLocal8Bit().constData(), reason.toLocal8Bit().constData());
+    QMessageBox box(
+        QMessageBox::Critical,
+        QCoreApplication::translate("exorehab", "ExoRehab cannot open its database"),
+        QCoreApplication::translate("exorehab", "The database %1 cannot be opened:\n\n%2")
+            .arg(path, reason));
+    box.setObjectName(QStringLiteral("databaseErrorBox"));
+    box.exec();
+    return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const exo::gui::ParsedOptions parsed = exo::gui::parseGuiOptions(argc, argv);
+    if (!parsed.error.empty()) {
+        std::fprintf(stderr, "exorehab: %s\n", parsed.error.c_str());
+        return 1;
+    }
+    if (parsed.options.help) {
+        std::fputs(exo::gui::guiUsage().c_str(), stdout);
+        return 0;
+    }
+    // Before QApplication: without a display Qt would abort with a core dump.
+    if (const std::string message = exo::gui::missingDisplayMessage(); !message.empty()) {
+        std::fputs(message.c_str(), stderr);
+        return 1;
+    }
+
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
+    QCoreApplication::setApplicationName(QStringLiteral("exorehab"));
+    exo::ui::installTranslation(app, QString::fromStdString(parsed.options.lang));
+
+    std::string path = parsed.options.db;
+    std::unique_ptr<exo::db::Database> database;
+    try {
+        if (path.empty()) path = exo::db::defaultDatabasePath();
+        database = std::make_unique<exo::db::Database>(path);
+    } catch (const std::exception& e) {
+        return failToOpen(QString::fromStdString(path), QString::fromUtf8(e.what()));
+    }
+    if (const int n = database->openReport().sessions_interrupted; n > 0) {
+        std::fprintf(stderr, "exorehab: %d session(s) left running by a crash marked interrupted\n",
+                     n);
+    }
+
+    exo::ui::AppContext context{*database};
+    exo::ui::MainWindow window(context);
+    window.show();
+    return app.exec();
+}

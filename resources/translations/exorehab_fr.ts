@@ -1,0 +1,1128 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr_FR">
+<context>
+    <name>exo::ui::ExerciseCheck</name>
+    <message>
+        <location filename="../../ui/app/exercise_check.cpp" line="+56"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>%1: the exercise reaches %2 but %3&apos;s allowed range ends at %4.</source>
+        <translation>%1 : l&apos;exercice atteint %2 mais la plage autorisée de %3 s&apos;arrête à %4.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the exercise reaches %2 but the device&apos;s range ends at %3.</source>
+        <translation>%1 : l&apos;exercice atteint %2 mais la plage de l&apos;appareil s&apos;arrête à %3.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: the exercise goes down to %2 but %3&apos;s allowed range starts at %4.</source>
+        <translation>%1 : l&apos;exercice descend à %2 mais la plage autorisée de %3 commence à %4.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the exercise goes down to %2 but the device&apos;s range starts at %3.</source>
+        <translation>%1 : l&apos;exercice descend à %2 mais la plage de l&apos;appareil commence à %3.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: the peak speed is %2 rad/s (%3°/s), above the device&apos;s speed limit of %4 rad/s (%5°/s). Lower the amplitude B or the frequency omega.</source>
+        <translation>%1 : la vitesse maximale est de %2 rad/s (%3°/s), au-delà de la limite de vitesse de l&apos;appareil, %4 rad/s (%5°/s). Réduisez l&apos;amplitude B ou la fréquence oméga.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: the peak acceleration is %2 rad/s², above the device&apos;s acceleration limit of %3 rad/s². Lower the frequency omega or the amplitude B.</source>
+        <translation>%1 : l&apos;accélération maximale est de %2 rad/s², au-delà de la limite d&apos;accélération de l&apos;appareil, %3 rad/s². Réduisez la fréquence oméga ou l&apos;amplitude B.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 to %2</source>
+        <translation>de %1 à %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: the start position %2 is outside %3&apos;s allowed range (%4).</source>
+        <translation>%1 : la position de départ %2 est hors de la plage autorisée de %3 (%4).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the start position %2 is outside the device&apos;s range (%3).</source>
+        <translation>%1 : la position de départ %2 est hors de la plage de l&apos;appareil (%3).</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Give the exercise a name of 1 to 64 characters.</source>
+        <translation>Donnez à l&apos;exercice un nom de 1 à 64 caractères.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The ramp-in must be at least 0 s and shorter than the duration (%1 s).</source>
+        <translation>La montée progressive doit durer au moins 0 s et moins que la durée (%1 s).</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The exercise cannot be checked until its numbers are valid.</source>
+        <translation>L&apos;exercice ne peut pas être vérifié tant que ses valeurs ne sont pas valides.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1&apos;s allowed range</source>
+        <translation>la plage autorisée de %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the device&apos;s range (no subject chosen)</source>
+        <translation>la plage de l&apos;appareil (aucun sujet choisi)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fits %1 and the device&apos;s speed and acceleration limits.</source>
+        <translation>Compatible avec %1 et avec les limites de vitesse et d&apos;accélération de l&apos;appareil.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Does not fit %1 or the device&apos;s limits:</source>
+        <translation>Incompatible avec %1 ou avec les limites de l&apos;appareil :</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ExerciseEditor</name>
+    <message>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+25"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Exercise name</source>
+        <translation>Nom de l&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>e.g. slow elbow flexion</source>
+        <translation>p. ex. flexion lente du coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Duration in seconds</source>
+        <translation>Durée en secondes</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ramp-in in seconds</source>
+        <translation>Montée progressive en secondes</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seconds over which the motion grows from rest to its full amplitude</source>
+        <translation>Secondes pendant lesquelles le mouvement passe du repos à sa pleine amplitude</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercise notes</source>
+        <translation>Notes sur l&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Duration</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ramp-in</source>
+        <translation>Montée progressive</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Each joint follows q(t) = A + B sin(ω t + φ).</source>
+        <translation>Chaque articulation suit q(t) = A + B sin(ω t + φ).</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>shoulder %1, elbow %2</source>
+        <translation>épaule %1, coude %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Starts at rest at %1, then moves onto the motion.</source>
+        <translation>Part du repos à %1, puis rejoint le mouvement.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Starts where the motion begins: %1.</source>
+        <translation>Part du début du mouvement : %1.</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ExerciseTableModel</name>
+    <message>
+        <location filename="../../ui/app/exercise_table_model.cpp" line="+39"/>
+        <location line="+2"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>preset (read-only)</source>
+        <translation>préréglage (lecture seule)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>stored</source>
+        <translation>enregistré</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Duration</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ramp-in</source>
+        <translation>Montée progressive</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ExercisesPage</name>
+    <message>
+        <location filename="../../ui/app/exercises_page.cpp" line="+47"/>
+        <source>Save exercise</source>
+        <translation>Enregistrer l&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Exercise library</source>
+        <translation>Bibliothèque d&apos;exercices</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>New</source>
+        <translation>Nouveau</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Duplicate</source>
+        <translation>Dupliquer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An editable copy of the selected exercise</source>
+        <translation>Une copie modifiable de l&apos;exercice sélectionné</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Library</source>
+        <translation>Bibliothèque</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Subject to check the exercise against</source>
+        <translation>Sujet pour lequel vérifier l&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Check</source>
+        <translation>Vérification</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Subject</source>
+        <translation>Sujet</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Could not read the library: %1</source>
+        <translation>Impossible de lire la bibliothèque : %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>none (the device&apos;s range)</source>
+        <translation>aucun (plage de l&apos;appareil)</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>The paper&apos;s protocol is a preset and cannot be changed: duplicate it to make your own version.</source>
+        <translation>Le protocole de l&apos;article est un préréglage et ne peut pas être modifié : dupliquez-le pour créer votre propre version.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stored exercises stay as the sessions ran them: duplicate one to change it.</source>
+        <translation>Les exercices enregistrés restent tels que les séances les ont utilisés : dupliquez-en un pour le modifier.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>A new exercise: not saved yet.</source>
+        <translation>Un nouvel exercice : pas encore enregistré.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>new exercise</source>
+        <translation>nouvel exercice</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1 copy</source>
+        <translation>copie de %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Fix what the check names first</source>
+        <translation>Corrigez d&apos;abord ce que la vérification signale</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Not saved: the exercise does not fit. %1</source>
+        <translation>Non enregistré : l&apos;exercice n&apos;est pas compatible. %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Another exercise already has this name: choose another.</source>
+        <translation>Un autre exercice porte déjà ce nom : choisissez-en un autre.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not saved.</source>
+        <translation>Non enregistré.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source>Not saved: %1</source>
+        <translation>Non enregistré : %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Saved “%1”.</source>
+        <translation>« %1 » enregistré.</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::JointSinusoidEditor</name>
+    <message>
+        <location filename="../../ui/app/joint_sinusoid_editor.cpp" line="+17"/>
+        <source>Centre A</source>
+        <translation>Centre A</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 centre A in degrees</source>
+        <translation>%1, centre A en degrés</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+3"/>
+        <location line="+6"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>The angle the motion swings around</source>
+        <translation>L&apos;angle autour duquel le mouvement oscille</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitude B</source>
+        <translation>Amplitude B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 amplitude B in degrees</source>
+        <translation>%1, amplitude B en degrés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How far the motion goes each side of the centre</source>
+        <translation>Jusqu&apos;où le mouvement va de chaque côté du centre</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frequency ω</source>
+        <translation>Fréquence ω</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 frequency omega in radians per second</source>
+        <translation>%1, fréquence oméga en radians par seconde</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> rad/s</source>
+        <translation> rad/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>2π rad/s is one cycle a second</source>
+        <translation>2π rad/s correspond à un cycle par seconde</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Phase φ</source>
+        <translation>Phase φ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 phase phi in degrees</source>
+        <translation>%1, phase phi en degrés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where in its cycle the motion starts</source>
+        <translation>Où, dans son cycle, le mouvement commence</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::MainWindow</name>
+    <message>
+        <location filename="../../ui/app/main_window.cpp" line="+21"/>
+        <source>ExoRehab</source>
+        <translation>ExoRehab</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Current subject, exercise and backend</source>
+        <translation>Sujet, exercice et matériel actuels</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Pages</source>
+        <translation>Pages</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Subjects</source>
+        <translation>Sujets</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exercises</source>
+        <translation>Exercices</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+5"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>Running a session from this window is not available yet: the session page is being built. Until then, use exorehab-cli session run.</source>
+        <translation>Lancer une séance depuis cette fenêtre n&apos;est pas encore possible : la page des séances est en cours de réalisation. En attendant, utilisez exorehab-cli session run.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+5"/>
+        <source>History</source>
+        <translation>Historique</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>The history of all sessions, their plots and exports are not available here yet. Each subject&apos;s sessions are listed on the Subjects page.</source>
+        <translation>L&apos;historique de toutes les séances, leurs courbes et leurs exports ne sont pas encore disponibles ici. Les séances de chaque sujet sont listées sur la page Sujets.</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>none</source>
+        <translation>aucun</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject: %1   ·   Exercise: %2   ·   Backend: %3</source>
+        <translation>Sujet : %1   ·   Exercice : %2   ·   Matériel : %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>not chosen</source>
+        <translation>non choisi</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>A session is running</source>
+        <translation>Une séance est en cours</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A session is running. Stop it smoothly (the arm returns to rest) and close ExoRehab?</source>
+        <translation>Une séance est en cours. L&apos;arrêter en douceur (le bras revient au repos) et fermer ExoRehab ?</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Stop the session and close</source>
+        <translation>Arrêter la séance et fermer</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Keep the session running</source>
+        <translation>Poursuivre la séance</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SessionHistoryModel</name>
+    <message>
+        <location filename="../../ui/app/session_history_model.cpp" line="+26"/>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>completed</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>aborted</source>
+        <translation>interrompue (arrêt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>interrupted</source>
+        <translation>interrompue (plantage)</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Started</source>
+        <translation>Début</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Backend</source>
+        <translation>Matériel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>End reason</source>
+        <translation>Raison de fin</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SubjectFieldCheck</name>
+    <message>
+        <location filename="../../ui/app/subject_field_check.cpp" line="+86"/>
+        <source>Enter a code (1 to 32 characters)</source>
+        <translation>Saisissez un code (1 à 32 caractères)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The code must have at most 32 characters</source>
+        <translation>Le code doit avoir au plus 32 caractères</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Use letters, digits, &apos;-&apos; and &apos;_&apos; only: a pseudonymous code, never a name</source>
+        <translation>Utilisez uniquement des lettres, des chiffres, « - » et « _ » : un code pseudonyme, jamais un nom</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose F or M</source>
+        <translation>Choisissez F ou H</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Birth year must be between %1 and %2</source>
+        <translation>L&apos;année de naissance doit être comprise entre %1 et %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Body mass must be between %1 and %2 kg</source>
+        <translation>La masse corporelle doit être comprise entre %1 et %2 kg</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Height must be between %1 and %2 m</source>
+        <translation>La taille doit être comprise entre %1 et %2 m</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose left or right</source>
+        <translation>Choisissez gauche ou droite</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The minimum must be below the maximum</source>
+        <translation>Le minimum doit être inférieur au maximum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The range must lie inside the device&apos;s range, %1 to %2</source>
+        <translation>La plage doit être comprise dans celle de l&apos;appareil, de %1 à %2</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SubjectFormDialog</name>
+    <message>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+36"/>
+        <source>Edit subject %1</source>
+        <translation>Modifier le sujet %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>New subject</source>
+        <translation>Nouveau sujet</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Subject code</source>
+        <translation>Code du sujet</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>e.g. P-0042</source>
+        <translation>p. ex. P-0042</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A pseudonymous code, never a name</source>
+        <translation>Un code pseudonyme, jamais un nom</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Code</source>
+        <translation>Code</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+3"/>
+        <source>Sex</source>
+        <translation>Sexe</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>M</source>
+        <translation>H</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+1"/>
+        <source>Birth year</source>
+        <translation>Année de naissance</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>e.g. 1961</source>
+        <translation>p. ex. 1961</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Body mass in kilograms</source>
+        <translation>Masse corporelle en kilogrammes</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>e.g. 72.5</source>
+        <translation>p. ex. 72,5</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Body mass</source>
+        <translation>Masse corporelle</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>kg</source>
+        <translation>kg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Height in metres</source>
+        <translation>Taille en mètres</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>e.g. 1.72</source>
+        <translation>p. ex. 1,72</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+4"/>
+        <source>Dominant side</source>
+        <translation>Côté dominant</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>not given</source>
+        <translation>non précisé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>right</source>
+        <translation>droite</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Shoulder range</source>
+        <translation>Plage de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Elbow range</source>
+        <translation>Plage du coude</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+3"/>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Clinical notes (no names)</source>
+        <translation>Notes cliniques (sans nom)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Save changes</source>
+        <translation>Enregistrer les modifications</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add subject</source>
+        <translation>Ajouter le sujet</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 range minimum in degrees</source>
+        <translation>%1, minimum de la plage en degrés</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>min</source>
+        <translation>min</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 range maximum in degrees</source>
+        <translation>%1, maximum de la plage en degrés</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>° to</source>
+        <translation>° à</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>° (empty: the device&apos;s range)</source>
+        <translation>° (vide : plage de l&apos;appareil)</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Enter the year of birth, e.g. 1961</source>
+        <translation>Saisissez l&apos;année de naissance, p. ex. 1961</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Enter the body mass in kilograms, e.g. 72.5</source>
+        <translation>Saisissez la masse corporelle en kilogrammes, p. ex. 72,5</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Enter the height in metres, e.g. 1.72</source>
+        <translation>Saisissez la taille en mètres, p. ex. 1,72</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Give both the minimum and the maximum in degrees, or neither</source>
+        <translation>Donnez le minimum et le maximum en degrés, ou aucun des deux</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Another subject already has this code: choose another</source>
+        <translation>Un autre sujet a déjà ce code : choisissez-en un autre</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+4"/>
+        <source>Not saved: %1</source>
+        <translation>Non enregistré : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SubjectTableModel</name>
+    <message>
+        <location filename="../../ui/app/subject_table_model.cpp" line="+31"/>
+        <source>device range</source>
+        <translation>plage de l&apos;appareil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 to %2</source>
+        <translation>de %1 à %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>M</source>
+        <translation>H</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>not given</source>
+        <translation>non précisé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>droite</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 kg</source>
+        <translation>%1 kg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>archived</source>
+        <translation>archivé</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>active</source>
+        <translation>actif</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Code</source>
+        <translation>Code</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sex</source>
+        <translation>Sexe</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Born</source>
+        <translation>Naissance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Body mass</source>
+        <translation>Masse corporelle</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Height</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Dominant side</source>
+        <translation>Côté dominant</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shoulder range</source>
+        <translation>Plage de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Elbow range</source>
+        <translation>Plage du coude</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SubjectsPage</name>
+    <message>
+        <location filename="../../ui/app/subjects_page.cpp" line="+52"/>
+        <source>Search subjects</source>
+        <translation>Rechercher des sujets</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Search by code, year, side...</source>
+        <translation>Rechercher par code, année, côté…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show archived</source>
+        <translation>Afficher les archivés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show archived subjects</source>
+        <translation>Afficher les sujets archivés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add subject...</source>
+        <translation>Ajouter un sujet…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit...</source>
+        <translation>Modifier…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+96"/>
+        <source>Archive</source>
+        <translation>Archiver</translation>
+    </message>
+    <message>
+        <location line="-91"/>
+        <source>Subjects</source>
+        <translation>Sujets</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Sessions of the subject</source>
+        <translation>Séances du sujet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Learned weights of the subject</source>
+        <translation>Poids appris du sujet</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Sessions</source>
+        <translation>Séances</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Learned weights</source>
+        <translation>Poids appris</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Could not read the subjects: %1</source>
+        <translation>Impossible de lire les sujets : %1</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Unarchive</source>
+        <translation>Désarchiver</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Select a subject to see their sessions and learned weights.</source>
+        <translation>Sélectionnez un sujet pour voir ses séances et ses poids appris.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>History of %1</source>
+        <translation>Historique de %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Could not read the history: %1</source>
+        <translation>Impossible de lire l&apos;historique : %1</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Not changed: %1</source>
+        <translation>Non modifié : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::TrajectoryPreview</name>
+    <message>
+        <location filename="../../ui/app/trajectory_preview.cpp" line="+16"/>
+        <source>Preview of the desired joint angles over the exercise</source>
+        <translation>Aperçu des angles articulaires désirés sur la durée de l&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: desired angle</source>
+        <translation>%1 : angle désiré</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>angle</source>
+        <translation>angle</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>q_des</source>
+        <translation>q_des</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>range min</source>
+        <translation>plage min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>range max</source>
+        <translation>plage max</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::WeightsHistoryModel</name>
+    <message>
+        <location filename="../../ui/app/weights_history_model.cpp" line="+34"/>
+        <source>#%1</source>
+        <translation>n° %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not from a session</source>
+        <translation>hors séance</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From session</source>
+        <translation>Séance d’origine</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Saved</source>
+        <translation>Enregistré le</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Size</source>
+        <translation>Taille</translation>
+    </message>
+</context>
+<context>
+    <name>exorehab</name>
+    <message>
+        <location filename="../../app/gui/main.cpp" line="+24"/>
+        <source>ExoRehab cannot open its database</source>
+        <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The database %1 cannot be opened:
+
+%2</source>
+        <translation>La base de données %1 ne peut pas être ouverte :
+
+%2</translation>
+    </message>
+</context>
+</TS>

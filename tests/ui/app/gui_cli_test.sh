@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# gui_cli_test.sh CASE EXOREHAB WORKDIR: the `exorehab` executable's command line.
+set -uo pipefail
+case_name=$1
+app=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+case $case_name in
+help)
+    env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$app" --help >out.txt 2>err.txt ||
+        fail "--help exited $?: $(cat err.txt)"
+    grep -q "Usage: exorehab" out.txt || fail "no usage: $(cat out.txt)"
+    grep -q -- "--db FILE" out.txt || fail "--db not described"
+    grep -q -- "--lang en|fr" out.txt || fail "--lang not described"
+    ;;
+no_display)
+    env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM HOME="$work" XDG_DATA_HOME="$work/data" \
+        "$app" --db "$work/x.sqlite" >out.txt 2>err.txt
+    rc=$?
+    [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1; stderr: $(cat err.txt)"
+    grep -qF "exorehab: no display available (DISPLAY is not set)" err.txt || fail "stderr: $(cat err.txt)"
+    grep -qF "xvfb-run ./build/app/gui/exorehab" err.txt || fail "no xvfb-run hint: $(cat err.txt)"
+    [ ! -e "$work/x.sqlite" ] || fail "the database was created without a window"
+    ;;
+bad_option)
+    "$app" --lang de >out.txt 2>err.txt
+    rc=$?
+    [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1"
+    grep -qF -- "--lang takes en or fr (got 'de')" err.txt || fail "stderr: $(cat err.txt)"
+    ;;
+*)
+    fail "unknown case $case_name"
+    ;;
+esac
+echo "ok: $case_name"

@@ -1,0 +1,131 @@
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTest>
+
+#include "db/exercise_repository.h"
+#include "db/statement.h"
+#include "ui/app/exercises_page.h"
+#include "ui/app/trajectory_preview.h"
+#include "ui/plot/plot_widget.h"
+#include "ui_app_tests.h"
+
+namespace exo::ui::test {
+namespace {
+
+void setSpin(UiAppFixture& f, const char* name, double value) {
+    auto* spin = f.find<QDoubleSpinBox>(QString::fromLatin1(name));
+    QVERIFY2(spin != nullptr, name);
+    QVERIFY2(spin->isEnabled(), name);
+    spin->setValue(value);
+}
+
+int storedExercises(UiAppFixture& f, const char* name) {
+    auto st = f.database().connection().prepare("SELECT count(*) FROM exercise WHERE name = ?");
+    st.bind(1, name);
+    st.step();
+    return static_cast<int>(st.getInt(0));
+}
+
+void newExercise(UiAppFixture& f, const QString& name) {
+    f.window().pages()->setCurrentWidget(f.window().exercisesPage());
+    QTest::mouseClick(f.find<QPushButton>(QStringLiteral("newExerciseButton")), Qt::LeftButton);
+    auto* edit = f.find<QLineEdit>(QStringLiteral("exerciseNameEdit"));
+    QVERIFY(edit->isEnabled());
+    edit->setText(name);
+}
+
+}  // namespace
+
+void UiAppTests::presetIsReadOnlyAndCanBeDuplicated() {
+    ExercisesPage* page = fixture_.window().exercisesPage();
+    QCOMPARE(page->currentExerciseName(), QStringLiteral("paper"));
+    auto* a = fixture_.find<QDoubleSpinBox>(QStringLiteral("shoulderASpin"));
+    QVERIFY(!a->isEnabled());
+    QCOMPARE(a->value(), 18.0);  // pi/10 in degrees
+    QCOMPARE(fixture_.find<QDoubleSpinBox>(QStringLiteral("elbowPhiSpin"))->value(), -90.0);
+    QVERIFY(!fixture_.find<QPushButton>(QStringLiteral("saveExerciseButton"))->isEnabled());
+    QVERIFY(fixture_.find<QLabel>(QStringLiteral("readOnlyHint"))
+                ->text()
+                .contains(QStringLiteral("preset")));
+    QVERIFY(!page->save());
+
+    QTest::mouseClick(fixture_.find<QPushButton>(QStringLiteral("duplicateExerciseButton")),
+                      Qt::LeftButton);
+    QVERIFY(a->isEnabled());
+    QCOMPARE(fixture_.find<QLineEdit>(QStringLiteral("exerciseNameEdit"))->text(),
+             QStringLiteral("paper copy"));
+    QVERIFY(page->verdict().ok());
+    QVERIFY(fixture_.find<QPushButton>(QStringLiteral("saveExerciseButton"))->isEnabled());
+    setSpin(fixture_, "durationSpin", 20.0);
+    QVERIFY(page->save());
+    const auto copy =
+        db::ExerciseRepository(fixture_.database().connection()).getByName("paper copy");
+    QCOMPARE(copy.exercise.duration, 20.0);
+    QVERIFY(!copy.is_preset);
+    QVERIFY(copy.exercise.start_position.has_value());  // the preset's rest start is kept
+}
+
+void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
+    addSubjectWithElbowRange(fixture_.database(), "P-0042");
+    ExercisesPage* page = fixture_.window().exercisesPage();
+    page->refresh();
+    newExercise(fixture_, QStringLiteral("wide elbow"));
+    setSpin(fixture_, "elbowASpin", 100.0);
+    setSpin(fixture_, "elbowBSpin", 52.0);
+    setSpin(fixture_, "elbowOmegaSpin", 0.3);
+    auto* subject = fixture_.find<QComboBox>(QStringLiteral("checkSubjectCombo"));
+    subject->setCurrentIndex(subject->findData(QStringLiteral("P-0042")));
+
+    auto* problems = fixture_.find<QLabel>(QStringLiteral("exerciseCheckProblems"));
+    QVERIFY(problems->isVisible());
+    QCOMPARE(problems->text(),
+             QStringLiteral(
+                 "Elbow: the exercise reaches 152° but P-0042's allowed range ends at 130°."));
+    auto* save = fixture_.find<QPushButton>(QStringLiteral("saveExerciseButton"));
+    QVERIFY(!save->isEnabled());
+    QVERIFY(!page->save());
+    QVERIFY(fixture_.find<QLabel>(QStringLiteral("saveStatusLabel"))
+                ->text()
+                .contains(QStringLiteral("Not saved")));
+    QCOMPARE(storedExercises(fixture_, "wide elbow"), 0);
+
+    // Without a subject the device's range (138°) applies, and it is named as such.
+    subject->setCurrentIndex(0);
+    QCOMPARE(
+        problems->text(),
+        QStringLiteral("Elbow: the exercise reaches 152° but the device's range ends at 138°."));
+
+    subject->setCurrentIndex(subject->findData(QStringLiteral("P-0042")));
+    setSpin(fixture_, "elbowBSpin", 20.0);  // 80° to 120°: inside
+    QVERIFY(!problems->isVisible());
+    QVERIFY(save->isEnabled());
+    QVERIFY(page->save());
+    QCOMPARE(storedExercises(fixture_, "wide elbow"), 1);
+}
+
+void UiAppTests::speedLimitIsExplained() {
+    newExercise(fixture_, QStringLiteral("fast shoulder"));
+    setSpin(fixture_, "shoulderBSpin", 60.0);
+    setSpin(fixture_, "shoulderOmegaSpin", 3.0);
+    const QString text = fixture_.find<QLabel>(QStringLiteral("exerciseCheckProblems"))->text();
+    QVERIFY2(text.startsWith(QStringLiteral("Shoulder: the peak speed is 3.14 rad/s")),
+             qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("speed limit of 2.00 rad/s")), qPrintable(text));
+    QVERIFY(!text.contains(QStringLiteral("Elbow")));
+    QVERIFY(!fixture_.window().exercisesPage()->save());
+    QCOMPARE(storedExercises(fixture_, "fast shoulder"), 0);
+}
+
+void UiAppTests::previewDrawsBothJoints() {
+    auto* preview = fixture_.find<TrajectoryPreview>(QStringLiteral("trajectoryPreview"));
+    QVERIFY(preview != nullptr);
+    fixture_.window().pages()->setCurrentWidget(fixture_.window().exercisesPage());
+    preview->plot()->grab();  // paints
+    QVERIFY(preview->plot()->lastDrawnPointCount(0, 0) > 10);
+    QVERIFY(preview->plot()->lastDrawnPointCount(1, 0) > 10);
+}
+
+}  // namespace exo::ui::test

@@ -1,0 +1,113 @@
+#include <QApplication>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTest>
+
+#include "ui/app/exercises_page.h"
+#include "ui/app/subjects_page.h"
+#include "ui/app/translation.h"
+#include "ui_app_tests.h"
+
+namespace exo::ui::test {
+
+void UiAppTests::sessionAndHistoryPagesExist() {
+    QTabWidget* tabs = fixture_.window().pages();
+    QCOMPARE(tabs->count(), 4);
+    QCOMPARE(tabs->tabText(0), QStringLiteral("Subjects"));
+    QCOMPARE(tabs->tabText(1), QStringLiteral("Exercises"));
+    QCOMPARE(tabs->tabText(2), QStringLiteral("Session"));
+    QCOMPARE(tabs->tabText(3), QStringLiteral("History"));
+    QCOMPARE(tabs->widget(2)->objectName(), QStringLiteral("sessionPage"));
+    QCOMPARE(tabs->widget(3)->objectName(), QStringLiteral("historyPage"));
+    // Placeholders that say so, with nothing that pretends to run a session.
+    QVERIFY(fixture_.find<QLabel>(QStringLiteral("sessionPageText"))
+                ->text()
+                .contains(QStringLiteral("not available yet")));
+    QVERIFY(tabs->widget(2)->findChildren<QPushButton*>().isEmpty());
+}
+
+void UiAppTests::headerNamesSubjectAndExercise() {
+    addSubjectWithElbowRange(fixture_.database(), "P-0042");
+    fixture_.window().subjectsPage()->refresh();
+    fixture_.window().subjectsPage()->selectSubject(QStringLiteral("P-0042"));
+    fixture_.window().setBackend(QStringLiteral("simulator"));
+    const QString header = fixture_.find<QLabel>(QStringLiteral("headerLabel"))->text();
+    QVERIFY2(header.contains(QStringLiteral("Subject: P-0042")), qPrintable(header));
+    QVERIFY2(header.contains(QStringLiteral("Exercise: paper")), qPrintable(header));
+    QVERIFY2(header.contains(QStringLiteral("Backend: simulator")), qPrintable(header));
+}
+
+void UiAppTests::lastChoicesAreKeptInSettings() {
+    addSubjectWithElbowRange(fixture_.database(), "A-1");
+    addSubjectWithElbowRange(fixture_.database(), "B-2");
+    fixture_.window().subjectsPage()->refresh();
+    fixture_.window().subjectsPage()->selectSubject(QStringLiteral("B-2"));
+    fixture_.window().pages()->setCurrentIndex(1);
+    fixture_.window().resize(1234, 777);
+    QVERIFY(fixture_.window().close());
+    fixture_.reopenWindow();
+    QCOMPARE(fixture_.window().subjectsPage()->currentSubjectCode(), QStringLiteral("B-2"));
+    QCOMPARE(fixture_.window().pages()->currentIndex(), 1);
+    QCOMPARE(fixture_.window().size(), QSize(1234, 777));
+}
+
+void UiAppTests::closingDuringASessionAsksFirst() {
+    MainWindow& w = fixture_.window();
+    bool running = true;
+    std::function<void()> when_stopped;
+    w.setCloseGuard([&] { return running; },
+                    [&](std::function<void()> stopped) { when_stopped = std::move(stopped); });
+    QVERIFY(!w.close());
+    QVERIFY(w.isVisible());
+    QMessageBox* question = w.closeQuestion();
+    QVERIFY(question != nullptr);
+    QTRY_VERIFY(question->isVisible());
+
+    // "Keep the session running": nothing happens.
+    QTest::mouseClick(question->findChild<QPushButton*>(QStringLiteral("keepRunningButton")),
+                      Qt::LeftButton);
+    QTRY_VERIFY(w.closeQuestion() == nullptr);
+    QVERIFY(!when_stopped);
+    QVERIFY(w.isVisible());
+
+    // "Stop and close": the session is asked to stop; the window closes once it has.
+    QVERIFY(!w.close());
+    question = w.closeQuestion();
+    QVERIFY(question != nullptr);
+    QTest::mouseClick(question->findChild<QPushButton*>(QStringLiteral("stopAndCloseButton")),
+                      Qt::LeftButton);
+    QTRY_VERIFY(static_cast<bool>(when_stopped));
+    QVERIFY(w.isVisible());  // still there while the arm returns to rest
+    running = false;
+    when_stopped();
+    QTRY_VERIFY(!w.isVisible());
+}
+
+void UiAppTests::frenchLocaleShowsFrenchLabels() {
+    struct BackToEnglish {
+        ~BackToEnglish() {
+            installTranslation(*QCoreApplication::instance(), QStringLiteral("en"));
+        }
+    } restore;
+    QVERIFY(installTranslation(*QCoreApplication::instance(), QStringLiteral("fr")));  // --lang fr
+    addSubjectWithElbowRange(fixture_.database(), "P-0042");
+    fixture_.reopenWindow();
+    QTabWidget* tabs = fixture_.window().pages();
+    QCOMPARE(tabs->tabText(0), QStringLiteral("Sujets"));
+    QCOMPARE(tabs->tabText(1), QStringLiteral("Exercices"));
+    QCOMPARE(tabs->tabText(2), QStringLiteral("Séance"));
+    QCOMPARE(tabs->tabText(3), QStringLiteral("Historique"));
+    QCOMPARE(fixture_.find<QPushButton>(QStringLiteral("addSubjectButton"))->text(),
+             QStringLiteral("Ajouter un sujet…"));
+    auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
+    QCOMPARE(table->model()->headerData(4, Qt::Horizontal).toString(), QStringLiteral("Taille"));
+    QCOMPARE(table->model()->index(0, 4).data().toString(),
+             QStringLiteral("1,65 m"));  // decimal comma
+    const QString summary = fixture_.find<QLabel>(QStringLiteral("exerciseCheckSummary"))->text();
+    QVERIFY2(summary.startsWith(QStringLiteral("Compatible avec")), qPrintable(summary));
+}
+
+}  // namespace exo::ui::test

@@ -1,0 +1,157 @@
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QTest>
+
+#include "db/subject_repository.h"
+#include "ui/app/subject_form_dialog.h"
+#include "ui/app/subjects_page.h"
+#include "ui_app_tests.h"
+
+namespace exo::ui::test {
+namespace {
+
+SubjectFormDialog* openAddForm(UiAppFixture& f) {
+    auto* add = f.find<QPushButton>(QStringLiteral("addSubjectButton"));
+    QTest::mouseClick(add, Qt::LeftButton);
+    SubjectFormDialog* form = f.window().subjectsPage()->openForm();
+    if (form != nullptr && !QTest::qWaitForWindowExposed(form)) return nullptr;
+    return form;
+}
+
+void type(SubjectFormDialog* form, const char* name, const QString& text) {
+    auto* edit = form->findChild<QLineEdit*>(QString::fromLatin1(name));
+    QVERIFY2(edit != nullptr, name);
+    edit->clear();
+    QTest::keyClicks(edit, text);
+}
+
+void fillValid(SubjectFormDialog* form, const QString& code) {
+    type(form, "codeEdit", code);
+    type(form, "birthYearEdit", QStringLiteral("1961"));
+    type(form, "massEdit", QStringLiteral("72.5"));
+    type(form, "heightEdit", QStringLiteral("1.72"));
+    type(form, "romElbowMinEdit", QStringLiteral("5"));
+    type(form, "romElbowMaxEdit", QStringLiteral("130"));
+}
+
+QLabel* label(SubjectFormDialog* form, const char* name) {
+    return form->findChild<QLabel*>(QString::fromLatin1(name));
+}
+
+}  // namespace
+
+void UiAppTests::subjectCreatedThroughTheForm() {
+    SubjectFormDialog* form = openAddForm(fixture_);
+    QVERIFY(form != nullptr);
+    fillValid(form, QStringLiteral("P-0042"));
+    form->findChild<QComboBox*>(QStringLiteral("dominantSideCombo"))->setCurrentIndex(2);
+    QTest::mouseClick(form->findChild<QPushButton*>(QStringLiteral("saveSubjectButton")),
+                      Qt::LeftButton);
+    QTRY_VERIFY(fixture_.window().subjectsPage()->openForm() == nullptr);  // closed, deleted
+
+    const auto stored =
+        db::SubjectRepository(fixture_.database().connection()).findByCode("P-0042");
+    QVERIFY(stored.has_value());
+    QCOMPARE(stored->height_m, 1.72);
+    QCOMPARE(stored->body_mass_kg, 72.5);
+    QCOMPARE(stored->dominant_side, std::optional<std::string>("right"));
+    QVERIFY(stored->rom[1].has_value());
+    QVERIFY(qAbs(stored->rom[1]->max - 130.0 * M_PI / 180.0) < 1e-9);
+    QVERIFY(!stored->rom[0].has_value());
+
+    auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
+    QCOMPARE(table->model()->rowCount(), 1);
+    QCOMPARE(table->model()->index(0, 0).data().toString(), QStringLiteral("P-0042"));
+    QCOMPARE(table->model()->index(0, 4).data().toString(), QStringLiteral("1.72 m"));
+    QCOMPARE(table->model()->index(0, 7).data().toString(), QStringLiteral("5° to 130°"));
+    QCOMPARE(fixture_.window().subjectsPage()->currentSubjectCode(), QStringLiteral("P-0042"));
+}
+
+void UiAppTests::heightOutOfRangeIsShownNextToTheField() {
+    SubjectFormDialog* form = openAddForm(fixture_);
+    QVERIFY(form != nullptr);
+    fillValid(form, QStringLiteral("P-0043"));
+    type(form, "heightEdit", QStringLiteral("3.5"));
+    QTest::mouseClick(form->findChild<QPushButton*>(QStringLiteral("saveSubjectButton")),
+                      Qt::LeftButton);
+
+    QLabel* height_error = label(form, "heightError");
+    QVERIFY(height_error->isVisible());
+    QCOMPARE(height_error->text(), QStringLiteral("Height must be between 1 and 2.3 m"));
+    // Under the height field: the same column, just below it.
+    auto* height = form->findChild<QLineEdit*>(QStringLiteral("heightEdit"));
+    const QPoint field = height->mapTo(form, QPoint(0, height->height()));
+    const QPoint error = height_error->mapTo(form, QPoint(0, 0));
+    QVERIFY(error.y() >= field.y());
+    QVERIFY(error.y() - field.y() < 40);
+    QVERIFY(!label(form, "massError")->isVisible());
+    QVERIFY(!label(form, "codeError")->isVisible());
+
+    QVERIFY(form->isVisible());  // still open, nothing stored
+    QCOMPARE(fixture_.database().connection().queryInt("SELECT count(*) FROM subject"), 0);
+}
+
+void UiAppTests::everyFaultyFieldHasItsOwnMessage() {
+    SubjectFormDialog* form = openAddForm(fixture_);
+    QVERIFY(form != nullptr);
+    fillValid(form, QStringLiteral("Ana Lopez"));  // a name, not a code
+    type(form, "massEdit", QStringLiteral("300"));
+    type(form, "romElbowMinEdit", QStringLiteral("100"));
+    type(form, "romElbowMaxEdit", QStringLiteral("90"));
+    QVERIFY(!form->save());
+    QVERIFY(label(form, "codeError")->text().contains(QStringLiteral("never a name")));
+    QCOMPARE(label(form, "massError")->text(),
+             QStringLiteral("Body mass must be between 20 and 250 kg"));
+    QCOMPARE(label(form, "romElbowError")->text(),
+             QStringLiteral("The minimum must be below the maximum"));
+    QVERIFY(!label(form, "heightError")->isVisible());
+    type(form, "romElbowMaxEdit", QStringLiteral("170"));  // beyond the device's 138°
+    QVERIFY(!form->save());
+    QVERIFY(label(form, "romElbowError")
+                ->text()
+                .contains(QStringLiteral("device's range, 0° to 138°")));
+    QCOMPARE(fixture_.database().connection().queryInt("SELECT count(*) FROM subject"), 0);
+}
+
+void UiAppTests::editAndArchiveASubject() {
+    addSubjectWithElbowRange(fixture_.database(), "S-01");
+    SubjectsPage* page = fixture_.window().subjectsPage();
+    page->refresh();
+    page->selectSubject(QStringLiteral("S-01"));
+    QTest::mouseClick(fixture_.find<QPushButton>(QStringLiteral("editSubjectButton")),
+                      Qt::LeftButton);
+    SubjectFormDialog* form = page->openForm();
+    QVERIFY(form != nullptr);
+    QVERIFY(form->findChild<QLineEdit*>(QStringLiteral("codeEdit"))->isReadOnly());
+    type(form, "massEdit", QStringLiteral("66"));
+    QVERIFY(form->save());
+    QCOMPARE(db::SubjectRepository(fixture_.database().connection()).getByCode("S-01").body_mass_kg,
+             66.0);
+
+    QTest::mouseClick(fixture_.find<QPushButton>(QStringLiteral("archiveSubjectButton")),
+                      Qt::LeftButton);
+    QVERIFY(db::SubjectRepository(fixture_.database().connection()).getByCode("S-01").archived);
+    auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
+    QCOMPARE(table->model()->rowCount(), 0);  // archived ones are hidden...
+    fixture_.find<QCheckBox>(QStringLiteral("showArchivedCheck"))->setChecked(true);
+    QCOMPARE(table->model()->rowCount(), 1);  // ...until asked for
+}
+
+void UiAppTests::searchFiltersTheTable() {
+    addSubjectWithElbowRange(fixture_.database(), "A-100");
+    addSubjectWithElbowRange(fixture_.database(), "B-200");
+    fixture_.window().subjectsPage()->refresh();
+    auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
+    QCOMPARE(table->model()->rowCount(), 2);
+    QTest::keyClicks(fixture_.find<QLineEdit>(QStringLiteral("subjectSearch")),
+                     QStringLiteral("b-2"));
+    QCOMPARE(table->model()->rowCount(), 1);
+    QCOMPARE(table->model()->index(0, 0).data().toString(), QStringLiteral("B-200"));
+}
+
+}  // namespace exo::ui::test

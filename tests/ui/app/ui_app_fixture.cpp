@@ -1,0 +1,50 @@
+#include "ui_app_fixture.h"
+
+#include <QSettings>
+#include <QTest>
+
+#include "db/subject_repository.h"
+#include "ui/app/units.h"
+
+namespace exo::ui::test {
+
+void UiAppFixture::setUp() {
+    dir_ = std::make_unique<QTemporaryDir>();
+    QVERIFY(dir_->isValid());
+    const QByteArray root = dir_->path().toLocal8Bit();
+    qputenv("HOME", root);
+    qputenv("XDG_DATA_HOME", root + "/data");
+    qputenv("XDG_CONFIG_HOME", root + "/config");
+    // QSettings reads XDG_CONFIG_HOME once per process: point it at this test's folder.
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_->path() + "/config");
+    database_ = std::make_unique<db::Database>(db::defaultDatabasePath());
+    context_ = std::make_unique<AppContext>(AppContext{*database_});
+    reopenWindow();
+}
+
+void UiAppFixture::reopenWindow() {
+    window_.reset();
+    window_ = std::make_unique<MainWindow>(*context_);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void UiAppFixture::tearDown() {
+    window_.reset();
+    context_.reset();
+    database_.reset();
+    dir_.reset();
+}
+
+void addSubjectWithElbowRange(db::Database& database, const std::string& code) {
+    db::Subject s;
+    s.code = code;
+    s.sex = 'F';
+    s.birth_year = 1961;
+    s.body_mass_kg = 64.0;
+    s.height_m = 1.65;
+    s.rom[1] = db::RangeOfMotion{0.0, toRadians(130.0)};
+    db::SubjectRepository(database.connection()).add(s, PlantParams{}.limits);
+}
+
+}  // namespace exo::ui::test

@@ -1,0 +1,43 @@
+#pragma once
+// What every ui/app test needs: a fresh HOME, XDG_DATA_HOME and XDG_CONFIG_HOME (so
+// QSettings and the default database are the test's own), a real database file in it,
+// and the real main window over it.
+#include <memory>
+
+#include <QTemporaryDir>
+#include <QWidget>
+
+#include "db/database.h"
+#include "ui/app/app_context.h"
+#include "ui/app/main_window.h"
+
+namespace exo::ui::test {
+
+class UiAppFixture {
+  public:
+    void setUp();     // call from init()
+    void tearDown();  // call from cleanup()
+
+    MainWindow& window() { return *window_; }
+    db::Database& database() { return *database_; }
+    AppContext& context() { return *context_; }
+    QString dir() const { return dir_->path(); }
+    // A new window over the same database and settings (after the first was closed).
+    void reopenWindow();
+
+    template <typename T>
+    T* find(const QString& object_name) const {
+        return window_->findChild<T*>(object_name);
+    }
+
+  private:
+    std::unique_ptr<QTemporaryDir> dir_;
+    std::unique_ptr<db::Database> database_;
+    std::unique_ptr<AppContext> context_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+// A subject stored through the repository: F, 1961, 64 kg, 1.65 m, elbow 0..130 degrees.
+void addSubjectWithElbowRange(db::Database& database, const std::string& code);
+
+}  // namespace exo::ui::test

@@ -1,0 +1,40 @@
+#pragma once
+// Qt Test tests of ui/app, driving the real widgets (found by objectName) over a real
+// database file in a temporary HOME, on the offscreen platform.
+#include <QObject>
+
+#include "ui_app_fixture.h"
+
+namespace exo::ui::test {
+
+class UiAppTests : public QObject {
+    Q_OBJECT
+  private slots:
+    void init() { fixture_.setUp(); }
+    void cleanup() { fixture_.tearDown(); }
+
+    // test_subjects_page.cpp
+    void subjectCreatedThroughTheForm();
+    void heightOutOfRangeIsShownNextToTheField();
+    void everyFaultyFieldHasItsOwnMessage();
+    void editAndArchiveASubject();
+    void searchFiltersTheTable();
+
+    // test_exercises_page.cpp
+    void presetIsReadOnlyAndCanBeDuplicated();
+    void exerciseBeyondTheSubjectsRangeIsRefused();
+    void speedLimitIsExplained();
+    void previewDrawsBothJoints();
+
+    // test_main_window.cpp
+    void sessionAndHistoryPagesExist();
+    void headerNamesSubjectAndExercise();
+    void lastChoicesAreKeptInSettings();
+    void closingDuringASessionAsksFirst();
+    void frenchLocaleShowsFrenchLabels();
+
+  private:
+    UiAppFixture fixture_;
+};
+
+}  // namespace exo::ui::test

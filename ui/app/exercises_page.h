@@ -1,0 +1,75 @@
+#pragma once
+// Exercises: the library (the paper's protocol is a read-only preset), an editor for a
+// new exercise or a duplicate, a live preview of q_des(t) for both joints, and the check
+// against the chosen subject's range of motion and the device's limits, in words.
+// Saving is refused while the check finds a fault.
+#include <optional>
+
+#include <QWidget>
+
+#include "ui/app/app_context.h"
+#include "ui/app/database_reads.h"
+#include "ui/app/exercise_check.h"
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QTableView;
+
+namespace exo::ui {
+
+class ExerciseEditor;
+class ExerciseTableModel;
+class TrajectoryPreview;
+
+class ExercisesPage : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ExercisesPage(AppContext& context, QWidget* parent = nullptr);
+
+    // Reads the library and the subjects again, keeping the selections.
+    void refresh();
+    void selectExercise(const QString& name);
+    // The subject the exercise is checked against; empty: the device's range only.
+    void setCheckSubject(const QString& code);
+    QString currentExerciseName() const;
+    const ExerciseVerdict& verdict() const { return verdict_; }
+
+  public slots:
+    void newExercise();
+    void duplicateExercise();
+    // Stores the edited exercise; refused (returns false, says why) while invalid.
+    bool save();
+
+  signals:
+    void exerciseSelected(const QString& name);
+    void exercisesChanged();
+
+  private:
+    QWidget* buildLibrary();
+    QWidget* buildCheckPanel();
+    void onLibrarySelection();
+    void editCopy(db::ExerciseRecord record);
+    void recheck();
+    std::optional<db::Subject> checkSubject() const;
+    QString uniqueName(const QString& base) const;
+
+    AppContext& context_;
+    DatabaseReads reads_;
+    ExerciseCheck check_;
+    ExerciseVerdict verdict_;
+    std::vector<db::Subject> subjects_;
+    ExerciseTableModel* model_ = nullptr;
+    QTableView* library_ = nullptr;
+    QPushButton* duplicate_button_ = nullptr;
+    ExerciseEditor* editor_ = nullptr;
+    QLabel* read_only_hint_ = nullptr;
+    QComboBox* subject_combo_ = nullptr;
+    QLabel* check_summary_ = nullptr;
+    QLabel* check_problems_ = nullptr;
+    TrajectoryPreview* preview_ = nullptr;
+    QPushButton* save_button_ = nullptr;
+    QLabel* save_status_ = nullptr;
+};
+
+}  // namespace exo::ui

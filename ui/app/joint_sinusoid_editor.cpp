@@ -1,0 +1,66 @@
+#include "ui/app/joint_sinusoid_editor.h"
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+
+#include "ui/app/units.h"
+
+namespace exo::ui {
+
+JointSinusoidEditor::JointSinusoidEditor(const QString& key, const QString& title, QWidget* parent)
+    : QGroupBox(title, parent) {
+    setObjectName(key + QStringLiteral("Editor"));
+    setAccessibleName(title);
+    setLayout(new QFormLayout);
+    // Ranges wider than any device: the check explains what is too far, the box does not
+    // silently clip it.
+    a_ = addField(key + QStringLiteral("ASpin"), tr("Centre A"),
+                  tr("%1 centre A in degrees").arg(title), tr(" °"), -360.0, 360.0, 1,
+                  tr("The angle the motion swings around"));
+    b_ = addField(key + QStringLiteral("BSpin"), tr("Amplitude B"),
+                  tr("%1 amplitude B in degrees").arg(title), tr(" °"), -360.0, 360.0, 1,
+                  tr("How far the motion goes each side of the centre"));
+    omega_ = addField(key + QStringLiteral("OmegaSpin"), tr("Frequency ω"),
+                      tr("%1 frequency omega in radians per second").arg(title), tr(" rad/s"), 0.0,
+                      20.0, 3, tr("2π rad/s is one cycle a second"));
+    phi_ = addField(key + QStringLiteral("PhiSpin"), tr("Phase φ"),
+                    tr("%1 phase phi in degrees").arg(title), tr(" °"), -360.0, 360.0, 1,
+                    tr("Where in its cycle the motion starts"));
+}
+
+QDoubleSpinBox* JointSinusoidEditor::addField(const QString& object_name, const QString& label,
+                                              const QString& accessible, const QString& suffix,
+                                              double lo, double hi, int decimals,
+                                              const QString& help) {
+    auto* spin = new QDoubleSpinBox(this);
+    spin->setObjectName(object_name);
+    spin->setAccessibleName(accessible);
+    spin->setToolTip(help);
+    spin->setRange(lo, hi);
+    spin->setDecimals(decimals);
+    spin->setSuffix(suffix);
+    spin->setKeyboardTracking(true);
+    spin->setMinimumWidth(120);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, &JointSinusoidEditor::changed);
+    static_cast<QFormLayout*>(layout())->addRow(label, spin);
+    return spin;
+}
+
+void JointSinusoidEditor::setSinusoid(const JointSinusoid& s) {
+    const QSignalBlocker ba(a_), bb(b_), bo(omega_), bp(phi_);
+    a_->setValue(toDegrees(s.A));
+    b_->setValue(toDegrees(s.B));
+    omega_->setValue(s.omega);
+    phi_->setValue(toDegrees(s.phi));
+}
+
+JointSinusoid JointSinusoidEditor::sinusoid() const {
+    return {toRadians(a_->value()), toRadians(b_->value()), omega_->value(),
+            toRadians(phi_->value())};
+}
+
+void JointSinusoidEditor::setEditable(bool editable) {
+    for (auto* spin : {a_, b_, omega_, phi_}) spin->setEnabled(editable);
+}
+
+}  // namespace exo::ui

@@ -1,0 +1,66 @@
+#pragma once
+// Add or edit one subject. Each field's fault is shown in red under that field, in
+// the form's words; nothing is stored until every field is right.
+#include <functional>
+#include <map>
+
+#include <QDialog>
+
+#include "ui/app/subject_field_check.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPlainTextEdit;
+class QPushButton;
+
+namespace exo::ui {
+
+class SubjectFormDialog : public QDialog {
+    Q_OBJECT
+  public:
+    // Stores the subject (add or update); throws db::ValidationError or db::DbError.
+    using Store = std::function<void(const db::Subject&)>;
+
+    // `existing`: edit it (its code is the key and stays); none: a new subject.
+    SubjectFormDialog(const std::array<JointLimits, kJoints>& device_limits, Store store,
+                      const std::optional<db::Subject>& existing, QWidget* parent = nullptr);
+
+    // Validates every field, shows the faults next to them; stores and accepts when
+    // there are none. Returns whether it stored.
+    bool save();
+
+  signals:
+    void saved(const QString& code);
+
+  private:
+    struct RomEdits {
+        QLineEdit* min = nullptr;
+        QLineEdit* max = nullptr;
+        QLabel* error = nullptr;
+    };
+
+    void buildForm(const std::optional<db::Subject>& existing);
+    QWidget* romRow(int joint);
+    void fill(const db::Subject& s);
+    // The draft and the faults of typing (empty or non-numeric fields).
+    db::Subject draft(SubjectFieldErrors& typing) const;
+    void showErrors(const SubjectFieldErrors& errors);
+
+    SubjectFieldCheck check_;
+    Store store_;
+    bool editing_ = false;
+    QLineEdit* code_ = nullptr;
+    QComboBox* sex_ = nullptr;
+    QLineEdit* birth_year_ = nullptr;
+    QLineEdit* mass_ = nullptr;
+    QLineEdit* height_ = nullptr;
+    QComboBox* side_ = nullptr;
+    std::array<RomEdits, kJoints> rom_{};
+    QPlainTextEdit* notes_ = nullptr;
+    std::map<SubjectField, QLabel*> errors_;
+    QLabel* form_error_ = nullptr;
+    QPushButton* save_button_ = nullptr;
+};
+
+}  // namespace exo::ui

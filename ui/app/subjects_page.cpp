@@ -1,0 +1,221 @@
+#include "ui/app/subjects_page.h"
+
+#include <QCheckBox>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "ui/app/form_widgets.h"
+#include "ui/app/session_history_model.h"
+#include "ui/app/subject_form_dialog.h"
+#include "ui/app/subject_table_model.h"
+#include "ui/app/weights_history_model.h"
+
+namespace exo::ui {
+namespace {
+
+QPushButton* makeButton(const QString& name, const QString& text, QWidget* parent) {
+    auto* b = new QPushButton(text, parent);
+    b->setObjectName(name);
+    b->setAccessibleName(text);
+    return b;
+}
+
+QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
+    auto* box = new QGroupBox(title, parent);
+    auto* l = new QVBoxLayout(box);
+    l->addWidget(content);
+    return box;
+}
+
+}  // namespace
+
+SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
+    : QWidget(parent), context_(context), reads_(context.database) {
+    setObjectName(QStringLiteral("subjectsPage"));
+    model_ = new SubjectTableModel(this);
+    proxy_ = new QSortFilterProxyModel(this);
+    proxy_->setSourceModel(model_);
+    proxy_->setSortRole(SubjectTableModel::SortRole);
+    proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    proxy_->setFilterKeyColumn(-1);  // search every column (code, notes shown, ranges...)
+    sessions_ = new SessionHistoryModel(this);
+    weights_ = new WeightsHistoryModel(this);
+
+    search_ = makeLineEdit(QStringLiteral("subjectSearch"), tr("Search subjects"),
+                           tr("Search by code, year, side..."), this);
+    search_->setClearButtonEnabled(true);
+    connect(search_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+    show_archived_ = new QCheckBox(tr("Show archived"), this);
+    show_archived_->setObjectName(QStringLiteral("showArchivedCheck"));
+    show_archived_->setAccessibleName(tr("Show archived subjects"));
+    connect(show_archived_, &QCheckBox::toggled, this, &SubjectsPage::refresh);
+    auto* add = makeButton(QStringLiteral("addSubjectButton"), tr("Add subject..."), this);
+    edit_button_ = makeButton(QStringLiteral("editSubjectButton"), tr("Edit..."), this);
+    archive_button_ = makeButton(QStringLiteral("archiveSubjectButton"), tr("Archive"), this);
+    connect(add, &QPushButton::clicked, this, &SubjectsPage::addSubject);
+    connect(edit_button_, &QPushButton::clicked, this, &SubjectsPage::editSubject);
+    connect(archive_button_, &QPushButton::clicked, this, &SubjectsPage::toggleArchived);
+
+    table_ = makeTable(QStringLiteral("subjectTable"), tr("Subjects"));
+    table_->setModel(proxy_);
+    table_->setSortingEnabled(true);
+    table_->sortByColumn(SubjectTableModel::Code, Qt::AscendingOrder);
+    connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            &SubjectsPage::onSelectionChanged);
+    connect(table_, &QTableView::doubleClicked, this, &SubjectsPage::editSubject);
+
+    auto* session_table =
+        makeTable(QStringLiteral("subjectSessionTable"), tr("Sessions of the subject"));
+    session_table->setModel(sessions_);
+    auto* weights_table =
+        makeTable(QStringLiteral("subjectWeightsTable"), tr("Learned weights of the subject"));
+    weights_table->setModel(weights_);
+    history_title_ = new QLabel(this);
+    history_title_->setObjectName(QStringLiteral("subjectHistoryTitle"));
+    QFont bold = history_title_->font();
+    bold.setBold(true);
+    history_title_->setFont(bold);
+    read_error_ = makeErrorLabel(QStringLiteral("subjectReadError"), this);
+
+    auto* tools = new QHBoxLayout;
+    tools->addWidget(search_, 1);
+    tools->addWidget(show_archived_);
+    tools->addSpacing(12);
+    tools->addWidget(add);
+    tools->addWidget(edit_button_);
+    tools->addWidget(archive_button_);
+    auto* history = new QHBoxLayout;
+    history->addWidget(titled(tr("Sessions"), session_table, this), 3);
+    history->addWidget(titled(tr("Learned weights"), weights_table, this), 2);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(tools);
+    layout->addWidget(read_error_);
+    layout->addWidget(table_, 3);
+    layout->addWidget(history_title_);
+    layout->addLayout(history, 2);
+    refresh();
+}
+
+QTableView* SubjectsPage::makeTable(const QString& name, const QString& accessible) {
+    auto* t = new QTableView(this);
+    t->setObjectName(name);
+    t->setAccessibleName(accessible);
+    t->setSelectionBehavior(QAbstractItemView::SelectRows);
+    t->setSelectionMode(QAbstractItemView::SingleSelection);
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    t->setAlternatingRowColors(true);
+    t->verticalHeader()->setVisible(false);
+    t->horizontalHeader()->setStretchLastSection(true);
+    t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    return t;
+}
+
+void SubjectsPage::refresh() {
+    const QString keep = currentSubjectCode();
+    try {
+        model_->setSubjects(reads_.subjects(show_archived_->isChecked()));
+        setFieldError(read_error_, {});
+    } catch (const std::exception& e) {
+        setFieldError(read_error_,
+                      tr("Could not read the subjects: %1").arg(QString::fromUtf8(e.what())));
+    }
+    if (!keep.isEmpty()) selectSubject(keep);
+    onSelectionChanged();
+}
+
+void SubjectsPage::selectSubject(const QString& code) {
+    const int row = model_->rowOf(code);
+    if (row < 0) return;
+    const QModelIndex index = proxy_->mapFromSource(model_->index(row, 0));
+    if (!index.isValid()) return;  // filtered out by the search
+    table_->selectionModel()->setCurrentIndex(
+        index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+}
+
+const db::Subject* SubjectsPage::currentSubject() const {
+    const QModelIndex index = proxy_->mapToSource(table_->currentIndex());
+    if (!index.isValid()) return nullptr;
+    return &model_->subjectAt(index.row());
+}
+
+QString SubjectsPage::currentSubjectCode() const {
+    const db::Subject* s = currentSubject();
+    return s ? QString::fromStdString(s->code) : QString();
+}
+
+void SubjectsPage::onSelectionChanged() {
+    const db::Subject* s = currentSubject();
+    edit_button_->setEnabled(s != nullptr);
+    archive_button_->setEnabled(s != nullptr);
+    archive_button_->setText(s && s->archived ? tr("Unarchive") : tr("Archive"));
+    archive_button_->setAccessibleName(archive_button_->text());
+    if (s == nullptr) {
+        history_title_->setText(tr("Select a subject to see their sessions and learned weights."));
+        sessions_->setSessions({});
+        weights_->setWeights({});
+        emit subjectSelected({});
+        return;
+    }
+    history_title_->setText(tr("History of %1").arg(QString::fromStdString(s->code)));
+    try {
+        SubjectHistory h = reads_.history(s->id);
+        sessions_->setSessions(std::move(h.sessions));
+        weights_->setWeights(std::move(h.weights));
+    } catch (const std::exception& e) {
+        setFieldError(read_error_,
+                      tr("Could not read the history: %1").arg(QString::fromUtf8(e.what())));
+    }
+    emit subjectSelected(QString::fromStdString(s->code));
+}
+
+void SubjectsPage::addSubject() { openFormFor(std::nullopt); }
+
+void SubjectsPage::editSubject() {
+    if (const db::Subject* s = currentSubject()) openFormFor(*s);
+}
+
+void SubjectsPage::openFormFor(const std::optional<db::Subject>& existing) {
+    const bool editing = existing.has_value();
+    auto store = [this, editing](const db::Subject& s) {
+        db::SubjectRepository repo(context_.database.connection());
+        if (editing) {
+            repo.update(s, context_.device_limits);
+        } else {
+            repo.add(s, context_.device_limits);
+        }
+    };
+    form_ = new SubjectFormDialog(context_.device_limits, store, existing, this);
+    form_->setAttribute(Qt::WA_DeleteOnClose);
+    connect(form_, &SubjectFormDialog::saved, this, [this](const QString& code) {
+        refresh();
+        selectSubject(code);
+        emit subjectsChanged();
+    });
+    connect(form_, &QObject::destroyed, this, [this, f = form_] {
+        if (form_ == f) form_ = nullptr;
+    });
+    form_->open();
+}
+
+void SubjectsPage::toggleArchived() {
+    const db::Subject* s = currentSubject();
+    if (s == nullptr) return;
+    try {
+        db::SubjectRepository(context_.database.connection()).setArchived(s->code, !s->archived);
+        setFieldError(read_error_, {});
+    } catch (const std::exception& e) {
+        setFieldError(read_error_, tr("Not changed: %1").arg(QString::fromUtf8(e.what())));
+    }
+    refresh();
+    emit subjectsChanged();
+}
+
+}  // namespace exo::ui

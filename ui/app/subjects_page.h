@@ -1,0 +1,66 @@
+#pragma once
+// Subjects: a searchable, sortable table; add, edit, archive through the form; under
+// it the selected subject's sessions and learned-weight versions.
+#include <QWidget>
+
+#include "ui/app/app_context.h"
+#include "ui/app/database_reads.h"
+
+class QCheckBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSortFilterProxyModel;
+class QTableView;
+
+namespace exo::ui {
+
+class SessionHistoryModel;
+class SubjectFormDialog;
+class SubjectTableModel;
+class WeightsHistoryModel;
+
+class SubjectsPage : public QWidget {
+    Q_OBJECT
+  public:
+    explicit SubjectsPage(AppContext& context, QWidget* parent = nullptr);
+
+    // Reads the subjects again (and the selected one's history), keeping the selection.
+    void refresh();
+    void selectSubject(const QString& code);
+    QString currentSubjectCode() const;
+    // The open add/edit form, if any (tests drive it).
+    SubjectFormDialog* openForm() const { return form_; }
+
+  public slots:
+    void addSubject();
+    void editSubject();
+    void toggleArchived();
+
+  signals:
+    void subjectSelected(const QString& code);  // empty: none
+    void subjectsChanged();
+
+  private:
+    QTableView* makeTable(const QString& name, const QString& accessible);
+    void openFormFor(const std::optional<db::Subject>& existing);
+    void onSelectionChanged();
+    const db::Subject* currentSubject() const;
+
+    AppContext& context_;
+    DatabaseReads reads_;
+    SubjectTableModel* model_ = nullptr;
+    QSortFilterProxyModel* proxy_ = nullptr;
+    SessionHistoryModel* sessions_ = nullptr;
+    WeightsHistoryModel* weights_ = nullptr;
+    QLineEdit* search_ = nullptr;
+    QCheckBox* show_archived_ = nullptr;
+    QTableView* table_ = nullptr;
+    QPushButton* edit_button_ = nullptr;
+    QPushButton* archive_button_ = nullptr;
+    QLabel* history_title_ = nullptr;
+    QLabel* read_error_ = nullptr;
+    SubjectFormDialog* form_ = nullptr;
+};
+
+}  // namespace exo::ui
