@@ -97,12 +97,12 @@
 <context>
     <name>exo::ui::ExerciseEditor</name>
     <message>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+25"/>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+26"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+14"/>
         <source>Exercise name</source>
         <translation>Nom de l&apos;exercice</translation>
     </message>
@@ -175,20 +175,25 @@
 <context>
     <name>exo::ui::ExerciseTableModel</name>
     <message>
-        <location filename="../../ui/app/exercise_table_model.cpp" line="+39"/>
+        <location filename="../../ui/app/exercise_table_model.cpp" line="+42"/>
         <location line="+2"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>preset (read-only)</source>
-        <translation>préréglage (lecture seule)</translation>
+        <location line="-10"/>
+        <source>Shipped with ExoRehab, read-only: duplicate it to change it</source>
+        <translation>Fourni avec ExoRehab, en lecture seule : dupliquez-le pour le modifier</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>stored</source>
+        <translation>enregistré</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>stored</source>
-        <translation>enregistré</translation>
+        <source>preset</source>
+        <translation>préréglage</translation>
     </message>
     <message>
         <location line="+10"/>
@@ -224,12 +229,12 @@
         <translation>Exercice</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Exercise library</source>
         <translation>Bibliothèque d&apos;exercices</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>New</source>
         <translation>Nouveau</translation>
     </message>
@@ -304,7 +309,7 @@
         <translation>copie de %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>Fix what the check names first</source>
         <translation>Corrigez d&apos;abord ce que la vérification signale</translation>
     </message>
@@ -423,7 +428,7 @@
         <translation>Sujet, exercice et matériel actuels</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Pages</source>
         <translation>Pages</translation>
     </message>
@@ -1035,7 +1040,7 @@
 <context>
     <name>exo::ui::TrajectoryPreview</name>
     <message>
-        <location filename="../../ui/app/trajectory_preview.cpp" line="+16"/>
+        <location filename="../../ui/app/trajectory_preview.cpp" line="+18"/>
         <source>Preview of the desired joint angles over the exercise</source>
         <translation>Aperçu des angles articulaires désirés sur la durée de l&apos;exercice</translation>
     </message>
@@ -1055,7 +1060,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>q_des</source>
         <translation>q_des</translation>
     </message>

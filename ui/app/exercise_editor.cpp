@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPalette>
 #include <QVBoxLayout>
 
 #include "ui/app/exercise_check.h"
@@ -31,6 +32,11 @@ QDoubleSpinBox* secondsSpin(const QString& name, const QString& accessible, doub
 
 ExerciseEditor::ExerciseEditor(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("exerciseEditor"));
+    // A preset's values are disabled but must stay readable: dark grey, not the faint default.
+    QPalette readable = palette();
+    readable.setColor(QPalette::Disabled, QPalette::Text, QColor(0x40, 0x40, 0x40));
+    readable.setColor(QPalette::Disabled, QPalette::WindowText, QColor(0x40, 0x40, 0x40));
+    setPalette(readable);
     name_ = makeLineEdit(QStringLiteral("exerciseNameEdit"), tr("Exercise name"),
                          tr("e.g. slow elbow flexion"), this);
     name_error_ = makeErrorLabel(QStringLiteral("exerciseNameError"), this);

@@ -30,6 +30,9 @@ int ExerciseTableModel::columnCount(const QModelIndex& parent) const {
 QVariant ExerciseTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rowCount()) return {};
     const db::ExerciseRecord& r = exercises_[static_cast<size_t>(index.row())];
+    if (role == Qt::ToolTipRole && index.column() == Kind && r.is_preset) {
+        return tr("Shipped with ExoRehab, read-only: duplicate it to change it");
+    }
     if (role == Qt::ToolTipRole && !r.notes.empty()) return QString::fromStdString(r.notes);
     if (role != Qt::DisplayRole) return {};
     switch (index.column()) {
@@ -40,7 +43,7 @@ QVariant ExerciseTableModel::data(const QModelIndex& index, int role) const {
         case RampIn:
             return tr("%1 s").arg(formatNumber(r.ramp_in_s, 1));
         case Kind:
-            return r.is_preset ? tr("preset (read-only)") : tr("stored");
+            return r.is_preset ? tr("preset") : tr("stored");
         default:
             return {};
     }

@@ -56,6 +56,7 @@ ExercisesPage::ExercisesPage(AppContext& context, QWidget* parent)
     save_row->addWidget(save_status_, 1);
     save_row->addWidget(save_button_);
     editor_layout->addLayout(save_row);
+    editor_layout->addStretch(1);  // the fields stay at the top, under the hint
 
     auto* right = new QVBoxLayout;
     right->addWidget(buildCheckPanel());
@@ -78,7 +79,8 @@ QWidget* ExercisesPage::buildLibrary() {
     library_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     library_->verticalHeader()->setVisible(false);
     library_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    library_->horizontalHeader()->setStretchLastSection(true);
+    library_->horizontalHeader()->setSectionResizeMode(ExerciseTableModel::Name,
+                                                       QHeaderView::Stretch);
     connect(library_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             &ExercisesPage::onLibrarySelection);
     auto* add = makeButton(QStringLiteral("newExerciseButton"), tr("New"), this);
@@ -231,7 +233,9 @@ void ExercisesPage::recheck() {
     check_summary_->setText(verdict_.summary);
     check_summary_->setStyleSheet(verdict_.motion.isEmpty() ? QStringLiteral("color: #1b5e20;")
                                                             : QStringLiteral("color: #b00020;"));
-    setFieldError(check_problems_, verdict_.motion.join(QStringLiteral("\n")));
+    QStringList bullets;
+    for (const QString& p : verdict_.motion) bullets << QStringLiteral("• ") + p;
+    setFieldError(check_problems_, bullets.join(QStringLiteral("\n")));
     if (editor_->isEditable()) {
         editor_->setNameError(verdict_.name);
         editor_->setRampInError(verdict_.ramp_in);

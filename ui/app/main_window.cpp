@@ -23,7 +23,8 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     header_->setObjectName(QStringLiteral("headerLabel"));
     header_->setAccessibleName(tr("Current subject, exercise and backend"));
     QFont f = header_->font();
-    f.setPointSizeF(f.pointSizeF() * 1.2);
+    f.setPointSizeF(f.pointSizeF() * 1.25);
+    f.setBold(true);
     header_->setFont(f);
     header_->setTextFormat(Qt::PlainText);
 

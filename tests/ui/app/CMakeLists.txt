@@ -23,3 +23,9 @@ foreach(case IN ITEMS help no_display bad_option)
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(ui.gui_cli.${case} PROPERTIES LABELS "ui;cli")
 endforeach()
+
+# Not a test: saves each page as PNG to look at (xvfb-run ... OUTDIR [en|fr]).
+add_executable(exorehab_ui_screenshots screenshot_tool.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_screenshots PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_screenshots PRIVATE exorehab_ui Qt6::Test exorehab_warnings)

@@ -83,7 +83,7 @@ void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
     QVERIFY(problems->isVisible());
     QCOMPARE(problems->text(),
              QStringLiteral(
-                 "Elbow: the exercise reaches 152° but P-0042's allowed range ends at 130°."));
+                 "• Elbow: the exercise reaches 152° but P-0042's allowed range ends at 130°."));
     auto* save = fixture_.find<QPushButton>(QStringLiteral("saveExerciseButton"));
     QVERIFY(!save->isEnabled());
     QVERIFY(!page->save());
@@ -96,7 +96,7 @@ void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
     subject->setCurrentIndex(0);
     QCOMPARE(
         problems->text(),
-        QStringLiteral("Elbow: the exercise reaches 152° but the device's range ends at 138°."));
+        QStringLiteral("• Elbow: the exercise reaches 152° but the device's range ends at 138°."));
 
     subject->setCurrentIndex(subject->findData(QStringLiteral("P-0042")));
     setSpin(fixture_, "elbowBSpin", 20.0);  // 80° to 120°: inside
@@ -111,7 +111,7 @@ void UiAppTests::speedLimitIsExplained() {
     setSpin(fixture_, "shoulderBSpin", 60.0);
     setSpin(fixture_, "shoulderOmegaSpin", 3.0);
     const QString text = fixture_.find<QLabel>(QStringLiteral("exerciseCheckProblems"))->text();
-    QVERIFY2(text.startsWith(QStringLiteral("Shoulder: the peak speed is 3.14 rad/s")),
+    QVERIFY2(text.startsWith(QStringLiteral("• Shoulder: the peak speed is 3.14 rad/s")),
              qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral("speed limit of 2.00 rad/s")), qPrintable(text));
     QVERIFY(!text.contains(QStringLiteral("Elbow")));

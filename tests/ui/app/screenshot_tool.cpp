@@ -1,0 +1,134 @@
+// exorehab_ui_screenshots OUTDIR [en|fr]: the main window over a seeded database in a
+// temporary HOME, each page (and the subject form with a fault, an exercise that does
+// not fit) saved as PNG, for looking at the pages as a therapist would. Run it under
+// xvfb-run (or QT_QPA_PLATFORM=offscreen). Not a test: it asserts nothing.
+#include <cstdio>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "core/control/learned_state_blob.h"
+#include "db/session_repository.h"
+#include "db/weights_repository.h"
+#include "ui/app/exercises_page.h"
+#include "ui/app/subject_form_dialog.h"
+#include "ui/app/subjects_page.h"
+#include "ui/app/translation.h"
+#include "ui/app/units.h"
+#include "ui_app_fixture.h"
+
+namespace {
+
+using namespace exo;
+
+void seed(db::Database& database) {
+    ui::test::addSubjectWithElbowRange(database, "P-0042");
+    db::Subject s;
+    s.code = "P-0107";
+    s.sex = 'M';
+    s.birth_year = 1958;
+    s.body_mass_kg = 88.0;
+    s.height_m = 1.81;
+    s.dominant_side = "left";
+    s.rom[0] = db::RangeOfMotion{ui::toRadians(-10), ui::toRadians(95)};
+    s.notes = "post-stroke, right side; tires after 20 min";
+    db::SubjectRepository(database.connection()).add(s, PlantParams{}.limits);
+    s.code = "P-0003";
+    s.sex = 'F';
+    s.height_m = 1.58;
+    s.body_mass_kg = 55.0;
+    s.rom = {};
+    s.notes.clear();
+    db::SubjectRepository(database.connection()).add(s, PlantParams{}.limits);
+
+    const auto subject = db::SubjectRepository(database.connection()).getByCode("P-0042");
+    db::SessionRepository sessions(database.connection());
+    for (int i = 0; i < 2; ++i) {
+        db::SessionStart start;
+        start.subject_id = subject.id;
+        start.exercise_name = "paper";
+        start.controller_kind = "nn-itsm";
+        start.backend = "simulator";
+        start.realtime = true;
+        const auto id = sessions.begin(start);
+        db::SessionEnd end;
+        end.status = i == 0 ? db::SessionStatus::Completed : db::SessionStatus::Aborted;
+        end.end_reason = i == 0 ? "completed" : "emergency stop (key)";
+        end.timing_json = "{}";
+        end.metrics_json = "{}";
+        sessions.finish(id, end);
+        if (i == 0) {
+            LearnedState st{"nn-itsm", 2, {3, 3, 3, 3}, std::vector<double>(24, 0.1)};
+            try {
+                db::WeightsRepository(database.connection())
+                    .save(subject.id, "nn-itsm", encodeLearnedState(st), id);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "weights not seeded: %s\n", e.what());
+            }
+        }
+    }
+}
+
+void save(QWidget* w, const QString& path) {
+    QCoreApplication::processEvents();
+    if (!w->grab().save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+    std::printf("%s\n", qPrintable(path));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
+    QCoreApplication::setApplicationName(QStringLiteral("exorehab-screenshots"));
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: exorehab_ui_screenshots OUTDIR [en|fr]\n");
+        return 2;
+    }
+    const QString out = QString::fromLocal8Bit(argv[1]);
+    const QString lang = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QStringLiteral("en");
+    QDir().mkpath(out);
+    ui::installTranslation(app, lang);
+    ui::test::UiAppFixture f;
+    f.setUp();
+    seed(f.database());
+    f.reopenWindow();
+    ui::MainWindow& w = f.window();
+    w.resize(1600, 1000);
+    w.subjectsPage()->selectSubject(QStringLiteral("P-0042"));
+    const QString names[] = {"subjects", "exercises", "session", "history"};
+    for (int i = 0; i < 4; ++i) {
+        w.pages()->setCurrentIndex(i);
+        save(&w, out + "/" + lang + "-" + names[i] + ".png");
+    }
+    // The subject form with a height of 3.5 m.
+    w.pages()->setCurrentIndex(0);
+    w.subjectsPage()->addSubject();
+    ui::SubjectFormDialog* form = w.subjectsPage()->openForm();
+    form->findChild<QLineEdit*>("codeEdit")->setText("P-0200");
+    form->findChild<QLineEdit*>("birthYearEdit")->setText("1970");
+    form->findChild<QLineEdit*>("massEdit")->setText("70");
+    form->findChild<QLineEdit*>("heightEdit")->setText("3.5");
+    form->save();
+    save(form, out + "/" + lang + "-subject-form-error.png");
+    form->reject();
+    // An exercise beyond P-0042's elbow range.
+    w.pages()->setCurrentIndex(1);
+    w.exercisesPage()->newExercise();
+    w.findChild<QDoubleSpinBox*>("elbowASpin")->setValue(100);
+    w.findChild<QDoubleSpinBox*>("elbowBSpin")->setValue(52);
+    w.findChild<QDoubleSpinBox*>("elbowOmegaSpin")->setValue(0.3);
+    w.findChild<QDoubleSpinBox*>("shoulderBSpin")->setValue(60);
+    w.findChild<QDoubleSpinBox*>("shoulderOmegaSpin")->setValue(3);
+    w.exercisesPage()->setCheckSubject("P-0042");
+    save(&w, out + "/" + lang + "-exercise-refused.png");
+    f.tearDown();
+    return 0;
+}
