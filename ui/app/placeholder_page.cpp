@@ -1,5 +1,6 @@
 #include "ui/app/placeholder_page.h"
 
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -19,10 +20,19 @@ PlaceholderPage::PlaceholderPage(const QString& object_name, const QString& titl
     auto* body = new QLabel(text, this);
     body->setObjectName(object_name + QStringLiteral("Text"));
     body->setWordWrap(true);
+    body->setAlignment(Qt::AlignHCenter);
+    body->setMaximumWidth(720);  // a readable line length
+    QFont bf = body->font();
+    bf.setPointSizeF(bf.pointSizeF() * 1.2);
+    body->setFont(bf);
     auto* layout = new QVBoxLayout(this);
     layout->addStretch(1);
     layout->addWidget(heading, 0, Qt::AlignHCenter);
-    layout->addWidget(body, 0, Qt::AlignHCenter);
+    auto* centred = new QHBoxLayout;
+    centred->addStretch(1);
+    centred->addWidget(body, 4);
+    centred->addStretch(1);
+    layout->addLayout(centred);
     layout->addStretch(2);
 }
 
