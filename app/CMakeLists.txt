@@ -1,2 +1,3 @@
 add_subdirectory(services)
 add_subdirectory(cli)
+add_subdirectory(gui)
