@@ -45,8 +45,7 @@ void resolvePlant(const RunRequest& o, ResolvedRun& run) {
 
 }  // namespace
 
-ResolvedRun resolveRun(const RunRequest& o) {
-    ResolvedRun run;
+void applyConfigChoices(const RunRequest& o, ResolvedRun& run) {
     run.seed = o.seed;
     run.config_path = o.config_path;
     if (!o.config_path.empty()) run.config = loadRunConfig(o.config_path);
@@ -56,6 +55,11 @@ ResolvedRun resolveRun(const RunRequest& o) {
         requireKnownControllerKind(*o.controller);
         run.config.controller_kind = *o.controller;
     }
+}
+
+ResolvedRun resolveRun(const RunRequest& o) {
+    ResolvedRun run;
+    applyConfigChoices(o, run);
     run.subject = parseSubject(o.subject);
     run.exercise = o.exercise == "paper" ? paperProtocol() : loadExerciseFile(o.exercise);
     run.range_of_motion = run.config.plant.limits;

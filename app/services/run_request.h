@@ -46,5 +46,8 @@ struct ResolvedRun {
 
 // Throws std::invalid_argument or ConfigError with what is wrong.
 ResolvedRun resolveRun(const RunRequest& request);
+// The part of a request every run shares: the config file, the noise, the controller,
+// the seed. Throws as resolveRun.
+void applyConfigChoices(const RunRequest& request, ResolvedRun& run);
 
 }  // namespace exo::services

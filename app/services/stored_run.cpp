@@ -23,15 +23,7 @@ StoredRun resolveStoredRun(db::Database& database, const std::string& subject_co
     stored.exercise = db::ExerciseRepository(database.connection()).getByName(exercise_name);
 
     ResolvedRun& run = stored.run;
-    run.seed = base.seed;
-    run.config_path = base.config_path;
-    if (!base.config_path.empty()) run.config = loadRunConfig(base.config_path);
-    if (base.velocity_noise) run.config.plant.sensor.velocity_noise_sigma = *base.velocity_noise;
-    run.config.plant.validate();
-    if (base.controller) {
-        requireKnownControllerKind(*base.controller);
-        run.config.controller_kind = *base.controller;
-    }
+    applyConfigChoices(base, run);
     run.subject = SubjectSpec{stored.subject.code, stored.subject.body()};
     run.plant.kind = PlantKind::Exo;  // sessions drive the exoskeleton worn by the subject
     run.plant.params = run.config.plant;
