@@ -7,8 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
-#include "core/config/controller_factory.h"
-#include "core/io/telemetry_csv.h"
+#include "app/services/session_export.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
 
@@ -102,21 +101,8 @@ void runShow(const SessionOptions& o) {
 
 void runExport(const SessionOptions& o) {
     db::Database database = openDatabase(o.db);
-    const db::SessionRecord r = db::SessionRepository(database.connection()).get(o.id);
-    // The parameter columns are named and counted as the session's controller does.
-    RunConfig config;
-    config.controller_kind = r.controller_kind;
-    const auto controller = makeController(config);
-    TelemetryCsvWriter csv(o.csv, controller->parameterLabel(),
-                           static_cast<int>(controller->parameters().size()));
-    long rows = 0;
-    db::TelemetryLogReader(database.connection())
-        .forEachChunk(r.id, [&](std::span<const TelemetrySample> samples) {
-            for (const auto& s : samples) csv.writeSample(s);
-            rows += static_cast<long>(samples.size());
-        });
-    csv.close();
-    fmt::print("session {}: {} rows written to {}\n", r.id, rows, o.csv);
+    const std::int64_t rows = services::exportSessionCsv(database, o.id, o.csv);
+    fmt::print("session {}: {} rows written to {}\n", o.id, rows, o.csv);
 }
 
 }  // namespace

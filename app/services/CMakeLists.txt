@@ -5,6 +5,7 @@ add_library(exorehab_services STATIC
   stored_run.cpp
   session_backend.cpp
   session_consumers.cpp
+  session_export.cpp
   session_json.cpp
   session_service.cpp
   config_snapshot.cpp

@@ -5,6 +5,7 @@ add_executable(exorehab_services_tests
   test_payload_study.cpp
   test_backend_tracking.cpp
   test_session_service.cpp
+  test_session_export.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services GTest::gtest_main
   exorehab_warnings)

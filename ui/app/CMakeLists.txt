@@ -6,6 +6,11 @@ add_library(exorehab_ui STATIC
   exercise_table_model.cpp
   exercises_page.cpp
   form_widgets.cpp
+  history_log_loader.cpp
+  history_page.cpp
+  history_plots.cpp
+  history_series.cpp
+  history_table_model.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
   placeholder_page.cpp
@@ -21,9 +26,12 @@ add_library(exorehab_ui STATIC
 )
 set_target_properties(exorehab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
+# History: the stored logs are read and exported on worker threads (QtConcurrent), the CSV
+# through the services' one export.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
   PUBLIC Qt6::Widgets exorehab_db exorehab_ui_plot
-  PRIVATE exorehab_warnings)
+  PRIVATE exorehab_warnings Qt6::Concurrent exorehab_services)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and
 # embedded under :/i18n (translation.cpp loads it). Refresh the .ts with lupdate (see

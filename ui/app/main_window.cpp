@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "ui/app/exercises_page.h"
+#include "ui/app/history_page.h"
 #include "ui/app/placeholder_page.h"
 #include "ui/app/subjects_page.h"
 
@@ -41,12 +42,7 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
                                          "exorehab-cli session run."),
                                       tabs_),
                   tr("Session"));
-    tabs_->addTab(new PlaceholderPage(QStringLiteral("historyPage"), tr("History"),
-                                      tr("The history of all sessions, their plots and exports "
-                                         "are not available here yet. Each subject's sessions "
-                                         "are listed on the Subjects page."),
-                                      tabs_),
-                  tr("History"));
+    tabs_->addTab(new HistoryPage(context_, tabs_), tr("History"));
 
     connect(subjects_, &SubjectsPage::subjectSelected, this, [this](const QString& code) {
         subject_ = code;

@@ -8,10 +8,12 @@ add_executable(exorehab_ui_app_tests
   test_subjects_page.cpp
   test_exercises_page.cpp
   test_main_window.cpp
+  test_history_page.cpp
 )
 set_target_properties(exorehab_ui_app_tests PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(exorehab_ui_app_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+target_link_libraries(exorehab_ui_app_tests PRIVATE exorehab_ui exorehab_services Qt6::Test
+  exorehab_warnings)
 add_test(NAME ui.app COMMAND exorehab_ui_app_tests)
 set_tests_properties(ui.app PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")

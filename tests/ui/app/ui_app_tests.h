@@ -33,6 +33,10 @@ class UiAppTests : public QObject {
     void closingDuringASessionAsksFirst();
     void frenchLocaleShowsFrenchLabels();
 
+    // test_history_page.cpp
+    void historyListsSessionsWithMetricsAndFilters();
+    void historyOpensASessionsPlotsAndExportsIt();
+
   private:
     UiAppFixture fixture_;
 };

@@ -1,0 +1,69 @@
+#pragma once
+// A stored session's log reduced for the History plots: every channel the plots show,
+// as min/max per 10 ms bucket (two points a bucket, in the order they happened), so a
+// 10-minute session is 120,000 points a channel instead of 600,000 samples. Built on a
+// worker thread from the 1 kHz chunks, then handed to the GUI thread whole.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/runtime/session_types.h"
+#include "ui/plot/sample.h"
+
+namespace exo::ui {
+
+enum class HistoryChannel {
+    DesiredShoulder,  // degrees
+    MeasuredShoulder,
+    DesiredElbow,
+    MeasuredElbow,
+    ErrorShoulder,  // q_des - q, degrees
+    ErrorElbow,
+    TorqueShoulder,  // applied u, N m
+    ModelShoulder,   // u_NN
+    RobustShoulder,  // u_SM
+    TorqueElbow,
+    ModelElbow,
+    RobustElbow,
+    SNorm,
+    WNorm,
+    Count
+};
+inline constexpr int kHistoryChannels = static_cast<int>(HistoryChannel::Count);
+
+struct HistorySeries {
+    std::int64_t session_id = 0;
+    std::int64_t samples = 0;  // read from the log
+    double t_first = 0.0;
+    double t_last = 0.0;
+    std::array<std::vector<Sample>, kHistoryChannels> channels;
+    std::string error;  // why the log could not be read; empty when it was
+
+    const std::vector<Sample>& channel(HistoryChannel c) const {
+        return channels[static_cast<std::size_t>(c)];
+    }
+};
+
+// Feeds samples in time order; finish() flushes the last bucket.
+class HistoryDecimator {
+  public:
+    explicit HistoryDecimator(double bucket_seconds = 0.01) : bucket_(bucket_seconds) {}
+    void add(std::span<const TelemetrySample> samples);
+    HistorySeries finish(std::int64_t session_id);
+
+  private:
+    struct Bucket {
+        Sample min, max;
+        bool used = false;
+    };
+    void flush();
+
+    double bucket_;
+    std::int64_t index_ = -1;  // the current bucket's number
+    std::array<Bucket, kHistoryChannels> open_{};
+    HistorySeries out_;
+};
+
+}  // namespace exo::ui

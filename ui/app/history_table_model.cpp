@@ -1,0 +1,200 @@
+#include "ui/app/history_table_model.h"
+
+#include <nlohmann/json.hpp>
+
+#include "ui/app/session_history_model.h"
+#include "ui/app/units.h"
+
+namespace exo::ui {
+namespace {
+
+// j[key] (index < 0) or j[key][index], when it is a number.
+std::optional<double> numberAt(const nlohmann::json& j, const char* key, int index) {
+    const auto it = j.find(key);
+    if (it == j.end()) return std::nullopt;
+    const nlohmann::json* v = &*it;
+    if (index >= 0) {
+        const auto i = static_cast<std::size_t>(index);
+        if (!it->is_array() || it->size() <= i) return std::nullopt;
+        v = &(*it)[i];
+    }
+    if (!v->is_number()) return std::nullopt;
+    return v->get<double>();
+}
+
+QString formatOptional(const std::optional<double>& v, double scale, int decimals,
+                       const QString& unit) {
+    if (!v) return QStringLiteral("—");
+    return QStringLiteral("%1 %2").arg(formatNumber(*v * scale, decimals), unit);
+}
+
+}  // namespace
+
+HistoryTableModel::Metrics HistoryTableModel::parseMetrics(const std::optional<std::string>& json) {
+    Metrics m;
+    if (!json) return m;
+    const auto j = nlohmann::json::parse(*json, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return m;
+    m.duration_s = numberAt(j, "duration_s", -1);
+    m.delta = numberAt(j, "delta", -1);
+    for (int joint = 0; joint < 2; ++joint) {
+        const auto k = static_cast<std::size_t>(joint);
+        // Only an exercise longer than 10 s has an "after 10 s" figure.
+        if (m.duration_s && *m.duration_s > 10.0) {
+            m.rms_after_10s_rad[k] = numberAt(j, "rms_error_after_10s", joint);
+        }
+        m.peak_abs_u[k] = numberAt(j, "peak_abs_u", joint);
+    }
+    return m;
+}
+
+HistoryTableModel::HistoryTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void HistoryTableModel::setSessions(std::vector<db::SessionRecord> sessions) {
+    beginResetModel();
+    rows_.clear();
+    rows_.reserve(sessions.size());
+    for (auto& s : sessions) {
+        Metrics m = parseMetrics(s.metrics_json);
+        rows_.push_back({std::move(s), m});
+    }
+    endResetModel();
+}
+
+const db::SessionRecord* HistoryTableModel::session(int row) const {
+    if (row < 0 || row >= rowCount()) return nullptr;
+    return &rows_[static_cast<std::size_t>(row)].record;
+}
+
+const HistoryTableModel::Metrics* HistoryTableModel::metrics(int row) const {
+    if (row < 0 || row >= rowCount()) return nullptr;
+    return &rows_[static_cast<std::size_t>(row)].metrics;
+}
+
+int HistoryTableModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
+
+int HistoryTableModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant HistoryTableModel::display(const Row& row, int column) const {
+    const db::SessionRecord& r = row.record;
+    const Metrics& m = row.metrics;
+    const QString deg = tr("°");
+    const QString nm = tr("N m");
+    switch (column) {
+        case Id:
+            return QVariant::fromValue(r.id);
+        case Started:
+            return SessionHistoryModel::formatTime(r.started_at);
+        case Subject:
+            return QString::fromStdString(r.subject_code);
+        case Exercise:
+            return QString::fromStdString(r.exercise_name);
+        case Controller:
+            return QString::fromStdString(r.controller_kind);
+        case Backend:
+            return QString::fromStdString(r.backend);
+        case Status:
+            return SessionHistoryModel::formatStatus(r.status);
+        case EndReason:
+            return QString::fromStdString(r.end_reason.value_or(""));
+        case RmsShoulder:
+            return formatOptional(m.rms_after_10s_rad[0], toDegrees(1.0), 2, deg);
+        case RmsElbow:
+            return formatOptional(m.rms_after_10s_rad[1], toDegrees(1.0), 2, deg);
+        case PeakTorqueShoulder:
+            return formatOptional(m.peak_abs_u[0], 1.0, 1, nm);
+        case PeakTorqueElbow:
+            return formatOptional(m.peak_abs_u[1], 1.0, 1, nm);
+        default:
+            return {};
+    }
+}
+
+QVariant HistoryTableModel::sortKey(const Row& row, int column) const {
+    const Metrics& m = row.metrics;
+    // Missing metrics sort below every value.
+    auto number = [](const std::optional<double>& v) { return v ? *v : -1.0; };
+    switch (column) {
+        case Id:
+            return QVariant::fromValue(row.record.id);
+        case Started:
+            return QString::fromStdString(row.record.started_at);
+        case RmsShoulder:
+            return number(m.rms_after_10s_rad[0]);
+        case RmsElbow:
+            return number(m.rms_after_10s_rad[1]);
+        case PeakTorqueShoulder:
+            return number(m.peak_abs_u[0]);
+        case PeakTorqueElbow:
+            return number(m.peak_abs_u[1]);
+        default:
+            return display(row, column);
+    }
+}
+
+QVariant HistoryTableModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.row() >= rowCount()) return {};
+    const Row& row = rows_[static_cast<std::size_t>(index.row())];
+    switch (role) {
+        case Qt::DisplayRole:
+            return display(row, index.column());
+        case SortRole:
+            return sortKey(row, index.column());
+        case SubjectRole:
+            return QString::fromStdString(row.record.subject_code);
+        case SessionIdRole:
+            return QVariant::fromValue(row.record.id);
+        case Qt::TextAlignmentRole:
+            return index.column() >= RmsShoulder || index.column() == Id
+                       ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
+                       : QVariant();
+        case Qt::ToolTipRole:
+            if ((index.column() == RmsShoulder || index.column() == RmsElbow) &&
+                !row.metrics
+                     .rms_after_10s_rad[static_cast<std::size_t>(index.column() - RmsShoulder)]) {
+                return tr("No figure after 10 s: the exercise was not longer than 10 s.");
+            }
+            if (index.column() == EndReason) return display(row, index.column());
+            return {};
+        default:
+            return {};
+    }
+}
+
+QVariant HistoryTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    switch (section) {
+        case Id:
+            return tr("Session");
+        case Started:
+            return tr("Started");
+        case Subject:
+            return tr("Subject");
+        case Exercise:
+            return tr("Exercise");
+        case Controller:
+            return tr("Controller");
+        case Backend:
+            return tr("Backend");
+        case Status:
+            return tr("Status");
+        case EndReason:
+            return tr("End reason");
+        case RmsShoulder:
+            return tr("RMS error after 10 s, shoulder");
+        case RmsElbow:
+            return tr("RMS error after 10 s, elbow");
+        case PeakTorqueShoulder:
+            return tr("Peak |u|, shoulder");
+        case PeakTorqueElbow:
+            return tr("Peak |u|, elbow");
+        default:
+            return {};
+    }
+}
+
+}  // namespace exo::ui
