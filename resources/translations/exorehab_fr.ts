@@ -341,6 +341,315 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::HistoryPage</name>
+    <message>
+        <location filename="../../ui/app/history_page.cpp" line="+48"/>
+        <source>History</source>
+        <translation>Historique</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Show the sessions of</source>
+        <translation>Afficher les séances de</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject:</source>
+        <translation>Sujet :</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Stored sessions</source>
+        <translation>Séances enregistrées</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Open</source>
+        <translation>Ouvrir</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export CSV...</source>
+        <translation>Exporter en CSV...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No session open: select one and press Open.</source>
+        <translation>Aucune séance ouverte : sélectionnez-en une et appuyez sur Ouvrir.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>History status</source>
+        <translation>État de l&apos;historique</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>All subjects</source>
+        <translation>Tous les sujets</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Session %1 · %2 · %3 · %4 on %5</source>
+        <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Loading session %1…</source>
+        <translation>Chargement de la séance %1…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The log of session %1 cannot be read: %2</source>
+        <translation>Le journal de la séance %1 ne peut pas être lu : %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Session %1 has no stored samples to plot.</source>
+        <translation>La séance %1 n&apos;a aucun échantillon enregistré à tracer.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Session %1: %2 samples over %3 s, plotted over the whole session.</source>
+        <translation>Séance %1 : %2 échantillons sur %3 s, tracés sur toute la séance.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Export the session&apos;s log as CSV</source>
+        <translation>Exporter le journal de la séance en CSV</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>CSV files (*.csv)</source>
+        <translation>Fichiers CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting session %1 to %2…</source>
+        <translation>Export de la séance %1 vers %2…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Session %1: %2 rows written to %3.</source>
+        <translation>Séance %1 : %2 lignes écrites dans %3.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The CSV export of session %1 failed: %2</source>
+        <translation>L&apos;export CSV de la séance %1 a échoué : %2</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::HistoryPlots</name>
+    <message>
+        <location filename="../../ui/app/history_plots.cpp" line="+11"/>
+        <source>Plots of the open session</source>
+        <translation>Courbes de la séance ouverte</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Plots of the open session over the whole session</source>
+        <translation>Courbes de la séance ouverte sur toute sa durée</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>N m</source>
+        <translation>N m</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>angle</source>
+        <translation>angle</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>desired</source>
+        <translation>consigne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>measured</source>
+        <translation>mesuré</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>error</source>
+        <translation>erreur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>q_des − q</source>
+        <translation>q_des − q</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>Shoulder angle</source>
+        <translation>Angle de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow angle</source>
+        <translation>Angle du coude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shoulder tracking error</source>
+        <translation>Erreur de suivi de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow tracking error</source>
+        <translation>Erreur de suivi du coude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shoulder torque</source>
+        <translation>Couple de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow torque</source>
+        <translation>Couple du coude</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>torque</source>
+        <translation>couple</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u_NN</source>
+        <translation>u_NN</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u_SM</source>
+        <translation>u_SM</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Sliding variable ||s||</source>
+        <translation>Variable de glissement ||s||</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+2"/>
+        <source>||s||</source>
+        <translation>||s||</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>delta = %1</source>
+        <translation>delta = %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Network weights ||W_hat||</source>
+        <translation>Poids du réseau ||W_hat||</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+2"/>
+        <source>||W_hat||</source>
+        <translation>||W_hat||</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::HistoryTableModel</name>
+    <message>
+        <location filename="../../ui/app/history_table_model.cpp" line="+85"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>N m</source>
+        <translation>N m</translation>
+    </message>
+    <message>
+        <location line="+73"/>
+        <source>No figure after 10 s: the exercise was not longer than 10 s.</source>
+        <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Started</source>
+        <translation>Début</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Subject</source>
+        <translation>Sujet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Backend</source>
+        <translation>Matériel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>End reason</source>
+        <translation>Raison de fin</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shoulder RMS error
+(after 10 s)</source>
+        <translation>Erreur RMS épaule
+(après 10 s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Elbow RMS error
+(after 10 s)</source>
+        <translation>Erreur RMS coude
+(après 10 s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shoulder
+peak |u|</source>
+        <translation>Épaule
+|u| max</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Elbow
+peak |u|</source>
+        <translation>Coude
+|u| max</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::JointSinusoidEditor</name>
     <message>
         <location filename="../../ui/app/joint_sinusoid_editor.cpp" line="+17"/>
@@ -418,7 +727,7 @@
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+21"/>
+        <location filename="../../ui/app/main_window.cpp" line="+22"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -455,17 +764,11 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+5"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="-4"/>
-        <source>The history of all sessions, their plots and exports are not available here yet. Each subject&apos;s sessions are listed on the Subjects page.</source>
-        <translation>L&apos;historique de toutes les séances, leurs courbes et leurs exports ne sont pas encore disponibles ici. Les séances de chaque sujet sont listées sur la page Sujets.</translation>
-    </message>
-    <message>
-        <location line="+40"/>
+        <location line="+36"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>

@@ -61,9 +61,12 @@ void HistoryPlots::build(double t0, double t1, double delta) {
     };
     const QString deg = tr("°");
     const QString nm = tr("N m");
-    const QString joints[2] = {tr("Shoulder"), tr("Elbow")};
+    // Whole titles, not "%1 angle": French puts the joint after the noun.
+    const QString angle[2] = {tr("Shoulder angle"), tr("Elbow angle")};
+    const QString error[2] = {tr("Shoulder tracking error"), tr("Elbow tracking error")};
+    const QString torque[2] = {tr("Shoulder torque"), tr("Elbow torque")};
     for (int j = 0; j < 2; ++j) {
-        PlotCanvas& c = canvas(tr("%1 angle").arg(joints[j]), tr("angle"), deg, 0);
+        PlotCanvas& c = canvas(angle[j], tr("angle"), deg, 0);
         c.setYRangeAuto(2.0);
         c.addSeries(tr("desired"), data(j == 0 ? C::DesiredShoulder : C::DesiredElbow),
                     {.colorIndex = 6, .dashed = true});
@@ -71,13 +74,13 @@ void HistoryPlots::build(double t0, double t1, double delta) {
                     {.colorIndex = 0});
     }
     for (int j = 0; j < 2; ++j) {
-        PlotCanvas& c = canvas(tr("%1 tracking error").arg(joints[j]), tr("error"), deg, 1);
+        PlotCanvas& c = canvas(error[j], tr("error"), deg, 1);
         c.setYRangeAuto(0.5);
         c.addSeries(tr("q_des − q"), data(j == 0 ? C::ErrorShoulder : C::ErrorElbow),
                     {.colorIndex = 1});
     }
     for (int j = 0; j < 2; ++j) {
-        PlotCanvas& c = canvas(tr("%1 torque").arg(joints[j]), tr("torque"), nm, 1);
+        PlotCanvas& c = canvas(torque[j], tr("torque"), nm, 1);
         c.setYRangeAuto(1.0);
         c.addSeries(tr("u"), data(j == 0 ? C::TorqueShoulder : C::TorqueElbow), {.colorIndex = 6});
         c.addSeries(tr("u_NN"), data(j == 0 ? C::ModelShoulder : C::ModelElbow), {.colorIndex = 0});

@@ -185,13 +185,13 @@ QVariant HistoryTableModel::headerData(int section, Qt::Orientation orientation,
         case EndReason:
             return tr("End reason");
         case RmsShoulder:
-            return tr("RMS error after 10 s, shoulder");
+            return tr("Shoulder RMS error\n(after 10 s)");
         case RmsElbow:
-            return tr("RMS error after 10 s, elbow");
+            return tr("Elbow RMS error\n(after 10 s)");
         case PeakTorqueShoulder:
-            return tr("Peak |u|, shoulder");
+            return tr("Shoulder\npeak |u|");
         case PeakTorqueElbow:
-            return tr("Peak |u|, elbow");
+            return tr("Elbow\npeak |u|");
         default:
             return {};
     }
