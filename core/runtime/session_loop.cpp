@@ -72,14 +72,15 @@ bool SessionLoop::finished() const noexcept {
     return s == SessionState::Completed || s == SessionState::Aborted;
 }
 
-void SessionLoop::emit(const SessionEvent& e) noexcept { events_.push(e); }
+void SessionLoop::publishEvent(const SessionEvent& e) noexcept { events_.push(e); }
 
 void SessionLoop::setState(SessionState next, double t) noexcept {
     const SessionState previous = state_.load(std::memory_order_relaxed);
     if (previous == next) return;
     state_.store(next, std::memory_order_release);
-    emit(makeEvent(t, EventCode::StateChanged, -1, static_cast<double>(previous),
-                   static_cast<double>(next), "%s -> %s", toString(previous), toString(next)));
+    publishEvent(makeEvent(t, EventCode::StateChanged, -1, static_cast<double>(previous),
+                           static_cast<double>(next), "%s -> %s", toString(previous),
+                           toString(next)));
 }
 
 void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
@@ -93,9 +94,9 @@ void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
     }
     aborted_ = true;
     abort_event_ = reason;
-    emit(reason);
-    emit(makeEvent(reason.t, EventCode::SafeStateReached, -1, 0.0, 0.0,
-                   "safe state: zero current, amplifiers off, brakes on"));
+    publishEvent(reason);
+    publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, 0.0, 0.0,
+                           "safe state: zero current, amplifiers off, brakes on"));
     setState(SessionState::Aborted, reason.t);
 }
 

@@ -80,7 +80,7 @@ class SessionLoop {
 
   private:
     void setState(SessionState next, double t) noexcept;
-    void emit(const SessionEvent& e) noexcept;
+    void publishEvent(const SessionEvent& e) noexcept;
     void abort(const SessionEvent& reason, FaultCode code) noexcept;
     void handleCommands(double t) noexcept;
     void applyInjections(double t) noexcept;

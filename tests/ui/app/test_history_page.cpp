@@ -1,8 +1,4 @@
-// The session service first: core/runtime/session_loop.h names a member `emit`, which
-// Qt's keyword macro would rewrite.
-#include "app/services/session_service.h"
-#include "core/config/controller_factory.h"
-
+// The History page over sessions recorded through the session service.
 #include <QComboBox>
 #include <QFile>
 #include <QFileDialog>
@@ -10,6 +6,9 @@
 #include <QPushButton>
 #include <QTableView>
 #include <QTest>
+
+#include "app/services/session_service.h"
+#include "core/config/controller_factory.h"
 
 #include "db/telemetry_log.h"
 #include "ui/app/history_page.h"
