@@ -128,10 +128,16 @@ ALTER TABLE session ADD COLUMN initial_weights_id INTEGER REFERENCES learned_wei
 )sql");
 }
 
+// Version 4: the therapist's note on a session, written after it (existing rows get '').
+void addSessionNote(Connection& c) {
+    c.exec("ALTER TABLE session ADD COLUMN note TEXT NOT NULL DEFAULT ''");
+}
+
 const Migration kMigrations[] = {
     {1, "subjects and exercises (with the 'paper' preset)", createSubjectsAndExercises},
     {2, "sessions, their 1 kHz log and events", createSessionsAndLog},
     {3, "learned weights per subject and controller", createLearnedWeights},
+    {4, "a note on each session", addSessionNote},
 };
 
 }  // namespace

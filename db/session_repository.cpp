@@ -16,7 +16,7 @@ namespace {
 constexpr const char* kSelect =
     "SELECT s.id, s.subject_id, subj.code, s.exercise_id, s.exercise_name, s.exercise_snapshot, "
     "s.controller_kind, s.config_snapshot, s.backend, s.realtime, s.started_at, s.ended_at, "
-    "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id "
+    "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id, s.note "
     "FROM session s JOIN subject subj ON subj.id = s.subject_id ";
 
 SessionRecord readSession(const Statement& st) {
@@ -38,6 +38,7 @@ SessionRecord readSession(const Statement& st) {
     r.timing_json = st.getOptionalText(14);
     r.metrics_json = st.getOptionalText(15);
     r.initial_weights_id = st.getOptionalInt(16);
+    r.note = st.getText(17);
     return r;
 }
 
@@ -131,6 +132,16 @@ SessionRecord SessionRepository::get(std::int64_t id) const {
         throw ValidationError(
             fmt::format("no session with id {} (see `exorehab-cli session list`)", id));
     return *r;
+}
+
+void SessionRepository::setNote(std::int64_t id, const std::string& text) {
+    Statement st = c_.prepare("UPDATE session SET note = ? WHERE id = ?");
+    st.bind(1, text).bind(2, id).run();
+    if (c_.changes() != 1)
+        throw ValidationError(
+            fmt::format("no session with id {}: the note was not saved (see `exorehab-cli "
+                        "session list`)",
+                        id));
 }
 
 int markRunningSessionsInterrupted(Connection& c) {

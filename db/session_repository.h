@@ -53,6 +53,7 @@ struct SessionRecord {
     std::optional<std::string> timing_json;
     std::optional<std::string> metrics_json;
     std::optional<std::int64_t> initial_weights_id;
+    std::string note;  // the therapist's, written after the session
 };
 
 class SessionRepository {
@@ -67,6 +68,9 @@ class SessionRepository {
     std::optional<SessionRecord> find(std::int64_t id) const;
     // Throws ValidationError when there is no such session.
     SessionRecord get(std::int64_t id) const;
+    // The therapist's note (any text, empty clears it), at any status. Throws
+    // ValidationError when there is no such session.
+    void setNote(std::int64_t id, const std::string& text);
 
   private:
     Connection& c_;

@@ -11,6 +11,7 @@
 #include "db/database.h"
 #include "ui/app/app_context.h"
 #include "ui/app/main_window.h"
+#include "ui/app/session_page.h"
 #include "ui/app/translation.h"
 
 namespace {
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
 
     exo::ui::AppContext context{*database};
     exo::ui::MainWindow window(context);
+    exo::ui::installSessionPage(window, context);
     window.show();
     return app.exec();
 }

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "db/db_error.h"
+#include "db/migrations.h"
 #include "db/session_recorder.h"
 #include "db/session_repository.h"
 #include "db/statement.h"
@@ -182,6 +183,41 @@ TEST(Sessions, FinishIsRefusedForASessionThatIsNotRunning) {
     EXPECT_THROW(sessions.finish(id, {SessionStatus::Aborted, "again", "{}", "{}"}), DbError);
     EXPECT_EQ(sessions.get(id).status, SessionStatus::Completed);
     EXPECT_TRUE(sessions.get(id).ended_at.has_value());
+}
+
+TEST(Sessions, NoteIsSavedAfterTheEndAndReadBack) {
+    TempDir dir;
+    Database db(dir.file("db.sqlite"));
+    const auto id = beginSession(db);
+    SessionRepository sessions(db.connection());
+    EXPECT_EQ(sessions.get(id).note, "");  // the default
+    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}"});
+    sessions.setNote(id, "tolerated well; elbow stiff at the end");
+    EXPECT_EQ(sessions.get(id).note, "tolerated well; elbow stiff at the end");
+    sessions.setNote(id, "");
+    EXPECT_EQ(sessions.get(id).note, "");
+    EXPECT_THROW(sessions.setNote(id + 100, "lost"), ValidationError);
+}
+
+TEST(Sessions, NoteMigrationKeepsAnOldSessionWithAnEmptyNote) {
+    TempDir dir;
+    const std::string path = dir.file("old.sqlite");
+    {
+        Connection c(path, Connection::Mode::ReadWriteCreate);
+        ASSERT_EQ(migrate(c, 3), 3);
+        c.exec(
+            "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m) "
+            "VALUES ('OLD-1', 'F', 1970, 60, 1.6)");
+        c.exec(
+            "INSERT INTO session (subject_id, exercise_name, exercise_snapshot, "
+            "controller_kind, config_snapshot, backend, realtime, status, ended_at) "
+            "VALUES (1, 'paper', '', 'nn-itsm', '', 'sim', 0, 'completed', 'x')");
+    }
+    Database db(path);
+    const auto rows = SessionRepository(db.connection()).list();
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].exercise_name, "paper");
+    EXPECT_EQ(rows[0].note, "");
 }
 
 }  // namespace

@@ -9,7 +9,14 @@ add_library(exorehab_ui STATIC
   joint_sinusoid_editor.cpp
   main_window.cpp
   placeholder_page.cpp
+  session_controls.cpp
   session_history_model.cpp
+  session_page.cpp
+  session_plots.cpp
+  session_readout.cpp
+  session_state_bar.cpp
+  session_summary_card.cpp
+  session_worker.cpp
   subject_field_check.cpp
   subject_form_dialog.cpp
   subject_table_model.cpp
@@ -22,7 +29,7 @@ add_library(exorehab_ui STATIC
 set_target_properties(exorehab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_ui_plot
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot
   PRIVATE exorehab_warnings)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and

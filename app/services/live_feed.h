@@ -1,0 +1,42 @@
+#pragma once
+// The GUI's own copy of a running session: a SessionListener whose callbacks (on the
+// recorder's thread) push into two fixed-capacity lock-free SPSC rings, dropping and
+// counting when full, never blocking; the GUI thread drains them on its timer. It adds
+// nothing to the real-time thread: the recorder calls it after its own ring.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+#include "app/services/session_listener.h"
+#include "core/runtime/spsc_ring.h"
+
+namespace exo::services {
+
+class LiveFeed final : public SessionListener {
+  public:
+    // Room for ~16 s of 1 kHz samples between two drains: a GUI frame late by seconds
+    // still loses nothing.
+    static constexpr std::size_t kDefaultSampleCapacity = 16384;
+    static constexpr std::size_t kDefaultEventCapacity = 1024;
+
+    explicit LiveFeed(std::size_t sample_capacity = kDefaultSampleCapacity,
+                      std::size_t event_capacity = kDefaultEventCapacity);
+
+    // Producer side (the session's consumer thread): wait-free.
+    void onSample(const TelemetrySample& sample) override;
+    void onEvent(const SessionEvent& event) override;
+
+    // Consumer side (the GUI thread): everything pushed so far, events first, then the
+    // samples in order. Returns how many samples were drained.
+    std::size_t drain(const std::function<void(const SessionEvent&)>& on_event,
+                      const std::function<void(const TelemetrySample&)>& on_sample);
+
+    std::uint64_t droppedSamples() const noexcept { return samples_.dropped(); }
+    std::uint64_t droppedEvents() const noexcept { return events_.dropped(); }
+
+  private:
+    TelemetryRing samples_;
+    EventRing events_;
+};
+
+}  // namespace exo::services

@@ -1,0 +1,213 @@
+// Qt Test tests of the Session page: real widgets (found by objectName), real sessions
+// on the simulator through the session service (paced: they take their real time), the
+// real database file. Its own executable: each test runs seconds of real time.
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFile>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTest>
+
+#include "db/exercise_repository.h"
+#include "db/session_repository.h"
+#include "db/telemetry_log.h"
+#include "ui/app/session_page.h"
+#include "ui/app/session_plots.h"
+#include "ui/app/session_state_bar.h"
+#include "ui/app/session_summary_card.h"
+#include "ui/app/translation.h"
+#include "ui/plot/plot_widget.h"
+#include "ui_app_fixture.h"
+
+namespace exo::ui::test {
+
+// Real time on a loaded machine: generous, never a speed assertion.
+constexpr int kSessionTimeoutMs = 60'000;
+
+// The default config, except that a stall of the session thread does not abort it: on a
+// loaded build machine one 100 ms stall already counts as 100 consecutive overruns (the
+// CLI's paced `session run` aborts there too). These tests check the page, not the
+// machine's latency; the overrun trip itself is tested in tests/core and tests/services.
+QString lenientOverrunsConfig(const QString& dir) {
+    QFile in(QStringLiteral(EXOREHAB_DEFAULT_CONFIG));
+    if (!in.open(QIODevice::ReadOnly)) qFatal("cannot read %s", EXOREHAB_DEFAULT_CONFIG);
+    QString text = QString::fromUtf8(in.readAll());
+    const QString key = QStringLiteral("max_consecutive_overruns: 10");
+    if (!text.contains(key)) qFatal("the default config has no '%s'", qPrintable(key));
+    text.replace(key, QStringLiteral("max_consecutive_overruns: 1000000"));
+    text.replace(QStringLiteral("watchdog_timeout: 0.5 "),
+                 QStringLiteral("watchdog_timeout: 5.0 "));
+    const QString path = dir + QStringLiteral("/lenient.yaml");
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
+    out.write(text.toUtf8());
+    return path;
+}
+
+class SessionPageTests : public QObject {
+    Q_OBJECT
+  private slots:
+    void init();
+    void cleanup() { fixture_.tearDown(); }
+    void fiveSecondSessionCompletesWithPlotsAndNote();
+    void secondSessionOffersAndUsesTheFirstsWeights();
+    void escapeKeyAbortsWithZeroTorqueFromTheNextCycle();
+
+  private:
+    template <typename T>
+    T* find(const char* name) {
+        T* w = page_->findChild<T*>(QString::fromLatin1(name));
+        if (w == nullptr) qFatal("no widget named %s", name);
+        return w;
+    }
+    void choose(const char* picker, const QString& text);
+    // Starts a session of P-0042 on the 5 s exercise; returns once it runs.
+    void startSession();
+    // Waits for the end (state `expected_state`); *id: the session's row.
+    void runToEnd(const QString& expected_state, std::int64_t* id);
+
+    UiAppFixture fixture_;
+    SessionPage* page_ = nullptr;
+};
+
+void SessionPageTests::init() {
+    fixture_.setUp();
+    addSubjectWithElbowRange(fixture_.database(), "P-0042");
+    db::ExerciseRepository exercises(fixture_.database().connection());
+    db::ExerciseRecord five = exercises.getByName("paper");
+    five.id = 0;
+    five.exercise.name = "five-seconds";
+    five.exercise.duration = 5.0;
+    five.is_preset = false;
+    exercises.add(five, fixture_.context().device_limits);
+    page_ = installSessionPage(fixture_.window(), fixture_.context());
+    page_->setConfigPath(lenientOverrunsConfig(fixture_.dir()));
+    fixture_.window().pages()->setCurrentWidget(page_);
+    page_->refresh();
+    choose("sessionSubjectPicker", QStringLiteral("P-0042"));
+    choose("sessionExercisePicker", QStringLiteral("five-seconds"));
+}
+
+void SessionPageTests::choose(const char* picker, const QString& text) {
+    auto* box = find<QComboBox>(picker);
+    const int i = box->findText(text);
+    QVERIFY2(i >= 0, qPrintable(QStringLiteral("%1 has no item %2").arg(picker, text)));
+    box->setCurrentIndex(i);
+}
+
+void SessionPageTests::startSession() {
+    auto* start = find<QPushButton>("sessionStartButton");
+    QVERIFY2(start->isEnabled(), qPrintable(find<QLabel>("sessionStartReason")->text()));
+    QTest::mouseClick(start, Qt::LeftButton);
+    QVERIFY(page_->sessionRunning());
+    QVERIFY(!find<QComboBox>("sessionSubjectPicker")->isEnabled());  // locked while it runs
+    QVERIFY(find<QPushButton>("sessionEmergencyStopButton")->isEnabled());
+}
+
+void SessionPageTests::runToEnd(const QString& expected_state, std::int64_t* id) {
+    QTRY_VERIFY_WITH_TIMEOUT(!page_->sessionRunning(), kSessionTimeoutMs);
+    QCOMPARE(page_->stateBar()->stateKey(), expected_state);
+    auto* card = find<SessionSummaryCard>("sessionSummaryCard");
+    QVERIFY(card->isVisible());
+    *id = card->sessionId();
+    QVERIFY(*id > 0);
+}
+
+void SessionPageTests::fiveSecondSessionCompletesWithPlotsAndNote() {
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    // The plots draw while it runs (points, not only axes).
+    PlotWidget* plots = page_->plots()->plotWidget();
+    QTRY_VERIFY_WITH_TIMEOUT(plots->lastDrawnPointCount(0, 1) > 0, kSessionTimeoutMs);
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("completed"), &id);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(id > 0);
+    QTRY_VERIFY(plots->lastDrawnPointCount(0, 1) > 0);
+    QVERIFY(plots->lastDrawnPointCount(3, 0) > 0);  // shoulder torque u
+    QVERIFY(page_->stateBar()->stateText().contains(QStringLiteral("COMPLETED")));
+
+    auto* note = find<QPlainTextEdit>("sessionNoteEdit");
+    QTest::keyClicks(note, QStringLiteral("tolerated well"));
+    QTest::mouseClick(find<QPushButton>("sessionSaveNoteButton"), Qt::LeftButton);
+    QCOMPARE(db::SessionRepository(fixture_.database().connection()).get(id).note,
+             std::string("tolerated well"));
+}
+
+void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
+    auto* weights = find<QCheckBox>("sessionWeightsCheck");
+    QVERIFY(!weights->isChecked());  // nothing learned yet
+    QVERIFY(!weights->isEnabled());
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    std::int64_t first = 0;
+    runToEnd(QStringLiteral("completed"), &first);
+    if (QTest::currentTestFailed()) return;
+    QTest::mouseClick(find<QPushButton>("sessionNewButton"), Qt::LeftButton);
+    QVERIFY(weights->isEnabled());
+    QVERIFY(weights->isChecked());
+    QVERIFY2(weights->text().contains(QStringLiteral("session #%1").arg(first)),
+             qPrintable(weights->text()));
+
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    std::int64_t second = 0;
+    runToEnd(QStringLiteral("completed"), &second);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(second != first);
+    db::Connection& c = fixture_.database().connection();
+    const auto initial = db::SessionRepository(c).get(second).initial_weights_id;
+    QVERIFY(initial.has_value());
+    const auto learned = c.queryInt(
+        "SELECT count(*) FROM learned_weights WHERE session_id = " + std::to_string(first) +
+        " AND id = " + std::to_string(*initial));
+    QCOMPARE(learned, 1);
+}
+
+void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    QTRY_COMPARE_WITH_TIMEOUT(page_->stateBar()->stateKey(), QStringLiteral("running"),
+                              kSessionTimeoutMs);
+    // Whatever has focus: here the whole-session toggle of the plots.
+    auto* toggle = find<QCheckBox>("sessionWholeSessionCheck");
+    toggle->setFocus();
+    QTRY_VERIFY(toggle->hasFocus() || QApplication::focusWidget() != nullptr);
+    QWidget* focused = QApplication::focusWidget() ? QApplication::focusWidget() : toggle;
+    QTest::keyClick(focused, Qt::Key_Escape);
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("aborted"), &id);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY2(page_->stateBar()->stateText().contains(QStringLiteral("emergency stop"),
+                                                     Qt::CaseInsensitive),
+             qPrintable(page_->stateBar()->stateText()));
+
+    const auto log = db::TelemetryLogReader(fixture_.database().connection()).readAll(id);
+    QVERIFY(!log.empty());
+    bool aborted = false;
+    int after = 0;
+    for (const TelemetrySample& s : log) {
+        if (s.state == SessionState::Aborted) aborted = true;
+        if (!aborted) continue;
+        ++after;
+        QVERIFY2(s.u == Vec2::Zero(), qPrintable(QStringLiteral("u != 0 at t = %1").arg(s.t)));
+    }
+    QVERIFY(aborted);
+    QVERIFY(after > 0);
+}
+
+}  // namespace exo::ui::test
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
+    QCoreApplication::setApplicationName(QStringLiteral("exorehab-session-tests"));
+    exo::ui::installTranslation(app, QStringLiteral("en"));
+    exo::ui::test::SessionPageTests tests;
+    return QTest::qExec(&tests, argc, argv);
+}
+
+#include "test_session_page.moc"

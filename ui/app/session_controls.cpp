@@ -1,0 +1,142 @@
+#include "ui/app/session_controls.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QStandardItemModel>
+#include <QVBoxLayout>
+
+namespace exo::ui {
+namespace {
+
+QComboBox* picker(const QString& name, const QString& accessible, QWidget* parent) {
+    auto* c = new QComboBox(parent);
+    c->setObjectName(name);
+    c->setAccessibleName(accessible);
+    c->setMinimumContentsLength(14);
+    return c;
+}
+
+QPushButton* bigButton(const QString& name, const QString& text, QWidget* parent) {
+    auto* b = new QPushButton(text, parent);
+    b->setObjectName(name);
+    b->setAccessibleName(text);
+    b->setMinimumHeight(48);
+    QFont f = b->font();
+    f.setPointSizeF(f.pointSizeF() * 1.3);
+    f.setBold(true);
+    b->setFont(f);
+    return b;
+}
+
+QLabel* note(const QString& name, QWidget* parent) {
+    auto* l = new QLabel(parent);
+    l->setObjectName(name);
+    l->setAccessibleName(name);
+    l->setWordWrap(true);
+    l->setTextFormat(Qt::PlainText);
+    return l;
+}
+
+}  // namespace
+
+SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("sessionControls"));
+    setAccessibleName(tr("Session choices and controls"));
+    subject_ = picker(QStringLiteral("sessionSubjectPicker"), tr("Subject"), this);
+    exercise_ = picker(QStringLiteral("sessionExercisePicker"), tr("Exercise"), this);
+    controller_ = picker(QStringLiteral("sessionControllerPicker"), tr("Controller"), this);
+    controller_->addItem(tr("NN-ITSM (learning)"), QStringLiteral("nn-itsm"));
+    controller_->addItem(tr("Berghuis"), QStringLiteral("berghuis"));
+    controller_->addItem(tr("Slotine-Li"), QStringLiteral("slotine-li"));
+    controller_->addItem(tr("PD"), QStringLiteral("pd"));
+    backend_ = picker(QStringLiteral("sessionBackendPicker"), tr("Backend"), this);
+    addBackends();
+
+    weights_ = new QCheckBox(tr("Start from this subject's learned weights"), this);
+    weights_->setObjectName(QStringLiteral("sessionWeightsCheck"));
+    weights_->setAccessibleName(tr("Start from this subject's learned weights"));
+    weights_why_ = note(QStringLiteral("sessionWeightsInfo"), this);
+    lock_reason_ = note(QStringLiteral("sessionLockReason"), this);
+    start_reason_ = note(QStringLiteral("sessionStartReason"), this);
+
+    start_ = bigButton(QStringLiteral("sessionStartButton"), tr("Start"), this);
+    pause_ = bigButton(QStringLiteral("sessionPauseButton"), tr("Pause"), this);
+    stop_ = bigButton(QStringLiteral("sessionStopButton"), tr("Stop (return to rest)"), this);
+    stop_->setMinimumHeight(60);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Subject"), subject_);
+    form->addRow(tr("Exercise"), exercise_);
+    form->addRow(tr("Controller"), controller_);
+    form->addRow(tr("Backend"), backend_);
+    auto* column = new QVBoxLayout(this);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->addLayout(form);
+    column->addWidget(weights_);
+    column->addWidget(weights_why_);
+    column->addWidget(lock_reason_);
+    column->addStretch(1);
+    column->addWidget(start_reason_);
+    column->addWidget(start_);
+    column->addWidget(pause_);
+    column->addWidget(stop_);
+
+    for (QComboBox* c : {subject_, exercise_, controller_, backend_}) {
+        connect(c, &QComboBox::currentIndexChanged, this, &SessionControls::choicesChanged);
+    }
+    connect(start_, &QPushButton::clicked, this, &SessionControls::startRequested);
+    connect(pause_, &QPushButton::clicked, this, &SessionControls::pauseToggled);
+    connect(stop_, &QPushButton::clicked, this, &SessionControls::stopRequested);
+    setRunning(false, false);
+}
+
+void SessionControls::addBackends() {
+    backend_->addItem(tr("Simulator"), QStringLiteral("sim"));
+    backend_->addItem(tr("Emulated CAN"), QStringLiteral("can-emulated"));
+    backend_->addItem(tr("SocketCAN can0"), QStringLiteral("can:can0"));
+    if (!QFileInfo::exists(QStringLiteral("/sys/class/net/can0"))) {
+        auto* model = qobject_cast<QStandardItemModel*>(backend_->model());
+        QStandardItem* item = model->item(2);
+        item->setEnabled(false);
+        item->setText(tr("SocketCAN can0 (this computer has no SocketCAN interface can0)"));
+        item->setToolTip(tr("this computer has no SocketCAN interface can0"));
+    }
+}
+
+QString SessionControls::controllerKind() const { return controller_->currentData().toString(); }
+
+QString SessionControls::backendKey() const { return backend_->currentData().toString(); }
+
+void SessionControls::setWeightsOffer(const QString& offer, const QString& why) {
+    const bool has = !offer.isEmpty();
+    weights_->setEnabled(has && !running_);
+    weights_->setChecked(has);
+    weights_->setText(has ? offer : tr("Start from this subject's learned weights"));
+    weights_why_->setText(has ? why : tr("no learned weights for this controller yet"));
+}
+
+void SessionControls::setRunning(bool running, bool paused) {
+    running_ = running;
+    for (QComboBox* c : {subject_, exercise_, controller_, backend_}) {
+        c->setEnabled(!running);
+        c->setToolTip(running ? tr("locked while a session runs") : QString());
+    }
+    if (running) weights_->setEnabled(false);
+    lock_reason_->setText(running ? tr("The choices are locked while a session runs.") : QString());
+    start_->setEnabled(!running && start_reason_->text().isEmpty());
+    pause_->setEnabled(running);
+    pause_->setText(paused ? tr("Resume") : tr("Pause"));
+    pause_->setAccessibleName(pause_->text());
+    stop_->setEnabled(running);
+}
+
+void SessionControls::setStartReason(const QString& why_not) {
+    start_reason_->setText(why_not);
+    start_->setEnabled(!running_ && why_not.isEmpty());
+}
+
+}  // namespace exo::ui

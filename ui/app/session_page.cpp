@@ -1,0 +1,317 @@
+// First, before any Qt header: core/runtime/session_loop.h has a member named `emit`,
+// which Qt's keyword macro would rewrite.
+#include "app/services/session_service.h"
+
+#include "ui/app/session_page.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QKeySequence>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QShortcut>
+#include <QStackedWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "core/config/controller_factory.h"
+#include "db/session_repository.h"
+#include "ui/app/database_reads.h"
+#include "ui/app/main_window.h"
+#include "ui/app/session_controls.h"
+#include "ui/app/session_plots.h"
+#include "ui/app/session_readout.h"
+#include "ui/app/session_state_bar.h"
+#include "ui/app/session_summary_card.h"
+#include "ui/app/session_worker.h"
+
+namespace exo::ui {
+
+SessionPage::SessionPage(AppContext& context, QWidget* parent)
+    : QWidget(parent), context_(context) {
+    setObjectName(QStringLiteral("sessionPage"));
+    setAccessibleName(tr("Session"));
+    worker_ = new SessionWorker(this);
+    bar_ = new SessionStateBar(this);
+    readout_ = makeReadoutLabel(this);
+    controls_ = new SessionControls(this);
+    summary_ = new SessionSummaryCard(this);
+    left_ = new QStackedWidget(this);
+    left_->setObjectName(QStringLiteral("sessionLeftColumn"));
+    left_->addWidget(controls_);
+    left_->addWidget(summary_);
+
+    // Never greyed, never moved: outside the stacked column, enabled at all times.
+    estop_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), this);
+    estop_->setObjectName(QStringLiteral("sessionEmergencyStopButton"));
+    estop_->setAccessibleName(tr("Emergency stop"));
+    estop_->setMinimumHeight(90);
+    estop_->setStyleSheet(QStringLiteral(
+        "QPushButton { background: #c8102e; color: white; font-size: 20pt; font-weight: bold; "
+        "border: 3px solid #7a0019; border-radius: 8px; } QPushButton:pressed { background: "
+        "#7a0019; }"));
+    for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)}) {
+        auto* shortcut = new QShortcut(key, this);
+        shortcut->setContext(Qt::ApplicationShortcut);  // whatever has focus
+        connect(shortcut, &QShortcut::activated, this, &SessionPage::emergencyStop);
+    }
+    connect(estop_, &QPushButton::clicked, this, &SessionPage::emergencyStop);
+
+    plots_ = new SessionPlots(this);
+    events_ = new QListWidget(this);
+    events_->setObjectName(QStringLiteral("sessionEventList"));
+    events_->setAccessibleName(tr("Safety and session events"));
+    events_->setMaximumHeight(130);
+
+    auto* left_column = new QVBoxLayout;
+    left_column->addWidget(left_, 1);
+    left_column->addWidget(estop_);
+    auto* left_box = new QWidget(this);
+    left_box->setLayout(left_column);
+    left_box->setFixedWidth(380);
+    auto* right = new QVBoxLayout;
+    right->addWidget(plots_, 1);
+    right->addWidget(new QLabel(tr("Events"), this));
+    right->addWidget(events_);
+    auto* body = new QHBoxLayout;
+    body->addWidget(left_box);
+    body->addLayout(right, 1);
+    auto* page = new QVBoxLayout(this);
+    page->addWidget(bar_);
+    page->addWidget(readout_);
+    page->addLayout(body, 1);
+
+    timer_ = new QTimer(this);
+    timer_->setInterval(33);  // ~30 Hz, also while the page is hidden
+    connect(timer_, &QTimer::timeout, this, &SessionPage::tick);
+    connect(worker_, &SessionWorker::finished, this, &SessionPage::onFinished);
+    connect(controls_, &SessionControls::choicesChanged, this, &SessionPage::refreshOffer);
+    connect(controls_, &SessionControls::startRequested, this, &SessionPage::start);
+    connect(controls_, &SessionControls::pauseToggled, this, &SessionPage::togglePause);
+    connect(controls_, &SessionControls::stopRequested, this, [this] {
+        if (sessionRunning()) worker_->control().stop();
+    });
+    connect(summary_, &SessionSummaryCard::saveNoteRequested, this, &SessionPage::saveNote);
+    connect(summary_, &SessionSummaryCard::newSessionRequested, this, &SessionPage::backToControls);
+    refresh();
+}
+
+SessionPage::~SessionPage() = default;
+
+bool SessionPage::sessionRunning() const { return worker_->running(); }
+
+void SessionPage::stopThen(std::function<void()> stopped) {
+    if (!sessionRunning()) {
+        stopped();
+        return;
+    }
+    when_stopped_ = std::move(stopped);
+    worker_->control().stop();
+}
+
+void SessionPage::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (!sessionRunning()) refresh();
+}
+
+void SessionPage::refresh() {
+    refreshing_ = true;
+    DatabaseReads reads(context_.database);
+    QComboBox* subject = controls_->subjectPicker();
+    const QString keep_subject = subject->currentText();
+    subject->clear();
+    for (const db::Subject& s : reads.subjects(false))
+        subject->addItem(QString::fromStdString(s.code));
+    if (const int i = subject->findText(keep_subject); i >= 0) subject->setCurrentIndex(i);
+    QComboBox* exercise = controls_->exercisePicker();
+    const QString keep_exercise = exercise->currentText();
+    exercise->clear();
+    for (const db::ExerciseRecord& e : reads.exercises())
+        exercise->addItem(QString::fromStdString(e.exercise.name));
+    if (const int i = exercise->findText(keep_exercise); i >= 0) exercise->setCurrentIndex(i);
+    refreshing_ = false;
+    refreshOffer();
+}
+
+std::optional<services::StoredRun> SessionPage::resolveChoices(QString* error) const {
+    const QString subject = controls_->subjectPicker()->currentText();
+    if (subject.isEmpty()) {
+        *error = tr("Add a subject on the Subjects page first.");
+        return std::nullopt;
+    }
+    if (controls_->exercisePicker()->currentText().isEmpty()) {
+        *error = tr("Add an exercise on the Exercises page first.");
+        return std::nullopt;
+    }
+    services::RunRequest base;
+    base.controller = controls_->controllerKind().toStdString();
+    base.config_path = config_path_.toStdString();
+    try {
+        return services::resolveStoredRun(context_.database, subject.toStdString(),
+                                          controls_->exercisePicker()->currentText().toStdString(),
+                                          base);
+    } catch (const std::exception& e) {
+        *error = QString::fromUtf8(e.what());
+        return std::nullopt;
+    }
+}
+
+void SessionPage::refreshOffer() {
+    if (refreshing_ || sessionRunning()) return;
+    QString error;
+    const auto stored = resolveChoices(&error);
+    controls_->setStartReason(error);
+    if (!stored) {
+        controls_->setWeightsOffer({}, {});
+        return;
+    }
+    const auto controller = makeController(stored->run.config, stored->run.plant);
+    const services::WeightsOffer offer =
+        services::offerWeights(context_.database, stored->subject, *controller);
+    if (!offer.match) {
+        controls_->setWeightsOffer({}, {});
+        return;
+    }
+    const db::WeightsRecord& w = *offer.match;
+    const QString from = w.session_id ? tr("session #%1").arg(*w.session_id) : tr("no session");
+    controls_->setWeightsOffer(
+        tr("Start from learned weights v%1 of %2 (%3)")
+            .arg(w.version)
+            .arg(from, QString::fromStdString(w.created_at.substr(0, 10))),
+        tr("Learned on %1 by %2.").arg(QString::fromStdString(w.created_at), from));
+}
+
+void SessionPage::start() {
+    if (sessionRunning()) return;
+    QString error;
+    auto stored = resolveChoices(&error);
+    if (!stored) {
+        controls_->setStartReason(error);
+        return;
+    }
+    const bool reuse = controls_->weightsCheck()->isChecked();
+    warm_text_ = reuse ? controls_->weightsCheck()->text() : QString();
+    total_s_ = stored->run.duration;
+    elapsed_s_ = 0.0;
+    paused_ = false;
+    abort_reason_.clear();
+    backend_ = controls_->backendKey();
+    plots_->begin(controls_->controllerKind(), stored->run.config.nn_itsm.delta);
+    events_->clear();
+    if (!worker_->start(context_.database.path(), std::move(*stored), reuse,
+                        backend_.toStdString()))
+        return;
+    controls_->setRunning(true, false);
+    bar_->setState(SessionState::Preparing);
+    bar_->setSessionId(0);
+    bar_->setWarmStart(reuse ? tr("yes") : QString());
+    bar_->setTimes(0.0, total_s_);
+    bar_->setDrives(backend_ == QStringLiteral("sim") ? tr("drives: simulator")
+                                                      : tr("drives: enabling"));
+    timer_->start();
+}
+
+void SessionPage::togglePause() {
+    if (!sessionRunning()) return;
+    paused_ = !paused_;
+    if (paused_)
+        worker_->control().pause();
+    else
+        worker_->control().resume();
+    controls_->setRunning(true, paused_);
+}
+
+void SessionPage::emergencyStop() {
+    // Straight into the loop's lock-free mailbox: acts on the next control cycle.
+    if (sessionRunning()) worker_->control().emergencyStop();
+}
+
+void SessionPage::tick() {
+    if (!worker_->hasFeed()) return;
+    const TelemetrySample* last = nullptr;
+    TelemetrySample newest;
+    worker_->feed().drain([this](const SessionEvent& e) { onEvent(e); },
+                          [&](const TelemetrySample& s) {
+                              plots_->append(s);
+                              newest = s;
+                              last = &newest;
+                          });
+    if (last != nullptr) {
+        elapsed_s_ = last->t;
+        showReadout(*last);
+    }
+    const SessionState state = worker_->control().state();
+    bar_->setState(state, abort_reason_);
+    bar_->setTimes(elapsed_s_, total_s_);
+    if (backend_ != QStringLiteral("sim") && state == SessionState::Running)
+        bar_->setDrives(tr("drives: enabled"));
+    plots_->repaintPlots();
+}
+
+void SessionPage::onEvent(const SessionEvent& e) {
+    const QString message = QString::fromUtf8(e.message.data());
+    if (e.code == EventCode::EmergencyStop || static_cast<int>(e.code) >= 100) {
+        if (abort_reason_.isEmpty() && static_cast<int>(e.code) < 200) abort_reason_ = message;
+        if (e.code == EventCode::HardwareFault) bar_->setDrives(tr("drive fault: %1").arg(message));
+    }
+    const long tenths = static_cast<long>(e.t * 10.0);
+    const QString when = QStringLiteral("%1:%2.%3")
+                             .arg(tenths / 600, 2, 10, QLatin1Char('0'))
+                             .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
+                             .arg(tenths % 10);
+    events_->addItem(QStringLiteral("%1   %2").arg(when, message));
+    events_->scrollToBottom();
+}
+
+void SessionPage::showReadout(const TelemetrySample& s) { updateReadout(readout_, s); }
+
+void SessionPage::onFinished() {
+    tick();  // what is left in the feed
+    timer_->stop();
+    plots_->repaintPlots();
+    const SessionOutcome& o = worker_->outcome();
+    controls_->setRunning(false, false);
+    if (!o.started) {
+        bar_->setState(SessionState::Aborted, tr("could not start"));
+        summary_->showError(o.error);
+    } else {
+        const bool completed = o.report->recorded.status == db::SessionStatus::Completed;
+        bar_->setState(completed ? SessionState::Completed : SessionState::Aborted,
+                       QString::fromStdString(o.report->recorded.end_reason));
+        bar_->setSessionId(o.report->recorded.session_id);
+        const auto& w = o.report->recorded.initial_weights;
+        bar_->setWarmStart(w && w->session_id ? tr("from session #%1").arg(*w->session_id)
+                                              : QString());
+        summary_->show(*o.report);
+    }
+    left_->setCurrentWidget(summary_);
+    emit sessionEnded();
+    if (when_stopped_) std::exchange(when_stopped_, nullptr)();
+}
+
+void SessionPage::saveNote(std::int64_t id, const QString& text) {
+    try {
+        db::SessionRepository(context_.database.connection()).setNote(id, text.toStdString());
+        summary_->setSaveResult(tr("Note saved with session #%1.").arg(id));
+    } catch (const std::exception& e) {
+        summary_->setSaveResult(tr("The note was not saved: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void SessionPage::backToControls() {
+    left_->setCurrentWidget(controls_);
+    bar_->setState(SessionState::Idle);
+    refresh();
+}
+
+SessionPage* installSessionPage(MainWindow& window, AppContext& context) {
+    auto* page = new SessionPage(context);
+    window.replacePage(2, page, SessionPage::tr("Session"));
+    window.setCloseGuard([page] { return page->sessionRunning(); },
+                         [page](std::function<void()> stopped) { page->stopThen(stopped); });
+    return page;
+}
+
+}  // namespace exo::ui

@@ -1,0 +1,92 @@
+#pragma once
+// The Session page: choose subject, exercise, controller and backend, run the session
+// through the session service on a worker (SessionWorker), follow it live (state bar,
+// large readouts, events, plots fed from the LiveFeed at ~30 Hz), then its summary and
+// note. The emergency stop is always visible and enabled, and Escape / F12 trigger it
+// whatever has focus.
+#include <functional>
+#include <optional>
+
+#include <QString>
+#include <QWidget>
+
+#include "app/services/stored_run.h"
+#include "core/runtime/session_types.h"
+#include "ui/app/app_context.h"
+
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QStackedWidget;
+class QTimer;
+
+namespace exo::ui {
+
+class MainWindow;
+class SessionControls;
+class SessionPlots;
+class SessionStateBar;
+class SessionSummaryCard;
+class SessionWorker;
+
+class SessionPage : public QWidget {
+    Q_OBJECT
+  public:
+    explicit SessionPage(AppContext& context, QWidget* parent = nullptr);
+    ~SessionPage() override;
+
+    bool sessionRunning() const;
+    // Stops the session smoothly; `stopped` is called on the GUI thread once it has ended.
+    void stopThen(std::function<void()> stopped);
+    void refresh();  // the pickers from the database
+    // The run config file (RunRequest::config_path); empty: the built-in defaults.
+    void setConfigPath(const QString& path) { config_path_ = path; }
+
+    SessionStateBar* stateBar() const { return bar_; }
+    SessionPlots* plots() const { return plots_; }
+
+  signals:
+    void sessionEnded();
+
+  protected:
+    void showEvent(QShowEvent* event) override;
+
+  private:
+    void refreshOffer();
+    std::optional<services::StoredRun> resolveChoices(QString* error) const;
+    void start();
+    void togglePause();
+    void emergencyStop();
+    void tick();
+    void onFinished();
+    void onEvent(const SessionEvent& event);
+    void showReadout(const TelemetrySample& sample);
+    void saveNote(std::int64_t id, const QString& text);
+    void backToControls();
+
+    AppContext& context_;
+    SessionStateBar* bar_ = nullptr;
+    QLabel* readout_ = nullptr;
+    QStackedWidget* left_ = nullptr;
+    SessionControls* controls_ = nullptr;
+    SessionSummaryCard* summary_ = nullptr;
+    QPushButton* estop_ = nullptr;
+    SessionPlots* plots_ = nullptr;
+    QListWidget* events_ = nullptr;
+    QTimer* timer_ = nullptr;
+    SessionWorker* worker_ = nullptr;
+    std::function<void()> when_stopped_;
+    double total_s_ = 0.0;
+    double elapsed_s_ = 0.0;
+    bool paused_ = false;
+    bool refreshing_ = false;
+    QString backend_;
+    QString warm_text_;
+    QString abort_reason_;
+    QString config_path_;
+};
+
+// Puts the Session page in the main window (tab 2) and its close guard.
+SessionPage* installSessionPage(MainWindow& window, AppContext& context);
+
+}  // namespace exo::ui

@@ -1,0 +1,112 @@
+#include "ui/app/session_state_bar.h"
+
+#include <cmath>
+
+#include <QHBoxLayout>
+#include <QLabel>
+
+namespace exo::ui {
+namespace {
+
+QLabel* barLabel(const QString& name, const QString& accessible, double scale, QWidget* parent) {
+    auto* l = new QLabel(parent);
+    l->setObjectName(name);
+    l->setAccessibleName(accessible);
+    l->setTextFormat(Qt::PlainText);
+    QFont f = l->font();
+    f.setPointSizeF(f.pointSizeF() * scale);
+    f.setBold(true);
+    l->setFont(f);
+    return l;
+}
+
+struct Look {
+    const char* key;
+    QString words;
+    const char* background;
+};
+
+Look lookOf(SessionState s) {
+    switch (s) {
+        case SessionState::Idle:
+            return {"idle", SessionStateBar::tr("IDLE"), "#6b6b6b"};
+        case SessionState::Preparing:
+            return {"preparing", SessionStateBar::tr("PREPARING"), "#1f5fa8"};
+        case SessionState::Running:
+            return {"running", SessionStateBar::tr("RUNNING"), "#1e7b34"};
+        case SessionState::Pausing:
+            return {"pausing", SessionStateBar::tr("PAUSING"), "#a86a00"};
+        case SessionState::Paused:
+            return {"paused", SessionStateBar::tr("PAUSED"), "#a86a00"};
+        case SessionState::Stopping:
+            return {"stopping", SessionStateBar::tr("STOPPING (returning to rest)"), "#1f5fa8"};
+        case SessionState::Completed:
+            return {"completed", SessionStateBar::tr("COMPLETED"), "#4f7262"};
+        case SessionState::Aborted:
+            return {"aborted", SessionStateBar::tr("ABORTED"), "#b3161b"};
+    }
+    return {"idle", SessionStateBar::tr("IDLE"), "#6b6b6b"};
+}
+
+}  // namespace
+
+SessionStateBar::SessionStateBar(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("sessionStateBar"));
+    setAccessibleName(tr("Session state"));
+    setAutoFillBackground(true);
+    state_ = barLabel(QStringLiteral("sessionStateLabel"), tr("Session state"), 1.8, this);
+    state_->setWordWrap(true);
+    time_ = barLabel(QStringLiteral("sessionTimeLabel"), tr("Elapsed and total time"), 1.8, this);
+    session_ = barLabel(QStringLiteral("sessionIdLabel"), tr("Session number"), 1.2, this);
+    warm_ = barLabel(QStringLiteral("sessionWarmStartLabel"), tr("Warm start"), 1.2, this);
+    drives_ = barLabel(QStringLiteral("sessionDrivesLabel"), tr("Drive states"), 1.2, this);
+    auto* row = new QHBoxLayout(this);
+    row->setContentsMargins(14, 8, 14, 8);
+    row->addWidget(state_, 3);
+    row->addWidget(time_);
+    row->addSpacing(24);
+    row->addWidget(drives_, 2);
+    row->addWidget(session_);
+    row->addSpacing(16);
+    row->addWidget(warm_);
+    setState(SessionState::Idle);
+    setTimes(0.0, 0.0);
+    setSessionId(0);
+    setWarmStart({});
+}
+
+void SessionStateBar::setState(SessionState state, const QString& reason) {
+    const Look look = lookOf(state);
+    key_ = QString::fromLatin1(look.key);
+    QString text = look.words;
+    if (state == SessionState::Aborted && !reason.isEmpty()) text += QStringLiteral(": ") + reason;
+    state_->setText(text);
+    setStyleSheet(QStringLiteral("exo--ui--SessionStateBar { background: %1; } QLabel { color: "
+                                 "white; }")
+                      .arg(QString::fromLatin1(look.background)));
+}
+
+QString SessionStateBar::stateText() const { return state_->text(); }
+
+QString SessionStateBar::timeText(double seconds) {
+    const long total = seconds > 0.0 ? std::lround(std::floor(seconds)) : 0;
+    return QStringLiteral("%1:%2")
+        .arg(total / 60, 2, 10, QLatin1Char('0'))
+        .arg(total % 60, 2, 10, QLatin1Char('0'));
+}
+
+void SessionStateBar::setTimes(double elapsed_s, double total_s) {
+    time_->setText(tr("%1 / %2").arg(timeText(elapsed_s), timeText(total_s)));
+}
+
+void SessionStateBar::setSessionId(long long id) {
+    session_->setText(id > 0 ? tr("session #%1").arg(id) : tr("no session yet"));
+}
+
+void SessionStateBar::setWarmStart(const QString& text) {
+    warm_->setText(text.isEmpty() ? tr("warm start: no") : tr("warm start: %1").arg(text));
+}
+
+void SessionStateBar::setDrives(const QString& text) { drives_->setText(text); }
+
+}  // namespace exo::ui

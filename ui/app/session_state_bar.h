@@ -1,0 +1,41 @@
+#pragma once
+// The bar across the top of the session page: the state in plain words and colour
+// (idle grey, running green, paused amber, stopping blue, completed green-grey, aborted
+// red with the reason on the bar), elapsed / total time, the session id, warm start.
+#include <QString>
+#include <QWidget>
+
+#include "core/runtime/session_types.h"
+
+class QLabel;
+
+namespace exo::ui {
+
+class SessionStateBar : public QWidget {
+    Q_OBJECT
+  public:
+    explicit SessionStateBar(QWidget* parent = nullptr);
+
+    // `reason`: shown on the bar when aborted.
+    void setState(SessionState state, const QString& reason = {});
+    void setTimes(double elapsed_s, double total_s);
+    void setSessionId(long long id);  // <= 0: not yet recorded
+    void setWarmStart(const QString& text);
+    void setDrives(const QString& text);
+
+    QString stateText() const;
+    // The state as a stable word for tests: idle, running, paused, stopping, completed, ...
+    QString stateKey() const { return key_; }
+
+    static QString timeText(double seconds);  // mm:ss
+
+  private:
+    QLabel* state_ = nullptr;
+    QLabel* time_ = nullptr;
+    QLabel* session_ = nullptr;
+    QLabel* warm_ = nullptr;
+    QLabel* drives_ = nullptr;
+    QString key_ = QStringLiteral("idle");
+};
+
+}  // namespace exo::ui

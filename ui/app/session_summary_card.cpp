@@ -1,0 +1,110 @@
+// First, before any Qt header: core/runtime/session_loop.h has a member named `emit`,
+// which Qt's keyword macro would rewrite.
+#include "app/services/session_service.h"
+
+#include "ui/app/session_summary_card.h"
+
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "ui/app/units.h"
+
+namespace exo::ui {
+
+SessionSummaryCard::SessionSummaryCard(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("sessionSummaryCard"));
+    setAccessibleName(tr("Session summary"));
+    title_ = new QLabel(this);
+    title_->setObjectName(QStringLiteral("sessionSummaryTitle"));
+    title_->setAccessibleName(tr("Session result"));
+    title_->setWordWrap(true);
+    QFont f = title_->font();
+    f.setPointSizeF(f.pointSizeF() * 1.5);
+    f.setBold(true);
+    title_->setFont(f);
+    body_ = new QLabel(this);
+    body_->setObjectName(QStringLiteral("sessionSummaryBody"));
+    body_->setAccessibleName(tr("Session metrics"));
+    body_->setWordWrap(true);
+    body_->setTextFormat(Qt::PlainText);
+    QFont b = body_->font();
+    b.setPointSizeF(b.pointSizeF() * 1.2);
+    body_->setFont(b);
+    note_ = new QPlainTextEdit(this);
+    note_->setObjectName(QStringLiteral("sessionNoteEdit"));
+    note_->setAccessibleName(tr("Note on this session"));
+    note_->setPlaceholderText(tr("How did the session go? (saved with the session)"));
+    save_ = new QPushButton(tr("Save note"), this);
+    save_->setObjectName(QStringLiteral("sessionSaveNoteButton"));
+    save_->setAccessibleName(tr("Save note"));
+    saved_ = new QLabel(this);
+    saved_->setObjectName(QStringLiteral("sessionNoteSavedLabel"));
+    saved_->setAccessibleName(tr("Note saved"));
+    saved_->setWordWrap(true);
+    again_ = new QPushButton(tr("New session"), this);
+    again_->setObjectName(QStringLiteral("sessionNewButton"));
+    again_->setAccessibleName(tr("New session"));
+    again_->setMinimumHeight(44);
+
+    auto* column = new QVBoxLayout(this);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->addWidget(title_);
+    column->addWidget(body_);
+    column->addWidget(new QLabel(tr("Note"), this));
+    column->addWidget(note_, 1);
+    column->addWidget(save_);
+    column->addWidget(saved_);
+    column->addStretch(0);
+    column->addWidget(again_);
+    connect(save_, &QPushButton::clicked, this,
+            [this] { emit saveNoteRequested(session_id_, note_->toPlainText()); });
+    connect(again_, &QPushButton::clicked, this, &SessionSummaryCard::newSessionRequested);
+}
+
+void SessionSummaryCard::show(const services::RecordedReport& r) {
+    session_id_ = r.recorded.session_id;
+    const bool completed = r.recorded.status == db::SessionStatus::Completed;
+    title_->setText(completed ? tr("Session #%1 completed").arg(session_id_)
+                              : tr("Session #%1 aborted").arg(session_id_));
+    const TrackingSummary& s = r.session.summary;
+    const double peak = std::max(s.peak_abs_u[0], s.peak_abs_u[1]);
+    QStringList lines;
+    lines << tr("End: %1").arg(QString::fromStdString(r.recorded.end_reason));
+    lines << tr("RMS error after the transient: shoulder %1°, elbow %2°")
+                 .arg(formatNumber(toDegrees(s.rms_error_after_settle[0]), 2),
+                      formatNumber(toDegrees(s.rms_error_after_settle[1]), 2));
+    lines << tr("Peak torque: %1 N m").arg(formatNumber(peak, 1));
+    lines << (s.last_time_s_at_or_above_delta >= 0.0
+                  ? tr("Time to the sliding surface: %1 s")
+                        .arg(formatNumber(s.last_time_s_at_or_above_delta, 1))
+                  : tr("Time to the sliding surface: at once (||s|| stayed below delta)"));
+    const auto& w = r.recorded.initial_weights;
+    lines << (w ? tr("Warm start: learned weights version %1 from session #%2")
+                      .arg(w->version)
+                      .arg(w->session_id ? QString::number(*w->session_id) : tr("unknown"))
+                : tr("Warm start: no (started from scratch)"));
+    if (r.recorded.saved_weights)
+        lines << tr("Learned weights saved as version %1").arg(r.recorded.saved_weights->version);
+    body_->setText(lines.join(QLatin1Char('\n')));
+    note_->clear();
+    note_->setEnabled(true);
+    save_->setEnabled(true);
+    saved_->clear();
+}
+
+void SessionSummaryCard::showError(const QString& error) {
+    session_id_ = 0;
+    title_->setText(tr("The session could not start"));
+    body_->setText(error);
+    note_->setEnabled(false);
+    save_->setEnabled(false);
+    saved_->clear();
+}
+
+QString SessionSummaryCard::noteText() const { return note_->toPlainText(); }
+
+void SessionSummaryCard::setSaveResult(const QString& text) { saved_->setText(text); }
+
+}  // namespace exo::ui

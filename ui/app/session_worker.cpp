@@ -1,0 +1,64 @@
+// First, before any Qt header: core/runtime/session_loop.h has a member named `emit`,
+// which Qt's keyword macro would rewrite.
+#include "app/services/session_service.h"
+
+#include "ui/app/session_worker.h"
+
+#include <exception>
+
+#include <QMetaObject>
+
+#include "core/config/controller_factory.h"
+#include "db/database.h"
+
+namespace exo::ui {
+
+SessionWorker::SessionWorker(QObject* parent) : QObject(parent) {}
+
+SessionWorker::~SessionWorker() {
+    if (thread_.joinable()) {
+        control_->stop();  // the arm returns to rest before the window goes
+        thread_.join();
+    }
+}
+
+bool SessionWorker::start(const std::string& database_path, services::StoredRun stored,
+                          bool reuse_weights, const std::string& backend) {
+    if (running()) return false;
+    if (thread_.joinable()) thread_.join();  // the previous one has already signalled
+    outcome_.reset();
+    control_ = std::make_unique<services::SessionControl>();
+    feed_ = std::make_unique<services::LiveFeed>();
+    services::SessionControl* control = control_.get();
+    services::LiveFeed* feed = feed_.get();
+    thread_ = std::thread(
+        [this, database_path, stored = std::move(stored), reuse_weights, backend, control, feed] {
+            auto outcome = std::make_shared<SessionOutcome>();
+            try {
+                // SQLite connections are per thread here: this session's own.
+                db::Database database(database_path);
+                auto controller = makeController(stored.run.config, stored.run.plant);
+                services::SessionOptions options;
+                options.command = "exorehab";
+                options.backend = backend;
+                options.realtime = true;  // sessions from the GUI always run paced
+                outcome->report =
+                    std::make_shared<services::RecordedReport>(services::runRecordedSession(
+                        database, stored, reuse_weights, *controller, options, *control, feed));
+                outcome->started = true;
+            } catch (const std::exception& e) {
+                outcome->error = QString::fromUtf8(e.what());
+            }
+            QMetaObject::invokeMethod(
+                this, [this, outcome] { deliver(outcome); }, Qt::QueuedConnection);
+        });
+    return true;
+}
+
+void SessionWorker::deliver(std::shared_ptr<SessionOutcome> outcome) {
+    outcome_ = std::move(*outcome);
+    thread_.join();  // it has returned from its body: this does not wait
+    emit finished();
+}
+
+}  // namespace exo::ui

@@ -1,0 +1,62 @@
+#pragma once
+// Runs one recorded session off the GUI thread: a std::thread calls
+// services::runRecordedSession (the same code as `exorehab-cli session run`) on its own
+// db::Database connection to the same file. The GUI follows it through control() and
+// feed() and learns of its end from the queued signal finished(); it joins the thread
+// only after that signal, so it never waits on a running session.
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <QObject>
+#include <QString>
+
+#include "app/services/live_feed.h"
+#include "app/services/session_control.h"
+#include "app/services/stored_run.h"
+
+namespace exo::services {
+struct RecordedReport;
+}
+
+namespace exo::ui {
+
+struct SessionOutcome {
+    bool started = false;  // false: it could not start (error says why)
+    QString error;
+    // Set when started; shared: the type stays out of Qt headers (see session_worker.cpp).
+    std::shared_ptr<services::RecordedReport> report;
+};
+
+class SessionWorker : public QObject {
+    Q_OBJECT
+  public:
+    explicit SessionWorker(QObject* parent = nullptr);
+    ~SessionWorker() override;  // stops a running session smoothly and waits for it
+
+    // Starts the session; false (and nothing started) while another one runs.
+    bool start(const std::string& database_path, services::StoredRun stored, bool reuse_weights,
+               const std::string& backend);
+    bool running() const { return thread_.joinable() && !outcome_; }
+    bool outcomeReady() const { return outcome_.has_value(); }
+    bool hasFeed() const { return feed_ != nullptr; }
+
+    services::SessionControl& control() { return *control_; }
+    services::LiveFeed& feed() { return *feed_; }
+    // After finished(): what the session ended with.
+    const SessionOutcome& outcome() const { return *outcome_; }
+
+  signals:
+    void finished();
+
+  private:
+    void deliver(std::shared_ptr<SessionOutcome> outcome);
+
+    std::unique_ptr<services::SessionControl> control_;
+    std::unique_ptr<services::LiveFeed> feed_;
+    std::optional<SessionOutcome> outcome_;
+    std::thread thread_;
+};
+
+}  // namespace exo::ui
