@@ -44,12 +44,12 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     left_->addWidget(summary_);
 
     // Never greyed, never moved: outside the stacked column, enabled at all times.
-    estop_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), this);
+    estop_ = new QPushButton(tr("EMERGENCY STOP\n(Esc or F12)"), this);
     estop_->setObjectName(QStringLiteral("sessionEmergencyStopButton"));
     estop_->setAccessibleName(tr("Emergency stop"));
     estop_->setMinimumHeight(90);
     estop_->setStyleSheet(QStringLiteral(
-        "QPushButton { background: #c8102e; color: white; font-size: 20pt; font-weight: bold; "
+        "QPushButton { background: #c8102e; color: white; font-size: 17pt; font-weight: bold; "
         "border: 3px solid #7a0019; border-radius: 8px; } QPushButton:pressed { background: "
         "#7a0019; }"));
     for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)}) {
@@ -309,6 +309,13 @@ void SessionPage::backToControls() {
 SessionPage* installSessionPage(MainWindow& window, AppContext& context) {
     auto* page = new SessionPage(context);
     window.replacePage(2, page, SessionPage::tr("Session"));
+    // The header names the backend chosen here.
+    auto* controls = page->findChild<SessionControls*>();
+    const auto show_backend = [&window, controls] {
+        window.setBackend(controls->backendPicker()->currentText());
+    };
+    QObject::connect(controls, &SessionControls::choicesChanged, &window, show_backend);
+    show_backend();
     window.setCloseGuard([page] { return page->sessionRunning(); },
                          [page](std::function<void()> stopped) { page->stopThen(stopped); });
     return page;

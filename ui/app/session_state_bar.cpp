@@ -4,6 +4,7 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPalette>
 
 namespace exo::ui {
 namespace {
@@ -81,9 +82,11 @@ void SessionStateBar::setState(SessionState state, const QString& reason) {
     QString text = look.words;
     if (state == SessionState::Aborted && !reason.isEmpty()) text += QStringLiteral(": ") + reason;
     state_->setText(text);
-    setStyleSheet(QStringLiteral("exo--ui--SessionStateBar { background: %1; } QLabel { color: "
-                                 "white; }")
-                      .arg(QString::fromLatin1(look.background)));
+    // The palette, not a style sheet: white on the state's colour, whatever the style.
+    QPalette p = palette();
+    p.setColor(QPalette::Window, QColor(QString::fromLatin1(look.background)));
+    p.setColor(QPalette::WindowText, Qt::white);
+    setPalette(p);
 }
 
 QString SessionStateBar::stateText() const { return state_->text(); }

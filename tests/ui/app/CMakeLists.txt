@@ -40,3 +40,8 @@ add_executable(exorehab_ui_screenshots screenshot_tool.cpp ui_app_fixture.cpp)
 set_target_properties(exorehab_ui_screenshots PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exorehab_ui_screenshots PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+
+# Not a test: the Session page mid-session as PNG (xvfb-run ... OUT.png [SECONDS]).
+add_executable(exorehab_ui_session_screenshot session_screenshot.cpp ui_app_fixture.cpp)
+target_include_directories(exorehab_ui_session_screenshot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_session_screenshot PRIVATE exorehab_ui Qt6::Test exorehab_warnings)

@@ -1,0 +1,54 @@
+// exorehab_ui_session_screenshot OUT.png [SECONDS [CONFIG]]: the main window on the Session page
+// over a fresh database, a paced simulator session of the paper protocol running, saved
+// as PNG after SECONDS (default 12) and again after the end (OUT-end.png). Run it under
+// xvfb-run. Not a test: it asserts nothing.
+#include <cstdio>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTest>
+
+#include "ui/app/session_page.h"
+#include "ui/app/translation.h"
+#include "ui_app_fixture.h"
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: exorehab_ui_session_screenshot OUT.png [SECONDS]\n");
+        return 2;
+    }
+    QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
+    QCoreApplication::setApplicationName(QStringLiteral("exorehab-screenshots"));
+    exo::ui::installTranslation(app, QStringLiteral("en"));
+    const QString out = QString::fromLocal8Bit(argv[1]);
+    const int wait_ms = argc > 2 ? std::atoi(argv[2]) * 1000 : 12000;
+
+    exo::ui::test::UiAppFixture fixture;
+    fixture.setUp();
+    exo::ui::test::addSubjectWithElbowRange(fixture.database(), "P-0042");
+    exo::ui::MainWindow& w = fixture.window();
+    w.resize(1580, 960);
+    exo::ui::SessionPage* page = exo::ui::installSessionPage(w, fixture.context());
+    w.pages()->setCurrentWidget(page);
+    if (argc > 3) page->setConfigPath(QString::fromLocal8Bit(argv[3]));
+    page->refresh();
+    QTest::qWait(200);
+    page->findChild<QPushButton*>(QStringLiteral("sessionStartButton"))->click();
+    QTest::qWait(wait_ms);
+    w.grab().save(out);
+    std::printf("saved %s\n", qPrintable(out));
+    QElapsedTimer t;
+    t.start();
+    while (page->sessionRunning() && t.elapsed() < 120000) QTest::qWait(100);
+    QString end = out;
+    end.replace(QStringLiteral(".png"), QStringLiteral("-end.png"));
+    QTest::qWait(300);
+    w.grab().save(end);
+    std::printf("saved %s\n", qPrintable(end));
+    fixture.tearDown();
+    return 0;
+}
