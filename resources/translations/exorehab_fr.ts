@@ -501,6 +501,126 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::SessionControls</name>
+    <message>
+        <location filename="../../ui/app/session_controls.cpp" line="+48"/>
+        <source>Session choices and controls</source>
+        <translation>Choix et commandes de la séance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+23"/>
+        <source>Subject</source>
+        <translation>Sujet</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <location line="+23"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <location line="+23"/>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>NN-ITSM (learning)</source>
+        <translation>NN-ITSM (apprentissage)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Berghuis</source>
+        <translation>Berghuis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Slotine-Li</source>
+        <translation>Slotine-Li</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PD</source>
+        <translation>PD</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+19"/>
+        <source>Backend</source>
+        <translation>Matériel</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <location line="+2"/>
+        <location line="+57"/>
+        <source>Start from this subject&apos;s learned weights</source>
+        <translation>Partir des poids appris de ce sujet</translation>
+    </message>
+    <message>
+        <location line="-52"/>
+        <source>Start</source>
+        <translation>Démarrer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+65"/>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location line="-64"/>
+        <source>Stop (return to rest)</source>
+        <translation>Arrêter (retour au repos)</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Simulator</source>
+        <translation>Simulateur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Emulated CAN</source>
+        <translation>CAN émulé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SocketCAN can0</source>
+        <translation>SocketCAN can0</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>SocketCAN can0 (this computer has no SocketCAN interface can0)</source>
+        <translation>SocketCAN can0 (cet ordinateur n&apos;a pas d&apos;interface SocketCAN can0)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>this computer has no SocketCAN interface can0</source>
+        <translation>cet ordinateur n&apos;a pas d&apos;interface SocketCAN can0</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no learned weights for this controller yet</source>
+        <translation>pas encore de poids appris pour ce contrôleur</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>locked while a session runs</source>
+        <translation>verrouillé pendant une séance</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The choices are locked while a session runs.</source>
+        <translation>Les choix sont verrouillés pendant une séance.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Resume</source>
+        <translation>Reprendre</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SessionHistoryModel</name>
     <message>
         <location filename="../../ui/app/session_history_model.cpp" line="+26"/>
@@ -556,6 +676,502 @@
         <location line="+2"/>
         <source>End reason</source>
         <translation>Raison de fin</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SessionPage</name>
+    <message>
+        <location filename="../../ui/app/session_page.cpp" line="+35"/>
+        <location line="+276"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="-264"/>
+        <source>EMERGENCY STOP
+(Esc or F12)</source>
+        <translation>ARRÊT D&apos;URGENCE
+(Échap ou F12)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Emergency stop</source>
+        <translation>Arrêt d&apos;urgence</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Safety and session events</source>
+        <translation>Événements de sécurité et de séance</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Events</source>
+        <translation>Événements</translation>
+    </message>
+    <message>
+        <location line="+65"/>
+        <source>Add a subject on the Subjects page first.</source>
+        <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add an exercise on the Exercises page first.</source>
+        <translation>Ajoutez d&apos;abord un exercice sur la page Exercices.</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>session #%1</source>
+        <translation>séance n° %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no session</source>
+        <translation>aucune séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start from learned weights v%1 of %2 (%3)</source>
+        <translation>Partir des poids appris v%1 de la %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Learned on %1 by %2.</source>
+        <translation>Appris le %1 par la %2.</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>drives: simulator</source>
+        <translation>variateurs : simulateur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>drives: enabling</source>
+        <translation>variateurs : activation</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>drives: enabled</source>
+        <translation>variateurs : activés</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>drive fault: %1</source>
+        <translation>défaut variateur : %1</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>could not start</source>
+        <translation>n&apos;a pas pu démarrer</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>from session #%1</source>
+        <translation>de la séance n° %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Note saved with session #%1.</source>
+        <translation>Note enregistrée avec la séance n° %1.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The note was not saved: %1</source>
+        <translation>La note n&apos;a pas été enregistrée : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SessionPlots</name>
+    <message>
+        <location filename="../../ui/app/session_plots.cpp" line="+24"/>
+        <source>Live plots</source>
+        <translation>Courbes en direct</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the whole session (else the last 10 s)</source>
+        <translation>Toute la séance (sinon les 10 dernières s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show the whole session</source>
+        <translation>Toute la séance</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Live plots of the session</source>
+        <translation>Courbes en direct de la séance</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>shoulder</source>
+        <translation>épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>elbow</source>
+        <translation>coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Angle, %1: desired and measured</source>
+        <translation>Angle, %1 : consigne et mesure</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>angle</source>
+        <translation>angle</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+7"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>desired</source>
+        <translation>consigne</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>measured</source>
+        <translation>mesure</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Tracking error</source>
+        <translation>Erreur de suivi</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>error</source>
+        <translation>erreur</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Torques, %1</source>
+        <translation>Couples, %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>torque</source>
+        <translation>couple</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>N m</source>
+        <translation>N m</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u_NN</source>
+        <translation>u_NN</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u_SM</source>
+        <translation>u_SM</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>||s|| against delta</source>
+        <translation>||s|| et delta</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+2"/>
+        <source>||s||</source>
+        <translation>||s||</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>delta</source>
+        <translation>delta</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <location line="+2"/>
+        <source>||W_hat||</source>
+        <translation>||W_hat||</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>theta_hat</source>
+        <translation>theta_hat</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parameter estimates</source>
+        <translation>Estimations des paramètres</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>theta</source>
+        <translation>theta</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>estimate</source>
+        <translation>estimation</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>theta%1</source>
+        <translation>theta%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>p%1</source>
+        <translation>p%1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SessionReadout</name>
+    <message>
+        <location filename="../../ui/app/session_readout.cpp" line="+13"/>
+        <source>Angles and torques now</source>
+        <translation>Angles et couples actuels</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shoulder  –      Elbow  –</source>
+        <translation>Épaule  –      Coude  –</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1  %2° (target %3°)   %4 N m</source>
+        <translation>%1  %2° (consigne %3°)   %4 N m</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SessionStateBar</name>
+    <message>
+        <location filename="../../ui/app/session_state_bar.cpp" line="+33"/>
+        <location line="+16"/>
+        <source>IDLE</source>
+        <translation>EN ATTENTE</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>PREPARING</source>
+        <translation>PRÉPARATION</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RUNNING</source>
+        <translation>EN COURS</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PAUSING</source>
+        <translation>MISE EN PAUSE</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PAUSED</source>
+        <translation>EN PAUSE</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>STOPPING (returning to rest)</source>
+        <translation>ARRÊT (retour au repos)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>COMPLETED</source>
+        <translation>TERMINÉE</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ABORTED</source>
+        <translation>INTERROMPUE</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+2"/>
+        <source>Session state</source>
+        <translation>État de la séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Elapsed and total time</source>
+        <translation>Temps écoulé et total</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session number</source>
+        <translation>Numéro de séance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warm start</source>
+        <translation>Reprise des poids</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drive states</source>
+        <translation>État des variateurs</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>session #%1</source>
+        <translation>séance n° %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no session yet</source>
+        <translation>pas encore de séance</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>warm start: no</source>
+        <translation>reprise des poids : non</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>warm start: %1</source>
+        <translation>reprise des poids : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::SessionSummaryCard</name>
+    <message>
+        <location filename="../../ui/app/session_summary_card.cpp" line="+18"/>
+        <source>Session summary</source>
+        <translation>Résumé de la séance</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Session result</source>
+        <translation>Résultat de la séance</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Session metrics</source>
+        <translation>Mesures de la séance</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Note on this session</source>
+        <translation>Note sur cette séance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How did the session go? (saved with the session)</source>
+        <translation>Comment s&apos;est passée la séance ? (enregistré avec la séance)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+2"/>
+        <source>Save note</source>
+        <translation>Enregistrer la note</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Note saved</source>
+        <translation>Note enregistrée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>New session</source>
+        <translation>Nouvelle séance</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Note</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Session #%1 completed</source>
+        <translation>Séance n° %1 terminée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session #%1 aborted</source>
+        <translation>Séance n° %1 interrompue</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>End: %1</source>
+        <translation>Fin : %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS error after the transient: shoulder %1°, elbow %2°</source>
+        <translation>Erreur RMS après le transitoire : épaule %1°, coude %2°</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Peak torque: %1 N m</source>
+        <translation>Couple maximal : %1 N m</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time to the sliding surface: %1 s</source>
+        <translation>Temps pour atteindre la surface de glissement : %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time to the sliding surface: at once (||s|| stayed below delta)</source>
+        <translation>Temps pour atteindre la surface de glissement : immédiat (||s|| resté sous delta)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Warm start: learned weights version %1 from session #%2</source>
+        <translation>Reprise : poids appris version %1 de la séance n° %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>unknown</source>
+        <translation>inconnue</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Warm start: no (started from scratch)</source>
+        <translation>Reprise : non (départ de zéro)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Learned weights saved as version %1</source>
+        <translation>Poids appris enregistrés en version %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The session could not start</source>
+        <translation>La séance n&apos;a pas pu démarrer</translation>
     </message>
 </context>
 <context>
@@ -1116,7 +1732,7 @@
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+24"/>
+        <location filename="../../app/gui/main.cpp" line="+25"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>
