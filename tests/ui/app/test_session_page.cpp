@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTabWidget>
@@ -55,6 +56,7 @@ class SessionPageTests : public QObject {
     void fiveSecondSessionCompletesWithPlotsAndNote();
     void secondSessionOffersAndUsesTheFirstsWeights();
     void escapeKeyAbortsWithZeroTorqueFromTheNextCycle();
+    void closingDuringASessionStopsItSmoothlyThenCloses();
 
   private:
     template <typename T>
@@ -197,6 +199,22 @@ void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
     }
     QVERIFY(aborted);
     QVERIFY(after > 0);
+}
+
+void SessionPageTests::closingDuringASessionStopsItSmoothlyThenCloses() {
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    MainWindow& w = fixture_.window();
+    QVERIFY(!w.close());  // it asks first
+    QMessageBox* question = w.closeQuestion();
+    QVERIFY(question != nullptr);
+    QTRY_VERIFY(question->isVisible());
+    QTest::mouseClick(question->findChild<QPushButton*>(QStringLiteral("stopAndCloseButton")),
+                      Qt::LeftButton);
+    // The smooth stop: the session ends completed (returned to rest), then the window goes.
+    QTRY_VERIFY_WITH_TIMEOUT(!w.isVisible(), kSessionTimeoutMs);
+    QVERIFY(!page_->sessionRunning());
+    QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("completed"));
 }
 
 }  // namespace exo::ui::test
