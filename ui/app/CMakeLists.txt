@@ -14,7 +14,14 @@ add_library(exorehab_ui STATIC
   joint_sinusoid_editor.cpp
   main_window.cpp
   placeholder_page.cpp
+  session_controls.cpp
   session_history_model.cpp
+  session_page.cpp
+  session_plots.cpp
+  session_readout.cpp
+  session_state_bar.cpp
+  session_summary_card.cpp
+  session_worker.cpp
   subject_field_check.cpp
   subject_form_dialog.cpp
   subject_table_model.cpp
@@ -30,8 +37,8 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # through the services' one export.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_ui_plot
-  PRIVATE exorehab_warnings Qt6::Concurrent exorehab_services)
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot
+  PRIVATE exorehab_warnings Qt6::Concurrent)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and
 # embedded under :/i18n (translation.cpp loads it). Refresh the .ts with lupdate (see
