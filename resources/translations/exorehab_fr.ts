@@ -804,6 +804,32 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::PlotCanvas</name>
+    <message>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+238"/>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>No data</source>
+        <translation>Aucune donnée</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::PlotWidget</name>
+    <message>
+        <location filename="../../ui/plot/plot_widget.cpp" line="+16"/>
+        <source>Plots</source>
+        <translation>Courbes</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SessionControls</name>
     <message>
         <location filename="../../ui/app/session_controls.cpp" line="+48"/>

@@ -17,3 +17,10 @@ add_executable(exorehab_hal_bench bench_can_cycle.cpp)
 target_link_libraries(exorehab_hal_bench PRIVATE exorehab_hal benchmark::benchmark exorehab_warnings)
 add_test(NAME bench.hal_smoke COMMAND exorehab_hal_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.hal_smoke PROPERTIES LABELS "bench;hal")
+
+# Does the GUI disturb the real-time loop? The same paced session headless and with the
+# Session page's live plots, in one run (60 s each by default; read by hand, never asserted):
+#   build/tests/bench/exorehab_gui_impact --seconds 60 --json gui-impact.json
+add_executable(exorehab_gui_impact gui_impact.cpp)
+target_link_libraries(exorehab_gui_impact PRIVATE exorehab_ui exorehab_services Qt6::Widgets
+  exorehab_warnings)
