@@ -17,3 +17,12 @@ add_executable(exorehab_hal_bench bench_can_cycle.cpp)
 target_link_libraries(exorehab_hal_bench PRIVATE exorehab_hal benchmark::benchmark exorehab_warnings)
 add_test(NAME bench.hal_smoke COMMAND exorehab_hal_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.hal_smoke PROPERTIES LABELS "bench;hal")
+
+# The GUI's live plots (ui/plot, issue 11): the session page's plot work per frame.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+add_executable(exorehab_plot_bench bench_plot.cpp)
+target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui_plot benchmark::benchmark
+  exorehab_warnings)
+add_test(NAME bench.plot_smoke COMMAND exorehab_plot_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.plot_smoke PROPERTIES LABELS "bench;ui"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

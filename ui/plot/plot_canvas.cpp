@@ -82,8 +82,11 @@ void PlotCanvas::setFixedTimeRange(double t0, double t1) {
 int PlotCanvas::addSeries(const QString& name, const SeriesData& data, SeriesStyle style) {
     const int index = seriesCount();
     QPen pen(st::seriesColor(style.colorIndex >= 0 ? style.colorIndex : index), st::kSeriesWidth);
-    if (style.dashed) pen.setStyle(Qt::DashLine);
-    series_.push_back(Series{name, &data, pen, {}, 0});
+    // Past the palette's 7 colours, an automatic colour repeats: dash it to tell it apart.
+    const bool repeats = style.colorIndex < 0 && index >= st::kSeriesColorCount;
+    if (style.dashed || repeats) pen.setStyle(Qt::DashLine);
+    const double nameWidth = QFontMetricsF(labelFont_).horizontalAdvance(name);
+    series_.push_back(Series{name, &data, pen, {}, {}, 0, nameWidth, {}});
     return index;
 }
 
@@ -136,11 +139,13 @@ void PlotCanvas::paint(QPainter& p, const QRectF& rect) {
     }
     window_ = timeWindowFor(time_, hasData_, first, last);
 
+    // Columns: one per pixel on screen, two per 1/96 inch on paper (finer is wasted bytes).
     // Two passes at most: the y labels' width is known once the range is.
     for (int pass = 0; pass < 2; ++pass) {
         layout(r);
-        const int columns = std::clamp(static_cast<int>(std::lround(plotArea_.width() * scale_)), 1,
-                                       st::kMaxColumns);
+        const int columns =
+            std::clamp(static_cast<int>(std::lround(plotArea_.width() * std::min(scale_, 2.0))), 1,
+                       st::kMaxColumns);
         double lo = 0.0;
         double hi = 0.0;
         const bool anyColumn = reduceAll(columns, &lo, &hi);
@@ -161,14 +166,33 @@ void PlotCanvas::layout(const QRectF& r) {
     const QFontMetricsF titleFm(titleFont_);
     const QFontMetricsF labelFm(labelFont_);
     const double pad = st::kPadding;
+    const double width = r.width() - 2 * pad;
     double legendWidth = 0.0;
-    for (const Series& s : series_) {
-        legendWidth += st::kLegendSwatch + pad + labelFm.horizontalAdvance(s.name) + 2 * pad;
-    }
+    for (const Series& s : series_) legendWidth += legendEntryWidth(s);
     const double titleWidth = titleFm.horizontalAdvance(title_);
-    legendOnOwnLine_ = titleWidth + 3 * pad + legendWidth > r.width() - 2 * pad;
-    const double headerHeight = titleFm.height() + (legendOnOwnLine_ ? labelFm.height() : 0.0);
-    header_ = QRectF(r.left() + pad, r.top() + pad, r.width() - 2 * pad, headerHeight);
+    // The legend sits right of the title when it fits, else flows in rows under it.
+    int rows = 0;
+    if (titleWidth + 3 * pad + legendWidth <= width) {
+        double x = r.left() + pad + width - legendWidth + 2 * pad;
+        for (Series& s : series_) {
+            s.legendAt = QPointF(x, r.top() + pad + (titleFm.height() - labelFm.height()) / 2);
+            x += legendEntryWidth(s);
+        }
+    } else if (!series_.empty()) {
+        double x = r.left() + pad;
+        rows = 1;
+        for (Series& s : series_) {
+            if (x > r.left() + pad && x + legendEntryWidth(s) - 2 * pad > r.left() + pad + width) {
+                x = r.left() + pad;
+                ++rows;
+            }
+            s.legendAt =
+                QPointF(x, r.top() + pad + titleFm.height() + (rows - 1) * labelFm.height());
+            x += legendEntryWidth(s);
+        }
+    }
+    header_ =
+        QRectF(r.left() + pad, r.top() + pad, width, titleFm.height() + rows * labelFm.height());
 
     if (yLabels_.isEmpty()) {
         yLabelWidth_ = labelFm.horizontalAdvance(QString("-88.") + QString(yDecimals_, '8'));
@@ -191,7 +215,7 @@ bool PlotCanvas::reduceAll(int columns, double* lo, double* hi) {
     *hi = -*lo;
     for (Series& s : series_) {
         s.columns.resize(static_cast<std::size_t>(columns));  // no allocation once warmed
-        s.data->reduce(window_.t0, window_.t1, s.columns);
+        s.data->reduceInto(window_.t0, window_.t1, s.columns, s.reduction);
         for (const ColumnStats& c : s.columns) {
             if (c.empty()) continue;
             any = true;
@@ -350,26 +374,22 @@ void PlotCanvas::drawHeader(QPainter& p) const {
                Qt::AlignLeft | Qt::AlignVCenter, title_);
 
     p.setFont(labelFont_);
-    const double pad = st::kPadding;
-    double width = 0.0;
-    for (const Series& s : series_) {
-        width += st::kLegendSwatch + pad + labelFm.horizontalAdvance(s.name) + 2 * pad;
-    }
-    double x = legendOnOwnLine_ ? header_.left() : header_.right() - width + 2 * pad;
-    const double top = legendOnOwnLine_ ? header_.top() + titleFm.height() : header_.top();
-    const double lineHeight = legendOnOwnLine_ ? labelFm.height() : titleFm.height();
-    const double mid = top + lineHeight / 2;
+    const double h = labelFm.height();
     for (const Series& s : series_) {
         QPen swatch = s.pen;
         swatch.setWidthF(2.0);  // the swatch is read at a glance: thicker than the curve
         p.setPen(swatch);
-        p.drawLine(QPointF(x, mid), QPointF(x + st::kLegendSwatch, mid));
-        x += st::kLegendSwatch + pad;
-        const double w = labelFm.horizontalAdvance(s.name);
+        const double mid = s.legendAt.y() + h / 2;
+        p.drawLine(QPointF(s.legendAt.x(), mid), QPointF(s.legendAt.x() + st::kLegendSwatch, mid));
         p.setPen(st::text());
-        p.drawText(QRectF(x, top, w + 1, lineHeight), Qt::AlignLeft | Qt::AlignVCenter, s.name);
-        x += w + 2 * pad;
+        p.drawText(QRectF(s.legendAt.x() + st::kLegendSwatch + st::kPadding, s.legendAt.y(),
+                          s.nameWidth + 1, h),
+                   Qt::AlignLeft | Qt::AlignVCenter, s.name);
     }
+}
+
+double PlotCanvas::legendEntryWidth(const Series& s) {
+    return st::kLegendSwatch + st::kPadding + s.nameWidth + 2 * st::kPadding;
 }
 
 }  // namespace exo::ui

@@ -92,7 +92,10 @@ class PlotCanvas {
         const SeriesData* data;
         QPen pen;
         std::vector<ColumnStats> columns;
+        ReductionState reduction;  // lets the next frame merge only the new samples
         int drawn = 0;
+        double nameWidth = 0.0;  // in the legend's font
+        QPointF legendAt;        // the legend entry's top left, from layout()
     };
     struct Marker {
         QString label;
@@ -100,6 +103,7 @@ class PlotCanvas {
     };
 
     void layout(const QRectF& r);
+    static double legendEntryWidth(const Series& s);
     bool reduceAll(int columns, double* lo, double* hi);
     void updateYRange(bool hasData, double lo, double hi, double now);
     void refreshLabels();
@@ -132,7 +136,6 @@ class PlotCanvas {
     QRectF outer_;
     QRectF plotArea_;
     QRectF header_;
-    bool legendOnOwnLine_ = false;
     bool hasData_ = false;
     // Tick labels, made again only when a range changes.
     QStringList yLabels_;

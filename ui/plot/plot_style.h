@@ -6,6 +6,8 @@
 
 namespace exo::ui::plot_style {
 
+constexpr int kSeriesColorCount = 7;
+
 inline QColor seriesColor(int index) {
     static const QColor kColors[] = {
         QColor(0x00, 0x72, 0xB2),  // blue
@@ -16,8 +18,8 @@ inline QColor seriesColor(int index) {
         QColor(0x56, 0xB4, 0xE9),  // sky blue
         QColor(0x00, 0x00, 0x00),  // black
     };
-    constexpr int kCount = static_cast<int>(sizeof(kColors) / sizeof(kColors[0]));
-    return kColors[((index % kCount) + kCount) % kCount];
+    static_assert(sizeof(kColors) / sizeof(kColors[0]) == kSeriesColorCount);
+    return kColors[((index % kSeriesColorCount) + kSeriesColorCount) % kSeriesColorCount];
 }
 
 inline QColor background() { return QColor(0xFF, 0xFF, 0xFF); }

@@ -34,10 +34,15 @@ class SampleRing {
         const std::size_t to = upperBound(t1);
         ring_.forEach(from, to, f);
     }
-
-  private:
+    // f(sample) for the samples [from, to), oldest first.
+    template <typename F>
+    void forEach(std::size_t from, std::size_t to, F&& f) const {
+        ring_.forEach(from, to, f);
+    }
+    // The index of the first sample with t > time (size() when none).
     std::size_t upperBound(double time) const noexcept;
 
+  private:
     FixedRing<Sample> ring_;
 };
 

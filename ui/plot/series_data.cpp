@@ -1,5 +1,6 @@
 #include "ui/plot/series_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,6 +21,7 @@ SeriesData SeriesData::fromPoints(std::span<const Sample> points) {
 
 void SeriesData::append(double t, double value) {
     recent_.push(t, value);  // checks the time first
+    ++appended_;
     if (history_) history_->push(t, value);
 }
 
@@ -28,6 +30,7 @@ void SeriesData::append(std::span<const Sample> batch) {
 }
 
 void SeriesData::clear() noexcept {
+    ++clears_;
     recent_.clear();
     if (history_) history_->clear();
 }
@@ -40,21 +43,43 @@ double SeriesData::firstTime() const noexcept {
 
 double SeriesData::lastTime() const noexcept { return recent_.empty() ? 0.0 : recent_.newest().t; }
 
+bool SeriesData::recentCovers(double t0) const noexcept {
+    return recent_.oldest().t <= t0 || recent_.size() < recent_.capacity() || !history_ ||
+           history_->empty();
+}
+
 void SeriesData::reduce(double t0, double t1, std::span<ColumnStats> columns) const noexcept {
     for (ColumnStats& c : columns) c = ColumnStats{};
     if (columns.empty() || !(t1 > t0) || recent_.empty()) return;
-    const bool recentCovers = recent_.oldest().t <= t0 || recent_.size() < recent_.capacity();
-    if (recentCovers || !history_ || history_->empty()) {
-        reduceRecent(t0, t1, columns);
+    if (recentCovers(t0)) {
+        reduceRecent(t0, t1, columns, recent_.lowerBound(t0));
     } else {
         reduceHistory(t0, t1, columns);
     }
 }
 
-void SeriesData::reduceRecent(double t0, double t1, std::span<ColumnStats> columns) const noexcept {
+void SeriesData::reduceInto(double t0, double t1, std::span<ColumnStats> columns,
+                            ReductionState& state) const noexcept {
+    const std::uint64_t fresh = appended_ - state.appended;
+    const bool same = state.incremental && state.t0 == t0 && state.t1 == t1 &&
+                      state.columns == columns.size() && state.clears == clears_ &&
+                      fresh <= recent_.size() && !recent_.empty() && recentCovers(t0);
+    if (same) {
+        const std::size_t from = recent_.size() - static_cast<std::size_t>(fresh);
+        reduceRecent(t0, t1, columns, std::max(from, recent_.lowerBound(t0)));
+    } else {
+        reduce(t0, t1, columns);
+    }
+    state = ReductionState{t0,        t1,      columns.size(),
+                           appended_, clears_, !recent_.empty() && recentCovers(t0)};
+}
+
+void SeriesData::reduceRecent(double t0, double t1, std::span<ColumnStats> columns,
+                              std::size_t from) const noexcept {
+    if (columns.empty() || !(t1 > t0)) return;
     const double perSecond = static_cast<double>(columns.size()) / (t1 - t0);
     const std::size_t lastColumn = columns.size() - 1;
-    recent_.forEachInWindow(t0, t1, [&](const Sample& s) {
+    recent_.forEach(from, recent_.upperBound(t1), [&](const Sample& s) {
         if (!std::isfinite(s.value)) return;
         auto c = static_cast<std::size_t>((s.t - t0) * perSecond);
         if (c > lastColumn) c = lastColumn;

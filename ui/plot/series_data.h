@@ -5,6 +5,7 @@
 // ColumnStats per pixel column, drawing from the full-rate ring when it covers the
 // window and from the history otherwise.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 
@@ -14,6 +15,16 @@
 #include "ui/plot/sample_ring.h"
 
 namespace exo::ui {
+
+// What a reduceInto() call reduced, so that the next one merges only the new samples.
+struct ReductionState {
+    double t0 = 0.0;
+    double t1 = 0.0;
+    std::size_t columns = 0;
+    std::uint64_t appended = 0;
+    std::uint64_t clears = 0;
+    bool incremental = false;  // the columns came from the full-rate ring
+};
 
 struct SeriesCapacity {
     std::size_t samples = 60'000;  // full rate: 60 s at 1 kHz
@@ -43,13 +54,22 @@ class SeriesData {
     // Merges the samples with t0 <= t <= t1 into columns (columns.size() equal slices of
     // [t0, t1]); columns are reset first. Non-finite values are skipped.
     void reduce(double t0, double t1, std::span<ColumnStats> columns) const noexcept;
+    // The same result as reduce(), but when the window and the column count are those of
+    // `state` and the window is in the full-rate ring, it only merges the samples appended
+    // since: a scrolling plot's window moves once a step, not every frame.
+    void reduceInto(double t0, double t1, std::span<ColumnStats> columns,
+                    ReductionState& state) const noexcept;
 
   private:
-    void reduceRecent(double t0, double t1, std::span<ColumnStats> columns) const noexcept;
+    bool recentCovers(double t0) const noexcept;
+    void reduceRecent(double t0, double t1, std::span<ColumnStats> columns,
+                      std::size_t from) const noexcept;
     void reduceHistory(double t0, double t1, std::span<ColumnStats> columns) const noexcept;
 
     SampleRing recent_;
     std::optional<BucketHistory> history_;
+    std::uint64_t appended_ = 0;
+    std::uint64_t clears_ = 0;
 };
 
 }  // namespace exo::ui

@@ -68,6 +68,34 @@ class ReductionTest : public QObject {
         QVERIFY(columns[0].count >= 9);  // a 10 ms column: about 10 samples, not 1 bucket
     }
 
+    void mergingOnlyTheNewSamplesGivesTheSameColumns() {
+        SeriesData data(SeriesCapacity{3000, 1000, 0.1});  // 3 s ring: windows pass its end
+        std::vector<ColumnStats> full(97);
+        std::vector<ColumnStats> merged(97);
+        ReductionState state;
+        int cycle = 0;
+        for (int frame = 0; frame < 400; ++frame) {
+            if (frame == 250) data.clear();  // a new session
+            if (frame == 250) cycle = 0;
+            for (int k = 0; k < 33; ++k, ++cycle) {
+                data.append(cycle * 0.001, std::sin(cycle * 0.0137) + (cycle % 97 == 0 ? 3 : 0));
+            }
+            // The window moves once a second, as a scrolling plot's does; at times 5 s wide.
+            const double t1 = std::max(2.0, std::ceil(data.lastTime()));
+            const double t0 = t1 - ((frame / 60) % 2 == 0 ? 2.0 : 5.0);
+            data.reduce(t0, t1, full);
+            data.reduceInto(t0, t1, merged, state);
+            for (std::size_t c = 0; c < full.size(); ++c) {
+                QCOMPARE(merged[c].count, full[c].count);
+                if (full[c].empty()) continue;
+                QCOMPARE(merged[c].first, full[c].first);
+                QCOMPARE(merged[c].min, full[c].min);
+                QCOMPARE(merged[c].max, full[c].max);
+                QCOMPARE(merged[c].last, full[c].last);
+            }
+        }
+    }
+
     void aStaticSeriesHoldsExactlyItsPoints() {
         std::vector<Sample> points;
         for (int i = 0; i <= 300; ++i) points.push_back({i * 0.1, std::sin(i * 0.1)});
