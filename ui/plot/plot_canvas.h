@@ -15,6 +15,9 @@
 //
 // Each series is reduced to first/min/max/last per pixel column of the visible window
 // and drawn as one polyline from a reused buffer: no allocation per frame once warmed.
+// While the window stays put (between its 1 s steps) only the new samples are merged.
+// The whole-session view reduces the 100 ms history afresh each paint (about 10 ms CPU
+// for 24 series after 20 min): refresh it less often than the live view if needed.
 // Tick counts and label formats are fixed; the time axis moves in whole steps and the
 // y range changes rarely, so the labels stay still while the curves scroll.
 // Antialiasing is off by default (it is what costs on live plots); turn it on for PDF.
