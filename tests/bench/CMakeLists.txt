@@ -21,6 +21,15 @@ set_tests_properties(bench.hal_smoke PROPERTIES LABELS "bench;hal")
 # Does the GUI disturb the real-time loop? The same paced session headless and with the
 # Session page's live plots, in one run (60 s each by default; read by hand, never asserted):
 #   build/tests/bench/exorehab_gui_impact --seconds 60 --json gui-impact.json
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
 add_executable(exorehab_gui_impact gui_impact.cpp)
 target_link_libraries(exorehab_gui_impact PRIVATE exorehab_ui exorehab_services Qt6::Widgets
   exorehab_warnings)
+
+# The GUI's live plots (ui/plot, issue 11): the session page's plot work per frame.
+add_executable(exorehab_plot_bench bench_plot.cpp)
+target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui_plot benchmark::benchmark
+  exorehab_warnings)
+add_test(NAME bench.plot_smoke COMMAND exorehab_plot_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.plot_smoke PROPERTIES LABELS "bench;ui"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

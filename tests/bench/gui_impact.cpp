@@ -1,6 +1,6 @@
-// exorehab_gui_impact [--seconds S] [--json FILE]: does the GUI disturb the real-time loop?
-// The same paced session (NN-ITSM, subject s2, the paper's protocol, simulator) runs twice
-// in one process: once headless, once with the Session page's live plots (SessionPlots,
+// exorehab_gui_impact [--seconds S] [--config FILE.yaml] [--json FILE]: does the GUI disturb the
+// real-time loop? The same paced session (NN-ITSM, subject s2, the paper's protocol, simulator)
+// runs twice in one process: once headless, once with the Session page's live plots (SessionPlots,
 // 1600x900, offscreen) fed from the LiveFeed and repainted every 33 ms on the GUI thread.
 // It prints each run's p99 wake-up latency and overruns, their ratios, and the GUI
 // thread's work per frame (drain + repaint), median and p90.
@@ -27,8 +27,10 @@ namespace {
 
 using namespace exo;
 
-services::SessionReport pacedSession(double seconds, services::SessionListener* listener) {
+services::SessionReport pacedSession(double seconds, const std::string& config,
+                                     services::SessionListener* listener) {
     services::RunRequest request;
+    request.config_path = config;
     request.subject = "s2";
     request.duration = seconds;
     const services::ResolvedRun run = services::resolveRun(request);
@@ -62,14 +64,16 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     double seconds = 60.0;
     std::string json_path;
+    std::string config;  // e.g. a safety section that tolerates a loaded machine's stalls
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string flag = argv[i];
         if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
         if (flag == "--json") json_path = argv[i + 1];
+        if (flag == "--config") config = argv[i + 1];
     }
 
     std::fprintf(stderr, "headless: a %.0f s paced session...\n", seconds);
-    const services::SessionReport headless = pacedSession(seconds, nullptr);
+    const services::SessionReport headless = pacedSession(seconds, config, nullptr);
 
     std::fprintf(stderr, "with the GUI's live plots: the same session...\n");
     ui::SessionPlots plots;
@@ -80,15 +84,14 @@ int main(int argc, char** argv) {
     std::atomic<bool> done{false};
     services::SessionReport with_gui;
     std::thread worker([&] {
-        with_gui = pacedSession(seconds, &feed);
+        with_gui = pacedSession(seconds, config, &feed);
         done.store(true);
     });
     std::vector<double> frame_ms;
     QTimer timer;
     QObject::connect(&timer, &QTimer::timeout, [&] {
         const auto start = std::chrono::steady_clock::now();
-        feed.drain([](const SessionEvent&) {},
-                   [&](const TelemetrySample& s) { plots.append(s); });
+        feed.drain([](const SessionEvent&) {}, [&](const TelemetrySample& s) { plots.append(s); });
         plots.repaint();  // synchronous: the frame's whole cost lands in this measurement
         frame_ms.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -99,14 +102,18 @@ int main(int argc, char** argv) {
     app.exec();
     worker.join();
 
-    const double lat_ratio = headless.loop.wakeup_latency_us.p99 > 0.0
-                                 ? with_gui.loop.wakeup_latency_us.p99 /
-                                       headless.loop.wakeup_latency_us.p99
-                                 : 0.0;
-    const double overrun_ratio =
-        headless.loop.overruns > 0 ? static_cast<double>(with_gui.loop.overruns) /
-                                         static_cast<double>(headless.loop.overruns)
-                                   : (with_gui.loop.overruns == 0 ? 1.0 : 0.0);
+    const double lat_ratio =
+        headless.loop.wakeup_latency_us.p99 > 0.0
+            ? with_gui.loop.wakeup_latency_us.p99 / headless.loop.wakeup_latency_us.p99
+            : 0.0;
+    // With no overrun headless, any overrun with the GUI is an unbounded ratio: null.
+    nlohmann::json overrun_ratio = nullptr;
+    if (headless.loop.overruns > 0) {
+        overrun_ratio = static_cast<double>(with_gui.loop.overruns) /
+                        static_cast<double>(headless.loop.overruns);
+    } else if (with_gui.loop.overruns == 0) {
+        overrun_ratio = 1.0;
+    }
     nlohmann::json j{{"seconds", seconds},
                      {"headless", figures(headless)},
                      {"with_gui", figures(with_gui)},

@@ -15,6 +15,9 @@
 //
 // Each series is reduced to first/min/max/last per pixel column of the visible window
 // and drawn as one polyline from a reused buffer: no allocation per frame once warmed.
+// While the window stays put (between its 1 s steps) only the new samples are merged.
+// The whole-session view reduces the 100 ms history afresh each paint (about 10 ms CPU
+// for 24 series after 20 min): refresh it less often than the live view if needed.
 // Tick counts and label formats are fixed; the time axis moves in whole steps and the
 // y range changes rarely, so the labels stay still while the curves scroll.
 // Antialiasing is off by default (it is what costs on live plots); turn it on for PDF.
@@ -92,7 +95,10 @@ class PlotCanvas {
         const SeriesData* data;
         QPen pen;
         std::vector<ColumnStats> columns;
+        ReductionState reduction;  // lets the next frame merge only the new samples
         int drawn = 0;
+        double nameWidth = 0.0;  // in the legend's font
+        QPointF legendAt;        // the legend entry's top left, from layout()
     };
     struct Marker {
         QString label;
@@ -100,6 +106,7 @@ class PlotCanvas {
     };
 
     void layout(const QRectF& r);
+    static double legendEntryWidth(const Series& s);
     bool reduceAll(int columns, double* lo, double* hi);
     void updateYRange(bool hasData, double lo, double hi, double now);
     void refreshLabels();
@@ -132,7 +139,6 @@ class PlotCanvas {
     QRectF outer_;
     QRectF plotArea_;
     QRectF header_;
-    bool legendOnOwnLine_ = false;
     bool hasData_ = false;
     // Tick labels, made again only when a range changes.
     QStringList yLabels_;
