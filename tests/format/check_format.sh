@@ -12,11 +12,11 @@ if ! git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     exit 0
 fi
 mapfile -t files < <(git ls-files '*.cpp' '*.h' '*.hpp' '*.cc')
-bad=()
-for f in "${files[@]}"; do
-    [ -f "$f" ] || continue
-    clang-format-14 --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done
+existing=()
+for f in "${files[@]}"; do [ -f "$f" ] && existing+=("$f"); done
+# One clang-format run over every file; each file that differs is named in its errors.
+mapfile -t bad < <(clang-format-14 --dry-run --Werror "${existing[@]}" 2>&1 |
+    grep -oE '^[^:]+:[0-9]+:[0-9]+: (error|warning):' | cut -d: -f1 | sort -u)
 if [ ${#bad[@]} -gt 0 ]; then
     echo "FAIL: ${#bad[@]} file(s) differ from .clang-format; fix with: clang-format-14 -i FILE"
     printf '  %s\n' "${bad[@]}"
