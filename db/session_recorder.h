@@ -52,6 +52,8 @@ class SessionRecorder {
     // Call once the producer has stopped: drains both rings, commits the rest, joins.
     RecorderStats stop();
 
+    std::int64_t sessionId() const noexcept { return session_id_; }
+
     // Polled by the runtime; lock-free.
     bool failed() const noexcept { return failed_.load(std::memory_order_acquire); }
     std::string failureReason() const;

@@ -8,6 +8,7 @@
 #include <QMessageBox>
 
 #include "app/gui/gui_options.h"
+#include "core/runtime/realtime_setup.h"
 #include "db/database.h"
 #include "ui/app/app_context.h"
 #include "ui/app/main_window.h"
@@ -33,6 +34,8 @@ int failToOpen(const QString& path, const QString& reason) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Before Qt starts any thread: the GUI and its helpers stay off the session's CPU.
+    exo::keepOffLastCpu();
     const exo::gui::ParsedOptions parsed = exo::gui::parseGuiOptions(argc, argv);
     if (!parsed.error.empty()) {
         std::fprintf(stderr, "exorehab: %s\n", parsed.error.c_str());

@@ -3,6 +3,7 @@
 // recorder's thread) push into two fixed-capacity lock-free SPSC rings, dropping and
 // counting when full, never blocking; the GUI thread drains them on its timer. It adds
 // nothing to the real-time thread: the recorder calls it after its own ring.
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -31,12 +32,19 @@ class LiveFeed final : public SessionListener {
     std::size_t drain(const std::function<void(const SessionEvent&)>& on_event,
                       const std::function<void(const TelemetrySample&)>& on_sample);
 
+    void onSessionOpened(std::int64_t session_id) override {
+        session_id_.store(session_id, std::memory_order_release);
+    }
+    // The recorded session's id once its row exists; 0 before.
+    std::int64_t sessionId() const noexcept { return session_id_.load(std::memory_order_acquire); }
+
     std::uint64_t droppedSamples() const noexcept { return samples_.dropped(); }
     std::uint64_t droppedEvents() const noexcept { return events_.dropped(); }
 
   private:
     TelemetryRing samples_;
     EventRing events_;
+    std::atomic<std::int64_t> session_id_{0};
 };
 
 }  // namespace exo::services

@@ -224,6 +224,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     RecordedReport out;
     const db::SessionBody body = [&](Controller& c, TelemetryRing& t, EventRing& e,
                                      const db::SessionRecorder& recorder) {
+        if (listener != nullptr) listener->onSessionOpened(recorder.sessionId());
         out.session = supervise(a, run, c, control, t, e, &recorder);
         db::SessionOutcome outcome;
         const bool recording_failed = recorder.failed();

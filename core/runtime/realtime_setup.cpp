@@ -41,6 +41,15 @@ int pinToLastCpu() noexcept {
     return static_cast<int>(cpus - 1);
 }
 
+bool keepOffLastCpu() noexcept {
+    const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    if (cpus < 2) return false;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    for (int cpu = 0; cpu < static_cast<int>(cpus - 1); ++cpu) CPU_SET(cpu, &set);
+    return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
+}
+
 RealtimeSetup setUpRealtimeThread(int priority) {
     RealtimeSetup r;
     std::string lock_error, fifo_error;

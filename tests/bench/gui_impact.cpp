@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -21,7 +22,9 @@
 #include "app/services/live_feed.h"
 #include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
+#include "core/runtime/realtime_setup.h"
 #include "ui/app/session_plots.h"
+#include "ui/plot/plot_widget.h"
 
 namespace {
 
@@ -60,6 +63,8 @@ nlohmann::json figures(const services::SessionReport& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // As exorehab does: every thread but the session's stays off the session's CPU.
+    const bool kept_off = std::getenv("EXOREHAB_SHARE_RT_CPU") == nullptr && keepOffLastCpu();
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     double seconds = 60.0;
@@ -92,7 +97,7 @@ int main(int argc, char** argv) {
     QObject::connect(&timer, &QTimer::timeout, [&] {
         const auto start = std::chrono::steady_clock::now();
         feed.drain([](const SessionEvent&) {}, [&](const TelemetrySample& s) { plots.append(s); });
-        plots.repaint();  // synchronous: the frame's whole cost lands in this measurement
+        plots.plotWidget()->repaint();  // synchronous: the frame's whole cost is measured here
         frame_ms.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count());
@@ -115,6 +120,7 @@ int main(int argc, char** argv) {
         overrun_ratio = 1.0;
     }
     nlohmann::json j{{"seconds", seconds},
+                     {"gui_threads_off_the_session_cpu", kept_off},
                      {"headless", figures(headless)},
                      {"with_gui", figures(with_gui)},
                      {"p99_latency_ratio", lat_ratio},
@@ -122,7 +128,8 @@ int main(int argc, char** argv) {
                      {"gui_frames", frame_ms.size()},
                      {"gui_frame_ms_median", percentile(frame_ms, 0.5)},
                      {"gui_frame_ms_p90", percentile(frame_ms, 0.9)},
-                     {"feed_dropped_samples", feed.droppedSamples()}};
+                     {"feed_dropped_samples", feed.droppedSamples()},
+                     {"points_drawn_last_frame", plots.plotWidget()->lastDrawnPointCount(0, 0)}};
     std::printf("%s\n", j.dump(2).c_str());
     if (!json_path.empty()) std::ofstream(json_path) << j.dump(2) << '\n';
     return 0;

@@ -243,6 +243,7 @@ void SessionPage::tick() {
         showReadout(*last);
     }
     const SessionState state = worker_->control().state();
+    if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);
     bar_->setTimes(elapsed_s_, total_s_);
     if (backend_ != QStringLiteral("sim") && state == SessionState::Running)
