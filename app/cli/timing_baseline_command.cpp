@@ -17,6 +17,7 @@ namespace {
 struct BaselineOptions {
     double duration = 60.0;
     double period = 0.001;
+    double wake_spin_us = 0.0;
     int priority = 80;
     std::string json_path;
 };
@@ -30,7 +31,7 @@ void runBaseline(const BaselineOptions& o) {
     // Same placement as a session's thread, for a like-for-like comparison.
     const int cpu = pinToLastCpu();
     setup.message += cpu >= 0 ? fmt::format("; pinned to CPU {}", cpu) : "; not pinned";
-    LoopPacer pacer(o.period, true);
+    LoopPacer pacer(o.period, true, o.wake_spin_us * 1e-6);
     TimingStats latency, period;
     std::uint64_t overruns = 0;
     const auto cycles = static_cast<std::uint64_t>(o.duration / o.period);
@@ -71,6 +72,10 @@ void addTimingBaselineCommand(CLI::App& app) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     cmd->add_option("--json", options->json_path, "write the figures to FILE");
+    cmd->add_option("--wake-spin-us", options->wake_spin_us,
+                    "US: sleep until this long before each deadline, then spin (session."
+                    "wake_spin_us)")
+        ->check(CLI::Range(0.0, 999.0));
     cmd->callback([options] { runBaseline(*options); });
 }
 

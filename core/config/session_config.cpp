@@ -12,8 +12,9 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
     if (const auto n = root["session"]) {
         const std::string k = "session";
         f.allowOnly(n, k,
-                    {"period", "pause_ramp_time", "return_speed", "rest_hold_time",
+                    {"period", "wake_spin_us", "pause_ramp_time", "return_speed", "rest_hold_time",
                      "realtime_priority", "telemetry_capacity", "event_capacity"});
+        f.read(n, k, "wake_spin_us", params.wake_spin_us);
         f.read(n, k, "pause_ramp_time", params.pause_ramp_time);
         f.read(n, k, "return_speed", params.return_speed);
         f.read(n, k, "rest_hold_time", params.rest_hold_time);

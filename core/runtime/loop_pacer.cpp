@@ -26,8 +26,8 @@ double monotonicSeconds() noexcept {
     return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
-LoopPacer::LoopPacer(double period, bool wall_clock) noexcept
-    : period_(period), wall_clock_(wall_clock) {}
+LoopPacer::LoopPacer(double period, bool wall_clock, double spin_margin) noexcept
+    : period_(period), wall_clock_(wall_clock), spin_margin_(spin_margin) {}
 
 void LoopPacer::start() noexcept { next_deadline_ = monotonicSeconds() + period_; }
 
@@ -42,8 +42,10 @@ WakeUp LoopPacer::waitNextCycle() noexcept {
     const double now = monotonicSeconds();
     w.overrun = now > next_deadline_;
     if (!w.overrun) {
-        const timespec ts = toTimespec(next_deadline_);
+        const timespec ts = toTimespec(next_deadline_ - spin_margin_);
         while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+        }
+        while (spin_margin_ > 0.0 && monotonicSeconds() < next_deadline_) {
         }
     } else {
         w.skipped = static_cast<long>(std::floor((now - next_deadline_) / period_));

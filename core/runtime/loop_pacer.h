@@ -21,7 +21,10 @@ struct WakeUp {
 
 class LoopPacer {
   public:
-    LoopPacer(double period, bool wall_clock) noexcept;
+    // spin_margin: with wall-clock pacing, sleep until this long before the deadline and
+    // spin on the clock for the rest. An idle CPU (in a virtual machine above all) wakes
+    // late from a sleep; a spinning one does not. Costs that share of the CPU.
+    LoopPacer(double period, bool wall_clock, double spin_margin = 0.0) noexcept;
     // Call once before the first cycle.
     void start() noexcept;
     // Waits for the next cycle's deadline.
@@ -32,6 +35,7 @@ class LoopPacer {
   private:
     double period_;
     bool wall_clock_;
+    double spin_margin_;
     double next_deadline_ = 0.0;
 };
 

@@ -63,7 +63,7 @@ SessionLoop::SessionLoop(std::unique_ptr<const Trajectory> owned, ExoHardware& h
       injector_(injector),
       plan_(plan),
       start_posture_((owned_trajectory_ ? *owned_trajectory_ : *trajectory).start()),
-      pacer_(params.period, params.realtime) {
+      pacer_(params.period, params.realtime, params.wake_spin_us * 1e-6) {
     params_.validate();
 }
 
@@ -214,6 +214,7 @@ void SessionLoop::publish(double t, const HardwareReading& r, const DesiredState
     s.u_model = out.u_model;
     s.u_robust = out.u_robust;
     s.u_meas = r.torque_measured;
+    s.statusword = r.statusword;
     s.s_norm = out.s_norm;
     s.w_norm = out.w_norm;
     const auto params = controller_.parameters();

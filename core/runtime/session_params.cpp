@@ -47,6 +47,12 @@ void SessionParams::validate() const {
         throw std::invalid_argument(
             "a paced (real-time) session never waits for its consumers: it drops and counts");
     }
+    if (!std::isfinite(wake_spin_us) || wake_spin_us < 0.0 || wake_spin_us >= period * 1e6) {
+        throw std::invalid_argument(
+            fmt::format("session.wake_spin_us must be at least 0 and below the period ({} us); "
+                        "got {}",
+                        period * 1e6, wake_spin_us));
+    }
     requirePositive(pause_ramp_time, "session.pause_ramp_time");
     requirePositive(return_speed, "session.return_speed");
     if (!std::isfinite(rest_hold_time) || rest_hold_time < 0.0) {

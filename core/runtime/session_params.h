@@ -30,6 +30,8 @@ struct SessionParams {
     // Free-running only: the loop waits for the consumers instead of dropping samples, so
     // a simulation records every cycle. Never with `realtime`.
     bool wait_for_consumers = false;
+    // Paced: sleep until this long before each deadline, then spin (0: sleep all the way).
+    double wake_spin_us = 0.0;
     int realtime_priority = 80;    // SCHED_FIFO priority when permitted
     double pause_ramp_time = 1.5;  // s to slow to a hold or speed back up
     double return_speed = 0.3;     // rad/s peak speed of the return to rest

@@ -49,6 +49,9 @@ struct TelemetrySample {
     std::uint8_t parameter_count = 0;
     SessionState state = SessionState::Idle;
     std::uint32_t flags = 0;
+    // Each drive's CiA 402 statusword as read this cycle (0 on the simulator). For the
+    // live display; the session log does not store it.
+    std::array<std::uint16_t, kJoints> statusword{};
 };
 
 enum class EventCode : std::uint16_t {

@@ -65,6 +65,8 @@ plant:
 session:
   period: 0.001                 # s, the control period: the one clock of the controllers,
                                 # the plant, the drives and the metrics
+  wake_spin_us: 0                # paced: sleep until this long before each deadline, then
+                                # spin (less wake-up latency on an idle or virtual CPU)
   pause_ramp_time: 1.5          # s to slow to a hold on pause, or back up on resume
   return_speed: 0.3             # rad/s peak speed of the return to rest on stop
   rest_hold_time: 0.5           # s held at rest before the session completes

@@ -2,6 +2,58 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>exo::ui</name>
+    <message>
+        <location filename="../../ui/app/drive_state_text.cpp" line="+16"/>
+        <location line="+16"/>
+        <source>not ready</source>
+        <translation>pas prêt</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>off</source>
+        <translation>arrêté</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ready (no torque)</source>
+        <translation>prêt (sans couple)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>switched on (no torque)</source>
+        <translation>sous tension (sans couple)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>enabled</source>
+        <translation>actif</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>quick stop</source>
+        <translation>arrêt rapide</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stopping on a fault</source>
+        <translation>arrêt sur défaut</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FAULT</source>
+        <translation>DÉFAUT</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::DriveState</name>
+    <message>
+        <location line="+6"/>
+        <source>shoulder: %1 · elbow: %2</source>
+        <translation>épaule : %1 · coude : %2</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::ExerciseCheck</name>
     <message>
         <location filename="../../ui/app/exercise_check.cpp" line="+56"/>
@@ -768,7 +820,7 @@ peak |u|</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+46"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
@@ -806,7 +858,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+238"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+262"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -1010,13 +1062,13 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+35"/>
-        <location line="+276"/>
+        <location filename="../../ui/app/session_page.cpp" line="+34"/>
+        <location line="+301"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-264"/>
+        <location line="-289"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1038,7 +1090,7 @@ peak |u|</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+82"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -1068,7 +1120,7 @@ peak |u|</source>
         <translation>Appris le %1 par la %2.</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+33"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -1083,12 +1135,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <source>drives: enabled</source>
-        <translation>variateurs : activés</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+46"/>
         <source>drive fault: %1</source>
         <translation>défaut variateur : %1</translation>
     </message>
@@ -1396,7 +1443,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionSummaryCard</name>
     <message>
-        <location filename="../../ui/app/session_summary_card.cpp" line="+18"/>
+        <location filename="../../ui/app/session_summary_card.cpp" line="+15"/>
         <source>Session summary</source>
         <translation>Résumé de la séance</translation>
     </message>
@@ -2061,7 +2108,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+25"/>
+        <location filename="../../app/gui/main.cpp" line="+26"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>

@@ -5,6 +5,7 @@ add_library(exorehab_ui STATIC
   exercise_editor.cpp
   exercise_table_model.cpp
   exercises_page.cpp
+  drive_state_text.cpp
   form_widgets.cpp
   history_log_loader.cpp
   history_page.cpp

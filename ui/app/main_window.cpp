@@ -77,6 +77,16 @@ void MainWindow::setBackend(const QString& backend) {
     updateHeader();
 }
 
+void MainWindow::setSubject(const QString& code) {
+    subject_ = code;
+    updateHeader();
+}
+
+void MainWindow::setExercise(const QString& name) {
+    exercise_ = name;
+    updateHeader();
+}
+
 void MainWindow::updateHeader() {
     const QString none = tr("none");
     header_->setText(tr("Subject: %1   ·   Exercise: %2   ·   Backend: %3")

@@ -38,6 +38,9 @@ class MainWindow : public QMainWindow {
     void replacePage(int index, QWidget* page, const QString& title);
 
     void setBackend(const QString& backend);
+    // What the header names (the Subjects and Session pages both choose a subject).
+    void setSubject(const QString& code);
+    void setExercise(const QString& name);
     // The open "a session is running" question, if any (tests answer it).
     QMessageBox* closeQuestion() const { return close_question_; }
 

@@ -1,7 +1,3 @@
-// First, before any Qt header: core/runtime/session_loop.h has a member named `emit`,
-// which Qt's keyword macro would rewrite.
-#include "app/services/session_service.h"
-
 #include "ui/app/session_page.h"
 
 #include <QCheckBox>
@@ -11,14 +7,17 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSettings>
 #include <QShortcut>
 #include <QStackedWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
 #include "ui/app/database_reads.h"
+#include "ui/app/drive_state_text.h"
 #include "ui/app/main_window.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_plots.h"
@@ -120,17 +119,34 @@ void SessionPage::refresh() {
     refreshing_ = true;
     DatabaseReads reads(context_.database);
     QComboBox* subject = controls_->subjectPicker();
-    const QString keep_subject = subject->currentText();
+    // The first time, the choices of the last session started here (QSettings).
+    const QSettings settings;
+    const bool first = subject->count() == 0;
+    const QString keep_subject = first
+                                     ? settings.value(QStringLiteral("session/subject")).toString()
+                                     : subject->currentText();
     subject->clear();
     for (const db::Subject& s : reads.subjects(false))
         subject->addItem(QString::fromStdString(s.code));
     if (const int i = subject->findText(keep_subject); i >= 0) subject->setCurrentIndex(i);
     QComboBox* exercise = controls_->exercisePicker();
-    const QString keep_exercise = exercise->currentText();
+    const QString keep_exercise =
+        first ? settings.value(QStringLiteral("session/exercise")).toString()
+              : exercise->currentText();
     exercise->clear();
     for (const db::ExerciseRecord& e : reads.exercises())
         exercise->addItem(QString::fromStdString(e.exercise.name));
     if (const int i = exercise->findText(keep_exercise); i >= 0) exercise->setCurrentIndex(i);
+    if (first) {
+        for (const char* key : {"session/controller", "session/backend"}) {
+            QComboBox* box = QString::fromLatin1(key).endsWith(QStringLiteral("controller"))
+                                 ? controls_->controllerPicker()
+                                 : controls_->backendPicker();
+            const int i = box->findData(settings.value(QString::fromLatin1(key)));
+            if (i >= 0 && box->model()->flags(box->model()->index(i, 0)) & Qt::ItemIsEnabled)
+                box->setCurrentIndex(i);
+        }
+    }
     refreshing_ = false;
     refreshOffer();
 }
@@ -191,6 +207,13 @@ void SessionPage::start() {
         controls_->setStartReason(error);
         return;
     }
+    QSettings settings;
+    settings.setValue(QStringLiteral("session/subject"), controls_->subjectPicker()->currentText());
+    settings.setValue(QStringLiteral("session/exercise"),
+                      controls_->exercisePicker()->currentText());
+    settings.setValue(QStringLiteral("session/controller"),
+                      controls_->controllerPicker()->currentData());
+    settings.setValue(QStringLiteral("session/backend"), controls_->backendPicker()->currentData());
     const bool reuse = controls_->weightsCheck()->isChecked();
     warm_text_ = reuse ? controls_->weightsCheck()->text() : QString();
     total_s_ = stored->run.duration;
@@ -241,13 +264,13 @@ void SessionPage::tick() {
     if (last != nullptr) {
         elapsed_s_ = last->t;
         showReadout(*last);
+        // Each drive's own state, from its statusword (a fault event names it as well).
+        if (backend_ != QStringLiteral("sim")) bar_->setDrives(drivesText(last->statusword));
     }
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);
     bar_->setTimes(elapsed_s_, total_s_);
-    if (backend_ != QStringLiteral("sim") && state == SessionState::Running)
-        bar_->setDrives(tr("drives: enabled"));
     plots_->repaintPlots();
 }
 
@@ -310,10 +333,14 @@ void SessionPage::backToControls() {
 SessionPage* installSessionPage(MainWindow& window, AppContext& context) {
     auto* page = new SessionPage(context);
     window.replacePage(2, page, SessionPage::tr("Session"));
-    // The header names the backend chosen here.
+    // The header names the subject, exercise and backend chosen here.
     auto* controls = page->findChild<SessionControls*>();
     const auto show_backend = [&window, controls] {
         window.setBackend(controls->backendPicker()->currentText());
+        if (!controls->subjectPicker()->currentText().isEmpty())
+            window.setSubject(controls->subjectPicker()->currentText());
+        if (!controls->exercisePicker()->currentText().isEmpty())
+            window.setExercise(controls->exercisePicker()->currentText());
     };
     QObject::connect(controls, &SessionControls::choicesChanged, &window, show_backend);
     show_backend();

@@ -1,7 +1,3 @@
-// First, before any Qt header: core/runtime/session_loop.h has a member named `emit`,
-// which Qt's keyword macro would rewrite.
-#include "app/services/session_service.h"
-
 #include "ui/app/session_summary_card.h"
 
 #include <QLabel>
@@ -9,6 +5,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "app/services/session_service.h"
 #include "ui/app/units.h"
 
 namespace exo::ui {

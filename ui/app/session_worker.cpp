@@ -1,13 +1,10 @@
-// First, before any Qt header: core/runtime/session_loop.h has a member named `emit`,
-// which Qt's keyword macro would rewrite.
-#include "app/services/session_service.h"
-
 #include "ui/app/session_worker.h"
 
 #include <exception>
 
 #include <QMetaObject>
 
+#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/database.h"
 

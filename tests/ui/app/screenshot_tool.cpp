@@ -18,6 +18,7 @@
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "ui/app/exercises_page.h"
+#include "ui/app/session_page.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/translation.h"
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
     seed(f.database());
     f.reopenWindow();
     ui::MainWindow& w = f.window();
+    ui::installSessionPage(w, f.context());  // as exorehab does
     w.resize(1600, 1000);
     w.subjectsPage()->selectSubject(QStringLiteral("P-0042"));
     const QString names[] = {"subjects", "exercises", "session", "history"};

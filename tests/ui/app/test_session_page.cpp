@@ -111,7 +111,8 @@ void SessionPageTests::startSession() {
 
 void SessionPageTests::runToEnd(const QString& expected_state, std::int64_t* id) {
     QTRY_VERIFY_WITH_TIMEOUT(!page_->sessionRunning(), kSessionTimeoutMs);
-    QCOMPARE(page_->stateBar()->stateKey(), expected_state);
+    QVERIFY2(page_->stateBar()->stateKey() == expected_state,
+             qPrintable(page_->stateBar()->stateText()));
     auto* card = find<SessionSummaryCard>("sessionSummaryCard");
     QVERIFY(card->isVisible());
     *id = card->sessionId();
