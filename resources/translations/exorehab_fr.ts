@@ -628,7 +628,7 @@
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+75"/>
         <source>No figure after 10 s: the exercise was not longer than 10 s.</source>
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
@@ -699,6 +699,11 @@ peak |u|</source>
 peak |u|</source>
         <translation>Coude
 |u| max</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Note</source>
+        <translation>Note</translation>
     </message>
 </context>
 <context>

@@ -109,6 +109,8 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
             return formatOptional(m.peak_abs_u[0], 1.0, 1, nm);
         case PeakTorqueElbow:
             return formatOptional(m.peak_abs_u[1], 1.0, 1, nm);
+        case Note:
+            return QString::fromStdString(r.note);
         default:
             return {};
     }
@@ -192,6 +194,8 @@ QVariant HistoryTableModel::headerData(int section, Qt::Orientation orientation,
             return tr("Shoulder\npeak |u|");
         case PeakTorqueElbow:
             return tr("Elbow\npeak |u|");
+        case Note:
+            return tr("Note");
         default:
             return {};
     }

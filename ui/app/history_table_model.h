@@ -29,6 +29,7 @@ class HistoryTableModel : public QAbstractTableModel {
         RmsElbow,
         PeakTorqueShoulder,
         PeakTorqueElbow,
+        Note,
         ColumnCount
     };
     enum Role { SortRole = Qt::UserRole + 1, SubjectRole, SessionIdRole };

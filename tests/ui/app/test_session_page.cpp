@@ -10,11 +10,14 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTest>
 
 #include "db/exercise_repository.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
+#include "ui/app/history_page.h"
+#include "ui/app/history_table_model.h"
 #include "ui/app/session_page.h"
 #include "ui/app/session_plots.h"
 #include "ui/app/session_state_bar.h"
@@ -138,6 +141,22 @@ void SessionPageTests::fiveSecondSessionCompletesWithPlotsAndNote() {
     QTest::mouseClick(find<QPushButton>("sessionSaveNoteButton"), Qt::LeftButton);
     QCOMPARE(db::SessionRepository(fixture_.database().connection()).get(id).note,
              std::string("tolerated well"));
+
+    // The History page lists it, with its status, metrics and note.
+    auto* history = fixture_.window().findChild<HistoryPage*>();
+    QVERIFY(history != nullptr);
+    fixture_.window().pages()->setCurrentWidget(history);
+    history->refresh();
+    auto* table = history->findChild<QTableView*>(QStringLiteral("historyTable"));
+    QVERIFY(table != nullptr);
+    QAbstractItemModel* rows = table->model();
+    QCOMPARE(rows->rowCount(), 1);
+    const auto cell = [&](int column) { return rows->index(0, column).data().toString(); };
+    QCOMPARE(cell(HistoryTableModel::Id), QString::number(id));
+    QCOMPARE(cell(HistoryTableModel::Status), QStringLiteral("completed"));
+    QVERIFY2(cell(HistoryTableModel::PeakTorqueShoulder).contains(QStringLiteral("N m")),
+             qPrintable(cell(HistoryTableModel::PeakTorqueShoulder)));
+    QCOMPARE(cell(HistoryTableModel::Note), QStringLiteral("tolerated well"));
 }
 
 void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
