@@ -20,13 +20,6 @@
 namespace exo::ui {
 namespace {
 
-QPushButton* makeButton(const QString& name, const QString& text, QWidget* parent) {
-    auto* b = new QPushButton(text, parent);
-    b->setObjectName(name);
-    b->setAccessibleName(text);
-    return b;
-}
-
 QLabel* wrappedLabel(const QString& name, QWidget* parent) {
     auto* l = new QLabel(parent);
     l->setObjectName(name);

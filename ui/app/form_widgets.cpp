@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 namespace exo::ui {
@@ -22,6 +23,13 @@ void setFieldError(QLabel* label, const QString& message) {
     label->setText(message);
     label->setAccessibleName(message);
     label->setVisible(!message.isEmpty());
+}
+
+QPushButton* makeButton(const QString& name, const QString& text, QWidget* parent) {
+    auto* b = new QPushButton(text, parent);
+    b->setObjectName(name);
+    b->setAccessibleName(text);
+    return b;
 }
 
 QLineEdit* makeLineEdit(const QString& object_name, const QString& accessible_name,

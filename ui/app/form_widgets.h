@@ -8,6 +8,7 @@
 class QLabel;
 class QLayout;
 class QLineEdit;
+class QPushButton;
 class QWidget;
 
 namespace exo::ui {
@@ -18,6 +19,8 @@ QLabel* makeErrorLabel(const QString& object_name, QWidget* parent);
 void setFieldError(QLabel* label, const QString& message);
 
 // A QLineEdit with an objectName, accessible name and placeholder.
+// A push button whose accessible name is its text (tests find it by `name`).
+QPushButton* makeButton(const QString& name, const QString& text, QWidget* parent);
 QLineEdit* makeLineEdit(const QString& object_name, const QString& accessible_name,
                         const QString& placeholder, QWidget* parent);
 

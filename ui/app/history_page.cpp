@@ -17,6 +17,7 @@
 #include "app/services/session_export.h"
 #include "db/subject_repository.h"
 #include "ui/app/database_reads.h"
+#include "ui/app/form_widgets.h"
 #include "ui/app/history_log_loader.h"
 #include "ui/app/history_plots.h"
 #include "ui/app/history_table_model.h"
@@ -26,13 +27,6 @@ namespace exo::ui {
 namespace {
 
 constexpr double kDefaultDelta = 0.2;  // the paper's dead-zone width, when none is stored
-
-QPushButton* makeButton(const QString& name, const QString& text, QWidget* parent) {
-    auto* b = new QPushButton(text, parent);
-    b->setObjectName(name);
-    b->setAccessibleName(text);
-    return b;
-}
 
 struct ExportResult {
     bool ok = false;

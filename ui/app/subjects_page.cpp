@@ -21,13 +21,6 @@
 namespace exo::ui {
 namespace {
 
-QPushButton* makeButton(const QString& name, const QString& text, QWidget* parent) {
-    auto* b = new QPushButton(text, parent);
-    b->setObjectName(name);
-    b->setAccessibleName(text);
-    return b;
-}
-
 QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
     auto* box = new QGroupBox(title, parent);
     auto* l = new QVBoxLayout(box);
