@@ -1,9 +1,12 @@
-// exorehab_gui_impact [--seconds S] [--config FILE.yaml] [--json FILE]: does the GUI disturb the
-// real-time loop? The same paced session (NN-ITSM, subject s2, the paper's protocol, simulator)
-// runs twice in one process: once headless, once with the Session page's live plots (SessionPlots,
-// 1600x900, offscreen) fed from the LiveFeed and repainted every 33 ms on the GUI thread.
-// It prints each run's p99 wake-up latency and overruns, their ratios, and the GUI
-// thread's work per frame (drain + repaint), median and p90.
+// exorehab_gui_impact [--seconds S] [--pairs N] [--config FILE.yaml] [--json FILE]: does the GUI
+// disturb the real-time loop? The same paced session (NN-ITSM, subject s2, the paper's protocol,
+// simulator) runs in pairs in one process: once headless, once with the Session page's live plots
+// (SessionPlots, 1600x900, offscreen) fed from the LiveFeed and repainted every 33 ms on the GUI
+// thread. The order alternates from pair to pair (H G, G H, ...) so that a drift in the machine's
+// load does not favour one side. It prints each run's p99 wake-up latency and overruns, the
+// medians of each side and their ratios, and the GUI thread's work per frame (drain + repaint),
+// median and p90. On a shared virtual machine one pair is noise (stalls of 10-30 ms come and go):
+// take several.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -51,6 +54,13 @@ double percentile(std::vector<double> v, double p) {
     return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 nlohmann::json figures(const services::SessionReport& r) {
     return {{"wakeup_latency_p99_us", r.loop.wakeup_latency_us.p99},
             {"wakeup_latency_max_us", r.loop.wakeup_latency_us.max},
@@ -58,6 +68,50 @@ nlohmann::json figures(const services::SessionReport& r) {
             {"cycles", r.loop.cycles},
             {"final_state", toString(r.loop.final_state)},
             {"realtime_setup", r.realtime_setup}};
+}
+
+struct GuiRun {
+    services::SessionReport report;
+    std::vector<double> frame_ms;
+    std::uint64_t dropped = 0;
+    long points_last_frame = 0;
+};
+
+GuiRun runWithGui(QApplication& app, double seconds, const std::string& config) {
+    ui::SessionPlots plots;
+    plots.resize(1600, 900);
+    plots.show();
+    plots.begin(QStringLiteral("nn-itsm"), 0.2);
+    services::LiveFeed feed;
+    std::atomic<bool> done{false};
+    GuiRun run;
+    std::thread worker([&] {
+        run.report = pacedSession(seconds, config, &feed);
+        done.store(true);
+    });
+    QTimer timer;
+    QObject::connect(&timer, &QTimer::timeout, [&] {
+        const auto start = std::chrono::steady_clock::now();
+        feed.drain([](const SessionEvent&) {}, [&](const TelemetrySample& s) { plots.append(s); });
+        plots.plotWidget()->repaint();  // synchronous: the frame's whole cost is measured here
+        run.frame_ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
+        if (done.load()) app.quit();
+    });
+    timer.start(33);
+    app.exec();
+    worker.join();
+    run.dropped = feed.droppedSamples();
+    run.points_last_frame = plots.plotWidget()->lastDrawnPointCount(0, 0);
+    return run;
+}
+
+// With no overrun on the reference side, any overrun on the other is an unbounded ratio: null.
+nlohmann::json overrunRatio(double with_gui, double headless) {
+    if (headless > 0.0) return with_gui / headless;
+    if (with_gui == 0.0) return 1.0;
+    return nullptr;
 }
 
 }  // namespace
@@ -68,68 +122,62 @@ int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     double seconds = 60.0;
+    int pairs = 1;
     std::string json_path;
     std::string config;  // e.g. a safety section that tolerates a loaded machine's stalls
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string flag = argv[i];
         if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
+        if (flag == "--pairs") pairs = std::max(1, std::stoi(argv[i + 1]));
         if (flag == "--json") json_path = argv[i + 1];
         if (flag == "--config") config = argv[i + 1];
     }
 
-    std::fprintf(stderr, "headless: a %.0f s paced session...\n", seconds);
-    const services::SessionReport headless = pacedSession(seconds, config, nullptr);
-
-    std::fprintf(stderr, "with the GUI's live plots: the same session...\n");
-    ui::SessionPlots plots;
-    plots.resize(1600, 900);
-    plots.show();
-    plots.begin(QStringLiteral("nn-itsm"), 0.2);
-    services::LiveFeed feed;
-    std::atomic<bool> done{false};
-    services::SessionReport with_gui;
-    std::thread worker([&] {
-        with_gui = pacedSession(seconds, config, &feed);
-        done.store(true);
-    });
-    std::vector<double> frame_ms;
-    QTimer timer;
-    QObject::connect(&timer, &QTimer::timeout, [&] {
-        const auto start = std::chrono::steady_clock::now();
-        feed.drain([](const SessionEvent&) {}, [&](const TelemetrySample& s) { plots.append(s); });
-        plots.plotWidget()->repaint();  // synchronous: the frame's whole cost is measured here
-        frame_ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
-        if (done.load()) app.quit();
-    });
-    timer.start(33);
-    app.exec();
-    worker.join();
-
-    const double lat_ratio =
-        headless.loop.wakeup_latency_us.p99 > 0.0
-            ? with_gui.loop.wakeup_latency_us.p99 / headless.loop.wakeup_latency_us.p99
-            : 0.0;
-    // With no overrun headless, any overrun with the GUI is an unbounded ratio: null.
-    nlohmann::json overrun_ratio = nullptr;
-    if (headless.loop.overruns > 0) {
-        overrun_ratio = static_cast<double>(with_gui.loop.overruns) /
-                        static_cast<double>(headless.loop.overruns);
-    } else if (with_gui.loop.overruns == 0) {
-        overrun_ratio = 1.0;
+    std::vector<double> lat_headless, lat_gui, over_headless, over_gui, frame_ms;
+    nlohmann::json runs = nlohmann::json::array();
+    std::uint64_t dropped = 0;
+    long points_last_frame = 0;
+    for (int pair = 0; pair < pairs; ++pair) {
+        for (int side = 0; side < 2; ++side) {
+            const bool gui = (side == 1) != (pair % 2 == 1);  // H G, then G H, ...
+            std::fprintf(stderr, "pair %d/%d: a %.0f s paced session %s...\n", pair + 1, pairs,
+                         seconds, gui ? "with the GUI's live plots" : "headless");
+            services::SessionReport report;
+            if (gui) {
+                GuiRun g = runWithGui(app, seconds, config);
+                report = g.report;
+                frame_ms.insert(frame_ms.end(), g.frame_ms.begin(), g.frame_ms.end());
+                dropped += g.dropped;
+                points_last_frame = g.points_last_frame;
+            } else {
+                report = pacedSession(seconds, config, nullptr);
+            }
+            (gui ? lat_gui : lat_headless).push_back(report.loop.wakeup_latency_us.p99);
+            (gui ? over_gui : over_headless).push_back(static_cast<double>(report.loop.overruns));
+            nlohmann::json f = figures(report);
+            f["pair"] = pair + 1;
+            f["side"] = gui ? "with_gui" : "headless";
+            runs.push_back(f);
+        }
     }
+
+    const double lat_h = median(lat_headless);
+    const double lat_g = median(lat_gui);
+    const double over_h = median(over_headless);
+    const double over_g = median(over_gui);
     nlohmann::json j{{"seconds", seconds},
+                     {"pairs", pairs},
                      {"gui_threads_off_the_session_cpu", kept_off},
-                     {"headless", figures(headless)},
-                     {"with_gui", figures(with_gui)},
-                     {"p99_latency_ratio", lat_ratio},
-                     {"overruns_ratio", overrun_ratio},
+                     {"runs", runs},
+                     {"headless_median", {{"wakeup_latency_p99_us", lat_h}, {"overruns", over_h}}},
+                     {"with_gui_median", {{"wakeup_latency_p99_us", lat_g}, {"overruns", over_g}}},
+                     {"p99_latency_ratio", lat_h > 0.0 ? lat_g / lat_h : 0.0},
+                     {"overruns_ratio", overrunRatio(over_g, over_h)},
                      {"gui_frames", frame_ms.size()},
                      {"gui_frame_ms_median", percentile(frame_ms, 0.5)},
                      {"gui_frame_ms_p90", percentile(frame_ms, 0.9)},
-                     {"feed_dropped_samples", feed.droppedSamples()},
-                     {"points_drawn_last_frame", plots.plotWidget()->lastDrawnPointCount(0, 0)}};
+                     {"feed_dropped_samples", dropped},
+                     {"points_drawn_last_frame", points_last_frame}};
     std::printf("%s\n", j.dump(2).c_str());
     if (!json_path.empty()) std::ofstream(json_path) << j.dump(2) << '\n';
     return 0;

@@ -1,5 +1,7 @@
 #include "ui/app/session_page.h"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -217,7 +219,9 @@ void SessionPage::start() {
     const bool reuse = controls_->weightsCheck()->isChecked();
     warm_text_ = reuse ? controls_->weightsCheck()->text() : QString();
     total_s_ = stored->run.duration;
-    elapsed_s_ = 0.0;
+    exercise_s_ = 0.0;
+    rest_s_ = 0.0;
+    last_t_ = -1.0;
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
@@ -230,7 +234,7 @@ void SessionPage::start() {
     bar_->setState(SessionState::Preparing);
     bar_->setSessionId(0);
     bar_->setWarmStart(reuse ? tr("yes") : QString());
-    bar_->setTimes(0.0, total_s_);
+    bar_->setTimes(0.0, total_s_, 0.0);
     bar_->setDrives(backend_ == QStringLiteral("sim") ? tr("drives: simulator")
                                                       : tr("drives: enabling"));
     timer_->start();
@@ -258,11 +262,11 @@ void SessionPage::tick() {
     worker_->feed().drain([this](const SessionEvent& e) { onEvent(e); },
                           [&](const TelemetrySample& s) {
                               plots_->append(s);
+                              advanceClocks(s);
                               newest = s;
                               last = &newest;
                           });
     if (last != nullptr) {
-        elapsed_s_ = last->t;
         showReadout(*last);
         // Each drive's own state, from its statusword (a fault event names it as well).
         if (backend_ != QStringLiteral("sim")) bar_->setDrives(drivesText(last->statusword));
@@ -270,8 +274,19 @@ void SessionPage::tick() {
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);
-    bar_->setTimes(elapsed_s_, total_s_);
+    bar_->setTimes(exercise_s_, total_s_, rest_s_);
     plots_->repaintPlots();
+}
+
+void SessionPage::advanceClocks(const TelemetrySample& s) {
+    // The exercise's own time runs while it moves (a pause holds it); the smooth return
+    // to rest after it is counted apart, so the clock never passes the exercise's length.
+    const double dt = last_t_ < 0.0 ? 0.0 : s.t - last_t_;
+    last_t_ = s.t;
+    if (s.state == SessionState::Running || s.state == SessionState::Pausing)
+        exercise_s_ = std::min(exercise_s_ + dt, total_s_);
+    else if (s.state == SessionState::Stopping)
+        rest_s_ += dt;
 }
 
 void SessionPage::onEvent(const SessionEvent& e) {

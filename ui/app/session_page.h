@@ -59,6 +59,7 @@ class SessionPage : public QWidget {
     void emergencyStop();
     void tick();
     void onFinished();
+    void advanceClocks(const TelemetrySample& sample);
     void onEvent(const SessionEvent& event);
     void showReadout(const TelemetrySample& sample);
     void saveNote(std::int64_t id, const QString& text);
@@ -77,7 +78,9 @@ class SessionPage : public QWidget {
     SessionWorker* worker_ = nullptr;
     std::function<void()> when_stopped_;
     double total_s_ = 0.0;
-    double elapsed_s_ = 0.0;
+    double exercise_s_ = 0.0;  // time into the exercise (pauses hold it)
+    double rest_s_ = 0.0;      // time spent returning to rest
+    double last_t_ = -1.0;     // the previous sample's session time
     bool paused_ = false;
     bool refreshing_ = false;
     QString backend_;

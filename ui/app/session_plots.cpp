@@ -78,13 +78,13 @@ void SessionPlots::build() {
     PlotCanvas& s = plot_->addCanvas();
     s.setTitle(tr("||s|| against delta"));
     s.setYAxis(tr("||s||"), tr("rad/s"), 2);
-    s.setYRangeAuto(0.1);
+    s.setYRangeAuto(0.1, true);
     s.addSeries(tr("||s||"), ch_->s_norm);
     s.addMarker(tr("delta"), delta_);
     PlotCanvas& w = plot_->addCanvas();
     w.setTitle(tr("||W_hat||"));
     w.setYAxis(tr("||W_hat||"), QString(), 2);
-    w.setYRangeAuto(0.1);
+    w.setYRangeAuto(0.1, true);
     w.addSeries(tr("||W_hat||"), ch_->w_norm);
     PlotCanvas& p = plot_->addCanvas();
     const bool nn = controller_kind_ == QStringLiteral("nn-itsm");

@@ -1,5 +1,6 @@
 #include "ui/app/session_state_bar.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QHBoxLayout>
@@ -71,7 +72,7 @@ SessionStateBar::SessionStateBar(QWidget* parent) : QWidget(parent) {
     row->addSpacing(16);
     row->addWidget(warm_);
     setState(SessionState::Idle);
-    setTimes(0.0, 0.0);
+    setTimes(0.0, 0.0, 0.0);
     setSessionId(0);
     setWarmStart({});
 }
@@ -98,8 +99,12 @@ QString SessionStateBar::timeText(double seconds) {
         .arg(total % 60, 2, 10, QLatin1Char('0'));
 }
 
-void SessionStateBar::setTimes(double elapsed_s, double total_s) {
-    time_->setText(tr("%1 / %2").arg(timeText(elapsed_s), timeText(total_s)));
+void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s) {
+    QString text = tr("%1 / %2 (%3 left)")
+                       .arg(timeText(elapsed_s), timeText(total_s),
+                            timeText(std::max(0.0, std::floor(total_s) - std::floor(elapsed_s))));
+    if (rest_s > 0.0) text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
+    time_->setText(text);
 }
 
 void SessionStateBar::setSessionId(long long id) {

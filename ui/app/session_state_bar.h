@@ -18,7 +18,8 @@ class SessionStateBar : public QWidget {
 
     // `reason`: shown on the bar when aborted.
     void setState(SessionState state, const QString& reason = {});
-    void setTimes(double elapsed_s, double total_s);
+    // The exercise's elapsed and remaining time; `rest_s` > 0 adds the return to rest.
+    void setTimes(double elapsed_s, double total_s, double rest_s);
     void setSessionId(long long id);  // <= 0: not yet recorded
     void setWarmStart(const QString& text);
     void setDrives(const QString& text);

@@ -61,6 +61,8 @@ SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
     table_->setModel(proxy_);
     table_->setSortingEnabled(true);
     table_->sortByColumn(SubjectTableModel::Code, Qt::AscendingOrder);
+    // The columns share the width, so the table does not look empty on the right.
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             &SubjectsPage::onSelectionChanged);
     connect(table_, &QTableView::doubleClicked, this, &SubjectsPage::editSubject);
@@ -151,7 +153,10 @@ void SubjectsPage::onSelectionChanged() {
     archive_button_->setText(s && s->archived ? tr("Unarchive") : tr("Archive"));
     archive_button_->setAccessibleName(archive_button_->text());
     if (s == nullptr) {
-        history_title_->setText(tr("Select a subject to see their sessions and learned weights."));
+        history_title_->setText(
+            model_->rowCount() == 0 && !show_archived_->isChecked()
+                ? tr("No subjects yet: use \"Add subject...\" to register the first one.")
+                : tr("Select a subject to see their sessions and learned weights."));
         sessions_->setSessions({});
         weights_->setWeights({});
         emit subjectSelected({});

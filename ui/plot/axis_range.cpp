@@ -53,7 +53,14 @@ void AutoRange::reset() noexcept {
 void AutoRange::fitTo(double dataMin, double dataMax) noexcept {
     const double span = std::max(dataMax - dataMin, settings_.minimumSpan);
     const double pad = span * settings_.headroom;
-    range_ = niceRange(dataMin - pad, dataMax + pad, settings_.intervals, settings_.minimumSpan);
+    double lo = dataMin - pad;
+    if (settings_.nonNegative && dataMin >= 0.0) lo = std::max(lo, 0.0);
+    range_ = niceRange(lo, dataMax + pad, settings_.intervals, settings_.minimumSpan);
+    // A span widened around a small norm can still reach below 0: shift it up.
+    if (settings_.nonNegative && dataMin >= 0.0 && range_.lo < 0.0) {
+        range_.hi -= range_.lo;
+        range_.lo = 0.0;
+    }
     valid_ = true;
     shrinking_ = false;
 }

@@ -32,6 +32,7 @@ class AutoRange {
         double headroom = 0.1;      // added on each side when growing, as a share of the span
         double shrinkBelow = 0.4;   // shrink when the data uses less than this share
         double holdSeconds = 3.0;   // ... for at least this long
+        bool nonNegative = false;   // data that cannot be negative (a norm): never below 0
     };
 
     AutoRange() = default;

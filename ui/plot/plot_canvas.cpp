@@ -49,7 +49,7 @@ void PlotCanvas::setYRangeFixed(double lo, double hi) {
     fixedY_ = AxisRange{lo, hi, (hi - lo) / kYIntervals};
 }
 
-void PlotCanvas::setYRangeAuto(double minimumSpan) {
+void PlotCanvas::setYRangeAuto(double minimumSpan, bool nonNegative) {
     if (!(minimumSpan > 0.0) || !std::isfinite(minimumSpan)) {
         throw std::invalid_argument(
             "PlotCanvas::setYRangeAuto: the minimum span must be a positive number in the "
@@ -57,6 +57,7 @@ void PlotCanvas::setYRangeAuto(double minimumSpan) {
     }
     AutoRange::Settings s = autoY_.settings();
     s.minimumSpan = minimumSpan;
+    s.nonNegative = nonNegative;
     autoY_ = AutoRange(s);
     yFixed_ = false;
 }

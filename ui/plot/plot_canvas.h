@@ -64,7 +64,7 @@ class PlotCanvas {
     void setYAxis(const QString& label, const QString& unit, int decimals);
     void setYRangeFixed(double lo, double hi);
     // Auto range (the default); minimumSpan in the data's unit (e.g. 1 degree).
-    void setYRangeAuto(double minimumSpan);
+    void setYRangeAuto(double minimumSpan, bool nonNegative = false);
 
     void setTimeMode(TimeMode mode) { time_.mode = mode; }
     TimeMode timeMode() const { return time_.mode; }

@@ -28,7 +28,14 @@ TimeWindow timeWindowFor(const TimeWindowSettings& settings, bool hasData, doubl
         case TimeMode::Fixed: {
             const double t1 =
                 settings.fixedT1 > settings.fixedT0 ? settings.fixedT1 : settings.fixedT0 + 1.0;
-            return spanning(settings.fixedT0, t1, intervals);
+            // Widened to nice ticks (0 to 10 s in 2 s, not 0 to 9 s in 1.8 s).
+            const bool minutes = t1 - settings.fixedT0 > kMinutesFrom;
+            const double unit = minutes ? 60.0 : 1.0;
+            const AxisRange r =
+                niceRange(settings.fixedT0 / unit, t1 / unit, intervals, 1e-6, true);
+            TimeWindow w = spanning(r.lo * unit, r.hi * unit, intervals);
+            w.inMinutes = minutes;
+            return w;
         }
         case TimeMode::WholeSession: {
             if (!hasData) return spanning(0.0, length, intervals);

@@ -87,6 +87,24 @@ class AxisTest : public QObject {
         s.fixedT0 = 0.0;
         s.fixedT1 = 30.0;
         QCOMPARE(timeWindowFor(s, false, 0.0, 0.0).tickStep, 6.0);
+        s.fixedT1 = 9.0;  // a 5 s session and its return to rest: 0 to 10 s in 2 s
+        const TimeWindow nine = timeWindowFor(s, false, 0.0, 0.0);
+        QCOMPARE(nine.t1, 10.0);
+        QCOMPARE(nine.tickStep, 2.0);
+    }
+
+    void aNormNeverGoesBelowZero() {
+        AutoRange::Settings settings;
+        settings.minimumSpan = 0.1;
+        AutoRange plain(settings);
+        QVERIFY(plain.update(0.0, 0.02, 0.0).lo < 0.0);  // widened around the data
+        settings.nonNegative = true;
+        AutoRange norm(settings);
+        const AxisRange r = norm.update(0.0, 0.02, 0.0);
+        QCOMPARE(r.lo, 0.0);
+        QVERIFY(r.hi >= 0.02);
+        QVERIFY(norm.update(0.5, 3.0, 1.0).lo >= 0.0);
+        QVERIFY(norm.update(-1.0, 1.0, 2.0).lo < 0.0);  // a negative value is still shown
     }
 };
 
