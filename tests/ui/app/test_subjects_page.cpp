@@ -45,6 +45,17 @@ QLabel* label(SubjectFormDialog* form, const char* name) {
 
 }  // namespace
 
+void UiAppTests::aFirstStartSaysHowToAddASubject() {
+    auto* hint = fixture_.find<QLabel>(QStringLiteral("subjectHistoryTitle"));
+    QVERIFY(hint->text().contains(QStringLiteral("No subjects yet")));
+    SubjectFormDialog* form = openAddForm(fixture_);
+    QVERIFY(form != nullptr);
+    fillValid(form, QStringLiteral("P-0001"));
+    QTest::mouseClick(form->findChild<QPushButton*>(QStringLiteral("saveSubjectButton")),
+                      Qt::LeftButton);
+    QTRY_COMPARE(hint->text(), QStringLiteral("History of P-0001"));
+}
+
 void UiAppTests::subjectCreatedThroughTheForm() {
     SubjectFormDialog* form = openAddForm(fixture_);
     QVERIFY(form != nullptr);

@@ -14,6 +14,7 @@ class UiAppTests : public QObject {
     void cleanup() { fixture_.tearDown(); }
 
     // test_subjects_page.cpp
+    void aFirstStartSaysHowToAddASubject();
     void subjectCreatedThroughTheForm();
     void heightOutOfRangeIsShownNextToTheField();
     void everyFaultyFieldHasItsOwnMessage();
