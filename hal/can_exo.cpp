@@ -38,6 +38,8 @@ const char* stateName(HardwareState s) {
 CanExo::CanExo(CanBus& bus, const DriveConfig& config, double dt)
     : bus_(bus), clock_(bus.clock()), config_(config), dt_(dt) {
     config_.validate();
+    master_heartbeat_ =
+        canopen::makeHeartbeatFrame(config_.master_node_id, canopen::NmtState::Operational);
     if (!(dt > 0.0)) throw std::invalid_argument("CAN exoskeleton: the control period must be > 0");
 }
 
@@ -89,7 +91,8 @@ void CanExo::configureDrives() {
             }
             canopen::SdoClient sdo(bus_, node, config_.sdo_timeout_s);
             identity_[j] = epos2::readIdentity(sdo);
-            epos2::configureDrive(sdo, config_.heartbeat_producer_ms);
+            epos2::configureDrive(sdo, {config_.heartbeat_producer_ms, config_.master_node_id,
+                                        config_.master_heartbeat_timeout_ms});
             sdo.writeU16(epos2::kCurrentModeSetpoint, 0, 0);
             runStateMachine(j, cia402::Target::ReadyToSwitchOn);
             if (bus_.send(canopen::makeNmtFrame(canopen::NmtCommand::Start, node)) !=
@@ -106,6 +109,7 @@ void CanExo::configureDrives() {
 void CanExo::configure() {
     if (state_ == HardwareState::Active) deactivate();
     heartbeat_.stop();
+    heartbeat_on_ = false;
     try {
         configureDrives();
     } catch (...) {
@@ -139,6 +143,8 @@ void CanExo::activate() {
                 fmt::format("{}: enabling failed: {}", driveName(j), e.what()));
         }
     }
+    heartbeat_on_ = true;
+    heartbeat_started_ = false;
     state_ = HardwareState::Active;
 }
 

@@ -13,6 +13,13 @@
 // frames' receive timestamps, never counted in cycles: after a stall of the loop the
 // first read() sees how long the drives have been silent. Reading and fault times are
 // seconds on that clock since the last configure().
+//
+// The master's heartbeat (COB-ID 0x700 + master_node_id, state operational) goes out
+// from read(), every master_heartbeat_ms of the bus clock, once the drives are enabled
+// (activate()) and while the loop cycles: a stalled or killed loop stops it, and the
+// drives, told by configure() to watch it (0x1016, read back), fault by themselves.
+// The first heartbeat is the first cycle's: a CiA 301 consumer starts watching at the
+// first heartbeat it receives, so the set-up's SDO exchanges are not timed.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -72,6 +79,7 @@ class CanExo final : public ExoHardware {
     int jointOfNode(int node) const noexcept;
     void supervise(HardwareReading& out) noexcept;
     void superviseFeedback(int joint) noexcept;
+    void produceHeartbeat() noexcept;
     void sendRpdo(int joint, std::uint16_t controlword, std::int16_t current_ma) noexcept;
     CanStatus transmit(const CanFrame& frame) noexcept;
     bool checkSend(CanStatus status) noexcept;
@@ -89,6 +97,10 @@ class CanExo final : public ExoHardware {
     double epoch_ = 0.0;  // s, bus clock at the last configure()
     double now_ = 0.0;    // s, bus clock: the time of the current (last) sample
     bool first_cycle_ = true;
+    bool heartbeat_on_ = false;           // from activate() to the next configure()
+    bool heartbeat_started_ = false;      // the first cycle after activate() sends one at once
+    double next_master_heartbeat_ = 0.0;  // s, bus clock
+    CanFrame master_heartbeat_;           // built once: the cycle only sends it
     std::uint64_t bus_dropped_seen_ = 0;  // CanBusCounters::dropped already counted
     std::array<Channel, kJoints> channels_{};
     canopen::HeartbeatMonitor<kJoints> heartbeat_;

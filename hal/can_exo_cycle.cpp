@@ -63,6 +63,13 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
         }
         AtomicCanCounters::add(counters_.emcy);
         if (emcy->isErrorReset() || state_ == HardwareState::Unconfigured) return;
+        if (emcy->error_code == canopen::kEmcyHeartbeatError) {
+            // The drive stopped by itself: it missed our heartbeat (the loop stalled).
+            trip(FaultCode::DriveEmergency, joint, emcy->error_code,
+                 "drive %s (node %d) faulted: heartbeat of the master lost (EMCY 0x%04X)",
+                 kJointNames[joint], node, emcy->error_code);
+            return;
+        }
         trip(FaultCode::DriveEmergency, joint, emcy->error_code,
              "drive %s (node %d): EMCY 0x%04X %s (error register 0x%02X)", kJointNames[joint], node,
              emcy->error_code, canopen::emcyErrorText(emcy->error_code), emcy->error_register);
@@ -177,6 +184,22 @@ void CanExo::supervise(HardwareReading& out) noexcept {
     }
 }
 
+// While enabled, and after a fault found then (the loop still cycles: the master lives).
+// Due every master_heartbeat_ms of the bus clock, with half a control period of slack
+// so that a cycle a hair early does not push it a whole period later; after a stall the
+// next one is a period after this one. A heartbeat the queue refused is tried next cycle.
+void CanExo::produceHeartbeat() noexcept {
+    if (!heartbeat_on_ || state_ == HardwareState::Unconfigured ||
+        state_ == HardwareState::Configured)
+        return;
+    const double period = config_.master_heartbeat_ms * 1e-3;
+    if (heartbeat_started_ && now_ < next_master_heartbeat_ - 0.5 * dt_) return;
+    if (!checkSend(transmit(master_heartbeat_))) return;
+    next_master_heartbeat_ = heartbeat_started_ ? next_master_heartbeat_ + period : now_ + period;
+    if (next_master_heartbeat_ <= now_) next_master_heartbeat_ = now_ + period;
+    heartbeat_started_ = true;
+}
+
 HwStatus CanExo::read(HardwareReading& out) noexcept {
     if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
     // One time for the whole cycle: the frames this cycle brings in are newer than it.
@@ -185,6 +208,7 @@ HwStatus CanExo::read(HardwareReading& out) noexcept {
         for (Channel& c : channels_) c.last_feedback = now_;
         first_cycle_ = false;
     }
+    produceHeartbeat();
     if (checkSend(transmit(canopen::makeSyncFrame()))) collectFeedback();
     supervise(out);
     const std::uint64_t dropped = bus_.counters().dropped;

@@ -31,5 +31,8 @@ const char* emcyErrorText(std::uint16_t error_code) noexcept;
 inline constexpr std::uint16_t kEmcyGeneric = 0x1000;
 inline constexpr std::uint16_t kEmcyOverCurrent = 0x2310;
 inline constexpr std::uint16_t kEmcyFollowingError = 0x8611;
+// CiA 301 "life guard error or heartbeat error"; the EPOS2 sends it when a heartbeat it
+// consumes (0x1016) times out.
+inline constexpr std::uint16_t kEmcyHeartbeatError = 0x8130;
 
 }  // namespace exo::hal::canopen

@@ -17,6 +17,11 @@ class Device {
     void onControlword(std::uint16_t controlword) noexcept;
     // An internal fault: fault reaction, then Fault (the emulator reacts in one step).
     void raiseFault() noexcept { state_ = State::Fault; }
+    // The device's own quick stop (a communication error's first reaction): only from
+    // "Operation enabled"; zero torque, still powered.
+    void quickStop() noexcept {
+        if (state_ == State::OperationEnabled) state_ = State::QuickStopActive;
+    }
 
     State state() const noexcept { return state_; }
     std::uint16_t statusword() const noexcept { return statuswordBits(state_); }

@@ -64,6 +64,21 @@ void DriveConfig::validate() const {
             "drives.heartbeat_consumer_timeout_ms ({}) must exceed heartbeat_producer_ms ({}) >= 1",
             heartbeat_consumer_timeout_ms, heartbeat_producer_ms));
     }
+    if (master_node_id < 1 || master_node_id > 127 || master_node_id == joints[0].node_id ||
+        master_node_id == joints[1].node_id) {
+        throw std::invalid_argument(fmt::format(
+            "drives.master_node_id must be 1..127 and differ from the drives' node ids {} and {} "
+            "(got {})",
+            joints[0].node_id, joints[1].node_id, master_node_id));
+    }
+    // 0x1016's timeout is 16 bits of ms; 0 would switch the drives' watch of the master off.
+    if (master_heartbeat_ms < 1 || master_heartbeat_timeout_ms <= master_heartbeat_ms ||
+        master_heartbeat_timeout_ms > 65535) {
+        throw std::invalid_argument(fmt::format(
+            "drives.master_heartbeat_timeout_ms ({}) must exceed master_heartbeat_ms ({}) >= 1 "
+            "and be at most 65535",
+            master_heartbeat_timeout_ms, master_heartbeat_ms));
+    }
     if (missing_tpdo_cycles < 1)
         throw std::invalid_argument("drives.missing_tpdo_cycles must be >= 1");
     positive(tpdo_wait_s, "drives.tpdo_wait_s");
@@ -82,10 +97,14 @@ DriveConfig loadDriveConfig(const std::string& path, const DriveConfig& base) {
     const std::string key = "drives";
     f.allowOnly(n, key,
                 {"shoulder", "elbow", "heartbeat_producer_ms", "heartbeat_consumer_timeout_ms",
+                 "master_node_id", "master_heartbeat_ms", "master_heartbeat_timeout_ms",
                  "missing_tpdo_cycles", "tpdo_wait_s", "sdo_timeout_s",
                  "state_transition_timeout_s", "log_interface"});
     f.read(n, key, "heartbeat_producer_ms", c.heartbeat_producer_ms);
     f.read(n, key, "heartbeat_consumer_timeout_ms", c.heartbeat_consumer_timeout_ms);
+    f.read(n, key, "master_node_id", c.master_node_id);
+    f.read(n, key, "master_heartbeat_ms", c.master_heartbeat_ms);
+    f.read(n, key, "master_heartbeat_timeout_ms", c.master_heartbeat_timeout_ms);
     f.read(n, key, "missing_tpdo_cycles", c.missing_tpdo_cycles);
     f.read(n, key, "tpdo_wait_s", c.tpdo_wait_s);
     f.read(n, key, "sdo_timeout_s", c.sdo_timeout_s);

@@ -29,8 +29,15 @@ struct DriveConfig {
                                                   {2, 100.0, 2000.0, 0.0302, 0.72, 12.0, 0.05}}};
     int heartbeat_producer_ms = 10;          // written to each drive's 0x1017
     int heartbeat_consumer_timeout_ms = 30;  // master side
-    int missing_tpdo_cycles = 3;             // consecutive cycles without TPDOs -> fault
-    double tpdo_wait_s = 0.0005;             // after SYNC, how long to wait for the TPDOs
+    // The master's own heartbeat, sent from the real-time cycle (a stalled loop stops it)
+    // with COB-ID 0x700 + master_node_id. 127 is the top of the CANopen node range, far
+    // from the drives' 1 and 2. The drives consume it (0x1016 sub 1 = node << 16 | timeout)
+    // and fault (EMCY 0x8130, current off) when it stops for master_heartbeat_timeout_ms.
+    int master_node_id = 127;
+    int master_heartbeat_ms = 10;
+    int master_heartbeat_timeout_ms = 50;
+    int missing_tpdo_cycles = 3;  // consecutive cycles without TPDOs -> fault
+    double tpdo_wait_s = 0.0005;  // after SYNC, how long to wait for the TPDOs
     double sdo_timeout_s = 0.1;
     double state_transition_timeout_s = 0.5;  // every CiA 402 transition
     std::string log_interface = "can0";       // name written in the candump log

@@ -8,10 +8,22 @@
 #include "hal/epos2/epos2_objects.h"
 
 namespace exo::hal {
+namespace {
+
+// 0x1016 sub 1: the watched node in bits 16..23, the timeout (ms) in bits 0..15; node 0
+// or timeout 0 switches the entry off (CiA 301).
+int consumerNode(std::uint32_t entry) { return static_cast<int>((entry >> 16) & 0xFF); }
+double consumerTimeout(std::uint32_t entry) { return (entry & 0xFFFF) * 1e-3; }
+bool consumerEnabled(std::uint32_t entry) {
+    return consumerNode(entry) >= 1 && consumerNode(entry) <= 127 && (entry & 0xFFFF) != 0;
+}
+
+}  // namespace
 
 Epos2Emulator::Epos2Emulator(CanBus& bus, int node_id, int joint, EmulatedPlant& plant)
     : bus_(bus), node_(node_id), joint_(joint), plant_(plant), od_(node_id), sdo_(node_id, od_) {
     device_.powerUp();
+    noted_state_ = device_.state();
     refreshValues();
 }
 
@@ -31,11 +43,54 @@ bool Epos2Emulator::serviceOneFrame() noexcept {
 int Epos2Emulator::serviceAll() noexcept {
     int handled = 0;
     while (serviceOneFrame()) ++handled;
+    checkTimeouts();
     return handled;
+}
+
+void Epos2Emulator::checkTimeouts() noexcept {
+    const double now = bus_.clock().now();
+    if (now > now_) now_ = now;
+    superviseMaster(now_);
+    produceHeartbeat(now_);
+}
+
+void Epos2Emulator::produceHeartbeat(double now) noexcept {
+    if (od_.heartbeat_producer_ms == 0 || heartbeat_lost_ || now < next_heartbeat_ - 1e-9) return;
+    send(canopen::makeHeartbeatFrame(node_, nmt_));
+    next_heartbeat_ = now + od_.heartbeat_producer_ms * 1e-3;
+}
+
+// The EPOS2's reaction to a heartbeat consumer timeout (a communication error): quick
+// stop, then Fault with the power stage off, and the EMCY.
+void Epos2Emulator::superviseMaster(double now) noexcept {
+    if (!consumer_armed_ || now - master_last_ < consumerTimeout(consumer_entry_) - 1e-9) return;
+    consumer_armed_ = false;  // watching again from the next heartbeat
+    if (device_.state() == cia402::State::Fault) return;
+    device_.quickStop();
+    plant_.setTorqueEnabled(joint_, device_.torqueEnabled());
+    refreshValues();
+    od_.error_register |= 0x10;  // communication error
+    enterFault(canopen::kEmcyHeartbeatError, true);
+}
+
+void Epos2Emulator::onMasterHeartbeat(double time) noexcept {
+    master_last_ = time;
+    consumer_armed_ = true;
+    if (observer_ != nullptr) observer_->onMasterHeartbeat(node_, time);
+}
+
+void Epos2Emulator::noteState() noexcept {
+    const cia402::State s = device_.state();
+    if (s == noted_state_) return;
+    if (observer_ != nullptr) observer_->onStateChanged(node_, noted_state_, s, now_);
+    noted_state_ = s;
 }
 
 void Epos2Emulator::handle(const CanFrame& frame) noexcept {
     if (frame.error || frame.extended || frame.rtr) return;
+    if (frame.timestamp > now_) now_ = frame.timestamp;
+    // Did the master fall silent before this frame came? (A master back from a stall.)
+    superviseMaster(frame.timestamp);
     if (frame.id == canopen::kNmtId) {
         onNmt(frame);
     } else if (frame.id == canopen::kSyncId) {
@@ -48,6 +103,13 @@ void Epos2Emulator::handle(const CanFrame& frame) noexcept {
             od_.controlword_written = false;
             applyControlword(od_.controlword);
         }
+        if (od_.heartbeat_consumer != consumer_entry_) {  // a new entry: wait for a first one
+            consumer_entry_ = od_.heartbeat_consumer;
+            consumer_armed_ = false;
+        }
+    } else if (consumerEnabled(consumer_entry_) &&
+               frame.id == canopen::heartbeatId(consumerNode(consumer_entry_))) {
+        if (frame.dlc == 1) onMasterHeartbeat(frame.timestamp);
     } else if (nmt_ == canopen::NmtState::Operational) {
         onRpdo(frame);
     }
@@ -165,6 +227,7 @@ void Epos2Emulator::refreshValues() noexcept {
     od_.values.velocity = static_cast<std::int32_t>(std::lround(m.dq[joint_] * rpm_per_rad_s));
     od_.values.current =
         static_cast<std::int16_t>(std::lround(plant_.appliedCurrent(joint_) * 1000.0));
+    noteState();
 }
 
 void Epos2Emulator::sendTpdos() noexcept {
@@ -199,11 +262,7 @@ void Epos2Emulator::onSync() noexcept {
     // The heartbeat runs on the bus's clock, as the master's consumer does, and goes out
     // before the TPDOs: a master that stalled sees a live drive's heartbeat in the same
     // cycle as its first TPDOs after the stall (a real drive's would already be queued).
-    const double clock_now = bus_.clock().now();
-    if (od_.heartbeat_producer_ms > 0 && !heartbeat_lost_ && clock_now >= next_heartbeat_ - 1e-9) {
-        send(canopen::makeHeartbeatFrame(node_, nmt_));
-        next_heartbeat_ = clock_now + od_.heartbeat_producer_ms * 1e-3;
-    }
+    produceHeartbeat(bus_.clock().now());
     if (nmt_ == canopen::NmtState::Operational && !sync_silent_) sendTpdos();
 }
 

@@ -4,7 +4,16 @@
 // NMT, the CiA 402 state machine, an SDO server, heartbeat producer, EMCY and PDOs,
 // driving joint `joint` of an EmulatedPlant. The plant and scheduled faults run on the
 // SYNC (every SYNC is one control period); the heartbeat producer runs on the bus's
-// clock, checked at each SYNC. Real-time safe after construction.
+// clock, checked at each SYNC and at checkTimeouts().
+//
+// Heartbeat consumer (0x1016 sub 1 = master node << 16 | timeout ms), as on the EPOS2:
+// watching starts with the first heartbeat of that node after the entry is written; when
+// none comes for the timeout (measured on the bus's clock: frame receive times, and
+// checkTimeouts()' now) the drive reacts to the communication error by itself: quick
+// stop, then Fault, current off, and EMCY 0x8130 (heartbeat / life guard error). Every
+// received frame first checks the timeout at its receive time, so on the virtual bus a
+// master back from a stall finds the drive faulted; a transport that is not pumped calls
+// serviceAll(), which checks at the clock's now. Real-time safe after construction.
 #include <array>
 #include <cstdint>
 
@@ -19,14 +28,28 @@
 
 namespace exo::hal {
 
+// Told of what a bench log wants to see; called on the drive's thread, at the event's
+// time on the bus's clock.
+class Epos2Observer {
+  public:
+    virtual ~Epos2Observer() = default;
+    virtual void onStateChanged(int node, cia402::State from, cia402::State to,
+                                double time) noexcept = 0;
+    virtual void onMasterHeartbeat(int node, double time) noexcept = 0;
+};
+
 class Epos2Emulator final : public CanResponder {
   public:
     Epos2Emulator(CanBus& bus, int node_id, int joint, EmulatedPlant& plant);
 
     // Handles one queued frame (the virtual bus pumps this); false when none was queued.
     bool serviceOneFrame() noexcept override;
-    // Handles every queued frame (a transport that is not pumped: call it in a loop).
+    // Handles every queued frame, then checks the timeouts (a transport that is not
+    // pumped: call it in a loop, at least every millisecond or so).
     int serviceAll() noexcept;
+    // The heartbeat consumer's timeout and the producer, at the bus clock's now.
+    void checkTimeouts() noexcept;
+    void setObserver(Epos2Observer* observer) noexcept { observer_ = observer; }
 
     // Takes effect now / at the first SYNC whose time (s, (SYNC count - 1) * dt) >= at.
     // EmulatedFault::BusOff is not a drive fault and is ignored here.
@@ -41,6 +64,9 @@ class Epos2Emulator final : public CanResponder {
     canopen::NmtState nmtState() const noexcept { return nmt_; }
     double time() const noexcept;
     long syncCount() const noexcept { return syncs_; }
+    // The heartbeat consumer: watching (a first heartbeat came), and the last one's time.
+    bool watchingMaster() const noexcept { return consumer_armed_; }
+    double lastMasterHeartbeat() const noexcept { return master_last_; }
 
   private:
     void handle(const CanFrame& frame) noexcept;
@@ -52,6 +78,10 @@ class Epos2Emulator final : public CanResponder {
     void enterFault(std::uint16_t emcy_code, bool send_emcy) noexcept;
     void refreshValues() noexcept;
     void send(const CanFrame& frame) noexcept;
+    void produceHeartbeat(double now) noexcept;
+    void superviseMaster(double now) noexcept;
+    void onMasterHeartbeat(double time) noexcept;
+    void noteState() noexcept;
 
     struct Scheduled {
         EmulatedFault fault = EmulatedFault::BusOff;
@@ -68,7 +98,13 @@ class Epos2Emulator final : public CanResponder {
     cia402::Device device_;
     canopen::NmtState nmt_ = canopen::NmtState::PreOperational;
     long syncs_ = 0;
-    double next_heartbeat_ = 0.0;  // s, on bus_.clock()
+    double next_heartbeat_ = 0.0;       // s, on bus_.clock()
+    double now_ = 0.0;                  // s, bus clock: the event being handled
+    std::uint32_t consumer_entry_ = 0;  // 0x1016 sub 1 as last seen
+    bool consumer_armed_ = false;
+    double master_last_ = 0.0;  // s, bus clock
+    cia402::State noted_state_ = cia402::State::NotReadyToSwitchOn;
+    Epos2Observer* observer_ = nullptr;
     bool heartbeat_lost_ = false;
     bool sync_silent_ = false;
     bool corrupt_next_ = false;

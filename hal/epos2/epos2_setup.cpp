@@ -1,5 +1,7 @@
 #include "hal/epos2/epos2_setup.h"
 
+#include <fmt/format.h>
+
 #include "hal/canopen/cob_id.h"
 #include "hal/epos2/epos2_objects.h"
 
@@ -28,7 +30,7 @@ DriveIdentity readIdentity(canopen::SdoClient& sdo) {
     return id;
 }
 
-void configureDrive(canopen::SdoClient& sdo, int heartbeat_producer_ms) {
+void configureDrive(canopen::SdoClient& sdo, const HeartbeatSetup& heartbeat) {
     const int node = sdo.node();
     sdo.writeI8(kModesOfOperation, 0, kCurrentMode);
     mapPdo(sdo, kRpdoCommunication, kRpdoMapping, canopen::rpdoId(0, node), kRpdo1Mapping);
@@ -38,13 +40,26 @@ void configureDrive(canopen::SdoClient& sdo, int heartbeat_producer_ms) {
         sdo.writeU32(static_cast<std::uint16_t>(kTpdoCommunication + pdo), 1,
                      canopen::tpdoId(pdo, node) | kPdoDisabled);
     }
-    sdo.writeU16(kProducerHeartbeat, 0, static_cast<std::uint16_t>(heartbeat_producer_ms));
+    sdo.writeU16(kProducerHeartbeat, 0, static_cast<std::uint16_t>(heartbeat.producer_ms));
+    const std::uint32_t consumer =
+        consumerHeartbeatEntry(heartbeat.master_node_id, heartbeat.master_timeout_ms);
+    sdo.writeU32(kConsumerHeartbeat, 1, consumer);
     // Read back what matters: a drive that accepted the writes but ignores them is caught here.
     const auto mode = static_cast<std::int8_t>(sdo.readUnsigned(kModesOfOperationDisplay, 0, 1));
     if (mode != kCurrentMode) {
         throw canopen::SdoError("node " + std::to_string(node) + ": mode of operation display is " +
                                     std::to_string(mode) + ", expected -3 (current mode)",
                                 0);
+    }
+    const std::uint32_t held = sdo.readUnsigned(kConsumerHeartbeat, 1, 4);
+    if (held != consumer) {
+        throw canopen::SdoError(
+            fmt::format("node {}: heartbeat consumer 0x1016 sub 1 reads back 0x{:08X} (node {}, "
+                        "{} ms), expected 0x{:08X} (the master, node {}, timeout {} ms): the "
+                        "drive would not stop by itself when the master falls silent",
+                        node, held, (held >> 16) & 0xFF, held & 0xFFFF, consumer,
+                        heartbeat.master_node_id, heartbeat.master_timeout_ms),
+            0);
     }
 }
 

@@ -14,7 +14,23 @@ struct DriveIdentity {
 };
 
 DriveIdentity readIdentity(canopen::SdoClient& sdo);
+// What the drive is told about the heartbeats: its own period (0x1017) and the master's
+// heartbeat it watches (0x1016 sub 1: the master's node id and the consumer timeout).
+struct HeartbeatSetup {
+    int producer_ms = 10;
+    int master_node_id = 127;
+    int master_timeout_ms = 50;
+};
+
+// 0x1016 sub 1 as CiA 301 lays it out: node id in bits 16..23, timeout (ms) in bits 0..15.
+constexpr std::uint32_t consumerHeartbeatEntry(int node, int timeout_ms) {
+    return (static_cast<std::uint32_t>(node & 0xFF) << 16) |
+           (static_cast<std::uint32_t>(timeout_ms) & 0xFFFFu);
+}
+
 // Expects the drive in NMT pre-operational (PDO mapping can be changed only there).
-void configureDrive(canopen::SdoClient& sdo, int heartbeat_producer_ms);
+// Reads back the mode and the heartbeat consumer entry: a drive that accepted a write
+// but does not hold the value is refused with an SdoError saying what it holds.
+void configureDrive(canopen::SdoClient& sdo, const HeartbeatSetup& heartbeat);
 
 }  // namespace exo::hal::epos2

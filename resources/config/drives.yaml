@@ -4,6 +4,9 @@
 drives:
   heartbeat_producer_ms: 10          # each drive's 0x1017
   heartbeat_consumer_timeout_ms: 30  # the master declares a drive lost after this
+  master_node_id: 127                # the master's heartbeat: COB-ID 0x77F
+  master_heartbeat_ms: 10            # sent from the real-time cycle
+  master_heartbeat_timeout_ms: 50    # each drive's 0x1016: faults (EMCY 0x8130) after this
   missing_tpdo_cycles: 3             # consecutive SYNC cycles without a drive's TPDOs
   tpdo_wait_s: 0.0005                # how long read() waits for the TPDOs after SYNC
   sdo_timeout_s: 0.1

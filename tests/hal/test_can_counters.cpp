@@ -18,8 +18,9 @@ TEST_F(CanExoFixture, FramesSentAndReceivedGrowEveryCycle) {
     const CanCounters before = exo.counters();
     for (int k = 0; k < 10; ++k) ASSERT_TRUE(cycle());
     const CanCounters after = exo.counters();
-    // SYNC and two RPDOs out; two TPDOs per drive in, a heartbeat per drive every 10 ms.
-    EXPECT_EQ(after.frames_sent - before.frames_sent, 30u);
+    // SYNC and two RPDOs out, the master's heartbeat every 10 ms; two TPDOs per drive in,
+    // a heartbeat per drive every 10 ms.
+    EXPECT_EQ(after.frames_sent - before.frames_sent, 31u);
     EXPECT_GE(after.frames_received - before.frames_received, 40u);
     EXPECT_LE(after.frames_received - before.frames_received, 44u);
     EXPECT_EQ(after.wrong_length + after.unknown_frames + after.error_frames + after.queue_drops,
@@ -83,7 +84,7 @@ TEST(BackendCounters, CanBackendsExposeTheirCountersTheSimulatorDoesNot) {
     CanCounters seen;
     std::thread reader([&] { seen = b.can_counters(); });  // another thread may read them
     reader.join();
-    EXPECT_EQ(seen.frames_sent, 60u);
+    EXPECT_EQ(seen.frames_sent, 62u);  // 20 x (SYNC + 2 RPDOs) + 2 master heartbeats
     EXPECT_GE(seen.frames_received, 80u);
     EXPECT_GT(seen.queue_drops, 0u);
     EXPECT_EQ(seen.queue_drops, b.frames->dropped());

@@ -1,6 +1,8 @@
 // CanExo's timeouts run on the bus's monotonic clock, not in cycles: the loop is stalled
 // (a ManualClock moved 100 ms with no read) and the first read() after the stall sees
 // what happened meanwhile. Deterministic: nothing here waits for real time.
+// These stalls test the master's own supervision: the drives watch the master's
+// heartbeat with a timeout longer than the stall (the drives' side: test_master_heartbeat).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,7 +18,11 @@ namespace {
 constexpr double kDt = 0.001;
 constexpr double kStall = 0.100;
 
-DriveConfig config() { return driveConfigFor(PlantParams{}); }
+DriveConfig config() {
+    DriveConfig c = driveConfigFor(PlantParams{});
+    c.master_heartbeat_timeout_ms = 500;  // longer than kStall
+    return c;
+}
 
 class StalledLoop : public ::testing::Test {
   protected:

@@ -45,7 +45,8 @@ TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
 // The monotonic-clock paths: a stall, the heartbeat loss it reveals, missing TPDOs over
 // it, the counters read back, an orderly stop and the safe state.
 TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
-    const DriveConfig config = driveConfigFor(PlantParams{});
+    DriveConfig config = driveConfigFor(PlantParams{});
+    config.master_heartbeat_timeout_ms = 500;  // the drives outlast the stalls: master side
     ManualClock clock;
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
                           &clock);
@@ -80,7 +81,8 @@ TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
 }
 
 TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
-    const DriveConfig config = driveConfigFor(PlantParams{});
+    DriveConfig config = driveConfigFor(PlantParams{});
+    config.master_heartbeat_timeout_ms = 500;
     ManualClock clock;
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
                           &clock);
@@ -101,6 +103,42 @@ TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
     test::countAllocations(false);
     EXPECT_EQ(status, HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::HeartbeatLost);
+    EXPECT_EQ(test::allocationCount(), 0);
+}
+
+// The master's heartbeat goes out from the cycle; the drives watching it fault when the
+// loop stalls past their timeout, and the master's first read after the stall finds it.
+TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
+    const DriveConfig config = driveConfigFor(PlantParams{});
+    ManualClock clock;
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
+                          &clock);
+    RecordingCanBus recorder(drives.masterBus(), 1 << 16);
+    CanExo exo(recorder, config, 0.001);
+    exo.configure();
+    exo.activate();
+    LoggedCanFrame drained;
+    while (recorder.ring().pop(drained)) {
+    }
+    HardwareReading reading;
+    int heartbeats = 0;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    for (int k = 0; k < 300; ++k) {
+        exo.read(reading);
+        exo.write(Vec2(3.0, -2.0));
+        while (recorder.ring().pop(drained)) {
+            if (drained.frame.id == 0x77F) ++heartbeats;  // only the master sends it
+        }
+        clock.advance(0.001);
+    }
+    clock.advance(0.1);  // past the drives' 50 ms
+    const HwStatus status = exo.read(reading);
+    test::countAllocations(false);
+    EXPECT_EQ(heartbeats, 30);
+    EXPECT_EQ(status, HwStatus::Fault);
+    EXPECT_EQ(exo.fault().code, FaultCode::DriveEmergency);
+    EXPECT_EQ(exo.fault().detail, 0x8130u);
     EXPECT_EQ(test::allocationCount(), 0);
 }
 
