@@ -19,6 +19,8 @@ add_library(exorehab_hal STATIC
   epos2/emulated_plant.cpp
   epos2/epos2_emulator.cpp
   epos2/emulated_drives.cpp
+  epos2/emulator_log.cpp
+  epos2/socket_can_drives.cpp
   can_exo.cpp
   can_exo_cycle.cpp
   hardware_backend.cpp

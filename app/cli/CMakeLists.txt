@@ -7,6 +7,7 @@ add_library(exorehab_cli_commands STATIC
   check_gains_command.cpp
   run_command.cpp
   timing_baseline_command.cpp
+  drive_emulator_command.cpp
 )
 target_include_directories(exorehab_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_cli_commands

@@ -11,6 +11,8 @@ void addDemoCommand(CLI::App& app);
 void addCheckGainsCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addTimingBaselineCommand(CLI::App& app);
+// Two emulated EPOS2 drives and the plant on SocketCAN, as a separate process.
+void addDriveEmulatorCommand(CLI::App& app);
 // The database: db init; subject ...; exercise ...; session run|list|show|export.
 void addDbCommand(CLI::App& app);
 void addSubjectCommand(CLI::App& app);

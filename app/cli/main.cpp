@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     exo::cli::addCheckGainsCommand(app);
     exo::cli::addRunCommand(app);
     exo::cli::addTimingBaselineCommand(app);
+    exo::cli::addDriveEmulatorCommand(app);
     exo::cli::addDbCommand(app);
     exo::cli::addSubjectCommand(app);
     exo::cli::addExerciseCommand(app);

@@ -10,6 +10,7 @@ add_executable(exorehab_hal_tests
   test_can_exo_clock.cpp
   test_can_counters.cpp
   test_master_heartbeat.cpp
+  test_emulator_log.cpp
 )
 target_link_libraries(exorehab_hal_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_hal_tests

@@ -4,17 +4,24 @@
 # the binary there. Exit 0: the guest test passed; 1: it failed (guest log kept in LOGDIR);
 # 77: skipped, QEMU or a kernel image with CAN modules is missing (CTest SKIP_RETURN_CODE).
 #
-# usage: run_vm_test.sh BINARY LOGDIR [-- GUEST_ARGS...]
+# usage: run_vm_test.sh BINARY LOGDIR [--with PROGRAM]... [-- GUEST_ARGS...]
+#        (each PROGRAM goes to /guest/NAME in the guest, with its shared libraries)
 # env:   EXOREHAB_VM_TIMEOUT (s, default 240), EXOREHAB_VM_KERNEL (a /boot/vmlinuz-* path)
 set -euo pipefail
 
 skip() { echo "SKIPPED: $*" >&2; exit 77; }
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
-[ $# -ge 2 ] || fail "usage: $0 BINARY LOGDIR [-- GUEST_ARGS...]"
+[ $# -ge 2 ] || fail "usage: $0 BINARY LOGDIR [--with PROGRAM]... [-- GUEST_ARGS...]"
 binary="$(realpath "$1")"
 logdir="$2"
 shift 2
+programs=()
+while [ "${1:-}" = "--with" ]; do
+  [ -x "${2:-}" ] || fail "--with '${2:-}': the program is missing or not executable (build it first)"
+  programs+=("$(realpath "$2")")
+  shift 2
+done
 [ "${1:-}" = "--" ] && shift
 guest_args="$*"
 timeout_s="${EXOREHAB_VM_TIMEOUT:-240}"
@@ -70,11 +77,15 @@ for m in "${modules[@]}"; do
   esac
 done
 
-# The test binary and the shared libraries it needs, at their host paths.
+# The test binary, the programs it runs, and the shared libraries they need, at their
+# host paths.
 cp "$binary" "$root/guest/test"
-ldd "$binary" | grep -o '/[^ ]*' | while read -r lib; do
-  mkdir -p "$root$(dirname "$lib")"
-  cp -L "$lib" "$root$lib"
+for program in "${programs[@]}"; do cp "$program" "$root/guest/$(basename "$program")"; done
+for exe in "$binary" "${programs[@]}"; do
+  ldd "$exe" | grep -o '/[^ ]*' | while read -r lib; do
+    mkdir -p "$root$(dirname "$lib")"
+    cp -L "$lib" "$root$lib"
+  done
 done
 
 sed "s|@GUEST_ARGS@|$guest_args|" "$here/guest_init.sh" >"$root/init"

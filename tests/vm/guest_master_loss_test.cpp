@@ -1,0 +1,248 @@
+// Inside the VM on vcan0: the faults only a separate process shows (issue 13). The drive
+// emulator (`exorehab-cli drive-emulator`) and a `run --backend can:vcan0 --realtime`
+// session run as two processes; at 2 s of the session the session process is (a) killed
+// (SIGKILL) or (b) stopped (SIGSTOP, a hung process). Both drives must leave "Operation
+// enabled" on their own within the consumer timeout plus one heartbeat period of the
+// master's last heartbeat, and the plant's torque must be 0 from then on. Times come
+// from the emulator's log: the master's heartbeats as each drive's socket received them
+// and the drives' state changes, all on CLOCK_MONOTONIC. One line per drive and case:
+//   master-loss case=kill|stop node=N stop_ms=X
+// The stopped master, continued afterwards, must find the drives faulted and end its
+// session aborted with the reason.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace exo::hal {
+namespace {
+
+// The drives' watch of the master, as written to the YAML below and checked by the limit.
+constexpr int kMasterHeartbeatMs = 10;
+constexpr int kConsumerTimeoutMs = 50;
+constexpr int kNodes[] = {1, 2};
+
+std::string cliPath() {
+    const char* env = std::getenv("EXOREHAB_CLI");
+    return env != nullptr ? env : "/guest/exorehab-cli";
+}
+
+double monotonicNow() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void sleepFor(double seconds) {
+    const auto ns = static_cast<long>(seconds * 1e9);
+    timespec ts{ns / 1'000'000'000L, ns % 1'000'000'000L};
+    while (nanosleep(&ts, &ts) != 0) {
+    }
+}
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// Starts `args` with stdout and stderr to `out`.
+pid_t spawn(const std::vector<std::string>& args, const std::string& out) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::freopen(out.c_str(), "w", stdout);
+        dup2(fileno(stdout), STDERR_FILENO);
+        std::vector<char*> argv;
+        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        std::perror("execv");
+        _exit(127);
+    }
+    return pid;
+}
+
+// Waits up to `timeout` s; the exit status, or -1 when still running.
+int waitExit(pid_t pid, double timeout) {
+    const double end = monotonicNow() + timeout;
+    for (;;) {
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) return status;
+        if (monotonicNow() > end) return -1;
+        sleepFor(0.01);
+    }
+}
+
+struct LogLine {
+    double t = 0.0;
+    int node = 0;  // 0: a torque line
+    std::string state;
+    bool heartbeat = false;
+    double torque[2] = {0.0, 0.0};
+};
+
+std::vector<LogLine> parseLog(const std::string& text) {
+    std::vector<LogLine> lines;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        LogLine l;
+        char state[64] = {};
+        if (std::sscanf(line.c_str(), "t=%lf torque shoulder=%lf elbow=%lf", &l.t, &l.torque[0],
+                        &l.torque[1]) == 3) {
+            lines.push_back(l);
+        } else if (std::sscanf(line.c_str(), "t=%lf node=%d state=\"%63[^\"]\"", &l.t, &l.node,
+                               state) == 3) {
+            l.state = state;
+            lines.push_back(l);
+        } else if (std::sscanf(line.c_str(), "t=%lf node=%d master-heartbeat", &l.t, &l.node) ==
+                   2) {
+            l.heartbeat = true;
+            lines.push_back(l);
+        }
+    }
+    return lines;
+}
+
+// Polls the emulator's log until `done` says yes, or `timeout` s.
+template <class Done>
+bool waitForLog(const std::string& path, double timeout, Done done) {
+    const double end = monotonicNow() + timeout;
+    while (monotonicNow() < end) {
+        if (done(readFile(path))) return true;
+        sleepFor(0.02);
+    }
+    return false;
+}
+
+bool bothEnabled(const std::string& log) {
+    int enabled = 0;
+    for (const LogLine& l : parseLog(log)) {
+        if (l.node != 0 && l.state == "Operation enabled") ++enabled;
+    }
+    return enabled >= 2;
+}
+
+void runCase(const char* name, int signal) {
+    const std::string dir = "/tmp";
+    const std::string drives = dir + "/master-loss-drives.yaml";
+    // Software emulation wakes a process in tens of microseconds to milliseconds: the
+    // master waits up to 20 ms for the TPDOs and gives the drives' heartbeats 200 ms. The
+    // drives' watch of the master keeps its defaults (10 ms, 50 ms).
+    writeFile(drives,
+              "drives:\n  tpdo_wait_s: 0.02\n  missing_tpdo_cycles: 20\n"
+              "  heartbeat_consumer_timeout_ms: 200\n"
+              "  master_heartbeat_ms: " +
+                  std::to_string(kMasterHeartbeatMs) +
+                  "\n  master_heartbeat_timeout_ms: " + std::to_string(kConsumerTimeoutMs) + "\n");
+    // A 4 ms period: under software emulation a SYNC-to-TPDO round trip between two
+    // processes takes about a millisecond. Both processes take it (the plant's step).
+    const std::string config = dir + "/master-loss-config.yaml";
+    writeFile(config, "session:\n  period: 0.004\nsafety:\n  max_consecutive_overruns: 100\n");
+    const std::string emulator_log = dir + "/emulator-" + name + ".log";
+    const std::string run_out = dir + "/run-" + name + ".out";
+    const pid_t emulator = spawn({cliPath(), "drive-emulator", "--bus", "can:vcan0", "--drives",
+                                  drives, "--log", emulator_log, "--realtime"},
+                                 dir + "/emulator-" + name + ".out");
+    ASSERT_TRUE(waitForLog(
+        emulator_log, 30.0,
+        [](const std::string& log) { return log.find("# times:") != std::string::npos; }))
+        << "the drive emulator did not start: " << readFile(dir + "/emulator-" + name + ".out");
+    const pid_t master = spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime",
+                                "--drives", drives, "--config", config, "--duration", "20"},
+                               run_out);
+    const bool enabled = waitForLog(emulator_log, 60.0, bothEnabled);
+    const double session_start = monotonicNow();
+    if (enabled) sleepFor(2.0);
+    const double signalled = monotonicNow();
+    kill(master, signal);
+    sleepFor(1.0);  // far longer than the limit
+    const std::string log = readFile(emulator_log);
+    std::string master_end;
+    if (signal == SIGSTOP) {
+        // Back from the hang: the master must find the drives faulted and say why.
+        kill(master, SIGCONT);
+        const int status = waitExit(master, 30.0);
+        if (status < 0) kill(master, SIGKILL);
+        master_end = readFile(run_out);
+    }
+    waitExit(master, 10.0);
+    kill(emulator, SIGTERM);
+    const int emulator_status = waitExit(emulator, 10.0);
+    ASSERT_TRUE(enabled) << "the session never enabled both drives; run: " << readFile(run_out)
+                         << "\nemulator log:\n"
+                         << log.substr(0, 4000);
+    EXPECT_TRUE(emulator_status >= 0 && WIFEXITED(emulator_status) &&
+                WEXITSTATUS(emulator_status) == 0)
+        << "the emulator did not end cleanly on SIGTERM";
+    EXPECT_NE(readFile(emulator_log).find("# stopped by signal 15"), std::string::npos);
+
+    const std::vector<LogLine> lines = parseLog(log);
+    const double limit_ms = kConsumerTimeoutMs + kMasterHeartbeatMs;
+    for (int j = 0; j < 2; ++j) {
+        const int node = kNodes[j];
+        // The drive's current off: the first state after the signal that is not enabled.
+        double off = -1.0;
+        std::string state_before = "?";
+        for (const LogLine& l : lines) {
+            if (l.node != node || l.state.empty()) continue;
+            if (l.t < signalled) {
+                state_before = l.state;
+            } else if (off < 0.0 && l.state != "Operation enabled") {
+                off = l.t;
+            }
+        }
+        ASSERT_EQ(state_before, "Operation enabled")
+            << "node " << node << " was not driving the arm when the master was signalled";
+        ASSERT_GT(off, 0.0) << "node " << node << " never left Operation enabled:\n"
+                            << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
+        double last_heartbeat = -1.0;
+        for (const LogLine& l : lines) {
+            if (l.node == node && l.heartbeat && l.t <= off) last_heartbeat = l.t;
+        }
+        ASSERT_GT(last_heartbeat, session_start) << "no master heartbeat reached node " << node;
+        const double stop_ms = (off - last_heartbeat) * 1e3;
+        std::printf("master-loss case=%s node=%d stop_ms=%.1f\n", name, node, stop_ms);
+        std::fflush(stdout);
+        EXPECT_LE(stop_ms, limit_ms) << "node " << node;
+        EXPECT_GE(stop_ms, kConsumerTimeoutMs - 1.0) << "node " << node << " stopped too early";
+        // The plant's torque at this joint is 0 from the current off on.
+        int torque_lines = 0;
+        for (const LogLine& l : lines) {
+            if (l.node != 0 || l.t < off) continue;
+            ++torque_lines;
+            EXPECT_EQ(l.torque[j], 0.0) << "node " << node << " still drives the arm at t=" << l.t;
+        }
+        EXPECT_GE(torque_lines, 1) << "the torque's stop was not logged";
+    }
+    if (signal == SIGSTOP) {
+        std::printf("[master-loss] stopped master, continued: %s", master_end.c_str());
+        EXPECT_NE(master_end.find("session aborted"), std::string::npos) << master_end;
+        EXPECT_NE(master_end.find("faulted: heartbeat of the master lost (EMCY 0x8130)"),
+                  std::string::npos)
+            << master_end;
+    }
+}
+
+TEST(GuestMasterLoss, AKilledSessionProcessLeavesTheDrivesStoppedByThemselves) {
+    runCase("kill", SIGKILL);
+}
+
+TEST(GuestMasterLoss, AStoppedSessionProcessLeavesTheDrivesStoppedByThemselves) {
+    runCase("stop", SIGSTOP);
+}
+
+}  // namespace
+}  // namespace exo::hal
