@@ -127,6 +127,31 @@ bool waitForLog(const std::string& path, double timeout, Done done) {
     return false;
 }
 
+// The log without the heartbeat and torque lines.
+std::string stateLines(const std::string& log) {
+    std::istringstream in(log);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        if (line.find("state=") != std::string::npos || line[0] == '#') out += line + "\n";
+    }
+    return out;
+}
+
+// The gaps between the master's heartbeats at a node that are over 20 ms.
+std::string heartbeatGaps(const std::vector<LogLine>& lines, int node) {
+    std::string out;
+    double last = -1.0;
+    for (const LogLine& l : lines) {
+        if (l.node != node || !l.heartbeat) continue;
+        if (last > 0.0 && l.t - last > 0.020) {
+            out += "  t=" + std::to_string(l.t) + " gap " + std::to_string((l.t - last) * 1e3) +
+                   " ms\n";
+        }
+        last = l.t;
+    }
+    return out;
+}
+
 bool bothEnabled(const std::string& log) {
     int enabled = 0;
     for (const LogLine& l : parseLog(log)) {
@@ -147,14 +172,14 @@ void runCase(const char* name, int signal) {
               "  master_heartbeat_ms: " +
                   std::to_string(kMasterHeartbeatMs) +
                   "\n  master_heartbeat_timeout_ms: " + std::to_string(kConsumerTimeoutMs) + "\n");
-    // A 4 ms period: under software emulation a SYNC-to-TPDO round trip between two
-    // processes takes about a millisecond. Both processes take it (the plant's step).
+    // Software emulation runs the 1 kHz loop late now and then: overruns are allowed here
+    // (the timing is not what this test is about). Both processes take the config.
     const std::string config = dir + "/master-loss-config.yaml";
-    writeFile(config, "session:\n  period: 0.004\nsafety:\n  max_consecutive_overruns: 100\n");
+    writeFile(config, "safety:\n  max_consecutive_overruns: 100000\n");
     const std::string emulator_log = dir + "/emulator-" + name + ".log";
     const std::string run_out = dir + "/run-" + name + ".out";
     const pid_t emulator = spawn({cliPath(), "drive-emulator", "--bus", "can:vcan0", "--drives",
-                                  drives, "--log", emulator_log, "--realtime"},
+                                  drives, "--log", emulator_log, "--config", config, "--realtime"},
                                  dir + "/emulator-" + name + ".out");
     ASSERT_TRUE(waitForLog(
         emulator_log, 30.0,
@@ -205,7 +230,10 @@ void runCase(const char* name, int signal) {
             }
         }
         ASSERT_EQ(state_before, "Operation enabled")
-            << "node " << node << " was not driving the arm when the master was signalled";
+            << "node " << node << " was not driving the arm when the master was signalled; "
+            << "run: " << readFile(run_out) << "\nstate changes:\n"
+            << stateLines(log) << "master heartbeat gaps over 20 ms at node " << node << ":\n"
+            << heartbeatGaps(lines, node);
         ASSERT_GT(off, 0.0) << "node " << node << " never left Operation enabled:\n"
                             << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
         double last_heartbeat = -1.0;
