@@ -3,9 +3,11 @@
 // session run as two processes; at 2 s of the session the session process is (a) killed
 // (SIGKILL) or (b) stopped (SIGSTOP, a hung process). Both drives must leave "Operation
 // enabled" on their own within the consumer timeout plus one heartbeat period of the
-// master's last heartbeat, and the plant's torque must be 0 from then on. Times come
-// from the emulator's log: the master's heartbeats as each drive's socket received them
-// and the drives' state changes, all on CLOCK_MONOTONIC. One line per drive and case:
+// master's last heartbeat, and the plant's torque must be 0 from then on. Times are
+// CLOCK_MONOTONIC: the master's heartbeat frames as a capture socket of this test saw
+// them on the wire (candump-style; the emulator's log of the heartbeats each drive
+// received must agree), the drives' state changes from the emulator's log. One line per
+// drive and case:
 //   master-loss case=kill|stop node=N stop_ms=X
 // The stopped master, continued afterwards, must find the drives faulted and end its
 // session aborted with the reason.
@@ -14,13 +16,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "hal/can/socket_can_bus.h"
 
 namespace exo::hal {
 namespace {
@@ -83,6 +89,38 @@ int waitExit(pid_t pid, double timeout) {
         sleepFor(0.01);
     }
 }
+
+// The master's heartbeat frames on vcan0 with their kernel receive times, like
+// `candump -t` on 0x77F, from a socket and a thread of this test.
+class HeartbeatCapture {
+  public:
+    HeartbeatCapture() : bus_("vcan0") {
+        const CanFilter master{0x77F, 0x7FF};
+        bus_.setFilters(&master, 1);
+        times_.reserve(100000);
+        thread_ = std::thread([this] {
+            while (!stop_) {
+                CanFrame f;
+                if (bus_.receive(f, monotonicNow() + 0.01) == CanStatus::Ok) {
+                    times_.push_back(f.timestamp);
+                }
+            }
+        });
+    }
+    ~HeartbeatCapture() { stop(); }
+    // Ends the capture; the times are readable from then on.
+    const std::vector<double>& stop() {
+        stop_ = true;
+        if (thread_.joinable()) thread_.join();
+        return times_;
+    }
+
+  private:
+    SocketCanBus bus_;
+    std::vector<double> times_;
+    std::atomic<bool> stop_{false};
+    std::thread thread_;
+};
 
 struct LogLine {
     double t = 0.0;
@@ -160,7 +198,20 @@ bool bothEnabled(const std::string& log) {
     return enabled >= 2;
 }
 
-void runCase(const char* name, int signal) {
+// What one try of a case saw.
+struct Attempt {
+    bool enabled = false;  // both drives reached Operation enabled
+    double session_start = 0.0;
+    double signalled = 0.0;
+    std::vector<double> wire;  // the master's heartbeats on the wire
+    std::string log;           // the emulator's, up to 1 s after the signal
+    std::string run_output;
+    std::string master_end;  // the stopped master's output once continued
+    int emulator_status = -1;
+    std::string emulator_log_at_end;
+};
+
+Attempt runAttempt(const char* name, int signal) {
     const std::string dir = "/tmp";
     const std::string drives = dir + "/master-loss-drives.yaml";
     // Software emulation wakes a process in tens of microseconds to milliseconds: the
@@ -172,47 +223,105 @@ void runCase(const char* name, int signal) {
               "  master_heartbeat_ms: " +
                   std::to_string(kMasterHeartbeatMs) +
                   "\n  master_heartbeat_timeout_ms: " + std::to_string(kConsumerTimeoutMs) + "\n");
-    // Software emulation runs the 1 kHz loop late now and then: overruns are allowed here
-    // (the timing is not what this test is about). Both processes take the config.
+    // Software emulation (one emulated CPU) is slow: a 1 kHz loop there takes the whole
+    // CPU, and the kernel's real-time throttling then freezes both SCHED_FIFO processes
+    // for tens of ms at a time. The session runs the PD controller at a 4 ms period
+    // (both processes take the config: the plant steps one period per SYNC), overruns are
+    // allowed and the application's watchdog gets 3 s. None of this is what the test is
+    // about; the master's heartbeat (10 ms) and the drives' timeout (50 ms) are the
+    // defaults.
     const std::string config = dir + "/master-loss-config.yaml";
-    writeFile(config, "safety:\n  max_consecutive_overruns: 100000\n");
+    writeFile(config,
+              "session:\n  period: 0.004\n"
+              "safety:\n  max_consecutive_overruns: 100000\n  watchdog_timeout: 3.0\n");
     const std::string emulator_log = dir + "/emulator-" + name + ".log";
     const std::string run_out = dir + "/run-" + name + ".out";
+    Attempt a;
     const pid_t emulator = spawn({cliPath(), "drive-emulator", "--bus", "can:vcan0", "--drives",
                                   drives, "--log", emulator_log, "--config", config, "--realtime"},
                                  dir + "/emulator-" + name + ".out");
-    ASSERT_TRUE(waitForLog(
-        emulator_log, 30.0,
-        [](const std::string& log) { return log.find("# times:") != std::string::npos; }))
-        << "the drive emulator did not start: " << readFile(dir + "/emulator-" + name + ".out");
-    const pid_t master = spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime",
-                                "--drives", drives, "--config", config, "--duration", "20"},
-                               run_out);
-    const bool enabled = waitForLog(emulator_log, 60.0, bothEnabled);
-    const double session_start = monotonicNow();
-    if (enabled) sleepFor(2.0);
-    const double signalled = monotonicNow();
+    if (!waitForLog(emulator_log, 30.0, [](const std::string& log) {
+            return log.find("# times:") != std::string::npos;
+        })) {
+        kill(emulator, SIGKILL);
+        waitExit(emulator, 10.0);
+        a.run_output =
+            "the drive emulator did not start: " + readFile(dir + "/emulator-" + name + ".out");
+        return a;
+    }
+    HeartbeatCapture capture;
+    const pid_t master =
+        spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--drives", drives,
+               "--config", config, "--controller", "pd", "--duration", "20"},
+              run_out);
+    a.enabled = waitForLog(emulator_log, 60.0, bothEnabled);
+    a.session_start = monotonicNow();
+    if (a.enabled) sleepFor(2.0);
+    a.signalled = monotonicNow();
     kill(master, signal);
     sleepFor(1.0);  // far longer than the limit
-    const std::string log = readFile(emulator_log);
-    std::string master_end;
+    a.wire = capture.stop();
+    a.log = readFile(emulator_log);
     if (signal == SIGSTOP) {
         // Back from the hang: the master must find the drives faulted and say why.
         kill(master, SIGCONT);
-        const int status = waitExit(master, 30.0);
-        if (status < 0) kill(master, SIGKILL);
-        master_end = readFile(run_out);
+        if (waitExit(master, 30.0) < 0) kill(master, SIGKILL);
+        a.master_end = readFile(run_out);
     }
     waitExit(master, 10.0);
+    a.run_output = readFile(run_out);
     kill(emulator, SIGTERM);
-    const int emulator_status = waitExit(emulator, 10.0);
-    ASSERT_TRUE(enabled) << "the session never enabled both drives; run: " << readFile(run_out)
-                         << "\nemulator log:\n"
-                         << log.substr(0, 4000);
-    EXPECT_TRUE(emulator_status >= 0 && WIFEXITED(emulator_status) &&
-                WEXITSTATUS(emulator_status) == 0)
+    a.emulator_status = waitExit(emulator, 10.0);
+    a.emulator_log_at_end = readFile(emulator_log);
+    return a;
+}
+
+// Both drives were driving the arm when the master was signalled; else why not.
+bool drivingAtTheSignal(const Attempt& a, std::string& why) {
+    if (!a.enabled) {
+        why = "the session never enabled both drives; run: " + a.run_output;
+        return false;
+    }
+    const std::vector<LogLine> lines = parseLog(a.log);
+    for (const int node : kNodes) {
+        std::string state_before = "?";
+        for (const LogLine& l : lines) {
+            if (l.node == node && !l.state.empty() && l.t < a.signalled) state_before = l.state;
+        }
+        if (state_before != "Operation enabled") {
+            why = "node " + std::to_string(node) + " was in '" + state_before +
+                  "' when the master was signalled; run: " + a.run_output + "\nstate changes:\n" +
+                  stateLines(a.log) + "master heartbeat gaps over 20 ms at node " +
+                  std::to_string(node) + ":\n" + heartbeatGaps(lines, node);
+            return false;
+        }
+    }
+    return true;
+}
+
+void runCase(const char* name, int signal) {
+    // The emulated machine stalls now and then (its host is shared): a session it ended
+    // before the signal proves nothing either way and is tried again, twice at most.
+    Attempt a;
+    std::string why;
+    bool ready = false;
+    for (int attempt = 1; attempt <= 3 && !ready; ++attempt) {
+        a = runAttempt(name, signal);
+        ready = drivingAtTheSignal(a, why);
+        if (!ready) {
+            std::printf("[master-loss] case=%s attempt %d: not driving at the signal, %s\n", name,
+                        attempt, why.c_str());
+        }
+    }
+    ASSERT_TRUE(ready) << why;
+    const std::string& log = a.log;
+    const std::vector<double>& wire = a.wire;
+    const double signalled = a.signalled;
+    const double session_start = a.session_start;
+    EXPECT_TRUE(a.emulator_status >= 0 && WIFEXITED(a.emulator_status) &&
+                WEXITSTATUS(a.emulator_status) == 0)
         << "the emulator did not end cleanly on SIGTERM";
-    EXPECT_NE(readFile(emulator_log).find("# stopped by signal 15"), std::string::npos);
+    EXPECT_NE(a.emulator_log_at_end.find("# stopped by signal 15"), std::string::npos);
 
     const std::vector<LogLine> lines = parseLog(log);
     const double limit_ms = kConsumerTimeoutMs + kMasterHeartbeatMs;
@@ -220,27 +329,25 @@ void runCase(const char* name, int signal) {
         const int node = kNodes[j];
         // The drive's current off: the first state after the signal that is not enabled.
         double off = -1.0;
-        std::string state_before = "?";
         for (const LogLine& l : lines) {
-            if (l.node != node || l.state.empty()) continue;
-            if (l.t < signalled) {
-                state_before = l.state;
-            } else if (off < 0.0 && l.state != "Operation enabled") {
+            if (l.node == node && !l.state.empty() && l.t >= signalled && off < 0.0 &&
+                l.state != "Operation enabled") {
                 off = l.t;
             }
         }
-        ASSERT_EQ(state_before, "Operation enabled")
-            << "node " << node << " was not driving the arm when the master was signalled; "
-            << "run: " << readFile(run_out) << "\nstate changes:\n"
-            << stateLines(log) << "master heartbeat gaps over 20 ms at node " << node << ":\n"
-            << heartbeatGaps(lines, node);
         ASSERT_GT(off, 0.0) << "node " << node << " never left Operation enabled:\n"
                             << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
-        double last_heartbeat = -1.0;
-        for (const LogLine& l : lines) {
-            if (l.node == node && l.heartbeat && l.t <= off) last_heartbeat = l.t;
+        double last_heartbeat = -1.0;  // on the wire
+        for (double t : wire) {
+            if (t <= off) last_heartbeat = t;
         }
-        ASSERT_GT(last_heartbeat, session_start) << "no master heartbeat reached node " << node;
+        double last_received = -1.0;  // by this drive, from the emulator's log
+        for (const LogLine& l : lines) {
+            if (l.node == node && l.heartbeat && l.t <= off) last_received = l.t;
+        }
+        ASSERT_GT(last_heartbeat, session_start) << "no master heartbeat on the wire";
+        EXPECT_NEAR(last_received, last_heartbeat, 0.005)
+            << "node " << node << " did not receive the last heartbeat on the wire";
         const double stop_ms = (off - last_heartbeat) * 1e3;
         std::printf("master-loss case=%s node=%d stop_ms=%.1f\n", name, node, stop_ms);
         std::fflush(stdout);
@@ -256,11 +363,11 @@ void runCase(const char* name, int signal) {
         EXPECT_GE(torque_lines, 1) << "the torque's stop was not logged";
     }
     if (signal == SIGSTOP) {
-        std::printf("[master-loss] stopped master, continued: %s", master_end.c_str());
-        EXPECT_NE(master_end.find("session aborted"), std::string::npos) << master_end;
-        EXPECT_NE(master_end.find("faulted: heartbeat of the master lost (EMCY 0x8130)"),
+        std::printf("[master-loss] stopped master, continued: %s", a.master_end.c_str());
+        EXPECT_NE(a.master_end.find("session aborted"), std::string::npos) << a.master_end;
+        EXPECT_NE(a.master_end.find("faulted: heartbeat of the master lost (EMCY 0x8130)"),
                   std::string::npos)
-            << master_end;
+            << a.master_end;
     }
 }
 
