@@ -26,6 +26,30 @@ TEST(DriveConfig, TheShippedFileMatchesTheDefaultPlant) {
     }
     EXPECT_EQ(loaded.heartbeat_producer_ms, 10);
     EXPECT_EQ(loaded.heartbeat_consumer_timeout_ms, 30);
+    EXPECT_EQ(loaded.master_node_id, 127);
+    EXPECT_EQ(loaded.master_heartbeat_ms, 10);
+    EXPECT_EQ(loaded.master_heartbeat_timeout_ms, 50);
+}
+
+TEST(DriveConfig, TheMastersHeartbeatIsConfigurableAndChecked) {
+    const DriveConfig base = driveConfigFor(PlantParams{});
+    const DriveConfig c =
+        loadDriveConfig(writeFile("hb.yaml",
+                                  "drives:\n  master_node_id: 100\n  master_heartbeat_ms: 20\n"
+                                  "  master_heartbeat_timeout_ms: 120\n"),
+                        base);
+    EXPECT_EQ(c.master_node_id, 100);
+    EXPECT_EQ(c.master_heartbeat_ms, 20);
+    EXPECT_EQ(c.master_heartbeat_timeout_ms, 120);
+    try {
+        loadDriveConfig(writeFile("hb2.yaml", "drives:\n  master_node_id: 1\n"), base);
+        FAIL() << "the master took the shoulder drive's node id";
+    } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("drives.master_node_id must be 1..127 and differ "
+                                             "from the drives' node ids 1 and 2 (got 1)"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(DriveConfig, UnknownKeysAreErrorsWithTheLine) {

@@ -164,6 +164,14 @@ TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason)
     EXPECT_EQ(message(),
               "drive shoulder (node 1) faulted: heartbeat of the master lost (EMCY 0x8130)");
     for (int j = 0; j < kJoints; ++j) EXPECT_EQ(drives.drive(j).state(), cia402::State::Fault);
+    // The next session's set-up resets the drives' faults; they watch the master again.
+    exo.configure();
+    exo.activate();
+    for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_EQ(drives.drive(j).state(), cia402::State::OperationEnabled);
+        EXPECT_TRUE(drives.drive(j).watchingMaster());
+    }
 }
 
 TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
