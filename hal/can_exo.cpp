@@ -99,6 +99,7 @@ void CanExo::configureDrives() {
                 CanStatus::Ok) {
                 throw std::runtime_error("cannot send NMT start (CAN bus error)");
             }
+            nmt_started_at_[j] = clock_.now();
         } catch (const canopen::SdoError& e) {
             throw std::runtime_error(
                 fmt::format("{}: configuration failed: {}", driveName(j), e.what()));

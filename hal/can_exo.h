@@ -103,6 +103,10 @@ class CanExo final : public ExoHardware {
     CanFrame master_heartbeat_;           // built once: the cycle only sends it
     std::uint64_t bus_dropped_seen_ = 0;  // CanBusCounters::dropped already counted
     std::array<Channel, kJoints> channels_{};
+    // s, bus clock: when configure() sent each drive NMT start. A heartbeat the drive sent
+    // before it handled the start may still say pre-operational: one producer period of
+    // grace (a drive emulator in another process shows it).
+    std::array<double, kJoints> nmt_started_at_{};
     canopen::HeartbeatMonitor<kJoints> heartbeat_;
     AtomicCanCounters counters_;
     std::array<epos2::DriveIdentity, kJoints> identity_;

@@ -79,7 +79,10 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
             return;
         }
         heartbeat_.onHeartbeat(node, f.data[0], f.timestamp);
-        if (f.data[0] != static_cast<std::uint8_t>(canopen::NmtState::Operational)) {
+        const bool in_flight_at_start =
+            f.timestamp < nmt_started_at_[joint] + config_.heartbeat_producer_ms * 1e-3;
+        if (f.data[0] != static_cast<std::uint8_t>(canopen::NmtState::Operational) &&
+            !in_flight_at_start) {
             trip(FaultCode::Communication, joint, f.data[0], "drive %s (node %d): NMT state %s",
                  kJointNames[joint], node, canopen::nmtStateName(f.data[0]));
         }

@@ -14,6 +14,7 @@
 #include "hal/can_exo.h"
 #include "hal/canopen/cob_id.h"
 #include "hal/canopen/emcy.h"
+#include "hal/canopen/nmt.h"
 #include "hal/canopen/sdo_client.h"
 #include "hal/canopen/sdo_server.h"
 #include "hal/clock/manual_clock.h"
@@ -179,6 +180,21 @@ TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
     clock.advance(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
     EXPECT_EQ(drives.drive(0).state(), cia402::State::OperationEnabled);
+}
+
+// A drive heartbeat sent just before the drive handled NMT start still says
+// pre-operational: no fault within one producer period of the start, a fault after it.
+TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
+    VirtualCanEndpoint& stranger = drives.network().addEndpoint();
+    const CanFrame pre_operational =
+        canopen::makeHeartbeatFrame(1, canopen::NmtState::PreOperational);
+    stranger.send(pre_operational);
+    ASSERT_TRUE(cycle()) << message();
+    clock.advance(0.010);
+    stranger.send(pre_operational);
+    EXPECT_FALSE(cycle());
+    EXPECT_EQ(exo.fault().code, FaultCode::Communication);
+    EXPECT_EQ(message(), "drive shoulder (node 1): NMT state pre-operational");
 }
 
 // The supervised loop: a stall mid-session ends it aborted with the reason in words.

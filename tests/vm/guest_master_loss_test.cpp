@@ -122,6 +122,13 @@ class HeartbeatCapture {
     std::thread thread_;
 };
 
+// True once `pid` has exited (not reaped: waitExit() still sees it).
+bool hasExited(pid_t pid) {
+    siginfo_t info{};
+    return waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+           info.si_pid == pid;
+}
+
 struct LogLine {
     double t = 0.0;
     int node = 0;  // 0: a torque line
@@ -218,7 +225,7 @@ Attempt runAttempt(const char* name, int signal) {
     // master waits up to 20 ms for the TPDOs and gives the drives' heartbeats 200 ms. The
     // drives' watch of the master keeps its defaults (10 ms, 50 ms).
     writeFile(drives,
-              "drives:\n  tpdo_wait_s: 0.02\n  missing_tpdo_cycles: 20\n"
+              "drives:\n  tpdo_wait_s: 0.02\n  missing_tpdo_cycles: 20\n  sdo_timeout_s: 0.5\n"
               "  heartbeat_consumer_timeout_ms: 200\n"
               "  master_heartbeat_ms: " +
                   std::to_string(kMasterHeartbeatMs) +
@@ -254,7 +261,11 @@ Attempt runAttempt(const char* name, int signal) {
         spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--drives", drives,
                "--config", config, "--controller", "pd", "--duration", "20"},
               run_out);
-    a.enabled = waitForLog(emulator_log, 60.0, bothEnabled);
+    a.enabled = waitForLog(emulator_log, 60.0,
+                           [master](const std::string& log) {
+                               return bothEnabled(log) || hasExited(master);
+                           }) &&
+                bothEnabled(readFile(emulator_log));
     a.session_start = monotonicNow();
     if (a.enabled) sleepFor(2.0);
     a.signalled = monotonicNow();
@@ -301,11 +312,11 @@ bool drivingAtTheSignal(const Attempt& a, std::string& why) {
 
 void runCase(const char* name, int signal) {
     // The emulated machine stalls now and then (its host is shared): a session it ended
-    // before the signal proves nothing either way and is tried again, twice at most.
+    // before the signal proves nothing either way and is tried again, four tries at most.
     Attempt a;
     std::string why;
     bool ready = false;
-    for (int attempt = 1; attempt <= 3 && !ready; ++attempt) {
+    for (int attempt = 1; attempt <= 4 && !ready; ++attempt) {
         a = runAttempt(name, signal);
         ready = drivingAtTheSignal(a, why);
         if (!ready) {
