@@ -26,10 +26,14 @@
 #include <thread>
 #include <vector>
 
+#include "emulator_log_lines.h"
+#include "guest_processes.h"
 #include "hal/can/socket_can_bus.h"
 
 namespace exo::hal {
 namespace {
+
+using namespace exo::hal::test;
 
 // The drives' watch of the master, as written to the YAML below and checked by the limit.
 constexpr int kMasterHeartbeatMs = 10;
@@ -39,55 +43,6 @@ constexpr int kNodes[] = {1, 2};
 std::string cliPath() {
     const char* env = std::getenv("EXOREHAB_CLI");
     return env != nullptr ? env : "/guest/exorehab-cli";
-}
-
-double monotonicNow() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-void sleepFor(double seconds) {
-    const auto ns = static_cast<long>(seconds * 1e9);
-    timespec ts{ns / 1'000'000'000L, ns % 1'000'000'000L};
-    while (nanosleep(&ts, &ts) != 0) {
-    }
-}
-
-std::string readFile(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
-
-// Starts `args` with stdout and stderr to `out`.
-pid_t spawn(const std::vector<std::string>& args, const std::string& out) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::freopen(out.c_str(), "w", stdout);
-        dup2(fileno(stdout), STDERR_FILENO);
-        std::vector<char*> argv;
-        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        std::perror("execv");
-        _exit(127);
-    }
-    return pid;
-}
-
-// Waits up to `timeout` s; the exit status, or -1 when still running.
-int waitExit(pid_t pid, double timeout) {
-    const double end = monotonicNow() + timeout;
-    for (;;) {
-        int status = 0;
-        if (waitpid(pid, &status, WNOHANG) == pid) return status;
-        if (monotonicNow() > end) return -1;
-        sleepFor(0.01);
-    }
 }
 
 // The master's heartbeat frames on vcan0 with their kernel receive times, like
@@ -122,90 +77,6 @@ class HeartbeatCapture {
     std::thread thread_;
 };
 
-// True once `pid` has exited (not reaped: waitExit() still sees it).
-bool hasExited(pid_t pid) {
-    siginfo_t info{};
-    return waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
-           info.si_pid == pid;
-}
-
-struct LogLine {
-    double t = 0.0;
-    int node = 0;  // 0: a torque line
-    std::string state;
-    bool heartbeat = false;
-    double torque[2] = {0.0, 0.0};
-};
-
-std::vector<LogLine> parseLog(const std::string& text) {
-    std::vector<LogLine> lines;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        LogLine l;
-        char state[64] = {};
-        if (std::sscanf(line.c_str(), "t=%lf torque shoulder=%lf elbow=%lf", &l.t, &l.torque[0],
-                        &l.torque[1]) == 3) {
-            lines.push_back(l);
-        } else if (std::sscanf(line.c_str(), "t=%lf node=%d state=\"%63[^\"]\"", &l.t, &l.node,
-                               state) == 3) {
-            l.state = state;
-            lines.push_back(l);
-        } else if (std::sscanf(line.c_str(), "t=%lf node=%d master-heartbeat", &l.t, &l.node) ==
-                   2) {
-            l.heartbeat = true;
-            lines.push_back(l);
-        }
-    }
-    return lines;
-}
-
-// Polls the emulator's log until `done` says yes, or `timeout` s.
-template <class Done>
-bool waitForLog(const std::string& path, double timeout, Done done) {
-    const double end = monotonicNow() + timeout;
-    while (monotonicNow() < end) {
-        if (done(readFile(path))) return true;
-        sleepFor(0.02);
-    }
-    return false;
-}
-
-// The log without the heartbeat and torque lines.
-std::string stateLines(const std::string& log) {
-    std::istringstream in(log);
-    std::string line, out;
-    while (std::getline(in, line)) {
-        if (line.find("state=") != std::string::npos || line[0] == '#') out += line + "\n";
-    }
-    return out;
-}
-
-// The gaps between the master's heartbeats at a node that are over 20 ms.
-std::string heartbeatGaps(const std::vector<LogLine>& lines, int node) {
-    std::string out;
-    double last = -1.0;
-    for (const LogLine& l : lines) {
-        if (l.node != node || !l.heartbeat) continue;
-        if (last > 0.0 && l.t - last > 0.020) {
-            out += "  t=" + std::to_string(l.t) + " gap " + std::to_string((l.t - last) * 1e3) +
-                   " ms\n";
-        }
-        last = l.t;
-    }
-    return out;
-}
-
-bool bothEnabled(const std::string& log) {
-    int enabled = 0;
-    for (const LogLine& l : parseLog(log)) {
-        if (l.node != 0 && l.state == "Operation enabled") ++enabled;
-    }
-    return enabled >= 2;
-}
-
-// What one try of a case saw.
 struct Attempt {
     bool enabled = false;  // both drives reached Operation enabled
     double session_start = 0.0;
