@@ -43,6 +43,7 @@ std::vector<ExerciseRecord> query(Connection& c, const std::string& where,
         r.exercise.name = st.getText(1);
         r.exercise.duration = st.getDouble(2);
         r.ramp_in_s = st.getDouble(3);
+        r.exercise.ramp_in = r.ramp_in_s;
         if (!st.isNull(4) && !st.isNull(5))
             r.exercise.start_position = Vec2(st.getDouble(4), st.getDouble(5));
         r.is_preset = st.getInt(6) != 0;
@@ -55,6 +56,12 @@ std::vector<ExerciseRecord> query(Connection& c, const std::string& where,
 }
 
 }  // namespace
+
+Exercise runnableExercise(const ExerciseRecord& r) {
+    Exercise e = r.exercise;
+    e.ramp_in = r.ramp_in_s;
+    return e;
+}
 
 void validateExerciseRecord(const ExerciseRecord& r,
                             const std::array<JointLimits, kJoints>& device_limits) {
@@ -70,11 +77,12 @@ void validateExerciseRecord(const ExerciseRecord& r,
     }
     if (!std::isfinite(r.ramp_in_s) || r.ramp_in_s < 0.0 || r.ramp_in_s >= e.duration) {
         throw ValidationError(fmt::format(
-            "exercise '{}': ramp-in {} s must be at least 0 and shorter than the duration ({} s)",
+            "exercise '{}': ramp_in (ramp-in) {} s must be at least 0 and shorter than the "
+            "duration ({} s)",
             e.name, r.ramp_in_s, e.duration));
     }
     try {
-        validateExercise(e, device_limits);
+        validateExercise(runnableExercise(r), device_limits);
     } catch (const std::invalid_argument& ex) {
         throw ValidationError(fmt::format("exercise '{}': {}", e.name, ex.what()));
     }

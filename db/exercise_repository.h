@@ -14,11 +14,15 @@ namespace exo::db {
 struct ExerciseRecord {
     std::int64_t id = 0;     // 0 until stored
     Exercise exercise;       // exercise.name is the record's unique name
-    double ramp_in_s = 0.0;  // amplitude ramps from 0 to full over this time
+    double ramp_in_s = 0.0;  // amplitude ramps from 0 to full over this time (the record's)
     std::string notes;
     bool is_preset = false;
     std::string created_at;
 };
+
+// The exercise a session runs: the record's motion with the record's ramp-in applied
+// (ramp_in_s is what the editor and the row hold; exercise.ramp_in follows it).
+Exercise runnableExercise(const ExerciseRecord& r);
 
 // Throws ValidationError naming the field, the value and what is accepted.
 void validateExerciseRecord(const ExerciseRecord& r,

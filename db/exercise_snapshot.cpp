@@ -37,7 +37,8 @@ ExerciseRecord exerciseFromSnapshotYaml(const std::string& text) {
     file["exercise"] = root["exercise"];
     ExerciseRecord r;
     r.exercise = parseExercise(file, "session exercise snapshot");
-    if (root["ramp_in"]) r.ramp_in_s = root["ramp_in"].as<double>();
+    r.ramp_in_s = root["ramp_in"] ? root["ramp_in"].as<double>() : r.exercise.ramp_in;
+    r.exercise.ramp_in = r.ramp_in_s;
     if (root["notes"]) r.notes = root["notes"].as<std::string>();
     return r;
 }

@@ -28,7 +28,7 @@ StoredRun resolveStoredRun(db::Database& database, const std::string& subject_co
     run.plant.kind = PlantKind::Exo;  // sessions drive the exoskeleton worn by the subject
     run.plant.params = run.config.plant;
     run.plant.subject = run.subject;
-    run.exercise = stored.exercise.exercise;
+    run.exercise = db::runnableExercise(stored.exercise);
     run.range_of_motion = subjectRangeOfMotion(stored.subject, run.config.plant.limits);
     try {
         validateExercise(run.exercise, run.range_of_motion);

@@ -1,5 +1,7 @@
 #include "core/config/exercise_file.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/config/yaml_fields.h"
@@ -14,12 +16,24 @@ Exercise parseExercise(const YAML::Node& root, const std::string& source) {
     f.allowOnly(root, "", {"exercise"});
     const YAML::Node node = root["exercise"];
     const std::string key = "exercise";
-    f.allowOnly(node, key, {"name", "duration", "start_position", "shoulder", "elbow"});
+    f.allowOnly(node, key, {"name", "duration", "ramp_in", "start_position", "shoulder", "elbow"});
     Exercise e;
     f.read(node, key, "name", e.name);
     if (e.name.empty()) f.fail(node, "'exercise.name' is required");
     if (!node["duration"]) f.fail(node, "'exercise.duration' (seconds) is required");
     f.read(node, key, "duration", e.duration);
+    f.read(node, key, "ramp_in", e.ramp_in);
+    if (!std::isfinite(e.ramp_in) || e.ramp_in < 0.0) {
+        f.fail(node["ramp_in"], fmt::format("'exercise.ramp_in' must be 0 (no ramp-in) or a "
+                                            "positive number of seconds (got {})",
+                                            e.ramp_in));
+    }
+    if (node["ramp_in"] && e.ramp_in >= e.duration) {
+        f.fail(node["ramp_in"],
+               fmt::format("'exercise.ramp_in' ({} s) must be shorter than 'exercise.duration' "
+                           "({} s)",
+                           e.ramp_in, e.duration));
+    }
     if (node["start_position"]) {
         Vec2 start = Vec2::Zero();
         f.read(node, key, "start_position", start);

@@ -3,6 +3,7 @@
 //   exercise:
 //     name: reach-and-return
 //     duration: 40            # s
+//     ramp_in: 5              # optional, s: the amplitude grows from 0 over this time
 //     start_position: [0.0, 0.785]   # optional, rad
 //     shoulder: {A: 0.314, B: 0.314, omega: 0.4, phi: 0.0}
 //     elbow:    {A: 0.785, B: 0.314, omega: 0.5, phi: -1.5708}

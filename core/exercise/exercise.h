@@ -1,5 +1,8 @@
 #pragma once
-// A sinusoidal passive exercise: per joint q_d = A + B sin(omega t + phi).
+// A sinusoidal passive exercise: per joint q_d = A + r(t) B sin(omega t + phi), where the
+// ramp-in r(t) rises from 0 to 1 over the first `ramp_in` seconds by a quintic smootherstep
+// (r = 1 throughout when ramp_in is 0), so the motion grows from rest at A to full amplitude
+// with continuous velocity and acceleration.
 #include <array>
 #include <optional>
 #include <string>
@@ -20,6 +23,7 @@ struct Exercise {
     std::string name;
     std::array<JointSinusoid, kJoints> joints{};
     double duration = 0.0;  // s
+    double ramp_in = 0.0;   // s: the amplitude rises from 0 to B over this time
     // Where the arm starts; the desired trajectory's value at t = 0 when not given.
     std::optional<Vec2> start_position;
 };
@@ -38,7 +42,9 @@ Vec2 startPosition(const Exercise& exercise) noexcept;
 Exercise paperProtocol();
 
 // Throws std::invalid_argument naming the joint, the limit and the value when the
-// exercise leaves the range of motion or exceeds a velocity or acceleration limit.
+// exercise leaves the range of motion or exceeds a velocity or acceleration limit (with a
+// ramp-in, bounded over the ramp too), or naming `ramp_in` when it is negative or not
+// shorter than the duration.
 void validateExercise(const Exercise& exercise, const std::array<JointLimits, kJoints>& limits);
 
 }  // namespace exo
