@@ -16,6 +16,8 @@ add_library(exorehab_db STATIC
   weights_repository.cpp
   session_recorder.cpp
   session_recording.cpp
+  rescue_file.cpp
+  rescue_import.cpp
 )
 target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -107,6 +107,14 @@ std::int64_t Connection::lastInsertId() const { return sqlite3_last_insert_rowid
 
 int Connection::changes() const { return sqlite3_changes(db_); }
 
+bool Connection::fileHasMoved() const {
+    int moved = 0;
+    if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_HAS_MOVED, &moved) != SQLITE_OK) {
+        return false;  // a VFS that cannot tell (an in-memory database)
+    }
+    return moved != 0;
+}
+
 void Connection::fail(std::string_view what, int code) const {
     throw DbError(fmt::format("database '{}': {}: {}", path_, what, sqlite3_errmsg(db_)), code);
 }

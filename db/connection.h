@@ -37,6 +37,10 @@ class Connection {
 
     const std::string& path() const { return path_; }
     sqlite3* handle() const { return db_; }
+    // Whether the file at path() is no longer the one this connection has open (removed,
+    // renamed or replaced): SQLite's SQLITE_FCNTL_HAS_MOVED. Writes then go to an inode
+    // nobody will open again.
+    bool fileHasMoved() const;
     // "FILE: what failed: SQLite's message", with the current error code.
     [[noreturn]] void fail(std::string_view what, int code) const;
 

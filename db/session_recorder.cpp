@@ -56,6 +56,10 @@ RecorderStats SessionRecorder::stats() const {
     s.events_written = events_written_.load();
     s.samples_lost = samples_lost_.load();
     s.telemetry_dropped = telemetry_.dropped();
+    if (rescue_ && !thread_.joinable()) {
+        s.samples_rescued = static_cast<std::uint64_t>(rescue_->samples());
+        s.chunks_rescued = static_cast<std::uint64_t>(rescue_->chunks());
+    }
     return s;
 }
 
@@ -66,6 +70,51 @@ void SessionRecorder::fail(const std::string& reason, int sqlite_code) {
         failure_code_ = sqlite_code;
     }
     failed_.store(true, std::memory_order_release);
+}
+
+void SessionRecorder::onFileMoved(Connection& from) {
+    file_moved_.store(true, std::memory_order_release);
+    const std::string moved = fmt::format("{} ('{}')", kDatabaseFileMovedReason, from.path());
+    if (!options_.rescue) {
+        fail(moved + "; what this session recorded is lost with it", 0);
+        return;
+    }
+    const std::string path = rescuePathFor(from.path(), session_id_);
+    try {
+        auto rescue = std::make_unique<RescueFile>(path, *options_.rescue, moved);
+        rescue->copyCommitted(from, session_id_);
+        rescue_ = std::move(rescue);
+    } catch (const std::exception& e) {
+        fail(fmt::format("{}; the session could not be kept in a rescue file either: {}", moved,
+                         e.what()),
+             0);
+        return;
+    }
+    fail(fmt::format("{}; the session is kept in the rescue file '{}' (bring it back with "
+                     "`exorehab-cli db import-rescue {}`)",
+                     moved, path, path),
+         0);
+}
+
+RescueFile* SessionRecorder::rescueAfterStop(Connection& from) {
+    if (thread_.joinable() || rescue_ || failed()) return rescue_.get();
+    onFileMoved(from);
+    return rescue_.get();
+}
+
+void SessionRecorder::commitToRescue() {
+    try {
+        rescue_->append(chunk_, pending_events_);
+    } catch (const std::exception& e) {
+        samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
+        {
+            std::lock_guard lock(failure_mutex_);
+            failure_reason_ += fmt::format("; writing to the rescue file failed: {}", e.what());
+        }
+        rescue_.reset();
+    }
+    chunk_.clear();
+    pending_events_.clear();
 }
 
 void SessionRecorder::run() {
@@ -85,7 +134,7 @@ void SessionRecorder::run() {
             std::this_thread::sleep_for(options_.idle_sleep);
         }
     }
-    if (!failed()) commitChunk();  // the last, partial second
+    commitChunk();  // the last, partial second (into the rescue file after a move)
     log_ = nullptr;
 }
 
@@ -95,13 +144,13 @@ bool SessionRecorder::drainOnce() {
     while (events_.pop(event)) {
         popped = true;
         if (options_.on_event) options_.on_event(event);
-        if (!failed()) pending_events_.push_back(event);
+        if (!failed() || rescue_) pending_events_.push_back(event);
     }
     TelemetrySample sample;
     while (telemetry_.pop(sample)) {
         popped = true;
         if (options_.on_sample) options_.on_sample(sample);
-        if (failed()) {
+        if (failed() && !rescue_) {
             samples_lost_.fetch_add(1, std::memory_order_relaxed);
             continue;
         }
@@ -112,6 +161,10 @@ bool SessionRecorder::drainOnce() {
 }
 
 void SessionRecorder::commitChunk() {
+    if (rescue_) {
+        commitToRescue();
+        return;
+    }
     if (failed() || log_ == nullptr || (chunk_.empty() && pending_events_.empty())) return;
     try {
         Transaction tx(connection_);
@@ -121,6 +174,7 @@ void SessionRecorder::commitChunk() {
         samples_written_.fetch_add(chunk_.size(), std::memory_order_relaxed);
         if (!chunk_.empty()) chunks_written_.fetch_add(1, std::memory_order_relaxed);
         events_written_.fetch_add(pending_events_.size(), std::memory_order_relaxed);
+        if (connection_.fileHasMoved()) onFileMoved(connection_);
     } catch (const DbError& e) {
         samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
         fail(

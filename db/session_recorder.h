@@ -5,6 +5,12 @@
 // being filled. A write failure (disk full, file removed, I/O error) stops recording:
 // failed() turns true for the runtime to poll and stop the session safely, the reason
 // says why, and every chunk committed before stays readable.
+// After each commit it also checks that the file at the database's path is still the one it
+// writes to (SQLITE_FCNTL_HAS_MOVED): when the file was removed or replaced, every commit
+// would go to an inode nobody can open again. It then fails the same way (the runtime
+// stops the session smoothly) and, when given a rescue header, writes what the session
+// committed so far and everything still to come into a rescue file beside the database
+// (rescue_file.h), so nothing of the session is lost.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -14,8 +20,12 @@
 #include <thread>
 #include <vector>
 
+#include <memory>
+#include <optional>
+
 #include "core/runtime/spsc_ring.h"
 #include "db/connection.h"
+#include "db/rescue_file.h"
 
 namespace exo::db {
 
@@ -28,7 +38,12 @@ struct RecorderOptions {
     // metrics, the log); read what they build after stop().
     std::function<void(const TelemetrySample&)> on_sample;
     std::function<void(const SessionEvent&)> on_event;
+    // The session's identity for a rescue file; none: a moved file only fails recording.
+    std::optional<RescueHeader> rescue;
 };
+
+// The reason a recorder gives when the database file moved (it starts with this text).
+inline constexpr const char* kDatabaseFileMovedReason = "the database file was removed or replaced";
 
 struct RecorderStats {
     std::uint64_t samples_written = 0;  // committed
@@ -36,6 +51,9 @@ struct RecorderStats {
     std::uint64_t events_written = 0;
     std::uint64_t samples_lost = 0;       // popped after a failure, or in the failed chunk
     std::uint64_t telemetry_dropped = 0;  // the ring was full (the producer counts them)
+    // In the rescue file (what was committed before the file moved, and all after).
+    std::uint64_t samples_rescued = 0;
+    std::uint64_t chunks_rescued = 0;
 };
 
 class SessionRecorder {
@@ -59,6 +77,13 @@ class SessionRecorder {
     std::string failureReason() const;
     int failureSqliteCode() const;
     RecorderStats stats() const;
+    // Whether the database file was removed or replaced during the session.
+    bool fileMoved() const noexcept { return file_moved_.load(std::memory_order_acquire); }
+    // After stop(): the rescue file the session went on in, or nullptr.
+    RescueFile* rescue() const noexcept { return rescue_.get(); }
+    // Called after stop() when the move is found only then (after the last commit): starts
+    // the rescue file from `from`, as the thread would have. Returns it, or nullptr.
+    RescueFile* rescueAfterStop(Connection& from);
 
   private:
     void run();
@@ -66,6 +91,9 @@ class SessionRecorder {
     bool drainOnce();
     void commitChunk();
     void fail(const std::string& reason, int sqlite_code);
+    // The file moved: fail, and go on in a rescue file when there is a header.
+    void onFileMoved(Connection& from);
+    void commitToRescue();
 
     Connection connection_;
     std::int64_t session_id_;
@@ -79,6 +107,8 @@ class SessionRecorder {
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> failed_{false};
+    std::atomic<bool> file_moved_{false};
+    std::unique_ptr<RescueFile> rescue_;  // the recorder thread's, while it runs
     mutable std::mutex failure_mutex_;
     std::string failure_reason_;
     int failure_code_ = 0;

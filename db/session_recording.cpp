@@ -1,6 +1,7 @@
 #include "db/session_recording.h"
 
 #include <exception>
+#include <memory>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -38,7 +39,25 @@ std::string timingWithRecorder(const std::string& timing_json, const RecorderSta
                      {"events_written", s.events_written},
                      {"samples_lost", s.samples_lost},
                      {"telemetry_dropped", s.telemetry_dropped}};
+    if (s.chunks_rescued > 0 || s.samples_rescued > 0) {
+        j["recorder"]["samples_rescued"] = s.samples_rescued;
+        j["recorder"]["chunks_rescued"] = s.chunks_rescued;
+    }
     return j.dump();
+}
+
+// The session's end and what it learned, in the rescue file instead of the lost database.
+void finishInRescue(RescueFile& rescue, const SessionEnd& end, const Controller& controller,
+                    std::int64_t session_id) {
+    try {
+        rescue.finish(end);
+        rescue.saveWeights(controller.kind(), controller.saveLearnedState());
+    } catch (const DbError& e) {
+        throw DbError(fmt::format("session {} ({}): its end and learned weights could not be "
+                                  "written to the rescue file '{}': {}",
+                                  session_id, end.end_reason, rescue.path(), e.what()),
+                      e.sqliteCode());
+    }
 }
 
 }  // namespace
@@ -68,10 +87,15 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     SessionRepository sessions(db.connection());
     out.session_id = sessions.begin(start);
 
+    RecorderOptions recorder_options = request.recorder;
+    recorder_options.rescue = RescueHeader{request.subject, start, db.path(), out.session_id};
     SessionOutcome outcome;
+    RescueFile* rescue = nullptr;
+    std::unique_ptr<SessionRecorder> recorder_owner;
     {
-        SessionRecorder recorder(db.openAnotherConnection(), out.session_id, telemetry, events,
-                                 request.recorder);
+        recorder_owner = std::make_unique<SessionRecorder>(
+            db.openAnotherConnection(), out.session_id, telemetry, events, recorder_options);
+        SessionRecorder& recorder = *recorder_owner;
         recorder.start();
         try {
             outcome = body(controller, telemetry, events, recorder);
@@ -80,6 +104,13 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
             outcome.end_reason = fmt::format("the runtime failed: {}", e.what());
         }
         out.recorder = recorder.stop();
+        // Moved after the last commit: the main connection still reads the old inode.
+        if (!recorder.failed() && db.connection().fileHasMoved()) {
+            recorder.rescueAfterStop(db.connection());
+            out.recorder = recorder.stats();
+        }
+        out.file_moved = recorder.fileMoved();
+        rescue = recorder.rescue();
         if (outcome.metrics_after_recording)
             outcome.metrics_json = outcome.metrics_after_recording();
         if (recorder.failed()) {
@@ -94,10 +125,19 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     }
     out.status = outcome.status;
     out.end_reason = outcome.end_reason;
+    const SessionEnd end{outcome.status, outcome.end_reason,
+                         timingWithRecorder(outcome.timing_json, out.recorder),
+                         outcome.metrics_json};
+    if (out.file_moved) {
+        // Nothing goes to the lost file: whoever opens the path again would not see it.
+        if (rescue != nullptr) {
+            finishInRescue(*rescue, end, controller, out.session_id);
+            out.rescue_path = rescue->path();
+        }
+        return out;
+    }
     try {
-        sessions.finish(out.session_id, {outcome.status, outcome.end_reason,
-                                         timingWithRecorder(outcome.timing_json, out.recorder),
-                                         outcome.metrics_json});
+        sessions.finish(out.session_id, end);
         // Only a completed session's weights are offered next time: an aborted one may
         // have adapted to a fault.
         if (outcome.status == SessionStatus::Completed) {

@@ -54,10 +54,17 @@ struct RecordedSession {
     std::vector<std::string> weights_refused;      // newer sets passed over, and why
     std::optional<WeightsRecord> saved_weights;    // what it learned (completed sessions)
     RecorderStats recorder;
+    // When the database file was removed or replaced during the session: the rescue file
+    // that keeps it (its log, events, end and learned weights), empty when none could be made.
+    bool file_moved = false;
+    std::string rescue_path;
 };
 
 // Throws DbError when the session cannot be opened or closed in the file (a session
-// that cannot be closed shows as `interrupted` on the next open).
+// that cannot be closed shows as `interrupted` on the next open). When the file is removed
+// or replaced while the session runs, the session ends aborted with that reason and
+// whatever it recorded goes into a rescue file (RecordedSession::rescue_path), never into
+// the lost file.
 RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,
                               TelemetryRing& telemetry, EventRing& events, const SessionBody& body);
 

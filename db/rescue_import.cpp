@@ -1,0 +1,211 @@
+#include "db/rescue_import.h"
+
+#include <filesystem>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "db/db_error.h"
+#include "db/exercise_repository.h"
+#include "db/exercise_snapshot.h"
+#include "db/migrations.h"
+#include "db/rescue_file.h"
+#include "db/session_repository.h"
+#include "db/statement.h"
+#include "db/subject_repository.h"
+#include "db/transaction.h"
+#include "db/weights_repository.h"
+
+namespace exo::db {
+namespace {
+
+constexpr const char* kWhatARescueIs =
+    "a rescue file is the SQLite file `<database>.rescue-<session>-<time>.sqlite` that a "
+    "session writes beside its database when the database file is removed or replaced while "
+    "it runs";
+
+// Opens the rescue file read-only and checks that it is one this build reads.
+Connection openRescue(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        throw ValidationError(fmt::format("no rescue file '{}': {}", path, kWhatARescueIs));
+    }
+    Connection c(path, Connection::Mode::ReadOnly);
+    std::int64_t id = 0;
+    std::int64_t version = 0;
+    try {
+        id = c.queryInt("PRAGMA application_id");
+        if (id == kRescueApplicationId) {
+            version = c.queryInt("SELECT format_version FROM rescue");
+        }
+    } catch (const DbError& e) {
+        throw ValidationError(
+            fmt::format("'{}' is not a rescue file ({}): {}", path, e.what(), kWhatARescueIs));
+    }
+    if (id != kRescueApplicationId) {
+        throw ValidationError(fmt::format(
+            "'{}' is not a rescue file (SQLite application_id {:#010x}, a rescue file's is "
+            "{:#010x}){}: {}",
+            path, static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(kRescueApplicationId),
+            id == kApplicationId ? "; it is an ExoRehab database" : "", kWhatARescueIs));
+    }
+    if (version > kRescueFormatVersion) {
+        throw ValidationError(fmt::format(
+            "rescue file '{}' has format version {}, newer than this build reads ({}): import "
+            "it with a newer exorehab-cli",
+            path, version, kRescueFormatVersion));
+    }
+    return c;
+}
+
+Subject readSubject(Connection& c) {
+    Statement st = c.prepare(
+        "SELECT code, sex, birth_year, body_mass_kg, height_m, dominant_side, rom_shoulder_min, "
+        "rom_shoulder_max, rom_elbow_min, rom_elbow_max, notes FROM rescue_subject");
+    if (!st.step()) throw ValidationError(fmt::format("rescue file '{}' has no subject", c.path()));
+    Subject s;
+    s.code = st.getText(0);
+    const std::string sex = st.getText(1);
+    s.sex = sex.empty() ? 'F' : sex[0];
+    s.birth_year = static_cast<int>(st.getInt(2));
+    s.body_mass_kg = st.getDouble(3);
+    s.height_m = st.getDouble(4);
+    s.dominant_side = st.getOptionalText(5);
+    for (int j = 0; j < kJoints; ++j) {
+        const auto lo = st.getOptionalDouble(6 + 2 * j);
+        const auto hi = st.getOptionalDouble(7 + 2 * j);
+        if (lo && hi) s.rom[static_cast<std::size_t>(j)] = RangeOfMotion{*lo, *hi};
+    }
+    s.notes = st.getText(10);
+    return s;
+}
+
+struct RescuedSession {
+    SessionStart start;
+    SessionEnd end;
+};
+
+RescuedSession readSession(Connection& c) {
+    Statement st = c.prepare(
+        "SELECT exercise_name, exercise_snapshot, controller_kind, config_snapshot, backend, "
+        "realtime, status, end_reason, timing_json, metrics_json FROM rescue_session");
+    if (!st.step()) throw ValidationError(fmt::format("rescue file '{}' has no session", c.path()));
+    RescuedSession r;
+    r.start.exercise_name = st.getText(0);
+    r.start.exercise_snapshot = st.getText(1);
+    r.start.controller_kind = st.getText(2);
+    r.start.config_snapshot = st.getText(3);
+    r.start.backend = st.getText(4);
+    r.start.realtime = st.getInt(5) != 0;
+    const auto status = st.getOptionalText(6);
+    // A rescue whose process died before the end: the session did not end as recorded.
+    r.end.status = status ? parseSessionStatus(*status) : SessionStatus::Aborted;
+    if (r.end.status == SessionStatus::Running) r.end.status = SessionStatus::Aborted;
+    r.end.end_reason =
+        st.getOptionalText(7).value_or("its end was not recorded (the process stopped before it)");
+    r.end.timing_json = st.getOptionalText(8).value_or("{}");
+    r.end.metrics_json = st.getOptionalText(9).value_or("{}");
+    return r;
+}
+
+std::int64_t subjectFor(Database& db, const Subject& rescued,
+                        const std::array<JointLimits, kJoints>& limits, bool& created) {
+    SubjectRepository subjects(db.connection());
+    if (auto found = subjects.findByCode(rescued.code)) return found->id;
+    created = true;
+    return subjects.add(rescued, limits);
+}
+
+// The stored exercise of that name, or one made from the snapshot; none when the snapshot
+// does not make a valid exercise here (the session keeps its snapshot either way).
+std::optional<std::int64_t> exerciseFor(Database& db, const RescuedSession& r,
+                                        const std::array<JointLimits, kJoints>& limits,
+                                        bool& created) {
+    ExerciseRepository exercises(db.connection());
+    if (auto found = exercises.findByName(r.start.exercise_name)) return found->id;
+    try {
+        ExerciseRecord record = exerciseFromSnapshotYaml(r.start.exercise_snapshot);
+        record.exercise.name = r.start.exercise_name;
+        const std::int64_t id = exercises.add(record, limits);
+        created = true;
+        return id;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueImport& out) {
+    Statement read = from.prepare(
+        "SELECT seq, first_cycle, sample_count, t_first, t_last, layout_version, data FROM "
+        "rescue_chunk ORDER BY seq");
+    Statement put = to.prepare(
+        "INSERT INTO telemetry_chunk (session_id, seq, first_cycle, sample_count, t_first, "
+        "t_last, layout_version, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    std::int64_t seq = 0;
+    while (read.step()) {
+        const std::vector<std::uint8_t> data = read.getBlob(6);
+        put.reset();
+        put.bind(1, session_id).bind(2, seq++).bind(3, read.getInt(1)).bind(4, read.getInt(2));
+        put.bind(5, read.getDouble(3)).bind(6, read.getDouble(4)).bind(7, read.getInt(5));
+        put.bind(8, std::span<const std::uint8_t>(data)).run();
+        ++out.chunks;
+        out.samples += read.getInt(2);
+    }
+    Statement events = from.prepare(
+        "SELECT t, code, code_name, joint, value1, value2, message FROM rescue_event ORDER BY id");
+    Statement add = to.prepare(
+        "INSERT INTO session_event (session_id, t, code, code_name, joint, value1, value2, "
+        "message) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    while (events.step()) {
+        add.reset();
+        add.bind(1, session_id).bind(2, events.getDouble(0)).bind(3, events.getInt(1));
+        add.bind(4, events.getText(2)).bind(5, events.getOptionalInt(3));
+        add.bind(6, events.getDouble(4)).bind(7, events.getDouble(5)).bind(8, events.getText(6));
+        add.run();
+        ++out.events;
+    }
+}
+
+}  // namespace
+
+RescueImport importRescue(Database& db, const std::string& path,
+                          const std::array<JointLimits, kJoints>& limits) {
+    Connection rescue = openRescue(path);
+    RescueImport out;
+    out.lost_session_id = rescue.queryInt("SELECT session_id FROM rescue");
+    const Subject subject = readSubject(rescue);
+    RescuedSession session = readSession(rescue);
+    out.subject_code = subject.code;
+    out.exercise_name = session.start.exercise_name;
+    out.status = toString(session.end.status);
+
+    session.start.subject_id = subjectFor(db, subject, limits, out.subject_created);
+    session.start.exercise_id = exerciseFor(db, session, limits, out.exercise_created);
+    session.start.initial_weights_id.reset();  // an id of the lost file
+    session.end.end_reason += fmt::format(
+        " [imported from the rescue file '{}', session {} of "
+        "the lost file]",
+        path, out.lost_session_id);
+    {
+        Transaction tx(db.connection());
+        SessionRepository sessions(db.connection());
+        out.session_id = sessions.begin(session.start);
+        copyLog(rescue, db.connection(), out.session_id, out);
+        sessions.finish(out.session_id, session.end);
+        tx.commit();
+    }
+    Statement weights = rescue.prepare("SELECT controller_kind, blob FROM rescue_weights");
+    if (weights.step()) {
+        try {
+            out.weights_version = WeightsRepository(db.connection())
+                                      .save(session.start.subject_id, weights.getText(0),
+                                            weights.getBlob(1), out.session_id)
+                                      .version;
+        } catch (const DbError& e) {
+            out.weights_refused = e.what();
+        }
+    }
+    return out;
+}
+
+}  // namespace exo::db

@@ -1,0 +1,35 @@
+#pragma once
+// Bringing a rescue file (rescue_file.h) back into a database: the subject and the exercise
+// found by code and name (or created from the rescue file), the session as a new session
+// with its log, events and end, and its learned weights as the subject's next version.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/model/plant_params.h"
+#include "db/database.h"
+
+namespace exo::db {
+
+struct RescueImport {
+    std::int64_t session_id = 0;  // the new session, in the database
+    std::int64_t lost_session_id = 0;
+    std::string subject_code;
+    bool subject_created = false;
+    std::string exercise_name;
+    bool exercise_created = false;
+    std::int64_t chunks = 0;
+    std::int64_t samples = 0;
+    std::int64_t events = 0;
+    std::string status;
+    std::optional<int> weights_version;  // the learned weights, stored as this version
+    std::string weights_refused;         // why they were not stored, when they were not
+};
+
+// Throws ValidationError when `rescue_path` is missing or not a rescue file (saying what a
+// rescue file is), DbError when the database cannot take it.
+RescueImport importRescue(Database& database, const std::string& rescue_path,
+                          const std::array<JointLimits, kJoints>& device_limits);
+
+}  // namespace exo::db

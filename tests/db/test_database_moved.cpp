@@ -1,0 +1,246 @@
+// The database file removed or replaced while a session records: the recorder notices after
+// a commit, stops recording into the lost inode, keeps the session in a rescue file, and
+// importRescue brings it back into a database.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "core/control/nn_itsm_controller.h"
+#include "db/db_error.h"
+#include "db/exercise_repository.h"
+#include "db/exercise_snapshot.h"
+#include "db/rescue_import.h"
+#include "db/session_recorder.h"
+#include "db/session_recording.h"
+#include "db/session_repository.h"
+#include "db/telemetry_log.h"
+#include "db/weights_repository.h"
+#include "db_test_support.h"
+
+namespace exo::db {
+namespace {
+
+using test::TempDir;
+
+void removeDatabaseFiles(const std::string& path) {
+    for (const char* suffix : {"", "-wal", "-shm"}) ::unlink((path + suffix).c_str());
+}
+
+RescueHeader headerFor(Database& db, std::int64_t& session_id) {
+    SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
+    RescueHeader h;
+    h.subject = SubjectRepository(db.connection()).getByCode("S2-0001");
+    h.start.subject_id = h.subject.id;
+    h.start.exercise_name = "paper";
+    h.start.exercise_snapshot =
+        exerciseSnapshotYaml(ExerciseRepository(db.connection()).getByName("paper"));
+    h.start.controller_kind = "nn-itsm";
+    h.start.config_snapshot = "{}";
+    h.start.backend = "sim";
+    session_id = SessionRepository(db.connection()).begin(h.start);
+    h.database_path = db.path();
+    h.session_id = session_id;
+    return h;
+}
+
+void push(TelemetryRing& ring, std::uint64_t first, std::uint64_t count) {
+    for (std::uint64_t k = first; k < first + count; ++k) {
+        while (ring.readAvailable() > 4000) std::this_thread::yield();
+        ring.push(test::sampleAt(k));
+    }
+}
+
+// Waits (without a time limit: the recorder gets there on a loaded machine too) until
+// `done` holds; only for what the recorder does whether or not the file moved.
+template <typename Done>
+void waitFor(Done done) {
+    while (!done()) std::this_thread::yield();
+}
+
+std::string importError(Database& db, const std::string& path) {
+    try {
+        importRescue(db, path, test::deviceLimits());
+    } catch (const ValidationError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// A recorder run on `path` whose file is swapped by `swap` after 2 committed chunks.
+template <typename Swap>
+void recordAcrossASwap(TempDir& dir, const std::string& path, Swap swap) {
+    std::int64_t id = 0;
+    std::optional<RescueHeader> header;
+    {
+        Database db(path);
+        header = headerFor(db, id);
+        TelemetryRing telemetry(8192);
+        EventRing events(16);
+        RecorderOptions options;
+        options.rescue = header;
+        SessionRecorder recorder(db.openAnotherConnection(), id, telemetry, events, options);
+        recorder.start();
+        push(telemetry, 0, 2500);
+        waitFor([&] { return recorder.stats().chunks_written >= 2; });
+        swap();
+        // The ring holds at most ~4000 unread samples, so after these the recorder has
+        // committed the chunk that ends at 3000, after the swap, and checked the file.
+        push(telemetry, 2500, 6000);
+        ASSERT_TRUE(recorder.failed());
+        SessionEvent e;
+        e.t = 4.2;
+        e.code = EventCode::StateChanged;
+        std::snprintf(e.message.data(), e.message.size(), "running -> stopping");
+        events.push(e);
+        push(telemetry, 8500, 1234);  // the smooth stop: still recorded, in the rescue file
+        const RecorderStats stats = recorder.stop();
+
+        EXPECT_TRUE(recorder.fileMoved());
+        EXPECT_NE(recorder.failureReason().find("the database file was removed or replaced"),
+                  std::string::npos)
+            << recorder.failureReason();
+        ASSERT_NE(recorder.rescue(), nullptr) << recorder.failureReason();
+        const std::string rescue_path = recorder.rescue()->path();
+        EXPECT_NE(recorder.failureReason().find(rescue_path), std::string::npos);
+        EXPECT_NE(recorder.failureReason().find("import-rescue"), std::string::npos);
+        EXPECT_EQ(stats.samples_lost, 0u);
+        EXPECT_EQ(stats.samples_rescued, 9734u);  // every sample, before and after the swap
+        struct stat st {};
+        ASSERT_EQ(::stat(rescue_path.c_str(), &st), 0);
+        EXPECT_EQ(st.st_mode & 0777, 0600u);  // health data
+        EXPECT_EQ(std::filesystem::path(rescue_path).parent_path(),
+                  std::filesystem::path(path).parent_path());
+        recorder.rescue()->finish({SessionStatus::Aborted, "stopped", "{}", "{}"});
+    }
+    // Back into a database (a new file at the old path): every sample, the event.
+    std::string rescue_path;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
+        if (entry.path().string().find(".rescue-") != std::string::npos &&
+            entry.path().extension() == ".sqlite")
+            rescue_path = entry.path().string();
+    }
+    ASSERT_FALSE(rescue_path.empty());
+    Database target(dir.file("new.sqlite"));
+    const RescueImport imported = importRescue(target, rescue_path, test::deviceLimits());
+    EXPECT_TRUE(imported.subject_created);
+    EXPECT_EQ(imported.subject_code, "S2-0001");
+    EXPECT_EQ(imported.lost_session_id, id);
+    EXPECT_EQ(imported.samples, 9734);
+    const auto back = TelemetryLogReader(target.connection()).readAll(imported.session_id);
+    ASSERT_EQ(back.size(), 9734u);
+    for (std::uint64_t k = 0; k < back.size(); k += 101)
+        test::expectSameSample(back[k], test::sampleAt(k));
+    const auto stored_events = TelemetryLogReader(target.connection()).events(imported.session_id);
+    ASSERT_EQ(stored_events.size(), 1u);
+    EXPECT_EQ(stored_events[0].message, "running -> stopping");
+    const SessionRecord row = SessionRepository(target.connection()).get(imported.session_id);
+    EXPECT_EQ(row.status, SessionStatus::Aborted);
+    EXPECT_EQ(row.exercise_id, ExerciseRepository(target.connection()).getByName("paper").id);
+}
+
+}  // namespace
+
+TEST(DatabaseMoved, RecorderNoticesTheRemovedFileAndKeepsTheSessionInARescueFile) {
+    TempDir dir;
+    const std::string path = dir.file("clinic.sqlite");
+    recordAcrossASwap(dir, path, [&] { removeDatabaseFiles(path); });
+}
+
+TEST(DatabaseMoved, RecorderNoticesAReplacedFileAndLeavesTheNewOneAlone) {
+    TempDir dir;
+    const std::string path = dir.file("clinic.sqlite");
+    const std::string other = dir.file("other.sqlite");
+    { Database replacement(other); }
+    recordAcrossASwap(dir, path, [&] {
+        removeDatabaseFiles(path);
+        std::filesystem::rename(other, path);
+    });
+    Database replacement(path);
+    EXPECT_TRUE(SessionRepository(replacement.connection()).list().empty());
+    EXPECT_FALSE(SubjectRepository(replacement.connection()).findByCode("S2-0001").has_value());
+}
+
+TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
+    TempDir dir;
+    const std::string path = dir.file("clinic.sqlite");
+    NnItsmController controller{NnItsmParams{}};
+    RecordedSession r;
+    {
+        Database db(path);
+        SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
+        SessionRequest request;
+        request.subject = SubjectRepository(db.connection()).getByCode("S2-0001");
+        request.exercise = ExerciseRepository(db.connection()).getByName("paper");
+        request.config_snapshot = "{}";
+        request.backend = "sim";
+        TelemetryRing telemetry(8192);
+        EventRing events(16);
+        const SessionBody body = [&](Controller&, TelemetryRing& t, EventRing&,
+                                     const SessionRecorder& recorder) {
+            push(t, 0, 2200);
+            waitFor([&] { return recorder.stats().chunks_written >= 2; });
+            removeDatabaseFiles(path);
+            // The runtime goes on until the recorder says stop, then stops smoothly.
+            push(t, 2200, 6000);  // by then the recorder has committed a chunk after the removal
+            EXPECT_TRUE(recorder.failed());
+            push(t, 8200, 500);
+            SessionOutcome out;
+            out.status = SessionStatus::Completed;
+            out.end_reason = "stopped because recording failed";
+            return out;
+        };
+        r = recordSession(db, request, controller, telemetry, events, body);
+    }
+    EXPECT_EQ(r.status, SessionStatus::Aborted);
+    EXPECT_TRUE(r.file_moved);
+    EXPECT_FALSE(r.saved_weights.has_value());  // not into the lost file
+    EXPECT_NE(r.end_reason.find("the database file was removed or replaced"), std::string::npos)
+        << r.end_reason;
+    ASSERT_FALSE(r.rescue_path.empty());
+    EXPECT_EQ(r.recorder.samples_rescued, 8700u);
+
+    Database fresh(path);  // the path again: a new, empty database
+    EXPECT_TRUE(SessionRepository(fresh.connection()).list().empty());
+    const RescueImport imported = importRescue(fresh, r.rescue_path, test::deviceLimits());
+    EXPECT_EQ(static_cast<std::uint64_t>(imported.samples), r.recorder.samples_rescued);
+    ASSERT_TRUE(imported.weights_version.has_value()) << imported.weights_refused;
+    EXPECT_EQ(*imported.weights_version, 1);
+    const SessionRecord row = SessionRepository(fresh.connection()).get(imported.session_id);
+    EXPECT_EQ(row.status, SessionStatus::Aborted);
+    EXPECT_NE(row.end_reason->find("removed or replaced"), std::string::npos);
+    EXPECT_NE(row.end_reason->find("imported from the rescue file"), std::string::npos);
+    const auto weights = WeightsRepository(fresh.connection()).list(row.subject_id);
+    ASSERT_EQ(weights.size(), 1u);
+    EXPECT_EQ(weights[0].blob, controller.saveLearnedState());
+    EXPECT_EQ(weights[0].session_id, std::optional<std::int64_t>(imported.session_id));
+    // Imported twice: a second session and the next weights version, nothing overwritten.
+    const RescueImport again = importRescue(fresh, r.rescue_path, test::deviceLimits());
+    EXPECT_NE(again.session_id, imported.session_id);
+    EXPECT_FALSE(again.subject_created);
+    EXPECT_EQ(again.weights_version, std::optional<int>(2));
+}
+
+TEST(DatabaseMoved, ImportRefusesWhatIsNotARescueFile) {
+    TempDir dir;
+    Database db(dir.file("clinic.sqlite"));
+    EXPECT_NE(importError(db, dir.file("missing.sqlite")).find("no rescue file"),
+              std::string::npos);
+    {
+        std::ofstream text(dir.file("notes.txt"));
+        text << "not a database at all, but long enough to look like a header............\n";
+    }
+    EXPECT_NE(importError(db, dir.file("notes.txt")).find("is not a rescue file"),
+              std::string::npos)
+        << importError(db, dir.file("notes.txt"));
+    { Database other(dir.file("other.sqlite")); }
+    const std::string database = importError(db, dir.file("other.sqlite"));
+    EXPECT_NE(database.find("it is an ExoRehab database"), std::string::npos) << database;
+    EXPECT_TRUE(SessionRepository(db.connection()).list().empty());
+}
+
+}  // namespace exo::db
