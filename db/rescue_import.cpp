@@ -24,8 +24,9 @@ constexpr const char* kWhatARescueIs =
     "session writes beside its database when the database file is removed or replaced while "
     "it runs";
 
-// Opens the rescue file read-only and checks that it is one this build reads.
-Connection openRescue(const std::string& path) {
+}  // namespace
+
+Connection openRescueFile(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
         throw ValidationError(fmt::format("no rescue file '{}': {}", path, kWhatARescueIs));
@@ -57,6 +58,8 @@ Connection openRescue(const std::string& path) {
     }
     return c;
 }
+
+namespace {
 
 Subject readSubject(Connection& c) {
     Statement st = c.prepare(
@@ -170,7 +173,7 @@ void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueIm
 
 RescueImport importRescue(Database& db, const std::string& path,
                           const std::array<JointLimits, kJoints>& limits) {
-    Connection rescue = openRescue(path);
+    Connection rescue = openRescueFile(path);
     RescueImport out;
     out.lost_session_id = rescue.queryInt("SELECT session_id FROM rescue");
     const Subject subject = readSubject(rescue);

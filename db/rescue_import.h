@@ -27,6 +27,10 @@ struct RescueImport {
     std::string weights_refused;         // why they were not stored, when they were not
 };
 
+// Opens a rescue file read-only. Throws ValidationError when `path` is missing, not a rescue
+// file (saying what a rescue file is) or of a newer format.
+Connection openRescueFile(const std::string& path);
+
 // Throws ValidationError when `rescue_path` is missing or not a rescue file (saying what a
 // rescue file is), DbError when the database cannot take it.
 RescueImport importRescue(Database& database, const std::string& rescue_path,

@@ -91,8 +91,8 @@ void SessionRecorder::onFileMoved(Connection& from) {
         return;
     }
     fail(fmt::format("{}; the session is kept in the rescue file '{}' (bring it back with "
-                     "`exorehab-cli db import-rescue {}`)",
-                     moved, path, path),
+                     "`exorehab-cli db import-rescue {} --db {}`)",
+                     moved, path, path, from.path()),
          0);
 }
 

@@ -1,4 +1,5 @@
-// `db init`: create, migrate and check the database file.
+// `db init`: create, migrate and check the database file. `db import-rescue`: bring back a
+// session kept in a rescue file when its database file was removed or replaced.
 #include <memory>
 #include <stdexcept>
 
@@ -6,6 +7,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
+#include "core/model/plant_params.h"
+#include "db/rescue_import.h"
 #include "db/statement.h"
 
 namespace exo::cli {
@@ -31,6 +34,24 @@ void runDbInit(const std::string& path) {
     fmt::print("integrity check: ok\n");
 }
 
+void runImportRescue(const std::string& rescue_path, const std::string& path) {
+    db::openRescueFile(rescue_path);  // refused before any database file is made
+    db::Database database = openDatabase(path);
+    const db::RescueImport r = db::importRescue(database, rescue_path, PlantParams{}.limits);
+    fmt::print("{}: session {} of subject {} ({}{}) imported into {} as session {}: {}\n",
+               rescue_path, r.lost_session_id, r.subject_code, r.exercise_name,
+               r.exercise_created ? ", exercise created" : "", database.path(), r.session_id,
+               r.status);
+    if (r.subject_created)
+        fmt::print("  subject {} created from the rescue file\n", r.subject_code);
+    fmt::print("  {} samples in {} chunks, {} events\n", r.samples, r.chunks, r.events);
+    if (r.weights_version) {
+        fmt::print("  learned weights stored as version {}\n", *r.weights_version);
+    } else if (!r.weights_refused.empty()) {
+        fmt::print("  learned weights not stored: {}\n", r.weights_refused);
+    }
+}
+
 }  // namespace
 
 void addDbCommand(CLI::App& app) {
@@ -41,6 +62,19 @@ void addDbCommand(CLI::App& app) {
         "init", "create the file (or bring it to this build's schema) and check its integrity");
     addDbOption(*init, *path);
     init->callback([path] { runDbInit(*path); });
-}
+    auto rescue = std::make_shared<std::string>();
+    CLI::App* import = db->add_subcommand(
+        "import-rescue",
+        "bring back a session kept in a rescue file (written beside the database when its file "
+        "was removed or replaced during the session): a new session, its log and events, the "
+        "learned weights as the subject's next version");
+    import
+        ->add_option("RESCUE", *rescue,
+                     "the rescue file, <database>.rescue-<session>-<time>.sqlite")
+        ->required();
+    addDbOption(*import, *path);
+    import->callback([rescue, path] { runImportRescue(*rescue, *path);
+});
+}  // namespace exo::cli
 
 }  // namespace exo::cli

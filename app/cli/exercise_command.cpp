@@ -1,5 +1,6 @@
 // `exercise add|list`.
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,7 +17,7 @@ struct ExerciseOptions {
     std::string db;
     std::string name;
     std::string file;
-    double ramp_in = 0.0;
+    std::optional<double> ramp_in;  // default: the file's ramp_in (0 when it has none)
     std::string notes;
     bool json = false;
 };
@@ -26,7 +27,7 @@ void runAdd(const ExerciseOptions& o) {
     db::ExerciseRecord r;
     r.exercise = loadExerciseFile(o.file);
     r.exercise.name = o.name;  // the stored name is --name, whatever the file says
-    r.ramp_in_s = o.ramp_in;
+    r.ramp_in_s = o.ramp_in ? *o.ramp_in : r.exercise.ramp_in;
     r.notes = o.notes;
     db::ExerciseRepository(database.connection()).add(r, PlantParams{}.limits);
     fmt::print("exercise {} added to {}\n", o.name, database.path());
@@ -71,8 +72,8 @@ void addExerciseCommand(CLI::App& app) {
     add->add_option("--name", o->name, "NAME, unique")->required();
     add->add_option("--file", o->file, "FILE.yaml (format: core/config/exercise_file.h)")
         ->required();
-    add->add_option("--ramp-in", o->ramp_in, "S: seconds over which the motion ramps in")
-        ->capture_default_str();
+    add->add_option("--ramp-in", o->ramp_in,
+                    "S: seconds over which the motion ramps in (default: the file's ramp_in, or 0)");
     add->add_option("--notes", o->notes, "free text");
     add->callback([o] { runAdd(*o); });
     CLI::App* list = exercise->add_subcommand("list", "list exercises");

@@ -48,6 +48,7 @@ void addRunCommand(CLI::App& app) {
         "run", "a session through the real-time runtime: worker thread, safety supervisor");
     addSimulationOptions(*cmd, options->run);
     addPlantOptions(*cmd, options->run.request);
+    addRangeOfMotionOptions(*cmd, options->run.request);
     addBackendOptions(*cmd, options->run);
     cmd->add_flag("--realtime", options->realtime,
                   "pace the loop by the wall clock (SCHED_FIFO and mlockall when permitted)");

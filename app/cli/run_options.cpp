@@ -64,6 +64,22 @@ void addPlantOptions(CLI::App& cmd, services::RunRequest& r) {
         ->check(CLI::NonNegativeNumber);
 }
 
+void addRangeOfMotionOptions(CLI::App& cmd, services::RunRequest& r) {
+    for (int j = 0; j < kJoints; ++j) {
+        auto& range = r.range_of_motion[static_cast<size_t>(j)];
+        cmd.add_option_function<std::vector<double>>(
+               fmt::format("--rom-{}", kJointNames[j]),
+               [&range](const std::vector<double>& v) {
+                   range = services::JointRange{v[0], v[1]};
+               },
+               fmt::format("MIN MAX, rad (as `subject add` takes them): the {} range the therapist "
+                           "allows, inside the device's; the safety supervisor holds the session "
+                           "to it (default: the device's range)",
+                           kJointNames[j]))
+            ->expected(2);
+    }
+}
+
 void addBackendOptions(CLI::App& cmd, RunOptions& o) {
     cmd.add_option("--backend", o.backend,
                    "sim (the simulator), can-emulated (CANopen over an in-process bus to two "

@@ -33,6 +33,8 @@ void addExerciseOptions(CLI::App& cmd, services::RunRequest& request);
 void addSimulationOptions(CLI::App& cmd, RunOptions& o);
 // --controller, --plant, --trajectory, --payload, --drift-from.
 void addPlantOptions(CLI::App& cmd, services::RunRequest& request);
+// --rom-shoulder MIN MAX, --rom-elbow MIN MAX (rad): the subject's range (`simulate`, `run`).
+void addRangeOfMotionOptions(CLI::App& cmd, services::RunRequest& request);
 // --backend, --can-log, --drives, --inject (`simulate` and `run`).
 void addBackendOptions(CLI::App& cmd, RunOptions& o);
 

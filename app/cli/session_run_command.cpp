@@ -48,11 +48,27 @@ void runSessionRun(SessionRunOptions o) {
     fmt::print("session {} ({}, {}, {}): {}: {}\n", r.recorded.session_id, stored.subject.code,
                o.exercise, controller->kind(), db::toString(r.recorded.status),
                r.recorded.end_reason);
-    fmt::print(
-        "  {} samples in {} chunks recorded; peak ||s|| {:.4f}; RMS error after 10 s "
-        "{:.5f} / {:.5f} rad\n",
-        r.recorded.recorder.samples_written, r.recorded.recorder.chunks_written,
-        summary.peak_s_norm, summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
+    const db::RecorderStats& rec = r.recorded.recorder;
+    if (r.recorded.file_moved) {
+        // Nothing reached the file at the path: say where the session is instead.
+        if (r.recorded.rescue_path.empty()) {
+            fmt::print(
+                "  the database file was removed or replaced: nothing of this session "
+                "was kept\n");
+        } else {
+            fmt::print(
+                "  the database file was removed or replaced: {} samples in {} chunks and the "
+                "learned weights kept in the rescue file {}\n  bring them back with: "
+                "exorehab-cli db import-rescue {} --db {}\n",
+                rec.samples_rescued, rec.chunks_rescued, r.recorded.rescue_path,
+                r.recorded.rescue_path, database.path());
+        }
+    } else {
+        fmt::print("  {} samples in {} chunks recorded", rec.samples_written, rec.chunks_written);
+    }
+    fmt::print("{}peak ||s|| {:.4f}; RMS error after 10 s {:.5f} / {:.5f} rad\n",
+               r.recorded.file_moved ? "  " : "; ", summary.peak_s_norm,
+               summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
     if (r.recorded.saved_weights) {
         fmt::print("  learned weights saved as version {}\n", r.recorded.saved_weights->version);
     }

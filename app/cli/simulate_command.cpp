@@ -75,6 +75,7 @@ void addSimulateCommand(CLI::App& app) {
         "through the supervised session loop");
     addSimulationOptions(*cmd, *options);
     addPlantOptions(*cmd, options->request);
+    addRangeOfMotionOptions(*cmd, options->request);
     addBackendOptions(*cmd, *options);
     cmd->callback([options] { runSimulate(*options); });
 }

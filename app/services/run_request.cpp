@@ -43,7 +43,37 @@ void resolvePlant(const RunRequest& o, ResolvedRun& run) {
     }
 }
 
+bool narrowsAnyJoint(const RunRequest& o) {
+    for (const auto& r : o.range_of_motion) {
+        if (r) return true;
+    }
+    return false;
+}
+
 }  // namespace
+
+std::array<JointLimits, kJoints> requestedRangeOfMotion(const RunRequest& o,
+                                                        std::array<JointLimits, kJoints> l) {
+    for (int j = 0; j < kJoints; ++j) {
+        if (!o.range_of_motion[j]) continue;
+        const JointRange& r = *o.range_of_motion[j];
+        const std::string option = fmt::format("--rom-{}", kJointNames[j]);
+        if (!std::isfinite(r.min) || !std::isfinite(r.max) || !(r.min < r.max)) {
+            throw std::invalid_argument(fmt::format(
+                "{} {} {}: MIN must be a number below MAX (rad, as `subject add` takes them)",
+                option, r.min, r.max));
+        }
+        if (r.min < l[j].position_min || r.max > l[j].position_max) {
+            throw std::invalid_argument(fmt::format(
+                "{} {} {}: the range must lie inside the device's range for the {} "
+                "[{}, {}] rad",
+                option, r.min, r.max, kJointNames[j], l[j].position_min, l[j].position_max));
+        }
+        l[j].position_min = r.min;
+        l[j].position_max = r.max;
+    }
+    return l;
+}
 
 void applyConfigChoices(const RunRequest& o, ResolvedRun& run) {
     run.seed = o.seed;
@@ -64,7 +94,23 @@ ResolvedRun resolveRun(const RunRequest& o) {
     run.exercise = o.exercise == "paper" ? paperProtocol() : loadExerciseFile(o.exercise);
     run.range_of_motion = run.config.plant.limits;
     const bool arm = o.plant == "payload-arm";
-    if (!arm) validateExercise(run.exercise, run.range_of_motion);  // the exo's range
+    if (arm && narrowsAnyJoint(o)) {
+        throw std::invalid_argument(
+            "--rom-shoulder and --rom-elbow are a subject's range on the exoskeleton (--plant "
+            "exo), not for --plant payload-arm");
+    }
+    if (!arm) {
+        run.range_of_motion = requestedRangeOfMotion(o, run.range_of_motion);
+        try {
+            validateExercise(run.exercise, run.range_of_motion);  // the exo's or the subject's
+        } catch (const std::invalid_argument& e) {
+            if (!narrowsAnyJoint(o)) throw;
+            throw std::invalid_argument(fmt::format(
+                "the exercise does not fit the range of motion given by --rom-shoulder / "
+                "--rom-elbow: {}",
+                e.what()));
+        }
+    }
     run.duration = o.duration ? *o.duration : run.exercise.duration;
     resolvePlant(o, run);
     return run;

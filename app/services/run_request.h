@@ -2,6 +2,7 @@
 // What a session runs, as the therapist or the command line chose it, and what that
 // choice resolves to once checked: the config, the subject, the exercise, the plant.
 // One copy for `simulate`, `run`, `session run` and the GUI.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -13,6 +14,12 @@
 #include "core/model/plant_params.h"
 
 namespace exo::services {
+
+// A range of motion the therapist allows for one joint, rad.
+struct JointRange {
+    double min = 0.0;
+    double max = 0.0;
+};
 
 struct RunRequest {
     std::string subject = "s2";      // exo, s1, s2 or MASS:HEIGHT
@@ -27,6 +34,9 @@ struct RunRequest {
     std::optional<std::string> trajectory;  // line | exercise
     std::optional<double> payload;
     std::optional<double> drift_from;
+    // The subject's range of motion per joint (shoulder, elbow), narrowing the device's; none:
+    // the device's range. From --rom-shoulder / --rom-elbow.
+    std::array<std::optional<JointRange>, kJoints> range_of_motion{};
 };
 
 // What a request resolves to, validated.
@@ -43,6 +53,12 @@ struct ResolvedRun {
     std::uint64_t seed = 1;   // of the measurement noise
     std::string config_path;  // where config came from (empty: the built-in defaults)
 };
+
+// The device's limits narrowed to the ranges the request gives. Throws std::invalid_argument
+// naming the option (--rom-shoulder, --rom-elbow) when a range is empty, not finite or
+// leaves the device's range.
+std::array<JointLimits, kJoints> requestedRangeOfMotion(const RunRequest& request,
+                                                        std::array<JointLimits, kJoints> device);
 
 // Throws std::invalid_argument or ConfigError with what is wrong.
 ResolvedRun resolveRun(const RunRequest& request);

@@ -12,7 +12,8 @@ endforeach()
 
 # The database commands (db/, issue 6).
 set(db_cli_cases
-  db_subjects_exercises db_foreign_file_refused db_session_export db_weight_reuse db_crash_sigkill)
+  db_subjects_exercises db_foreign_file_refused db_session_export db_weight_reuse db_crash_sigkill
+  db_removed_mid_session db_import_rescue_bad_input)
 foreach(case IN LISTS db_cli_cases)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>
@@ -21,7 +22,8 @@ foreach(case IN LISTS db_cli_cases)
 endforeach()
 
 # `run` and `timing-baseline` (the session runtime).
-foreach(case IN ITEMS run_completes run_estop run_nan run_bad_injection timing_baseline)
+foreach(case IN ITEMS run_completes run_estop run_nan run_bad_injection timing_baseline
+    run_rom_options run_ramp_in)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh ${case} $<TARGET_FILE:exorehab-cli>
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})

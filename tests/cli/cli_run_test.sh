@@ -53,6 +53,46 @@ timing_baseline)
     has '"p99"' base.json
     has '"overruns"' base.json
     ;;
+run_rom_options)
+    "$cli" simulate --subject s2 --duration 2 --rom-elbow 0.46 1.2 --json sim.json >out.txt \
+        2>err.txt || fail "simulate with --rom-elbow failed: $(cat err.txt)"
+    has '"final_state": "completed"' sim.json
+    "$cli" run --subject s2 --duration 2 --rom-shoulder -0.1 0.7 --rom-elbow 0.46 1.2 \
+        >out.txt 2>err.txt || fail "run with --rom-* failed: $(cat err.txt)"
+    for args in "simulate --rom-elbow 1.2 0.46" "run --rom-shoulder -2 1" \
+        "simulate --rom-shoulder 0 0.5" "run --rom-elbow 1" "simulate --plant payload-arm --rom-elbow 0 1"; do
+        # shellcheck disable=SC2086
+        "$cli" $args --duration 1 >out.txt 2>err.txt && fail "'$args' exited 0"
+        case $args in
+        *"1.2 0.46") has "--rom-elbow 1.2 0.46: MIN must be a number below MAX" err.txt ;;
+        *"-2 1") has "inside the device's range for the shoulder" err.txt ;;
+        *"0 0.5") has "does not fit the range of motion given by --rom-shoulder" err.txt ;;
+        *"--rom-elbow 1") has "--rom-elbow" err.txt ;;
+        *payload-arm*) has "not for --plant payload-arm" err.txt ;;
+        esac
+    done
+    ;;
+run_ramp_in)
+    cat >ramp.yaml <<'YAML'
+exercise:
+  name: gentle
+  duration: 8
+  ramp_in: 3
+  shoulder: {A: 0.4, B: 0.3, omega: 0.6, phi: 1.2}
+  elbow: {A: 0.9, B: 0.3, omega: 0.6, phi: 0.4}
+YAML
+    "$cli" simulate --subject s2 --exercise ramp.yaml --csv sim.csv >out.txt 2>err.txt ||
+        fail "simulate with ramp_in failed: $(cat err.txt)"
+    # The first row: q_des is the centre A (the arm starts there, at rest).
+    awk -F, 'NR == 2 { exit !($6 == 0.4 && $7 == 0.9) }' sim.csv ||
+        fail "first row: $(sed -n 2p sim.csv | cut -d, -f1-7)"
+    sed 's/ramp_in: 3/ramp_in: 9/' ramp.yaml >long.yaml
+    "$cli" simulate --exercise long.yaml >out.txt 2>err.txt && fail "a ramp-in longer than the exercise was run"
+    has "'exercise.ramp_in' (9 s) must be shorter than 'exercise.duration' (8 s)" err.txt
+    sed 's/ramp_in: 3/ramp_in: -1/' ramp.yaml >neg.yaml
+    "$cli" run --exercise neg.yaml >out.txt 2>err.txt && fail "a negative ramp-in was run"
+    has "'exercise.ramp_in' must be 0 (no ramp-in) or a positive number of seconds" err.txt
+    ;;
 *)
     fail "unknown case $case_name"
     ;;

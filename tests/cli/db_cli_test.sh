@@ -117,6 +117,42 @@ db_crash_sigkill)
         fail "$samples samples for cycles $first..$last: some are missing"
     echo "killed at $at_kill s into the session; log holds $samples samples up to $t_last s"
     ;;
+db_removed_mid_session)
+    # Tried as a new user would: the file (and its -wal, -shm) deleted during the session.
+    add_s2
+    printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 5\n' >lenient.yaml
+    "$cli" session run --db $db --subject S2 --exercise paper --realtime --duration 20 \
+        --config lenient.yaml >run.txt 2>run.err &
+    pid=$!
+    sleep 3
+    rm -f $db $db-wal $db-shm
+    wait $pid && fail "session run exited 0 after its database file was removed: $(cat run.txt)"
+    grep -qF "the database file was removed or replaced" run.err ||
+        fail "no reason on stderr: $(cat run.err)"
+    grep -qF "kept in the rescue file" run.txt || fail "no rescue said: $(cat run.txt)"
+    grep -qF "chunks recorded" run.txt && fail "claims a record: $(cat run.txt)"
+    grep -qF "weights saved" run.txt && fail "claims saved weights: $(cat run.txt)"
+    rescue=$(ls $db.rescue-*.sqlite) || fail "no rescue file beside the database: $(ls)"
+    [ "$(stat -c %a "$rescue")" = 600 ] || fail "rescue file mode $(stat -c %a "$rescue")"
+    run db import-rescue "$rescue"
+    grep -q "imported into .* as session 1: aborted" out.txt || fail "import: $(cat out.txt)"
+    grep -q "subject S2 created" out.txt || fail "subject not created: $(cat out.txt)"
+    grep -q "learned weights stored as version 1" out.txt || fail "weights: $(cat out.txt)"
+    run session show --id 1 --json
+    samples=$(json_number samples out.txt)
+    [ "${samples:-0}" -gt 1000 ] || fail "imported session has ${samples:-no} samples"
+    grep -qF "removed or replaced" out.txt || fail "reason lost: $(head -c 800 out.txt)"
+    echo "rescued and imported: $samples samples"
+    ;;
+db_import_rescue_bad_input)
+    echo "not a database" >notes.txt
+    expect_error "is not a rescue file" db import-rescue notes.txt --db $db
+    [ -e $db ] && fail "a refused import created the database"
+    expect_error "no rescue file 'missing.sqlite'" db import-rescue missing.sqlite --db $db
+    run db init
+    expect_error "it is an ExoRehab database" db import-rescue $db --db other.sqlite
+    expect_error "RESCUE is required" db import-rescue --db $db
+    ;;
 *)
     fail "unknown case $case_name"
     ;;

@@ -6,6 +6,8 @@ add_executable(exorehab_services_tests
   test_backend_tracking.cpp
   test_session_service.cpp
   test_session_export.cpp
+  test_run_choices.cpp
+  test_database_moved_session.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services GTest::gtest_main
   exorehab_warnings)
