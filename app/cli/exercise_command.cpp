@@ -72,8 +72,9 @@ void addExerciseCommand(CLI::App& app) {
     add->add_option("--name", o->name, "NAME, unique")->required();
     add->add_option("--file", o->file, "FILE.yaml (format: core/config/exercise_file.h)")
         ->required();
-    add->add_option("--ramp-in", o->ramp_in,
-                    "S: seconds over which the motion ramps in (default: the file's ramp_in, or 0)");
+    add->add_option(
+        "--ramp-in", o->ramp_in,
+        "S: seconds over which the motion ramps in (default: the file's ramp_in, or 0)");
     add->add_option("--notes", o->notes, "free text");
     add->callback([o] { runAdd(*o); });
     CLI::App* list = exercise->add_subcommand("list", "list exercises");

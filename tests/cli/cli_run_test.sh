@@ -86,6 +86,14 @@ YAML
     # The first row: q_des is the centre A (the arm starts there, at rest).
     awk -F, 'NR == 2 { exit !($6 == 0.4 && $7 == 0.9) }' sim.csv ||
         fail "first row: $(sed -n 2p sim.csv | cut -d, -f1-7)"
+    # `exercise add` keeps the file's ramp-in unless --ramp-in is given.
+    "$cli" exercise add --db ex.sqlite --name gentle --file ramp.yaml >out.txt 2>err.txt ||
+        fail "exercise add: $(cat err.txt)"
+    "$cli" exercise add --db ex.sqlite --name quick --file ramp.yaml --ramp-in 1.5 >out.txt \
+        2>err.txt || fail "exercise add --ramp-in: $(cat err.txt)"
+    "$cli" exercise list --db ex.sqlite >list.txt 2>err.txt || fail "exercise list"
+    grep -qE '^gentle +8.0s +3.0s' list.txt || fail "gentle's ramp-in: $(cat list.txt)"
+    grep -qE '^quick +8.0s +1.5s' list.txt || fail "quick's ramp-in: $(cat list.txt)"
     sed 's/ramp_in: 3/ramp_in: 9/' ramp.yaml >long.yaml
     "$cli" simulate --exercise long.yaml >out.txt 2>err.txt && fail "a ramp-in longer than the exercise was run"
     has "'exercise.ramp_in' (9 s) must be shorter than 'exercise.duration' (8 s)" err.txt

@@ -151,7 +151,7 @@ ExerciseVerdict ExerciseCheck::check(const db::ExerciseRecord& record,
                                      const std::optional<db::Subject>& subject) const {
     ExerciseVerdict v;
     checkRecordFields(record, v);
-    const Exercise& e = record.exercise;
+    const Exercise e = db::runnableExercise(record);  // with the record's ramp-in
     // Duration or a non-finite number: core refuses whatever the limits; say it as core does.
     if (refuses(e, openLimits())) {
         v.motion << coreMessage(e, openLimits());

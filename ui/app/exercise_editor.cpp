@@ -125,7 +125,7 @@ void ExerciseEditor::setRampInError(const QString& message) {
 }
 
 void ExerciseEditor::updateStartText() {
-    const Exercise e = record().exercise;
+    const Exercise e = db::runnableExercise(record());  // with the ramp-in: starts at A
     const Vec2 q0 = startPosition(e);
     const QString where =
         tr("shoulder %1, elbow %2").arg(formatDegrees(q0[0]), formatDegrees(q0[1]));

@@ -235,7 +235,8 @@ void ExercisesPage::recheck() {
     }
     save_button_->setEnabled(editor_->isEditable() && verdict_.ok());
     save_button_->setToolTip(verdict_.ok() ? QString() : tr("Fix what the check names first"));
-    preview_->setExercise(r.exercise, narrowedLimits(context_.device_limits, checkSubject()));
+    preview_->setExercise(db::runnableExercise(r),
+                          narrowedLimits(context_.device_limits, checkSubject()));
 }
 
 bool ExercisesPage::save() {

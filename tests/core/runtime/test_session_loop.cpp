@@ -249,4 +249,33 @@ TEST(SessionLoop, StartPostureIsChecked) {
     EXPECT_EQ(rig.hw.state(), HardwareState::Error);
 }
 
+// With a ramp-in the trajectory starts at the centre A at rest, and that is the posture the
+// loop checks: the same exercise without its ramp-in starts elsewhere and is refused.
+TEST(SessionLoop, StartPostureIsTheRampedTrajectorysStart) {
+    Exercise ramped;
+    ramped.name = "ramped";
+    ramped.duration = 3.0;
+    ramped.ramp_in = 2.0;
+    ramped.joints[0] = {0.0, 0.3, 0.4, 1.0};  // A is where the rig's arm hangs: (0, pi/4)
+    ramped.joints[1] = {startPosition(paperProtocol())[1], 0.3, 0.5, 0.5};
+    {
+        SessionRig rig;
+        SessionLoop loop(rig.hw, rig.controller, ramped, 3.0, defaultSessionParams(), rig.telemetry,
+                         rig.events, rig.commands);
+        loop.prepare();
+        loop.run();
+        EXPECT_EQ(loop.result().final_state, SessionState::Completed);
+        const std::vector<TelemetrySample> samples = rig.drainTelemetry();
+        ASSERT_FALSE(samples.empty());
+        EXPECT_EQ(samples.front().q_des, Vec2(ramped.joints[0].A, ramped.joints[1].A));
+        EXPECT_EQ(samples.front().dq_des, Vec2::Zero());
+    }
+    Exercise plain = ramped;
+    plain.ramp_in = 0.0;  // starts at A + B sin(phi): 0.25 rad away on the shoulder
+    SessionRig rig;
+    SessionLoop loop(rig.hw, rig.controller, plain, 3.0, defaultSessionParams(), rig.telemetry,
+                     rig.events, rig.commands);
+    EXPECT_THROW(loop.prepare(), std::runtime_error);
+}
+
 }  // namespace exo
