@@ -103,15 +103,18 @@ RescueFile* SessionRecorder::rescueAfterStop(Connection& from) {
 }
 
 void SessionRecorder::commitToRescue() {
-    try {
-        rescue_->append(chunk_, pending_events_);
-    } catch (const std::exception& e) {
+    if (rescue_failed_) {
         samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
-        {
+    } else {
+        try {
+            rescue_->append(chunk_, pending_events_);
+        } catch (const std::exception& e) {
+            // What the rescue file holds so far stays in it; the rest of the log is lost.
+            rescue_failed_ = true;
+            samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
             std::lock_guard lock(failure_mutex_);
             failure_reason_ += fmt::format("; writing to the rescue file failed: {}", e.what());
         }
-        rescue_.reset();
     }
     chunk_.clear();
     pending_events_.clear();

@@ -109,6 +109,7 @@ class SessionRecorder {
     std::atomic<bool> failed_{false};
     std::atomic<bool> file_moved_{false};
     std::unique_ptr<RescueFile> rescue_;  // the recorder thread's, while it runs
+    bool rescue_failed_ = false;          // a write to it failed: the rest is lost
     mutable std::mutex failure_mutex_;
     std::string failure_reason_;
     int failure_code_ = 0;
