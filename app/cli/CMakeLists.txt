@@ -26,3 +26,7 @@ target_link_libraries(exorehab_cli_commands PUBLIC exorehab_db)
 
 add_executable(exorehab-cli main.cpp)
 target_link_libraries(exorehab-cli PRIVATE exorehab_cli_commands exorehab_warnings)
+
+# The PDF reports: the report layer of ui/ (Qt Gui, QPdfWriter); the other commands stay Qt-free.
+target_sources(exorehab_cli_commands PRIVATE report_command.cpp)
+target_link_libraries(exorehab_cli_commands PUBLIC exorehab_ui_report)

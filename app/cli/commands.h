@@ -16,5 +16,7 @@ void addDbCommand(CLI::App& app);
 void addSubjectCommand(CLI::App& app);
 void addExerciseCommand(CLI::App& app);
 void addSessionCommand(CLI::App& app);
+// The PDF reports (ui/report): report --session N | --subject CODE --pdf FILE.
+void addReportCommand(CLI::App& app);
 
 }  // namespace exo::cli

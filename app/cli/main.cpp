@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     exo::cli::addSubjectCommand(app);
     exo::cli::addExerciseCommand(app);
     exo::cli::addSessionCommand(app);
+    exo::cli::addReportCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

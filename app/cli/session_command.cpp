@@ -22,6 +22,7 @@ struct SessionOptions {
     std::int64_t id = 0;
     bool json = false;
     std::string csv;
+    std::string json_file;
 };
 
 nlohmann::json optionalText(const std::optional<std::string>& s) {
@@ -101,6 +102,15 @@ void runShow(const SessionOptions& o) {
 
 void runExport(const SessionOptions& o) {
     db::Database database = openDatabase(o.db);
+    if (o.csv.empty() && o.json_file.empty()) {
+        throw std::invalid_argument(
+            "give --csv FILE (the 1 kHz log), --json FILE (the summary) or both");
+    }
+    if (!o.json_file.empty()) {
+        services::exportSessionJson(database, o.id, o.json_file);
+        fmt::print("session {}: summary written to {}\n", o.id, o.json_file);
+    }
+    if (o.csv.empty()) return;
     const std::int64_t rows = services::exportSessionCsv(database, o.id, o.csv);
     fmt::print("session {}: {} rows written to {}\n", o.id, rows, o.csv);
 }
@@ -126,10 +136,14 @@ void addSessionCommand(CLI::App& app) {
     show->add_flag("--json", o->json, "as one JSON object");
     show->callback([o] { runShow(*o); });
 
-    CLI::App* exp = session->add_subcommand("export", "write a session's 1 kHz log as CSV");
+    CLI::App* exp = session->add_subcommand(
+        "export", "write a session's 1 kHz log as CSV and/or its summary as JSON");
     addDbOption(*exp, o->db);
     exp->add_option("--id", o->id, "N")->required();
-    exp->add_option("--csv", o->csv, "FILE: the columns of `simulate --csv`")->required();
+    exp->add_option("--csv", o->csv,
+                    "FILE: the columns of `simulate --csv`, under a '# ' line of their units");
+    exp->add_option("--json", o->json_file,
+                    "FILE: metadata, metrics, timing and events of the session");
     exp->callback([o] { runExport(*o); });
 }
 

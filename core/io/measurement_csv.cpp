@@ -38,9 +38,14 @@ std::vector<MeasuredRow> readMeasurementCsv(const std::string& path, double dt) 
     std::ifstream in(path);
     if (!in) throw std::runtime_error(fmt::format("cannot read '{}'", path));
     std::string line;
-    if (!std::getline(in, line)) {
-        throw std::runtime_error(fmt::format("'{}' is empty: expected a header line", path));
-    }
+    long line_number = 0;
+    // Leading "# " lines are comments (`session export` names the units there).
+    do {
+        if (!std::getline(in, line)) {
+            throw std::runtime_error(fmt::format("'{}' is empty: expected a header line", path));
+        }
+        ++line_number;
+    } while (!line.empty() && line.front() == '#');
     constexpr std::array<const char*, 5> kNeeded{"t", "q_1", "q_2", "dq_1", "dq_2"};
     std::array<std::size_t, 5> column{};
     const auto header = splitFields(line);
@@ -48,13 +53,13 @@ std::vector<MeasuredRow> readMeasurementCsv(const std::string& path, double dt) 
         std::size_t i = 0;
         while (i < header.size() && trim(header[i]) != kNeeded[n]) ++i;
         if (i == header.size()) {
-            throw std::runtime_error(fmt::format(
-                "{}:1: missing column '{}' (needed: t, q_1, q_2, dq_1, dq_2)", path, kNeeded[n]));
+            throw std::runtime_error(
+                fmt::format("{}:{}: missing column '{}' (needed: t, q_1, q_2, dq_1, dq_2)", path,
+                            line_number, kNeeded[n]));
         }
         column[n] = i;
     }
     std::vector<MeasuredRow> rows;
-    long line_number = 1;
     while (std::getline(in, line)) {
         ++line_number;
         if (trim(line).empty()) continue;

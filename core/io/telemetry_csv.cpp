@@ -2,17 +2,31 @@
 
 #include <iterator>
 
+#include <fmt/ranges.h>
+
 namespace exo {
 
+std::vector<std::string> TelemetryCsvWriter::columnNames(std::string_view parameter_label,
+                                                         int parameter_count) {
+    std::vector<std::string> names{"t",       "q_1",     "q_2",    "dq_1",   "dq_2",
+                                   "q_des_1", "q_des_2", "u_1",    "u_2",    "u_nn_1",
+                                   "u_nn_2",  "u_sm_1",  "u_sm_2", "s_norm", "w_norm"};
+    for (int i = 1; i <= parameter_count; ++i) {
+        names.push_back(fmt::format("{}_{}", parameter_label, i));
+    }
+    for (const char* n :
+         {"dq_des_1", "dq_des_2", "e_1", "e_2", "u_cmd_1", "u_cmd_2", "u_meas_1", "u_meas_2"}) {
+        names.emplace_back(n);
+    }
+    return names;
+}
+
 TelemetryCsvWriter::TelemetryCsvWriter(const std::string& path, std::string_view parameter_label,
-                                       int parameter_count)
+                                       int parameter_count, std::string_view first_line)
     : file_(path), parameter_count_(parameter_count) {
     auto out = std::back_inserter(file_.buffer());
-    fmt::format_to(out,
-                   "t,q_1,q_2,dq_1,dq_2,q_des_1,q_des_2,u_1,u_2,u_nn_1,u_nn_2,u_sm_1,u_sm_2,"
-                   "s_norm,w_norm");
-    for (int i = 1; i <= parameter_count; ++i) fmt::format_to(out, ",{}_{}", parameter_label, i);
-    fmt::format_to(out, ",dq_des_1,dq_des_2,e_1,e_2,u_cmd_1,u_cmd_2,u_meas_1,u_meas_2\n");
+    if (!first_line.empty()) fmt::format_to(out, "{}\n", first_line);
+    fmt::format_to(out, "{}\n", fmt::join(columnNames(parameter_label, parameter_count), ","));
 }
 
 void TelemetryCsvWriter::onStep(const StepRecord& r) {

@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/io/csv_file.h"
 #include "core/runtime/session_types.h"
@@ -22,8 +23,12 @@ namespace exo {
 
 class TelemetryCsvWriter final : public StepObserver {
   public:
+    // `first_line`, when given, goes before the header (e.g. a "# " line of units).
     TelemetryCsvWriter(const std::string& path, std::string_view parameter_label,
-                       int parameter_count);
+                       int parameter_count, std::string_view first_line = {});
+    // The header's column names, in order.
+    static std::vector<std::string> columnNames(std::string_view parameter_label,
+                                                int parameter_count);
     void onStep(const StepRecord& r) override;
     // The same row from a session's telemetry (`session export --csv`).
     void writeSample(const TelemetrySample& s);

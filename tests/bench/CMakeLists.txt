@@ -33,3 +33,12 @@ target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui_plot benchmark::be
 add_test(NAME bench.plot_smoke COMMAND exorehab_plot_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.plot_smoke PROPERTIES LABELS "bench;ui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The PDF reports (ui/report, issue 12): a 10-minute session's report, load and render.
+#   build/tests/bench/exorehab_report_bench --benchmark_min_time=2
+add_executable(exorehab_report_bench bench_report.cpp)
+target_link_libraries(exorehab_report_bench PRIVATE exorehab_ui_report exorehab_services
+  benchmark::benchmark exorehab_warnings)
+add_test(NAME bench.report_smoke COMMAND exorehab_report_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.report_smoke PROPERTIES LABELS "bench;ui;report" TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -63,11 +63,18 @@ db_session_export)
     add_s2
     run session run --subject S2 --exercise paper --duration 3
     "$cli" simulate --subject s2 --duration 1 --csv sim.csv >/dev/null 2>&1 || fail "simulate failed"
-    run session export --id 1 --csv session.csv
-    [ "$(head -1 session.csv)" = "$(head -1 sim.csv)" ] || fail "columns differ: $(head -1 session.csv)"
+    run session export --id 1 --csv session.csv --json session.json
+    # Line 1: the units as a comment; line 2: the columns of `simulate --csv`.
+    head -1 session.csv | grep -q '^# t \[s\],q_1 \[rad\],' || fail "units: $(head -1 session.csv)"
+    [ "$(sed -n 2p session.csv)" = "$(head -1 sim.csv)" ] || fail "columns differ: $(sed -n 2p session.csv)"
+    grep -q '"status": "completed"' session.json || fail "json: $(head -c 400 session.json)"
+    grep -q '"events": \[' session.json || fail "json has no events"
     run session show --id 1 --json
     samples=$(json_number samples out.txt)
-    [ "$(($(wc -l <session.csv) - 1))" -eq "$samples" ] || fail "CSV rows != $samples samples"
+    [ "$(($(wc -l <session.csv) - 2))" -eq "$samples" ] || fail "CSV rows != $samples samples"
+    expect_error "no session with id 9" session export --db $db --id 9 --csv none.csv
+    [ -e none.csv ] && fail "an unknown session left a CSV"
+    expect_error "give --csv FILE" session export --db $db --id 1
     run session list --json
     for key in id subject exercise status started_at ended_at end_reason; do
         grep -q "\"$key\"" out.txt || fail "session list --json lacks $key"
@@ -75,6 +82,28 @@ db_session_export)
     grep -q '"status": "completed"' out.txt || fail "not completed: $(cat out.txt)"
     expect_error "no exercise named 'nope'" session run --db $db --subject S2 --exercise nope
     expect_error "no subject with code 'S9'" session run --db $db --subject S9
+    ;;
+db_report)
+    add_s2
+    run session run --subject S2 --exercise paper --duration 12
+    run session run --subject S2 --exercise paper --duration 12 --reuse-weights
+    # No display needed: the command picks Qt's offscreen platform itself.
+    unset QT_QPA_PLATFORM DISPLAY WAYLAND_DISPLAY
+    run report --session 2 --pdf session.pdf
+    grep -q "report of 4 pages" out.txt || fail "report: $(cat out.txt)"
+    [ "$(head -c 5 session.pdf)" = "%PDF-" ] || fail "session.pdf is not a PDF"
+    run report --subject S2 --pdf progress.pdf
+    grep -q "over 2 sessions" out.txt || fail "progress: $(cat out.txt)"
+    if command -v pdftotext >/dev/null; then
+        pdftotext session.pdf - | grep -q "learned in session 1" || fail "no warm start in the report"
+        pdftotext progress.pdf - | grep -q "Progress of subject S2" || fail "no progress title"
+    fi
+    expect_error "no session with id 5" report --db $db --session 5 --pdf none.pdf
+    expect_error "no subject with code 'S7'" report --db $db --subject S7 --pdf none.pdf
+    expect_error "give either --session N" report --db $db --pdf none.pdf
+    expect_error "cannot write the PDF file 'nowhere/r.pdf'" report --db $db --session 1 --pdf nowhere/r.pdf
+    [ -e none.pdf ] || [ -e nowhere ] && fail "a failed report left a file"
+    ls | grep -q '\.pdf\.' && fail "a temporary file was left: $(ls)"
     ;;
 db_weight_reuse)
     add_s2

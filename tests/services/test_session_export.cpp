@@ -1,4 +1,5 @@
-// services::exportSessionCsv: the CSV reads back to the recorded samples; an unknown
+// services::exportSessionCsv: the CSV (a "# " line of units, the header, one row a sample)
+// reads back to the recorded samples; exportSessionJson: the session's summary. An unknown
 // session or an unwritable path is a clear error that leaves no file.
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "app/services/session_export.h"
+#include "core/io/measurement_csv.h"
+#include "db/session_repository.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_log.h"
 #include "service_test_support.h"
@@ -78,8 +83,21 @@ TEST_F(SessionExport, CsvReadsBackToTheRecordedSamples) {
     EXPECT_EQ(rows, static_cast<std::int64_t>(samples.size()));
 
     const auto lines = readLines(csv);
-    ASSERT_EQ(lines.size(), samples.size() + 1);  // the header, then one row a sample
-    const auto header = splitLine(lines[0]);
+    ASSERT_EQ(lines.size(), samples.size() + 2);  // units, header, then one row a sample
+    ASSERT_EQ(lines[0].rfind("# ", 0), 0u) << lines[0];
+    const auto units = splitLine(lines[0].substr(2));
+    const auto header = splitLine(lines[1]);
+    // Each column named again with its unit, in the header's order.
+    ASSERT_EQ(units.size(), header.size());
+    for (std::size_t i = 0; i < header.size(); ++i) {
+        EXPECT_EQ(units[i].rfind(header[i] + " [", 0), 0u) << units[i];
+        EXPECT_EQ(units[i].back(), ']') << units[i];
+    }
+    EXPECT_EQ(units[0], "t [s]");
+    EXPECT_EQ(units[1], "q_1 [rad]");
+    EXPECT_EQ(units[3], "dq_1 [rad/s]");
+    EXPECT_EQ(units[7], "u_1 [N m]");
+    EXPECT_EQ(units[13], "s_norm [rad/s]");
     ASSERT_GE(header.size(), 16u);
     EXPECT_EQ(header[0], "t");
     EXPECT_EQ(header[1], "q_1");
@@ -87,7 +105,7 @@ TEST_F(SessionExport, CsvReadsBackToTheRecordedSamples) {
     EXPECT_EQ(header[7], "u_1");
     EXPECT_EQ(header[15], "theta_1");  // the NN-ITSM controller's parameter label
     for (std::size_t i : {std::size_t{0}, samples.size() / 2, samples.size() - 1}) {
-        const auto cells = splitLine(lines[i + 1]);
+        const auto cells = splitLine(lines[i + 2]);
         ASSERT_EQ(cells.size(), header.size()) << "row " << i;
         // Shortest round-trip text: the doubles read back exactly.
         EXPECT_EQ(std::stod(cells[0]), samples[i].t) << "row " << i;
@@ -131,8 +149,53 @@ TEST_F(SessionExport, AnExistingFileIsReplacedWhole) {
     const fs::path csv = dir_ / "session.csv";
     std::ofstream(csv) << "old content that is longer than nothing\n";
     const std::int64_t rows = services::exportSessionCsv(*database_, session_id_, csv.string());
-    EXPECT_EQ(readLines(csv).size(), static_cast<std::size_t>(rows) + 1);
-    EXPECT_EQ(splitLine(readLines(csv)[0])[0], "t");
+    EXPECT_EQ(readLines(csv).size(), static_cast<std::size_t>(rows) + 2);
+    EXPECT_EQ(splitLine(readLines(csv)[1])[0], "t");
+}
+
+TEST_F(SessionExport, ReplayReadsTheExportedCsv) {
+    const fs::path csv = dir_ / "session.csv";
+    const std::int64_t rows = services::exportSessionCsv(*database_, session_id_, csv.string());
+    // The units line is a comment to the reader `replay` uses.
+    const auto measured = readMeasurementCsv(csv.string(), 0.001);
+    const auto samples = db::TelemetryLogReader(database_->connection()).readAll(session_id_);
+    ASSERT_EQ(static_cast<std::int64_t>(measured.size()), rows);
+    EXPECT_EQ(measured.back().q[1], samples.back().q[1]);
+}
+
+TEST_F(SessionExport, JsonSummaryHoldsMetadataMetricsAndEvents) {
+    const fs::path file = dir_ / "session.json";
+    services::exportSessionJson(*database_, session_id_, file.string());
+    std::ifstream in(file);
+    const auto j = nlohmann::json::parse(in);
+    const auto record = db::SessionRepository(database_->connection()).get(session_id_);
+    EXPECT_EQ(j["id"], session_id_);
+    EXPECT_EQ(j["subject"], "P-0001");
+    EXPECT_EQ(j["status"], "completed");
+    EXPECT_EQ(j["controller"], "nn-itsm");
+    EXPECT_EQ(j["started_at"], record.started_at);
+    EXPECT_TRUE(j["initial_weights"].is_null());
+    // The metrics as stored (summaryToJson's keys), not computed again.
+    EXPECT_EQ(j["metrics"], nlohmann::json::parse(*record.metrics_json));
+    EXPECT_TRUE(j["timing"].contains("period_us"));
+    const auto events = db::TelemetryLogReader(database_->connection()).events(session_id_);
+    ASSERT_EQ(j["events"].size(), events.size());
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        EXPECT_EQ(j["events"][i]["t"], events[i].t);
+        EXPECT_EQ(j["events"][i]["code"], events[i].code_name);
+        EXPECT_EQ(j["events"][i]["message"], events[i].message);
+    }
+    EXPECT_EQ(j["log"]["samples"],
+              db::TelemetryLogReader(database_->connection()).totals(session_id_).samples);
+    // Unknown session, unwritable path: an error and no file.
+    EXPECT_THROW(
+        services::exportSessionJson(*database_, session_id_ + 9, (dir_ / "x.json").string()),
+        std::invalid_argument);
+    EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+    const fs::path missing = dir_ / "missing-folder" / "s.json";
+    EXPECT_THROW(services::exportSessionJson(*database_, session_id_, missing.string()),
+                 std::runtime_error);
+    EXPECT_FALSE(fs::exists(missing.parent_path()));
 }
 
 }  // namespace

@@ -10,7 +10,7 @@ add_library(exorehab_ui STATIC
   history_log_loader.cpp
   history_page.cpp
   history_plots.cpp
-  history_series.cpp
+  history_report_actions.cpp
   history_table_model.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
@@ -38,7 +38,7 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # through the services' one export.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot exorehab_ui_report
   PRIVATE exorehab_warnings Qt6::Concurrent)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and

@@ -1,6 +1,6 @@
 #pragma once
 // Reads a stored session's log on a worker thread (QtConcurrent), over its own read-only
-// connection to the database file, and reduces it for the plots (HistoryDecimator). The
+// connection to the database file, and reduces it for the plots (SessionSeriesDecimator). The
 // result comes back to the GUI thread through QFutureWatcher's queued finished signal:
 // the GUI thread never waits on the query. A newer load() makes older results stale;
 // they are dropped.
@@ -10,7 +10,7 @@
 
 #include <QObject>
 
-#include "ui/app/history_series.h"
+#include "ui/report/session_series.h"
 
 namespace exo::ui {
 
@@ -23,10 +23,10 @@ class HistoryLogLoader : public QObject {
     bool busy() const { return pending_ != 0; }
 
     // Runs on the calling thread: what the worker does (the tests read it directly too).
-    static HistorySeries read(const std::string& database_path, std::int64_t session_id);
+    static SessionSeries read(const std::string& database_path, std::int64_t session_id);
 
   signals:
-    void loaded(std::shared_ptr<const exo::ui::HistorySeries> series);
+    void loaded(std::shared_ptr<const exo::ui::SessionSeries> series);
 
   private:
     std::string path_;

@@ -20,6 +20,7 @@
 #include "ui/app/form_widgets.h"
 #include "ui/app/history_log_loader.h"
 #include "ui/app/history_plots.h"
+#include "ui/app/history_report_actions.h"
 #include "ui/app/history_table_model.h"
 #include "ui/app/session_history_model.h"
 
@@ -87,6 +88,8 @@ HistoryPage::HistoryPage(AppContext& context, QWidget* parent)
     actions_ = new QHBoxLayout;
     actions_->addWidget(open_button_);
     actions_->addWidget(export_button_);
+    reports_ =
+        new HistoryReportActions(QString::fromStdString(context_.database.path()), actions_, this);
     actions_->addWidget(open_title_, 1);
 
     auto* top = new QWidget(this);
@@ -114,6 +117,9 @@ HistoryPage::HistoryPage(AppContext& context, QWidget* parent)
     connect(export_button_, &QPushButton::clicked, this, &HistoryPage::askExportPath);
     connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &HistoryPage::updateButtons);
+    connect(reports_, &HistoryReportActions::started, status_, &QLabel::setText);
+    connect(reports_, &HistoryReportActions::finished, this,
+            [this](bool, const QString& message) { status_->setText(message); });
     refresh();
 }
 
@@ -173,6 +179,12 @@ std::int64_t HistoryPage::selectedSessionId() const {
 void HistoryPage::updateButtons() {
     open_button_->setEnabled(selectedSessionId() != 0);
     export_button_->setEnabled(open_id_ != 0 && !exporting_);
+    // The progress report: the subject the page shows, else the open session's.
+    QString subject = subject_combo_->currentData().toString();
+    if (const int row = modelRow(open_id_); subject.isEmpty() && row >= 0) {
+        subject = QString::fromStdString(model_->session(row)->subject_code);
+    }
+    reports_->setTargets(open_id_, subject);
 }
 
 void HistoryPage::openSelected() {
@@ -197,7 +209,7 @@ bool HistoryPage::openSession(std::int64_t session_id) {
     return true;
 }
 
-void HistoryPage::onLoaded(const std::shared_ptr<const HistorySeries>& series) {
+void HistoryPage::onLoaded(const std::shared_ptr<const SessionSeries>& series) {
     if (!series || series->session_id != open_id_) return;
     if (!series->error.empty()) {
         status_->setText(tr("The log of session %1 cannot be read: %2")

@@ -2,14 +2,14 @@
 // History: every stored session with its status, end reason and metrics, filterable by
 // subject and sortable; opening one shows its plots from the stored log (read on a worker,
 // HistoryLogLoader); "Export CSV..." writes its log (services::exportSessionCsv, on a
-// worker too). The PDF report (its own issue) adds its buttons to the action row.
+// worker too). The PDF reports' buttons (HistoryReportActions) sit in the same row.
 #include <cstdint>
 #include <memory>
 
 #include <QWidget>
 
 #include "ui/app/app_context.h"
-#include "ui/app/history_series.h"
+#include "ui/report/session_series.h"
 
 class QComboBox;
 class QFileDialog;
@@ -23,6 +23,7 @@ namespace exo::ui {
 
 class HistoryLogLoader;
 class HistoryPlots;
+class HistoryReportActions;
 class HistoryTableModel;
 
 class HistoryPage : public QWidget {
@@ -43,8 +44,10 @@ class HistoryPage : public QWidget {
     // The "Export CSV..." dialog, while it is open (tests answer it).
     QFileDialog* exportDialog() const { return export_dialog_; }
     HistoryPlots* plots() const { return plots_; }
-    // Where the PDF report's buttons go.
+    // The row of actions: Open, Export CSV..., the PDF reports.
     QHBoxLayout* actionRow() const { return actions_; }
+    // The PDF buttons: the open session's report, the subject's progress report.
+    HistoryReportActions* reports() const { return reports_; }
 
   signals:
     void sessionLoaded(std::int64_t session_id);
@@ -54,7 +57,7 @@ class HistoryPage : public QWidget {
     void showEvent(QShowEvent* event) override;
 
   private:
-    void onLoaded(const std::shared_ptr<const HistorySeries>& series);
+    void onLoaded(const std::shared_ptr<const SessionSeries>& series);
     void openSelected();
     void askExportPath();
     void updateButtons();
@@ -72,6 +75,7 @@ class HistoryPage : public QWidget {
     QLabel* open_title_ = nullptr;
     QLabel* status_ = nullptr;
     HistoryPlots* plots_ = nullptr;
+    HistoryReportActions* reports_ = nullptr;
     HistoryLogLoader* loader_ = nullptr;
     QFileDialog* export_dialog_ = nullptr;
     std::int64_t open_id_ = 0;

@@ -279,7 +279,7 @@ void PlotCanvas::drawAxes(QPainter& p) const {
         const double y = a.bottom() - a.height() * k / kYIntervals;
         p.drawLine(QPointF(a.left(), y), QPointF(a.right(), y));
     }
-    for (int k = 1; k < time_.intervals; ++k) {
+    for (int k = 1; timeAxisLabels_ && k < time_.intervals; ++k) {
         const double x = a.left() + a.width() * k / time_.intervals;
         p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
     }
@@ -297,7 +297,7 @@ void PlotCanvas::drawAxes(QPainter& p) const {
         const QRectF box(a.left() - st::kTickLength - 2 - yLabelWidth_, y - h / 2, yLabelWidth_, h);
         p.drawText(box, Qt::AlignRight | Qt::AlignVCenter, yLabels_[k]);
     }
-    for (int k = 0; k <= time_.intervals && k < xLabels_.size(); ++k) {
+    for (int k = 0; timeAxisLabels_ && k <= time_.intervals && k < xLabels_.size(); ++k) {
         const double x = a.left() + a.width() * k / time_.intervals;
         p.drawLine(QPointF(x, a.bottom()), QPointF(x, a.bottom() + st::kTickLength));
         const QRectF box(x - 50, a.bottom() + st::kTickLength, 100, h);

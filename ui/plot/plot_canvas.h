@@ -79,6 +79,9 @@ class PlotCanvas {
     void setMarkerValue(int marker, double value);
 
     void setAntialiasing(bool on) { antialiasing_ = on; }
+    // Off: no time tick labels or vertical grid lines (a plot whose x is not time, such as
+    // a trend over sessions, labels its own x axis).
+    void setTimeAxisLabels(bool on) { timeAxisLabels_ = on; }
 
     // Paints the whole plot into `rect` of `painter`; the painter's state is restored.
     void paint(QPainter& painter, const QRectF& rect);
@@ -125,6 +128,7 @@ class PlotCanvas {
     AutoRange autoY_{};
     TimeWindowSettings time_{};
     bool antialiasing_ = false;
+    bool timeAxisLabels_ = true;
     std::vector<Series> series_;
     std::vector<Marker> markers_;
 

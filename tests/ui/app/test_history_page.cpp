@@ -4,6 +4,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
 
@@ -13,6 +14,7 @@
 #include "db/telemetry_log.h"
 #include "ui/app/history_page.h"
 #include "ui/app/history_plots.h"
+#include "ui/app/history_report_actions.h"
 #include "ui/app/history_table_model.h"
 #include "ui/plot/plot_widget.h"
 #include "ui_app_tests.h"
@@ -145,12 +147,66 @@ void UiAppTests::historyOpensASessionsPlotsAndExportsIt() {
         csv.readLine();
         ++lines;
     }
-    QCOMPARE(lines, totals.samples + 1);
+    QCOMPARE(lines, totals.samples + 2);  // the units line, the header, the samples
 
     // A folder that does not exist: the error, and no file.
     const QString bad = fixture_.dir() + "/no-such-folder/x.csv";
     QVERIFY(page->exportCsvTo(bad));
     QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("failed")), 30000);
+    QVERIFY2(status->text().contains(bad), qPrintable(status->text()));
+    QVERIFY(!QFile::exists(bad));
+}
+
+void UiAppTests::historyWritesThePdfReports() {
+    addSubjectWithElbowRange(fixture_.database(), "P-0042");
+    addSubjectWithElbowRange(fixture_.database(), "P-0107");
+    const auto id = recordSession(fixture_.database(), "P-0042", 3.0);
+    recordSession(fixture_.database(), "P-0042", 3.0);
+    recordSession(fixture_.database(), "P-0107", 3.0);
+    HistoryPage* page = showHistory(fixture_);
+    auto* sessionButton = fixture_.find<QPushButton>(QStringLiteral("sessionReportButton"));
+    auto* progressButton = fixture_.find<QPushButton>(QStringLiteral("progressReportButton"));
+    QVERIFY(sessionButton != nullptr && progressButton != nullptr);
+    QVERIFY(!sessionButton->accessibleName().isEmpty());
+    QVERIFY(!progressButton->accessibleName().isEmpty());
+    // Nothing open, every subject shown: no target for either report.
+    QVERIFY(!sessionButton->isEnabled());
+    QVERIFY(!progressButton->isEnabled());
+
+    QVERIFY(page->openSession(id));
+    QVERIFY(sessionButton->isEnabled());
+    QVERIFY(progressButton->isEnabled());  // the open session's subject
+    QTest::mouseClick(sessionButton, Qt::LeftButton);
+    QFileDialog* dialog = page->reports()->dialog();
+    QVERIFY(dialog != nullptr);
+    const QString pdf = fixture_.dir() + "/session.pdf";
+    dialog->selectFile(pdf);
+    QSignalSpy done(page->reports(), &HistoryReportActions::finished);
+    QVERIFY(QMetaObject::invokeMethod(dialog, "accept"));
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+    QVERIFY2(done.at(0).at(0).toBool(), qPrintable(done.at(0).at(1).toString()));
+    auto* status = fixture_.find<QLabel>(QStringLiteral("historyStatusLabel"));
+    QVERIFY2(status->text().contains(QStringLiteral("4 pages")), qPrintable(status->text()));
+    QFile file(pdf);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(file.read(5) == "%PDF-");
+
+    // The progress report of the subject the page is filtered by.
+    page->filterBySubject(QStringLiteral("P-0107"));
+    const QString progress = fixture_.dir() + "/progress.pdf";
+    QVERIFY(page->reports()->writeProgressReport(progress));
+    QVERIFY(!progressButton->isEnabled());  // one report at a time
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 60000);
+    QVERIFY2(done.at(1).at(0).toBool(), qPrintable(done.at(1).at(1).toString()));
+    QVERIFY2(done.at(1).at(1).toString().contains(QStringLiteral("P-0107")),
+             qPrintable(done.at(1).at(1).toString()));
+    QVERIFY(QFile::exists(progress));
+
+    // A folder that does not exist: the error in the status line, no file.
+    const QString bad = fixture_.dir() + "/no-such-folder/r.pdf";
+    QVERIFY(page->reports()->writeSessionReport(bad));
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 3, 60000);
+    QVERIFY(!done.at(2).at(0).toBool());
     QVERIFY2(status->text().contains(bad), qPrintable(status->text()));
     QVERIFY(!QFile::exists(bad));
 }

@@ -36,6 +36,7 @@ class UiAppTests : public QObject {
     // test_history_page.cpp
     void historyListsSessionsWithMetricsAndFilters();
     void historyOpensASessionsPlotsAndExportsIt();
+    void historyWritesThePdfReports();
 
   private:
     UiAppFixture fixture_;

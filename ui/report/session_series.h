@@ -1,5 +1,6 @@
 #pragma once
-// A stored session's log reduced for the History plots: every channel the plots show,
+// A stored session's log reduced for its plots (the History page and the PDF report draw
+// the same): every channel the plots show,
 // as min/max per 10 ms bucket (two points a bucket, in the order they happened), so a
 // 10-minute session is 120,000 points a channel instead of 600,000 samples. Built on a
 // worker thread from the 1 kHz chunks, then handed to the GUI thread whole.
@@ -14,7 +15,7 @@
 
 namespace exo::ui {
 
-enum class HistoryChannel {
+enum class SessionChannel {
     DesiredShoulder,  // degrees
     MeasuredShoulder,
     DesiredElbow,
@@ -31,27 +32,27 @@ enum class HistoryChannel {
     WNorm,
     Count
 };
-inline constexpr int kHistoryChannels = static_cast<int>(HistoryChannel::Count);
+inline constexpr int kSessionChannels = static_cast<int>(SessionChannel::Count);
 
-struct HistorySeries {
+struct SessionSeries {
     std::int64_t session_id = 0;
     std::int64_t samples = 0;  // read from the log
     double t_first = 0.0;
     double t_last = 0.0;
-    std::array<std::vector<Sample>, kHistoryChannels> channels;
+    std::array<std::vector<Sample>, kSessionChannels> channels;
     std::string error;  // why the log could not be read; empty when it was
 
-    const std::vector<Sample>& channel(HistoryChannel c) const {
+    const std::vector<Sample>& channel(SessionChannel c) const {
         return channels[static_cast<std::size_t>(c)];
     }
 };
 
 // Feeds samples in time order; finish() flushes the last bucket.
-class HistoryDecimator {
+class SessionSeriesDecimator {
   public:
-    explicit HistoryDecimator(double bucket_seconds = 0.01) : bucket_(bucket_seconds) {}
+    explicit SessionSeriesDecimator(double bucket_seconds = 0.01) : bucket_(bucket_seconds) {}
     void add(std::span<const TelemetrySample> samples);
-    HistorySeries finish(std::int64_t session_id);
+    SessionSeries finish(std::int64_t session_id);
 
   private:
     struct Bucket {
@@ -62,8 +63,8 @@ class HistoryDecimator {
 
     double bucket_;
     std::int64_t index_ = -1;  // the current bucket's number
-    std::array<Bucket, kHistoryChannels> open_{};
-    HistorySeries out_;
+    std::array<Bucket, kSessionChannels> open_{};
+    SessionSeries out_;
 };
 
 }  // namespace exo::ui

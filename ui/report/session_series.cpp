@@ -1,13 +1,14 @@
-#include "ui/app/history_series.h"
+#include "ui/report/session_series.h"
 
 #include <cmath>
-
-#include "ui/app/units.h"
+#include <numbers>
 
 namespace exo::ui {
 namespace {
 
-std::array<double, kHistoryChannels> valuesOf(const TelemetrySample& s) {
+double toDegrees(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+std::array<double, kSessionChannels> valuesOf(const TelemetrySample& s) {
     const Vec2 e = s.q_des - s.q;
     return {toDegrees(s.q_des[0]),
             toDegrees(s.q[0]),
@@ -27,7 +28,7 @@ std::array<double, kHistoryChannels> valuesOf(const TelemetrySample& s) {
 
 }  // namespace
 
-void HistoryDecimator::add(std::span<const TelemetrySample> samples) {
+void SessionSeriesDecimator::add(std::span<const TelemetrySample> samples) {
     for (const TelemetrySample& s : samples) {
         if (!std::isfinite(s.t)) continue;
         const auto index = static_cast<std::int64_t>(std::floor(s.t / bucket_));
@@ -53,7 +54,7 @@ void HistoryDecimator::add(std::span<const TelemetrySample> samples) {
     }
 }
 
-void HistoryDecimator::flush() {
+void SessionSeriesDecimator::flush() {
     for (std::size_t c = 0; c < open_.size(); ++c) {
         Bucket& b = open_[c];
         if (!b.used) continue;
@@ -67,7 +68,7 @@ void HistoryDecimator::flush() {
     }
 }
 
-HistorySeries HistoryDecimator::finish(std::int64_t session_id) {
+SessionSeries SessionSeriesDecimator::finish(std::int64_t session_id) {
     flush();
     out_.session_id = session_id;
     return std::move(out_);

@@ -1,0 +1,104 @@
+// The PDF reports (ui/report): how long a 10-minute session's report takes, from the file
+// (load: one pass over the 600,000-sample log, decimation, metrics) to the written PDF
+// (render: layout, 8 vector plots, tables, events). The session is recorded once, free-
+// running on the simulator (a few seconds), into a temporary database.
+//   build/tests/bench/exorehab_report_bench --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+
+#include <QGuiApplication>
+
+#include "app/services/session_service.h"
+#include "core/config/controller_factory.h"
+#include "db/database.h"
+#include "db/subject_repository.h"
+#include "ui/report/progress_report.h"
+#include "ui/report/session_report.h"
+
+namespace {
+
+using namespace exo;
+
+struct TenMinuteSession {
+    std::filesystem::path dir;
+    std::unique_ptr<db::Database> database;
+    std::int64_t id = 0;
+
+    TenMinuteSession() {
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "exorehab-report-bench-XXXXXX").string();
+        dir = ::mkdtemp(pattern.data());
+        database = std::make_unique<db::Database>((dir / "bench.sqlite").string());
+        db::Subject s;
+        s.code = "P-BENCH";
+        s.birth_year = 1960;
+        s.body_mass_kg = 72.0;
+        s.height_m = 1.70;
+        db::SubjectRepository(database->connection()).add(s, PlantParams{}.limits);
+        services::RunRequest base;
+        base.duration = 600.0;
+        const auto stored = services::resolveStoredRun(*database, "P-BENCH", "paper", base);
+        auto controller = makeController(stored.run.config, stored.run.plant);
+        services::SessionOptions options;
+        options.command = "bench";
+        services::SessionControl control;
+        id = services::runRecordedSession(*database, stored, false, *controller, options, control)
+                 .recorded.session_id;
+    }
+    ~TenMinuteSession() {
+        database.reset();
+        std::filesystem::remove_all(dir);
+    }
+    QString pdf() const { return QString::fromStdString((dir / "report.pdf").string()); }
+};
+
+TenMinuteSession& session() {
+    static TenMinuteSession s;
+    return s;
+}
+
+// Load and render, as `exorehab-cli report --session N` and the History page do.
+void BM_SessionReport_10min(benchmark::State& state) {
+    auto& s = session();
+    for (auto _ : state) {
+        const auto data = ui::loadSessionReportData(*s.database, s.id);
+        benchmark::DoNotOptimize(ui::writeSessionReport(data, s.pdf()).pages);
+    }
+    state.counters["samples"] =
+        static_cast<double>(ui::loadSessionReportData(*s.database, s.id).log.figures.samples);
+    state.counters["pdf_kB"] =
+        static_cast<double>(std::filesystem::file_size(s.dir / "report.pdf")) / 1000.0;
+}
+BENCHMARK(BM_SessionReport_10min)->Unit(benchmark::kMillisecond);
+
+// The parts: reading and reducing the log, then the PDF alone.
+void BM_SessionReportLoad_10min(benchmark::State& state) {
+    auto& s = session();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(ui::loadSessionReportData(*s.database, s.id).log.figures.samples);
+    }
+}
+BENCHMARK(BM_SessionReportLoad_10min)->Unit(benchmark::kMillisecond);
+
+void BM_SessionReportRender_10min(benchmark::State& state) {
+    auto& s = session();
+    const auto data = ui::loadSessionReportData(*s.database, s.id);
+    for (auto _ : state) benchmark::DoNotOptimize(ui::writeSessionReport(data, s.pdf()).pages);
+}
+BENCHMARK(BM_SessionReportRender_10min)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,279 @@
+// The PDF reports of recorded sessions (ui/report): what they hold, read back with poppler's
+// pdftotext / pdftoppm / pdffonts; that each plot is drawn; bad input and unfinished sessions.
+#include <cmath>
+#include <set>
+
+#include <QDir>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QLocale>
+#include <QRegularExpression>
+#include <QTest>
+#include <nlohmann/json.hpp>
+
+#include "db/session_repository.h"
+#include "db/telemetry_log.h"
+#include "report_fixture.h"
+#include "ui/report/progress_report.h"
+#include "ui/report/report_document.h"
+#include "ui/report/session_report.h"
+
+namespace exo::ui::test {
+namespace {
+
+constexpr double kDeg = 57.29577951308232;
+
+QString degrees(double rad) { return QLocale().toString(rad * kDeg, 'f', 3); }
+
+QRect scaled(const QRectF& device_rect, int dpi) {
+    const double k = dpi / static_cast<double>(ReportDocument::kResolution);
+    const QRectF r(device_rect.topLeft() * k, device_rect.size() * k);
+    return r.toAlignedRect().adjusted(2, 2, -2, -2);  // inside the frame line
+}
+
+QStringList filesIn(const QString& dir) {
+    return QDir(dir).entryList(QDir::Files | QDir::NoDotAndDotDot);
+}
+
+}  // namespace
+
+class ReportTests : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void initTestCase() {
+        if (!havePoppler()) QSKIP("poppler-utils (pdftotext, pdftoppm) are not installed");
+    }
+
+    void sessionReportHoldsTheSessionAndDrawsEachPlot() {
+        ReportFixture f;
+        f.addSubject("P-0042");
+        const auto id = f.record("P-0042", 12.0);
+        f.database().connection();
+        db::SessionRepository(f.database().connection()).setNote(id, "Arm relaxed, no pain.");
+        const auto data = loadSessionReportData(f.database(), id);
+        QVERIFY(data.session.status == db::SessionStatus::Completed);
+        const QString pdf = f.path(QStringLiteral("session.pdf"));
+        const SessionReportLayout layout = writeSessionReport(data, pdf);
+
+        // Summary, parameters and timing, plots, events.
+        QCOMPARE(layout.pages, 4);
+        QCOMPARE(layout.plots_page, 3);
+        QCOMPARE(pdfPages(pdf), 4);
+        const QString text = pdfText(pdf);
+        QCOMPARE(text.count(QChar('\f')), 4);
+        // The subject's code on every page (the header), and "Page i of 4".
+        for (const QString& page : text.split(QChar('\f'), Qt::SkipEmptyParts)) {
+            if (page.trimmed().isEmpty()) continue;
+            QVERIFY2(page.contains(QStringLiteral("Subject P-0042")), qPrintable(page.left(300)));
+        }
+        for (int i = 1; i <= 4; ++i) QVERIFY(text.contains(QStringLiteral("Page %1 of 4").arg(i)));
+        QVERIFY(text.contains(QStringLiteral("Arm relaxed, no pain.")));
+        QVERIFY(text.contains(QStringLiteral("nn-itsm")));
+        QVERIFY(text.contains(QStringLiteral("born 1958")));
+
+        // The stored metrics, as stored (degrees, three decimals).
+        const auto m = nlohmann::json::parse(*data.session.metrics_json);
+        for (int j = 0; j < 2; ++j) {
+            for (const char* key :
+                 {"rms_error_after_10s", "max_abs_error_after_10s", "rms_error"}) {
+                const QString v = degrees(m[key][j].get<double>());
+                QVERIFY2(text.contains(v),
+                         qPrintable(QStringLiteral("%1[%2] = %3").arg(key).arg(j).arg(v)));
+            }
+            const QString peak = QLocale().toString(m["peak_abs_u"][j].get<double>(), 'f', 2);
+            QVERIFY2(text.contains(peak), qPrintable(peak));
+        }
+        QVERIFY(m["last_time_s_above_delta"].is_number());
+        const QString surface =
+            QLocale().toString(m["last_time_s_above_delta"].get<double>(), 'f', 3);
+        QVERIFY2(text.contains(QStringLiteral("%1 s (the last time").arg(surface)),
+                 qPrintable(surface));
+        QVERIFY(text.contains(QStringLiteral("no: the learned weights started at zero")));
+
+        // Every event, with its time.
+        const auto events = db::TelemetryLogReader(f.database().connection()).events(id);
+        QVERIFY(events.size() >= 3);
+        QVERIFY(text.contains(QStringLiteral("Events (%1)").arg(events.size())));
+        for (const auto& e : events) {
+            QVERIFY2(text.contains(QString::fromStdString(e.message)), e.message.c_str());
+            QVERIFY(text.contains(QString::fromStdString(e.code_name)));
+        }
+
+        // Each of the eight plots has its series drawn inside its frame.
+        constexpr int kDpi = 100;  // a curve (1/96 inch wide) is about a pixel
+        const QImage page = pdfPage(pdf, layout.plots_page, kDpi);
+        QVERIFY(!page.isNull());
+        for (int i = 0; i < CanvasCount; ++i) {
+            const QRect frame = scaled(layout.plot_frames[static_cast<std::size_t>(i)], kDpi);
+            QVERIFY2(frame.width() > 100 && frame.height() > 50, qPrintable(QString::number(i)));
+            QVERIFY(layout.drawn_points[static_cast<std::size_t>(i)] > 100);
+            const int coloured = colouredPixels(page, frame);
+            QVERIFY2(coloured > 40,
+                     qPrintable(QStringLiteral("plot %1: %2 coloured pixels in %3,%4 %5x%6")
+                                    .arg(i)
+                                    .arg(coloured)
+                                    .arg(frame.x())
+                                    .arg(frame.y())
+                                    .arg(frame.width())
+                                    .arg(frame.height())));
+        }
+        // The summary page has no plot: the same frames there are (nearly) without colour.
+        const QImage first = pdfPage(pdf, 1, kDpi);
+        QVERIFY(colouredPixels(first, scaled(layout.plot_frames[0], kDpi)) < 40);
+
+        // Every font is embedded.
+        const QString fonts = pdfFonts(pdf);
+        const QStringList lines = fonts.split('\n', Qt::SkipEmptyParts);
+        QVERIFY(lines.size() >= 3);  // two header lines, then one a font
+        for (int i = 2; i < lines.size(); ++i) {
+            const QStringList cols = lines[i].split(' ', Qt::SkipEmptyParts);
+            QVERIFY2(cols.size() >= 5 && cols[cols.size() - 5] == QStringLiteral("yes"),
+                     qPrintable(lines[i]));
+        }
+        // Nothing but the PDF next to the database.
+        for (const QString& name : filesIn(f.dir())) {
+            QVERIFY2(name == QStringLiteral("session.pdf") ||
+                         name.startsWith(QStringLiteral("r.sqlite")),
+                     qPrintable(name));
+        }
+    }
+
+    void warmStartIsNamedWithItsSession() {
+        ReportFixture f;
+        f.addSubject("P-0007");
+        const auto first = f.record("P-0007", 4.0);
+        const auto second = f.record("P-0007", 4.0, true);
+        const auto data = loadSessionReportData(f.database(), second);
+        QVERIFY(data.initial_weights.has_value());
+        const QString pdf = f.path(QStringLiteral("warm.pdf"));
+        writeSessionReport(data, pdf);
+        const QString text = pdfText(pdf).simplified();
+        QVERIFY2(
+            text.contains(
+                QStringLiteral("yes: learned weights version 1, learned in session %1").arg(first)),
+            qPrintable(text.left(2000)));
+    }
+
+    void progressReportListsEverySessionOfTheSubject() {
+        ReportFixture f;
+        f.addSubject("P-0100");
+        f.addSubject("P-0200");
+        std::vector<std::int64_t> mine{f.record("P-0100", 12.0)};
+        const auto other = f.record("P-0200", 3.0);
+        mine.push_back(f.record("P-0100", 12.0, true));
+        mine.push_back(f.record("P-0100", 12.0, true));
+        const auto data = loadProgressReportData(f.database(), "P-0100");
+        QCOMPARE(data.sessions.size(), mine.size());
+        QCOMPARE(data.warmStartedCount(), 2);
+        const QString pdf = f.path(QStringLiteral("progress.pdf"));
+        const ProgressReportLayout layout = writeProgressReport(data, pdf);
+        QCOMPARE(pdfPages(pdf), layout.pages);
+        QCOMPARE(layout.pages, 2);
+
+        // The table: one row per session of the subject, oldest first, none of another's.
+        const QString text = pdfText(pdf, true);
+        QVERIFY(text.contains(QStringLiteral("Progress of subject P-0100")));
+        const QRegularExpression row(QStringLiteral("^\\s*(\\d+)\\s+\\d{4}-\\d\\d-\\d\\d"),
+                                     QRegularExpression::MultilineOption);
+        std::vector<std::int64_t> listed;
+        for (auto it = row.globalMatch(text); it.hasNext();)
+            listed.push_back(it.next().captured(1).toLongLong());
+        QCOMPARE(listed, mine);
+        QVERIFY(std::find(listed.begin(), listed.end(), other) == listed.end());
+        const QString flowing = pdfText(pdf).simplified();  // wrapped cells joined
+        QVERIFY(flowing.contains(QStringLiteral("session %1 (v1)").arg(mine[0])));
+        QVERIFY(flowing.contains(QStringLiteral("session %1 (v2)").arg(mine[1])));
+        QVERIFY(flowing.contains(QStringLiteral("3 sessions, 2 of them started from learned")));
+        // Stored RMS error after 10 s, as stored.
+        const auto m = nlohmann::json::parse(*data.sessions[2].session.metrics_json);
+        QVERIFY(text.contains(degrees(m["rms_error_after_10s"][1].get<double>())));
+
+        // The three trend plots are drawn.
+        constexpr int kDpi = 100;
+        const QImage page = pdfPage(pdf, layout.trends_page, kDpi);
+        for (const QRectF& frame : layout.trend_frames) {
+            QVERIFY(colouredPixels(page, scaled(frame, kDpi)) > 30);
+        }
+    }
+
+    void unknownSessionOrSubjectIsAClearError() {
+        ReportFixture f;
+        f.addSubject("P-0001");
+        try {
+            loadSessionReportData(f.database(), 77);
+            QFAIL("an unknown session was loaded");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains(QStringLiteral("no session with id 77")), e.what());
+        }
+        try {
+            loadProgressReportData(f.database(), "P-9999");
+            QFAIL("an unknown subject was loaded");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains(QStringLiteral("no subject with code 'P-9999'")),
+                     e.what());
+        }
+    }
+
+    void unwritablePathLeavesNoFile() {
+        ReportFixture f;
+        f.addSubject("P-0001");
+        const auto data = loadSessionReportData(f.database(), f.record("P-0001", 2.0));
+        const QString missing = f.path(QStringLiteral("no-such-folder/report.pdf"));
+        try {
+            writeSessionReport(data, missing);
+            QFAIL("wrote into a folder that does not exist");
+        } catch (const std::runtime_error& e) {
+            QVERIFY2(QString(e.what()).contains(missing), e.what());
+        }
+        QVERIFY(!QFileInfo::exists(QFileInfo(missing).path()));
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error, writeSessionReport(data, f.dir()));
+        const auto progress = loadProgressReportData(f.database(), "P-0001");
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error, writeProgressReport(progress, missing));
+        for (const QString& name : filesIn(f.dir())) {
+            QVERIFY2(name.startsWith(QStringLiteral("r.sqlite")), qPrintable(name));
+        }
+    }
+
+    void unfinishedSessionsAreMarked() {
+        ReportFixture f;
+        f.addSubject("P-0003");
+        const auto full = f.record("P-0003", 6.0);
+        const auto aborted = f.record("P-0003", 6.0, false, {"estop@2"});
+        const auto cut = f.interrupted(full, 2500);
+
+        const auto a = loadSessionReportData(f.database(), aborted);
+        QVERIFY(a.session.status == db::SessionStatus::Aborted);
+        writeSessionReport(a, f.path(QStringLiteral("aborted.pdf")));
+        const QString at = pdfText(f.path(QStringLiteral("aborted.pdf"))).simplified();
+        QVERIFY2(at.contains(QStringLiteral("Session %1 · P-0003 · aborted").arg(aborted)),
+                 qPrintable(at.left(500)));
+        QVERIFY(at.contains(QStringLiteral("ABORTED: the session was stopped before its end")));
+        QVERIFY(at.contains(QStringLiteral("emergency")));
+
+        const auto i = loadSessionReportData(f.database(), cut);
+        QVERIFY(i.session.status == db::SessionStatus::Interrupted);
+        QCOMPARE(i.log.figures.samples, 2500);
+        const QString pdf = f.path(QStringLiteral("interrupted.pdf"));
+        const auto layout = writeSessionReport(i, pdf);
+        const QString it = pdfText(pdf).simplified();
+        QVERIFY2(
+            it.contains(QStringLiteral("INTERRUPTED: the program ended before the session did")),
+            qPrintable(it.left(800)));
+        QVERIFY(it.contains(QStringLiteral("what was recorded: 2500 samples")));
+        // What was recorded is plotted.
+        const QImage page = pdfPage(pdf, layout.plots_page, 100);
+        QVERIFY(colouredPixels(page, scaled(layout.plot_frames[ShoulderAngle], 100)) > 40);
+    }
+};
+
+}  // namespace exo::ui::test
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
+    exo::ui::test::ReportTests tests;
+    return QTest::qExec(&tests, argc, argv);
+}
+
+#include "test_reports.moc"

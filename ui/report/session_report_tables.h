@@ -1,0 +1,23 @@
+#pragma once
+// The text tables of a session's report, built from its data: who, what ran and how it
+// ended, the metrics per joint, the sliding surface and the adaptation, the parameters,
+// the timing, every event. Translated through the SessionReport context.
+#include <QString>
+
+#include "ui/report/session_report_data.h"
+#include "ui/report/text_table.h"
+
+namespace exo::ui::session_tables {
+
+TextTable subject(const SessionReportData& d);
+TextTable session(const SessionReportData& d);
+TextTable metrics(const SessionReportData& d);
+TextTable adaptation(const SessionReportData& d);
+TextTable parameters(const ParameterList& list, const QString& empty_text);
+TextTable timing(const SessionReportData& d);
+TextTable events(const SessionReportData& d);
+// Empty for a completed session; else what happened and what the report holds.
+QString statusNotice(const SessionReportData& d);
+QString statusText(db::SessionStatus status);
+
+}  // namespace exo::ui::session_tables
