@@ -49,9 +49,9 @@ QString startedFrom(const ProgressSession& s) {
 TextTable sessionsTable(const ProgressReportData& d) {
     TextTable t({{Tr::tr("Session"), 1.0, Qt::AlignRight},
                  {Tr::tr("Date"), 1.8},
-                 {Tr::tr("Exercise"), 1.3},
-                 {Tr::tr("Controller"), 1.3},
-                 {Tr::tr("Status"), 1.2},
+                 {Tr::tr("Exercise"), 1.2},
+                 {Tr::tr("Controller"), 1.2},
+                 {Tr::tr("Status"), 1.6},
                  {Tr::tr("Started from"), 1.5},
                  {Tr::tr("RMS error shoulder (°)"), 1.1, Qt::AlignRight},
                  {Tr::tr("RMS error elbow (°)"), 1.1, Qt::AlignRight},
@@ -75,12 +75,14 @@ TextTable sessionsTable(const ProgressReportData& d) {
 std::array<TrendPlot, ProgressReportLayout::kTrends> trends(const ProgressReportData& d) {
     std::array<TrendPlot, ProgressReportLayout::kTrends> plots;
     std::vector<bool> warm;
+    std::vector<bool> unfinished;
     QStringList labels;
     TrendSeries rms[2] = {{Tr::tr("shoulder"), {}, 0}, {Tr::tr("elbow"), {}, 1}};
     TrendSeries peak[2] = {{Tr::tr("shoulder"), {}, 0}, {Tr::tr("elbow"), {}, 1}};
     TrendSeries surface{Tr::tr("last ||s|| ≥ delta"), {}, 2};
     for (const ProgressSession& s : d.sessions) {
         warm.push_back(s.warm_started);
+        unfinished.push_back(s.session.status != db::SessionStatus::Completed);
         labels << QStringLiteral("#%1").arg(s.session.id);
         for (int j = 0; j < 2; ++j) {
             rms[j].values.push_back(rmsAfter(s, j));
@@ -88,24 +90,17 @@ std::array<TrendPlot, ProgressReportLayout::kTrends> trends(const ProgressReport
         }
         surface.values.push_back(surfaceTime(s));
     }
-    plots[0] = {Tr::tr("RMS tracking error after 10 s"),
-                Tr::tr("error"),
-                Tr::tr("°"),
-                2,
-                0.05,
-                {rms[0], rms[1]},
-                warm,
-                labels};
-    plots[1] = {Tr::tr("Time to the sliding surface"),
-                Tr::tr("time"),
-                Tr::tr("s"),
-                1,
-                1.0,
-                {surface},
-                warm,
-                labels};
-    plots[2] = {Tr::tr("Peak torque"), Tr::tr("|u|"), Tr::tr("N m"), 1, 1.0,
-                {peak[0], peak[1]},    warm,          labels};
+    const auto trend = [&](const QString& title, const QString& label, const QString& unit,
+                           int decimals, double span, std::vector<TrendSeries> series) {
+        return TrendPlot{title, label,      unit,  decimals, span, std::move(series),
+                         warm,  unfinished, labels};
+    };
+    plots[0] = trend(Tr::tr("RMS tracking error after 10 s"), Tr::tr("error"), Tr::tr("°"), 2, 0.05,
+                     {rms[0], rms[1]});
+    plots[1] = trend(Tr::tr("Time to the sliding surface"), Tr::tr("time"), Tr::tr("s"), 1, 1.0,
+                     {surface});
+    plots[2] =
+        trend(Tr::tr("Peak torque"), Tr::tr("|u|"), Tr::tr("N m"), 1, 1.0, {peak[0], peak[1]});
     return plots;
 }
 
@@ -127,7 +122,9 @@ ProgressReportLayout writeProgressReport(const ProgressReportData& d, const QStr
                     .arg(d.sessions.size())
                     .arg(d.warmStartedCount())});
     flow.addTable(std::move(who));
-    flow.addHeading(Tr::tr("Trends over the sessions (● from learned weights, ○ from zero)"));
+    flow.addHeading(
+        Tr::tr("Trends over the sessions (● from learned weights, ○ from zero, × did not "
+               "complete)"));
     const auto plots = trends(d);
     flow.addBlock(195.0, [&plots, &layout](QPainter& p, const QRectF& area) {
         const double h = area.height() / ProgressReportLayout::kTrends;

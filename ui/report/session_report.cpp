@@ -50,6 +50,7 @@ TextTable noticeTable(const QString& notice) {
     TextTable t({{QString(), 1.0}}, ReportDocument::font(10.0, true),
                 ReportDocument::font(10.0, true));
     t.addRow({notice}, true);
+    t.setMarkFrame(QColor(0xC0, 0x30, 0x20));  // red: this session did not run to its end
     return t;
 }
 

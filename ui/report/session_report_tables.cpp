@@ -1,5 +1,7 @@
 #include "ui/report/session_report_tables.h"
 
+#include <string_view>
+
 #include <QCoreApplication>
 
 #include "ui/report/report_document.h"
@@ -197,17 +199,20 @@ TextTable adaptation(const SessionReportData& d) {
                            .arg(fixed(f.frozen_from_s, 3), fixed(f.adaptation_active_s, 3))
                      : Tr::tr("not frozen at the end (||s|| ≥ delta on the last sample)");
     }
+    const bool after = number(m, "duration_s").value_or(0.0) > 10.0;
     const auto share = [&](const char* key) {
         const auto it = m.find("u_nn_share");
+        if (!after && std::string_view(key) == "after_10s") return QStringLiteral("—");
         if (it == m.end() || !it->is_object()) return QStringLiteral("—");
         return fixed(number(*it, key), 0, 100.0) + QStringLiteral(" %");
     };
     return keyValues(
         {{Tr::tr("Time to the sliding surface"), surface},
          {Tr::tr("Dead zone delta"), fixed(number(m, "delta"), 3)},
-         {Tr::tr("Peak ||s||"), Tr::tr("%1; after 10 s: %2")
-                                    .arg(fixed(number(m, "peak_s_norm"), 4),
-                                         fixed(number(m, "peak_s_norm_after_10s"), 4))},
+         {Tr::tr("Peak ||s||"),
+          Tr::tr("%1; after 10 s: %2")
+              .arg(fixed(number(m, "peak_s_norm"), 4),
+                   after ? fixed(number(m, "peak_s_norm_after_10s"), 4) : QStringLiteral("—"))},
          {Tr::tr("Adaptation frozen (||s|| < delta)"), frozen},
          {Tr::tr("Final ||W_hat||"), fixed(number(m, "final_w_norm"), 4)},
          {Tr::tr("Share of the torque from u_NN"),

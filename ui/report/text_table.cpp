@@ -118,6 +118,11 @@ double TextTable::paintRows(QPainter& p, int first, int count, double x, double 
         const Row& row = rows_[static_cast<std::size_t>(r)];
         const double h = rowHeight(p.device(), r, width);
         if (row.marked) p.fillRect(QRectF(x, y, width, h), markTint());
+        if (row.marked && mark_frame_.isValid()) {
+            p.setPen(QPen(mark_frame_, 4 * hairline));
+            p.setBrush(Qt::NoBrush);
+            p.drawRect(QRectF(x, y, width, h));
+        }
         y = paintCells(p, row.cells, font_, x, y, width, h);
         p.setPen(QPen(plot_style::grid(), hairline));
         p.drawLine(QPointF(x, y), QPointF(x + width, y));

@@ -4,6 +4,7 @@
 // a report plans its pages (how many rows fit) before it draws any. Device units.
 #include <vector>
 
+#include <QColor>
 #include <QFont>
 #include <QString>
 #include <QStringList>
@@ -24,6 +25,8 @@ class TextTable {
     TextTable(std::vector<Column> columns, QFont font, QFont header_font);
 
     void addRow(QStringList cells, bool marked = false);
+    // Marked rows get a frame in this colour too (a notice that must not be missed).
+    void setMarkFrame(const QColor& color) { mark_frame_ = color; }
     int rowCount() const { return static_cast<int>(rows_.size()); }
     bool hasHeader() const;
 
@@ -55,6 +58,7 @@ class TextTable {
     QFont font_;
     QFont header_font_;
     std::vector<Row> rows_;
+    QColor mark_frame_;  // invalid: no frame
 };
 
 }  // namespace exo::ui

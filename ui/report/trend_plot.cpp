@@ -52,7 +52,16 @@ QRectF TrendPlot::paint(QPainter& p, const QRectF& rect) const {
             const auto& v = s.values[static_cast<std::size_t>(i)];
             if (!v || !std::isfinite(*v) || !y.contains(*v)) continue;
             p.setBrush(warm[static_cast<std::size_t>(i)] ? QBrush(color) : QBrush(Qt::white));
-            p.drawEllipse(QPointF(px(i + 1.0), py(*v)), 3.5 * px96, 3.5 * px96);
+            const QPointF at(px(i + 1.0), py(*v));
+            p.drawEllipse(at, 3.5 * px96, 3.5 * px96);
+            if (i < static_cast<int>(unfinished.size()) &&
+                unfinished[static_cast<std::size_t>(i)]) {
+                const double r = 6.0 * px96;
+                p.setPen(QPen(QColor(0xC0, 0x30, 0x20), 1.5 * px96));
+                p.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
+                p.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
+                p.setPen(QPen(color, 1.5 * px96));
+            }
         }
     }
     // The sessions' ids under the axis; every k-th when they are many.

@@ -27,7 +27,8 @@ struct TrendPlot {
     int decimals = 2;
     double minimumSpan = 0.1;
     std::vector<TrendSeries> series;
-    std::vector<bool> warm;  // per session
+    std::vector<bool> warm;        // per session
+    std::vector<bool> unfinished;  // per session: aborted, interrupted (crossed out)
     QStringList sessionLabels;
 
     // Returns the plot's frame (its axes' rectangle) in the painter's coordinates.
