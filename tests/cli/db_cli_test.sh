@@ -90,7 +90,7 @@ db_report)
     # No display needed: the command picks Qt's offscreen platform itself.
     unset QT_QPA_PLATFORM DISPLAY WAYLAND_DISPLAY
     run report --session 2 --pdf session.pdf
-    grep -q "report of 4 pages" out.txt || fail "report: $(cat out.txt)"
+    grep -q "report of 5 pages" out.txt || fail "report: $(cat out.txt)"
     [ "$(head -c 5 session.pdf)" = "%PDF-" ] || fail "session.pdf is not a PDF"
     run report --subject S2 --pdf progress.pdf
     grep -q "over 2 sessions" out.txt || fail "progress: $(cat out.txt)"

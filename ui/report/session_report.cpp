@@ -19,10 +19,12 @@ struct Tr {
     Q_DECLARE_TR_FUNCTIONS(exo::ui::SessionReport)
 };
 
-// The paper's eight plots, two columns by four rows, into `area`.
+constexpr int kPlotsPerPage = 4;  // one column, full width: a 10-minute session stays legible
+
+// Plots [first, first + kPlotsPerPage) of the paper's eight, stacked into `area`.
 void paintPlots(QPainter& p, const QRectF& area, const SessionReportData& d,
-                SessionReportLayout& layout) {
-    if (d.log.series.samples == 0) {
+                const SessionPlotData* data, int first, SessionReportLayout& layout) {
+    if (data == nullptr) {
         p.setPen(plot_style::mutedText());
         p.setFont(ReportDocument::font(11.0));
         const QString why =
@@ -32,15 +34,13 @@ void paintPlots(QPainter& p, const QRectF& area, const SessionReportData& d,
         p.drawText(area, Qt::AlignCenter | Qt::TextWordWrap, why);
         return;
     }
-    const SessionPlotData data(d.log.series);
-    const double w = area.width() / 2.0;
-    const double h = area.height() / 4.0;
-    for (int i = 0; i < CanvasCount; ++i) {
+    const double h = area.height() / kPlotsPerPage;
+    for (int k = 0; k < kPlotsPerPage && first + k < CanvasCount; ++k) {
+        const int i = first + k;
         PlotCanvas canvas;
-        setUpSessionPlot(canvas, static_cast<SessionPlot>(i), data, d.delta);
+        setUpSessionPlot(canvas, static_cast<SessionPlot>(i), *data, d.delta);
         canvas.setAntialiasing(true);
-        const QRectF cell(area.left() + (i % 2) * w, area.top() + (i / 2) * h, w, h);
-        canvas.paint(p, cell);
+        canvas.paint(p, QRectF(area.left(), area.top() + k * h, area.width(), h));
         layout.plot_frames[static_cast<std::size_t>(i)] = canvas.lastPlotArea();
         layout.drawn_points[static_cast<std::size_t>(i)] = canvas.lastDrawnPointCount(0);
     }
@@ -86,15 +86,30 @@ SessionReportLayout writeSessionReport(const SessionReportData& d, const QString
     flow.addHeading(Tr::tr("Timing of the control loop"));
     flow.addTable(tables::timing(d));
     flow.addPageBreak();
-    flow.addHeading(Tr::tr("Plots over the whole session (angles and errors in degrees)"));
-    flow.addBlock(
-        -1.0, [&d, &layout](QPainter& p, const QRectF& area) { paintPlots(p, area, d, layout); });
+    // The series the plots point at: built once, shared by both pages.
+    const std::unique_ptr<const SessionPlotData> data =
+        d.log.series.samples > 0 ? std::make_unique<const SessionPlotData>(d.log.series) : nullptr;
+    const int plot_pages = data ? CanvasCount / kPlotsPerPage : 1;
+    for (int page = 0; page < plot_pages; ++page) {
+        if (page > 0) flow.addPageBreak();
+        flow.addHeading(page == 0 ? Tr::tr("Plots over the whole session: angles and tracking "
+                                           "errors (degrees)")
+                                  : Tr::tr("Plots over the whole session: torques (N m), the "
+                                           "sliding variable and the network weights"));
+        const int first = page * kPlotsPerPage;
+        flow.addBlock(-1.0, [&d, &data, &layout, first](QPainter& p, const QRectF& area) {
+            paintPlots(p, area, d, data.get(), first, layout);
+        });
+    }
     flow.addPageBreak();
     flow.addHeading(Tr::tr("Events (%1)").arg(d.events.size()));
     flow.addTable(tables::events(d));
 
     layout.pages = flow.plan(doc.device(), doc.body());
-    layout.plots_page = flow.blockPlacement(0).page;
+    for (int i = 0; i < CanvasCount; ++i) {
+        const int block = data ? i / kPlotsPerPage : 0;
+        layout.plot_pages[static_cast<std::size_t>(i)] = flow.blockPlacement(block).page;
+    }
     doc.start(layout.pages);
     flow.paint(doc);
     doc.finish();

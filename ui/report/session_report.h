@@ -15,7 +15,7 @@ namespace exo::ui {
 
 struct SessionReportLayout {
     int pages = 0;
-    int plots_page = 0;  // 1-based
+    std::array<int, CanvasCount> plot_pages{};  // the page (1-based) each plot is on
     // Each plot's frame (its axes' rectangle), in device units at ReportDocument::kResolution.
     std::array<QRectF, CanvasCount> plot_frames{};
     std::array<int, CanvasCount> drawn_points{};  // polyline points of each plot's first series

@@ -186,7 +186,7 @@ void UiAppTests::historyWritesThePdfReports() {
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
     QVERIFY2(done.at(0).at(0).toBool(), qPrintable(done.at(0).at(1).toString()));
     auto* status = fixture_.find<QLabel>(QStringLiteral("historyStatusLabel"));
-    QVERIFY2(status->text().contains(QStringLiteral("4 pages")), qPrintable(status->text()));
+    QVERIFY2(status->text().contains(QStringLiteral("5 pages")), qPrintable(status->text()));
     QFile file(pdf);
     QVERIFY(file.open(QIODevice::ReadOnly));
     QVERIFY(file.read(5) == "%PDF-");

@@ -56,18 +56,21 @@ class ReportTests : public QObject {
         const QString pdf = f.path(QStringLiteral("session.pdf"));
         const SessionReportLayout layout = writeSessionReport(data, pdf);
 
-        // Summary, parameters and timing, plots, events.
-        QCOMPARE(layout.pages, 4);
-        QCOMPARE(layout.plots_page, 3);
-        QCOMPARE(pdfPages(pdf), 4);
+        // Summary; parameters and timing; angles and errors; torques, ||s||, ||W_hat||; events.
+        QCOMPARE(layout.pages, 5);
+        QCOMPARE(layout.plot_pages[ShoulderAngle], 3);
+        QCOMPARE(layout.plot_pages[ElbowError], 3);
+        QCOMPARE(layout.plot_pages[ShoulderTorque], 4);
+        QCOMPARE(layout.plot_pages[WNorm], 4);
+        QCOMPARE(pdfPages(pdf), 5);
         const QString text = pdfText(pdf);
-        QCOMPARE(text.count(QChar('\f')), 4);
+        QCOMPARE(text.count(QChar('\f')), 5);
         // The subject's code on every page (the header), and "Page i of 4".
         for (const QString& page : text.split(QChar('\f'), Qt::SkipEmptyParts)) {
             if (page.trimmed().isEmpty()) continue;
             QVERIFY2(page.contains(QStringLiteral("Subject P-0042")), qPrintable(page.left(300)));
         }
-        for (int i = 1; i <= 4; ++i) QVERIFY(text.contains(QStringLiteral("Page %1 of 4").arg(i)));
+        for (int i = 1; i <= 5; ++i) QVERIFY(text.contains(QStringLiteral("Page %1 of 5").arg(i)));
         QVERIFY(text.contains(QStringLiteral("Arm relaxed, no pain.")));
         QVERIFY(text.contains(QStringLiteral("nn-itsm")));
         QVERIFY(text.contains(QStringLiteral("born 1958")));
@@ -102,9 +105,10 @@ class ReportTests : public QObject {
 
         // Each of the eight plots has its series drawn inside its frame.
         constexpr int kDpi = 100;  // a curve (1/96 inch wide) is about a pixel
-        const QImage page = pdfPage(pdf, layout.plots_page, kDpi);
-        QVERIFY(!page.isNull());
+        QImage pages[2] = {pdfPage(pdf, 3, kDpi), pdfPage(pdf, 4, kDpi)};
+        QVERIFY(!pages[0].isNull() && !pages[1].isNull());
         for (int i = 0; i < CanvasCount; ++i) {
+            const QImage& page = pages[layout.plot_pages[static_cast<std::size_t>(i)] - 3];
             const QRect frame = scaled(layout.plot_frames[static_cast<std::size_t>(i)], kDpi);
             QVERIFY2(frame.width() > 100 && frame.height() > 50, qPrintable(QString::number(i)));
             QVERIFY(layout.drawn_points[static_cast<std::size_t>(i)] > 100);
@@ -153,6 +157,35 @@ class ReportTests : public QObject {
             text.contains(
                 QStringLiteral("yes: learned weights version 1, learned in session %1").arg(first)),
             qPrintable(text.left(2000)));
+    }
+
+    void manyEventsFlowOverPagesWithTheirHeader() {
+        ReportFixture f;
+        f.addSubject("P-0008");
+        auto data = loadSessionReportData(f.database(), f.record("P-0008", 2.0));
+        const std::size_t stored = data.events.size();
+        for (int i = 0; i < 150; ++i) {
+            db::StoredEvent e;
+            e.t = 1.0 + i * 0.01;
+            e.code = 106;
+            e.code_name = "overruns";
+            e.message = "event number " + std::to_string(i) + " of the long list";
+            data.events.push_back(e);
+        }
+        const QString pdf = f.path(QStringLiteral("events.pdf"));
+        const auto layout = writeSessionReport(data, pdf);
+        QVERIFY(layout.pages >= 7);  // 150 rows do not fit on one page
+        QCOMPARE(pdfPages(pdf), layout.pages);
+        const QString text = pdfText(pdf);
+        for (int i = 0; i < 150; ++i) {
+            QVERIFY(text.contains(QStringLiteral("event number %1 of the long list").arg(i)));
+        }
+        QVERIFY(text.contains(QStringLiteral("Events (%1)").arg(stored + 150)));
+        // The table's header on each of its pages.
+        const QStringList pages = text.split(QChar('\f'));
+        for (int p = 5; p < layout.pages; ++p) {
+            QVERIFY2(pages[p].contains(QStringLiteral("Message")), qPrintable(QString::number(p)));
+        }
     }
 
     void progressReportListsEverySessionOfTheSubject() {
@@ -262,7 +295,7 @@ class ReportTests : public QObject {
             qPrintable(it.left(800)));
         QVERIFY(it.contains(QStringLiteral("what was recorded: 2500 samples")));
         // What was recorded is plotted.
-        const QImage page = pdfPage(pdf, layout.plots_page, 100);
+        const QImage page = pdfPage(pdf, layout.plot_pages[ShoulderAngle], 100);
         QVERIFY(colouredPixels(page, scaled(layout.plot_frames[ShoulderAngle], 100)) > 40);
     }
 };
