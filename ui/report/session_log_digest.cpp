@@ -7,8 +7,8 @@
 
 namespace exo::ui {
 
-void SessionLogDigester::addToFigures(const TelemetrySample& s, SessionLogFigures& f,
-                                      std::array<double, 2>& sq, double& last_t, bool& first) {
+void SessionLogDigester::addToFigures(const TelemetrySample& s, SessionLogFigures& f, Sums& sq,
+                                      double& last_t, bool& first) {
     const double dt = first ? 0.0 : std::max(0.0, s.t - last_t);
     if (first) f.t_first = s.t;
     f.t_last = s.t;
@@ -21,9 +21,15 @@ void SessionLogDigester::addToFigures(const TelemetrySample& s, SessionLogFigure
         jf.q_min = std::min(jf.q_min, q);
         jf.q_max = std::max(jf.q_max, q);
         jf.peak_abs_u = std::max(jf.peak_abs_u, std::fabs(u));
-        sq[static_cast<std::size_t>(j)] += u * u;
+        const double e = s.q_des[j] - q;
+        jf.max_abs_e = std::max(jf.max_abs_e, std::fabs(e));
+        sq.u[static_cast<std::size_t>(j)] += u * u;
+        sq.e[static_cast<std::size_t>(j)] += e * e;
     }
+    f.peak_s_norm = std::max(f.peak_s_norm, s.s_norm);
+    f.final_w_norm = s.w_norm;
     if (s.s_norm >= delta_) {
+        f.last_above_s = s.t;
         f.adaptation_active_s += dt;
         f.any_above_delta = true;
         f.frozen_from_s = -1.0;
@@ -53,9 +59,10 @@ SessionLogDigest SessionLogDigester::finish(std::int64_t session_id) {
     out.figures = use_running ? running_ : all_;
     const auto& sq = use_running ? sq_running_ : sq_all_;
     out.figures.samples = all_.samples;
-    for (std::size_t j = 0; j < sq.size(); ++j) {
-        const auto n = static_cast<double>(std::max<std::int64_t>(1, out.figures.exercise_samples));
-        out.figures.joint[j].rms_u = std::sqrt(sq[j] / n);
+    const auto n = static_cast<double>(std::max<std::int64_t>(1, out.figures.exercise_samples));
+    for (std::size_t j = 0; j < sq.u.size(); ++j) {
+        out.figures.joint[j].rms_u = std::sqrt(sq.u[j] / n);
+        out.figures.joint[j].rms_e = std::sqrt(sq.e[j] / n);
     }
     return out;
 }

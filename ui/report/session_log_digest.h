@@ -19,6 +19,8 @@ struct JointLogFigures {
     double q_max = 0.0;
     double rms_u = 0.0;       // N m, applied
     double peak_abs_u = 0.0;  // N m
+    double rms_e = 0.0;       // rad, q_des - q
+    double max_abs_e = 0.0;   // rad
 };
 
 struct SessionLogFigures {
@@ -31,6 +33,9 @@ struct SessionLogFigures {
     double adaptation_active_s = 0.0;  // time with ||s|| >= delta
     double frozen_from_s = -1.0;       // after the last ||s|| >= delta; < 0: never above
     bool any_above_delta = false;
+    double last_above_s = -1.0;  // the last time ||s|| >= delta; < 0: never
+    double peak_s_norm = 0.0;
+    double final_w_norm = 0.0;
 };
 
 struct SessionLogDigest {
@@ -45,14 +50,18 @@ class SessionLogDigester {
     SessionLogDigest finish(std::int64_t session_id);
 
   private:
-    void addToFigures(const TelemetrySample& s, SessionLogFigures& f, std::array<double, 2>& sq,
-                      double& last_t, bool& first);
+    struct Sums {
+        std::array<double, 2> u{};
+        std::array<double, 2> e{};
+    };
+    void addToFigures(const TelemetrySample& s, SessionLogFigures& f, Sums& sq, double& last_t,
+                      bool& first);
 
     double delta_;
     SessionSeriesDecimator decimator_;
     // Two sets: over the running samples, and over all (used when none was running).
     SessionLogFigures running_, all_;
-    std::array<double, 2> sq_running_{}, sq_all_{};
+    Sums sq_running_{}, sq_all_{};
     double last_running_ = 0.0, last_all_ = 0.0;
     bool first_running_ = true, first_all_ = true;
 };

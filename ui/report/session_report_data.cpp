@@ -110,11 +110,20 @@ SessionReportData loadSessionReportData(db::Database& database, std::int64_t ses
     d.events = log.events(session_id);
     d.metrics = parsedObject(d.session.metrics_json);
     d.timing = parsedObject(d.session.timing_json);
-    if (const auto it = d.metrics.find("delta"); it != d.metrics.end() && it->is_number()) {
-        d.delta = it->get<double>();
-    }
     d.exercise_parameters = exerciseParameters(d.session.exercise_snapshot);
     d.controller_gains = controllerGains(d.session.config_snapshot, d.session.controller_kind);
+    // The dead zone: as the metrics used it, else as the controller was configured.
+    if (const auto it = d.metrics.find("delta"); it != d.metrics.end() && it->is_number()) {
+        d.delta = it->get<double>();
+    } else {
+        for (const auto& [name, value] : d.controller_gains) {
+            if (name != "delta") continue;
+            try {
+                d.delta = std::stod(value);
+            } catch (const std::exception&) {
+            }
+        }
+    }
     try {
         d.log = digestSessionLog(c, session_id, d.delta);
     } catch (const std::exception& e) {

@@ -154,19 +154,32 @@ TextTable metrics(const SessionReportData& d) {
                 cellFont(), headFont());
     const auto& m = d.metrics;
     const bool after = number(m, "duration_s").value_or(0.0) > 10.0;
+    // A session that did not end has no stored metrics: the figures the log gives instead,
+    // marked " *".
+    const auto& lf = d.log.figures;
+    const bool fallback = !m.contains("rms_error") && lf.exercise_samples > 0;
+    using LogValue = double (*)(const JointLogFigures&);
     const auto joints = [&](const QString& label, const char* key, int decimals, double scale,
-                            bool only_after = false) {
+                            bool only_after = false, LogValue from_log = nullptr) {
         QStringList row{label};
         for (int j = 0; j < kJoints; ++j) {
-            row << (only_after && !after ? QStringLiteral("—")
-                                         : fixed(number(m, key, j), decimals, scale));
+            if (only_after && !after) {
+                row << QStringLiteral("—");
+            } else if (fallback && from_log != nullptr) {
+                row << fixed(from_log(lf.joint[static_cast<std::size_t>(j)]), decimals, scale) +
+                           QStringLiteral(" *");
+            } else {
+                row << fixed(number(m, key, j), decimals, scale);
+            }
         }
         t.addRow(row);
     };
     joints(Tr::tr("RMS tracking error after 10 s (°)"), "rms_error_after_10s", 3, kDeg, true);
     joints(Tr::tr("Max |tracking error| after 10 s (°)"), "max_abs_error_after_10s", 3, kDeg, true);
-    joints(Tr::tr("RMS tracking error, whole exercise (°)"), "rms_error", 3, kDeg);
-    joints(Tr::tr("Max |tracking error|, whole exercise (°)"), "max_abs_error", 3, kDeg);
+    joints(Tr::tr("RMS tracking error, whole exercise (°)"), "rms_error", 3, kDeg, false,
+           [](const JointLogFigures& f) { return f.rms_e; });
+    joints(Tr::tr("Max |tracking error|, whole exercise (°)"), "max_abs_error", 3, kDeg, false,
+           [](const JointLogFigures& f) { return f.max_abs_e; });
     joints(Tr::tr("Transient over (last |e| ≥ 0.57°) (s)"), "settling_time_s", 3, 1.0);
     QStringList rom{Tr::tr("Range of motion reached (°)")};
     QStringList rms{Tr::tr("RMS torque (N m)")};
@@ -178,9 +191,15 @@ TextTable metrics(const SessionReportData& d) {
         rms << (d.log.figures.exercise_samples ? fixed(jf.rms_u, 2) : QStringLiteral("—"));
     }
     t.addRow(rom);
-    joints(Tr::tr("Peak |torque| (N m)"), "peak_abs_u", 2, 1.0);
+    joints(Tr::tr("Peak |torque| (N m)"), "peak_abs_u", 2, 1.0, false,
+           [](const JointLogFigures& f) { return f.peak_abs_u; });
     t.addRow(rms);
     joints(Tr::tr("Torque limit (N m)"), "torque_limit", 2, 1.0);
+    if (fallback) {
+        t.addRow({Tr::tr("* from the recorded log: the session did not end, no metrics were "
+                         "stored"),
+                  QString(), QString()});
+    }
     return t;
 }
 
@@ -189,9 +208,17 @@ TextTable adaptation(const SessionReportData& d) {
     const auto& f = d.log.figures;
     const auto last = number(m, "last_time_s_above_delta");
     const bool stored = m.contains("last_time_s_above_delta");
-    QString surface = !stored ? QStringLiteral("—")
-                      : last  ? Tr::tr("%1 s (the last time ||s|| ≥ delta)").arg(fixed(last, 3))
-                              : Tr::tr("from the start (||s|| never reached delta)");
+    const std::optional<double> from_log = f.exercise_samples == 0 ? std::nullopt
+                                           : f.last_above_s >= 0.0 ? std::optional(f.last_above_s)
+                                                                   : std::nullopt;
+    QString surface =
+        stored ? (last ? Tr::tr("%1 s (the last time ||s|| ≥ delta)").arg(fixed(last, 3))
+                       : Tr::tr("from the start (||s|| never reached delta)"))
+        : f.exercise_samples == 0
+            ? QStringLiteral("—")
+            : (from_log ? Tr::tr("%1 s * (the last time ||s|| ≥ delta in the recorded log)")
+                              .arg(fixed(from_log, 3))
+                        : Tr::tr("from the start * (||s|| never reached delta in the log)"));
     QString frozen = Tr::tr("never (||s|| never reached delta)");
     if (f.any_above_delta) {
         frozen = f.frozen_from_s >= 0.0
@@ -208,13 +235,17 @@ TextTable adaptation(const SessionReportData& d) {
     };
     return keyValues(
         {{Tr::tr("Time to the sliding surface"), surface},
-         {Tr::tr("Dead zone delta"), fixed(number(m, "delta"), 3)},
+         {Tr::tr("Dead zone delta"), fixed(d.delta, 3)},
          {Tr::tr("Peak ||s||"),
           Tr::tr("%1; after 10 s: %2")
-              .arg(fixed(number(m, "peak_s_norm"), 4),
+              .arg(stored || f.exercise_samples == 0
+                       ? fixed(number(m, "peak_s_norm"), 4)
+                       : fixed(f.peak_s_norm, 4) + QStringLiteral(" *"),
                    after ? fixed(number(m, "peak_s_norm_after_10s"), 4) : QStringLiteral("—"))},
          {Tr::tr("Adaptation frozen (||s|| < delta)"), frozen},
-         {Tr::tr("Final ||W_hat||"), fixed(number(m, "final_w_norm"), 4)},
+         {Tr::tr("Final ||W_hat||"), stored || f.exercise_samples == 0
+                                         ? fixed(number(m, "final_w_norm"), 4)
+                                         : fixed(f.final_w_norm, 4) + QStringLiteral(" *")},
          {Tr::tr("Share of the torque from u_NN"),
           Tr::tr("first second %1, after 10 s %2").arg(share("first_1s"), share("after_10s"))},
          {Tr::tr("Torque at its limit"),

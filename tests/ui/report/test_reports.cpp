@@ -294,6 +294,18 @@ class ReportTests : public QObject {
             it.contains(QStringLiteral("INTERRUPTED: the program ended before the session did")),
             qPrintable(it.left(800)));
         QVERIFY(it.contains(QStringLiteral("what was recorded: 2500 samples")));
+        // No metrics were stored: the figures come from the log, marked as such.
+        QVERIFY(it.contains(QStringLiteral("* from the recorded log")));
+        double sq = 0.0;
+        int n = 0;
+        for (const auto& s : db::TelemetryLogReader(f.database().connection()).readAll(cut)) {
+            if (s.state != SessionState::Running) continue;
+            sq += (s.q_des[0] - s.q[0]) * (s.q_des[0] - s.q[0]);
+            ++n;
+        }
+        QVERIFY(n > 2000);
+        const QString rms = degrees(std::sqrt(sq / n)) + QStringLiteral(" *");
+        QVERIFY2(it.contains(rms), qPrintable(rms));
         // What was recorded is plotted.
         const QImage page = pdfPage(pdf, layout.plot_pages[ShoulderAngle], 100);
         QVERIFY(colouredPixels(page, scaled(layout.plot_frames[ShoulderAngle], 100)) > 40);
