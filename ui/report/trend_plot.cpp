@@ -13,6 +13,11 @@
 
 namespace exo::ui {
 
+bool TrendPlot::isUnfinished(int session) const {
+    return session < static_cast<int>(unfinished.size()) &&
+           unfinished[static_cast<std::size_t>(session)];
+}
+
 QRectF TrendPlot::paint(QPainter& p, const QRectF& rect) const {
     const auto n = static_cast<int>(warm.size());
     // The sessions sit at x = 1..n; the plot component draws x as "time", unlabelled here.
@@ -28,6 +33,8 @@ QRectF TrendPlot::paint(QPainter& p, const QRectF& rect) const {
         std::vector<Sample> points;
         for (int i = 0; i < n && i < static_cast<int>(s.values.size()); ++i) {
             const auto& v = s.values[static_cast<std::size_t>(i)];
+            // An unfinished session is marked, not joined: its figures are not comparable.
+            if (isUnfinished(i)) continue;
             if (v && std::isfinite(*v)) points.push_back({i + 1.0, *v});
         }
         data.push_back(points.empty()
@@ -45,23 +52,31 @@ QRectF TrendPlot::paint(QPainter& p, const QRectF& rect) const {
     const double px96 = p.device() ? p.device()->logicalDpiY() / 96.0 : 1.0;  // 1/96 inch
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
+    const auto cross = [&](const QPointF& at) {
+        const double r = 6.0 * px96;
+        p.setPen(QPen(QColor(0xC0, 0x30, 0x20), 1.5 * px96));
+        p.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
+        p.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
+    };
+    std::vector<bool> marked(static_cast<std::size_t>(n), false);
     for (const TrendSeries& s : series) {
         const QColor color = plot_style::seriesColor(s.colorIndex);
-        p.setPen(QPen(color, 1.5 * px96));
         for (int i = 0; i < n && i < static_cast<int>(s.values.size()); ++i) {
             const auto& v = s.values[static_cast<std::size_t>(i)];
-            if (!v || !std::isfinite(*v) || !y.contains(*v)) continue;
+            if (!v || !std::isfinite(*v)) continue;
+            // Kept inside the frame: an aborted session's figure may be far off the others.
+            const QPointF at(px(i + 1.0), py(std::clamp(*v, y.lo, y.hi)));
+            p.setPen(QPen(color, 1.5 * px96));
             p.setBrush(warm[static_cast<std::size_t>(i)] ? QBrush(color) : QBrush(Qt::white));
-            const QPointF at(px(i + 1.0), py(*v));
             p.drawEllipse(at, 3.5 * px96, 3.5 * px96);
-            if (i < static_cast<int>(unfinished.size()) &&
-                unfinished[static_cast<std::size_t>(i)]) {
-                const double r = 6.0 * px96;
-                p.setPen(QPen(QColor(0xC0, 0x30, 0x20), 1.5 * px96));
-                p.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
-                p.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
-                p.setPen(QPen(color, 1.5 * px96));
-            }
+            if (isUnfinished(i)) cross(at);
+            marked[static_cast<std::size_t>(i)] = true;
+        }
+    }
+    // An unfinished session without a figure: its cross on the axis.
+    for (int i = 0; i < n; ++i) {
+        if (isUnfinished(i) && !marked[static_cast<std::size_t>(i)]) {
+            cross(QPointF(px(i + 1.0), a.bottom() - 8.0 * px96));
         }
     }
     // The sessions' ids under the axis; every k-th when they are many.

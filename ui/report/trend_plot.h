@@ -2,7 +2,8 @@
 // One trend over a subject's sessions, on the plot component: a value per session (one
 // series per joint, or one), the x axis the sessions in order (labelled with their ids),
 // each session's point marked: filled when it started from learned weights, hollow when it
-// started from zero. Paints into any QPainter, like the other plots.
+// started from zero; a session that did not complete is crossed out and left out of the
+// line. Paints into any QPainter, like the other plots.
 #include <optional>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct TrendPlot {
 
     // Returns the plot's frame (its axes' rectangle) in the painter's coordinates.
     QRectF paint(QPainter& p, const QRectF& rect) const;
+    bool isUnfinished(int session) const;
 };
 
 }  // namespace exo::ui
