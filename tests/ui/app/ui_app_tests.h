@@ -37,6 +37,7 @@ class UiAppTests : public QObject {
     // test_history_page.cpp
     void historyListsSessionsWithMetricsAndFilters();
     void historyOpensASessionsPlotsAndExportsIt();
+    void historyWritesThePdfReports();
 
   private:
     UiAppFixture fixture_;
