@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -77,8 +78,19 @@ void runDriveEmulator(const DriveEmulatorOptions& o) {
     hal::DriveConfig drives = hal::driveConfigFor(run.config.plant);
     if (!o.drives_path.empty()) drives = hal::loadDriveConfig(o.drives_path, drives);
     const double dt = run.config.period;
-    hal::SocketCanDrives bench(iface, run.plant.params, run.plant.subject, dt, run.seed,
-                               startPosition(run.exercise), drives);
+    std::optional<hal::SocketCanDrives> bench_slot;
+    try {
+        bench_slot.emplace(iface, run.plant.params, run.plant.subject, dt, run.seed,
+                           startPosition(run.exercise), drives);
+    } catch (const std::runtime_error& e) {
+        // The bus's own advice names the session's emulated backend: say how it applies here.
+        throw std::runtime_error(fmt::format(
+            "drive-emulator --bus {}: {}\n(drive-emulator needs a SocketCAN interface, vcan is "
+            "enough; to try the drives without any interface, run the session itself with "
+            "--backend can-emulated, no drive-emulator needed)",
+            o.bus, e.what()));
+    }
+    hal::SocketCanDrives& bench = *bench_slot;
     LogFile log_file(o.log_path);
     hal::EmulatorLog log(log_file.file);
     std::string realtime = "normal scheduling";

@@ -271,7 +271,7 @@
 <context>
     <name>exo::ui::ExercisesPage</name>
     <message>
-        <location filename="../../ui/app/exercises_page.cpp" line="+47"/>
+        <location filename="../../ui/app/exercises_page.cpp" line="+40"/>
         <source>Save exercise</source>
         <translation>Enregistrer l&apos;exercice</translation>
     </message>
@@ -366,7 +366,7 @@
         <translation>Corrigez d&apos;abord ce que la vérification signale</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Not saved: the exercise does not fit. %1</source>
         <translation>Non enregistré : l&apos;exercice n&apos;est pas compatible. %1</translation>
     </message>
@@ -395,7 +395,7 @@
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+48"/>
+        <location filename="../../ui/app/history_page.cpp" line="+43"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -435,12 +435,12 @@
         <translation>État de l&apos;historique</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+59"/>
         <source>All subjects</source>
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+62"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
@@ -498,12 +498,12 @@
         <translation>Courbes de la séance ouverte</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+24"/>
         <source>Plots of the open session over the whole session</source>
         <translation>Courbes de la séance ouverte sur toute sa durée</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+41"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -513,7 +513,7 @@
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>
@@ -528,7 +528,7 @@
         <translation>mesuré</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>error</source>
         <translation>erreur</translation>
     </message>
@@ -548,7 +548,7 @@
         <translation>Angle du coude</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+11"/>
         <source>Shoulder tracking error</source>
         <translation>Erreur de suivi de l&apos;épaule</translation>
     </message>
@@ -558,7 +558,7 @@
         <translation>Erreur de suivi du coude</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>Shoulder torque</source>
         <translation>Couple de l&apos;épaule</translation>
     </message>
@@ -568,7 +568,7 @@
         <translation>Couple du coude</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+1"/>
         <source>torque</source>
         <translation>couple</translation>
     </message>
@@ -578,22 +578,22 @@
         <translation>u</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>u_NN</source>
         <translation>u_NN</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>u_SM</source>
         <translation>u_SM</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Sliding variable ||s||</source>
         <translation>Variable de glissement ||s||</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <location line="+2"/>
         <source>||s||</source>
         <translation>||s||</translation>
@@ -604,15 +604,83 @@
         <translation>delta = %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Network weights ||W_hat||</source>
         <translation>Poids du réseau ||W_hat||</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <location line="+2"/>
         <source>||W_hat||</source>
         <translation>||W_hat||</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::HistoryReportActions</name>
+    <message>
+        <location filename="../../ui/app/history_report_actions.cpp" line="+30"/>
+        <source>Session report (PDF)…</source>
+        <translation>Rapport de séance (PDF)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A PDF of the open session: metrics, plots and events</source>
+        <translation>Un PDF de la séance ouverte : mesures, courbes et événements</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Progress report (PDF)…</source>
+        <translation>Rapport d&apos;évolution (PDF)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A PDF of the subject&apos;s sessions with trends, warm-started sessions marked</source>
+        <translation>Un PDF des séances du sujet avec leurs tendances, les séances avec reprise des poids étant signalées</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Save the session&apos;s report as PDF</source>
+        <translation>Enregistrer le rapport de la séance en PDF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the subject&apos;s progress report as PDF</source>
+        <translation>Enregistrer le rapport d&apos;évolution du sujet en PDF</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>PDF files (*.pdf)</source>
+        <translation>Fichiers PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Writing the report of session %1 to %2…</source>
+        <translation>Écriture du rapport de la séance %1 dans %2…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Report of session %1 (%2 pages) written to %3.</source>
+        <translation>Rapport de la séance %1 (%2 pages) écrit dans %3.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The report of session %1 failed: %2</source>
+        <translation>Le rapport de la séance %1 a échoué : %2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Writing the progress report of %1 to %2…</source>
+        <translation>Écriture du rapport d&apos;évolution de %1 dans %2…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Progress report of %1 (%2 pages) written to %3.</source>
+        <translation>Rapport d&apos;évolution de %1 (%2 pages) écrit dans %3.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The progress report of %1 failed: %2</source>
+        <translation>Le rapport d&apos;évolution de %1 a échoué : %2</translation>
     </message>
 </context>
 <context>
@@ -863,7 +931,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+262"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+264"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -884,6 +952,199 @@ peak |u|</source>
         <location filename="../../ui/plot/plot_widget.cpp" line="+16"/>
         <source>Plots</source>
         <translation>Courbes</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ProgressReport</name>
+    <message>
+        <location filename="../../ui/report/progress_report.cpp" line="+43"/>
+        <source>zero</source>
+        <translation>zéro</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>learned (set gone)</source>
+        <translation>appris (jeu supprimé)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>session %1 (v%2)</source>
+        <translation>séance %1 (v%2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>learned v%1</source>
+        <translation>appris v%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Started from</source>
+        <translation>Poids de départ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS error shoulder (°)</source>
+        <translation>Erreur RMS épaule (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS error elbow (°)</source>
+        <translation>Erreur RMS coude (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time to sliding surface (s)</source>
+        <translation>Temps pour atteindre la surface de glissement (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak torque shoulder (N m)</source>
+        <translation>Couple maximal épaule (N m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak torque elbow (N m)</source>
+        <translation>Couple maximal coude (N m)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>(no sessions stored)</source>
+        <translation>(aucune séance enregistrée)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+1"/>
+        <source>shoulder</source>
+        <translation>épaule</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <location line="+1"/>
+        <source>elbow</source>
+        <translation>coude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>last ||s|| ≥ delta</source>
+        <translation>dernier ||s|| ≥ delta</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>RMS tracking error after 10 s</source>
+        <translation>Erreur de suivi RMS après 10 s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error</source>
+        <translation>erreur</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time to the sliding surface</source>
+        <translation>Temps pour atteindre la surface de glissement</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>time</source>
+        <translation>temps</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Peak torque</source>
+        <translation>Couple maximal</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>|u|</source>
+        <translation>|u|</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>N m</source>
+        <translation>N m</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>ExoRehab progress report</source>
+        <translation>Rapport d&apos;évolution ExoRehab</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Progress of subject %1</source>
+        <translation>Évolution du sujet %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1, born %2, %3 kg, %4 m. %5 sessions, %6 of them started from learned weights (tinted rows, filled points).</source>
+        <translation>%1, né(e) en %2, %3 kg, %4 m. %5 séances, dont %6 démarrées à partir de poids appris (lignes teintées, points pleins).</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Trends over the sessions (● from learned weights, ○ from zero, × did not complete)</source>
+        <translation>Tendances au fil des séances (● à partir de poids appris, ○ à partir de zéro, × non terminée)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Sessions (oldest first; tinted: started from learned weights)</source>
+        <translation>Séances (les plus anciennes d&apos;abord ; teintées : démarrées à partir de poids appris)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>RMS error: after the first 10 s (the transient), — for shorter sessions. Time to the sliding surface: the last time ||s|| ≥ delta, 0 when it never was. Peak torque: the largest |u| applied.</source>
+        <translation>Erreur RMS : après les 10 premières secondes (le transitoire), — pour les séances plus courtes. Temps pour atteindre la surface de glissement : le dernier instant où ||s|| ≥ delta, 0 si cela ne s&apos;est jamais produit. Couple maximal : le plus grand |u| appliqué.</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ReportDocument</name>
+    <message>
+        <location filename="../../ui/report/report_document.cpp" line="+108"/>
+        <source>Subject %1</source>
+        <translation>Sujet %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>ExoRehab · made %1 · %2</source>
+        <translation>ExoRehab · généré le %1 · %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Page %1 of %2</source>
+        <translation>Page %1 sur %2</translation>
     </message>
 </context>
 <context>
@@ -1067,13 +1328,13 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+34"/>
-        <location line="+301"/>
+        <location filename="../../ui/app/session_page.cpp" line="+36"/>
+        <location line="+314"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-289"/>
+        <location line="-302"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1125,7 +1386,7 @@ peak |u|</source>
         <translation>Appris le %1 par la %2.</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -1140,7 +1401,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+57"/>
         <source>drive fault: %1</source>
         <translation>défaut variateur : %1</translation>
     </message>
@@ -1351,9 +1612,544 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::SessionReport</name>
+    <message>
+        <location filename="../../ui/report/session_report.cpp" line="+32"/>
+        <source>No samples were recorded: nothing to plot.</source>
+        <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The log cannot be read: %1</source>
+        <translation>Le journal ne peut pas être lu : %1</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>ExoRehab session report</source>
+        <translation>Rapport de séance ExoRehab</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Session %1 · %2 · %3</source>
+        <translation>Séance %1 · %2 · %3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Subject</source>
+        <translation>Sujet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Tracking, per joint (over the exercise; the transient is the first 10 s)</source>
+        <translation>Suivi, par articulation (sur l&apos;exercice ; le transitoire correspond aux 10 premières secondes)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sliding surface and adaptation</source>
+        <translation>Surface de glissement et adaptation</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exercise parameters (SI units: rad, s, rad/s)</source>
+        <translation>Paramètres de l&apos;exercice (unités SI : rad, s, rad/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source>(not stored)</source>
+        <translation>(non enregistrés)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Controller gains (%1)</source>
+        <translation>Gains du contrôleur (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timing of the control loop</source>
+        <translation>Mesures temporelles de la boucle de commande</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Plots over the whole session: angles and tracking errors (degrees)</source>
+        <translation>Courbes sur toute la séance : angles et erreurs de suivi (degrés)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plots over the whole session: torques (N m), the sliding variable and the network weights</source>
+        <translation>Courbes sur toute la séance : couples (N m), variable de glissement et poids du réseau</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Events (%1)</source>
+        <translation>Événements (%1)</translation>
+    </message>
+    <message>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+55"/>
+        <source>completed</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>aborted</source>
+        <translation>interrompue (arrêt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>interrupted</source>
+        <translation>interrompue (plantage)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
+        <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>INTERRUPTED: the program ended before the session did (a crash, a kill or a power cut). </source>
+        <translation>INTERROMPUE (PLANTAGE) : le programme s&apos;est arrêté avant la fin de la séance (plantage, arrêt forcé ou coupure de courant). </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ABORTED: the session was stopped before its end: %1. </source>
+        <translation>INTERROMPUE (ARRÊT) : la séance a été arrêtée avant sa fin : %1. </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>STILL RUNNING: the session had not ended when this report was made. </source>
+        <translation>TOUJOURS EN COURS : la séance n&apos;était pas terminée lorsque ce rapport a été établi. </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+14"/>
+        <source>Code</source>
+        <translation>Code</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>Record</source>
+        <translation>Fiche</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not found in the file</source>
+        <translation>introuvable dans le fichier</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>shoulder </source>
+        <translation>épaule </translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>elbow </source>
+        <translation>coude </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>device limits</source>
+        <translation>limites de l&apos;appareil</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Sex</source>
+        <translation>Sexe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Age</source>
+        <translation>Âge</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 years (born %2)</source>
+        <translation>%1 ans (né(e) en %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dominant side</source>
+        <translation>Côté dominant</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Body mass</source>
+        <translation>Masse corporelle</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 kg</source>
+        <translation>%1 kg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Allowed range</source>
+        <translation>Plage autorisée</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no: the learned weights started at zero</source>
+        <translation>non : les poids appris sont partis de zéro</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>yes: learned weights version %1, learned in session %2</source>
+        <translation>oui : poids appris version %1, appris lors de la séance %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>(unknown)</source>
+        <translation>(inconnue)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>yes: learned weights set %1 (no longer stored)</source>
+        <translation>oui : jeu de poids appris %1 (n&apos;est plus enregistré)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Started</source>
+        <translation>Début</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ended</source>
+        <translation>Fin</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>— (no end stored)</source>
+        <translation>— (aucune fin enregistrée)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Duration</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>exercise %1 s; recorded %2 s (%3 samples)</source>
+        <translation>exercice %1 s ; enregistré %2 s (%3 échantillons)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exercise</source>
+        <translation>Exercice</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Backend</source>
+        <translation>Matériel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>, paced at the control rate</source>
+        <translation>, cadencé à la fréquence de commande</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>, free-running (simulation)</source>
+        <translation>, sans cadencement (simulation)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Real-time setup</source>
+        <translation>Configuration temps réel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>End reason</source>
+        <translation>Raison de fin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Learned weights</source>
+        <translation>Poids appris</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Therapist note</source>
+        <translation>Note du thérapeute</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>(none)</source>
+        <translation>(aucune)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Per joint</source>
+        <translation>Par articulation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>RMS tracking error after 10 s (°)</source>
+        <translation>Erreur de suivi RMS après 10 s (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max |tracking error| after 10 s (°)</source>
+        <translation>|Erreur de suivi| max après 10 s (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS tracking error, whole exercise (°)</source>
+        <translation>Erreur de suivi RMS, exercice entier (°)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Max |tracking error|, whole exercise (°)</source>
+        <translation>|Erreur de suivi| max, exercice entier (°)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Transient over (last |e| ≥ 0.57°) (s)</source>
+        <translation>Fin du transitoire (dernier |e| ≥ 0,57°) (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Range of motion reached (°)</source>
+        <translation>Amplitude articulaire atteinte (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS torque (N m)</source>
+        <translation>Couple RMS (N m)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Peak |torque| (N m)</source>
+        <translation>|Couple| max (N m)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Torque limit (N m)</source>
+        <translation>Limite de couple (N m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>* from the recorded log: the session did not end, no metrics were stored</source>
+        <translation>* d&apos;après le journal enregistré : la séance ne s&apos;est pas terminée, aucune mesure n&apos;a été enregistrée</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1 s (the last time ||s|| ≥ delta)</source>
+        <translation>%1 s (dernier instant où ||s|| ≥ delta)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>from the start (||s|| never reached delta)</source>
+        <translation>dès le début (||s|| n&apos;a jamais atteint delta)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 s * (the last time ||s|| ≥ delta in the recorded log)</source>
+        <translation>%1 s * (dernier instant où ||s|| ≥ delta dans le journal enregistré)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>from the start * (||s|| never reached delta in the log)</source>
+        <translation>dès le début * (||s|| n&apos;a jamais atteint delta dans le journal)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>never (||s|| never reached delta)</source>
+        <translation>jamais (||s|| n&apos;a jamais atteint delta)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>for good from t = %1 s; adapting for %2 s in all</source>
+        <translation>définitivement à partir de t = %1 s ; adaptation pendant %2 s au total</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not frozen at the end (||s|| ≥ delta on the last sample)</source>
+        <translation>non figée à la fin (||s|| ≥ delta sur le dernier échantillon)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Time to the sliding surface</source>
+        <translation>Temps pour atteindre la surface de glissement</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dead zone delta</source>
+        <translation>Zone morte delta</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak ||s||</source>
+        <translation>||s|| max</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; after 10 s: %2</source>
+        <translation>%1 ; après 10 s : %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Adaptation frozen (||s|| &lt; delta)</source>
+        <translation>Adaptation figée (||s|| &lt; delta)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Final ||W_hat||</source>
+        <translation>||W_hat|| final</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Share of the torque from u_NN</source>
+        <translation>Part du couple due à u_NN</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>first second %1, after 10 s %2</source>
+        <translation>première seconde %1, après 10 s %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Torque at its limit</source>
+        <translation>Couple à sa limite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 control steps</source>
+        <translation>%1 pas de commande</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Control loop (µs)</source>
+        <translation>Boucle de commande (µs)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>mean</source>
+        <translation>moyenne</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>99th percentile</source>
+        <translation>99e centile</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Period</source>
+        <translation>Période</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wake-up latency</source>
+        <translation>Latence de réveil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Compute</source>
+        <translation>Calcul</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cycles</source>
+        <translation>Cycles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Overruns (deadline missed)</source>
+        <translation>Dépassements (échéance manquée)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Telemetry samples dropped</source>
+        <translation>Échantillons de télémétrie perdus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Samples lost by the recorder</source>
+        <translation>Échantillons perdus par l&apos;enregistreur</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Event</source>
+        <translation>Événement</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joint</source>
+        <translation>Articulation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Message</source>
+        <translation>Message</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>shoulder</source>
+        <translation>épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>elbow</source>
+        <translation>coude</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>(no events stored)</source>
+        <translation>(aucun événement enregistré)</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SessionStateBar</name>
     <message>
-        <location filename="../../ui/app/session_state_bar.cpp" line="+33"/>
+        <location filename="../../ui/app/session_state_bar.cpp" line="+34"/>
         <location line="+16"/>
         <source>IDLE</source>
         <translation>EN ATTENTE</translation>
@@ -1421,11 +2217,16 @@ peak |u|</source>
     </message>
     <message>
         <location line="+39"/>
-        <source>%1 / %2</source>
-        <translation>%1 / %2</translation>
+        <source>%1 / %2 (%3 left)</source>
+        <translation>%1 / %2 (reste %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
+        <source>return to rest %1</source>
+        <translation>retour au repos %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>session #%1</source>
         <translation>séance n° %1</translation>
     </message>
@@ -1943,7 +2744,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectsPage</name>
     <message>
-        <location filename="../../ui/app/subjects_page.cpp" line="+52"/>
+        <location filename="../../ui/app/subjects_page.cpp" line="+45"/>
         <source>Search subjects</source>
         <translation>Rechercher des sujets</translation>
     </message>
@@ -1974,17 +2775,17 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+96"/>
+        <location line="+98"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-93"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>Sessions of the subject</source>
         <translation>Séances du sujet</translation>
     </message>
@@ -2014,7 +2815,12 @@ peak |u|</source>
         <translation>Désarchiver</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
+        <source>No subjects yet: use &quot;Add subject...&quot; to register the first one.</source>
+        <translation>Aucun sujet pour l&apos;instant : utilisez « Ajouter un sujet… » pour enregistrer le premier.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Select a subject to see their sessions and learned weights.</source>
         <translation>Sélectionnez un sujet pour voir ses séances et ses poids appris.</translation>
     </message>

@@ -71,13 +71,14 @@ void PlotCanvas::setScrollingWindow(double seconds, double stepSeconds) {
     time_.stepSeconds = stepSeconds;
 }
 
-void PlotCanvas::setFixedTimeRange(double t0, double t1) {
+void PlotCanvas::setFixedTimeRange(double t0, double t1, bool exact) {
     if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 > t0)) {
         throw std::invalid_argument("PlotCanvas::setFixedTimeRange: need finite t0 < t1 (s)");
     }
     time_.mode = TimeMode::Fixed;
     time_.fixedT0 = t0;
     time_.fixedT1 = t1;
+    time_.fixedExact = exact;
 }
 
 int PlotCanvas::addSeries(const QString& name, const SeriesData& data, SeriesStyle style) {
@@ -263,7 +264,7 @@ void PlotCanvas::refreshLabels() {
         const QString suffix = window_.inMinutes ? tr(" min") : tr(" s");
         const double step = window_.tickStep / unit;
         const int decimals = std::min(1, decimalsForStep(step));
-        for (int k = 0; k <= time_.intervals; ++k) {
+        for (int k = 0; k <= window_.intervals; ++k) {
             xLabels_.push_back(tickText(window_.t0 / unit + k * step, decimals, step, suffix));
         }
     }
@@ -280,8 +281,8 @@ void PlotCanvas::drawAxes(QPainter& p) const {
         const double y = a.bottom() - a.height() * k / kYIntervals;
         p.drawLine(QPointF(a.left(), y), QPointF(a.right(), y));
     }
-    for (int k = 1; timeAxisLabels_ && k < time_.intervals; ++k) {
-        const double x = a.left() + a.width() * k / time_.intervals;
+    for (int k = 1; timeAxisLabels_ && k < window_.intervals; ++k) {
+        const double x = a.left() + a.width() * k / window_.intervals;
         p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
     }
     p.setPen(QPen(st::frame(), 1.0));
@@ -298,8 +299,8 @@ void PlotCanvas::drawAxes(QPainter& p) const {
         const QRectF box(a.left() - st::kTickLength - 2 - yLabelWidth_, y - h / 2, yLabelWidth_, h);
         p.drawText(box, Qt::AlignRight | Qt::AlignVCenter, yLabels_[k]);
     }
-    for (int k = 0; timeAxisLabels_ && k <= time_.intervals && k < xLabels_.size(); ++k) {
-        const double x = a.left() + a.width() * k / time_.intervals;
+    for (int k = 0; timeAxisLabels_ && k <= window_.intervals && k < xLabels_.size(); ++k) {
+        const double x = a.left() + a.width() * k / window_.intervals;
         p.drawLine(QPointF(x, a.bottom()), QPointF(x, a.bottom() + st::kTickLength));
         const QRectF box(x - 50, a.bottom() + st::kTickLength, 100, h);
         p.drawText(box, Qt::AlignHCenter | Qt::AlignTop, xLabels_[k]);

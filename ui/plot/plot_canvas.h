@@ -69,7 +69,8 @@ class PlotCanvas {
     void setTimeMode(TimeMode mode) { time_.mode = mode; }
     TimeMode timeMode() const { return time_.mode; }
     void setScrollingWindow(double seconds, double stepSeconds);
-    void setFixedTimeRange(double t0, double t1);  // also selects TimeMode::Fixed
+    // Also selects TimeMode::Fixed; widened to nice ticks unless `exact`.
+    void setFixedTimeRange(double t0, double t1, bool exact = false);
 
     // Returns the series' index. The canvas keeps a pointer: `data` must outlive it.
     int addSeries(const QString& name, const SeriesData& data, SeriesStyle style = {});

@@ -15,6 +15,7 @@ TimeWindow spanning(double t0, double t1, int intervals) {
     w.t0 = t0;
     w.t1 = t1;
     w.tickStep = (t1 - t0) / intervals;
+    w.intervals = intervals;
     w.inMinutes = t1 - t0 > kMinutesFrom;
     return w;
 }
@@ -28,12 +29,22 @@ TimeWindow timeWindowFor(const TimeWindowSettings& settings, bool hasData, doubl
         case TimeMode::Fixed: {
             const double t1 =
                 settings.fixedT1 > settings.fixedT0 ? settings.fixedT1 : settings.fixedT0 + 1.0;
-            // Widened to nice ticks (0 to 10 s in 2 s, not 0 to 9 s in 1.8 s).
+            if (settings.fixedExact) return spanning(settings.fixedT0, t1, intervals);
             const bool minutes = t1 - settings.fixedT0 > kMinutesFrom;
             const double unit = minutes ? 60.0 : 1.0;
-            const AxisRange r =
-                niceRange(settings.fixedT0 / unit, t1 / unit, intervals, 1e-6, true);
-            TimeWindow w = spanning(r.lo * unit, r.hi * unit, intervals);
+            AxisRange best;
+            int best_n = 0;
+            // The asked-for count first: on a tie it is kept.
+            const int counts[] = {intervals, intervals + 1, intervals - 1, intervals + 2};
+            for (const int n : counts) {
+                if (n < 2) continue;
+                const AxisRange r = niceRange(settings.fixedT0 / unit, t1 / unit, n, 1e-6, true);
+                if (best_n == 0 || r.span() < best.span() - 1e-9) {
+                    best = r;
+                    best_n = n;
+                }
+            }
+            TimeWindow w = spanning(best.lo * unit, best.hi * unit, best_n);
             w.inMinutes = minutes;
             return w;
         }

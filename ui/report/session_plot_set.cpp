@@ -77,7 +77,7 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionPlotData& d
         case SNorm:
             c.setTitle(Tr::tr("Sliding variable ||s||"));
             c.setYAxis(Tr::tr("||s||"), QString(), 2);
-            c.setYRangeAuto(0.1);
+            c.setYRangeAuto(0.1, true);
             c.addSeries(Tr::tr("||s||"), data.data(C::SNorm), {.colorIndex = 2});
             c.addMarker(Tr::tr("delta = %1").arg(delta), delta);
             break;
@@ -85,7 +85,7 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionPlotData& d
         case CanvasCount:
             c.setTitle(Tr::tr("Network weights ||W_hat||"));
             c.setYAxis(Tr::tr("||W_hat||"), QString(), 2);
-            c.setYRangeAuto(0.1);
+            c.setYRangeAuto(0.1, true);
             c.addSeries(Tr::tr("||W_hat||"), data.data(C::WNorm), {.colorIndex = 3});
             break;
     }

@@ -26,7 +26,7 @@ QRectF TrendPlot::paint(QPainter& p, const QRectF& rect) const {
     canvas.setTitle(title);
     canvas.setYAxis(label, unit, decimals);
     canvas.setYRangeAuto(minimumSpan);
-    canvas.setFixedTimeRange(0.5, std::max(1, n) + 0.5);
+    canvas.setFixedTimeRange(0.5, std::max(1, n) + 0.5, true);  // session k at x = k
     canvas.setTimeAxisLabels(false);
     canvas.setAntialiasing(true);
     for (const TrendSeries& s : series) {

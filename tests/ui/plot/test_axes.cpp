@@ -87,10 +87,19 @@ class AxisTest : public QObject {
         s.fixedT0 = 0.0;
         s.fixedT1 = 30.0;
         QCOMPARE(timeWindowFor(s, false, 0.0, 0.0).tickStep, 6.0);
-        s.fixedT1 = 9.0;  // a 5 s session and its return to rest: 0 to 10 s in 2 s
+        s.fixedT1 = 9.0;  // a 5 s session and its return to rest: 6 ticks of 1.5 s, not 1.8 s
         const TimeWindow nine = timeWindowFor(s, false, 0.0, 0.0);
-        QCOMPARE(nine.t1, 10.0);
-        QCOMPARE(nine.tickStep, 2.0);
+        QCOMPARE(nine.t1, 9.0);
+        QCOMPARE(nine.tickStep, 1.5);
+        QCOMPARE(nine.intervals, 6);
+        s.fixedT1 = 606.0;  // a 10.1 min session: 10.5 min in 7 ticks of 1.5 min, not 12.5 min
+        const TimeWindow ten = timeWindowFor(s, false, 0.0, 0.0);
+        QVERIFY(ten.inMinutes);
+        QCOMPARE(ten.t1, 630.0);
+        QCOMPARE(ten.intervals, 7);
+        s.fixedT1 = 9.0;
+        s.fixedExact = true;  // e.g. sessions 1..n at x = 1..n
+        QCOMPARE(timeWindowFor(s, false, 0.0, 0.0).tickStep, 1.8);
     }
 
     void aNormNeverGoesBelowZero() {
