@@ -1,7 +1,5 @@
 #include "ui/report/session_plot_set.h"
 
-#include "ui/plot/axis_range.h"
-
 namespace exo::ui {
 namespace {
 
@@ -14,12 +12,8 @@ struct Tr {
 
 SessionPlotData::SessionPlotData(const SessionSeries& series)
     : empty_(SeriesCapacity{1, 0, 0.1}), t0_(series.t_first), t1_(series.t_last) {
+    // The canvas's fixed time range widens [t0, t1] to nice ticks itself.
     if (!(t1_ > t0_)) t1_ = t0_ + 1.0;
-    // Nice ends, as the live plots' whole-session view has: ticks at 0, 4, 8 s, not 3.8 s.
-    const double unit = t1_ - t0_ > 180.0 ? 60.0 : 1.0;
-    const AxisRange nice = niceRange(t0_ / unit, t1_ / unit, 5, 1e-6, true);
-    t0_ = nice.lo * unit;
-    t1_ = nice.hi * unit;
     data_.resize(kSessionChannels);
     for (int c = 0; c < kSessionChannels; ++c) {
         const auto& points = series.channels[static_cast<std::size_t>(c)];

@@ -97,6 +97,8 @@ class AxisTest : public QObject {
         QVERIFY(ten.inMinutes);
         QCOMPARE(ten.t1, 630.0);
         QCOMPARE(ten.intervals, 7);
+        s.fixedT1 = 44.002;  // the paper's 40 s and the return to rest: 48 s in 6 ticks of 8 s
+        QCOMPARE(timeWindowFor(s, false, 0.0, 0.0).t1, 48.0);
         s.fixedT1 = 9.0;
         s.fixedExact = true;  // e.g. sessions 1..n at x = 1..n
         QCOMPARE(timeWindowFor(s, false, 0.0, 0.0).tickStep, 1.8);
