@@ -47,11 +47,11 @@ QString startedFrom(const ProgressSession& s) {
 }
 
 TextTable sessionsTable(const ProgressReportData& d) {
-    TextTable t({{Tr::tr("Session"), 1.0, Qt::AlignRight},
-                 {Tr::tr("Date"), 1.8},
-                 {Tr::tr("Exercise"), 1.2},
-                 {Tr::tr("Controller"), 1.2},
-                 {Tr::tr("Status"), 1.6},
+    TextTable t({{Tr::tr("Session"), 0.95, Qt::AlignRight},
+                 {Tr::tr("Date"), 2.0},
+                 {Tr::tr("Exercise"), 1.05},
+                 {Tr::tr("Controller"), 1.45},
+                 {Tr::tr("Status"), 1.35},
                  {Tr::tr("Started from"), 1.5},
                  {Tr::tr("RMS error shoulder (°)"), 1.1, Qt::AlignRight},
                  {Tr::tr("RMS error elbow (°)"), 1.1, Qt::AlignRight},
