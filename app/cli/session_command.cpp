@@ -83,13 +83,7 @@ void runShow(const SessionOptions& o) {
                 {"last_cycle", totals.last_cycle}};
     j["timing"] = parsedOrNull(r.timing_json);
     j["metrics"] = parsedOrNull(r.metrics_json);
-    nlohmann::json events = nlohmann::json::array();
-    for (const auto& e : log.events(r.id)) {
-        nlohmann::json ej{{"t", e.t}, {"code", e.code_name}, {"message", e.message}};
-        if (e.joint) ej["joint"] = *e.joint + 1;
-        events.push_back(ej);
-    }
-    j["events"] = events;
+    j["events"] = services::storedEventsJson(log, r.id);
     if (o.json) {
         j["exercise_snapshot"] = r.exercise_snapshot;
         j["config_snapshot"] = r.config_snapshot;

@@ -144,6 +144,16 @@ SessionEvent toSessionEvent(const db::StoredEvent& e) {
 
 }  // namespace
 
+nlohmann::json storedEventsJson(const db::TelemetryLogReader& log, std::int64_t session_id) {
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : log.events(session_id)) {
+        nlohmann::json j = eventToJson(toSessionEvent(e));
+        j["code"] = e.code_name;  // as stored, also for a code this build does not know
+        events.push_back(std::move(j));
+    }
+    return events;
+}
+
 nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_id) {
     const db::SessionRecord r = findSession(database, session_id);
     db::Connection& c = database.connection();
@@ -158,12 +168,7 @@ nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_i
             weights["learned_in_session"] = w.session_id ? nlohmann::json(*w.session_id) : nullptr;
         }
     }
-    nlohmann::json events = nlohmann::json::array();
-    for (const auto& e : log.events(r.id)) {
-        nlohmann::json j = eventToJson(toSessionEvent(e));
-        j["code"] = e.code_name;  // as stored, also for a code this build does not know
-        events.push_back(std::move(j));
-    }
+    const nlohmann::json events = storedEventsJson(log, r.id);
     return {{"id", r.id},
             {"subject", r.subject_code},
             {"exercise", r.exercise_name},

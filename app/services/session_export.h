@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "db/database.h"
+#include "db/telemetry_log.h"
 
 namespace exo::services {
 
@@ -32,6 +33,8 @@ std::string csvUnitsLine(const std::vector<std::string>& columns);
 //  timing, events [{t, code, message[, joint]}], exercise_snapshot, config_snapshot}.
 // Throws std::invalid_argument for an unknown session.
 nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_id);
+// A stored session's events as eventToJson writes them ({t, code, message, joint}).
+nlohmann::json storedEventsJson(const db::TelemetryLogReader& log, std::int64_t session_id);
 // Writes sessionSummaryJson to `path` (a temporary file renamed: no partial file).
 void exportSessionJson(db::Database& database, std::int64_t session_id, const std::string& path);
 
