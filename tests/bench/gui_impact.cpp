@@ -1,12 +1,13 @@
-// exorehab_gui_impact [--seconds S] [--pairs N] [--config FILE.yaml] [--json FILE]: does the GUI
-// disturb the real-time loop? The same paced session (NN-ITSM, subject s2, the paper's protocol,
-// simulator) runs in pairs in one process: once headless, once with the Session page's live plots
-// (SessionPlots, 1600x900, offscreen) fed from the LiveFeed and repainted every 33 ms on the GUI
-// thread. The order alternates from pair to pair (H G, G H, ...) so that a drift in the machine's
-// load does not favour one side. It prints each run's p99 wake-up latency and overruns, the
-// medians of each side and their ratios, and the GUI thread's work per frame (drain + repaint),
-// median and p90. On a shared virtual machine one pair is noise (stalls of 10-30 ms come and go):
-// take several.
+// exorehab_gui_impact [--seconds S] [--pairs N] [--spin-ms MS] [--config FILE.yaml] [--json F]:
+// does the GUI disturb the real-time loop? The same paced session (NN-ITSM, subject s2, the
+// paper's protocol, simulator) runs in pairs in one process: once headless, once with the
+// Session page's live plots (SessionPlots, 1600x900, offscreen) fed from the LiveFeed and
+// repainted every 33 ms on the GUI thread. The order alternates from pair to pair (H G, G H,
+// ...) so that a drift in the machine's load does not favour one side. It prints each run's p99
+// wake-up latency and overruns, the medians of each side and their ratios, and the GUI thread's
+// work per frame (drain + repaint), median and p90. On a shared virtual machine one pair is
+// noise (stalls of 10-30 ms come and go): take several. --spin-ms MS replaces the painting by
+// a busy wait of MS per frame: a control for "any work on the other CPU".
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -77,7 +78,9 @@ struct GuiRun {
     long points_last_frame = 0;
 };
 
-GuiRun runWithGui(QApplication& app, double seconds, const std::string& config) {
+// spin_ms > 0: a control experiment. The GUI thread drains the feed but, instead of painting,
+// spins that long each frame: does any work on the other CPU cost the loop as much?
+GuiRun runWithGui(QApplication& app, double seconds, const std::string& config, double spin_ms) {
     ui::SessionPlots plots;
     plots.resize(1600, 900);
     plots.show();
@@ -92,8 +95,17 @@ GuiRun runWithGui(QApplication& app, double seconds, const std::string& config) 
     QTimer timer;
     QObject::connect(&timer, &QTimer::timeout, [&] {
         const auto start = std::chrono::steady_clock::now();
-        feed.drain([](const SessionEvent&) {}, [&](const TelemetrySample& s) { plots.append(s); });
-        plots.plotWidget()->repaint();  // synchronous: the frame's whole cost is measured here
+        if (spin_ms > 0.0) {
+            feed.drain([](const SessionEvent&) {}, [](const TelemetrySample&) {});
+            while (
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count() < spin_ms) {
+            }
+        } else {
+            feed.drain([](const SessionEvent&) {},
+                       [&](const TelemetrySample& s) { plots.append(s); });
+            plots.plotWidget()->repaint();  // synchronous: the frame's whole cost is measured
+        }
         run.frame_ms.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count());
@@ -123,12 +135,14 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     double seconds = 60.0;
     int pairs = 1;
+    double spin_ms = 0.0;  // --spin-ms: the control experiment, see runWithGui
     std::string json_path;
     std::string config;  // e.g. a safety section that tolerates a loaded machine's stalls
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string flag = argv[i];
         if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
         if (flag == "--pairs") pairs = std::max(1, std::stoi(argv[i + 1]));
+        if (flag == "--spin-ms") spin_ms = std::stod(argv[i + 1]);
         if (flag == "--json") json_path = argv[i + 1];
         if (flag == "--config") config = argv[i + 1];
     }
@@ -144,7 +158,7 @@ int main(int argc, char** argv) {
                          seconds, gui ? "with the GUI's live plots" : "headless");
             services::SessionReport report;
             if (gui) {
-                GuiRun g = runWithGui(app, seconds, config);
+                GuiRun g = runWithGui(app, seconds, config, spin_ms);
                 report = g.report;
                 frame_ms.insert(frame_ms.end(), g.frame_ms.begin(), g.frame_ms.end());
                 dropped += g.dropped;
@@ -167,6 +181,8 @@ int main(int argc, char** argv) {
     const double over_g = median(over_gui);
     nlohmann::json j{{"seconds", seconds},
                      {"pairs", pairs},
+                     {"gui_side", spin_ms > 0.0 ? "spin " + std::to_string(spin_ms) + " ms a frame"
+                                                : std::string("live plots")},
                      {"gui_threads_off_the_session_cpu", kept_off},
                      {"runs", runs},
                      {"headless_median", {{"wakeup_latency_p99_us", lat_h}, {"overruns", over_h}}},
