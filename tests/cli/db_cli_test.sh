@@ -95,8 +95,10 @@ db_report)
     run report --subject S2 --pdf progress.pdf
     grep -q "over 2 sessions" out.txt || fail "progress: $(cat out.txt)"
     if command -v pdftotext >/dev/null; then
-        pdftotext session.pdf - | grep -q "learned in session 1" || fail "no warm start in the report"
-        pdftotext progress.pdf - | grep -q "Progress of subject S2" || fail "no progress title"
+        # Into files first: grep -q ending the pipe early would fail it under pipefail.
+        pdftotext session.pdf session.txt && pdftotext progress.pdf progress.txt
+        grep -q "learned in session 1" session.txt || fail "no warm start in the report"
+        grep -q "Progress of subject S2" progress.txt || fail "no progress title"
     fi
     expect_error "no session with id 5" report --db $db --session 5 --pdf none.pdf
     expect_error "no subject with code 'S7'" report --db $db --subject S7 --pdf none.pdf
