@@ -440,12 +440,12 @@
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+63"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>Loading session %1…</source>
         <translation>Chargement de la séance %1…</translation>
     </message>
@@ -503,7 +503,7 @@
         <translation>Courbes de la séance ouverte sur toute sa durée</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+41"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+35"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -1265,64 +1265,6 @@ peak |u|</source>
         <location line="+3"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
-    </message>
-</context>
-<context>
-    <name>exo::ui::SessionHistoryModel</name>
-    <message>
-        <location filename="../../ui/app/session_history_model.cpp" line="+26"/>
-        <source>running</source>
-        <translation>en cours</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>completed</source>
-        <translation>terminée</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>aborted</source>
-        <translation>interrompue (arrêt)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>interrupted</source>
-        <translation>interrompue (plantage)</translation>
-    </message>
-    <message>
-        <location line="+38"/>
-        <source>Session</source>
-        <translation>Séance</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Started</source>
-        <translation>Début</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Exercise</source>
-        <translation>Exercice</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Controller</source>
-        <translation>Contrôleur</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Backend</source>
-        <translation>Matériel</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Status</source>
-        <translation>État</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>End reason</source>
-        <translation>Raison de fin</translation>
     </message>
 </context>
 <context>
@@ -2357,6 +2299,29 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::SessionText</name>
+    <message>
+        <location filename="../../ui/app/session_text.cpp" line="+10"/>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>completed</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>aborted</source>
+        <translation>interrompue (arrêt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>interrupted</source>
+        <translation>interrompue (plantage)</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SubjectFieldCheck</name>
     <message>
         <location filename="../../ui/app/subject_field_check.cpp" line="+86"/>
@@ -2775,12 +2740,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+98"/>
+        <location line="+101"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location line="-93"/>
+        <location line="-96"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -2790,7 +2755,7 @@ peak |u|</source>
         <translation>Séances du sujet</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>Learned weights of the subject</source>
         <translation>Poids appris du sujet</translation>
     </message>

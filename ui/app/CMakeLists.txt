@@ -16,7 +16,7 @@ add_library(exorehab_ui STATIC
   main_window.cpp
   placeholder_page.cpp
   session_controls.cpp
-  session_history_model.cpp
+  session_text.cpp
   session_page.cpp
   session_plots.cpp
   session_readout.cpp

@@ -22,7 +22,7 @@
 #include "ui/app/history_plots.h"
 #include "ui/app/history_report_actions.h"
 #include "ui/app/history_table_model.h"
-#include "ui/app/session_history_model.h"
+#include "ui/app/session_text.h"
 
 namespace exo::ui {
 namespace {
@@ -197,12 +197,11 @@ bool HistoryPage::openSession(std::int64_t session_id) {
     const db::SessionRecord& r = *model_->session(row);
     open_id_ = session_id;
     plots_->clear();
-    open_title_->setText(tr("Session %1 · %2 · %3 · %4 on %5")
-                             .arg(session_id)
-                             .arg(QString::fromStdString(r.subject_code),
-                                  SessionHistoryModel::formatTime(r.started_at),
-                                  QString::fromStdString(r.controller_kind),
-                                  QString::fromStdString(r.backend)));
+    open_title_->setText(
+        tr("Session %1 · %2 · %3 · %4 on %5")
+            .arg(session_id)
+            .arg(QString::fromStdString(r.subject_code), SessionText::localTime(r.started_at),
+                 QString::fromStdString(r.controller_kind), QString::fromStdString(r.backend)));
     status_->setText(tr("Loading session %1…").arg(session_id));
     loader_->load(session_id);
     updateButtons();

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ui/app/session_history_model.h"
+#include "ui/app/session_text.h"
 #include "ui/app/units.h"
 
 namespace exo::ui {
@@ -88,7 +88,7 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
         case Id:
             return QVariant::fromValue(r.id);
         case Started:
-            return SessionHistoryModel::formatTime(r.started_at);
+            return SessionText::localTime(r.started_at);
         case Subject:
             return QString::fromStdString(r.subject_code);
         case Exercise:
@@ -98,7 +98,7 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
         case Backend:
             return QString::fromStdString(r.backend);
         case Status:
-            return SessionHistoryModel::formatStatus(r.status);
+            return SessionText::status(r.status);
         case EndReason:
             return QString::fromStdString(r.end_reason.value_or(""));
         case RmsShoulder:

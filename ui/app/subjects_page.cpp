@@ -13,7 +13,7 @@
 #include <QVBoxLayout>
 
 #include "ui/app/form_widgets.h"
-#include "ui/app/session_history_model.h"
+#include "ui/app/history_table_model.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subject_table_model.h"
 #include "ui/app/weights_history_model.h"
@@ -39,7 +39,7 @@ SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
     proxy_->setSortRole(SubjectTableModel::SortRole);
     proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
     proxy_->setFilterKeyColumn(-1);  // search every column (code, notes shown, ranges...)
-    sessions_ = new SessionHistoryModel(this);
+    sessions_ = new HistoryTableModel(this);
     weights_ = new WeightsHistoryModel(this);
 
     search_ = makeLineEdit(QStringLiteral("subjectSearch"), tr("Search subjects"),
@@ -70,6 +70,9 @@ SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
     auto* session_table =
         makeTable(QStringLiteral("subjectSessionTable"), tr("Sessions of the subject"));
     session_table->setModel(sessions_);
+    // The History page's model and columns; the subject and the backend go without saying here.
+    session_table->setColumnHidden(HistoryTableModel::Subject, true);
+    session_table->setColumnHidden(HistoryTableModel::Backend, true);
     auto* weights_table =
         makeTable(QStringLiteral("subjectWeightsTable"), tr("Learned weights of the subject"));
     weights_table->setModel(weights_);

@@ -15,7 +15,7 @@ class QTableView;
 
 namespace exo::ui {
 
-class SessionHistoryModel;
+class HistoryTableModel;
 class SubjectFormDialog;
 class SubjectTableModel;
 class WeightsHistoryModel;
@@ -51,7 +51,7 @@ class SubjectsPage : public QWidget {
     DatabaseReads reads_;
     SubjectTableModel* model_ = nullptr;
     QSortFilterProxyModel* proxy_ = nullptr;
-    SessionHistoryModel* sessions_ = nullptr;
+    HistoryTableModel* sessions_ = nullptr;
     WeightsHistoryModel* weights_ = nullptr;
     QLineEdit* search_ = nullptr;
     QCheckBox* show_archived_ = nullptr;

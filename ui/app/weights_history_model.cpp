@@ -2,7 +2,7 @@
 
 #include <QLocale>
 
-#include "ui/app/session_history_model.h"
+#include "ui/app/session_text.h"
 
 namespace exo::ui {
 
@@ -33,7 +33,7 @@ QVariant WeightsHistoryModel::data(const QModelIndex& index, int role) const {
         case FromSession:
             return w.session_id ? tr("#%1").arg(*w.session_id) : tr("not from a session");
         case Saved:
-            return SessionHistoryModel::formatTime(w.created_at);
+            return SessionText::localTime(w.created_at);
         case Size:
             return QLocale().formattedDataSize(static_cast<qint64>(w.blob.size()));
         default:
