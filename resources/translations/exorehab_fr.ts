@@ -957,7 +957,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::ProgressReport</name>
     <message>
-        <location filename="../../ui/report/progress_report.cpp" line="+43"/>
+        <location filename="../../ui/report/progress_report.cpp" line="+45"/>
         <source>zero</source>
         <translation>zéro</translation>
     </message>
@@ -1556,7 +1556,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
-        <location filename="../../ui/report/session_report.cpp" line="+32"/>
+        <location filename="../../ui/report/session_report.cpp" line="+34"/>
         <source>No samples were recorded: nothing to plot.</source>
         <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
     </message>
@@ -1632,27 +1632,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+55"/>
-        <source>completed</source>
-        <translation>terminée</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>aborted</source>
-        <translation>interrompue (arrêt)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>interrupted</source>
-        <translation>interrompue (plantage)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>running</source>
-        <translation>en cours</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+57"/>
         <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
         <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
     </message>
@@ -1778,7 +1758,7 @@ peak |u|</source>
         <translation>Fin</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>— (no end stored)</source>
         <translation>— (aucune fin enregistrée)</translation>
     </message>
@@ -2301,7 +2281,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
-        <location filename="../../ui/app/session_text.cpp" line="+10"/>
+        <location filename="../../ui/report/session_text.cpp" line="+10"/>
         <source>running</source>
         <translation>en cours</translation>
     </message>

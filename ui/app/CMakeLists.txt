@@ -16,7 +16,6 @@ add_library(exorehab_ui STATIC
   main_window.cpp
   placeholder_page.cpp
   session_controls.cpp
-  session_text.cpp
   session_page.cpp
   session_plots.cpp
   session_readout.cpp

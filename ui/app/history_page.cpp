@@ -22,7 +22,7 @@
 #include "ui/app/history_plots.h"
 #include "ui/app/history_report_actions.h"
 #include "ui/app/history_table_model.h"
-#include "ui/app/session_text.h"
+#include "ui/report/session_text.h"
 
 namespace exo::ui {
 namespace {

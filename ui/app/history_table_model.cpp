@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ui/app/session_text.h"
 #include "ui/app/units.h"
+#include "ui/report/session_text.h"
 
 namespace exo::ui {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <QLocale>
 
-#include "ui/app/session_text.h"
+#include "ui/report/session_text.h"
 
 namespace exo::ui {
 

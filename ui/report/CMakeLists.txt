@@ -12,6 +12,7 @@ add_library(exorehab_ui_report STATIC
   session_report.cpp
   session_report_data.cpp
   session_report_tables.cpp
+  session_text.cpp
   session_series.cpp
   text_table.cpp
   trend_plot.cpp)

@@ -1,5 +1,7 @@
 #include "ui/report/progress_report.h"
 
+#include "ui/report/session_text.h"
+
 #include <QCoreApplication>
 #include <QPainter>
 
@@ -61,8 +63,8 @@ TextTable sessionsTable(const ProgressReportData& d) {
                 ReportDocument::font(7.5), ReportDocument::font(7.0, true));
     for (const ProgressSession& s : d.sessions) {
         const db::SessionRecord& r = s.session;
-        t.addRow({QString::number(r.id), rf::localTime(r.started_at).left(16), qs(r.exercise_name),
-                  qs(r.controller_kind), session_tables::statusText(r.status), startedFrom(s),
+        t.addRow({QString::number(r.id), SessionText::localTime(r.started_at), qs(r.exercise_name),
+                  qs(r.controller_kind), SessionText::status(r.status), startedFrom(s),
                   fixed(rmsAfter(s, 0), 3), fixed(rmsAfter(s, 1), 3), fixed(surfaceTime(s), 3),
                   fixed(number(s.metrics, "peak_abs_u", 0), 2),
                   fixed(number(s.metrics, "peak_abs_u", 1), 2)},

@@ -29,12 +29,6 @@ QString fixed(const std::optional<double>& v, int decimals, double scale) {
     return QLocale().toString(shown, 'f', decimals);
 }
 
-QString localTime(const std::string& iso_utc) {
-    const QDateTime t = QDateTime::fromString(qs(iso_utc), Qt::ISODateWithMs);
-    if (!t.isValid()) return qs(iso_utc);
-    return t.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
-}
-
 QString ageAt(int birth_year, const std::string& iso_utc) {
     const QDateTime t = QDateTime::fromString(qs(iso_utc), Qt::ISODateWithMs);
     if (!t.isValid() || birth_year <= 0) return QString();

@@ -15,8 +15,6 @@ std::optional<double> number(const nlohmann::json& j, const char* key, int index
 // in the locale's form).
 QString fixed(const std::optional<double>& v, int decimals, double scale = 1.0);
 inline constexpr double kDegreesPerRadian = 57.29577951308232;
-// "2026-12-16 04:53:52" in local time; the text as stored when it is not an ISO time.
-QString localTime(const std::string& iso_utc);
 // Whole years between the birth year and the year of `iso_utc` ("" when unknown).
 QString ageAt(int birth_year, const std::string& iso_utc);
 QString qs(const std::string& s);

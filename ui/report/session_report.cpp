@@ -1,5 +1,7 @@
 #include "ui/report/session_report.h"
 
+#include "ui/report/session_text.h"
+
 #include <memory>
 
 #include <QCoreApplication>
@@ -64,7 +66,7 @@ SessionReportLayout writeSessionReport(const SessionReportData& d, const QString
     ReportFlow flow;
     flow.addTitle(Tr::tr("Session %1 · %2 · %3")
                       .arg(d.session.id)
-                      .arg(code, tables::statusText(d.session.status)));
+                      .arg(code, SessionText::status(d.session.status)));
     if (const QString notice = tables::statusNotice(d); !notice.isEmpty()) {
         flow.addTable(noticeTable(notice));
     }

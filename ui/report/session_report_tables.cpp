@@ -1,5 +1,7 @@
 #include "ui/report/session_report_tables.h"
 
+#include "ui/report/session_text.h"
+
 #include <string_view>
 
 #include <QCoreApplication>
@@ -48,20 +50,6 @@ QString realtimeSetup(const nlohmann::json& timing) {
 }
 
 }  // namespace
-
-QString statusText(db::SessionStatus status) {
-    switch (status) {
-        case db::SessionStatus::Completed:
-            return Tr::tr("completed");
-        case db::SessionStatus::Aborted:
-            return Tr::tr("aborted");
-        case db::SessionStatus::Interrupted:
-            return Tr::tr("interrupted");
-        case db::SessionStatus::Running:
-            return Tr::tr("running");
-    }
-    return QString();
-}
 
 QString statusNotice(const SessionReportData& d) {
     const auto& f = d.log.figures;
@@ -129,8 +117,9 @@ TextTable session(const SessionReportData& d) {
     }
     const auto& f = d.log.figures;
     return keyValues(
-        {{Tr::tr("Started"), rf::localTime(r.started_at)},
-         {Tr::tr("Ended"), r.ended_at ? rf::localTime(*r.ended_at) : Tr::tr("— (no end stored)")},
+        {{Tr::tr("Started"), SessionText::localTime(r.started_at, true)},
+         {Tr::tr("Ended"),
+          r.ended_at ? SessionText::localTime(*r.ended_at, true) : Tr::tr("— (no end stored)")},
          {Tr::tr("Duration"),
           Tr::tr("exercise %1 s; recorded %2 s (%3 samples)")
               .arg(fixed(number(d.metrics, "duration_s"), 1), fixed(f.t_last - f.t_first, 1))
@@ -140,7 +129,7 @@ TextTable session(const SessionReportData& d) {
          {Tr::tr("Backend"), qs(r.backend) + (r.realtime ? Tr::tr(", paced at the control rate")
                                                          : Tr::tr(", free-running (simulation)"))},
          {Tr::tr("Real-time setup"), realtimeSetup(d.timing)},
-         {Tr::tr("Status"), statusText(r.status)},
+         {Tr::tr("Status"), SessionText::status(r.status)},
          {Tr::tr("End reason"), qs(r.end_reason.value_or("—"))},
          {Tr::tr("Learned weights"), weights},
          {Tr::tr("Therapist note"), r.note.empty() ? Tr::tr("(none)") : qs(r.note)}},

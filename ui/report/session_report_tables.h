@@ -18,6 +18,5 @@ TextTable timing(const SessionReportData& d);
 TextTable events(const SessionReportData& d);
 // Empty for a completed session; else what happened and what the report holds.
 QString statusNotice(const SessionReportData& d);
-QString statusText(db::SessionStatus status);
 
 }  // namespace exo::ui::session_tables

@@ -1,4 +1,4 @@
-#include "ui/app/session_text.h"
+#include "ui/report/session_text.h"
 
 #include <QDateTime>
 
@@ -18,10 +18,11 @@ QString SessionText::status(db::SessionStatus status) {
     return {};
 }
 
-QString SessionText::localTime(const std::string& iso_utc) {
+QString SessionText::localTime(const std::string& iso_utc, bool seconds) {
     const QDateTime t = QDateTime::fromString(QString::fromStdString(iso_utc), Qt::ISODateWithMs);
     if (!t.isValid()) return QString::fromStdString(iso_utc);
-    return t.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"));
+    return t.toLocalTime().toString(seconds ? QStringLiteral("yyyy-MM-dd HH:mm:ss")
+                                            : QStringLiteral("yyyy-MM-dd HH:mm"));
 }
 
 }  // namespace exo::ui
