@@ -3,24 +3,11 @@
 #include <nlohmann/json.hpp>
 
 #include "ui/app/units.h"
+#include "ui/report/report_format.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui {
 namespace {
-
-// j[key] (index < 0) or j[key][index], when it is a number.
-std::optional<double> numberAt(const nlohmann::json& j, const char* key, int index) {
-    const auto it = j.find(key);
-    if (it == j.end()) return std::nullopt;
-    const nlohmann::json* v = &*it;
-    if (index >= 0) {
-        const auto i = static_cast<std::size_t>(index);
-        if (!it->is_array() || it->size() <= i) return std::nullopt;
-        v = &(*it)[i];
-    }
-    if (!v->is_number()) return std::nullopt;
-    return v->get<double>();
-}
 
 QString formatOptional(const std::optional<double>& v, double scale, int decimals,
                        const QString& unit) {
@@ -35,15 +22,15 @@ HistoryTableModel::Metrics HistoryTableModel::parseMetrics(const std::optional<s
     if (!json) return m;
     const auto j = nlohmann::json::parse(*json, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return m;
-    m.duration_s = numberAt(j, "duration_s", -1);
-    m.delta = numberAt(j, "delta", -1);
+    m.duration_s = report_format::number(j, "duration_s", -1);
+    m.delta = report_format::number(j, "delta", -1);
     for (int joint = 0; joint < 2; ++joint) {
         const auto k = static_cast<std::size_t>(joint);
         // Only an exercise longer than 10 s has an "after 10 s" figure.
         if (m.duration_s && *m.duration_s > 10.0) {
-            m.rms_after_10s_rad[k] = numberAt(j, "rms_error_after_10s", joint);
+            m.rms_after_10s_rad[k] = report_format::number(j, "rms_error_after_10s", joint);
         }
-        m.peak_abs_u[k] = numberAt(j, "peak_abs_u", joint);
+        m.peak_abs_u[k] = report_format::number(j, "peak_abs_u", joint);
     }
     return m;
 }
