@@ -146,6 +146,9 @@ void CanExo::activate() {
     }
     heartbeat_on_ = true;
     heartbeat_started_ = false;
+    // The loop's first cycle may come long after configure()'s read (mlockall, the
+    // thread's start): the TPDOs' silence counts from its SYNC, not from that read.
+    first_cycle_ = true;
     state_ = HardwareState::Active;
 }
 

@@ -63,6 +63,9 @@ class CanExo final : public ExoHardware {
         bool got_status_position = false;
         bool got_velocity_current = false;
         std::uint16_t statusword = 0;
+        // A TPDO1 came since the first cycle after configure()/activate(): until then
+        // `statusword` is the set-up's, not the enabled drive's.
+        bool status_since_start = false;
         std::int32_t position = 0;
         std::int32_t velocity = 0;
         std::int16_t current = 0;
@@ -94,9 +97,9 @@ class CanExo final : public ExoHardware {
     double dt_;
     HardwareState state_ = HardwareState::Unconfigured;
     HardwareFault fault_;
-    double epoch_ = 0.0;  // s, bus clock at the last configure()
-    double now_ = 0.0;    // s, bus clock: the time of the current (last) sample
-    bool first_cycle_ = true;
+    double epoch_ = 0.0;                  // s, bus clock at the last configure()
+    double now_ = 0.0;                    // s, bus clock: the time of the current (last) sample
+    bool first_cycle_ = true;             // the next read() restarts the TPDO-silence clocks
     bool heartbeat_on_ = false;           // from activate() to the next configure()
     bool heartbeat_started_ = false;      // the first cycle after activate() sends one at once
     double next_master_heartbeat_ = 0.0;  // s, bus clock

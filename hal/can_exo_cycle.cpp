@@ -47,6 +47,7 @@ void CanExo::dispatch(const CanFrame& f) noexcept {
         c.statusword = static_cast<std::uint16_t>(values[0]);
         c.position = canopen::asSigned(values[1], 32);
         c.got_status_position = true;
+        c.status_since_start = true;
     } else if (f.id == canopen::tpdoId(1, node)) {
         if (!epos2::kTpdo2Mapping.decode(f, values)) {
             AtomicCanCounters::add(counters_.wrong_length);
@@ -165,7 +166,8 @@ void CanExo::supervise(HardwareReading& out) noexcept {
             trip(FaultCode::DriveFault, j, c.statusword,
                  "drive %s (node %d): CiA 402 state '%s' (statusword 0x%04X)", kJointNames[j],
                  d.node_id, cia402::stateName(s), c.statusword);
-        } else if (state_ == HardwareState::Active && s != cia402::State::OperationEnabled) {
+        } else if (state_ == HardwareState::Active && c.status_since_start &&
+                   s != cia402::State::OperationEnabled) {
             trip(FaultCode::DriveFault, j, c.statusword,
                  "drive %s (node %d): left 'Operation enabled' for '%s' (statusword 0x%04X)",
                  kJointNames[j], d.node_id, cia402::stateName(s), c.statusword);
@@ -207,8 +209,13 @@ HwStatus CanExo::read(HardwareReading& out) noexcept {
     if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
     // One time for the whole cycle: the frames this cycle brings in are newer than it.
     now_ = clock_.now();
-    if (first_cycle_) {  // the grace for the TPDOs starts with the first SYNC
-        for (Channel& c : channels_) c.last_feedback = now_;
+    // The grace for the TPDOs starts with the first SYNC after configure() and again
+    // with the loop's first, after activate().
+    if (first_cycle_) {
+        for (Channel& c : channels_) {
+            c.last_feedback = now_;
+            c.status_since_start = false;
+        }
         first_cycle_ = false;
     }
     produceHeartbeat();

@@ -98,6 +98,29 @@ TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
     EXPECT_NEAR(clock.now(), 5.02, 1e-12) << "the timeout was not waited for on the bus clock";
 }
 
+// The session's prepare() reads once (configure, read, activate); mlockall and the
+// thread's start may then take long before the loop's first cycle, whose TPDOs may be
+// late. Their silence counts from that cycle's SYNC, not from prepare()'s read.
+TEST(CanExoClock, ASlowStartIsNoFault) {
+    ManualClock clock;
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), config(),
+                          &clock);
+    CanExo exo(drives.masterBus(), config(), kDt);
+    HardwareReading reading;
+    exo.configure();
+    ASSERT_EQ(exo.read(reading), HwStatus::Ok) << exo.fault().message.data();
+    exo.activate();
+    clock.advance(0.4);
+    drives.network().dropFrames(0x181, 0x7FF, 1);  // the first cycle misses drive 1's TPDO1
+    for (int k = 0; k < 100; ++k) {
+        ASSERT_EQ(exo.read(reading), HwStatus::Ok)
+            << "cycle " << k << ": " << exo.fault().message.data();
+        ASSERT_EQ(exo.write(Vec2(2.0, 1.0)), HwStatus::Ok);
+        clock.advance(kDt);
+    }
+    EXPECT_EQ(exo.counters().missed_feedback, 1u) << "the first cycle's TPDO was not missed";
+}
+
 TEST(CanExoClock, FramesAreStampedOnTheNetworkClock) {
     ManualClock clock(1.5);
     VirtualCanNetwork net(clock);
