@@ -5,11 +5,13 @@ add_library(exorehab_hal STATIC
   can/socket_can_bus.cpp
   can/virtual_can_bus.cpp
   can/candump_log.cpp
+  can/interface_lock.cpp
   canopen/pdo_mapping.cpp
   canopen/sdo_protocol.cpp
   canopen/sdo_client.cpp
   canopen/sdo_server.cpp
   canopen/emcy.cpp
+  canopen/other_master.cpp
   cia402/cia402_state.cpp
   cia402/cia402_driver.cpp
   cia402/cia402_device.cpp

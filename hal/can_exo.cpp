@@ -4,11 +4,13 @@
 #include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "hal/canopen/cob_id.h"
 #include "hal/canopen/nmt.h"
+#include "hal/canopen/other_master.h"
 #include "hal/canopen/pdo_mapping.h"
 #include "hal/epos2/epos2_objects.h"
 
@@ -35,8 +37,8 @@ const char* stateName(HardwareState s) {
 
 }  // namespace
 
-CanExo::CanExo(CanBus& bus, const DriveConfig& config, double dt)
-    : bus_(bus), clock_(bus.clock()), config_(config), dt_(dt) {
+CanExo::CanExo(CanBus& bus, const DriveConfig& config, double dt, std::string bus_name)
+    : bus_(bus), bus_name_(std::move(bus_name)), clock_(bus.clock()), config_(config), dt_(dt) {
     config_.validate();
     master_heartbeat_ =
         canopen::makeHeartbeatFrame(config_.master_node_id, canopen::NmtState::Operational);
@@ -80,8 +82,22 @@ void CanExo::runStateMachine(int joint, cia402::Target target) {
                     driveName(joint), kMaxStateMachineRounds, cia402::stateName(driver.state())));
 }
 
-void CanExo::configureDrives() {
+// Before anything is sent: our own frames never come back to us, so whatever master
+// traffic arrives is someone else's.
+void CanExo::requireOnlyMaster() {
     bus_.setFilters(nullptr, 0);
+    const double window = 2.0 * config_.master_heartbeat_ms * 1e-3;
+    const std::array<int, 2> drives = {config_.joints[0].node_id, config_.joints[1].node_id};
+    const canopen::OtherMasterTraffic seen =
+        canopen::listenForOtherMaster(bus_, window, config_.master_node_id, drives, bus_name_);
+    if (!seen.seen()) return;
+    throw std::runtime_error(fmt::format(
+        "another CANopen master is active: {}; nothing was sent. One master per bus: stop the "
+        "other master (another PC or program on {}), then start again",
+        canopen::describeOtherMaster(seen, config_.master_node_id, window, bus_name_), bus_name_));
+}
+
+void CanExo::configureDrives() {
     for (int j = 0; j < kJoints; ++j) {
         const int node = config_.joints[j].node_id;
         try {
@@ -112,6 +128,7 @@ void CanExo::configure() {
     heartbeat_.stop();
     heartbeat_on_ = false;
     try {
+        requireOnlyMaster();
         configureDrives();
     } catch (...) {
         // Not configured; a fault stays until a configure() succeeds.

@@ -8,6 +8,10 @@
 // it is seen. Malformed frames (wrong length, unknown COB-ID) are counted and ignored.
 // Works on any CanBus.
 //
+// One master per bus: configure() first listens for two master heartbeat periods,
+// sending nothing, and refuses (throws, naming what it saw) when another master's SYNC,
+// heartbeat or RPDOs to our drives are on the bus (hal/canopen/other_master.h).
+//
 // Time: every timeout (heartbeat consumer, missing TPDOs, SDO, CiA 402 transitions) is
 // measured on the bus's clock (CanBus::clock(): CLOCK_MONOTONIC on SocketCAN) with the
 // frames' receive timestamps, never counted in cycles: after a stall of the loop the
@@ -37,7 +41,8 @@ namespace exo::hal {
 class CanExo final : public ExoHardware {
   public:
     // `dt`: the control period; the missing-TPDO timeout is missing_tpdo_cycles of it.
-    CanExo(CanBus& bus, const DriveConfig& config, double dt);
+    // `bus_name` names the bus in errors ("can0").
+    CanExo(CanBus& bus, const DriveConfig& config, double dt, std::string bus_name = "the CAN bus");
 
     void configure() override;
     void activate() override;
@@ -76,6 +81,7 @@ class CanExo final : public ExoHardware {
         double last_q_time = 0.0;  // s, bus clock
     };
 
+    void requireOnlyMaster();
     void configureDrives();
     void collectFeedback() noexcept;
     void dispatch(const CanFrame& frame) noexcept;
@@ -92,6 +98,7 @@ class CanExo final : public ExoHardware {
     std::string driveName(int joint) const;
 
     CanBus& bus_;
+    std::string bus_name_;
     const MonotonicClock& clock_;
     DriveConfig config_;
     double dt_;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "hal/can/interface_lock.h"
 #include "hal/can/socket_can_bus.h"
 #include "hal/can_exo.h"
 #include "hal/epos2/emulated_drives.h"
@@ -16,10 +17,10 @@ namespace {
 
 // The master's bus, optionally behind a recorder, and CanExo on it.
 struct CanMaster {
-    CanMaster(CanBus& bus, const HardwareBackendOptions& o, double dt)
+    CanMaster(CanBus& bus, const HardwareBackendOptions& o, double dt, const std::string& name)
         : recorder(o.record_frames ? std::make_unique<RecordingCanBus>(bus, o.ring_capacity)
                                    : nullptr),
-          exo(recorder ? static_cast<CanBus&>(*recorder) : bus, o.drives, dt) {}
+          exo(recorder ? static_cast<CanBus&>(*recorder) : bus, o.drives, dt, name) {}
     CanCounters counters() const noexcept {
         CanCounters c = exo.counters();
         if (recorder) c.queue_drops += recorder->ring().dropped();
@@ -41,15 +42,18 @@ struct EmulatedSetup {
                   const SubjectSpec& subject, double dt, std::uint64_t seed, const Vec2& start)
         : drives(plant, subject, dt, seed, start, o.drives),
           injector(drives),
-          master(drives.masterBus(), o, dt) {}
+          master(drives.masterBus(), o, dt, "the virtual bus") {}
     EmulatedDrives drives;
     EmulatedFaultInjector injector;
     CanMaster master;
 };
 
+// The interface lock first: a second master on this machine is refused before it even
+// opens the bus.
 struct SocketSetup {
     SocketSetup(const std::string& iface, const HardwareBackendOptions& o, double dt)
-        : bus(iface), master(bus, o, dt) {}
+        : lock(iface), bus(iface), master(bus, o, dt, iface) {}
+    InterfaceLock lock;
     SocketCanBus bus;
     CanMaster master;
 };

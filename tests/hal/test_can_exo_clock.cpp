@@ -95,7 +95,10 @@ TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
     CanExo exo(drives.masterBus(), c, kDt);
     EXPECT_THROW(exo.configure(), std::runtime_error);
     EXPECT_EQ(exo.state(), HardwareState::Unconfigured);
-    EXPECT_NEAR(clock.now(), 5.02, 1e-12) << "the timeout was not waited for on the bus clock";
+    // The listening for another master (two master heartbeat periods), then the timeout.
+    const double listening = 2 * c.master_heartbeat_ms * 1e-3;
+    EXPECT_NEAR(clock.now(), 5.0 + listening + 0.02, 1e-12)
+        << "the timeout was not waited for on the bus clock";
 }
 
 // The session's prepare() reads once (configure, read, activate); mlockall and the

@@ -52,6 +52,7 @@ class MasterHeartbeat : public ::testing::Test {
         listener.setFilters(&heartbeat_only, 1);
         exo.configure();
         exo.activate();
+        start = clock.now();
     }
     // One control period on time: read, write, then the period passes.
     bool cycle() {
@@ -80,6 +81,7 @@ class MasterHeartbeat : public ::testing::Test {
     const CanFilter heartbeat_only{kMasterHeartbeatId, 0x7FF};
     CanExo exo{drives.masterBus(), config(), kDt};
     HardwareReading reading;
+    double start = 0.0;  // s, bus clock: the set-up's end (it listened for another master)
 };
 
 TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
@@ -114,7 +116,7 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     ASSERT_GT(log.heartbeats, 0);
     const double last = drives.drive(0).lastMasterHeartbeat();
     EXPECT_NEAR(last, drives.drive(1).lastMasterHeartbeat(), 1e-12);
-    EXPECT_NEAR(last, 0.090, 1e-9) << "the cycle at 90 ms sent the last one";
+    EXPECT_NEAR(last, start + 0.090, 1e-9) << "the cycle at 90 ms sent the last one";
     // The master falls silent (killed); the drives run on, checking every millisecond.
     auto checkAt = [&](double t) {
         clock.advanceTo(t);
