@@ -88,7 +88,7 @@ void CanExo::requireOnlyMaster() {
     bus_.setFilters(nullptr, 0);
     const double window = 2.0 * config_.master_heartbeat_ms * 1e-3;
     const std::array<int, 2> drives = {config_.joints[0].node_id, config_.joints[1].node_id};
-    const canopen::OtherMasterTraffic seen =
+    const canopen::OtherMasterSeen seen =
         canopen::listenForOtherMaster(bus_, window, config_.master_node_id, drives, bus_name_);
     if (!seen.seen()) return;
     throw std::runtime_error(fmt::format(

@@ -9,8 +9,9 @@
 // Works on any CanBus.
 //
 // One master per bus: configure() first listens for two master heartbeat periods,
-// sending nothing, and refuses (throws, naming what it saw) when another master's SYNC,
-// heartbeat or RPDOs to our drives are on the bus (hal/canopen/other_master.h).
+// sending nothing, and refuses (throws, naming what it heard) when another master's
+// SYNC, heartbeat, RPDOs, SDO requests or NMT commands for our drives are on the bus
+// (hal/canopen/other_master.h).
 //
 // Time: every timeout (heartbeat consumer, missing TPDOs, SDO, CiA 402 transitions) is
 // measured on the bus's clock (CanBus::clock(): CLOCK_MONOTONIC on SocketCAN) with the

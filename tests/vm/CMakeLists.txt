@@ -8,6 +8,7 @@ add_executable(exorehab_vm_guest_tests
   guest_session_test.cpp
   guest_no_allocation_test.cpp
   guest_master_loss_test.cpp
+  guest_one_master_test.cpp
   vcan_control.cpp
 )
 target_link_libraries(exorehab_vm_guest_tests PRIVATE exorehab_hal exorehab_alloc_counter GTest::gtest_main

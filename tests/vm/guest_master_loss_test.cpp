@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "emulator_log_lines.h"
+#include "guest_bench_files.h"
 #include "guest_processes.h"
 #include "hal/can/socket_can_bus.h"
 
@@ -35,15 +36,7 @@ namespace {
 
 using namespace exo::hal::test;
 
-// The drives' watch of the master, as written to the YAML below and checked by the limit.
-constexpr int kMasterHeartbeatMs = 10;
-constexpr int kConsumerTimeoutMs = 50;
 constexpr int kNodes[] = {1, 2};
-
-std::string cliPath() {
-    const char* env = std::getenv("EXOREHAB_CLI");
-    return env != nullptr ? env : "/guest/exorehab-cli";
-}
 
 // The master's heartbeat frames on vcan0 with their kernel receive times, like
 // `candump -t` on 0x77F, from a socket and a thread of this test.
@@ -91,27 +84,9 @@ struct Attempt {
 
 Attempt runAttempt(const char* name, int signal) {
     const std::string dir = "/tmp";
-    const std::string drives = dir + "/master-loss-drives.yaml";
-    // Software emulation wakes a process in tens of microseconds to milliseconds: the
-    // master waits up to 20 ms for the TPDOs and gives the drives' heartbeats 200 ms. The
-    // drives' watch of the master keeps its defaults (10 ms, 50 ms).
-    writeFile(drives,
-              "drives:\n  tpdo_wait_s: 0.02\n  missing_tpdo_cycles: 20\n  sdo_timeout_s: 0.5\n"
-              "  heartbeat_consumer_timeout_ms: 200\n"
-              "  master_heartbeat_ms: " +
-                  std::to_string(kMasterHeartbeatMs) +
-                  "\n  master_heartbeat_timeout_ms: " + std::to_string(kConsumerTimeoutMs) + "\n");
-    // Software emulation (one emulated CPU) is slow: a 1 kHz loop there takes the whole
-    // CPU, and the kernel's real-time throttling then freezes both SCHED_FIFO processes
-    // for tens of ms at a time. The session runs the PD controller at a 4 ms period
-    // (both processes take the config: the plant steps one period per SYNC), overruns are
-    // allowed and the application's watchdog gets 3 s. None of this is what the test is
-    // about; the master's heartbeat (10 ms) and the drives' timeout (50 ms) are the
-    // defaults.
-    const std::string config = dir + "/master-loss-config.yaml";
-    writeFile(config,
-              "session:\n  period: 0.004\n"
-              "safety:\n  max_consecutive_overruns: 100000\n  watchdog_timeout: 3.0\n");
+    const BenchFiles bench = writeBenchFiles(dir, "master-loss");
+    const std::string& drives = bench.drives;
+    const std::string& config = bench.config;
     const std::string emulator_log = dir + "/emulator-" + name + ".log";
     const std::string run_out = dir + "/run-" + name + ".out";
     Attempt a;
