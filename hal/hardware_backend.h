@@ -42,8 +42,9 @@ struct HardwareBackend {
 // control period (session.period). can:IFACE first takes the interface's lock
 // (hal/can/interface_lock.h), held while `owner` lives: a second CAN master on this
 // machine throws std::runtime_error naming the holder, before the bus is opened; sim and
-// can-emulated take none (simulated sessions may run side by side). Clocks: can:IFACE measures its
-// CAN timeouts on CLOCK_MONOTONIC; can-emulated on the emulated drives' time (one period per SYNC).
+// can-emulated take none (simulated sessions may run side by side). Clocks: can:IFACE
+// measures its CAN timeouts on CLOCK_MONOTONIC; can-emulated on the emulated drives' time
+// (one period per SYNC).
 HardwareBackend makeHardwareBackend(const HardwareBackendOptions& options, const PlantChoice& plant,
                                     double dt, std::uint64_t seed, const Vec2& start_position);
 
