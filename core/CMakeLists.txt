@@ -8,6 +8,7 @@ add_library(exorehab_core STATIC
   sim/sensor_model.cpp
   sim/simulator.cpp
   exercise/exercise.cpp
+  exercise/quintic_move.cpp
   control/learned_state_blob.cpp
   control/nn_itsm_params.cpp
   control/nn_itsm_networks.cpp
@@ -21,6 +22,8 @@ add_library(exorehab_core STATIC
   runtime/loop_pacer.cpp
   runtime/realtime_setup.cpp
   runtime/session_trajectory.cpp
+  runtime/approach.cpp
+  runtime/control_timing.cpp
   runtime/session_params.cpp
   runtime/safety_supervisor.cpp
   runtime/session_loop.cpp

@@ -133,11 +133,34 @@ void addSessionNote(Connection& c) {
     c.exec("ALTER TABLE session ADD COLUMN note TEXT NOT NULL DEFAULT ''");
 }
 
+// Version 5: a session that a timing fault ended early (the smooth stop, back at rest) is
+// neither completed nor aborted. SQLite cannot alter a CHECK constraint; loosening one
+// changes nothing stored, so the table's SQL is edited in place, as SQLite documents for
+// such changes (ALTER TABLE, "other kinds of table schema changes"): a rebuild would
+// cascade-delete every session's log through the foreign keys.
+void addEndedEarlyStatus(Connection& c) {
+    const std::int64_t schema_version = c.queryInt("PRAGMA schema_version");
+    c.exec("PRAGMA writable_schema = ON");
+    c.exec(R"sql(
+UPDATE sqlite_schema
+   SET sql = replace(sql, '''aborted'', ''interrupted'')',
+                          '''aborted'', ''interrupted'', ''ended_early'')')
+ WHERE type = 'table' AND name = 'session'
+)sql");
+    c.exec(fmt::format("PRAGMA schema_version = {}", schema_version + 1));
+    c.exec("PRAGMA writable_schema = OFF");
+    const std::int64_t edited = c.queryInt(
+        "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = 'session' AND "
+        "sql LIKE '%''ended_early''%'");
+    if (edited != 1) throw DbError("the session table's status check was not found to extend");
+}
+
 const Migration kMigrations[] = {
     {1, "subjects and exercises (with the 'paper' preset)", createSubjectsAndExercises},
     {2, "sessions, their 1 kHz log and events", createSessionsAndLog},
     {3, "learned weights per subject and controller", createLearnedWeights},
     {4, "a note on each session", addSessionNote},
+    {5, "the session status 'ended_early'", addEndedEarlyStatus},
 };
 
 }  // namespace

@@ -67,18 +67,20 @@ const char* toString(SessionStatus status) noexcept {
             return "aborted";
         case SessionStatus::Interrupted:
             return "interrupted";
+        case SessionStatus::EndedEarly:
+            return "ended_early";
     }
     return "unknown";
 }
 
 SessionStatus parseSessionStatus(const std::string& text) {
     for (auto s : {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Aborted,
-                   SessionStatus::Interrupted}) {
+                   SessionStatus::Interrupted, SessionStatus::EndedEarly}) {
         if (text == toString(s)) return s;
     }
     throw DbError(
         fmt::format("unknown session status '{}' (expected running, completed, "
-                    "aborted or interrupted)",
+                    "aborted, interrupted or ended_early)",
                     text));
 }
 

@@ -10,10 +10,12 @@
 
 namespace exo::db {
 
-enum class SessionStatus { Running, Completed, Aborted, Interrupted };
+// EndedEarly: a timing fault ended the exercise with the smooth stop (back at rest).
+enum class SessionStatus { Running, Completed, Aborted, Interrupted, EndedEarly };
 
 const char* toString(SessionStatus status) noexcept;
-// Throws DbError for a text that is none of running, completed, aborted, interrupted.
+// Throws DbError for a text that is none of running, completed, aborted, interrupted,
+// ended_early.
 SessionStatus parseSessionStatus(const std::string& text);
 
 struct SessionStart {

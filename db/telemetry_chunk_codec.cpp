@@ -204,7 +204,7 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
     Decoder dec{samples, ColumnBlock(n, std::move(raw))};
     walkColumns(dec, vectors, parameter_columns);
     for (const auto& s : samples) {
-        if (static_cast<std::uint8_t>(s.state) > static_cast<std::uint8_t>(SessionState::Aborted) ||
+        if (static_cast<std::uint8_t>(s.state) > kLastSessionState ||
             s.parameter_count > parameter_columns) {
             throw DbError(
                 "telemetry chunk is corrupt: a sample has an invalid state or parameter count");

@@ -1,7 +1,10 @@
 // `replay`: the controller open loop on recorded measurements, so a researcher can
 // re-run a recorded session with other gains and compare what the controller would
 // have commanded.
+#include <cmath>
 #include <iterator>
+#include <optional>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -10,8 +13,11 @@
 #include "app/cli/weights_file.h"
 #include "core/config/controller_factory.h"
 #include "core/config/exercise_file.h"
+#include "core/config/session_config.h"
+#include "core/exercise/quintic_move.h"
 #include "core/io/csv_file.h"
 #include "core/io/measurement_csv.h"
+#include "core/runtime/session_trajectory.h"
 
 namespace exo::cli {
 namespace {
@@ -20,6 +26,45 @@ struct ReplayOptions {
     RunOptions run;
     std::string in_path;
     std::string out_path;
+};
+
+// The desired states the session followed, row by row: with the approach (the session's
+// own trajectory code, from the first recorded posture), or the exercise alone.
+class ReplayTrajectory {
+  public:
+    ReplayTrajectory(const Exercise& exercise, const RunConfig& config, const ReplayOptions& o,
+                     const std::vector<MeasuredRow>& rows)
+        : exercise_(exercise), source_(exercise) {
+        const SessionParams params =
+            loadSessionParams(o.run.request.config_path, config.period, config.plant.limits);
+        approach_ = o.run.request.approach.value_or(params.approach.enabled);
+        if (!approach_ || rows.empty()) return;
+        // The loop anchors its approach on the first cycle's reading, for as long as the
+        // record says it lasted (t starts at -T): the same move, from the same numbers.
+        const double t0 = rows.front().t;
+        const double periods = -t0 / config.period;
+        if (t0 >= 0.0 || std::fabs(periods - std::round(periods)) > 1e-6) {
+            throw std::runtime_error(fmt::format(
+                "{}: the first row is at t = {} s; a session with the approach starts at a "
+                "negative whole number of periods ({} s), before the exercise's t = 0. {}",
+                o.in_path, t0, config.period,
+                t0 >= 0.0 ? "It was recorded without the approach: replay it with --approach off"
+                          : "Is the file cut?"));
+        }
+        session_.emplace(source_, exercise.duration, params.pause_ramp_time, params.return_speed);
+        const QuinticMove move(rows.front().q, session_->exerciseStart(),
+                               std::round(periods) * config.period);
+        session_->beginWithApproach(move);
+    }
+    DesiredState next(double t, double period) {
+        return session_ ? session_->next(period) : desiredAt(exercise_, t);
+    }
+
+  private:
+    const Exercise& exercise_;
+    ExerciseTrajectory source_;
+    bool approach_ = false;
+    std::optional<SessionTrajectory> session_;
 };
 
 void runReplay(const ReplayOptions& o) {
@@ -32,6 +77,7 @@ void runReplay(const ReplayOptions& o) {
     auto controller = makeController(config);
     if (!o.run.weights_in.empty()) controller->loadLearnedState(readBinaryFile(o.run.weights_in));
     const auto rows = readMeasurementCsv(o.in_path, config.period);
+    ReplayTrajectory trajectory(exercise, config, o, rows);
 
     CsvFile out(o.out_path);
     auto it = std::back_inserter(out.buffer());
@@ -43,7 +89,7 @@ void runReplay(const ReplayOptions& o) {
     controller->reset();
     for (const auto& row : rows) {
         const ControlOutput c =
-            controller->step({row.t, row.q, row.dq, desiredAt(exercise, row.t)});
+            controller->step({row.t, row.q, row.dq, trajectory.next(row.t, config.period)});
         fmt::format_to(it, "{},{},{},{},{},{},{}", row.t, c.u_model[0], c.u_model[1], c.u_robust[0],
                        c.u_robust[1], c.s_norm, c.w_norm);
         for (double p : controller->parameters()) fmt::format_to(it, ",{}", p);
@@ -62,6 +108,7 @@ void addReplayCommand(CLI::App& app) {
         "replay",
         "run the controller open loop on recorded measurements (t, q_1, q_2, dq_1, dq_2)");
     addExerciseOptions(*cmd, options->run.request);
+    addApproachOption(*cmd, options->run.request.approach);
     cmd->add_option("--in", options->in_path, "STATES.csv, one row per 1 ms step")->required();
     cmd->add_option("--out", options->out_path, "OUT.csv for the controller's outputs")->required();
     cmd->add_option("--weights-in", options->run.weights_in,

@@ -28,11 +28,21 @@ void addExerciseOptions(CLI::App& cmd, services::RunRequest& r) {
                    "resources/config/default.yaml); keys not given keep their defaults");
 }
 
+void addApproachOption(CLI::App& cmd, std::optional<bool>& approach) {
+    cmd.add_option_function<std::string>(
+           "--approach", [&approach](const std::string& v) { approach = v == "on"; },
+           "on: start from the arm's posture, moving to the exercise's start along a quintic "
+           "(session.approach_speed); off: seed 000's step start, as the paper measures it "
+           "(default: the config's session.approach, on)")
+        ->check(CLI::IsMember({"on", "off"}));
+}
+
 void addSimulationOptions(CLI::App& cmd, RunOptions& o) {
     services::RunRequest& r = o.request;
     cmd.add_option("--subject", r.subject, "exo, s1, s2 or MASS:HEIGHT (kg:m)")
         ->capture_default_str();
     addExerciseOptions(cmd, r);
+    addApproachOption(cmd, r.approach);
     cmd.add_option("--duration", r.duration, "seconds to run (default: the exercise's)")
         ->check(CLI::PositiveNumber);
     cmd.add_option("--seed", r.seed, "seed of the measurement noise")->capture_default_str();

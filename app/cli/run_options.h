@@ -1,6 +1,7 @@
 #pragma once
 // The options of the commands that run a controller (`simulate`, `run`, `replay`,
 // `demo`): what to run (services::RunRequest), where the hardware is, what to write.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,9 @@ struct RunOptions {
 
 // --exercise, --config.
 void addExerciseOptions(CLI::App& cmd, services::RunRequest& request);
-// --subject, --duration, --seed, --velocity-noise, --weights-in/-out, --csv, --json.
+// --approach on|off into `approach` (unset: the config's session.approach, on by default).
+void addApproachOption(CLI::App& cmd, std::optional<bool>& approach);
+// --subject, --approach, --duration, --seed, --velocity-noise, --weights-in/-out, --csv, --json.
 void addSimulationOptions(CLI::App& cmd, RunOptions& o);
 // --controller, --plant, --trajectory, --payload, --drift-from.
 void addPlantOptions(CLI::App& cmd, services::RunRequest& request);

@@ -8,6 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
+#include "app/cli/run_options.h"
 #include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
@@ -99,6 +100,7 @@ void addSessionRunCommand(CLI::App& session) {
                   "start from the subject's latest learned weights that fit the controller");
     cmd->add_option("--config", o->request.config_path,
                     "FILE.yaml with controller, plant and session parameters");
+    addApproachOption(*cmd, o->request.approach);
     cmd->add_option("--seed", o->request.seed, "seed of the measurement noise")
         ->capture_default_str();
     cmd->add_option("--velocity-noise", o->request.velocity_noise, "SIGMA, rad/s")

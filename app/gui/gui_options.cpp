@@ -11,7 +11,7 @@ bool isEmpty(const char* value) { return value == nullptr || *value == '\0'; }
 }  // namespace
 
 std::string guiUsage() {
-    return "Usage: exorehab [--db FILE] [--lang en|fr]\n"
+    return "Usage: exorehab [--db FILE] [--lang en|fr] [--config FILE] [--inject NAME@S]...\n"
            "\n"
            "ExoRehab: passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.\n"
            "\n"
@@ -19,6 +19,11 @@ std::string guiUsage() {
            "  --db FILE      the session database (default: the same file as exorehab-cli,\n"
            "                 $XDG_DATA_HOME/exorehab/exorehab.sqlite, created on first start)\n"
            "  --lang en|fr   the interface language (default: the system locale)\n"
+           "  --config FILE  controller, plant, session and safety parameters for the\n"
+           "                 sessions (YAML; keys not given keep their defaults)\n"
+           "  --inject NAME@S  a fault in every session, at S s of the exercise: estop,\n"
+           "                 nan, stall:MS (the control loop held MS ms), or a backend\n"
+           "                 fault; for testing, repeatable\n"
            "  --help         this text\n"
            "\n"
            "Without a display: xvfb-run ./build/app/gui/exorehab\n";
@@ -49,6 +54,18 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
                 p.error = "--lang takes en or fr (got '" + p.options.lang + "')";
                 return p;
             }
+        } else if (arg == "--config" || arg.starts_with("--config=")) {
+            if (!value(p.options.config) || p.options.config.empty()) {
+                p.error = "--config needs a FILE.yaml, e.g. --config my-session.yaml";
+                return p;
+            }
+        } else if (arg == "--inject" || arg.starts_with("--inject=")) {
+            std::string injection;
+            if (!value(injection) || injection.find('@') == std::string::npos) {
+                p.error = "--inject needs NAME@SECONDS, e.g. --inject stall:30@5";
+                return p;
+            }
+            p.options.injections.push_back(injection);
         } else {
             p.error = "unknown option '" + std::string(arg) + "' (see exorehab --help)";
             return p;

@@ -3,13 +3,16 @@
 // "no display" message work without a display).
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace exo::gui {
 
 struct GuiOptions {
     bool help = false;
-    std::string db;    // empty: db::defaultDatabasePath(), the CLI's file
-    std::string lang;  // empty: the system locale
+    std::string db;                       // empty: db::defaultDatabasePath(), the CLI's file
+    std::string lang;                     // empty: the system locale
+    std::string config;                   // empty: the built-in defaults
+    std::vector<std::string> injections;  // --inject NAME@S, repeatable
 };
 
 struct ParsedOptions {

@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
 
     exo::ui::AppContext context{*database};
     exo::ui::MainWindow window(context);
-    exo::ui::installSessionPage(window, context);
+    exo::ui::SessionPage* session = exo::ui::installSessionPage(window, context);
+    session->setConfigPath(QString::fromStdString(parsed.options.config));
+    session->setInjections(parsed.options.injections);
     window.show();
     return app.exec();
 }

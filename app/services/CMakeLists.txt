@@ -10,6 +10,7 @@ add_library(exorehab_services STATIC
   session_service.cpp
   config_snapshot.cpp
   live_feed.cpp
+  event_lines.cpp
 )
 target_include_directories(exorehab_services PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_services

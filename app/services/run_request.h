@@ -37,6 +37,9 @@ struct RunRequest {
     // The subject's range of motion per joint (shoulder, elbow), narrowing the device's; none:
     // the device's range. From --rom-shoulder / --rom-elbow.
     std::array<std::optional<JointRange>, kJoints> range_of_motion{};
+    // The approach from the arm's posture to the exercise's start (--approach on|off);
+    // none: the config's session.approach (on by default).
+    std::optional<bool> approach;
 };
 
 // What a request resolves to, validated.
@@ -50,8 +53,9 @@ struct ResolvedRun {
     double drift_from = 10.0;      // s: where the parameter drift rate starts
     // The range of motion the session may use: the device's, or the subject's narrower one.
     std::array<JointLimits, kJoints> range_of_motion{};
-    std::uint64_t seed = 1;   // of the measurement noise
-    std::string config_path;  // where config came from (empty: the built-in defaults)
+    std::uint64_t seed = 1;        // of the measurement noise
+    std::string config_path;       // where config came from (empty: the built-in defaults)
+    std::optional<bool> approach;  // overrides session.approach when set
 };
 
 // The device's limits narrowed to the ranges the request gives. Throws std::invalid_argument

@@ -1,5 +1,7 @@
 #include "app/services/session_backend.h"
 
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -8,13 +10,33 @@
 
 namespace exo::services {
 
+hal::DriveConfig sessionDriveConfig(const ResolvedRun& run, const std::string& drives_path) {
+    hal::DriveConfig drives = hal::driveConfigFor(run.config.plant);
+    if (!drives_path.empty()) drives = hal::loadDriveConfig(drives_path, drives);
+    return drives;
+}
+
+void requireGapBelowDriveTimeout(const SafetyLimits& safety, const std::string& backend,
+                                 const hal::DriveConfig& drives) {
+    if (backend == "sim") return;
+    const double limit_s = (drives.master_heartbeat_timeout_ms - drives.master_heartbeat_ms) * 1e-3;
+    if (safety.max_control_gap < limit_s) return;
+    throw std::invalid_argument(fmt::format(
+        "safety.max_control_gap ({:.0f} ms) must be below the drives' "
+        "master_heartbeat_timeout_ms ({} ms) minus one master_heartbeat_ms ({} ms), that is "
+        "below {:.0f} ms: the application must stop the exercise before the drives stop by "
+        "themselves. Lower safety.max_control_gap or raise master_heartbeat_timeout_ms in the "
+        "drives file",
+        safety.max_control_gap * 1e3, drives.master_heartbeat_timeout_ms,
+        drives.master_heartbeat_ms, limit_s * 1e3));
+}
+
 SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& run,
                                   std::uint64_t seed, const std::string& drives_path,
                                   bool record_frames) {
     hal::HardwareBackendOptions b;
     b.name = name;
-    b.drives = hal::driveConfigFor(run.config.plant);
-    if (!drives_path.empty()) b.drives = hal::loadDriveConfig(drives_path, b.drives);
+    b.drives = sessionDriveConfig(run, drives_path);
     b.record_frames = record_frames;
     if (record_frames && name == "sim") {
         throw std::invalid_argument(
@@ -34,15 +56,41 @@ void requirePacedForRealHardware(const std::string& backend, bool realtime,
         backend, command, backend.substr(4), backend));
 }
 
-InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector) {
+namespace {
+
+// "stall:MS": the hold in s, or nothing when `name` is not a stall.
+std::optional<double> stallHold(const std::string& text, const std::string& name, bool realtime) {
+    if (name.rfind("stall:", 0) != 0) return std::nullopt;
+    const auto ms = parseNumberText(name.substr(6));
+    if (!ms || *ms <= 0.0 || *ms > 10000.0) {
+        throw std::invalid_argument(fmt::format(
+            "--inject '{}': expected stall:MS@SECONDS with MS a hold of 0 to 10000 ms, e.g. "
+            "stall:30@5",
+            text));
+    }
+    if (!realtime) {
+        throw std::invalid_argument(
+            fmt::format("--inject '{}': a stall needs a paced session (--realtime, or the GUI): a "
+                        "free-running run has no wall clock to miss",
+                        text));
+    }
+    return *ms * 1e-3;
+}
+
+}  // namespace
+
+InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector,
+                              bool realtime) {
     InjectionPlan plan;
     for (const std::string& text : texts) {
         const auto at = text.find('@');
         const auto seconds =
             at == std::string::npos ? std::nullopt : parseNumberText(text.substr(at + 1));
-        if (!seconds || *seconds < 0.0) {
-            throw std::invalid_argument(
-                fmt::format("--inject '{}': expected NAME@SECONDS, e.g. estop@2.5 or nan@3", text));
+        if (!seconds || !std::isfinite(*seconds)) {
+            throw std::invalid_argument(fmt::format(
+                "--inject '{}': expected NAME@SECONDS, e.g. estop@2.5, nan@3 or stall:30@5 "
+                "(seconds of the exercise's clock; negative: on the approach)",
+                text));
         }
         if (plan.count == static_cast<int>(plan.items.size())) {
             throw std::invalid_argument(
@@ -51,7 +99,10 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
         const std::string name = text.substr(0, at);
         Injection inj;
         inj.time = *seconds;
-        if (name == "estop") {
+        if (const auto hold = stallHold(text, name, realtime)) {
+            inj.kind = Injection::Kind::Stall;
+            inj.hold_s = *hold;
+        } else if (name == "estop") {
             inj.kind = Injection::Kind::EmergencyStop;
         } else if (name == "nan") {
             inj.kind = Injection::Kind::NonFiniteTorque;
@@ -60,7 +111,8 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
             if (id < 0) {
                 throw std::invalid_argument(fmt::format(
                     "--inject '{}': '{}' is not a fault this backend can inject (any backend: "
-                    "estop, nan; with --backend can-emulated: heartbeat-loss, emcy-overcurrent, "
+                    "estop, nan, stall:MS; with --backend can-emulated: heartbeat-loss, "
+                    "emcy-overcurrent, "
                     "emcy-following-error, drive-fault, sync-silence, corrupt-frame, "
                     "encoder-jump, bus-off)",
                     text, name));

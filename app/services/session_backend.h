@@ -24,12 +24,24 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
                                   std::uint64_t seed, const std::string& drives_path = "",
                                   bool record_frames = false);
 
+// The drives' config a CAN backend uses: the plant's, or `drives_path` over it.
+hal::DriveConfig sessionDriveConfig(const ResolvedRun& run, const std::string& drives_path);
+
+// The drives stop by themselves when the master falls silent for their heartbeat timeout; the
+// application's own limit must come first. Throws std::invalid_argument naming both keys when
+// safety.max_control_gap is not below master_heartbeat_timeout_ms minus one master heartbeat
+// period (CAN backends only; `sim` has no drives).
+void requireGapBelowDriveTimeout(const SafetyLimits& safety, const std::string& backend,
+                                 const hal::DriveConfig& drives);
+
 // A real CAN interface drives motors: only ever paced and supervised. Throws with the
 // reason and the command to use when `backend` is can:IFACE and the session is not paced.
 void requirePacedForRealHardware(const std::string& backend, bool realtime,
                                  const std::string& command);
 
-// "estop@2.5", "nan@3", or a backend fault name; throws with the accepted forms.
-InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector);
+// "estop@2.5", "nan@3", "stall:30@5" (the real-time thread held 30 ms; paced sessions only), or
+// a backend fault name; negative times fall on the approach. Throws with the accepted forms.
+InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector,
+                              bool realtime);
 
 }  // namespace exo::services

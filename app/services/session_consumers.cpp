@@ -7,9 +7,17 @@
 
 namespace exo::services {
 
+// The exercise's clock runs from t = 0: a pause on the approach (t < 0) is not exercise.
 bool duringExercise(const TelemetrySample& s) noexcept {
-    return s.state == SessionState::Running || s.state == SessionState::Pausing ||
-           s.state == SessionState::Paused;
+    return s.t >= 0.0 && (s.state == SessionState::Running || s.state == SessionState::Pausing ||
+                          s.state == SessionState::Paused);
+}
+
+// The approach and the exercise: what `replay` needs to reproduce the session.
+bool replayable(const TelemetrySample& s) noexcept {
+    return duringExercise(s) ||
+           (s.t < 0.0 && (s.state == SessionState::Approaching ||
+                          s.state == SessionState::Pausing || s.state == SessionState::Paused));
 }
 
 SessionConsumers::SessionConsumers(const ConsumerOptions& o, hal::HardwareBackend& backend,
@@ -35,7 +43,7 @@ void SessionConsumers::onSample(const TelemetrySample& s) {
         metrics_.onStep(r);
         drift_.onStep(r);
     }
-    if (csv_ && (exercise || !options_.csv_exercise_only)) csv_->onStep(r);
+    if (csv_ && (!options_.csv_exercise_only || replayable(s))) csv_->onStep(r);
     if (can_log_) can_log_->onStep(r);
     if (listener_ != nullptr) listener_->onSample(s);
 }

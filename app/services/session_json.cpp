@@ -53,6 +53,19 @@ nlohmann::json figures(const TimingFigures& f) {
 
 }  // namespace
 
+// The gaps between two torque commands written (paced sessions; zeros when free-running).
+nlohmann::json controlGapJson(const ControlTimingFigures& f) {
+    static constexpr const char* kBins[] = {"<1", "1-2", "2-5", "5-10", "10-20", "20-50", ">=50"};
+    nlohmann::json histogram = nlohmann::json::object();
+    for (std::size_t i = 0; i < f.gap_histogram.size(); ++i)
+        histogram[kBins[i]] = f.gap_histogram[i];
+    return {{"stalls", f.stalls},
+            {"long_gaps", f.long_gaps},
+            {"longest_gap_ms", f.longest_gap_s * 1e3},
+            {"worst_missed_share", f.worst_missed_share},
+            {"gap_histogram_ms", histogram}};
+}
+
 nlohmann::json timingToJson(const SessionResult& r) {
     return {{"cycles", r.cycles},
             {"period_us", figures(r.period_us)},
@@ -61,7 +74,8 @@ nlohmann::json timingToJson(const SessionResult& r) {
             {"overruns", r.overruns},
             {"saturated_cycles", r.saturated_cycles},
             {"telemetry_dropped", r.telemetry_dropped},
-            {"events_dropped", r.events_dropped}};
+            {"events_dropped", r.events_dropped},
+            {"control_gap", controlGapJson(r.control_timing)}};
 }
 
 nlohmann::json canCountersToJson(const hal::CanCounters& c) {

@@ -15,6 +15,8 @@ nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2&
 // {t, code, message[, joint]}: one event of a session.
 nlohmann::json eventToJson(const SessionEvent& e);
 // {cycles, period_us, wakeup_latency_us, compute_us ({mean, p99, max}), overruns, ...}.
+// The control gaps of a paced session: stalls, the longest, a histogram.
+nlohmann::json controlGapJson(const ControlTimingFigures& figures);
 nlohmann::json timingToJson(const SessionResult& r);
 // The CAN backend's counters: frames_sent, frames_received, wrong_length, ...
 nlohmann::json canCountersToJson(const hal::CanCounters& c);

@@ -33,14 +33,17 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     a.params.realtime = o.realtime;
     a.params.safety.watchdog_enabled = o.realtime;
     a.params.wait_for_consumers = !o.realtime;
+    if (run.approach) a.params.approach.enabled = *run.approach;
     if (run.plant.kind == PlantKind::PayloadArm) {
         // Seed 001's study arm moves its tip 2.5 m in 1.5 s: joint speeds far beyond what
         // a patient's arm may see, and no patient inside.
         a.params.safety.velocity_limit = Vec2::Constant(20.0);
     }
+    // Checked before the bus is opened.
+    requireGapBelowDriveTimeout(a.params.safety, o.backend, sessionDriveConfig(run, o.drives_path));
     a.backend =
         makeSessionBackend(o.backend, run, run.seed, o.drives_path, !o.can_log_path.empty());
-    a.plan = parseInjections(o.injections, a.backend.injector);
+    a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
     if (run.line_trajectory) {
         a.trajectory = std::make_unique<LineTrajectory>();
     } else {
@@ -72,6 +75,12 @@ std::string endReason(const SessionResult& r) {
     if (r.aborted) {
         return fmt::format("{} at t = {:.3f} s: {}", toString(r.abort_event.code), r.abort_event.t,
                            r.abort_event.message.data());
+    }
+    if (r.ended_early) {
+        return fmt::format(
+            "{} at t = {:.3f} s: {}; the exercise ended early and the arm was "
+            "returned to rest",
+            toString(r.fault_event.code), r.fault_event.t, r.fault_event.message.data());
     }
     return fmt::format("{} after {} cycles", toString(r.final_state), r.cycles);
 }
@@ -229,6 +238,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
         db::SessionOutcome outcome;
         const bool recording_failed = recorder.failed();
         outcome.status = out.session.aborted() || recording_failed ? db::SessionStatus::Aborted
+                         : out.session.loop.ended_early            ? db::SessionStatus::EndedEarly
                                                                    : db::SessionStatus::Completed;
         outcome.end_reason = out.session.end_reason;
         outcome.timing_json = timingJson(out.session).dump();
@@ -263,6 +273,7 @@ nlohmann::json SessionReport::toJson(const ResolvedRun& run, const SessionOption
     j["velocity_noise"] = run.config.plant.sensor.velocity_noise_sigma;
     j["period_s"] = run.config.period;
     j["final_state"] = toString(loop.final_state);
+    j["approach"] = {{"used", loop.approach_time > 0.0}, {"duration_s", loop.approach_time}};
     j["end_reason"] = end_reason;
     j["events"] = events;
     j["timing"] = timingJson(*this);

@@ -13,7 +13,11 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
         const std::string k = "session";
         f.allowOnly(n, k,
                     {"period", "wake_spin_us", "pause_ramp_time", "return_speed", "rest_hold_time",
-                     "realtime_priority", "telemetry_capacity", "event_capacity"});
+                     "approach", "approach_speed", "approach_min_time", "realtime_priority",
+                     "telemetry_capacity", "event_capacity"});
+        f.read(n, k, "approach", params.approach.enabled);
+        f.read(n, k, "approach_speed", params.approach.speed);
+        f.read(n, k, "approach_min_time", params.approach.min_time);
         f.read(n, k, "wake_spin_us", params.wake_spin_us);
         f.read(n, k, "pause_ramp_time", params.pause_ramp_time);
         f.read(n, k, "return_speed", params.return_speed);
@@ -32,16 +36,26 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
     if (const auto n = root["safety"]) {
         const std::string k = "safety";
         auto& s = params.safety;
-        f.allowOnly(n, k,
-                    {"position_margin", "velocity_limit", "tracking_error_limit",
-                     "saturation_cycles_limit", "max_consecutive_overruns", "watchdog_timeout"});
+        if (const auto old = n["max_consecutive_overruns"]) {
+            f.fail(old,
+                   "'safety.max_consecutive_overruns' is gone: timing is judged in time now. Use "
+                   "'safety.max_control_gap' (s, default 0.025: a longer gap ends the exercise "
+                   "with the smooth stop), 'safety.stall_warning' (s, default 0.005) and "
+                   "'safety.max_missed_share' (default 0.2 of the deadlines in any 1 s)");
+        }
+        f.allowOnly(
+            n, k,
+            {"position_margin", "velocity_limit", "tracking_error_limit", "saturation_cycles_limit",
+             "stall_warning", "max_control_gap", "max_missed_share", "watchdog_timeout"});
         f.read(n, k, "position_margin", s.position_margin);
         f.read(n, k, "velocity_limit", s.velocity_limit);
         f.read(n, k, "tracking_error_limit", s.tracking_error_limit);
         int saturation = static_cast<int>(s.saturation_cycles_limit);
         f.read(n, k, "saturation_cycles_limit", saturation);
         s.saturation_cycles_limit = saturation;
-        f.read(n, k, "max_consecutive_overruns", s.max_consecutive_overruns);
+        f.read(n, k, "stall_warning", s.stall_warning);
+        f.read(n, k, "max_control_gap", s.max_control_gap);
+        f.read(n, k, "max_missed_share", s.max_missed_share);
         f.read(n, k, "watchdog_timeout", s.watchdog_timeout);
     }
     try {

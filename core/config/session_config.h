@@ -1,10 +1,12 @@
 #pragma once
 // The "session" and "safety" sections of a config file into SessionParams:
 //   session: {period (read into RunConfig::period and passed in here), pause_ramp_time,
-//   return_speed, rest_hold_time, realtime_priority,
-//             telemetry_capacity, event_capacity}
+//             return_speed, rest_hold_time, approach (on|off), approach_speed,
+//             approach_min_time, realtime_priority, telemetry_capacity, event_capacity}
 //   safety:  {position_margin, velocity_limit: [.., ..], tracking_error_limit,
-//             saturation_cycles_limit, max_consecutive_overruns, watchdog_timeout}
+//             saturation_cycles_limit, stall_warning, max_control_gap, max_missed_share,
+//             watchdog_timeout}
+// A config that still has safety.max_consecutive_overruns is refused, naming its successor.
 // The range of motion comes from the plant's joint limits (or the subject's record).
 #include <string>
 

@@ -67,11 +67,6 @@ std::optional<SessionEvent> SafetySupervisor::check(const CycleSignals& s) noexc
                          static_cast<double>(limits_.saturation_cycles_limit),
                          "torque at the actuator limit for %ld consecutive cycles", saturated_run_);
     }
-    if (s.consecutive_overruns > limits_.max_consecutive_overruns) {
-        return makeEvent(s.t, EventCode::Overruns, -1, s.consecutive_overruns,
-                         limits_.max_consecutive_overruns, "%d consecutive cycle overruns",
-                         s.consecutive_overruns);
-    }
     if (limits_.watchdog_enabled && s.heartbeat_age > limits_.watchdog_timeout) {
         return makeEvent(s.t, EventCode::CommandWatchdog, -1, s.heartbeat_age,
                          limits_.watchdog_timeout,

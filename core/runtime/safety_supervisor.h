@@ -17,7 +17,6 @@ struct CycleSignals {
     Vec2 u_cmd = Vec2::Zero();
     bool hardware_fault = false;
     const HardwareFault* fault = nullptr;
-    int consecutive_overruns = 0;
     double heartbeat_age = 0.0;  // s since the non-RT side last checked in
 };
 

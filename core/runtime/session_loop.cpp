@@ -10,8 +10,11 @@
 namespace exo {
 namespace {
 
-// How far the measured start posture may be from the exercise's declared one.
+// How far the measured start posture may be from the exercise's declared one (step start).
 constexpr double kStartPostureTolerance = 0.15;  // rad
+// How far the arm may move between prepare()'s reading, from which the approach's path was
+// checked, and the first cycle's, from which it starts (a few encoder counts are normal).
+constexpr double kApproachStartDrift = 0.02;  // rad
 
 FaultCode faultCodeFor(EventCode code) noexcept {
     switch (code) {
@@ -63,13 +66,15 @@ SessionLoop::SessionLoop(std::unique_ptr<const Trajectory> owned, ExoHardware& h
       injector_(injector),
       plan_(plan),
       start_posture_((owned_trajectory_ ? *owned_trajectory_ : *trajectory).start()),
-      pacer_(params.period, params.realtime, params.wake_spin_us * 1e-6) {
+      pacer_(params.period, params.realtime, params.wake_spin_us * 1e-6),
+      timing_(params.safety, params.period) {
     params_.validate();
 }
 
 bool SessionLoop::finished() const noexcept {
     const SessionState s = state();
-    return s == SessionState::Completed || s == SessionState::Aborted;
+    return s == SessionState::Completed || s == SessionState::Aborted ||
+           s == SessionState::EndedEarly;
 }
 
 void SessionLoop::publishEvent(const SessionEvent& e) noexcept { events_.push(e); }
@@ -100,6 +105,50 @@ void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
     setState(SessionState::Aborted, reason.t);
 }
 
+void SessionLoop::checkStartPosture(const HardwareReading& reading) const {
+    for (int j = 0; j < kJoints; ++j) {
+        const auto& rom = params_.safety.range_of_motion[j];
+        if (reading.q[j] < rom.position_min || reading.q[j] > rom.position_max) {
+            throw std::runtime_error(fmt::format(
+                "start posture: joint {} ({}) is at {:.3f} rad, outside the subject's range "
+                "of motion [{:.3f}, {:.3f}] rad",
+                j + 1, kJointNames[j], reading.q[j], rom.position_min, rom.position_max));
+        }
+        // The step start (no approach) needs the arm where the exercise starts.
+        if (!params_.approach.enabled &&
+            std::fabs(reading.q[j] - start_posture_[j]) > kStartPostureTolerance) {
+            throw std::runtime_error(fmt::format(
+                "start posture: joint {} ({}) is at {:.3f} rad but the exercise starts at "
+                "{:.3f} rad (tolerance {:.2f} rad); move the arm to the start posture",
+                j + 1, kJointNames[j], reading.q[j], start_posture_[j], kStartPostureTolerance));
+        }
+    }
+}
+
+void SessionLoop::planApproach(const HardwareReading& reading) {
+    if (!params_.approach.enabled) return;
+    planned_approach_ = exo::planApproach(reading.q, trajectory_.exerciseStart(), params_.approach,
+                                          params_.safety.range_of_motion, params_.period);
+    trajectory_.beginWithApproach(planned_approach_);
+    approach_cycles_ = std::llround(planned_approach_.duration() / params_.period);
+}
+
+bool SessionLoop::anchorApproach(const HardwareReading& reading, double t) noexcept {
+    const double drift = (reading.q - planned_approach_.from()).cwiseAbs().maxCoeff();
+    if (drift > kApproachStartDrift) {
+        abort(makeEvent(t, EventCode::PositionLimit, -1, drift, kApproachStartDrift,
+                        "approach: the arm moved %.3f rad between the set-up and the first "
+                        "cycle (limit %.3f rad); the path checked no longer starts where it is",
+                        drift, kApproachStartDrift),
+              FaultCode::SafetyTrip);
+        return false;
+    }
+    // The same length, from the first cycle's own reading: what a replay starts from.
+    trajectory_.beginWithApproach(
+        QuinticMove(reading.q, trajectory_.exerciseStart(), planned_approach_.duration()));
+    return true;
+}
+
 void SessionLoop::prepare() {
     setState(SessionState::Preparing, 0.0);
     try {
@@ -109,22 +158,8 @@ void SessionLoop::prepare() {
             throw std::runtime_error(fmt::format("the hardware reports a fault before start: {}",
                                                  hardware_.fault().message.data()));
         }
-        for (int j = 0; j < kJoints; ++j) {
-            const auto& rom = params_.safety.range_of_motion[j];
-            if (reading.q[j] < rom.position_min || reading.q[j] > rom.position_max) {
-                throw std::runtime_error(fmt::format(
-                    "start posture: joint {} ({}) is at {:.3f} rad, outside the subject's range "
-                    "of motion [{:.3f}, {:.3f}] rad",
-                    j + 1, kJointNames[j], reading.q[j], rom.position_min, rom.position_max));
-            }
-            if (std::fabs(reading.q[j] - start_posture_[j]) > kStartPostureTolerance) {
-                throw std::runtime_error(fmt::format(
-                    "start posture: joint {} ({}) is at {:.3f} rad but the exercise starts at "
-                    "{:.3f} rad (tolerance {:.2f} rad); move the arm to the start posture",
-                    j + 1, kJointNames[j], reading.q[j], start_posture_[j],
-                    kStartPostureTolerance));
-            }
-        }
+        checkStartPosture(reading);
+        planApproach(reading);  // refused here, before the drives are enabled
         hardware_.activate();
     } catch (const std::exception& e) {
         SessionEvent reason =
@@ -133,7 +168,8 @@ void SessionLoop::prepare() {
         throw std::runtime_error(e.what());
     }
     controller_.reset();
-    setState(SessionState::Running, 0.0);
+    const double t0 = -static_cast<double>(approach_cycles_) * params_.period;
+    setState(approach_cycles_ > 0 ? SessionState::Approaching : SessionState::Running, t0);
 }
 
 void SessionLoop::handleCommands(double t) noexcept {
@@ -172,15 +208,18 @@ void SessionLoop::applyInjections(double t) noexcept {
             case Injection::Kind::Hardware:
                 if (injector_ != nullptr) injector_->inject(inj.fault_id);
                 break;
+            case Injection::Kind::Stall:
+                if (params_.realtime) stall_hold_s_ = inj.hold_s;  // free-running: no clock
+                break;
         }
     }
 }
 
-void SessionLoop::followTrajectoryPhase(double t) noexcept {
+void SessionLoop::followTrajectoryPhase(double t, bool approaching) noexcept {
     switch (trajectory_.phase()) {
         case TrajectoryPhase::Running:
         case TrajectoryPhase::Resuming:
-            setState(SessionState::Running, t);
+            setState(approaching ? SessionState::Approaching : SessionState::Running, t);
             break;
         case TrajectoryPhase::Pausing:
             setState(SessionState::Pausing, t);
@@ -243,25 +282,46 @@ bool SessionLoop::cycle() noexcept {
     last_wake_ = wake.woke;
     if (params_.realtime) latency_stats_.add((wake.woke - wake.deadline) * 1e6);
     const long missed = wake.overrun ? 1 + wake.skipped : 0;
-    consecutive_overruns_ = missed > 0 ? consecutive_overruns_ + static_cast<int>(missed) : 0;
     overruns_ += static_cast<std::uint64_t>(missed);
     schedule_index_ += static_cast<std::uint64_t>(wake.skipped);
+    const bool rate_lost = params_.realtime && timing_.onDeadlines(1 + wake.skipped, missed);
 
-    // Session time follows the schedule, skipped deadlines included.
-    const double t = static_cast<double>(schedule_index_) * params_.period;
+    // Session time follows the schedule, skipped deadlines included; 0 where the exercise
+    // starts, after the approach.
+    const double t =
+        static_cast<double>(static_cast<std::int64_t>(schedule_index_) - approach_cycles_) *
+        params_.period;
     HardwareReading reading;
     const HwStatus read_status = hardware_.read(reading);
+    if (cycle_ == 0 && approach_cycles_ > 0 && read_status == HwStatus::Ok) {
+        anchorApproach(reading, t);
+    }
     applyInjections(t);
-    handleCommands(t);
-    if (finished()) {  // emergency stop
+    if (stall_hold_s_ > 0.0) {  // an injected stall: the thread held, as a busy PC holds it
+        const double until = monotonicSeconds() + stall_hold_s_;
+        stall_hold_s_ = 0.0;
+        while (monotonicSeconds() < until) {
+        }
+    }
+    if (!finished()) handleCommands(t);
+    if (rate_lost && !finished()) {
+        abort(makeEvent(t, EventCode::MissedDeadlines, -1, timing_.missedShare(),
+                        params_.safety.max_missed_share,
+                        "timing: %.0f %% of the last second's deadlines were missed (limit "
+                        "%.0f %%)",
+                        timing_.missedShare() * 100.0, params_.safety.max_missed_share * 100.0),
+              FaultCode::SafetyTrip);
+    }
+    if (finished()) {  // an emergency stop or a trip before the controller ran
         publish(t, reading, DesiredState{reading.q}, ControlOutput{}, kFlagSafeState);
         compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
         ++cycle_;
         ++schedule_index_;
         return false;
     }
+    const bool approaching = trajectory_.approaching();  // of the state `next` returns
     const DesiredState desired = trajectory_.next(params_.period);
-    followTrajectoryPhase(t);
+    followTrajectoryPhase(t, approaching);
     ControlOutput out = controller_.step({t, reading.q, reading.dq, desired});
     if (nan_injected_) out.u.setConstant(std::numeric_limits<double>::quiet_NaN());
 
@@ -279,12 +339,13 @@ bool SessionLoop::cycle() noexcept {
     signals.hardware_fault =
         read_status == HwStatus::Fault || hardware_.state() == HardwareState::Error;
     signals.fault = &hardware_.fault();
-    signals.consecutive_overruns = consecutive_overruns_;
     signals.heartbeat_age = wake.woke - last_heartbeat_at_;
 
     std::uint32_t flags = wake.overrun ? kFlagOverrun : 0u;
     if (const auto trip = safety_.check(signals)) {
         abort(*trip, faultCodeFor(trip->code));
+        flags |= kFlagSafeState;
+    } else if (!superviseControlGap(t)) {
         flags |= kFlagSafeState;
     } else if (hardware_.write(out.u) == HwStatus::Fault) {
         abort(makeEvent(t, EventCode::HardwareFault, hardware_.fault().joint, 0.0, 0.0,
@@ -296,13 +357,56 @@ bool SessionLoop::cycle() noexcept {
     publish(t, reading, desired, out, flags);
 
     if (!aborted_ && rest_reached_at_ >= 0.0 && t - rest_reached_at_ >= params_.rest_hold_time) {
-        hardware_.enterSafeState(FaultCode::None, "session completed");
-        setState(SessionState::Completed, t);
+        if (fault_stop_) {
+            hardware_.enterSafeState(FaultCode::None, "session ended early, back at rest");
+            setState(SessionState::EndedEarly, t);
+        } else {
+            hardware_.enterSafeState(FaultCode::None, "session completed");
+            setState(SessionState::Completed, t);
+        }
     }
     compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
     ++cycle_;
     ++schedule_index_;
     return !finished();
+}
+
+bool SessionLoop::superviseControlGap(double t) noexcept {
+    if (!params_.realtime) return true;  // free-running: no wall clock to miss
+    const double now = monotonicSeconds();
+    const double gap = now - last_write_at_;
+    const bool first = last_write_at_ < 0.0;
+    last_write_at_ = now;
+    if (first) return true;
+    const SafetyLimits& limits = params_.safety;
+    switch (timing_.onGap(gap)) {
+        case ControlTimingMonitor::Gap::Normal:
+            return true;
+        case ControlTimingMonitor::Gap::Stall:
+            publishEvent(makeEvent(t, EventCode::ControlStall, -1, gap, limits.stall_warning,
+                                   "timing: the control loop was held for %.0f ms (warning "
+                                   "above %.0f ms)",
+                                   gap * 1e3, limits.stall_warning * 1e3));
+            return true;
+        case ControlTimingMonitor::Gap::Long:
+            // The drives hold the last current meanwhile: slow to a hold and return to rest.
+            fault_stop_ = true;
+            fault_event_ = makeEvent(t, EventCode::ControlGap, -1, gap, limits.max_control_gap,
+                                     "timing: the control loop was held for %.0f ms (limit "
+                                     "%.0f ms)",
+                                     gap * 1e3, limits.max_control_gap * 1e3);
+            publishEvent(fault_event_);
+            trajectory_.stop();
+            return true;
+        case ControlTimingMonitor::Gap::SecondLong:
+            abort(makeEvent(t, EventCode::ControlGap, -1, gap, limits.max_control_gap,
+                            "timing: the control loop was held for %.0f ms again during the "
+                            "smooth stop (limit %.0f ms)",
+                            gap * 1e3, limits.max_control_gap * 1e3),
+                  FaultCode::SafetyTrip);
+            return false;
+    }
+    return true;
 }
 
 void SessionLoop::run() noexcept {
@@ -323,6 +427,10 @@ SessionResult SessionLoop::result() const {
     r.events_dropped = events_.dropped();
     r.aborted = aborted_;
     r.abort_event = abort_event_;
+    r.ended_early = !aborted_ && fault_stop_;
+    r.fault_event = fault_event_;
+    r.control_timing = timing_.figures();
+    r.approach_time = static_cast<double>(approach_cycles_) * params_.period;
     return r;
 }
 

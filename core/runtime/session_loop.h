@@ -3,8 +3,11 @@
 // the control period, with the session state machine. It is the only code that closes
 // the loop: paced by the wall clock (`realtime`) or free-running as fast as the
 // consumers allow (simulations, tests).
-//   idle -> preparing -> running <-> pausing/paused -> stopping -> completed
-//   any fault or emergency stop -> aborted (safe state, with the reason).
+//   idle -> preparing -> approaching -> running <-> pausing/paused -> stopping -> completed
+//   a control gap over safety.max_control_gap -> stopping -> ended_early (smooth stop)
+//   any other fault, a second long gap, or an emergency stop -> aborted (safe state).
+// Session time t is the exercise's clock: negative on the approach, 0 where the exercise
+// starts, so every figure "from the exercise's start" reads t as it is.
 // prepare() runs on the application thread (it may throw); run()/cycle() on the
 // real-time thread: noexcept, no allocation, no locks, no logging. Everything the
 // loop has to say goes out through the telemetry and event rings.
@@ -18,6 +21,7 @@
 #include "core/hardware/exo_hardware.h"
 #include "core/hardware/fault_injector.h"
 #include "core/runtime/command_mailbox.h"
+#include "core/runtime/control_timing.h"
 #include "core/runtime/loop_pacer.h"
 #include "core/runtime/safety_supervisor.h"
 #include "core/runtime/session_params.h"
@@ -28,10 +32,12 @@
 namespace exo {
 
 struct Injection {
-    enum class Kind : std::uint8_t { EmergencyStop, NonFiniteTorque, Hardware };
-    double time = 0.0;
+    // Stall: the real-time thread held for `hold_s` (paced sessions: a machine's stall).
+    enum class Kind : std::uint8_t { EmergencyStop, NonFiniteTorque, Hardware, Stall };
+    double time = 0.0;  // s of session time (negative: on the approach)
     Kind kind = Kind::EmergencyStop;
     int fault_id = -1;  // for Kind::Hardware, from FaultInjector::faultId
+    double hold_s = 0.0;
 };
 
 struct InjectionPlan {
@@ -49,6 +55,10 @@ struct SessionResult {
     std::uint64_t events_dropped = 0;
     bool aborted = false;
     SessionEvent abort_event;  // why, when aborted
+    bool ended_early = false;  // a timing fault ended the exercise; returned to rest
+    SessionEvent fault_event;  // why, when ended early
+    ControlTimingFigures control_timing;
+    double approach_time = 0.0;  // s before the exercise's t = 0 (0: no approach)
 };
 
 class SessionLoop {
@@ -84,7 +94,14 @@ class SessionLoop {
     void abort(const SessionEvent& reason, FaultCode code) noexcept;
     void handleCommands(double t) noexcept;
     void applyInjections(double t) noexcept;
-    void followTrajectoryPhase(double t) noexcept;
+    void followTrajectoryPhase(double t, bool approaching) noexcept;
+    void planApproach(const HardwareReading& reading);
+    // On the first cycle: the approach from that cycle's reading; false (aborted) when the
+    // arm moved since prepare() checked the path.
+    bool anchorApproach(const HardwareReading& reading, double t) noexcept;
+    void checkStartPosture(const HardwareReading& reading) const;
+    // Grades the gap before this cycle's torque command; false when it must not be written.
+    bool superviseControlGap(double t) noexcept;
     void publish(double t, const HardwareReading& r, const DesiredState& d,
                  const ControlOutput& out, std::uint32_t flags) noexcept;
 
@@ -115,9 +132,15 @@ class SessionLoop {
     std::atomic<SessionState> state_{SessionState::Idle};
     std::uint64_t cycle_ = 0;
     std::uint64_t schedule_index_ = 0;  // cycles plus skipped deadlines
+    std::int64_t approach_cycles_ = 0;  // t = (schedule_index_ - approach_cycles_) * period
+    QuinticMove planned_approach_;      // checked in prepare(), anchored on the first cycle
     double last_wake_ = 0.0;
-    int consecutive_overruns_ = 0;
     std::uint64_t overruns_ = 0;
+    ControlTimingMonitor timing_;
+    double last_write_at_ = -1.0;  // monotonic s of the last torque command written
+    double stall_hold_s_ = 0.0;    // an injected stall still to hold
+    bool fault_stop_ = false;      // a long control gap: the smooth stop, then ended early
+    SessionEvent fault_event_;
     std::uint64_t last_heartbeats_ = 0;
     double last_heartbeat_at_ = 0.0;  // monotonic s: the watchdog measures time, not cycles
     bool nan_injected_ = false;

@@ -35,8 +35,17 @@ void SafetyLimits::validate() const {
     if (saturation_cycles_limit < 1) {
         throw std::invalid_argument("safety.saturation_cycles_limit must be at least 1");
     }
-    if (max_consecutive_overruns < 1) {
-        throw std::invalid_argument("safety.max_consecutive_overruns must be at least 1");
+    requirePositive(stall_warning, "safety.stall_warning");
+    requirePositive(max_control_gap, "safety.max_control_gap");
+    if (!(stall_warning < max_control_gap)) {
+        throw std::invalid_argument(
+            fmt::format("safety.stall_warning ({} s) must be below safety.max_control_gap ({} s)",
+                        stall_warning, max_control_gap));
+    }
+    if (!std::isfinite(max_missed_share) || max_missed_share <= 0.0 || max_missed_share >= 1.0) {
+        throw std::invalid_argument(fmt::format(
+            "safety.max_missed_share must be a share between 0 and 1, e.g. 0.2 (got {})",
+            max_missed_share));
     }
     requirePositive(watchdog_timeout, "safety.watchdog_timeout");
 }
@@ -55,6 +64,18 @@ void SessionParams::validate() const {
     }
     requirePositive(pause_ramp_time, "session.pause_ramp_time");
     requirePositive(return_speed, "session.return_speed");
+    requirePositive(approach.speed, "session.approach_speed");
+    if (!std::isfinite(approach.min_time) || approach.min_time < 0.0) {
+        throw std::invalid_argument("session.approach_min_time must be zero or positive");
+    }
+    for (int j = 0; j < kJoints; ++j) {
+        if (approach.speed >= safety.velocity_limit[j]) {
+            throw std::invalid_argument(fmt::format(
+                "session.approach_speed ({} rad/s) must be below safety.velocity_limit of joint "
+                "{} ({} rad/s)",
+                approach.speed, j + 1, safety.velocity_limit[j]));
+        }
+    }
     if (!std::isfinite(rest_hold_time) || rest_hold_time < 0.0) {
         throw std::invalid_argument("session.rest_hold_time must be zero or positive");
     }

@@ -56,8 +56,21 @@ void SessionTrajectory::stop() noexcept {
     }
 }
 
+void SessionTrajectory::beginWithApproach(const QuinticMove& approach) noexcept {
+    approach_ = approach;
+    if (approach.duration() <= 0.0) return;
+    tau_ = -approach.duration();
+    tau_anchor_ = tau_;
+    steady_steps_ = 0;
+}
+
+DesiredState SessionTrajectory::sourceAt(double tau) const noexcept {
+    if (tau < 0.0) return approach_.at(tau + approach_.duration());
+    return source_.at(tau);
+}
+
 DesiredState SessionTrajectory::warped() const noexcept {
-    const DesiredState f = source_.at(tau_);
+    const DesiredState f = sourceAt(tau_);
     double rate_slope = 0.0;
     if (ramping_ && ramp_time_ > 0.0) {
         rate_slope =
@@ -71,35 +84,21 @@ DesiredState SessionTrajectory::warped() const noexcept {
 }
 
 void SessionTrajectory::beginReturn(const Vec2& from) noexcept {
-    return_from_ = from;
     const double distance = (rest_ - from).cwiseAbs().maxCoeff();
-    // A quintic's peak speed is 1.875 distance / T.
-    return_time_ = std::max(2.0, 1.875 * distance / return_speed_);
+    // A rest-to-rest quintic's peak speed is 1.875 distance / T.
+    return_ =
+        QuinticMove(from, DesiredState{rest_}, std::max(2.0, 1.875 * distance / return_speed_));
     return_elapsed_ = 0.0;
     phase_ = TrajectoryPhase::Returning;
-}
-
-DesiredState SessionTrajectory::returning() const noexcept {
-    const double T = return_time_;
-    const double u = std::clamp(return_elapsed_ / T, 0.0, 1.0);
-    const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-    const double ds = 30.0 * u * u * (1.0 - u) * (1.0 - u) / T;
-    const double dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T);
-    const Vec2 delta = rest_ - return_from_;
-    DesiredState d;
-    d.q = return_from_ + s * delta;
-    d.dq = ds * delta;
-    d.ddq = dds * delta;
-    return d;
 }
 
 DesiredState SessionTrajectory::next(double dt) noexcept {
     if (phase_ == TrajectoryPhase::Running && tau_ >= duration_) stop();
     if (phase_ == TrajectoryPhase::Returning || phase_ == TrajectoryPhase::AtRest) {
-        const DesiredState d = returning();
+        const DesiredState d = return_.at(return_elapsed_);
         if (phase_ == TrajectoryPhase::Returning) {
             return_elapsed_ += dt;
-            if (return_elapsed_ >= return_time_) phase_ = TrajectoryPhase::AtRest;
+            if (return_elapsed_ >= return_.duration()) phase_ = TrajectoryPhase::AtRest;
         }
         return d;
     }
@@ -119,6 +118,12 @@ DesiredState SessionTrajectory::next(double dt) noexcept {
     if (!ramping_ && rate_before == rate_) {
         ++steady_steps_;
         tau_ = tau_anchor_ + static_cast<double>(steady_steps_) * rate_ * dt;
+        if (tau_anchor_ < 0.0 && tau_ >= 0.0) {
+            // Out of the approach: the exercise's clock counts from its own start, k * dt
+            // exactly (tau lands on 0 exactly unless the approach was paused).
+            tau_anchor_ = tau_;
+            steady_steps_ = 0;
+        }
     } else {
         tau_ += 0.5 * (rate_before + rate_) * dt;  // trapezoid: tau follows r smoothly
         tau_anchor_ = tau_;

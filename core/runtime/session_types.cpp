@@ -20,6 +20,10 @@ const char* toString(SessionState state) noexcept {
             return "completed";
         case SessionState::Aborted:
             return "aborted";
+        case SessionState::Approaching:
+            return "approaching";
+        case SessionState::EndedEarly:
+            return "ended_early";
     }
     return "unknown";
 }
@@ -48,6 +52,12 @@ const char* toString(EventCode code) noexcept {
             return "command_watchdog";
         case EventCode::EmergencyStop:
             return "emergency_stop";
+        case EventCode::ControlStall:
+            return "control_stall";
+        case EventCode::ControlGap:
+            return "control_gap";
+        case EventCode::MissedDeadlines:
+            return "missed_deadlines";
         case EventCode::TelemetryDropped:
             return "telemetry_dropped";
         case EventCode::WriteFailed:

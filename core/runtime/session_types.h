@@ -20,7 +20,12 @@ enum class SessionState : std::uint8_t {
     Stopping,  // smooth return to rest
     Completed,
     Aborted,  // safe state after a fault or an emergency stop
+    // Appended, never inserted: the log and the events store these values.
+    Approaching,  // from the measured posture to the exercise's state at t = 0 (t < 0)
+    EndedEarly,   // a timing fault ended the exercise; the arm was returned to rest
 };
+inline constexpr std::uint8_t kLastSessionState =
+    static_cast<std::uint8_t>(SessionState::EndedEarly);
 
 const char* toString(SessionState state) noexcept;
 
@@ -67,6 +72,10 @@ enum class EventCode : std::uint16_t {
     Overruns,
     CommandWatchdog,
     EmergencyStop,
+    // Timing of the control loop (the gap between two torque commands written)
+    ControlStall,     // a warning: values = {gap, stall_warning} s
+    ControlGap,       // a gap over max_control_gap: the smooth stop, or the safe state
+    MissedDeadlines,  // too many deadlines missed in a 1 s window: the safe state
     // Recorder / persistence
     TelemetryDropped = 200,
     WriteFailed,

@@ -70,6 +70,12 @@ session:
   pause_ramp_time: 1.5          # s to slow to a hold on pause, or back up on resume
   return_speed: 0.3             # rad/s peak speed of the return to rest on stop
   rest_hold_time: 0.5           # s held at rest before the session completes
+  # Every session starts where the arm is: a quintic from the measured posture to the
+  # exercise's state at t = 0 (no step), inside the range of motion. off: seed 000's step
+  # start, for reproducing the paper.
+  approach: on
+  approach_speed: 0.2           # rad/s peak joint speed of the approach
+  approach_min_time: 1.0        # s, the shortest approach
   realtime_priority: 80         # SCHED_FIFO priority when permitted
   telemetry_capacity: 65536     # samples in the real-time -> consumers ring (65 s)
   event_capacity: 1024
@@ -81,5 +87,10 @@ safety:
   velocity_limit: [2.5, 2.5]    # rad/s
   tracking_error_limit: 0.6     # rad
   saturation_cycles_limit: 1000 # consecutive cycles at the torque limit
-  max_consecutive_overruns: 10
+  # Timing (paced sessions): the control gap is the wall time between two torque commands.
+  stall_warning: 0.005          # s: a longer gap is one warning event, with its length
+  max_control_gap: 0.025        # s: a longer gap ends the exercise with the smooth stop;
+                                # a second one, the safe state. Below the drives' master
+                                # heartbeat timeout minus one heartbeat period (drives.yaml)
+  max_missed_share: 0.2         # more deadlines missed in any 1 s window: the safe state
   watchdog_timeout: 0.5         # s without a heartbeat from the application (paced sessions)

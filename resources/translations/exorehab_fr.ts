@@ -1556,6 +1556,14 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
+        <source>ENDED EARLY: a fault ended the exercise before its end and the arm was returned to rest: %1. </source>
+        <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
+    </message>
+    <message>
+        <source>%1 stalls of the control loop from t = %2 to %3 s, the longest %4 ms</source>
+        <translation>%1 blocages de la boucle de commande de t = %2 à %3 s, le plus long %4 ms</translation>
+    </message>
+    <message>
         <location filename="../../ui/report/session_report.cpp" line="+34"/>
         <source>No samples were recorded: nothing to plot.</source>
         <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
@@ -2071,6 +2079,14 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionStateBar</name>
     <message>
+        <source>MOVING TO THE START POSITION</source>
+        <translation>MISE EN POSITION DE DÉPART</translation>
+    </message>
+    <message>
+        <source>ENDED EARLY (fault), back at rest</source>
+        <translation>ARRÊTÉE TÔT (défaut), bras au repos</translation>
+    </message>
+    <message>
         <location filename="../../ui/app/session_state_bar.cpp" line="+34"/>
         <location line="+16"/>
         <source>IDLE</source>
@@ -2280,6 +2296,10 @@ peak |u|</source>
 </context>
 <context>
     <name>exo::ui::SessionText</name>
+    <message>
+        <source>ended early</source>
+        <translation>arrêtée tôt</translation>
+    </message>
     <message>
         <location filename="../../ui/report/session_text.cpp" line="+10"/>
         <source>running</source>

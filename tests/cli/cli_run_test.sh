@@ -83,9 +83,10 @@ exercise:
 YAML
     "$cli" simulate --subject s2 --exercise ramp.yaml --csv sim.csv >out.txt 2>err.txt ||
         fail "simulate with ramp_in failed: $(cat err.txt)"
-    # The first row: q_des is the centre A (the arm starts there, at rest).
-    awk -F, 'NR == 2 { exit !($6 == 0.4 && $7 == 0.9) }' sim.csv ||
-        fail "first row: $(sed -n 2p sim.csv | cut -d, -f1-7)"
+    # Where the exercise starts (t = 0, after the approach): q_des is the centre A, at rest.
+    awk -F, '$1 == "0" { found = 1; exit !($6 == 0.4 && $7 == 0.9 && $24 == 0 && $25 == 0) }
+             END { if (!found) exit 1 }' sim.csv ||
+        fail "the exercise's start: $(grep '^0,' sim.csv | cut -d, -f1-7)"
     # `exercise add` keeps the file's ramp-in unless --ramp-in is given.
     "$cli" exercise add --db ex.sqlite --name gentle --file ramp.yaml >out.txt 2>err.txt ||
         fail "exercise add: $(cat err.txt)"
@@ -100,6 +101,75 @@ YAML
     sed 's/ramp_in: 3/ramp_in: -1/' ramp.yaml >neg.yaml
     "$cli" run --exercise neg.yaml >out.txt 2>err.txt && fail "a negative ramp-in was run"
     has "'exercise.ramp_in' must be 0 (no ramp-in) or a positive number of seconds" err.txt
+    ;;
+run_stall)
+    # One 15 ms stall: a warning, and the session completes. One of 30 ms: the smooth stop.
+    "$cli" run --realtime --subject s2 --duration 1.5 --inject stall:15@0.5 --json warn.json \
+        >out.txt 2>err.txt || fail "run failed: $(cat err.txt)"
+    has '"final_state": "completed"' warn.json
+    has '"code": "control_stall"' warn.json
+    has '"control_gap"' warn.json
+    has '"longest_gap_ms"' warn.json
+    has '"gap_histogram_ms"' warn.json
+    "$cli" run --realtime --subject s2 --duration 1.5 --inject stall:30@0.5 --json stop.json \
+        >out.txt 2>err.txt || fail "run failed: $(cat err.txt)"
+    has '"final_state": "ended_early"' stop.json
+    has '"code": "control_gap"' stop.json
+    has 'timing: the control loop was held for 3' stop.json
+    has '(limit 25 ms)' stop.json
+    ;;
+run_stall_refusals)
+    if "$cli" run --duration 1 --inject stall:30@0.5 >out.txt 2>err.txt; then fail "accepted"; fi
+    has "a stall needs a paced session (--realtime" err.txt
+    if "$cli" run --realtime --duration 1 --inject stall:x@0.5 >out.txt 2>err.txt; then
+        fail "accepted"
+    fi
+    has "expected stall:MS@SECONDS" err.txt
+    printf 'safety:\n  max_consecutive_overruns: 10\n' >old.yaml
+    if "$cli" simulate --config old.yaml --duration 1 >out.txt 2>err.txt; then fail "accepted"; fi
+    has "'safety.max_consecutive_overruns' is gone" err.txt
+    has "'safety.max_control_gap'" err.txt
+    # The drives (50 ms heartbeat timeout, 10 ms heartbeat) must stop after the application.
+    printf 'safety:\n  max_control_gap: 0.045\n' >late.yaml
+    if "$cli" simulate --backend can-emulated --config late.yaml --duration 1 >out.txt \
+        2>err.txt; then fail "accepted"; fi
+    has "safety.max_control_gap (45 ms) must be below the drives' master_heartbeat_timeout_ms" err.txt
+    "$cli" simulate --config late.yaml --duration 1 >out.txt 2>err.txt ||
+        fail "the simulator has no drives to outlast: $(cat err.txt)"
+    printf 'safety:\n  stall_warning: 0.03\n' >warn.yaml
+    if "$cli" simulate --config warn.yaml --duration 1 >out.txt 2>err.txt; then fail "accepted"; fi
+    has "safety.stall_warning (0.03 s) must be below safety.max_control_gap (0.025 s)" err.txt
+    printf 'safety:\n  max_missed_share: 1.5\n' >share.yaml
+    if "$cli" simulate --config share.yaml --duration 1 >out.txt 2>err.txt; then fail "accepted"; fi
+    has "safety.max_missed_share must be a share between 0 and 1" err.txt
+    ;;
+run_approach)
+    # On by default: the run's JSON says so; off: the step start, as the paper measures it.
+    "$cli" simulate --subject s2 --duration 2 --json on.json --csv on.csv >out.txt 2>err.txt ||
+        fail "simulate failed: $(cat err.txt)"
+    grep -A2 '"approach"' on.json | grep -q '"used": true' || fail "approach: $(grep -A3 approach on.json)"
+    sed -n 2p on.csv | grep -q '^-' || fail "the CSV does not start on the approach: $(sed -n 2p on.csv)"
+    "$cli" simulate --subject s2 --duration 2 --approach off --json off.json --csv off.csv \
+        >out.txt 2>err.txt || fail "simulate --approach off failed: $(cat err.txt)"
+    grep -A2 '"approach"' off.json | grep -q '"used": false' || fail "approach off: $(grep -A3 approach off.json)"
+    sed -n 2p off.csv | grep -q '^0,' || fail "the step start's CSV: $(sed -n 2p off.csv)"
+    printf 'session:\n  approach: off\n' >off.yaml
+    "$cli" simulate --subject s2 --duration 2 --config off.yaml --json cfg.json >out.txt \
+        2>err.txt || fail "session.approach: off failed: $(cat err.txt)"
+    grep -A2 '"approach"' cfg.json | grep -q '"used": false' || fail "session.approach: off ignored"
+    # Both replay digit for digit, each with its own start.
+    for mode in on off; do
+        "$cli" replay --approach $mode --in $mode.csv --out replay-$mode.csv >/dev/null 2>err.txt ||
+            fail "replay --approach $mode failed: $(cat err.txt)"
+        cut -d, -f10-23 $mode.csv >expected.csv
+        cut -d, -f2-15 replay-$mode.csv >got.csv
+        diff -q expected.csv got.csv >/dev/null ||
+            fail "replay --approach $mode differs: $(diff expected.csv got.csv | head -5)"
+    done
+    if "$cli" replay --in off.csv --out x.csv >out.txt 2>err.txt; then fail "replayed a step start"; fi
+    has "replay it with --approach off" err.txt
+    if "$cli" simulate --approach maybe --duration 1 >out.txt 2>err.txt; then fail "accepted"; fi
+    has "--approach" err.txt
     ;;
 *)
     fail "unknown case $case_name"

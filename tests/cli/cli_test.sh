@@ -49,8 +49,9 @@ simulate_outputs)
         >out.txt 2>err.txt || fail "simulate failed: $(cat err.txt)"
     required="t,q_1,q_2,dq_1,dq_2,q_des_1,q_des_2,u_1,u_2,u_nn_1,u_nn_2,u_sm_1,u_sm_2,s_norm,w_norm,theta_1,theta_2,theta_3,theta_4,theta_5,theta_6,theta_7,theta_8"
     head -1 run.csv | grep -q "^$required" || fail "CSV header: $(head -1 run.csv)"
-    rows=$(($(wc -l <run.csv) - 1))
-    [ "$rows" -eq 2000 ] || fail "expected 2000 rows, got $rows"
+    # The exercise's 2 s from t = 0, after the approach's rows (t < 0).
+    rows=$(awk -F, 'NR > 1 && $1 >= 0' run.csv | wc -l)
+    [ "$rows" -eq 2000 ] || fail "expected 2000 rows from t = 0, got $rows"
     for key in rms_error rms_error_after_10s max_abs_error peak_abs_u last_time_s_above_delta \
         peak_s_norm integral_s_norm final_w_norm steps wall_time_s; do
         grep -q "\"$key\"" run.json || fail "JSON lacks $key"
@@ -81,8 +82,9 @@ mismatched_weights_refused)
     expect_error "truncated" simulate --weights-in cut.bin --duration 1
     ;;
 seed001_payload_arm_csv)
+    # The study as the paper runs it: the arm starts on its line (no approach).
     "$cli" simulate --plant payload-arm --controller berghuis --payload 1.5 --velocity-noise 0.05 \
-        --seed 3 --csv run.csv --json run.json >out.txt 2>err.txt ||
+        --seed 3 --approach off --csv run.csv --json run.json >out.txt 2>err.txt ||
         fail "simulate failed: $(cat err.txt)"
     head -1 run.csv | grep -q ",s_norm,w_norm,param_1,dq_des_1," || fail "CSV header: $(head -1 run.csv)"
     rows=$(($(wc -l <run.csv) - 1))

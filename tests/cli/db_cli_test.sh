@@ -109,8 +109,9 @@ db_report)
     ;;
 db_weight_reuse)
     add_s2
-    run session run --subject S2 --exercise paper
-    run session run --subject S2 --exercise paper --reuse-weights
+    # Seed 000's step start: the transient the paper measures, and that reuse shrinks.
+    run session run --subject S2 --exercise paper --approach off
+    run session run --subject S2 --exercise paper --reuse-weights --approach off
     grep -q "started from learned weights version 1" out.txt || fail "no reuse: $(cat out.txt)"
     run session show --id 1 --json
     first=$(json_number peak_s_norm out.txt)
@@ -122,8 +123,8 @@ db_weight_reuse)
     ;;
 db_crash_sigkill)
     add_s2
-    # A loaded build machine misses deadlines: this test is about the kill, not pacing.
-    printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 5\n' >lenient.yaml
+    # A loaded build machine may starve the application thread: this test is about the kill.
+    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
     "$cli" session run --db $db --subject S2 --exercise paper --realtime --config lenient.yaml \
         >run.txt 2>&1 &
     pid=$!
@@ -140,8 +141,9 @@ db_crash_sigkill)
     t_last=$(json_number t_last out.txt)
     samples=$(json_number samples out.txt)
     at_kill=$(awk -v k="$killed_at" -v s="$(date -d "$started" +%s.%N)" 'BEGIN { print k - s }')
-    awk -v t="$t_last" -v k="$at_kill" 'BEGIN { exit !(t >= k - 1.5) }' ||
-        fail "log ends at $t_last s, the kill was at $at_kill s"
+    # The log covers the approach (t < 0) and the exercise: one sample a millisecond.
+    awk -v n="$samples" -v k="$at_kill" 'BEGIN { exit !(n * 0.001 >= k - 1.5) }' ||
+        fail "log holds $samples samples (up to t = $t_last s), the kill was at $at_kill s"
     first=$(json_number first_cycle out.txt)
     last=$(json_number last_cycle out.txt)
     [ "$samples" -eq $((last - first + 1)) ] ||
@@ -151,7 +153,7 @@ db_crash_sigkill)
 db_removed_mid_session)
     # Tried as a new user would: the file (and its -wal, -shm) deleted during the session.
     add_s2
-    printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 5\n' >lenient.yaml
+    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
     "$cli" session run --db $db --subject S2 --exercise paper --realtime --duration 20 \
         --config lenient.yaml >run.txt 2>run.err &
     pid=$!

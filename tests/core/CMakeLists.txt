@@ -23,6 +23,10 @@ gtest_discover_tests(exorehab_no_alloc_tests PROPERTIES LABELS core)
 # The session runtime on the simulated backend (links hal for SimulatedExo).
 add_executable(exorehab_runtime_tests
   runtime/test_session_trajectory.cpp
+  runtime/test_approach.cpp
+  runtime/test_control_timing.cpp
+  runtime/test_session_timing.cpp
+  runtime/test_session_approach.cpp
   runtime/test_safety_supervisor.cpp
   runtime/test_session_loop.cpp
 )

@@ -76,6 +76,38 @@ TEST(Migrations, EveryEarlierVersionIsMigratedKeepingItsData) {
     }
 }
 
+// Version 5 loosens the status check in place: the 1 kHz log of an older session stays (a
+// rebuilt table would have cascade-deleted it), and 'ended_early' is now accepted.
+TEST(Migrations, EndedEarlyStatusKeepsEveryOlderSessionAndItsLog) {
+    TempDir dir;
+    const std::string path = dir.file("v4.sqlite");
+    {
+        Connection c(path, Connection::Mode::ReadWriteCreate);
+        ASSERT_EQ(migrate(c, 4), 4);
+        c.exec(
+            "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m) "
+            "VALUES ('OLD-1', 'F', 1970, 60, 1.6)");
+        c.exec(
+            "INSERT INTO session (subject_id, exercise_name, exercise_snapshot, "
+            "controller_kind, config_snapshot, backend, realtime, status, ended_at) "
+            "VALUES (1, 'paper', '', 'nn-itsm', '', 'sim', 0, 'aborted', 'x')");
+        c.exec(
+            "INSERT INTO telemetry_chunk (session_id, seq, first_cycle, sample_count, t_first, "
+            "t_last, layout_version, data) VALUES (1, 0, 0, 1, 0, 0, 2, x'00')");
+        EXPECT_THROW(c.exec("UPDATE session SET status = 'ended_early'"), DbError);
+    }
+    Database db(path);
+    EXPECT_EQ(db.openReport().version_after, latestSchemaVersion());
+    EXPECT_EQ(count(db.connection(), "telemetry_chunk"), 1);
+    db.connection().exec("UPDATE session SET status = 'ended_early' WHERE id = 1");
+    EXPECT_EQ(db.connection().queryInt("SELECT count(*) FROM session WHERE status = 'ended_early'"),
+              1);
+    EXPECT_THROW(db.connection().exec("UPDATE session SET status = 'finished'"), DbError);
+    EXPECT_EQ(db.connection().queryInt("SELECT count(*) FROM pragma_integrity_check WHERE "
+                                       "integrity_check <> 'ok'"),
+              0);
+}
+
 TEST(Migrations, MigrationsAreNumberedInOrder) {
     int expected = 1;
     for (const Migration& m : migrations()) EXPECT_EQ(m.version, expected++);

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a session the way `simulate` does (services::runSession, free-running) and keeps
 // what the tests look at.
+#include <optional>
 #include <vector>
 
 #include "app/services/run_request.h"
@@ -26,10 +27,14 @@ inline services::SessionReport simulate(const services::ResolvedRun& run, Contro
     return services::runSession(run, controller, options, control, listener);
 }
 
-inline services::ResolvedRun resolve(const char* subject, double duration = 40.0) {
+// Seed 000's step start unless `approach` says otherwise: the protocol's figures are
+// measured from it (sessions start with the approach by default).
+inline services::ResolvedRun resolve(const char* subject, double duration = 40.0,
+                                     std::optional<bool> approach = false) {
     services::RunRequest request;
     request.subject = subject;
     request.duration = duration;
+    request.approach = approach;
     return services::resolveRun(request);
 }
 

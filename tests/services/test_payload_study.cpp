@@ -21,6 +21,7 @@ StudyRun runStudy(const char* kind, double sigma, std::uint64_t seed = 1) {
     request.plant = "payload-arm";
     request.velocity_noise = sigma;
     request.seed = seed;
+    request.approach = false;  // the study's own start, as the paper runs it
     const services::ResolvedRun run = services::resolveRun(request);
     auto controller = makeController(run.config, run.plant);
     EXPECT_EQ(controller->parameters()[0], 0.0);  // the estimate starts at 0

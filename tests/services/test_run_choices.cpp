@@ -1,5 +1,6 @@
 // What a run request resolves to: the subject's range of motion from --rom-shoulder /
 // --rom-elbow, and an exercise file's ramp-in reaching the session.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -86,11 +87,14 @@ TEST(RunRequest, AnExerciseFilesRampInReachesTheSession) {
     auto controller = makeController(run.config, run.plant);
     test::CollectingListener listener;
     const services::SessionReport r = test::simulate(run, *controller, {}, &listener);
-    EXPECT_FALSE(r.aborted()) << r.end_reason;  // the start posture is A, where the arm starts
+    EXPECT_FALSE(r.aborted()) << r.end_reason;
     ASSERT_GT(listener.samples.size(), 5000u);
-    const TelemetrySample& first = listener.samples.front();
-    EXPECT_EQ(first.q_des, Vec2(0.4, 0.9));
-    EXPECT_EQ(first.dq_des, Vec2::Zero());
+    // After the approach, the exercise starts at rest at A.
+    const auto start = std::find_if(listener.samples.begin(), listener.samples.end(),
+                                    [](const TelemetrySample& s) { return s.t == 0.0; });
+    ASSERT_NE(start, listener.samples.end());
+    EXPECT_EQ(start->q_des, Vec2(0.4, 0.9));
+    EXPECT_EQ(start->dq_des, Vec2::Zero());
     // Half-way through the ramp the amplitude is half (r(1/2) = 1/2).
     for (const TelemetrySample& s : listener.samples) {
         if (std::fabs(s.t - 2.0) > 1e-9) continue;

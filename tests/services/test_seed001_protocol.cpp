@@ -16,6 +16,7 @@ TEST_P(Seed001Protocol, TracksSubjectTwoWithTheShippedGains) {
     services::RunRequest request;
     request.subject = "s2";
     request.config_path = std::string(EXOREHAB_RESOURCE_DIR) + "/config/" + kind + "-exo.yaml";
+    request.approach = false;  // the step start the figures were measured from
     const services::ResolvedRun run = services::resolveRun(request);
     ASSERT_EQ(run.config.controller_kind, kind);
     auto controller = makeController(run.config, run.plant);

@@ -153,6 +153,10 @@ void SessionPage::refresh() {
     refreshOffer();
 }
 
+void SessionPage::setInjections(std::vector<std::string> injections) {
+    worker_->setInjections(std::move(injections));
+}
+
 std::optional<services::StoredRun> SessionPage::resolveChoices(QString* error) const {
     const QString subject = controls_->subjectPicker()->currentText();
     if (subject.isEmpty()) {
@@ -292,7 +296,10 @@ void SessionPage::advanceClocks(const TelemetrySample& s) {
 void SessionPage::onEvent(const SessionEvent& e) {
     const QString message = QString::fromUtf8(e.message.data());
     if (e.code == EventCode::EmergencyStop || static_cast<int>(e.code) >= 100) {
-        if (abort_reason_.isEmpty() && static_cast<int>(e.code) < 200) abort_reason_ = message;
+        // A stall warning is news, not the reason the session ended.
+        if (abort_reason_.isEmpty() && static_cast<int>(e.code) < 200 &&
+            e.code != EventCode::ControlStall)
+            abort_reason_ = message;
         if (e.code == EventCode::HardwareFault) bar_->setDrives(tr("drive fault: %1").arg(message));
     }
     const long tenths = static_cast<long>(e.t * 10.0);
@@ -316,8 +323,10 @@ void SessionPage::onFinished() {
         bar_->setState(SessionState::Aborted, tr("could not start"));
         summary_->showError(o.error);
     } else {
-        const bool completed = o.report->recorded.status == db::SessionStatus::Completed;
-        bar_->setState(completed ? SessionState::Completed : SessionState::Aborted,
+        const db::SessionStatus status = o.report->recorded.status;
+        bar_->setState(status == db::SessionStatus::Completed    ? SessionState::Completed
+                       : status == db::SessionStatus::EndedEarly ? SessionState::EndedEarly
+                                                                 : SessionState::Aborted,
                        QString::fromStdString(o.report->recorded.end_reason));
         bar_->setSessionId(o.report->recorded.session_id);
         const auto& w = o.report->recorded.initial_weights;

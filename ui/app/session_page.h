@@ -41,6 +41,8 @@ class SessionPage : public QWidget {
     void refresh();  // the pickers from the database
     // The run config file (RunRequest::config_path); empty: the built-in defaults.
     void setConfigPath(const QString& path) { config_path_ = path; }
+    // --inject NAME@S (e.g. stall:30@5) for the sessions started here.
+    void setInjections(std::vector<std::string> injections);
 
     SessionStateBar* stateBar() const { return bar_; }
     SessionPlots* plots() const { return plots_; }

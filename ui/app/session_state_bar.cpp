@@ -46,6 +46,11 @@ Look lookOf(SessionState s) {
             return {"completed", SessionStateBar::tr("COMPLETED"), "#4f7262"};
         case SessionState::Aborted:
             return {"aborted", SessionStateBar::tr("ABORTED"), "#b3161b"};
+        case SessionState::Approaching:
+            return {"approaching", SessionStateBar::tr("MOVING TO THE START POSITION"), "#1f5fa8"};
+        case SessionState::EndedEarly:
+            return {"ended_early", SessionStateBar::tr("ENDED EARLY (fault), back at rest"),
+                    "#a8461f"};
     }
     return {"idle", SessionStateBar::tr("IDLE"), "#6b6b6b"};
 }

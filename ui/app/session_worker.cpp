@@ -28,27 +28,28 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
     feed_ = std::make_unique<services::LiveFeed>();
     services::SessionControl* control = control_.get();
     services::LiveFeed* feed = feed_.get();
-    thread_ = std::thread(
-        [this, database_path, stored = std::move(stored), reuse_weights, backend, control, feed] {
-            auto outcome = std::make_shared<SessionOutcome>();
-            try {
-                // SQLite connections are per thread here: this session's own.
-                db::Database database(database_path);
-                auto controller = makeController(stored.run.config, stored.run.plant);
-                services::SessionOptions options;
-                options.command = "exorehab";
-                options.backend = backend;
-                options.realtime = true;  // sessions from the GUI always run paced
-                outcome->report =
-                    std::make_shared<services::RecordedReport>(services::runRecordedSession(
-                        database, stored, reuse_weights, *controller, options, *control, feed));
-                outcome->started = true;
-            } catch (const std::exception& e) {
-                outcome->error = QString::fromUtf8(e.what());
-            }
-            QMetaObject::invokeMethod(
-                this, [this, outcome] { deliver(outcome); }, Qt::QueuedConnection);
-        });
+    thread_ = std::thread([this, database_path, stored = std::move(stored), reuse_weights, backend,
+                           control, feed, injections = injections_] {
+        auto outcome = std::make_shared<SessionOutcome>();
+        try {
+            // SQLite connections are per thread here: this session's own.
+            db::Database database(database_path);
+            auto controller = makeController(stored.run.config, stored.run.plant);
+            services::SessionOptions options;
+            options.command = "exorehab";
+            options.backend = backend;
+            options.realtime = true;  // sessions from the GUI always run paced
+            options.injections = injections;
+            outcome->report =
+                std::make_shared<services::RecordedReport>(services::runRecordedSession(
+                    database, stored, reuse_weights, *controller, options, *control, feed));
+            outcome->started = true;
+        } catch (const std::exception& e) {
+            outcome->error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(
+            this, [this, outcome] { deliver(outcome); }, Qt::QueuedConnection);
+    });
     return true;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <QObject>
 #include <QString>
@@ -38,6 +39,8 @@ class SessionWorker : public QObject {
     // Starts the session; false (and nothing started) while another one runs.
     bool start(const std::string& database_path, services::StoredRun stored, bool reuse_weights,
                const std::string& backend);
+    // --inject NAME@S for every session this worker starts (tests of the timing faults).
+    void setInjections(std::vector<std::string> injections) { injections_ = std::move(injections); }
     bool running() const { return thread_.joinable() && !outcome_; }
     bool outcomeReady() const { return outcome_.has_value(); }
     bool hasFeed() const { return feed_ != nullptr; }
@@ -57,6 +60,7 @@ class SessionWorker : public QObject {
     std::unique_ptr<services::LiveFeed> feed_;
     std::optional<SessionOutcome> outcome_;
     std::thread thread_;
+    std::vector<std::string> injections_;
 };
 
 }  // namespace exo::ui

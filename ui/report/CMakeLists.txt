@@ -19,4 +19,4 @@ add_library(exorehab_ui_report STATIC
 target_include_directories(exorehab_ui_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_ui_report
   PUBLIC exorehab_ui_plot exorehab_db nlohmann_json::nlohmann_json
-  PRIVATE exorehab_warnings yaml-cpp fmt::fmt)
+  PRIVATE exorehab_services exorehab_warnings yaml-cpp fmt::fmt)

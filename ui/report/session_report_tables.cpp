@@ -1,5 +1,7 @@
 #include "ui/report/session_report_tables.h"
 
+#include "app/services/event_lines.h"
+
 #include "ui/report/session_text.h"
 
 #include <string_view>
@@ -71,6 +73,12 @@ QString statusNotice(const SessionReportData& d) {
                    recorded;
         case db::SessionStatus::Running:
             return Tr::tr("STILL RUNNING: the session had not ended when this report was made. ") +
+                   recorded;
+        case db::SessionStatus::EndedEarly:
+            return Tr::tr(
+                       "ENDED EARLY: a fault ended the exercise before its end and the arm "
+                       "was returned to rest: %1. ")
+                       .arg(qs(d.session.end_reason.value_or(""))) +
                    recorded;
     }
     return QString();
@@ -284,8 +292,20 @@ TextTable events(const SessionReportData& d) {
                  {Tr::tr("Joint"), 0.6},
                  {Tr::tr("Message"), 5.0}},
                 cellFont(), headFont());
-    for (const db::StoredEvent& e : d.events) {
-        const bool trip = e.code >= 100 && e.code < 200;  // the safety trips
+    for (const services::EventLine& line : services::eventLines(d.events)) {
+        const db::StoredEvent& e = line.event;
+        if (line.stalls > 1) {
+            t.addRow(
+                {fixed(e.t, 3), qs(e.code_name), QString(),
+                 Tr::tr("%1 stalls of the control loop from t = %2 to %3 s, the longest "
+                        "%4 ms")
+                     .arg(line.stalls)
+                     .arg(fixed(e.t, 1), fixed(line.last_t, 1), fixed(line.longest_s * 1e3, 0))});
+            continue;
+        }
+        // The safety trips stand out; a stall warning is not one.
+        const bool trip =
+            e.code >= 100 && e.code < 200 && e.code != static_cast<int>(EventCode::ControlStall);
         t.addRow({fixed(e.t, 3), qs(e.code_name),
                   e.joint ? (*e.joint == 0 ? Tr::tr("shoulder") : Tr::tr("elbow")) : QString(),
                   qs(e.message)},

@@ -14,6 +14,8 @@ QString SessionText::status(db::SessionStatus status) {
             return tr("aborted");
         case db::SessionStatus::Interrupted:
             return tr("interrupted");
+        case db::SessionStatus::EndedEarly:
+            return tr("ended early");
     }
     return {};
 }

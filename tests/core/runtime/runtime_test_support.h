@@ -51,10 +51,20 @@ class RecordingExo final : public ExoHardware {
     hal::SimulatedExo sim_;
 };
 
+// The step start of seed 000 (no approach), as these tests were written for it; the
+// approach's tests turn it on.
 inline SessionParams defaultSessionParams() {
     SessionParams p;
     p.safety.range_of_motion = PlantParams{}.limits;
+    p.approach.enabled = false;
     return p;
+}
+
+// A loaded test machine stalls: timing faults out of the way of a test about something else.
+inline void tolerateStalls(SessionParams& p) {
+    p.safety.stall_warning = 1.0;
+    p.safety.max_control_gap = 10.0;
+    p.safety.max_missed_share = 0.99;
 }
 
 // Everything a session test needs, wired together.

@@ -14,7 +14,6 @@ SafetyLimits limits() {
     SafetyLimits l;
     l.range_of_motion = PlantParams{}.limits;
     l.saturation_cycles_limit = 3;
-    l.max_consecutive_overruns = 2;
     l.watchdog_enabled = true;
     return l;
 }
@@ -72,9 +71,6 @@ TEST(SafetySupervisor, EachLimitTripsWithItsCodeAndValues) {
     EXPECT_EQ(hw->code, EventCode::HardwareFault);
     EXPECT_NE(std::string(hw->message.data()).find("heartbeat lost"), std::string::npos);
     s = nominal();
-    s.consecutive_overruns = 3;
-    EXPECT_EQ(tripOf(sup, s), EventCode::Overruns);
-    s = nominal();
     s.heartbeat_age = 0.6;
     EXPECT_EQ(tripOf(sup, s), EventCode::CommandWatchdog);
 }
@@ -110,7 +106,12 @@ TEST(SessionConfig, DefaultYamlHoldsTheBuiltInSessionDefaults) {
     EXPECT_EQ(from_file.safety.velocity_limit, built_in.safety.velocity_limit);
     EXPECT_EQ(from_file.safety.tracking_error_limit, built_in.safety.tracking_error_limit);
     EXPECT_EQ(from_file.safety.saturation_cycles_limit, built_in.safety.saturation_cycles_limit);
-    EXPECT_EQ(from_file.safety.max_consecutive_overruns, built_in.safety.max_consecutive_overruns);
+    EXPECT_EQ(from_file.safety.stall_warning, built_in.safety.stall_warning);
+    EXPECT_EQ(from_file.safety.max_control_gap, built_in.safety.max_control_gap);
+    EXPECT_EQ(from_file.safety.max_missed_share, built_in.safety.max_missed_share);
+    EXPECT_EQ(from_file.approach.enabled, built_in.approach.enabled);
+    EXPECT_EQ(from_file.approach.speed, built_in.approach.speed);
+    EXPECT_EQ(from_file.approach.min_time, built_in.approach.min_time);
     EXPECT_EQ(from_file.safety.watchdog_timeout, built_in.safety.watchdog_timeout);
 }
 

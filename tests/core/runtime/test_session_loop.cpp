@@ -207,7 +207,7 @@ TEST(SessionLoop, CommandWatchdogTripsWithoutHeartbeats) {
     p.realtime = true;
     p.safety.watchdog_enabled = true;
     p.safety.watchdog_timeout = 0.2;
-    p.safety.max_consecutive_overruns = 1000000;  // a loaded test machine may stall
+    test::tolerateStalls(p);  // a loaded test machine may stall
     SessionRig rig(p, 8.0);
     rig.loop.prepare();
     for (int k = 0; k < 3000 && rig.loop.cycle(); ++k) {

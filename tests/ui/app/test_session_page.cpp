@@ -31,23 +31,17 @@ namespace exo::ui::test {
 // Real time on a loaded machine: generous, never a speed assertion.
 constexpr int kSessionTimeoutMs = 60'000;
 
-// The default config, except that a stall of the session thread does not abort it: on a
-// loaded build machine one 100 ms stall already counts as 100 consecutive overruns (the
-// CLI's paced `session run` aborts there too). These tests check the page, not the
-// machine's latency; the overrun trip itself is tested in tests/core and tests/services.
-QString lenientOverrunsConfig(const QString& dir) {
-    QFile in(QStringLiteral(EXOREHAB_DEFAULT_CONFIG));
-    if (!in.open(QIODevice::ReadOnly)) qFatal("cannot read %s", EXOREHAB_DEFAULT_CONFIG);
-    QString text = QString::fromUtf8(in.readAll());
-    const QString key = QStringLiteral("max_consecutive_overruns: 10");
-    if (!text.contains(key)) qFatal("the default config has no '%s'", qPrintable(key));
-    text.replace(key, QStringLiteral("max_consecutive_overruns: 1000000"));
-    text.replace(QStringLiteral("watchdog_timeout: 0.5 "),
-                 QStringLiteral("watchdog_timeout: 5.0 "));
-    const QString path = dir + QStringLiteral("/lenient.yaml");
+// Timing is judged in time now: an ordinary stall is a warning, and the default config
+// completes on an idle or moderately busy machine. Under a heavy load (a parallel ctest next to
+// two compile jobs on 2 cores) this machine still held the session thread 30 ms, which ends the
+// exercise early. These tests check the page, not the machine's latency: the timing faults are
+// tested in tests/core/runtime (test_session_timing.cpp) and tests/cli (run_stall).
+QString tolerantTimingConfig(const QString& dir) {
+    const QString path = dir + QStringLiteral("/tolerant-timing.yaml");
     QFile out(path);
     if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
-    out.write(text.toUtf8());
+    out.write("safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
+              "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
     return path;
 }
 
@@ -89,7 +83,7 @@ void SessionPageTests::init() {
     five.is_preset = false;
     exercises.add(five, fixture_.context().device_limits);
     page_ = installSessionPage(fixture_.window(), fixture_.context());
-    page_->setConfigPath(lenientOverrunsConfig(fixture_.dir()));
+    page_->setConfigPath(tolerantTimingConfig(fixture_.dir()));
     fixture_.window().pages()->setCurrentWidget(page_);
     page_->refresh();
     choose("sessionSubjectPicker", QStringLiteral("P-0042"));

@@ -273,7 +273,8 @@ class ReportTests : public QObject {
         f.addSubject("P-0003");
         const auto full = f.record("P-0003", 6.0);
         const auto aborted = f.record("P-0003", 6.0, false, {"estop@2"});
-        const auto cut = f.interrupted(full, 2500);
+        // The approach (2946 samples from the paper's rest posture) and 2.5 s of exercise.
+        const auto cut = f.interrupted(full, 5500);
 
         const auto a = loadSessionReportData(f.database(), aborted);
         QVERIFY(a.session.status == db::SessionStatus::Aborted);
@@ -286,14 +287,14 @@ class ReportTests : public QObject {
 
         const auto i = loadSessionReportData(f.database(), cut);
         QVERIFY(i.session.status == db::SessionStatus::Interrupted);
-        QCOMPARE(i.log.figures.samples, 2500);
+        QCOMPARE(i.log.figures.samples, 5500);
         const QString pdf = f.path(QStringLiteral("interrupted.pdf"));
         const auto layout = writeSessionReport(i, pdf);
         const QString it = pdfText(pdf).simplified();
         QVERIFY2(
             it.contains(QStringLiteral("INTERRUPTED: the program ended before the session did")),
             qPrintable(it.left(800)));
-        QVERIFY(it.contains(QStringLiteral("what was recorded: 2500 samples")));
+        QVERIFY(it.contains(QStringLiteral("what was recorded: 5500 samples")));
         // No metrics were stored: the figures come from the log, marked as such.
         QVERIFY(it.contains(QStringLiteral("* from the recorded log")));
         double sq = 0.0;

@@ -1,0 +1,22 @@
+#pragma once
+// A session's events as lines to show (the GUI's list, the reports): a run of control-loop
+// stall warnings in a row is one line with the count and the longest, so that a noisy PC does
+// not bury the other events.
+#include <cstddef>
+#include <vector>
+
+#include "db/telemetry_log.h"
+
+namespace exo::services {
+
+struct EventLine {
+    db::StoredEvent event;   // the line's event; for a group, its first stall
+    std::size_t stalls = 0;  // 0: one event; else the stalls grouped into this line
+    double last_t = 0.0;     // of the group's last stall
+    double longest_s = 0.0;  // the group's longest gap
+};
+
+// Two or more stall warnings with no other event between them become one line.
+std::vector<EventLine> eventLines(const std::vector<db::StoredEvent>& events);
+
+}  // namespace exo::services
