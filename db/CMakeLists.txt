@@ -1,5 +1,8 @@
 find_package(SQLite3 REQUIRED)
 find_package(ZLIB REQUIRED)
+# zstd: telemetry chunk layout 3 (Debian's libzstd-dev ships libzstd.pc).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # SQLite persistence and the session recorder (a non-real-time thread). No Qt.
 add_library(exorehab_db STATIC
@@ -12,6 +15,9 @@ add_library(exorehab_db STATIC
   exercise_snapshot.cpp
   session_repository.cpp
   telemetry_chunk_codec.cpp
+  telemetry_chunk_v3.cpp
+  telemetry_column_coding.cpp
+  telemetry_compaction.cpp
   telemetry_log.cpp
   weights_repository.cpp
   session_recorder.cpp
@@ -23,4 +29,4 @@ target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(exorehab_db
   PUBLIC exorehab_config SQLite::SQLite3 Threads::Threads
-  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json exorehab_warnings)
+  PRIVATE ZLIB::ZLIB PkgConfig::ZSTD nlohmann_json::nlohmann_json exorehab_warnings)

@@ -8,6 +8,7 @@
 #include <zlib.h>
 
 #include "db/db_error.h"
+#include "db/telemetry_chunk_v3.h"
 
 namespace exo::db {
 namespace {
@@ -135,13 +136,18 @@ T get(std::span<const std::uint8_t> in, std::size_t offset) {
 
 }  // namespace
 
-std::vector<std::uint8_t> encodeTelemetryChunk(std::span<const TelemetrySample> samples) {
+std::vector<std::uint8_t> encodeTelemetryChunk(std::span<const TelemetrySample> samples,
+                                               std::uint16_t layout_version) {
+    if (layout_version == 3) return v3::encode(samples);
+    if (layout_version < 1 || layout_version > 3) {
+        throw DbError(fmt::format("cannot write telemetry layout version {}", layout_version));
+    }
     int parameter_columns = 0;
     for (const auto& s : samples) {
         parameter_columns =
             std::max(parameter_columns, std::min<int>(s.parameter_count, kMaxLoggedParameters));
     }
-    const int vectors = vectorColumns(kTelemetryLayoutVersion);
+    const int vectors = vectorColumns(layout_version);
     const std::size_t raw_size = columnBytes(samples.size(), vectors, parameter_columns);
     Encoder enc{samples, ColumnBlock(samples.size(), std::vector<std::uint8_t>(raw_size))};
     walkColumns(enc, vectors, parameter_columns);
@@ -150,7 +156,7 @@ std::vector<std::uint8_t> encodeTelemetryChunk(std::span<const TelemetrySample> 
     std::vector<std::uint8_t> out;
     out.reserve(kHeaderSize + compressBound(static_cast<uLong>(raw.size())));
     out.insert(out.end(), kMagic, kMagic + 4);
-    put<std::uint16_t>(out, kTelemetryLayoutVersion);
+    put<std::uint16_t>(out, layout_version);
     put<std::uint8_t>(out, static_cast<std::uint8_t>(parameter_columns));
     put<std::uint8_t>(out, 0);
     put<std::uint32_t>(out, static_cast<std::uint32_t>(samples.size()));
@@ -177,6 +183,7 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
             "{})",
             version, kTelemetryLayoutVersion));
     }
+    if (version == 3) return v3::decode(blob);
     const int vectors = vectorColumns(version);
     const int parameter_columns = get<std::uint8_t>(blob, 6);
     const auto n = get<std::uint32_t>(blob, 8);
@@ -211,6 +218,24 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
         }
     }
     return samples;
+}
+
+bool sameStoredBits(const TelemetrySample& a, const TelemetrySample& b) {
+    const auto same = [](double x, double y) {
+        return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+    };
+    bool equal = a.cycle == b.cycle && same(a.t, b.t) && same(a.s_norm, b.s_norm) &&
+                 same(a.w_norm, b.w_norm) && a.parameter_count == b.parameter_count &&
+                 a.state == b.state && a.flags == b.flags;
+    const auto va = vectorsOf(a);
+    const auto vb = vectorsOf(b);
+    for (std::size_t v = 0; v < va.size(); ++v) {
+        for (int j = 0; j < kJoints; ++j) equal = equal && same((*va[v])[j], (*vb[v])[j]);
+    }
+    for (std::size_t p = 0; p < a.parameters.size(); ++p) {
+        equal = equal && same(a.parameters[p], b.parameters[p]);
+    }
+    return equal;
 }
 
 }  // namespace exo::db

@@ -2,6 +2,9 @@
 
 #include <cstring>
 
+#include <fmt/format.h>
+
+#include "db/db_error.h"
 #include "db/telemetry_chunk_codec.h"
 
 namespace exo::db {
@@ -55,10 +58,18 @@ void TelemetryLogWriter::appendEvent(const SessionEvent& e) {
 void TelemetryLogReader::forEachChunk(
     std::int64_t session_id,
     const std::function<void(std::span<const TelemetrySample>)>& chunk) const {
-    Statement st = c_.prepare("SELECT data FROM telemetry_chunk WHERE session_id = ? ORDER BY seq");
+    Statement st =
+        c_.prepare("SELECT seq, data FROM telemetry_chunk WHERE session_id = ? ORDER BY seq");
     st.bind(1, session_id);
     while (st.step()) {
-        const std::vector<TelemetrySample> samples = decodeTelemetryChunk(st.getBlob(0));
+        std::vector<TelemetrySample> samples;
+        try {
+            samples = decodeTelemetryChunk(st.getBlob(1));
+        } catch (const DbError& e) {  // the codec does not know which chunk it was given
+            throw DbError(fmt::format("database '{}': session {}, chunk {}: {}", c_.path(),
+                                      session_id, st.getInt(0), e.what()),
+                          e.sqliteCode());
+        }
         chunk(samples);
     }
 }

@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libboost-dev
   libsqlite3-dev zlib1g-dev  # db/: the session database
+  libzstd-dev  # db/: telemetry chunk layout 3 (zstd; zlib still reads layouts 1 and 2)
   libgtest-dev libbenchmark-dev
   qt6-base-dev qt6-tools-dev qt6-l10n-tools  # ui/, app/gui: Widgets, Test, linguist tools
   fonts-dejavu-core  # text on the offscreen platform (fontconfig)

@@ -2,6 +2,8 @@ add_executable(exorehab_db_tests
   test_migrations.cpp
   test_repositories.cpp
   test_telemetry_chunk_codec.cpp
+  test_telemetry_chunk_v3.cpp
+  test_telemetry_compaction.cpp
   test_session_recorder.cpp
   test_session_recording.cpp
   test_file_permissions.cpp
