@@ -1,5 +1,6 @@
 // `db init`: create, migrate and check the database file. `db import-rescue`: bring back a
-// session kept in a rescue file when its database file was removed or replaced.
+// session kept in a rescue file when its database file was removed or replaced. `db compact`:
+// rewrite the log's chunks of older layouts in the current one.
 #include <memory>
 #include <stdexcept>
 
@@ -10,6 +11,8 @@
 #include "core/model/plant_params.h"
 #include "db/rescue_import.h"
 #include "db/statement.h"
+#include "db/telemetry_chunk_codec.h"
+#include "db/telemetry_compaction.h"
 
 namespace exo::cli {
 namespace {
@@ -52,6 +55,42 @@ void runImportRescue(const std::string& rescue_path, const std::string& path) {
     }
 }
 
+double megabytes(std::int64_t bytes) { return static_cast<double>(bytes) / 1e6; }
+
+void runCompact(const std::string& path, int batch, bool vacuum) {
+    db::Database database = openDatabase(path);
+    db::CompactionOptions options;
+    options.batch_chunks = batch;
+    const std::int64_t todo = db::chunksToCompact(database.connection());
+    fmt::print("{}: {} chunks of older layouts to rewrite in layout {}\n", database.path(), todo,
+               db::kTelemetryLayoutVersion);
+    options.after_batch = [&](const db::CompactionProgress& p) {
+        fmt::print("  {} of {} rewritten\n", p.chunks_rewritten, todo);
+        return true;
+    };
+    const db::CompactionProgress p = db::compactTelemetry(database.connection(), options);
+    fmt::print("{} chunks ({} samples) rewritten: {:.3f} MB -> {:.3f} MB of chunk data",
+               p.chunks_rewritten, p.samples_rewritten, megabytes(p.bytes_before),
+               megabytes(p.bytes_after));
+    if (p.samples_rewritten > 0) {
+        fmt::print(" ({:.1f} -> {:.1f} bytes a sample)",
+                   static_cast<double>(p.bytes_before) / static_cast<double>(p.samples_rewritten),
+                   static_cast<double>(p.bytes_after) / static_cast<double>(p.samples_rewritten));
+    }
+    fmt::print("\n");
+    for (const std::string& r : p.refused) fmt::print(stderr, "  not rewritten: {}\n", r);
+    if (vacuum) {
+        database.connection().exec("VACUUM");
+        fmt::print("vacuumed: the file gave the freed pages back\n");
+    } else if (p.chunks_rewritten > 0) {
+        fmt::print("the freed pages are reused by new sessions; --vacuum shrinks the file\n");
+    }
+    if (!p.refused.empty()) {
+        throw std::runtime_error(
+            fmt::format("{} chunks do not decode and were left as they are", p.refused.size()));
+    }
+}
+
 }  // namespace
 
 void addDbCommand(CLI::App& app) {
@@ -75,6 +114,18 @@ void addDbCommand(CLI::App& app) {
     addDbOption(*import, *path);
     import->callback([rescue, path] { runImportRescue(*rescue, *path);
 });
+auto batch = std::make_shared<int>(100);
+auto vacuum = std::make_shared<bool>(false);
+CLI::App* compact = db->add_subcommand(
+    "compact",
+    "rewrite the 1 kHz log's chunks of older layouts (1, 2) in the current, smaller one, "
+    "a batch per transaction: interrupted, it loses nothing and carries on when run again");
+addDbOption(*compact, *path);
+compact->add_option("--batch", *batch, "chunks per transaction (default 100)")
+    ->check(CLI::PositiveNumber);
+compact->add_flag("--vacuum", *vacuum,
+                  "then VACUUM, so the file shrinks (needs as much free disk as the file)");
+compact->callback([path, batch, vacuum] { runCompact(*path, *batch, *vacuum); });
 }  // namespace exo::cli
 
 }  // namespace exo::cli

@@ -83,6 +83,19 @@ db_session_export)
     expect_error "no exercise named 'nope'" session run --db $db --subject S2 --exercise nope
     expect_error "no subject with code 'S9'" session run --db $db --subject S9
     ;;
+db_compact)
+    # A file recorded by this build has nothing to rewrite; its log reads the same after.
+    # (Layouts 1 and 2 rewritten, killed and resumed: tests/db/test_telemetry_compaction.cpp.)
+    add_s2
+    run session run --subject S2 --exercise paper --duration 3
+    run session export --id 1 --csv before.csv
+    run db compact --batch 7
+    grep -q "0 chunks of older layouts to rewrite in layout 3" out.txt || fail "compact: $(cat out.txt)"
+    grep -q "^0 chunks (0 samples) rewritten" out.txt || fail "compact: $(cat out.txt)"
+    run session export --id 1 --csv after.csv
+    cmp -s before.csv after.csv || fail "the export changed"
+    expect_error "--batch" db compact --db $db --batch 0
+    ;;
 db_report)
     add_s2
     run session run --subject S2 --exercise paper --duration 12
