@@ -1,7 +1,9 @@
 // The PDF reports (ui/report): how long a 10-minute session's report takes, from the file
 // (load: one pass over the 600,000-sample log, decimation, metrics) to the written PDF
 // (render: layout, 8 vector plots, tables, events). The session is recorded once, free-
-// running on the simulator (a few seconds), into a temporary database.
+// running on the simulator (a few seconds), into a temporary database. The argument is the
+// log's chunk layout: 3 as recorded, 2 the same session rewritten as the layout before it.
+// The CSV export (`session export --csv`) of the same session, both layouts.
 //   build/tests/bench/exorehab_report_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
@@ -12,10 +14,14 @@
 
 #include <QGuiApplication>
 
+#include "app/services/session_export.h"
 #include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/database.h"
+#include "db/statement.h"
 #include "db/subject_repository.h"
+#include "db/telemetry_chunk_codec.h"
+#include "db/transaction.h"
 #include "ui/report/progress_report.h"
 #include "ui/report/session_report.h"
 
@@ -28,7 +34,7 @@ struct TenMinuteSession {
     std::unique_ptr<db::Database> database;
     std::int64_t id = 0;
 
-    TenMinuteSession() {
+    explicit TenMinuteSession(std::uint16_t layout) {
         std::string pattern =
             (std::filesystem::temp_directory_path() / "exorehab-report-bench-XXXXXX").string();
         dir = ::mkdtemp(pattern.data());
@@ -48,6 +54,23 @@ struct TenMinuteSession {
         services::SessionControl control;
         id = services::runRecordedSession(*database, stored, false, *controller, options, control)
                  .recorded.session_id;
+        if (layout != db::kTelemetryLayoutVersion) rewriteIn(layout);
+    }
+    // Rewrites the log in an older layout (as a file recorded before layout 3 holds it).
+    void rewriteIn(std::uint16_t layout) {
+        db::Connection& c = database->connection();
+        db::Transaction tx(c);
+        db::Statement select = c.prepare("SELECT id, data FROM telemetry_chunk");
+        db::Statement update =
+            c.prepare("UPDATE telemetry_chunk SET data = ?, layout_version = ? WHERE id = ?");
+        while (select.step()) {
+            const auto blob =
+                db::encodeTelemetryChunk(db::decodeTelemetryChunk(select.getBlob(1)), layout);
+            update.reset();
+            update.bind(1, std::span<const std::uint8_t>(blob)).bind(2, static_cast<int>(layout));
+            update.bind(3, select.getInt(0)).run();
+        }
+        tx.commit();
     }
     ~TenMinuteSession() {
         database.reset();
@@ -56,14 +79,15 @@ struct TenMinuteSession {
     QString pdf() const { return QString::fromStdString((dir / "report.pdf").string()); }
 };
 
-TenMinuteSession& session() {
-    static TenMinuteSession s;
-    return s;
+TenMinuteSession& session(std::int64_t layout) {
+    static TenMinuteSession v3(3);
+    static TenMinuteSession v2(2);
+    return layout == 2 ? v2 : v3;
 }
 
 // Load and render, as `exorehab-cli report --session N` and the History page do.
 void BM_SessionReport_10min(benchmark::State& state) {
-    auto& s = session();
+    auto& s = session(state.range(0));
     for (auto _ : state) {
         const auto data = ui::loadSessionReportData(*s.database, s.id);
         benchmark::DoNotOptimize(ui::writeSessionReport(data, s.pdf()).pages);
@@ -73,23 +97,33 @@ void BM_SessionReport_10min(benchmark::State& state) {
     state.counters["pdf_kB"] =
         static_cast<double>(std::filesystem::file_size(s.dir / "report.pdf")) / 1000.0;
 }
-BENCHMARK(BM_SessionReport_10min)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SessionReport_10min)->Arg(3)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The parts: reading and reducing the log, then the PDF alone.
 void BM_SessionReportLoad_10min(benchmark::State& state) {
-    auto& s = session();
+    auto& s = session(state.range(0));
     for (auto _ : state) {
         benchmark::DoNotOptimize(ui::loadSessionReportData(*s.database, s.id).log.figures.samples);
     }
 }
-BENCHMARK(BM_SessionReportLoad_10min)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SessionReportLoad_10min)->Arg(3)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_SessionReportRender_10min(benchmark::State& state) {
-    auto& s = session();
+    auto& s = session(state.range(0));
     const auto data = ui::loadSessionReportData(*s.database, s.id);
     for (auto _ : state) benchmark::DoNotOptimize(ui::writeSessionReport(data, s.pdf()).pages);
 }
-BENCHMARK(BM_SessionReportRender_10min)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SessionReportRender_10min)->Arg(3)->Unit(benchmark::kMillisecond);
+
+// `session export --csv` of the same session: reading the log and writing 600,000 rows.
+void BM_SessionExportCsv_10min(benchmark::State& state) {
+    auto& s = session(state.range(0));
+    const std::string csv = (s.dir / "export.csv").string();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(services::exportSessionCsv(*s.database, s.id, csv));
+    }
+}
+BENCHMARK(BM_SessionExportCsv_10min)->Arg(3)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

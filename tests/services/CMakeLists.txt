@@ -8,6 +8,7 @@ add_executable(exorehab_services_tests
   test_session_export.cpp
   test_run_choices.cpp
   test_database_moved_session.cpp
+  test_telemetry_layout_sessions.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services GTest::gtest_main
   exorehab_warnings)
