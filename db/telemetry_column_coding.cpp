@@ -13,7 +13,14 @@
 namespace exo::db::column {
 namespace {
 
-enum Coding : std::uint8_t { kRaw = 0, kDiff = 1, kXor = 2, kHint = 3, kQuantum = 4 };
+enum Coding : std::uint8_t {
+    kRaw = 0,
+    kDiff = 1,
+    kXor = 2,
+    kHint = 3,
+    kQuantum = 4,
+    kQuotient = 5
+};
 constexpr std::uint8_t kNotShuffled = 0x80;
 constexpr int kMaxDiffOrder = 4;
 constexpr std::uint64_t kNegativeZeroMark = std::uint64_t{1} << 63;  // INT64_MIN as bits
@@ -40,11 +47,37 @@ std::uint64_t cost(std::span<const std::uint64_t> v) {
 
 double asDouble(std::uint64_t bits) { return std::bit_cast<double>(bits); }
 
-// The integers m with x == m * r for every value (x = round(q / r) * r, as an encoder's
-// reading), when the column is such; empty otherwise. r from an approximate GCD of the
-// steps, then checked value for value (a few neighbouring doubles of it are tried).
-std::optional<std::pair<double, std::vector<std::uint64_t>>> quantize(
-    std::span<const std::uint64_t> bits) {
+// A column of integers m as read from a sensor and scaled: x == m * r (the simulator's
+// encoder) or x == m / r (a drive's counts over its counts per radian).
+struct Scaled {
+    std::uint8_t coding = kQuantum;
+    double r = 0.0;
+    std::vector<std::uint64_t> m;
+};
+
+// Whether every value is (double)m * r (or / r) for an integer m, filling s.m; -0.0 stands
+// as kNegativeZeroMark.
+bool scaledExactly(std::span<const std::uint64_t> bits, Scaled& s) {
+    for (std::size_t k = 0; k < bits.size(); ++k) {
+        if (bits[k] == std::bit_cast<std::uint64_t>(-0.0)) {
+            s.m[k] = kNegativeZeroMark;
+            continue;
+        }
+        const double x = asDouble(bits[k]);
+        const double q = std::nearbyint(s.coding == kQuantum ? x / s.r : x * s.r);
+        if (!(std::abs(q) < 0x1p53)) return false;
+        const auto qi = static_cast<std::int64_t>(q);
+        const double back =
+            s.coding == kQuantum ? static_cast<double>(qi) * s.r : static_cast<double>(qi) / s.r;
+        if (std::bit_cast<std::uint64_t>(back) != bits[k]) return false;
+        s.m[k] = static_cast<std::uint64_t>(qi);
+    }
+    return true;
+}
+
+// When the column is such: its step from an approximate GCD of the steps between values,
+// then a few neighbouring doubles of it (or of its inverse) tried on every value.
+std::optional<Scaled> quantize(std::span<const std::uint64_t> bits) {
     double largest = 0.0;
     for (std::uint64_t b : bits) {
         const double x = asDouble(b);
@@ -71,24 +104,15 @@ std::optional<std::pair<double, std::vector<std::uint64_t>>> quantize(
     if (g == 0.0) return std::nullopt;
     const double steps = std::nearbyint(largest / g);
     if (steps < 1.0 || steps > 0x1p52) return std::nullopt;
-    double r = largest / steps;
-    for (int i = 0; i < 4; ++i) r = std::nextafter(r, 0.0);
-    std::vector<std::uint64_t> m(bits.size());
-    for (int attempt = 0; attempt < 9; ++attempt, r = std::nextafter(r, largest)) {
-        bool exact = true;
-        for (std::size_t k = 0; k < bits.size() && exact; ++k) {
-            const double x = asDouble(bits[k]);
-            if (bits[k] == std::bit_cast<std::uint64_t>(-0.0)) {
-                m[k] = kNegativeZeroMark;
-                continue;
-            }
-            const double q = std::nearbyint(x / r);
-            const auto qi = static_cast<std::int64_t>(q);
-            exact = std::abs(q) < 0x1p53 &&
-                    std::bit_cast<std::uint64_t>(static_cast<double>(qi) * r) == bits[k];
-            m[k] = static_cast<std::uint64_t>(qi);
+    Scaled s;
+    s.m.resize(bits.size());
+    for (std::uint8_t coding : {kQuantum, kQuotient}) {
+        s.coding = coding;
+        s.r = coding == kQuantum ? largest / steps : steps / largest;
+        for (int i = 0; i < 4; ++i) s.r = std::nextafter(s.r, 0.0);
+        for (int attempt = 0; attempt < 9; ++attempt, s.r = std::nextafter(s.r, 0x1p1023)) {
+            if (scaledExactly(bits, s)) return s;
         }
-        if (exact) return std::pair{r, std::move(m)};
     }
     return std::nullopt;
 }
@@ -152,8 +176,8 @@ void encodeColumn(std::vector<std::uint8_t>& out, std::span<const std::uint64_t>
     if (choices.quantum && choices.predict) {
         if (auto q = quantize(bits)) {
             const auto before = best.bits;
-            considerDifferences(best, kQuantum, std::move(q->second), 64);
-            if (best.bits < before) quantum = q->first;
+            considerDifferences(best, q->coding, std::move(q->m), 64);
+            if (best.bits < before) quantum = q->r;
         }
     }
     put<std::uint8_t>(
@@ -195,15 +219,16 @@ void decodeColumn(ByteReader& in, std::span<std::uint64_t> bits, const HintSourc
             for (std::size_t k = 0; k < bits.size(); ++k) bits[k] ^= prediction[k];
             return;
         }
-        case kQuantum: {
+        case kQuantum:
+        case kQuotient: {
             const auto r = in.get<double>();
             getValues(in, bits, shuffled);
             undiff();
             for (auto& v : bits) {
-                v = v == kNegativeZeroMark
-                        ? std::bit_cast<std::uint64_t>(-0.0)
-                        : std::bit_cast<std::uint64_t>(
-                              static_cast<double>(static_cast<std::int64_t>(v)) * r);
+                const auto m = static_cast<double>(static_cast<std::int64_t>(v));
+                const double x = coding == kQuantum ? m * r : m / r;
+                v = v == kNegativeZeroMark ? std::bit_cast<std::uint64_t>(-0.0)
+                                           : std::bit_cast<std::uint64_t>(x);
             }
             return;
         }

@@ -13,6 +13,7 @@
 //              u_model + u_robust, computed from columns decoded before it)
 //   4 quantum  argument d: f64 r | the integers m with x = m * r (an encoder's resolution),
 //              d-th difference, zigzag; m = INT64_MIN stands for -0.0
+//   5 quotient as 4, with x = m / r (a drive's counts over its counts per radian)
 // then n 8-byte values, byte-shuffled (all first bytes, then all second bytes...).
 #include <cstdint>
 #include <cstring>

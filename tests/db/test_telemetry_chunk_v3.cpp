@@ -84,26 +84,34 @@ TEST(TelemetryChunkV3, SpecialValuesInSmoothSignalsRoundTrip) {
     expectRoundTrip(in);
 }
 
-// Readings of an encoder (multiples of its resolution, -0 and +0 among them), and one value
-// off the grid: the column then takes another coding, still exact.
+// Readings of an encoder, as the simulator scales them (counts times the resolution) and as
+// the drives' are (counts over counts per radian; velocity the same way), -0 and +0 among
+// them; then one value off the grid: the column takes another coding, still exact.
 TEST(TelemetryChunkV3, QuantizedColumnsRoundTripAndFallBack) {
-    const double resolution = 2.0 * 3.141592653589793 / 200000.0;
-    std::vector<TelemetrySample> in;
-    for (std::uint64_t k = 0; k < 1000; ++k) {
-        TelemetrySample s = test::sampleAt(k);
-        for (int j = 0; j < kJoints; ++j) {
-            const double q = 0.3 * std::sin(0.004 * double(k) + j) - 0.05;
-            s.q[j] = std::round(q / resolution) * resolution;  // -0.0 where q rounds to zero
+    const double counts_per_radian = 200000.0 / (2.0 * 3.141592653589793);
+    for (const bool divided : {false, true}) {
+        SCOPED_TRACE(divided ? "counts / counts per radian" : "counts * resolution");
+        const double resolution = 1.0 / counts_per_radian;
+        std::vector<TelemetrySample> in;
+        for (std::uint64_t k = 0; k < 1000; ++k) {
+            TelemetrySample s = test::sampleAt(k);
+            for (int j = 0; j < kJoints; ++j) {
+                const double q = 0.3 * std::sin(0.004 * double(k) + j) - 0.05;
+                const double counts = std::round(q / resolution);  // -0.0 where q rounds to it
+                s.q[j] = divided ? counts / counts_per_radian : counts * resolution;
+                s.dq[j] = std::round(1000.0 * std::cos(0.004 * double(k) + j)) / 9.549296585513721;
+            }
+            in.push_back(s);
         }
-        in.push_back(s);
+        in[500].q[0] = -0.0;
+        in[501].q[0] = 0.0;
+        expectRoundTrip(in);
+        const std::size_t on_grid = encodeTelemetryChunk(in).size();
+        in[700].q[1] = std::nextafter(in[700].q[1], 1.0);
+        expectRoundTrip(in);
+        // The integers save more than a byte a sample in that column.
+        EXPECT_LT(on_grid + in.size(), encodeTelemetryChunk(in).size());
     }
-    in[500].q[0] = -0.0;
-    in[501].q[0] = 0.0;
-    expectRoundTrip(in);
-    const std::size_t on_grid = encodeTelemetryChunk(in).size();
-    in[700].q[1] = std::nextafter(in[700].q[1], 1.0);
-    expectRoundTrip(in);
-    EXPECT_LT(on_grid, encodeTelemetryChunk(in).size());  // the quantum saved bytes
 }
 
 TEST(TelemetryChunkV3, EmptyAndSingleSampleChunks) {
