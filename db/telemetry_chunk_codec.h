@@ -8,7 +8,7 @@
 // Layout 3 (written now; telemetry_chunk_v3.cpp): a zstd frame of m bytes when decompressed,
 // the n samples column by column, each 64-bit column coded on its own (the coding that needs
 // the fewest bits, telemetry_column_coding.h: raw, d-th difference, XOR with the previous
-// value, XOR with a prediction from other columns, or integers times a quantum) and byte-
+// value, XOR with a prediction from other columns, or integers times or over a scale) and byte-
 // shuffled, in this order:
 //     cycle u64 | t | q_1 q_2 dq_1 dq_2 q_des_1 q_des_2 dq_des_1 dq_des_2
 //     u_model_1 u_model_2 u_robust_1 u_robust_2 u_cmd_1 u_cmd_2 u_1 u_2 u_meas_1 u_meas_2
