@@ -40,8 +40,9 @@ QString tolerantTimingConfig(const QString& dir) {
     const QString path = dir + QStringLiteral("/tolerant-timing.yaml");
     QFile out(path);
     if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
-    out.write("safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
-              "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
+    out.write(
+        "safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
+        "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
     return path;
 }
 
