@@ -14,6 +14,7 @@ add_library(exorehab_db STATIC
   telemetry_chunk_codec.cpp
   telemetry_log.cpp
   weights_repository.cpp
+  weights_choice.cpp
   session_recorder.cpp
   session_recording.cpp
   rescue_file.cpp

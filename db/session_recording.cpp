@@ -12,21 +12,21 @@
 namespace exo::db {
 namespace {
 
-void startFromLatestWeights(Database& db, const SessionRequest& request, Controller& controller,
+void startFromChosenWeights(Database& db, const SessionRequest& request, Controller& controller,
                             RecordedSession& out) {
-    WeightsLookup lookup =
-        WeightsRepository(db.connection()).latestMatching(request.subject.id, controller);
-    out.weights_refused = std::move(lookup.refused);
-    if (!lookup.match) return;
+    WeightsPick pick = pickWeights(db.connection(), request.subject, controller, request.weights);
+    out.weights_refused = std::move(pick.refused);
+    out.weights_unfinished = std::move(pick.unfinished);
+    if (!pick.record) return;
     try {
-        controller.loadLearnedState(lookup.match->blob);
+        controller.loadLearnedState(pick.record->blob);
     } catch (const std::exception& e) {
         throw DbError(
             fmt::format("learned weights version {} of subject {} could not be loaded: "
-                        "{}; start without --reuse-weights",
-                        lookup.match->version, request.subject.code, e.what()));
+                        "{}; start from scratch or from another session's weights",
+                        pick.record->version, request.subject.code, e.what()));
     }
-    out.initial_weights = std::move(lookup.match);
+    out.initial_weights = std::move(pick.record);
 }
 
 // The runtime's timing figures with the recorder's added under "recorder".
@@ -51,7 +51,8 @@ void finishInRescue(RescueFile& rescue, const SessionEnd& end, const Controller&
                     std::int64_t session_id) {
     try {
         rescue.finish(end);
-        rescue.saveWeights(controller.kind(), controller.saveLearnedState());
+        const auto blob = controller.saveLearnedState();
+        if (nonFiniteWeights(blob).empty()) rescue.saveWeights(controller.kind(), blob);
     } catch (const DbError& e) {
         throw DbError(fmt::format("session {} ({}): its end and learned weights could not be "
                                   "written to the rescue file '{}': {}",
@@ -72,7 +73,7 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
                         request.subject.code));
     }
     RecordedSession out;
-    if (request.reuse_weights) startFromLatestWeights(db, request, controller, out);
+    startFromChosenWeights(db, request, controller, out);
 
     SessionStart start;
     start.subject_id = request.subject.id;
@@ -138,12 +139,14 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     }
     try {
         sessions.finish(out.session_id, end);
-        // Only a completed session's weights are offered next time: an aborted one may
-        // have adapted to a fault.
-        if (outcome.status == SessionStatus::Completed) {
-            out.saved_weights = WeightsRepository(db.connection())
-                                    .save(request.subject.id, controller.kind(),
-                                          controller.saveLearnedState(), out.session_id);
+        // Kept whatever the end; the lookup offers only a completed session's by default
+        // (an aborted one may have adapted to a fault). A non-finite value is never kept.
+        const auto blob = controller.saveLearnedState();
+        out.weights_not_saved = nonFiniteWeights(blob);
+        if (out.weights_not_saved.empty()) {
+            out.saved_weights =
+                WeightsRepository(db.connection())
+                    .save(request.subject.id, controller.kind(), blob, out.session_id);
         }
     } catch (const DbError& e) {
         throw DbError(

@@ -15,6 +15,7 @@
 #include "db/session_recorder.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
+#include "db/weights_choice.h"
 #include "db/weights_repository.h"
 
 namespace exo::db {
@@ -25,7 +26,7 @@ struct SessionRequest {
     std::string config_snapshot;  // YAML: controller, plant, drive parameters
     std::string backend;
     bool realtime = false;
-    bool reuse_weights = false;  // start from the subject's latest matching learned set
+    WeightsChoice weights;  // the learned set it starts from (default: scratch)
     RecorderOptions recorder;
 };
 
@@ -50,9 +51,13 @@ struct RecordedSession {
     std::int64_t session_id = 0;
     SessionStatus status = SessionStatus::Completed;
     std::string end_reason;
-    std::optional<WeightsRecord> initial_weights;  // what it started from
-    std::vector<std::string> weights_refused;      // newer sets passed over, and why
-    std::optional<WeightsRecord> saved_weights;    // what it learned (completed sessions)
+    std::optional<WeightsRecord> initial_weights;   // what it started from
+    std::vector<std::string> weights_refused;       // newer sets that do not fit, and why
+    std::vector<WeightsRecord> weights_unfinished;  // newer sets of unfinished sessions
+    // What it learned, kept whatever the end (only a completed session's set is offered
+    // by default); none when a value was not finite, with why in weights_not_saved.
+    std::optional<WeightsRecord> saved_weights;
+    std::string weights_not_saved;
     RecorderStats recorder;
     // When the database file was removed or replaced during the session: the rescue file
     // that keeps it (its log, events, end and learned weights), empty when none could be made.

@@ -1,5 +1,7 @@
 #include "db/weights_repository.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -20,12 +22,13 @@ WeightsRecord readWeights(const Statement& st) {
     r.session_id = st.getOptionalInt(4);
     r.blob = st.getBlob(5);
     r.created_at = st.getText(6);
+    if (const auto status = st.getOptionalText(7)) r.session_status = parseSessionStatus(*status);
     return r;
 }
 
 constexpr const char* kSelect =
-    "SELECT id, subject_id, controller_kind, version, session_id, blob, created_at "
-    "FROM learned_weights ";
+    "SELECT w.id, w.subject_id, w.controller_kind, w.version, w.session_id, w.blob, "
+    "w.created_at, s.status FROM learned_weights w LEFT JOIN session s ON s.id = w.session_id ";
 
 }  // namespace
 
@@ -53,6 +56,21 @@ std::string weightsMismatch(const std::vector<std::uint8_t>& blob, const Control
     return {};
 }
 
+std::string nonFiniteWeights(const std::vector<std::uint8_t>& blob) {
+    LearnedState state;
+    try {
+        state = decodeLearnedState(blob);
+    } catch (const LearnedStateError& e) {
+        return e.what();
+    }
+    for (std::size_t i = 0; i < state.values.size(); ++i) {
+        if (!std::isfinite(state.values[i])) {
+            return fmt::format("value {} of {} is {}", i + 1, state.values.size(), state.values[i]);
+        }
+    }
+    return {};
+}
+
 WeightsRecord WeightsRepository::save(std::int64_t subject_id, std::string_view controller_kind,
                                       const std::vector<std::uint8_t>& blob,
                                       std::optional<std::int64_t> session_id) {
@@ -64,6 +82,11 @@ WeightsRecord WeightsRepository::save(std::int64_t subject_id, std::string_view 
         }
     } catch (const LearnedStateError& e) {
         throw DbError(fmt::format("refusing to store learned weights: {}", e.what()));
+    }
+    // A NaN or an infinity would make the next session that starts from it fail.
+    if (const std::string bad = nonFiniteWeights(blob); !bad.empty()) {
+        throw DbError(fmt::format(
+            "refusing to store learned weights: {}; only finite values can be reused", bad));
     }
     Transaction tx(c_);
     Statement next = c_.prepare(
@@ -79,15 +102,15 @@ WeightsRecord WeightsRepository::save(std::int64_t subject_id, std::string_view 
     st.bind(5, std::span<const std::uint8_t>(blob)).run();
     const auto id = c_.lastInsertId();
     tx.commit();
-    Statement back = c_.prepare(std::string(kSelect) + "WHERE id = ?");
+    Statement back = c_.prepare(std::string(kSelect) + "WHERE w.id = ?");
     back.bind(1, id);
     back.step();
     return readWeights(back);
 }
 
 std::vector<WeightsRecord> WeightsRepository::list(std::int64_t subject_id) const {
-    Statement st =
-        c_.prepare(std::string(kSelect) + "WHERE subject_id = ? ORDER BY controller_kind, version");
+    Statement st = c_.prepare(std::string(kSelect) +
+                              "WHERE w.subject_id = ? ORDER BY w.controller_kind, w.version");
     st.bind(1, subject_id);
     std::vector<WeightsRecord> out;
     while (st.step()) out.push_back(readWeights(st));
@@ -96,21 +119,33 @@ std::vector<WeightsRecord> WeightsRepository::list(std::int64_t subject_id) cons
 
 WeightsLookup WeightsRepository::latestMatching(std::int64_t subject_id,
                                                 const Controller& controller) const {
-    Statement st = c_.prepare(std::string(kSelect) +
-                              "WHERE subject_id = ? AND controller_kind = ? ORDER BY version DESC");
+    Statement st =
+        c_.prepare(std::string(kSelect) +
+                   "WHERE w.subject_id = ? AND w.controller_kind = ? ORDER BY w.version DESC");
     st.bind(1, subject_id).bind(2, controller.kind());
     WeightsLookup lookup;
     while (st.step()) {
         WeightsRecord r = readWeights(st);
         const std::string why = weightsMismatch(r.blob, controller);
-        if (why.empty()) {
+        if (!why.empty()) {
+            lookup.refused.push_back(fmt::format("learned weights version {} (id {}) refused: {}",
+                                                 r.version, r.id, why));
+        } else if (!r.fromCompletedSession()) {
+            lookup.unfinished.push_back(std::move(r));
+        } else {
             lookup.match = std::move(r);
             break;
         }
-        lookup.refused.push_back(
-            fmt::format("learned weights version {} (id {}) refused: {}", r.version, r.id, why));
     }
     return lookup;
+}
+
+std::optional<WeightsRecord> WeightsRepository::learnedIn(std::int64_t session_id) const {
+    Statement st =
+        c_.prepare(std::string(kSelect) + "WHERE w.session_id = ? ORDER BY w.version DESC LIMIT 1");
+    st.bind(1, session_id);
+    if (!st.step()) return std::nullopt;
+    return readWeights(st);
 }
 
 }  // namespace exo::db

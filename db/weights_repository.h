@@ -1,7 +1,9 @@
 #pragma once
 // Learned controller weights per subject and controller kind, versioned 1, 2, 3...,
 // each with the session that produced it. A set is offered to a controller only when
-// its blob header (kind, joints, shape, value count) matches what that controller saves.
+// its blob header (kind, joints, shape, value count) matches what that controller saves,
+// and by default only when its session completed: an aborted or rescued session's set is
+// kept but has to be chosen on purpose (it may have adapted to a fault).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -9,6 +11,7 @@
 
 #include "core/control/controller.h"
 #include "db/connection.h"
+#include "db/session_repository.h"
 
 namespace exo::db {
 
@@ -20,11 +23,18 @@ struct WeightsRecord {
     std::optional<std::int64_t> session_id;
     std::vector<std::uint8_t> blob;
     std::string created_at;
+    // How the session that produced it ended; none when it came from no session.
+    std::optional<SessionStatus> session_status;
+
+    bool fromCompletedSession() const { return session_status == SessionStatus::Completed; }
 };
 
 struct WeightsLookup {
-    std::optional<WeightsRecord> match;  // the newest set that fits, if any
-    std::vector<std::string> refused;    // why each newer set was passed over
+    std::optional<WeightsRecord> match;  // the newest fitting set from a completed session
+    std::vector<std::string> refused;    // why each newer set that does not fit was refused
+    // Newer sets that fit but whose session did not complete (newest first): kept, and
+    // only used when chosen on purpose.
+    std::vector<WeightsRecord> unfinished;
 };
 
 class WeightsRepository {
@@ -32,14 +42,19 @@ class WeightsRepository {
     explicit WeightsRepository(Connection& connection) : c_(connection) {}
 
     // Stores the blob as the next version for (subject, kind); returns the record.
-    // Throws DbError when the blob is not a valid learned-state blob of that kind.
+    // Throws DbError when the blob is not a valid learned-state blob of that kind, or
+    // when a value in it is not finite.
     WeightsRecord save(std::int64_t subject_id, std::string_view controller_kind,
                        const std::vector<std::uint8_t>& blob,
                        std::optional<std::int64_t> session_id);
     std::vector<WeightsRecord> list(std::int64_t subject_id) const;
-    // The newest set of this subject whose header fits `controller`; newer sets that do
-    // not fit are listed with the reason (never loaded blindly).
+    // The newest set of this subject from a completed session whose header fits
+    // `controller`; newer sets that do not fit are listed with the reason (never loaded
+    // blindly), newer fitting ones from unfinished sessions apart.
     WeightsLookup latestMatching(std::int64_t subject_id, const Controller& controller) const;
+    // The newest set learned in session `session_id`, whatever its end; none when it
+    // stored none (an interrupted session, or values that were not finite).
+    std::optional<WeightsRecord> learnedIn(std::int64_t session_id) const;
 
   private:
     Connection& c_;
@@ -47,5 +62,8 @@ class WeightsRepository {
 
 // Empty when `blob` fits `controller`, else the reason it does not (kind, joints, shape).
 std::string weightsMismatch(const std::vector<std::uint8_t>& blob, const Controller& controller);
+// Empty when every value in `blob` is finite, else which one is not (e.g. "value 17 of
+// 120 is nan"); the reason when it is no valid blob.
+std::string nonFiniteWeights(const std::vector<std::uint8_t>& blob);
 
 }  // namespace exo::db

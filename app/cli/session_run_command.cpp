@@ -1,6 +1,6 @@
 // `session run`: a subject's session through the real-time runtime, recorded in the
 // database (1 kHz log, events, metrics), optionally starting from the subject's
-// latest matching learned weights.
+// latest learned weights of a completed session, or from those of one named session.
 #include <memory>
 #include <stdexcept>
 
@@ -22,7 +22,35 @@ struct SessionRunOptions {
     services::RunRequest request;  // config, controller, duration, seed, noise
     services::SessionOptions session;
     bool reuse_weights = false;
+    std::int64_t weights_from_session = 0;  // 0: not given
 };
+
+// "learned weights version 2 (id 2), learned in session 1 (completed)"
+std::string weightsName(const db::WeightsRecord& w) {
+    std::string text = fmt::format("learned weights version {} (id {})", w.version, w.id);
+    if (!w.session_id) return text + ", from no session";
+    return text + fmt::format(", learned in session {} ({})", *w.session_id,
+                              w.session_status ? db::toString(*w.session_status) : "unknown");
+}
+
+void printStartingWeights(const SessionRunOptions& o, const db::RecordedSession& r) {
+    for (const auto& why : r.weights_refused) fmt::print("  {}\n", why);
+    for (const auto& w : r.weights_unfinished) {
+        fmt::print(
+            "  {} not offered: that session did not complete (--weights-from-session {} "
+            "starts from it on purpose)\n",
+            weightsName(w), w.session_id.value_or(0));
+    }
+    if (!o.reuse_weights && o.weights_from_session == 0) return;
+    if (!r.initial_weights) {
+        fmt::print("  started from scratch: no learned weights of a completed session fit\n");
+        return;
+    }
+    fmt::print("  started from {}{}\n", weightsName(*r.initial_weights),
+               r.initial_weights->fromCompletedSession()
+                   ? ""
+                   : ": chosen on purpose, although that session did not complete");
+}
 
 void runSessionRun(SessionRunOptions o) {
     setUpLogging(false);
@@ -32,18 +60,12 @@ void runSessionRun(SessionRunOptions o) {
     auto controller = makeController(stored.run.config, stored.run.plant);
     o.session.command = "session run";
     services::SessionControl control;
-    const services::RecordedReport r = services::runRecordedSession(
-        database, stored, o.reuse_weights, *controller, o.session, control);
-
-    for (const auto& why : r.recorded.weights_refused) fmt::print("  {}\n", why);
-    if (o.reuse_weights) {
-        fmt::print(
-            "  started from {}\n",
-            r.recorded.initial_weights
-                ? fmt::format("learned weights version {} (id {})",
-                              r.recorded.initial_weights->version, r.recorded.initial_weights->id)
-                : std::string("scratch: no matching learned weights"));
-    }
+    const db::WeightsChoice weights = o.weights_from_session > 0
+                                          ? db::WeightsChoice::fromSession(o.weights_from_session)
+                                          : db::WeightsChoice::reuse(o.reuse_weights);
+    const services::RecordedReport r =
+        services::runRecordedSession(database, stored, weights, *controller, o.session, control);
+    printStartingWeights(o, r.recorded);
     const TrackingSummary& summary = r.session.summary;
     fmt::print("session {} ({}, {}, {}): {}: {}\n", r.recorded.session_id, stored.subject.code,
                o.exercise, controller->kind(), db::toString(r.recorded.status),
@@ -70,7 +92,12 @@ void runSessionRun(SessionRunOptions o) {
                r.recorded.file_moved ? "  " : "; ", summary.peak_s_norm,
                summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
     if (r.recorded.saved_weights) {
-        fmt::print("  learned weights saved as version {}\n", r.recorded.saved_weights->version);
+        fmt::print("  learned weights saved as version {}{}\n", r.recorded.saved_weights->version,
+                   r.recorded.status == db::SessionStatus::Completed
+                       ? ""
+                       : " (kept, but not offered by default: the session did not complete)");
+    } else if (!r.recorded.weights_not_saved.empty()) {
+        fmt::print("  learned weights not saved: {}\n", r.recorded.weights_not_saved);
     }
     if (r.recorded.status != db::SessionStatus::Completed) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
@@ -95,8 +122,15 @@ void addSessionRunCommand(CLI::App& session) {
     cmd->add_option("--duration", o->request.duration,
                     "S: seconds to run (default: the exercise's)")
         ->check(CLI::PositiveNumber);
-    cmd->add_flag("--reuse-weights", o->reuse_weights,
-                  "start from the subject's latest learned weights that fit the controller");
+    CLI::Option* reuse = cmd->add_flag(
+        "--reuse-weights", o->reuse_weights,
+        "start from the subject's latest learned weights of a completed session that fit the "
+        "controller");
+    cmd->add_option("--weights-from-session", o->weights_from_session,
+                    "ID: start from the weights learned in this session of the subject, even "
+                    "one that did not complete")
+        ->check(CLI::PositiveNumber)
+        ->excludes(reuse);
     cmd->add_option("--config", o->request.config_path,
                     "FILE.yaml with controller, plant and session parameters");
     cmd->add_option("--seed", o->request.seed, "seed of the measurement noise")

@@ -201,7 +201,7 @@ SessionReport runSession(const ResolvedRun& run, Controller& controller,
 }
 
 RecordedReport runRecordedSession(db::Database& database, const StoredRun& stored,
-                                  bool reuse_weights, Controller& controller,
+                                  const db::WeightsChoice& weights, Controller& controller,
                                   const SessionOptions& options, SessionControl& control,
                                   SessionListener* listener) {
     const ResolvedRun& run = stored.run;
@@ -215,7 +215,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     request.config_snapshot = configSnapshot(run, options);
     request.backend = options.backend;
     request.realtime = options.realtime;
-    request.reuse_weights = reuse_weights;
+    request.weights = weights;
     request.recorder.idle_sleep = kDrainInterval;
     SessionConsumers& consumers = *a.consumers;
     request.recorder.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };

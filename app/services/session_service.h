@@ -69,9 +69,9 @@ struct RecordedReport {
 };
 
 // The same session recorded in the database: its row, the 1 kHz log, events, metrics,
-// the learned weights it starts from (`reuse_weights`) and those it learned.
+// the learned weights it starts from (`weights`) and those it learned.
 RecordedReport runRecordedSession(db::Database& database, const StoredRun& stored,
-                                  bool reuse_weights, Controller& controller,
+                                  const db::WeightsChoice& weights, Controller& controller,
                                   const SessionOptions& options, SessionControl& control,
                                   SessionListener* listener = nullptr);
 

@@ -47,6 +47,8 @@ WeightsOffer offerWeights(db::Database& database, const db::Subject& subject,
         db::WeightsRepository(database.connection()).latestMatching(subject.id, controller);
     WeightsOffer offer;
     offer.refused = std::move(lookup.refused);
+    offer.unfinished = std::move(lookup.unfinished);
+    for (db::WeightsRecord& w : offer.unfinished) w.blob.clear();
     if (lookup.match) {
         offer.match = std::move(lookup.match);
         offer.match->blob.clear();

@@ -32,10 +32,13 @@ std::array<JointLimits, kJoints> subjectRangeOfMotion(const db::Subject& subject
                                                       std::array<JointLimits, kJoints> device);
 
 // The learned weights a session of `subject` with `controller` would start from (the
-// newest set that fits), and why newer sets do not fit. No blob is loaded.
+// newest set from a completed session that fits), why newer sets do not fit, and the
+// newer fitting sets of sessions that did not complete (only chosen on purpose). No blob
+// is loaded.
 struct WeightsOffer {
     std::optional<db::WeightsRecord> match;
     std::vector<std::string> refused;
+    std::vector<db::WeightsRecord> unfinished;
 };
 WeightsOffer offerWeights(db::Database& database, const db::Subject& subject,
                           const Controller& controller);

@@ -46,7 +46,8 @@ struct TenMinuteSession {
         services::SessionOptions options;
         options.command = "bench";
         services::SessionControl control;
-        id = services::runRecordedSession(*database, stored, false, *controller, options, control)
+        id = services::runRecordedSession(*database, stored, db::WeightsChoice::scratch(),
+                                          *controller, options, control)
                  .recorded.session_id;
     }
     ~TenMinuteSession() {

@@ -12,7 +12,8 @@ endforeach()
 
 # The database commands (db/, issue 6).
 set(db_cli_cases
-  db_subjects_exercises db_foreign_file_refused db_session_export db_weight_reuse db_crash_sigkill
+  db_subjects_exercises db_foreign_file_refused db_session_export db_weight_reuse
+  db_weights_unfinished db_crash_sigkill
   db_removed_mid_session db_import_rescue_bad_input db_report)
 foreach(case IN LISTS db_cli_cases)
   add_test(NAME cli.${case}

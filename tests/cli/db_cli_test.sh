@@ -120,6 +120,32 @@ db_weight_reuse)
         fail "peak ||s|| with reused weights $second > 0.3 x $first"
     echo "peak ||s||: first $first, with reused weights $second"
     ;;
+db_weights_unfinished)
+    add_s2
+    run session run --subject S2 --exercise paper --duration 3
+    grep -q "learned weights saved as version 1$" out.txt || fail "first: $(cat out.txt)"
+    # An emergency stop: its weights are kept, but not offered by default.
+    expect_error "session 2 aborted" session run --db $db --subject S2 --exercise paper \
+        --duration 3 --inject estop@1
+    grep -q "saved as version 2 (kept, but not offered by default" out.txt ||
+        fail "aborted: $(cat out.txt)"
+    run session run --subject S2 --exercise paper --duration 3 --reuse-weights
+    grep -q "version 2 (id 2), learned in session 2 (aborted) not offered" out.txt ||
+        fail "the aborted set not named: $(cat out.txt)"
+    grep -q "started from learned weights version 1 (id 1), learned in session 1 (completed)$" \
+        out.txt || fail "not the completed set: $(cat out.txt)"
+    run session show --id 3 --json
+    grep -q '"initial_weights_id": 1,' out.txt || fail "session 3: $(grep initial out.txt)"
+    # Chosen on purpose: the aborted session's set, said to be one.
+    run session run --subject S2 --exercise paper --duration 3 --weights-from-session 2
+    grep -q "started from learned weights version 2 (id 2), learned in session 2 (aborted): chosen on purpose" \
+        out.txt || fail "on purpose: $(cat out.txt)"
+    run session show --id 4 --json
+    grep -q '"initial_weights_id": 2,' out.txt || fail "session 4: $(grep initial out.txt)"
+    expect_error "no session with id 9" session run --db $db --subject S2 --weights-from-session 9
+    expect_error "excludes" session run --db $db --subject S2 --reuse-weights --weights-from-session 1
+    expect_error "no session with id 5" session show --db $db --id 5
+    ;;
 db_crash_sigkill)
     add_s2
     # A loaded build machine misses deadlines: this test is about the kill, not pacing.

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <thread>
 
 #include "core/control/learned_state_blob.h"
@@ -26,15 +27,29 @@ struct Fixture {
     TelemetryRing telemetry{8192};
     EventRing events{64};
 
-    SessionRequest request(bool reuse = false) {
+    SessionRequest request(bool reuse = false) { return request(WeightsChoice::reuse(reuse)); }
+    SessionRequest request(WeightsChoice weights) {
         SessionRequest r;
         r.subject = subject;
         r.exercise = ExerciseRepository(db.connection()).getByName("paper");
         r.config_snapshot = "controller:\n  kind: nn-itsm\n";
         r.backend = "sim";
-        r.reuse_weights = reuse;
+        r.weights = weights;
         return r;
     }
+    // A session row of this subject that ended with `status`; returns its id.
+    std::int64_t sessionEnded(SessionStatus status) {
+        SessionRepository sessions(db.connection());
+        SessionStart start;
+        start.subject_id = subject.id;
+        start.exercise_name = "paper";
+        start.controller_kind = "nn-itsm";
+        start.backend = "sim";
+        const auto id = sessions.begin(start);
+        sessions.finish(id, {status, "stand-in", "{}", "{}"});
+        return id;
+    }
+    std::int64_t sessionCount() { return db.connection().queryInt("SELECT count(*) FROM session"); }
 };
 
 // A stand-in runtime: `n` samples, then the given end.
@@ -103,13 +118,16 @@ TEST(RecordSession, MetricsAfterRecordingSeeEverySample) {
               std::optional<std::string>(R"({"samples": 2345})"));
 }
 
-TEST(RecordSession, AbortedSessionsKeepTheirReasonAndStoreNoWeights) {
+TEST(RecordSession, AbortedSessionsKeepTheirReasonAndTheirWeightsMarkedAsAborted) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
     const auto r = recordSession(f.db, f.request(), controller, f.telemetry, f.events,
                                  bodyPushing(10, SessionStatus::Aborted, "emergency stop"));
     EXPECT_EQ(r.status, SessionStatus::Aborted);
-    EXPECT_FALSE(r.saved_weights.has_value());
+    ASSERT_TRUE(r.saved_weights.has_value());
+    EXPECT_EQ(r.saved_weights->session_id, std::optional<std::int64_t>(r.session_id));
+    EXPECT_EQ(r.saved_weights->session_status, SessionStatus::Aborted);
+    EXPECT_FALSE(r.saved_weights->fromCompletedSession());
     EXPECT_EQ(SessionRepository(f.db.connection()).get(r.session_id).end_reason,
               std::optional<std::string>("emergency stop"));
     const auto thrower = [](Controller&, TelemetryRing&, EventRing&,
@@ -132,9 +150,10 @@ TEST(Weights, LatestMatchingSetIsLoadedAndVersionsCount) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
     WeightsRepository weights(f.db.connection());
-    weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.125), std::nullopt);
-    const auto second =
-        weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.25), std::nullopt);
+    weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.125),
+                 f.sessionEnded(SessionStatus::Completed));
+    const auto second = weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.25),
+                                     f.sessionEnded(SessionStatus::Completed));
     EXPECT_EQ(second.version, 2);
     const auto lookup = weights.latestMatching(f.subject.id, controller);
     ASSERT_TRUE(lookup.match.has_value());
@@ -161,9 +180,10 @@ TEST(Weights, AMismatchedSetIsRefusedWithTheReasonAndAnOlderMatchOffered) {
     bigger.hidden.M = 7;
     NnItsmController other{bigger};
     WeightsRepository weights(f.db.connection());
-    const auto fits =
-        weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.5), std::nullopt);
-    weights.save(f.subject.id, "nn-itsm", other.saveLearnedState(), std::nullopt);
+    const auto fits = weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.5),
+                                   f.sessionEnded(SessionStatus::Completed));
+    weights.save(f.subject.id, "nn-itsm", other.saveLearnedState(),
+                 f.sessionEnded(SessionStatus::Completed));
 
     const auto lookup = weights.latestMatching(f.subject.id, controller);
     ASSERT_EQ(lookup.refused.size(), 1u);
@@ -180,6 +200,179 @@ TEST(Weights, AMismatchedSetIsRefusedWithTheReasonAndAnOlderMatchOffered) {
     EXPECT_THROW(
         weights.save(f.subject.id, "slotine-li", controller.saveLearnedState(), std::nullopt),
         DbError);
+}
+
+// Aborted, interrupted and rescued (imported: aborted) sessions' sets are kept, and so is
+// one from no session, but --reuse-weights and the GUI's offer take the latest completed.
+TEST(Weights, OnlyACompletedSessionsSetIsOfferedByDefault) {
+    Fixture f;
+    NnItsmController controller{NnItsmParams{}};
+    WeightsRepository weights(f.db.connection());
+    const auto completed = f.sessionEnded(SessionStatus::Completed);
+    const auto offered =
+        weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.5), completed);
+    const auto aborted = weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.75),
+                                      f.sessionEnded(SessionStatus::Aborted));
+    const auto interrupted =
+        weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.875),
+                     f.sessionEnded(SessionStatus::Interrupted));
+    const auto orphan =
+        weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 1.0), std::nullopt);
+    EXPECT_EQ(orphan.version, 4);
+    EXPECT_FALSE(orphan.session_status.has_value());
+    EXPECT_EQ(interrupted.session_status, SessionStatus::Interrupted);
+
+    const WeightsLookup lookup = weights.latestMatching(f.subject.id, controller);
+    ASSERT_TRUE(lookup.match.has_value());
+    EXPECT_EQ(lookup.match->id, offered.id);
+    EXPECT_TRUE(lookup.match->fromCompletedSession());
+    EXPECT_TRUE(lookup.refused.empty());
+    ASSERT_EQ(lookup.unfinished.size(), 3u);  // newest first
+    EXPECT_EQ(lookup.unfinished[0].id, orphan.id);
+    EXPECT_EQ(lookup.unfinished[1].id, interrupted.id);
+    EXPECT_EQ(lookup.unfinished[2].id, aborted.id);
+
+    // --reuse-weights: the completed session's set, named with its session.
+    NnItsmController fresh{NnItsmParams{}};
+    const auto r =
+        recordSession(f.db, f.request(WeightsChoice::latestCompleted()), fresh, f.telemetry,
+                      f.events, bodyPushing(5, SessionStatus::Completed, "done"));
+    ASSERT_TRUE(r.initial_weights.has_value());
+    EXPECT_EQ(r.initial_weights->id, offered.id);
+    EXPECT_EQ(r.initial_weights->session_id, std::optional<std::int64_t>(completed));
+    EXPECT_EQ(r.initial_weights->session_status, SessionStatus::Completed);
+    EXPECT_EQ(r.weights_unfinished.size(), 3u);
+    EXPECT_EQ(fresh.saveLearnedState(), offered.blob);
+
+    // With no completed session's set at all: from scratch, nothing loaded.
+    Fixture g;
+    WeightsRepository(g.db.connection())
+        .save(g.subject.id, "nn-itsm", stateWithValue(controller, 0.5),
+              g.sessionEnded(SessionStatus::Aborted));
+    NnItsmController scratch{NnItsmParams{}};
+    const auto blank = scratch.saveLearnedState();
+    const auto s = recordSession(g.db, g.request(true), scratch, g.telemetry, g.events,
+                                 bodyPushing(5, SessionStatus::Completed, "done"));
+    EXPECT_FALSE(s.initial_weights.has_value());
+    EXPECT_EQ(s.weights_unfinished.size(), 1u);
+    EXPECT_EQ(SessionRepository(g.db.connection()).get(s.session_id).initial_weights_id,
+              std::nullopt);
+    ASSERT_TRUE(s.saved_weights.has_value());
+    EXPECT_EQ(s.saved_weights->blob, blank);
+}
+
+// An unfinished session's set is used when that session is named, and marked as such.
+TEST(Weights, AnUnfinishedSessionsSetCanBeChosenOnPurpose) {
+    Fixture f;
+    NnItsmController controller{NnItsmParams{}};
+    WeightsRepository weights(f.db.connection());
+    weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.5),
+                 f.sessionEnded(SessionStatus::Completed));
+    const auto aborted_id = f.sessionEnded(SessionStatus::Aborted);
+    const auto aborted =
+        weights.save(f.subject.id, "nn-itsm", stateWithValue(controller, 0.75), aborted_id);
+
+    NnItsmController fresh{NnItsmParams{}};
+    const auto r =
+        recordSession(f.db, f.request(WeightsChoice::fromSession(aborted_id)), fresh, f.telemetry,
+                      f.events, bodyPushing(5, SessionStatus::Completed, "done"));
+    ASSERT_TRUE(r.initial_weights.has_value());
+    EXPECT_EQ(r.initial_weights->id, aborted.id);
+    EXPECT_EQ(r.initial_weights->session_status, SessionStatus::Aborted);
+    EXPECT_FALSE(r.initial_weights->fromCompletedSession());
+    EXPECT_EQ(SessionRepository(f.db.connection()).get(r.session_id).initial_weights_id,
+              std::optional<std::int64_t>(aborted.id));
+    EXPECT_EQ(fresh.saveLearnedState(), aborted.blob);
+}
+
+TEST(Weights, ANamedSessionThatCannotGiveWeightsOpensNoSession) {
+    Fixture f;
+    NnItsmController controller{NnItsmParams{}};
+    SubjectRepository subjects(f.db.connection());
+    Subject other = test::subjectS2();
+    other.code = "S3-0001";
+    subjects.add(other, test::deviceLimits());
+    SessionRepository sessions(f.db.connection());
+    SessionStart start;
+    start.subject_id = subjects.getByCode("S3-0001").id;
+    start.exercise_name = "paper";
+    start.controller_kind = "nn-itsm";
+    const auto others = sessions.begin(start);
+    sessions.finish(others, {SessionStatus::Completed, "done", "{}", "{}"});
+    WeightsRepository(f.db.connection())
+        .save(start.subject_id, "nn-itsm", controller.saveLearnedState(), others);
+    const auto without = f.sessionEnded(SessionStatus::Interrupted);
+    const auto before = f.sessionCount();
+
+    const auto refusal = [&](std::int64_t id) {
+        try {
+            recordSession(f.db, f.request(WeightsChoice::fromSession(id)), controller, f.telemetry,
+                          f.events, bodyPushing(1, SessionStatus::Completed, ""));
+        } catch (const ValidationError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(refusal(99).find("no session with id 99"), std::string::npos) << refusal(99);
+    EXPECT_NE(refusal(others).find("is of subject S3-0001, not S2-0001"), std::string::npos)
+        << refusal(others);
+    EXPECT_NE(refusal(without).find("(interrupted) stored no learned weights"), std::string::npos)
+        << refusal(without);
+    EXPECT_EQ(f.sessionCount(), before);
+}
+
+// A controller that learned a NaN: what it would save.
+class NanLearner final : public Controller {
+  public:
+    std::string_view kind() const noexcept override { return inner_.kind(); }
+    void reset() noexcept override { inner_.reset(); }
+    ControlOutput step(const ControlInput& in) noexcept override { return inner_.step(in); }
+    std::span<const double> parameters() const noexcept override { return inner_.parameters(); }
+    std::string_view parameterLabel() const noexcept override { return inner_.parameterLabel(); }
+    std::vector<std::uint8_t> saveLearnedState() const override {
+        LearnedState s = decodeLearnedState(inner_.saveLearnedState());
+        s.values[2] = std::numeric_limits<double>::quiet_NaN();
+        return encodeLearnedState(s);
+    }
+    void loadLearnedState(std::span<const std::uint8_t> blob) override {
+        inner_.loadLearnedState(blob);
+    }
+    void clearLearnedState() noexcept override { inner_.clearLearnedState(); }
+
+  private:
+    NnItsmController inner_{NnItsmParams{}};
+};
+
+TEST(Weights, ANonFiniteValueIsNeverSaved) {
+    Fixture f;
+    NanLearner controller;
+    const auto nan_blob = controller.saveLearnedState();
+    EXPECT_NE(nonFiniteWeights(nan_blob).find("value 3 of"), std::string::npos)
+        << nonFiniteWeights(nan_blob);
+    LearnedState inf = decodeLearnedState(nan_blob);
+    inf.values[2] = 0.0;
+    inf.values.back() = -std::numeric_limits<double>::infinity();
+    EXPECT_NE(nonFiniteWeights(encodeLearnedState(inf)).find("is -inf"), std::string::npos);
+    inf.values.back() = 1.0;
+    EXPECT_EQ(nonFiniteWeights(encodeLearnedState(inf)), "");
+
+    WeightsRepository weights(f.db.connection());
+    try {
+        weights.save(f.subject.id, "nn-itsm", nan_blob, std::nullopt);
+        ADD_FAILURE() << "a NaN was stored";
+    } catch (const DbError& e) {
+        EXPECT_NE(std::string(e.what()).find("value 3 of"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("only finite values"), std::string::npos) << e.what();
+    }
+    for (const SessionStatus end : {SessionStatus::Completed, SessionStatus::Aborted}) {
+        const auto r = recordSession(f.db, f.request(), controller, f.telemetry, f.events,
+                                     bodyPushing(5, end, "done"));
+        EXPECT_EQ(r.status, end);  // the session itself closes as it ended
+        EXPECT_FALSE(r.saved_weights.has_value());
+        EXPECT_NE(r.weights_not_saved.find("is nan"), std::string::npos) << r.weights_not_saved;
+        EXPECT_EQ(SessionRepository(f.db.connection()).get(r.session_id).status, end);
+    }
+    EXPECT_TRUE(weights.list(f.subject.id).empty());
 }
 
 TEST(RecordSession, ArchivedSubjectsGetNoNewSession) {

@@ -46,6 +46,7 @@ TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
     const std::string path = (dir / "clinic.sqlite").string();
     services::RecordedReport r;
     std::vector<std::uint8_t> learned;
+    std::unique_ptr<Controller> controller;
     RemovingListener listener(path, 3.0);
     {
         db::Database database(path);
@@ -64,12 +65,12 @@ TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
         base.config_path = config;
         const services::StoredRun stored =
             services::resolveStoredRun(database, "P-0002", "paper", base);
-        auto controller = makeController(stored.run.config, stored.run.plant);
+        controller = makeController(stored.run.config, stored.run.plant);
         services::SessionOptions options;
         options.command = "test";
         services::SessionControl control;
-        r = services::runRecordedSession(database, stored, false, *controller, options, control,
-                                         &listener);
+        r = services::runRecordedSession(database, stored, db::WeightsChoice::scratch(),
+                                         *controller, options, control, &listener);
         learned = controller->saveLearnedState();
     }
     ASSERT_TRUE(listener.removed);
@@ -106,6 +107,13 @@ TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
     const auto weights = db::WeightsRepository(fresh.connection()).list(row.subject_id);
     ASSERT_EQ(weights.size(), 1u);
     EXPECT_EQ(weights[0].blob, learned);
+    // Kept, but a rescued session did not complete: not offered by default.
+    const services::WeightsOffer offer = services::offerWeights(
+        fresh, db::SubjectRepository(fresh.connection()).getByCode("P-0002"), *controller);
+    EXPECT_FALSE(offer.match.has_value());
+    ASSERT_EQ(offer.unfinished.size(), 1u);
+    EXPECT_EQ(offer.unfinished[0].session_id, std::optional<std::int64_t>(imported.session_id));
+    EXPECT_EQ(offer.unfinished[0].session_status, db::SessionStatus::Aborted);
     std::filesystem::remove_all(dir);
 }
 

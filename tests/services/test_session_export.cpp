@@ -60,8 +60,8 @@ class SessionExport : public ::testing::Test {
         services::SessionOptions options;
         options.command = "test";
         services::SessionControl control;
-        const auto r =
-            services::runRecordedSession(*database_, stored, false, *controller, options, control);
+        const auto r = services::runRecordedSession(
+            *database_, stored, db::WeightsChoice::scratch(), *controller, options, control);
         ASSERT_EQ(r.recorded.status, db::SessionStatus::Completed) << r.recorded.end_reason;
         session_id_ = r.recorded.session_id;
     }

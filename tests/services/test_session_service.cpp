@@ -168,7 +168,7 @@ TEST(SessionService, RecordedSessionsReuseTheLearnedWeights) {
             }
             services::SessionControl control;
             const services::RecordedReport r = services::runRecordedSession(
-                database, stored, i == 1, *controller, options, control);
+                database, stored, db::WeightsChoice::reuse(i == 1), *controller, options, control);
             EXPECT_EQ(r.recorded.status, db::SessionStatus::Completed) << r.recorded.end_reason;
             EXPECT_GT(r.recorded.recorder.samples_written, 3000u);
             ASSERT_TRUE(r.recorded.saved_weights);

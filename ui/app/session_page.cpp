@@ -227,8 +227,8 @@ void SessionPage::start() {
     backend_ = controls_->backendKey();
     plots_->begin(controls_->controllerKind(), stored->run.config.nn_itsm.delta);
     events_->clear();
-    if (!worker_->start(context_.database.path(), std::move(*stored), reuse,
-                        backend_.toStdString()))
+    if (!worker_->start(context_.database.path(), std::move(*stored),
+                        db::WeightsChoice::reuse(reuse), backend_.toStdString()))
         return;
     controls_->setRunning(true, false);
     bar_->setState(SessionState::Preparing);

@@ -20,7 +20,7 @@ SessionWorker::~SessionWorker() {
 }
 
 bool SessionWorker::start(const std::string& database_path, services::StoredRun stored,
-                          bool reuse_weights, const std::string& backend) {
+                          db::WeightsChoice weights, const std::string& backend) {
     if (running()) return false;
     if (thread_.joinable()) thread_.join();  // the previous one has already signalled
     outcome_.reset();
@@ -29,7 +29,7 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
     services::SessionControl* control = control_.get();
     services::LiveFeed* feed = feed_.get();
     thread_ = std::thread(
-        [this, database_path, stored = std::move(stored), reuse_weights, backend, control, feed] {
+        [this, database_path, stored = std::move(stored), weights, backend, control, feed] {
             auto outcome = std::make_shared<SessionOutcome>();
             try {
                 // SQLite connections are per thread here: this session's own.
@@ -41,7 +41,7 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
                 options.realtime = true;  // sessions from the GUI always run paced
                 outcome->report =
                     std::make_shared<services::RecordedReport>(services::runRecordedSession(
-                        database, stored, reuse_weights, *controller, options, *control, feed));
+                        database, stored, weights, *controller, options, *control, feed));
                 outcome->started = true;
             } catch (const std::exception& e) {
                 outcome->error = QString::fromUtf8(e.what());

@@ -15,6 +15,7 @@
 #include "app/services/live_feed.h"
 #include "app/services/session_control.h"
 #include "app/services/stored_run.h"
+#include "db/weights_choice.h"
 
 namespace exo::services {
 struct RecordedReport;
@@ -36,8 +37,8 @@ class SessionWorker : public QObject {
     ~SessionWorker() override;  // stops a running session smoothly and waits for it
 
     // Starts the session; false (and nothing started) while another one runs.
-    bool start(const std::string& database_path, services::StoredRun stored, bool reuse_weights,
-               const std::string& backend);
+    bool start(const std::string& database_path, services::StoredRun stored,
+               db::WeightsChoice weights, const std::string& backend);
     bool running() const { return thread_.joinable() && !outcome_; }
     bool outcomeReady() const { return outcome_.has_value(); }
     bool hasFeed() const { return feed_ != nullptr; }

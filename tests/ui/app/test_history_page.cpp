@@ -32,8 +32,8 @@ std::int64_t recordSession(db::Database& database, const std::string& code, doub
     options.command = "test";
     options.realtime = false;
     services::SessionControl control;
-    const services::RecordedReport r =
-        services::runRecordedSession(database, stored, false, *controller, options, control);
+    const services::RecordedReport r = services::runRecordedSession(
+        database, stored, db::WeightsChoice::scratch(), *controller, options, control);
     if (r.recorded.status != db::SessionStatus::Completed) {
         qWarning("session of %s: %s", code.c_str(), r.recorded.end_reason.c_str());
     }

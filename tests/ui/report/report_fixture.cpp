@@ -38,8 +38,8 @@ std::int64_t ReportFixture::record(const std::string& code, double seconds, bool
     options.command = "test";
     options.injections = std::move(injections);
     services::SessionControl control;
-    const auto r = services::runRecordedSession(*database_, stored, reuse_weights, *controller,
-                                                options, control);
+    const auto r = services::runRecordedSession(
+        *database_, stored, db::WeightsChoice::reuse(reuse_weights), *controller, options, control);
     return r.recorded.session_id;
 }
 
