@@ -686,7 +686,7 @@
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+85"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+72"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -1150,30 +1150,30 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionControls</name>
     <message>
-        <location filename="../../ui/app/session_controls.cpp" line="+48"/>
+        <location filename="../../ui/app/session_controls.cpp" line="+49"/>
         <source>Session choices and controls</source>
         <translation>Choix et commandes de la séance</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>Subject</source>
         <translation>Sujet</translation>
     </message>
     <message>
-        <location line="-22"/>
-        <location line="+23"/>
+        <location line="-24"/>
+        <location line="+25"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>
     <message>
-        <location line="-22"/>
-        <location line="+23"/>
+        <location line="-24"/>
+        <location line="+25"/>
         <source>Controller</source>
         <translation>Contrôleur</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-24"/>
         <source>NN-ITSM (learning)</source>
         <translation>NN-ITSM (apprentissage)</translation>
     </message>
@@ -1194,35 +1194,40 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+19"/>
+        <location line="+21"/>
         <source>Backend</source>
         <translation>Matériel</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location line="-18"/>
         <location line="+2"/>
-        <location line="+57"/>
+        <location line="+89"/>
         <source>Start from this subject&apos;s learned weights</source>
         <translation>Partir des poids appris de ce sujet</translation>
     </message>
     <message>
-        <location line="-52"/>
+        <location line="-87"/>
+        <source>Which learned weights</source>
+        <translation>Quels poids appris</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+65"/>
+        <location line="+117"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-116"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+34"/>
         <source>Simulator</source>
         <translation>Simulateur</translation>
     </message>
@@ -1247,17 +1252,47 @@ peak |u|</source>
         <translation>cet ordinateur n&apos;a pas d&apos;interface SocketCAN can0</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
+        <source>v%1 of session #%2 (completed)</source>
+        <translation>v%1 de la séance n° %2 (terminée)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>v%1 of session #%2 (%3, did not complete)</source>
+        <translation>v%1 de la séance n° %2 (%3, inachevée)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Start from learned weights v%1 of session #%2</source>
+        <translation>Partir des poids appris v%1 de la séance n° %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>no learned weights for this controller yet</source>
         <translation>pas encore de poids appris pour ce contrôleur</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+2"/>
+        <source>Starts from scratch.</source>
+        <translation>Part de zéro.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The latest set of a completed session, saved %1.</source>
+        <translation>Le dernier jeu d&apos;une séance terminée, enregistré le %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Session #%1 did not complete: its weights may have adapted to a fault. Use them only on purpose.</source>
+        <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>locked while a session runs</source>
         <translation>verrouillé pendant une séance</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>The choices are locked while a session runs.</source>
         <translation>Les choix sont verrouillés pendant une séance.</translation>
     </message>
@@ -1270,13 +1305,13 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+36"/>
-        <location line="+314"/>
+        <location filename="../../ui/app/session_page.cpp" line="+38"/>
+        <location line="+331"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-302"/>
+        <location line="-319"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1308,27 +1343,12 @@ peak |u|</source>
         <translation>Ajoutez d&apos;abord un exercice sur la page Exercices.</translation>
     </message>
     <message>
-        <location line="+33"/>
-        <source>session #%1</source>
-        <translation>séance n° %1</translation>
+        <location line="+38"/>
+        <source>unknown</source>
+        <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>no session</source>
-        <translation>aucune séance</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Start from learned weights v%1 of %2 (%3)</source>
-        <translation>Partir des poids appris v%1 de la %2 (%3)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Learned on %1 by %2.</source>
-        <translation>Appris le %1 par la %2.</translation>
-    </message>
-    <message>
-        <location line="+35"/>
+        <location line="+42"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -1353,12 +1373,17 @@ peak |u|</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>from session #%1</source>
         <translation>de la séance n° %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+1"/>
+        <source>from session #%1 (did not complete)</source>
+        <translation>de la séance n° %1 (inachevée)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Note saved with session #%1.</source>
         <translation>Note enregistrée avec la séance n° %1.</translation>
     </message>
@@ -1515,7 +1540,7 @@ peak |u|</source>
         <translation>estimation</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+35"/>
         <source>theta%1</source>
         <translation>theta%1</translation>
     </message>
@@ -1533,12 +1558,12 @@ peak |u|</source>
         <translation>Angles et couples actuels</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
         <source>Shoulder  –      Elbow  –</source>
         <translation>Épaule  –      Coude  –</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -2138,7 +2163,7 @@ peak |u|</source>
         <translation>État des variateurs</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+44"/>
         <source>%1 / %2 (%3 left)</source>
         <translation>%1 / %2 (reste %3)</translation>
     </message>
@@ -2148,7 +2173,22 @@ peak |u|</source>
         <translation>retour au repos %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
+        <source>Ready: about %1 s to the start position,</source>
+        <translation>Prêt : environ %1 s pour rejoindre la position de départ,</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>then %1 of exercise</source>
+        <translation>puis %1 d&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>nothing to start yet</source>
+        <translation>rien à lancer pour le moment</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>session #%1</source>
         <translation>séance n° %1</translation>
     </message>
@@ -2171,7 +2211,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionSummaryCard</name>
     <message>
-        <location filename="../../ui/app/session_summary_card.cpp" line="+15"/>
+        <location filename="../../ui/app/session_summary_card.cpp" line="+16"/>
         <source>Session summary</source>
         <translation>Résumé de la séance</translation>
     </message>
@@ -2259,21 +2299,37 @@ peak |u|</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+5"/>
         <source>unknown</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-4"/>
         <source>Warm start: no (started from scratch)</source>
         <translation>Reprise : non (départ de zéro)</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>  (chosen on purpose: that session was %1, it did not complete)</source>
+        <translation>  (choisis à dessein : cette séance a été %1, elle ne s&apos;est pas terminée)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Learned weights saved as version %1</source>
         <translation>Poids appris enregistrés en version %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+2"/>
+        <source>Learned weights kept as version %1, not offered next time: the session did not complete</source>
+        <translation>Poids appris conservés en version %1, non proposés la prochaine fois : la séance ne s&apos;est pas terminée</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Learned weights not saved: %1</source>
+        <translation>Poids appris non enregistrés : %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>The session could not start</source>
         <translation>La séance n&apos;a pas pu démarrer</translation>
     </message>

@@ -1,5 +1,6 @@
 # exorehab_ui (ui/app): the pages, their models, the main window, the translations.
 add_library(exorehab_ui STATIC
+  approach_estimate.cpp
   database_reads.cpp
   exercise_check.cpp
   exercise_editor.cpp

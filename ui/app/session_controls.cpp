@@ -6,6 +6,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
@@ -59,6 +60,8 @@ SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
     weights_ = new QCheckBox(tr("Start from this subject's learned weights"), this);
     weights_->setObjectName(QStringLiteral("sessionWeightsCheck"));
     weights_->setAccessibleName(tr("Start from this subject's learned weights"));
+    weights_pick_ =
+        picker(QStringLiteral("sessionWeightsPicker"), tr("Which learned weights"), this);
     weights_why_ = note(QStringLiteral("sessionWeightsInfo"), this);
     lock_reason_ = note(QStringLiteral("sessionLockReason"), this);
     start_reason_ = note(QStringLiteral("sessionStartReason"), this);
@@ -77,6 +80,7 @@ SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
     column->setContentsMargins(0, 0, 0, 0);
     column->addLayout(form);
     column->addWidget(weights_);
+    column->addWidget(weights_pick_);
     column->addWidget(weights_why_);
     column->addWidget(lock_reason_);
     column->addStretch(1);
@@ -88,6 +92,9 @@ SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
     for (QComboBox* c : {subject_, exercise_, controller_, backend_}) {
         connect(c, &QComboBox::currentIndexChanged, this, &SessionControls::choicesChanged);
     }
+    connect(weights_, &QCheckBox::toggled, this, &SessionControls::showWeightsPick);
+    connect(weights_pick_, &QComboBox::currentIndexChanged, this,
+            &SessionControls::showWeightsPick);
     connect(start_, &QPushButton::clicked, this, &SessionControls::startRequested);
     connect(pause_, &QPushButton::clicked, this, &SessionControls::pauseToggled);
     connect(stop_, &QPushButton::clicked, this, &SessionControls::stopRequested);
@@ -111,12 +118,59 @@ QString SessionControls::controllerKind() const { return controller_->currentDat
 
 QString SessionControls::backendKey() const { return backend_->currentData().toString(); }
 
-void SessionControls::setWeightsOffer(const QString& offer, const QString& why) {
-    const bool has = !offer.isEmpty();
-    weights_->setEnabled(has && !running_);
-    weights_->setChecked(has);
-    weights_->setText(has ? offer : tr("Start from this subject's learned weights"));
-    weights_why_->setText(has ? why : tr("no learned weights for this controller yet"));
+void SessionControls::setWeightsChoices(const QList<WeightsItem>& items) {
+    weights_items_ = items;
+    const QSignalBlocker block(weights_pick_);
+    weights_pick_->clear();
+    for (const WeightsItem& item : items) {
+        weights_pick_->addItem(
+            item.completed
+                ? tr("v%1 of session #%2 (completed)").arg(item.version).arg(item.session_id)
+                : tr("v%1 of session #%2 (%3, did not complete)")
+                      .arg(item.version)
+                      .arg(item.session_id)
+                      .arg(item.status));
+    }
+    const bool offer = !items.isEmpty() && items.front().completed;
+    weights_->setChecked(offer);  // an unfinished session's set only on purpose
+    weights_->setEnabled(!items.isEmpty() && !running_);
+    showWeightsPick();
+}
+
+void SessionControls::showWeightsPick() {
+    const int i = weights_pick_->currentIndex();
+    const bool has = i >= 0 && i < weights_items_.size();
+    // The list only when there is something to pick besides the offer.
+    const bool others = weights_items_.size() > (has && weights_items_.front().completed ? 1 : 0);
+    weights_pick_->setVisible(others);
+    weights_pick_->setEnabled(others && weights_->isChecked() && !running_);
+    weights_->setText(has && weights_items_.front().completed && !others
+                          ? tr("Start from learned weights v%1 of session #%2")
+                                .arg(weights_items_.front().version)
+                                .arg(weights_items_.front().session_id)
+                          : tr("Start from this subject's learned weights"));
+    if (!has) {
+        weights_why_->setText(tr("no learned weights for this controller yet"));
+    } else if (!weights_->isChecked()) {
+        weights_why_->setText(tr("Starts from scratch."));
+    } else if (weights_items_[i].completed) {
+        weights_why_->setText(
+            tr("The latest set of a completed session, saved %1.").arg(weights_items_[i].saved));
+    } else {
+        weights_why_->setText(
+            tr("Session #%1 did not complete: its weights may have adapted to a fault. "
+               "Use them only on purpose.")
+                .arg(weights_items_[i].session_id));
+    }
+}
+
+db::WeightsChoice SessionControls::weightsChoice() const {
+    const int i = weights_pick_->currentIndex();
+    if (!weights_->isChecked() || i < 0 || i >= weights_items_.size())
+        return db::WeightsChoice::scratch();
+    const WeightsItem& item = weights_items_[i];
+    return item.completed ? db::WeightsChoice::latestCompleted()
+                          : db::WeightsChoice::fromSession(item.session_id);
 }
 
 void SessionControls::setRunning(bool running, bool paused) {
@@ -125,7 +179,8 @@ void SessionControls::setRunning(bool running, bool paused) {
         c->setEnabled(!running);
         c->setToolTip(running ? tr("locked while a session runs") : QString());
     }
-    if (running) weights_->setEnabled(false);
+    weights_->setEnabled(!running && !weights_items_.isEmpty());
+    weights_pick_->setEnabled(!running && weights_->isChecked() && weights_pick_->count() > 0);
     lock_reason_->setText(running ? tr("The choices are locked while a session runs.") : QString());
     start_->setEnabled(!running && start_reason_->text().isEmpty());
     pause_->setEnabled(running);

@@ -1,10 +1,17 @@
 #pragma once
 // The left column of the session page before and during a session: the pickers
-// (subject, exercise, controller, backend), "start from learned weights", Start,
-// Pause/Resume and Stop. The pickers lock while a session runs, with the reason shown.
+// (subject, exercise, controller, backend), "start from learned weights" (the latest set
+// of a completed session by default; a set of an unfinished session only when picked on
+// purpose, marked as such), Start, Pause/Resume and Stop. The pickers lock while a session
+// runs, with the reason shown.
 // (The emergency stop is the page's own: it must never be hidden with this panel.)
+#include <cstdint>
+
+#include <QList>
 #include <QString>
 #include <QWidget>
+
+#include "db/weights_choice.h"
 
 class QCheckBox;
 class QComboBox;
@@ -12,6 +19,15 @@ class QLabel;
 class QPushButton;
 
 namespace exo::ui {
+
+// A learned set the session may start from.
+struct WeightsItem {
+    int version = 0;
+    std::int64_t session_id = 0;  // the session that learned it
+    bool completed = false;       // false: only on purpose
+    QString status;               // that session's end, in words
+    QString saved;                // when, in words
+};
 
 class SessionControls : public QWidget {
     Q_OBJECT
@@ -23,12 +39,17 @@ class SessionControls : public QWidget {
     QComboBox* controllerPicker() const { return controller_; }
     QComboBox* backendPicker() const { return backend_; }
     QCheckBox* weightsCheck() const { return weights_; }
+    QComboBox* weightsPicker() const { return weights_pick_; }
 
     QString controllerKind() const;  // nn-itsm, berghuis, slotine-li, pd
     QString backendKey() const;      // sim, can-emulated, can:can0
 
-    // `offer` empty: no set fits (the box is unchecked and disabled, `why` says so).
-    void setWeightsOffer(const QString& offer, const QString& why);
+    // `items`: the completed session's set first when there is one (then the box is
+    // checked), then those of unfinished sessions; empty: no set fits (the box is
+    // unchecked and disabled).
+    void setWeightsChoices(const QList<WeightsItem>& items);
+    // What Start uses: from scratch, the latest completed set, or the picked session's.
+    db::WeightsChoice weightsChoice() const;
     // Running: pickers locked (with the reason), Start off, Pause and Stop on.
     void setRunning(bool running, bool paused);
     void setStartReason(const QString& why_not);  // empty: Start may be pressed
@@ -41,12 +62,15 @@ class SessionControls : public QWidget {
 
   private:
     void addBackends();
+    void showWeightsPick();
 
     QComboBox* subject_ = nullptr;
     QComboBox* exercise_ = nullptr;
     QComboBox* controller_ = nullptr;
     QComboBox* backend_ = nullptr;
     QCheckBox* weights_ = nullptr;
+    QComboBox* weights_pick_ = nullptr;
+    QList<WeightsItem> weights_items_;
     QLabel* weights_why_ = nullptr;
     QLabel* lock_reason_ = nullptr;
     QLabel* start_reason_ = nullptr;

@@ -18,6 +18,7 @@
 #include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
+#include "ui/app/approach_estimate.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/drive_state_text.h"
 #include "ui/app/main_window.h"
@@ -27,6 +28,7 @@
 #include "ui/app/session_state_bar.h"
 #include "ui/app/session_summary_card.h"
 #include "ui/app/session_worker.h"
+#include "ui/report/session_text.h"
 
 namespace exo::ui {
 
@@ -181,24 +183,31 @@ void SessionPage::refreshOffer() {
     QString error;
     const auto stored = resolveChoices(&error);
     controls_->setStartReason(error);
+    // The bar keeps the last session's end while its summary is shown.
+    const bool idle = left_->currentWidget() == controls_;
     if (!stored) {
-        controls_->setWeightsOffer({}, {});
+        if (idle) bar_->clearPlan();
+        controls_->setWeightsChoices({});
         return;
     }
+    if (idle) bar_->setPlan(approachSeconds(stored->run), stored->run.duration);
     const auto controller = makeController(stored->run.config, stored->run.plant);
     const services::WeightsOffer offer =
         services::offerWeights(context_.database, stored->subject, *controller);
-    if (!offer.match) {
-        controls_->setWeightsOffer({}, {});
-        return;
+    // The offer is a completed session's set; those of newer unfinished sessions follow,
+    // marked, to be picked on purpose.
+    QList<WeightsItem> items;
+    const auto item = [](const db::WeightsRecord& w) {
+        return WeightsItem{
+            w.version, *w.session_id, w.fromCompletedSession(),
+            w.session_status ? SessionText::status(*w.session_status) : tr("unknown"),
+            SessionText::localTime(w.created_at)};
+    };
+    if (offer.match && offer.match->session_id) items << item(*offer.match);
+    for (const db::WeightsRecord& w : offer.unfinished) {
+        if (w.session_id) items << item(w);
     }
-    const db::WeightsRecord& w = *offer.match;
-    const QString from = w.session_id ? tr("session #%1").arg(*w.session_id) : tr("no session");
-    controls_->setWeightsOffer(
-        tr("Start from learned weights v%1 of %2 (%3)")
-            .arg(w.version)
-            .arg(from, QString::fromStdString(w.created_at.substr(0, 10))),
-        tr("Learned on %1 by %2.").arg(QString::fromStdString(w.created_at), from));
+    controls_->setWeightsChoices(items);
 }
 
 void SessionPage::start() {
@@ -216,8 +225,8 @@ void SessionPage::start() {
     settings.setValue(QStringLiteral("session/controller"),
                       controls_->controllerPicker()->currentData());
     settings.setValue(QStringLiteral("session/backend"), controls_->backendPicker()->currentData());
-    const bool reuse = controls_->weightsCheck()->isChecked();
-    warm_text_ = reuse ? controls_->weightsCheck()->text() : QString();
+    const db::WeightsChoice weights = controls_->weightsChoice();
+    const bool reuse = weights.kind != db::WeightsChoice::Kind::Scratch;
     total_s_ = stored->run.duration;
     exercise_s_ = 0.0;
     rest_s_ = 0.0;
@@ -227,8 +236,8 @@ void SessionPage::start() {
     backend_ = controls_->backendKey();
     plots_->begin(controls_->controllerKind(), stored->run.config.nn_itsm.delta);
     events_->clear();
-    if (!worker_->start(context_.database.path(), std::move(*stored),
-                        db::WeightsChoice::reuse(reuse), backend_.toStdString()))
+    if (!worker_->start(context_.database.path(), std::move(*stored), weights,
+                        backend_.toStdString()))
         return;
     controls_->setRunning(true, false);
     bar_->setState(SessionState::Preparing);
@@ -321,8 +330,10 @@ void SessionPage::onFinished() {
                        QString::fromStdString(o.report->recorded.end_reason));
         bar_->setSessionId(o.report->recorded.session_id);
         const auto& w = o.report->recorded.initial_weights;
-        bar_->setWarmStart(w && w->session_id ? tr("from session #%1").arg(*w->session_id)
-                                              : QString());
+        bar_->setWarmStart(!w || !w->session_id ? QString()
+                           : w->fromCompletedSession()
+                               ? tr("from session #%1").arg(*w->session_id)
+                               : tr("from session #%1 (did not complete)").arg(*w->session_id));
         summary_->show(*o.report);
     }
     left_->setCurrentWidget(summary_);
@@ -340,9 +351,17 @@ void SessionPage::saveNote(std::int64_t id, const QString& text) {
 }
 
 void SessionPage::backToControls() {
+    // Nothing of the last session stays: it is in its summary on the History page.
     left_->setCurrentWidget(controls_);
-    bar_->setState(SessionState::Idle);
-    refresh();
+    bar_->reset();
+    clearReadout(readout_);
+    plots_->clear();
+    events_->clear();
+    summary_->clear();
+    total_s_ = exercise_s_ = rest_s_ = 0.0;
+    last_t_ = -1.0;
+    abort_reason_.clear();
+    refresh();  // and the bar's plan for the chosen exercise
 }
 
 SessionPage* installSessionPage(MainWindow& window, AppContext& context) {

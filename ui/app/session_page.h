@@ -84,7 +84,6 @@ class SessionPage : public QWidget {
     bool paused_ = false;
     bool refreshing_ = false;
     QString backend_;
-    QString warm_text_;
     QString abort_reason_;
     QString config_path_;
 };

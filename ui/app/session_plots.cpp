@@ -100,6 +100,26 @@ void SessionPlots::begin(const QString& controller_kind, double delta) {
     build();
 }
 
+void SessionPlots::clear() {
+    build();
+    plot_->update();
+}
+
+bool SessionPlots::isEmpty() const {
+    if (!ch_->s_norm.empty() || !ch_->w_norm.empty()) return false;
+    for (int j = 0; j < kJoints; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        for (const SeriesData* d : {&ch_->q[k], &ch_->q_des[k], &ch_->error[k], &ch_->u[k],
+                                    &ch_->u_model[k], &ch_->u_robust[k]}) {
+            if (!d->empty()) return false;
+        }
+    }
+    for (const SeriesData& p : ch_->parameters) {
+        if (!p.empty()) return false;
+    }
+    return true;
+}
+
 void SessionPlots::addParameterSeries(int count) {
     PlotCanvas& p = plot_->canvas(kTheta);
     const bool nn = controller_kind_ == QStringLiteral("nn-itsm");

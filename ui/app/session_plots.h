@@ -28,6 +28,8 @@ class SessionPlots : public QWidget {
 
     // Clears every channel for a new session of `controller_kind`, ||s|| against `delta`.
     void begin(const QString& controller_kind, double delta);
+    void clear();          // empty plots, as before any session
+    bool isEmpty() const;  // no channel holds a sample
     void append(const TelemetrySample& sample);
     void repaintPlots();
 

@@ -16,8 +16,13 @@ QLabel* makeReadoutLabel(QWidget* parent) {
     f.setPointSizeF(f.pointSizeF() * 1.6);
     f.setBold(true);
     l->setFont(f);
-    l->setText(QCoreApplication::translate("exo::ui::SessionReadout", "Shoulder  –      Elbow  –"));
+    clearReadout(l);
     return l;
+}
+
+void clearReadout(QLabel* label) {
+    label->setText(
+        QCoreApplication::translate("exo::ui::SessionReadout", "Shoulder  –      Elbow  –"));
 }
 
 void updateReadout(QLabel* label, const TelemetrySample& s) {

@@ -10,5 +10,6 @@ namespace exo::ui {
 
 QLabel* makeReadoutLabel(QWidget* parent);
 void updateReadout(QLabel* label, const TelemetrySample& sample);
+void clearReadout(QLabel* label);  // no numbers: no session is running or shown
 
 }  // namespace exo::ui

@@ -71,10 +71,15 @@ SessionStateBar::SessionStateBar(QWidget* parent) : QWidget(parent) {
     row->addWidget(session_);
     row->addSpacing(16);
     row->addWidget(warm_);
+    reset();
+}
+
+void SessionStateBar::reset() {
     setState(SessionState::Idle);
-    setTimes(0.0, 0.0, 0.0);
+    clearPlan();
     setSessionId(0);
     setWarmStart({});
+    setDrives({});
 }
 
 void SessionStateBar::setState(SessionState state, const QString& reason) {
@@ -106,6 +111,15 @@ void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s) 
     if (rest_s > 0.0) text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
     time_->setText(text);
 }
+
+void SessionStateBar::setPlan(double approach_s, double exercise_s) {
+    // Whole seconds, rounded up: "about 3 s" should not be over before it is read.
+    const auto approach = static_cast<int>(std::ceil(approach_s - 1e-9));
+    time_->setText(tr("Ready: about %1 s to the start position,").arg(approach) +
+                   QLatin1Char('\n') + tr("then %1 of exercise").arg(timeText(exercise_s)));
+}
+
+void SessionStateBar::clearPlan() { time_->setText(tr("nothing to start yet")); }
 
 void SessionStateBar::setSessionId(long long id) {
     session_->setText(id > 0 ? tr("session #%1").arg(id) : tr("no session yet"));

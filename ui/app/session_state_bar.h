@@ -2,6 +2,8 @@
 // The bar across the top of the session page: the state in plain words and colour
 // (idle grey, running green, paused amber, stopping blue, completed green-grey, aborted
 // red with the reason on the bar), elapsed / total time, the session id, warm start.
+// Idle, the time part says what Start would run: the move to the start position, then the
+// exercise's length.
 #include <QString>
 #include <QWidget>
 
@@ -20,6 +22,11 @@ class SessionStateBar : public QWidget {
     void setState(SessionState state, const QString& reason = {});
     // The exercise's elapsed and remaining time; `rest_s` > 0 adds the return to rest.
     void setTimes(double elapsed_s, double total_s, double rest_s);
+    // Idle: about `approach_s` to the start position, then `exercise_s` of exercise.
+    void setPlan(double approach_s, double exercise_s);
+    void clearPlan();  // idle with nothing that could start
+    // Idle and empty, as before any session: no session, no warm start, no drive states.
+    void reset();
     void setSessionId(long long id);  // <= 0: not yet recorded
     void setWarmStart(const QString& text);
     void setDrives(const QString& text);

@@ -7,6 +7,7 @@
 
 #include "app/services/session_service.h"
 #include "ui/app/units.h"
+#include "ui/report/session_text.h"
 
 namespace exo::ui {
 
@@ -82,8 +83,21 @@ void SessionSummaryCard::show(const services::RecordedReport& r) {
                       .arg(w->version)
                       .arg(w->session_id ? QString::number(*w->session_id) : tr("unknown"))
                 : tr("Warm start: no (started from scratch)"));
-    if (r.recorded.saved_weights)
+    if (w && !w->fromCompletedSession()) {
+        lines << tr("  (chosen on purpose: that session was %1, it did not complete)")
+                     .arg(w->session_status ? SessionText::status(*w->session_status)
+                                            : tr("unknown"));
+    }
+    if (r.recorded.saved_weights && completed) {
         lines << tr("Learned weights saved as version %1").arg(r.recorded.saved_weights->version);
+    } else if (r.recorded.saved_weights) {
+        lines << tr("Learned weights kept as version %1, not offered next time: the session "
+                    "did not complete")
+                     .arg(r.recorded.saved_weights->version);
+    } else if (!r.recorded.weights_not_saved.empty()) {
+        lines << tr("Learned weights not saved: %1")
+                     .arg(QString::fromStdString(r.recorded.weights_not_saved));
+    }
     body_->setText(lines.join(QLatin1Char('\n')));
     note_->clear();
     note_->setEnabled(true);
@@ -97,6 +111,14 @@ void SessionSummaryCard::showError(const QString& error) {
     body_->setText(error);
     note_->setEnabled(false);
     save_->setEnabled(false);
+    saved_->clear();
+}
+
+void SessionSummaryCard::clear() {
+    session_id_ = 0;
+    title_->clear();
+    body_->clear();
+    note_->clear();
     saved_->clear();
 }
 

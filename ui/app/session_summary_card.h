@@ -24,6 +24,7 @@ class SessionSummaryCard : public QWidget {
 
     void show(const services::RecordedReport& report);
     void showError(const QString& error);  // the session could not start
+    void clear();                          // no session shown
     QString noteText() const;
     std::int64_t sessionId() const { return session_id_; }
     void setSaveResult(const QString& text);

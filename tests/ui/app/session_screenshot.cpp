@@ -1,7 +1,8 @@
-// exorehab_ui_session_screenshot OUT.png [SECONDS [CONFIG]]: the main window on the Session page
-// over a fresh database, a paced simulator session of the paper protocol running, saved
-// as PNG after SECONDS (default 12) and again after the end (OUT-end.png). Run it under
-// xvfb-run. Not a test: it asserts nothing.
+// exorehab_ui_session_screenshot OUT.png [SECONDS [CONFIG [estop]]]: the main window on the
+// Session page over a fresh database: idle before the first session (OUT-idle.png), a paced
+// simulator session of the paper protocol running, saved as PNG after SECONDS (default 12),
+// after the end (OUT-end.png; with `estop`, the emergency stop is pressed at SECONDS), and
+// after "New session" (OUT-new.png). Run it under xvfb-run. Not a test: it asserts nothing.
 #include <cstdio>
 
 #include <QApplication>
@@ -37,18 +38,27 @@ int main(int argc, char** argv) {
     if (argc > 3) page->setConfigPath(QString::fromLocal8Bit(argv[3]));
     page->refresh();
     QTest::qWait(200);
+    const auto save = [&w, &out](const char* suffix) {
+        QString path = out;
+        path.replace(QStringLiteral(".png"), QString::fromLatin1(suffix) + QStringLiteral(".png"));
+        w.grab().save(path);
+        std::printf("saved %s\n", qPrintable(path));
+    };
+    save("-idle");
     page->findChild<QPushButton*>(QStringLiteral("sessionStartButton"))->click();
     QTest::qWait(wait_ms);
     w.grab().save(out);
     std::printf("saved %s\n", qPrintable(out));
+    if (argc > 4 && QByteArray(argv[4]) == "estop")
+        page->findChild<QPushButton*>(QStringLiteral("sessionEmergencyStopButton"))->click();
     QElapsedTimer t;
     t.start();
     while (page->sessionRunning() && t.elapsed() < 120000) QTest::qWait(100);
-    QString end = out;
-    end.replace(QStringLiteral(".png"), QStringLiteral("-end.png"));
     QTest::qWait(300);
-    w.grab().save(end);
-    std::printf("saved %s\n", qPrintable(end));
+    save("-end");
+    page->findChild<QPushButton*>(QStringLiteral("sessionNewButton"))->click();
+    QTest::qWait(300);
+    save("-new");
     fixture.tearDown();
     return 0;
 }

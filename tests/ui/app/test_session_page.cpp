@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -57,7 +58,9 @@ class SessionPageTests : public QObject {
     void init();
     void cleanup() { fixture_.tearDown(); }
     void fiveSecondSessionCompletesWithPlotsAndNote();
+    void newSessionShowsAnEmptyPageAndTheNextPlan();
     void secondSessionOffersAndUsesTheFirstsWeights();
+    void anAbortedSessionsWeightsAreUsedOnlyOnPurpose();
     void escapeKeyAbortsWithZeroTorqueFromTheNextCycle();
     void closingDuringASessionStopsItSmoothlyThenCloses();
 
@@ -159,6 +162,54 @@ void SessionPageTests::fiveSecondSessionCompletesWithPlotsAndNote() {
     QCOMPARE(cell(HistoryTableModel::Note), QStringLiteral("tolerated well"));
 }
 
+void SessionPageTests::newSessionShowsAnEmptyPageAndTheNextPlan() {
+    auto* time = find<QLabel>("sessionTimeLabel");
+    auto* readout = find<QLabel>("sessionReadout");
+    auto* events = find<QListWidget>("sessionEventList");
+    auto* drives = find<QLabel>("sessionDrivesLabel");
+    auto* session = find<QLabel>("sessionIdLabel");
+    auto* card = find<SessionSummaryCard>("sessionSummaryCard");
+    // Before any session: what Start would run (paper's start: 18 degrees to move at
+    // 0.2 rad/s peak), not "00:00 / 00:00".
+    const QString plan =
+        QStringLiteral("Ready: about 3 s to the start position,\nthen 00:05 of exercise");
+    QCOMPARE(time->text(), plan);
+    const QString no_numbers = readout->text();
+
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("completed"), &id);
+    if (QTest::currentTestFailed()) return;
+    // What the session left on the page.
+    QVERIFY(readout->text() != no_numbers);
+    QVERIFY(!page_->plots()->isEmpty());
+    QVERIFY(events->count() > 0);
+    QVERIFY(!drives->text().isEmpty());
+    QCOMPARE(session->text(), QStringLiteral("session #%1").arg(id));
+    QVERIFY2(time->text().startsWith(QStringLiteral("00:05 / 00:05")), qPrintable(time->text()));
+
+    QTest::mouseClick(find<QPushButton>("sessionNewButton"), Qt::LeftButton);
+    QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("idle"));
+    QCOMPARE(page_->stateBar()->stateText(), QStringLiteral("IDLE"));
+    QCOMPARE(session->text(), QStringLiteral("no session yet"));
+    QCOMPARE(drives->text(), QString());
+    QCOMPARE(time->text(), plan);
+    QCOMPARE(readout->text(), no_numbers);
+    QVERIFY(page_->plots()->isEmpty());
+    QCOMPARE(events->count(), 0);
+    QVERIFY(!card->isVisible());
+    QCOMPARE(card->sessionId(), std::int64_t{0});
+    QVERIFY(find<QLabel>("sessionSummaryTitle")->text().isEmpty());
+    QVERIFY(find<QPushButton>("sessionStartButton")->isVisible());
+    QVERIFY(find<QPushButton>("sessionStartButton")->isEnabled());
+
+    // Another exercise, another plan: paper's 40 s.
+    choose("sessionExercisePicker", QStringLiteral("paper"));
+    QVERIFY2(time->text().endsWith(QStringLiteral("then 00:40 of exercise")),
+             qPrintable(time->text()));
+}
+
 void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
     auto* weights = find<QCheckBox>("sessionWeightsCheck");
     QVERIFY(!weights->isChecked());  // nothing learned yet
@@ -187,6 +238,59 @@ void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
         "SELECT count(*) FROM learned_weights WHERE session_id = " + std::to_string(first) +
         " AND id = " + std::to_string(*initial));
     QCOMPARE(learned, 1);
+}
+
+void SessionPageTests::anAbortedSessionsWeightsAreUsedOnlyOnPurpose() {
+    auto* weights = find<QCheckBox>("sessionWeightsCheck");
+    auto* pick = find<QComboBox>("sessionWeightsPicker");
+    auto* estop = find<QPushButton>("sessionEmergencyStopButton");
+    QVERIFY(!pick->isVisible());  // nothing learned yet
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    QTRY_COMPARE_WITH_TIMEOUT(page_->stateBar()->stateKey(), QStringLiteral("running"),
+                              kSessionTimeoutMs);
+    QTest::mouseClick(estop, Qt::LeftButton);
+    std::int64_t first = 0;
+    runToEnd(QStringLiteral("aborted"), &first);
+    if (QTest::currentTestFailed()) return;
+    QTest::mouseClick(find<QPushButton>("sessionNewButton"), Qt::LeftButton);
+
+    // Kept and listed, marked, but not taken by default.
+    QVERIFY(weights->isEnabled());
+    QVERIFY(!weights->isChecked());
+    QVERIFY(pick->isVisible());
+    QVERIFY(!pick->isEnabled());
+    QCOMPARE(pick->count(), 1);
+    QVERIFY2(pick->itemText(0).contains(
+                 QStringLiteral("session #%1 (aborted, did not complete").arg(first)),
+             qPrintable(pick->itemText(0)));
+    weights->click();
+    QVERIFY(weights->isChecked());
+    QVERIFY(pick->isEnabled());
+    auto* info = find<QLabel>("sessionWeightsInfo");
+    QVERIFY2(info->text().contains(QStringLiteral("only on purpose")), qPrintable(info->text()));
+
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    QTRY_COMPARE_WITH_TIMEOUT(page_->stateBar()->stateKey(), QStringLiteral("running"),
+                              kSessionTimeoutMs);
+    QTest::mouseClick(estop, Qt::LeftButton);
+    std::int64_t second = 0;
+    runToEnd(QStringLiteral("aborted"), &second);
+    if (QTest::currentTestFailed()) return;
+    db::Connection& c = fixture_.database().connection();
+    const auto initial = db::SessionRepository(c).get(second).initial_weights_id;
+    QVERIFY(initial.has_value());
+    QCOMPARE(c.queryInt("SELECT count(*) FROM learned_weights WHERE session_id = " +
+                        std::to_string(first) + " AND id = " + std::to_string(*initial)),
+             std::int64_t{1});
+    const QString body = find<QLabel>("sessionSummaryBody")->text();
+    QVERIFY2(body.contains(QStringLiteral("chosen on purpose: that session was aborted")),
+             qPrintable(body));
+    QVERIFY2(find<QLabel>("sessionWarmStartLabel")
+                 ->text()
+                 .contains(QStringLiteral("from session #%1 (did not complete)").arg(first)),
+             qPrintable(find<QLabel>("sessionWarmStartLabel")->text()));
 }
 
 void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
