@@ -2882,14 +2882,24 @@ peak |u|</source>
 <context>
     <name>exo::ui::WeightsHistoryModel</name>
     <message>
-        <location filename="../../ui/app/weights_history_model.cpp" line="+34"/>
+        <location filename="../../ui/app/weights_history_model.cpp" line="+35"/>
         <source>#%1</source>
         <translation>n° %1</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>not from a session</source>
         <translation>hors séance</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>#%1 (%2: not offered by default)</source>
+        <translation>n° %1 (%2 : non proposé par défaut)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>unknown</source>
+        <translation>inconnue</translation>
     </message>
     <message>
         <location line="+14"/>

@@ -31,7 +31,12 @@ QVariant WeightsHistoryModel::data(const QModelIndex& index, int role) const {
         case Controller:
             return QString::fromStdString(w.controller_kind);
         case FromSession:
-            return w.session_id ? tr("#%1").arg(*w.session_id) : tr("not from a session");
+            if (!w.session_id) return tr("not from a session");
+            if (w.fromCompletedSession()) return tr("#%1").arg(*w.session_id);
+            // Kept, but a session that did not complete is only used on purpose.
+            return tr("#%1 (%2: not offered by default)")
+                .arg(*w.session_id)
+                .arg(w.session_status ? SessionText::status(*w.session_status) : tr("unknown"));
         case Saved:
             return SessionText::localTime(w.created_at);
         case Size:

@@ -10,6 +10,7 @@
 #include "db/subject_repository.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subjects_page.h"
+#include "ui/app/weights_history_model.h"
 #include "ui_app_tests.h"
 
 namespace exo::ui::test {
@@ -163,6 +164,29 @@ void UiAppTests::searchFiltersTheTable() {
                      QStringLiteral("b-2"));
     QCOMPARE(table->model()->rowCount(), 1);
     QCOMPARE(table->model()->index(0, 0).data().toString(), QStringLiteral("B-200"));
+}
+
+// The Subjects page's list of learned sets: a set of a session that did not complete
+// says so (it is kept, but only used on purpose).
+void UiAppTests::weightsOfAnUnfinishedSessionAreMarked() {
+    db::WeightsRecord completed;
+    completed.version = 1;
+    completed.session_id = 4;
+    completed.session_status = db::SessionStatus::Completed;
+    db::WeightsRecord aborted = completed;
+    aborted.version = 2;
+    aborted.session_id = 5;
+    aborted.session_status = db::SessionStatus::Aborted;
+    db::WeightsRecord orphan;
+    orphan.version = 3;
+    WeightsHistoryModel model;
+    model.setWeights({completed, aborted, orphan});
+    const auto from = [&](int row) {
+        return model.index(row, WeightsHistoryModel::FromSession).data().toString();
+    };
+    QCOMPARE(from(0), QStringLiteral("#4"));
+    QCOMPARE(from(1), QStringLiteral("#5 (aborted: not offered by default)"));
+    QCOMPARE(from(2), QStringLiteral("not from a session"));
 }
 
 }  // namespace exo::ui::test

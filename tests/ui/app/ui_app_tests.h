@@ -20,6 +20,7 @@ class UiAppTests : public QObject {
     void everyFaultyFieldHasItsOwnMessage();
     void editAndArchiveASubject();
     void searchFiltersTheTable();
+    void weightsOfAnUnfinishedSessionAreMarked();
 
     // test_exercises_page.cpp
     void presetIsReadOnlyAndCanBeDuplicated();
