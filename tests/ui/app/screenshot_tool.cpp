@@ -65,8 +65,8 @@ void seed(db::Database& database) {
         end.timing_json = "{}";
         end.metrics_json = "{}";
         sessions.finish(id, end);
-        if (i == 0) {
-            LearnedState st{"nn-itsm", 2, {3, 3, 3, 3}, std::vector<double>(24, 0.1)};
+        {  // kept for the aborted session too: listed, not offered by default
+            LearnedState st{"nn-itsm", 2, {3, 3, 3, 3}, std::vector<double>(24, 0.1 * (i + 1))};
             try {
                 db::WeightsRepository(database.connection())
                     .save(subject.id, "nn-itsm", encodeLearnedState(st), id);
