@@ -83,6 +83,19 @@ db_session_export)
     expect_error "no exercise named 'nope'" session run --db $db --subject S2 --exercise nope
     expect_error "no subject with code 'S9'" session run --db $db --subject S9
     ;;
+db_compact)
+    # A file recorded by this build has nothing to rewrite; its log reads the same after.
+    # (Layouts 1 and 2 rewritten, killed and resumed: tests/db/test_telemetry_compaction.cpp.)
+    add_s2
+    run session run --subject S2 --exercise paper --duration 3
+    run session export --id 1 --csv before.csv
+    run db compact --batch 7
+    grep -q "0 chunks of older layouts to rewrite in layout 3" out.txt || fail "compact: $(cat out.txt)"
+    grep -q "^0 chunks (0 samples) rewritten" out.txt || fail "compact: $(cat out.txt)"
+    run session export --id 1 --csv after.csv
+    cmp -s before.csv after.csv || fail "the export changed"
+    expect_error "--batch" db compact --db $db --batch 0
+    ;;
 db_report)
     add_s2
     run session run --subject S2 --exercise paper --duration 12
@@ -109,8 +122,9 @@ db_report)
     ;;
 db_weight_reuse)
     add_s2
-    run session run --subject S2 --exercise paper
-    run session run --subject S2 --exercise paper --reuse-weights
+    # Seed 000's step start: the transient the paper measures, and that reuse shrinks.
+    run session run --subject S2 --exercise paper --approach off
+    run session run --subject S2 --exercise paper --reuse-weights --approach off
     grep -q "started from learned weights version 1" out.txt || fail "no reuse: $(cat out.txt)"
     run session show --id 1 --json
     first=$(json_number peak_s_norm out.txt)
@@ -148,8 +162,8 @@ db_weights_unfinished)
     ;;
 db_crash_sigkill)
     add_s2
-    # A loaded build machine misses deadlines: this test is about the kill, not pacing.
-    printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 5\n' >lenient.yaml
+    # A loaded build machine may starve the application thread: this test is about the kill.
+    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
     "$cli" session run --db $db --subject S2 --exercise paper --realtime --config lenient.yaml \
         >run.txt 2>&1 &
     pid=$!
@@ -166,8 +180,9 @@ db_crash_sigkill)
     t_last=$(json_number t_last out.txt)
     samples=$(json_number samples out.txt)
     at_kill=$(awk -v k="$killed_at" -v s="$(date -d "$started" +%s.%N)" 'BEGIN { print k - s }')
-    awk -v t="$t_last" -v k="$at_kill" 'BEGIN { exit !(t >= k - 1.5) }' ||
-        fail "log ends at $t_last s, the kill was at $at_kill s"
+    # The log covers the approach (t < 0) and the exercise: one sample a millisecond.
+    awk -v n="$samples" -v k="$at_kill" 'BEGIN { exit !(n * 0.001 >= k - 1.5) }' ||
+        fail "log holds $samples samples (up to t = $t_last s), the kill was at $at_kill s"
     first=$(json_number first_cycle out.txt)
     last=$(json_number last_cycle out.txt)
     [ "$samples" -eq $((last - first + 1)) ] ||
@@ -177,7 +192,7 @@ db_crash_sigkill)
 db_removed_mid_session)
     # Tried as a new user would: the file (and its -wal, -shm) deleted during the session.
     add_s2
-    printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 5\n' >lenient.yaml
+    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
     "$cli" session run --db $db --subject S2 --exercise paper --realtime --duration 20 \
         --config lenient.yaml >run.txt 2>run.err &
     pid=$!
