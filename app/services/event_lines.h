@@ -18,5 +18,8 @@ struct EventLine {
 
 // Two or more stall warnings with no other event between them become one line.
 std::vector<EventLine> eventLines(const std::vector<db::StoredEvent>& events);
+// The same, one event at a time (the GUI's live list): true when `e` joined the last line,
+// false when it opened a new one.
+bool appendEventLine(std::vector<EventLine>& lines, const db::StoredEvent& e);
 
 }  // namespace exo::services

@@ -1303,15 +1303,23 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::SessionEventList</name>
+    <message>
+        <location filename="../../ui/app/session_event_list.cpp" line="+39"/>
+        <source>%1   %2 stalls of the control loop from %3 to %4, the longest %5 ms</source>
+        <translation>%1   %2 blocages de la boucle de commande de %3 à %4, le plus long %5 ms</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+38"/>
-        <location line="+331"/>
+        <location filename="../../ui/app/session_page.cpp" line="+39"/>
+        <location line="+338"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-319"/>
+        <location line="-326"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1328,12 +1336,12 @@ peak |u|</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+86"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -1348,7 +1356,7 @@ peak |u|</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -1363,17 +1371,17 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+62"/>
         <source>drive fault: %1</source>
         <translation>défaut variateur : %1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+14"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>from session #%1</source>
         <translation>de la séance n° %1</translation>
     </message>
@@ -1581,10 +1589,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+78"/>
         <source>ENDED EARLY: a fault ended the exercise before its end and the arm was returned to rest: %1. </source>
         <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
     </message>
     <message>
+        <location line="+222"/>
         <source>%1 stalls of the control loop from t = %2 to %3 s, the longest %4 ms</source>
         <translation>%1 blocages de la boucle de commande de t = %2 à %3 s, le plus long %4 ms</translation>
     </message>
@@ -1665,7 +1675,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+57"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="-241"/>
         <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
         <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
     </message>
@@ -1685,7 +1695,7 @@ peak |u|</source>
         <translation>TOUJOURS EN COURS : la séance n&apos;était pas terminée lorsque ce rapport a été établi. </translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <location line="+14"/>
         <source>Code</source>
         <translation>Code</translation>
@@ -2086,7 +2096,7 @@ peak |u|</source>
         <translation>Message</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+17"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -2104,21 +2114,23 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionStateBar</name>
     <message>
+        <location filename="../../ui/app/session_state_bar.cpp" line="+50"/>
         <source>MOVING TO THE START POSITION</source>
         <translation>MISE EN POSITION DE DÉPART</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>ENDED EARLY (fault), back at rest</source>
         <translation>ARRÊTÉE TÔT (défaut), bras au repos</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_state_bar.cpp" line="+34"/>
-        <location line="+16"/>
+        <location line="-18"/>
+        <location line="+21"/>
         <source>IDLE</source>
         <translation>EN ATTENTE</translation>
     </message>
     <message>
-        <location line="-14"/>
+        <location line="-19"/>
         <source>PREPARING</source>
         <translation>PRÉPARATION</translation>
     </message>
@@ -2153,7 +2165,7 @@ peak |u|</source>
         <translation>INTERROMPUE</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+14"/>
         <location line="+2"/>
         <source>Session state</source>
         <translation>État de la séance</translation>
@@ -2179,14 +2191,19 @@ peak |u|</source>
         <translation>État des variateurs</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+45"/>
         <source>%1 / %2 (%3 left)</source>
         <translation>%1 / %2 (reste %3)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>return to rest %1</source>
         <translation>retour au repos %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>to the start position %1</source>
+        <translation>vers la position de départ %1</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -2353,11 +2370,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
+        <location filename="../../ui/report/session_text.cpp" line="+18"/>
         <source>ended early</source>
         <translation>arrêtée tôt</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_text.cpp" line="+10"/>
+        <location line="-8"/>
         <source>running</source>
         <translation>en cours</translation>
     </message>

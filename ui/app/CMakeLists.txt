@@ -17,6 +17,7 @@ add_library(exorehab_ui STATIC
   main_window.cpp
   placeholder_page.cpp
   session_controls.cpp
+  session_event_list.cpp
   session_page.cpp
   session_plots.cpp
   session_readout.cpp

@@ -1,23 +1,25 @@
 #include "ui/app/approach_estimate.h"
 
-#include <algorithm>
-#include <cmath>
+#include <exception>
+
+#include "core/config/session_config.h"
+#include "core/runtime/approach.h"
 
 namespace exo::ui {
-namespace {
-
-// The runtime's defaults until its own approach phase lands (core/runtime/approach.h).
-constexpr double kApproachSpeed = 0.2;  // rad/s, the quintic's peak joint velocity
-constexpr double kApproachMinTime = 1.0;
-
-}  // namespace
 
 double approachSeconds(const services::ResolvedRun& run) {
-    const Vec2 from = startPosition(run.exercise);
-    const Vec2 to = desiredAt(run.exercise, 0.0).q;
-    // A quintic from rest to rest peaks at 15/8 of the mean velocity.
-    const double distance = (to - from).cwiseAbs().maxCoeff();
-    return std::max(kApproachMinTime, 1.875 * distance / kApproachSpeed);
+    // The runtime's own settings (session.approach, approach_speed, approach_min_time);
+    // a config that cannot be read is reported when Start is pressed: estimate with the
+    // defaults meanwhile.
+    ApproachSettings settings;
+    try {
+        settings =
+            loadSessionParams(run.config_path, run.config.period, run.range_of_motion).approach;
+    } catch (const std::exception&) {
+    }
+    if (run.approach) settings.enabled = *run.approach;
+    return approachDuration(startPosition(run.exercise), desiredAt(run.exercise, 0.0), settings,
+                            run.config.period);
 }
 
 }  // namespace exo::ui

@@ -5,7 +5,7 @@
 
 namespace exo::ui {
 
-// Seconds, for the run's exercise and session parameters.
+// Seconds (0 when the approach is off), for the run's exercise and session parameters.
 double approachSeconds(const services::ResolvedRun& run);
 
 }  // namespace exo::ui

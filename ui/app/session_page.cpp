@@ -23,6 +23,7 @@
 #include "ui/app/drive_state_text.h"
 #include "ui/app/main_window.h"
 #include "ui/app/session_controls.h"
+#include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
 #include "ui/app/session_readout.h"
 #include "ui/app/session_state_bar.h"
@@ -67,6 +68,7 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     events_->setObjectName(QStringLiteral("sessionEventList"));
     events_->setAccessibleName(tr("Safety and session events"));
     events_->setMaximumHeight(130);
+    event_lines_ = std::make_unique<SessionEventList>(events_);
 
     auto* left_column = new QVBoxLayout;
     left_column->addWidget(left_, 1);
@@ -234,12 +236,13 @@ void SessionPage::start() {
     total_s_ = stored->run.duration;
     exercise_s_ = 0.0;
     rest_s_ = 0.0;
+    approach_s_ = 0.0;
     last_t_ = -1.0;
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
     plots_->begin(controls_->controllerKind(), stored->run.config.nn_itsm.delta);
-    events_->clear();
+    event_lines_->clear();
     if (!worker_->start(context_.database.path(), std::move(*stored), weights,
                         backend_.toStdString()))
         return;
@@ -287,7 +290,7 @@ void SessionPage::tick() {
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);
-    bar_->setTimes(exercise_s_, total_s_, rest_s_);
+    bar_->setTimes(exercise_s_, total_s_, rest_s_, approach_s_);
     plots_->repaintPlots();
 }
 
@@ -300,6 +303,8 @@ void SessionPage::advanceClocks(const TelemetrySample& s) {
         exercise_s_ = std::min(exercise_s_ + dt, total_s_);
     else if (s.state == SessionState::Stopping)
         rest_s_ += dt;
+    else if (s.state == SessionState::Approaching)
+        approach_s_ += dt;
 }
 
 void SessionPage::onEvent(const SessionEvent& e) {
@@ -311,13 +316,7 @@ void SessionPage::onEvent(const SessionEvent& e) {
             abort_reason_ = message;
         if (e.code == EventCode::HardwareFault) bar_->setDrives(tr("drive fault: %1").arg(message));
     }
-    const long tenths = static_cast<long>(e.t * 10.0);
-    const QString when = QStringLiteral("%1:%2.%3")
-                             .arg(tenths / 600, 2, 10, QLatin1Char('0'))
-                             .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
-                             .arg(tenths % 10);
-    events_->addItem(QStringLiteral("%1   %2").arg(when, message));
-    events_->scrollToBottom();
+    event_lines_->add(e);
 }
 
 void SessionPage::showReadout(const TelemetrySample& s) { updateReadout(readout_, s); }
@@ -365,9 +364,9 @@ void SessionPage::backToControls() {
     bar_->reset();
     clearReadout(readout_);
     plots_->clear();
-    events_->clear();
+    event_lines_->clear();
     summary_->clear();
-    total_s_ = exercise_s_ = rest_s_ = 0.0;
+    total_s_ = exercise_s_ = rest_s_ = approach_s_ = 0.0;
     last_t_ = -1.0;
     abort_reason_.clear();
     refresh();  // and the bar's plan for the chosen exercise

@@ -5,6 +5,7 @@
 // note. The emergency stop is always visible and enabled, and Escape / F12 trigger it
 // whatever has focus.
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include <QString>
@@ -24,6 +25,7 @@ namespace exo::ui {
 
 class MainWindow;
 class SessionControls;
+class SessionEventList;
 class SessionPlots;
 class SessionStateBar;
 class SessionSummaryCard;
@@ -76,12 +78,14 @@ class SessionPage : public QWidget {
     QPushButton* estop_ = nullptr;
     SessionPlots* plots_ = nullptr;
     QListWidget* events_ = nullptr;
+    std::unique_ptr<SessionEventList> event_lines_;
     QTimer* timer_ = nullptr;
     SessionWorker* worker_ = nullptr;
     std::function<void()> when_stopped_;
     double total_s_ = 0.0;
     double exercise_s_ = 0.0;  // time into the exercise (pauses hold it)
     double rest_s_ = 0.0;      // time spent returning to rest
+    double approach_s_ = 0.0;  // time spent moving to the start position
     double last_t_ = -1.0;     // the previous sample's session time
     bool paused_ = false;
     bool refreshing_ = false;

@@ -91,7 +91,8 @@ void SessionStateBar::setState(SessionState state, const QString& reason) {
     const Look look = lookOf(state);
     key_ = QString::fromLatin1(look.key);
     QString text = look.words;
-    if (state == SessionState::Aborted && !reason.isEmpty()) text += QStringLiteral(": ") + reason;
+    if ((state == SessionState::Aborted || state == SessionState::EndedEarly) && !reason.isEmpty())
+        text += QStringLiteral(": ") + reason;
     state_->setText(text);
     // The palette, not a style sheet: white on the state's colour, whatever the style.
     QPalette p = palette();
@@ -109,11 +110,14 @@ QString SessionStateBar::timeText(double seconds) {
         .arg(total % 60, 2, 10, QLatin1Char('0'));
 }
 
-void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s) {
+void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s, double approach_s) {
     QString text = tr("%1 / %2 (%3 left)")
                        .arg(timeText(elapsed_s), timeText(total_s),
                             timeText(std::max(0.0, std::floor(total_s) - std::floor(elapsed_s))));
-    if (rest_s > 0.0) text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
+    if (rest_s > 0.0)
+        text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
+    else if (approach_s > 0.0)
+        text += QLatin1Char('\n') + tr("to the start position %1").arg(timeText(approach_s));
     time_->setText(text);
 }
 

@@ -18,10 +18,11 @@ class SessionStateBar : public QWidget {
   public:
     explicit SessionStateBar(QWidget* parent = nullptr);
 
-    // `reason`: shown on the bar when aborted.
+    // `reason`: shown on the bar when aborted or ended early.
     void setState(SessionState state, const QString& reason = {});
-    // The exercise's elapsed and remaining time; `rest_s` > 0 adds the return to rest.
-    void setTimes(double elapsed_s, double total_s, double rest_s);
+    // The exercise's elapsed and remaining time; `rest_s` > 0 adds the return to rest, else
+    // `approach_s` > 0 the move to the start position before it.
+    void setTimes(double elapsed_s, double total_s, double rest_s, double approach_s = 0.0);
     // Idle: about `approach_s` to the start position, then `exercise_s` of exercise.
     void setPlan(double approach_s, double exercise_s);
     void clearPlan();  // idle with nothing that could start

@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTest>
@@ -41,8 +42,9 @@ QString tolerantTimingConfig(const QString& dir) {
     const QString path = dir + QStringLiteral("/tolerant-timing.yaml");
     QFile out(path);
     if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
-    out.write("safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
-              "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
+    out.write(
+        "safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
+        "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
     return path;
 }
 
@@ -56,6 +58,7 @@ class SessionPageTests : public QObject {
     void secondSessionOffersAndUsesTheFirstsWeights();
     void anAbortedSessionsWeightsAreUsedOnlyOnPurpose();
     void escapeKeyAbortsWithZeroTorqueFromTheNextCycle();
+    void repeatedStallWarningsAreOneLine();
     void closingDuringASessionStopsItSmoothlyThenCloses();
 
   private:
@@ -317,6 +320,30 @@ void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
     }
     QVERIFY(aborted);
     QVERIFY(after > 0);
+}
+
+// Two held control loops in a row (80 ms each: warnings under the tolerant config) are one
+// line of the event list with the count and the longest, not one line each.
+void SessionPageTests::repeatedStallWarningsAreOneLine() {
+    page_->setInjections({"stall:80@1", "stall:80@1.5"});
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("completed"), &id);
+    if (QTest::currentTestFailed()) return;
+    auto* events = find<QListWidget>("sessionEventList");
+    QStringList lines;
+    for (int i = 0; i < events->count(); ++i) lines << events->item(i)->text();
+    const QStringList groups = lines.filter(QStringLiteral("stalls of the control loop"));
+    QVERIFY2(groups.size() == 1, qPrintable(lines.join(QLatin1Char('\n'))));
+    const QRegularExpression group(QStringLiteral(
+        "^00:01\\.[0-9]   ([0-9]+) stalls of the control loop from 00:01\\.[0-9] to [0-9:.]+, "
+        "the "
+        "longest ([0-9]+) ms$"));
+    const QRegularExpressionMatch m = group.match(groups.front());
+    QVERIFY2(m.hasMatch(), qPrintable(groups.front()));
+    QVERIFY(m.captured(1).toInt() >= 2);
+    QVERIFY(m.captured(2).toInt() >= 80);
 }
 
 void SessionPageTests::closingDuringASessionStopsItSmoothlyThenCloses() {
