@@ -237,7 +237,7 @@ void SessionPage::start() {
     exercise_s_ = 0.0;
     rest_s_ = 0.0;
     approach_s_ = 0.0;
-    last_t_ = -1.0;
+    last_t_.reset();
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
@@ -297,7 +297,8 @@ void SessionPage::tick() {
 void SessionPage::advanceClocks(const TelemetrySample& s) {
     // The exercise's own time runs while it moves (a pause holds it); the smooth return
     // to rest after it is counted apart, so the clock never passes the exercise's length.
-    const double dt = last_t_ < 0.0 ? 0.0 : s.t - last_t_;
+    // Times on the approach are negative: no sentinel value, the first sample has none.
+    const double dt = last_t_ ? s.t - *last_t_ : 0.0;
     last_t_ = s.t;
     if (s.state == SessionState::Running || s.state == SessionState::Pausing)
         exercise_s_ = std::min(exercise_s_ + dt, total_s_);
@@ -367,7 +368,7 @@ void SessionPage::backToControls() {
     event_lines_->clear();
     summary_->clear();
     total_s_ = exercise_s_ = rest_s_ = approach_s_ = 0.0;
-    last_t_ = -1.0;
+    last_t_.reset();
     abort_reason_.clear();
     refresh();  // and the bar's plan for the chosen exercise
 }

@@ -83,10 +83,10 @@ class SessionPage : public QWidget {
     SessionWorker* worker_ = nullptr;
     std::function<void()> when_stopped_;
     double total_s_ = 0.0;
-    double exercise_s_ = 0.0;  // time into the exercise (pauses hold it)
-    double rest_s_ = 0.0;      // time spent returning to rest
-    double approach_s_ = 0.0;  // time spent moving to the start position
-    double last_t_ = -1.0;     // the previous sample's session time
+    double exercise_s_ = 0.0;       // time into the exercise (pauses hold it)
+    double rest_s_ = 0.0;           // time spent returning to rest
+    double approach_s_ = 0.0;       // time spent moving to the start position
+    std::optional<double> last_t_;  // the previous sample's session time
     bool paused_ = false;
     bool refreshing_ = false;
     QString backend_;

@@ -175,6 +175,10 @@ void SessionPageTests::newSessionShowsAnEmptyPageAndTheNextPlan() {
 
     startSession();
     if (QTest::currentTestFailed()) return;
+    // The move to the start position is counted apart from the exercise's clock.
+    QTRY_VERIFY2_WITH_TIMEOUT(time->text().contains(QStringLiteral("\nto the start position 00:0")),
+                              qPrintable(time->text()), kSessionTimeoutMs);
+    QVERIFY2(time->text().startsWith(QStringLiteral("00:00 / 00:05")), qPrintable(time->text()));
     std::int64_t id = 0;
     runToEnd(QStringLiteral("completed"), &id);
     if (QTest::currentTestFailed()) return;
