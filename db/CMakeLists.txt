@@ -20,6 +20,7 @@ add_library(exorehab_db STATIC
   telemetry_compaction.cpp
   telemetry_log.cpp
   weights_repository.cpp
+  weights_choice.cpp
   session_recorder.cpp
   session_recording.cpp
   rescue_file.cpp

@@ -1,5 +1,6 @@
 # exorehab_ui (ui/app): the pages, their models, the main window, the translations.
 add_library(exorehab_ui STATIC
+  approach_estimate.cpp
   database_reads.cpp
   exercise_check.cpp
   exercise_editor.cpp
@@ -16,6 +17,7 @@ add_library(exorehab_ui STATIC
   main_window.cpp
   placeholder_page.cpp
   session_controls.cpp
+  session_event_list.cpp
   session_page.cpp
   session_plots.cpp
   session_readout.cpp

@@ -18,15 +18,18 @@
 #include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
+#include "ui/app/approach_estimate.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/drive_state_text.h"
 #include "ui/app/main_window.h"
 #include "ui/app/session_controls.h"
+#include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
 #include "ui/app/session_readout.h"
 #include "ui/app/session_state_bar.h"
 #include "ui/app/session_summary_card.h"
 #include "ui/app/session_worker.h"
+#include "ui/report/session_text.h"
 
 namespace exo::ui {
 
@@ -65,6 +68,7 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     events_->setObjectName(QStringLiteral("sessionEventList"));
     events_->setAccessibleName(tr("Safety and session events"));
     events_->setMaximumHeight(130);
+    event_lines_ = std::make_unique<SessionEventList>(events_);
 
     auto* left_column = new QVBoxLayout;
     left_column->addWidget(left_, 1);
@@ -185,24 +189,31 @@ void SessionPage::refreshOffer() {
     QString error;
     const auto stored = resolveChoices(&error);
     controls_->setStartReason(error);
+    // The bar keeps the last session's end while its summary is shown.
+    const bool idle = left_->currentWidget() == controls_;
     if (!stored) {
-        controls_->setWeightsOffer({}, {});
+        if (idle) bar_->clearPlan();
+        controls_->setWeightsChoices({});
         return;
     }
+    if (idle) bar_->setPlan(approachSeconds(stored->run), stored->run.duration);
     const auto controller = makeController(stored->run.config, stored->run.plant);
     const services::WeightsOffer offer =
         services::offerWeights(context_.database, stored->subject, *controller);
-    if (!offer.match) {
-        controls_->setWeightsOffer({}, {});
-        return;
+    // The offer is a completed session's set; those of newer unfinished sessions follow,
+    // marked, to be picked on purpose.
+    QList<WeightsItem> items;
+    const auto item = [](const db::WeightsRecord& w) {
+        return WeightsItem{
+            w.version, *w.session_id, w.fromCompletedSession(),
+            w.session_status ? SessionText::status(*w.session_status) : tr("unknown"),
+            SessionText::localTime(w.created_at)};
+    };
+    if (offer.match && offer.match->session_id) items << item(*offer.match);
+    for (const db::WeightsRecord& w : offer.unfinished) {
+        if (w.session_id) items << item(w);
     }
-    const db::WeightsRecord& w = *offer.match;
-    const QString from = w.session_id ? tr("session #%1").arg(*w.session_id) : tr("no session");
-    controls_->setWeightsOffer(
-        tr("Start from learned weights v%1 of %2 (%3)")
-            .arg(w.version)
-            .arg(from, QString::fromStdString(w.created_at.substr(0, 10))),
-        tr("Learned on %1 by %2.").arg(QString::fromStdString(w.created_at), from));
+    controls_->setWeightsChoices(items);
 }
 
 void SessionPage::start() {
@@ -220,18 +231,19 @@ void SessionPage::start() {
     settings.setValue(QStringLiteral("session/controller"),
                       controls_->controllerPicker()->currentData());
     settings.setValue(QStringLiteral("session/backend"), controls_->backendPicker()->currentData());
-    const bool reuse = controls_->weightsCheck()->isChecked();
-    warm_text_ = reuse ? controls_->weightsCheck()->text() : QString();
+    const db::WeightsChoice weights = controls_->weightsChoice();
+    const bool reuse = weights.kind != db::WeightsChoice::Kind::Scratch;
     total_s_ = stored->run.duration;
     exercise_s_ = 0.0;
     rest_s_ = 0.0;
-    last_t_ = -1.0;
+    approach_s_ = 0.0;
+    last_t_.reset();
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
     plots_->begin(controls_->controllerKind(), stored->run.config.nn_itsm.delta);
-    events_->clear();
-    if (!worker_->start(context_.database.path(), std::move(*stored), reuse,
+    event_lines_->clear();
+    if (!worker_->start(context_.database.path(), std::move(*stored), weights,
                         backend_.toStdString()))
         return;
     controls_->setRunning(true, false);
@@ -278,19 +290,22 @@ void SessionPage::tick() {
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);
-    bar_->setTimes(exercise_s_, total_s_, rest_s_);
+    bar_->setTimes(exercise_s_, total_s_, rest_s_, approach_s_);
     plots_->repaintPlots();
 }
 
 void SessionPage::advanceClocks(const TelemetrySample& s) {
     // The exercise's own time runs while it moves (a pause holds it); the smooth return
     // to rest after it is counted apart, so the clock never passes the exercise's length.
-    const double dt = last_t_ < 0.0 ? 0.0 : s.t - last_t_;
+    // Times on the approach are negative: no sentinel value, the first sample has none.
+    const double dt = last_t_ ? s.t - *last_t_ : 0.0;
     last_t_ = s.t;
     if (s.state == SessionState::Running || s.state == SessionState::Pausing)
         exercise_s_ = std::min(exercise_s_ + dt, total_s_);
     else if (s.state == SessionState::Stopping)
         rest_s_ += dt;
+    else if (s.state == SessionState::Approaching)
+        approach_s_ += dt;
 }
 
 void SessionPage::onEvent(const SessionEvent& e) {
@@ -302,13 +317,7 @@ void SessionPage::onEvent(const SessionEvent& e) {
             abort_reason_ = message;
         if (e.code == EventCode::HardwareFault) bar_->setDrives(tr("drive fault: %1").arg(message));
     }
-    const long tenths = static_cast<long>(e.t * 10.0);
-    const QString when = QStringLiteral("%1:%2.%3")
-                             .arg(tenths / 600, 2, 10, QLatin1Char('0'))
-                             .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
-                             .arg(tenths % 10);
-    events_->addItem(QStringLiteral("%1   %2").arg(when, message));
-    events_->scrollToBottom();
+    event_lines_->add(e);
 }
 
 void SessionPage::showReadout(const TelemetrySample& s) { updateReadout(readout_, s); }
@@ -330,8 +339,10 @@ void SessionPage::onFinished() {
                        QString::fromStdString(o.report->recorded.end_reason));
         bar_->setSessionId(o.report->recorded.session_id);
         const auto& w = o.report->recorded.initial_weights;
-        bar_->setWarmStart(w && w->session_id ? tr("from session #%1").arg(*w->session_id)
-                                              : QString());
+        bar_->setWarmStart(!w || !w->session_id ? QString()
+                           : w->fromCompletedSession()
+                               ? tr("from session #%1").arg(*w->session_id)
+                               : tr("from session #%1 (did not complete)").arg(*w->session_id));
         summary_->show(*o.report);
     }
     left_->setCurrentWidget(summary_);
@@ -349,9 +360,17 @@ void SessionPage::saveNote(std::int64_t id, const QString& text) {
 }
 
 void SessionPage::backToControls() {
+    // Nothing of the last session stays: it is in its summary on the History page.
     left_->setCurrentWidget(controls_);
-    bar_->setState(SessionState::Idle);
-    refresh();
+    bar_->reset();
+    clearReadout(readout_);
+    plots_->clear();
+    event_lines_->clear();
+    summary_->clear();
+    total_s_ = exercise_s_ = rest_s_ = approach_s_ = 0.0;
+    last_t_.reset();
+    abort_reason_.clear();
+    refresh();  // and the bar's plan for the chosen exercise
 }
 
 SessionPage* installSessionPage(MainWindow& window, AppContext& context) {

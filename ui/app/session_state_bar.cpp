@@ -76,17 +76,23 @@ SessionStateBar::SessionStateBar(QWidget* parent) : QWidget(parent) {
     row->addWidget(session_);
     row->addSpacing(16);
     row->addWidget(warm_);
+    reset();
+}
+
+void SessionStateBar::reset() {
     setState(SessionState::Idle);
-    setTimes(0.0, 0.0, 0.0);
+    clearPlan();
     setSessionId(0);
     setWarmStart({});
+    setDrives({});
 }
 
 void SessionStateBar::setState(SessionState state, const QString& reason) {
     const Look look = lookOf(state);
     key_ = QString::fromLatin1(look.key);
     QString text = look.words;
-    if (state == SessionState::Aborted && !reason.isEmpty()) text += QStringLiteral(": ") + reason;
+    if ((state == SessionState::Aborted || state == SessionState::EndedEarly) && !reason.isEmpty())
+        text += QStringLiteral(": ") + reason;
     state_->setText(text);
     // The palette, not a style sheet: white on the state's colour, whatever the style.
     QPalette p = palette();
@@ -104,13 +110,25 @@ QString SessionStateBar::timeText(double seconds) {
         .arg(total % 60, 2, 10, QLatin1Char('0'));
 }
 
-void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s) {
+void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s, double approach_s) {
     QString text = tr("%1 / %2 (%3 left)")
                        .arg(timeText(elapsed_s), timeText(total_s),
                             timeText(std::max(0.0, std::floor(total_s) - std::floor(elapsed_s))));
-    if (rest_s > 0.0) text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
+    if (rest_s > 0.0)
+        text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
+    else if (approach_s > 0.0)
+        text += QLatin1Char('\n') + tr("to the start position %1").arg(timeText(approach_s));
     time_->setText(text);
 }
+
+void SessionStateBar::setPlan(double approach_s, double exercise_s) {
+    // Whole seconds, rounded up: "about 3 s" should not be over before it is read.
+    const auto approach = static_cast<int>(std::ceil(approach_s - 1e-9));
+    time_->setText(tr("Ready: about %1 s to the start position,").arg(approach) +
+                   QLatin1Char('\n') + tr("then %1 of exercise").arg(timeText(exercise_s)));
+}
+
+void SessionStateBar::clearPlan() { time_->setText(tr("nothing to start yet")); }
 
 void SessionStateBar::setSessionId(long long id) {
     session_->setText(id > 0 ? tr("session #%1").arg(id) : tr("no session yet"));

@@ -16,6 +16,7 @@
 #include "app/services/live_feed.h"
 #include "app/services/session_control.h"
 #include "app/services/stored_run.h"
+#include "db/weights_choice.h"
 
 namespace exo::services {
 struct RecordedReport;
@@ -37,8 +38,8 @@ class SessionWorker : public QObject {
     ~SessionWorker() override;  // stops a running session smoothly and waits for it
 
     // Starts the session; false (and nothing started) while another one runs.
-    bool start(const std::string& database_path, services::StoredRun stored, bool reuse_weights,
-               const std::string& backend);
+    bool start(const std::string& database_path, services::StoredRun stored,
+               db::WeightsChoice weights, const std::string& backend);
     // --inject NAME@S for every session this worker starts (tests of the timing faults).
     void setInjections(std::vector<std::string> injections) { injections_ = std::move(injections); }
     bool running() const { return thread_.joinable() && !outcome_; }
