@@ -27,6 +27,7 @@ add_library(exorehab_core STATIC
   runtime/session_params.cpp
   runtime/safety_supervisor.cpp
   runtime/session_loop.cpp
+  runtime/session_loop_start.cpp
   runtime/session_runner.cpp
   runtime/log_setup.cpp
   io/app_paths.cpp

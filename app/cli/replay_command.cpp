@@ -37,8 +37,8 @@ class ReplayTrajectory {
         : exercise_(exercise), source_(exercise) {
         const SessionParams params =
             loadSessionParams(o.run.request.config_path, config.period, config.plant.limits);
-        approach_ = o.run.request.approach.value_or(params.approach.enabled);
-        if (!approach_ || rows.empty()) return;
+        const bool approach = o.run.request.approach.value_or(params.approach.enabled);
+        if (!approach || rows.empty()) return;
         // The loop anchors its approach on the first cycle's reading, for as long as the
         // record says it lasted (t starts at -T): the same move, from the same numbers.
         const double t0 = rows.front().t;
@@ -63,7 +63,6 @@ class ReplayTrajectory {
   private:
     const Exercise& exercise_;
     ExerciseTrajectory source_;
-    bool approach_ = false;
     std::optional<SessionTrajectory> session_;
 };
 

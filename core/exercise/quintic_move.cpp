@@ -19,12 +19,12 @@ QuinticMove::QuinticMove(const Vec2& from, const DesiredState& to, double durati
 
 DesiredState QuinticMove::at(double elapsed) const noexcept {
     const double T = duration_;
-    const double u = T > 0.0 ? std::clamp(elapsed / T, 0.0, 1.0) : 1.0;
     DesiredState d;
     if (T <= 0.0) {
         d.q = from_ + delta_;
         return d;
     }
+    const double u = std::clamp(elapsed / T, 0.0, 1.0);
     const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
     const double h = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
     const double dh = 30.0 * u * u * (1.0 - u) * (1.0 - u) / T;

@@ -10,12 +10,6 @@
 namespace exo {
 namespace {
 
-// How far the measured start posture may be from the exercise's declared one (step start).
-constexpr double kStartPostureTolerance = 0.15;  // rad
-// How far the arm may move between prepare()'s reading, from which the approach's path was
-// checked, and the first cycle's, from which it starts (a few encoder counts are normal).
-constexpr double kApproachStartDrift = 0.02;  // rad
-
 FaultCode faultCodeFor(EventCode code) noexcept {
     switch (code) {
         case EventCode::NonFinite:
@@ -103,73 +97,6 @@ void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
     publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, 0.0, 0.0,
                            "safe state: zero current, amplifiers off, brakes on"));
     setState(SessionState::Aborted, reason.t);
-}
-
-void SessionLoop::checkStartPosture(const HardwareReading& reading) const {
-    for (int j = 0; j < kJoints; ++j) {
-        const auto& rom = params_.safety.range_of_motion[j];
-        if (reading.q[j] < rom.position_min || reading.q[j] > rom.position_max) {
-            throw std::runtime_error(fmt::format(
-                "start posture: joint {} ({}) is at {:.3f} rad, outside the subject's range "
-                "of motion [{:.3f}, {:.3f}] rad",
-                j + 1, kJointNames[j], reading.q[j], rom.position_min, rom.position_max));
-        }
-        // The step start (no approach) needs the arm where the exercise starts.
-        if (!params_.approach.enabled &&
-            std::fabs(reading.q[j] - start_posture_[j]) > kStartPostureTolerance) {
-            throw std::runtime_error(fmt::format(
-                "start posture: joint {} ({}) is at {:.3f} rad but the exercise starts at "
-                "{:.3f} rad (tolerance {:.2f} rad); move the arm to the start posture",
-                j + 1, kJointNames[j], reading.q[j], start_posture_[j], kStartPostureTolerance));
-        }
-    }
-}
-
-void SessionLoop::planApproach(const HardwareReading& reading) {
-    if (!params_.approach.enabled) return;
-    planned_approach_ = exo::planApproach(reading.q, trajectory_.exerciseStart(), params_.approach,
-                                          params_.safety.range_of_motion, params_.period);
-    trajectory_.beginWithApproach(planned_approach_);
-    approach_cycles_ = std::llround(planned_approach_.duration() / params_.period);
-}
-
-bool SessionLoop::anchorApproach(const HardwareReading& reading, double t) noexcept {
-    const double drift = (reading.q - planned_approach_.from()).cwiseAbs().maxCoeff();
-    if (drift > kApproachStartDrift) {
-        abort(makeEvent(t, EventCode::PositionLimit, -1, drift, kApproachStartDrift,
-                        "approach: the arm moved %.3f rad between the set-up and the first "
-                        "cycle (limit %.3f rad); the path checked no longer starts where it is",
-                        drift, kApproachStartDrift),
-              FaultCode::SafetyTrip);
-        return false;
-    }
-    // The same length, from the first cycle's own reading: what a replay starts from.
-    trajectory_.beginWithApproach(
-        QuinticMove(reading.q, trajectory_.exerciseStart(), planned_approach_.duration()));
-    return true;
-}
-
-void SessionLoop::prepare() {
-    setState(SessionState::Preparing, 0.0);
-    try {
-        hardware_.configure();
-        HardwareReading reading;
-        if (hardware_.read(reading) != HwStatus::Ok) {
-            throw std::runtime_error(fmt::format("the hardware reports a fault before start: {}",
-                                                 hardware_.fault().message.data()));
-        }
-        checkStartPosture(reading);
-        planApproach(reading);  // refused here, before the drives are enabled
-        hardware_.activate();
-    } catch (const std::exception& e) {
-        SessionEvent reason =
-            makeEvent(0.0, EventCode::HardwareFault, -1, 0.0, 0.0, "%s", e.what());
-        abort(reason, FaultCode::Communication);
-        throw std::runtime_error(e.what());
-    }
-    controller_.reset();
-    const double t0 = -static_cast<double>(approach_cycles_) * params_.period;
-    setState(approach_cycles_ > 0 ? SessionState::Approaching : SessionState::Running, t0);
 }
 
 void SessionLoop::handleCommands(double t) noexcept {
