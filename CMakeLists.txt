@@ -32,6 +32,7 @@ set(EXOREHAB_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 add_subdirectory(core)
 add_subdirectory(hal)
 add_subdirectory(db)
+add_subdirectory(services)
 add_subdirectory(ui)
 add_subdirectory(app)
 

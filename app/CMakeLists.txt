@@ -1,3 +1,2 @@
-add_subdirectory(services)
 add_subdirectory(cli)
 add_subdirectory(gui)

@@ -1,4 +1,4 @@
-# The Qt 6 Widgets GUI (DESIGN.md section 8). core/, hal/, db/ and app/services never include Qt.
+# The Qt 6 Widgets GUI (DESIGN.md section 8). core/, hal/, db/ and services/ never include Qt.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Test LinguistTools)
 
 # The plot component: QPainter plots that paint into any QPainter (screen and PDF).

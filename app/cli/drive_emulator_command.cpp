@@ -14,9 +14,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/run_options.h"
-#include "app/services/run_request.h"
 #include "core/runtime/realtime_setup.h"
 #include "hal/epos2/socket_can_drives.h"
+#include "services/session/run_request.h"
 
 namespace exo::cli {
 namespace {

@@ -44,13 +44,13 @@ void runReport(const ReportOptions& o) {
     const auto app = guiApplication();
     const QString path = QString::fromStdString(o.pdf);
     if (o.session) {
-        const auto data = ui::loadSessionReportData(database, *o.session);
+        const auto data = report::loadSessionReportData(database, *o.session);
         const auto layout = ui::writeSessionReport(data, path);
         fmt::print("session {} ({}): report of {} pages written to {}\n", *o.session,
                    data.session.subject_code, layout.pages, o.pdf);
         return;
     }
-    const auto data = ui::loadProgressReportData(database, *o.subject);
+    const auto data = report::loadProgressReportData(database, *o.subject);
     const auto layout = ui::writeProgressReport(data, path);
     fmt::print("subject {}: progress report over {} sessions, {} pages, written to {}\n",
                *o.subject, data.sessions.size(), layout.pages, o.pdf);

@@ -7,9 +7,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/run_options.h"
 #include "app/cli/weights_file.h"
-#include "app/services/session_json.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
+#include "services/session/session_json.h"
 
 namespace exo::cli {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/services/run_request.h"
-#include "app/services/session_service.h"
 #include "core/control/controller.h"
+#include "services/session/run_request.h"
+#include "services/session/session_service.h"
 
 namespace exo::cli {
 

@@ -7,9 +7,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
-#include "app/services/session_export.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
+#include "services/session/session_export.h"
 
 namespace exo::cli {
 

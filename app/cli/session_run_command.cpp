@@ -9,9 +9,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
 #include "app/cli/run_options.h"
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
+#include "services/session/session_service.h"
 
 namespace exo::cli {
 namespace {

@@ -8,8 +8,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/run_options.h"
 #include "app/cli/weights_file.h"
-#include "app/services/session_json.h"
 #include "core/config/controller_factory.h"
+#include "services/session/session_json.h"
 
 namespace exo::cli {
 namespace {

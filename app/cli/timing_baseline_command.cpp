@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
-#include "app/services/session_json.h"
 #include "core/runtime/loop_pacer.h"
 #include "core/runtime/realtime_setup.h"
 #include "core/runtime/timing_stats.h"
+#include "services/session/session_json.h"
 
 namespace exo::cli {
 namespace {

@@ -30,7 +30,7 @@ target_link_libraries(exorehab_gui_impact PRIVATE exorehab_ui exorehab_services 
 
 # The GUI's live plots (ui/plot, issue 11): the session page's plot work per frame.
 add_executable(exorehab_plot_bench bench_plot.cpp)
-target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui_plot benchmark::benchmark
+target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui_plot_widget benchmark::benchmark
   exorehab_warnings)
 add_test(NAME bench.plot_smoke COMMAND exorehab_plot_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.plot_smoke PROPERTIES LABELS "bench;ui"

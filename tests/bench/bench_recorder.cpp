@@ -12,13 +12,13 @@
 #include <thread>
 #include <vector>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/database.h"
 #include "db/session_recorder.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_chunk_codec.h"
+#include "services/session/session_service.h"
 
 namespace {
 

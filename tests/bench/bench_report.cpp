@@ -14,14 +14,14 @@
 
 #include <QGuiApplication>
 
-#include "app/services/session_export.h"
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/database.h"
 #include "db/statement.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/transaction.h"
+#include "services/session/session_export.h"
+#include "services/session/session_service.h"
 #include "ui/report/progress_report.h"
 #include "ui/report/session_report.h"
 
@@ -90,11 +90,11 @@ TenMinuteSession& session(std::int64_t layout) {
 void BM_SessionReport_10min(benchmark::State& state) {
     auto& s = session(state.range(0));
     for (auto _ : state) {
-        const auto data = ui::loadSessionReportData(*s.database, s.id);
+        const auto data = report::loadSessionReportData(*s.database, s.id);
         benchmark::DoNotOptimize(ui::writeSessionReport(data, s.pdf()).pages);
     }
     state.counters["samples"] =
-        static_cast<double>(ui::loadSessionReportData(*s.database, s.id).log.figures.samples);
+        static_cast<double>(report::loadSessionReportData(*s.database, s.id).log.figures.samples);
     state.counters["pdf_kB"] =
         static_cast<double>(std::filesystem::file_size(s.dir / "report.pdf")) / 1000.0;
 }
@@ -104,14 +104,15 @@ BENCHMARK(BM_SessionReport_10min)->Arg(3)->Arg(2)->Unit(benchmark::kMillisecond)
 void BM_SessionReportLoad_10min(benchmark::State& state) {
     auto& s = session(state.range(0));
     for (auto _ : state) {
-        benchmark::DoNotOptimize(ui::loadSessionReportData(*s.database, s.id).log.figures.samples);
+        benchmark::DoNotOptimize(
+            report::loadSessionReportData(*s.database, s.id).log.figures.samples);
     }
 }
 BENCHMARK(BM_SessionReportLoad_10min)->Arg(3)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_SessionReportRender_10min(benchmark::State& state) {
     auto& s = session(state.range(0));
-    const auto data = ui::loadSessionReportData(*s.database, s.id);
+    const auto data = report::loadSessionReportData(*s.database, s.id);
     for (auto _ : state) benchmark::DoNotOptimize(ui::writeSessionReport(data, s.pdf()).pages);
 }
 BENCHMARK(BM_SessionReportRender_10min)->Arg(3)->Unit(benchmark::kMillisecond);

@@ -1,8 +1,8 @@
 // Whole sessions through the supervised loop, free-running, as `simulate` runs them.
 #include <benchmark/benchmark.h>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
+#include "services/session/session_service.h"
 
 namespace exo {
 namespace {

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/telemetry_chunk_v3.h"
+#include "services/session/session_service.h"
 
 namespace {
 

@@ -23,10 +23,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/services/live_feed.h"
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/realtime_setup.h"
+#include "services/session/live_feed.h"
+#include "services/session/session_service.h"
 #include "ui/app/session_plots.h"
 #include "ui/plot/plot_widget.h"
 

@@ -4,9 +4,9 @@
 #include <optional>
 #include <vector>
 
-#include "app/services/run_request.h"
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
+#include "services/session/run_request.h"
+#include "services/session/session_service.h"
 
 namespace exo::test {
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/services/session_backend.h"
 #include "service_test_support.h"
+#include "services/session/session_backend.h"
 
 namespace exo {
 namespace {

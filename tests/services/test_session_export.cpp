@@ -13,12 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/services/session_export.h"
 #include "core/io/measurement_csv.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_log.h"
 #include "service_test_support.h"
+#include "services/session/session_export.h"
 
 namespace exo {
 namespace {

@@ -39,7 +39,7 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # through the services' one export.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot exorehab_ui_report
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot_widget exorehab_ui_report
   PRIVATE exorehab_warnings Qt6::Concurrent)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and

@@ -1,7 +1,7 @@
 #pragma once
 // How long the move from the exercise's rest posture to its state at t = 0 will take
 // before the exercise itself: what the idle state bar announces.
-#include "app/services/run_request.h"
+#include "services/session/run_request.h"
 
 namespace exo::ui {
 

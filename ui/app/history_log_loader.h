@@ -1,16 +1,15 @@
 #pragma once
 // Reads a stored session's log on a worker thread (QtConcurrent), over its own read-only
-// connection to the database file, and reduces it for the plots (SessionSeriesDecimator). The
-// result comes back to the GUI thread through QFutureWatcher's queued finished signal:
-// the GUI thread never waits on the query. A newer load() makes older results stale;
-// they are dropped.
+// connection to the database file, and reduces it for the plots (report::SessionSeriesDecimator).
+// The result comes back to the GUI thread through QFutureWatcher's queued finished signal: the GUI
+// thread never waits on the query. A newer load() makes older results stale; they are dropped.
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include <QObject>
 
-#include "ui/report/session_series.h"
+#include "services/report/session_series.h"
 
 namespace exo::ui {
 
@@ -23,10 +22,10 @@ class HistoryLogLoader : public QObject {
     bool busy() const { return pending_ != 0; }
 
     // Runs on the calling thread: what the worker does (the tests read it directly too).
-    static SessionSeries read(const std::string& database_path, std::int64_t session_id);
+    static report::SessionSeries read(const std::string& database_path, std::int64_t session_id);
 
   signals:
-    void loaded(std::shared_ptr<const exo::ui::SessionSeries> series);
+    void loaded(std::shared_ptr<const exo::report::SessionSeries> series);
 
   private:
     std::string path_;

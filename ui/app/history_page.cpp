@@ -14,8 +14,8 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "app/services/session_export.h"
 #include "db/subject_repository.h"
+#include "services/session/session_export.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/history_log_loader.h"
@@ -208,7 +208,7 @@ bool HistoryPage::openSession(std::int64_t session_id) {
     return true;
 }
 
-void HistoryPage::onLoaded(const std::shared_ptr<const SessionSeries>& series) {
+void HistoryPage::onLoaded(const std::shared_ptr<const report::SessionSeries>& series) {
     if (!series || series->session_id != open_id_) return;
     if (!series->error.empty()) {
         status_->setText(tr("The log of session %1 cannot be read: %2")

@@ -8,8 +8,8 @@
 
 #include <QWidget>
 
+#include "services/report/session_series.h"
 #include "ui/app/app_context.h"
-#include "ui/report/session_series.h"
 
 class QComboBox;
 class QFileDialog;
@@ -57,7 +57,7 @@ class HistoryPage : public QWidget {
     void showEvent(QShowEvent* event) override;
 
   private:
-    void onLoaded(const std::shared_ptr<const SessionSeries>& series);
+    void onLoaded(const std::shared_ptr<const report::SessionSeries>& series);
     void openSelected();
     void askExportPath();
     void updateButtons();

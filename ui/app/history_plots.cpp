@@ -25,7 +25,7 @@ void HistoryPlots::clear() {
     series_.reset();
 }
 
-void HistoryPlots::show(std::shared_ptr<const SessionSeries> series, double delta) {
+void HistoryPlots::show(std::shared_ptr<const report::SessionSeries> series, double delta) {
     clear();
     if (!series || series->samples == 0) return;
     series_ = std::move(series);

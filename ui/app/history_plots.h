@@ -6,8 +6,8 @@
 
 #include <QWidget>
 
+#include "services/report/session_series.h"
 #include "ui/report/session_plot_set.h"
-#include "ui/report/session_series.h"
 
 class QVBoxLayout;
 
@@ -25,12 +25,12 @@ class HistoryPlots : public QWidget {
     ~HistoryPlots() override;
 
     // `delta`: the ||s|| dead-zone line. An empty series clears the plots.
-    void show(std::shared_ptr<const SessionSeries> series, double delta);
+    void show(std::shared_ptr<const report::SessionSeries> series, double delta);
     void clear();
     PlotWidget* plotWidget() const { return plots_; }
 
   private:
-    std::shared_ptr<const SessionSeries> series_;
+    std::shared_ptr<const report::SessionSeries> series_;
     std::unique_ptr<SessionPlotData> data_;
     PlotWidget* plots_ = nullptr;
     QVBoxLayout* layout_ = nullptr;

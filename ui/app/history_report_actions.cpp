@@ -93,7 +93,8 @@ bool HistoryReportActions::writeSessionReport(const QString& path) {
         ReportResult r;
         try {
             db::Database database(file);
-            r.pages = exo::ui::writeSessionReport(loadSessionReportData(database, id), path).pages;
+            r.pages = exo::ui::writeSessionReport(report::loadSessionReportData(database, id), path)
+                          .pages;
             r.ok = true;
         } catch (const std::exception& e) {
             r.error = QString::fromUtf8(e.what());
@@ -121,19 +122,20 @@ bool HistoryReportActions::writeProgressReport(const QString& path) {
                                        .arg(path)
                                  : tr("The progress report of %1 failed: %2").arg(code, r.error));
     });
-    watcher->setFuture(QtConcurrent::run([file = database_path_.toStdString(),
-                                          code = code.toStdString(), path] {
-        ReportResult r;
-        try {
-            db::Database database(file);
-            r.pages =
-                exo::ui::writeProgressReport(loadProgressReportData(database, code), path).pages;
-            r.ok = true;
-        } catch (const std::exception& e) {
-            r.error = QString::fromUtf8(e.what());
-        }
-        return r;
-    }));
+    watcher->setFuture(
+        QtConcurrent::run([file = database_path_.toStdString(), code = code.toStdString(), path] {
+            ReportResult r;
+            try {
+                db::Database database(file);
+                r.pages = exo::ui::writeProgressReport(
+                              report::loadProgressReportData(database, code), path)
+                              .pages;
+                r.ok = true;
+            } catch (const std::exception& e) {
+                r.error = QString::fromUtf8(e.what());
+            }
+            return r;
+        }));
     return true;
 }
 

@@ -6,8 +6,8 @@
 
 #include <QCoreApplication>
 
-#include "app/services/event_lines.h"
 #include "core/runtime/session_types.h"
+#include "services/session/event_lines.h"
 
 class QListWidget;
 

@@ -15,9 +15,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
+#include "services/session/session_service.h"
 #include "ui/app/approach_estimate.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/drive_state_text.h"

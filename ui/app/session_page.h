@@ -11,8 +11,8 @@
 #include <QString>
 #include <QWidget>
 
-#include "app/services/stored_run.h"
 #include "core/runtime/session_types.h"
+#include "services/session/stored_run.h"
 #include "ui/app/app_context.h"
 
 class QLabel;

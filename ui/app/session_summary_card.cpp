@@ -5,7 +5,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "app/services/session_service.h"
+#include "services/session/session_service.h"
 #include "ui/app/units.h"
 #include "ui/report/session_text.h"
 

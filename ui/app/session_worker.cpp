@@ -4,9 +4,9 @@
 
 #include <QMetaObject>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/database.h"
+#include "services/session/session_service.h"
 
 namespace exo::ui {
 

@@ -13,10 +13,10 @@
 #include <QObject>
 #include <QString>
 
-#include "app/services/live_feed.h"
-#include "app/services/session_control.h"
-#include "app/services/stored_run.h"
 #include "db/weights_choice.h"
+#include "services/session/live_feed.h"
+#include "services/session/session_control.h"
+#include "services/session/stored_run.h"
 
 namespace exo::services {
 struct RecordedReport;

@@ -38,7 +38,7 @@ TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QWidget(parent) {
 void TrajectoryPreview::setExercise(const Exercise& exercise,
                                     const std::array<JointLimits, kJoints>& limits) {
     const double duration = exercise.duration > 0.0 ? exercise.duration : 1.0;
-    std::array<std::vector<Sample>, kJoints> points;
+    std::array<std::vector<report::Sample>, kJoints> points;
     std::array<double, kJoints> lo{}, hi{};
     for (size_t j = 0; j < lo.size(); ++j) {
         lo[j] = toDegrees(limits[j].position_min);

@@ -3,7 +3,7 @@
 //
 //   SeriesData   one channel's samples: a fixed full-rate ring (60 s at 1 kHz by default)
 //                and a decimated whole-session history (min/max per 100 ms, 2 h). Feed it
-//                from the GUI thread: data.append(t, v) or data.append(span<const Sample>).
+//                from the GUI thread: data.append(t, v) or data.append(span<const report::Sample>).
 //                SeriesData::fromPoints(points) makes a static series (exercise preview).
 //   PlotCanvas   one plot: title, y axis (label, unit, decimals; auto range with
 //                hysteresis or fixed), time axis (scrolling window, whole session or a fixed

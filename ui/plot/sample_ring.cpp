@@ -18,7 +18,7 @@ void SampleRing::push(double t, double value) {
                                     std::to_string(ring_.newest().t) +
                                     " s); times must not go back (clear() for a new session)");
     }
-    ring_.push(Sample{t, value});
+    ring_.push(report::Sample{t, value});
 }
 
 std::size_t SampleRing::lowerBound(double time) const noexcept {

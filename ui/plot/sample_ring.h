@@ -4,8 +4,8 @@
 // clears the ring first.
 #include <cstddef>
 
+#include "services/report/sample.h"
 #include "ui/plot/fixed_ring.h"
-#include "ui/plot/sample.h"
 
 namespace exo::ui {
 
@@ -20,9 +20,9 @@ class SampleRing {
     std::size_t size() const noexcept { return ring_.size(); }
     std::size_t capacity() const noexcept { return ring_.capacity(); }
     bool empty() const noexcept { return ring_.empty(); }
-    const Sample& operator[](std::size_t i) const noexcept { return ring_[i]; }
-    const Sample& oldest() const noexcept { return ring_.oldest(); }
-    const Sample& newest() const noexcept { return ring_.newest(); }
+    const report::Sample& operator[](std::size_t i) const noexcept { return ring_[i]; }
+    const report::Sample& oldest() const noexcept { return ring_.oldest(); }
+    const report::Sample& newest() const noexcept { return ring_.newest(); }
 
     // The index of the first sample with t >= time (size() when none), by bisection.
     std::size_t lowerBound(double time) const noexcept;
@@ -43,7 +43,7 @@ class SampleRing {
     std::size_t upperBound(double time) const noexcept;
 
   private:
-    FixedRing<Sample> ring_;
+    FixedRing<report::Sample> ring_;
 };
 
 }  // namespace exo::ui

@@ -10,7 +10,7 @@ SeriesData::SeriesData(SeriesCapacity capacity) : recent_(capacity.samples) {
     if (capacity.buckets > 0) history_.emplace(capacity.buckets, capacity.bucketSeconds);
 }
 
-SeriesData SeriesData::fromPoints(std::span<const Sample> points) {
+SeriesData SeriesData::fromPoints(std::span<const report::Sample> points) {
     if (points.empty()) {
         throw std::invalid_argument("SeriesData::fromPoints: no points; give at least one");
     }
@@ -25,8 +25,8 @@ void SeriesData::append(double t, double value) {
     if (history_) history_->push(t, value);
 }
 
-void SeriesData::append(std::span<const Sample> batch) {
-    for (const Sample& s : batch) append(s.t, s.value);
+void SeriesData::append(std::span<const report::Sample> batch) {
+    for (const report::Sample& s : batch) append(s.t, s.value);
 }
 
 void SeriesData::clear() noexcept {
@@ -79,7 +79,7 @@ void SeriesData::reduceRecent(double t0, double t1, std::span<ColumnStats> colum
     if (columns.empty() || !(t1 > t0)) return;
     const double perSecond = static_cast<double>(columns.size()) / (t1 - t0);
     const std::size_t lastColumn = columns.size() - 1;
-    recent_.forEach(from, recent_.upperBound(t1), [&](const Sample& s) {
+    recent_.forEach(from, recent_.upperBound(t1), [&](const report::Sample& s) {
         if (!std::isfinite(s.value)) return;
         auto c = static_cast<std::size_t>((s.t - t0) * perSecond);
         if (c > lastColumn) c = lastColumn;

@@ -9,9 +9,9 @@
 #include <optional>
 #include <span>
 
+#include "services/report/sample.h"
 #include "ui/plot/bucket_history.h"
 #include "ui/plot/column_stats.h"
-#include "ui/plot/sample.h"
 #include "ui/plot/sample_ring.h"
 
 namespace exo::ui {
@@ -38,11 +38,11 @@ class SeriesData {
 
     // A static series (e.g. an exercise preview): exactly these points, no history.
     // Throws std::invalid_argument when points is empty or its times go back.
-    static SeriesData fromPoints(std::span<const Sample> points);
+    static SeriesData fromPoints(std::span<const report::Sample> points);
 
     // Throws std::invalid_argument when a time is not finite or goes back.
     void append(double t, double value);
-    void append(std::span<const Sample> batch);
+    void append(std::span<const report::Sample> batch);
     void clear() noexcept;
 
     bool empty() const noexcept { return recent_.empty(); }

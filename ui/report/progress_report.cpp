@@ -24,31 +24,31 @@ struct Tr {
     Q_DECLARE_TR_FUNCTIONS(exo::ui::ProgressReport)
 };
 
-bool hasAfter10s(const ProgressSession& s) {
+bool hasAfter10s(const report::ProgressSession& s) {
     return number(s.metrics, "duration_s").value_or(0.0) > 10.0;
 }
 
 // Stored as null when ||s|| never reached delta: on the surface from the start, 0 s.
-std::optional<double> surfaceTime(const ProgressSession& s) {
+std::optional<double> surfaceTime(const report::ProgressSession& s) {
     const auto it = s.metrics.find("last_time_s_above_delta");
     if (it == s.metrics.end()) return std::nullopt;
     return it->is_number() ? it->get<double>() : 0.0;
 }
 
-std::optional<double> rmsAfter(const ProgressSession& s, int joint) {
+std::optional<double> rmsAfter(const report::ProgressSession& s, int joint) {
     if (!hasAfter10s(s)) return std::nullopt;
     const auto v = number(s.metrics, "rms_error_after_10s", joint);
     return v ? std::optional(*v * rf::kDegreesPerRadian) : std::nullopt;
 }
 
-QString startedFrom(const ProgressSession& s) {
+QString startedFrom(const report::ProgressSession& s) {
     if (!s.warm_started) return Tr::tr("zero");
     if (!s.weights_version) return Tr::tr("learned (set gone)");
     return s.weights_from ? Tr::tr("session %1 (v%2)").arg(*s.weights_from).arg(*s.weights_version)
                           : Tr::tr("learned v%1").arg(*s.weights_version);
 }
 
-TextTable sessionsTable(const ProgressReportData& d) {
+TextTable sessionsTable(const report::ProgressReportData& d) {
     TextTable t({{Tr::tr("Session"), 0.95, Qt::AlignRight},
                  {Tr::tr("Date"), 2.0},
                  {Tr::tr("Exercise"), 1.05},
@@ -61,7 +61,7 @@ TextTable sessionsTable(const ProgressReportData& d) {
                  {Tr::tr("Peak torque shoulder (N m)"), 1.1, Qt::AlignRight},
                  {Tr::tr("Peak torque elbow (N m)"), 1.1, Qt::AlignRight}},
                 ReportDocument::font(7.5), ReportDocument::font(7.0, true));
-    for (const ProgressSession& s : d.sessions) {
+    for (const report::ProgressSession& s : d.sessions) {
         const db::SessionRecord& r = s.session;
         t.addRow({QString::number(r.id), SessionText::localTime(r.started_at), qs(r.exercise_name),
                   qs(r.controller_kind), SessionText::status(r.status), startedFrom(s),
@@ -74,7 +74,7 @@ TextTable sessionsTable(const ProgressReportData& d) {
     return t;
 }
 
-std::array<TrendPlot, ProgressReportLayout::kTrends> trends(const ProgressReportData& d) {
+std::array<TrendPlot, ProgressReportLayout::kTrends> trends(const report::ProgressReportData& d) {
     std::array<TrendPlot, ProgressReportLayout::kTrends> plots;
     std::vector<bool> warm;
     std::vector<bool> unfinished;
@@ -82,7 +82,7 @@ std::array<TrendPlot, ProgressReportLayout::kTrends> trends(const ProgressReport
     TrendSeries rms[2] = {{Tr::tr("shoulder"), {}, 0}, {Tr::tr("elbow"), {}, 1}};
     TrendSeries peak[2] = {{Tr::tr("shoulder"), {}, 0}, {Tr::tr("elbow"), {}, 1}};
     TrendSeries surface{Tr::tr("last ||s|| ≥ delta"), {}, 2};
-    for (const ProgressSession& s : d.sessions) {
+    for (const report::ProgressSession& s : d.sessions) {
         warm.push_back(s.warm_started);
         unfinished.push_back(s.session.status != db::SessionStatus::Completed);
         labels << QStringLiteral("#%1").arg(s.session.id);
@@ -108,7 +108,7 @@ std::array<TrendPlot, ProgressReportLayout::kTrends> trends(const ProgressReport
 
 }  // namespace
 
-ProgressReportLayout writeProgressReport(const ProgressReportData& d, const QString& path) {
+ProgressReportLayout writeProgressReport(const report::ProgressReportData& d, const QString& path) {
     const QString code = qs(d.subject.code);
     ReportDocument doc(path, Tr::tr("ExoRehab progress report"), code);
     ProgressReportLayout layout;

@@ -8,7 +8,7 @@
 #include <QRectF>
 #include <QString>
 
-#include "ui/report/progress_report_data.h"
+#include "services/report/progress_report_data.h"
 
 namespace exo::ui {
 
@@ -21,6 +21,7 @@ struct ProgressReportLayout {
 
 // Writes the report to `path` (nothing is left there on failure). Throws
 // std::runtime_error naming the path when it cannot be written.
-ProgressReportLayout writeProgressReport(const ProgressReportData& data, const QString& path);
+ProgressReportLayout writeProgressReport(const report::ProgressReportData& data,
+                                         const QString& path);
 
 }  // namespace exo::ui

@@ -10,12 +10,12 @@ struct Tr {
 
 }  // namespace
 
-SessionPlotData::SessionPlotData(const SessionSeries& series)
+SessionPlotData::SessionPlotData(const report::SessionSeries& series)
     : empty_(SeriesCapacity{1, 0, 0.1}), t0_(series.t_first), t1_(series.t_last) {
     // The canvas's fixed time range widens [t0, t1] to nice ticks itself.
     if (!(t1_ > t0_)) t1_ = t0_ + 1.0;
-    data_.resize(kSessionChannels);
-    for (int c = 0; c < kSessionChannels; ++c) {
+    data_.resize(report::kSessionChannels);
+    for (int c = 0; c < report::kSessionChannels; ++c) {
         const auto& points = series.channels[static_cast<std::size_t>(c)];
         if (!points.empty()) {
             data_[static_cast<std::size_t>(c)] =
@@ -24,13 +24,13 @@ SessionPlotData::SessionPlotData(const SessionSeries& series)
     }
 }
 
-const SeriesData& SessionPlotData::data(SessionChannel channel) const {
+const SeriesData& SessionPlotData::data(report::SessionChannel channel) const {
     const auto& p = data_[static_cast<std::size_t>(channel)];
     return p ? *p : empty_;
 }
 
 void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionPlotData& data, double delta) {
-    using C = SessionChannel;
+    using C = report::SessionChannel;
     c.setFixedTimeRange(data.t0(), data.t1());
     const QString deg = Tr::tr("°");
     const QString nm = Tr::tr("N m");

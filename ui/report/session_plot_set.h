@@ -9,9 +9,9 @@
 
 #include <QCoreApplication>
 
+#include "services/report/session_series.h"
 #include "ui/plot/plot_canvas.h"
 #include "ui/plot/series_data.h"
-#include "ui/report/session_series.h"
 
 namespace exo::ui {
 
@@ -30,14 +30,14 @@ enum SessionPlot {
 
 class SessionPlotData {
   public:
-    explicit SessionPlotData(const SessionSeries& series);
+    explicit SessionPlotData(const report::SessionSeries& series);
     // An empty series where the channel had no points.
-    const SeriesData& data(SessionChannel channel) const;
+    const SeriesData& data(report::SessionChannel channel) const;
     double t0() const { return t0_; }
     double t1() const { return t1_; }
 
   private:
-    std::vector<std::unique_ptr<SeriesData>> data_;  // by SessionChannel; null: no points
+    std::vector<std::unique_ptr<SeriesData>> data_;  // by report::SessionChannel; null: no points
     SeriesData empty_;
     double t0_ = 0.0;
     double t1_ = 1.0;

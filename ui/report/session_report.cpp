@@ -24,7 +24,7 @@ struct Tr {
 constexpr int kPlotsPerPage = 4;  // one column, full width: a 10-minute session stays legible
 
 // Plots [first, first + kPlotsPerPage) of the paper's eight, stacked into `area`.
-void paintPlots(QPainter& p, const QRectF& area, const SessionReportData& d,
+void paintPlots(QPainter& p, const QRectF& area, const report::SessionReportData& d,
                 const SessionPlotData* data, int first, SessionReportLayout& layout) {
     if (data == nullptr) {
         p.setPen(plot_style::mutedText());
@@ -58,7 +58,7 @@ TextTable noticeTable(const QString& notice) {
 
 }  // namespace
 
-SessionReportLayout writeSessionReport(const SessionReportData& d, const QString& path) {
+SessionReportLayout writeSessionReport(const report::SessionReportData& d, const QString& path) {
     const QString code = QString::fromStdString(d.session.subject_code);
     ReportDocument doc(path, Tr::tr("ExoRehab session report"), code);
     SessionReportLayout layout;

@@ -8,8 +8,8 @@
 #include <QRectF>
 #include <QString>
 
+#include "services/report/session_report_data.h"
 #include "ui/report/session_plot_set.h"
-#include "ui/report/session_report_data.h"
 
 namespace exo::ui {
 
@@ -23,6 +23,6 @@ struct SessionReportLayout {
 
 // Writes the report to `path` (nothing is left there on failure). Throws
 // std::runtime_error naming the path when it cannot be written.
-SessionReportLayout writeSessionReport(const SessionReportData& data, const QString& path);
+SessionReportLayout writeSessionReport(const report::SessionReportData& data, const QString& path);
 
 }  // namespace exo::ui

@@ -1,6 +1,6 @@
 #include "ui/report/session_report_tables.h"
 
-#include "app/services/event_lines.h"
+#include "services/session/event_lines.h"
 
 #include "ui/report/session_text.h"
 
@@ -53,7 +53,7 @@ QString realtimeSetup(const nlohmann::json& timing) {
 
 }  // namespace
 
-QString statusNotice(const SessionReportData& d) {
+QString statusNotice(const report::SessionReportData& d) {
     const auto& f = d.log.figures;
     const QString recorded =
         Tr::tr("This report shows what was recorded: %1 samples, up to t = %2 s.")
@@ -84,7 +84,7 @@ QString statusNotice(const SessionReportData& d) {
     return QString();
 }
 
-TextTable subject(const SessionReportData& d) {
+TextTable subject(const report::SessionReportData& d) {
     if (!d.subject) {
         return keyValues({{Tr::tr("Code"), qs(d.session.subject_code)},
                           {Tr::tr("Record"), Tr::tr("not found in the file")}},
@@ -110,7 +110,7 @@ TextTable subject(const SessionReportData& d) {
                      true);
 }
 
-TextTable session(const SessionReportData& d) {
+TextTable session(const report::SessionReportData& d) {
     const db::SessionRecord& r = d.session;
     QString weights = Tr::tr("no: the learned weights started at zero");
     if (r.initial_weights_id) {
@@ -144,7 +144,7 @@ TextTable session(const SessionReportData& d) {
         false);
 }
 
-TextTable metrics(const SessionReportData& d) {
+TextTable metrics(const report::SessionReportData& d) {
     TextTable t({{Tr::tr("Per joint"), 2.6},
                  {Tr::tr("Shoulder"), 1.0, Qt::AlignRight},
                  {Tr::tr("Elbow"), 1.0, Qt::AlignRight}},
@@ -155,7 +155,7 @@ TextTable metrics(const SessionReportData& d) {
     // marked " *".
     const auto& lf = d.log.figures;
     const bool fallback = !m.contains("rms_error") && lf.exercise_samples > 0;
-    using LogValue = double (*)(const JointLogFigures&);
+    using LogValue = double (*)(const report::JointLogFigures&);
     const auto joints = [&](const QString& label, const char* key, int decimals, double scale,
                             bool only_after = false, LogValue from_log = nullptr) {
         QStringList row{label};
@@ -174,9 +174,9 @@ TextTable metrics(const SessionReportData& d) {
     joints(Tr::tr("RMS tracking error after 10 s (°)"), "rms_error_after_10s", 3, kDeg, true);
     joints(Tr::tr("Max |tracking error| after 10 s (°)"), "max_abs_error_after_10s", 3, kDeg, true);
     joints(Tr::tr("RMS tracking error, whole exercise (°)"), "rms_error", 3, kDeg, false,
-           [](const JointLogFigures& f) { return f.rms_e; });
+           [](const report::JointLogFigures& f) { return f.rms_e; });
     joints(Tr::tr("Max |tracking error|, whole exercise (°)"), "max_abs_error", 3, kDeg, false,
-           [](const JointLogFigures& f) { return f.max_abs_e; });
+           [](const report::JointLogFigures& f) { return f.max_abs_e; });
     joints(Tr::tr("Transient over (last |e| ≥ 0.57°) (s)"), "settling_time_s", 3, 1.0);
     QStringList rom{Tr::tr("Range of motion reached (°)")};
     QStringList rms{Tr::tr("RMS torque (N m)")};
@@ -189,7 +189,7 @@ TextTable metrics(const SessionReportData& d) {
     }
     t.addRow(rom);
     joints(Tr::tr("Peak |torque| (N m)"), "peak_abs_u", 2, 1.0, false,
-           [](const JointLogFigures& f) { return f.peak_abs_u; });
+           [](const report::JointLogFigures& f) { return f.peak_abs_u; });
     t.addRow(rms);
     joints(Tr::tr("Torque limit (N m)"), "torque_limit", 2, 1.0);
     if (fallback) {
@@ -200,7 +200,7 @@ TextTable metrics(const SessionReportData& d) {
     return t;
 }
 
-TextTable adaptation(const SessionReportData& d) {
+TextTable adaptation(const report::SessionReportData& d) {
     const auto& m = d.metrics;
     const auto& f = d.log.figures;
     const auto last = number(m, "last_time_s_above_delta");
@@ -250,14 +250,14 @@ TextTable adaptation(const SessionReportData& d) {
         false);
 }
 
-TextTable parameters(const ParameterList& list, const QString& empty_text) {
+TextTable parameters(const report::ParameterList& list, const QString& empty_text) {
     std::vector<std::pair<QString, QString>> kv;
     for (const auto& [name, value] : list) kv.emplace_back(qs(name), qs(value));
     if (kv.empty()) kv.emplace_back(empty_text, QString());
     return keyValues(kv, false);
 }
 
-TextTable timing(const SessionReportData& d) {
+TextTable timing(const report::SessionReportData& d) {
     TextTable t({{Tr::tr("Control loop (µs)"), 2.0},
                  {Tr::tr("mean"), 1.0, Qt::AlignRight},
                  {Tr::tr("99th percentile"), 1.0, Qt::AlignRight},
@@ -286,7 +286,7 @@ TextTable timing(const SessionReportData& d) {
     return t;
 }
 
-TextTable events(const SessionReportData& d) {
+TextTable events(const report::SessionReportData& d) {
     TextTable t({{Tr::tr("t (s)"), 0.8, Qt::AlignRight},
                  {Tr::tr("Event"), 1.5},
                  {Tr::tr("Joint"), 0.6},

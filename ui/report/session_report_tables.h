@@ -4,19 +4,19 @@
 // the timing, every event. Translated through the SessionReport context.
 #include <QString>
 
-#include "ui/report/session_report_data.h"
+#include "services/report/session_report_data.h"
 #include "ui/report/text_table.h"
 
 namespace exo::ui::session_tables {
 
-TextTable subject(const SessionReportData& d);
-TextTable session(const SessionReportData& d);
-TextTable metrics(const SessionReportData& d);
-TextTable adaptation(const SessionReportData& d);
-TextTable parameters(const ParameterList& list, const QString& empty_text);
-TextTable timing(const SessionReportData& d);
-TextTable events(const SessionReportData& d);
+TextTable subject(const report::SessionReportData& d);
+TextTable session(const report::SessionReportData& d);
+TextTable metrics(const report::SessionReportData& d);
+TextTable adaptation(const report::SessionReportData& d);
+TextTable parameters(const report::ParameterList& list, const QString& empty_text);
+TextTable timing(const report::SessionReportData& d);
+TextTable events(const report::SessionReportData& d);
 // Empty for a completed session; else what happened and what the report holds.
-QString statusNotice(const SessionReportData& d);
+QString statusNotice(const report::SessionReportData& d);
 
 }  // namespace exo::ui::session_tables

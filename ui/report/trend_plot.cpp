@@ -30,7 +30,7 @@ QRectF TrendPlot::paint(QPainter& p, const QRectF& rect) const {
     canvas.setTimeAxisLabels(false);
     canvas.setAntialiasing(true);
     for (const TrendSeries& s : series) {
-        std::vector<Sample> points;
+        std::vector<report::Sample> points;
         for (int i = 0; i < n && i < static_cast<int>(s.values.size()); ++i) {
             const auto& v = s.values[static_cast<std::size_t>(i)];
             // An unfinished session is marked, not joined: its figures are not comparable.

@@ -8,8 +8,8 @@
 #include <QTableView>
 #include <QTest>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
+#include "services/session/session_service.h"
 
 #include "db/telemetry_log.h"
 #include "ui/app/history_page.h"

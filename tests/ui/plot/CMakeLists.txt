@@ -11,7 +11,7 @@ add_executable(exorehab_ui_plot_tests
   test_rings.cpp
   test_widget.cpp)
 set_target_properties(exorehab_ui_plot_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(exorehab_ui_plot_tests PRIVATE exorehab_ui_plot Qt6::Test exorehab_warnings)
+target_link_libraries(exorehab_ui_plot_tests PRIVATE exorehab_ui_plot_widget Qt6::Test exorehab_warnings)
 add_test(NAME ui.plot COMMAND exorehab_ui_plot_tests)
 set_tests_properties(ui.plot PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

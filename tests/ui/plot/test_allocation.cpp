@@ -15,13 +15,13 @@ class AllocationTest : public QObject {
     void feedingAndReducingAllocateNothing() {
         SeriesData data;  // 60 s ring, 2 h history
         std::vector<ColumnStats> columns(800);
-        std::vector<Sample> batch(33);
+        std::vector<report::Sample> batch(33);
         double t = 0.0;
         exo::test::resetAllocationCount();
         exo::test::countAllocations(true);
         for (int frame = 0; frame < 3000; ++frame) {  // 99 s: both rings wrap or fill
-            for (Sample& s : batch) {
-                s = Sample{t, std::sin(t)};
+            for (report::Sample& s : batch) {
+                s = report::Sample{t, std::sin(t)};
                 t += 0.001;
             }
             data.append(batch);

@@ -121,7 +121,7 @@ class CanvasTest : public QObject {
     }
 
     void aStaticSeriesSpansItsFixedRange() {
-        std::vector<Sample> points;
+        std::vector<report::Sample> points;
         for (int i = 0; i <= 3000; ++i) points.push_back({i * 0.01, 40.0 * std::sin(i * 0.01)});
         const SeriesData preview = SeriesData::fromPoints(points);
         PlotCanvas canvas;

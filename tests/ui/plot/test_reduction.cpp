@@ -97,7 +97,7 @@ class ReductionTest : public QObject {
     }
 
     void aStaticSeriesHoldsExactlyItsPoints() {
-        std::vector<Sample> points;
+        std::vector<report::Sample> points;
         for (int i = 0; i <= 300; ++i) points.push_back({i * 0.1, std::sin(i * 0.1)});
         const SeriesData data = SeriesData::fromPoints(points);
         QCOMPARE(data.recent().size(), points.size());

@@ -29,14 +29,15 @@ class RingTest : public QObject {
         SampleRing ring(50);
         for (int i = 0; i < 100; ++i) ring.push(i * 0.01, i);  // the ring holds 0.50 .. 0.99
         std::vector<double> seen;
-        ring.forEachInWindow(0.595, 0.705, [&](const Sample& s) { seen.push_back(s.value); });
+        ring.forEachInWindow(0.595, 0.705,
+                             [&](const report::Sample& s) { seen.push_back(s.value); });
         QCOMPARE(seen.size(), std::size_t{11});
         QCOMPARE(seen.front(), 60.0);
         QCOMPARE(seen.back(), 70.0);
         for (std::size_t i = 1; i < seen.size(); ++i) QCOMPARE(seen[i], seen[i - 1] + 1.0);
 
         seen.clear();  // a window reaching before the oldest sample starts at the oldest
-        ring.forEachInWindow(0.0, 0.525, [&](const Sample& s) { seen.push_back(s.value); });
+        ring.forEachInWindow(0.0, 0.525, [&](const report::Sample& s) { seen.push_back(s.value); });
         QCOMPARE(seen.size(), std::size_t{3});
         QCOMPARE(seen.front(), 50.0);
         QCOMPARE(ring.lowerBound(2.0), ring.size());

@@ -4,12 +4,12 @@
 #include <QProcess>
 #include <QStandardPaths>
 
-#include "app/services/session_service.h"
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
 #include "db/statement.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_log.h"
+#include "services/session/session_service.h"
 
 namespace exo::ui::test {
 

@@ -51,7 +51,7 @@ class ReportTests : public QObject {
         const auto id = f.record("P-0042", 12.0);
         f.database().connection();
         db::SessionRepository(f.database().connection()).setNote(id, "Arm relaxed, no pain.");
-        const auto data = loadSessionReportData(f.database(), id);
+        const auto data = report::loadSessionReportData(f.database(), id);
         QVERIFY(data.session.status == db::SessionStatus::Completed);
         const QString pdf = f.path(QStringLiteral("session.pdf"));
         const SessionReportLayout layout = writeSessionReport(data, pdf);
@@ -148,7 +148,7 @@ class ReportTests : public QObject {
         f.addSubject("P-0007");
         const auto first = f.record("P-0007", 4.0);
         const auto second = f.record("P-0007", 4.0, true);
-        const auto data = loadSessionReportData(f.database(), second);
+        const auto data = report::loadSessionReportData(f.database(), second);
         QVERIFY(data.initial_weights.has_value());
         const QString pdf = f.path(QStringLiteral("warm.pdf"));
         writeSessionReport(data, pdf);
@@ -162,7 +162,7 @@ class ReportTests : public QObject {
     void manyEventsFlowOverPagesWithTheirHeader() {
         ReportFixture f;
         f.addSubject("P-0008");
-        auto data = loadSessionReportData(f.database(), f.record("P-0008", 2.0));
+        auto data = report::loadSessionReportData(f.database(), f.record("P-0008", 2.0));
         const std::size_t stored = data.events.size();
         for (int i = 0; i < 150; ++i) {
             db::StoredEvent e;
@@ -196,7 +196,7 @@ class ReportTests : public QObject {
         const auto other = f.record("P-0200", 3.0);
         mine.push_back(f.record("P-0100", 12.0, true));
         mine.push_back(f.record("P-0100", 12.0, true));
-        const auto data = loadProgressReportData(f.database(), "P-0100");
+        const auto data = report::loadProgressReportData(f.database(), "P-0100");
         QCOMPARE(data.sessions.size(), mine.size());
         QCOMPARE(data.warmStartedCount(), 2);
         const QString pdf = f.path(QStringLiteral("progress.pdf"));
@@ -234,13 +234,13 @@ class ReportTests : public QObject {
         ReportFixture f;
         f.addSubject("P-0001");
         try {
-            loadSessionReportData(f.database(), 77);
+            report::loadSessionReportData(f.database(), 77);
             QFAIL("an unknown session was loaded");
         } catch (const std::invalid_argument& e) {
             QVERIFY2(QString(e.what()).contains(QStringLiteral("no session with id 77")), e.what());
         }
         try {
-            loadProgressReportData(f.database(), "P-9999");
+            report::loadProgressReportData(f.database(), "P-9999");
             QFAIL("an unknown subject was loaded");
         } catch (const std::invalid_argument& e) {
             QVERIFY2(QString(e.what()).contains(QStringLiteral("no subject with code 'P-9999'")),
@@ -251,7 +251,7 @@ class ReportTests : public QObject {
     void unwritablePathLeavesNoFile() {
         ReportFixture f;
         f.addSubject("P-0001");
-        const auto data = loadSessionReportData(f.database(), f.record("P-0001", 2.0));
+        const auto data = report::loadSessionReportData(f.database(), f.record("P-0001", 2.0));
         const QString missing = f.path(QStringLiteral("no-such-folder/report.pdf"));
         try {
             writeSessionReport(data, missing);
@@ -261,7 +261,7 @@ class ReportTests : public QObject {
         }
         QVERIFY(!QFileInfo::exists(QFileInfo(missing).path()));
         QVERIFY_THROWS_EXCEPTION(std::runtime_error, writeSessionReport(data, f.dir()));
-        const auto progress = loadProgressReportData(f.database(), "P-0001");
+        const auto progress = report::loadProgressReportData(f.database(), "P-0001");
         QVERIFY_THROWS_EXCEPTION(std::runtime_error, writeProgressReport(progress, missing));
         for (const QString& name : filesIn(f.dir())) {
             QVERIFY2(name.startsWith(QStringLiteral("r.sqlite")), qPrintable(name));
@@ -276,7 +276,7 @@ class ReportTests : public QObject {
         // The approach (2946 samples from the paper's rest posture) and 2.5 s of exercise.
         const auto cut = f.interrupted(full, 5500);
 
-        const auto a = loadSessionReportData(f.database(), aborted);
+        const auto a = report::loadSessionReportData(f.database(), aborted);
         QVERIFY(a.session.status == db::SessionStatus::Aborted);
         writeSessionReport(a, f.path(QStringLiteral("aborted.pdf")));
         const QString at = pdfText(f.path(QStringLiteral("aborted.pdf"))).simplified();
@@ -285,7 +285,7 @@ class ReportTests : public QObject {
         QVERIFY(at.contains(QStringLiteral("ABORTED: the session was stopped before its end")));
         QVERIFY(at.contains(QStringLiteral("emergency")));
 
-        const auto i = loadSessionReportData(f.database(), cut);
+        const auto i = report::loadSessionReportData(f.database(), cut);
         QVERIFY(i.session.status == db::SessionStatus::Interrupted);
         QCOMPARE(i.log.figures.samples, 5500);
         const QString pdf = f.path(QStringLiteral("interrupted.pdf"));

@@ -1,4 +1,4 @@
-#include "app/services/session_backend.h"
+#include "services/session/session_backend.h"
 
 #include <cmath>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "app/services/session_service.h"
+#include "services/session/session_service.h"
 
 #include <algorithm>
 #include <memory>
@@ -6,12 +6,12 @@
 
 #include <fmt/format.h>
 
-#include "app/services/session_backend.h"
-#include "app/services/session_consumers.h"
-#include "app/services/session_json.h"
 #include "core/config/session_config.h"
 #include "core/exercise/line_trajectory.h"
 #include "core/runtime/session_runner.h"
+#include "services/session/session_backend.h"
+#include "services/session/session_consumers.h"
+#include "services/session/session_json.h"
 
 namespace exo::services {
 namespace {

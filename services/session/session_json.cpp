@@ -1,4 +1,4 @@
-#include "app/services/session_json.h"
+#include "services/session/session_json.h"
 
 #include <cstdio>
 #include <fstream>

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "app/services/run_request.h"
 #include "core/hardware/exo_hardware.h"
 #include "core/hardware/fault_injector.h"
 #include "core/runtime/session_loop.h"
 #include "hal/hardware_backend.h"
+#include "services/session/run_request.h"
 
 namespace exo::services {
 

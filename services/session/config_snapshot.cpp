@@ -4,7 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "app/services/session_service.h"
+#include "services/session/session_service.h"
 
 namespace exo::services {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/services/session_export.h"
+#include "services/session/session_export.h"
 
 #include <filesystem>
 #include <span>
@@ -7,13 +7,13 @@
 
 #include <unistd.h>
 
-#include "app/services/session_json.h"
 #include "core/config/controller_factory.h"
 #include "core/io/telemetry_csv.h"
 #include "db/db_error.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
 #include "db/weights_repository.h"
+#include "services/session/session_json.h"
 
 namespace exo::services {
 namespace {

@@ -1,4 +1,4 @@
-#include "ui/report/progress_report_data.h"
+#include "services/report/progress_report_data.h"
 
 #include <algorithm>
 #include <map>
@@ -8,7 +8,7 @@
 
 #include "db/weights_repository.h"
 
-namespace exo::ui {
+namespace exo::report {
 
 int ProgressReportData::warmStartedCount() const {
     return static_cast<int>(std::count_if(sessions.begin(), sessions.end(),
@@ -50,4 +50,4 @@ ProgressReportData loadProgressReportData(db::Database& database, const std::str
     return d;
 }
 
-}  // namespace exo::ui
+}  // namespace exo::report

@@ -11,15 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/services/run_request.h"
-#include "app/services/session_control.h"
-#include "app/services/session_listener.h"
-#include "app/services/stored_run.h"
 #include "core/control/controller.h"
 #include "core/metrics/tracking_metrics.h"
 #include "core/runtime/session_loop.h"
 #include "db/database.h"
 #include "db/session_recording.h"
+#include "services/session/run_request.h"
+#include "services/session/session_control.h"
+#include "services/session/session_listener.h"
+#include "services/session/stored_run.h"
 
 namespace exo::services {
 

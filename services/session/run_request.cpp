@@ -1,4 +1,4 @@
-#include "app/services/run_request.h"
+#include "services/session/run_request.h"
 
 #include <cmath>
 #include <numbers>

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "core/runtime/session_types.h"
-#include "ui/plot/sample.h"
+#include "services/report/sample.h"
 
-namespace exo::ui {
+namespace exo::report {
 
 enum class SessionChannel {
     DesiredShoulder,  // degrees
@@ -67,4 +67,4 @@ class SessionSeriesDecimator {
     SessionSeries out_;
 };
 
-}  // namespace exo::ui
+}  // namespace exo::report

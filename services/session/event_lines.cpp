@@ -1,4 +1,4 @@
-#include "app/services/event_lines.h"
+#include "services/session/event_lines.h"
 
 #include <algorithm>
 

@@ -1,9 +1,9 @@
-#include "ui/report/session_series.h"
+#include "services/report/session_series.h"
 
 #include <cmath>
 #include <numbers>
 
-namespace exo::ui {
+namespace exo::report {
 namespace {
 
 double toDegrees(double rad) { return rad * 180.0 / std::numbers::pi; }
@@ -74,4 +74,4 @@ SessionSeries SessionSeriesDecimator::finish(std::int64_t session_id) {
     return std::move(out_);
 }
 
-}  // namespace exo::ui
+}  // namespace exo::report

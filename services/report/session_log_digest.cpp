@@ -1,11 +1,11 @@
-#include "ui/report/session_log_digest.h"
+#include "services/report/session_log_digest.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "db/telemetry_log.h"
 
-namespace exo::ui {
+namespace exo::report {
 
 void SessionLogDigester::addToFigures(const TelemetrySample& s, SessionLogFigures& f, Sums& sq,
                                       double& last_t, bool& first) {
@@ -75,4 +75,4 @@ SessionLogDigest digestSessionLog(db::Connection& connection, std::int64_t sessi
     return digester.finish(session_id);
 }
 
-}  // namespace exo::ui
+}  // namespace exo::report

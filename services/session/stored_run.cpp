@@ -1,4 +1,4 @@
-#include "app/services/stored_run.h"
+#include "services/session/stored_run.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "ui/report/session_report_data.h"
+#include "services/report/session_report_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-namespace exo::ui {
+namespace exo::report {
 namespace {
 
 // Four significant digits for numbers (0.5555555555555556 -> 0.5556), the text otherwise.
@@ -134,4 +134,4 @@ SessionReportData loadSessionReportData(db::Database& database, std::int64_t ses
     return d;
 }
 
-}  // namespace exo::ui
+}  // namespace exo::report

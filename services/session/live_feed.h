@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <functional>
 
-#include "app/services/session_listener.h"
 #include "core/runtime/spsc_ring.h"
+#include "services/session/session_listener.h"
 
 namespace exo::services {
 

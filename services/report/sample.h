@@ -1,11 +1,11 @@
 #pragma once
 // One plotted sample: the time in seconds (since the session started) and its value.
 
-namespace exo::ui {
+namespace exo::report {
 
 struct Sample {
     double t = 0.0;
     double value = 0.0;
 };
 
-}  // namespace exo::ui
+}  // namespace exo::report

@@ -12,7 +12,7 @@
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
 
-namespace exo::ui {
+namespace exo::report {
 
 struct ProgressSession {
     db::SessionRecord session;
@@ -31,4 +31,4 @@ struct ProgressReportData {
 // Throws std::invalid_argument naming the code when no subject has it.
 ProgressReportData loadProgressReportData(db::Database& database, const std::string& code);
 
-}  // namespace exo::ui
+}  // namespace exo::report

@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/services/session_listener.h"
 #include "core/io/telemetry_csv.h"
 #include "core/metrics/parameter_drift.h"
 #include "core/metrics/tracking_metrics.h"
 #include "hal/can/candump_log.h"
 #include "hal/hardware_backend.h"
+#include "services/session/session_listener.h"
 
 namespace exo::services {
 

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "app/services/run_request.h"
 #include "core/control/controller.h"
 #include "db/database.h"
 #include "db/exercise_repository.h"
 #include "db/subject_repository.h"
 #include "db/weights_repository.h"
+#include "services/session/run_request.h"
 
 namespace exo::services {
 

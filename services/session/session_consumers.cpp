@@ -1,9 +1,9 @@
-#include "app/services/session_consumers.h"
+#include "services/session/session_consumers.h"
 
 #include <spdlog/spdlog.h>
 
-#include "app/services/session_json.h"
 #include "core/runtime/telemetry_record.h"
+#include "services/session/session_json.h"
 
 namespace exo::services {
 

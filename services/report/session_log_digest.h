@@ -10,9 +10,9 @@
 
 #include "core/runtime/session_types.h"
 #include "db/connection.h"
-#include "ui/report/session_series.h"
+#include "services/report/session_series.h"
 
-namespace exo::ui {
+namespace exo::report {
 
 struct JointLogFigures {
     double q_min = 0.0;  // rad, measured
@@ -70,4 +70,4 @@ class SessionLogDigester {
 SessionLogDigest digestSessionLog(db::Connection& connection, std::int64_t session_id,
                                   double delta);
 
-}  // namespace exo::ui
+}  // namespace exo::report

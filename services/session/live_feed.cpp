@@ -1,4 +1,4 @@
-#include "app/services/live_feed.h"
+#include "services/session/live_feed.h"
 
 namespace exo::services {
 

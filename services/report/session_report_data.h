@@ -17,9 +17,9 @@
 #include "db/subject_repository.h"
 #include "db/telemetry_log.h"
 #include "db/weights_repository.h"
-#include "ui/report/session_log_digest.h"
+#include "services/report/session_log_digest.h"
 
-namespace exo::ui {
+namespace exo::report {
 
 using ParameterList = std::vector<std::pair<std::string, std::string>>;  // name, value
 
@@ -48,4 +48,4 @@ SessionReportData loadSessionReportData(db::Database& database, std::int64_t ses
 ParameterList exerciseParameters(const std::string& exercise_snapshot_yaml);
 ParameterList controllerGains(const std::string& config_snapshot_yaml, const std::string& kind);
 
-}  // namespace exo::ui
+}  // namespace exo::report

@@ -1,0 +1,5 @@
+# The Qt-free application layer, shared by the CLI and the GUI (no Qt anywhere below here).
+# session/: resolving a run, the hardware behind it, running a (recorded) session.
+add_subdirectory(session)
+# report/: a stored session's data for its report and plots (loaders, digest, series).
+add_subdirectory(report)
