@@ -10,6 +10,7 @@
 //   +quantum    + integers times a resolution (encoder readings): layout 3 as written
 //   noshuffle   layout 3 without byte shuffling;   zstdN: layout 3 at zstd level N
 //   build/tests/bench/exorehab_db_bench --benchmark_filter='Chunk'
+// BM_ColumnCost: what each group of columns costs in layout 3 (--benchmark_filter=ColumnCost).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -125,5 +126,63 @@ void BM_ChunkDecode(benchmark::State& state) {
     sizeCounters(state, bytes, static_cast<double>(all.size()));
 }
 BENCHMARK(BM_ChunkDecode)->ArgsProduct({{0, 1}, {0, 4}})->Unit(benchmark::kMillisecond);
+
+// What each group of columns costs in layout 3: the session's size minus its size with the
+// group made free (set to zero, or to what the other columns imply), in bytes a sample. Says
+// where the bytes go, so what a smaller log would have to stop storing.
+struct ColumnGroup {
+    const char* name;
+    void (*make_free)(TelemetrySample&);
+};
+constexpr std::array kColumnGroups{
+    ColumnGroup{"q", [](TelemetrySample& s) { s.q.setZero(); }},
+    ColumnGroup{"dq", [](TelemetrySample& s) { s.dq.setZero(); }},
+    ColumnGroup{"q_des+dq_des",
+                [](TelemetrySample& s) {
+                    s.q_des.setZero();
+                    s.dq_des.setZero();
+                }},
+    ColumnGroup{"u_model+u_robust+u_cmd+u+u_meas",
+                [](TelemetrySample& s) {
+                    s.u_model.setZero();
+                    s.u_robust.setZero();
+                    s.u_cmd.setZero();
+                    s.u.setZero();
+                    s.u_meas.setZero();
+                }},
+    ColumnGroup{"s_norm", [](TelemetrySample& s) { s.s_norm = 0.0; }},
+    ColumnGroup{"w_norm", [](TelemetrySample& s) { s.w_norm = 0.0; }},
+    ColumnGroup{"parameters", [](TelemetrySample& s) { s.parameters.fill(0.0); }},
+};
+
+double layout3Bytes(const std::vector<TelemetrySample>& all, void (*make_free)(TelemetrySample&)) {
+    double bytes = 0.0;
+    for (std::size_t i = 0; i < all.size(); i += kChunk) {
+        std::vector<TelemetrySample> chunk(
+            all.begin() + static_cast<std::ptrdiff_t>(i),
+            all.begin() + static_cast<std::ptrdiff_t>(std::min(i + kChunk, all.size())));
+        if (make_free != nullptr) {
+            for (auto& s : chunk) make_free(s);
+        }
+        bytes += static_cast<double>(db::encodeTelemetryChunk(chunk, 3).size());
+    }
+    return bytes;
+}
+
+void BM_ColumnCost(benchmark::State& state) {
+    const int which = static_cast<int>(state.range(0));
+    const ColumnGroup& group = kColumnGroups[static_cast<std::size_t>(state.range(1))];
+    state.SetLabel(std::string(sessionName(which)) + " " + group.name);
+    const auto& all = session(which);
+    double cost = 0.0;
+    for (auto _ : state) {
+        cost = layout3Bytes(all, nullptr) - layout3Bytes(all, group.make_free);
+    }
+    state.counters["bytes_per_sample"] = cost / static_cast<double>(all.size());
+}
+BENCHMARK(BM_ColumnCost)
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5, 6}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
