@@ -36,6 +36,9 @@ add_subdirectory(services)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ExoRehabInstall)
+
 if(EXOREHAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

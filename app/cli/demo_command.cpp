@@ -70,7 +70,7 @@ void addDemoCommand(CLI::App& app) {
     auto db_path = std::make_shared<std::string>();
     CLI::App* cmd =
         app.add_subcommand("demo", "the paper's protocol on exo, s1 and s2, then weight reuse");
-    cmd->add_option("--config", *config_path, "FILE.yaml with controller and plant parameters");
+    cmd->add_option("--config", *config_path, configOptionHelp());
     addDbOption(*cmd, *db_path);
     cmd->callback([config_path, db_path] { runDemo(*config_path, *db_path); });
 }

@@ -13,11 +13,11 @@
 #include "app/cli/weights_file.h"
 #include "core/config/controller_factory.h"
 #include "core/config/exercise_file.h"
-#include "core/config/session_config.h"
 #include "core/exercise/quintic_move.h"
 #include "core/io/csv_file.h"
 #include "core/io/measurement_csv.h"
 #include "core/runtime/session_trajectory.h"
+#include "services/session/config_file.h"
 
 namespace exo::cli {
 namespace {
@@ -32,11 +32,11 @@ struct ReplayOptions {
 // own trajectory code, from the first recorded posture), or the exercise alone.
 class ReplayTrajectory {
   public:
-    ReplayTrajectory(const Exercise& exercise, const RunConfig& config, const ReplayOptions& o,
-                     const std::vector<MeasuredRow>& rows)
+    ReplayTrajectory(const Exercise& exercise, const services::ConfigFile& file,
+                     const ReplayOptions& o, const std::vector<MeasuredRow>& rows)
         : exercise_(exercise), source_(exercise) {
-        const SessionParams params =
-            loadSessionParams(o.run.request.config_path, config.period, config.plant.limits);
+        const RunConfig& config = file.run;
+        const SessionParams& params = file.session;
         const bool approach = o.run.request.approach.value_or(params.approach.enabled);
         if (!approach || rows.empty()) return;
         // The loop anchors its approach on the first cycle's reading, for as long as the
@@ -67,8 +67,8 @@ class ReplayTrajectory {
 };
 
 void runReplay(const ReplayOptions& o) {
-    RunConfig config;
-    if (!o.run.request.config_path.empty()) config = loadRunConfig(o.run.request.config_path);
+    const services::ConfigFile file = services::readConfigFile(o.run.request.config_path);
+    const RunConfig& config = file.run;
     const Exercise exercise = o.run.request.exercise == "paper"
                                   ? paperProtocol()
                                   : loadExerciseFile(o.run.request.exercise);
@@ -76,7 +76,7 @@ void runReplay(const ReplayOptions& o) {
     auto controller = makeController(config);
     if (!o.run.weights_in.empty()) controller->loadLearnedState(readBinaryFile(o.run.weights_in));
     const auto rows = readMeasurementCsv(o.in_path, config.period);
-    ReplayTrajectory trajectory(exercise, config, o, rows);
+    ReplayTrajectory trajectory(exercise, file, o, rows);
 
     CsvFile out(o.out_path);
     auto it = std::back_inserter(out.buffer());

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/cli/weights_file.h"
+#include "services/session/resource_paths.h"
 
 namespace exo::cli {
 
@@ -20,12 +21,18 @@ services::SessionOptions RunOptions::session(const std::string& command, bool re
     return s;
 }
 
+std::string configOptionHelp() {
+    const std::string defaults = services::resourceFile("config/default.yaml").string();
+    return fmt::format(
+        "FILE.yaml with controller, plant, session and safety parameters; keys not "
+        "given keep their defaults (built in, as listed in {})",
+        defaults.empty() ? "share/exorehab/config/default.yaml" : defaults);
+}
+
 void addExerciseOptions(CLI::App& cmd, services::RunRequest& r) {
     cmd.add_option("--exercise", r.exercise, "paper (the protocol of seed 000) or FILE.yaml")
         ->capture_default_str();
-    cmd.add_option("--config", r.config_path,
-                   "FILE.yaml with controller, plant and session parameters (defaults: "
-                   "resources/config/default.yaml); keys not given keep their defaults");
+    cmd.add_option("--config", r.config_path, configOptionHelp());
 }
 
 void addApproachOption(CLI::App& cmd, std::optional<bool>& approach) {

@@ -28,6 +28,8 @@ struct RunOptions {
     services::SessionOptions session(const std::string& command, bool realtime) const;
 };
 
+// --config's help: what the defaults are and where their file is installed.
+std::string configOptionHelp();
 // --exercise, --config.
 void addExerciseOptions(CLI::App& cmd, services::RunRequest& request);
 // --approach on|off into `approach` (unset: the config's session.approach, on by default).

@@ -132,8 +132,7 @@ void addSessionRunCommand(CLI::App& session) {
                     "one that did not complete")
         ->check(CLI::PositiveNumber)
         ->excludes(reuse);
-    cmd->add_option("--config", o->request.config_path,
-                    "FILE.yaml with controller, plant and session parameters");
+    cmd->add_option("--config", o->request.config_path, configOptionHelp());
     addApproachOption(*cmd, o->request.approach);
     cmd->add_option("--seed", o->request.seed, "seed of the measurement noise")
         ->capture_default_str();

@@ -1,5 +1,8 @@
 #include "core/config/yaml_fields.h"
 
+#include <fstream>
+#include <sstream>
+
 #include <fmt/format.h>
 
 namespace exo {
@@ -109,10 +112,18 @@ void YamlFields::read(const YAML::Node& map, const std::string& key, const char*
 }
 
 YAML::Node loadYamlFile(const std::string& path) {
+    std::string text;
+    return loadYamlFile(path, text);
+}
+
+YAML::Node loadYamlFile(const std::string& path, std::string& text) {
+    std::ifstream in(path);
+    if (!in) throw ConfigError(fmt::format("cannot read '{}': no such file or not readable", path));
+    std::ostringstream out;
+    out << in.rdbuf();
+    text = out.str();
     try {
-        return YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-        throw ConfigError(fmt::format("cannot read '{}': no such file or not readable", path));
+        return YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         throw ConfigError(
             fmt::format("{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.msg));

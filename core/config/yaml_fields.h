@@ -42,5 +42,7 @@ class YamlFields {
 
 // Loads a YAML file; throws ConfigError naming the file and line on syntax errors.
 YAML::Node loadYamlFile(const std::string& path);
+// The same, keeping the file's text (what was read is what was parsed).
+YAML::Node loadYamlFile(const std::string& path, std::string& text);
 
 }  // namespace exo

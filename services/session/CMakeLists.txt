@@ -9,6 +9,8 @@ add_library(exorehab_services STATIC
   session_json.cpp
   session_service.cpp
   config_snapshot.cpp
+  config_file.cpp
+  resource_paths.cpp
   live_feed.cpp
   event_lines.cpp
 )
@@ -16,5 +18,3 @@ target_include_directories(exorehab_services PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_services
   PUBLIC exorehab_config exorehab_hal exorehab_db nlohmann_json::nlohmann_json
   PRIVATE exorehab_warnings)
-target_compile_definitions(exorehab_services
-  PRIVATE EXOREHAB_DEFAULT_CONFIG="${EXOREHAB_RESOURCE_DIR}/config/default.yaml")

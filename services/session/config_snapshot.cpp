@@ -1,26 +1,11 @@
 // configSnapshot (session_service.h): what a recorded session ran with.
-#include <fstream>
-#include <sstream>
-
 #include <yaml-cpp/yaml.h>
 
 #include "services/session/session_service.h"
 
 namespace exo::services {
-namespace {
-
-std::string fileText(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return {};
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-}  // namespace
-
 std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
-    const std::string source = run.config_path.empty() ? EXOREHAB_DEFAULT_CONFIG : run.config_path;
+    const ConfigFile& file = run.config_file;
     YAML::Emitter out;
     out << YAML::BeginMap;
     out << YAML::Key << "controller_kind" << YAML::Value << run.config.controller_kind;
@@ -41,13 +26,13 @@ std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
     }
     out << YAML::EndSeq;
     out << YAML::Key << "injections" << YAML::Value << YAML::Flow << o.injections;
-    out << YAML::Key << "config_file" << YAML::Value << source;
-    const std::string text = fileText(source);
+    // The text the run was configured from, as read (not read again here).
+    out << YAML::Key << "config_file" << YAML::Value << file.path;
     out << YAML::Key << "config" << YAML::Value;
-    if (text.empty()) {
-        out << "(built-in defaults: the file could not be read)";
+    if (file.built_in && file.text.empty()) {
+        out << "(built-in defaults: their file config/default.yaml could not be found)";
     } else {
-        out << YAML::Literal << text;
+        out << YAML::Literal << file.text;
     }
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";

@@ -77,9 +77,9 @@ std::array<JointLimits, kJoints> requestedRangeOfMotion(const RunRequest& o,
 
 void applyConfigChoices(const RunRequest& o, ResolvedRun& run) {
     run.seed = o.seed;
-    run.config_path = o.config_path;
     run.approach = o.approach;
-    if (!o.config_path.empty()) run.config = loadRunConfig(o.config_path);
+    run.config_file = readConfigFile(o.config_path);
+    run.config = run.config_file.run;
     if (o.velocity_noise) run.config.plant.sensor.velocity_noise_sigma = *o.velocity_noise;
     run.config.plant.validate();
     if (o.controller) {

@@ -12,6 +12,7 @@
 #include "core/exercise/exercise.h"
 #include "core/model/plant_choice.h"
 #include "core/model/plant_params.h"
+#include "services/session/config_file.h"
 
 namespace exo::services {
 
@@ -44,7 +45,8 @@ struct RunRequest {
 
 // What a request resolves to, validated.
 struct ResolvedRun {
-    RunConfig config;
+    ConfigFile config_file;  // the config as read, once (the snapshot records its text)
+    RunConfig config;        // config_file.run with the request's choices (noise, controller)
     SubjectSpec subject;
     Exercise exercise;
     double duration = 0.0;
@@ -54,7 +56,6 @@ struct ResolvedRun {
     // The range of motion the session may use: the device's, or the subject's narrower one.
     std::array<JointLimits, kJoints> range_of_motion{};
     std::uint64_t seed = 1;        // of the measurement noise
-    std::string config_path;       // where config came from (empty: the built-in defaults)
     std::optional<bool> approach;  // overrides session.approach when set
 };
 
@@ -66,8 +67,8 @@ std::array<JointLimits, kJoints> requestedRangeOfMotion(const RunRequest& reques
 
 // Throws std::invalid_argument or ConfigError with what is wrong.
 ResolvedRun resolveRun(const RunRequest& request);
-// The part of a request every run shares: the config file, the noise, the controller,
-// the seed. Throws as resolveRun.
+// The part of a request every run shares: the config file (read here, once), the noise,
+// the controller, the seed. Throws as resolveRun.
 void applyConfigChoices(const RunRequest& request, ResolvedRun& run);
 
 }  // namespace exo::services

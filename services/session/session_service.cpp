@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "core/config/session_config.h"
 #include "core/exercise/line_trajectory.h"
 #include "core/runtime/session_runner.h"
 #include "services/session/session_backend.h"
@@ -29,7 +28,8 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
                   SessionListener* listener) {
     requirePacedForRealHardware(o.backend, o.realtime, o.command);
     Assembly a;
-    a.params = loadSessionParams(run.config_path, run.config.period, run.range_of_motion);
+    a.params = run.config_file.session;
+    a.params.safety.range_of_motion = run.range_of_motion;
     a.params.realtime = o.realtime;
     a.params.safety.watchdog_enabled = o.realtime;
     a.params.wait_for_consumers = !o.realtime;

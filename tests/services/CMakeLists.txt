@@ -10,9 +10,12 @@ add_executable(exorehab_services_tests
   test_database_moved_session.cpp
   test_session_approach.cpp
   test_telemetry_layout_sessions.cpp
+  test_config_file.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services GTest::gtest_main
   exorehab_warnings)
 target_compile_definitions(exorehab_services_tests
   PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")
+# test_config_file: the defaults' file is the build tree's copy.
+add_dependencies(exorehab_services_tests exorehab_build_tree_resources)
 gtest_discover_tests(exorehab_services_tests PROPERTIES LABELS services DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,6 @@
 // The session service: one supervised loop for every caller, its stops, its refusals.
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <unistd.h>
@@ -77,10 +76,7 @@ class StopAt final : public services::SessionListener {
 // A free-running loop runs ahead of its consumers by at most the telemetry ring: with a
 // small ring, a command the listener posts at 1 s lands within 256 cycles.
 services::ResolvedRun withSmallRing(services::ResolvedRun run) {
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("exorehab-small-ring-" + std::to_string(::getpid()) + ".yaml");
-    std::ofstream(path) << "session: {telemetry_capacity: 256}\n";
-    run.config_path = path.string();
+    run.config_file.session.telemetry_capacity = 256;
     return run;
 }
 

@@ -23,8 +23,6 @@ add_executable(exorehab_ui_session_tests test_session_page.cpp ui_app_fixture.cp
 set_target_properties(exorehab_ui_session_tests PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui_session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exorehab_ui_session_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
-target_compile_definitions(exorehab_ui_session_tests
-  PRIVATE EXOREHAB_DEFAULT_CONFIG="${EXOREHAB_RESOURCE_DIR}/config/default.yaml")
 add_test(NAME ui.session_page COMMAND exorehab_ui_session_tests)
 set_tests_properties(ui.session_page PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")

@@ -1,0 +1,38 @@
+# What `cmake --install` puts where (FHS), and the build tree's copy of the same resources.
+# The executables find their resources at run time from their own location
+# (services/session/resource_paths.h): <prefix>/bin/x -> <prefix>/share/exorehab. Hence bin/
+# and share/ here, not GNUInstallDirs' overridable folders.
+#
+# The translations are not installed: lrelease's .qm files are compiled into `exorehab`
+# (qt_add_translations in ui/app/CMakeLists.txt, :/i18n).
+
+set(EXOREHAB_DATA_DESTINATION share/exorehab)
+file(GLOB EXOREHAB_CONFIG_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/config/*.yaml)
+file(GLOB EXOREHAB_EXERCISE_FILES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/resources/exercises/*.yaml)
+
+install(TARGETS exorehab exorehab-cli RUNTIME DESTINATION bin)
+install(FILES ${EXOREHAB_CONFIG_FILES} DESTINATION ${EXOREHAB_DATA_DESTINATION}/config)
+install(FILES ${EXOREHAB_EXERCISE_FILES} DESTINATION ${EXOREHAB_DATA_DESTINATION}/exercises)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/exorehab.desktop
+  DESTINATION share/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/exorehab.svg
+  DESTINATION share/icons/hicolor/scalable/apps)
+
+# The build tree: the same layout under <build>/share/exorehab, marked as the build's, so that
+# ./build/app/cli/exorehab-cli (and the tests) find it as an installed one finds its own.
+set(EXOREHAB_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${EXOREHAB_DATA_DESTINATION})
+file(WRITE ${EXOREHAB_BUILD_DATA_DIR}/.build-tree
+  "The resources of the build tree ${PROJECT_BINARY_DIR}, copied from the sources at build time.\n")
+set(EXOREHAB_BUILD_DATA_FILES)
+foreach(src IN LISTS EXOREHAB_CONFIG_FILES EXOREHAB_EXERCISE_FILES)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/resources ${src})
+  set(out ${EXOREHAB_BUILD_DATA_DIR}/${rel})
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${out}
+    DEPENDS ${src} COMMENT "Copying resources/${rel} into the build tree" VERBATIM)
+  list(APPEND EXOREHAB_BUILD_DATA_FILES ${out})
+endforeach()
+add_custom_target(exorehab_build_tree_resources ALL DEPENDS ${EXOREHAB_BUILD_DATA_FILES})
+add_dependencies(exorehab exorehab_build_tree_resources)
+add_dependencies(exorehab-cli exorehab_build_tree_resources)

@@ -1,0 +1,33 @@
+#include "services/session/config_file.h"
+
+#include "core/config/session_config.h"
+#include "core/config/yaml_fields.h"
+#include "services/session/resource_paths.h"
+
+namespace exo::services {
+
+ConfigFile readConfigFile(const std::string& path) {
+    ConfigFile c;
+    c.session.period = c.run.period;
+    c.session.safety.range_of_motion = c.run.plant.limits;
+    if (path.empty()) {
+        c.path = resourceFile("config/default.yaml").string();
+        // Only its text is kept: the values are the built-in ones (test_config checks they agree).
+        // Unreadable or missing, the snapshot says so.
+        try {
+            if (!c.path.empty()) loadYamlFile(c.path, c.text);
+        } catch (const ConfigError&) {
+        }
+        return c;
+    }
+    c.built_in = false;
+    c.path = path;
+    const YAML::Node root = loadYamlFile(path, c.text);
+    applyRunConfig(root, path, c.run);
+    c.session.period = c.run.period;
+    c.session.safety.range_of_motion = c.run.plant.limits;
+    applySessionConfig(root, path, c.session);
+    return c;
+}
+
+}  // namespace exo::services
