@@ -38,6 +38,7 @@ add_subdirectory(app)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ExoRehabInstall)
+include(ExoRehabPackage)
 
 if(EXOREHAB_BUILD_TESTS)
   enable_testing()

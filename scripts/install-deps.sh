@@ -12,6 +12,8 @@ packages=(
   fonts-dejavu-core  # text on the offscreen platform (fontconfig)
   xvfb xauth imagemagick poppler-utils  # screenshots (xvfb-run, import), PDF checks
   clang-format-14  # the formatting test
+  dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps computes the package's Depends (tests/install)
+  desktop-file-utils  # tests/install: desktop-file-validate on the menu entry
   qemu-system-x86 linux-image-amd64 busybox-static cpio  # tests/vm: SocketCAN on a real kernel
 )
 missing=()

@@ -1,6 +1,6 @@
 # The installed application (label install): `cmake --install` into a DESTDIR, and the .deb
 # that cpack builds (dpkg-dev for dpkg-shlibdeps), each run away from the source and build trees.
-foreach(case IN ITEMS destdir)
+foreach(case IN ITEMS destdir deb)
   add_test(NAME install.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${case} ${CMAKE_COMMAND}
       ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

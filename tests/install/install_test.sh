@@ -60,6 +60,8 @@ for f in bin/exorehab bin/exorehab-cli share/exorehab/config/default.yaml \
 done
 [ ! -e "$data/.build-tree" ] || fail "the build tree's marker was installed"
 grep -q "^Exec=exorehab$" "$usr/share/applications/exorehab.desktop" || fail "desktop Exec"
+desktop-file-validate "$usr/share/applications/exorehab.desktop" >"$work/desktop.txt" 2>&1 ||
+    fail "desktop-file-validate: $(cat "$work/desktop.txt")"
 # Neither tree may be named in what was installed (no compile-time resource path).
 for tree in "$source" "$build"; do
     if grep -rlF -- "$tree" "$root" >"$work/leaks.txt"; then
