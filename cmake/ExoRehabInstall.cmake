@@ -22,9 +22,11 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/exorehab.svg
 # The build tree: the same layout under <build>/share/exorehab, marked as the build's, so that
 # ./build/app/cli/exorehab-cli (and the tests) find it as an installed one finds its own.
 set(EXOREHAB_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${EXOREHAB_DATA_DESTINATION})
-file(WRITE ${EXOREHAB_BUILD_DATA_DIR}/.build-tree
-  "The resources of the build tree ${PROJECT_BINARY_DIR}, copied from the sources at build time.\n")
-set(EXOREHAB_BUILD_DATA_FILES)
+set(EXOREHAB_BUILD_DATA_FILES ${EXOREHAB_BUILD_DATA_DIR}/.build-tree)
+add_custom_command(OUTPUT ${EXOREHAB_BUILD_DATA_DIR}/.build-tree
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${EXOREHAB_BUILD_DATA_DIR}
+  COMMAND ${CMAKE_COMMAND} -E touch ${EXOREHAB_BUILD_DATA_DIR}/.build-tree
+  COMMENT "Marking build/share/exorehab as the build tree's resources" VERBATIM)
 foreach(src IN LISTS EXOREHAB_CONFIG_FILES EXOREHAB_EXERCISE_FILES)
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/resources ${src})
   set(out ${EXOREHAB_BUILD_DATA_DIR}/${rel})
