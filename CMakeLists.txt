@@ -36,6 +36,10 @@ add_subdirectory(services)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ExoRehabInstall)
+include(ExoRehabPackage)
+
 if(EXOREHAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
