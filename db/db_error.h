@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/validation/validation_issue.h"
+
 namespace exo::db {
 
 class DbError : public std::runtime_error {
@@ -19,10 +21,21 @@ class DbError : public std::runtime_error {
 };
 
 // Bad input to a repository (a subject's mass out of range, a duplicate name...):
-// nothing was written.
+// nothing was written. what() is English for the CLI; issues() says the same as data
+// (empty for the few refusals that name no field, such as a bad rescue file).
 class ValidationError : public std::invalid_argument {
   public:
-    using std::invalid_argument::invalid_argument;
+    explicit ValidationError(const std::string& message) : std::invalid_argument(message) {}
+    explicit ValidationError(ValidationIssues issues)
+        : std::invalid_argument(issues.empty() ? std::string("invalid input")
+                                               : issues.front().message),
+          issues_(std::move(issues)) {}
+    explicit ValidationError(ValidationIssue issue)
+        : ValidationError(ValidationIssues{std::move(issue)}) {}
+    const ValidationIssues& issues() const noexcept { return issues_; }
+
+  private:
+    ValidationIssues issues_;
 };
 
 }  // namespace exo::db

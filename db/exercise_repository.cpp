@@ -63,28 +63,47 @@ Exercise runnableExercise(const ExerciseRecord& r) {
     return e;
 }
 
-void validateExerciseRecord(const ExerciseRecord& r,
-                            const std::array<JointLimits, kJoints>& device_limits) {
+ValidationIssues exerciseRecordIssues(const ExerciseRecord& r,
+                                      const std::array<JointLimits, kJoints>& device_limits) {
     const Exercise& e = r.exercise;
-    if (e.name.empty() || e.name.size() > 64) {
-        throw ValidationError(
-            fmt::format("exercise name '{}' must have 1 to 64 characters", e.name));
+    ValidationIssues out;
+    if (e.name.empty() || e.name.size() > kExerciseNameMaxLength) {
+        out.push_back({exercise_field::kName, -1,
+                       e.name.empty() ? ValidationRule::Required : ValidationRule::TooLong,
+                       static_cast<double>(e.name.size()),
+                       static_cast<double>(kExerciseNameMaxLength), std::nullopt,
+                       fmt::format("exercise name '{}' must have 1 to {} characters", e.name,
+                                   kExerciseNameMaxLength)});
     }
     if (!std::isfinite(e.duration) || e.duration <= 0.0) {
-        throw ValidationError(
-            fmt::format("exercise '{}': duration {} s must be a positive number of seconds", e.name,
-                        e.duration));
+        out.push_back({exercise_field::kDuration, -1, ValidationRule::NotPositive, e.duration, 0.0,
+                       std::nullopt,
+                       fmt::format("exercise '{}': duration {} s must be a positive number of "
+                                   "seconds",
+                                   e.name, e.duration)});
+        return out;
     }
     if (!std::isfinite(r.ramp_in_s) || r.ramp_in_s < 0.0 || r.ramp_in_s >= e.duration) {
-        throw ValidationError(fmt::format(
-            "exercise '{}': ramp_in (ramp-in) {} s must be at least 0 and shorter than the "
-            "duration ({} s)",
-            e.name, r.ramp_in_s, e.duration));
+        out.push_back(
+            {exercise_field::kRampIn, -1,
+             r.ramp_in_s >= e.duration ? ValidationRule::NotBelow : ValidationRule::BelowMinimum,
+             r.ramp_in_s, r.ramp_in_s >= e.duration ? e.duration : 0.0, std::nullopt,
+             fmt::format("exercise '{}': ramp_in (ramp-in) {} s must be at least 0 and "
+                         "shorter than the duration ({} s)",
+                         e.name, r.ramp_in_s, e.duration)});
+        return out;
     }
-    try {
-        validateExercise(runnableExercise(r), device_limits);
-    } catch (const std::invalid_argument& ex) {
-        throw ValidationError(fmt::format("exercise '{}': {}", e.name, ex.what()));
+    for (ValidationIssue& i : exerciseIssues(runnableExercise(r), device_limits)) {
+        i.message = fmt::format("exercise '{}': {}", e.name, i.message);
+        out.push_back(std::move(i));
+    }
+    return out;
+}
+
+void validateExerciseRecord(const ExerciseRecord& r,
+                            const std::array<JointLimits, kJoints>& device_limits) {
+    if (ValidationIssues issues = exerciseRecordIssues(r, device_limits); !issues.empty()) {
+        throw ValidationError(std::move(issues));
     }
 }
 
@@ -117,14 +136,24 @@ std::int64_t ExerciseRepository::add(const ExerciseRecord& r,
                                      const std::array<JointLimits, kJoints>& device_limits) {
     validateExerciseRecord(r, device_limits);
     if (findByName(r.exercise.name)) {
-        throw ValidationError(
+        throw ValidationError(ValidationIssue{
+            exercise_field::kName, -1, ValidationRule::Duplicate, 0.0, 0.0, std::nullopt,
             fmt::format("an exercise named '{}' already exists: names are unique, choose another",
-                        r.exercise.name));
+                        r.exercise.name)});
     }
     Transaction tx(c_);
     const std::int64_t id = insertExerciseRow(c_, r);
     tx.commit();
     return id;
+}
+
+void ExerciseRepository::remove(const std::string& name) {
+    const ExerciseRecord r = getByName(name);
+    if (r.is_preset) {
+        throw ValidationError(fmt::format("exercise '{}' is a preset and cannot be removed", name));
+    }
+    // Sessions keep their own snapshot; their link to the exercise goes (ON DELETE SET NULL).
+    c_.prepare("DELETE FROM exercise WHERE id = ?").bind(1, r.id).run();
 }
 
 std::vector<ExerciseRecord> ExerciseRepository::list() const { return query(c_, "", ""); }
@@ -138,10 +167,11 @@ std::optional<ExerciseRecord> ExerciseRepository::findByName(const std::string& 
 ExerciseRecord ExerciseRepository::getByName(const std::string& name) const {
     auto r = findByName(name);
     if (!r) {
-        throw ValidationError(fmt::format(
-            "no exercise named '{}' (see `exorehab-cli exercise list`; the paper's protocol is "
-            "'paper')",
-            name));
+        throw ValidationError(ValidationIssue{
+            exercise_field::kName, -1, ValidationRule::NotFound, 0.0, 0.0, std::nullopt,
+            fmt::format("no exercise named '{}' (see `exorehab-cli exercise list`; the paper's "
+                        "protocol is 'paper')",
+                        name)});
     }
     return *r;
 }

@@ -24,7 +24,13 @@ struct ExerciseRecord {
 // (ramp_in_s is what the editor and the row hold; exercise.ramp_in follows it).
 Exercise runnableExercise(const ExerciseRecord& r);
 
-// Throws ValidationError naming the field, the value and what is accepted.
+inline constexpr std::size_t kExerciseNameMaxLength = 64;
+
+// Every fault of the record (its name, duration and ramp-in) and of its motion (core's
+// exerciseIssues, fields in exo::exercise_field); empty when valid.
+ValidationIssues exerciseRecordIssues(const ExerciseRecord& r,
+                                      const std::array<JointLimits, kJoints>& device_limits);
+// Throws ValidationError carrying exerciseRecordIssues (the first one's message as what()).
 void validateExerciseRecord(const ExerciseRecord& r,
                             const std::array<JointLimits, kJoints>& device_limits);
 
@@ -38,6 +44,9 @@ class ExerciseRepository {
     // Validates, refuses a name in use, stores in one transaction; returns the id.
     std::int64_t add(const ExerciseRecord& r,
                      const std::array<JointLimits, kJoints>& device_limits);
+    // Removes a stored exercise that is not a preset (undoing its creation); sessions that
+    // ran it keep their snapshot. Throws ValidationError for a preset or an unknown name.
+    void remove(const std::string& name);
     std::vector<ExerciseRecord> list() const;
     std::optional<ExerciseRecord> findByName(const std::string& name) const;
     // Throws ValidationError when no exercise has this name.

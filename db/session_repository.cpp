@@ -121,6 +121,15 @@ std::vector<SessionRecord> SessionRepository::list() const {
     return out;
 }
 
+std::vector<SessionRecord> SessionRepository::listForSubject(std::int64_t subject_id) const {
+    // One indexed read (session_by_subject), not a scan filtered here.
+    Statement st = c_.prepare(std::string(kSelect) + "WHERE s.subject_id = ? ORDER BY s.id DESC");
+    st.bind(1, subject_id);
+    std::vector<SessionRecord> out;
+    while (st.step()) out.push_back(readSession(st));
+    return out;
+}
+
 std::optional<SessionRecord> SessionRepository::find(std::int64_t id) const {
     Statement st = c_.prepare(std::string(kSelect) + "WHERE s.id = ?");
     st.bind(1, id);

@@ -67,6 +67,8 @@ class SessionRepository {
     // Throws DbError when the session is unknown or no longer running.
     void finish(std::int64_t id, const SessionEnd& end);
     std::vector<SessionRecord> list() const;
+    // One subject's sessions, newest first.
+    std::vector<SessionRecord> listForSubject(std::int64_t subject_id) const;
     std::optional<SessionRecord> find(std::int64_t id) const;
     // Throws ValidationError when there is no such session.
     SessionRecord get(std::int64_t id) const;

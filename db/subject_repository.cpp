@@ -44,60 +44,129 @@ Subject readSubject(const Statement& s) {
 
 }  // namespace
 
-void validateSubject(const Subject& s, const std::array<JointLimits, kJoints>& device_limits) {
-    if (s.code.empty() || s.code.size() > 32) {
-        throw ValidationError(fmt::format(
-            "subject code '{}' must have 1 to 32 characters (letters, digits, '-', '_')", s.code));
+namespace {
+
+ValidationIssue issue(const char* field, int joint, ValidationRule rule, double value, double limit,
+                      std::optional<double> limit_high, std::string message) {
+    return {field, joint, rule, value, limit, limit_high, std::move(message)};
+}
+
+void checkCode(const std::string& code, ValidationIssues& out) {
+    if (code.empty() || code.size() > kSubjectCodeMaxLength) {
+        out.push_back(
+            issue(subject_field::kCode, -1,
+                  code.empty() ? ValidationRule::Required : ValidationRule::TooLong,
+                  static_cast<double>(code.size()), static_cast<double>(kSubjectCodeMaxLength),
+                  std::nullopt,
+                  fmt::format(
+                      "subject code '{}' must have 1 to {} characters (letters, digits, '-', '_')",
+                      code, kSubjectCodeMaxLength)));
+        return;
     }
-    for (char ch : s.code) {
+    for (char ch : code) {
         if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') {
-            throw ValidationError(
-                fmt::format("subject code '{}' has '{}': use letters, digits, '-' and '_' only (a "
-                            "pseudonymous code, never a name)",
-                            s.code, ch));
+            out.push_back(issue(subject_field::kCode, -1, ValidationRule::BadCharacter,
+                                static_cast<unsigned char>(ch), 0.0, std::nullopt,
+                                fmt::format("subject code '{}' has '{}': use letters, digits, "
+                                            "'-' and '_' only (a pseudonymous code, never a name)",
+                                            code, ch)));
+            return;
         }
     }
-    if (s.sex != 'F' && s.sex != 'M') {
-        throw ValidationError(fmt::format("subject sex '{}' must be F or M", s.sex));
+}
+
+void checkBody(const Subject& s, ValidationIssues& out) {
+    if (!std::isfinite(s.body_mass_kg) || s.body_mass_kg < kBodyMassMin ||
+        s.body_mass_kg > kBodyMassMax) {
+        out.push_back(issue(subject_field::kBodyMass, -1, ValidationRule::OutOfRange,
+                            s.body_mass_kg, kBodyMassMin, kBodyMassMax,
+                            fmt::format("subject {}: body mass {} kg is outside the supported "
+                                        "range {}..{} kg",
+                                        s.code, s.body_mass_kg, kBodyMassMin, kBodyMassMax)));
     }
-    const int year = currentYear();
-    if (s.birth_year < 1900 || s.birth_year > year) {
-        throw ValidationError(
-            fmt::format("subject birth year {} must be between 1900 and {}", s.birth_year, year));
+    if (!std::isfinite(s.height_m) || s.height_m < kHeightMin || s.height_m > kHeightMax) {
+        out.push_back(issue(subject_field::kHeight, -1, ValidationRule::OutOfRange, s.height_m,
+                            kHeightMin, kHeightMax,
+                            fmt::format("subject {}: height {} m is outside the supported range "
+                                        "{:.1f}..{:.1f} m",
+                                        s.code, s.height_m, kHeightMin, kHeightMax)));
     }
-    if (s.dominant_side && *s.dominant_side != "left" && *s.dominant_side != "right") {
-        throw ValidationError(
-            fmt::format("subject dominant side '{}' must be left or right", *s.dominant_side));
-    }
-    try {
-        armSegmentsFromAnthropometry(s.body());  // says which range mass and height must be in
-    } catch (const std::invalid_argument& e) {
-        throw ValidationError(fmt::format("subject {}: {}", s.code, e.what()));
-    }
+}
+
+void checkRanges(const Subject& s, const std::array<JointLimits, kJoints>& device_limits,
+                 ValidationIssues& out) {
     for (int j = 0; j < kJoints; ++j) {
         if (!s.rom[j]) continue;
         const RangeOfMotion& r = *s.rom[j];
         const JointLimits& d = device_limits[j];
         if (!std::isfinite(r.min) || !std::isfinite(r.max) || r.min >= r.max) {
-            throw ValidationError(
+            out.push_back(issue(
+                subject_field::kRangeOfMotion, j, ValidationRule::NotBelow, r.min, r.max,
+                std::nullopt,
                 fmt::format("range of motion of joint {} ({}): min {} rad must be below max {} rad",
-                            j + 1, kJointNames[j], r.min, r.max));
-        }
-        if (r.min < d.position_min || r.max > d.position_max) {
-            throw ValidationError(fmt::format(
-                "range of motion of joint {} ({}) [{}, {}] rad must lie inside the device's "
-                "range [{}, {}] rad",
-                j + 1, kJointNames[j], r.min, r.max, d.position_min, d.position_max));
+                            j + 1, kJointNames[j], r.min, r.max)));
+        } else if (r.min < d.position_min || r.max > d.position_max) {
+            out.push_back(issue(
+                subject_field::kRangeOfMotion, j, ValidationRule::OutOfRange,
+                r.min < d.position_min ? r.min : r.max, d.position_min, d.position_max,
+                fmt::format("range of motion of joint {} ({}) [{}, {}] rad must lie inside the "
+                            "device's range [{}, {}] rad",
+                            j + 1, kJointNames[j], r.min, r.max, d.position_min, d.position_max)));
         }
     }
 }
+
+}  // namespace
+
+ValidationIssues subjectIssues(const Subject& s,
+                               const std::array<JointLimits, kJoints>& device_limits) {
+    ValidationIssues out;
+    checkCode(s.code, out);
+    if (s.sex != 'F' && s.sex != 'M') {
+        out.push_back(issue(subject_field::kSex, -1, ValidationRule::NotOneOf, s.sex, 0.0,
+                            std::nullopt, fmt::format("subject sex '{}' must be F or M", s.sex)));
+    }
+    const int year = currentYear();
+    if (s.birth_year < kBirthYearMin || s.birth_year > year) {
+        out.push_back(issue(subject_field::kBirthYear, -1, ValidationRule::OutOfRange, s.birth_year,
+                            kBirthYearMin, year,
+                            fmt::format("subject birth year {} must be between {} and {}",
+                                        s.birth_year, kBirthYearMin, year)));
+    }
+    if (s.dominant_side && *s.dominant_side != "left" && *s.dominant_side != "right") {
+        out.push_back(issue(
+            subject_field::kDominantSide, -1, ValidationRule::NotOneOf, 0.0, 0.0, std::nullopt,
+            fmt::format("subject dominant side '{}' must be left or right", *s.dominant_side)));
+    }
+    checkBody(s, out);
+    checkRanges(s, device_limits, out);
+    return out;
+}
+
+void validateSubject(const Subject& s, const std::array<JointLimits, kJoints>& device_limits) {
+    if (ValidationIssues issues = subjectIssues(s, device_limits); !issues.empty()) {
+        throw ValidationError(std::move(issues));
+    }
+}
+
+namespace {
+
+ValidationError unknownCode(const std::string& code) {
+    return ValidationError(
+        issue(subject_field::kCode, -1, ValidationRule::NotFound, 0.0, 0.0, std::nullopt,
+              fmt::format("no subject with code '{}' (see `exorehab-cli subject list`)", code)));
+}
+
+}  // namespace
 
 std::int64_t SubjectRepository::add(const Subject& s,
                                     const std::array<JointLimits, kJoints>& device_limits) {
     validateSubject(s, device_limits);
     if (findByCode(s.code)) {
-        throw ValidationError(fmt::format(
-            "a subject with code '{}' already exists: codes are unique, choose another", s.code));
+        throw ValidationError(issue(
+            subject_field::kCode, -1, ValidationRule::Duplicate, 0.0, 0.0, std::nullopt,
+            fmt::format("a subject with code '{}' already exists: codes are unique, choose another",
+                        s.code)));
     }
     Statement st = c_.prepare(
         "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m, dominant_side, "
@@ -156,11 +225,20 @@ std::optional<Subject> SubjectRepository::findByCode(const std::string& code) co
 
 Subject SubjectRepository::getByCode(const std::string& code) const {
     auto s = findByCode(code);
-    if (!s) {
-        throw ValidationError(
-            fmt::format("no subject with code '{}' (see `exorehab-cli subject list`)", code));
-    }
+    if (!s) throw unknownCode(code);
     return *s;
+}
+
+void SubjectRepository::remove(const std::string& code) {
+    const Subject s = getByCode(code);
+    Statement count = c_.prepare("SELECT COUNT(*) FROM session WHERE subject_id = ?");
+    count.bind(1, s.id);
+    count.step();
+    if (count.getInt(0) > 0) {
+        throw ValidationError(fmt::format(
+            "subject '{}' has sessions and cannot be removed: archive it instead", code));
+    }
+    c_.prepare("DELETE FROM subject WHERE id = ?").bind(1, s.id).run();
 }
 
 void SubjectRepository::setArchived(const std::string& code, bool archived) {

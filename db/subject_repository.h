@@ -9,6 +9,7 @@
 
 #include "core/model/body_segments.h"
 #include "core/model/plant_params.h"
+#include "core/validation/validation_issue.h"
 #include "db/connection.h"
 
 namespace exo::db {
@@ -37,8 +38,24 @@ struct Subject {
     Anthropometry body() const { return {body_mass_kg, height_m}; }
 };
 
-// Throws ValidationError naming the field, its value and what is accepted.
+// The names of a subject's fields in its ValidationIssues, and the bounds they are held to.
+namespace subject_field {
+inline constexpr const char* kCode = "code";
+inline constexpr const char* kSex = "sex";
+inline constexpr const char* kBirthYear = "birth_year";
+inline constexpr const char* kBodyMass = "body_mass_kg";
+inline constexpr const char* kHeight = "height_m";
+inline constexpr const char* kDominantSide = "dominant_side";
+inline constexpr const char* kRangeOfMotion = "rom";  // `joint` says which
+}  // namespace subject_field
+inline constexpr std::size_t kSubjectCodeMaxLength = 32;
+inline constexpr int kBirthYearMin = 1900;
+
+// Every field's fault (a field may have one at most); empty when the subject is valid.
 // `device_limits`: a therapist's range must lie inside the device's.
+ValidationIssues subjectIssues(const Subject& s,
+                               const std::array<JointLimits, kJoints>& device_limits);
+// Throws ValidationError carrying subjectIssues (the first one's message as what()).
 void validateSubject(const Subject& s, const std::array<JointLimits, kJoints>& device_limits);
 
 class SubjectRepository {
@@ -55,6 +72,9 @@ class SubjectRepository {
     // Throws ValidationError when no subject has this code.
     Subject getByCode(const std::string& code) const;
     void setArchived(const std::string& code, bool archived);
+    // Removes a subject who has no sessions (undoing their registration). Throws
+    // ValidationError for an unknown code or one with sessions.
+    void remove(const std::string& code);
 
   private:
     Connection& c_;

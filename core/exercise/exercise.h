@@ -9,6 +9,7 @@
 
 #include "core/math/types.h"
 #include "core/model/plant_params.h"
+#include "core/validation/validation_issue.h"
 
 namespace exo {
 
@@ -41,10 +42,26 @@ Vec2 startPosition(const Exercise& exercise) noexcept;
 // phi = (0, -pi/2), starting at q = (0, pi/4) at rest; 40 s.
 Exercise paperProtocol();
 
-// Throws std::invalid_argument naming the joint, the limit and the value when the
-// exercise leaves the range of motion or exceeds a velocity or acceleration limit (with a
-// ramp-in, bounded over the ramp too), or naming `ramp_in` when it is negative or not
-// shorter than the duration.
+// The names of an exercise's fields in its ValidationIssues (`joint` says which joint).
+namespace exercise_field {
+inline constexpr const char* kName = "name";
+inline constexpr const char* kDuration = "duration";
+inline constexpr const char* kRampIn = "ramp_in";
+inline constexpr const char* kSinusoid = "sinusoid";  // A, B, omega, phi not finite
+inline constexpr const char* kOmega = "omega";
+inline constexpr const char* kPosition = "position";          // A +- |B| against the range
+inline constexpr const char* kVelocity = "velocity";          // peak |B| omega
+inline constexpr const char* kAcceleration = "acceleration";  // peak |B| omega^2
+inline constexpr const char* kStartPosition = "start_position";
+}  // namespace exercise_field
+
+// Every way the exercise leaves the range of motion or exceeds a velocity or acceleration
+// limit (with a ramp-in, bounded over the ramp too: a ramp-in too short for a sinusoid
+// that is itself within the limits is a RampInTooShort issue whose limit is the shortest
+// ramp-in that would do), and a negative ramp-in or one not shorter than the duration.
+ValidationIssues exerciseIssues(const Exercise& exercise,
+                                const std::array<JointLimits, kJoints>& limits);
+// Throws InvalidInput (a std::invalid_argument) carrying exerciseIssues when there are any.
 void validateExercise(const Exercise& exercise, const std::array<JointLimits, kJoints>& limits);
 
 }  // namespace exo

@@ -33,13 +33,16 @@ Segment segment(double body_mass, double height, double mass_ratio, double lengt
 }  // namespace
 
 ArmSegments armSegmentsFromAnthropometry(const Anthropometry& body) {
-    if (!std::isfinite(body.body_mass) || body.body_mass < 20.0 || body.body_mass > 250.0) {
-        throw std::invalid_argument(fmt::format(
-            "body mass {} kg is outside the supported range 20..250 kg", body.body_mass));
-    }
-    if (!std::isfinite(body.height) || body.height < 1.0 || body.height > 2.3) {
+    if (!std::isfinite(body.body_mass) || body.body_mass < kBodyMassMin ||
+        body.body_mass > kBodyMassMax) {
         throw std::invalid_argument(
-            fmt::format("height {} m is outside the supported range 1.0..2.3 m", body.height));
+            fmt::format("body mass {} kg is outside the supported range {}..{} kg", body.body_mass,
+                        kBodyMassMin, kBodyMassMax));
+    }
+    if (!std::isfinite(body.height) || body.height < kHeightMin || body.height > kHeightMax) {
+        throw std::invalid_argument(
+            fmt::format("height {} m is outside the supported range {:.1f}..{:.1f} m", body.height,
+                        kHeightMin, kHeightMax));
     }
     ArmSegments arm;
     arm.upper_arm = segment(body.body_mass, body.height, kUpperArmMass, kUpperArmLength,

@@ -22,7 +22,13 @@ struct ArmSegments {
     Segment forearm_hand;
 };
 
-// Throws std::invalid_argument when mass or height is outside a human range.
+// The human range a body's figures must lie in.
+inline constexpr double kBodyMassMin = 20.0;  // kg
+inline constexpr double kBodyMassMax = 250.0;
+inline constexpr double kHeightMin = 1.0;  // m
+inline constexpr double kHeightMax = 2.3;
+
+// Throws std::invalid_argument when mass or height is outside that range.
 ArmSegments armSegmentsFromAnthropometry(const Anthropometry& body);
 
 }  // namespace exo

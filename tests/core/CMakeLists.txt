@@ -5,6 +5,7 @@ add_executable(exorehab_core_tests
   test_simulator.cpp
   test_exercise.cpp
   test_exercise_ramp_in.cpp
+  test_exercise_issues.cpp
   test_nn_itsm.cpp
   test_learned_state.cpp
   test_config.cpp

@@ -1,8 +1,8 @@
 #pragma once
 // Whether an exercise fits the chosen subject and the device, explained in words that
 // name the joint and the limit ("Elbow: the exercise reaches 152° but P-0042's allowed
-// range ends at 130°"). The rules are core's validateExercise and db's
-// validateExerciseRecord: each limit is probed on its own, so every fault is named.
+// range ends at 130°"). The rules are core's exerciseIssues and db's
+// exerciseRecordIssues; their typed issues (field, rule, limit, value) are worded here.
 #include <optional>
 
 #include <QCoreApplication>
@@ -34,13 +34,16 @@ class ExerciseCheck {
     // `subject`: narrows the device's range to the range the therapist allows.
     ExerciseVerdict check(const db::ExerciseRecord& record,
                           const std::optional<db::Subject>& subject) const;
+    // Adds each issue to the verdict's field or motion list (a store's refusal, such as a
+    // duplicate name, as well as the check's). `subject`: whose range the limits were.
+    void place(const ValidationIssues& issues, const std::optional<db::Subject>& subject,
+               ExerciseVerdict& v) const;
 
     static QString jointName(int joint);
 
   private:
-    void checkJoint(const Exercise& e, int j, const std::array<JointLimits, kJoints>& limits,
-                    const std::optional<db::Subject>& subject, QStringList& out) const;
-    void checkRecordFields(const db::ExerciseRecord& record, ExerciseVerdict& v) const;
+    QString wordMotion(const ValidationIssue& issue,
+                       const std::optional<db::Subject>& subject) const;
 
     std::array<JointLimits, kJoints> device_;
 };

@@ -1,9 +1,10 @@
 #pragma once
 // Which field of the subject form is at fault, and why, in the form's words. The rules
-// are the database's (db::validateSubject): each field is checked on its own, inside a
-// subject that is valid everywhere else, so that every faulty field gets its message.
+// are the database's (db::subjectIssues): its typed issues name the field, the rule and
+// the limits, and this class words each one through tr(); it never reads db's text.
 #include <array>
 #include <map>
+#include <optional>
 
 #include <QCoreApplication>
 #include <QString>
@@ -25,12 +26,15 @@ class SubjectFieldCheck {
 
     // Empty when the database would accept `draft`.
     SubjectFieldErrors check(const db::Subject& draft) const;
+    // Each issue on its field, in the form's words (a store's refusal, e.g. a duplicate
+    // code, as well as the check's). Issues of no field of the form are left out.
+    SubjectFieldErrors place(const ValidationIssues& issues) const;
+
+    // The form's field an issue is about; none for a field the form does not show.
+    static std::optional<SubjectField> fieldOf(const ValidationIssue& issue);
+    QString word(const ValidationIssue& issue) const;
 
   private:
-    // The database's message for `field` alone, empty when it accepts it.
-    std::string databaseMessage(const db::Subject& draft, SubjectField field) const;
-    QString reword(const db::Subject& draft, SubjectField field, const QString& db_message) const;
-
     std::array<JointLimits, kJoints> limits_;
 };
 
