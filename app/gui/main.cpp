@@ -6,11 +6,14 @@
 
 #include <QApplication>
 #include <QMessageBox>
+#include <QUndoStack>
 
 #include "app/gui/gui_options.h"
 #include "core/runtime/realtime_setup.h"
 #include "db/database.h"
 #include "ui/app/app_context.h"
+#include "ui/app/app_settings.h"
+#include "ui/app/database_worker.h"
 #include "ui/app/main_window.h"
 #include "ui/app/session_page.h"
 #include "ui/app/translation.h"
@@ -54,7 +57,14 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
     QCoreApplication::setApplicationName(QStringLiteral("exorehab"));
-    exo::ui::installTranslation(app, QString::fromStdString(parsed.options.lang));
+    {
+        // --lang, remembered; without it the last one given, or the system's.
+        exo::ui::AppSettings settings;
+        QString lang = QString::fromStdString(parsed.options.lang);
+        if (lang.isEmpty()) lang = settings.language();
+        settings.setLanguage(lang);
+        exo::ui::installTranslation(app, lang);
+    }
 
     std::string path = parsed.options.db;
     std::unique_ptr<exo::db::Database> database;
@@ -69,11 +79,12 @@ int main(int argc, char** argv) {
                      n);
     }
 
-    exo::ui::AppContext context{*database};
+    exo::ui::DatabaseWorker worker(*database);
+    QUndoStack undo;
+    exo::ui::AppContext context{*database, worker, undo};
     exo::ui::MainWindow window(context);
-    exo::ui::SessionPage* session = exo::ui::installSessionPage(window, context);
-    session->setConfigPath(QString::fromStdString(parsed.options.config));
-    session->setInjections(parsed.options.injections);
+    window.sessionPage()->setConfigPath(QString::fromStdString(parsed.options.config));
+    window.sessionPage()->setInjections(parsed.options.injections);
     window.show();
     return app.exec();
 }

@@ -54,9 +54,37 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::EditCommands</name>
+    <message>
+        <location filename="../../ui/app/edit_commands.cpp" line="+40"/>
+        <source>Add subject %1</source>
+        <translation>Ajout du sujet %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Edit subject %1</source>
+        <translation>Modification du sujet %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Archive subject %1</source>
+        <translation>Archivage du sujet %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Unarchive subject %1</source>
+        <translation>Désarchivage du sujet %1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Add exercise %1</source>
+        <translation>Ajout de l&apos;exercice %1</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::ExerciseCheck</name>
     <message>
-        <location filename="../../ui/app/exercise_check.cpp" line="+56"/>
+        <location filename="../../ui/app/exercise_check.cpp" line="+32"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -66,7 +94,22 @@
         <translation>Coude</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+9"/>
+        <source>The duration must be a positive number of seconds.</source>
+        <translation>La durée doit être un nombre de secondes positif.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the centre A, the amplitude B, the frequency omega and the phase phi must be numbers.</source>
+        <translation>%1 : le centre A, l&apos;amplitude B, la fréquence oméga et la phase phi doivent être des nombres.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: the frequency omega must be zero or positive; use the phase phi to shift the motion.</source>
+        <translation>%1 : la fréquence oméga doit être nulle ou positive ; utilisez la phase phi pour décaler le mouvement.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>%1: the exercise reaches %2 but %3&apos;s allowed range ends at %4.</source>
         <translation>%1 : l&apos;exercice atteint %2 mais la plage autorisée de %3 s&apos;arrête à %4.</translation>
     </message>
@@ -86,22 +129,22 @@
         <translation>%1 : l&apos;exercice descend à %2 mais la plage de l&apos;appareil commence à %3.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>%1: the peak speed is %2 rad/s (%3°/s), above the device&apos;s speed limit of %4 rad/s (%5°/s). Lower the amplitude B or the frequency omega.</source>
         <translation>%1 : la vitesse maximale est de %2 rad/s (%3°/s), au-delà de la limite de vitesse de l&apos;appareil, %4 rad/s (%5°/s). Réduisez l&apos;amplitude B ou la fréquence oméga.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>%1: the peak acceleration is %2 rad/s², above the device&apos;s acceleration limit of %3 rad/s². Lower the frequency omega or the amplitude B.</source>
         <translation>%1 : l&apos;accélération maximale est de %2 rad/s², au-delà de la limite d&apos;accélération de l&apos;appareil, %3 rad/s². Réduisez la fréquence oméga ou l&apos;amplitude B.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
         <source>%1 to %2</source>
         <translation>de %1 à %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>%1: the start position %2 is outside %3&apos;s allowed range (%4).</source>
         <translation>%1 : la position de départ %2 est hors de la plage autorisée de %3 (%4).</translation>
     </message>
@@ -111,19 +154,39 @@
         <translation>%1 : la position de départ %2 est hors de la plage de l&apos;appareil (%3).</translation>
     </message>
     <message>
-        <location line="+26"/>
-        <source>Give the exercise a name of 1 to 64 characters.</source>
-        <translation>Donnez à l&apos;exercice un nom de 1 à 64 caractères.</translation>
+        <location line="+3"/>
+        <source>%1: the exercise is outside the device&apos;s limits.</source>
+        <translation>%1 : l&apos;exercice sort des limites de l&apos;appareil.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Another exercise already has this name: choose another.</source>
+        <translation>Un autre exercice porte déjà ce nom : choisissez-en un autre.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Give the exercise a name of 1 to %1 characters.</source>
+        <translation>Donnez à l&apos;exercice un nom de 1 à %1 caractères.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>The ramp-in must be at least 0 s and shorter than the duration (%1 s).</source>
-        <translation>La montée progressive doit durer au moins 0 s et moins que la durée (%1 s).</translation>
+        <source>%1: the ramp-in of %2 s is too short: the motion would rise faster than the device&apos;s speed or acceleration limit allows.</source>
+        <translation>%1 : la montée progressive de %2 s est trop courte : le mouvement croîtrait plus vite que ne le permet la limite de vitesse ou d&apos;accélération de l&apos;appareil.</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>The exercise cannot be checked until its numbers are valid.</source>
-        <translation>L&apos;exercice ne peut pas être vérifié tant que ses valeurs ne sont pas valides.</translation>
+        <location line="+5"/>
+        <source>The ramp-in must be shorter than the duration (%1 s).</source>
+        <translation>La montée progressive doit être plus courte que la durée (%1 s).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The ramp-in must be 0 s (none) or more.</source>
+        <translation>La montée progressive doit être de 0 s (aucune) ou plus.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Make the ramp-in longer (at least %1 s).</source>
+        <translation>Allongez la montée progressive (au moins %1 s).</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -271,7 +334,7 @@
 <context>
     <name>exo::ui::ExercisesPage</name>
     <message>
-        <location filename="../../ui/app/exercises_page.cpp" line="+40"/>
+        <location filename="../../ui/app/exercises_page.cpp" line="+42"/>
         <source>Save exercise</source>
         <translation>Enregistrer l&apos;exercice</translation>
     </message>
@@ -281,12 +344,12 @@
         <translation>Exercice</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+27"/>
         <source>Exercise library</source>
         <translation>Bibliothèque d&apos;exercices</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>New</source>
         <translation>Nouveau</translation>
     </message>
@@ -326,12 +389,12 @@
         <translation>Impossible de lire la bibliothèque : %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+20"/>
         <source>none (the device&apos;s range)</source>
         <translation>aucun (plage de l&apos;appareil)</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+49"/>
         <source>The paper&apos;s protocol is a preset and cannot be changed: duplicate it to make your own version.</source>
         <translation>Le protocole de l&apos;article est un préréglage et ne peut pas être modifié : dupliquez-le pour créer votre propre version.</translation>
     </message>
@@ -371,18 +434,17 @@
         <translation>Non enregistré : l&apos;exercice n&apos;est pas compatible. %1</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Another exercise already has this name: choose another.</source>
-        <translation>Un autre exercice porte déjà ce nom : choisissez-en un autre.</translation>
+        <location line="+9"/>
+        <source>Saving…</source>
+        <translation>Enregistrement…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+21"/>
         <source>Not saved.</source>
         <translation>Non enregistré.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+3"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
@@ -395,7 +457,7 @@
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+43"/>
+        <location filename="../../ui/app/history_page.cpp" line="+44"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -435,12 +497,17 @@
         <translation>État de l&apos;historique</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+64"/>
+        <source>Could not read the sessions: %1</source>
+        <translation>Impossible de lire les séances : %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>All subjects</source>
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
@@ -668,7 +735,7 @@
         <translation>Le rapport de la séance %1 a échoué : %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Writing the progress report of %1 to %2…</source>
         <translation>Écriture du rapport d&apos;évolution de %1 dans %2…</translation>
     </message>
@@ -852,7 +919,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+22"/>
+        <location filename="../../ui/app/main_window.cpp" line="+29"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -867,7 +934,7 @@ peak |u|</source>
         <translation>Pages</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -878,22 +945,36 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+5"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-4"/>
-        <source>Running a session from this window is not available yet: the session page is being built. Until then, use exorehab-cli session run.</source>
-        <translation>Lancer une séance depuis cette fenêtre n&apos;est pas encore possible : la page des séances est en cours de réalisation. En attendant, utilisez exorehab-cli session run.</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+25"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Édition</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Could not %1: %2</source>
+        <translation>Échec de « %1 » : %2</translation>
+    </message>
+    <message>
+        <location line="+41"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
@@ -1314,12 +1395,11 @@ peak |u|</source>
     <name>exo::ui::SessionPage</name>
     <message>
         <location filename="../../ui/app/session_page.cpp" line="+39"/>
-        <location line="+338"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-326"/>
+        <location line="+12"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1371,7 +1451,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+63"/>
         <source>drive fault: %1</source>
         <translation>défaut variateur : %1</translation>
     </message>
@@ -1391,12 +1471,17 @@ peak |u|</source>
         <translation>de la séance n° %1 (inachevée)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+9"/>
+        <source>Saving the note…</source>
+        <translation>Enregistrement de la note…</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Note saved with session #%1.</source>
         <translation>Note enregistrée avec la séance n° %1.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-3"/>
         <source>The note was not saved: %1</source>
         <translation>La note n&apos;a pas été enregistrée : %1</translation>
     </message>
@@ -2398,27 +2483,37 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectFieldCheck</name>
     <message>
-        <location filename="../../ui/app/subject_field_check.cpp" line="+86"/>
-        <source>Enter a code (1 to 32 characters)</source>
-        <translation>Saisissez un code (1 à 32 caractères)</translation>
+        <location filename="../../ui/app/subject_field_check.cpp" line="+37"/>
+        <source>Enter a code (1 to %1 characters)</source>
+        <translation>Saisissez un code (1 à %1 caractères)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>The code must have at most 32 characters</source>
-        <translation>Le code doit avoir au plus 32 caractères</translation>
+        <location line="+2"/>
+        <source>The code must have at most %1 characters</source>
+        <translation>Le code doit avoir au plus %1 caractères</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Another subject already has this code: choose another</source>
+        <translation>Un autre sujet a déjà ce code : choisissez-en un autre</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No subject has this code any more</source>
+        <translation>Plus aucun sujet n&apos;a ce code</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Use letters, digits, &apos;-&apos; and &apos;_&apos; only: a pseudonymous code, never a name</source>
         <translation>Utilisez uniquement des lettres, des chiffres, « - » et « _ » : un code pseudonyme, jamais un nom</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Choose F or M</source>
         <translation>Choisissez F ou H</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Birth year must be between %1 and %2</source>
         <translation>L&apos;année de naissance doit être comprise entre %1 et %2</translation>
     </message>
@@ -2428,22 +2523,22 @@ peak |u|</source>
         <translation>La masse corporelle doit être comprise entre %1 et %2 kg</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>Height must be between %1 and %2 m</source>
         <translation>La taille doit être comprise entre %1 et %2 m</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Choose left or right</source>
         <translation>Choisissez gauche ou droite</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>The minimum must be below the maximum</source>
         <translation>Le minimum doit être inférieur au maximum</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The range must lie inside the device&apos;s range, %1 to %2</source>
         <translation>La plage doit être comprise dans celle de l&apos;appareil, de %1 à %2</translation>
     </message>
@@ -2591,16 +2686,18 @@ peak |u|</source>
     </message>
     <message>
         <location line="+5"/>
+        <location line="+119"/>
         <source>Save changes</source>
         <translation>Enregistrer les modifications</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-119"/>
+        <location line="+119"/>
         <source>Add subject</source>
         <translation>Ajouter le sujet</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-115"/>
         <location line="+2"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
@@ -2666,13 +2763,22 @@ peak |u|</source>
         <translation>Donnez le minimum et le maximum en degrés, ou aucun des deux</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>Another subject already has this code: choose another</source>
-        <translation>Un autre sujet a déjà ce code : choisissez-en un autre</translation>
+        <location line="+28"/>
+        <source>Saving…</source>
+        <translation>Enregistrement…</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+4"/>
+        <location line="+22"/>
+        <source>Not saved: the database stayed busy (a session is being recorded?). Try again.</source>
+        <translation>Non enregistré : la base de données est restée occupée (une séance en cours d&apos;enregistrement ?). Réessayez.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Not saved: see the field in red.</source>
+        <translation>Non enregistré : voyez le champ en rouge.</translation>
+    </message>
+    <message>
+        <location line="-1"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
@@ -2783,7 +2889,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectsPage</name>
     <message>
-        <location filename="../../ui/app/subjects_page.cpp" line="+45"/>
+        <location filename="../../ui/app/subjects_page.cpp" line="+48"/>
         <source>Search subjects</source>
         <translation>Rechercher des sujets</translation>
     </message>
@@ -2814,12 +2920,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+101"/>
+        <location line="+137"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location line="-96"/>
+        <location line="-132"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -2844,17 +2950,17 @@ peak |u|</source>
         <translation>Poids appris</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+40"/>
         <source>Could not read the subjects: %1</source>
         <translation>Impossible de lire les sujets : %1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+57"/>
         <source>Unarchive</source>
         <translation>Désarchiver</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>No subjects yet: use &quot;Add subject...&quot; to register the first one.</source>
         <translation>Aucun sujet pour l&apos;instant : utilisez « Ajouter un sujet… » pour enregistrer le premier.</translation>
     </message>
@@ -2869,12 +2975,12 @@ peak |u|</source>
         <translation>Historique de %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-46"/>
         <source>Could not read the history: %1</source>
         <translation>Impossible de lire l&apos;historique : %1</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+117"/>
         <source>Not changed: %1</source>
         <translation>Non modifié : %1</translation>
     </message>
@@ -2968,7 +3074,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+26"/>
+        <location filename="../../app/gui/main.cpp" line="+29"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>

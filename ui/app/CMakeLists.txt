@@ -1,7 +1,10 @@
 # exorehab_ui (ui/app): the pages, their models, the main window, the translations.
 add_library(exorehab_ui STATIC
+  app_settings.cpp
   approach_estimate.cpp
   database_reads.cpp
+  database_worker.cpp
+  edit_commands.cpp
   exercise_check.cpp
   exercise_editor.cpp
   exercise_table_model.cpp
@@ -15,7 +18,6 @@ add_library(exorehab_ui STATIC
   history_table_model.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
-  placeholder_page.cpp
   session_controls.cpp
   session_event_list.cpp
   session_page.cpp

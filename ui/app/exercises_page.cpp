@@ -9,9 +9,11 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QTableView>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
-#include "db/db_error.h"
+#include "ui/app/database_worker.h"
+#include "ui/app/edit_commands.h"
 #include "ui/app/exercise_editor.h"
 #include "ui/app/exercise_table_model.h"
 #include "ui/app/form_widgets.h"
@@ -31,7 +33,7 @@ QLabel* wrappedLabel(const QString& name, QWidget* parent) {
 }  // namespace
 
 ExercisesPage::ExercisesPage(AppContext& context, QWidget* parent)
-    : QWidget(parent), context_(context), reads_(context.database), check_(context.device_limits) {
+    : QWidget(parent), context_(context), check_(context.device_limits) {
     setObjectName(QStringLiteral("exercisesPage"));
     editor_ = new ExerciseEditor(this);
     connect(editor_, &ExerciseEditor::changed, this, &ExercisesPage::recheck);
@@ -58,6 +60,9 @@ ExercisesPage::ExercisesPage(AppContext& context, QWidget* parent)
     layout->addWidget(buildLibrary(), 2);
     layout->addWidget(editor_box, 3);
     layout->addLayout(right, 4);
+    // The library and the subjects' ranges, after any change (here, an undo, another page).
+    connect(&context_.worker, &DatabaseWorker::exercisesChanged, this, &ExercisesPage::refresh);
+    connect(&context_.worker, &DatabaseWorker::subjectsChanged, this, &ExercisesPage::refresh);
     refresh();
 }
 
@@ -71,9 +76,12 @@ QWidget* ExercisesPage::buildLibrary() {
     library_->setSelectionMode(QAbstractItemView::SingleSelection);
     library_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     library_->verticalHeader()->setVisible(false);
+    // Every column as wide as its longest entry, names whole: a narrow library scrolls
+    // sideways rather than cut a name to "erci...".
     library_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    library_->horizontalHeader()->setSectionResizeMode(ExerciseTableModel::Name,
-                                                       QHeaderView::Stretch);
+    library_->horizontalHeader()->setStretchLastSection(true);  // no bare strip on the right
+    library_->setTextElideMode(Qt::ElideNone);
+    library_->setWordWrap(false);
     connect(library_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             &ExercisesPage::onLibrarySelection);
     auto* add = makeButton(QStringLiteral("newExerciseButton"), tr("New"), this);
@@ -115,16 +123,31 @@ QWidget* ExercisesPage::buildCheckPanel() {
 }
 
 void ExercisesPage::refresh() {
-    const QString keep_exercise = currentExerciseName();
-    const QString keep_subject = subject_combo_->currentData().toString();
-    try {
-        model_->setExercises(reads_.exercises());
-        subjects_ = reads_.subjects(false);
-        setFieldError(save_status_, {});
-    } catch (const std::exception& e) {
-        setFieldError(save_status_,
-                      tr("Could not read the library: %1").arg(QString::fromUtf8(e.what())));
+    context_.worker.request<Library>(
+        this,
+        [](db::Connection& c) {
+            DatabaseReads reads(c);
+            return Library{reads.exercises(), reads.subjects(false)};
+        },
+        [this](DbResult<Library> r) {
+            if (!r.ok()) {
+                setFieldError(save_status_, tr("Could not read the library: %1").arg(r.error));
+                return;
+            }
+            showLibrary(std::move(*r.value));
+        });
+}
+
+void ExercisesPage::showLibrary(Library library) {
+    const QString keep_exercise =
+        select_next_.isEmpty() ? currentExerciseName() : std::exchange(select_next_, {});
+    const QString keep_subject =
+        check_subject_.isEmpty() ? subject_combo_->currentData().toString() : check_subject_;
+    {
+        const QSignalBlocker block(library_->selectionModel());
+        model_->setExercises(std::move(library.exercises));
     }
+    subjects_ = std::move(library.subjects);
     {
         const QSignalBlocker block(subject_combo_);
         subject_combo_->clear();
@@ -136,14 +159,19 @@ void ExercisesPage::refresh() {
     }
     setCheckSubject(keep_subject);
     if (!editor_->isEditable()) {
-        selectExercise(keep_exercise.isEmpty() ? QStringLiteral("paper") : keep_exercise);
+        selectExercise(model_->rowOf(keep_exercise) >= 0 ? keep_exercise : QStringLiteral("paper"));
     }
+    select_next_.clear();  // this read had it, or it is gone (an undone creation)
     recheck();
+    emit refreshed();
 }
 
 void ExercisesPage::selectExercise(const QString& name) {
     const int row = model_->rowOf(name);
-    if (row < 0) return;
+    if (row < 0) {  // not read yet: once it is
+        select_next_ = name;
+        return;
+    }
     library_->selectionModel()->setCurrentIndex(
         model_->index(row, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
 }
@@ -151,6 +179,8 @@ void ExercisesPage::selectExercise(const QString& name) {
 void ExercisesPage::setCheckSubject(const QString& code) {
     const int index = subject_combo_->findData(code);
     subject_combo_->setCurrentIndex(index < 0 ? 0 : index);
+    // A subject not read yet (just added, or the library still on its way): once it is.
+    check_subject_ = index < 0 ? code : QString();
 }
 
 QString ExercisesPage::currentExerciseName() const {
@@ -240,7 +270,7 @@ void ExercisesPage::recheck() {
 }
 
 bool ExercisesPage::save() {
-    if (!editor_->isEditable()) return false;
+    if (!editor_->isEditable() || saving_) return false;
     save_status_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
     recheck();
     if (!verdict_.ok()) {
@@ -249,27 +279,44 @@ bool ExercisesPage::save() {
         return false;
     }
     const db::ExerciseRecord r = editor_->record();
-    try {
-        db::ExerciseRepository(context_.database.connection()).add(r, context_.device_limits);
-    } catch (const db::ValidationError& e) {
-        const bool taken = std::string(e.what()).find("already") != std::string::npos;
-        if (taken)
-            editor_->setNameError(tr("Another exercise already has this name: choose another."));
-        setFieldError(save_status_, taken ? tr("Not saved.")
-                                          : tr("Not saved: %1").arg(QString::fromUtf8(e.what())));
-        return false;
-    } catch (const std::exception& e) {
-        setFieldError(save_status_, tr("Not saved: %1").arg(QString::fromUtf8(e.what())));
-        return false;
+    const DeviceLimits limits = context_.device_limits;
+    saving_ = true;
+    save_button_->setEnabled(false);
+    save_status_->setStyleSheet({});
+    setFieldError(save_status_, tr("Saving…"));
+    context_.worker.request<Done>(
+        this,
+        [r, limits](db::Connection& c) {
+            db::ExerciseRepository(c).add(r, limits);
+            return Done{};
+        },
+        [this, r, limits](DbResult<Done> result) { onStored(r, limits, result); });
+    return true;
+}
+
+void ExercisesPage::onStored(const db::ExerciseRecord& r, const DeviceLimits& limits,
+                             const DbResult<Done>& result) {
+    saving_ = false;
+    save_button_->setEnabled(true);
+    save_status_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    if (!result.ok()) {
+        ExerciseVerdict refused;
+        check_.place(result.issues, checkSubject(), refused);
+        if (!refused.name.isEmpty()) editor_->setNameError(refused.name);
+        setFieldError(save_status_, !refused.name.isEmpty()
+                                        ? tr("Not saved.")
+                                        : tr("Not saved: %1").arg(result.error));
+        emit saveFailed();
+        return;
     }
     const QString name = QString::fromStdString(r.exercise.name);
-    model_->setExercises(reads_.exercises());
     editor_->setRecord(r, false);  // stored: read-only from now on
-    selectExercise(name);
+    select_next_ = name;
     setFieldError(save_status_, tr("Saved “%1”.").arg(name));
     save_status_->setStyleSheet(QStringLiteral("color: #1b5e20; font-weight: bold;"));
-    emit exercisesChanged();
-    return true;
+    context_.undo.push(new AddExerciseCommand(context_.worker, r, limits));
+    context_.worker.announce(DatabaseWorker::Change::Exercises, 0);
+    emit saved(name);
 }
 
 }  // namespace exo::ui

@@ -9,6 +9,7 @@
 
 #include "ui/app/app_context.h"
 #include "ui/app/database_reads.h"
+#include "ui/app/database_worker.h"
 #include "ui/app/exercise_check.h"
 
 class QComboBox;
@@ -27,25 +28,38 @@ class ExercisesPage : public QWidget {
   public:
     explicit ExercisesPage(AppContext& context, QWidget* parent = nullptr);
 
-    // Reads the library and the subjects again, keeping the selections.
+    // Reads the library and the subjects again through the database worker, keeping the
+    // selections; `refreshed` follows. Also on every exercisesChanged and subjectsChanged.
     void refresh();
     void selectExercise(const QString& name);
     // The subject the exercise is checked against; empty: the device's range only.
     void setCheckSubject(const QString& code);
+    QTableView* library() const { return library_; }
     QString currentExerciseName() const;
     const ExerciseVerdict& verdict() const { return verdict_; }
 
   public slots:
     void newExercise();
     void duplicateExercise();
-    // Stores the edited exercise; refused (returns false, says why) while invalid.
+    // Sends the edited exercise to be stored ("Saving…" meanwhile; `saved` or `saveFailed`
+    // follows); refused (returns false, says why) while invalid.
     bool save();
 
   signals:
     void exerciseSelected(const QString& name);
-    void exercisesChanged();
+    void refreshed();
+    void saved(const QString& name);
+    void saveFailed();
 
   private:
+    struct Library {
+        std::vector<db::ExerciseRecord> exercises;
+        std::vector<db::Subject> subjects;
+    };
+    using DeviceLimits = std::array<JointLimits, kJoints>;
+    void showLibrary(Library library);
+    void onStored(const db::ExerciseRecord& r, const DeviceLimits& limits,
+                  const DbResult<Done>& result);
     QWidget* buildLibrary();
     QWidget* buildCheckPanel();
     void onLibrarySelection();
@@ -55,7 +69,9 @@ class ExercisesPage : public QWidget {
     QString uniqueName(const QString& base) const;
 
     AppContext& context_;
-    DatabaseReads reads_;
+    QString select_next_;    // the exercise to select once the next read arrives
+    QString check_subject_;  // the subject to check against once the subjects arrive
+    bool saving_ = false;
     ExerciseCheck check_;
     ExerciseVerdict verdict_;
     std::vector<db::Subject> subjects_;

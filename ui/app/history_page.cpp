@@ -17,6 +17,7 @@
 #include "db/subject_repository.h"
 #include "services/session/session_export.h"
 #include "ui/app/database_reads.h"
+#include "ui/app/database_worker.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/history_log_loader.h"
 #include "ui/app/history_plots.h"
@@ -120,6 +121,9 @@ HistoryPage::HistoryPage(AppContext& context, QWidget* parent)
     connect(reports_, &HistoryReportActions::started, status_, &QLabel::setText);
     connect(reports_, &HistoryReportActions::finished, this,
             [this](bool, const QString& message) { status_->setText(message); });
+    // A session ended or a subject changed (a new code, an archive): the list is stale.
+    connect(&context_.worker, &DatabaseWorker::sessionsChanged, this, &HistoryPage::refresh);
+    connect(&context_.worker, &DatabaseWorker::subjectsChanged, this, &HistoryPage::refresh);
     refresh();
 }
 
@@ -129,14 +133,30 @@ void HistoryPage::showEvent(QShowEvent* event) {
 }
 
 void HistoryPage::refresh() {
+    context_.worker.request<SessionList>(
+        this,
+        [](db::Connection& c) {
+            DatabaseReads reads(c);
+            return SessionList{reads.sessions(), reads.subjects(true)};
+        },
+        [this](DbResult<SessionList> r) {
+            if (!r.ok()) {
+                status_->setText(tr("Could not read the sessions: %1").arg(r.error));
+                return;
+            }
+            showSessions(std::move(*r.value));
+        });
+}
+
+void HistoryPage::showSessions(SessionList list) {
     const std::int64_t selected = selectedSessionId();
     const QString subject = subject_combo_->currentData().toString();
-    model_->setSessions(db::SessionRepository(context_.database.connection()).list());
+    model_->setSessions(std::move(list.sessions));
     {
         const QSignalBlocker block(subject_combo_);
         subject_combo_->clear();
         subject_combo_->addItem(tr("All subjects"), QString());
-        for (const auto& s : DatabaseReads(context_.database).subjects(true)) {
+        for (const auto& s : list.subjects) {
             const QString code = QString::fromStdString(s.code);
             subject_combo_->addItem(code, code);
         }
@@ -148,6 +168,7 @@ void HistoryPage::refresh() {
         table_->selectRow(proxy_->mapFromSource(model_->index(row, 0)).row());
     }
     updateButtons();
+    emit refreshed();
 }
 
 void HistoryPage::filterBySubject(const QString& code) {

@@ -10,6 +10,7 @@
 
 #include "services/report/session_series.h"
 #include "ui/app/app_context.h"
+#include "ui/app/database_reads.h"
 
 class QComboBox;
 class QFileDialog;
@@ -31,7 +32,8 @@ class HistoryPage : public QWidget {
   public:
     explicit HistoryPage(AppContext& context, QWidget* parent = nullptr);
 
-    // Reads the sessions and subjects again (also each time the page is shown).
+    // Reads the sessions and subjects again through the database worker (also each time
+    // the page is shown, and when the worker announces a change); `refreshed` follows.
     void refresh();
     // "" shows every subject.
     void filterBySubject(const QString& code);
@@ -50,6 +52,7 @@ class HistoryPage : public QWidget {
     HistoryReportActions* reports() const { return reports_; }
 
   signals:
+    void refreshed();
     void sessionLoaded(std::int64_t session_id);
     void exportFinished(bool ok, const QString& message);
 
@@ -57,6 +60,7 @@ class HistoryPage : public QWidget {
     void showEvent(QShowEvent* event) override;
 
   private:
+    void showSessions(SessionList list);
     void onLoaded(const std::shared_ptr<const report::SessionSeries>& series);
     void openSelected();
     void askExportPath();

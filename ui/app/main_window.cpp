@@ -1,17 +1,25 @@
 #include "ui/app/main_window.h"
 
+#include <QAction>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSettings>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "ui/app/app_settings.h"
+#include "ui/app/database_worker.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
-#include "ui/app/placeholder_page.h"
+#include "ui/app/session_controls.h"
+#include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
 
 namespace exo::ui {
@@ -34,22 +42,18 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     tabs_->setAccessibleName(tr("Pages"));
     subjects_ = new SubjectsPage(context_, tabs_);
     exercises_ = new ExercisesPage(context_, tabs_);
+    session_ = new SessionPage(context_, tabs_);
+    history_ = new HistoryPage(context_, tabs_);
     tabs_->addTab(subjects_, tr("Subjects"));
     tabs_->addTab(exercises_, tr("Exercises"));
-    tabs_->addTab(new PlaceholderPage(QStringLiteral("sessionPage"), tr("Session"),
-                                      tr("Running a session from this window is not available "
-                                         "yet: the session page is being built. Until then, use "
-                                         "exorehab-cli session run."),
-                                      tabs_),
-                  tr("Session"));
-    tabs_->addTab(new HistoryPage(context_, tabs_), tr("History"));
+    tabs_->addTab(session_, tr("Session"));
+    tabs_->addTab(history_, tr("History"));
 
     connect(subjects_, &SubjectsPage::subjectSelected, this, [this](const QString& code) {
         subject_ = code;
         if (!code.isEmpty()) exercises_->setCheckSubject(code);
         updateHeader();
     });
-    connect(subjects_, &SubjectsPage::subjectsChanged, exercises_, &ExercisesPage::refresh);
     connect(exercises_, &ExercisesPage::exerciseSelected, this, [this](const QString& name) {
         exercise_ = name;
         updateHeader();
@@ -60,16 +64,50 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     layout->addWidget(header_);
     layout->addWidget(tabs_, 1);
     setCentralWidget(central);
+    buildEditMenu();
+    wireSessionPage();
     exercise_ = exercises_->currentExerciseName();
-    restoreSettings();
+    restoreSettings();  // the pages exist: the page that was open reopens
     updateHeader();
 }
 
-void MainWindow::replacePage(int index, QWidget* page, const QString& title) {
-    QWidget* old = tabs_->widget(index);
-    tabs_->removeTab(index);
-    tabs_->insertTab(index, page, title);
-    if (old != nullptr) old->deleteLater();
+void MainWindow::buildEditMenu() {
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->setObjectName(QStringLiteral("editMenu"));
+    QAction* undo = context_.undo.createUndoAction(this, tr("Undo"));
+    undo->setObjectName(QStringLiteral("undoAction"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = context_.undo.createRedoAction(this, tr("Redo"));
+    redo->setObjectName(QStringLiteral("redoAction"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    // An undo or redo refused by the database (a subject who has had a session since).
+    connect(&context_.worker, &DatabaseWorker::writeFailed, this,
+            [this](const QString& what, const QString& error) {
+                statusBar()->showMessage(tr("Could not %1: %2").arg(what, error), 10000);
+            });
+}
+
+void MainWindow::wireSessionPage() {
+    // The header names the subject, exercise and backend chosen on the Session page.
+    SessionControls* controls = session_->controls();
+    const auto show_choices = [this, controls] {
+        setBackend(controls->backendPicker()->currentText());
+        if (!controls->subjectPicker()->currentText().isEmpty())
+            setSubject(controls->subjectPicker()->currentText());
+        if (!controls->exercisePicker()->currentText().isEmpty())
+            setExercise(controls->exercisePicker()->currentText());
+    };
+    connect(controls, &SessionControls::choicesChanged, this, show_choices);
+    show_choices();
+    // The session's own recorder wrote its rows: the lists that show them are stale.
+    connect(session_, &SessionPage::sessionEnded, this, [this] {
+        context_.worker.announce(DatabaseWorker::Change::Sessions, 0);
+        context_.worker.announce(DatabaseWorker::Change::Weights, 0);
+    });
+    setCloseGuard([this] { return session_->sessionRunning(); },
+                  [this](std::function<void()> stopped) { session_->stopThen(stopped); });
 }
 
 void MainWindow::setBackend(const QString& backend) {
@@ -135,22 +173,21 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::restoreSettings() {
-    QSettings settings;
-    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) {
-        resize(1400, 900);
+    const AppSettings settings;
+    if (!restoreGeometry(settings.windowGeometry())) resize(1400, 900);
+    subjects_->selectSubject(settings.subject());
+    if (const QString exercise = settings.exercise(); !exercise.isEmpty()) {
+        exercises_->selectExercise(exercise);
     }
-    subjects_->selectSubject(settings.value(QStringLiteral("choices/subject")).toString());
-    const QString exercise = settings.value(QStringLiteral("choices/exercise")).toString();
-    if (!exercise.isEmpty()) exercises_->selectExercise(exercise);
-    tabs_->setCurrentIndex(settings.value(QStringLiteral("window/page"), 0).toInt());
+    tabs_->setCurrentIndex(settings.lastPage());
 }
 
 void MainWindow::saveSettings() const {
-    QSettings settings;
-    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/page"), tabs_->currentIndex());
-    settings.setValue(QStringLiteral("choices/subject"), subject_);
-    settings.setValue(QStringLiteral("choices/exercise"), exercise_);
+    AppSettings settings;
+    settings.setWindowGeometry(saveGeometry());
+    settings.setLastPage(tabs_->currentIndex());
+    settings.setSubject(subject_);
+    settings.setExercise(exercise_);
 }
 
 }  // namespace exo::ui

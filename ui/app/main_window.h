@@ -1,8 +1,9 @@
 #pragma once
-// The main window only assembles the pages (Subjects | Exercises | Session | History)
-// under a header naming the current subject, exercise and backend. It keeps its
-// geometry and the last choices in QSettings, and asks before closing while a session
-// runs (the session page tells it through setCloseGuard).
+// The main window only assembles the pages (Subjects | Exercises | Session | History),
+// built once here, under a header naming the current subject, exercise and backend, with
+// Undo/Redo of the pages' edits in its Edit menu. It keeps its geometry, the open page and
+// the last choices in AppSettings (restored once the pages exist), and asks before
+// closing while a session runs.
 #include <functional>
 
 #include <QMainWindow>
@@ -17,6 +18,8 @@ class QTabWidget;
 namespace exo::ui {
 
 class ExercisesPage;
+class HistoryPage;
+class SessionPage;
 class SubjectsPage;
 
 class MainWindow : public QMainWindow {
@@ -28,14 +31,14 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(AppContext& context, QWidget* parent = nullptr);
 
     // `sessionRunning`: whether closing now would cut a session; `stop`: stops it
-    // smoothly. Until set, the window closes without asking.
+    // smoothly. The Session page's, unless a test sets its own.
     void setCloseGuard(std::function<bool()> session_running, StopSession stop);
 
     SubjectsPage* subjectsPage() const { return subjects_; }
     ExercisesPage* exercisesPage() const { return exercises_; }
+    SessionPage* sessionPage() const { return session_; }
+    HistoryPage* historyPage() const { return history_; }
     QTabWidget* pages() const { return tabs_; }
-    // Replaces the placeholder at `index` (Session: 2, History: 3) with the real page.
-    void replacePage(int index, QWidget* page, const QString& title);
 
     void setBackend(const QString& backend);
     // What the header names (the Subjects and Session pages both choose a subject).
@@ -48,6 +51,8 @@ class MainWindow : public QMainWindow {
     void closeEvent(QCloseEvent* event) override;
 
   private:
+    void buildEditMenu();
+    void wireSessionPage();
     void updateHeader();
     void restoreSettings();
     void saveSettings() const;
@@ -56,6 +61,8 @@ class MainWindow : public QMainWindow {
     QTabWidget* tabs_ = nullptr;
     SubjectsPage* subjects_ = nullptr;
     ExercisesPage* exercises_ = nullptr;
+    SessionPage* session_ = nullptr;
+    HistoryPage* history_ = nullptr;
     QLabel* header_ = nullptr;
     QString subject_, exercise_, backend_;
     std::function<bool()> session_running_;

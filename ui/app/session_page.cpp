@@ -20,8 +20,8 @@
 #include "services/session/session_service.h"
 #include "ui/app/approach_estimate.h"
 #include "ui/app/database_reads.h"
+#include "ui/app/database_worker.h"
 #include "ui/app/drive_state_text.h"
-#include "ui/app/main_window.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
@@ -123,7 +123,7 @@ void SessionPage::showEvent(QShowEvent* event) {
 
 void SessionPage::refresh() {
     refreshing_ = true;
-    DatabaseReads reads(context_.database);
+    DatabaseReads reads(context_.database.connection());
     QComboBox* subject = controls_->subjectPicker();
     // The first time, the choices of the last session started here (QSettings).
     const QSettings settings;
@@ -351,12 +351,21 @@ void SessionPage::onFinished() {
 }
 
 void SessionPage::saveNote(std::int64_t id, const QString& text) {
-    try {
-        db::SessionRepository(context_.database.connection()).setNote(id, text.toStdString());
-        summary_->setSaveResult(tr("Note saved with session #%1.").arg(id));
-    } catch (const std::exception& e) {
-        summary_->setSaveResult(tr("The note was not saved: %1").arg(QString::fromUtf8(e.what())));
-    }
+    summary_->setSaveResult(tr("Saving the note…"));
+    context_.worker.request<Done>(
+        this,
+        [id, note = text.toStdString()](db::Connection& c) {
+            db::SessionRepository(c).setNote(id, note);
+            return Done{};
+        },
+        [this, id](DbResult<Done> r) {
+            if (!r.ok()) {
+                summary_->setSaveResult(tr("The note was not saved: %1").arg(r.error));
+                return;
+            }
+            summary_->setSaveResult(tr("Note saved with session #%1.").arg(id));
+            context_.worker.announce(DatabaseWorker::Change::Sessions, 0);
+        });
 }
 
 void SessionPage::backToControls() {
@@ -371,25 +380,6 @@ void SessionPage::backToControls() {
     last_t_.reset();
     abort_reason_.clear();
     refresh();  // and the bar's plan for the chosen exercise
-}
-
-SessionPage* installSessionPage(MainWindow& window, AppContext& context) {
-    auto* page = new SessionPage(context);
-    window.replacePage(2, page, SessionPage::tr("Session"));
-    // The header names the subject, exercise and backend chosen here.
-    auto* controls = page->findChild<SessionControls*>();
-    const auto show_backend = [&window, controls] {
-        window.setBackend(controls->backendPicker()->currentText());
-        if (!controls->subjectPicker()->currentText().isEmpty())
-            window.setSubject(controls->subjectPicker()->currentText());
-        if (!controls->exercisePicker()->currentText().isEmpty())
-            window.setExercise(controls->exercisePicker()->currentText());
-    };
-    QObject::connect(controls, &SessionControls::choicesChanged, &window, show_backend);
-    show_backend();
-    window.setCloseGuard([page] { return page->sessionRunning(); },
-                         [page](std::function<void()> stopped) { page->stopThen(stopped); });
-    return page;
 }
 
 }  // namespace exo::ui

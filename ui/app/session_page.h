@@ -23,7 +23,6 @@ class QTimer;
 
 namespace exo::ui {
 
-class MainWindow;
 class SessionControls;
 class SessionEventList;
 class SessionPlots;
@@ -47,6 +46,7 @@ class SessionPage : public QWidget {
     void setInjections(std::vector<std::string> injections);
 
     SessionStateBar* stateBar() const { return bar_; }
+    SessionControls* controls() const { return controls_; }
     SessionPlots* plots() const { return plots_; }
 
   signals:
@@ -93,8 +93,5 @@ class SessionPage : public QWidget {
     QString abort_reason_;
     QString config_path_;
 };
-
-// Puts the Session page in the main window (tab 2) and its close guard.
-SessionPage* installSessionPage(MainWindow& window, AppContext& context);
 
 }  // namespace exo::ui

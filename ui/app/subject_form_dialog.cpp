@@ -6,10 +6,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "db/db_error.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/units.h"
 
@@ -184,6 +184,7 @@ void SubjectFormDialog::showErrors(const SubjectFieldErrors& errors) {
 }
 
 bool SubjectFormDialog::save() {
+    if (saving_) return false;
     SubjectFieldErrors typing;
     const db::Subject s = draft(typing);
     SubjectFieldErrors errors = check_.check(s);
@@ -191,24 +192,37 @@ bool SubjectFormDialog::save() {
     showErrors(errors);
     setFieldError(form_error_, {});
     if (!errors.empty()) return false;
-    try {
-        store_(s);
-    } catch (const db::ValidationError& e) {
-        // The one rule only the database can check: a code already in use.
-        if (std::string(e.what()).find("already exists") != std::string::npos) {
-            setFieldError(errors_[SubjectField::Code],
-                          tr("Another subject already has this code: choose another"));
-        } else {
-            setFieldError(form_error_, tr("Not saved: %1").arg(QString::fromUtf8(e.what())));
-        }
-        return false;
-    } catch (const std::exception& e) {
-        setFieldError(form_error_, tr("Not saved: %1").arg(QString::fromUtf8(e.what())));
-        return false;
-    }
-    emit saved(QString::fromStdString(s.code));
-    accept();
+    saving_ = true;
+    // Pending: the button says so, and the window stays responsive meanwhile.
+    save_button_->setEnabled(false);
+    save_button_->setText(tr("Saving…"));
+    QPointer<SubjectFormDialog> self(this);
+    store_(s, [self, s](DbResult<Done> r) {
+        if (self) self->onStored(s, r);
+    });
     return true;
+}
+
+void SubjectFormDialog::onStored(const db::Subject& s, const DbResult<Done>& r) {
+    saving_ = false;
+    save_button_->setEnabled(true);
+    save_button_->setText(editing_ ? tr("Save changes") : tr("Add subject"));
+    setFieldError(form_error_, {});
+    if (r.ok()) {
+        emit saved(QString::fromStdString(s.code));
+        accept();
+        return;
+    }
+    // The rules only the database can check (a code already in use), on their field.
+    const SubjectFieldErrors placed = check_.place(r.issues);
+    showErrors(placed);
+    const QString message =
+        r.busy ? tr("Not saved: the database stayed busy (a session is being recorded?). Try "
+                    "again.")
+        : placed.empty() ? tr("Not saved: %1").arg(r.error)
+                         : tr("Not saved: see the field in red.");
+    setFieldError(form_error_, message);
+    emit saveFailed(message);
 }
 
 }  // namespace exo::ui

@@ -6,6 +6,7 @@
 
 #include <QDialog>
 
+#include "ui/app/database_worker.h"
 #include "ui/app/subject_field_check.h"
 
 class QComboBox;
@@ -19,19 +20,25 @@ namespace exo::ui {
 class SubjectFormDialog : public QDialog {
     Q_OBJECT
   public:
-    // Stores the subject (add or update); throws db::ValidationError or db::DbError.
-    using Store = std::function<void(const db::Subject&)>;
+    // How the store answers: on the GUI thread, once the write is done or refused.
+    using Reply = std::function<void(DbResult<Done>)>;
+    // Sends the subject to be stored (add or update), without waiting; calls the reply.
+    using Store = std::function<void(const db::Subject&, Reply)>;
 
     // `existing`: edit it (its code is the key and stays); none: a new subject.
     SubjectFormDialog(const std::array<JointLimits, kJoints>& device_limits, Store store,
                       const std::optional<db::Subject>& existing, QWidget* parent = nullptr);
 
-    // Validates every field, shows the faults next to them; stores and accepts when
-    // there are none. Returns whether it stored.
+    // Validates every field, shows the faults next to them; when there are none, sends
+    // the subject to be stored and shows "Saving…" until the store answers: then it
+    // accepts (emitting `saved`) or shows the refusal on its field. Returns whether it
+    // sent the subject.
     bool save();
+    bool saving() const { return saving_; }
 
   signals:
     void saved(const QString& code);
+    void saveFailed(const QString& message);
 
   private:
     struct RomEdits {
@@ -46,10 +53,12 @@ class SubjectFormDialog : public QDialog {
     // The draft and the faults of typing (empty or non-numeric fields).
     db::Subject draft(SubjectFieldErrors& typing) const;
     void showErrors(const SubjectFieldErrors& errors);
+    void onStored(const db::Subject& s, const DbResult<Done>& r);
 
     SubjectFieldCheck check_;
     Store store_;
     bool editing_ = false;
+    bool saving_ = false;
     QLineEdit* code_ = nullptr;
     QComboBox* sex_ = nullptr;
     QLineEdit* birth_year_ = nullptr;

@@ -10,8 +10,11 @@
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QTableView>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "ui/app/database_worker.h"
+#include "ui/app/edit_commands.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/history_table_model.h"
 #include "ui/app/subject_form_dialog.h"
@@ -31,7 +34,7 @@ QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
 }  // namespace
 
 SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
-    : QWidget(parent), context_(context), reads_(context.database) {
+    : QWidget(parent), context_(context) {
     setObjectName(QStringLiteral("subjectsPage"));
     model_ = new SubjectTableModel(this);
     proxy_ = new QSortFilterProxyModel(this);
@@ -99,6 +102,14 @@ SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
     layout->addWidget(table_, 3);
     layout->addWidget(history_title_);
     layout->addLayout(history, 2);
+    // Every change, from this page, an undo or another page, comes back as a signal.
+    connect(&context_.worker, &DatabaseWorker::subjectsChanged, this, &SubjectsPage::refresh);
+    auto historyOf = [this](qint64 subject_id) {
+        const db::Subject* s = currentSubject();
+        if (s != nullptr && (subject_id == 0 || subject_id == s->id)) refreshHistory();
+    };
+    connect(&context_.worker, &DatabaseWorker::sessionsChanged, this, historyOf);
+    connect(&context_.worker, &DatabaseWorker::weightsChanged, this, historyOf);
     refresh();
 }
 
@@ -117,21 +128,53 @@ QTableView* SubjectsPage::makeTable(const QString& name, const QString& accessib
 }
 
 void SubjectsPage::refresh() {
-    const QString keep = currentSubjectCode();
-    try {
-        model_->setSubjects(reads_.subjects(show_archived_->isChecked()));
-        setFieldError(read_error_, {});
-    } catch (const std::exception& e) {
-        setFieldError(read_error_,
-                      tr("Could not read the subjects: %1").arg(QString::fromUtf8(e.what())));
-    }
-    if (!keep.isEmpty()) selectSubject(keep);
-    onSelectionChanged();
+    const bool archived = show_archived_->isChecked();
+    context_.worker.request<std::vector<db::Subject>>(
+        this, [archived](db::Connection& c) { return DatabaseReads(c).subjects(archived); },
+        [this](DbResult<std::vector<db::Subject>> r) {
+            const QString keep =
+                select_next_.isEmpty() ? currentSubjectCode() : std::exchange(select_next_, {});
+            if (!r.ok()) {
+                setFieldError(read_error_, tr("Could not read the subjects: %1").arg(r.error));
+                return;
+            }
+            setFieldError(read_error_, {});
+            {
+                const QSignalBlocker block(table_->selectionModel());
+                model_->setSubjects(std::move(*r.value));
+            }
+            if (!keep.isEmpty()) selectSubject(keep);
+            select_next_.clear();  // this read had it, or it is gone (archived, undone)
+            onSelectionChanged();
+            emit refreshed();
+        });
+}
+
+void SubjectsPage::refreshHistory() {
+    const db::Subject* s = currentSubject();
+    if (s == nullptr) return;
+    const std::int64_t id = s->id;
+    context_.worker.request<SubjectHistory>(
+        this, [id](db::Connection& c) { return DatabaseReads(c).history(id); },
+        [this, id](DbResult<SubjectHistory> r) {
+            const db::Subject* now = currentSubject();
+            if (now == nullptr || now->id != id) return;  // another subject meanwhile
+            if (!r.ok()) {
+                setFieldError(read_error_, tr("Could not read the history: %1").arg(r.error));
+                return;
+            }
+            sessions_->setSessions(std::move(r.value->sessions));
+            weights_->setWeights(std::move(r.value->weights));
+            emit historyShown(QString::fromStdString(now->code));
+        });
 }
 
 void SubjectsPage::selectSubject(const QString& code) {
     const int row = model_->rowOf(code);
-    if (row < 0) return;
+    if (row < 0) {  // not read yet (the window just opened, or just added): once it is
+        select_next_ = code;
+        return;
+    }
     const QModelIndex index = proxy_->mapFromSource(model_->index(row, 0));
     if (!index.isValid()) return;  // filtered out by the search
     table_->selectionModel()->setCurrentIndex(
@@ -156,6 +199,7 @@ void SubjectsPage::onSelectionChanged() {
     archive_button_->setText(s && s->archived ? tr("Unarchive") : tr("Archive"));
     archive_button_->setAccessibleName(archive_button_->text());
     if (s == nullptr) {
+        shown_history_ = 0;
         history_title_->setText(
             model_->rowCount() == 0 && !show_archived_->isChecked()
                 ? tr("No subjects yet: use \"Add subject...\" to register the first one.")
@@ -166,14 +210,12 @@ void SubjectsPage::onSelectionChanged() {
         return;
     }
     history_title_->setText(tr("History of %1").arg(QString::fromStdString(s->code)));
-    try {
-        SubjectHistory h = reads_.history(s->id);
-        sessions_->setSessions(std::move(h.sessions));
-        weights_->setWeights(std::move(h.weights));
-    } catch (const std::exception& e) {
-        setFieldError(read_error_,
-                      tr("Could not read the history: %1").arg(QString::fromUtf8(e.what())));
+    if (s->id != shown_history_) {  // stale rows go at once; the new ones follow
+        sessions_->setSessions({});
+        weights_->setWeights({});
     }
+    shown_history_ = s->id;
+    refreshHistory();
     emit subjectSelected(QString::fromStdString(s->code));
 }
 
@@ -184,22 +226,37 @@ void SubjectsPage::editSubject() {
 }
 
 void SubjectsPage::openFormFor(const std::optional<db::Subject>& existing) {
-    const bool editing = existing.has_value();
-    auto store = [this, editing](const db::Subject& s) {
-        db::SubjectRepository repo(context_.database.connection());
-        if (editing) {
-            repo.update(s, context_.device_limits);
-        } else {
-            repo.add(s, context_.device_limits);
-        }
+    auto store = [this, existing](const db::Subject& s, SubjectFormDialog::Reply reply) {
+        const DeviceLimits limits = context_.device_limits;
+        const bool editing = existing.has_value();
+        context_.worker.request<Done>(
+            this,
+            [s, limits, editing](db::Connection& c) {
+                db::SubjectRepository repo(c);
+                if (editing) {
+                    repo.update(s, limits);
+                } else {
+                    repo.add(s, limits);
+                }
+                return Done{};
+            },
+            [this, s, existing, limits, reply](DbResult<Done> r) {
+                if (r.ok()) {
+                    select_next_ = QString::fromStdString(s.code);
+                    if (existing) {
+                        context_.undo.push(
+                            new EditSubjectCommand(context_.worker, *existing, s, limits));
+                    } else {
+                        context_.undo.push(new AddSubjectCommand(context_.worker, s, limits));
+                    }
+                    context_.worker.announce(DatabaseWorker::Change::Subjects,
+                                             existing ? existing->id : 0);
+                }
+                reply(std::move(r));
+            });
     };
     form_ = new SubjectFormDialog(context_.device_limits, store, existing, this);
     form_->setAttribute(Qt::WA_DeleteOnClose);
-    connect(form_, &SubjectFormDialog::saved, this, [this](const QString& code) {
-        refresh();
-        selectSubject(code);
-        emit subjectsChanged();
-    });
     connect(form_, &QObject::destroyed, this, [this, f = form_] {
         if (form_ == f) form_ = nullptr;
     });
@@ -209,14 +266,26 @@ void SubjectsPage::openFormFor(const std::optional<db::Subject>& existing) {
 void SubjectsPage::toggleArchived() {
     const db::Subject* s = currentSubject();
     if (s == nullptr) return;
-    try {
-        db::SubjectRepository(context_.database.connection()).setArchived(s->code, !s->archived);
-        setFieldError(read_error_, {});
-    } catch (const std::exception& e) {
-        setFieldError(read_error_, tr("Not changed: %1").arg(QString::fromUtf8(e.what())));
-    }
-    refresh();
-    emit subjectsChanged();
+    const std::string code = s->code;
+    const bool archived = !s->archived;
+    const std::int64_t id = s->id;
+    archive_button_->setEnabled(false);
+    setFieldError(read_error_, {});
+    context_.worker.request<Done>(
+        this,
+        [code, archived](db::Connection& c) {
+            db::SubjectRepository(c).setArchived(code, archived);
+            return Done{};
+        },
+        [this, code, archived, id](DbResult<Done> r) {
+            archive_button_->setEnabled(currentSubject() != nullptr);
+            if (!r.ok()) {
+                setFieldError(read_error_, tr("Not changed: %1").arg(r.error));
+                return;
+            }
+            context_.undo.push(new ArchiveSubjectCommand(context_.worker, code, archived));
+            context_.worker.announce(DatabaseWorker::Change::Subjects, id);
+        });
 }
 
 }  // namespace exo::ui

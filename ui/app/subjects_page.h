@@ -1,6 +1,9 @@
 #pragma once
 // Subjects: a searchable, sortable table; add, edit, archive through the form; under
 // it the selected subject's sessions and learned-weight versions.
+#include <cstdint>
+#include <optional>
+
 #include <QWidget>
 
 #include "ui/app/app_context.h"
@@ -25,7 +28,8 @@ class SubjectsPage : public QWidget {
   public:
     explicit SubjectsPage(AppContext& context, QWidget* parent = nullptr);
 
-    // Reads the subjects again (and the selected one's history), keeping the selection.
+    // Reads the subjects again through the database worker (and the selected one's
+    // history), keeping the selection; `refreshed` follows. Also on every subjectsChanged.
     void refresh();
     void selectSubject(const QString& code);
     QString currentSubjectCode() const;
@@ -39,16 +43,19 @@ class SubjectsPage : public QWidget {
 
   signals:
     void subjectSelected(const QString& code);  // empty: none
-    void subjectsChanged();
+    void refreshed();
+    void historyShown(const QString& code);  // the subject's sessions and weights arrived
 
   private:
     QTableView* makeTable(const QString& name, const QString& accessible);
     void openFormFor(const std::optional<db::Subject>& existing);
     void onSelectionChanged();
+    void refreshHistory();
     const db::Subject* currentSubject() const;
 
     AppContext& context_;
-    DatabaseReads reads_;
+    QString select_next_;             // the code to select once the next read arrives
+    std::int64_t shown_history_ = 0;  // whose sessions the lower tables show
     SubjectTableModel* model_ = nullptr;
     QSortFilterProxyModel* proxy_ = nullptr;
     HistoryTableModel* sessions_ = nullptr;

@@ -102,9 +102,10 @@ int main(int argc, char** argv) {
     seed(f.database());
     f.reopenWindow();
     ui::MainWindow& w = f.window();
-    ui::installSessionPage(w, f.context());  // as exorehab does
+    f.settle();
     w.resize(1600, 1000);
     w.subjectsPage()->selectSubject(QStringLiteral("P-0042"));
+    f.settle();
     const QString names[] = {"subjects", "exercises", "session", "history"};
     for (int i = 0; i < 4; ++i) {
         w.pages()->setCurrentIndex(i);

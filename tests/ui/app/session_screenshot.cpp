@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     exo::ui::test::addSubjectWithElbowRange(fixture.database(), "P-0042");
     exo::ui::MainWindow& w = fixture.window();
     w.resize(1580, 960);
-    exo::ui::SessionPage* page = exo::ui::installSessionPage(w, fixture.context());
+    exo::ui::SessionPage* page = w.sessionPage();
     w.pages()->setCurrentWidget(page);
     if (argc > 3) page->setConfigPath(QString::fromLocal8Bit(argv[3]));
     page->refresh();

@@ -61,6 +61,7 @@ void UiAppTests::presetIsReadOnlyAndCanBeDuplicated() {
     QVERIFY(fixture_.find<QPushButton>(QStringLiteral("saveExerciseButton"))->isEnabled());
     setSpin(fixture_, "durationSpin", 20.0);
     QVERIFY(page->save());
+    fixture_.settle();
     const auto copy =
         db::ExerciseRepository(fixture_.database().connection()).getByName("paper copy");
     QCOMPARE(copy.exercise.duration, 20.0);
@@ -72,6 +73,7 @@ void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
     ExercisesPage* page = fixture_.window().exercisesPage();
     page->refresh();
+    fixture_.settle();
     newExercise(fixture_, QStringLiteral("wide elbow"));
     setSpin(fixture_, "elbowASpin", 100.0);
     setSpin(fixture_, "elbowBSpin", 52.0);
@@ -103,6 +105,7 @@ void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
     QVERIFY(!problems->isVisible());
     QVERIFY(save->isEnabled());
     QVERIFY(page->save());
+    fixture_.settle();
     QCOMPARE(storedExercises(fixture_, "wide elbow"), 1);
 }
 

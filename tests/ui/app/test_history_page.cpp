@@ -42,6 +42,7 @@ std::int64_t recordSession(db::Database& database, const std::string& code, doub
 
 HistoryPage* showHistory(UiAppFixture& f) {
     f.window().pages()->setCurrentIndex(3);
+    f.settle();  // shown: it reads the sessions through the database worker
     return qobject_cast<HistoryPage*>(f.window().pages()->widget(3));
 }
 

@@ -7,6 +7,8 @@
 #include <QTest>
 
 #include "ui/app/exercises_page.h"
+#include "ui/app/history_page.h"
+#include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/translation.h"
 #include "ui_app_tests.h"
@@ -22,16 +24,16 @@ void UiAppTests::sessionAndHistoryPagesExist() {
     QCOMPARE(tabs->tabText(3), QStringLiteral("History"));
     QCOMPARE(tabs->widget(2)->objectName(), QStringLiteral("sessionPage"));
     QCOMPARE(tabs->widget(3)->objectName(), QStringLiteral("historyPage"));
-    // Placeholders that say so, with nothing that pretends to run a session.
-    QVERIFY(fixture_.find<QLabel>(QStringLiteral("sessionPageText"))
-                ->text()
-                .contains(QStringLiteral("not available yet")));
-    QVERIFY(tabs->widget(2)->findChildren<QPushButton*>().isEmpty());
+    // Built once with the window: the real pages, no placeholder replaced later.
+    QCOMPARE(tabs->widget(2), static_cast<QWidget*>(fixture_.window().sessionPage()));
+    QCOMPARE(tabs->widget(3), static_cast<QWidget*>(fixture_.window().historyPage()));
+    QVERIFY(fixture_.find<QLabel>(QStringLiteral("sessionPageText")) == nullptr);
 }
 
 void UiAppTests::headerNamesSubjectAndExercise() {
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
     fixture_.window().subjectsPage()->refresh();
+    fixture_.settle();
     fixture_.window().subjectsPage()->selectSubject(QStringLiteral("P-0042"));
     fixture_.window().setBackend(QStringLiteral("simulator"));
     const QString header = fixture_.find<QLabel>(QStringLiteral("headerLabel"))->text();
@@ -44,14 +46,17 @@ void UiAppTests::lastChoicesAreKeptInSettings() {
     addSubjectWithElbowRange(fixture_.database(), "A-1");
     addSubjectWithElbowRange(fixture_.database(), "B-2");
     fixture_.window().subjectsPage()->refresh();
+    fixture_.settle();
     fixture_.window().subjectsPage()->selectSubject(QStringLiteral("B-2"));
     fixture_.window().pages()->setCurrentIndex(1);
-    fixture_.window().resize(1234, 777);
+    // Not the default 1400 x 900, and above the pages' minimum height (the Session page's).
+    const QSize size(1234, 977);
+    fixture_.window().resize(size);
     QVERIFY(fixture_.window().close());
     fixture_.reopenWindow();
     QCOMPARE(fixture_.window().subjectsPage()->currentSubjectCode(), QStringLiteral("B-2"));
     QCOMPARE(fixture_.window().pages()->currentIndex(), 1);
-    QCOMPARE(fixture_.window().size(), QSize(1234, 777));
+    QCOMPARE(fixture_.window().size(), size);
 }
 
 void UiAppTests::closingDuringASessionAsksFirst() {

@@ -88,7 +88,7 @@ void SessionPageTests::init() {
     five.exercise.duration = 5.0;
     five.is_preset = false;
     exercises.add(five, fixture_.context().device_limits);
-    page_ = installSessionPage(fixture_.window(), fixture_.context());
+    page_ = fixture_.window().sessionPage();
     page_->setConfigPath(tolerantTimingConfig(fixture_.dir()));
     fixture_.window().pages()->setCurrentWidget(page_);
     page_->refresh();
@@ -139,6 +139,7 @@ void SessionPageTests::fiveSecondSessionCompletesWithPlotsAndNote() {
     auto* note = find<QPlainTextEdit>("sessionNoteEdit");
     QTest::keyClicks(note, QStringLiteral("tolerated well"));
     QTest::mouseClick(find<QPushButton>("sessionSaveNoteButton"), Qt::LeftButton);
+    fixture_.settle();  // saved through the database worker
     QCOMPARE(db::SessionRepository(fixture_.database().connection()).get(id).note,
              std::string("tolerated well"));
 

@@ -65,6 +65,7 @@ void UiAppTests::subjectCreatedThroughTheForm() {
     QTest::mouseClick(form->findChild<QPushButton*>(QStringLiteral("saveSubjectButton")),
                       Qt::LeftButton);
     QTRY_VERIFY(fixture_.window().subjectsPage()->openForm() == nullptr);  // closed, deleted
+    fixture_.settle();
 
     const auto stored =
         db::SubjectRepository(fixture_.database().connection()).findByCode("P-0042");
@@ -134,6 +135,7 @@ void UiAppTests::editAndArchiveASubject() {
     addSubjectWithElbowRange(fixture_.database(), "S-01");
     SubjectsPage* page = fixture_.window().subjectsPage();
     page->refresh();
+    fixture_.settle();
     page->selectSubject(QStringLiteral("S-01"));
     QTest::mouseClick(fixture_.find<QPushButton>(QStringLiteral("editSubjectButton")),
                       Qt::LeftButton);
@@ -142,15 +144,18 @@ void UiAppTests::editAndArchiveASubject() {
     QVERIFY(form->findChild<QLineEdit*>(QStringLiteral("codeEdit"))->isReadOnly());
     type(form, "massEdit", QStringLiteral("66"));
     QVERIFY(form->save());
+    fixture_.settle();
     QCOMPARE(db::SubjectRepository(fixture_.database().connection()).getByCode("S-01").body_mass_kg,
              66.0);
 
     QTest::mouseClick(fixture_.find<QPushButton>(QStringLiteral("archiveSubjectButton")),
                       Qt::LeftButton);
+    fixture_.settle();
     QVERIFY(db::SubjectRepository(fixture_.database().connection()).getByCode("S-01").archived);
     auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
     QCOMPARE(table->model()->rowCount(), 0);  // archived ones are hidden...
     fixture_.find<QCheckBox>(QStringLiteral("showArchivedCheck"))->setChecked(true);
+    fixture_.settle();
     QCOMPARE(table->model()->rowCount(), 1);  // ...until asked for
 }
 
@@ -158,6 +163,7 @@ void UiAppTests::searchFiltersTheTable() {
     addSubjectWithElbowRange(fixture_.database(), "A-100");
     addSubjectWithElbowRange(fixture_.database(), "B-200");
     fixture_.window().subjectsPage()->refresh();
+    fixture_.settle();
     auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
     QCOMPARE(table->model()->rowCount(), 2);
     QTest::keyClicks(fixture_.find<QLineEdit>(QStringLiteral("subjectSearch")),

@@ -18,7 +18,9 @@ void UiAppFixture::setUp() {
     // QSettings reads XDG_CONFIG_HOME once per process: point it at this test's folder.
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_->path() + "/config");
     database_ = std::make_unique<db::Database>(db::defaultDatabasePath());
-    context_ = std::make_unique<AppContext>(AppContext{*database_});
+    worker_ = std::make_unique<DatabaseWorker>(*database_);
+    undo_ = std::make_unique<QUndoStack>();
+    context_ = std::make_unique<AppContext>(AppContext{*database_, *worker_, *undo_});
     reopenWindow();
 }
 
@@ -27,11 +29,22 @@ void UiAppFixture::reopenWindow() {
     window_ = std::make_unique<MainWindow>(*context_);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    settle();
+}
+
+void UiAppFixture::settle() {
+    // A reply may send the next request (a subject's list, then their history).
+    for (int round = 0; round < 3; ++round) {
+        QTRY_COMPARE_WITH_TIMEOUT(worker_->pending(), 0, 10000);
+        QCoreApplication::processEvents();
+    }
 }
 
 void UiAppFixture::tearDown() {
     window_.reset();
     context_.reset();
+    undo_.reset();
+    worker_.reset();
     database_.reset();
     dir_.reset();
 }

@@ -5,10 +5,12 @@
 #include <memory>
 
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QWidget>
 
 #include "db/database.h"
 #include "ui/app/app_context.h"
+#include "ui/app/database_worker.h"
 #include "ui/app/main_window.h"
 
 namespace exo::ui::test {
@@ -20,6 +22,10 @@ class UiAppFixture {
 
     MainWindow& window() { return *window_; }
     db::Database& database() { return *database_; }
+    DatabaseWorker& worker() { return *worker_; }
+    QUndoStack& undo() { return *undo_; }
+    // Waits (the event loop running) until the database worker has answered every request.
+    void settle();
     AppContext& context() { return *context_; }
     QString dir() const { return dir_->path(); }
     // A new window over the same database and settings (after the first was closed).
@@ -33,6 +39,8 @@ class UiAppFixture {
   private:
     std::unique_ptr<QTemporaryDir> dir_;
     std::unique_ptr<db::Database> database_;
+    std::unique_ptr<DatabaseWorker> worker_;
+    std::unique_ptr<QUndoStack> undo_;
     std::unique_ptr<AppContext> context_;
     std::unique_ptr<MainWindow> window_;
 };

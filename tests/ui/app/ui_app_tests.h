@@ -40,6 +40,17 @@ class UiAppTests : public QObject {
     void historyOpensASessionsPlotsAndExportsIt();
     void historyWritesThePdfReports();
 
+    // test_edit_path.cpp
+    void saveWaitsForALockedFileWithoutFreezing();
+    void subjectEditIsUndoneAndRedone();
+    void exerciseCreationIsUndoneAndRedone();
+    void duplicateCodeAndNameLandOnTheirFields();
+    void fieldErrorsAreWordedInFrench();
+    void rampInTooShortSaysHowLong();
+    void theClosedPageReopens();
+    void aSessionsEndRefreshesTheLists();
+    void theLibraryShowsWholeNames();
+
   private:
     UiAppFixture fixture_;
 };

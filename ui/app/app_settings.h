@@ -1,0 +1,29 @@
+#pragma once
+// The window's remembered choices, typed, in one place (QSettings behind it): the window's
+// geometry, the page that was open, the subject and exercise last chosen, the language.
+#include <QByteArray>
+#include <QSettings>
+#include <QString>
+
+namespace exo::ui {
+
+class AppSettings {
+  public:
+    QByteArray windowGeometry() const;
+    void setWindowGeometry(const QByteArray& geometry);
+    // The index of the page (tab) open when the window closed; 0 when none was saved.
+    int lastPage() const;
+    void setLastPage(int index);
+    QString subject() const;
+    void setSubject(const QString& code);
+    QString exercise() const;
+    void setExercise(const QString& name);
+    // "en", "fr"; empty: the system's.
+    QString language() const;
+    void setLanguage(const QString& language);
+
+  private:
+    QSettings settings_;
+};
+
+}  // namespace exo::ui
