@@ -133,6 +133,8 @@ void UiAppTests::saveWaitsForALockedFileWithoutFreezing() {
     QTRY_VERIFY_WITH_TIMEOUT(fixture_.window().subjectsPage()->openForm() == nullptr, 10000);
     const qint64 gap = probe.maxGapMs();
     sqlite3_close(other);
+    qInfo("largest gap between event-loop ticks during the locked save: %lld ms",
+          static_cast<long long>(gap));
     QVERIFY2(gap <= 50, qPrintable(QStringLiteral("the event loop stalled %1 ms").arg(gap)));
     QVERIFY(db::SubjectRepository(fixture_.database().connection()).findByCode("P-0300"));
     fixture_.settle();
