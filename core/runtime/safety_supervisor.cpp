@@ -25,11 +25,14 @@ SafetySupervisor::SafetySupervisor(const SafetyLimits& limits, const Vec2& torqu
 
 std::optional<SessionEvent> SafetySupervisor::check(const CycleSignals& s) noexcept {
     if (!s.q.allFinite() || !s.dq.allFinite() || !s.q_des.allFinite() || !s.u_cmd.allFinite()) {
-        const char* what = !s.q.allFinite()       ? "joint position"
-                           : !s.dq.allFinite()    ? "joint velocity"
-                           : !s.q_des.allFinite() ? "desired position"
-                                                  : "controller torque";
-        return makeEvent(s.t, EventCode::NonFinite, -1, 0.0, 0.0, "non-finite %s", what);
+        const NonFiniteSignal which = !s.q.allFinite()       ? NonFiniteSignal::Position
+                                      : !s.dq.allFinite()    ? NonFiniteSignal::Velocity
+                                      : !s.q_des.allFinite() ? NonFiniteSignal::Desired
+                                                             : NonFiniteSignal::Torque;
+        static constexpr const char* kWhat[] = {"joint position", "joint velocity",
+                                                "desired position", "controller torque"};
+        return makeEvent(s.t, EventCode::NonFinite, -1, static_cast<double>(which), 0.0,
+                         "non-finite %s", kWhat[static_cast<int>(which)]);
     }
     if (s.hardware_fault) {
         const char* reason = s.fault != nullptr ? s.fault->message.data() : "hardware fault";

@@ -110,6 +110,13 @@ void SessionLoop::handleCommands(double t) noexcept {
                 trajectory_.resume();
                 break;
             case SessionCommand::Stop:
+                if (const TrajectoryPhase p = trajectory_.phase();
+                    p != TrajectoryPhase::Decelerating && p != TrajectoryPhase::Returning &&
+                    p != TrajectoryPhase::AtRest) {
+                    publishEvent(makeEvent(t, EventCode::StopRequested, -1, 0.0, 0.0,
+                                           "stop requested: the smooth stop and the return "
+                                           "to rest"));
+                }
                 trajectory_.stop();
                 break;
             case SessionCommand::EmergencyStop:

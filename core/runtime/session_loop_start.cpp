@@ -75,8 +75,7 @@ void SessionLoop::prepare() {
         planApproach(reading);  // refused here, before the drives are enabled
         hardware_.activate();
     } catch (const std::exception& e) {
-        SessionEvent reason =
-            makeEvent(0.0, EventCode::HardwareFault, -1, 0.0, 0.0, "%s", e.what());
+        SessionEvent reason = makeEvent(0.0, EventCode::StartRefused, -1, 0.0, 0.0, "%s", e.what());
         abort(reason, FaultCode::Communication);
         throw std::runtime_error(e.what());
     }

@@ -34,6 +34,10 @@ const char* toString(EventCode code) noexcept {
             return "state_changed";
         case EventCode::SafeStateReached:
             return "safe_state_reached";
+        case EventCode::StopRequested:
+            return "stop_requested";
+        case EventCode::StartRefused:
+            return "start_refused";
         case EventCode::PositionLimit:
             return "position_limit";
         case EventCode::VelocityLimit:

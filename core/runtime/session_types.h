@@ -60,15 +60,17 @@ struct TelemetrySample {
 };
 
 enum class EventCode : std::uint16_t {
-    StateChanged = 1,
+    StateChanged = 1,  // values = {previous, next} SessionState
     SafeStateReached,
+    StopRequested,  // the therapist's Stop: the smooth stop and the return to rest
+    StartRefused,   // prepare() failed (drives, posture, approach): the message says why
     // Safety trips
     PositionLimit = 100,
     VelocityLimit,
     TorqueSaturation,
     TrackingError,
-    NonFinite,
-    HardwareFault,
+    NonFinite,      // value1: what was not finite (NonFiniteSignal)
+    HardwareFault,  // value1: the drive's own error code (0: none)
     Overruns,
     CommandWatchdog,
     EmergencyStop,
@@ -82,6 +84,9 @@ enum class EventCode : std::uint16_t {
 };
 
 const char* toString(EventCode code) noexcept;
+
+// NonFinite's value1, so that the event can be worded without its message.
+enum class NonFiniteSignal : int { Position, Velocity, Desired, Torque };
 
 struct SessionEvent {
     double t = 0.0;

@@ -1,4 +1,5 @@
 // The session runtime, as fast as possible and deterministic, on the simulated plant.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -88,9 +89,15 @@ TEST(SessionLoop, StopCommandReturnsToRest) {
     rig.loop.prepare();
     long cycle = 0;
     while (rig.loop.cycle()) {
-        if (++cycle == 8000) rig.commands.post(SessionCommand::Stop);
+        if (++cycle == 8000 || cycle == 8500) rig.commands.post(SessionCommand::Stop);
     }
     EXPECT_EQ(rig.loop.result().final_state, SessionState::Completed);
+    // The therapist's stop is an event of its own (a second click adds none).
+    const auto events = rig.drainEvents();
+    EXPECT_EQ(
+        std::count_if(events.begin(), events.end(),
+                      [](const SessionEvent& e) { return e.code == EventCode::StopRequested; }),
+        1);
     EXPECT_LT(rig.loop.result().cycles, 20000u);
     EXPECT_LT((rig.hw.simulator().position() - startPosition(paperProtocol())).norm(), 0.03);
 }
@@ -144,6 +151,7 @@ TEST(SessionLoop, NonFiniteControllerOutputAborts) {
     const SessionResult r = rig.loop.result();
     EXPECT_EQ(r.final_state, SessionState::Aborted);
     EXPECT_EQ(r.abort_event.code, EventCode::NonFinite);
+    EXPECT_EQ(r.abort_event.values[0], static_cast<double>(NonFiniteSignal::Torque));
     EXPECT_NEAR(r.abort_event.t, 2.5, 1e-9);
     EXPECT_EQ(rig.hw.writes, rig.hw.safe_state_at_read - 2);  // NaN never written
     EXPECT_TRUE(rig.hw.simulator().position().allFinite());
