@@ -155,12 +155,26 @@ UPDATE sqlite_schema
     if (edited != 1) throw DbError("the session table's status check was not found to extend");
 }
 
+// Version 6: how a session ended as a code with its parameters (db::EndCause), worded by
+// the GUI and the reports in the user's language. Older rows keep only their English text.
+void addEndCause(Connection& c) {
+    c.exec(R"sql(
+ALTER TABLE session ADD COLUMN end_code INTEGER;    -- db::EndCode; NULL before version 6
+ALTER TABLE session ADD COLUMN end_event INTEGER;   -- exo::EventCode of the ending event
+ALTER TABLE session ADD COLUMN end_t REAL;          -- s, the event's time
+ALTER TABLE session ADD COLUMN end_joint INTEGER;   -- NULL when not joint-specific
+ALTER TABLE session ADD COLUMN end_value1 REAL;
+ALTER TABLE session ADD COLUMN end_value2 REAL;
+)sql");
+}
+
 const Migration kMigrations[] = {
     {1, "subjects and exercises (with the 'paper' preset)", createSubjectsAndExercises},
     {2, "sessions, their 1 kHz log and events", createSessionsAndLog},
     {3, "learned weights per subject and controller", createLearnedWeights},
     {4, "a note on each session", addSessionNote},
     {5, "the session status 'ended_early'", addEndedEarlyStatus},
+    {6, "a session's end as a code with its parameters", addEndCause},
 };
 
 }  // namespace

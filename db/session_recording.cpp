@@ -103,6 +103,7 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
         } catch (const std::exception& e) {
             outcome.status = SessionStatus::Aborted;
             outcome.end_reason = fmt::format("the runtime failed: {}", e.what());
+            outcome.end_cause = EndCause(EndCode::RuntimeFailed);
         }
         out.recorder = recorder.stop();
         // Moved after the last commit: the main connection still reads the old inode.
@@ -119,6 +120,7 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
             outcome.end_reason = outcome.end_reason.empty()
                                      ? recorder.failureReason()
                                      : outcome.end_reason + "; " + recorder.failureReason();
+            outcome.end_cause = EndCause(EndCode::RecordingFailed);
         }
     }
     if (outcome.status == SessionStatus::Running || outcome.status == SessionStatus::Interrupted) {
@@ -126,9 +128,10 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     }
     out.status = outcome.status;
     out.end_reason = outcome.end_reason;
+    out.end_cause = outcome.end_cause;
     const SessionEnd end{outcome.status, outcome.end_reason,
                          timingWithRecorder(outcome.timing_json, out.recorder),
-                         outcome.metrics_json};
+                         outcome.metrics_json, outcome.end_cause};
     if (out.file_moved) {
         // Nothing goes to the lost file: whoever opens the path again would not see it.
         if (rescue != nullptr) {

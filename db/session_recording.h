@@ -34,8 +34,9 @@ struct SessionRequest {
 struct SessionOutcome {
     SessionStatus status = SessionStatus::Completed;  // Completed or Aborted
     std::string end_reason;
-    std::string timing_json;   // JSON object
-    std::string metrics_json;  // JSON object
+    std::optional<EndCause> end_cause;  // end_reason as data
+    std::string timing_json;            // JSON object
+    std::string metrics_json;           // JSON object
     // When set, replaces metrics_json and is called once the recorder has drained the
     // rings: for metrics the recorder's on_sample builds.
     std::function<std::string()> metrics_after_recording;
@@ -51,6 +52,7 @@ struct RecordedSession {
     std::int64_t session_id = 0;
     SessionStatus status = SessionStatus::Completed;
     std::string end_reason;
+    std::optional<EndCause> end_cause;
     std::optional<WeightsRecord> initial_weights;   // what it started from
     std::vector<std::string> weights_refused;       // newer sets that do not fit, and why
     std::vector<WeightsRecord> weights_unfinished;  // newer sets of unfinished sessions

@@ -16,8 +16,23 @@ namespace {
 constexpr const char* kSelect =
     "SELECT s.id, s.subject_id, subj.code, s.exercise_id, s.exercise_name, s.exercise_snapshot, "
     "s.controller_kind, s.config_snapshot, s.backend, s.realtime, s.started_at, s.ended_at, "
-    "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id, s.note "
+    "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id, s.note, "
+    "s.end_code, s.end_event, s.end_t, s.end_joint, s.end_value1, s.end_value2 "
     "FROM session s JOIN subject subj ON subj.id = s.subject_id ";
+
+// Columns 18 to 23 of kSelect; a row without a code (before schema 6) has none.
+std::optional<EndCause> readEndCause(const Statement& st) {
+    const auto code = st.getOptionalInt(18);
+    if (!code) return std::nullopt;
+    EndCause c;
+    c.code = static_cast<EndCode>(*code);
+    c.event_code = static_cast<int>(st.getOptionalInt(19).value_or(0));
+    c.t = st.getOptionalDouble(20).value_or(0.0);
+    if (const auto joint = st.getOptionalInt(21)) c.joint = static_cast<int>(*joint);
+    c.value1 = st.getOptionalDouble(22).value_or(0.0);
+    c.value2 = st.getOptionalDouble(23).value_or(0.0);
+    return c;
+}
 
 SessionRecord readSession(const Statement& st) {
     SessionRecord r;
@@ -39,6 +54,7 @@ SessionRecord readSession(const Statement& st) {
     r.metrics_json = st.getOptionalText(15);
     r.initial_weights_id = st.getOptionalInt(16);
     r.note = st.getText(17);
+    r.end_cause = readEndCause(st);
     return r;
 }
 
@@ -103,11 +119,19 @@ void SessionRepository::finish(std::int64_t id, const SessionEnd& end) {
     }
     Statement st = c_.prepare(
         "UPDATE session SET status = ?, end_reason = ?, timing_json = ?, metrics_json = ?, "
+        "end_code = ?, end_event = ?, end_t = ?, end_joint = ?, end_value1 = ?, end_value2 = ?, "
         "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status = 'running'");
     st.bind(1, toString(end.status)).bind(2, end.end_reason);
     st.bind(3, end.timing_json.empty() ? "{}" : end.timing_json);
     st.bind(4, end.metrics_json.empty() ? "{}" : end.metrics_json);
-    st.bind(5, id).run();
+    if (const auto& c = end.end_cause) {
+        st.bind(5, static_cast<std::int64_t>(c->code))
+            .bind(6, static_cast<std::int64_t>(c->event_code))
+            .bind(7, c->t);
+        if (c->joint) st.bind(8, static_cast<std::int64_t>(*c->joint));
+        st.bind(9, c->value1).bind(10, c->value2);
+    }
+    st.bind(11, id).run();
     if (c_.changes() != 1) {
         throw DbError(fmt::format("database '{}': session {} is unknown or no longer running",
                                   c_.path(), id));
@@ -160,14 +184,15 @@ int markRunningSessionsInterrupted(Connection& c) {
         }
     }
     Statement mark = c.prepare(
-        "UPDATE session SET status = 'interrupted', end_reason = "
+        "UPDATE session SET status = 'interrupted', end_code = ?, end_value1 = coalesce((SELECT "
+        "max(t_last) FROM telemetry_chunk WHERE session_id = session.id), 0), end_reason = "
         "'the program ended while the session ran (crash, kill or power cut); the log holds "
         "what was committed, up to t = ' || printf('%.3f', coalesce((SELECT max(t_last) FROM "
         "telemetry_chunk WHERE session_id = session.id), 0)) || ' s' "
         "WHERE id = ? AND status = 'running'");
     for (auto id : orphans) {
         mark.reset();
-        mark.bind(1, id).run();
+        mark.bind(1, static_cast<std::int64_t>(EndCode::Interrupted)).bind(2, id).run();
     }
     return static_cast<int>(orphans.size());
 }

@@ -18,6 +18,30 @@ const char* toString(SessionStatus status) noexcept;
 // ended_early.
 SessionStatus parseSessionStatus(const std::string& text);
 
+// How a session ended, as data (schema 6), for the GUI and the reports to word in the
+// user's language; end_reason keeps the English text (the CLI, and older rows, which have
+// no code and are shown as stored).
+enum class EndCode : int {
+    Completed = 1,        // the exercise ran (or was stopped) and the arm is at rest
+    SafeState = 2,        // an event (event_code, t, joint, values) put it in the safe state
+    EndedEarly = 3,       // a timing event ended the exercise; the arm returned to rest
+    RecordingFailed = 4,  // the recorder failed (the text says why): stopped
+    RuntimeFailed = 5,    // the runtime failed or could not start (the text says why)
+    Interrupted = 6,      // the program ended while it ran; value1: the log's last t (s)
+};
+
+struct EndCause {
+    EndCode code = EndCode::Completed;
+    int event_code = 0;  // exo::EventCode, for SafeState and EndedEarly
+    double t = 0.0;      // s, the event's time
+    std::optional<int> joint;
+    double value1 = 0.0;  // the event's values; Completed: the cycles run
+    double value2 = 0.0;
+
+    EndCause() = default;
+    explicit EndCause(EndCode c) : code(c) {}
+};
+
 struct SessionStart {
     std::int64_t subject_id = 0;
     std::optional<std::int64_t> exercise_id;
@@ -35,6 +59,7 @@ struct SessionEnd {
     std::string end_reason;
     std::string timing_json;   // JSON object
     std::string metrics_json;  // JSON object
+    std::optional<EndCause> end_cause;
 };
 
 struct SessionRecord {
@@ -52,6 +77,7 @@ struct SessionRecord {
     std::optional<std::string> ended_at;
     SessionStatus status = SessionStatus::Running;
     std::optional<std::string> end_reason;
+    std::optional<EndCause> end_cause;  // none before schema 6 (and for imported rescues)
     std::optional<std::string> timing_json;
     std::optional<std::string> metrics_json;
     std::optional<std::int64_t> initial_weights_id;

@@ -114,7 +114,7 @@ void recordAcrossASwap(TempDir& dir, const std::string& path, Swap swap) {
         EXPECT_EQ(st.st_mode & 0777, 0600u);  // health data
         EXPECT_EQ(std::filesystem::path(rescue_path).parent_path(),
                   std::filesystem::path(path).parent_path());
-        recorder.rescue()->finish({SessionStatus::Aborted, "stopped", "{}", "{}"});
+        recorder.rescue()->finish({SessionStatus::Aborted, "stopped", "{}", "{}", {}});
     }
     // Back into a database (a new file at the old path): every sample, the event.
     std::string rescue_path;

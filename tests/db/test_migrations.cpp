@@ -5,6 +5,7 @@
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/migrations.h"
+#include "db/session_repository.h"
 #include "db/statement.h"
 #include "db_test_support.h"
 
@@ -106,6 +107,68 @@ TEST(Migrations, EndedEarlyStatusKeepsEveryOlderSessionAndItsLog) {
     EXPECT_EQ(db.connection().queryInt("SELECT count(*) FROM pragma_integrity_check WHERE "
                                        "integrity_check <> 'ok'"),
               0);
+}
+
+// Version 6 adds a session's end as a code: the rows of a version-5 file keep their text and
+// have no code (the GUI shows them as stored); a session closed afterwards keeps both.
+TEST(Migrations, EndCauseKeepsOlderSessionsAsTextAndStoresNewOnesAsCodes) {
+    TempDir dir;
+    const std::string path = dir.file("v5.sqlite");
+    {
+        Connection c(path, Connection::Mode::ReadWriteCreate);
+        ASSERT_EQ(migrate(c, 5), 5);
+        c.exec(
+            "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m) "
+            "VALUES ('OLD-1', 'F', 1970, 60, 1.6)");
+        for (const char* status : {"completed", "aborted"}) {
+            c.exec(std::string("INSERT INTO session (subject_id, exercise_name, "
+                               "exercise_snapshot, controller_kind, config_snapshot, backend, "
+                               "realtime, status, ended_at, end_reason) VALUES (1, 'paper', '', "
+                               "'nn-itsm', '', 'sim', 0, '") +
+                   status + "', 'x', 'emergency_stop at t = 7.091 s: emergency stop')");
+        }
+        c.exec(
+            "INSERT INTO telemetry_chunk (session_id, seq, first_cycle, sample_count, t_first, "
+            "t_last, layout_version, data) VALUES (2, 0, 0, 1, 0, 0, 2, x'00')");
+    }
+    Database db(path);
+    EXPECT_EQ(db.openReport().version_before, 5);
+    EXPECT_EQ(db.openReport().version_after, latestSchemaVersion());
+    EXPECT_EQ(count(db.connection(), "telemetry_chunk"), 1);
+    SessionRepository sessions(db.connection());
+    const auto old = sessions.list();
+    ASSERT_EQ(old.size(), 2u);
+    for (const SessionRecord& r : old) {
+        EXPECT_FALSE(r.end_cause.has_value()) << r.id;
+        EXPECT_EQ(r.end_reason, "emergency_stop at t = 7.091 s: emergency stop");
+    }
+
+    SessionStart start;
+    start.subject_id = 1;
+    start.exercise_name = "paper";
+    start.controller_kind = "nn-itsm";
+    start.backend = "sim";
+    const std::int64_t id = sessions.begin(start);
+    SessionEnd end;
+    end.status = SessionStatus::Aborted;
+    end.end_reason = "position_limit at t = 3.500 s: joint 2 (elbow) ...";
+    EndCause cause(EndCode::SafeState);
+    cause.event_code = static_cast<int>(EventCode::PositionLimit);
+    cause.t = 3.5;
+    cause.joint = 1;
+    cause.value1 = 1.9;
+    cause.value2 = 1.8;
+    end.end_cause = cause;
+    sessions.finish(id, end);
+    const SessionRecord r = sessions.get(id);
+    ASSERT_TRUE(r.end_cause.has_value());
+    EXPECT_EQ(r.end_cause->code, EndCode::SafeState);
+    EXPECT_EQ(r.end_cause->event_code, static_cast<int>(EventCode::PositionLimit));
+    EXPECT_DOUBLE_EQ(r.end_cause->t, 3.5);
+    EXPECT_EQ(r.end_cause->joint, std::optional<int>(1));
+    EXPECT_DOUBLE_EQ(r.end_cause->value1, 1.9);
+    EXPECT_DOUBLE_EQ(r.end_cause->value2, 1.8);
+    EXPECT_EQ(r.end_reason, end.end_reason);  // the English text stays for the CLI
 }
 
 TEST(Migrations, MigrationsAreNumberedInOrder) {

@@ -155,6 +155,9 @@ TEST(CrashRecovery, RunningSessionsOfAGoneProcessBecomeInterruptedWithTheirLog) 
     EXPECT_EQ(r.status, SessionStatus::Interrupted);
     ASSERT_TRUE(r.end_reason.has_value());
     EXPECT_NE(r.end_reason->find("up to t = 1.499 s"), std::string::npos) << *r.end_reason;
+    ASSERT_TRUE(r.end_cause.has_value());  // the same as data, for the GUI to word
+    EXPECT_EQ(r.end_cause->code, EndCode::Interrupted);
+    EXPECT_DOUBLE_EQ(r.end_cause->value1, 1.499);
     EXPECT_EQ(TelemetryLogReader(db.connection()).readAll(crashed).size(), 1500u);
     // This process still owns the other one: it is running, not interrupted.
     EXPECT_EQ(sessions.get(live).status, SessionStatus::Running);
@@ -179,8 +182,8 @@ TEST(Sessions, FinishIsRefusedForASessionThatIsNotRunning) {
     Database db(dir.file("db.sqlite"));
     const auto id = beginSession(db);
     SessionRepository sessions(db.connection());
-    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}"});
-    EXPECT_THROW(sessions.finish(id, {SessionStatus::Aborted, "again", "{}", "{}"}), DbError);
+    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}", {}});
+    EXPECT_THROW(sessions.finish(id, {SessionStatus::Aborted, "again", "{}", "{}", {}}), DbError);
     EXPECT_EQ(sessions.get(id).status, SessionStatus::Completed);
     EXPECT_TRUE(sessions.get(id).ended_at.has_value());
 }
@@ -191,7 +194,7 @@ TEST(Sessions, NoteIsSavedAfterTheEndAndReadBack) {
     const auto id = beginSession(db);
     SessionRepository sessions(db.connection());
     EXPECT_EQ(sessions.get(id).note, "");  // the default
-    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}"});
+    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}", {}});
     sessions.setNote(id, "tolerated well; elbow stiff at the end");
     EXPECT_EQ(sessions.get(id).note, "tolerated well; elbow stiff at the end");
     sessions.setNote(id, "");

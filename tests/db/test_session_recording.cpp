@@ -46,7 +46,7 @@ struct Fixture {
         start.controller_kind = "nn-itsm";
         start.backend = "sim";
         const auto id = sessions.begin(start);
-        sessions.finish(id, {status, "stand-in", "{}", "{}"});
+        sessions.finish(id, {status, "stand-in", "{}", "{}", {}});
         return id;
     }
     std::int64_t sessionCount() { return db.connection().queryInt("SELECT count(*) FROM session"); }
@@ -138,6 +138,9 @@ TEST(RecordSession, AbortedSessionsKeepTheirReasonAndTheirWeightsMarkedAsAborted
         recordSession(f.db, f.request(), controller, f.telemetry, f.events, thrower);
     EXPECT_EQ(failed.status, SessionStatus::Aborted);
     EXPECT_EQ(failed.end_reason, "the runtime failed: drive 2 did not enable");
+    const auto stored = SessionRepository(f.db.connection()).get(failed.session_id).end_cause;
+    ASSERT_TRUE(stored.has_value());
+    EXPECT_EQ(stored->code, EndCode::RuntimeFailed);
 }
 
 std::vector<std::uint8_t> stateWithValue(const Controller& c, double value) {
@@ -298,7 +301,7 @@ TEST(Weights, ANamedSessionThatCannotGiveWeightsOpensNoSession) {
     start.exercise_name = "paper";
     start.controller_kind = "nn-itsm";
     const auto others = sessions.begin(start);
-    sessions.finish(others, {SessionStatus::Completed, "done", "{}", "{}"});
+    sessions.finish(others, {SessionStatus::Completed, "done", "{}", "{}", {}});
     WeightsRepository(f.db.connection())
         .save(start.subject_id, "nn-itsm", controller.saveLearnedState(), others);
     const auto without = f.sessionEnded(SessionStatus::Interrupted);
