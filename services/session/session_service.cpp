@@ -85,6 +85,25 @@ std::string endReason(const SessionResult& r) {
     return fmt::format("{} after {} cycles", toString(r.final_state), r.cycles);
 }
 
+db::EndCause causeOf(db::EndCode code, const SessionEvent& e) {
+    db::EndCause c(code);
+    c.event_code = static_cast<int>(e.code);
+    c.t = e.t;
+    if (e.joint >= 0) c.joint = e.joint;
+    c.value1 = e.values[0];
+    c.value2 = e.values[1];
+    return c;
+}
+
+// endReason's data.
+db::EndCause endCause(const SessionResult& r) {
+    if (r.aborted) return causeOf(db::EndCode::SafeState, r.abort_event);
+    if (r.ended_early) return causeOf(db::EndCode::EndedEarly, r.fault_event);
+    db::EndCause c(db::EndCode::Completed);
+    c.value1 = static_cast<double>(r.cycles);
+    return c;
+}
+
 // A free-running session that nobody records runs on the caller's thread: the same loop,
 // the same supervision, cycle after cycle, drained every `kInlineDrainCycles` (or half the
 // ring) so that nothing is dropped, with no thread hand-off. Twice as fast on two cores.
@@ -157,8 +176,11 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
     report.loop = loop.result();
     report.realtime_setup =
         inline_run ? "free-running on the caller's thread (not paced)" : runner.realtimeReport();
-    report.end_reason = stop_sent && !report.loop.aborted ? "stopped because recording failed"
-                                                          : endReason(report.loop);
+    const bool recording_stop = stop_sent && !report.loop.aborted;
+    report.end_reason =
+        recording_stop ? "stopped because recording failed" : endReason(report.loop);
+    report.end_cause =
+        recording_stop ? db::EndCause(db::EndCode::RecordingFailed) : endCause(report.loop);
     if (a.backend.can_counters) report.can = canCountersToJson(a.backend.can_counters());
     report.delta = run.config.nn_itsm.delta;
     report.torque_limits = a.backend.hardware->torqueLimits();
@@ -241,6 +263,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
                          : out.session.loop.ended_early            ? db::SessionStatus::EndedEarly
                                                                    : db::SessionStatus::Completed;
         outcome.end_reason = out.session.end_reason;
+        outcome.end_cause = out.session.end_cause;
         outcome.timing_json = timingJson(out.session).dump();
         const SessionReport& r = out.session;
         outcome.metrics_after_recording = [&consumers, &r] {

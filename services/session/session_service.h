@@ -49,7 +49,8 @@ struct SessionReport {
     nlohmann::json can;  // the CAN backend's counters; null on the simulator
     double wall_time_s = 0.0;
     std::string realtime_setup;
-    std::string end_reason;  // in plain words
+    std::string end_reason;  // in plain words (English)
+    db::EndCause end_cause;  // the same as data, for the GUI and the reports to word
 
     bool aborted() const noexcept { return loop.aborted; }
     // The run's JSON: the summary keys, final_state, events, timing, can, ...

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "db/subject_repository.h"
+#include "db/telemetry_log.h"
 #include "service_test_support.h"
+#include "services/session/live_feed.h"
 
 namespace exo {
 namespace {
@@ -31,6 +33,8 @@ TEST(SessionService, SimulationRunsTheExerciseThenReturnsToRestAndCompletes) {
     EXPECT_GT(r.loop.cycles, 3000u);
     EXPECT_EQ(r.loop.telemetry_dropped, 0u);  // free-running waits for its consumers
     EXPECT_TRUE(hasCode(r.events, "state_changed"));
+    EXPECT_EQ(r.end_cause.code, db::EndCode::Completed);
+    EXPECT_EQ(r.end_cause.value1, static_cast<double>(r.loop.cycles));
 }
 
 TEST(SessionService, InjectedEmergencyStopAbortsAndZeroesTheTorqueAtOnce) {
@@ -44,6 +48,10 @@ TEST(SessionService, InjectedEmergencyStopAbortsAndZeroesTheTorqueAtOnce) {
     EXPECT_TRUE(hasCode(r.events, "emergency_stop"));
     EXPECT_TRUE(hasCode(r.events, "safe_state_reached"));
     EXPECT_NE(r.end_reason.find("emergency stop"), std::string::npos) << r.end_reason;
+    // The same end as data: the event that ended it, at its time.
+    EXPECT_EQ(r.end_cause.code, db::EndCode::SafeState);
+    EXPECT_EQ(r.end_cause.event_code, static_cast<int>(EventCode::EmergencyStop));
+    EXPECT_NEAR(r.end_cause.t, 2.0, 1e-9);
     bool stopped = false;
     for (const auto& s : listener.samples) {
         if (s.state == SessionState::Aborted) stopped = true;
@@ -178,6 +186,44 @@ TEST(SessionService, RecordedSessionsReuseTheLearnedWeights) {
                 EXPECT_EQ(r.recorded.initial_weights->session_id, first_id);
             }
         }
+    }
+    std::filesystem::remove_all(dir);
+}
+
+// The GUI's LiveFeed drops what its display cannot take (it is never drained here): the
+// recorder stored every sample all the same, so a drop is the display's, not the log's.
+TEST(SessionService, LiveFeedDropsAreTheDisplaysNotTheLogs) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("exorehab-feed-drops-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    {
+        db::Database database((dir / "s.sqlite").string());
+        db::Subject subject;
+        subject.code = "P-0001";
+        subject.birth_year = 1970;
+        subject.body_mass_kg = 72.0;
+        subject.height_m = 1.69;
+        db::SubjectRepository(database.connection()).add(subject, PlantParams{}.limits);
+        services::RunRequest base;
+        base.duration = 1.0;
+        const services::StoredRun stored =
+            services::resolveStoredRun(database, "P-0001", "paper", base);
+        auto controller = makeController(stored.run.config, stored.run.plant);
+        services::SessionOptions options;
+        options.command = "test";
+        services::SessionControl control;
+        services::LiveFeed feed(64, 16);
+        const services::RecordedReport r = services::runRecordedSession(
+            database, stored, db::WeightsChoice::scratch(), *controller, options, control, &feed);
+        ASSERT_EQ(r.recorded.status, db::SessionStatus::Completed) << r.recorded.end_reason;
+        const std::size_t kept =
+            feed.drain([](const SessionEvent&) {}, [](const TelemetrySample&) {});
+        EXPECT_GT(feed.droppedSamples(), 0u);
+        EXPECT_EQ(kept + feed.droppedSamples(), r.session.loop.cycles);
+        EXPECT_EQ(r.recorded.recorder.samples_written, r.session.loop.cycles);
+        EXPECT_EQ(
+            db::TelemetryLogReader(database.connection()).totals(r.recorded.session_id).samples,
+            static_cast<std::int64_t>(r.session.loop.cycles));
     }
     std::filesystem::remove_all(dir);
 }
