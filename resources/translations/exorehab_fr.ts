@@ -2,9 +2,9 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
-    <name>exo::ui</name>
+    <name>exo::ui::DriveState</name>
     <message>
-        <location filename="../../ui/app/drive_state_text.cpp" line="+16"/>
+        <location filename="../../ui/app/drive_state_text.cpp" line="+11"/>
         <location line="+16"/>
         <source>not ready</source>
         <translation>pas prêt</translation>
@@ -44,13 +44,228 @@
         <source>FAULT</source>
         <translation>DÉFAUT</translation>
     </message>
-</context>
-<context>
-    <name>exo::ui::DriveState</name>
     <message>
         <location line="+6"/>
         <source>shoulder: %1 · elbow: %2</source>
         <translation>épaule : %1 · coude : %2</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::EventText</name>
+    <message>
+        <location filename="../../ui/report/event_text.cpp" line="+24"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Moving the arm to the start position</source>
+        <translation>Déplacement du bras vers la position de départ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Resumed</source>
+        <translation>Reprise</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Exercise started</source>
+        <translation>Exercice commencé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Paused</source>
+        <translation>En pause</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exercise finished: returning to rest</source>
+        <translation>Exercice terminé : retour au repos</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stopped: returning to rest</source>
+        <translation>Arrêté : retour au repos</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session completed: the arm is at rest</source>
+        <translation>Séance terminée : le bras est au repos</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session ended early: the arm is back at rest</source>
+        <translation>Séance terminée avant la fin : le bras est revenu au repos</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Invalid joint position measured (not a number)</source>
+        <translation>Position articulaire mesurée invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid joint velocity measured (not a number)</source>
+        <translation>Vitesse articulaire mesurée invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid desired position (not a number)</source>
+        <translation>Position de consigne invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid torque from the controller (not a number)</source>
+        <translation>Couple du contrôleur invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid value (not a number)</source>
+        <translation>Valeur invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Drive fault (%1)</source>
+        <translation>Défaut du variateur (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drive fault</source>
+        <translation>Défaut du variateur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, error code 0x%2</source>
+        <translation>%1, code d&apos;erreur 0x%2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Safe state: no current, amplifiers off, brakes on</source>
+        <translation>État sûr : courant nul, amplificateurs coupés, freins serrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stopped by the therapist</source>
+        <translation>Arrêté par le thérapeute</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The session could not start: %1</source>
+        <translation>La séance n&apos;a pas pu démarrer : %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The arm moved %1° before the first cycle (limit %2°): the planned approach no longer starts where it is</source>
+        <translation>Le bras a bougé de %1° avant le premier cycle (limite %2°) : l&apos;approche prévue ne part plus de sa position</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 beyond its range of motion: %2° (limit %3°)</source>
+        <translation>%1 au-delà de son amplitude : %2° (limite %3°)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 too fast: %2°/s (limit %3°/s)</source>
+        <translation>%1 trop rapide : %2°/s (limite %3°/s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Torque at the motor&apos;s limit for %1 cycles in a row (limit %2)</source>
+        <translation>Couple à la limite du moteur pendant %1 cycles d&apos;affilée (limite %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 off its path by %2° (limit %3°)</source>
+        <translation>%1 écarté de sa trajectoire de %2° (limite %3°)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Control cycles missed their deadline</source>
+        <translation>Des cycles de commande ont manqué leur échéance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The application did not answer for %1 s (limit %2 s)</source>
+        <translation>L&apos;application n&apos;a pas répondu pendant %1 s (limite %2 s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Emergency stop</source>
+        <translation>Arrêt d&apos;urgence</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The control loop was held for %1 ms (warning above %2 ms)</source>
+        <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The control loop was held for %1 ms (limit %2 ms)</source>
+        <translation>La boucle de commande a été bloquée %1 ms (limite %2 ms)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 % of the last second&apos;s control deadlines were missed (limit %2 %)</source>
+        <translation>%1 % des échéances de commande de la dernière seconde ont été manquées (limite %2 %)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Samples were not recorded</source>
+        <translation>Des échantillons n&apos;ont pas été enregistrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The recording failed</source>
+        <translation>L&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
+        <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Completed</source>
+        <translation>Terminée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (t = %2 s): safe state</source>
+        <translation>%1 (t = %2 s) : état sûr</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ended early: %1 (t = %2 s); the arm was returned to rest</source>
+        <translation>Fin anticipée : %1 (t = %2 s) ; le bras a été ramené au repos</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stopped: the recording failed</source>
+        <translation>Arrêtée : l&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The session could not start or its runtime failed</source>
+        <translation>La séance n&apos;a pas pu démarrer ou son exécution a échoué</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Interrupted: the program ended while the session ran; the log is kept up to t = %1 s</source>
+        <translation>Interrompue : le programme s&apos;est arrêté pendant la séance ; l&apos;enregistrement est conservé jusqu&apos;à t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The display skipped 1 sample; the recording is complete</source>
+        <translation>L&apos;affichage a sauté 1 échantillon ; l&apos;enregistrement est complet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The display skipped %1 samples; the recording is complete</source>
+        <translation>L&apos;affichage a sauté %1 échantillons ; l&apos;enregistrement est complet</translation>
     </message>
 </context>
 <context>
@@ -668,7 +883,7 @@
         <translation>Le rapport de la séance %1 a échoué : %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Writing the progress report of %1 to %2…</source>
         <translation>Écriture du rapport d&apos;évolution de %1 dans %2…</translation>
     </message>
@@ -686,7 +901,7 @@
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+72"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+73"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -701,7 +916,7 @@
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+18"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -1217,12 +1432,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+117"/>
+        <location line="+118"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-116"/>
+        <location line="-117"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -1277,12 +1492,12 @@ peak |u|</source>
         <translation>Part de zéro.</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>The latest set of a completed session, saved %1.</source>
-        <translation>Le dernier jeu d&apos;une séance terminée, enregistré le %1.</translation>
+        <location line="+2"/>
+        <source>Learned in session #%1 on %2.</source>
+        <translation>Appris lors de la séance n° %1 le %2.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Session #%1 did not complete: its weights may have adapted to a fault. Use them only on purpose.</source>
         <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
@@ -1303,23 +1518,15 @@ peak |u|</source>
     </message>
 </context>
 <context>
-    <name>exo::ui::SessionEventList</name>
-    <message>
-        <location filename="../../ui/app/session_event_list.cpp" line="+39"/>
-        <source>%1   %2 stalls of the control loop from %3 to %4, the longest %5 ms</source>
-        <translation>%1   %2 blocages de la boucle de commande de %3 à %4, le plus long %5 ms</translation>
-    </message>
-</context>
-<context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+39"/>
-        <location line="+338"/>
+        <location filename="../../ui/app/session_page.cpp" line="+40"/>
+        <location line="+345"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-326"/>
+        <location line="-333"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1371,17 +1578,12 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+62"/>
-        <source>drive fault: %1</source>
-        <translation>défaut variateur : %1</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+82"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>from session #%1</source>
         <translation>de la séance n° %1</translation>
     </message>
@@ -1594,11 +1796,6 @@ peak |u|</source>
         <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
     </message>
     <message>
-        <location line="+222"/>
-        <source>%1 stalls of the control loop from t = %2 to %3 s, the longest %4 ms</source>
-        <translation>%1 blocages de la boucle de commande de t = %2 à %3 s, le plus long %4 ms</translation>
-    </message>
-    <message>
         <location filename="../../ui/report/session_report.cpp" line="+34"/>
         <source>No samples were recorded: nothing to plot.</source>
         <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
@@ -1675,7 +1872,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="-241"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="-19"/>
         <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
         <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
     </message>
@@ -1856,7 +2053,7 @@ peak |u|</source>
         <translation>Raison de fin</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Learned weights</source>
         <translation>Poids appris</translation>
     </message>
@@ -2092,11 +2289,16 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>Message</source>
-        <translation>Message</translation>
+        <source>What happened</source>
+        <translation>Ce qui s&apos;est passé</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+2"/>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -2106,7 +2308,7 @@ peak |u|</source>
         <translation>coude</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>(no events stored)</source>
         <translation>(aucun événement enregistré)</translation>
     </message>
@@ -2191,7 +2393,13 @@ peak |u|</source>
         <translation>État des variateurs</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+26"/>
+        <source>%1: %2</source>
+        <comment>the state, then why it ended</comment>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>%1 / %2 (%3 left)</source>
         <translation>%1 / %2 (reste %3)</translation>
     </message>
@@ -2244,7 +2452,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionSummaryCard</name>
     <message>
-        <location filename="../../ui/app/session_summary_card.cpp" line="+16"/>
+        <location filename="../../ui/app/session_summary_card.cpp" line="+17"/>
         <source>Session summary</source>
         <translation>Résumé de la séance</translation>
     </message>
@@ -2370,7 +2578,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
-        <location filename="../../ui/report/session_text.cpp" line="+18"/>
+        <location filename="../../ui/report/session_text.cpp" line="+21"/>
         <source>ended early</source>
         <translation>arrêtée tôt</translation>
     </message>
@@ -2393,6 +2601,18 @@ peak |u|</source>
         <location line="+2"/>
         <source>interrupted</source>
         <translation>interrompue (plantage)</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>d MMM yyyy</source>
+        <extracomment>The date in a sentence, in QDate&apos;s format letters (MMM: the month&apos;s short name).</extracomment>
+        <translation>d MMM yyyy</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, %2</source>
+        <extracomment>A date, then a time, in a sentence: &quot;17 Dec 2026, 11:28&quot;.</extracomment>
+        <translation>%1, %2</translation>
     </message>
 </context>
 <context>

@@ -1,16 +1,11 @@
 #include "ui/app/drive_state_text.h"
 
-#include <QCoreApplication>
-
 #include "hal/cia402/cia402_state.h"
 
 namespace exo::ui {
 
-QString driveStateText(std::uint16_t statusword) {
+QString DriveStateText::state(std::uint16_t statusword) {
     using hal::cia402::State;
-    const auto tr = [](const char* text) {
-        return QCoreApplication::translate("exo::ui::DriveState", text);
-    };
     switch (hal::cia402::decodeStatusword(statusword)) {
         case State::NotReadyToSwitchOn:
             return tr("not ready");
@@ -32,9 +27,8 @@ QString driveStateText(std::uint16_t statusword) {
     return tr("not ready");
 }
 
-QString drivesText(const std::array<std::uint16_t, kJoints>& sw) {
-    return QCoreApplication::translate("exo::ui::DriveState", "shoulder: %1 · elbow: %2")
-        .arg(driveStateText(sw[0]), driveStateText(sw[1]));
+QString DriveStateText::drives(const std::array<std::uint16_t, kJoints>& sw) {
+    return tr("shoulder: %1 · elbow: %2").arg(state(sw[0]), state(sw[1]));
 }
 
 }  // namespace exo::ui

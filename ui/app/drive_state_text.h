@@ -4,15 +4,22 @@
 #include <array>
 #include <cstdint>
 
+#include <QCoreApplication>
 #include <QString>
 
 #include "core/math/types.h"
 
 namespace exo::ui {
 
-// "enabled", "switched on (no torque)", "FAULT", ...
-QString driveStateText(std::uint16_t statusword);
-// "shoulder: enabled · elbow: enabled".
-QString drivesText(const std::array<std::uint16_t, kJoints>& statuswords);
+// A class for its tr() context, which lupdate reads from the declaration (a translate()
+// call with a context string in a lambda lands in the namespace's context instead).
+class DriveStateText {
+    Q_DECLARE_TR_FUNCTIONS(exo::ui::DriveState)
+  public:
+    // "enabled", "switched on (no torque)", "FAULT", ...
+    static QString state(std::uint16_t statusword);
+    // "shoulder: enabled · elbow: enabled".
+    static QString drives(const std::array<std::uint16_t, kJoints>& statuswords);
+};
 
 }  // namespace exo::ui

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ui/app/units.h"
+#include "ui/report/event_text.h"
 #include "ui/report/report_format.h"
 #include "ui/report/session_text.h"
 
@@ -87,7 +88,7 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
         case Status:
             return SessionText::status(r.status);
         case EndReason:
-            return QString::fromStdString(r.end_reason.value_or(""));
+            return EventText::endReason(r.end_cause, r.end_reason);
         case RmsShoulder:
             return formatOptional(m.rms_after_10s_rad[0], toDegrees(1.0), 2, deg);
         case RmsElbow:
@@ -147,7 +148,12 @@ QVariant HistoryTableModel::data(const QModelIndex& index, int role) const {
                      .rms_after_10s_rad[static_cast<std::size_t>(index.column() - RmsShoulder)]) {
                 return tr("No figure after 10 s: the exercise was not longer than 10 s.");
             }
-            if (index.column() == EndReason) return display(row, index.column());
+            // The words, then the stored English text with its detail (a drive's message).
+            if (index.column() == EndReason)
+                return row.record.end_cause && row.record.end_reason
+                           ? display(row, index.column()).toString() + QStringLiteral("\n") +
+                                 QString::fromStdString(*row.record.end_reason)
+                           : display(row, index.column());
             return {};
         default:
             return {};

@@ -154,8 +154,9 @@ void SessionControls::showWeightsPick() {
     } else if (!weights_->isChecked()) {
         weights_why_->setText(tr("Starts from scratch."));
     } else if (weights_items_[i].completed) {
-        weights_why_->setText(
-            tr("The latest set of a completed session, saved %1.").arg(weights_items_[i].saved));
+        weights_why_->setText(tr("Learned in session #%1 on %2.")
+                                  .arg(weights_items_[i].session_id)
+                                  .arg(weights_items_[i].saved));
     } else {
         weights_why_->setText(
             tr("Session #%1 did not complete: its weights may have adapted to a fault. "

@@ -4,16 +4,19 @@
 
 #include <QListWidget>
 
+#include "ui/report/event_text.h"
+
 namespace exo::ui {
 namespace {
 
 // mm:ss.t of the exercise's clock; on the approach before it (t < 0) with a minus.
 QString clock(double t) {
     const long tenths = static_cast<long>(std::abs(t) * 10.0);
-    return QStringLiteral("%1%2:%3.%4")
+    return QStringLiteral("%1%2:%3%4%5")
         .arg(t < 0.0 && tenths > 0 ? QStringLiteral("-") : QString())
         .arg(tenths / 600, 2, 10, QLatin1Char('0'))
         .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
+        .arg(QLocale().decimalPoint())
         .arg(tenths % 10);
 }
 
@@ -35,23 +38,45 @@ void SessionEventList::add(const SessionEvent& event) {
     const bool joined = services::appendEventLine(last_, stored(event));
     if (last_.size() > 1) last_.erase(last_.begin(), last_.end() - 1);
     const services::EventLine& line = last_.back();
-    const QString text =
-        line.stalls > 1 ? tr("%1   %2 stalls of the control loop from %3 to %4, the longest %5 ms")
-                              .arg(clock(line.event.t))
-                              .arg(line.stalls)
-                              .arg(clock(line.event.t), clock(line.last_t))
-                              .arg(qRound(line.longest_s * 1e3))
-                        : QStringLiteral("%1   %2").arg(clock(line.event.t),
-                                                        QString::fromStdString(line.event.message));
-    if (joined && list_->count() > 0)
-        list_->item(list_->count() - 1)->setText(text);
-    else
-        list_->addItem(text);
+    const QString words = EventText::line(line, clock);
+    if (words.isEmpty()) {  // an internal step: nothing to show
+        last_item_ = nullptr;
+        return;
+    }
+    const QString text = QStringLiteral("%1   %2").arg(clock(line.event.t), words);
+    if (joined && last_item_ != nullptr) {
+        last_item_->setText(text);
+    } else {
+        auto* item = new QListWidgetItem(text, list_);
+        last_item_ = item;
+        // The message as core wrote it (English), for whoever needs the detail.
+        item->setToolTip(QString::fromStdString(line.event.message));
+        if (EventText::isTrip(line.event.code)) {
+            QFont bold = item->font();
+            bold.setBold(true);
+            item->setFont(bold);
+        }
+    }
+    list_->scrollToBottom();
+}
+
+void SessionEventList::setDisplayDrops(std::uint64_t samples, double t) {
+    if (samples == 0 || samples == drops_shown_) return;
+    const QString text = QStringLiteral("%1   %2").arg(clock(t), EventText::displayDrops(samples));
+    if (drops_ == nullptr) {
+        drops_ = new QListWidgetItem(list_);
+        drops_->setForeground(QColor(0xa0, 0x60, 0x00));  // a warning, not a trip
+    }
+    drops_->setText(text);
+    drops_shown_ = samples;
     list_->scrollToBottom();
 }
 
 void SessionEventList::clear() {
     last_.clear();
+    last_item_ = nullptr;
+    drops_ = nullptr;
+    drops_shown_ = 0;
     list_->clear();
 }
 

@@ -1,29 +1,35 @@
 #pragma once
-// The Session page's events as they arrive, one line each, except that a run of
-// control-loop stall warnings stays one line with the count and the longest (the grouping
-// of the reports, services::appendEventLine), so a noisy PC does not bury the other events.
+// The Session page's events as they arrive, worded for the therapist (EventText), one line
+// each, except that a run of control-loop stall warnings stays one line with the count and
+// the longest (the grouping of the reports, services::appendEventLine), so a noisy PC does
+// not bury the other events. The state machine's internal steps are left out; the samples
+// the live display skipped show as one warning line, updated as they grow.
+#include <cstdint>
 #include <vector>
-
-#include <QCoreApplication>
 
 #include "core/runtime/session_types.h"
 #include "services/session/event_lines.h"
 
 class QListWidget;
+class QListWidgetItem;
 
 namespace exo::ui {
 
 class SessionEventList {
-    Q_DECLARE_TR_FUNCTIONS(exo::ui::SessionEventList)
   public:
     explicit SessionEventList(QListWidget* list) : list_(list) {}
 
     void add(const SessionEvent& event);
+    // The live display's drops so far (services::LiveFeed::droppedSamples()), at `t`.
+    void setDisplayDrops(std::uint64_t samples, double t);
     void clear();
 
   private:
     QListWidget* list_;
     std::vector<services::EventLine> last_;  // the list's last line only
+    QListWidgetItem* last_item_ = nullptr;   // last_'s line, when it is shown
+    QListWidgetItem* drops_ = nullptr;       // the display's drop warning, once there is one
+    std::uint64_t drops_shown_ = 0;
 };
 
 }  // namespace exo::ui

@@ -29,6 +29,7 @@
 #include "ui/app/session_state_bar.h"
 #include "ui/app/session_summary_card.h"
 #include "ui/app/session_worker.h"
+#include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui {
@@ -207,7 +208,7 @@ void SessionPage::refreshOffer() {
         return WeightsItem{
             w.version, *w.session_id, w.fromCompletedSession(),
             w.session_status ? SessionText::status(*w.session_status) : tr("unknown"),
-            SessionText::localTime(w.created_at)};
+            SessionText::localTimeInWords(w.created_at)};
     };
     if (offer.match && offer.match->session_id) items << item(*offer.match);
     for (const db::WeightsRecord& w : offer.unfinished) {
@@ -285,8 +286,10 @@ void SessionPage::tick() {
     if (last != nullptr) {
         showReadout(*last);
         // Each drive's own state, from its statusword (a fault event names it as well).
-        if (backend_ != QStringLiteral("sim")) bar_->setDrives(drivesText(last->statusword));
+        if (backend_ != QStringLiteral("sim"))
+            bar_->setDrives(DriveStateText::drives(last->statusword));
     }
+    event_lines_->setDisplayDrops(worker_->feed().droppedSamples(), last_t_.value_or(0.0));
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);
@@ -309,13 +312,16 @@ void SessionPage::advanceClocks(const TelemetrySample& s) {
 }
 
 void SessionPage::onEvent(const SessionEvent& e) {
-    const QString message = QString::fromUtf8(e.message.data());
-    if (e.code == EventCode::EmergencyStop || static_cast<int>(e.code) >= 100) {
-        // A stall warning is news, not the reason the session ended.
-        if (abort_reason_.isEmpty() && static_cast<int>(e.code) < 200 &&
-            e.code != EventCode::ControlStall)
-            abort_reason_ = message;
-        if (e.code == EventCode::HardwareFault) bar_->setDrives(tr("drive fault: %1").arg(message));
+    // A stall warning is news, not the reason the session ended.
+    if (EventText::isTrip(static_cast<int>(e.code))) {
+        db::StoredEvent words;
+        words.code = static_cast<int>(e.code);
+        if (e.joint >= 0) words.joint = e.joint;
+        words.value1 = e.values[0];
+        words.value2 = e.values[1];
+        const QString text = EventText::event(words);
+        if (abort_reason_.isEmpty()) abort_reason_ = text;
+        if (e.code == EventCode::HardwareFault) bar_->setDrives(text);
     }
     event_lines_->add(e);
 }
@@ -333,10 +339,11 @@ void SessionPage::onFinished() {
         summary_->showError(o.error);
     } else {
         const db::SessionStatus status = o.report->recorded.status;
-        bar_->setState(status == db::SessionStatus::Completed    ? SessionState::Completed
-                       : status == db::SessionStatus::EndedEarly ? SessionState::EndedEarly
-                                                                 : SessionState::Aborted,
-                       QString::fromStdString(o.report->recorded.end_reason));
+        bar_->setState(
+            status == db::SessionStatus::Completed    ? SessionState::Completed
+            : status == db::SessionStatus::EndedEarly ? SessionState::EndedEarly
+                                                      : SessionState::Aborted,
+            EventText::endReason(o.report->recorded.end_cause, o.report->recorded.end_reason));
         bar_->setSessionId(o.report->recorded.session_id);
         const auto& w = o.report->recorded.initial_weights;
         bar_->setWarmStart(!w || !w->session_id ? QString()

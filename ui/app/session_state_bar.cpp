@@ -92,7 +92,7 @@ void SessionStateBar::setState(SessionState state, const QString& reason) {
     key_ = QString::fromLatin1(look.key);
     QString text = look.words;
     if ((state == SessionState::Aborted || state == SessionState::EndedEarly) && !reason.isEmpty())
-        text += QStringLiteral(": ") + reason;
+        text = tr("%1: %2", "the state, then why it ended").arg(text, reason);
     state_->setText(text);
     // The palette, not a style sheet: white on the state's colour, whatever the style.
     QPalette p = palette();

@@ -7,6 +7,7 @@
 
 #include "services/session/session_service.h"
 #include "ui/app/units.h"
+#include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui {
@@ -69,7 +70,7 @@ void SessionSummaryCard::show(const services::RecordedReport& r) {
     const TrackingSummary& s = r.session.summary;
     const double peak = std::max(s.peak_abs_u[0], s.peak_abs_u[1]);
     QStringList lines;
-    lines << tr("End: %1").arg(QString::fromStdString(r.recorded.end_reason));
+    lines << tr("End: %1").arg(EventText::endReason(r.recorded.end_cause, r.recorded.end_reason));
     lines << tr("RMS error after the transient: shoulder %1°, elbow %2°")
                  .arg(formatNumber(toDegrees(s.rms_error_after_settle[0]), 2),
                       formatNumber(toDegrees(s.rms_error_after_settle[1]), 2));

@@ -3,6 +3,7 @@
 # the GUI (History page) and the CLI (`exorehab-cli report`); needs Qt Gui, no widgets shown.
 find_package(yaml-cpp REQUIRED)
 add_library(exorehab_ui_report STATIC
+  event_text.cpp
   progress_report.cpp
   report_document.cpp
   report_flow.cpp

@@ -1,7 +1,7 @@
 #include "ui/report/session_report_tables.h"
 
 #include "services/session/event_lines.h"
-
+#include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
 
 #include <string_view>
@@ -69,7 +69,7 @@ QString statusNotice(const report::SessionReportData& d) {
                    recorded;
         case db::SessionStatus::Aborted:
             return Tr::tr("ABORTED: the session was stopped before its end: %1. ")
-                       .arg(qs(d.session.end_reason.value_or(""))) +
+                       .arg(EventText::endReason(d.session.end_cause, d.session.end_reason)) +
                    recorded;
         case db::SessionStatus::Running:
             return Tr::tr("STILL RUNNING: the session had not ended when this report was made. ") +
@@ -78,7 +78,7 @@ QString statusNotice(const report::SessionReportData& d) {
             return Tr::tr(
                        "ENDED EARLY: a fault ended the exercise before its end and the arm "
                        "was returned to rest: %1. ")
-                       .arg(qs(d.session.end_reason.value_or(""))) +
+                       .arg(EventText::endReason(d.session.end_cause, d.session.end_reason)) +
                    recorded;
     }
     return QString();
@@ -138,7 +138,9 @@ TextTable session(const report::SessionReportData& d) {
                                                          : Tr::tr(", free-running (simulation)"))},
          {Tr::tr("Real-time setup"), realtimeSetup(d.timing)},
          {Tr::tr("Status"), SessionText::status(r.status)},
-         {Tr::tr("End reason"), qs(r.end_reason.value_or("—"))},
+         {Tr::tr("End reason"), r.end_reason || r.end_cause
+                                    ? EventText::endReason(r.end_cause, r.end_reason)
+                                    : QStringLiteral("—")},
          {Tr::tr("Learned weights"), weights},
          {Tr::tr("Therapist note"), r.note.empty() ? Tr::tr("(none)") : qs(r.note)}},
         false);
@@ -290,26 +292,18 @@ TextTable events(const report::SessionReportData& d) {
     TextTable t({{Tr::tr("t (s)"), 0.8, Qt::AlignRight},
                  {Tr::tr("Event"), 1.5},
                  {Tr::tr("Joint"), 0.6},
-                 {Tr::tr("Message"), 5.0}},
+                 {Tr::tr("What happened"), 5.0}},
                 cellFont(), headFont());
+    const auto seconds = [](double at) { return Tr::tr("t = %1 s").arg(fixed(at, 1)); };
     for (const services::EventLine& line : services::eventLines(d.events)) {
         const db::StoredEvent& e = line.event;
-        if (line.stalls > 1) {
-            t.addRow(
-                {fixed(e.t, 3), qs(e.code_name), QString(),
-                 Tr::tr("%1 stalls of the control loop from t = %2 to %3 s, the longest "
-                        "%4 ms")
-                     .arg(line.stalls)
-                     .arg(fixed(e.t, 1), fixed(line.last_t, 1), fixed(line.longest_s * 1e3, 0))});
-            continue;
-        }
+        const QString words = EventText::line(line, seconds);
+        if (words.isEmpty()) continue;  // the state machine's internal steps
         // The safety trips stand out; a stall warning is not one.
-        const bool trip =
-            e.code >= 100 && e.code < 200 && e.code != static_cast<int>(EventCode::ControlStall);
-        t.addRow({fixed(e.t, 3), qs(e.code_name),
-                  e.joint ? (*e.joint == 0 ? Tr::tr("shoulder") : Tr::tr("elbow")) : QString(),
-                  qs(e.message)},
-                 trip);
+        t.addRow(
+            {fixed(e.t, 3), qs(e.code_name),
+             e.joint ? (*e.joint == 0 ? Tr::tr("shoulder") : Tr::tr("elbow")) : QString(), words},
+            line.stalls <= 1 && EventText::isTrip(e.code));
     }
     if (d.events.empty()) t.addRow({QString(), Tr::tr("(no events stored)"), QString(), QString()});
     return t;

@@ -29,6 +29,14 @@ add_test(NAME ui.session_page COMMAND exorehab_ui_session_tests)
 set_tests_properties(ui.session_page PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# The words of events, session ends, drive states and times, in English and French.
+add_executable(exorehab_ui_wording_tests test_event_wording.cpp)
+set_target_properties(exorehab_ui_wording_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(exorehab_ui_wording_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+add_test(NAME ui.event_wording COMMAND exorehab_ui_wording_tests)
+set_tests_properties(ui.event_wording PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The executable's command line: --help, no display, a bad option.
 foreach(case IN ITEMS help no_display bad_option)
   add_test(NAME ui.gui_cli.${case}

@@ -62,6 +62,12 @@ void seed(db::Database& database) {
         db::SessionEnd end;
         end.status = i == 0 ? db::SessionStatus::Completed : db::SessionStatus::Aborted;
         end.end_reason = i == 0 ? "completed" : "emergency stop (key)";
+        db::EndCause cause(i == 0 ? db::EndCode::Completed : db::EndCode::SafeState);
+        if (i == 1) {
+            cause.event_code = static_cast<int>(EventCode::EmergencyStop);
+            cause.t = 12.4;
+        }
+        end.end_cause = cause;
         end.timing_json = "{}";
         end.metrics_json = "{}";
         sessions.finish(id, end);

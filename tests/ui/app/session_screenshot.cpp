@@ -19,12 +19,15 @@
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     if (argc < 2) {
-        std::fprintf(stderr, "usage: exorehab_ui_session_screenshot OUT.png [SECONDS]\n");
+        std::fprintf(stderr,
+                     "usage: exorehab_ui_session_screenshot OUT.png [SECONDS [CONFIG [estop|run "
+                     "[en|fr]]]]\n");
         return 2;
     }
     QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
     QCoreApplication::setApplicationName(QStringLiteral("exorehab-screenshots"));
-    exo::ui::installTranslation(app, QStringLiteral("en"));
+    exo::ui::installTranslation(app,
+                                argc > 5 ? QString::fromLocal8Bit(argv[5]) : QStringLiteral("en"));
     const QString out = QString::fromLocal8Bit(argv[1]);
     const int wait_ms = argc > 2 ? std::atoi(argv[2]) * 1000 : 12000;
 

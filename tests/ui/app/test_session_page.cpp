@@ -18,6 +18,7 @@
 #include "db/exercise_repository.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
+#include "db/weights_repository.h"
 #include "ui/app/history_page.h"
 #include "ui/app/history_table_model.h"
 #include "ui/app/session_page.h"
@@ -26,6 +27,7 @@
 #include "ui/app/session_summary_card.h"
 #include "ui/app/translation.h"
 #include "ui/plot/plot_widget.h"
+#include "ui/report/session_text.h"
 #include "ui_app_fixture.h"
 
 namespace exo::ui::test {
@@ -59,6 +61,7 @@ class SessionPageTests : public QObject {
     void anAbortedSessionsWeightsAreUsedOnlyOnPurpose();
     void escapeKeyAbortsWithZeroTorqueFromTheNextCycle();
     void repeatedStallWarningsAreOneLine();
+    void eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench();
     void closingDuringASessionStopsItSmoothlyThenCloses();
 
   private:
@@ -225,6 +228,16 @@ void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
     QVERIFY(weights->isChecked());
     QVERIFY2(weights->text().contains(QStringLiteral("session #%1").arg(first)),
              qPrintable(weights->text()));
+    // When it was learned: local, in the locale's words, not the stored UTC text.
+    const auto saved =
+        db::WeightsRepository(fixture_.database().connection())
+            .list(db::SubjectRepository(fixture_.database().connection()).getByCode("P-0042").id);
+    QVERIFY(!saved.empty());
+    const QString info = find<QLabel>("sessionWeightsInfo")->text();
+    QCOMPARE(info, QStringLiteral("Learned in session #%1 on %2.")
+                       .arg(first)
+                       .arg(SessionText::localTimeInWords(saved.back().created_at)));
+    QVERIFY2(!info.contains(QLatin1Char('Z')), qPrintable(info));
 
     startSession();
     if (QTest::currentTestFailed()) return;
@@ -348,6 +361,90 @@ void SessionPageTests::repeatedStallWarningsAreOneLine() {
     QVERIFY2(m.hasMatch(), qPrintable(groups.front()));
     QVERIFY(m.captured(1).toInt() >= 2);
     QVERIFY(m.captured(2).toInt() >= 80);
+}
+
+// A session with a pause and its resume, two stall warnings and an emergency stop: the event
+// list and History's end reason read as a therapist speaks, in English and in French (from
+// the stored codes); an older row, with its end as text only, is shown as stored.
+void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench() {
+    page_->setInjections({"stall:80@1", "stall:80@1.5"});
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    auto* events = find<QListWidget>("sessionEventList");
+    const auto lines = [events] {
+        QStringList out;
+        for (int i = 0; i < events->count(); ++i) out << events->item(i)->text();
+        return out;
+    };
+    const auto has = [&](const QString& text) { return !lines().filter(text).isEmpty(); };
+    QTRY_VERIFY_WITH_TIMEOUT(has(QStringLiteral("stalls of the control loop")), kSessionTimeoutMs);
+    auto* pause = find<QPushButton>("sessionPauseButton");
+    QTest::mouseClick(pause, Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(page_->stateBar()->stateKey(), QStringLiteral("paused"),
+                              kSessionTimeoutMs);
+    QTest::mouseClick(pause, Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(page_->stateBar()->stateKey(), QStringLiteral("running"),
+                              kSessionTimeoutMs);
+    QTest::mouseClick(find<QPushButton>("sessionEmergencyStopButton"), Qt::LeftButton);
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("aborted"), &id);
+    if (QTest::currentTestFailed()) return;
+    const QStringList all = lines();
+    const QString shown = all.join(QLatin1Char('\n'));
+    int at = -1;
+    for (const char* expected :
+         {"Moving the arm to the start position", "Exercise started", "stalls of the control loop",
+          "Paused", "Resumed", "Emergency stop", "Safe state: no current"}) {
+        int found = -1;
+        for (int i = at + 1; i < all.size() && found < 0; ++i) {
+            if (all[i].contains(QLatin1String(expected))) found = i;
+        }
+        QVERIFY2(
+            found > at,
+            qPrintable(
+                QStringLiteral("no \"%1\" in order in:\n%2").arg(QLatin1String(expected), shown)));
+        at = found;
+    }
+    QVERIFY2(!shown.contains(QStringLiteral("->")), qPrintable(shown));
+
+    // An older row: its end is English text, with no code.
+    db::Connection& c = fixture_.database().connection();
+    c.exec(
+        "INSERT INTO session (subject_id, exercise_name, exercise_snapshot, controller_kind, "
+        "config_snapshot, backend, realtime, status, ended_at, end_reason) SELECT subject_id, "
+        "exercise_name, '', controller_kind, '', backend, 1, 'aborted', ended_at, "
+        "'overruns at t = 7.091 s: 14 consecutive cycle overruns' FROM session WHERE id = " +
+        std::to_string(id));
+    const std::int64_t old = c.lastInsertId();
+
+    auto* history = fixture_.window().findChild<HistoryPage*>();
+    QVERIFY(history != nullptr);
+    fixture_.window().pages()->setCurrentWidget(history);
+    const auto endReason = [&](std::int64_t session) {
+        history->refresh();
+        QAbstractItemModel* rows =
+            history->findChild<QTableView*>(QStringLiteral("historyTable"))->model();
+        for (int r = 0; r < rows->rowCount(); ++r) {
+            if (rows->index(r, HistoryTableModel::Id).data().toLongLong() == session)
+                return rows->index(r, HistoryTableModel::EndReason).data().toString();
+        }
+        return QStringLiteral("(no row %1)").arg(session);
+    };
+    const QRegularExpression english(
+        QStringLiteral("^Emergency stop \\(t = [0-9]+\\.[0-9] s\\): safe state$"));
+    QVERIFY2(english.match(endReason(id)).hasMatch(), qPrintable(endReason(id)));
+    QCOMPARE(endReason(old),
+             QStringLiteral("overruns at t = 7.091 s: 14 consecutive cycle overruns"));
+
+    QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
+    const QRegularExpression french(
+        QStringLiteral("^Arrêt d'urgence \\(t = [0-9]+,[0-9] s\\) : état sûr$"));
+    const QString in_french = endReason(id);
+    const QString old_in_french = endReason(old);
+    installTranslation(*qApp, QStringLiteral("en"));
+    QVERIFY2(french.match(in_french).hasMatch(), qPrintable(in_french));
+    QCOMPARE(old_in_french,
+             QStringLiteral("overruns at t = 7.091 s: 14 consecutive cycle overruns"));
 }
 
 void SessionPageTests::closingDuringASessionStopsItSmoothlyThenCloses() {

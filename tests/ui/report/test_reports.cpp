@@ -11,9 +11,11 @@
 #include <QTest>
 #include <nlohmann/json.hpp>
 
+#include "core/runtime/session_types.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
 #include "report_fixture.h"
+#include "ui/report/event_text.h"
 #include "ui/report/progress_report.h"
 #include "ui/report/report_document.h"
 #include "ui/report/session_report.h"
@@ -98,10 +100,19 @@ class ReportTests : public QObject {
         const auto events = db::TelemetryLogReader(f.database().connection()).events(id);
         QVERIFY(events.size() >= 3);
         QVERIFY(text.contains(QStringLiteral("Events (%1)").arg(events.size())));
+        // Worded from their codes; the state machine's internal steps are left out. (KC: the
+        // PDF's text has the "fi" ligature as one character.)
+        const QString flowing = text.normalized(QString::NormalizationForm_KC).simplified();
+        int shown = 0;
         for (const auto& e : events) {
-            QVERIFY2(text.contains(QString::fromStdString(e.message)), e.message.c_str());
+            const QString words = EventText::event(e);
+            if (words.isEmpty()) continue;
+            ++shown;
+            QVERIFY2(flowing.contains(words), qPrintable(words));
             QVERIFY(text.contains(QString::fromStdString(e.code_name)));
         }
+        QVERIFY(shown >= 2);
+        QVERIFY(!text.contains(QStringLiteral("->")));
 
         // Each of the eight plots has its series drawn inside its frame.
         constexpr int kDpi = 100;  // a curve (1/96 inch wide) is about a pixel
@@ -164,12 +175,16 @@ class ReportTests : public QObject {
         f.addSubject("P-0008");
         auto data = report::loadSessionReportData(f.database(), f.record("P-0008", 2.0));
         const std::size_t stored = data.events.size();
+        // Distinct words (the joint's angle in 0.1 degree steps) on each row.
+        const auto angle = [](int i) { return 1.0 + i * 0.1 / kDeg; };
         for (int i = 0; i < 150; ++i) {
             db::StoredEvent e;
             e.t = 1.0 + i * 0.01;
-            e.code = 106;
-            e.code_name = "overruns";
-            e.message = "event number " + std::to_string(i) + " of the long list";
+            e.code = static_cast<int>(EventCode::PositionLimit);
+            e.code_name = "position_limit";
+            e.joint = 0;
+            e.value1 = angle(i);
+            e.value2 = 1.0;
             data.events.push_back(e);
         }
         const QString pdf = f.path(QStringLiteral("events.pdf"));
@@ -178,13 +193,16 @@ class ReportTests : public QObject {
         QCOMPARE(pdfPages(pdf), layout.pages);
         const QString text = pdfText(pdf);
         for (int i = 0; i < 150; ++i) {
-            QVERIFY(text.contains(QStringLiteral("event number %1 of the long list").arg(i)));
+            const QString words = QStringLiteral("Shoulder beyond its range of motion: %1°")
+                                      .arg(QLocale().toString(angle(i) * kDeg, 'f', 1));
+            QVERIFY2(text.contains(words), qPrintable(words));
         }
         QVERIFY(text.contains(QStringLiteral("Events (%1)").arg(stored + 150)));
         // The table's header on each of its pages.
         const QStringList pages = text.split(QChar('\f'));
         for (int p = 5; p < layout.pages; ++p) {
-            QVERIFY2(pages[p].contains(QStringLiteral("Message")), qPrintable(QString::number(p)));
+            QVERIFY2(pages[p].contains(QStringLiteral("What happened")),
+                     qPrintable(QString::number(p)));
         }
     }
 
@@ -207,8 +225,10 @@ class ReportTests : public QObject {
         // The table: one row per session of the subject, oldest first, none of another's.
         const QString text = pdfText(pdf, true);
         QVERIFY(text.contains(QStringLiteral("Progress of subject P-0100")));
-        const QRegularExpression row(QStringLiteral("^\\s*(\\d+)\\s+\\d{4}-\\d\\d-\\d\\d"),
-                                     QRegularExpression::MultilineOption);
+        // The start in the locale's short date ("12/17/26", "17/12/2026", "17 Dec 2026").
+        const QRegularExpression row(
+            QStringLiteral("^\\s*(\\d+)\\s+\\d{1,4}[/.\\- ]\\w+[/.\\- ]\\d{2,4}"),
+            QRegularExpression::MultilineOption);
         std::vector<std::int64_t> listed;
         for (auto it = row.globalMatch(text); it.hasNext();)
             listed.push_back(it.next().captured(1).toLongLong());

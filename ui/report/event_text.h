@@ -1,0 +1,40 @@
+#pragma once
+// A session's events and its end in the therapist's words, from their codes and
+// parameters (never from core's English message, which stays for the CLI): the Session
+// page's event list, the History page, the session summary and the PDF report.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <QCoreApplication>
+#include <QString>
+
+#include "db/session_repository.h"
+#include "db/telemetry_log.h"
+#include "services/session/event_lines.h"
+
+namespace exo::ui {
+
+class EventText {
+    Q_DECLARE_TR_FUNCTIONS(exo::ui::EventText)
+  public:
+    // The event as a sentence; empty for the state machine's internal steps (preparing,
+    // pausing, the abort that the safe state already tells), which the lists leave out.
+    static QString event(const db::StoredEvent& e);
+    // One line of services::eventLines: its event, or its run of stall warnings, with the
+    // run's first and last times written by `time`.
+    static QString line(const services::EventLine& line,
+                        const std::function<QString(double)>& time);
+    // How a session ended: worded from its code, or its stored text when it has none (a
+    // row older than schema 6, an imported rescue). Empty when neither is known.
+    static QString endReason(const std::optional<db::EndCause>& cause,
+                             const std::optional<std::string>& stored);
+    // The samples the live display skipped (services::LiveFeed's drops): the recorder
+    // stored them all, so the log is complete.
+    static QString displayDrops(std::uint64_t samples);
+    // A safety trip (the lists make it stand out); a stall warning is not one.
+    static bool isTrip(int code);
+};
+
+}  // namespace exo::ui
