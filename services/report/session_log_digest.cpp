@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/metrics/exercise_phase.h"
 #include "db/telemetry_log.h"
 
 namespace exo::report {
@@ -46,7 +47,7 @@ void SessionLogDigester::add(std::span<const TelemetrySample> samples) {
         if (!std::isfinite(s.t)) continue;
         ++all_.samples;
         addToFigures(s, all_, sq_all_, last_all_, first_all_);
-        if (s.state == SessionState::Running) {
+        if (isExerciseSample(s)) {
             addToFigures(s, running_, sq_running_, last_running_, first_running_);
         }
     }

@@ -2,8 +2,9 @@
 // One pass over a stored session's 1 kHz log: the series its plots draw (SessionSeries)
 // and the figures the report needs that the stored metrics do not hold: the range of
 // motion reached, the RMS and peak torque, and when the adaptation was active (||s|| >=
-// delta) or frozen. Figures are over the exercise itself (state running), like the
-// stored metrics; a log with no running sample (cut short) is taken whole.
+// delta) or frozen. Figures are over the exercise itself (core/metrics/exercise_phase.h:
+// no approach, no pause), like the stored metrics; a log with no exercise sample (cut short)
+// is taken whole.
 #include <array>
 #include <cstdint>
 #include <span>

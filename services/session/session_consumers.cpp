@@ -2,22 +2,17 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/metrics/exercise_phase.h"
 #include "core/runtime/telemetry_record.h"
 #include "services/session/session_json.h"
 
 namespace exo::services {
 
-// The exercise's clock runs from t = 0: a pause on the approach (t < 0) is not exercise.
-bool duringExercise(const TelemetrySample& s) noexcept {
-    return s.t >= 0.0 && (s.state == SessionState::Running || s.state == SessionState::Pausing ||
-                          s.state == SessionState::Paused);
-}
-
-// The approach and the exercise: what `replay` needs to reproduce the session.
+// The approach and the exercise with its pauses: what `replay` needs to reproduce the session.
 bool replayable(const TelemetrySample& s) noexcept {
-    return duringExercise(s) ||
-           (s.t < 0.0 && (s.state == SessionState::Approaching ||
-                          s.state == SessionState::Pausing || s.state == SessionState::Paused));
+    const bool paused = s.state == SessionState::Pausing || s.state == SessionState::Paused;
+    return s.t >= 0.0 ? s.state == SessionState::Running || paused
+                      : s.state == SessionState::Approaching || paused;
 }
 
 SessionConsumers::SessionConsumers(const ConsumerOptions& o, hal::HardwareBackend& backend,
@@ -38,7 +33,7 @@ SessionConsumers::SessionConsumers(const ConsumerOptions& o, hal::HardwareBacken
 
 void SessionConsumers::onSample(const TelemetrySample& s) {
     const StepRecord r = toStepRecord(s);
-    const bool exercise = duringExercise(s);
+    const bool exercise = isExerciseSample(s);
     if (exercise) {
         metrics_.onStep(r);
         drift_.onStep(r);

@@ -54,7 +54,4 @@ class SessionConsumers {
     nlohmann::json events_ = nlohmann::json::array();
 };
 
-// Whether a sample belongs to the exercise itself (before the stop and the return to rest).
-bool duringExercise(const TelemetrySample& s) noexcept;
-
 }  // namespace exo::services

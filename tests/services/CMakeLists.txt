@@ -10,8 +10,9 @@ add_executable(exorehab_services_tests
   test_database_moved_session.cpp
   test_session_approach.cpp
   test_telemetry_layout_sessions.cpp
+  test_exercise_phases.cpp
 )
-target_link_libraries(exorehab_services_tests PRIVATE exorehab_services GTest::gtest_main
+target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_report_data GTest::gtest_main
   exorehab_warnings)
 target_compile_definitions(exorehab_services_tests
   PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")
