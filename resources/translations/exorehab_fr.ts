@@ -502,118 +502,6 @@
         <source>Plots of the open session over the whole session</source>
         <translation>Courbes de la séance ouverte sur toute sa durée</translation>
     </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+35"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>N m</source>
-        <translation>N m</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>angle</source>
-        <translation>angle</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>desired</source>
-        <translation>consigne</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>measured</source>
-        <translation>mesuré</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>error</source>
-        <translation>erreur</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>q_des − q</source>
-        <translation>q_des − q</translation>
-    </message>
-    <message>
-        <location line="-14"/>
-        <source>Shoulder angle</source>
-        <translation>Angle de l&apos;épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow angle</source>
-        <translation>Angle du coude</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Shoulder tracking error</source>
-        <translation>Erreur de suivi de l&apos;épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow tracking error</source>
-        <translation>Erreur de suivi du coude</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Shoulder torque</source>
-        <translation>Couple de l&apos;épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow torque</source>
-        <translation>Couple du coude</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>torque</source>
-        <translation>couple</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>u</source>
-        <translation>u</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>u_NN</source>
-        <translation>u_NN</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>u_SM</source>
-        <translation>u_SM</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Sliding variable ||s||</source>
-        <translation>Variable de glissement ||s||</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+2"/>
-        <source>||s||</source>
-        <translation>||s||</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>delta = %1</source>
-        <translation>delta = %1</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Network weights ||W_hat||</source>
-        <translation>Poids du réseau ||W_hat||</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+2"/>
-        <source>||W_hat||</source>
-        <translation>||W_hat||</translation>
-    </message>
 </context>
 <context>
     <name>exo::ui::HistoryReportActions</name>
@@ -668,7 +556,7 @@
         <translation>Le rapport de la séance %1 a échoué : %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Writing the progress report of %1 to %2…</source>
         <translation>Écriture du rapport d&apos;évolution de %1 dans %2…</translation>
     </message>
@@ -931,7 +819,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+264"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+299"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -949,7 +837,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotWidget</name>
     <message>
-        <location filename="../../ui/plot/plot_widget.cpp" line="+16"/>
+        <location filename="../../ui/plot/plot_widget.cpp" line="+17"/>
         <source>Plots</source>
         <translation>Courbes</translation>
     </message>
@@ -1314,12 +1202,12 @@ peak |u|</source>
     <name>exo::ui::SessionPage</name>
     <message>
         <location filename="../../ui/app/session_page.cpp" line="+39"/>
-        <location line="+338"/>
+        <location line="+339"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-326"/>
+        <location line="-327"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1371,7 +1259,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+63"/>
         <source>drive fault: %1</source>
         <translation>défaut variateur : %1</translation>
     </message>
@@ -1404,12 +1292,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPlots</name>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+24"/>
+        <location filename="../../ui/app/session_plots.cpp" line="+15"/>
         <source>Live plots</source>
         <translation>Courbes en direct</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>Show the whole session (else the last 10 s)</source>
         <translation>Toute la séance (sinon les 10 dernières s)</translation>
     </message>
@@ -1424,88 +1312,107 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>shoulder</source>
-        <translation>épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>elbow</source>
-        <translation>coude</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Angle, %1: desired and measured</source>
-        <translation>Angle, %1 : consigne et mesure</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+27"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <location line="+7"/>
+        <location line="-8"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="-5"/>
+        <location line="+10"/>
         <source>desired</source>
         <translation>consigne</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>measured</source>
         <translation>mesure</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Tracking error</source>
-        <translation>Erreur de suivi</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+6"/>
         <source>error</source>
         <translation>erreur</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>Torques, %1</source>
-        <translation>Couples, %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>torque</source>
         <translation>couple</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-25"/>
         <source>N m</source>
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
+        <source>Shoulder angle</source>
+        <translation>Angle de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow angle</source>
+        <translation>Angle du coude</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Shoulder tracking error</source>
+        <translation>Erreur de suivi de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow tracking error</source>
+        <translation>Erreur de suivi du coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>q_des − q</source>
+        <translation>q_des − q</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Shoulder torque</source>
+        <translation>Couple de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow torque</source>
+        <translation>Couple du coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>u_NN</source>
         <translation>u_NN</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>u_SM</source>
         <translation>u_SM</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>||s|| against delta</source>
-        <translation>||s|| et delta</translation>
+        <location line="+4"/>
+        <source>Sliding variable ||s||</source>
+        <translation>Variable de glissement ||s||</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
+        <source>delta = %1</source>
+        <translation>delta = %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Network weights ||W_hat||</source>
+        <translation>Poids du réseau ||W_hat||</translation>
+    </message>
+    <message>
+        <location line="-7"/>
         <location line="+2"/>
         <source>||s||</source>
         <translation>||s||</translation>
@@ -1516,46 +1423,10 @@ peak |u|</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>delta</source>
-        <translation>delta</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
+        <location line="+8"/>
         <location line="+2"/>
         <source>||W_hat||</source>
         <translation>||W_hat||</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>theta_hat</source>
-        <translation>theta_hat</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Parameter estimates</source>
-        <translation>Estimations des paramètres</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>theta</source>
-        <translation>theta</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>estimate</source>
-        <translation>estimation</translation>
-    </message>
-    <message>
-        <location line="+35"/>
-        <source>theta%1</source>
-        <translation>theta%1</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>p%1</source>
-        <translation>p%1</translation>
     </message>
 </context>
 <context>

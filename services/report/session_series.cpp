@@ -1,32 +1,8 @@
 #include "services/report/session_series.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace exo::report {
-namespace {
-
-double toDegrees(double rad) { return rad * 180.0 / std::numbers::pi; }
-
-std::array<double, kSessionChannels> valuesOf(const TelemetrySample& s) {
-    const Vec2 e = s.q_des - s.q;
-    return {toDegrees(s.q_des[0]),
-            toDegrees(s.q[0]),
-            toDegrees(s.q_des[1]),
-            toDegrees(s.q[1]),
-            toDegrees(e[0]),
-            toDegrees(e[1]),
-            s.u[0],
-            s.u_model[0],
-            s.u_robust[0],
-            s.u[1],
-            s.u_model[1],
-            s.u_robust[1],
-            s.s_norm,
-            s.w_norm};
-}
-
-}  // namespace
 
 void SessionSeriesDecimator::add(std::span<const TelemetrySample> samples) {
     for (const TelemetrySample& s : samples) {
@@ -39,7 +15,7 @@ void SessionSeriesDecimator::add(std::span<const TelemetrySample> samples) {
         if (out_.samples == 0) out_.t_first = s.t;
         out_.t_last = s.t;
         ++out_.samples;
-        const auto values = valuesOf(s);
+        const ChannelValues values = channelValues(s);
         for (std::size_t c = 0; c < values.size(); ++c) {
             if (!std::isfinite(values[c])) continue;
             Bucket& b = open_[c];

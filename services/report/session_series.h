@@ -1,9 +1,9 @@
 #pragma once
 // A stored session's log reduced for its plots (the History page and the PDF report draw
-// the same): every channel the plots show,
-// as min/max per 10 ms bucket (two points a bucket, in the order they happened), so a
-// 10-minute session is 120,000 points a channel instead of 600,000 samples. Built on a
-// worker thread from the 1 kHz chunks, then handed to the GUI thread whole.
+// the same): every channel the plots show (session_channels.h), as min/max per 10 ms bucket (two
+// points a bucket, in the order they happened), so a 10-minute session is 120,000 points a channel
+// instead of 600,000 samples. Built on a worker thread from the 1 kHz chunks, then handed to the
+// GUI thread whole.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -12,27 +12,9 @@
 
 #include "core/runtime/session_types.h"
 #include "services/report/sample.h"
+#include "services/report/session_channels.h"
 
 namespace exo::report {
-
-enum class SessionChannel {
-    DesiredShoulder,  // degrees
-    MeasuredShoulder,
-    DesiredElbow,
-    MeasuredElbow,
-    ErrorShoulder,  // q_des - q, degrees
-    ErrorElbow,
-    TorqueShoulder,  // applied u, N m
-    ModelShoulder,   // u_NN
-    RobustShoulder,  // u_SM
-    TorqueElbow,
-    ModelElbow,
-    RobustElbow,
-    SNorm,
-    WNorm,
-    Count
-};
-inline constexpr int kSessionChannels = static_cast<int>(SessionChannel::Count);
 
 struct SessionSeries {
     std::int64_t session_id = 0;

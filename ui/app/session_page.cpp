@@ -241,7 +241,7 @@ void SessionPage::start() {
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
-    plots_->begin(controls_->controllerKind(), stored->run.config.nn_itsm.delta);
+    plots_->begin(stored->run.config.nn_itsm.delta);
     event_lines_->clear();
     if (!worker_->start(context_.database.path(), std::move(*stored), weights,
                         backend_.toStdString()))

@@ -1,17 +1,17 @@
 #pragma once
-// The session's live plots, the paper's figures: desired against measured angle per
-// joint, tracking error, torques u / u_NN / u_SM per joint, ||s|| against delta,
-// ||W_hat||, theta_hat (or the parameter estimates). Fed on the GUI thread from the
-// LiveFeed drain; painted by the page's ~30 Hz timer; a scrolling 10 s window or the
-// whole session.
-#include <array>
+// The session's live plots: the paper's figures as ui/report/session_plot_set.h describes
+// them (History and the PDF report show the same), fed on the GUI thread from the LiveFeed
+// drain, painted by the page's ~30 Hz timer; a scrolling 10 s window or the whole session.
+// The channels' rings are built once and reused by every session (cleared, not rebuilt):
+// their memory is taken as the session fills them, never zero-filled at Start.
 #include <memory>
+#include <vector>
 
-#include <QString>
 #include <QWidget>
 
 #include "core/runtime/session_types.h"
 #include "ui/plot/series_data.h"
+#include "ui/report/session_plot_set.h"
 
 class QCheckBox;
 class QVBoxLayout;
@@ -23,11 +23,15 @@ class PlotWidget;
 class SessionPlots : public QWidget {
     Q_OBJECT
   public:
+    // What each channel keeps: 15 s at 1 kHz (the 10 s window and the feed's bursts) and the
+    // whole session in 100 ms buckets (2 h).
+    static constexpr SeriesCapacity kLiveCapacity{15'000, 72'000, 0.1};
+
     explicit SessionPlots(QWidget* parent = nullptr);
     ~SessionPlots() override;
 
-    // Clears every channel for a new session of `controller_kind`, ||s|| against `delta`.
-    void begin(const QString& controller_kind, double delta);
+    // Clears every channel for a new session, ||s|| against `delta`.
+    void begin(double delta);
     void clear();          // empty plots, as before any session
     bool isEmpty() const;  // no channel holds a sample
     void append(const TelemetrySample& sample);
@@ -36,17 +40,14 @@ class SessionPlots : public QWidget {
     PlotWidget* plotWidget() const { return plot_; }
 
   private:
-    struct Channels;
     void build();
-    void addParameterSeries(int count);
 
     QVBoxLayout* layout_ = nullptr;
     QCheckBox* whole_ = nullptr;
     PlotWidget* plot_ = nullptr;
-    std::unique_ptr<Channels> ch_;
-    QString controller_kind_ = QStringLiteral("nn-itsm");
+    std::vector<SeriesData> channels_;  // by report::SessionChannel; never resized
+    SessionChannelData pointers_{};
     double delta_ = 0.2;
-    int parameters_shown_ = 0;
 };
 
 }  // namespace exo::ui

@@ -1,13 +1,13 @@
 #pragma once
 // The database stays in SI (rad); the screen shows degrees, always said.
-#include <numbers>
-
 #include <QString>
+
+#include "core/math/degrees.h"
 
 namespace exo::ui {
 
-inline double toDegrees(double rad) { return rad * 180.0 / std::numbers::pi; }
-inline double toRadians(double deg) { return deg * std::numbers::pi / 180.0; }
+using exo::toDegrees;
+using exo::toRadians;
 
 // "130°" (no decimals: what a therapist reads on a goniometer).
 QString formatDegrees(double rad);

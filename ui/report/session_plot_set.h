@@ -1,9 +1,11 @@
 #pragma once
-// The paper's figures of one stored session, as the History page shows them and the PDF
-// report prints them: desired vs measured angle and tracking error per joint (degrees),
-// torques u / u_NN / u_SM per joint (N m), ||s|| with the delta line, ||W_hat||. One
-// description of the plots for the screen and for paper: SessionPlotData owns the series
-// the canvases point at, setUpSessionPlot() gives a canvas its title, axes and series.
+// The paper's figures of a session, described once for the Session page's live plots, the
+// History page and the PDF report: desired vs measured angle and tracking error per joint
+// (degrees), torques u / u_NN / u_SM per joint (N m), ||s|| with the delta line, ||W_hat||.
+// setUpSessionPlot() gives a canvas its title, axes, colours and series; the caller picks the
+// time axis (a scrolling window live, the whole session stored). The channels are those of
+// services/report/session_channels.h; SessionPlotData holds a stored session's.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -28,23 +30,33 @@ enum SessionPlot {
     CanvasCount
 };
 
+// The series each channel draws from, by report::SessionChannel; none is null.
+using SessionChannelData = std::array<const SeriesData*, report::kSessionChannels>;
+
+// Sets up `canvas` as plot `which`; `delta`: the ||s|| dead zone. The series must outlive
+// the canvas. Leaves the time axis as it is.
+void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionChannelData& data,
+                      double delta);
+
+// A stored session's channels as static series, over [t0, t1].
 class SessionPlotData {
   public:
     explicit SessionPlotData(const report::SessionSeries& series);
     // An empty series where the channel had no points.
     const SeriesData& data(report::SessionChannel channel) const;
+    const SessionChannelData& channels() const { return channels_; }
     double t0() const { return t0_; }
     double t1() const { return t1_; }
 
   private:
     std::vector<std::unique_ptr<SeriesData>> data_;  // by report::SessionChannel; null: no points
     SeriesData empty_;
+    SessionChannelData channels_{};
     double t0_ = 0.0;
     double t1_ = 1.0;
 };
 
-// Sets up `canvas` as plot `which` over the whole session; `delta`: the ||s|| dead zone.
-// `data` must outlive the canvas.
+// setUpSessionPlot over the whole stored session (a fixed time range).
 void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionPlotData& data,
                       double delta);
 
