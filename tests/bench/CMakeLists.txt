@@ -30,8 +30,8 @@ target_link_libraries(exorehab_gui_impact PRIVATE exorehab_ui exorehab_services 
 
 # The GUI's live plots (ui/plot, issue 11): the session page's plot work per frame.
 add_executable(exorehab_plot_bench bench_plot.cpp)
-target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui_plot_widget benchmark::benchmark
-  exorehab_warnings)
+target_link_libraries(exorehab_plot_bench PRIVATE exorehab_ui exorehab_ui_plot_widget
+  benchmark::benchmark exorehab_warnings)
 add_test(NAME bench.plot_smoke COMMAND exorehab_plot_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.plot_smoke PROPERTIES LABELS "bench;ui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
@@ -44,3 +44,9 @@ target_link_libraries(exorehab_report_bench PRIVATE exorehab_ui_report exorehab_
 add_test(NAME bench.report_smoke COMMAND exorehab_report_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.report_smoke PROPERTIES LABELS "bench;ui;report" TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The Session page's live plots' resident memory over a 30-minute session, and Start's time
+# (read by hand, never asserted):
+#   build/tests/bench/exorehab_plot_memory --minutes 30
+add_executable(exorehab_plot_memory plot_memory.cpp)
+target_link_libraries(exorehab_plot_memory PRIVATE exorehab_ui Qt6::Widgets exorehab_warnings)

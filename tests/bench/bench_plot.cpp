@@ -1,8 +1,16 @@
-// The GUI thread's plot work per frame on the session page: 6 plots, 24 series, each fed
-// 33 new samples per frame (1 kHz at 30 Hz), a 10 s window, painted into a 1600x900 image
-// through the PlotWidget (the same paintEvent the screen runs). Target: <= 15 ms median,
-// aim 5. `--preview=FILE.png` / `--preview-pdf=FILE.pdf` write the plots to look at.
+// The GUI thread's plot work per frame on the session page.
+// BM_SessionPage8Frame: the Session page's own live plots (ui::SessionPlots: the paper's 8
+// plots, 14 series) at 1600x1000, fed 33 samples a frame (1 kHz at 30 Hz), a 10 s window,
+// painted through the PlotWidget (the paintEvent the screen runs). Each iteration paints one
+// frame with the static layers cached (today's path) and one without (the path before),
+// alternating, each on its own widget fed the same samples; the counters are each side's
+// median frame and their ratio.
+// BM_SessionPageFrame*: the older synthetic page (6 plots, 24 series, 1600x900).
+// `--preview=FILE.png` / `--preview-pdf=FILE.pdf` write the plots to look at.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
 
 #include <QApplication>
 #include <QImage>
@@ -16,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/bench/synthetic_telemetry.h"
+#include "ui/app/session_plots.h"
 #include "ui/plot/plot_widget.h"
 
 namespace {
@@ -157,6 +167,56 @@ void BM_WholeSessionFrame(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_WholeSessionFrame)->Unit(benchmark::kMillisecond);
+
+double medianOf(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void BM_SessionPage8Frame(benchmark::State& state) {
+    exo::ui::SessionPlots cached;  // the Session page's widget
+    exo::ui::SessionPlots uncached;
+    exo::ui::SessionPlots* sides[2] = {&cached, &uncached};
+    for (exo::ui::SessionPlots* p : sides) {
+        p->resize(1600, 1000);
+        p->begin(0.05);
+        p->show();  // offscreen: lays the page's plots out at their size
+    }
+    uncached.plotWidget()->setLayerCache(false);  // after begin(): it builds the canvases
+    QApplication::processEvents();
+    long cycle = 0;
+    const auto feed = [&](int samples) {
+        for (int k = 0; k < samples; ++k, ++cycle) {
+            const exo::TelemetrySample x = exo::bench::syntheticTelemetry(cycle);
+            for (exo::ui::SessionPlots* p : sides) p->append(x);
+        }
+    };
+    feed(300 * kSamplesPerFrame);  // 10 s of data: the window is full
+    QImage image(cached.plotWidget()->size(), QImage::Format_ARGB32_Premultiplied);
+    std::vector<double> ms[2];
+    for (auto _ : state) {
+        feed(kSamplesPerFrame);
+        for (int side = 0; side < 2; ++side) {
+            const auto start = std::chrono::steady_clock::now();
+            sides[side]->plotWidget()->render(&image);
+            ms[side].push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
+        }
+        benchmark::ClobberMemory();
+    }
+    const double with = medianOf(ms[0]);
+    const double without = medianOf(ms[1]);
+    state.counters["cached_median_ms"] = with;
+    state.counters["uncached_median_ms"] = without;
+    state.counters["uncached_over_cached"] = with > 0.0 ? without / with : 0.0;
+    state.counters["plot_w"] = cached.plotWidget()->width();
+    state.counters["plot_h"] = cached.plotWidget()->height();
+    state.counters["points_angle_measured"] = cached.plotWidget()->lastDrawnPointCount(0, 1);
+}
+BENCHMARK(BM_SessionPage8Frame)->Unit(benchmark::kMillisecond);
 
 void writePreview(const char* path) {
     SessionPlots plots;

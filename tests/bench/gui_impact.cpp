@@ -1,4 +1,5 @@
-// exorehab_gui_impact [--seconds S] [--pairs N] [--spin-ms MS] [--config FILE.yaml] [--json F]:
+// exorehab_gui_impact [--seconds S] [--pairs N] [--spin-ms MS] [--uncached] [--config FILE.yaml]
+// [--json F]:
 // does the GUI disturb the real-time loop? The same paced session (NN-ITSM, subject s2, the
 // paper's protocol, simulator) runs in pairs in one process: once headless, once with the
 // Session page's live plots (SessionPlots, 1600x900, offscreen) fed from the LiveFeed and
@@ -8,15 +9,23 @@
 // work per frame (drain + repaint), median and p90. On a shared virtual machine one pair is
 // noise (stalls of 10-30 ms come and go): take several. --spin-ms MS replaces the painting by
 // a busy wait of MS per frame: a control for "any work on the other CPU".
+// --uncached adds a third side to each round: the live plots without the cached static layers
+// (the path before them), so that both paths' CPU is measured in one run. CPU: the process's
+// (utime + stime from /proc/self/stat) and the GUI thread's (/proc/thread-self/stat), as a
+// share of one core over the session's wall time.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
+
+#include <unistd.h>
 
 #include <QApplication>
 #include <QTimer>
@@ -49,6 +58,42 @@ services::SessionReport pacedSession(double seconds, const std::string& config,
     return services::runSession(run, *controller, options, control, listener);
 }
 
+// CPU seconds (user + system) from a /proc/.../stat line: fields 14 and 15, after the
+// command's closing parenthesis (the command itself may hold spaces).
+double cpuSeconds(const char* stat_path) {
+    std::ifstream in(stat_path);
+    std::string line;
+    std::getline(in, line);
+    std::istringstream fields(line.substr(line.rfind(')') + 2));
+    std::string field;
+    double ticks = 0.0;
+    for (int k = 3; k <= 15 && fields >> field; ++k) {
+        if (k >= 14) ticks += std::stod(field);
+    }
+    return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+// CPU use between construction and share(), as % of one core.
+class CpuMeter {
+  public:
+    CpuMeter()
+        : wall_(std::chrono::steady_clock::now()),
+          process_(cpuSeconds("/proc/self/stat")),
+          thread_(cpuSeconds("/proc/thread-self/stat")) {}
+    // {process %, this thread %}; call it on the thread that built the meter.
+    std::pair<double, double> share() const {
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count();
+        return {100.0 * (cpuSeconds("/proc/self/stat") - process_) / wall,
+                100.0 * (cpuSeconds("/proc/thread-self/stat") - thread_) / wall};
+    }
+
+  private:
+    std::chrono::steady_clock::time_point wall_;
+    double process_;
+    double thread_;
+};
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -73,6 +118,8 @@ nlohmann::json figures(const services::SessionReport& r) {
 
 struct GuiRun {
     services::SessionReport report;
+    double process_cpu_percent = 0.0;
+    double gui_thread_cpu_percent = 0.0;
     std::vector<double> frame_ms;
     std::uint64_t dropped = 0;
     long points_last_frame = 0;
@@ -80,11 +127,14 @@ struct GuiRun {
 
 // spin_ms > 0: a control experiment. The GUI thread drains the feed but, instead of painting,
 // spins that long each frame: does any work on the other CPU cost the loop as much?
-GuiRun runWithGui(QApplication& app, double seconds, const std::string& config, double spin_ms) {
+GuiRun runWithGui(QApplication& app, double seconds, const std::string& config, double spin_ms,
+                  bool layer_cache) {
     ui::SessionPlots plots;
     plots.resize(1600, 900);
     plots.show();
-    plots.begin(QStringLiteral("nn-itsm"), 0.2);
+    plots.begin(0.2);
+    plots.plotWidget()->setLayerCache(layer_cache);
+    const CpuMeter cpu;
     services::LiveFeed feed;
     std::atomic<bool> done{false};
     GuiRun run;
@@ -114,6 +164,7 @@ GuiRun runWithGui(QApplication& app, double seconds, const std::string& config, 
     timer.start(33);
     app.exec();
     worker.join();
+    std::tie(run.process_cpu_percent, run.gui_thread_cpu_percent) = cpu.share();
     run.dropped = feed.droppedSamples();
     run.points_last_frame = plots.plotWidget()->lastDrawnPointCount(0, 0);
     return run;
@@ -138,8 +189,16 @@ int main(int argc, char** argv) {
     double spin_ms = 0.0;  // --spin-ms: the control experiment, see runWithGui
     std::string json_path;
     std::string config;  // e.g. a safety section that tolerates a loaded machine's stalls
+    bool uncached = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--uncached") uncached = true;
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string flag = argv[i];
+        if (flag == "--uncached") {
+            --i;  // a flag without a value
+            continue;
+        }
         if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
         if (flag == "--pairs") pairs = std::max(1, std::stoi(argv[i + 1]));
         if (flag == "--spin-ms") spin_ms = std::stod(argv[i + 1]);
@@ -147,46 +206,77 @@ int main(int argc, char** argv) {
         if (flag == "--config") config = argv[i + 1];
     }
 
-    std::vector<double> lat_headless, lat_gui, over_headless, over_gui, frame_ms;
+    // The sides of a round: headless, the live plots, and (--uncached) the live plots without
+    // the cached layers; the order rotates from round to round (H G U, G U H, U H G, ...).
+    enum Side { Headless, Gui, GuiUncached };
+    const char* side_names[] = {"headless", "with_gui", "with_gui_uncached"};
+    const int side_count = uncached ? 3 : 2;
+    struct Figures {
+        std::vector<double> latency, overruns, process_cpu, gui_thread_cpu, frame_ms;
+    };
+    Figures side_figures[3];
     nlohmann::json runs = nlohmann::json::array();
     std::uint64_t dropped = 0;
     long points_last_frame = 0;
     for (int pair = 0; pair < pairs; ++pair) {
-        for (int side = 0; side < 2; ++side) {
-            const bool gui = (side == 1) != (pair % 2 == 1);  // H G, then G H, ...
-            std::fprintf(stderr, "pair %d/%d: a %.0f s paced session %s...\n", pair + 1, pairs,
-                         seconds, gui ? "with the GUI's live plots" : "headless");
+        for (int k = 0; k < side_count; ++k) {
+            const auto side = static_cast<Side>((k + pair) % side_count);
+            std::fprintf(stderr, "round %d/%d: a %.0f s paced session, %s...\n", pair + 1, pairs,
+                         seconds, side_names[side]);
+            Figures& fig = side_figures[side];
             services::SessionReport report;
-            if (gui) {
-                GuiRun g = runWithGui(app, seconds, config, spin_ms);
+            if (side == Headless) {
+                const CpuMeter cpu;
+                report = pacedSession(seconds, config, nullptr);
+                const auto [process, thread] = cpu.share();
+                fig.process_cpu.push_back(process);
+                fig.gui_thread_cpu.push_back(thread);  // this thread only supervises
+            } else {
+                GuiRun g = runWithGui(app, seconds, config, spin_ms, side == Gui);
                 report = g.report;
-                frame_ms.insert(frame_ms.end(), g.frame_ms.begin(), g.frame_ms.end());
+                fig.frame_ms.insert(fig.frame_ms.end(), g.frame_ms.begin(), g.frame_ms.end());
+                fig.process_cpu.push_back(g.process_cpu_percent);
+                fig.gui_thread_cpu.push_back(g.gui_thread_cpu_percent);
                 dropped += g.dropped;
                 points_last_frame = g.points_last_frame;
-            } else {
-                report = pacedSession(seconds, config, nullptr);
             }
-            (gui ? lat_gui : lat_headless).push_back(report.loop.wakeup_latency_us.p99);
-            (gui ? over_gui : over_headless).push_back(static_cast<double>(report.loop.overruns));
+            fig.latency.push_back(report.loop.wakeup_latency_us.p99);
+            fig.overruns.push_back(static_cast<double>(report.loop.overruns));
             nlohmann::json f = figures(report);
             f["pair"] = pair + 1;
-            f["side"] = gui ? "with_gui" : "headless";
+            f["side"] = side_names[side];
+            f["process_cpu_percent_of_a_core"] = fig.process_cpu.back();
+            f["main_thread_cpu_percent_of_a_core"] = fig.gui_thread_cpu.back();
             runs.push_back(f);
         }
     }
 
-    const double lat_h = median(lat_headless);
-    const double lat_g = median(lat_gui);
-    const double over_h = median(over_headless);
-    const double over_g = median(over_gui);
+    const auto medians = [&](Side side) {
+        const Figures& f = side_figures[side];
+        nlohmann::json m{{"wakeup_latency_p99_us", median(f.latency)},
+                         {"overruns", median(f.overruns)},
+                         {"process_cpu_percent_of_a_core", median(f.process_cpu)},
+                         {"main_thread_cpu_percent_of_a_core", median(f.gui_thread_cpu)}};
+        if (side != Headless) {
+            m["gui_frames"] = f.frame_ms.size();
+            m["gui_frame_ms_median"] = percentile(f.frame_ms, 0.5);
+            m["gui_frame_ms_p90"] = percentile(f.frame_ms, 0.9);
+        }
+        return m;
+    };
+    const double lat_h = median(side_figures[Headless].latency);
+    const double lat_g = median(side_figures[Gui].latency);
+    const double over_h = median(side_figures[Headless].overruns);
+    const double over_g = median(side_figures[Gui].overruns);
+    const std::vector<double>& frame_ms = side_figures[Gui].frame_ms;
     nlohmann::json j{{"seconds", seconds},
                      {"pairs", pairs},
                      {"gui_side", spin_ms > 0.0 ? "spin " + std::to_string(spin_ms) + " ms a frame"
                                                 : std::string("live plots")},
                      {"gui_threads_off_the_session_cpu", kept_off},
                      {"runs", runs},
-                     {"headless_median", {{"wakeup_latency_p99_us", lat_h}, {"overruns", over_h}}},
-                     {"with_gui_median", {{"wakeup_latency_p99_us", lat_g}, {"overruns", over_g}}},
+                     {"headless_median", medians(Headless)},
+                     {"with_gui_median", medians(Gui)},
                      {"p99_latency_ratio", lat_h > 0.0 ? lat_g / lat_h : 0.0},
                      {"overruns_ratio", overrunRatio(over_g, over_h)},
                      {"gui_frames", frame_ms.size()},
@@ -194,6 +284,7 @@ int main(int argc, char** argv) {
                      {"gui_frame_ms_p90", percentile(frame_ms, 0.9)},
                      {"feed_dropped_samples", dropped},
                      {"points_drawn_last_frame", points_last_frame}};
+    if (uncached) j["with_gui_uncached_median"] = medians(GuiUncached);
     std::printf("%s\n", j.dump(2).c_str());
     if (!json_path.empty()) std::ofstream(json_path) << j.dump(2) << '\n';
     return 0;

@@ -1,6 +1,9 @@
 #pragma once
-// A ring of fixed capacity: every slot is allocated once, in the constructor; pushing into
-// a full ring overwrites the oldest element. Index 0 is the oldest element.
+// A ring of fixed capacity: its memory is reserved once, in the constructor, and never
+// zero-filled: a slot is first written when the ring grows into it, so a ring holds resident
+// only the pages it has used (a short session costs little, clear() reuses them without
+// writing them again). Pushing into a full ring overwrites the oldest element. Index 0 is the
+// oldest element.
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -11,28 +14,33 @@ namespace exo::ui {
 template <typename T>
 class FixedRing {
   public:
-    explicit FixedRing(std::size_t capacity) : slots_(checkedCapacity(capacity)) {}
+    explicit FixedRing(std::size_t capacity) : capacity_(checkedCapacity(capacity)) {
+        slots_.reserve(capacity_);  // address space only: the pages come with the first writes
+    }
 
-    std::size_t capacity() const noexcept { return slots_.size(); }
+    std::size_t capacity() const noexcept { return capacity_; }
     std::size_t size() const noexcept { return size_; }
     bool empty() const noexcept { return size_ == 0; }
     void clear() noexcept { head_ = size_ = 0; }
 
     void push(const T& value) noexcept {
-        slots_[(head_ + size_) % slots_.size()] = value;
-        if (size_ < slots_.size()) {
+        const std::size_t at = (head_ + size_) % capacity_;
+        if (at == slots_.size()) {
+            slots_.push_back(value);  // growing into the reserve: no allocation
+        } else {
+            slots_[at] = value;
+        }
+        if (size_ < capacity_) {
             ++size_;
         } else {
-            head_ = (head_ + 1) % slots_.size();
+            head_ = (head_ + 1) % capacity_;
         }
     }
 
     // i in [0, size()): 0 is the oldest element, size() - 1 the newest.
-    const T& operator[](std::size_t i) const noexcept {
-        return slots_[(head_ + i) % slots_.size()];
-    }
-    T& newest() noexcept { return slots_[(head_ + size_ - 1) % slots_.size()]; }
-    const T& newest() const noexcept { return slots_[(head_ + size_ - 1) % slots_.size()]; }
+    const T& operator[](std::size_t i) const noexcept { return slots_[(head_ + i) % capacity_]; }
+    T& newest() noexcept { return slots_[(head_ + size_ - 1) % capacity_]; }
+    const T& newest() const noexcept { return slots_[(head_ + size_ - 1) % capacity_]; }
     const T& oldest() const noexcept { return slots_[head_]; }
 
     // Calls f(element) for the elements [from, to) in order, over at most two contiguous runs
@@ -41,7 +49,7 @@ class FixedRing {
     void forEach(std::size_t from, std::size_t to, F&& f) const {
         if (to > size_) to = size_;
         if (from >= to) return;
-        const std::size_t n = slots_.size();
+        const std::size_t n = capacity_;
         std::size_t begin = (head_ + from) % n;
         std::size_t count = to - from;
         const std::size_t firstRun = count < n - begin ? count : n - begin;
@@ -58,7 +66,8 @@ class FixedRing {
         return capacity;
     }
 
-    std::vector<T> slots_;
+    std::size_t capacity_;
+    std::vector<T> slots_;  // grows to capacity_, then stays
     std::size_t head_ = 0;
     std::size_t size_ = 0;
 };

@@ -37,6 +37,7 @@ void PlotCanvas::setYAxis(const QString& label, const QString& unit, int decimal
     yUnit_ = unit;
     yDecimals_ = std::clamp(decimals, 0, 6);
     labelledY_ = AxisRange{0.0, 0.0, 0.0};
+    ++generation_;
 }
 
 void PlotCanvas::setYRangeFixed(double lo, double hi) {
@@ -88,12 +89,14 @@ int PlotCanvas::addSeries(const QString& name, const SeriesData& data, SeriesSty
     const bool repeats = style.colorIndex < 0 && index >= st::kSeriesColorCount;
     if (style.dashed || repeats) pen.setStyle(Qt::DashLine);
     const double nameWidth = QFontMetricsF(labelFont_).horizontalAdvance(name);
-    series_.push_back(Series{name, &data, pen, {}, {}, 0, nameWidth, {}});
+    series_.push_back(Series{name, &data, pen, {}, {}, 0, 0, nameWidth, {}});
+    ++generation_;
     return index;
 }
 
 int PlotCanvas::addMarker(const QString& label, double value) {
     markers_.push_back(Marker{label, value});
+    ++generation_;
     return static_cast<int>(markers_.size()) - 1;
 }
 
@@ -102,6 +105,7 @@ void PlotCanvas::setMarkerValue(int marker, double value) {
         throw std::out_of_range("PlotCanvas::setMarkerValue: no marker " + std::to_string(marker) +
                                 " (there are " + std::to_string(markers_.size()) + ")");
     }
+    if (markers_[static_cast<std::size_t>(marker)].value != value) ++generation_;
     markers_[static_cast<std::size_t>(marker)].value = value;
 }
 
@@ -128,7 +132,6 @@ void PlotCanvas::paint(QPainter& p, const QRectF& rect) {
         origin_ = rect.topLeft();
     }
     p.setRenderHint(QPainter::Antialiasing, antialiasing_);
-    p.fillRect(r, st::background());
 
     double first = std::numeric_limits<double>::infinity();
     double last = -first;
@@ -141,6 +144,7 @@ void PlotCanvas::paint(QPainter& p, const QRectF& rect) {
     }
     window_ = timeWindowFor(time_, hasData_, first, last);
 
+    merged_ = true;
     // Columns: one per pixel on screen, two per 1/96 inch on paper (finer is wasted bytes).
     // Two passes at most: the y labels' width is known once the range is.
     for (int pass = 0; pass < 2; ++pass) {
@@ -154,14 +158,84 @@ void PlotCanvas::paint(QPainter& p, const QRectF& rect) {
         updateYRange(anyColumn, lo, hi, last);
         const double reserved = yLabelWidth_;
         refreshLabels();
-        if (yLabelWidth_ <= reserved + 0.5) break;
+        if (std::fabs(yLabelWidth_ - reserved) <= 0.5) break;  // laid out for these labels
     }
 
+    const int type = device != nullptr ? device->devType() : QInternal::UnknownDevice;
+    const bool raster =
+        type == QInternal::Widget || type == QInternal::Image || type == QInternal::Pixmap;
+    if (layerCache_ && raster) {
+        paintCachedLayer(p, rect, r);
+        paintCachedData(p, r);
+    } else {
+        drawStaticLayer(p, r);
+        for (Series& s : series_) s.committedPoints = 0;
+        drawSeries(p, 0, std::numeric_limits<std::size_t>::max(), false);
+    }
+    p.restore();
+}
+
+void PlotCanvas::drawStaticLayer(QPainter& p, const QRectF& r) const {
+    p.fillRect(r, st::background());
     drawAxes(p);
-    drawSeries(p);
     drawMarkers(p);
     drawHeader(p);
-    p.restore();
+}
+
+// `rect` in the painter's device coordinates, `r` the same in 1/96 inch (see paint()).
+void PlotCanvas::paintCachedLayer(QPainter& p, const QRectF& rect, const QRectF& r) {
+    const double dpr = p.device()->devicePixelRatioF();
+    const LayerKey key{rect, plotArea_, dpr, yRange_, window_, hasData_, generation_};
+    if (layer_.isNull() || !(key == layerKey_)) {
+        const QSize size(static_cast<int>(std::ceil(rect.width() * dpr)),
+                         static_cast<int>(std::ceil(rect.height() * dpr)));
+        if (layer_.size() != size)
+            layer_ = QImage(size, QImage::Format_RGB32);  // opaque: a copy, no blend
+        layer_.setDevicePixelRatio(dpr);
+        QPainter lp(&layer_);
+        preparePainter(lp, r);
+        drawStaticLayer(lp, r);
+        layerKey_ = key;
+        ++layerDraws_;
+    }
+}
+
+// A painter on one of the layers' images: the coordinates of paint()'s `r`.
+void PlotCanvas::preparePainter(QPainter& lp, const QRectF& r) const {
+    lp.setRenderHint(QPainter::Antialiasing, antialiasing_);
+    lp.scale(scale_, scale_);
+    lp.translate(-r.topLeft());
+}
+
+void PlotCanvas::paintCachedData(QPainter& p, const QRectF& r) {
+    // Columns before the newest sample's (in every curve) are settled: no sample reaches them.
+    std::size_t settled = std::numeric_limits<std::size_t>::max();
+    bool any = false;
+    for (const Series& s : series_) {
+        std::size_t last = s.columns.size();
+        while (last > 0 && s.columns[last - 1].empty()) --last;
+        if (last == 0) continue;
+        any = true;
+        settled = std::min(settled, last - 1);
+    }
+    if (!any) settled = 0;
+    if (dataLayerOf_ != layerDraws_ || !merged_ || settled < committed_) {
+        dataLayer_ = layer_.copy();  // the curves are drawn again over the static layer
+        dataLayerOf_ = layerDraws_;
+        committed_ = 0;
+        for (Series& s : series_) s.committedPoints = 0;
+    }
+    // In batches: a dashed curve's pattern starts again at each batch's first point.
+    constexpr std::size_t kBatchColumns = 32;
+    if (settled >= committed_ + kBatchColumns || (committed_ == 0 && settled > 0)) {
+        QPainter lp(&dataLayer_);
+        preparePainter(lp, r);
+        drawSeries(lp, committed_ > 0 ? committed_ - 1 : 0, settled, true);
+        committed_ = settled;
+    }
+    p.drawImage(r, dataLayer_);
+    drawSeries(p, committed_ > 0 ? committed_ - 1 : 0, std::numeric_limits<std::size_t>::max(),
+               false);
 }
 
 void PlotCanvas::layout(const QRectF& r) {
@@ -218,6 +292,7 @@ bool PlotCanvas::reduceAll(int columns, double* lo, double* hi) {
     for (Series& s : series_) {
         s.columns.resize(static_cast<std::size_t>(columns));  // no allocation once warmed
         s.data->reduceInto(window_.t0, window_.t1, s.columns, s.reduction);
+        merged_ = merged_ && s.reduction.merged;
         for (const ColumnStats& c : s.columns) {
             if (c.empty()) continue;
             any = true;
@@ -319,35 +394,55 @@ void PlotCanvas::drawAxes(QPainter& p) const {
     }
 }
 
-void PlotCanvas::drawSeries(QPainter& p) {
+// Draws columns [from, to) of every curve; `commit`: into the data layer (counted there).
+void PlotCanvas::drawSeries(QPainter& p, std::size_t from, std::size_t to, bool commit) {
     p.save();
     p.setClipRect(plotArea_.adjusted(0.5, 0.5, -0.5, -0.5), Qt::IntersectClip);
+    // Heights are kept to the device's resolution (a pixel on screen, a quarter of 1/96 inch
+    // on paper): a column then needs two or three points, not four, and a flat one a single.
+    const double quantum = scale_ == 1.0 ? 1.0 : 0.25;
     for (Series& s : series_) {
         points_.clear();  // keeps its capacity
         const auto columns = static_cast<double>(s.columns.size());
         const double dx = plotArea_.width() / columns;
-        for (std::size_t c = 0; c < s.columns.size(); ++c) {
+        for (std::size_t c = from; c < std::min(to, s.columns.size()); ++c) {
             const ColumnStats& col = s.columns[c];
             if (col.empty()) continue;
             const double x = plotArea_.left() + (static_cast<double>(c) + 0.5) * dx;
-            const double ys[4] = {yToPixel(col.first), yToPixel(col.min), yToPixel(col.max),
-                                  yToPixel(col.last)};
-            for (const double y : ys) {
-                if (!points_.empty() && points_.back().x() == x && points_.back().y() == y) {
-                    continue;
-                }
-                points_.emplace_back(x, y);
+            for (const double v : {col.first, col.min, col.max, col.last}) {
+                addPoint(x, std::round(yToPixel(v) / quantum) * quantum);
             }
         }
-        s.drawn = static_cast<int>(points_.size());
+        const int n = static_cast<int>(points_.size());
+        if (commit) {
+            s.committedPoints += n;
+        } else {
+            s.drawn = s.committedPoints + n;
+        }
         p.setPen(s.pen);
-        if (points_.size() == 1) {
+        if (n == 1) {
             p.drawPoint(points_.front());
-        } else if (points_.size() > 1) {
-            p.drawPolyline(points_.data(), s.drawn);
+        } else if (n > 1) {
+            p.drawPolyline(points_.data(), n);
         }
     }
     p.restore();
+}
+
+// Appends (x, y) to the polyline, leaving out what draws nothing new: a repeated point, and
+// a point on a vertical run between its neighbours (first, min, max, last of one column).
+void PlotCanvas::addPoint(double x, double y) {
+    const std::size_t n = points_.size();
+    if (n > 0 && points_[n - 1].x() == x && points_[n - 1].y() == y) return;
+    if (n > 1 && points_[n - 1].x() == x && points_[n - 2].x() == x) {
+        const double before = points_[n - 2].y();
+        const double last = points_[n - 1].y();
+        if ((last - before) * (y - last) >= 0.0) {  // the run goes on the same way
+            points_[n - 1].setY(y);
+            return;
+        }
+    }
+    points_.emplace_back(x, y);
 }
 
 void PlotCanvas::drawMarkers(QPainter& p) const {

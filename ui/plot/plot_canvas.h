@@ -15,6 +15,12 @@
 //
 // Each series is reduced to first/min/max/last per pixel column of the visible window
 // and drawn as one polyline from a reused buffer: no allocation per frame once warmed.
+// On a raster device (a widget, an image) the static layer (background, grid, frame, tick
+// labels, axis title, markers, title and legend) is drawn once into an image, and the curves'
+// settled columns (those no new sample can reach) are added to a copy of it in batches; a
+// frame blits that copy and draws only the newest columns. Both are drawn again when the
+// size, a range, the window or a setting changes: once a time step on a scrolling plot.
+// A PDF gets everything as vectors.
 // While the window stays put (between its 1 s steps) only the new samples are merged.
 // The whole-session view reduces the 100 ms history afresh each paint (about 10 ms CPU
 // for 24 series after 20 min): refresh it less often than the live view if needed.
@@ -31,6 +37,7 @@
 //   plot.paint(painter, rect);  plot.lastDrawnPointCount(1);
 #include <QCoreApplication>
 #include <QFont>
+#include <QImage>
 #include <QPen>
 #include <QPointF>
 #include <QRectF>
@@ -58,7 +65,10 @@ class PlotCanvas {
   public:
     PlotCanvas();
 
-    void setTitle(const QString& title) { title_ = title; }
+    void setTitle(const QString& title) {
+        title_ = title;
+        ++generation_;
+    }
     // The y axis title reads "label (unit)"; tick labels have at least `decimals` decimals
     // (more when the tick step needs them).
     void setYAxis(const QString& label, const QString& unit, int decimals);
@@ -79,10 +89,22 @@ class PlotCanvas {
     int addMarker(const QString& label, double value);
     void setMarkerValue(int marker, double value);
 
-    void setAntialiasing(bool on) { antialiasing_ = on; }
+    void setAntialiasing(bool on) {
+        antialiasing_ = on;
+        ++generation_;
+    }
+    // The static layer's image on raster devices (on by default); off, every paint draws
+    // everything (the path before the cache: the frame benchmark compares both).
+    void setLayerCache(bool on) { layerCache_ = on; }
+    bool layerCache() const { return layerCache_; }
+    // How many times the static layer was drawn into its image (a test reads it).
+    int layerDraws() const { return layerDraws_; }
     // Off: no time tick labels or vertical grid lines (a plot whose x is not time, such as
     // a trend over sessions, labels its own x axis).
-    void setTimeAxisLabels(bool on) { timeAxisLabels_ = on; }
+    void setTimeAxisLabels(bool on) {
+        timeAxisLabels_ = on;
+        ++generation_;
+    }
 
     // Paints the whole plot into `rect` of `painter`; the painter's state is restored.
     void paint(QPainter& painter, const QRectF& rect);
@@ -101,12 +123,24 @@ class PlotCanvas {
         std::vector<ColumnStats> columns;
         ReductionState reduction;  // lets the next frame merge only the new samples
         int drawn = 0;
-        double nameWidth = 0.0;  // in the legend's font
-        QPointF legendAt;        // the legend entry's top left, from layout()
+        int committedPoints = 0;  // drawn into the data layer since it was last rebuilt
+        double nameWidth = 0.0;   // in the legend's font
+        QPointF legendAt;         // the legend entry's top left, from layout()
     };
     struct Marker {
         QString label;
         double value;
+    };
+    // What the static layer's image was drawn for.
+    struct LayerKey {
+        QRectF rect;
+        QRectF plotArea;  // the y labels' width moves it
+        double devicePixelRatio = 0.0;
+        AxisRange y;
+        TimeWindow x;
+        bool hasData = false;
+        int generation = -1;
+        bool operator==(const LayerKey&) const = default;
     };
 
     void layout(const QRectF& r);
@@ -114,8 +148,13 @@ class PlotCanvas {
     bool reduceAll(int columns, double* lo, double* hi);
     void updateYRange(bool hasData, double lo, double hi, double now);
     void refreshLabels();
+    void drawStaticLayer(QPainter& p, const QRectF& r) const;
+    void paintCachedLayer(QPainter& p, const QRectF& rect, const QRectF& r);
     void drawAxes(QPainter& p) const;
-    void drawSeries(QPainter& p);
+    void drawSeries(QPainter& p, std::size_t from, std::size_t to, bool commit);
+    void paintCachedData(QPainter& p, const QRectF& r);
+    void preparePainter(QPainter& p, const QRectF& r) const;
+    void addPoint(double x, double y);
     void drawMarkers(QPainter& p) const;
     void drawHeader(QPainter& p) const;
     double yToPixel(double v) const;
@@ -130,6 +169,15 @@ class PlotCanvas {
     TimeWindowSettings time_{};
     bool antialiasing_ = false;
     bool timeAxisLabels_ = true;
+    bool layerCache_ = true;
+    int generation_ = 0;  // counts the changes of what the static layer shows
+    int layerDraws_ = 0;
+    QImage layer_;
+    LayerKey layerKey_{};
+    QImage dataLayer_;  // layer_ with the columns [0, committed_) of every curve
+    std::size_t committed_ = 0;
+    int dataLayerOf_ = -1;  // the layerDraws_ it was copied from
+    bool merged_ = false;   // this paint's reduction only merged new samples
     std::vector<Series> series_;
     std::vector<Marker> markers_;
 

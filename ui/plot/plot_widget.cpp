@@ -3,6 +3,7 @@
 #include <QPaintEvent>
 #include <QPainter>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +22,7 @@ PlotWidget::~PlotWidget() = default;
 
 PlotCanvas& PlotWidget::addCanvas() {
     canvases_.push_back(std::make_unique<PlotCanvas>());
+    canvases_.back()->setLayerCache(layerCache_);
     updateGeometry();
     return *canvases_.back();
 }
@@ -56,21 +58,42 @@ void PlotWidget::setWholeSession(bool whole) {
     update();
 }
 
+void PlotWidget::setLayerCache(bool on) {
+    layerCache_ = on;
+    for (auto& c : canvases_) c->setLayerCache(on);
+    update();
+}
+
 int PlotWidget::lastDrawnPointCount(int canvasIndex, int series) const {
     if (canvasIndex < 0 || canvasIndex >= canvasCount()) return 0;
     return canvases_[static_cast<std::size_t>(canvasIndex)]->lastDrawnPointCount(series);
 }
 
 void PlotWidget::renderTo(QPainter& painter, const QRectF& rect) {
-    painter.fillRect(rect, plot_style::background());
-    if (canvases_.empty()) return;
+    if (canvases_.empty()) {
+        painter.fillRect(rect, plot_style::background());
+        return;
+    }
+    // Without the cache, as before it: the whole grid cleared, then every canvas painted.
+    if (!layerCache_) painter.fillRect(rect, plot_style::background());
     const int columns = std::min(gridColumns_, canvasCount());
     const int rows = (canvasCount() + columns - 1) / columns;
-    const double w = rect.width() / columns;
-    const double h = rect.height() / rows;
-    for (int i = 0; i < canvasCount(); ++i) {
-        const QRectF cell(rect.left() + (i % columns) * w, rect.top() + (i / columns) * h, w, h);
-        canvases_[static_cast<std::size_t>(i)]->paint(painter, cell);
+    // Cells on whole units: each canvas's cached layer is blitted unscaled.
+    const auto edge = [](double from, double length, int k, int n) {
+        return std::round(from + length * k / n);
+    };
+    for (int i = 0; i < rows * columns; ++i) {
+        const int col = i % columns;
+        const int row = i / columns;
+        const QRectF cell(QPointF(edge(rect.left(), rect.width(), col, columns),
+                                  edge(rect.top(), rect.height(), row, rows)),
+                          QPointF(edge(rect.left(), rect.width(), col + 1, columns),
+                                  edge(rect.top(), rect.height(), row + 1, rows)));
+        if (i < canvasCount()) {
+            canvases_[static_cast<std::size_t>(i)]->paint(painter, cell);  // paints every pixel
+        } else {
+            painter.fillRect(cell, plot_style::background());
+        }
     }
 }
 

@@ -28,6 +28,9 @@ class PlotWidget : public QWidget {
     // Every canvas: the whole session (true) or the scrolling window (false).
     void setWholeSession(bool whole);
 
+    // Every canvas's static-layer cache (PlotCanvas::setLayerCache), for the new ones too.
+    void setLayerCache(bool on);
+
     // The points the last paint drew for series `series` of canvas `canvas`.
     int lastDrawnPointCount(int canvas, int series) const;
 
@@ -41,6 +44,7 @@ class PlotWidget : public QWidget {
   private:
     std::vector<std::unique_ptr<PlotCanvas>> canvases_;
     int gridColumns_ = 1;
+    bool layerCache_ = true;
 };
 
 }  // namespace exo::ui

@@ -70,8 +70,16 @@ void SeriesData::reduceInto(double t0, double t1, std::span<ColumnStats> columns
     } else {
         reduce(t0, t1, columns);
     }
-    state = ReductionState{t0,        t1,      columns.size(),
-                           appended_, clears_, !recent_.empty() && recentCovers(t0)};
+    const bool stillEmpty = recent_.empty() && state.appended == appended_ &&
+                            state.clears == clears_ && state.t0 == t0 && state.t1 == t1 &&
+                            state.columns == columns.size();
+    state = ReductionState{t0,
+                           t1,
+                           columns.size(),
+                           appended_,
+                           clears_,
+                           !recent_.empty() && recentCovers(t0),
+                           same || stillEmpty};
 }
 
 void SeriesData::reduceRecent(double t0, double t1, std::span<ColumnStats> columns,

@@ -24,6 +24,7 @@ struct ReductionState {
     std::uint64_t appended = 0;
     std::uint64_t clears = 0;
     bool incremental = false;  // the columns came from the full-rate ring
+    bool merged = false;       // the last call only merged new samples (or none) into the columns
 };
 
 struct SeriesCapacity {

@@ -6,6 +6,7 @@ add_executable(exorehab_ui_plot_tests
   main.cpp
   test_axes.cpp
   test_canvas.cpp
+  test_layer_cache.cpp
   test_pdf.cpp
   test_reduction.cpp
   test_rings.cpp

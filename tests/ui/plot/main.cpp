@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
     using namespace exo::ui::test;
     int failed = 0;
     for (auto run : {runRingTests, runReductionTests, runAxisTests, runCanvasTests, runPdfTests,
-                     runWidgetTests}) {
+                     runWidgetTests, runLayerCacheTests}) {
         failed += run(argc, argv) != 0 ? 1 : 0;
     }
     return failed == 0 ? 0 : 1;

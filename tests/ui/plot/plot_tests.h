@@ -9,5 +9,6 @@ int runAxisTests(int argc, char** argv);
 int runCanvasTests(int argc, char** argv);
 int runPdfTests(int argc, char** argv);
 int runWidgetTests(int argc, char** argv);
+int runLayerCacheTests(int argc, char** argv);
 
 }  // namespace exo::ui::test

@@ -25,6 +25,28 @@ class RingTest : public QObject {
         }
     }
 
+    // The ring grows into its reserve; clear() reuses the slots already written, partly grown
+    // or wrapped, and the contents read back as pushed.
+    void reusesItsSlotsAfterAClear() {
+        SampleRing ring(6);
+        for (int i = 0; i < 4; ++i) ring.push(i, i);  // partly grown
+        ring.clear();
+        QVERIFY(ring.empty());
+        for (int i = 0; i < 5; ++i) ring.push(10 + i, 100 + i);  // past the slots written
+        QCOMPARE(ring.size(), std::size_t{5});
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            QCOMPARE(ring[i].t, 10.0 + static_cast<double>(i));
+        }
+        for (int i = 5; i < 9; ++i) ring.push(10 + i, 100 + i);  // wraps
+        ring.clear();
+        for (int i = 0; i < 3; ++i) ring.push(30 + i, i);
+        QCOMPARE(ring.oldest().t, 30.0);
+        QCOMPARE(ring.newest().t, 32.0);
+        std::vector<double> seen;
+        ring.forEachInWindow(0.0, 100.0, [&](const report::Sample& s) { seen.push_back(s.t); });
+        QCOMPARE(seen, (std::vector<double>{30.0, 31.0, 32.0}));
+    }
+
     void extractsAWindowAcrossTheWrap() {
         SampleRing ring(50);
         for (int i = 0; i < 100; ++i) ring.push(i * 0.01, i);  // the ring holds 0.50 .. 0.99
