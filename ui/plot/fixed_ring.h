@@ -37,6 +37,19 @@ class FixedRing {
         }
     }
 
+    // Holds exactly `values` (at most capacity()), oldest first: one copy, no push per element.
+    template <typename Range>
+    void assign(const Range& values) {
+        if (values.size() > capacity_) {
+            throw std::invalid_argument("FixedRing::assign: " + std::to_string(values.size()) +
+                                        " elements do not fit a capacity of " +
+                                        std::to_string(capacity_));
+        }
+        slots_.assign(values.begin(), values.end());
+        head_ = 0;
+        size_ = slots_.size();
+    }
+
     // i in [0, size()): 0 is the oldest element, size() - 1 the newest.
     const T& operator[](std::size_t i) const noexcept { return slots_[(head_ + i) % capacity_]; }
     T& newest() noexcept { return slots_[(head_ + size_ - 1) % capacity_]; }

@@ -145,13 +145,13 @@ void PlotCanvas::paint(QPainter& p, const QRectF& rect) {
     window_ = timeWindowFor(time_, hasData_, first, last);
 
     merged_ = true;
-    // Columns: one per pixel on screen, two per 1/96 inch on paper (finer is wasted bytes).
+    // Columns: one per pixel on screen, one per 1/96 inch on paper (what a pixel is at 96 dpi:
+    // finer costs the PDF bytes and time, and the eye sees no more).
     // Two passes at most: the y labels' width is known once the range is.
     for (int pass = 0; pass < 2; ++pass) {
         layout(r);
         const int columns =
-            std::clamp(static_cast<int>(std::lround(plotArea_.width() * std::min(scale_, 2.0))), 1,
-                       st::kMaxColumns);
+            std::clamp(static_cast<int>(std::lround(plotArea_.width())), 1, st::kMaxColumns);
         double lo = 0.0;
         double hi = 0.0;
         const bool anyColumn = reduceAll(columns, &lo, &hi);

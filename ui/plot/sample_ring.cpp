@@ -21,6 +21,18 @@ void SampleRing::push(double t, double value) {
     ring_.push(report::Sample{t, value});
 }
 
+void SampleRing::assign(std::span<const report::Sample> samples) {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (!std::isfinite(samples[i].t) || (i > 0 && samples[i].t < samples[i - 1].t)) {
+            throw std::invalid_argument("SampleRing::assign: sample " + std::to_string(i) +
+                                        " has a time that is not finite or goes back (" +
+                                        std::to_string(samples[i].t) +
+                                        " s); times must be finite and never decrease");
+        }
+    }
+    ring_.assign(samples);
+}
+
 std::size_t SampleRing::lowerBound(double time) const noexcept {
     std::size_t lo = 0;
     std::size_t hi = ring_.size();

@@ -3,6 +3,7 @@
 // default): nothing is allocated once it is built. Times never go back; a new session
 // clears the ring first.
 #include <cstddef>
+#include <span>
 
 #include "services/report/sample.h"
 #include "ui/plot/fixed_ring.h"
@@ -16,6 +17,8 @@ class SampleRing {
     // Throws std::invalid_argument when t is not finite or earlier than the newest sample.
     void push(double t, double value);
     void clear() noexcept { ring_.clear(); }
+    // Holds exactly `samples` (a static series), checked as push() checks them.
+    void assign(std::span<const report::Sample> samples);
 
     std::size_t size() const noexcept { return ring_.size(); }
     std::size_t capacity() const noexcept { return ring_.capacity(); }

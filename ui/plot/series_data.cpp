@@ -15,7 +15,8 @@ SeriesData SeriesData::fromPoints(std::span<const report::Sample> points) {
         throw std::invalid_argument("SeriesData::fromPoints: no points; give at least one");
     }
     SeriesData data(SeriesCapacity{points.size(), 0, 0.1});
-    data.append(points);
+    data.recent_.assign(points);  // one copy: a stored session's channel is 10^5 points
+    data.appended_ = points.size();
     return data;
 }
 

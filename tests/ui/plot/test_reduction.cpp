@@ -103,6 +103,8 @@ class ReductionTest : public QObject {
         QCOMPARE(data.recent().size(), points.size());
         QCOMPARE(data.lastTime(), 30.0);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SeriesData::fromPoints({}));
+        const std::vector<report::Sample> back = {{1.0, 0.0}, {2.0, 0.0}, {1.5, 0.0}};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SeriesData::fromPoints(back));
     }
 };
 
