@@ -819,7 +819,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+299"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+339"/>
         <source> min</source>
         <translation> min</translation>
     </message>

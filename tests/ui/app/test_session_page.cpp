@@ -133,7 +133,7 @@ void SessionPageTests::fiveSecondSessionCompletesWithPlotsAndNote() {
     if (QTest::currentTestFailed()) return;
     QVERIFY(id > 0);
     QTRY_VERIFY(plots->lastDrawnPointCount(0, 1) > 0);
-    QVERIFY(plots->lastDrawnPointCount(3, 0) > 0);  // shoulder torque u
+    QVERIFY(plots->lastDrawnPointCount(ShoulderTorque, 0) > 0);  // u
     QVERIFY(page_->stateBar()->stateText().contains(QStringLiteral("COMPLETED")));
 
     auto* note = find<QPlainTextEdit>("sessionNoteEdit");
