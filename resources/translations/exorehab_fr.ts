@@ -89,7 +89,7 @@
         <translation>DÉFAUT</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>shoulder: %1 · elbow: %2</source>
         <translation>épaule : %1 · coude : %2</translation>
     </message>
@@ -815,7 +815,7 @@
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+73"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+72"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -830,7 +830,7 @@
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+13"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -1080,7 +1080,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+264"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+339"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -1098,7 +1098,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotWidget</name>
     <message>
-        <location filename="../../ui/plot/plot_widget.cpp" line="+16"/>
+        <location filename="../../ui/plot/plot_widget.cpp" line="+17"/>
         <source>Plots</source>
         <translation>Courbes</translation>
     </message>
@@ -1366,12 +1366,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+118"/>
+        <location line="+117"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="-116"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -1436,7 +1436,7 @@ peak |u|</source>
         <translation>Le dernier jeu d&apos;une séance terminée, enregistré le %1.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Session #%1 did not complete: its weights may have adapted to a fault. Use them only on purpose.</source>
         <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
@@ -1467,13 +1467,13 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+40"/>
-        <location line="+345"/>
+        <location filename="../../ui/app/session_page.cpp" line="+39"/>
+        <location line="+339"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-333"/>
+        <location line="-327"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1525,17 +1525,17 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+63"/>
         <source>drive fault: %1</source>
         <translation>défaut variateur : %1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+14"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>from session #%1</source>
         <translation>de la séance n° %1</translation>
     </message>
@@ -1545,12 +1545,12 @@ peak |u|</source>
         <translation>de la séance n° %1 (inachevée)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+9"/>
         <source>Saving the note…</source>
         <translation>Enregistrement de la note…</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+2"/>
         <source>Note saved with session #%1.</source>
         <translation>Note enregistrée avec la séance n° %1.</translation>
     </message>
@@ -1563,12 +1563,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPlots</name>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+24"/>
+        <location filename="../../ui/app/session_plots.cpp" line="+15"/>
         <source>Live plots</source>
         <translation>Courbes en direct</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>Show the whole session (else the last 10 s)</source>
         <translation>Toute la séance (sinon les 10 dernières s)</translation>
     </message>
@@ -1583,7 +1583,7 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -1598,73 +1598,122 @@ peak |u|</source>
         <translation>Angle, %1 : consigne et mesure</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="-56"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <location line="+7"/>
+        <location line="-8"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="-5"/>
+        <location line="+7"/>
+        <source>Shoulder angle</source>
+        <translation>Angle de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow angle</source>
+        <translation>Angle du coude</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>desired</source>
         <translation>consigne</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>measured</source>
         <translation>mesure</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <source>Shoulder tracking error</source>
+        <translation>Erreur de suivi de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow tracking error</source>
+        <translation>Erreur de suivi du coude</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>q_des − q</source>
+        <translation>q_des − q</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Shoulder torque</source>
+        <translation>Couple de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow torque</source>
+        <translation>Couple du coude</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Sliding variable ||s||</source>
+        <translation>Variable de glissement ||s||</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>delta = %1</source>
+        <translation>delta = %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Network weights ||W_hat||</source>
+        <translation>Poids du réseau ||W_hat||</translation>
+    </message>
+    <message>
+        <location filename="../../ui/app/session_plots.cpp" line="+7"/>
         <source>Tracking error</source>
         <translation>Erreur de suivi</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="-26"/>
         <source>error</source>
         <translation>erreur</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location filename="../../ui/app/session_plots.cpp" line="+6"/>
         <source>Torques, %1</source>
         <translation>Couples, %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+8"/>
         <source>torque</source>
         <translation>couple</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-25"/>
         <source>N m</source>
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+27"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>u_NN</source>
         <translation>u_NN</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>u_SM</source>
         <translation>u_SM</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location filename="../../ui/app/session_plots.cpp" line="+8"/>
         <source>||s|| against delta</source>
         <translation>||s|| et delta</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+5"/>
         <location line="+2"/>
         <source>||s||</source>
         <translation>||s||</translation>
@@ -1675,19 +1724,18 @@ peak |u|</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location filename="../../ui/app/session_plots.cpp" line="+4"/>
         <source>delta</source>
         <translation>delta</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+1"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+8"/>
         <location line="+2"/>
         <source>||W_hat||</source>
         <translation>||W_hat||</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location filename="../../ui/app/session_plots.cpp" line="+8"/>
         <source>theta_hat</source>
         <translation>theta_hat</translation>
     </message>
@@ -2015,7 +2063,7 @@ peak |u|</source>
         <translation>Raison de fin</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Learned weights</source>
         <translation>Poids appris</translation>
     </message>
@@ -2250,7 +2298,7 @@ peak |u|</source>
         <translation>Articulation</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="+1"/>
         <source>Message</source>
         <translation>Message</translation>
     </message>
@@ -2265,7 +2313,7 @@ peak |u|</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+13"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -2275,7 +2323,7 @@ peak |u|</source>
         <translation>coude</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>(no events stored)</source>
         <translation>(aucun événement enregistré)</translation>
     </message>
@@ -2419,7 +2467,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionSummaryCard</name>
     <message>
-        <location filename="../../ui/app/session_summary_card.cpp" line="+17"/>
+        <location filename="../../ui/app/session_summary_card.cpp" line="+16"/>
         <source>Session summary</source>
         <translation>Résumé de la séance</translation>
     </message>
@@ -2545,7 +2593,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
-        <location filename="../../ui/report/session_text.cpp" line="+21"/>
+        <location filename="../../ui/report/session_text.cpp" line="+18"/>
         <source>ended early</source>
         <translation>arrêtée tôt</translation>
     </message>
@@ -2570,7 +2618,7 @@ peak |u|</source>
         <translation>interrompue (plantage)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+38"/>
         <source>d MMM yyyy</source>
         <extracomment>The date in a sentence, in QDate&apos;s format letters (MMM: the month&apos;s short name).</extracomment>
         <translation>d MMM yyyy</translation>

@@ -15,7 +15,8 @@ SeriesData SeriesData::fromPoints(std::span<const report::Sample> points) {
         throw std::invalid_argument("SeriesData::fromPoints: no points; give at least one");
     }
     SeriesData data(SeriesCapacity{points.size(), 0, 0.1});
-    data.append(points);
+    data.recent_.assign(points);  // one copy: a stored session's channel is 10^5 points
+    data.appended_ = points.size();
     return data;
 }
 
@@ -70,8 +71,16 @@ void SeriesData::reduceInto(double t0, double t1, std::span<ColumnStats> columns
     } else {
         reduce(t0, t1, columns);
     }
-    state = ReductionState{t0,        t1,      columns.size(),
-                           appended_, clears_, !recent_.empty() && recentCovers(t0)};
+    const bool stillEmpty = recent_.empty() && state.appended == appended_ &&
+                            state.clears == clears_ && state.t0 == t0 && state.t1 == t1 &&
+                            state.columns == columns.size();
+    state = ReductionState{t0,
+                           t1,
+                           columns.size(),
+                           appended_,
+                           clears_,
+                           !recent_.empty() && recentCovers(t0),
+                           same || stillEmpty};
 }
 
 void SeriesData::reduceRecent(double t0, double t1, std::span<ColumnStats> columns,
