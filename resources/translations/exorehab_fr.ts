@@ -2,53 +2,9 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
-    <name>exo::ui</name>
-    <message>
-        <location filename="../../ui/app/drive_state_text.cpp" line="+16"/>
-        <location line="+16"/>
-        <source>not ready</source>
-        <translation>pas prêt</translation>
-    </message>
-    <message>
-        <location line="-14"/>
-        <source>off</source>
-        <translation>arrêté</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>ready (no torque)</source>
-        <translation>prêt (sans couple)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>switched on (no torque)</source>
-        <translation>sous tension (sans couple)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>enabled</source>
-        <translation>actif</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>quick stop</source>
-        <translation>arrêt rapide</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>stopping on a fault</source>
-        <translation>arrêt sur défaut</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>FAULT</source>
-        <translation>DÉFAUT</translation>
-    </message>
-</context>
-<context>
     <name>exo::ui::DriveState</name>
     <message>
-        <location line="-19"/>
+        <location filename="../../ui/app/drive_state_text.cpp" line="+11"/>
         <location line="+16"/>
         <source>not ready</source>
         <translation>pas prêt</translation>
@@ -89,7 +45,7 @@
         <translation>DÉFAUT</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+6"/>
         <source>shoulder: %1 · elbow: %2</source>
         <translation>épaule : %1 · coude : %2</translation>
     </message>
@@ -123,9 +79,9 @@
     </message>
 </context>
 <context>
-    <name>exo::ui::ExerciseCheck</name>
+    <name>exo::ui::EventText</name>
     <message>
-        <location filename="../../ui/app/exercise_check.cpp" line="+56"/>
+        <location filename="../../ui/report/event_text.cpp" line="+24"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -135,7 +91,225 @@
         <translation>Coude</translation>
     </message>
     <message>
-        <location line="-15"/>
+        <location line="+7"/>
+        <source>Moving the arm to the start position</source>
+        <translation>Déplacement du bras vers la position de départ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Resumed</source>
+        <translation>Reprise</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Exercise started</source>
+        <translation>Exercice commencé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Paused</source>
+        <translation>En pause</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exercise finished: returning to rest</source>
+        <translation>Exercice terminé : retour au repos</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stopped: returning to rest</source>
+        <translation>Arrêté : retour au repos</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session completed: the arm is at rest</source>
+        <translation>Séance terminée : le bras est au repos</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session ended early: the arm is back at rest</source>
+        <translation>Séance terminée avant la fin : le bras est revenu au repos</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Invalid joint position measured (not a number)</source>
+        <translation>Position articulaire mesurée invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid joint velocity measured (not a number)</source>
+        <translation>Vitesse articulaire mesurée invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid desired position (not a number)</source>
+        <translation>Position de consigne invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid torque from the controller (not a number)</source>
+        <translation>Couple du contrôleur invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid value (not a number)</source>
+        <translation>Valeur invalide (pas un nombre)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Drive fault (%1)</source>
+        <translation>Défaut du variateur (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drive fault</source>
+        <translation>Défaut du variateur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, error code 0x%2</source>
+        <translation>%1, code d&apos;erreur 0x%2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Safe state: no current, amplifiers off, brakes on</source>
+        <translation>État sûr : courant nul, amplificateurs coupés, freins serrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stopped by the therapist</source>
+        <translation>Arrêté par le thérapeute</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The session could not start: %1</source>
+        <translation>La séance n&apos;a pas pu démarrer : %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The arm moved %1° before the first cycle (limit %2°): the planned approach no longer starts where it is</source>
+        <translation>Le bras a bougé de %1° avant le premier cycle (limite %2°) : l&apos;approche prévue ne part plus de sa position</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 beyond its range of motion: %2° (limit %3°)</source>
+        <translation>%1 au-delà de son amplitude : %2° (limite %3°)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 too fast: %2°/s (limit %3°/s)</source>
+        <translation>%1 trop rapide : %2°/s (limite %3°/s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Torque at the motor&apos;s limit for %1 cycles in a row (limit %2)</source>
+        <translation>Couple à la limite du moteur pendant %1 cycles d&apos;affilée (limite %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 off its path by %2° (limit %3°)</source>
+        <translation>%1 écarté de sa trajectoire de %2° (limite %3°)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Control cycles missed their deadline</source>
+        <translation>Des cycles de commande ont manqué leur échéance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The application did not answer for %1 s (limit %2 s)</source>
+        <translation>L&apos;application n&apos;a pas répondu pendant %1 s (limite %2 s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Emergency stop</source>
+        <translation>Arrêt d&apos;urgence</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The control loop was held for %1 ms (warning above %2 ms)</source>
+        <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The control loop was held for %1 ms (limit %2 ms)</source>
+        <translation>La boucle de commande a été bloquée %1 ms (limite %2 ms)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 % of the last second&apos;s control deadlines were missed (limit %2 %)</source>
+        <translation>%1 % des échéances de commande de la dernière seconde ont été manquées (limite %2 %)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Samples were not recorded</source>
+        <translation>Des échantillons n&apos;ont pas été enregistrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The recording failed</source>
+        <translation>L&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
+        <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Completed</source>
+        <translation>Terminée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (t = %2 s): safe state</source>
+        <translation>%1 (t = %2 s) : état sûr</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ended early: %1 (t = %2 s); the arm was returned to rest</source>
+        <translation>Fin anticipée : %1 (t = %2 s) ; le bras a été ramené au repos</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stopped: the recording failed</source>
+        <translation>Arrêtée : l&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The session could not start or its runtime failed</source>
+        <translation>La séance n&apos;a pas pu démarrer ou son exécution a échoué</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Interrupted: the program ended while the session ran; the log is kept up to t = %1 s</source>
+        <translation>Interrompue : le programme s&apos;est arrêté pendant la séance ; l&apos;enregistrement est conservé jusqu&apos;à t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The display skipped 1 sample; the recording is complete</source>
+        <translation>L&apos;affichage a sauté 1 échantillon ; l&apos;enregistrement est complet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The display skipped %1 samples; the recording is complete</source>
+        <translation>L&apos;affichage a sauté %1 échantillons ; l&apos;enregistrement est complet</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ExerciseCheck</name>
+    <message>
+        <location filename="../../ui/app/exercise_check.cpp" line="+32"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>The duration must be a positive number of seconds.</source>
         <translation>La durée doit être un nombre de secondes positif.</translation>
     </message>
@@ -150,7 +324,7 @@
         <translation>%1 : la fréquence oméga doit être nulle ou positive ; utilisez la phase phi pour décaler le mouvement.</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+7"/>
         <source>%1: the exercise reaches %2 but %3&apos;s allowed range ends at %4.</source>
         <translation>%1 : l&apos;exercice atteint %2 mais la plage autorisée de %3 s&apos;arrête à %4.</translation>
     </message>
@@ -170,22 +344,22 @@
         <translation>%1 : l&apos;exercice descend à %2 mais la plage de l&apos;appareil commence à %3.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>%1: the peak speed is %2 rad/s (%3°/s), above the device&apos;s speed limit of %4 rad/s (%5°/s). Lower the amplitude B or the frequency omega.</source>
         <translation>%1 : la vitesse maximale est de %2 rad/s (%3°/s), au-delà de la limite de vitesse de l&apos;appareil, %4 rad/s (%5°/s). Réduisez l&apos;amplitude B ou la fréquence oméga.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>%1: the peak acceleration is %2 rad/s², above the device&apos;s acceleration limit of %3 rad/s². Lower the frequency omega or the amplitude B.</source>
         <translation>%1 : l&apos;accélération maximale est de %2 rad/s², au-delà de la limite d&apos;accélération de l&apos;appareil, %3 rad/s². Réduisez la fréquence oméga ou l&apos;amplitude B.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
         <source>%1 to %2</source>
         <translation>de %1 à %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>%1: the start position %2 is outside %3&apos;s allowed range (%4).</source>
         <translation>%1 : la position de départ %2 est hors de la plage autorisée de %3 (%4).</translation>
     </message>
@@ -195,22 +369,7 @@
         <translation>%1 : la position de départ %2 est hors de la plage de l&apos;appareil (%3).</translation>
     </message>
     <message>
-        <location line="+26"/>
-        <source>Give the exercise a name of 1 to 64 characters.</source>
-        <translation>Donnez à l&apos;exercice un nom de 1 à 64 caractères.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The ramp-in must be at least 0 s and shorter than the duration (%1 s).</source>
-        <translation>La montée progressive doit durer au moins 0 s et moins que la durée (%1 s).</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>The exercise cannot be checked until its numbers are valid.</source>
-        <translation>L&apos;exercice ne peut pas être vérifié tant que ses valeurs ne sont pas valides.</translation>
-    </message>
-    <message>
-        <location line="-68"/>
+        <location line="+3"/>
         <source>%1: the exercise is outside the device&apos;s limits.</source>
         <translation>%1 : l&apos;exercice sort des limites de l&apos;appareil.</translation>
     </message>
@@ -245,7 +404,7 @@
         <translation>Allongez la montée progressive (au moins %1 s).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+9"/>
         <source>%1&apos;s allowed range</source>
         <translation>la plage autorisée de %1</translation>
     </message>
@@ -390,7 +549,7 @@
 <context>
     <name>exo::ui::ExercisesPage</name>
     <message>
-        <location filename="../../ui/app/exercises_page.cpp" line="+40"/>
+        <location filename="../../ui/app/exercises_page.cpp" line="+42"/>
         <source>Save exercise</source>
         <translation>Enregistrer l&apos;exercice</translation>
     </message>
@@ -400,12 +559,12 @@
         <translation>Exercice</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+27"/>
         <source>Exercise library</source>
         <translation>Bibliothèque d&apos;exercices</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+14"/>
         <source>New</source>
         <translation>Nouveau</translation>
     </message>
@@ -445,12 +604,12 @@
         <translation>Impossible de lire la bibliothèque : %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+20"/>
         <source>none (the device&apos;s range)</source>
         <translation>aucun (plage de l&apos;appareil)</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+53"/>
         <source>The paper&apos;s protocol is a preset and cannot be changed: duplicate it to make your own version.</source>
         <translation>Le protocole de l&apos;article est un préréglage et ne peut pas être modifié : dupliquez-le pour créer votre propre version.</translation>
     </message>
@@ -490,23 +649,17 @@
         <translation>Non enregistré : l&apos;exercice n&apos;est pas compatible. %1</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Another exercise already has this name: choose another.</source>
-        <translation>Un autre exercice porte déjà ce nom : choisissez-en un autre.</translation>
-    </message>
-    <message>
-        <location line="+24"/>
+        <location line="+9"/>
         <source>Saving…</source>
         <translation>Enregistrement…</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="+21"/>
         <source>Not saved.</source>
         <translation>Non enregistré.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+3"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
@@ -519,7 +672,7 @@
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+43"/>
+        <location filename="../../ui/app/history_page.cpp" line="+44"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -559,17 +712,17 @@
         <translation>État de l&apos;historique</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+64"/>
         <source>Could not read the sessions: %1</source>
         <translation>Impossible de lire les séances : %1</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="+14"/>
         <source>All subjects</source>
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
@@ -630,118 +783,6 @@
         <location line="+24"/>
         <source>Plots of the open session over the whole session</source>
         <translation>Courbes de la séance ouverte sur toute sa durée</translation>
-    </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+35"/>
-        <source>°</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>N m</source>
-        <translation>N m</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>angle</source>
-        <translation>angle</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>desired</source>
-        <translation>consigne</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>measured</source>
-        <translation>mesuré</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>error</source>
-        <translation>erreur</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>q_des − q</source>
-        <translation>q_des − q</translation>
-    </message>
-    <message>
-        <location line="-14"/>
-        <source>Shoulder angle</source>
-        <translation>Angle de l&apos;épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow angle</source>
-        <translation>Angle du coude</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Shoulder tracking error</source>
-        <translation>Erreur de suivi de l&apos;épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow tracking error</source>
-        <translation>Erreur de suivi du coude</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Shoulder torque</source>
-        <translation>Couple de l&apos;épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow torque</source>
-        <translation>Couple du coude</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>torque</source>
-        <translation>couple</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>u</source>
-        <translation>u</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>u_NN</source>
-        <translation>u_NN</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>u_SM</source>
-        <translation>u_SM</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Sliding variable ||s||</source>
-        <translation>Variable de glissement ||s||</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+2"/>
-        <source>||s||</source>
-        <translation>||s||</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>delta = %1</source>
-        <translation>delta = %1</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Network weights ||W_hat||</source>
-        <translation>Poids du réseau ||W_hat||</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+2"/>
-        <source>||W_hat||</source>
-        <translation>||W_hat||</translation>
     </message>
 </context>
 <context>
@@ -815,7 +856,7 @@
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+72"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+73"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -830,7 +871,7 @@
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+18"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -981,7 +1022,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+22"/>
+        <location filename="../../ui/app/main_window.cpp" line="+30"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -996,7 +1037,7 @@ peak |u|</source>
         <translation>Pages</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -1007,22 +1048,16 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+5"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-4"/>
-        <source>Running a session from this window is not available yet: the session page is being built. Until then, use exorehab-cli session run.</source>
-        <translation>Lancer une séance depuis cette fenêtre n&apos;est pas encore possible : la page des séances est en cours de réalisation. En attendant, utilisez exorehab-cli session run.</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+25"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -1042,7 +1077,7 @@ peak |u|</source>
         <translation>Échec de « %1 » : %2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+41"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
@@ -1366,12 +1401,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+117"/>
+        <location line="+118"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-116"/>
+        <location line="-117"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -1431,12 +1466,7 @@ peak |u|</source>
         <translation>Appris lors de la séance n° %1 le %2.</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>The latest set of a completed session, saved %1.</source>
-        <translation>Le dernier jeu d&apos;une séance terminée, enregistré le %1.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Session #%1 did not complete: its weights may have adapted to a fault. Use them only on purpose.</source>
         <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
@@ -1457,23 +1487,14 @@ peak |u|</source>
     </message>
 </context>
 <context>
-    <name>exo::ui::SessionEventList</name>
-    <message>
-        <location filename="../../ui/app/session_event_list.cpp" line="+39"/>
-        <source>%1   %2 stalls of the control loop from %3 to %4, the longest %5 ms</source>
-        <translation>%1   %2 blocages de la boucle de commande de %3 à %4, le plus long %5 ms</translation>
-    </message>
-</context>
-<context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+39"/>
-        <location line="+339"/>
+        <location filename="../../ui/app/session_page.cpp" line="+40"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="-327"/>
+        <location line="+12"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -1525,17 +1546,12 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+63"/>
-        <source>drive fault: %1</source>
-        <translation>défaut variateur : %1</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+82"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>from session #%1</source>
         <translation>de la séance n° %1</translation>
     </message>
@@ -1550,12 +1566,12 @@ peak |u|</source>
         <translation>Enregistrement de la note…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+12"/>
         <source>Note saved with session #%1.</source>
         <translation>Note enregistrée avec la séance n° %1.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-3"/>
         <source>The note was not saved: %1</source>
         <translation>La note n&apos;a pas été enregistrée : %1</translation>
     </message>
@@ -1583,22 +1599,7 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <source>shoulder</source>
-        <translation>épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>elbow</source>
-        <translation>coude</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Angle, %1: desired and measured</source>
-        <translation>Angle, %1 : consigne et mesure</translation>
-    </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="-56"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+27"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>
@@ -1668,22 +1669,12 @@ peak |u|</source>
         <translation>Poids du réseau ||W_hat||</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+7"/>
-        <source>Tracking error</source>
-        <translation>Erreur de suivi</translation>
-    </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="-26"/>
+        <location line="-26"/>
         <source>error</source>
         <translation>erreur</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+6"/>
-        <source>Torques, %1</source>
-        <translation>Couples, %1</translation>
-    </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+8"/>
+        <location line="+8"/>
         <source>torque</source>
         <translation>couple</translation>
     </message>
@@ -1708,12 +1699,7 @@ peak |u|</source>
         <translation>u_SM</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+8"/>
-        <source>||s|| against delta</source>
-        <translation>||s|| et delta</translation>
-    </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+5"/>
+        <location line="+5"/>
         <location line="+2"/>
         <source>||s||</source>
         <translation>||s||</translation>
@@ -1724,45 +1710,10 @@ peak |u|</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+4"/>
-        <source>delta</source>
-        <translation>delta</translation>
-    </message>
-    <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+8"/>
+        <location line="+8"/>
         <location line="+2"/>
         <source>||W_hat||</source>
         <translation>||W_hat||</translation>
-    </message>
-    <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+8"/>
-        <source>theta_hat</source>
-        <translation>theta_hat</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Parameter estimates</source>
-        <translation>Estimations des paramètres</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>theta</source>
-        <translation>theta</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>estimate</source>
-        <translation>estimation</translation>
-    </message>
-    <message>
-        <location line="+35"/>
-        <source>theta%1</source>
-        <translation>theta%1</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>p%1</source>
-        <translation>p%1</translation>
     </message>
 </context>
 <context>
@@ -1799,11 +1750,6 @@ peak |u|</source>
         <location filename="../../ui/report/session_report_tables.cpp" line="+78"/>
         <source>ENDED EARLY: a fault ended the exercise before its end and the arm was returned to rest: %1. </source>
         <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
-    </message>
-    <message>
-        <location line="+222"/>
-        <source>%1 stalls of the control loop from t = %2 to %3 s, the longest %4 ms</source>
-        <translation>%1 blocages de la boucle de commande de t = %2 à %3 s, le plus long %4 ms</translation>
     </message>
     <message>
         <location filename="../../ui/report/session_report.cpp" line="+34"/>
@@ -1882,7 +1828,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="-241"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="-19"/>
         <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
         <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
     </message>
@@ -2063,7 +2009,7 @@ peak |u|</source>
         <translation>Raison de fin</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Learned weights</source>
         <translation>Poids appris</translation>
     </message>
@@ -2299,11 +2245,6 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>Message</source>
-        <translation>Message</translation>
-    </message>
-    <message>
-        <location line="+2"/>
         <source>What happened</source>
         <translation>Ce qui s&apos;est passé</translation>
     </message>
@@ -2313,7 +2254,7 @@ peak |u|</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+8"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -2323,7 +2264,7 @@ peak |u|</source>
         <translation>coude</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>(no events stored)</source>
         <translation>(aucun événement enregistré)</translation>
     </message>
@@ -2467,7 +2408,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionSummaryCard</name>
     <message>
-        <location filename="../../ui/app/session_summary_card.cpp" line="+16"/>
+        <location filename="../../ui/app/session_summary_card.cpp" line="+17"/>
         <source>Session summary</source>
         <translation>Résumé de la séance</translation>
     </message>
@@ -2593,7 +2534,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
-        <location filename="../../ui/report/session_text.cpp" line="+18"/>
+        <location filename="../../ui/report/session_text.cpp" line="+21"/>
         <source>ended early</source>
         <translation>arrêtée tôt</translation>
     </message>
@@ -2618,7 +2559,7 @@ peak |u|</source>
         <translation>interrompue (plantage)</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+35"/>
         <source>d MMM yyyy</source>
         <extracomment>The date in a sentence, in QDate&apos;s format letters (MMM: the month&apos;s short name).</extracomment>
         <translation>d MMM yyyy</translation>
@@ -2653,17 +2594,17 @@ peak |u|</source>
         <translation>Plus aucun sujet n&apos;a ce code</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+2"/>
         <source>Use letters, digits, &apos;-&apos; and &apos;_&apos; only: a pseudonymous code, never a name</source>
         <translation>Utilisez uniquement des lettres, des chiffres, « - » et « _ » : un code pseudonyme, jamais un nom</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Choose F or M</source>
         <translation>Choisissez F ou H</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Birth year must be between %1 and %2</source>
         <translation>L&apos;année de naissance doit être comprise entre %1 et %2</translation>
     </message>
@@ -2673,34 +2614,24 @@ peak |u|</source>
         <translation>La masse corporelle doit être comprise entre %1 et %2 kg</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>Height must be between %1 and %2 m</source>
         <translation>La taille doit être comprise entre %1 et %2 m</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Choose left or right</source>
         <translation>Choisissez gauche ou droite</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>The minimum must be below the maximum</source>
         <translation>Le minimum doit être inférieur au maximum</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The range must lie inside the device&apos;s range, %1 to %2</source>
         <translation>La plage doit être comprise dans celle de l&apos;appareil, de %1 à %2</translation>
-    </message>
-    <message>
-        <location line="-24"/>
-        <source>Enter a code (1 to 32 characters)</source>
-        <translation>Saisissez un code (1 à 32 caractères)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The code must have at most 32 characters</source>
-        <translation>Le code doit avoir au plus 32 caractères</translation>
     </message>
 </context>
 <context>
@@ -2846,16 +2777,18 @@ peak |u|</source>
     </message>
     <message>
         <location line="+5"/>
+        <location line="+119"/>
         <source>Save changes</source>
         <translation>Enregistrer les modifications</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-119"/>
+        <location line="+119"/>
         <source>Add subject</source>
         <translation>Ajouter le sujet</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-115"/>
         <location line="+2"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
@@ -2926,12 +2859,7 @@ peak |u|</source>
         <translation>Enregistrement…</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Another subject already has this code: choose another</source>
-        <translation>Un autre sujet a déjà ce code : choisissez-en un autre</translation>
-    </message>
-    <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>Not saved: the database stayed busy (a session is being recorded?). Try again.</source>
         <translation>Non enregistré : la base de données est restée occupée (une séance en cours d&apos;enregistrement ?). Réessayez.</translation>
     </message>
@@ -2941,8 +2869,7 @@ peak |u|</source>
         <translation>Non enregistré : voyez le champ en rouge.</translation>
     </message>
     <message>
-        <location line="-21"/>
-        <location line="+4"/>
+        <location line="-1"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
@@ -3053,7 +2980,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectsPage</name>
     <message>
-        <location filename="../../ui/app/subjects_page.cpp" line="+45"/>
+        <location filename="../../ui/app/subjects_page.cpp" line="+48"/>
         <source>Search subjects</source>
         <translation>Rechercher des sujets</translation>
     </message>
@@ -3084,12 +3011,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+101"/>
+        <location line="+141"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location line="-96"/>
+        <location line="-136"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -3114,17 +3041,17 @@ peak |u|</source>
         <translation>Poids appris</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+40"/>
         <source>Could not read the subjects: %1</source>
         <translation>Impossible de lire les sujets : %1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+61"/>
         <source>Unarchive</source>
         <translation>Désarchiver</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>No subjects yet: use &quot;Add subject...&quot; to register the first one.</source>
         <translation>Aucun sujet pour l&apos;instant : utilisez « Ajouter un sujet… » pour enregistrer le premier.</translation>
     </message>
@@ -3139,12 +3066,12 @@ peak |u|</source>
         <translation>Historique de %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-49"/>
         <source>Could not read the history: %1</source>
         <translation>Impossible de lire l&apos;historique : %1</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+120"/>
         <source>Not changed: %1</source>
         <translation>Non modifié : %1</translation>
     </message>
@@ -3238,7 +3165,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+26"/>
+        <location filename="../../app/gui/main.cpp" line="+29"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>
@@ -3250,224 +3177,6 @@ peak |u|</source>
         <translation>La base de données %1 ne peut pas être ouverte :
 
 %2</translation>
-    </message>
-</context>
-<context>
-    <name>exo::ui::EventText</name>
-    <message>
-        <location filename="../../ui/report/event_text.cpp" line="+24"/>
-        <source>Shoulder</source>
-        <translation>Épaule</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Elbow</source>
-        <translation>Coude</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Moving the arm to the start position</source>
-        <translation>Déplacement du bras vers la position de départ</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Resumed</source>
-        <translation>Reprise</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Exercise started</source>
-        <translation>Exercice commencé</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Paused</source>
-        <translation>En pause</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Exercise finished: returning to rest</source>
-        <translation>Exercice terminé : retour au repos</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stopped: returning to rest</source>
-        <translation>Arrêté : retour au repos</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Session completed: the arm is at rest</source>
-        <translation>Séance terminée : le bras est au repos</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Session ended early: the arm is back at rest</source>
-        <translation>Séance terminée avant la fin : le bras est revenu au repos</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>Invalid joint position measured (not a number)</source>
-        <translation>Position articulaire mesurée invalide (pas un nombre)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid joint velocity measured (not a number)</source>
-        <translation>Vitesse articulaire mesurée invalide (pas un nombre)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid desired position (not a number)</source>
-        <translation>Position de consigne invalide (pas un nombre)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid torque from the controller (not a number)</source>
-        <translation>Couple du contrôleur invalide (pas un nombre)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid value (not a number)</source>
-        <translation>Valeur invalide (pas un nombre)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Drive fault (%1)</source>
-        <translation>Défaut du variateur (%1)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Drive fault</source>
-        <translation>Défaut du variateur</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1, error code 0x%2</source>
-        <translation>%1, code d&apos;erreur 0x%2</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Safe state: no current, amplifiers off, brakes on</source>
-        <translation>État sûr : courant nul, amplificateurs coupés, freins serrés</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Stopped by the therapist</source>
-        <translation>Arrêté par le thérapeute</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The session could not start: %1</source>
-        <translation>La séance n&apos;a pas pu démarrer : %1</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>The arm moved %1° before the first cycle (limit %2°): the planned approach no longer starts where it is</source>
-        <translation>Le bras a bougé de %1° avant le premier cycle (limite %2°) : l&apos;approche prévue ne part plus de sa position</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>%1 beyond its range of motion: %2° (limit %3°)</source>
-        <translation>%1 au-delà de son amplitude : %2° (limite %3°)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1 too fast: %2°/s (limit %3°/s)</source>
-        <translation>%1 trop rapide : %2°/s (limite %3°/s)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Torque at the motor&apos;s limit for %1 cycles in a row (limit %2)</source>
-        <translation>Couple à la limite du moteur pendant %1 cycles d&apos;affilée (limite %2)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>%1 off its path by %2° (limit %3°)</source>
-        <translation>%1 écarté de sa trajectoire de %2° (limite %3°)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Control cycles missed their deadline</source>
-        <translation>Des cycles de commande ont manqué leur échéance</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The application did not answer for %1 s (limit %2 s)</source>
-        <translation>L&apos;application n&apos;a pas répondu pendant %1 s (limite %2 s)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Emergency stop</source>
-        <translation>Arrêt d&apos;urgence</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The control loop was held for %1 ms (warning above %2 ms)</source>
-        <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>The control loop was held for %1 ms (limit %2 ms)</source>
-        <translation>La boucle de commande a été bloquée %1 ms (limite %2 ms)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1 % of the last second&apos;s control deadlines were missed (limit %2 %)</source>
-        <translation>%1 % des échéances de commande de la dernière seconde ont été manquées (limite %2 %)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Samples were not recorded</source>
-        <translation>Des échantillons n&apos;ont pas été enregistrés</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The recording failed</source>
-        <translation>L&apos;enregistrement a échoué</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
-        <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>Completed</source>
-        <translation>Terminée</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 (t = %2 s): safe state</source>
-        <translation>%1 (t = %2 s) : état sûr</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Ended early: %1 (t = %2 s); the arm was returned to rest</source>
-        <translation>Fin anticipée : %1 (t = %2 s) ; le bras a été ramené au repos</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Stopped: the recording failed</source>
-        <translation>Arrêtée : l&apos;enregistrement a échoué</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The session could not start or its runtime failed</source>
-        <translation>La séance n&apos;a pas pu démarrer ou son exécution a échoué</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Interrupted: the program ended while the session ran; the log is kept up to t = %1 s</source>
-        <translation>Interrompue : le programme s&apos;est arrêté pendant la séance ; l&apos;enregistrement est conservé jusqu&apos;à t = %1 s</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>The display skipped 1 sample; the recording is complete</source>
-        <translation>L&apos;affichage a sauté 1 échantillon ; l&apos;enregistrement est complet</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The display skipped %1 samples; the recording is complete</source>
-        <translation>L&apos;affichage a sauté %1 échantillons ; l&apos;enregistrement est complet</translation>
     </message>
 </context>
 </TS>
