@@ -423,6 +423,7 @@ void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench
     fixture_.window().pages()->setCurrentWidget(history);
     const auto endReason = [&](std::int64_t session) {
         history->refresh();
+        fixture_.settle();  // History reads through the database worker
         QAbstractItemModel* rows =
             history->findChild<QTableView*>(QStringLiteral("historyTable"))->model();
         for (int r = 0; r < rows->rowCount(); ++r) {
