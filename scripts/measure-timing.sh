@@ -12,8 +12,9 @@ shift || true
 backends=("$@")
 [ ${#backends[@]} -gt 0 ] || backends=(sim can-emulated)
 out=$(mktemp -d)
-# A measurement run: stalls of this machine must not end the session early.
-printf 'safety:\n  max_consecutive_overruns: 1000000\n  watchdog_timeout: 10.0\n' >"$out/timing.yaml"
+# A measurement run: stalls of this machine must not end the session early (the longest
+# gap still below the drives' own heartbeat timeout, which the CAN backends require).
+printf 'safety:\n  max_control_gap: 0.035\n  max_missed_share: 0.99\n  watchdog_timeout: 10.0\n' >"$out/timing.yaml"
 for backend in "${backends[@]}"; do
     "$cli" timing-baseline --duration "$seconds" --json "$out/base-$backend.json" >/dev/null
     "$cli" run --backend "$backend" --realtime --subject s2 --duration "$seconds" \
