@@ -5,8 +5,12 @@
 #include <vector>
 
 #include "core/config/controller_factory.h"
+#include "core/model/plant_params.h"
+#include "db/database.h"
+#include "db/subject_repository.h"
 #include "services/session/run_request.h"
 #include "services/session/session_service.h"
+#include "services/session/stored_run.h"
 
 namespace exo::test {
 
@@ -36,6 +40,20 @@ inline services::ResolvedRun resolve(const char* subject, double duration = 40.0
     request.duration = duration;
     request.approach = approach;
     return services::resolveRun(request);
+}
+
+// Stores subject P-0001 (72 kg, 1.69 m) in `database` and resolves its run of the stored
+// "paper" exercise, `duration` s long, as the GUI and `session run` do.
+inline services::StoredRun storeSubjectAndResolve(db::Database& database, double duration) {
+    db::Subject subject;
+    subject.code = "P-0001";
+    subject.birth_year = 1970;
+    subject.body_mass_kg = 72.0;
+    subject.height_m = 1.69;
+    db::SubjectRepository(database.connection()).add(subject, PlantParams{}.limits);
+    services::RunRequest base;
+    base.duration = duration;
+    return services::resolveStoredRun(database, "P-0001", "paper", base);
 }
 
 }  // namespace exo::test

@@ -49,16 +49,7 @@ TEST(ExercisePhases, LiveMetricsAndTheReportsDigestAgreeOnASessionWithAPause) {
     fs::create_directories(dir);
     {
         db::Database database((dir / "s.sqlite").string());
-        db::Subject subject;
-        subject.code = "P-0001";
-        subject.birth_year = 1970;
-        subject.body_mass_kg = 72.0;
-        subject.height_m = 1.69;
-        db::SubjectRepository(database.connection()).add(subject, PlantParams{}.limits);
-        services::RunRequest base;
-        base.duration = 12.0;
-        const services::StoredRun stored =
-            services::resolveStoredRun(database, "P-0001", "paper", base);
+        const services::StoredRun stored = test::storeSubjectAndResolve(database, 12.0);
         auto controller = makeController(stored.run.config, stored.run.plant);
         services::SessionOptions options;
         options.command = "test";

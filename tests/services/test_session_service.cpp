@@ -149,16 +149,7 @@ TEST(SessionService, RecordedSessionsReuseTheLearnedWeights) {
     std::filesystem::create_directories(dir);
     {
         db::Database database((dir / "s.sqlite").string());
-        db::Subject subject;
-        subject.code = "P-0001";
-        subject.birth_year = 1970;
-        subject.body_mass_kg = 72.0;
-        subject.height_m = 1.69;
-        db::SubjectRepository(database.connection()).add(subject, PlantParams{}.limits);
-        services::RunRequest base;
-        base.duration = 3.0;
-        const services::StoredRun stored =
-            services::resolveStoredRun(database, "P-0001", "paper", base);
+        const services::StoredRun stored = test::storeSubjectAndResolve(database, 3.0);
         services::SessionOptions options;
         options.command = "test";
         std::int64_t first_id = 0;
@@ -194,16 +185,7 @@ TEST(SessionService, LiveFeedDropsAreTheDisplaysNotTheLogs) {
     std::filesystem::create_directories(dir);
     {
         db::Database database((dir / "s.sqlite").string());
-        db::Subject subject;
-        subject.code = "P-0001";
-        subject.birth_year = 1970;
-        subject.body_mass_kg = 72.0;
-        subject.height_m = 1.69;
-        db::SubjectRepository(database.connection()).add(subject, PlantParams{}.limits);
-        services::RunRequest base;
-        base.duration = 1.0;
-        const services::StoredRun stored =
-            services::resolveStoredRun(database, "P-0001", "paper", base);
+        const services::StoredRun stored = test::storeSubjectAndResolve(database, 1.0);
         auto controller = makeController(stored.run.config, stored.run.plant);
         services::SessionOptions options;
         options.command = "test";

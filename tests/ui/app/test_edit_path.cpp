@@ -22,6 +22,7 @@
 #include "db/exercise_repository.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
+#include "subject_form_steps.h"
 #include "ui/app/exercise_table_model.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
@@ -33,27 +34,6 @@
 
 namespace exo::ui::test {
 namespace {
-
-SubjectFormDialog* openForm(UiAppFixture& f, const char* button) {
-    QTest::mouseClick(f.find<QPushButton>(QString::fromLatin1(button)), Qt::LeftButton);
-    SubjectFormDialog* form = f.window().subjectsPage()->openForm();
-    if (form != nullptr && !QTest::qWaitForWindowExposed(form)) return nullptr;
-    return form;
-}
-
-void type(SubjectFormDialog* form, const char* name, const QString& text) {
-    auto* edit = form->findChild<QLineEdit*>(QString::fromLatin1(name));
-    QVERIFY2(edit != nullptr, name);
-    edit->clear();
-    QTest::keyClicks(edit, text);
-}
-
-void fillValid(SubjectFormDialog* form, const QString& code) {
-    type(form, "codeEdit", code);
-    type(form, "birthYearEdit", QStringLiteral("1961"));
-    type(form, "massEdit", QStringLiteral("72.5"));
-    type(form, "heightEdit", QStringLiteral("1.72"));
-}
 
 QString errorText(QWidget* form, const char* name) {
     auto* l = form->findChild<QLabel*>(QString::fromLatin1(name));
@@ -119,9 +99,9 @@ void UiAppTests::saveWaitsForALockedFileWithoutFreezing() {
     QCOMPARE(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
     QTimer::singleShot(3000, [other] { sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr); });
 
-    SubjectFormDialog* form = openForm(fixture_, "addSubjectButton");
+    SubjectFormDialog* form = openSubjectForm(fixture_, "addSubjectButton");
     QVERIFY(form != nullptr);
-    fillValid(form, QStringLiteral("P-0300"));
+    fillRequiredSubjectFields(form, QStringLiteral("P-0300"));
     const EventLoopProbe probe;
     auto* save = form->findChild<QPushButton*>(QStringLiteral("saveSubjectButton"));
     QTest::mouseClick(save, Qt::LeftButton);
@@ -147,9 +127,9 @@ void UiAppTests::subjectEditIsUndoneAndRedone() {
     page->refresh();
     fixture_.settle();
     page->selectSubject(QStringLiteral("S-01"));
-    SubjectFormDialog* form = openForm(fixture_, "editSubjectButton");
+    SubjectFormDialog* form = openSubjectForm(fixture_, "editSubjectButton");
     QVERIFY(form != nullptr);
-    type(form, "massEdit", QStringLiteral("66"));
+    typeInto(form, "massEdit", QStringLiteral("66"));
     QVERIFY(form->save());
     fixture_.settle();
     const auto mass = [&] {
@@ -206,9 +186,9 @@ void UiAppTests::exerciseCreationIsUndoneAndRedone() {
 
 void UiAppTests::duplicateCodeAndNameLandOnTheirFields() {
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
-    SubjectFormDialog* form = openForm(fixture_, "addSubjectButton");
+    SubjectFormDialog* form = openSubjectForm(fixture_, "addSubjectButton");
     QVERIFY(form != nullptr);
-    fillValid(form, QStringLiteral("P-0042"));
+    fillRequiredSubjectFields(form, QStringLiteral("P-0042"));
     QVERIFY(form->save());  // only the database knows the code is taken
     fixture_.settle();
     QVERIFY(form->isVisible());
@@ -232,14 +212,14 @@ void UiAppTests::fieldErrorsAreWordedInFrench() {
     } restore;
     QVERIFY(installTranslation(*QCoreApplication::instance(), QStringLiteral("fr")));
     fixture_.reopenWindow();
-    SubjectFormDialog* form = openForm(fixture_, "addSubjectButton");
+    SubjectFormDialog* form = openSubjectForm(fixture_, "addSubjectButton");
     QVERIFY(form != nullptr);
-    fillValid(form, QStringLiteral("Ana Lopez"));
-    type(form, "massEdit", QStringLiteral("300"));
-    type(form, "heightEdit", QStringLiteral("3,5"));
-    type(form, "birthYearEdit", QStringLiteral("1850"));
-    type(form, "romElbowMinEdit", QStringLiteral("100"));
-    type(form, "romElbowMaxEdit", QStringLiteral("90"));
+    fillRequiredSubjectFields(form, QStringLiteral("Ana Lopez"));
+    typeInto(form, "massEdit", QStringLiteral("300"));
+    typeInto(form, "heightEdit", QStringLiteral("3,5"));
+    typeInto(form, "birthYearEdit", QStringLiteral("1850"));
+    typeInto(form, "romElbowMinEdit", QStringLiteral("100"));
+    typeInto(form, "romElbowMaxEdit", QStringLiteral("90"));
     QVERIFY(!form->save());
     QCOMPARE(errorText(form, "codeError"),
              QStringLiteral("Utilisez uniquement des lettres, des chiffres, « - » et « _ » : un "

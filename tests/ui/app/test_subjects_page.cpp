@@ -8,6 +8,7 @@
 #include <QTest>
 
 #include "db/subject_repository.h"
+#include "subject_form_steps.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/weights_history_model.h"
@@ -16,28 +17,13 @@
 namespace exo::ui::test {
 namespace {
 
-SubjectFormDialog* openAddForm(UiAppFixture& f) {
-    auto* add = f.find<QPushButton>(QStringLiteral("addSubjectButton"));
-    QTest::mouseClick(add, Qt::LeftButton);
-    SubjectFormDialog* form = f.window().subjectsPage()->openForm();
-    if (form != nullptr && !QTest::qWaitForWindowExposed(form)) return nullptr;
-    return form;
-}
+SubjectFormDialog* openAddForm(UiAppFixture& f) { return openSubjectForm(f, "addSubjectButton"); }
 
-void type(SubjectFormDialog* form, const char* name, const QString& text) {
-    auto* edit = form->findChild<QLineEdit*>(QString::fromLatin1(name));
-    QVERIFY2(edit != nullptr, name);
-    edit->clear();
-    QTest::keyClicks(edit, text);
-}
-
+// The required fields and an elbow range the therapist allows.
 void fillValid(SubjectFormDialog* form, const QString& code) {
-    type(form, "codeEdit", code);
-    type(form, "birthYearEdit", QStringLiteral("1961"));
-    type(form, "massEdit", QStringLiteral("72.5"));
-    type(form, "heightEdit", QStringLiteral("1.72"));
-    type(form, "romElbowMinEdit", QStringLiteral("5"));
-    type(form, "romElbowMaxEdit", QStringLiteral("130"));
+    fillRequiredSubjectFields(form, code);
+    typeInto(form, "romElbowMinEdit", QStringLiteral("5"));
+    typeInto(form, "romElbowMaxEdit", QStringLiteral("130"));
 }
 
 QLabel* label(SubjectFormDialog* form, const char* name) {
@@ -89,7 +75,7 @@ void UiAppTests::heightOutOfRangeIsShownNextToTheField() {
     SubjectFormDialog* form = openAddForm(fixture_);
     QVERIFY(form != nullptr);
     fillValid(form, QStringLiteral("P-0043"));
-    type(form, "heightEdit", QStringLiteral("3.5"));
+    typeInto(form, "heightEdit", QStringLiteral("3.5"));
     QTest::mouseClick(form->findChild<QPushButton*>(QStringLiteral("saveSubjectButton")),
                       Qt::LeftButton);
 
@@ -113,9 +99,9 @@ void UiAppTests::everyFaultyFieldHasItsOwnMessage() {
     SubjectFormDialog* form = openAddForm(fixture_);
     QVERIFY(form != nullptr);
     fillValid(form, QStringLiteral("Ana Lopez"));  // a name, not a code
-    type(form, "massEdit", QStringLiteral("300"));
-    type(form, "romElbowMinEdit", QStringLiteral("100"));
-    type(form, "romElbowMaxEdit", QStringLiteral("90"));
+    typeInto(form, "massEdit", QStringLiteral("300"));
+    typeInto(form, "romElbowMinEdit", QStringLiteral("100"));
+    typeInto(form, "romElbowMaxEdit", QStringLiteral("90"));
     QVERIFY(!form->save());
     QVERIFY(label(form, "codeError")->text().contains(QStringLiteral("never a name")));
     QCOMPARE(label(form, "massError")->text(),
@@ -123,7 +109,7 @@ void UiAppTests::everyFaultyFieldHasItsOwnMessage() {
     QCOMPARE(label(form, "romElbowError")->text(),
              QStringLiteral("The minimum must be below the maximum"));
     QVERIFY(!label(form, "heightError")->isVisible());
-    type(form, "romElbowMaxEdit", QStringLiteral("170"));  // beyond the device's 138°
+    typeInto(form, "romElbowMaxEdit", QStringLiteral("170"));  // beyond the device's 138°
     QVERIFY(!form->save());
     QVERIFY(label(form, "romElbowError")
                 ->text()
@@ -142,7 +128,7 @@ void UiAppTests::editAndArchiveASubject() {
     SubjectFormDialog* form = page->openForm();
     QVERIFY(form != nullptr);
     QVERIFY(form->findChild<QLineEdit*>(QStringLiteral("codeEdit"))->isReadOnly());
-    type(form, "massEdit", QStringLiteral("66"));
+    typeInto(form, "massEdit", QStringLiteral("66"));
     QVERIFY(form->save());
     fixture_.settle();
     QCOMPARE(db::SubjectRepository(fixture_.database().connection()).getByCode("S-01").body_mass_kg,
