@@ -18,33 +18,15 @@
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_chunk_codec.h"
-#include "services/session/session_service.h"
+#include "paper_session_samples.h"
 
 namespace {
 
 using namespace exo;
 
-// Keeps every sample the session publishes.
-class Collect final : public services::SessionListener {
-  public:
-    void onSample(const TelemetrySample& s) override { samples.push_back(s); }
-    void onEvent(const SessionEvent&) override {}
-    std::vector<TelemetrySample> samples;
-};
-
+// The paper's session, simulated once for every benchmark here.
 const std::vector<TelemetrySample>& paperRun() {
-    static const std::vector<TelemetrySample> samples = [] {
-        services::RunRequest request;
-        request.subject = "s2";
-        const services::ResolvedRun run = services::resolveRun(request);
-        auto controller = makeController(run.config, run.plant);
-        services::SessionOptions options;
-        options.command = "bench";
-        services::SessionControl control;
-        Collect collect;
-        services::runSession(run, *controller, options, control, &collect);
-        return collect.samples;
-    }();
+    static const std::vector<TelemetrySample> samples = bench::simulatePaperSession();
     return samples;
 }
 

@@ -16,10 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "core/config/controller_factory.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/telemetry_chunk_v3.h"
-#include "services/session/session_service.h"
+#include "paper_session_samples.h"
 
 namespace {
 
@@ -27,30 +26,10 @@ using namespace exo;
 
 constexpr std::size_t kChunk = 1000;  // the recorder's samples per chunk
 
-class Collect final : public services::SessionListener {
-  public:
-    void onSample(const TelemetrySample& s) override { samples.push_back(s); }
-    void onEvent(const SessionEvent&) override {}
-    std::vector<TelemetrySample> samples;
-};
-
-std::vector<TelemetrySample> simulate(const std::string& config) {
-    services::RunRequest request;
-    request.subject = "s2";
-    if (!config.empty()) request.config_path = std::string(EXOREHAB_RESOURCE_DIR) + config;
-    const services::ResolvedRun run = services::resolveRun(request);
-    auto controller = makeController(run.config, run.plant);
-    services::SessionOptions options;
-    options.command = "bench";
-    services::SessionControl control;
-    Collect collect;
-    services::runSession(run, *controller, options, control, &collect);
-    return collect.samples;
-}
-
 const std::vector<TelemetrySample>& session(int which) {
-    static const std::vector<TelemetrySample> nn_itsm = simulate("");
-    static const std::vector<TelemetrySample> berghuis = simulate("/config/berghuis-exo.yaml");
+    static const std::vector<TelemetrySample> nn_itsm = bench::simulatePaperSession();
+    static const std::vector<TelemetrySample> berghuis =
+        bench::simulatePaperSession("/config/berghuis-exo.yaml");
     return which == 0 ? nn_itsm : berghuis;
 }
 const char* sessionName(int which) { return which == 0 ? "nn-itsm" : "berghuis"; }
