@@ -3,6 +3,7 @@ add_library(exorehab_ui_plot STATIC
   axis_range.cpp
   bucket_history.cpp
   plot_canvas.cpp
+  plot_canvas_layers.cpp
   sample_ring.cpp
   series_data.cpp
   time_window.cpp)
