@@ -3,6 +3,8 @@ find_package(ZLIB REQUIRED)
 # zstd: telemetry chunk layout 3 (Debian's libzstd-dev ships libzstd.pc).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# libsodium: SHA-256 of the audit chain (and Argon2id in services/accounts).
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
 # SQLite persistence and the session recorder (a non-real-time thread). No Qt.
 add_library(exorehab_db STATIC
@@ -25,9 +27,13 @@ add_library(exorehab_db STATIC
   session_recording.cpp
   rescue_file.cpp
   rescue_import.cpp
+  migration_accounts.cpp
+  account_repository.cpp
+  audit_log.cpp
+  utc_time.cpp
 )
 target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(exorehab_db
   PUBLIC exorehab_config SQLite::SQLite3 Threads::Threads
-  PRIVATE ZLIB::ZLIB PkgConfig::ZSTD nlohmann_json::nlohmann_json exorehab_warnings)
+  PRIVATE ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::SODIUM nlohmann_json::nlohmann_json exorehab_warnings)

@@ -3,3 +3,5 @@
 add_subdirectory(session)
 # report/: a stored session's data for its report and plots (loaders, digest, series).
 add_subdirectory(report)
+# accounts/: roles, passwords (Argon2id), logins and lock-outs, the permission check.
+add_subdirectory(accounts)
