@@ -12,6 +12,7 @@ bool isEmpty(const char* value) { return value == nullptr || *value == '\0'; }
 
 std::string guiUsage() {
     return "Usage: exorehab [--db FILE] [--lang en|fr] [--config FILE] [--inject NAME@S]...\n"
+           "                [--idle-lock-minutes M]\n"
            "\n"
            "ExoRehab: passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.\n"
            "\n"
@@ -24,6 +25,9 @@ std::string guiUsage() {
            "  --inject NAME@S  a fault in every session, at S s of the exercise: estop,\n"
            "                 nan, stall:MS (the control loop held MS ms), or a backend\n"
            "                 fault; for testing, repeatable\n"
+           "  --idle-lock-minutes M  lock the window after M minutes without input (decimals\n"
+           "                 allowed, e.g. 0.1 for tests; default: the setting\n"
+           "                 security/idle_lock_minutes, 15). A running session goes on.\n"
            "  --help         this text\n"
            "\n"
            "Without a display: xvfb-run ./build/app/gui/exorehab\n";
@@ -66,6 +70,18 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
                 return p;
             }
             p.options.injections.push_back(injection);
+        } else if (arg == "--idle-lock-minutes" || arg.starts_with("--idle-lock-minutes=")) {
+            std::string text;
+            char* end = nullptr;
+            const double m = value(text) ? std::strtod(text.c_str(), &end) : 0.0;
+            if (text.empty() || end == nullptr || *end != '\0' || !(m > 0.0) || m > 1440.0) {
+                p.error =
+                    "--idle-lock-minutes takes a number of minutes above 0 and up to 1440, "
+                    "e.g. --idle-lock-minutes 15 (got '" +
+                    text + "')";
+                return p;
+            }
+            p.options.idle_lock_minutes = m;
         } else {
             p.error = "unknown option '" + std::string(arg) + "' (see exorehab --help)";
             return p;

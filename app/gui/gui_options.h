@@ -9,10 +9,11 @@ namespace exo::gui {
 
 struct GuiOptions {
     bool help = false;
-    std::string db;                       // empty: db::defaultDatabasePath(), the CLI's file
-    std::string lang;                     // empty: the system locale
-    std::string config;                   // empty: the built-in defaults
-    std::vector<std::string> injections;  // --inject NAME@S, repeatable
+    std::string db;                           // empty: db::defaultDatabasePath(), the CLI's file
+    std::string lang;                         // empty: the system locale
+    std::string config;                       // empty: the built-in defaults
+    std::vector<std::string> injections;      // --inject NAME@S, repeatable
+    std::optional<double> idle_lock_minutes;  // none: the setting (default 15)
 };
 
 struct ParsedOptions {

@@ -1,5 +1,6 @@
 // `exorehab`: the therapist's desktop application. A thin caller: the options, the
 // display, the language and the database; the window is ui/app's MainWindow.
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -13,10 +14,13 @@
 #include "db/database.h"
 #include "ui/app/app_context.h"
 #include "ui/app/app_settings.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/main_window.h"
 #include "ui/app/session_page.h"
+#include "ui/app/sign_in_flow.h"
 #include "ui/app/translation.h"
+#include "ui/app/window_access.h"
 
 namespace {
 
@@ -81,10 +85,25 @@ int main(int argc, char** argv) {
 
     exo::ui::DatabaseWorker worker(*database);
     QUndoStack undo;
-    exo::ui::AppContext context{*database, worker, undo};
-    exo::ui::MainWindow window(context);
-    window.sessionPage()->setConfigPath(QString::fromStdString(parsed.options.config));
-    window.sessionPage()->setInjections(parsed.options.injections);
-    window.show();
-    return app.exec();
+    exo::ui::CurrentUser user;
+    exo::ui::AppContext context{*database, worker, undo, user};
+    // The first administrator (on a database without an account), then the login: before
+    // the window, so nothing of the subjects is shown to someone not logged in.
+    std::unique_ptr<exo::ui::MainWindow> window;
+    exo::ui::SignInFlow sign_in(context);
+    QObject::connect(&sign_in, &exo::ui::SignInFlow::cancelled, &app, &QApplication::quit,
+                     Qt::QueuedConnection);
+    QObject::connect(&sign_in, &exo::ui::SignInFlow::signedIn, &app, [&] {
+        window = std::make_unique<exo::ui::MainWindow>(context);
+        window->sessionPage()->setConfigPath(QString::fromStdString(parsed.options.config));
+        window->sessionPage()->setInjections(parsed.options.injections);
+        if (parsed.options.idle_lock_minutes)
+            window->access()->setIdleTimeout(std::chrono::milliseconds(
+                static_cast<long long>(*parsed.options.idle_lock_minutes * 60'000.0)));
+        window->show();
+    });
+    sign_in.start();
+    const int status = app.exec();
+    window.reset();  // before the worker and the database it uses
+    return status;
 }

@@ -1,7 +1,13 @@
 # exorehab_ui (ui/app): the pages, their models, the main window, the translations.
 add_library(exorehab_ui STATIC
+  account_requests.cpp
+  account_text.cpp
   app_settings.cpp
   approach_estimate.cpp
+  audit_page.cpp
+  audit_table_model.cpp
+  audit_text.cpp
+  current_user.cpp
   database_reads.cpp
   database_worker.cpp
   edit_commands.cpp
@@ -10,6 +16,12 @@ add_library(exorehab_ui STATIC
   exercise_table_model.cpp
   exercises_page.cpp
   drive_state_text.cpp
+  estop_button.cpp
+  first_admin_dialog.cpp
+  idle_watcher.cpp
+  lock_screen.cpp
+  login_dialog.cpp
+  login_form.cpp
   form_widgets.cpp
   history_log_loader.cpp
   history_page.cpp
@@ -18,6 +30,7 @@ add_library(exorehab_ui STATIC
   history_table_model.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
+  role_gate.cpp
   session_controls.cpp
   session_event_list.cpp
   session_page.cpp
@@ -26,6 +39,7 @@ add_library(exorehab_ui STATIC
   session_state_bar.cpp
   session_summary_card.cpp
   session_worker.cpp
+  sign_in_flow.cpp
   subject_field_check.cpp
   subject_form_dialog.cpp
   subject_table_model.cpp
@@ -33,7 +47,9 @@ add_library(exorehab_ui STATIC
   trajectory_preview.cpp
   translation.cpp
   units.cpp
+  user_bar.cpp
   weights_history_model.cpp
+  window_access.cpp
 )
 set_target_properties(exorehab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
@@ -41,7 +57,8 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # through the services' one export.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot_widget exorehab_ui_report
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_accounts exorehab_ui_plot_widget
+    exorehab_ui_report
   PRIVATE exorehab_warnings Qt6::Concurrent)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and

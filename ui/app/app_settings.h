@@ -1,6 +1,7 @@
 #pragma once
 // The window's remembered choices, typed, in one place (QSettings behind it): the window's
-// geometry, the page that was open, the subject and exercise last chosen, the language.
+// geometry, the page that was open, the subject and exercise last chosen, the idle time
+// before the lock screen, the language.
 #include <QByteArray>
 #include <QSettings>
 #include <QString>
@@ -18,6 +19,9 @@ class AppSettings {
     void setSubject(const QString& code);
     QString exercise() const;
     void setExercise(const QString& name);
+    // Minutes without input before the window locks (default 15; at least 1).
+    double idleLockMinutes() const;
+    void setIdleLockMinutes(double minutes);
     // "en", "fr"; empty: the system's.
     QString language() const;
     void setLanguage(const QString& language);

@@ -7,12 +7,16 @@
 #include <QThread>
 
 #include "db/db_error.h"
+#include "services/accounts/permission_denied.h"
+#include "ui/app/account_text.h"
 
 namespace exo::ui {
 
 void fillError(QString& error, ValidationIssues& issues, bool& busy) {
     try {
         throw;
+    } catch (const accounts::PermissionDenied& e) {
+        error = AccountText::refused(e.permission());  // the role it needs, in words
     } catch (const db::ValidationError& e) {
         error = QString::fromUtf8(e.what());
         issues = e.issues();
@@ -67,6 +71,9 @@ void DatabaseWorker::announce(Change change, qint64 id) {
             break;
         case Change::Weights:
             emit weightsChanged(id);
+            break;
+        case Change::Audit:
+            emit auditChanged();
             break;
     }
 }

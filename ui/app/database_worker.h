@@ -52,7 +52,7 @@ class DatabaseWorker : public QObject {
     // Requests sent and not yet answered.
     int pending() const { return pending_; }
 
-    enum class Change { Subjects, Exercises, Sessions, Weights };
+    enum class Change { Subjects, Exercises, Sessions, Weights, Audit };
     // Emits the change's signal (after a write here, or a session's end, which its own
     // recorder connection wrote).
     void announce(Change change, qint64 id);
@@ -66,6 +66,8 @@ class DatabaseWorker : public QObject {
     void exercisesChanged(qint64 exercise_id);
     void sessionsChanged(qint64 subject_id);
     void weightsChanged(qint64 subject_id);
+    // Rows were appended to the audit trail (a login, a lock; edits announce their own).
+    void auditChanged();
     void writeFailed(const QString& what, const QString& error);
 
   private:

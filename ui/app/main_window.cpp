@@ -21,6 +21,7 @@
 #include "ui/app/session_controls.h"
 #include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
+#include "ui/app/window_access.h"
 
 namespace exo::ui {
 
@@ -66,6 +67,7 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     setCentralWidget(central);
     buildEditMenu();
     wireSessionPage();
+    access_ = new WindowAccess(*this, context_);  // adds the Audit page
     exercise_ = exercises_->currentExerciseName();
     restoreSettings();  // the pages exist: the page that was open reopens
     updateHeader();

@@ -1,9 +1,10 @@
 #pragma once
 // The main window only assembles the pages (Subjects | Exercises | Session | History),
 // built once here, under a header naming the current subject, exercise and backend, with
-// Undo/Redo of the pages' edits in its Edit menu. It keeps its geometry, the open page and
-// the last choices in AppSettings (restored once the pages exist), and asks before
-// closing while a session runs.
+// Undo/Redo of the pages' edits in its Edit menu; WindowAccess adds who is logged in, the
+// lock screen and the Audit page. It keeps its geometry, the open page and the last
+// choices in AppSettings (restored once the pages exist), and asks before closing while a
+// session runs.
 #include <functional>
 
 #include <QMainWindow>
@@ -21,6 +22,7 @@ class ExercisesPage;
 class HistoryPage;
 class SessionPage;
 class SubjectsPage;
+class WindowAccess;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -39,6 +41,8 @@ class MainWindow : public QMainWindow {
     SessionPage* sessionPage() const { return session_; }
     HistoryPage* historyPage() const { return history_; }
     QTabWidget* pages() const { return tabs_; }
+    // Who uses the window: the user bar, the lock screen, the Audit page.
+    WindowAccess* access() const { return access_; }
 
     void setBackend(const QString& backend);
     // What the header names (the Subjects and Session pages both choose a subject).
@@ -63,6 +67,7 @@ class MainWindow : public QMainWindow {
     ExercisesPage* exercises_ = nullptr;
     SessionPage* session_ = nullptr;
     HistoryPage* history_ = nullptr;
+    WindowAccess* access_ = nullptr;
     QLabel* header_ = nullptr;
     QString subject_, exercise_, backend_;
     std::function<bool()> session_running_;

@@ -22,6 +22,7 @@
 #include "ui/app/database_reads.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/drive_state_text.h"
+#include "ui/app/estop_button.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
@@ -49,14 +50,7 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     left_->addWidget(summary_);
 
     // Never greyed, never moved: outside the stacked column, enabled at all times.
-    estop_ = new QPushButton(tr("EMERGENCY STOP\n(Esc or F12)"), this);
-    estop_->setObjectName(QStringLiteral("sessionEmergencyStopButton"));
-    estop_->setAccessibleName(tr("Emergency stop"));
-    estop_->setMinimumHeight(90);
-    estop_->setStyleSheet(QStringLiteral(
-        "QPushButton { background: #c8102e; color: white; font-size: 17pt; font-weight: bold; "
-        "border: 3px solid #7a0019; border-radius: 8px; } QPushButton:pressed { background: "
-        "#7a0019; }"));
+    estop_ = makeEmergencyStopButton(QStringLiteral("sessionEmergencyStopButton"), this);
     for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)}) {
         auto* shortcut = new QShortcut(key, this);
         shortcut->setContext(Qt::ApplicationShortcut);  // whatever has focus

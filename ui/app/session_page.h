@@ -44,6 +44,8 @@ class SessionPage : public QWidget {
     void setConfigPath(const QString& path) { config_path_ = path; }
     // --inject NAME@S (e.g. stall:30@5) for the sessions started here.
     void setInjections(std::vector<std::string> injections);
+    // The loop's e-stop (the button, Esc, F12 and the lock screen's button all call it).
+    void emergencyStop();
 
     SessionStateBar* stateBar() const { return bar_; }
     SessionControls* controls() const { return controls_; }
@@ -60,7 +62,6 @@ class SessionPage : public QWidget {
     std::optional<services::StoredRun> resolveChoices(QString* error) const;
     void start();
     void togglePause();
-    void emergencyStop();
     void tick();
     void onFinished();
     void advanceClocks(const TelemetrySample& sample);

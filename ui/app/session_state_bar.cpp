@@ -140,4 +140,6 @@ void SessionStateBar::setWarmStart(const QString& text) {
 
 void SessionStateBar::setDrives(const QString& text) { drives_->setText(text); }
 
+QString SessionStateBar::timesShown() const { return time_->text(); }
+
 }  // namespace exo::ui

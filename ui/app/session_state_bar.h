@@ -33,6 +33,7 @@ class SessionStateBar : public QWidget {
     void setDrives(const QString& text);
 
     QString stateText() const;
+    QString timesShown() const;  // the time part as shown (elapsed / total, the plan)
     // The state as a stable word for tests: idle, running, paused, stopping, completed, ...
     QString stateKey() const { return key_; }
 

@@ -13,10 +13,13 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "services/accounts/permission_denied.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/edit_commands.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/history_table_model.h"
+#include "ui/app/role_gate.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subject_table_model.h"
 #include "ui/app/weights_history_model.h"
@@ -104,6 +107,7 @@ SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
     layout->addLayout(history, 2);
     // Every change, from this page, an undo or another page, comes back as a signal.
     connect(&context_.worker, &DatabaseWorker::subjectsChanged, this, &SubjectsPage::refresh);
+    connect(&context_.user, &CurrentUser::changed, this, &SubjectsPage::onSelectionChanged);
     auto historyOf = [this](qint64 subject_id) {
         const db::Subject* s = currentSubject();
         if (s != nullptr && (subject_id == 0 || subject_id == s->id)) refreshHistory();
@@ -195,7 +199,7 @@ QString SubjectsPage::currentSubjectCode() const {
 void SubjectsPage::onSelectionChanged() {
     const db::Subject* s = currentSubject();
     edit_button_->setEnabled(s != nullptr);
-    archive_button_->setEnabled(s != nullptr);
+    gateByRole(archive_button_, context_.user, accounts::Permission::ArchiveSubjects, s != nullptr);
     archive_button_->setText(s && s->archived ? tr("Unarchive") : tr("Archive"));
     archive_button_->setAccessibleName(archive_button_->text());
     if (s == nullptr) {
@@ -265,7 +269,7 @@ void SubjectsPage::openFormFor(const std::optional<db::Subject>& existing) {
 
 void SubjectsPage::toggleArchived() {
     const db::Subject* s = currentSubject();
-    if (s == nullptr) return;
+    if (s == nullptr || !context_.user.may(accounts::Permission::ArchiveSubjects)) return;
     const std::string code = s->code;
     const bool archived = !s->archived;
     const std::int64_t id = s->id;
@@ -273,12 +277,14 @@ void SubjectsPage::toggleArchived() {
     setFieldError(read_error_, {});
     context_.worker.request<Done>(
         this,
-        [code, archived](db::Connection& c) {
+        [code, archived, actor = context_.user.actor()](db::Connection& c) {
+            accounts::require(actor, accounts::Permission::ArchiveSubjects);
             db::SubjectRepository(c).setArchived(code, archived);
             return Done{};
         },
         [this, code, archived, id](DbResult<Done> r) {
-            archive_button_->setEnabled(currentSubject() != nullptr);
+            gateByRole(archive_button_, context_.user, accounts::Permission::ArchiveSubjects,
+                       currentSubject() != nullptr);
             if (!r.ok()) {
                 setFieldError(read_error_, tr("Not changed: %1").arg(r.error));
                 return;

@@ -28,6 +28,25 @@ add_test(NAME ui.session_page COMMAND exorehab_ui_session_tests)
 set_tests_properties(ui.session_page PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# Accounts in the GUI: first start, login, roles, the lock screen, the Audit page.
+add_executable(exorehab_ui_account_tests test_accounts.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_account_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_account_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_account_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+add_test(NAME ui.accounts COMMAND exorehab_ui_account_tests)
+set_tests_properties(ui.accounts PROPERTIES LABELS ui TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
+# The lock screen over a running session, and a session in the Audit page (paced sessions).
+add_executable(exorehab_ui_session_lock_tests test_session_lock.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_session_lock_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_session_lock_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_session_lock_tests PRIVATE exorehab_ui Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.session_lock COMMAND exorehab_ui_session_lock_tests)
+set_tests_properties(ui.session_lock PROPERTIES LABELS ui TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The words of events, session ends, drive states and times, in English and French.
 add_executable(exorehab_ui_wording_tests test_event_wording.cpp)
 set_target_properties(exorehab_ui_wording_tests PROPERTIES AUTOMOC ON)

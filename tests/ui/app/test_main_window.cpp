@@ -17,11 +17,12 @@ namespace exo::ui::test {
 
 void UiAppTests::sessionAndHistoryPagesExist() {
     QTabWidget* tabs = fixture_.window().pages();
-    QCOMPARE(tabs->count(), 4);
+    QCOMPARE(tabs->count(), 5);  // the fixture logs in an administrator: Audit too
     QCOMPARE(tabs->tabText(0), QStringLiteral("Subjects"));
     QCOMPARE(tabs->tabText(1), QStringLiteral("Exercises"));
     QCOMPARE(tabs->tabText(2), QStringLiteral("Session"));
     QCOMPARE(tabs->tabText(3), QStringLiteral("History"));
+    QCOMPARE(tabs->tabText(4), QStringLiteral("Audit"));
     QCOMPARE(tabs->widget(2)->objectName(), QStringLiteral("sessionPage"));
     QCOMPARE(tabs->widget(3)->objectName(), QStringLiteral("historyPage"));
     // Built once with the window: the real pages, no placeholder replaced later.

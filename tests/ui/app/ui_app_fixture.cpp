@@ -4,11 +4,12 @@
 #include <QTest>
 
 #include "db/subject_repository.h"
+#include "services/accounts/account_service.h"
 #include "ui/app/units.h"
 
 namespace exo::ui::test {
 
-void UiAppFixture::setUp() {
+void UiAppFixture::setUp(Start start) {
     dir_ = std::make_unique<QTemporaryDir>();
     QVERIFY(dir_->isValid());
     const QByteArray root = dir_->path().toLocal8Bit();
@@ -20,8 +21,33 @@ void UiAppFixture::setUp() {
     database_ = std::make_unique<db::Database>(db::defaultDatabasePath());
     worker_ = std::make_unique<DatabaseWorker>(*database_);
     undo_ = std::make_unique<QUndoStack>();
-    context_ = std::make_unique<AppContext>(AppContext{*database_, *worker_, *undo_});
+    user_ = std::make_unique<CurrentUser>();
+    context_ = std::make_unique<AppContext>(AppContext{*database_, *worker_, *undo_, *user_});
+    context_->password_cost = accounts::kTestCost;
+    if (start == Start::NoAccount) return;
+    service().createFirstAdmin(kAdminName, "Test Administrator", kAdminPassword);
+    logIn(kAdminName, kAdminPassword);
     reopenWindow();
+}
+
+accounts::AccountService UiAppFixture::service() {
+    return accounts::AccountService(
+        database_->connection(), [] { return std::chrono::system_clock::now(); },
+        accounts::kTestCost);
+}
+
+void UiAppFixture::logIn(const std::string& user_name, const std::string& password) {
+    const accounts::LoginResult r = service().login(user_name, password, "gui");
+    QVERIFY2(r.ok(), r.message.c_str());
+    user_->signIn(*r.actor);
+}
+
+accounts::Actor UiAppFixture::addTherapist(const std::string& user_name,
+                                           const std::string& display_name) {
+    const accounts::LoginResult admin = service().login(kAdminName, kAdminPassword, "test");
+    if (!admin.ok()) qFatal("the test administrator cannot log in: %s", admin.message.c_str());
+    return service().addAccount(*admin.actor, user_name, display_name, accounts::Role::Therapist,
+                                kTherapistPassword);
 }
 
 void UiAppFixture::reopenWindow() {
@@ -44,6 +70,7 @@ void UiAppFixture::tearDown() {
     window_.reset();
     context_.reset();
     undo_.reset();
+    user_.reset();
     worker_.reset();
     database_.reset();
     dir_.reset();

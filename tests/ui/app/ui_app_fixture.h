@@ -1,7 +1,8 @@
 #pragma once
 // What every ui/app test needs: a fresh HOME, XDG_DATA_HOME and XDG_CONFIG_HOME (so
 // QSettings and the default database are the test's own), a real database file in it,
-// and the real main window over it.
+// and the real main window over it, logged in as an administrator (or, on request, on a
+// database without an account and nobody logged in).
 #include <memory>
 
 #include <QTemporaryDir>
@@ -9,18 +10,35 @@
 #include <QWidget>
 
 #include "db/database.h"
+#include "services/accounts/account_service.h"
 #include "ui/app/app_context.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/main_window.h"
 
 namespace exo::ui::test {
 
+// The test accounts' passwords (hashed at libsodium's minimum cost).
+inline const char* const kAdminName = "admin";
+inline const char* const kAdminPassword = "admin-password-1";
+inline const char* const kTherapistPassword = "therapist-password-1";
+
 class UiAppFixture {
   public:
-    void setUp();     // call from init()
-    void tearDown();  // call from cleanup()
+    enum class Start {
+        LoggedInAdmin,  // an administrator account exists and is logged in: the window opens
+        NoAccount,      // an empty database, nobody logged in, no window (first start)
+    };
+    void setUp(Start start = Start::LoggedInAdmin);  // call from init()
+    void tearDown();                                 // call from cleanup()
 
     MainWindow& window() { return *window_; }
+    bool hasWindow() const { return window_ != nullptr; }
+    CurrentUser& user() { return *user_; }
+    // A therapist account (added by the administrator); returns who they are.
+    accounts::Actor addTherapist(const std::string& user_name, const std::string& display_name);
+    // Logs `user_name` in through the service, as the login dialog does.
+    void logIn(const std::string& user_name, const std::string& password);
     db::Database& database() { return *database_; }
     DatabaseWorker& worker() { return *worker_; }
     QUndoStack& undo() { return *undo_; }
@@ -37,10 +55,13 @@ class UiAppFixture {
     }
 
   private:
+    accounts::AccountService service();
+
     std::unique_ptr<QTemporaryDir> dir_;
     std::unique_ptr<db::Database> database_;
     std::unique_ptr<DatabaseWorker> worker_;
     std::unique_ptr<QUndoStack> undo_;
+    std::unique_ptr<CurrentUser> user_;
     std::unique_ptr<AppContext> context_;
     std::unique_ptr<MainWindow> window_;
 };

@@ -1,0 +1,26 @@
+#pragma once
+// The audit trail's rows in the administrator's words: each stored action name
+// (db/audit_actions.h), the object it concerns and what changed (the row's JSON of old and
+// new values), and the result of verifying the chain.
+#include <string>
+
+#include <QCoreApplication>
+#include <QString>
+
+#include "db/audit_log.h"
+
+namespace exo::ui {
+
+class AuditText {
+    Q_DECLARE_TR_FUNCTIONS(exo::ui::AuditText)
+  public:
+    // "Session started"; an action this version does not know: its stored name.
+    static QString action(const std::string& action);
+    // "subject P-0042", "session #12 (P-0042)"
+    static QString object(const db::AuditRow& row);
+    // "height_m: 1.65 → 1.70; notes: (empty) → tires fast"; empty for "{}".
+    static QString changes(const std::string& json);
+    static QString verification(const db::AuditVerification& v);
+};
+
+}  // namespace exo::ui

@@ -1,0 +1,30 @@
+#pragma once
+// Who is logged in, always in view at the right of the status bar, with Lock and Log out.
+#include <QString>
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+
+namespace exo::ui {
+
+class UserBar : public QWidget {
+    Q_OBJECT
+  public:
+    explicit UserBar(QWidget* parent = nullptr);
+
+    // `who`: "Anna Martin (therapist)"; empty: nobody (the buttons wait).
+    void setWho(const QString& who);
+    QString text() const;
+
+  signals:
+    void lockRequested();
+    void logoutRequested();
+
+  private:
+    QLabel* who_ = nullptr;
+    QPushButton* lock_ = nullptr;
+    QPushButton* logout_ = nullptr;
+};
+
+}  // namespace exo::ui
