@@ -52,9 +52,9 @@ QStringList AccountText::passwordProblems(const QString& user_name, const QStrin
     QStringList words;
     const auto minimum = static_cast<int>(accounts::kMinPasswordLength);
     if (password.size() < minimum)
-        words << tr("The password has %n character(s): it needs at least %1.", nullptr,
-                    static_cast<int>(password.size()))
-                     .arg(minimum);
+        words << tr("The password is too short: it needs at least %1 characters (it has %2).")
+                     .arg(minimum)
+                     .arg(password.size());
     if (!user_name.isEmpty() && password.compare(user_name, Qt::CaseInsensitive) == 0)
         words << tr("The password must not be the user name.");
     // A rule of the policy that has no words here yet: its own (English) words.

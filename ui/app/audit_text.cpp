@@ -116,8 +116,8 @@ QString AuditText::changes(const std::string& json) {
 
 QString AuditText::verification(const db::AuditVerification& v) {
     if (v.ok)
-        return tr("The audit trail is intact: %n row(s) checked, none changed or removed.", nullptr,
-                  static_cast<int>(v.rows_checked));
+        return tr("The audit trail is intact: all %1 rows checked, none changed or removed.")
+            .arg(v.rows_checked);
     if (v.bad_row)
         return tr("The audit trail has been changed: row %1 does not match what was recorded. "
                   "Rows from there on cannot be trusted.")

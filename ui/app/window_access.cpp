@@ -93,6 +93,7 @@ void WindowAccess::cover(const QString& why) {
     if (window_.sessionPage()->sessionRunning())
         window_.pages()->setCurrentWidget(window_.sessionPage());
     blockPages(true);
+    bar_->setEnabled(false);  // Lock and Log out wait behind the lock too
     lock_->lock(why, locked_user_);
     showSessionLine();
     session_line_->start();
@@ -102,6 +103,7 @@ void WindowAccess::uncover() {
     session_line_->stop();
     lock_->unlock();
     blockPages(false);
+    bar_->setEnabled(true);
     idle_->resume();
 }
 

@@ -14,6 +14,7 @@ help)
     grep -q "Usage: exorehab" out.txt || fail "no usage: $(cat out.txt)"
     grep -q -- "--db FILE" out.txt || fail "--db not described"
     grep -q -- "--lang en|fr" out.txt || fail "--lang not described"
+    grep -q -- "--idle-lock-minutes M" out.txt || fail "--idle-lock-minutes not described"
     ;;
 no_display)
     env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM HOME="$work" XDG_DATA_HOME="$work/data" \
@@ -29,6 +30,13 @@ bad_option)
     rc=$?
     [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1"
     grep -qF -- "--lang takes en or fr (got 'de')" err.txt || fail "stderr: $(cat err.txt)"
+    ;;
+bad_idle_lock)
+    "$app" --idle-lock-minutes 0 >out.txt 2>err.txt
+    rc=$?
+    [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1"
+    grep -qF -- "--idle-lock-minutes takes a number of minutes above 0" err.txt ||
+        fail "stderr: $(cat err.txt)"
     ;;
 *)
     fail "unknown case $case_name"

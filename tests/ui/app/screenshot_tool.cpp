@@ -1,7 +1,9 @@
 // exorehab_ui_screenshots OUTDIR [en|fr]: the main window over a seeded database in a
-// temporary HOME, each page (and the subject form with a fault, an exercise that does
-// not fit) saved as PNG, for looking at the pages as a therapist would. Run it under
-// xvfb-run (or QT_QPA_PLATFORM=offscreen). Not a test: it asserts nothing.
+// temporary HOME, logged in as an administrator, each page (and the subject form with a
+// fault, an exercise that does not fit) saved as PNG, then the first-administrator and
+// login dialogs and the lock screen over a running session, for looking at them as a
+// therapist would. Run it under xvfb-run (or QT_QPA_PLATFORM=offscreen). Not a test: it
+// asserts nothing.
 #include <cstdio>
 
 #include <QApplication>
@@ -18,11 +20,16 @@
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "ui/app/exercises_page.h"
+#include "ui/app/first_admin_dialog.h"
+#include "ui/app/lock_screen.h"
+#include "ui/app/login_dialog.h"
+#include "ui/app/login_form.h"
 #include "ui/app/session_page.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/translation.h"
 #include "ui/app/units.h"
+#include "ui/app/window_access.h"
 #include "ui_app_fixture.h"
 
 namespace {
@@ -89,6 +96,45 @@ void save(QWidget* w, const QString& path) {
     std::printf("%s\n", qPrintable(path));
 }
 
+// The first administrator with a short password, the login after a wrong password, and
+// the lock screen over a running session.
+void accountScreens(ui::test::UiAppFixture& f, const QString& prefix) {
+    {
+        ui::FirstAdminDialog first(f.context());
+        first.open();
+        first.findChild<QLineEdit*>("firstAdminUserEdit")->setText("amartin");
+        first.findChild<QLineEdit*>("firstAdminDisplayEdit")->setText("Anna Martin");
+        first.findChild<QLineEdit*>("firstAdminPasswordEdit")->setText("physio");
+        save(&first, prefix + "-first-admin.png");
+    }
+    {
+        ui::LoginDialog login(f.context());
+        login.open();
+        login.form()->setUserName("admin");
+        login.form()->passwordEdit()->setText("not-the-password");
+        QTest::mouseClick(login.form()->button(), Qt::LeftButton);
+        if (!QTest::qWaitFor([&] { return login.form()->button()->isEnabled(); }, 10000))
+            std::fprintf(stderr, "the login did not answer\n");
+        save(&login, prefix + "-login.png");
+    }
+    ui::MainWindow& w = f.window();
+    ui::SessionPage* session = w.sessionPage();
+    w.pages()->setCurrentWidget(session);
+    session->refresh();
+    auto* subject = session->findChild<QComboBox*>("sessionSubjectPicker");
+    subject->setCurrentIndex(subject->findText("P-0042"));
+    session->findChild<QPushButton*>("sessionStartButton")->click();
+    QTest::qWait(6000);  // on the approach or into the exercise
+    w.access()->lock();
+    QTest::qWait(500);
+    save(&w, prefix + "-lock-screen.png");
+    w.access()->lockScreen()->emergencyStopButton()->click();
+    if (!QTest::qWaitFor([&] { return !session->sessionRunning(); }, 60000))
+        std::fprintf(stderr, "the session did not stop\n");
+    QTest::qWait(500);
+    save(&w, prefix + "-lock-screen-after-estop.png");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -112,8 +158,8 @@ int main(int argc, char** argv) {
     w.resize(1600, 1000);
     w.subjectsPage()->selectSubject(QStringLiteral("P-0042"));
     f.settle();
-    const QString names[] = {"subjects", "exercises", "session", "history"};
-    for (int i = 0; i < 4; ++i) {
+    const QString names[] = {"subjects", "exercises", "session", "history", "audit"};
+    for (int i = 0; i < 5; ++i) {
         w.pages()->setCurrentIndex(i);
         save(&w, out + "/" + lang + "-" + names[i] + ".png");
     }
@@ -138,6 +184,7 @@ int main(int argc, char** argv) {
     w.findChild<QDoubleSpinBox*>("shoulderOmegaSpin")->setValue(3);
     w.exercisesPage()->setCheckSubject("P-0042");
     save(&w, out + "/" + lang + "-exercise-refused.png");
+    accountScreens(f, out + "/" + lang);
     f.tearDown();
     return 0;
 }

@@ -88,7 +88,8 @@ void AccountTests::firstStartAsksForTheAdministratorBeforeAnythingElse() {
     // The policy's problem at the field, as it is typed.
     auto* problem = child<QLabel>(d, "firstAdminPasswordError");
     QVERIFY(problem->isVisible());
-    QVERIFY2(problem->text().contains(QStringLiteral("at least 10")), qPrintable(problem->text()));
+    QVERIFY2(problem->text().contains(QStringLiteral("at least 10 characters (it has 5)")),
+             qPrintable(problem->text()));
     fill(d, "firstAdminPasswordEdit", QStringLiteral("amartin"));
     QVERIFY2(problem->text().contains(QStringLiteral("not be the user name")),
              qPrintable(problem->text()));
@@ -253,6 +254,16 @@ void AccountTests::auditPageListsTheLoginAndTheChainVerifies() {
     QCOMPARE(verified.at(0).at(0).toBool(), true);
     const QString result = child<QLabel>(page, "auditVerifyResult")->text();
     QVERIFY2(result.startsWith(QStringLiteral("The audit trail is intact")), qPrintable(result));
+
+    // Row 2 edited behind the application's back (its trigger dropped first): named.
+    fixture_.database().connection().exec("DROP TRIGGER audit_append_only_update");
+    fixture_.database().connection().exec("UPDATE audit SET user_name = 'someone' WHERE id = 2");
+    verified.clear();
+    QTest::mouseClick(child<QPushButton>(page, "auditVerifyButton"), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(verified.count(), 1, 10000);
+    QCOMPARE(verified.at(0).at(0).toBool(), false);
+    const QString tampered = child<QLabel>(page, "auditVerifyResult")->text();
+    QVERIFY2(tampered.contains(QStringLiteral("row 2 does not match")), qPrintable(tampered));
 }
 
 }  // namespace exo::ui::test
