@@ -31,6 +31,7 @@ add_library(exorehab_db STATIC
   account_repository.cpp
   audit_log.cpp
   utc_time.cpp
+  session_audit.cpp
 )
 target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

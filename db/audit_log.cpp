@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 #include <sodium.h>
-#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include "db/db_error.h"
@@ -87,7 +86,7 @@ std::int64_t append(Connection& c, const AuditRecord& record) {
     }
     // Reading the head and writing after it must not interleave with another connection.
     std::optional<Transaction> own;
-    if (sqlite3_get_autocommit(c.handle()) != 0) own.emplace(c);
+    if (!c.inTransaction()) own.emplace(c);
     AuditRow row;
     {
         Statement head = c.prepare("SELECT last_id, hash FROM audit_head WHERE id = 1");

@@ -107,6 +107,8 @@ std::int64_t Connection::lastInsertId() const { return sqlite3_last_insert_rowid
 
 int Connection::changes() const { return sqlite3_changes(db_); }
 
+bool Connection::inTransaction() const { return sqlite3_get_autocommit(db_) == 0; }
+
 bool Connection::fileHasMoved() const {
     int moved = 0;
     if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_HAS_MOVED, &moved) != SQLITE_OK) {

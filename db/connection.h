@@ -34,6 +34,8 @@ class Connection {
     std::int64_t queryInt(std::string_view sql);
     std::int64_t lastInsertId() const;
     int changes() const;
+    // Whether a transaction is open on this connection (SQLite is not in autocommit mode).
+    bool inTransaction() const;
 
     const std::string& path() const { return path_; }
     sqlite3* handle() const { return db_; }

@@ -172,7 +172,10 @@ void SessionRecorder::commitChunk() {
     try {
         Transaction tx(connection_);
         log_->appendChunk(chunk_);
-        for (const SessionEvent& e : pending_events_) log_->appendEvent(e);
+        for (const SessionEvent& e : pending_events_) {
+            log_->appendEvent(e);
+            if (options_.audit) auditSessionEvent(connection_, *options_.audit, session_id_, e);
+        }
         tx.commit();
         samples_written_.fetch_add(chunk_.size(), std::memory_order_relaxed);
         if (!chunk_.empty()) chunks_written_.fetch_add(1, std::memory_order_relaxed);

@@ -26,6 +26,7 @@
 #include "core/runtime/spsc_ring.h"
 #include "db/connection.h"
 #include "db/rescue_file.h"
+#include "db/session_audit.h"
 
 namespace exo::db {
 
@@ -40,6 +41,9 @@ struct RecorderOptions {
     std::function<void(const SessionEvent&)> on_event;
     // The session's identity for a rescue file; none: a moved file only fails recording.
     std::optional<RescueHeader> rescue;
+    // Who runs it: the therapist's commands among the events (pause, resume, stop, e-stop)
+    // go into the audit trail with them; none: not recorded there.
+    std::optional<SessionAudit> audit;
 };
 
 // The reason a recorder gives when the database file moved (it starts with this text).

@@ -8,6 +8,7 @@
 
 #include "db/db_error.h"
 #include "db/exercise_snapshot.h"
+#include "db/transaction.h"
 
 namespace exo::db {
 namespace {
@@ -85,11 +86,21 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     start.backend = request.backend;
     start.realtime = request.realtime;
     if (out.initial_weights) start.initial_weights_id = out.initial_weights->id;
+    start.user_id = request.user.id;
+    const SessionAudit who{request.user, request.subject.code};
     SessionRepository sessions(db.connection());
-    out.session_id = sessions.begin(start);
+    {
+        Transaction tx(db.connection());
+        out.session_id = sessions.begin(start);
+        auditSessionStart(db.connection(), who, out.session_id, start.exercise_name,
+                          start.controller_kind, start.backend,
+                          out.initial_weights ? &*out.initial_weights : nullptr);
+        tx.commit();
+    }
 
     RecorderOptions recorder_options = request.recorder;
     recorder_options.rescue = RescueHeader{request.subject, start, db.path(), out.session_id};
+    recorder_options.audit = who;
     SessionOutcome outcome;
     RescueFile* rescue = nullptr;
     std::unique_ptr<SessionRecorder> recorder_owner;
@@ -151,6 +162,8 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
                 WeightsRepository(db.connection())
                     .save(request.subject.id, controller.kind(), blob, out.session_id);
         }
+        auditSessionEnd(db.connection(), who, out.session_id, toString(outcome.status),
+                        outcome.end_reason, out.saved_weights ? &*out.saved_weights : nullptr);
     } catch (const DbError& e) {
         throw DbError(
             fmt::format("session {} ({}: {}) could not be closed in the file: {}; it "

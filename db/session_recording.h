@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/control/controller.h"
+#include "db/audit_user.h"
 #include "db/database.h"
 #include "db/exercise_repository.h"
 #include "db/session_recorder.h"
@@ -27,6 +28,7 @@ struct SessionRequest {
     std::string backend;
     bool realtime = false;
     WeightsChoice weights;  // the learned set it starts from (default: scratch)
+    AuditUser user;         // who runs it: the session's row and its audit rows name them
     RecorderOptions recorder;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "db/audit_user.h"
 #include "db/connection.h"
 
 namespace exo::db {
@@ -52,6 +53,7 @@ struct SessionStart {
     std::string backend;
     bool realtime = false;
     std::optional<std::int64_t> initial_weights_id;  // the learned set it started from
+    std::int64_t user_id = kBeforeAccountsUserId;    // who runs it (schema 7)
 };
 
 struct SessionEnd {
@@ -82,6 +84,10 @@ struct SessionRecord {
     std::optional<std::string> metrics_json;
     std::optional<std::int64_t> initial_weights_id;
     std::string note;  // the therapist's, written after the session
+    // Who ran it (schema 7; sessions from before accounts name the pseudo-user).
+    std::int64_t user_id = kBeforeAccountsUserId;
+    std::string user_name;
+    std::string user_display_name;
 };
 
 class SessionRepository {

@@ -1,19 +1,24 @@
 #pragma once
 // BEGIN IMMEDIATE ... COMMIT, rolled back when left without commit() (an exception).
 // IMMEDIATE takes the write lock up front, so a busy file fails at BEGIN, not halfway.
+// Inside another transaction it is a savepoint, so that an action and its audit row (or a
+// repository's own transaction inside an audited edit) commit or roll back together.
 #include "db/connection.h"
 
 namespace exo::db {
 
 class Transaction {
   public:
-    explicit Transaction(Connection& connection) : connection_(connection) {
-        connection_.exec("BEGIN IMMEDIATE");
+    explicit Transaction(Connection& connection)
+        : connection_(connection), nested_(connection.inTransaction()) {
+        connection_.exec(nested_ ? "SAVEPOINT nested_transaction" : "BEGIN IMMEDIATE");
     }
     ~Transaction() {
         if (!done_) {
             try {
-                connection_.exec("ROLLBACK");
+                connection_.exec(nested_ ? "ROLLBACK TO nested_transaction; RELEASE "
+                                           "nested_transaction"
+                                         : "ROLLBACK");
             } catch (...) {  // SQLite may already have rolled back (SQLITE_FULL): nothing to undo
             }
         }
@@ -22,12 +27,13 @@ class Transaction {
     Transaction& operator=(const Transaction&) = delete;
 
     void commit() {
-        connection_.exec("COMMIT");
+        connection_.exec(nested_ ? "RELEASE nested_transaction" : "COMMIT");
         done_ = true;
     }
 
   private:
     Connection& connection_;
+    bool nested_;
     bool done_ = false;
 };
 

@@ -5,3 +5,5 @@ add_subdirectory(session)
 add_subdirectory(report)
 # accounts/: roles, passwords (Argon2id), logins and lock-outs, the permission check.
 add_subdirectory(accounts)
+# records/: the audited edits and exports (permission, change and audit row together).
+add_subdirectory(records)

@@ -247,6 +247,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     request.backend = options.backend;
     request.realtime = options.realtime;
     request.weights = weights;
+    request.user = options.user;
     request.recorder.idle_sleep = kDrainInterval;
     SessionConsumers& consumers = *a.consumers;
     request.recorder.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };

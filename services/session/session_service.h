@@ -14,6 +14,7 @@
 #include "core/control/controller.h"
 #include "core/metrics/tracking_metrics.h"
 #include "core/runtime/session_loop.h"
+#include "db/audit_user.h"
 #include "db/database.h"
 #include "db/session_recording.h"
 #include "services/session/run_request.h"
@@ -36,6 +37,9 @@ struct SessionOptions {
     std::vector<std::string> injections;  // NAME@SECONDS
     std::string csv_path;
     bool csv_exercise_only = false;  // one row per step of the exercise (replayable)
+    // Who runs a recorded session (accounts::auditUser of the logged-in actor): its row and
+    // its audit rows name them.
+    db::AuditUser user;
 };
 
 struct SessionReport {
