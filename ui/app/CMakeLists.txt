@@ -57,7 +57,8 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # through the services' one export.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_accounts exorehab_ui_plot_widget
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_accounts exorehab_records
+    exorehab_ui_plot_widget
     exorehab_ui_report
   PRIVATE exorehab_warnings Qt6::Concurrent)
 

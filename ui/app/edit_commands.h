@@ -2,7 +2,9 @@
 // The pages' edits as QUndoCommands (Subsurface's commands/): each one writes through the
 // database worker and announces what changed; undo writes the inverse. The first write
 // is the page's own request (so that a refusal stays on its form); the command is pushed
-// once that write succeeded, and its first redo() does nothing.
+// once that write succeeded, and its first redo() does nothing. Each write goes through
+// services/records as whoever is logged in when it runs (an undo is the undoer's act), so
+// the audit trail names them.
 #include <functional>
 
 #include <QString>
@@ -10,9 +12,12 @@
 
 #include "db/exercise_repository.h"
 #include "db/subject_repository.h"
+#include "services/accounts/actor.h"
 #include "ui/app/database_worker.h"
 
 namespace exo::ui {
+
+class CurrentUser;
 
 class WorkerCommand : public QUndoCommand {
   public:
@@ -20,9 +25,10 @@ class WorkerCommand : public QUndoCommand {
     void redo() override;
 
   protected:
-    using Write = std::function<void(db::Connection&)>;
-    WorkerCommand(DatabaseWorker& worker, const QString& text, DatabaseWorker::Change change)
-        : QUndoCommand(text), worker_(worker), change_(change) {}
+    using Write = std::function<void(db::Connection&, const accounts::Actor&)>;
+    WorkerCommand(DatabaseWorker& worker, const CurrentUser& user, const QString& text,
+                  DatabaseWorker::Change change)
+        : QUndoCommand(text), worker_(worker), user_(user), change_(change) {}
     virtual Write forward() const = 0;
     virtual Write inverse() const = 0;
 
@@ -30,6 +36,7 @@ class WorkerCommand : public QUndoCommand {
     void write(Write job);
 
     DatabaseWorker& worker_;
+    const CurrentUser& user_;
     DatabaseWorker::Change change_;
     bool stored_ = true;  // the page has already done the first write
 };
@@ -38,7 +45,8 @@ using DeviceLimits = std::array<JointLimits, kJoints>;
 
 class AddSubjectCommand : public WorkerCommand {
   public:
-    AddSubjectCommand(DatabaseWorker& worker, db::Subject subject, const DeviceLimits& limits);
+    AddSubjectCommand(DatabaseWorker& worker, const CurrentUser& user, db::Subject subject,
+                      const DeviceLimits& limits);
 
   protected:
     Write forward() const override;
@@ -51,8 +59,8 @@ class AddSubjectCommand : public WorkerCommand {
 
 class EditSubjectCommand : public WorkerCommand {
   public:
-    EditSubjectCommand(DatabaseWorker& worker, db::Subject before, db::Subject after,
-                       const DeviceLimits& limits);
+    EditSubjectCommand(DatabaseWorker& worker, const CurrentUser& user, db::Subject before,
+                       db::Subject after, const DeviceLimits& limits);
 
   protected:
     Write forward() const override;
@@ -65,7 +73,8 @@ class EditSubjectCommand : public WorkerCommand {
 
 class ArchiveSubjectCommand : public WorkerCommand {
   public:
-    ArchiveSubjectCommand(DatabaseWorker& worker, std::string code, bool archived);
+    ArchiveSubjectCommand(DatabaseWorker& worker, const CurrentUser& user, std::string code,
+                          bool archived);
 
   protected:
     Write forward() const override;
@@ -78,7 +87,7 @@ class ArchiveSubjectCommand : public WorkerCommand {
 
 class AddExerciseCommand : public WorkerCommand {
   public:
-    AddExerciseCommand(DatabaseWorker& worker, db::ExerciseRecord record,
+    AddExerciseCommand(DatabaseWorker& worker, const CurrentUser& user, db::ExerciseRecord record,
                        const DeviceLimits& limits);
 
   protected:

@@ -12,6 +12,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "services/records/exercise_records.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/edit_commands.h"
 #include "ui/app/exercise_editor.h"
@@ -286,8 +288,8 @@ bool ExercisesPage::save() {
     setFieldError(save_status_, tr("Saving…"));
     context_.worker.request<Done>(
         this,
-        [r, limits](db::Connection& c) {
-            db::ExerciseRepository(c).add(r, limits);
+        [r, limits, actor = context_.user.actor()](db::Connection& c) {
+            records::ExerciseRecords(c, actor).add(r, limits);
             return Done{};
         },
         [this, r, limits](DbResult<Done> result) { onStored(r, limits, result); });
@@ -314,7 +316,7 @@ void ExercisesPage::onStored(const db::ExerciseRecord& r, const DeviceLimits& li
     select_next_ = name;
     setFieldError(save_status_, tr("Saved “%1”.").arg(name));
     save_status_->setStyleSheet(QStringLiteral("color: #1b5e20; font-weight: bold;"));
-    context_.undo.push(new AddExerciseCommand(context_.worker, r, limits));
+    context_.undo.push(new AddExerciseCommand(context_.worker, context_.user, r, limits));
     context_.worker.announce(DatabaseWorker::Change::Exercises, 0);
     emit saved(name);
 }

@@ -15,7 +15,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "db/subject_repository.h"
-#include "services/session/session_export.h"
+#include "services/records/session_records.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/form_widgets.h"
@@ -89,8 +90,8 @@ HistoryPage::HistoryPage(AppContext& context, QWidget* parent)
     actions_ = new QHBoxLayout;
     actions_->addWidget(open_button_);
     actions_->addWidget(export_button_);
-    reports_ =
-        new HistoryReportActions(QString::fromStdString(context_.database.path()), actions_, this);
+    reports_ = new HistoryReportActions(QString::fromStdString(context_.database.path()),
+                                        context_.user, actions_, this);
     actions_->addWidget(open_title_, 1);
 
     auto* top = new QWidget(this);
@@ -288,11 +289,12 @@ bool HistoryPage::exportCsvTo(const QString& path) {
     });
     // Its own connection on the worker: the GUI thread's stays free.
     watcher->setFuture(
-        QtConcurrent::run([file = context_.database.path(), id, target = path.toStdString()] {
+        QtConcurrent::run([file = context_.database.path(), id, target = path.toStdString(),
+                           actor = context_.user.actor()] {
             ExportResult r;
             try {
                 db::Database database(file);
-                r.rows = services::exportSessionCsv(database, id, target);
+                r.rows = records::exportSessionCsv(database, actor, id, target);  // recorded
                 r.ok = true;
             } catch (const std::exception& e) {
                 r.error = QString::fromUtf8(e.what());

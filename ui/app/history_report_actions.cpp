@@ -9,6 +9,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "db/database.h"
+#include "services/records/session_records.h"
+#include "ui/app/current_user.h"
 #include "ui/app/form_widgets.h"
 #include "ui/report/progress_report.h"
 #include "ui/report/session_report.h"
@@ -24,8 +26,9 @@ struct ReportResult {
 
 }  // namespace
 
-HistoryReportActions::HistoryReportActions(QString database_path, QHBoxLayout* row, QWidget* parent)
-    : QObject(parent), database_path_(std::move(database_path)), parent_(parent) {
+HistoryReportActions::HistoryReportActions(QString database_path, const CurrentUser& user,
+                                           QHBoxLayout* row, QWidget* parent)
+    : QObject(parent), database_path_(std::move(database_path)), user_(user), parent_(parent) {
     session_button_ =
         makeButton(QStringLiteral("sessionReportButton"), tr("Session report (PDF)…"), parent);
     session_button_->setToolTip(tr("A PDF of the open session: metrics, plots and events"));
@@ -89,12 +92,16 @@ bool HistoryReportActions::writeSessionReport(const QString& path) {
                                  : tr("The report of session %1 failed: %2").arg(id).arg(r.error));
     });
     // Only values cross to the worker: the page may be gone when it ends.
-    watcher->setFuture(QtConcurrent::run([file = database_path_.toStdString(), id, path] {
+    watcher->setFuture(QtConcurrent::run([file = database_path_.toStdString(), id, path,
+                                          actor = user_.actor()] {
         ReportResult r;
         try {
+            records::requireExport(actor);
             db::Database database(file);
             r.pages = exo::ui::writeSessionReport(report::loadSessionReportData(database, id), path)
                           .pages;
+            records::recordReportExport(database.connection(), actor,
+                                        {id, std::nullopt, path.toStdString()});
             r.ok = true;
         } catch (const std::exception& e) {
             r.error = QString::fromUtf8(e.what());
@@ -122,20 +129,23 @@ bool HistoryReportActions::writeProgressReport(const QString& path) {
                                        .arg(path)
                                  : tr("The progress report of %1 failed: %2").arg(code, r.error));
     });
-    watcher->setFuture(
-        QtConcurrent::run([file = database_path_.toStdString(), code = code.toStdString(), path] {
-            ReportResult r;
-            try {
-                db::Database database(file);
-                r.pages = exo::ui::writeProgressReport(
-                              report::loadProgressReportData(database, code), path)
-                              .pages;
-                r.ok = true;
-            } catch (const std::exception& e) {
-                r.error = QString::fromUtf8(e.what());
-            }
-            return r;
-        }));
+    watcher->setFuture(QtConcurrent::run([file = database_path_.toStdString(),
+                                          code = code.toStdString(), path, actor = user_.actor()] {
+        ReportResult r;
+        try {
+            records::requireExport(actor);
+            db::Database database(file);
+            r.pages =
+                exo::ui::writeProgressReport(report::loadProgressReportData(database, code), path)
+                    .pages;
+            records::recordReportExport(database.connection(), actor,
+                                        {std::nullopt, code, path.toStdString()});
+            r.ok = true;
+        } catch (const std::exception& e) {
+            r.error = QString::fromUtf8(e.what());
+        }
+        return r;
+    }));
     return true;
 }
 

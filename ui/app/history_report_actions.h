@@ -17,11 +17,15 @@ class QWidget;
 
 namespace exo::ui {
 
+class CurrentUser;
+
 class HistoryReportActions : public QObject {
     Q_OBJECT
   public:
     // Adds the two buttons to `row`; `database_path`: the file the workers open.
-    HistoryReportActions(QString database_path, QHBoxLayout* row, QWidget* parent);
+    // `user`: who exports (the reports are recorded in the audit trail under their name).
+    HistoryReportActions(QString database_path, const CurrentUser& user, QHBoxLayout* row,
+                         QWidget* parent);
 
     // What the buttons act on; 0 / "" when nothing is open or chosen.
     void setTargets(std::int64_t session_id, const QString& subject_code);
@@ -43,6 +47,7 @@ class HistoryReportActions : public QObject {
     void updateButtons();
 
     QString database_path_;
+    const CurrentUser& user_;
     QWidget* parent_;
     QPushButton* session_button_ = nullptr;
     QPushButton* progress_button_ = nullptr;

@@ -17,8 +17,10 @@
 
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
+#include "services/records/session_records.h"
 #include "services/session/session_service.h"
 #include "ui/app/approach_estimate.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/drive_state_text.h"
@@ -238,8 +240,9 @@ void SessionPage::start() {
     backend_ = controls_->backendKey();
     plots_->begin(stored->run.config.nn_itsm.delta);
     event_lines_->clear();
+    // The session and its audit rows name who started it.
     if (!worker_->start(context_.database.path(), std::move(*stored), weights,
-                        backend_.toStdString()))
+                        backend_.toStdString(), accounts::auditUser(context_.user.actor())))
         return;
     controls_->setRunning(true, false);
     bar_->setState(SessionState::Preparing);
@@ -355,8 +358,8 @@ void SessionPage::saveNote(std::int64_t id, const QString& text) {
     summary_->setSaveResult(tr("Saving the note…"));
     context_.worker.request<Done>(
         this,
-        [id, note = text.toStdString()](db::Connection& c) {
-            db::SessionRepository(c).setNote(id, note);
+        [id, note = text.toStdString(), actor = context_.user.actor()](db::Connection& c) {
+            records::setSessionNote(c, actor, id, note);
             return Done{};
         },
         [this, id](DbResult<Done> r) {

@@ -20,7 +20,8 @@ SessionWorker::~SessionWorker() {
 }
 
 bool SessionWorker::start(const std::string& database_path, services::StoredRun stored,
-                          db::WeightsChoice weights, const std::string& backend) {
+                          db::WeightsChoice weights, const std::string& backend,
+                          db::AuditUser user) {
     if (running()) return false;
     if (thread_.joinable()) thread_.join();  // the previous one has already signalled
     outcome_.reset();
@@ -29,7 +30,7 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
     services::SessionControl* control = control_.get();
     services::LiveFeed* feed = feed_.get();
     thread_ = std::thread([this, database_path, stored = std::move(stored), weights, backend,
-                           control, feed, injections = injections_] {
+                           control, feed, injections = injections_, user = std::move(user)] {
         auto outcome = std::make_shared<SessionOutcome>();
         try {
             // SQLite connections are per thread here: this session's own.
@@ -40,6 +41,7 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
             options.backend = backend;
             options.realtime = true;  // sessions from the GUI always run paced
             options.injections = injections;
+            options.user = user;
             outcome->report =
                 std::make_shared<services::RecordedReport>(services::runRecordedSession(
                     database, stored, weights, *controller, options, *control, feed));

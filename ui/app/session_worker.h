@@ -13,6 +13,7 @@
 #include <QObject>
 #include <QString>
 
+#include "db/audit_user.h"
 #include "db/weights_choice.h"
 #include "services/session/live_feed.h"
 #include "services/session/session_control.h"
@@ -38,8 +39,9 @@ class SessionWorker : public QObject {
     ~SessionWorker() override;  // stops a running session smoothly and waits for it
 
     // Starts the session; false (and nothing started) while another one runs.
+    // `user`: who runs it (the session's row and its audit rows name them).
     bool start(const std::string& database_path, services::StoredRun stored,
-               db::WeightsChoice weights, const std::string& backend);
+               db::WeightsChoice weights, const std::string& backend, db::AuditUser user);
     // --inject NAME@S for every session this worker starts (tests of the timing faults).
     void setInjections(std::vector<std::string> injections) { injections_ = std::move(injections); }
     bool running() const { return thread_.joinable() && !outcome_; }

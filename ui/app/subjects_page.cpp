@@ -13,7 +13,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
-#include "services/accounts/permission_denied.h"
+#include "services/records/subject_records.h"
 #include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/edit_commands.h"
@@ -235,8 +235,8 @@ void SubjectsPage::openFormFor(const std::optional<db::Subject>& existing) {
         const bool editing = existing.has_value();
         context_.worker.request<Done>(
             this,
-            [s, limits, editing](db::Connection& c) {
-                db::SubjectRepository repo(c);
+            [s, limits, editing, actor = context_.user.actor()](db::Connection& c) {
+                records::SubjectRecords repo(c, actor);
                 if (editing) {
                     repo.update(s, limits);
                 } else {
@@ -248,10 +248,11 @@ void SubjectsPage::openFormFor(const std::optional<db::Subject>& existing) {
                 if (r.ok()) {
                     select_next_ = QString::fromStdString(s.code);
                     if (existing) {
-                        context_.undo.push(
-                            new EditSubjectCommand(context_.worker, *existing, s, limits));
+                        context_.undo.push(new EditSubjectCommand(context_.worker, context_.user,
+                                                                  *existing, s, limits));
                     } else {
-                        context_.undo.push(new AddSubjectCommand(context_.worker, s, limits));
+                        context_.undo.push(
+                            new AddSubjectCommand(context_.worker, context_.user, s, limits));
                     }
                     context_.worker.announce(DatabaseWorker::Change::Subjects,
                                              existing ? existing->id : 0);
@@ -278,8 +279,7 @@ void SubjectsPage::toggleArchived() {
     context_.worker.request<Done>(
         this,
         [code, archived, actor = context_.user.actor()](db::Connection& c) {
-            accounts::require(actor, accounts::Permission::ArchiveSubjects);
-            db::SubjectRepository(c).setArchived(code, archived);
+            records::SubjectRecords(c, actor).setArchived(code, archived);
             return Done{};
         },
         [this, code, archived, id](DbResult<Done> r) {
@@ -289,7 +289,8 @@ void SubjectsPage::toggleArchived() {
                 setFieldError(read_error_, tr("Not changed: %1").arg(r.error));
                 return;
             }
-            context_.undo.push(new ArchiveSubjectCommand(context_.worker, code, archived));
+            context_.undo.push(
+                new ArchiveSubjectCommand(context_.worker, context_.user, code, archived));
             context_.worker.announce(DatabaseWorker::Change::Subjects, id);
         });
 }
