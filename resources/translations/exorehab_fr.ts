@@ -2,6 +2,429 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>exo::ui::AccountText</name>
+    <message>
+        <location filename="../../ui/app/account_requests.cpp" line="+50"/>
+        <source>record the log-out</source>
+        <translation>enregistrer la déconnexion</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>record the lock</source>
+        <translation>enregistrer le verrouillage</translation>
+    </message>
+    <message>
+        <location filename="../../ui/app/account_text.cpp" line="+13"/>
+        <source>administrator</source>
+        <translation>administrateur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>therapist</source>
+        <translation>thérapeute</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The user name or the password is not right. Check them and try again.</source>
+        <translation>Le nom d&apos;utilisateur ou le mot de passe n&apos;est pas le bon. Vérifiez-les et réessayez.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Too many wrong passwords: this account is locked for a few minutes.</source>
+        <translation>Trop de mots de passe erronés : ce compte est bloqué pour quelques minutes.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Too many wrong passwords: this account is locked until %1.</source>
+        <translation>Trop de mots de passe erronés : ce compte est bloqué jusqu&apos;à %1.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This account is disabled. Ask an administrator.</source>
+        <translation>Ce compte est désactivé. Adressez-vous à un administrateur.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The login was refused.</source>
+        <translation>La connexion a été refusée.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The password is too short: it needs at least %1 characters (it has %2).</source>
+        <translation>Le mot de passe est trop court : il lui faut au moins %1 caractères (il en a %2).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The password must not be the user name.</source>
+        <translation>Le mot de passe ne doit pas être le nom d&apos;utilisateur.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Needs the %1 role</source>
+        <translation>Nécessite le rôle %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Refused: this needs the %1 role. Ask an administrator.</source>
+        <translation>Refusé : cela nécessite le rôle %1. Adressez-vous à un administrateur.</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::AuditPage</name>
+    <message>
+        <location filename="../../ui/app/audit_page.cpp" line="+26"/>
+        <source>Audit</source>
+        <translation>Audit</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Audit trail</source>
+        <translation>Journal d&apos;audit</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Subject code</source>
+        <translation>Code du sujet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>subject code</source>
+        <translation>code du sujet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>User name</source>
+        <translation>Nom d&apos;utilisateur</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>user name</source>
+        <translation>nom d&apos;utilisateur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Since</source>
+        <translation>Depuis le</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>First day shown</source>
+        <translation>Premier jour affiché</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Verify chain</source>
+        <translation>Vérifier la chaîne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Check every row&apos;s hash and its link to the row before: any row changed or removed since it was written is found.</source>
+        <translation>Vérifie l&apos;empreinte de chaque ligne et son lien avec la précédente : toute ligne modifiée ou supprimée depuis son écriture est détectée.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Subject</source>
+        <translation>Sujet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>User</source>
+        <translation>Utilisateur</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>The audit trail cannot be read: %1</source>
+        <translation>Le journal d&apos;audit ne peut pas être lu : %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Verifying the chain…</source>
+        <translation>Vérification de la chaîne…</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The chain could not be verified: %1</source>
+        <translation>La chaîne n&apos;a pas pu être vérifiée : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::AuditTableModel</name>
+    <message>
+        <location filename="../../ui/app/audit_table_model.cpp" line="+55"/>
+        <source>Row</source>
+        <translation>Ligne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time</source>
+        <translation>Heure</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>User</source>
+        <translation>Utilisateur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Action</source>
+        <translation>Action</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Concerns</source>
+        <translation>Concerne</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>What changed</source>
+        <translation>Modifications</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::AuditText</name>
+    <message>
+        <location filename="../../ui/app/audit_text.cpp" line="+21"/>
+        <source>(none)</source>
+        <translation>(aucun)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>(empty)</source>
+        <translation>(vide)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Logged in</source>
+        <translation>Connexion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Login refused</source>
+        <translation>Connexion refusée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Account locked out</source>
+        <translation>Compte bloqué</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Logged out</source>
+        <translation>Déconnexion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Screen locked</source>
+        <translation>Écran verrouillé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject added</source>
+        <translation>Sujet ajouté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject edited</source>
+        <translation>Sujet modifié</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject archived</source>
+        <translation>Sujet archivé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject unarchived</source>
+        <translation>Sujet désarchivé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Subject removed (addition undone)</source>
+        <translation>Sujet retiré (ajout annulé)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exercise created</source>
+        <translation>Exercice créé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exercise edited</source>
+        <translation>Exercice modifié</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exercise removed (creation undone)</source>
+        <translation>Exercice retiré (création annulée)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session started</source>
+        <translation>Séance démarrée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session paused</source>
+        <translation>Séance mise en pause</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session resumed</source>
+        <translation>Séance reprise</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session stopped</source>
+        <translation>Séance arrêtée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Emergency stop</source>
+        <translation>Arrêt d&apos;urgence</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session aborted</source>
+        <translation>Séance interrompue</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session ended</source>
+        <translation>Séance terminée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session note written</source>
+        <translation>Note de séance écrite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Learned weights saved</source>
+        <translation>Poids appris enregistrés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Learned weights reused</source>
+        <translation>Poids appris réutilisés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF report exported</source>
+        <translation>Rapport PDF exporté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV exported</source>
+        <translation>CSV exporté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>JSON exported</source>
+        <translation>JSON exporté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rescued log imported</source>
+        <translation>Journal de secours importé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Account created</source>
+        <translation>Compte créé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Account disabled</source>
+        <translation>Compte désactivé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Password changed</source>
+        <translation>Mot de passe changé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Configuration changed</source>
+        <translation>Configuration modifiée</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>session #%1</source>
+        <translation>séance n° %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>subject %1</source>
+        <translation>sujet %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>exercise %1</source>
+        <translation>exercice %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>account %1</source>
+        <translation>compte %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>weights %1</source>
+        <translation>poids %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>report %1</source>
+        <translation>rapport %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>configuration %1</source>
+        <translation>configuration %1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1: %2 → %3</source>
+        <translation>%1 : %2 → %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The audit trail is intact: all %1 rows checked, none changed or removed.</source>
+        <translation>Le journal d&apos;audit est intact : les %1 lignes ont été vérifiées, aucune n&apos;a été modifiée ni supprimée.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The audit trail has been changed: row %1 does not match what was recorded. Rows from there on cannot be trusted.</source>
+        <translation>Le journal d&apos;audit a été modifié : la ligne %1 ne correspond pas à ce qui a été enregistré. Les lignes à partir de celle-ci ne sont plus fiables.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The audit trail has been changed: its last rows were removed (it ends before the last row recorded).</source>
+        <translation>Le journal d&apos;audit a été modifié : ses dernières lignes ont été supprimées (il s&apos;arrête avant la dernière ligne enregistrée).</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::DriveState</name>
     <message>
         <location filename="../../ui/app/drive_state_text.cpp" line="+11"/>
@@ -53,17 +476,22 @@
 <context>
     <name>exo::ui::EditCommands</name>
     <message>
-        <location filename="../../ui/app/edit_commands.cpp" line="+40"/>
+        <location filename="../../ui/app/edit_commands.cpp" line="+27"/>
+        <source>nobody is logged in</source>
+        <translation>personne n&apos;est connecté</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Add subject %1</source>
         <translation>Ajout du sujet %1</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+22"/>
         <source>Edit subject %1</source>
         <translation>Modification du sujet %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+22"/>
         <source>Archive subject %1</source>
         <translation>Archivage du sujet %1</translation>
     </message>
@@ -549,7 +977,7 @@
 <context>
     <name>exo::ui::ExercisesPage</name>
     <message>
-        <location filename="../../ui/app/exercises_page.cpp" line="+42"/>
+        <location filename="../../ui/app/exercises_page.cpp" line="+44"/>
         <source>Save exercise</source>
         <translation>Enregistrer l&apos;exercice</translation>
     </message>
@@ -670,9 +1098,96 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::FirstAdminDialog</name>
+    <message>
+        <location filename="../../ui/app/first_admin_dialog.cpp" line="+21"/>
+        <source>ExoRehab: first administrator</source>
+        <translation>ExoRehab : premier administrateur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This station has no account yet. Create the first administrator: they can then add the therapists&apos; accounts. Keep the password safe: nobody can read it back.</source>
+        <translation>Ce poste n&apos;a encore aucun compte. Créez le premier administrateur : il pourra ensuite ajouter les comptes des thérapeutes. Gardez le mot de passe en lieu sûr : personne ne peut le relire.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+17"/>
+        <source>User name</source>
+        <translation>Nom d&apos;utilisateur</translation>
+    </message>
+    <message>
+        <location line="-17"/>
+        <source>e.g. amartin</source>
+        <translation>p. ex. amartin</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+16"/>
+        <source>Display name</source>
+        <translation>Nom affiché</translation>
+    </message>
+    <message>
+        <location line="-15"/>
+        <source>e.g. Anna Martin</source>
+        <translation>p. ex. Anna Martin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+15"/>
+        <source>Password</source>
+        <translation>Mot de passe</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>at least %1 characters</source>
+        <translation>au moins %1 caractères</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+13"/>
+        <source>Password again</source>
+        <translation>Mot de passe (confirmation)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Create the administrator</source>
+        <translation>Créer l&apos;administrateur</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quit</source>
+        <translation>Quitter</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Type a user name.</source>
+        <translation>Saisissez un nom d&apos;utilisateur.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Type the name to show, e.g. Anna Martin.</source>
+        <translation>Saisissez le nom à afficher, p. ex. Anna Martin.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Type a password.</source>
+        <translation>Saisissez un mot de passe.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The two passwords are not the same.</source>
+        <translation>Les deux mots de passe ne sont pas identiques.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The account was not created: %1</source>
+        <translation>Le compte n&apos;a pas été créé : %1</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+44"/>
+        <location filename="../../ui/app/history_page.cpp" line="+45"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -788,7 +1303,7 @@
 <context>
     <name>exo::ui::HistoryReportActions</name>
     <message>
-        <location filename="../../ui/app/history_report_actions.cpp" line="+30"/>
+        <location filename="../../ui/app/history_report_actions.cpp" line="+33"/>
         <source>Session report (PDF)…</source>
         <translation>Rapport de séance (PDF)…</translation>
     </message>
@@ -838,7 +1353,7 @@
         <translation>Le rapport de la séance %1 a échoué : %2</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+27"/>
         <source>Writing the progress report of %1 to %2…</source>
         <translation>Écriture du rapport d&apos;évolution de %1 dans %2…</translation>
     </message>
@@ -1020,9 +1535,95 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::LockScreen</name>
+    <message>
+        <location filename="../../ui/app/lock_screen.cpp" line="+32"/>
+        <source>Locked screen</source>
+        <translation>Écran verrouillé</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>ExoRehab is locked</source>
+        <translation>ExoRehab est verrouillé</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Session state</source>
+        <translation>État de la séance</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Unlock</source>
+        <translation>Déverrouiller</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Session: %1   %2</source>
+        <translation>Séance : %1   %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No session is running.</source>
+        <translation>Aucune séance en cours.</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::LoginDialog</name>
+    <message>
+        <location filename="../../ui/app/login_dialog.cpp" line="+17"/>
+        <source>ExoRehab: log in</source>
+        <translation>ExoRehab : connexion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Log in to ExoRehab</source>
+        <translation>Connexion à ExoRehab</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Log in</source>
+        <translation>Se connecter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Quit</source>
+        <translation>Quitter</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The login could not be checked: %1</source>
+        <translation>La connexion n&apos;a pas pu être vérifiée : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::LoginForm</name>
+    <message>
+        <location filename="../../ui/app/login_form.cpp" line="+16"/>
+        <location line="+8"/>
+        <source>User name</source>
+        <translation>Nom d&apos;utilisateur</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location line="+7"/>
+        <source>Password</source>
+        <translation>Mot de passe</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Type your user name.</source>
+        <translation>Saisissez votre nom d&apos;utilisateur.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Type your password.</source>
+        <translation>Saisissez votre mot de passe.</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+30"/>
+        <location filename="../../ui/app/main_window.cpp" line="+31"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -1057,7 +1658,7 @@ peak |u|</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -1115,7 +1716,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+339"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+283"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -1489,24 +2090,24 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+40"/>
+        <location filename="../../ui/app/session_page.cpp" line="+43"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../../ui/app/estop_button.cpp" line="+11"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
 (Échap ou F12)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location filename="../../ui/app/session_page.cpp" line="+23"/>
         <source>Safety and session events</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
@@ -1531,7 +2132,7 @@ peak |u|</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -2572,6 +3173,19 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::SignInFlow</name>
+    <message>
+        <location filename="../../ui/app/sign_in_flow.cpp" line="+28"/>
+        <source>ExoRehab cannot read its accounts</source>
+        <translation>ExoRehab ne peut pas lire ses comptes</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The accounts cannot be read: %1</source>
+        <translation>Les comptes ne peuvent pas être lus : %1</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SubjectFieldCheck</name>
     <message>
         <location filename="../../ui/app/subject_field_check.cpp" line="+37"/>
@@ -2980,7 +3594,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectsPage</name>
     <message>
-        <location filename="../../ui/app/subjects_page.cpp" line="+48"/>
+        <location filename="../../ui/app/subjects_page.cpp" line="+51"/>
         <source>Search subjects</source>
         <translation>Rechercher des sujets</translation>
     </message>
@@ -3011,12 +3625,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+141"/>
+        <location line="+142"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location line="-136"/>
+        <location line="-137"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -3041,7 +3655,7 @@ peak |u|</source>
         <translation>Poids appris</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>Could not read the subjects: %1</source>
         <translation>Impossible de lire les sujets : %1</translation>
     </message>
@@ -3071,7 +3685,7 @@ peak |u|</source>
         <translation>Impossible de lire l&apos;historique : %1</translation>
     </message>
     <message>
-        <location line="+120"/>
+        <location line="+122"/>
         <source>Not changed: %1</source>
         <translation>Non modifié : %1</translation>
     </message>
@@ -3112,6 +3726,34 @@ peak |u|</source>
         <location line="+1"/>
         <source>range max</source>
         <translation>plage max</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::UserBar</name>
+    <message>
+        <location filename="../../ui/app/user_bar.cpp" line="+19"/>
+        <source>Lock</source>
+        <translation>Verrouiller</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cover the window until you type your password again. A running session goes on.</source>
+        <translation>Masque la fenêtre jusqu&apos;à ce que vous saisissiez de nouveau votre mot de passe. Une séance en cours continue.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Log out</source>
+        <translation>Se déconnecter</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Nobody is logged in</source>
+        <translation>Personne n&apos;est connecté</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Logged in: %1</source>
+        <translation>Connecté : %1</translation>
     </message>
 </context>
 <context>
@@ -3163,9 +3805,48 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::WindowAccess</name>
+    <message>
+        <location filename="../../ui/app/window_access.cpp" line="+38"/>
+        <source>Audit</source>
+        <translation>Audit</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <location line="+24"/>
+        <source>Nobody is logged in. Log in to go on.</source>
+        <translation>Personne n&apos;est connecté. Connectez-vous pour continuer.</translation>
+    </message>
+    <message>
+        <location line="-12"/>
+        <source>Locked by %1.</source>
+        <translation>Verrouillé par %1.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A session is running: stop it before logging out, or lock the window.</source>
+        <translation>Une séance est en cours : arrêtez-la avant de vous déconnecter, ou verrouillez la fenêtre.</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>The login could not be checked: %1</source>
+        <translation>La connexion n&apos;a pas pu être vérifiée : %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>A session is running: only %1 or an administrator can unlock now.</source>
+        <translation>Une séance est en cours : seul(e) %1 ou un administrateur peut déverrouiller maintenant.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Unlock first to close ExoRehab.</source>
+        <translation>Déverrouillez d&apos;abord pour fermer ExoRehab.</translation>
+    </message>
+</context>
+<context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+29"/>
+        <location filename="../../app/gui/main.cpp" line="+33"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>

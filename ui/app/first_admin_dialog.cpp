@@ -57,7 +57,9 @@ FirstAdminDialog::FirstAdminDialog(AppContext& context, QWidget* parent)
     column->addLayout(form);
     column->addWidget(result_);
     column->addWidget(buttons);
-    setMinimumWidth(520);
+    setMinimumWidth(640);
+    // The messages under the fields appear as they are typed: the dialog grows with them.
+    column->setSizeConstraint(QLayout::SetMinimumSize);
 
     connect(password_, &QLineEdit::textChanged, this, &FirstAdminDialog::showPasswordProblems);
     connect(user_, &QLineEdit::textChanged, this, &FirstAdminDialog::showPasswordProblems);

@@ -122,8 +122,11 @@ void WindowAccess::blockPages(bool blocked) {
 }
 
 void WindowAccess::showSessionLine() {
+    // Running, or how the last one ended (an e-stop pressed here shows its result).
     SessionPage* page = window_.sessionPage();
-    if (page->sessionRunning())
+    const bool shown =
+        page->sessionRunning() || page->stateBar()->stateKey() != QLatin1String("idle");
+    if (shown)
         lock_->setSessionLine(page->stateBar()->stateText(), page->stateBar()->timesShown());
     else
         lock_->setSessionLine(QString(), QString());

@@ -19,6 +19,7 @@
 #include "core/control/learned_state_blob.h"
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
+#include "services/records/subject_records.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/first_admin_dialog.h"
 #include "ui/app/lock_screen.h"
@@ -152,6 +153,12 @@ int main(int argc, char** argv) {
     ui::test::UiAppFixture f;
     f.setUp();
     seed(f.database());
+    {  // an edit by the logged-in administrator, for the Audit page's "what changed"
+        db::Subject s = db::SubjectRepository(f.database().connection()).getByCode("P-0042");
+        s.notes = "tires after 15 min";
+        records::SubjectRecords(f.database().connection(), f.user().actor())
+            .update(s, PlantParams{}.limits);
+    }
     f.reopenWindow();
     ui::MainWindow& w = f.window();
     f.settle();
@@ -161,6 +168,7 @@ int main(int argc, char** argv) {
     const QString names[] = {"subjects", "exercises", "session", "history", "audit"};
     for (int i = 0; i < 5; ++i) {
         w.pages()->setCurrentIndex(i);
+        f.settle();  // a page reads through the database worker when shown
         save(&w, out + "/" + lang + "-" + names[i] + ".png");
     }
     // The subject form with a height of 3.5 m.

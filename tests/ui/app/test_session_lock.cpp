@@ -103,6 +103,9 @@ void SessionLockTests::idleLockLeavesTheSessionRunningAndItsEmergencyStopWorks()
                                                      Qt::CaseInsensitive),
              qPrintable(page_->stateBar()->stateText()));
     QVERIFY(lock->isVisible());  // still locked: the stop did not open the window
+    // and it says how the session ended.
+    QTRY_VERIFY2(lock->sessionLine().contains(QStringLiteral("ABORTED")),
+                 qPrintable(lock->sessionLine()));
     const auto sessions = db::SessionRepository(fixture_.database().connection()).list();
     QCOMPARE(sessions.size(), std::size_t{1});
     QCOMPARE(sessions.front().status, db::SessionStatus::Aborted);
