@@ -58,8 +58,6 @@ FirstAdminDialog::FirstAdminDialog(AppContext& context, QWidget* parent)
     column->addWidget(result_);
     column->addWidget(buttons);
     setMinimumWidth(640);
-    // The messages under the fields appear as they are typed: the dialog grows with them.
-    column->setSizeConstraint(QLayout::SetMinimumSize);
 
     connect(password_, &QLineEdit::textChanged, this, &FirstAdminDialog::showPasswordProblems);
     connect(user_, &QLineEdit::textChanged, this, &FirstAdminDialog::showPasswordProblems);
@@ -78,6 +76,7 @@ void FirstAdminDialog::showPasswordProblems() {
     }
     setFieldError(password_error_,
                   AccountText::passwordProblems(userName(), password_->text()).join('\n'));
+    adjustSize();  // the message appears as it is typed: the dialog grows with it
 }
 
 bool FirstAdminDialog::check() {
@@ -91,6 +90,7 @@ bool FirstAdminDialog::check() {
     setFieldError(repeat_error_, repeat_->text() != password_->text()
                                      ? tr("The two passwords are not the same.")
                                      : QString());
+    adjustSize();
     return !userName().isEmpty() && !display_->text().trimmed().isEmpty() &&
            !password_->text().isEmpty() && problems.isEmpty() &&
            repeat_->text() == password_->text();
