@@ -30,7 +30,7 @@
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <source>The user name or the password is not right. Check them and try again.</source>
         <translation>Le nom d&apos;utilisateur ou le mot de passe n&apos;est pas le bon. Vérifiez-les et réessayez.</translation>
     </message>
@@ -40,7 +40,7 @@
         <translation>Trop de mots de passe erronés : ce compte est bloqué pour quelques minutes.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Too many wrong passwords: this account is locked until %1.</source>
         <translation>Trop de mots de passe erronés : ce compte est bloqué jusqu&apos;à %1.</translation>
     </message>
@@ -73,6 +73,156 @@
         <location line="+4"/>
         <source>Refused: this needs the %1 role. Ask an administrator.</source>
         <translation>Refusé : cela nécessite le rôle %1. Adressez-vous à un administrateur.</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::AccountsDialog</name>
+    <message>
+        <location filename="../../ui/app/accounts_dialog.cpp" line="+24"/>
+        <source>disabled</source>
+        <translation>désactivé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>locked until %1</source>
+        <translation>bloqué jusqu&apos;à %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>active</source>
+        <translation>actif</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>ExoRehab: accounts</source>
+        <translation>ExoRehab : comptes</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+8"/>
+        <location line="+26"/>
+        <source>User name</source>
+        <translation>Nom d&apos;utilisateur</translation>
+    </message>
+    <message>
+        <location line="-34"/>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+36"/>
+        <source>Role</source>
+        <translation>Rôle</translation>
+    </message>
+    <message>
+        <location line="-36"/>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>e.g. bnoel</source>
+        <translation>p. ex. bnoel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+26"/>
+        <source>Display name</source>
+        <translation>Nom affiché</translation>
+    </message>
+    <message>
+        <location line="-25"/>
+        <source>e.g. Bruno Noël</source>
+        <translation>p. ex. Bruno Noël</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+20"/>
+        <source>New password</source>
+        <translation>Nouveau mot de passe</translation>
+    </message>
+    <message>
+        <location line="-19"/>
+        <location line="+20"/>
+        <source>Password again</source>
+        <translation>Mot de passe (confirmation)</translation>
+    </message>
+    <message>
+        <location line="-12"/>
+        <source>Add the account</source>
+        <translation>Ajouter le compte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set this password for the selected account</source>
+        <translation>Donner ce mot de passe au compte sélectionné</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Disable the selected account</source>
+        <translation>Désactiver le compte sélectionné</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A disabled account cannot log in; the audit trail keeps its name.</source>
+        <translation>Un compte désactivé ne peut plus se connecter ; le journal d&apos;audit garde son nom.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Close</source>
+        <translation>Fermer</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>The accounts cannot be read: %1</source>
+        <translation>Les comptes ne peuvent pas être lus : %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Type the new password.</source>
+        <translation>Saisissez le nouveau mot de passe.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The two passwords are not the same.</source>
+        <translation>Les deux mots de passe ne sont pas identiques.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Saving…</source>
+        <translation>Enregistrement…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Not done: %1</source>
+        <translation>Non effectué : %1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Type the new account&apos;s user name and display name.</source>
+        <translation>Saisissez le nom d&apos;utilisateur et le nom affiché du nouveau compte.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Account %1 added.</source>
+        <translation>Compte %1 ajouté.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+13"/>
+        <source>Select the account in the table first.</source>
+        <translation>Sélectionnez d&apos;abord le compte dans le tableau.</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>New password set for %1.</source>
+        <translation>Nouveau mot de passe défini pour %1.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Account %1 disabled.</source>
+        <translation>Compte %1 désactivé.</translation>
     </message>
 </context>
 <context>
@@ -1159,7 +1309,7 @@
         <translation>Quitter</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>Type a user name.</source>
         <translation>Saisissez un nom d&apos;utilisateur.</translation>
     </message>
@@ -1179,7 +1329,7 @@
         <translation>Les deux mots de passe ne sont pas identiques.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The account was not created: %1</source>
         <translation>Le compte n&apos;a pas été créé : %1</translation>
     </message>
@@ -3746,7 +3896,12 @@ peak |u|</source>
         <translation>Se déconnecter</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+1"/>
+        <source>Accounts…</source>
+        <translation>Comptes…</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Nobody is logged in</source>
         <translation>Personne n&apos;est connecté</translation>
     </message>
@@ -3807,13 +3962,13 @@ peak |u|</source>
 <context>
     <name>exo::ui::WindowAccess</name>
     <message>
-        <location filename="../../ui/app/window_access.cpp" line="+38"/>
+        <location filename="../../ui/app/window_access.cpp" line="+41"/>
         <source>Audit</source>
         <translation>Audit</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <location line="+24"/>
+        <location line="+23"/>
+        <location line="+35"/>
         <source>Nobody is logged in. Log in to go on.</source>
         <translation>Personne n&apos;est connecté. Connectez-vous pour continuer.</translation>
     </message>
@@ -3828,7 +3983,7 @@ peak |u|</source>
         <translation>Une séance est en cours : arrêtez-la avant de vous déconnecter, ou verrouillez la fenêtre.</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+63"/>
         <source>The login could not be checked: %1</source>
         <translation>La connexion n&apos;a pas pu être vérifiée : %1</translation>
     </message>
@@ -3838,7 +3993,7 @@ peak |u|</source>
         <translation>Une séance est en cours : seul(e) %1 ou un administrateur peut déverrouiller maintenant.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>Unlock first to close ExoRehab.</source>
         <translation>Déverrouillez d&apos;abord pour fermer ExoRehab.</translation>
     </message>

@@ -2,6 +2,7 @@
 add_library(exorehab_ui STATIC
   account_requests.cpp
   account_text.cpp
+  accounts_dialog.cpp
   app_settings.cpp
   approach_estimate.cpp
   audit_page.cpp

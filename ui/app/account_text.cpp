@@ -21,6 +21,12 @@ QString AccountText::who(const accounts::Actor& actor) {
     return tr("%1 (%2)").arg(QString::fromStdString(actor.display_name), role(actor.role));
 }
 
+QString AccountText::clockTime(std::chrono::system_clock::time_point t) {
+    const QDateTime at = QDateTime::fromMSecsSinceEpoch(
+        std::chrono::duration_cast<std::chrono::milliseconds>(t.time_since_epoch()).count());
+    return QLocale().toString(at.toLocalTime().time(), QLocale::ShortFormat);
+}
+
 QString AccountText::login(const accounts::LoginResult& result) {
     switch (result.outcome) {
         case accounts::LoginOutcome::Ok:
@@ -31,12 +37,8 @@ QString AccountText::login(const accounts::LoginResult& result) {
         case accounts::LoginOutcome::LockedOut: {
             if (!result.locked_until)
                 return tr("Too many wrong passwords: this account is locked for a few minutes.");
-            const QDateTime until = QDateTime::fromMSecsSinceEpoch(
-                std::chrono::duration_cast<std::chrono::milliseconds>(
-                    result.locked_until->time_since_epoch())
-                    .count());
             return tr("Too many wrong passwords: this account is locked until %1.")
-                .arg(QLocale().toString(until.toLocalTime().time(), QLocale::ShortFormat));
+                .arg(clockTime(*result.locked_until));
         }
         case accounts::LoginOutcome::Disabled:
             return tr("This account is disabled. Ask an administrator.");

@@ -2,6 +2,7 @@
 // Accounts in the user's words: roles, who is logged in, the answer to a login, what a new
 // password lacks, and a refusal for the role. The layers below give these as data (enums,
 // times, the policy's constants); the words are here, through tr().
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ class AccountText {
     static QString role(accounts::Role role);
     // "Anna Martin (therapist)"
     static QString who(const accounts::Actor& actor);
+    // A lock-out's end in local time, the locale's short format ("14:05").
+    static QString clockTime(std::chrono::system_clock::time_point t);
     // Empty when Ok. Never says whether the name or the password was wrong.
     static QString login(const accounts::LoginResult& result);
     // What the new password lacks, one line each; empty when the policy accepts it.

@@ -21,13 +21,16 @@ UserBar::UserBar(QWidget* parent) : QWidget(parent) {
         tr("Cover the window until you type your password again. A running "
            "session goes on."));
     logout_ = makeButton(QStringLiteral("userLogoutButton"), tr("Log out"), this);
+    accounts_ = makeButton(QStringLiteral("userAccountsButton"), tr("Accounts…"), this);
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(0, 0, 0, 0);
+    row->addWidget(accounts_);
     row->addWidget(who_);
     row->addWidget(lock_);
     row->addWidget(logout_);
     connect(lock_, &QPushButton::clicked, this, &UserBar::lockRequested);
     connect(logout_, &QPushButton::clicked, this, &UserBar::logoutRequested);
+    connect(accounts_, &QPushButton::clicked, this, &UserBar::accountsRequested);
     setWho(QString());
 }
 

@@ -2,6 +2,7 @@
 
 #include <QCloseEvent>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
@@ -9,6 +10,7 @@
 
 #include "ui/app/account_requests.h"
 #include "ui/app/account_text.h"
+#include "ui/app/accounts_dialog.h"
 #include "ui/app/app_settings.h"
 #include "ui/app/audit_page.h"
 #include "ui/app/current_user.h"
@@ -16,6 +18,7 @@
 #include "ui/app/lock_screen.h"
 #include "ui/app/login_form.h"
 #include "ui/app/main_window.h"
+#include "ui/app/role_gate.h"
 #include "ui/app/session_page.h"
 #include "ui/app/session_state_bar.h"
 #include "ui/app/user_bar.h"
@@ -42,6 +45,7 @@ WindowAccess::WindowAccess(MainWindow& window, AppContext& context)
 
     connect(bar_, &UserBar::lockRequested, this, &WindowAccess::lock);
     connect(bar_, &UserBar::logoutRequested, this, &WindowAccess::logOut);
+    connect(bar_, &UserBar::accountsRequested, this, &WindowAccess::openAccounts);
     connect(idle_, &IdleWatcher::idle, this, &WindowAccess::lock);
     connect(session_line_, &QTimer::timeout, this, &WindowAccess::showSessionLine);
     connect(lock_->form(), &LoginForm::submitted, this, &WindowAccess::tryUnlock);
@@ -65,6 +69,17 @@ WindowAccess::~WindowAccess() = default;
 void WindowAccess::setIdleTimeout(std::chrono::milliseconds timeout) { idle_->setTimeout(timeout); }
 std::chrono::milliseconds WindowAccess::idleTimeout() const { return idle_->timeout(); }
 bool WindowAccess::locked() const { return lock_->isLocked(); }
+
+AccountsDialog* WindowAccess::accountsDialog() const { return accounts_; }
+
+void WindowAccess::openAccounts() {
+    if (!context_.user.may(accounts::Permission::ManageAccounts)) return;
+    if (accounts_ == nullptr) {
+        accounts_ = new AccountsDialog(context_, &window_);
+        accounts_->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    accounts_->open();
+}
 
 void WindowAccess::lock() {
     if (!context_.user.signedIn() || locked()) return;
@@ -170,6 +185,8 @@ void WindowAccess::accept(const accounts::Actor& actor) {
 
 void WindowAccess::applyRole() {
     bar_->setWho(context_.user.who());
+    gateByRole(bar_->accountsButton(), context_.user, accounts::Permission::ManageAccounts);
+    if (accounts_ && !context_.user.may(accounts::Permission::ManageAccounts)) accounts_->close();
     const int audit = window_.pages()->indexOf(audit_);
     const bool may_audit = context_.user.may(accounts::Permission::ViewAudit);
     window_.pages()->setTabVisible(audit, may_audit);

@@ -19,6 +19,7 @@ class QTimer;
 
 namespace exo::ui {
 
+class AccountsDialog;
 class AuditPage;
 class IdleWatcher;
 class LockScreen;
@@ -43,6 +44,9 @@ class WindowAccess : public QObject {
     LockScreen* lockScreen() const { return lock_; }
     UserBar* userBar() const { return bar_; }
     AuditPage* auditPage() const { return audit_; }
+    // The open Accounts dialog, if any (administrators open it from the user bar).
+    AccountsDialog* accountsDialog() const;
+    void openAccounts();
 
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -63,6 +67,7 @@ class WindowAccess : public QObject {
     IdleWatcher* idle_ = nullptr;
     AuditPage* audit_ = nullptr;
     QTimer* session_line_ = nullptr;
+    QPointer<AccountsDialog> accounts_;
     QString locked_user_;  // whose lock it is; empty: logged out
 };
 

@@ -1,7 +1,7 @@
 // exorehab_ui_screenshots OUTDIR [en|fr]: the main window over a seeded database in a
 // temporary HOME, logged in as an administrator, each page (and the subject form with a
 // fault, an exercise that does not fit) saved as PNG, then the first-administrator and
-// login dialogs and the lock screen over a running session, for looking at them as a
+// login dialogs, the accounts and the lock screen over a running session, for looking at them as a
 // therapist would. Run it under xvfb-run (or QT_QPA_PLATFORM=offscreen). Not a test: it
 // asserts nothing.
 #include <cstdio>
@@ -20,6 +20,7 @@
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "services/records/subject_records.h"
+#include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/first_admin_dialog.h"
 #include "ui/app/lock_screen.h"
@@ -119,6 +120,10 @@ void accountScreens(ui::test::UiAppFixture& f, const QString& prefix) {
         save(&login, prefix + "-login.png");
     }
     ui::MainWindow& w = f.window();
+    w.access()->openAccounts();
+    f.settle();
+    save(w.access()->accountsDialog(), prefix + "-accounts.png");
+    w.access()->accountsDialog()->close();
     ui::SessionPage* session = w.sessionPage();
     w.pages()->setCurrentWidget(session);
     session->refresh();

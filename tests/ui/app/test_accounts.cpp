@@ -8,9 +8,11 @@
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTest>
 
 #include "db/audit_actions.h"
+#include "ui/app/accounts_dialog.h"
 #include "ui/app/audit_page.h"
 #include "ui/app/audit_table_model.h"
 #include "ui/app/first_admin_dialog.h"
@@ -37,9 +39,7 @@ T* child(QWidget* parent, const char* name) {
 }
 
 void fill(QWidget* parent, const char* name, const QString& text) {
-    auto* edit = child<QLineEdit>(parent, name);
-    edit->clear();
-    QTest::keyClicks(edit, text);
+    child<QLineEdit>(parent, name)->setText(text);  // keyClicks types ASCII only
 }
 
 bool anyMainWindow() {
@@ -67,6 +67,7 @@ class AccountTests : public QObject {
     void therapistSeesAdministratorActionsDisabledWithTheReason();
     void lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle();
     void auditPageListsTheLoginAndTheChainVerifies();
+    void administratorAddsResetsAndDisablesAnAccount();
 
   private:
     UiAppFixture fixture_;
@@ -167,12 +168,16 @@ void AccountTests::therapistSeesAdministratorActionsDisabledWithTheReason() {
     const int audit = w.pages()->indexOf(w.access()->auditPage());
     QVERIFY(audit >= 0);
     QVERIFY(!w.pages()->isTabVisible(audit));
+    auto* accounts = fixture_.find<QPushButton>(QStringLiteral("userAccountsButton"));
+    QVERIFY(!accounts->isEnabled());
+    QCOMPARE(accounts->toolTip(), QStringLiteral("Needs the administrator role"));
 
     // The administrator sees both.
     fixture_.logIn(kAdminName, kAdminPassword);
     QVERIFY(archive->isEnabled());
     QVERIFY(archive->toolTip().isEmpty());
     QVERIFY(w.pages()->isTabVisible(audit));
+    QVERIFY(accounts->isEnabled());
 }
 
 void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
@@ -264,6 +269,66 @@ void AccountTests::auditPageListsTheLoginAndTheChainVerifies() {
     QCOMPARE(verified.at(0).at(0).toBool(), false);
     const QString tampered = child<QLabel>(page, "auditVerifyResult")->text();
     QVERIFY2(tampered.contains(QStringLiteral("row 2 does not match")), qPrintable(tampered));
+}
+
+void AccountTests::administratorAddsResetsAndDisablesAnAccount() {
+    fixture_.setUp();
+    MainWindow& w = fixture_.window();
+    QTest::mouseClick(fixture_.find<QPushButton>(QStringLiteral("userAccountsButton")),
+                      Qt::LeftButton);
+    AccountsDialog* d = w.access()->accountsDialog();
+    QVERIFY(d != nullptr);
+    QTRY_VERIFY(d->isVisible());
+    auto* table = child<QTableWidget>(d, "accountsTable");
+    QTRY_COMPARE(table->rowCount(), 1);  // the administrator
+    QSignalSpy changed(d, &AccountsDialog::changed);
+    fill(d, "accountUserEdit", QStringLiteral("bnoel"));
+    fill(d, "accountDisplayEdit", QStringLiteral("Bruno Noël"));
+    fill(d, "accountPasswordEdit", QStringLiteral("bnoel"));
+    fill(d, "accountRepeatEdit", QStringLiteral("bnoel"));
+    QTest::mouseClick(child<QPushButton>(d, "accountAddButton"), Qt::LeftButton);
+    QVERIFY(child<QLabel>(d, "accountPasswordError")->isVisible());
+    QCOMPARE(changed.count(), 0);  // refused at the field, nothing sent
+    fill(d, "accountPasswordEdit", QStringLiteral("first-password-1"));
+    fill(d, "accountRepeatEdit", QStringLiteral("first-password-1"));
+    QTest::mouseClick(child<QPushButton>(d, "accountAddButton"), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 1, 10000);
+    QVERIFY2(changed.at(0).at(0).toBool(), qPrintable(child<QLabel>(d, "accountsMessage")->text()));
+    QTRY_COMPARE(table->rowCount(), 2);
+    int row = -1;
+    for (int r = 0; r < table->rowCount(); ++r)
+        if (table->item(r, 0)->text() == QStringLiteral("bnoel")) row = r;
+    QVERIFY(row >= 0);
+    QCOMPARE(table->item(row, 2)->text(), QStringLiteral("therapist"));
+    QCOMPARE(table->item(row, 3)->text(), QStringLiteral("active"));
+
+    // A new password for them, then disabled: they can no longer log in.
+    table->selectRow(row);
+    fill(d, "accountPasswordEdit", QStringLiteral("second-password-2"));
+    fill(d, "accountRepeatEdit", QStringLiteral("second-password-2"));
+    QTest::mouseClick(child<QPushButton>(d, "accountSetPasswordButton"), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 2, 10000);
+    QVERIFY(changed.at(1).at(0).toBool());
+    fixture_.settle();  // the table read again
+    for (int r = 0; r < table->rowCount(); ++r)
+        if (table->item(r, 0)->text() == QStringLiteral("bnoel")) table->selectRow(r);
+    QTest::mouseClick(child<QPushButton>(d, "accountDisableButton"), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 3, 10000);
+    QVERIFY(changed.at(2).at(0).toBool());
+    fixture_.settle();
+    bool disabled = false;
+    for (int r = 0; r < table->rowCount(); ++r)
+        if (table->item(r, 0)->text() == QStringLiteral("bnoel"))
+            disabled = table->item(r, 3)->text() == QStringLiteral("disabled");
+    QVERIFY(disabled);
+    LoginDialog login(fixture_.context());
+    login.open();
+    login.form()->setUserName(QStringLiteral("bnoel"));
+    login.form()->passwordEdit()->setText(QStringLiteral("second-password-2"));
+    QTest::mouseClick(login.form()->button(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!login.form()->message().isEmpty(), 10000);
+    QVERIFY2(login.form()->message().contains(QStringLiteral("disabled")),
+             qPrintable(login.form()->message()));
 }
 
 }  // namespace exo::ui::test
