@@ -25,6 +25,14 @@ target_sources(exorehab_cli_commands PRIVATE
 )
 target_link_libraries(exorehab_cli_commands PUBLIC exorehab_db)
 
+# Who acts: --user and the password (db_cli.cpp), the accounts and the audit trail.
+target_sources(exorehab_cli_commands PRIVATE
+  password_input.cpp
+  user_command.cpp
+  audit_command.cpp
+)
+target_link_libraries(exorehab_cli_commands PUBLIC exorehab_accounts exorehab_records)
+
 add_executable(exorehab-cli main.cpp)
 target_link_libraries(exorehab-cli PRIVATE exorehab_cli_commands exorehab_warnings)
 

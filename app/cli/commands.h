@@ -20,5 +20,8 @@ void addExerciseCommand(CLI::App& app);
 void addSessionCommand(CLI::App& app);
 // The PDF reports (ui/report): report --session N | --subject CODE --pdf FILE.
 void addReportCommand(CLI::App& app);
+// Local accounts (user add|list|disable|passwd) and the audit trail (audit verify|list).
+void addUserCommand(CLI::App& app);
+void addAuditCommand(CLI::App& app);
 
 }  // namespace exo::cli

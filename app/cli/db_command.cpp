@@ -13,6 +13,7 @@
 #include "db/statement.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/telemetry_compaction.h"
+#include "services/records/session_records.h"
 
 namespace exo::cli {
 namespace {
@@ -39,8 +40,10 @@ void runDbInit(const std::string& path) {
 
 void runImportRescue(const std::string& rescue_path, const std::string& path) {
     db::openRescueFile(rescue_path);  // refused before any database file is made
-    db::Database database = openDatabase(path);
-    const db::RescueImport r = db::importRescue(database, rescue_path, PlantParams{}.limits);
+    OpenedDatabase opened = openDatabaseAs(path);
+    db::Database& database = opened.database;
+    const db::RescueImport r =
+        records::importRescue(database, opened.actor, rescue_path, PlantParams{}.limits);
     fmt::print("{}: session {} of subject {} ({}{}) imported into {} as session {}: {}\n",
                rescue_path, r.lost_session_id, r.subject_code, r.exercise_name,
                r.exercise_created ? ", exercise created" : "", database.path(), r.session_id,

@@ -9,6 +9,7 @@
 #include "app/cli/db_cli.h"
 #include "core/config/exercise_file.h"
 #include "db/exercise_repository.h"
+#include "services/records/exercise_records.h"
 
 namespace exo::cli {
 namespace {
@@ -23,13 +24,14 @@ struct ExerciseOptions {
 };
 
 void runAdd(const ExerciseOptions& o) {
-    db::Database database = openDatabase(o.db);
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    db::Database& database = opened.database;
     db::ExerciseRecord r;
     r.exercise = loadExerciseFile(o.file);
     r.exercise.name = o.name;  // the stored name is --name, whatever the file says
     r.ramp_in_s = o.ramp_in ? *o.ramp_in : r.exercise.ramp_in;
     r.notes = o.notes;
-    db::ExerciseRepository(database.connection()).add(r, PlantParams{}.limits);
+    records::ExerciseRecords(database.connection(), opened.actor).add(r, PlantParams{}.limits);
     fmt::print("exercise {} added to {}\n", o.name, database.path());
 }
 

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     exo::cli::addExerciseCommand(app);
     exo::cli::addSessionCommand(app);
     exo::cli::addReportCommand(app);
+    exo::cli::addUserCommand(app);
+    exo::cli::addAuditCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
+#include "services/records/session_records.h"
 #include "ui/report/progress_report.h"
 #include "ui/report/session_report.h"
 
@@ -40,18 +41,24 @@ void runReport(const ReportOptions& o) {
             "give either --session N (one session's report) or --subject CODE (the subject's "
             "progress report)");
     }
-    db::Database database = openDatabase(o.db);
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    db::Database& database = opened.database;
+    records::requireExport(opened.actor);
     const auto app = guiApplication();
     const QString path = QString::fromStdString(o.pdf);
     if (o.session) {
         const auto data = report::loadSessionReportData(database, *o.session);
         const auto layout = ui::writeSessionReport(data, path);
+        records::recordReportExport(database.connection(), opened.actor,
+                                    {o.session, std::nullopt, o.pdf});
         fmt::print("session {} ({}): report of {} pages written to {}\n", *o.session,
                    data.session.subject_code, layout.pages, o.pdf);
         return;
     }
     const auto data = report::loadProgressReportData(database, *o.subject);
     const auto layout = ui::writeProgressReport(data, path);
+    records::recordReportExport(database.connection(), opened.actor,
+                                {std::nullopt, o.subject, o.pdf});
     fmt::print("subject {}: progress report over {} sessions, {} pages, written to {}\n",
                *o.subject, data.sessions.size(), layout.pages, o.pdf);
 }

@@ -9,6 +9,7 @@
 #include "app/cli/db_cli.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
+#include "services/records/session_records.h"
 #include "services/session/session_export.h"
 
 namespace exo::cli {
@@ -95,17 +96,18 @@ void runShow(const SessionOptions& o) {
 }
 
 void runExport(const SessionOptions& o) {
-    db::Database database = openDatabase(o.db);
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    db::Database& database = opened.database;
     if (o.csv.empty() && o.json_file.empty()) {
         throw std::invalid_argument(
             "give --csv FILE (the 1 kHz log), --json FILE (the summary) or both");
     }
     if (!o.json_file.empty()) {
-        services::exportSessionJson(database, o.id, o.json_file);
+        records::exportSessionJson(database, opened.actor, o.id, o.json_file);
         fmt::print("session {}: summary written to {}\n", o.id, o.json_file);
     }
     if (o.csv.empty()) return;
-    const std::int64_t rows = services::exportSessionCsv(database, o.id, o.csv);
+    const std::int64_t rows = records::exportSessionCsv(database, opened.actor, o.id, o.csv);
     fmt::print("session {}: {} rows written to {}\n", o.id, rows, o.csv);
 }
 

@@ -11,6 +11,7 @@
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
+#include "services/accounts/permission_denied.h"
 #include "services/session/session_service.h"
 
 namespace exo::cli {
@@ -55,7 +56,10 @@ void printStartingWeights(const SessionRunOptions& o, const db::RecordedSession&
 
 void runSessionRun(SessionRunOptions o) {
     setUpLogging(false);
-    db::Database database = openDatabase(o.db);
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    db::Database& database = opened.database;
+    accounts::require(opened.actor, accounts::Permission::RunSession);
+    o.session.user = accounts::auditUser(opened.actor);
     const services::StoredRun stored =
         services::resolveStoredRun(database, o.subject, o.exercise, o.request);
     auto controller = makeController(stored.run.config, stored.run.plant);

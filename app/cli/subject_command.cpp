@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
 #include "db/subject_repository.h"
+#include "services/records/subject_records.h"
 
 namespace exo::cli {
 namespace {
@@ -44,13 +45,15 @@ nlohmann::json toJson(const db::Subject& s) {
 }
 
 void runAdd(SubjectOptions& o) {
-    db::Database database = openDatabase(o.db);
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    db::Database& database = opened.database;
     o.subject.sex = o.sex.empty() ? '?' : o.sex[0];
     if (!o.dominant_side.empty()) o.subject.dominant_side = o.dominant_side;
     if (!o.rom_shoulder.empty())
         o.subject.rom[0] = db::RangeOfMotion{o.rom_shoulder[0], o.rom_shoulder[1]};
     if (!o.rom_elbow.empty()) o.subject.rom[1] = db::RangeOfMotion{o.rom_elbow[0], o.rom_elbow[1]};
-    db::SubjectRepository(database.connection()).add(o.subject, PlantParams{}.limits);
+    records::SubjectRecords(database.connection(), opened.actor)
+        .add(o.subject, PlantParams{}.limits);
     fmt::print("subject {} added to {}\n", o.subject.code, database.path());
 }
 
@@ -77,8 +80,9 @@ void runShow(const SubjectOptions& o) {
 }
 
 void runArchive(const SubjectOptions& o) {
-    db::Database database = openDatabase(o.db);
-    db::SubjectRepository(database.connection()).setArchived(o.code, !o.unarchive);
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    records::SubjectRecords(opened.database.connection(), opened.actor)
+        .setArchived(o.code, !o.unarchive);
     fmt::print("subject {} {}\n", o.code, o.unarchive ? "unarchived" : "archived");
 }
 

@@ -62,7 +62,9 @@ void checkUserName(const std::string& user_name) {
 }
 
 AccountService::AccountService(db::Connection& connection, Clock clock, PasswordCost cost)
-    : c_(connection), clock_(std::move(clock)), cost_(cost) {}
+    : c_(connection), clock_(std::move(clock)), cost_(cost) {
+    if (!clock_) clock_ = [] { return std::chrono::system_clock::now(); };
+}
 
 bool AccountService::hasAccounts() const {
     return db::AccountRepository(c_).realAccountCount() > 0;

@@ -49,7 +49,8 @@ struct LoginResult {
 
 class AccountService {
   public:
-    // `cost`: the Argon2id cost of new hashes (kTestCost in tests only).
+    // `clock`: the time of lock-outs and trail rows (empty: the system clock); `cost`: the
+    // Argon2id cost of new hashes (kTestCost in tests only).
     explicit AccountService(
         db::Connection& connection, Clock clock = [] { return std::chrono::system_clock::now(); },
         PasswordCost cost = kLoginCost);

@@ -180,6 +180,7 @@ nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_i
             {"ended_at", textOrNull(r.ended_at)},
             {"end_reason", textOrNull(r.end_reason)},
             {"note", r.note},
+            {"therapist", {{"user_name", r.user_name}, {"display_name", r.user_display_name}}},
             {"initial_weights", weights},
             {"log",
              {{"samples", totals.samples},

@@ -28,9 +28,10 @@ std::string csvUnit(const std::string& column);
 std::string csvUnitsLine(const std::vector<std::string>& columns);
 
 // {id, subject, exercise, controller, backend, realtime, status, started_at, ended_at,
-//  end_reason, note, initial_weights {id, version, learned_in_session} | null,
-//  log {samples, chunks, t_last, first_cycle, last_cycle}, metrics (summaryToJson keys),
-//  timing, events [{t, code, message[, joint]}], exercise_snapshot, config_snapshot}.
+//  end_reason, note, therapist {user_name, display_name}, initial_weights {id, version,
+//  learned_in_session} | null, log {samples, chunks, t_last, first_cycle, last_cycle}, metrics
+//  (summaryToJson keys), timing, events [{t, code, message[, joint]}], exercise_snapshot,
+//  config_snapshot}.
 // Throws std::invalid_argument for an unknown session.
 nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_id);
 // A stored session's events as eventToJson writes them ({t, code, message, joint}).

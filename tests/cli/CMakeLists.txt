@@ -38,3 +38,11 @@ foreach(case IN ITEMS can_backend_without_kernel_support can_emulated_session)
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS "cli;hal")
 endforeach()
+
+# Accounts, --user and the audit trail (issue 20).
+foreach(case IN ITEMS accounts_users accounts_audit_tamper accounts_no_secrets)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/accounts_cli_test.sh ${case}
+            $<TARGET_FILE:exorehab-cli> ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db")
+endforeach()

@@ -2,6 +2,9 @@
 
 #include <fstream>
 
+#include "db/account_repository.h"
+#include "db/audit_log.h"
+#include "db/audit_user.h"
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/migrations.h"
@@ -239,6 +242,65 @@ TEST(DefaultPath, IsUnderXdgDataHomeAndItsFolderIsCreated) {
     } else {
         ::unsetenv("XDG_DATA_HOME");
     }
+}
+
+}  // namespace
+}  // namespace exo::db
+
+namespace exo::db {
+namespace {
+
+// Version 7 adds accounts and the audit trail: the sessions of a version-6 file are
+// attributed to the "before accounts" pseudo-user, who cannot log in; the trail starts empty
+// and verifies; new sessions name their user.
+TEST(Migrations, AccountsAttributeOlderSessionsToThePseudoUser) {
+    test::TempDir dir;
+    const std::string path = dir.file("v6.sqlite");
+    {
+        Connection c(path, Connection::Mode::ReadWriteCreate);
+        ASSERT_EQ(migrate(c, 6), 6);
+        c.exec(
+            "INSERT INTO subject (code, sex, birth_year, body_mass_kg, height_m) "
+            "VALUES ('OLD-1', 'F', 1970, 60, 1.6)");
+        for (int i = 0; i < 3; ++i) {
+            c.exec(
+                "INSERT INTO session (subject_id, exercise_name, exercise_snapshot, "
+                "controller_kind, config_snapshot, backend, realtime, status, ended_at) "
+                "VALUES (1, 'paper', '', 'nn-itsm', '', 'sim', 0, 'completed', 'x')");
+        }
+    }
+    Database db(path);
+    EXPECT_EQ(db.openReport().version_before, 6);
+    EXPECT_EQ(db.openReport().version_after, latestSchemaVersion());
+    const auto sessions = SessionRepository(db.connection()).list();
+    ASSERT_EQ(sessions.size(), 3u);
+    for (const auto& s : sessions) {
+        EXPECT_EQ(s.user_id, kBeforeAccountsUserId);
+        EXPECT_EQ(s.user_name, kBeforeAccountsUserName);
+        EXPECT_EQ(s.user_display_name, kBeforeAccountsDisplayName);
+    }
+    AccountRepository accounts(db.connection());
+    EXPECT_EQ(accounts.realAccountCount(), 0);
+    const auto pseudo = accounts.findById(kBeforeAccountsUserId);
+    ASSERT_TRUE(pseudo);
+    EXPECT_TRUE(pseudo->disabled);
+    EXPECT_TRUE(pseudo->password_hash.empty());
+    EXPECT_TRUE(audit::verify(db.connection()).ok);
+    EXPECT_EQ(db.connection().queryInt("SELECT count(*) FROM pragma_foreign_key_check"), 0);
+
+    AccountRow anna;
+    anna.user_name = "anna";
+    anna.display_name = "Anna";
+    anna.role = "therapist";
+    anna.password_hash = "$argon2id$v=19$m=8,t=1,p=1$x$y";
+    SessionStart start;
+    start.subject_id = sessions[0].subject_id;
+    start.exercise_name = "paper";
+    start.controller_kind = "nn-itsm";
+    start.backend = "sim";
+    start.user_id = accounts.insert(anna);
+    const std::int64_t id = SessionRepository(db.connection()).begin(start);
+    EXPECT_EQ(SessionRepository(db.connection()).get(id).user_name, "anna");
 }
 
 }  // namespace

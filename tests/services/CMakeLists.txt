@@ -20,3 +20,12 @@ target_compile_definitions(exorehab_services_tests
 # test_config_file: the defaults' file is the build tree's copy.
 add_dependencies(exorehab_services_tests exorehab_build_tree_resources)
 gtest_discover_tests(exorehab_services_tests PROPERTIES LABELS services DISCOVERY_TIMEOUT 60)
+
+# Accounts, roles and the audit trail through the shared services (issue 20).
+add_executable(exorehab_accounts_tests
+  test_accounts.cpp
+  test_audited_day.cpp
+)
+target_link_libraries(exorehab_accounts_tests PRIVATE exorehab_records exorehab_services
+  GTest::gtest_main exorehab_warnings)
+gtest_discover_tests(exorehab_accounts_tests PROPERTIES LABELS services DISCOVERY_TIMEOUT 60)
