@@ -186,6 +186,8 @@ void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
     MainWindow& w = fixture_.window();
     LockScreen* lock = w.access()->lockScreen();
     QVERIFY(!lock->isVisible());
+    // The default idle time before the lock (the setting security/idle_lock_minutes).
+    QCOMPARE(w.access()->idleTimeout(), std::chrono::milliseconds(std::chrono::minutes(15)));
     auto* lock_button = fixture_.find<QPushButton>(QStringLiteral("userLockButton"));
     QVERIFY(lock_button->isVisible() && lock_button->isEnabled());
     QTest::mouseClick(lock_button, Qt::LeftButton);
