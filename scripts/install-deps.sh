@@ -7,6 +7,8 @@ packages=(
   libboost-dev
   libsqlite3-dev zlib1g-dev  # db/: the session database
   libzstd-dev  # db/: telemetry chunk layout 3 (zstd; zlib still reads layouts 1 and 2)
+  libsodium-dev  # db/, services/accounts: SHA-256 of the audit chain, Argon2id passwords
+  sqlite3  # tests/cli: the audit tampering tests edit the file with the sqlite3 shell
   libgtest-dev libbenchmark-dev
   qt6-base-dev qt6-tools-dev qt6-l10n-tools  # ui/, app/gui: Widgets, Test, linguist tools
   fonts-dejavu-core  # text on the offscreen platform (fontconfig)

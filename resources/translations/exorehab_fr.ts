@@ -1115,7 +1115,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+339"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+283"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -1747,7 +1747,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+78"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+79"/>
         <source>ENDED EARLY: a fault ended the exercise before its end and the arm was returned to rest: %1. </source>
         <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
     </message>
@@ -1970,6 +1970,16 @@ peak |u|</source>
     </message>
     <message>
         <location line="+3"/>
+        <source>Run by</source>
+        <translation>Menée par</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(before accounts)</source>
+        <translation>(avant les comptes)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>

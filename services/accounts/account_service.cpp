@@ -194,11 +194,13 @@ LoginResult AccountService::login(const std::string& user_name, const std::strin
     if (row && row->id == db::kBeforeAccountsUserId) row.reset();  // it cannot log in
     const auto record = [&](const char* what, nlohmann::json changes) {
         db::AuditRecord r;
+        // A name that is no account is not kept: it may be a password typed in the wrong field.
+        const std::string name = row ? user_name : std::string(kUnknownUserName);
         if (row) r.user_id = row->id;
-        r.user_name = user_name;
+        r.user_name = name;
         r.action = what;
         r.object_type = db::audit_object::kAccount;
-        r.object_id = user_name;
+        r.object_id = name;
         changes["via"] = via;
         r.changes = changes.dump();
         r.at = now;

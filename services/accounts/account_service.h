@@ -20,6 +20,9 @@ namespace exo::accounts {
 
 using Clock = std::function<std::chrono::system_clock::time_point()>;
 
+// How the trail names a failed login with a user name that is no account.
+inline constexpr const char* kUnknownUserName = "(unknown)";
+
 // Failed attempts in a row that lock an account, and for how long.
 inline constexpr int kMaxFailedLogins = 5;
 inline constexpr std::chrono::minutes kLockoutDuration{5};

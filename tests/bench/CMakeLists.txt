@@ -50,3 +50,12 @@ set_tests_properties(bench.report_smoke PROPERTIES LABELS "bench;ui;report" TIME
 #   build/tests/bench/exorehab_plot_memory --minutes 30
 add_executable(exorehab_plot_memory plot_memory.cpp)
 target_link_libraries(exorehab_plot_memory PRIVATE exorehab_ui Qt6::Widgets exorehab_warnings)
+
+# Accounts and the audit trail (issue 20): ms per login at the chosen Argon2id cost, the
+# audit trail's time and bytes per event.
+#   build/tests/bench/exorehab_accounts_bench --benchmark_min_time=2
+add_executable(exorehab_accounts_bench bench_accounts.cpp)
+target_link_libraries(exorehab_accounts_bench PRIVATE exorehab_accounts benchmark::benchmark
+  exorehab_warnings)
+add_test(NAME bench.accounts_smoke COMMAND exorehab_accounts_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.accounts_smoke PROPERTIES LABELS "bench;db")

@@ -40,7 +40,7 @@ deb)
     depends=$(sed -n 's/^ Depends: //p' "$work/info.txt")
     tr ',' '\n' <<<"$depends" | sed 's/^ *//; s/ .*//' >"$work/depends.txt"
     for lib in libc6 libstdc++6 libqt6widgets6 libqt6gui6 libqt6core6 libsqlite3-0 \
-        libyaml-cpp0.7 libzstd1; do
+        libyaml-cpp0.7 libzstd1 libsodium23; do
         grep -qxF "$lib" "$work/depends.txt" || fail "Depends lacks $lib: $depends"
     done
     dpkg-deb -c "$deb" >"$work/contents.txt" || fail "dpkg-deb -c $deb"

@@ -102,6 +102,13 @@ TEST_F(AccountsTest, AWrongPasswordIsRefusedAndRecorded) {
     EXPECT_EQ(service_.login("nobody", "a long passphrase").outcome, LoginOutcome::UnknownUser);
     EXPECT_EQ(service_.login("before-accounts", "").outcome, LoginOutcome::UnknownUser);
     EXPECT_EQ(rowsWith(db::audit_action::kLoginFailed), 3u);
+    // A name that is no account is not kept (it may be a password in the wrong field).
+    EXPECT_TRUE(
+        db::audit::list(database_.connection(), {std::nullopt, "nobody", std::nullopt}).empty());
+    EXPECT_EQ(
+        db::audit::list(database_.connection(), {std::nullopt, kUnknownUserName, std::nullopt})
+            .size(),
+        2u);
     const LoginResult ok = service_.login("root", "a long passphrase");
     ASSERT_TRUE(ok.ok()) << ok.message;
     EXPECT_EQ(ok.actor->user_name, "root");

@@ -1,5 +1,6 @@
 #include "ui/report/session_report_tables.h"
 
+#include "db/audit_user.h"
 #include "services/session/event_lines.h"
 #include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
@@ -132,6 +133,10 @@ TextTable session(const report::SessionReportData& d) {
           Tr::tr("exercise %1 s; recorded %2 s (%3 samples)")
               .arg(fixed(number(d.metrics, "duration_s"), 1), fixed(f.t_last - f.t_first, 1))
               .arg(f.samples)},
+         {Tr::tr("Run by"),
+          r.user_id == db::kBeforeAccountsUserId
+              ? Tr::tr("(before accounts)")
+              : QStringLiteral("%1 (%2)").arg(qs(r.user_display_name), qs(r.user_name))},
          {Tr::tr("Exercise"), qs(r.exercise_name)},
          {Tr::tr("Controller"), qs(r.controller_kind)},
          {Tr::tr("Backend"), qs(r.backend) + (r.realtime ? Tr::tr(", paced at the control rate")
