@@ -74,7 +74,7 @@ class AccountService {
     // Throws std::invalid_argument for an unknown name.
     AccountInfo get(const std::string& user_name) const;
     // Disabled accounts cannot log in; they stay, as the audit trail names them. Refuses to
-    // disable the last enabled administrator, and oneself.
+    // disable oneself (so the acting administrator always remains: never none left).
     void disable(const Actor& by, const std::string& user_name);
     // One's own password: any role; another's: an administrator. Clears a lock-out.
     void changePassword(const Actor& by, const std::string& user_name,

@@ -133,6 +133,16 @@ TEST_F(AccountsTest, FiveFailuresLockTheAccountForFiveMinutes) {
     EXPECT_TRUE(service_.login("root", "a long passphrase").ok());
     // The count starts again from zero.
     EXPECT_EQ(service_.login("root", "guess").attempts_left, kMaxFailedLogins - 1);
+    // A new password set by an administrator ends a lock-out at once.
+    const Actor anna = service_.addAccount(*service_.login("root", "a long passphrase").actor,
+                                           "anna", "", Role::Therapist, "anna's passphrase");
+    for (int i = 0; i < kMaxFailedLogins; ++i) (void)service_.login("anna", "guess");
+    EXPECT_EQ(service_.login("anna", "anna's passphrase").outcome, LoginOutcome::LockedOut);
+    EXPECT_TRUE(service_.get("anna").locked_until);
+    service_.changePassword(*service_.login("root", "a long passphrase").actor, "anna",
+                            "anna's second passphrase");
+    EXPECT_TRUE(service_.login("anna", "anna's second passphrase").ok());
+    EXPECT_EQ(anna.role, Role::Therapist);
 }
 
 TEST_F(AccountsTest, ATherapistIsRefusedAnAdministratorsActionWithTheRoleItNeeds) {
