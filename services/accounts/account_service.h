@@ -20,6 +20,9 @@ namespace exo::accounts {
 
 using Clock = std::function<std::chrono::system_clock::time_point()>;
 
+// How the trail names a failed login with a user name that is no account.
+inline constexpr const char* kUnknownUserName = "(unknown)";
+
 // Failed attempts in a row that lock an account, and for how long.
 inline constexpr int kMaxFailedLogins = 5;
 inline constexpr std::chrono::minutes kLockoutDuration{5};
@@ -71,7 +74,7 @@ class AccountService {
     // Throws std::invalid_argument for an unknown name.
     AccountInfo get(const std::string& user_name) const;
     // Disabled accounts cannot log in; they stay, as the audit trail names them. Refuses to
-    // disable the last enabled administrator, and oneself.
+    // disable oneself (so the acting administrator always remains: never none left).
     void disable(const Actor& by, const std::string& user_name);
     // One's own password: any role; another's: an administrator. Clears a lock-out.
     void changePassword(const Actor& by, const std::string& user_name,

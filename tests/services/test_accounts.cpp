@@ -102,6 +102,13 @@ TEST_F(AccountsTest, AWrongPasswordIsRefusedAndRecorded) {
     EXPECT_EQ(service_.login("nobody", "a long passphrase").outcome, LoginOutcome::UnknownUser);
     EXPECT_EQ(service_.login("before-accounts", "").outcome, LoginOutcome::UnknownUser);
     EXPECT_EQ(rowsWith(db::audit_action::kLoginFailed), 3u);
+    // A name that is no account is not kept (it may be a password in the wrong field).
+    EXPECT_TRUE(
+        db::audit::list(database_.connection(), {std::nullopt, "nobody", std::nullopt}).empty());
+    EXPECT_EQ(
+        db::audit::list(database_.connection(), {std::nullopt, kUnknownUserName, std::nullopt})
+            .size(),
+        2u);
     const LoginResult ok = service_.login("root", "a long passphrase");
     ASSERT_TRUE(ok.ok()) << ok.message;
     EXPECT_EQ(ok.actor->user_name, "root");
@@ -126,6 +133,16 @@ TEST_F(AccountsTest, FiveFailuresLockTheAccountForFiveMinutes) {
     EXPECT_TRUE(service_.login("root", "a long passphrase").ok());
     // The count starts again from zero.
     EXPECT_EQ(service_.login("root", "guess").attempts_left, kMaxFailedLogins - 1);
+    // A new password set by an administrator ends a lock-out at once.
+    const Actor anna = service_.addAccount(*service_.login("root", "a long passphrase").actor,
+                                           "anna", "", Role::Therapist, "anna's passphrase");
+    for (int i = 0; i < kMaxFailedLogins; ++i) (void)service_.login("anna", "guess");
+    EXPECT_EQ(service_.login("anna", "anna's passphrase").outcome, LoginOutcome::LockedOut);
+    EXPECT_TRUE(service_.get("anna").locked_until);
+    service_.changePassword(*service_.login("root", "a long passphrase").actor, "anna",
+                            "anna's second passphrase");
+    EXPECT_TRUE(service_.login("anna", "anna's second passphrase").ok());
+    EXPECT_EQ(anna.role, Role::Therapist);
 }
 
 TEST_F(AccountsTest, ATherapistIsRefusedAnAdministratorsActionWithTheRoleItNeeds) {
