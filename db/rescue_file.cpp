@@ -30,7 +30,8 @@ CREATE TABLE rescue_subject (
 CREATE TABLE rescue_session (
   exercise_name TEXT NOT NULL, exercise_snapshot TEXT NOT NULL, controller_kind TEXT NOT NULL,
   config_snapshot TEXT NOT NULL, backend TEXT NOT NULL, realtime INTEGER NOT NULL,
-  status TEXT, end_reason TEXT, timing_json TEXT, metrics_json TEXT);
+  status TEXT, end_reason TEXT, timing_json TEXT, metrics_json TEXT,
+  user_name TEXT);  -- who ran it; absent from files written before accounts
 CREATE TABLE rescue_chunk (
   seq INTEGER PRIMARY KEY, first_cycle INTEGER NOT NULL, sample_count INTEGER NOT NULL,
   t_first REAL NOT NULL, t_last REAL NOT NULL, layout_version INTEGER NOT NULL,
@@ -108,13 +109,14 @@ RescueFile::RescueFile(const std::string& path, const RescueHeader& h, std::stri
     const SessionStart& st = h.start;
     c_.prepare(
           "INSERT INTO rescue_session (exercise_name, exercise_snapshot, controller_kind, "
-          "config_snapshot, backend, realtime) VALUES (?, ?, ?, ?, ?, ?)")
+          "config_snapshot, backend, realtime, user_name) VALUES (?, ?, ?, ?, ?, ?, ?)")
         .bind(1, st.exercise_name)
         .bind(2, st.exercise_snapshot)
         .bind(3, st.controller_kind)
         .bind(4, st.config_snapshot)
         .bind(5, st.backend)
         .bind(6, st.realtime ? 1 : 0)
+        .bind(7, h.user_name)
         .run();
     tx.commit();
 }

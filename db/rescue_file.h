@@ -25,6 +25,7 @@ struct RescueHeader {
     SessionStart start;  // its subject, exercise and weight ids are the lost file's
     std::string database_path;
     std::int64_t session_id = 0;  // in the lost file
+    std::string user_name;        // who ran it (an import attributes it to that account)
 };
 
 // "<database>.rescue-<session id>-<UTC time>.sqlite", beside the database.

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "db/account_repository.h"
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/exercise_snapshot.h"
@@ -86,7 +87,17 @@ Subject readSubject(Connection& c) {
 struct RescuedSession {
     SessionStart start;
     SessionEnd end;
+    std::string user_name;  // empty: not recorded (a file from before accounts)
 };
+
+// Rescue files written before accounts have no user_name column.
+std::string rescuedUserName(Connection& c) {
+    if (c.queryInt("SELECT count(*) FROM pragma_table_info('rescue_session') "
+                   "WHERE name = 'user_name'") == 0)
+        return {};
+    Statement st = c.prepare("SELECT coalesce(user_name, '') FROM rescue_session");
+    return st.step() ? st.getText(0) : std::string();
+}
 
 RescuedSession readSession(Connection& c) {
     Statement st = c.prepare(
@@ -108,6 +119,7 @@ RescuedSession readSession(Connection& c) {
         st.getOptionalText(7).value_or("its end was not recorded (the process stopped before it)");
     r.end.timing_json = st.getOptionalText(8).value_or("{}");
     r.end.metrics_json = st.getOptionalText(9).value_or("{}");
+    r.user_name = rescuedUserName(c);
     return r;
 }
 
@@ -185,6 +197,11 @@ RescueImport importRescue(Database& db, const std::string& path,
     session.start.subject_id = subjectFor(db, subject, limits, out.subject_created);
     session.start.exercise_id = exerciseFor(db, session, limits, out.exercise_created);
     session.start.initial_weights_id.reset();  // an id of the lost file
+    out.run_by = session.user_name;
+    if (const auto account = AccountRepository(db.connection()).findByName(session.user_name)) {
+        session.start.user_id = account->id;
+        out.run_by_found = true;
+    }
     session.end.end_reason += fmt::format(
         " [imported from the rescue file '{}', session {} of "
         "the lost file]",

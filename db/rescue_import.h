@@ -25,6 +25,10 @@ struct RescueImport {
     std::string status;
     std::optional<int> weights_version;  // the learned weights, stored as this version
     std::string weights_refused;         // why they were not stored, when they were not
+    // Who ran it, as the rescue file says (empty: a file from before accounts); the session is
+    // theirs when the database has that account, else the "before accounts" user's.
+    std::string run_by;
+    bool run_by_found = false;
 };
 
 // Opens a rescue file read-only. Throws ValidationError when `path` is missing, not a rescue

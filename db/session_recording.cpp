@@ -99,7 +99,8 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     }
 
     RecorderOptions recorder_options = request.recorder;
-    recorder_options.rescue = RescueHeader{request.subject, start, db.path(), out.session_id};
+    recorder_options.rescue =
+        RescueHeader{request.subject, start, db.path(), out.session_id, request.user.name};
     recorder_options.audit = who;
     SessionOutcome outcome;
     RescueFile* rescue = nullptr;

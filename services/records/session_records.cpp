@@ -85,7 +85,9 @@ db::RescueImport importRescue(db::Database& database, const accounts::Actor& act
                                         {"lost_session_id", r.lost_session_id},
                                         {"samples", r.samples},
                                         {"subject_created", r.subject_created},
-                                        {"exercise_created", r.exercise_created}}));
+                                        {"exercise_created", r.exercise_created},
+                                        {"run_by", r.run_by},
+                                        {"run_by_found", r.run_by_found}}));
     tx.commit();
     return r;
 }

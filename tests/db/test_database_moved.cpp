@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/control/nn_itsm_controller.h"
+#include "db/account_repository.h"
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/exercise_snapshot.h"
@@ -178,6 +179,11 @@ TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
         request.exercise = ExerciseRepository(db.connection()).getByName("paper");
         request.config_snapshot = "{}";
         request.backend = "sim";
+        AccountRow anna;
+        anna.user_name = "anna";
+        anna.display_name = "Anna";
+        anna.role = "therapist";
+        request.user = AuditUser{AccountRepository(db.connection()).insert(anna), "anna"};
         TelemetryRing telemetry(8192);
         EventRing events(16);
         const SessionBody body = [&](Controller&, TelemetryRing& t, EventRing&,
@@ -223,6 +229,18 @@ TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
     EXPECT_NE(again.session_id, imported.session_id);
     EXPECT_FALSE(again.subject_created);
     EXPECT_EQ(again.weights_version, std::optional<int>(2));
+    // Who ran it travels in the rescue file: the session is theirs where the account exists.
+    EXPECT_EQ(imported.run_by, "anna");
+    EXPECT_FALSE(imported.run_by_found);
+    EXPECT_EQ(row.user_id, kBeforeAccountsUserId);
+    AccountRow anna;
+    anna.user_name = "anna";
+    anna.display_name = "Anna";
+    anna.role = "therapist";
+    AccountRepository(fresh.connection()).insert(anna);
+    const RescueImport theirs = importRescue(fresh, r.rescue_path, test::deviceLimits());
+    EXPECT_TRUE(theirs.run_by_found);
+    EXPECT_EQ(SessionRepository(fresh.connection()).get(theirs.session_id).user_name, "anna");
 }
 
 TEST(DatabaseMoved, ImportRefusesWhatIsNotARescueFile) {
