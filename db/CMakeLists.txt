@@ -25,6 +25,8 @@ add_library(exorehab_db STATIC
   session_recording.cpp
   rescue_file.cpp
   rescue_import.cpp
+  impedance_schema.cpp
+  impedance_repository.cpp
 )
 target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -4,6 +4,7 @@
 
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
+#include "db/impedance_schema.h"
 #include "db/transaction.h"
 
 namespace exo::db {
@@ -175,6 +176,8 @@ const Migration kMigrations[] = {
     {4, "a note on each session", addSessionNote},
     {5, "the session status 'ended_early'", addEndedEarlyStatus},
     {6, "a session's end as a code with its parameters", addEndCause},
+    {8, "the session's kind and the joint impedance fitted from its log",
+     addSessionKindAndImpedance},  // db/impedance_schema.cpp
 };
 
 }  // namespace

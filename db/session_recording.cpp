@@ -84,6 +84,7 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     start.config_snapshot = request.config_snapshot;
     start.backend = request.backend;
     start.realtime = request.realtime;
+    start.kind = request.kind;
     if (out.initial_weights) start.initial_weights_id = out.initial_weights->id;
     SessionRepository sessions(db.connection());
     out.session_id = sessions.begin(start);

@@ -27,6 +27,7 @@ struct SessionRequest {
     std::string backend;
     bool realtime = false;
     WeightsChoice weights;  // the learned set it starts from (default: scratch)
+    SessionKind kind = SessionKind::Exercise;
     RecorderOptions recorder;
 };
 

@@ -17,7 +17,7 @@ constexpr const char* kSelect =
     "SELECT s.id, s.subject_id, subj.code, s.exercise_id, s.exercise_name, s.exercise_snapshot, "
     "s.controller_kind, s.config_snapshot, s.backend, s.realtime, s.started_at, s.ended_at, "
     "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id, s.note, "
-    "s.end_code, s.end_event, s.end_t, s.end_joint, s.end_value1, s.end_value2 "
+    "s.end_code, s.end_event, s.end_t, s.end_joint, s.end_value1, s.end_value2, s.kind "
     "FROM session s JOIN subject subj ON subj.id = s.subject_id ";
 
 // Columns 18 to 23 of kSelect; a row without a code (before schema 6) has none.
@@ -55,6 +55,7 @@ SessionRecord readSession(const Statement& st) {
     r.initial_weights_id = st.getOptionalInt(16);
     r.note = st.getText(17);
     r.end_cause = readEndCause(st);
+    r.kind = parseSessionKind(st.getText(24));
     return r;
 }
 
@@ -100,16 +101,27 @@ SessionStatus parseSessionStatus(const std::string& text) {
                     text));
 }
 
+const char* toString(SessionKind kind) noexcept {
+    return kind == SessionKind::Assessment ? "assessment" : "exercise";
+}
+
+SessionKind parseSessionKind(const std::string& text) {
+    for (auto k : {SessionKind::Exercise, SessionKind::Assessment}) {
+        if (text == toString(k)) return k;
+    }
+    throw DbError(fmt::format("unknown session kind '{}' (expected exercise or assessment)", text));
+}
+
 std::int64_t SessionRepository::begin(const SessionStart& s) {
     Statement st = c_.prepare(
         "INSERT INTO session (subject_id, exercise_id, exercise_name, exercise_snapshot, "
         "controller_kind, config_snapshot, backend, realtime, status, initial_weights_id, "
-        "owner_pid, owner_boot_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'running', ?, ?, ?)");
+        "owner_pid, owner_boot_id, kind) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'running', ?, ?, ?, ?)");
     st.bind(1, s.subject_id).bind(2, s.exercise_id).bind(3, s.exercise_name);
     st.bind(4, s.exercise_snapshot).bind(5, s.controller_kind).bind(6, s.config_snapshot);
     st.bind(7, s.backend).bind(8, s.realtime ? 1 : 0).bind(9, s.initial_weights_id);
     st.bind(10, static_cast<std::int64_t>(::getpid())).bind(11, bootId());
-    st.run();
+    st.bind(12, toString(s.kind)).run();
     return c_.lastInsertId();
 }
 

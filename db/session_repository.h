@@ -18,6 +18,14 @@ const char* toString(SessionStatus status) noexcept;
 // ended_early.
 SessionStatus parseSessionStatus(const std::string& text);
 
+// What a session is for (schema 8): an ordinary exercise, or the passive stretch assessment
+// that measures the patient's joint impedance (db/impedance_repository.h).
+enum class SessionKind { Exercise, Assessment };
+
+const char* toString(SessionKind kind) noexcept;
+// Throws DbError for a text that is neither exercise nor assessment.
+SessionKind parseSessionKind(const std::string& text);
+
 // How a session ended, as data (schema 6), for the GUI and the reports to word in the
 // user's language; end_reason keeps the English text (the CLI, and older rows, which have
 // no code and are shown as stored).
@@ -52,6 +60,7 @@ struct SessionStart {
     std::string backend;
     bool realtime = false;
     std::optional<std::int64_t> initial_weights_id;  // the learned set it started from
+    SessionKind kind = SessionKind::Exercise;
 };
 
 struct SessionEnd {
@@ -81,7 +90,8 @@ struct SessionRecord {
     std::optional<std::string> timing_json;
     std::optional<std::string> metrics_json;
     std::optional<std::int64_t> initial_weights_id;
-    std::string note;  // the therapist's, written after the session
+    std::string note;                          // the therapist's, written after the session
+    SessionKind kind = SessionKind::Exercise;  // rows before schema 8: Exercise
 };
 
 class SessionRepository {

@@ -9,6 +9,8 @@ add_executable(exorehab_db_tests
   test_file_permissions.cpp
   test_database_moved.cpp
   test_validation_issues.cpp
+  test_impedance_repository.cpp
+  test_migration_impedance.cpp
 )
 target_link_libraries(exorehab_db_tests PRIVATE exorehab_db GTest::gtest_main exorehab_warnings)
 gtest_discover_tests(exorehab_db_tests PROPERTIES LABELS db)

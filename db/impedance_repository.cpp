@@ -1,0 +1,162 @@
+#include "db/impedance_repository.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "db/db_error.h"
+#include "db/statement.h"
+#include "db/transaction.h"
+
+namespace exo::db {
+namespace {
+
+constexpr const char* kJointName[kJoints] = {"shoulder", "elbow"};
+
+// The five figures in the order of their columns (value, low, high each).
+std::array<StoredFigure*, 5> figures(StoredJointImpedance& j) {
+    return {&j.stiffness, &j.damping, &j.rest_angle, &j.reflex_gain, &j.reflex_threshold};
+}
+std::array<const StoredFigure*, 5> figures(const StoredJointImpedance& j) {
+    return {&j.stiffness, &j.damping, &j.rest_angle, &j.reflex_gain, &j.reflex_threshold};
+}
+
+void check(const StoredImpedance& imp) {
+    for (int j = 0; j < kJoints; ++j) {
+        const StoredJointImpedance& joint = imp.joints[static_cast<std::size_t>(j)];
+        if (!joint.fitted) {
+            if (joint.why_not.empty())
+                throw ValidationError(fmt::format(
+                    "session {}: the {} joint is marked not fitted without a reason (why_not "
+                    "must say why)",
+                    imp.session_id, kJointName[j]));
+            continue;
+        }
+        bool finite = std::isfinite(joint.r2);
+        for (const StoredFigure* f : figures(joint))
+            finite = finite && std::isfinite(f->value) && std::isfinite(f->ci_low) &&
+                     std::isfinite(f->ci_high);
+        if (!finite)
+            throw ValidationError(fmt::format(
+                "session {}: the {} joint's fit has a non-finite figure; store it as not "
+                "fitted with the reason instead",
+                imp.session_id, kJointName[j]));
+    }
+}
+
+constexpr const char* kSelectJoints =
+    "SELECT joint, fitted, why_not, stiffness, stiffness_low, stiffness_high, damping, "
+    "damping_low, damping_high, rest_angle, rest_angle_low, rest_angle_high, reflex_gain, "
+    "reflex_gain_low, reflex_gain_high, reflex_threshold, reflex_threshold_low, "
+    "reflex_threshold_high, r2, catch_angle, samples, single_speed_band "
+    "FROM session_impedance_joint WHERE session_id = ? ORDER BY joint";
+
+void readJoints(Connection& c, StoredImpedance& imp) {
+    Statement st = c.prepare(kSelectJoints);
+    st.bind(1, imp.session_id);
+    while (st.step()) {
+        const auto j = st.getInt(0);
+        if (j < 0 || j >= kJoints) continue;  // the CHECK keeps it so
+        StoredJointImpedance& joint = imp.joints[static_cast<std::size_t>(j)];
+        joint.fitted = st.getInt(1) != 0;
+        joint.why_not = st.getText(2);
+        int column = 3;
+        for (StoredFigure* f : figures(joint)) {
+            f->value = st.getOptionalDouble(column).value_or(0.0);
+            f->ci_low = st.getOptionalDouble(column + 1).value_or(0.0);
+            f->ci_high = st.getOptionalDouble(column + 2).value_or(0.0);
+            column += 3;
+        }
+        joint.r2 = st.getOptionalDouble(18).value_or(0.0);
+        joint.catch_angle = st.getOptionalDouble(19);
+        joint.samples = st.getInt(20);
+        joint.single_speed_band = st.getInt(21) != 0;
+    }
+}
+
+}  // namespace
+
+void ImpedanceRepository::save(const StoredImpedance& imp) {
+    check(imp);
+    Transaction tx(c_);
+    if (c_.queryInt(fmt::format("SELECT count(*) FROM session WHERE id = {}", imp.session_id)) != 1)
+        throw ValidationError(fmt::format(
+            "no session with id {}: its impedance was not stored (see `exorehab-cli session "
+            "list`)",
+            imp.session_id));
+    // Replacing the session's row removes its joints too (ON DELETE CASCADE).
+    c_.prepare("DELETE FROM session_impedance WHERE session_id = ?").bind(1, imp.session_id).run();
+    c_.prepare(
+          "INSERT INTO session_impedance (session_id, from_assessment, estimator_version) "
+          "VALUES (?, ?, ?)")
+        .bind(1, imp.session_id)
+        .bind(2, imp.from_assessment ? 1 : 0)
+        .bind(3, imp.estimator_version)
+        .run();
+    Statement st = c_.prepare(
+        "INSERT INTO session_impedance_joint (session_id, joint, fitted, why_not, stiffness, "
+        "stiffness_low, stiffness_high, damping, damping_low, damping_high, rest_angle, "
+        "rest_angle_low, rest_angle_high, reflex_gain, reflex_gain_low, reflex_gain_high, "
+        "reflex_threshold, reflex_threshold_low, reflex_threshold_high, r2, catch_angle, "
+        "samples, single_speed_band) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+        "?, ?, ?, ?, ?, ?)");
+    for (int j = 0; j < kJoints; ++j) {
+        const StoredJointImpedance& joint = imp.joints[static_cast<std::size_t>(j)];
+        st.reset();
+        st.bind(1, imp.session_id).bind(2, j).bind(3, joint.fitted ? 1 : 0).bind(4, joint.why_not);
+        int column = 5;
+        for (const StoredFigure* f : figures(joint)) {
+            for (double v : {f->value, f->ci_low, f->ci_high}) {
+                if (joint.fitted)
+                    st.bind(column, v);
+                else
+                    st.bindNull(column);
+                ++column;
+            }
+        }
+        if (joint.fitted)
+            st.bind(20, joint.r2);
+        else
+            st.bindNull(20);
+        st.bind(21, joint.catch_angle).bind(22, joint.samples);
+        st.bind(23, joint.single_speed_band ? 1 : 0).run();
+    }
+    tx.commit();
+}
+
+std::optional<StoredImpedance> ImpedanceRepository::find(std::int64_t session_id) const {
+    Statement st = c_.prepare(
+        "SELECT from_assessment, estimator_version, computed_at FROM session_impedance WHERE "
+        "session_id = ?");
+    st.bind(1, session_id);
+    if (!st.step()) return std::nullopt;
+    StoredImpedance imp;
+    imp.session_id = session_id;
+    imp.from_assessment = st.getInt(0) != 0;
+    imp.estimator_version = static_cast<int>(st.getInt(1));
+    imp.computed_at = st.getText(2);
+    readJoints(c_, imp);
+    return imp;
+}
+
+std::vector<ImpedanceHistoryEntry> ImpedanceRepository::listForSubject(
+    std::int64_t subject_id) const {
+    // Session ids grow with their start: the id orders equal timestamps too.
+    Statement st = c_.prepare(
+        "SELECT s.id, s.started_at, s.kind, s.status FROM session s JOIN session_impedance i ON "
+        "i.session_id = s.id WHERE s.subject_id = ? ORDER BY s.started_at, s.id");
+    st.bind(1, subject_id);
+    std::vector<ImpedanceHistoryEntry> out;
+    while (st.step()) {
+        ImpedanceHistoryEntry e;
+        e.session_id = st.getInt(0);
+        e.started_at = st.getText(1);
+        e.kind = parseSessionKind(st.getText(2));
+        e.status = parseSessionStatus(st.getText(3));
+        out.push_back(std::move(e));
+    }
+    for (ImpedanceHistoryEntry& e : out) e.impedance = *find(e.session_id);
+    return out;
+}
+
+}  // namespace exo::db

@@ -1,0 +1,72 @@
+#pragma once
+// The patient's joint impedance fitted from a session's log (issue 21), as stored: per joint
+// the five figures of tau_h = -K (q - q0) - B dq - R max(0, |dq| - v_th) sign(dq) with their
+// 95 % intervals, the fit's R², the catch angle, or why the joint could not be fitted. The
+// estimator (services/estimate) computes it; this layer only keeps it.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math/types.h"
+#include "db/connection.h"
+#include "db/session_repository.h"
+
+namespace exo::db {
+
+// A figure and its 95 % confidence interval, SI units.
+struct StoredFigure {
+    double value = 0.0;
+    double ci_low = 0.0;
+    double ci_high = 0.0;
+};
+
+struct StoredJointImpedance {
+    bool fitted = false;
+    std::string why_not;                // plain words when not fitted; empty when fitted
+    StoredFigure stiffness;             // K, N m/rad
+    StoredFigure damping;               // B, N m s/rad
+    StoredFigure rest_angle;            // q0, rad
+    StoredFigure reflex_gain;           // R, N m s/rad
+    StoredFigure reflex_threshold;      // v_th, rad/s
+    double r2 = 0.0;                    // of the fit
+    std::optional<double> catch_angle;  // rad; none when no catch was found
+    std::int64_t samples = 0;           // used by the fit
+    bool single_speed_band = false;     // one speed band only (a sinusoid): wider intervals
+};
+
+struct StoredImpedance {
+    std::int64_t session_id = 0;
+    bool from_assessment = false;  // the passive stretch protocol, not an ordinary session
+    int estimator_version = 1;
+    std::string computed_at;  // UTC, set by the database
+    std::array<StoredJointImpedance, kJoints> joints{};
+};
+
+// One fit in a subject's history, with the session it came from.
+struct ImpedanceHistoryEntry {
+    std::int64_t session_id = 0;
+    std::string started_at;  // the session's, UTC
+    SessionKind kind = SessionKind::Exercise;
+    SessionStatus status = SessionStatus::Completed;
+    StoredImpedance impedance;
+};
+
+class ImpedanceRepository {
+  public:
+    explicit ImpedanceRepository(Connection& connection) : c_(connection) {}
+
+    // Stores the fit of `impedance.session_id`, replacing an earlier fit of it. Throws
+    // ValidationError for an unknown session, or a joint fitted with a non-finite figure or
+    // not fitted without a reason.
+    void save(const StoredImpedance& impedance);
+    std::optional<StoredImpedance> find(std::int64_t session_id) const;
+    // A subject's fits in the time order of their sessions (oldest first).
+    std::vector<ImpedanceHistoryEntry> listForSubject(std::int64_t subject_id) const;
+
+  private:
+    Connection& c_;
+};
+
+}  // namespace exo::db
