@@ -6,7 +6,9 @@ add_library(exorehab_report_data STATIC
   progress_report_data.cpp
   session_log_digest.cpp
   session_report_data.cpp
-  session_series.cpp)
+  session_series.cpp
+  minimal_detectable_change.cpp
+  impedance_trend.cpp)
 target_include_directories(exorehab_report_data PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_report_data
   PUBLIC exorehab_db exorehab_core nlohmann_json::nlohmann_json

@@ -47,6 +47,7 @@ ProgressReportData loadProgressReportData(db::Database& database, const std::str
               [](const ProgressSession& a, const ProgressSession& b) {
                   return a.session.id < b.session.id;
               });
+    d.impedance = loadImpedanceTrend(database, d.subject.id);
     return d;
 }
 

@@ -11,6 +11,7 @@
 #include "db/database.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
+#include "services/report/impedance_trend.h"
 
 namespace exo::report {
 
@@ -25,6 +26,7 @@ struct ProgressSession {
 struct ProgressReportData {
     db::Subject subject;
     std::vector<ProgressSession> sessions;  // oldest first
+    ImpedanceTrend impedance;               // the joint impedance fitted from the sessions
     int warmStartedCount() const;
 };
 

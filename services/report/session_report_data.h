@@ -17,6 +17,7 @@
 #include "db/subject_repository.h"
 #include "db/telemetry_log.h"
 #include "db/weights_repository.h"
+#include "services/report/session_impedance_data.h"
 #include "services/report/session_log_digest.h"
 
 namespace exo::report {
@@ -36,6 +37,9 @@ struct SessionReportData {
     double delta = 0.2;  // the ||s|| dead zone the metrics used (the paper's when unknown)
     SessionLogDigest log;
     std::string log_error;  // why the log could not be read; empty when it was
+    // An assessment's joint impedance (its own page); none for an ordinary session. Filled by
+    // services/impedance's loadSessionImpedance, which runs the estimator on the log.
+    std::optional<SessionImpedanceData> impedance;
 
     bool completed() const { return session.status == db::SessionStatus::Completed; }
 };

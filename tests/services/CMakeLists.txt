@@ -12,6 +12,7 @@ add_executable(exorehab_services_tests
   test_telemetry_layout_sessions.cpp
   test_config_file.cpp
   test_exercise_phases.cpp
+  test_impedance_trend.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_report_data GTest::gtest_main
   exorehab_warnings)

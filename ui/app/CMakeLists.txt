@@ -16,6 +16,8 @@ add_library(exorehab_ui STATIC
   history_plots.cpp
   history_report_actions.cpp
   history_table_model.cpp
+  impedance_result_card.cpp
+  impedance_trend_panel.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
   session_controls.cpp

@@ -9,6 +9,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
+#include <QTabWidget>
 #include <QTableView>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -17,6 +18,7 @@
 #include "ui/app/edit_commands.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/history_table_model.h"
+#include "ui/app/impedance_trend_panel.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subject_table_model.h"
 #include "ui/app/weights_history_model.h"
@@ -96,12 +98,20 @@ SubjectsPage::SubjectsPage(AppContext& context, QWidget* parent)
     auto* history = new QHBoxLayout;
     history->addWidget(titled(tr("Sessions"), session_table, this), 3);
     history->addWidget(titled(tr("Learned weights"), weights_table, this), 2);
+    // The history and the joint impedance (issue 21) share the lower half, one tab each.
+    impedance_ = new ImpedanceTrendPanel(context_, this);
+    auto* lower = new QTabWidget(this);
+    lower->setObjectName(QStringLiteral("subjectHistoryTabs"));
+    auto* history_tab = new QWidget(lower);
+    history_tab->setLayout(history);
+    lower->addTab(history_tab, tr("Sessions and learned weights"));
+    lower->addTab(impedance_, tr("Joint impedance"));
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(tools);
     layout->addWidget(read_error_);
-    layout->addWidget(table_, 3);
+    layout->addWidget(table_, 2);
     layout->addWidget(history_title_);
-    layout->addLayout(history, 2);
+    layout->addWidget(lower, 3);
     // Every change, from this page, an undo or another page, comes back as a signal.
     connect(&context_.worker, &DatabaseWorker::subjectsChanged, this, &SubjectsPage::refresh);
     auto historyOf = [this](qint64 subject_id) {
@@ -206,6 +216,7 @@ void SubjectsPage::onSelectionChanged() {
                 : tr("Select a subject to see their sessions and learned weights."));
         sessions_->setSessions({});
         weights_->setWeights({});
+        impedance_->showSubject(0);
         emit subjectSelected({});
         return;
     }
@@ -216,6 +227,7 @@ void SubjectsPage::onSelectionChanged() {
     }
     shown_history_ = s->id;
     refreshHistory();
+    impedance_->showSubject(s->id);
     emit subjectSelected(QString::fromStdString(s->code));
 }
 

@@ -19,6 +19,7 @@ class QTableView;
 namespace exo::ui {
 
 class HistoryTableModel;
+class ImpedanceTrendPanel;
 class SubjectFormDialog;
 class SubjectTableModel;
 class WeightsHistoryModel;
@@ -35,6 +36,7 @@ class SubjectsPage : public QWidget {
     QString currentSubjectCode() const;
     // The open add/edit form, if any (tests drive it).
     SubjectFormDialog* openForm() const { return form_; }
+    ImpedanceTrendPanel* impedanceTrend() const { return impedance_; }
 
   public slots:
     void addSubject();
@@ -68,6 +70,7 @@ class SubjectsPage : public QWidget {
     QLabel* history_title_ = nullptr;
     QLabel* read_error_ = nullptr;
     SubjectFormDialog* form_ = nullptr;
+    ImpedanceTrendPanel* impedance_ = nullptr;
 };
 
 }  // namespace exo::ui

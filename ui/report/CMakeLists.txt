@@ -4,6 +4,9 @@
 find_package(yaml-cpp REQUIRED)
 add_library(exorehab_ui_report STATIC
   event_text.cpp
+  impedance_report_pages.cpp
+  impedance_text.cpp
+  impedance_trend_plot.cpp
   progress_report.cpp
   report_document.cpp
   report_flow.cpp

@@ -6,6 +6,7 @@
 #include <QPainter>
 
 #include "ui/plot/plot_style.h"
+#include "ui/report/impedance_report_pages.h"
 #include "ui/report/report_document.h"
 #include "ui/report/report_flow.h"
 #include "ui/report/report_format.h"
@@ -136,6 +137,9 @@ ProgressReportLayout writeProgressReport(const report::ProgressReportData& d, co
                 plots[static_cast<std::size_t>(i)].paint(p, cell);
         }
     });
+    // The joint impedance's trends on a page of their own; without any, a line saying so.
+    if (!d.impedance.empty()) flow.addPageBreak();
+    addImpedanceTrendPage(flow, d.impedance, layout.impedance);
     flow.addPageBreak();
     flow.addHeading(Tr::tr("Sessions (oldest first; tinted: started from learned weights)"));
     TextTable note({{QString(), 1.0}}, ReportDocument::font(7.5), ReportDocument::font(7.5));
@@ -147,6 +151,7 @@ ProgressReportLayout writeProgressReport(const report::ProgressReportData& d, co
     flow.addTable(sessionsTable(d));
     layout.pages = flow.plan(doc.device(), doc.body());
     layout.trends_page = flow.blockPlacement(0).page;
+    layout.impedance_page = d.impedance.empty() ? 0 : flow.blockPlacement(1).page;
     doc.start(layout.pages);
     flow.paint(doc);
     doc.finish();

@@ -9,6 +9,7 @@
 #include <QString>
 
 #include "services/report/progress_report_data.h"
+#include "ui/report/impedance_trend_plot.h"
 
 namespace exo::ui {
 
@@ -17,6 +18,8 @@ struct ProgressReportLayout {
     int pages = 0;
     int trends_page = 0;                         // 1-based
     std::array<QRectF, kTrends> trend_frames{};  // device units at ReportDocument::kResolution
+    int impedance_page = 0;                      // 1-based; the joint impedance's trends
+    ImpedanceTrendGeometry impedance{};          // device units, as trend_frames
 };
 
 // Writes the report to `path` (nothing is left there on failure). Throws

@@ -8,6 +8,7 @@
 #include <QPainter>
 
 #include "ui/plot/plot_style.h"
+#include "ui/report/impedance_report_pages.h"
 #include "ui/report/report_document.h"
 #include "ui/report/report_flow.h"
 #include "ui/report/session_report_tables.h"
@@ -80,6 +81,10 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
     flow.addHeading(Tr::tr("Sliding surface and adaptation"));
     flow.addTable(tables::adaptation(d));
     flow.addPageBreak();
+    if (d.impedance) {  // an assessment: what it measured comes before how the loop ran
+        addAssessmentPage(flow, *d.impedance, layout.torque_frames);
+        flow.addPageBreak();
+    }
     flow.addHeading(Tr::tr("Exercise parameters (SI units: rad, s, rad/s)"));
     flow.addTable(tables::parameters(d.exercise_parameters, Tr::tr("(not stored)")));
     flow.addHeading(
@@ -108,8 +113,10 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
     flow.addTable(tables::events(d));
 
     layout.pages = flow.plan(doc.device(), doc.body());
+    const int first_plot_block = d.impedance ? 1 : 0;
+    if (d.impedance) layout.assessment_page = flow.blockPlacement(0).page;
     for (int i = 0; i < CanvasCount; ++i) {
-        const int block = data ? i / kPlotsPerPage : 0;
+        const int block = first_plot_block + (data ? i / kPlotsPerPage : 0);
         layout.plot_pages[static_cast<std::size_t>(i)] = flow.blockPlacement(block).page;
     }
     doc.start(layout.pages);

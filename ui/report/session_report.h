@@ -19,6 +19,8 @@ struct SessionReportLayout {
     // Each plot's frame (its axes' rectangle), in device units at ReportDocument::kResolution.
     std::array<QRectF, CanvasCount> plot_frames{};
     std::array<int, CanvasCount> drawn_points{};  // polyline points of each plot's first series
+    int assessment_page = 0;  // an assessment's joint impedance page (1-based); 0: none
+    std::array<QRectF, kJoints> torque_frames{};  // its fitted-torque plots, device units
 };
 
 // Writes the report to `path` (nothing is left there on failure). Throws

@@ -47,10 +47,21 @@ endforeach()
 # Not a test: saves each page as PNG to look at (xvfb-run ... OUTDIR [en|fr]).
 add_executable(exorehab_ui_screenshots screenshot_tool.cpp ui_app_fixture.cpp)
 set_target_properties(exorehab_ui_screenshots PROPERTIES AUTOMOC ON)
-target_include_directories(exorehab_ui_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(exorehab_ui_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(exorehab_ui_screenshots PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
 
 # Not a test: the Session page mid-session as PNG (xvfb-run ... OUT.png [SECONDS]).
 add_executable(exorehab_ui_session_screenshot session_screenshot.cpp ui_app_fixture.cpp)
 target_include_directories(exorehab_ui_session_screenshot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exorehab_ui_session_screenshot PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+
+# The joint impedance on the Subjects page (issue 21): the trend and its MDC band.
+add_executable(exorehab_ui_impedance_tests test_impedance_trend.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_impedance_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_impedance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(exorehab_ui_impedance_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+add_test(NAME ui.impedance COMMAND exorehab_ui_impedance_tests)
+set_tests_properties(ui.impedance PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")

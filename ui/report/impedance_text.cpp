@@ -1,0 +1,113 @@
+#include "ui/report/impedance_text.h"
+
+#include <QLocale>
+
+#include "ui/report/report_format.h"
+
+namespace exo::ui {
+
+namespace {
+
+constexpr double kRadiansPerDegree = 1.0 / report_format::kDegreesPerRadian;
+
+struct Row {
+    QString name;
+    const db::StoredFigure* figure;
+    QString si_unit;
+    QString clinical_unit;
+    double clinical_scale;  // clinical = SI * scale
+    int si_decimals;
+    int clinical_decimals;
+};
+
+QString interval(const db::StoredFigure& f, double scale, int decimals, const QString& unit) {
+    return ImpedanceText::tr("%1 [%2, %3] %4")
+        .arg(ImpedanceText::number(f.value * scale, decimals),
+             ImpedanceText::number(f.ci_low * scale, decimals),
+             ImpedanceText::number(f.ci_high * scale, decimals), unit);
+}
+
+}  // namespace
+
+QString ImpedanceText::jointName(int joint) { return joint == 0 ? tr("Shoulder") : tr("Elbow"); }
+
+QString ImpedanceText::figureTitle(int joint, report::ImpedanceQuantity quantity) {
+    switch (quantity) {
+        case report::ImpedanceQuantity::Stiffness:
+            return tr("%1 stiffness K").arg(jointName(joint));
+        case report::ImpedanceQuantity::Damping:
+            return tr("%1 damping B").arg(jointName(joint));
+        case report::ImpedanceQuantity::ReflexGain:
+            return tr("%1 reflex gain R").arg(jointName(joint));
+    }
+    return {};
+}
+
+QString ImpedanceText::symbol(report::ImpedanceQuantity quantity) {
+    switch (quantity) {
+        case report::ImpedanceQuantity::Stiffness:
+            return QStringLiteral("K");
+        case report::ImpedanceQuantity::Damping:
+            return QStringLiteral("B");
+        case report::ImpedanceQuantity::ReflexGain:
+            return QStringLiteral("R");
+    }
+    return {};
+}
+
+QString ImpedanceText::siUnit(report::ImpedanceQuantity quantity) {
+    return quantity == report::ImpedanceQuantity::Stiffness ? tr("N·m/rad") : tr("N·m·s/rad");
+}
+
+QString ImpedanceText::number(double value, int decimals) {
+    return report_format::fixed(value, decimals);
+}
+
+std::vector<QStringList> ImpedanceText::figureRows(const db::StoredJointImpedance& j) {
+    // A damping or reflex gain per °/s is the same number of N·m·s per degree.
+    const Row rows[] = {
+        {tr("Stiffness K"), &j.stiffness, tr("N·m/rad"), tr("N·m/°"), kRadiansPerDegree, 2, 3},
+        {tr("Damping B"), &j.damping, tr("N·m·s/rad"), tr("N·m·s/°"), kRadiansPerDegree, 3, 4},
+        {tr("Rest angle q0"), &j.rest_angle, tr("rad"), tr("°"), report_format::kDegreesPerRadian,
+         3, 1},
+        {tr("Reflex gain R"), &j.reflex_gain, tr("N·m·s/rad"), tr("N·m·s/°"), kRadiansPerDegree, 3,
+         4},
+        {tr("Reflex threshold v_th"), &j.reflex_threshold, tr("rad/s"), tr("°/s"),
+         report_format::kDegreesPerRadian, 2, 0},
+    };
+    std::vector<QStringList> out;
+    for (const Row& r : rows) {
+        out.push_back(
+            {r.name, interval(*r.figure, 1.0, r.si_decimals, r.si_unit),
+             interval(*r.figure, r.clinical_scale, r.clinical_decimals, r.clinical_unit)});
+    }
+    return out;
+}
+
+QString ImpedanceText::fitLine(const db::StoredJointImpedance& j) {
+    QString line = tr("R² %1 · %2 samples")
+                       .arg(number(j.r2, 3), QLocale().toString(static_cast<qlonglong>(j.samples)));
+    if (j.catch_angle)
+        line += tr(" · catch angle %1°")
+                    .arg(number(*j.catch_angle * report_format::kDegreesPerRadian, 1));
+    if (j.single_speed_band)
+        line += tr(" · one speed band only (an ordinary session): wider intervals");
+    return line;
+}
+
+QString ImpedanceText::notFitted(const db::StoredJointImpedance& j) {
+    return tr("Could not be fitted: %1").arg(QString::fromStdString(j.why_not));
+}
+
+QString ImpedanceText::tableHeader(int column) {
+    switch (column) {
+        case 0:
+            return tr("Figure (95 % interval)");
+        case 1:
+            return tr("SI units");
+        default:
+            return tr("Clinical units");
+    }
+}
+
+}  // namespace exo::ui

@@ -1,0 +1,36 @@
+#pragma once
+// The patient's joint impedance in the therapist's words, for the Session page's result
+// card, the Subjects page's trend and the reports alike: figure names, SI and clinical units
+// (N·m/° beside N·m/rad, as the Lokomat's L-STIFF reports stiffness), each figure with its
+// 95 % interval, the fit's R², or why a joint could not be fitted.
+#include <QCoreApplication>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+#include "db/impedance_repository.h"
+#include "services/report/impedance_trend.h"
+
+namespace exo::ui {
+
+class ImpedanceText {
+    Q_DECLARE_TR_FUNCTIONS(exo::ui::ImpedanceText)
+  public:
+    static QString jointName(int joint);  // "Shoulder", "Elbow"
+    // "Shoulder stiffness K", ...
+    static QString figureTitle(int joint, report::ImpedanceQuantity quantity);
+    static QString symbol(report::ImpedanceQuantity quantity);  // K, B, R
+    static QString siUnit(report::ImpedanceQuantity quantity);
+    static QString number(double value, int decimals);  // the locale's digits
+
+    // One row per figure: name, "value [low, high] SI unit", the same in clinical units.
+    static std::vector<QStringList> figureRows(const db::StoredJointImpedance& joint);
+    // "R² 0.97 · 42 000 samples", with the catch angle when there is one and the
+    // single-speed-band caveat when it applies.
+    static QString fitLine(const db::StoredJointImpedance& joint);
+    // "Could not be fitted: <reason>".
+    static QString notFitted(const db::StoredJointImpedance& joint);
+    static QString tableHeader(int column);  // Figure, SI units, clinical units
+};
+
+}  // namespace exo::ui
