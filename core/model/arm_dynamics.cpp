@@ -1,5 +1,7 @@
 #include "core/model/arm_dynamics.h"
 
+#include "core/model/subject_impedance.h"
+
 #include <cmath>
 
 #include <Eigen/LU>
@@ -47,11 +49,27 @@ LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& 
 }
 
 ArmDynamics::ArmDynamics(const PlantParams& plant, const std::optional<Anthropometry>& subject)
-    : arm_(lumpArm(plant, subject)),
+    : ArmDynamics(lumpArm(plant, subject), plant, subject.has_value()) {}
+
+ArmDynamics::ArmDynamics(const LumpedArm& arm, const PlantParams& plant, bool has_subject)
+    : arm_(arm),
       gravity_(plant.gravity),
-      has_subject_(subject.has_value()),
+      has_subject_(has_subject),
       friction_(plant.friction),
       passive_(plant.passive) {}
+
+ArmDynamics::ArmDynamics(const PlantParams& plant, const SubjectSpec& subject)
+    : ArmDynamics(plant, subject.body) {
+    if (!has_subject_) return;  // nobody wears the device: no joint impedance
+    impedance_ = subject.impedance;
+    for (const auto& z : impedance_) has_impedance_ = has_impedance_ || !z.isZero();
+}
+
+ArmDynamics ArmDynamics::exoAlone(const PlantParams& plant, const SubjectSpec& subject) {
+    LumpedArm arm = lumpArm(plant, std::nullopt);
+    arm.l1 = lumpArm(plant, subject.body).l1;
+    return ArmDynamics(arm, plant, false);
+}
 
 Mat2 ArmDynamics::inertia(const Vec2& q) const noexcept {
     const double c2 = std::cos(q[1]);
@@ -84,6 +102,9 @@ Vec2 ArmDynamics::potentialTorque(const Vec2& q) const noexcept {
             p[j] += passive_[j].stiffness * (q[j] - passive_[j].rest_angle);
         }
     }
+    if (has_impedance_) {
+        for (int j = 0; j < kJoints; ++j) p[j] += impedanceTorque(impedance_[j], q[j], 0.0);
+    }
     return p;
 }
 
@@ -93,6 +114,7 @@ Vec2 ArmDynamics::dissipation(const Vec2& dq) const noexcept {
         const auto& f = friction_[j];
         d[j] = f.viscous * dq[j] + f.coulomb * std::tanh(dq[j] / f.smoothing_velocity);
         if (has_subject_) d[j] += passive_[j].damping * dq[j];
+        if (has_impedance_) d[j] += impedanceTorque(impedance_[j], impedance_[j].rest_angle, dq[j]);
     }
     return d;
 }
@@ -114,6 +136,12 @@ double ArmDynamics::potentialEnergy(const Vec2& q) const noexcept {
         for (int j = 0; j < kJoints; ++j) {
             const double stretch = q[j] - passive_[j].rest_angle;
             v += 0.5 * passive_[j].stiffness * stretch * stretch;
+        }
+    }
+    if (has_impedance_) {
+        for (int j = 0; j < kJoints; ++j) {
+            const double stretch = q[j] - impedance_[j].rest_angle;
+            v += 0.5 * impedance_[j].stiffness * stretch * stretch;
         }
     }
     return v;

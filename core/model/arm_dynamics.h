@@ -3,7 +3,9 @@
 //   M(q) ddq + C(q, dq) dq + P(q) + D(dq) = u + tau_ext
 // q = (shoulder, elbow) measured from the downward vertical (q = 0: arm hanging),
 // the elbow angle relative to the upper arm. P(q) = dV/dq is gravity plus the
-// subject's passive joint springs; D(dq) is gearbox friction plus passive damping.
+// subject's passive joint springs; D(dq) is gearbox friction plus passive damping. A
+// simulated subject's impedance (SubjectSpec::impedance) adds its spring to P and its
+// damping and reflex to D (core/model/subject_impedance.h).
 // C is built from Christoffel symbols, so dM/dt - 2C is skew symmetric.
 #include <optional>
 
@@ -30,6 +32,12 @@ LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& 
 class ArmDynamics final : public PlantDynamics {
   public:
     ArmDynamics(const PlantParams& plant, const std::optional<Anthropometry>& subject);
+    // The subject with its joint impedance: the plant a simulator runs.
+    ArmDynamics(const PlantParams& plant, const SubjectSpec& subject);
+    // The exoskeleton's own model as this subject wears it: its links and rotors (the upper
+    // link slid to the subject's upper-arm length) and its gearbox friction, without the
+    // subject's segments or joints. What a controller or an estimate knows beforehand.
+    static ArmDynamics exoAlone(const PlantParams& plant, const SubjectSpec& subject);
 
     Mat2 inertia(const Vec2& q) const noexcept override;
     Mat2 coriolis(const Vec2& q, const Vec2& dq) const noexcept override;
@@ -43,16 +51,21 @@ class ArmDynamics final : public PlantDynamics {
     double gravity() const noexcept { return gravity_; }
     const std::array<JointFriction, kJoints>& friction() const noexcept { return friction_; }
     const std::array<PassiveJoint, kJoints>& passive() const noexcept { return passive_; }
+    const std::array<JointImpedanceSpec, kJoints>& impedance() const noexcept { return impedance_; }
 
     const LumpedArm& lumped() const noexcept { return arm_; }
     bool hasSubject() const noexcept { return has_subject_; }
 
   private:
+    ArmDynamics(const LumpedArm& arm, const PlantParams& plant, bool has_subject);
+
     LumpedArm arm_;
     double gravity_;
     bool has_subject_;
     std::array<JointFriction, kJoints> friction_;
     std::array<PassiveJoint, kJoints> passive_;
+    std::array<JointImpedanceSpec, kJoints> impedance_{};
+    bool has_impedance_ = false;  // any term non-zero: else P and D are exactly as without
 };
 
 }  // namespace exo

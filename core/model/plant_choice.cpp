@@ -27,7 +27,7 @@ std::unique_ptr<PlantDynamics> makeDynamics(const PlantChoice& plant) {
     if (plant.kind == PlantKind::PayloadArm) {
         return std::make_unique<PayloadArmDynamics>(plant.payload_arm.payload);
     }
-    return std::make_unique<ArmDynamics>(plant.params, plant.subject.body);
+    return std::make_unique<ArmDynamics>(plant.params, plant.subject);
 }
 
 std::unique_ptr<LinearModel> makeLinearModel(const PlantChoice& plant) {

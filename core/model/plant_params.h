@@ -103,14 +103,34 @@ struct PlantParams {
     bool operator==(const PlantParams&) const = default;
 };
 
-// Who wears the exoskeleton: nobody, or a subject described by mass and height.
+// A simulated subject's joint impedance on top of the relaxed joint (PlantParams::passive):
+//   tau_h = -K (q - q0) - B dq - R max(0, |dq| - v_th) sign(dq)
+// (core/model/subject_impedance.h). All zero: no extra term, today's subjects bit for bit.
+struct JointImpedanceSpec {
+    double stiffness = 0.0;         // K, N m / rad
+    double damping = 0.0;           // B, N m s / rad
+    double rest_angle = 0.0;        // q0, rad
+    double reflex_gain = 0.0;       // R, N m s / rad above the threshold speed
+    double reflex_threshold = 0.0;  // v_th, rad/s
+
+    bool isZero() const noexcept {
+        return stiffness == 0.0 && damping == 0.0 && reflex_gain == 0.0;
+    }
+    bool operator==(const JointImpedanceSpec&) const = default;
+};
+
+// Who wears the exoskeleton: nobody, or a subject described by mass and height, with (for
+// a simulated subject, from a subject file) a joint impedance per joint.
 struct SubjectSpec {
     std::string label = "exo";
     std::optional<Anthropometry> body;
+    std::array<JointImpedanceSpec, kJoints> impedance{};
 };
 
 // "exo", "s1" (72 kg, 1.69 m), "s2" (95 kg, 1.88 m) or "MASS:HEIGHT" (e.g. 80:1.75).
 // Throws std::invalid_argument with the accepted forms when the text is none of them.
+// A subject file (FILE.yaml, with an impedance) is read by parseSubjectOrFile
+// (core/config/subject_file.h): the core does not read YAML.
 SubjectSpec parseSubject(const std::string& text);
 
 // The whole text as a (real) number, e.g. "2.5"; nothing when any character is left over.

@@ -8,7 +8,7 @@ namespace exo {
 
 Simulator::Simulator(const PlantParams& plant, const SubjectSpec& subject, double dt,
                      std::uint64_t seed)
-    : dynamics_(std::make_shared<const ArmDynamics>(plant, subject.body)),
+    : dynamics_(std::make_shared<const ArmDynamics>(plant, subject)),
       sensor_(plant, dt, seed),
       disturbance_(plant.disturbance),
       torque_limits_(plant.torqueLimits()),
