@@ -5,6 +5,11 @@ add_library(exorehab_core STATIC
   model/body_segments.cpp
   model/plant_params.cpp
   model/arm_dynamics.cpp
+  model/subject_impedance.cpp
+  exercise/assessment_protocol.cpp
+  estimate/savitzky_golay.cpp
+  estimate/least_squares.cpp
+  control/assessment_pd_controller.cpp
   sim/sensor_model.cpp
   sim/simulator.cpp
   exercise/exercise.cpp
@@ -44,6 +49,7 @@ add_library(exorehab_config STATIC
   config/exercise_file.cpp
   config/controller_factory.cpp
   config/session_config.cpp
+  config/subject_file.cpp
 )
 target_link_libraries(exorehab_config PUBLIC exorehab_core yaml-cpp PRIVATE exorehab_warnings)
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/control/assessment_pd_controller.h"
 #include "core/control/berghuis_controller.h"
 #include "core/control/nn_itsm_controller.h"
 #include "core/control/pd_gravity_controller.h"
@@ -57,6 +58,14 @@ std::unique_ptr<Controller> makeController(const RunConfig& config, const PlantC
     if (kind == PdGravityController::kKind) {
         return std::make_unique<PdGravityController>(
             config.pd, model, modelParameters(config.pd.gravity_model, plant));
+    }
+    if (kind == AssessmentPdController::kKind) {
+        if (plant.kind != PlantKind::Exo) {
+            throw std::invalid_argument(
+                "controller assessment-pd assesses a subject on the exoskeleton (--plant exo)");
+        }
+        return std::make_unique<AssessmentPdController>(
+            config.assessment_pd, ArmDynamics::exoAlone(plant.params, plant.subject));
     }
     requireKnownControllerKind(kind);  // throws with the list
     throw std::invalid_argument(fmt::format("controller '{}' has no factory", kind));

@@ -55,15 +55,21 @@ void applySeed001Controllers(const YAML::Node& node, const YamlFields& f, RunCon
         f.read(n, k, "kd", config.pd.kd);
         readEstimate(n, k, "gravity_model", f, config.pd.gravity_model);
     }
+    if (const auto n = node["assessment-pd"]) {
+        const std::string k = "controller.assessment-pd";
+        f.allowOnly(n, k, {"kp", "kd"});
+        f.read(n, k, "kp", config.assessment_pd.kp);
+        f.read(n, k, "kd", config.assessment_pd.kd);
+    }
 }
 
 void applyController(const YAML::Node& node, const YamlFields& f, RunConfig& config) {
     const std::string key = "controller";
     // The NN-ITSM keys sit directly under "controller"; the others in their kind's section.
-    f.allowOnly(
-        node, key,
-        {"kind", "dt", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta", "hidden",
-         "learning_rate", "freeze_below_delta", "berghuis", "berghuis-known", "slotine-li", "pd"});
+    f.allowOnly(node, key,
+                {"kind", "dt", "alpha", "beta", "gamma1", "gamma2", "delta", "K", "gamma_theta",
+                 "hidden", "learning_rate", "freeze_below_delta", "berghuis", "berghuis-known",
+                 "slotine-li", "pd", "assessment-pd"});
     f.read(node, key, "kind", config.controller_kind);
     try {
         requireKnownControllerKind(config.controller_kind);
@@ -190,7 +196,7 @@ void requireKnownControllerKind(const std::string& kind) {
     }
     throw std::invalid_argument(
         fmt::format("controller.kind '{}' is not known (known: nn-itsm, berghuis, berghuis-known, "
-                    "slotine-li, pd)",
+                    "slotine-li, pd, assessment-pd)",
                     kind));
 }
 
@@ -226,6 +232,7 @@ void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig
         config.berghuis_known.validate("berghuis-known");
         config.slotine_li.validate();
         config.pd.validate();
+        config.assessment_pd.validate();
         config.plant.validate();
     } catch (const std::invalid_argument& e) {
         throw ConfigError(fmt::format("{}: {}", source, e.what()));

@@ -6,15 +6,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/control/assessment_pd_params.h"
 #include "core/control/model_based_params.h"
 #include "core/control/nn_itsm_params.h"
 #include "core/model/plant_params.h"
 
 namespace exo {
 
-// nn-itsm|berghuis|berghuis-known|slotine-li|pd
-inline constexpr const char* kControllerKinds[] = {"nn-itsm", "berghuis", "berghuis-known",
-                                                   "slotine-li", "pd"};
+// nn-itsm|berghuis|berghuis-known|slotine-li|pd|assessment-pd
+inline constexpr const char* kControllerKinds[] = {"nn-itsm",    "berghuis", "berghuis-known",
+                                                   "slotine-li", "pd",       "assessment-pd"};
 // Throws std::invalid_argument listing the known kinds when `kind` is none of them.
 void requireKnownControllerKind(const std::string& kind);
 
@@ -29,6 +30,7 @@ struct RunConfig {
     BerghuisParams berghuis_known;
     SlotineLiParams slotine_li;
     PdGravityParams pd;
+    AssessmentPdParams assessment_pd;  // the passive stretch assessment's (issue 21)
     PlantParams plant;
 };
 

@@ -31,6 +31,8 @@ controller:
   slotine-li: {kd: [25.0, 25.0], lambda0: 1.0, gamma: 15.0, initial_estimate: device}
   # tau = G_hat(q) - Kp e - Kd de.
   pd: {kp: [75.0, 75.0], kd: [40.0, 40.0], gravity_model: plant}
+  # The passive stretch assessment: u = M_exo (ddq_d - Kp e - Kd de) + the exo's own model.
+  assessment-pd: {kp: [1600.0, 1600.0], kd: [80.0, 80.0]}
 
 plant:
   gravity: 9.81

@@ -2,6 +2,7 @@
 # hardware behind it, running a (recorded) session through the supervised loop.
 add_library(exorehab_services STATIC
   run_request.cpp
+  run_trajectory.cpp
   stored_run.cpp
   session_backend.cpp
   session_consumers.cpp

@@ -26,6 +26,14 @@ std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
     }
     out << YAML::EndSeq;
     out << YAML::Key << "injections" << YAML::Value << YAML::Flow << o.injections;
+    if (run.assessment) {  // what rebuilds the protocol's segments for the estimate
+        const AssessmentOptions& a = *run.assessment;
+        out << YAML::Key << "assessment" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+            << "slow_velocity" << YAML::Value << a.slow_velocity << YAML::Key << "fast_velocity"
+            << YAML::Value << a.fast_velocity << YAML::Key << "hold_s" << YAML::Value << a.hold_s
+            << YAML::Key << "repeats" << YAML::Value << a.repeats << YAML::Key << "margin"
+            << YAML::Value << a.margin << YAML::EndMap;
+    }
     // The text the run was configured from, as read (not read again here).
     out << YAML::Key << "config_file" << YAML::Value << file.path;
     out << YAML::Key << "config" << YAML::Value;

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "core/config/exercise_file.h"
+#include "core/config/subject_file.h"
+#include "core/control/assessment_pd_controller.h"
 
 namespace exo::services {
 namespace {
@@ -50,7 +52,42 @@ bool narrowsAnyJoint(const RunRequest& o) {
     return false;
 }
 
+// The exercise an assessment stands in for: a hold at the protocol's start for its duration.
+Exercise assessmentExercise(const AssessmentProtocol& protocol) {
+    Exercise e;
+    e.name = kAssessmentKind;
+    e.duration = protocol.duration();
+    for (int j = 0; j < kJoints; ++j) e.joints[j].A = protocol.start()[j];
+    e.start_position = protocol.start();
+    return e;
+}
+
+void resolveAssessment(const RunRequest& o, ResolvedRun& run) {
+    if (o.plant != "exo") {
+        throw std::invalid_argument(
+            "the assessment measures a subject on the exoskeleton: "
+            "--plant exo, not " +
+            o.plant);
+    }
+    if (o.controller && *o.controller != AssessmentPdController::kKind) {
+        throw std::invalid_argument(fmt::format(
+            "the assessment runs with its fixed-gain controller {} (got --controller {}): an "
+            "adapting controller would take up the arm's torque that the assessment measures",
+            AssessmentPdController::kKind, *o.controller));
+    }
+    run.config.controller_kind = std::string(AssessmentPdController::kKind);
+    run.assessment = *o.assessment;
+    const AssessmentProtocol protocol = assessmentProtocol(run);  // throws when it does not fit
+    run.exercise = assessmentExercise(protocol);
+}
+
 }  // namespace
+
+AssessmentProtocol assessmentProtocol(const ResolvedRun& run) {
+    if (!run.assessment) throw std::logic_error("assessmentProtocol: the run is no assessment");
+    return AssessmentProtocol(*run.assessment, run.range_of_motion,
+                              run.config_file.session.safety.velocity_limit);
+}
 
 std::array<JointLimits, kJoints> requestedRangeOfMotion(const RunRequest& o,
                                                         std::array<JointLimits, kJoints> l) {
@@ -91,9 +128,16 @@ void applyConfigChoices(const RunRequest& o, ResolvedRun& run) {
 ResolvedRun resolveRun(const RunRequest& o) {
     ResolvedRun run;
     applyConfigChoices(o, run);
-    run.subject = parseSubject(o.subject);
-    run.exercise = o.exercise == "paper" ? paperProtocol() : loadExerciseFile(o.exercise);
+    run.subject = parseSubjectOrFile(o.subject);
     run.range_of_motion = run.config.plant.limits;
+    if (o.assessment) {
+        run.range_of_motion = requestedRangeOfMotion(o, run.range_of_motion);
+        resolveAssessment(o, run);
+        run.duration = run.exercise.duration;
+        resolvePlant(o, run);
+        return run;
+    }
+    run.exercise = o.exercise == "paper" ? paperProtocol() : loadExerciseFile(o.exercise);
     const bool arm = o.plant == "payload-arm";
     if (arm && narrowsAnyJoint(o)) {
         throw std::invalid_argument(

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config/run_config.h"
+#include "core/exercise/assessment_protocol.h"
 #include "core/exercise/exercise.h"
 #include "core/model/plant_choice.h"
 #include "core/model/plant_params.h"
@@ -22,8 +23,11 @@ struct JointRange {
     double max = 0.0;
 };
 
+// The kind of session a passive stretch assessment is (issue 21); every other is an exercise.
+inline constexpr const char* kAssessmentKind = "assessment";
+
 struct RunRequest {
-    std::string subject = "s2";      // exo, s1, s2 or MASS:HEIGHT
+    std::string subject = "s2";      // exo, s1, s2, MASS:HEIGHT or FILE.yaml (a simulated subject)
     std::string exercise = "paper";  // paper or FILE.yaml
     std::string config_path;         // empty: the built-in defaults
     std::optional<double> duration;  // default: the exercise's
@@ -41,6 +45,9 @@ struct RunRequest {
     // The approach from the arm's posture to the exercise's start (--approach on|off);
     // none: the config's session.approach (on by default).
     std::optional<bool> approach;
+    // Set: the passive stretch assessment instead of the exercise (which is then ignored), run
+    // by the controller assessment-pd (the default; no other controller is accepted).
+    std::optional<AssessmentOptions> assessment;
 };
 
 // What a request resolves to, validated.
@@ -57,6 +64,14 @@ struct ResolvedRun {
     std::array<JointLimits, kJoints> range_of_motion{};
     std::uint64_t seed = 1;        // of the measurement noise
     std::optional<bool> approach;  // overrides session.approach when set
+    // Set: the session is an assessment (kind "assessment"), with these options as given (the
+    // protocol clamps the fast velocity: assessmentProtocol(run).options() says what ran).
+    // `exercise` is then a hold at the protocol's start lasting its duration, named
+    // "assessment", so that everything keyed on the exercise (start posture, snapshot) works.
+    std::optional<AssessmentOptions> assessment;
+
+    bool isAssessment() const noexcept { return assessment.has_value(); }
+    const char* kind() const noexcept { return isAssessment() ? kAssessmentKind : "exercise"; }
 };
 
 // The device's limits narrowed to the ranges the request gives. Throws std::invalid_argument
@@ -67,6 +82,9 @@ std::array<JointLimits, kJoints> requestedRangeOfMotion(const RunRequest& reques
 
 // Throws std::invalid_argument or ConfigError with what is wrong.
 ResolvedRun resolveRun(const RunRequest& request);
+// The assessment a resolved assessment run runs: its options in the run's range of motion and
+// the config's safety velocity limit. Throws std::logic_error when the run is no assessment.
+AssessmentProtocol assessmentProtocol(const ResolvedRun& run);
 // The part of a request every run shares: the config file (read here, once), the noise,
 // the controller, the seed. Throws as resolveRun.
 void applyConfigChoices(const RunRequest& request, ResolvedRun& run);

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "core/exercise/line_trajectory.h"
 #include "core/runtime/session_runner.h"
+#include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_consumers.h"
 #include "services/session/session_json.h"
@@ -44,11 +44,7 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     a.backend =
         makeSessionBackend(o.backend, run, run.seed, o.drives_path, !o.can_log_path.empty());
     a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
-    if (run.line_trajectory) {
-        a.trajectory = std::make_unique<LineTrajectory>();
-    } else {
-        a.trajectory = std::make_unique<ExerciseTrajectory>(run.exercise);
-    }
+    a.trajectory = makeRunTrajectory(run);
     ConsumerOptions c;
     c.period = run.config.period;
     c.delta = run.config.nn_itsm.delta;
