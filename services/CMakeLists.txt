@@ -3,3 +3,5 @@
 add_subdirectory(session)
 # report/: a stored session's data for its report and plots (loaders, digest, series).
 add_subdirectory(report)
+# estimate/: the patient's joint impedance from a recorded log (issue 21).
+add_subdirectory(estimate)

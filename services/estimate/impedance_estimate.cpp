@@ -1,0 +1,126 @@
+#include "services/estimate/impedance_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "services/estimate/catch_angle.h"
+#include "services/estimate/impedance_samples.h"
+#include "services/estimate/joint_fit.h"
+
+namespace exo::services {
+namespace {
+
+// The segment (index) of joint `joint` holding time t, or -1: stretches and their holds.
+int segmentOf(const std::vector<AssessmentSegment>& segments, int joint, double t) {
+    const auto it =
+        std::upper_bound(segments.begin(), segments.end(), t,
+                         [](double time, const AssessmentSegment& s) { return time < s.start; });
+    if (it == segments.begin()) return -1;
+    const auto& s = *(it - 1);
+    if (s.joint != joint || t >= s.end) return -1;
+    return static_cast<int>(it - 1 - segments.begin());
+}
+
+// Why the joint's samples cannot support a fit, or nothing when they can.
+std::string whyNot(const std::vector<ArmSample>& rows, int joint, double period,
+                   const EstimateOptions& o) {
+    const char* name = kJointNames[joint];
+    if (rows.empty()) {
+        return fmt::format("no samples of the {} while the session ran", name);
+    }
+    double peak = 0.0, low = rows.front().q[joint], high = low;
+    std::size_t moving = 0;
+    for (const ArmSample& a : rows) {
+        const double speed = std::fabs(a.dq[joint]);
+        peak = std::max(peak, speed);
+        if (speed > o.min_speed) ++moving;
+        low = std::min(low, a.q[joint]);
+        high = std::max(high, a.q[joint]);
+    }
+    if (peak <= o.min_speed) {
+        return fmt::format(
+            "too slow: the {} never moved faster than {:.3f} rad/s (a fit needs "
+            "more than {} rad/s)",
+            name, peak, o.min_speed);
+    }
+    const double moving_s = static_cast<double>(moving) * period;
+    if (moving_s < o.min_motion_s) {
+        return fmt::format(
+            "too short: the {} moved for {:.1f} s (a fit needs at least {} s of "
+            "motion faster than {} rad/s)",
+            name, moving_s, o.min_motion_s, o.min_speed);
+    }
+    if (high - low < o.min_range) {
+        return fmt::format(
+            "too small a range: the {} moved through {:.3f} rad (a fit needs at "
+            "least {} rad)",
+            name, high - low, o.min_range);
+    }
+    return {};
+}
+
+}  // namespace
+
+void EstimateOptions::validate() const {
+    if (sg_half_window < 2 || sg_half_window > 500) {
+        throw std::invalid_argument(fmt::format(
+            "estimate sg_half_window must be 2 to 500 samples (got {})", sg_half_window));
+    }
+    if (decimation < 1 || decimation > sg_half_window) {
+        throw std::invalid_argument(
+            fmt::format("estimate decimation must be 1 to the filter's half window, {} (got {})",
+                        sg_half_window, decimation));
+    }
+    if (!(block_s > 0.0) || !(min_motion_s >= 0.0) || !(min_speed > 0.0) || !(min_range >= 0.0)) {
+        throw std::invalid_argument(
+            "estimate block_s and min_speed must be positive, min_motion_s and min_range zero "
+            "or positive");
+    }
+    for (std::size_t i = 1; i < segments.size(); ++i) {
+        if (segments[i].start < segments[i - 1].start) {
+            throw std::invalid_argument("estimate segments must be in time order");
+        }
+    }
+}
+
+ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
+                                    const EstimateOptions& o) {
+    o.validate();
+    const ArmSamples all = armSamples(log, exo, o.sg_half_window, o.decimation);
+    ImpedanceEstimate est;
+    est.from_assessment = !o.segments.empty();
+    for (int j = 0; j < kJoints; ++j) {
+        std::vector<ArmSample> rows;
+        std::vector<int> segment;
+        for (const ArmSample& a : all.samples) {
+            const int s = est.from_assessment ? segmentOf(o.segments, j, a.t) : -1;
+            if (est.from_assessment && s < 0) continue;
+            rows.push_back(a);
+            segment.push_back(s);
+        }
+        JointImpedance& ji = est.joints[j];
+        ji.single_speed_band = !est.from_assessment;
+        ji.why_not = whyNot(rows, j, all.period, o);
+        if (!ji.why_not.empty()) continue;
+        const JointFit fit = fitJoint(rows, j, exo.gravity(), o.block_s);
+        ji = fit.figures;
+        ji.single_speed_band = !est.from_assessment;
+        ji.samples = rows.size() * static_cast<std::size_t>(o.decimation);
+        if (est.from_assessment) {
+            ji.catch_angle = catchAngle(rows, segment, o.segments, j, fit);
+        }
+        const std::size_t every =
+            std::max<std::size_t>(1, rows.size() / std::max<std::size_t>(1, o.plot_points) + 1);
+        for (std::size_t i = 0; i < rows.size(); i += every) {
+            est.t[j].push_back(rows[i].t);
+            est.measured[j].push_back(rows[i].tau[j]);
+            est.fitted[j].push_back(fit.fitted[i]);
+        }
+    }
+    return est;
+}
+
+}  // namespace exo::services
