@@ -8,10 +8,11 @@ add_library(exorehab_cli_commands STATIC
   run_command.cpp
   timing_baseline_command.cpp
   drive_emulator_command.cpp
+  assess_command.cpp
 )
 target_include_directories(exorehab_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_cli_commands
-  PUBLIC exorehab_services exorehab_config exorehab_hal CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC exorehab_services exorehab_estimate exorehab_config exorehab_hal CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE exorehab_warnings)
 
 # The database commands.

@@ -18,6 +18,8 @@ void addDbCommand(CLI::App& app);
 void addSubjectCommand(CLI::App& app);
 void addExerciseCommand(CLI::App& app);
 void addSessionCommand(CLI::App& app);
+// The passive stretch assessment on a simulated subject, and its impedance estimate.
+void addAssessCommand(CLI::App& app);
 // The PDF reports (ui/report): report --session N | --subject CODE --pdf FILE.
 void addReportCommand(CLI::App& app);
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     exo::cli::addExerciseCommand(app);
     exo::cli::addSessionCommand(app);
     exo::cli::addReportCommand(app);
+    exo::cli::addAssessCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

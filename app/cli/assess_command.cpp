@@ -1,0 +1,146 @@
+// `assess`: the passive stretch assessment on a simulated subject (not recorded), then the
+// impedance fitted from its log, beside the truth the subject was simulated with.
+#include <string>
+
+#include <fmt/format.h>
+
+#include "app/cli/commands.h"
+#include "core/config/controller_factory.h"
+#include "core/model/subject_impedance.h"
+#include "core/runtime/log_setup.h"
+#include "services/estimate/log_collector.h"
+#include "services/estimate/run_estimate.h"
+#include "services/session/session_json.h"
+#include "services/session/session_service.h"
+
+namespace exo::cli {
+namespace {
+
+struct AssessOptions {
+    services::RunRequest request;
+    AssessmentOptions protocol;
+    std::string backend = "sim";
+    std::string json_path;
+    std::string csv_path;
+};
+
+nlohmann::json truthJson(const services::ResolvedRun& run) {
+    nlohmann::json out;
+    for (int j = 0; j < kJoints; ++j) {
+        const JointImpedanceTruth t = impedanceTruth(run.plant.params, run.plant.subject, j);
+        out[kJointNames[j]] = {{"stiffness", t.stiffness},
+                               {"damping", t.damping},
+                               {"rest_angle", t.rest_angle},
+                               {"reflex_gain", t.reflex_gain},
+                               {"reflex_threshold", t.reflex_threshold}};
+    }
+    return out;
+}
+
+void printFigure(const char* name, const services::EstimateFigure& f, double truth,
+                 const char* unit) {
+    fmt::print("  {:<17} {:9.4f}  [{:9.4f}, {:9.4f}]  truth {:8.4f}  {}\n", name, f.value, f.ci_low,
+               f.ci_high, truth, unit);
+}
+
+void printEstimate(const services::ResolvedRun& run, const services::ImpedanceEstimate& e) {
+    for (int j = 0; j < kJoints; ++j) {
+        const services::JointImpedance& f = e.joints[j];
+        fmt::print("{}:\n", kJointNames[j]);
+        if (!f.fitted) {
+            fmt::print("  not fitted: {}\n", f.why_not);
+            continue;
+        }
+        const JointImpedanceTruth t = impedanceTruth(run.plant.params, run.plant.subject, j);
+        printFigure("stiffness", f.stiffness, t.stiffness, "N m/rad");
+        printFigure("damping", f.damping, t.damping, "N m s/rad");
+        printFigure("rest_angle", f.rest_angle, t.rest_angle, "rad");
+        printFigure("reflex_gain", f.reflex_gain, t.reflex_gain, "N m s/rad");
+        printFigure("reflex_threshold", f.reflex_threshold, t.reflex_threshold, "rad/s");
+        fmt::print("  R2 {:.4f}, {} samples{}{}\n", f.r2, f.samples,
+                   f.catch_angle ? fmt::format(", catch angle {:.3f} rad", *f.catch_angle) : "",
+                   f.single_speed_band ? " (one speed band: wider intervals)" : "");
+    }
+}
+
+void runAssess(AssessOptions o) {
+    setUpLogging(false);
+    if (o.backend != "sim" && o.backend != "can-emulated") {
+        throw std::invalid_argument(fmt::format(
+            "--backend {}: `assess` runs on a simulated subject: sim or can-emulated (a real "
+            "patient's assessment is `session assess`, recorded)",
+            o.backend));
+    }
+    o.request.assessment = o.protocol;
+    const services::ResolvedRun run = services::resolveRun(o.request);
+    auto controller = makeController(run.config, run.plant);
+    services::SessionOptions session;
+    session.command = "assess";
+    session.backend = o.backend;
+    session.csv_path = o.csv_path;
+    services::SessionControl control;
+    services::LogCollector log;
+    const services::SessionReport r =
+        services::runSession(run, *controller, session, control, &log);
+    if (r.aborted()) throw std::runtime_error("the assessment did not complete: " + r.end_reason);
+    const AssessmentProtocol protocol = services::assessmentProtocol(run);
+    fmt::print(
+        "assessment of {} on {}: {:.1f} s ({} repeats, slow {:.3f} rad/s, fast {:.3f} "
+        "rad/s), {}\n",
+        run.subject.label, o.backend, protocol.duration(), protocol.options().repeats,
+        protocol.options().slow_velocity, protocol.options().fast_velocity, r.end_reason);
+    const services::ImpedanceEstimate estimate = services::estimateRun(run, log.log());
+    printEstimate(run, estimate);
+    if (!o.json_path.empty()) {
+        nlohmann::json j = services::impedanceJson(estimate);
+        j["truth"] = truthJson(run);
+        j["subject"] = run.subject.label;
+        j["backend"] = o.backend;
+        j["seed"] = run.seed;
+        j["velocity_noise"] = run.config.plant.sensor.velocity_noise_sigma;
+        j["protocol"] = {{"duration", protocol.duration()},
+                         {"slow_velocity", protocol.options().slow_velocity},
+                         {"fast_velocity", protocol.options().fast_velocity},
+                         {"hold_s", protocol.options().hold_s},
+                         {"repeats", protocol.options().repeats},
+                         {"margin", protocol.options().margin}};
+        j["session"] = {{"final_state", toString(r.loop.final_state)},
+                        {"end_reason", r.end_reason},
+                        {"cycles", r.loop.cycles}};
+        services::writeJsonFile(o.json_path, j);
+    }
+}
+
+}  // namespace
+
+void addAssessCommand(CLI::App& app) {
+    auto o = std::make_shared<AssessOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "assess",
+        "the passive stretch assessment on a simulated subject (not recorded): the joints' "
+        "stiffness, damping and reflex fitted, with 95 % intervals, beside the truth");
+    cmd->add_option("--subject", o->request.subject,
+                    "s1, s2, MASS:HEIGHT or a subject file FILE.yaml (body, passive, reflex)")
+        ->capture_default_str();
+    cmd->add_option("--backend", o->backend,
+                    "sim, or can-emulated (the torque from the drives' measured current)")
+        ->capture_default_str();
+    cmd->add_option("--velocity-noise", o->request.velocity_noise,
+                    "rad/s, Gaussian noise on the measured velocity");
+    cmd->add_option("--seed", o->request.seed, "of the measurement noise")->capture_default_str();
+    cmd->add_option("--config", o->request.config_path,
+                    "a config file (controller.assessment-pd, plant, safety)");
+    cmd->add_option("--repeats", o->protocol.repeats, "of the slow and fast stretches")
+        ->capture_default_str();
+    cmd->add_option("--slow-velocity", o->protocol.slow_velocity, "rad/s")->capture_default_str();
+    cmd->add_option("--fast-velocity", o->protocol.fast_velocity,
+                    "rad/s (clamped below the velocity limit)")
+        ->capture_default_str();
+    cmd->add_option("--hold", o->protocol.hold_s, "s held at the end of each stretch")
+        ->capture_default_str();
+    cmd->add_option("--json", o->json_path, "the figures with their intervals, and the truth");
+    cmd->add_option("--csv", o->csv_path, "the 1 kHz log, as `simulate --csv`");
+    cmd->callback([o] { runAssess(*o); });
+}
+
+}  // namespace exo::cli
