@@ -5,3 +5,6 @@ add_subdirectory(session)
 add_subdirectory(report)
 # estimate/: the patient's joint impedance from a recorded log (issue 21).
 add_subdirectory(estimate)
+# impedance/: the joint impedance of recorded sessions: stored at their end, fitted again, the
+# assessment of a stored subject (issue 21).
+add_subdirectory(impedance)

@@ -23,8 +23,9 @@ target_sources(exorehab_cli_commands PRIVATE
   exercise_command.cpp
   session_command.cpp
   session_run_command.cpp
+  session_assess_command.cpp
 )
-target_link_libraries(exorehab_cli_commands PUBLIC exorehab_db)
+target_link_libraries(exorehab_cli_commands PUBLIC exorehab_db exorehab_impedance)
 
 add_executable(exorehab-cli main.cpp)
 target_link_libraries(exorehab-cli PRIVATE exorehab_cli_commands exorehab_warnings)

@@ -14,6 +14,7 @@
 namespace exo::cli {
 
 void addSessionRunCommand(CLI::App& session);
+void addSessionAssessCommands(CLI::App& session);  // session_assess_command.cpp
 
 namespace {
 
@@ -116,6 +117,7 @@ void addSessionCommand(CLI::App& app) {
     CLI::App* session = app.add_subcommand("session", "recorded sessions");
     session->require_subcommand(1);
     addSessionRunCommand(*session);
+    addSessionAssessCommands(*session);
 
     CLI::App* list = session->add_subcommand("list", "list sessions");
     addDbOption(*list, o->db);

@@ -11,6 +11,7 @@
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
+#include "services/impedance/session_impedance.h"
 #include "services/session/session_service.h"
 
 namespace exo::cli {
@@ -64,8 +65,8 @@ void runSessionRun(SessionRunOptions o) {
     const db::WeightsChoice weights = o.weights_from_session > 0
                                           ? db::WeightsChoice::fromSession(o.weights_from_session)
                                           : db::WeightsChoice::reuse(o.reuse_weights);
-    const services::RecordedReport r =
-        services::runRecordedSession(database, stored, weights, *controller, o.session, control);
+    const services::RecordedReport r = services::runRecordedSessionAndEstimate(
+        database, stored, weights, *controller, o.session, control);
     printStartingWeights(o, r.recorded);
     const TrackingSummary& summary = r.session.summary;
     fmt::print("session {} ({}, {}, {}): {}: {}\n", r.recorded.session_id, stored.subject.code,

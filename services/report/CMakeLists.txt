@@ -12,4 +12,4 @@ add_library(exorehab_report_data STATIC
 target_include_directories(exorehab_report_data PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_report_data
   PUBLIC exorehab_db exorehab_core nlohmann_json::nlohmann_json
-  PRIVATE exorehab_warnings yaml-cpp fmt::fmt)
+  PRIVATE exorehab_impedance exorehab_warnings yaml-cpp fmt::fmt)

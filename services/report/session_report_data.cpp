@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "services/impedance/session_impedance.h"
+
 namespace exo::report {
 namespace {
 
@@ -131,6 +133,9 @@ SessionReportData loadSessionReportData(db::Database& database, std::int64_t ses
         d.log_error = e.what();
         d.log = {};
     }
+    // An assessment's page: its log fitted again, for the torques the fit explains.
+    if (d.session.kind == db::SessionKind::Assessment)
+        d.impedance = services::loadSessionImpedance(database, session_id);
     return d;
 }
 

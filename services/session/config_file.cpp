@@ -5,6 +5,16 @@
 #include "services/session/resource_paths.h"
 
 namespace exo::services {
+namespace {
+
+void applyConfig(const YAML::Node& root, const std::string& source, ConfigFile& c) {
+    applyRunConfig(root, source, c.run);
+    c.session.period = c.run.period;
+    c.session.safety.range_of_motion = c.run.plant.limits;
+    applySessionConfig(root, source, c.session);
+}
+
+}  // namespace
 
 ConfigFile readConfigFile(const std::string& path) {
     ConfigFile c;
@@ -23,10 +33,20 @@ ConfigFile readConfigFile(const std::string& path) {
     c.built_in = false;
     c.path = path;
     const YAML::Node root = loadYamlFile(path, c.text);
-    applyRunConfig(root, path, c.run);
-    c.session.period = c.run.period;
-    c.session.safety.range_of_motion = c.run.plant.limits;
-    applySessionConfig(root, path, c.session);
+    applyConfig(root, path, c);
+    return c;
+}
+
+ConfigFile configFromText(const std::string& text, const std::string& source) {
+    ConfigFile c;
+    c.built_in = false;
+    c.path = source;
+    c.text = text;
+    try {
+        applyConfig(YAML::Load(text), source, c);
+    } catch (const YAML::Exception& e) {
+        throw ConfigError(source + ": " + e.what());
+    }
     return c;
 }
 

@@ -23,5 +23,7 @@ struct ConfigFile {
 
 // `path` empty: the built-in defaults. Throws ConfigError naming the file and what is wrong.
 ConfigFile readConfigFile(const std::string& path);
+// The same from a config's text (a recorded session's snapshot); `source` names it in errors.
+ConfigFile configFromText(const std::string& text, const std::string& source);
 
 }  // namespace exo::services

@@ -243,6 +243,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     request.backend = options.backend;
     request.realtime = options.realtime;
     request.weights = weights;
+    request.kind = run.isAssessment() ? db::SessionKind::Assessment : db::SessionKind::Exercise;
     request.recorder.idle_sleep = kDrainInterval;
     SessionConsumers& consumers = *a.consumers;
     request.recorder.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };

@@ -15,6 +15,7 @@
 #include "core/metrics/tracking_metrics.h"
 #include "core/runtime/session_loop.h"
 #include "db/database.h"
+#include "db/impedance_repository.h"
 #include "db/session_recording.h"
 #include "services/session/run_request.h"
 #include "services/session/session_control.h"
@@ -67,6 +68,10 @@ SessionReport runSession(const ResolvedRun& run, Controller& controller,
 struct RecordedReport {
     SessionReport session;
     db::RecordedSession recorded;
+    // The joint impedance fitted from its log and stored (services/impedance's
+    // runRecordedSessionAndEstimate fills these; runRecordedSession leaves them empty).
+    std::optional<db::StoredImpedance> impedance;
+    std::string impedance_not_estimated;  // why none, when none
 };
 
 // The same session recorded in the database: its row, the 1 kHz log, events, metrics,

@@ -38,3 +38,11 @@ foreach(case IN ITEMS can_backend_without_kernel_support can_emulated_session)
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS "cli;hal")
 endforeach()
+
+# `session assess` and `session estimate` (issue 21).
+foreach(case IN ITEMS session_assess session_estimate_short)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/impedance_cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db")
+endforeach()

@@ -1,0 +1,147 @@
+// `session assess` (the passive stretch assessment of a stored subject, recorded as a session
+// of kind "assessment", its joint impedance stored and printed) and `session estimate` (the
+// joint impedance fitted from any recorded session's log).
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "app/cli/commands.h"
+#include "app/cli/db_cli.h"
+#include "app/cli/run_options.h"
+#include "core/config/controller_factory.h"
+#include "core/runtime/log_setup.h"
+#include "services/estimate/impedance_estimate.h"
+#include "services/impedance/impedance_record.h"
+#include "services/impedance/session_impedance.h"
+#include "services/impedance/stored_assessment.h"
+#include "services/session/session_json.h"
+#include "services/session/session_service.h"
+
+namespace exo::cli {
+
+void addSessionAssessCommands(CLI::App& session);
+
+namespace {
+
+constexpr const char* kJointNames[kJoints] = {"shoulder", "elbow"};
+constexpr double kDegree = 0.017453292519943295;  // rad
+
+std::string figure(const db::StoredFigure& f, int decimals, double scale = 1.0) {
+    return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", f.value * scale, decimals, f.ci_low * scale,
+                       decimals, f.ci_high * scale, decimals);
+}
+
+// Per joint the figures with their 95 % intervals (SI, and N m/deg for the stiffness), or why
+// the joint could not be fitted.
+void printImpedance(const db::StoredImpedance& imp) {
+    for (int j = 0; j < kJoints; ++j) {
+        const db::StoredJointImpedance& f = imp.joints[static_cast<std::size_t>(j)];
+        if (!f.fitted) {
+            fmt::print("  {}: not fitted: {}\n", kJointNames[j], f.why_not);
+            continue;
+        }
+        fmt::print(
+            "  {}: stiffness {} N m/rad ({} N m/deg), damping {} N m s/rad, rest angle {} rad, "
+            "reflex gain {} N m s/rad, threshold {} rad/s; R2 {:.3f}, {} samples",
+            kJointNames[j], figure(f.stiffness, 3), figure(f.stiffness, 4, kDegree),
+            figure(f.damping, 3), figure(f.rest_angle, 3), figure(f.reflex_gain, 3),
+            figure(f.reflex_threshold, 3), f.r2, f.samples);
+        if (f.catch_angle) fmt::print(", catch angle {:.3f} rad", *f.catch_angle);
+        fmt::print("{}\n", f.single_speed_band
+                               ? " (one speed band: an ordinary session, wider intervals)"
+                               : "");
+    }
+}
+
+struct AssessOptions {
+    std::string db;
+    std::string subject;
+    services::RunRequest request;
+    services::SessionOptions session;
+};
+
+void runAssess(AssessOptions o) {
+    setUpLogging(false);
+    db::Database database = openDatabase(o.db);
+    const services::StoredRun stored =
+        services::resolveStoredAssessment(database, o.subject, o.request);
+    auto controller = makeController(stored.run.config, stored.run.plant);
+    o.session.command = "session assess";
+    services::SessionControl control;
+    const services::RecordedReport r = services::runRecordedSessionAndEstimate(
+        database, stored, db::WeightsChoice::reuse(false), *controller, o.session, control);
+    fmt::print("session {} ({}, passive stretch assessment, {}): {}: {}\n", r.recorded.session_id,
+               stored.subject.code, controller->kind(), db::toString(r.recorded.status),
+               r.recorded.end_reason);
+    if (!r.impedance) {
+        fmt::print("  joint impedance not estimated: {}\n", r.impedance_not_estimated);
+    } else {
+        fmt::print("  joint impedance (95 % intervals), stored with the session:\n");
+        printImpedance(*r.impedance);
+    }
+    if (r.recorded.status != db::SessionStatus::Completed) {
+        throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
+                                             db::toString(r.recorded.status),
+                                             r.recorded.end_reason));
+    }
+}
+
+struct EstimateOptions {
+    std::string db;
+    std::int64_t id = 0;
+    std::string json;
+};
+
+void runEstimate(const EstimateOptions& o) {
+    db::Database database = openDatabase(o.db);
+    const services::ImpedanceEstimate e = services::estimateStoredSession(database, o.id);
+    const db::StoredImpedance stored = services::storedImpedance(o.id, e);
+    fmt::print("session {}: joint impedance from {} (95 % intervals):\n", o.id,
+               e.from_assessment ? "a passive stretch assessment" : "an ordinary session");
+    printImpedance(stored);
+    if (!o.json.empty()) {
+        services::writeJsonFile(o.json, services::impedanceJson(e));
+        fmt::print("  written to {}\n", o.json);
+    }
+}
+
+}  // namespace
+
+void addSessionAssessCommands(CLI::App& session) {
+    auto a = std::make_shared<AssessOptions>();
+    CLI::App* assess = session.add_subcommand(
+        "assess",
+        "run the passive stretch assessment of a stored subject as a recorded session and "
+        "store and print the joint impedance it measured");
+    addDbOption(*assess, a->db);
+    assess->add_option("--subject", a->subject, "CODE of a stored subject")->required();
+    assess->add_option("--backend", a->session.backend, "sim, can-emulated or can:IFACE")
+        ->capture_default_str();
+    assess->add_flag("--realtime", a->session.realtime,
+                     "pace the loop by the wall clock (SCHED_FIFO and mlockall when permitted)");
+    assess->add_option("--config", a->request.config_path, configOptionHelp());
+    addApproachOption(*assess, a->request.approach);
+    assess->add_option("--seed", a->request.seed, "seed of the measurement noise")
+        ->capture_default_str();
+    assess->add_option("--velocity-noise", a->request.velocity_noise, "SIGMA, rad/s")
+        ->check(CLI::NonNegativeNumber);
+    assess->add_option("--drives", a->session.drives_path, "CAN backends: drive config FILE.yaml");
+    assess->add_option("--can-log", a->session.can_log_path,
+                       "CAN backends: every frame in candump log format to FILE");
+    assess->add_option("--inject", a->session.injections,
+                       "NAME@SECONDS: estop, nan, or a backend fault");
+    assess->callback([a] { runAssess(*a); });
+
+    auto e = std::make_shared<EstimateOptions>();
+    CLI::App* estimate = session.add_subcommand(
+        "estimate", "fit the joint impedance of any recorded session from its log");
+    addDbOption(*estimate, e->db);
+    estimate->add_option("--id", e->id, "N")->required();
+    estimate->add_option("--json", e->json,
+                         "FILE: {shoulder, elbow: {stiffness, damping, rest_angle, reflex_gain, "
+                         "reflex_threshold: {value, ci_low, ci_high}, r2, ...}}, SI units");
+    estimate->callback([e] { runEstimate(*e); });
+}
+
+}  // namespace exo::cli

@@ -1,0 +1,44 @@
+#include "services/impedance/impedance_record.h"
+
+namespace exo::services {
+namespace {
+
+db::StoredFigure stored(const EstimateFigure& f) { return {f.value, f.ci_low, f.ci_high}; }
+
+}  // namespace
+
+db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEstimate& e) {
+    db::StoredImpedance s;
+    s.session_id = session_id;
+    s.from_assessment = e.from_assessment;
+    s.estimator_version = kImpedanceEstimatorVersion;
+    for (int j = 0; j < kJoints; ++j) {
+        const JointImpedance& from = e.joints[static_cast<std::size_t>(j)];
+        db::StoredJointImpedance& to = s.joints[static_cast<std::size_t>(j)];
+        to.fitted = from.fitted;
+        to.why_not = from.fitted ? std::string() : from.why_not;
+        if (!to.fitted && to.why_not.empty()) to.why_not = "the fit gave no result";
+        to.stiffness = stored(from.stiffness);
+        to.damping = stored(from.damping);
+        to.rest_angle = stored(from.rest_angle);
+        to.reflex_gain = stored(from.reflex_gain);
+        to.reflex_threshold = stored(from.reflex_threshold);
+        to.r2 = from.r2;
+        to.catch_angle = from.catch_angle;
+        to.samples = static_cast<std::int64_t>(from.samples);
+        to.single_speed_band = from.single_speed_band;
+    }
+    return s;
+}
+
+db::StoredImpedance notFittedImpedance(std::int64_t session_id, bool from_assessment,
+                                       const std::string& why) {
+    db::StoredImpedance s;
+    s.session_id = session_id;
+    s.from_assessment = from_assessment;
+    s.estimator_version = kImpedanceEstimatorVersion;
+    for (db::StoredJointImpedance& j : s.joints) j.why_not = why;
+    return s;
+}
+
+}  // namespace exo::services

@@ -1,0 +1,20 @@
+#pragma once
+// The estimator's result (services/estimate) as the database keeps it (db/impedance_repository.h).
+#include <cstdint>
+#include <string>
+
+#include "db/impedance_repository.h"
+#include "services/estimate/impedance_estimate.h"
+
+namespace exo::services {
+
+// Stored with every fit: raise it when the estimator's method changes what it gives, so that
+// a trend can tell fits of different methods apart.
+inline constexpr int kImpedanceEstimatorVersion = 1;
+
+db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEstimate& estimate);
+// Both joints not fitted, for `why` (the estimate itself failed).
+db::StoredImpedance notFittedImpedance(std::int64_t session_id, bool from_assessment,
+                                       const std::string& why);
+
+}  // namespace exo::services

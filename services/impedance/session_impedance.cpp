@@ -1,0 +1,91 @@
+#include "services/impedance/session_impedance.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "db/db_error.h"
+#include "db/telemetry_log.h"
+#include "services/estimate/run_estimate.h"
+#include "services/impedance/impedance_record.h"
+#include "services/impedance/recorded_run.h"
+
+namespace exo::services {
+
+SessionImpedance storeSessionImpedance(db::Database& database, const db::RecordedSession& recorded,
+                                       const ResolvedRun& run) {
+    SessionImpedance out;
+    if (recorded.file_moved) {
+        out.not_estimated = "the database file was removed or replaced";
+        return out;
+    }
+    if (!run.isAssessment() && recorded.status != db::SessionStatus::Completed) {
+        out.not_estimated = "only completed sessions are fitted";
+        return out;
+    }
+    db::StoredImpedance stored;
+    try {
+        const auto log = db::TelemetryLogReader(database.connection()).readAll(recorded.session_id);
+        stored = storedImpedance(recorded.session_id, estimateRun(run, log));
+        stored.from_assessment = run.isAssessment();
+    } catch (const std::exception& e) {
+        stored = notFittedImpedance(recorded.session_id, run.isAssessment(),
+                                    fmt::format("the estimate failed: {}", e.what()));
+    }
+    try {
+        db::ImpedanceRepository(database.connection()).save(stored);
+        out.stored = std::move(stored);
+    } catch (const std::exception& e) {
+        out.not_estimated = fmt::format("the estimate could not be stored: {}", e.what());
+    }
+    return out;
+}
+
+RecordedReport runRecordedSessionAndEstimate(db::Database& database, const StoredRun& stored,
+                                             const db::WeightsChoice& weights,
+                                             Controller& controller, const SessionOptions& options,
+                                             SessionControl& control, SessionListener* listener) {
+    RecordedReport r =
+        runRecordedSession(database, stored, weights, controller, options, control, listener);
+    SessionImpedance imp = storeSessionImpedance(database, r.recorded, stored.run);
+    r.impedance = std::move(imp.stored);
+    r.impedance_not_estimated = std::move(imp.not_estimated);
+    return r;
+}
+
+ImpedanceEstimate estimateStoredSession(db::Database& database, std::int64_t session_id) {
+    db::Connection& c = database.connection();
+    const db::SessionRecord session = db::SessionRepository(c).get(session_id);
+    const db::Subject subject = db::SubjectRepository(c).getByCode(session.subject_code);
+    const ResolvedRun run = recordedRun(session, subject);
+    std::vector<TelemetrySample> log;
+    try {
+        log = db::TelemetryLogReader(c).readAll(session_id);
+    } catch (const db::DbError& e) {
+        throw std::invalid_argument(
+            fmt::format("session {}: its log cannot be read: {}", session_id, e.what()));
+    }
+    ImpedanceEstimate estimate = estimateRun(run, log);
+    estimate.from_assessment = session.kind == db::SessionKind::Assessment;
+    return estimate;
+}
+
+report::SessionImpedanceData loadSessionImpedance(db::Database& database, std::int64_t session_id) {
+    report::SessionImpedanceData d;
+    try {
+        const ImpedanceEstimate e = estimateStoredSession(database, session_id);
+        d.fit = storedImpedance(session_id, e);
+        for (int j = 0; j < kJoints; ++j) {
+            const auto ju = static_cast<std::size_t>(j);
+            for (std::size_t i = 0; i < e.t[ju].size(); ++i) {
+                d.measured[ju].push_back({e.t[ju][i], e.measured[ju][i]});
+                d.fitted[ju].push_back({e.t[ju][i], e.fitted[ju][i]});
+            }
+        }
+    } catch (const std::exception& e) {
+        d.error = e.what();
+    }
+    return d;
+}
+
+}  // namespace exo::services
