@@ -7,7 +7,7 @@ add_library(exorehab_core STATIC
   model/arm_dynamics.cpp
   model/subject_impedance.cpp
   exercise/assessment_protocol.cpp
-  estimate/savitzky_golay.cpp
+  estimate/smooth_derivative.cpp
   estimate/least_squares.cpp
   control/assessment_pd_controller.cpp
   sim/sensor_model.cpp

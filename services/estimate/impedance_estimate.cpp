@@ -13,6 +13,8 @@
 namespace exo::services {
 namespace {
 
+constexpr double kThresholdAboveSlow = 1.25;
+
 // The segment (index) of joint `joint` holding time t, or -1: stretches and their holds.
 int segmentOf(const std::vector<AssessmentSegment>& segments, int joint, double t) {
     const auto it =
@@ -62,17 +64,33 @@ std::string whyNot(const std::vector<ArmSample>& rows, int joint, double period,
     return {};
 }
 
+// Where the threshold's search starts: above an assessment's slow stretches (meant to be
+// passive), else a fifth of the joint's peak speed.
+double minThreshold(const std::vector<ArmSample>& rows,
+                    const std::vector<AssessmentSegment>& segments, int joint) {
+    double slow = 0.0;
+    for (const AssessmentSegment& s : segments) {
+        if (s.joint == joint && s.band == AssessmentBand::Slow) {
+            slow = std::max(slow, std::fabs(s.velocity));
+        }
+    }
+    if (slow > 0.0) return kThresholdAboveSlow * slow;
+    double peak = 0.0;
+    for (const ArmSample& a : rows) peak = std::max(peak, std::fabs(a.dq[joint]));
+    return 0.2 * peak;
+}
+
 }  // namespace
 
 void EstimateOptions::validate() const {
-    if (sg_half_window < 2 || sg_half_window > 500) {
+    if (filter_half_window < 2 || filter_half_window > 500) {
         throw std::invalid_argument(fmt::format(
-            "estimate sg_half_window must be 2 to 500 samples (got {})", sg_half_window));
+            "estimate filter_half_window must be 2 to 500 samples (got {})", filter_half_window));
     }
-    if (decimation < 1 || decimation > sg_half_window) {
+    if (decimation < 1 || decimation > filter_half_window) {
         throw std::invalid_argument(
             fmt::format("estimate decimation must be 1 to the filter's half window, {} (got {})",
-                        sg_half_window, decimation));
+                        filter_half_window, decimation));
     }
     if (!(block_s > 0.0) || !(min_motion_s >= 0.0) || !(min_speed > 0.0) || !(min_range >= 0.0)) {
         throw std::invalid_argument(
@@ -89,7 +107,7 @@ void EstimateOptions::validate() const {
 ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
                                     const EstimateOptions& o) {
     o.validate();
-    const ArmSamples all = armSamples(log, exo, o.sg_half_window, o.decimation);
+    const ArmSamples all = armSamples(log, exo, o.filter_half_window, o.decimation);
     ImpedanceEstimate est;
     est.from_assessment = !o.segments.empty();
     for (int j = 0; j < kJoints; ++j) {
@@ -105,7 +123,19 @@ ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, con
         ji.single_speed_band = !est.from_assessment;
         ji.why_not = whyNot(rows, j, all.period, o);
         if (!ji.why_not.empty()) continue;
-        const JointFit fit = fitJoint(rows, j, exo.gravity(), o.block_s);
+        // Near rest the gearbox's Coulomb friction turns within a few hundredths of a rad/s,
+        // faster than the log resolves: those rows would bias the spring; the fit leaves them.
+        std::vector<ArmSample> moving;
+        std::vector<int> moving_segment;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            if (std::fabs(rows[i].dq[j]) < o.min_speed) continue;
+            moving.push_back(rows[i]);
+            moving_segment.push_back(segment[i]);
+        }
+        rows = std::move(moving);
+        segment = std::move(moving_segment);
+        const JointFit fit =
+            fitJoint(all, rows, j, exo.gravity(), o.block_s, minThreshold(rows, o.segments, j));
         ji = fit.figures;
         ji.single_speed_band = !est.from_assessment;
         ji.samples = rows.size() * static_cast<std::size_t>(o.decimation);

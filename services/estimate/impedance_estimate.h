@@ -4,9 +4,10 @@
 // speed v_th, fitted offline from a recorded 1 kHz log, each with its 95 % interval.
 //
 // Method. The arm's torque is the drives' measured torque less the exoskeleton's own model
-// (links, rotors, gearbox friction: ArmDynamics::exoAlone). q is differentiated by a
-// Savitzky-Golay filter (dq and ddq without phase lag; the recorded dq carries the velocity
-// estimate's lag and noise), the torque smoothed by the same filter, then decimated. Per
+// (links, rotors, gearbox friction: ArmDynamics::exoAlone). q is differentiated by a smooth
+// symmetric kernel (dq and ddq without phase lag, core/estimate/smooth_derivative.h: a
+// Savitzky-Golay filter would bias the fit, see there; the recorded dq carries the velocity
+// estimate's lag and noise), the torque smoothed by the same kernel, then decimated. Per
 // joint, least squares on
 //   tau_arm = K q - K q0 + B dq + R max(0, |dq| - v_th) sign(dq) + the arm's rigid-body terms
 // (its unknown inertia, Coriolis and gravity, linear in the lumped segment parameters, in the
@@ -63,9 +64,9 @@ struct EstimateOptions {
     // An assessment's segments (AssessmentProtocol::segments): each joint is fitted on its own
     // stretches and holds. Empty: an ordinary session, every joint on the whole exercise.
     std::vector<AssessmentSegment> segments;
-    int sg_half_window = 25;  // samples each side (a 51 ms window at 1 kHz)
-    int decimation = 10;      // after the filter: 100 Hz into the regression
-    double block_s = 1.0;     // s, the blocks of the interval's covariance
+    int filter_half_window = 40;  // samples each side (an 81 ms kernel at 1 kHz)
+    int decimation = 10;          // after the filter: 100 Hz into the regression
+    double block_s = 1.0;         // s, the blocks of the interval's covariance
     // What a joint's data must show to be fitted.
     double min_motion_s = 10.0;      // s of the joint moving faster than min_speed
     double min_speed = 0.05;         // rad/s

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/estimate/savitzky_golay.h"
+#include "core/estimate/smooth_derivative.h"
 
 namespace exo::services {
 namespace {
@@ -18,35 +18,57 @@ double logPeriod(const std::vector<TelemetrySample>& log) {
 
 // One contiguous stretch of running samples [first, last).
 void addRun(const std::vector<TelemetrySample>& log, std::size_t first, std::size_t last,
-            const ArmDynamics& exo, const SavitzkyGolay& sg, int decimation, ArmSamples& out) {
+            const ArmDynamics& exo, const SmoothDerivative& kernel, int decimation, double dt,
+            ArmSamples& out) {
     const std::size_t n = last - first;
-    const std::size_t m = static_cast<std::size_t>(sg.halfWindow());
+    const std::size_t m = static_cast<std::size_t>(kernel.halfWindow());
     if (n < 2 * m + 2) return;
-    std::vector<double> q[kJoints], u[kJoints];
+    std::vector<double> q[kJoints], u[kJoints], nonlinear[kJoints];
+    std::vector<double> sin1(n), sin12(n);
+    const std::size_t base = out.velocity[0].size();
     for (int j = 0; j < kJoints; ++j) {
         q[j].resize(n);
         u[j].resize(n);
+        nonlinear[j].resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             const TelemetrySample& s = log[first + i];
             q[j][i] = s.q[j];
-            // The torque of cycle k acts over [t_k, t_k+1): with the one before, centred on t_k.
-            const TelemetrySample& before = log[first + (i > 0 ? i - 1 : 0)];
-            u[j][i] = 0.5 * (before.u_meas[j] + s.u_meas[j]);
+            // The drives measure the torque that acted over the period ending at t_k (the
+            // simulator and the emulator alike): with the next one, centred on t_k.
+            const TelemetrySample& after = log[first + (i + 1 < n ? i + 1 : i)];
+            u[j][i] = 0.5 * (s.u_meas[j] + after.u_meas[j]);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < n ? i + 1 : i;
+            out.velocity[j].push_back((q[j][b] - q[j][a]) / (static_cast<double>(b - a) * dt));
         }
     }
+    // The exoskeleton's gravity and friction, and the arm's gravity columns, at the full rate.
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 qi(q[0][i], q[1][i]);
+        const Vec2 vi(out.velocity[0][base + i], out.velocity[1][base + i]);
+        const Vec2 pd = exo.potentialTorque(qi) + exo.dissipation(vi);
+        for (int j = 0; j < kJoints; ++j) nonlinear[j][i] = pd[j];
+        sin1[i] = std::sin(qi[0]);
+        sin12[i] = std::sin(qi[0] + qi[1]);
+    }
     const std::size_t step = static_cast<std::size_t>(decimation);
-    for (std::size_t i = m + 1; i + m < n; i += step) {  // i > m: u[i - window] is a real pair
+    for (std::size_t i = m; i + m + 1 < n; i += step) {  // u[i + m] is a real pair
         ArmSample a;
         a.t = log[first + i].t;
-        Vec2 measured;
+        a.centre = base + i;
+        Vec2 measured, smoothed_nonlinear;
         for (int j = 0; j < kJoints; ++j) {
-            a.q[j] = sg.at(q[j], i, 0);
-            a.dq[j] = sg.at(q[j], i, 1);
-            a.ddq[j] = sg.at(q[j], i, 2);
-            measured[j] = sg.at(u[j], i, 0);
+            a.q[j] = kernel.at(q[j], i, 0);
+            a.dq[j] = kernel.at(q[j], i, 1);
+            a.ddq[j] = kernel.at(q[j], i, 2);
+            measured[j] = kernel.at(u[j], i, 0);
+            smoothed_nonlinear[j] = kernel.at(nonlinear[j], i, 0);
         }
-        const Vec2 model = exo.inertia(a.q) * a.ddq + exo.coriolis(a.q, a.dq) * a.dq +
-                           exo.potentialTorque(a.q) + exo.dissipation(a.dq);
+        a.sin1 = kernel.at(sin1, i, 0);
+        a.sin12 = kernel.at(sin12, i, 0);
+        const Vec2 model =
+            exo.inertia(a.q) * a.ddq + exo.coriolis(a.q, a.dq) * a.dq + smoothed_nonlinear;
         a.tau = measured - model;
         if (a.q.allFinite() && a.dq.allFinite() && a.tau.allFinite()) out.samples.push_back(a);
     }
@@ -57,9 +79,10 @@ void addRun(const std::vector<TelemetrySample>& log, std::size_t first, std::siz
 ArmSamples armSamples(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
                       int half_window, int decimation) {
     const double period = logPeriod(log);
-    const SavitzkyGolay sg(half_window, period);
+    const SmoothDerivative kernel(half_window, period);
     ArmSamples out;
     out.period = period * decimation;
+    out.weights = kernel.weights(0);
     std::size_t first = 0;
     while (first < log.size()) {
         if (log[first].state != SessionState::Running) {
@@ -71,7 +94,7 @@ ArmSamples armSamples(const std::vector<TelemetrySample>& log, const ArmDynamics
                log[last].cycle == log[last - 1].cycle + 1) {
             ++last;
         }
-        addRun(log, first, last, exo, sg, decimation, out);
+        addRun(log, first, last, exo, kernel, decimation, period, out);
         first = last;
     }
     return out;

@@ -16,13 +16,25 @@ constexpr int kStiffness = 0, kOffset = 1, kDamping = 2, kReflex = 3, kFirstRigi
 
 int columnCount(int joint) { return joint == 0 ? kFirstRigid + 5 : kFirstRigid + 3; }
 
-double reflexColumn(double dq, double threshold) {
+double reflex(double dq, double threshold) {
     const double excess = std::fabs(dq) - threshold;
     return excess > 0.0 ? std::copysign(excess, dq) : 0.0;
 }
 
+// The reflex column: the kernel-smoothed max(0, |v| - v_th) sign(v) of the full-rate velocity.
+double reflexColumn(const ArmSamples& all, const ArmSample& row, int joint, double threshold) {
+    return all.smoothed(joint, row, [threshold](double v) { return reflex(v, threshold); });
+}
+
+// Its derivative in the threshold, without the gain: -sign(v) where |v| > v_th, smoothed.
+double thresholdColumn(const ArmSamples& all, const ArmSample& row, int joint, double threshold) {
+    return all.smoothed(joint, row, [threshold](double v) {
+        return std::fabs(v) > threshold ? -std::copysign(1.0, v) : 0.0;
+    });
+}
+
 void fixedColumns(const ArmSample& a, int joint, double g, Eigen::Ref<Eigen::VectorXd> x) {
-    const double s1 = std::sin(a.q[0]), s12 = std::sin(a.q[0] + a.q[1]);
+    const double s1 = a.sin1, s12 = a.sin12;
     const double c2 = std::cos(a.q[1]), s2 = std::sin(a.q[1]);
     x[kStiffness] = a.q[joint];
     x[kOffset] = 1.0;
@@ -43,6 +55,9 @@ void fixedColumns(const ArmSample& a, int joint, double g, Eigen::Ref<Eigen::Vec
 }
 
 struct Problem {
+    const ArmSamples* all = nullptr;
+    const std::vector<ArmSample>* rows = nullptr;
+    int joint = 0;
     Eigen::MatrixXd x;  // rows x columns, the reflex column filled per threshold
     Eigen::VectorXd y;
     Eigen::VectorXd dq;
@@ -61,7 +76,9 @@ struct Solution {
 Solution solveAt(const Problem& p, double threshold) {
     const Eigen::Index n = p.x.rows();
     Eigen::VectorXd r(n);
-    for (Eigen::Index i = 0; i < n; ++i) r[i] = reflexColumn(p.dq[i], threshold);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        r[i] = reflexColumn(*p.all, (*p.rows)[static_cast<std::size_t>(i)], p.joint, threshold);
+    }
     Eigen::MatrixXd xtx = p.xtx_fixed;
     Eigen::VectorXd xty = p.xty_fixed;
     const Eigen::VectorXd cross = p.x.transpose() * r;
@@ -76,11 +93,10 @@ Solution solveAt(const Problem& p, double threshold) {
     return s;
 }
 
-// The threshold minimising the residual: a grid over (0, 0.9 peak speed], then a golden-
-// section search in the best grid cell.
-Solution searchThreshold(const Problem& p, double peak_speed) {
-    constexpr int kGrid = 60;
-    const double low = 0.01 * peak_speed, high = 0.9 * peak_speed;
+// The threshold minimising the residual: a grid over [low, high], then a golden-section
+// search in the best grid cell down to 1e-3 rad/s.
+Solution searchThreshold(const Problem& p, double low, double high) {
+    constexpr int kGrid = 40;
     const double step = (high - low) / kGrid;
     Solution best = solveAt(p, low);
     int best_index = 0;
@@ -94,16 +110,27 @@ Solution searchThreshold(const Problem& p, double peak_speed) {
     double a = low + step * std::max(0, best_index - 1);
     double b = low + step * std::min(kGrid, best_index + 1);
     const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
-    for (int k = 0; k < 30 && b - a > 1e-4; ++k) {
-        const double c = b - ratio * (b - a), d = a + ratio * (b - a);
-        if (solveAt(p, c).rss < solveAt(p, d).rss) {
+    double c = b - ratio * (b - a), d = a + ratio * (b - a);
+    Solution sc = solveAt(p, c), sd = solveAt(p, d);
+    while (b - a > 1e-3) {
+        if (sc.rss < sd.rss) {
             b = d;
+            d = c;
+            sd = std::move(sc);
+            c = b - ratio * (b - a);
+            sc = solveAt(p, c);
         } else {
             a = c;
+            c = d;
+            sc = std::move(sd);
+            d = a + ratio * (b - a);
+            sd = solveAt(p, d);
         }
     }
-    Solution refined = solveAt(p, 0.5 * (a + b));
-    return refined.rss < best.rss ? refined : best;
+    for (Solution* s : {&sc, &sd}) {
+        if (s->rss < best.rss) best = std::move(*s);
+    }
+    return best;
 }
 
 EstimateFigure figure(double value, double sd, double t, double low = -INFINITY,
@@ -113,10 +140,14 @@ EstimateFigure figure(double value, double sd, double t, double low = -INFINITY,
 
 }  // namespace
 
-JointFit fitJoint(const std::vector<ArmSample>& rows, int joint, double gravity, double block_s) {
+JointFit fitJoint(const ArmSamples& all, const std::vector<ArmSample>& rows, int joint,
+                  double gravity, double block_s, double min_threshold) {
     const int k = columnCount(joint);
     const Eigen::Index n = static_cast<Eigen::Index>(rows.size());
     Problem p;
+    p.all = &all;
+    p.rows = &rows;
+    p.joint = joint;
     p.x.resize(n, k);
     p.y.resize(n);
     p.dq.resize(n);
@@ -132,7 +163,11 @@ JointFit fitJoint(const std::vector<ArmSample>& rows, int joint, double gravity,
     p.xtx_fixed = p.x.transpose() * p.x;
     p.xty_fixed = p.x.transpose() * p.y;
     p.yty = p.y.squaredNorm();
-    const Solution best = searchThreshold(p, peak_speed);
+    // Near 0 the reflex column would be the damper's own: the search keeps above the speeds
+    // meant to be passive (an assessment's slow stretches).
+    const double high = 0.9 * peak_speed;
+    const double low = std::min(min_threshold, 0.5 * high);
+    const Solution best = searchThreshold(p, low, high);
 
     // The fit at the optimum, and the threshold's column of its linearisation:
     // d(R rho) / d v_th = -R sign(dq) where |dq| > v_th.
@@ -145,9 +180,10 @@ JointFit fitJoint(const std::vector<ArmSample>& rows, int joint, double gravity,
     std::vector<int> block(rows.size());
     const double t0 = n > 0 ? rows.front().t : 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
-        p.x(i, kReflex) = reflexColumn(p.dq[i], best.threshold);
+        const ArmSample& row = rows[static_cast<std::size_t>(i)];
+        p.x(i, kReflex) = reflexColumn(all, row, joint, best.threshold);
         jac.row(i).head(k) = p.x.row(i);
-        jac(i, k) = std::fabs(p.dq[i]) > best.threshold ? -gain * std::copysign(1.0, p.dq[i]) : 0.0;
+        jac(i, k) = gain * thresholdColumn(all, row, joint, best.threshold);
         out.fitted[i] = p.x.row(i).dot(best.theta);
         out.reflex[i] = gain * p.x(i, kReflex);
         e[i] = p.y[i] - out.fitted[i];
@@ -172,9 +208,8 @@ JointFit fitJoint(const std::vector<ArmSample>& rows, int joint, double gravity,
         cov(kOffset, kOffset);
     f.rest_angle = figure(q0, std::sqrt(std::max(0.0, grad.dot(c2 * grad))), t);
     // Without a reflex the threshold is not identified: its interval is the range searched.
-    const double low = 0.01 * peak_speed, high = 0.9 * peak_speed;
     if (f.reflex_gain.ci_low > 0.0 || f.reflex_gain.ci_high < 0.0) {
-        f.reflex_threshold = figure(best.threshold, sd(k), t, 0.0, high);
+        f.reflex_threshold = figure(best.threshold, sd(k), t, low, high);
     } else {
         f.reflex_threshold = {best.threshold, low, high};
     }

@@ -18,7 +18,10 @@ struct JointFit {
 };
 
 // `rows`: the joint's samples in time order; `gravity`: m/s^2; `block_s`: the intervals'
-// block length. The caller has checked that the rows support a fit.
-JointFit fitJoint(const std::vector<ArmSample>& rows, int joint, double gravity, double block_s);
+// block length; the threshold is searched from `min_threshold` (rad/s) to 0.9 of the peak speed.
+// The caller has checked that the rows support a fit.
+// `samples`: where the rows come from (their full-rate velocity and the kernel).
+JointFit fitJoint(const ArmSamples& samples, const std::vector<ArmSample>& rows, int joint,
+                  double gravity, double block_s, double min_threshold);
 
 }  // namespace exo::services
