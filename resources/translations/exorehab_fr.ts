@@ -2,6 +2,19 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>exo::ui::AssessmentChoice</name>
+    <message>
+        <location filename="../../ui/app/assessment_choice.cpp" line="+10"/>
+        <source>Passive stretch assessment</source>
+        <translation>Évaluation par étirement passif</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slow and fast passive stretches of each joint: measures the arm&apos;s stiffness, damping and reflex resistance</source>
+        <translation>Étirements passifs lents et rapides de chaque articulation : mesure la raideur, l&apos;amortissement et la résistance réflexe du bras</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::DriveState</name>
     <message>
         <location filename="../../ui/app/drive_state_text.cpp" line="+11"/>
@@ -945,6 +958,305 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::ImpedanceReport</name>
+    <message>
+        <location filename="../../ui/report/impedance_report_pages.cpp" line="+27"/>
+        <source>Figure</source>
+        <translation>Grandeur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Baseline (first assessment day)</source>
+        <translation>Référence (premier jour d&apos;évaluation)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SEM</source>
+        <translation>ETM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MDC95</source>
+        <translation>CMD95</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From</source>
+        <translation>Calculé sur</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>days with repeats: %1; their assessments: %2</source>
+        <translation>jours avec répétitions : %1 ; leurs évaluations : %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>none yet: needs two assessments on one day</source>
+        <translation>pas encore : il faut deux évaluations le même jour</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1: no fitted torque to plot.</source>
+        <translation>%1 : aucun couple ajusté à tracer.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: the arm&apos;s torque, measured and fitted</source>
+        <translation>%1 : couple du bras, mesuré et ajusté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>torque</source>
+        <translation>couple</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>N m</source>
+        <translation>N m</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>measured (drives less the exoskeleton&apos;s model)</source>
+        <translation>mesuré (variateurs moins le modèle de l&apos;exosquelette)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fitted model</source>
+        <translation>modèle ajusté</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Joint impedance over the sessions (● assessment, ○ ordinary session; whiskers: 95 % intervals; band: MDC)</source>
+        <translation>Impédance articulaire au fil des séances (● évaluation, ○ séance ordinaire ; moustaches : intervalles à 95 % ; bande : CMD)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Minimal detectable change (MDC95 = 1.96·√2·SEM; SEM: the within-day standard deviation of repeated assessments)</source>
+        <translation>Changement minimal détectable (CMD95 = 1,96·√2·ETM ; ETM : écart-type intra-journalier des évaluations répétées)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Passive stretch assessment: the arm&apos;s joint impedance</source>
+        <translation>Évaluation par étirement passif : impédance articulaire du bras</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No estimate could be made from this session&apos;s log: %1</source>
+        <translation>Aucune estimation n&apos;a pu être faite à partir de l&apos;enregistrement de cette séance : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ImpedanceResultCard</name>
+    <message>
+        <location filename="../../ui/app/impedance_result_card.cpp" line="+27"/>
+        <source>Assessment result</source>
+        <translation>Résultat de l&apos;évaluation</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>Passive stretch assessment #%1: the arm&apos;s joint impedance</source>
+        <translation>Évaluation par étirement passif n° %1 : impédance articulaire du bras</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>No estimate: %1</source>
+        <translation>Pas d&apos;estimation : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ImpedanceText</name>
+    <message>
+        <location filename="../../ui/report/impedance_text.cpp" line="+24"/>
+        <source>%1 [%2, %3] %4</source>
+        <translation>%1 [%2 ; %3] %4</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Shoulder</source>
+        <translation>Épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elbow</source>
+        <translation>Coude</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 stiffness K</source>
+        <translation>%1 : raideur K</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 damping B</source>
+        <translation>%1 : amortissement B</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 reflex gain R</source>
+        <translation>%1 : gain réflexe R</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+10"/>
+        <source>N·m/rad</source>
+        <translation>N·m/rad</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <location line="+11"/>
+        <location line="+3"/>
+        <source>N·m·s/rad</source>
+        <translation>N·m·s/rad</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>Stiffness K</source>
+        <translation>Raideur K</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>N·m/°</source>
+        <translation>N·m/°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Damping B</source>
+        <translation>Amortissement B</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+3"/>
+        <source>N·m·s/°</source>
+        <translation>N·m·s/°</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Rest angle q0</source>
+        <translation>Angle de repos q0</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rad</source>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reflex gain R</source>
+        <translation>Gain réflexe R</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reflex threshold v_th</source>
+        <translation>Seuil réflexe v_th</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°/s</source>
+        <translation>°/s</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>R² %1 · %2 samples</source>
+        <translation>R² %1 · %2 échantillons</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> · catch angle %1°</source>
+        <translation> · angle du ressaut %1°</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> · one speed band only (an ordinary session): wider intervals</source>
+        <translation> · une seule plage de vitesse (séance ordinaire) : intervalles plus larges</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Could not be fitted: %1</source>
+        <translation>Ajustement impossible : %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Figure (95 % interval)</source>
+        <translation>Grandeur (intervalle à 95 %)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SI units</source>
+        <translation>Unités SI</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Clinical units</source>
+        <translation>Unités cliniques</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ImpedanceTrendPanel</name>
+    <message>
+        <location filename="../../ui/app/impedance_trend_panel.cpp" line="+38"/>
+        <source>Joint impedance over the sessions</source>
+        <translation>Impédance articulaire au fil des séances</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Select a subject to see their joint impedance.</source>
+        <translation>Sélectionnez un sujet pour voir son impédance articulaire.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reading the joint impedance…</source>
+        <translation>Lecture de l&apos;impédance articulaire…</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Could not read the joint impedance: %1</source>
+        <translation>Impossible de lire l&apos;impédance articulaire : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ImpedanceTrendPlot</name>
+    <message>
+        <location filename="../../ui/report/impedance_trend_plot.cpp" line="+52"/>
+        <source>fitted value</source>
+        <translation>valeur ajustée</translation>
+    </message>
+    <message>
+        <location line="+73"/>
+        <source>MDC ± %1</source>
+        <translation>CMD ± %1</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>No joint impedance measured yet: run a passive stretch assessment on the Session page.</source>
+        <translation>Aucune impédance articulaire mesurée pour l&apos;instant : lancez une évaluation par étirement passif sur la page Séance.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Assessments: %1 (filled points). Ordinary sessions: %2 (hollow points; one speed band: wider intervals). </source>
+        <translation>Évaluations : %1 (points pleins). Séances ordinaires : %2 (points creux ; une seule plage de vitesse : intervalles plus larges). </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Band: the first assessment day&apos;s mean ± the minimal detectable change (MDC95 = 1.96·√2·SEM, SEM from assessments repeated on one day); a point outside it has really changed.</source>
+        <translation>Bande : moyenne du premier jour d&apos;évaluation ± le changement minimal détectable (CMD95 = 1,96·√2·ETM, ETM tirée des évaluations répétées un même jour) ; un point hors de la bande a réellement changé.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No minimal detectable change yet: it needs two assessments on the same day.</source>
+        <translation>Pas encore de changement minimal détectable : il faut deux évaluations le même jour.</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::JointSinusoidEditor</name>
     <message>
         <location filename="../../ui/app/joint_sinusoid_editor.cpp" line="+17"/>
@@ -1115,7 +1427,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+339"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+283"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -1141,7 +1453,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::ProgressReport</name>
     <message>
-        <location filename="../../ui/report/progress_report.cpp" line="+45"/>
+        <location filename="../../ui/report/progress_report.cpp" line="+46"/>
         <source>zero</source>
         <translation>zéro</translation>
     </message>
@@ -1303,7 +1615,7 @@ peak |u|</source>
         <translation>Tendances au fil des séances (● à partir de poids appris, ○ à partir de zéro, × non terminée)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Sessions (oldest first; tinted: started from learned weights)</source>
         <translation>Séances (les plus anciennes d&apos;abord ; teintées : démarrées à partir de poids appris)</translation>
     </message>
@@ -1489,7 +1801,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+40"/>
+        <location filename="../../ui/app/session_page.cpp" line="+43"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -1511,12 +1823,12 @@ peak |u|</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+87"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -1526,12 +1838,12 @@ peak |u|</source>
         <translation>Ajoutez d&apos;abord un exercice sur la page Exercices.</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+42"/>
         <source>unknown</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -1561,7 +1873,7 @@ peak |u|</source>
         <translation>de la séance n° %1 (inachevée)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>Saving the note…</source>
         <translation>Enregistrement de la note…</translation>
     </message>
@@ -1752,7 +2064,7 @@ peak |u|</source>
         <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report.cpp" line="+34"/>
+        <location filename="../../ui/report/session_report.cpp" line="+35"/>
         <source>No samples were recorded: nothing to plot.</source>
         <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
     </message>
@@ -1792,7 +2104,7 @@ peak |u|</source>
         <translation>Surface de glissement et adaptation</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>Exercise parameters (SI units: rad, s, rad/s)</source>
         <translation>Paramètres de l&apos;exercice (unités SI : rad, s, rad/s)</translation>
     </message>
@@ -2980,7 +3292,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectsPage</name>
     <message>
-        <location filename="../../ui/app/subjects_page.cpp" line="+48"/>
+        <location filename="../../ui/app/subjects_page.cpp" line="+50"/>
         <source>Search subjects</source>
         <translation>Rechercher des sujets</translation>
     </message>
@@ -3011,12 +3323,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+141"/>
+        <location line="+149"/>
         <source>Archive</source>
         <translation>Archiver</translation>
     </message>
     <message>
-        <location line="-136"/>
+        <location line="-144"/>
         <source>Subjects</source>
         <translation>Sujets</translation>
     </message>
@@ -3041,6 +3353,16 @@ peak |u|</source>
         <translation>Poids appris</translation>
     </message>
     <message>
+        <location line="+7"/>
+        <source>Sessions and learned weights</source>
+        <translation>Séances et poids appris</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joint impedance</source>
+        <translation>Impédance articulaire</translation>
+    </message>
+    <message>
         <location line="+40"/>
         <source>Could not read the subjects: %1</source>
         <translation>Impossible de lire les sujets : %1</translation>
@@ -3061,17 +3383,17 @@ peak |u|</source>
         <translation>Sélectionnez un sujet pour voir ses séances et ses poids appris.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>History of %1</source>
         <translation>Historique de %1</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-50"/>
         <source>Could not read the history: %1</source>
         <translation>Impossible de lire l&apos;historique : %1</translation>
     </message>
     <message>
-        <location line="+120"/>
+        <location line="+122"/>
         <source>Not changed: %1</source>
         <translation>Non modifié : %1</translation>
     </message>

@@ -13,8 +13,10 @@ add_executable(exorehab_services_tests
   test_config_file.cpp
   test_exercise_phases.cpp
   test_impedance_trend.cpp
+  test_session_impedance.cpp
 )
-target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_report_data GTest::gtest_main
+target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_report_data
+  exorehab_impedance GTest::gtest_main
   exorehab_warnings)
 target_compile_definitions(exorehab_services_tests
   PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")

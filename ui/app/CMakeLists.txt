@@ -2,6 +2,7 @@
 add_library(exorehab_ui STATIC
   app_settings.cpp
   approach_estimate.cpp
+  assessment_choice.cpp
   database_reads.cpp
   database_worker.cpp
   edit_commands.cpp
@@ -43,7 +44,8 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 # through the services' one export.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
-  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_ui_plot_widget exorehab_ui_report
+  PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_impedance exorehab_ui_plot_widget
+    exorehab_ui_report
   PRIVATE exorehab_warnings Qt6::Concurrent)
 
 # French: resources/translations/exorehab_fr.ts, compiled by lrelease at build time and

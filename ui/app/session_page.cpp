@@ -17,11 +17,14 @@
 
 #include "core/config/controller_factory.h"
 #include "db/session_repository.h"
+#include "services/impedance/stored_assessment.h"
 #include "services/session/session_service.h"
 #include "ui/app/approach_estimate.h"
+#include "ui/app/assessment_choice.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/drive_state_text.h"
+#include "ui/app/impedance_result_card.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
@@ -77,7 +80,9 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     auto* left_box = new QWidget(this);
     left_box->setLayout(left_column);
     left_box->setFixedWidth(380);
+    impedance_card_ = new ImpedanceResultCard(this);  // an assessment's result, once it ended
     auto* right = new QVBoxLayout;
+    right->addWidget(impedance_card_);
     right->addWidget(plots_, 1);
     right->addWidget(new QLabel(tr("Events"), this));
     right->addWidget(events_);
@@ -143,6 +148,7 @@ void SessionPage::refresh() {
     exercise->clear();
     for (const db::ExerciseRecord& e : reads.exercises())
         exercise->addItem(QString::fromStdString(e.exercise.name));
+    AssessmentChoice::addTo(exercise);
     if (const int i = exercise->findText(keep_exercise); i >= 0) exercise->setCurrentIndex(i);
     if (first) {
         for (const char* key : {"session/controller", "session/backend"}) {
@@ -173,9 +179,13 @@ std::optional<services::StoredRun> SessionPage::resolveChoices(QString* error) c
         return std::nullopt;
     }
     services::RunRequest base;
-    base.controller = controls_->controllerKind().toStdString();
     base.config_path = config_path_.toStdString();
     try {
+        // The assessment runs with its own fixed-gain controller, not the chosen one.
+        if (AssessmentChoice::isChosen(controls_->exercisePicker()))
+            return services::resolveStoredAssessment(context_.database, subject.toStdString(),
+                                                     base);
+        base.controller = controls_->controllerKind().toStdString();
         return services::resolveStoredRun(context_.database, subject.toStdString(),
                                           controls_->exercisePicker()->currentText().toStdString(),
                                           base);
@@ -242,6 +252,7 @@ void SessionPage::start() {
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
+    assessment_ = stored->run.isAssessment();
     plots_->begin(stored->run.config.nn_itsm.delta);
     event_lines_->clear();
     if (!worker_->start(context_.database.path(), std::move(*stored), weights,
@@ -351,6 +362,9 @@ void SessionPage::onFinished() {
                                ? tr("from session #%1").arg(*w->session_id)
                                : tr("from session #%1 (did not complete)").arg(*w->session_id));
         summary_->show(*o.report);
+        if (assessment_)
+            impedance_card_->showResult(o.report->recorded.session_id, o.report->impedance,
+                                        QString::fromStdString(o.report->impedance_not_estimated));
     }
     left_->setCurrentWidget(summary_);
     emit sessionEnded();
@@ -383,6 +397,7 @@ void SessionPage::backToControls() {
     plots_->clear();
     event_lines_->clear();
     summary_->clear();
+    impedance_card_->clear();
     total_s_ = exercise_s_ = rest_s_ = approach_s_ = 0.0;
     last_t_.reset();
     abort_reason_.clear();

@@ -23,6 +23,7 @@ class QTimer;
 
 namespace exo::ui {
 
+class ImpedanceResultCard;
 class SessionControls;
 class SessionEventList;
 class SessionPlots;
@@ -48,6 +49,7 @@ class SessionPage : public QWidget {
     SessionStateBar* stateBar() const { return bar_; }
     SessionControls* controls() const { return controls_; }
     SessionPlots* plots() const { return plots_; }
+    ImpedanceResultCard* impedanceCard() const { return impedance_card_; }
 
   signals:
     void sessionEnded();
@@ -75,6 +77,8 @@ class SessionPage : public QWidget {
     QStackedWidget* left_ = nullptr;
     SessionControls* controls_ = nullptr;
     SessionSummaryCard* summary_ = nullptr;
+    ImpedanceResultCard* impedance_card_ = nullptr;
+    bool assessment_ = false;  // the session running (or last run) is an assessment
     QPushButton* estop_ = nullptr;
     SessionPlots* plots_ = nullptr;
     QListWidget* events_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include "core/config/controller_factory.h"
 #include "db/database.h"
+#include "services/impedance/session_impedance.h"
 #include "services/session/session_service.h"
 
 namespace exo::ui {
@@ -41,7 +42,7 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
             options.realtime = true;  // sessions from the GUI always run paced
             options.injections = injections;
             outcome->report =
-                std::make_shared<services::RecordedReport>(services::runRecordedSession(
+                std::make_shared<services::RecordedReport>(services::runRecordedSessionAndEstimate(
                     database, stored, weights, *controller, options, *control, feed));
             outcome->started = true;
         } catch (const std::exception& e) {

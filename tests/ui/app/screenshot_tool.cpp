@@ -17,7 +17,10 @@
 #include "core/control/learned_state_blob.h"
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
+#include "impedance_history.h"
 #include "ui/app/exercises_page.h"
+#include "ui/app/impedance_result_card.h"
+#include "ui/app/impedance_trend_panel.h"
 #include "ui/app/session_page.h"
 #include "ui/app/subject_form_dialog.h"
 #include "ui/app/subjects_page.h"
@@ -106,6 +109,7 @@ int main(int argc, char** argv) {
     ui::test::UiAppFixture f;
     f.setUp();
     seed(f.database());
+    ui::test::seedImpedanceHistory(f.database(), "P-0107");
     f.reopenWindow();
     ui::MainWindow& w = f.window();
     f.settle();
@@ -138,6 +142,23 @@ int main(int argc, char** argv) {
     w.findChild<QDoubleSpinBox*>("shoulderOmegaSpin")->setValue(3);
     w.exercisesPage()->setCheckSubject("P-0042");
     save(&w, out + "/" + lang + "-exercise-refused.png");
+    // P-0107's joint impedance: three assessments on a day, a session, one a week later.
+    w.pages()->setCurrentIndex(0);
+    w.subjectsPage()->selectSubject(QStringLiteral("P-0107"));
+    w.findChild<QTabWidget*>("subjectHistoryTabs")
+        ->setCurrentWidget(w.subjectsPage()->impedanceTrend());
+    f.settle();
+    save(&w, out + "/" + lang + "-subjects-impedance.png");
+    // The Session page's result card of an assessment: the shoulder fitted, the elbow not.
+    w.pages()->setCurrentIndex(2);
+    db::StoredImpedance fit;
+    fit.session_id = 12;
+    fit.from_assessment = true;
+    fit.joints[0] = ui::test::seededJoint(3.2, true);
+    fit.joints[1].why_not =
+        "too slow: the elbow moved faster than 0.05 rad/s for 4.2 s (at least 10 s needed)";
+    w.sessionPage()->impedanceCard()->showResult(12, fit);
+    save(&w, out + "/" + lang + "-session-assessment-result.png");
     f.tearDown();
     return 0;
 }

@@ -1,15 +1,21 @@
-// The Subjects page's joint impedance (issue 21): the trend of each figure with its
-// intervals, and the minimal detectable change drawn as a band of the computed width.
+// The joint impedance in the GUI (issue 21): the Subjects page's trend of each figure with its
+// intervals and the minimal detectable change drawn as a band of the computed width; the
+// Session page's "Passive stretch assessment" and its result card.
 #include <QApplication>
+#include <QComboBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTest>
 
 #include <cmath>
 
+#include "db/impedance_repository.h"
 #include "impedance_history.h"
+#include "ui/app/impedance_result_card.h"
 #include "ui/app/impedance_trend_panel.h"
+#include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/translation.h"
 #include "ui_app_fixture.h"
@@ -23,6 +29,8 @@ class ImpedanceTrendTests : public QObject {
     void cleanup() { fixture_.tearDown(); }
     void theBandIsTheSameDaysMdcWide();
     void aSubjectWithoutAssessmentsIsToldSo();
+    void theResultCardGivesEachFigureInBothUnits();
+    void anAssessmentTooShortToFitSaysSoOnTheCard();
 
   private:
     ImpedanceTrendPanel* showSubject(const QString& code);
@@ -104,6 +112,67 @@ void ImpedanceTrendTests::aSubjectWithoutAssessmentsIsToldSo() {
              qPrintable(summary));
     QVERIFY(summary.contains(QStringLiteral("passive stretch assessment")));
     QVERIFY(!panel->view()->isVisible());
+}
+
+void ImpedanceTrendTests::theResultCardGivesEachFigureInBothUnits() {
+    ImpedanceResultCard* card = fixture_.window().sessionPage()->impedanceCard();
+    QVERIFY(!card->isVisible());  // until an assessment has ended
+    db::StoredImpedance fit;
+    fit.session_id = 5;
+    fit.from_assessment = true;
+    fit.joints[0] = seededJoint(3.2, true);
+    fit.joints[1].why_not = "too slow: the elbow moved for 4.0 s";
+    fixture_.window().pages()->setCurrentWidget(fixture_.window().sessionPage());
+    card->showResult(5, fit);
+    QVERIFY(card->isVisible());
+    const QString shoulder = card->jointText(0);
+    // 3.2 N·m/rad is 0.0559 N·m/°; the interval [3.05, 3.35] N·m/rad.
+    QVERIFY2(shoulder.contains(QStringLiteral("3.20 [3.05, 3.35] N·m/rad")), qPrintable(shoulder));
+    QVERIFY2(shoulder.contains(QStringLiteral("0.056 [0.053, 0.058] N·m/°")), qPrintable(shoulder));
+    QVERIFY(shoulder.contains(QStringLiteral("R² 0.960")));
+    QVERIFY(shoulder.contains(QStringLiteral("catch angle 60.2°")));
+    const QString elbow = card->jointText(1);
+    QVERIFY2(
+        elbow.contains(QStringLiteral("Could not be fitted: too slow: the elbow moved for 4.0 s")),
+        qPrintable(elbow));
+    QVERIFY(!elbow.contains(QStringLiteral("N·m/rad")));  // no number for a joint not fitted
+}
+
+// The whole path: the exercise list's assessment, a paced session e-stopped after 2 s, its
+// fit stored as not fitted, the card saying why instead of a number.
+void ImpedanceTrendTests::anAssessmentTooShortToFitSaysSoOnTheCard() {
+    addSubjectWithElbowRange(fixture_.database(), "P-0009");
+    SessionPage* page = fixture_.window().sessionPage();
+    page->setConfigPath(tolerantTimingConfig(fixture_.dir()));
+    page->setInjections({"estop@2"});
+    fixture_.window().pages()->setCurrentWidget(page);
+    page->refresh();
+    auto* subject = fixture_.find<QComboBox>(QStringLiteral("sessionSubjectPicker"));
+    subject->setCurrentIndex(subject->findText(QStringLiteral("P-0009")));
+    auto* exercise = fixture_.find<QComboBox>(QStringLiteral("sessionExercisePicker"));
+    const int item = exercise->findText(QStringLiteral("Passive stretch assessment"));
+    QVERIFY(item >= 0);
+    exercise->setCurrentIndex(item);
+    auto* start = fixture_.find<QPushButton>(QStringLiteral("sessionStartButton"));
+    QVERIFY(start->isEnabled());
+    QTest::mouseClick(start, Qt::LeftButton);
+    QVERIFY(page->sessionRunning());
+    QTRY_VERIFY_WITH_TIMEOUT(!page->sessionRunning(), 60000);
+    ImpedanceResultCard* card = page->impedanceCard();
+    QVERIFY(card->isVisible());
+    const auto sessions = db::SessionRepository(fixture_.database().connection()).list();
+    QCOMPARE(sessions.size(), std::size_t{1});
+    QCOMPARE(sessions[0].kind, db::SessionKind::Assessment);
+    const auto fit = db::ImpedanceRepository(fixture_.database().connection()).find(sessions[0].id);
+    QVERIFY(fit.has_value());
+    for (int j = 0; j < kJoints; ++j) {
+        const auto& joint = fit->joints[static_cast<std::size_t>(j)];
+        QVERIFY(!joint.fitted);
+        const QString text = card->jointText(j);
+        QVERIFY2(text.contains(QStringLiteral("Could not be fitted: ") +
+                               QString::fromStdString(joint.why_not)),
+                 qPrintable(text));
+    }
 }
 
 }  // namespace exo::ui::test

@@ -35,21 +35,6 @@ namespace exo::ui::test {
 // Real time on a loaded machine: generous, never a speed assertion.
 constexpr int kSessionTimeoutMs = 60'000;
 
-// Timing is judged in time now: an ordinary stall is a warning, and the default config
-// completes on an idle or moderately busy machine. Under a heavy load (a parallel ctest next to
-// two compile jobs on 2 cores) this machine still held the session thread 30 ms, which ends the
-// exercise early. These tests check the page, not the machine's latency: the timing faults are
-// tested in tests/core/runtime (test_session_timing.cpp) and tests/cli (run_stall).
-QString tolerantTimingConfig(const QString& dir) {
-    const QString path = dir + QStringLiteral("/tolerant-timing.yaml");
-    QFile out(path);
-    if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
-    out.write(
-        "safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
-        "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
-    return path;
-}
-
 class SessionPageTests : public QObject {
     Q_OBJECT
   private slots:

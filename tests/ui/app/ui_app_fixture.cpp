@@ -1,5 +1,6 @@
 #include "ui_app_fixture.h"
 
+#include <QFile>
 #include <QSettings>
 #include <QTest>
 
@@ -47,6 +48,16 @@ void UiAppFixture::tearDown() {
     worker_.reset();
     database_.reset();
     dir_.reset();
+}
+
+QString tolerantTimingConfig(const QString& dir) {
+    const QString path = dir + QStringLiteral("/tolerant-timing.yaml");
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
+    out.write(
+        "safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
+        "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
+    return path;
 }
 
 void addSubjectWithElbowRange(db::Database& database, const std::string& code) {

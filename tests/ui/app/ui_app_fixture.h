@@ -45,6 +45,10 @@ class UiAppFixture {
     std::unique_ptr<MainWindow> window_;
 };
 
+// A config in `dir` whose timing limits no loaded machine reaches (tests of the pages, not
+// of the machine's latency: the timing faults are tested in tests/core/runtime and tests/cli).
+QString tolerantTimingConfig(const QString& dir);
+
 // A subject stored through the repository: F, 1961, 64 kg, 1.65 m, elbow 0..130 degrees.
 void addSubjectWithElbowRange(db::Database& database, const std::string& code);
 

@@ -9,6 +9,8 @@
 #include "db/statement.h"
 #include "db/subject_repository.h"
 #include "db/telemetry_log.h"
+#include "services/impedance/session_impedance.h"
+#include "services/impedance/stored_assessment.h"
 #include "services/session/session_service.h"
 
 namespace exo::ui::test {
@@ -40,6 +42,19 @@ std::int64_t ReportFixture::record(const std::string& code, double seconds, bool
     services::SessionControl control;
     const auto r = services::runRecordedSession(
         *database_, stored, db::WeightsChoice::reuse(reuse_weights), *controller, options, control);
+    return r.recorded.session_id;
+}
+
+std::int64_t ReportFixture::recordAssessment(const std::string& code,
+                                             std::vector<std::string> injections) {
+    const auto stored = services::resolveStoredAssessment(*database_, code, {});
+    auto controller = makeController(stored.run.config, stored.run.plant);
+    services::SessionOptions options;
+    options.command = "test";
+    options.injections = std::move(injections);
+    services::SessionControl control;
+    const auto r = services::runRecordedSessionAndEstimate(
+        *database_, stored, db::WeightsChoice::reuse(false), *controller, options, control);
     return r.recorded.session_id;
 }
 

@@ -26,6 +26,9 @@ class ReportFixture {
     // The paper's exercise cut to `seconds`; `injections` e.g. {"estop@2"}.
     std::int64_t record(const std::string& code, double seconds, bool reuse_weights = false,
                         std::vector<std::string> injections = {});
+    // The passive stretch assessment of `code`, recorded (kind assessment, its fit stored).
+    std::int64_t recordAssessment(const std::string& code,
+                                  std::vector<std::string> injections = {});
     // A session a crash left running, with the first `samples` samples of `from`'s log,
     // then marked interrupted the way opening the file does.
     std::int64_t interrupted(std::int64_t from, int samples);
