@@ -24,9 +24,13 @@ std::optional<double> catchAngle(const std::vector<ArmSample>& rows,
             extra.push_back(-(rows[i].tau[joint] - fit.fitted[i] + fit.reflex[i]));
         }
         if (idx.empty()) continue;
-        std::vector<double> plateau;  // on the constant-velocity part
+        // The constant-velocity part, at the speed reached (a spring's growing load leaves the
+        // PD a little behind the protocol's speed).
+        double top = 0.0;
+        for (const std::size_t i : idx) top = std::max(top, std::fabs(rows[i].dq[joint]));
+        std::vector<double> plateau;
         for (std::size_t k = 0; k < idx.size(); ++k) {
-            if (std::fabs(rows[idx[k]].dq[joint]) > 0.95 * std::fabs(seg.velocity)) {
+            if (std::fabs(rows[idx[k]].dq[joint]) > 0.95 * top) {
                 plateau.push_back(extra[k]);
             }
         }

@@ -50,3 +50,17 @@ set_tests_properties(bench.report_smoke PROPERTIES LABELS "bench;ui;report" TIME
 #   build/tests/bench/exorehab_plot_memory --minutes 30
 add_executable(exorehab_plot_memory plot_memory.cpp)
 target_link_libraries(exorehab_plot_memory PRIVATE exorehab_ui Qt6::Widgets exorehab_warnings)
+
+# The impedance fit of a 10-minute assessment's log (services/estimate, issue 21; under 1 s):
+#   build/tests/bench/exorehab_estimate_bench --benchmark_repetitions=5
+add_executable(exorehab_estimate_bench bench_impedance_fit.cpp)
+target_link_libraries(exorehab_estimate_bench PRIVATE exorehab_estimate benchmark::benchmark
+  exorehab_warnings)
+add_test(NAME bench.estimate_smoke COMMAND exorehab_estimate_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.estimate_smoke PROPERTIES LABELS "bench;services" TIMEOUT 300)
+
+# The assessment's accuracy over seeds (issue 21): truth against estimate per seed, the 95 %
+# intervals' coverage and the MDC95 from the repeats (read by hand, never asserted):
+#   build/tests/bench/exorehab_assess_study --seeds 20 --subject issue
+add_executable(exorehab_assess_study assess_study.cpp)
+target_link_libraries(exorehab_assess_study PRIVATE exorehab_estimate CLI11::CLI11 exorehab_warnings)

@@ -38,3 +38,11 @@ foreach(case IN ITEMS can_backend_without_kernel_support can_emulated_session)
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS "cli;hal")
 endforeach()
+
+# `assess`: the passive stretch assessment on a simulated subject (issue 21).
+foreach(case IN ITEMS assess_subject_file assess_bad_subject_file assess_bad_options)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_assess_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()

@@ -9,6 +9,9 @@ add_executable(exorehab_core_tests
   test_nn_itsm.cpp
   test_learned_state.cpp
   test_config.cpp
+  test_subject_file.cpp
+  test_subject_impedance.cpp
+  test_assessment_protocol.cpp
 )
 target_link_libraries(exorehab_core_tests PRIVATE exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_core_tests

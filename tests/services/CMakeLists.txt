@@ -12,8 +12,9 @@ add_executable(exorehab_services_tests
   test_telemetry_layout_sessions.cpp
   test_config_file.cpp
   test_exercise_phases.cpp
+  test_impedance_estimate.cpp
 )
-target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_report_data GTest::gtest_main
+target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate exorehab_report_data GTest::gtest_main
   exorehab_warnings)
 target_compile_definitions(exorehab_services_tests
   PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")

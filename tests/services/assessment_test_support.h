@@ -1,0 +1,57 @@
+#pragma once
+// Runs the passive stretch assessment on a simulated subject the way `assess` does, and fits it.
+#include <string>
+#include <vector>
+
+#include "core/config/controller_factory.h"
+#include "core/model/subject_impedance.h"
+#include "services/estimate/log_collector.h"
+#include "services/estimate/run_estimate.h"
+#include "services/session/session_service.h"
+
+namespace exo::test {
+
+// The issue's example subject: 80 kg, 1.75 m, a reflex at the elbow.
+inline SubjectSpec issueSubject() {
+    SubjectSpec s = parseSubject("80:1.75");
+    s.label = "issue-example";
+    s.impedance[0] = {3.0, 0.4, 0.2, 0.0, 0.0};
+    s.impedance[1] = {6.0, 0.6, 1.2, 2.0, 0.8};
+    return s;
+}
+
+struct AssessmentRun {
+    services::ResolvedRun run;
+    services::SessionReport report;
+    std::vector<TelemetrySample> log;
+    services::ImpedanceEstimate estimate;
+
+    JointImpedanceTruth truth(int joint) const {
+        return impedanceTruth(run.plant.params, run.plant.subject, joint);
+    }
+};
+
+inline AssessmentRun runAssessment(const SubjectSpec& subject, std::uint64_t seed, double noise,
+                                   const std::string& backend = "sim",
+                                   const AssessmentOptions& protocol = {}) {
+    services::RunRequest request;
+    request.subject = "s1";  // replaced below by the simulated subject with its impedance
+    request.seed = seed;
+    request.velocity_noise = noise;
+    request.assessment = protocol;
+    AssessmentRun a{services::resolveRun(request), {}, {}, {}};
+    a.run.subject = subject;
+    a.run.plant.subject = subject;
+    auto controller = makeController(a.run.config, a.run.plant);
+    services::SessionOptions options;
+    options.command = "test";
+    options.backend = backend;
+    services::SessionControl control;
+    services::LogCollector log;
+    a.report = services::runSession(a.run, *controller, options, control, &log);
+    a.log = log.log();
+    a.estimate = services::estimateRun(a.run, a.log);
+    return a;
+}
+
+}  // namespace exo::test
