@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
+#include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/model/subject_impedance.h"
 #include "core/runtime/log_setup.h"
@@ -138,6 +139,7 @@ void addAssessCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--hold", o->protocol.hold_s, "s held at the end of each stretch")
         ->capture_default_str();
+    addRangeOfMotionOptions(*cmd, o->request);  // the subject's range the stretches go through
     cmd->add_option("--json", o->json_path, "the figures with their intervals, and the truth");
     cmd->add_option("--csv", o->csv_path, "the 1 kHz log, as `simulate --csv`");
     cmd->callback([o] { runAssess(*o); });

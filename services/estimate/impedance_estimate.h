@@ -69,7 +69,8 @@ struct EstimateOptions {
     double block_s = 1.0;         // s, the blocks of the interval's covariance
     // What a joint's data must show to be fitted.
     double min_motion_s = 10.0;      // s of the joint moving faster than min_speed
-    double min_speed = 0.05;         // rad/s
+    double min_speed = 0.05;         // rad/s; slower rows are also left out of the fit (near
+                                     // rest the Coulomb friction turns faster than the log shows)
     double min_range = 0.2;          // rad travelled between its extremes
     std::size_t plot_points = 2000;  // per joint, at most
 
