@@ -71,8 +71,8 @@ void ImpedanceResultCard::showResult(std::int64_t session_id,
                                      const std::optional<db::StoredImpedance>& fit,
                                      const QString& error) {
     clear();
-    title_->setText(tr("Passive stretch assessment #%1: the arm's joint impedance")
-                        .arg(session_id));
+    title_->setText(
+        tr("Passive stretch assessment #%1: the arm's joint impedance").arg(session_id));
     for (int j = 0; j < kJoints; ++j) {
         const auto ju = static_cast<std::size_t>(j);
         joint_titles_[ju]->setText(ImpedanceText::jointName(j));
