@@ -32,6 +32,8 @@ add_library(exorehab_db STATIC
   audit_log.cpp
   utc_time.cpp
   session_audit.cpp
+  impedance_schema.cpp
+  impedance_repository.cpp
 )
 target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -4,6 +4,7 @@
 
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
+#include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
 #include "db/transaction.h"
 
@@ -177,6 +178,8 @@ const Migration kMigrations[] = {
     {5, "the session status 'ended_early'", addEndedEarlyStatus},
     {6, "a session's end as a code with its parameters", addEndCause},
     {7, "accounts, who ran each session, the audit trail", addAccountsAndAudit},
+    {8, "the session's kind and the joint impedance fitted from its log",
+     addSessionKindAndImpedance},  // db/impedance_schema.cpp
 };
 
 }  // namespace

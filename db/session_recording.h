@@ -29,6 +29,7 @@ struct SessionRequest {
     bool realtime = false;
     WeightsChoice weights;  // the learned set it starts from (default: scratch)
     AuditUser user;         // who runs it: the session's row and its audit rows name them
+    SessionKind kind = SessionKind::Exercise;
     RecorderOptions recorder;
 };
 

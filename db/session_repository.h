@@ -19,6 +19,14 @@ const char* toString(SessionStatus status) noexcept;
 // ended_early.
 SessionStatus parseSessionStatus(const std::string& text);
 
+// What a session is for (schema 8): an ordinary exercise, or the passive stretch assessment
+// that measures the patient's joint impedance (db/impedance_repository.h).
+enum class SessionKind { Exercise, Assessment };
+
+const char* toString(SessionKind kind) noexcept;
+// Throws DbError for a text that is neither exercise nor assessment.
+SessionKind parseSessionKind(const std::string& text);
+
 // How a session ended, as data (schema 6), for the GUI and the reports to word in the
 // user's language; end_reason keeps the English text (the CLI, and older rows, which have
 // no code and are shown as stored).
@@ -54,6 +62,7 @@ struct SessionStart {
     bool realtime = false;
     std::optional<std::int64_t> initial_weights_id;  // the learned set it started from
     std::int64_t user_id = kBeforeAccountsUserId;    // who runs it (schema 7)
+    SessionKind kind = SessionKind::Exercise;
 };
 
 struct SessionEnd {
@@ -88,6 +97,7 @@ struct SessionRecord {
     std::int64_t user_id = kBeforeAccountsUserId;
     std::string user_name;
     std::string user_display_name;
+    SessionKind kind = SessionKind::Exercise;  // rows before schema 8: Exercise
 };
 
 class SessionRepository {

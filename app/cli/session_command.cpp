@@ -15,6 +15,7 @@
 namespace exo::cli {
 
 void addSessionRunCommand(CLI::App& session);
+void addSessionAssessCommands(CLI::App& session);  // session_assess_command.cpp
 
 namespace {
 
@@ -118,6 +119,7 @@ void addSessionCommand(CLI::App& app) {
     CLI::App* session = app.add_subcommand("session", "recorded sessions");
     session->require_subcommand(1);
     addSessionRunCommand(*session);
+    addSessionAssessCommands(*session);
 
     CLI::App* list = session->add_subcommand("list", "list sessions");
     addDbOption(*list, o->db);

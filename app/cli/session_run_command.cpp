@@ -12,6 +12,7 @@
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
 #include "services/accounts/permission_denied.h"
+#include "services/impedance/session_impedance.h"
 #include "services/session/session_service.h"
 
 namespace exo::cli {
@@ -68,8 +69,8 @@ void runSessionRun(SessionRunOptions o) {
     const db::WeightsChoice weights = o.weights_from_session > 0
                                           ? db::WeightsChoice::fromSession(o.weights_from_session)
                                           : db::WeightsChoice::reuse(o.reuse_weights);
-    const services::RecordedReport r =
-        services::runRecordedSession(database, stored, weights, *controller, o.session, control);
+    const services::RecordedReport r = services::runRecordedSessionAndEstimate(
+        database, stored, weights, *controller, o.session, control);
     printStartingWeights(o, r.recorded);
     const TrackingSummary& summary = r.session.summary;
     fmt::print("session {} ({}, {}, {}): {}: {}\n", r.recorded.session_id, stored.subject.code,

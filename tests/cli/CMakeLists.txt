@@ -46,3 +46,19 @@ foreach(case IN ITEMS accounts_users accounts_audit_tamper accounts_no_secrets)
             $<TARGET_FILE:exorehab-cli> ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db")
 endforeach()
+
+# `assess`: the passive stretch assessment on a simulated subject (issue 21).
+foreach(case IN ITEMS assess_subject_file assess_bad_subject_file assess_bad_options)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_assess_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# `session assess` and `session estimate` (issue 21).
+foreach(case IN ITEMS session_assess session_estimate_short)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/impedance_cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db")
+endforeach()

@@ -9,6 +9,7 @@ add_library(exorehab_ui STATIC
   audit_table_model.cpp
   audit_text.cpp
   current_user.cpp
+  assessment_choice.cpp
   database_reads.cpp
   database_worker.cpp
   edit_commands.cpp
@@ -29,6 +30,8 @@ add_library(exorehab_ui STATIC
   history_plots.cpp
   history_report_actions.cpp
   history_table_model.cpp
+  impedance_result_card.cpp
+  impedance_trend_panel.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
   role_gate.cpp
@@ -59,7 +62,7 @@ target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(exorehab_ui
   PUBLIC Qt6::Widgets exorehab_db exorehab_services exorehab_accounts exorehab_records
-    exorehab_ui_plot_widget
+    exorehab_impedance exorehab_ui_plot_widget
     exorehab_ui_report
   PRIVATE exorehab_warnings Qt6::Concurrent)
 

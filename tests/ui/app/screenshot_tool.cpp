@@ -19,10 +19,13 @@
 #include "core/control/learned_state_blob.h"
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
+#include "impedance_history.h"
 #include "services/records/subject_records.h"
 #include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/first_admin_dialog.h"
+#include "ui/app/impedance_result_card.h"
+#include "ui/app/impedance_trend_panel.h"
 #include "ui/app/lock_screen.h"
 #include "ui/app/login_dialog.h"
 #include "ui/app/login_form.h"
@@ -164,6 +167,7 @@ int main(int argc, char** argv) {
         records::SubjectRecords(f.database().connection(), f.user().actor())
             .update(s, PlantParams{}.limits);
     }
+    ui::test::seedImpedanceHistory(f.database(), "P-0107");
     f.reopenWindow();
     ui::MainWindow& w = f.window();
     f.settle();
@@ -197,6 +201,23 @@ int main(int argc, char** argv) {
     w.findChild<QDoubleSpinBox*>("shoulderOmegaSpin")->setValue(3);
     w.exercisesPage()->setCheckSubject("P-0042");
     save(&w, out + "/" + lang + "-exercise-refused.png");
+    // P-0107's joint impedance: three assessments on a day, a session, one a week later.
+    w.pages()->setCurrentIndex(0);
+    w.subjectsPage()->selectSubject(QStringLiteral("P-0107"));
+    w.findChild<QTabWidget*>("subjectHistoryTabs")
+        ->setCurrentWidget(w.subjectsPage()->impedanceTrend());
+    f.settle();
+    save(&w, out + "/" + lang + "-subjects-impedance.png");
+    // The Session page's result card of an assessment: the shoulder fitted, the elbow not.
+    w.pages()->setCurrentIndex(2);
+    db::StoredImpedance fit;
+    fit.session_id = 12;
+    fit.from_assessment = true;
+    fit.joints[0] = ui::test::seededJoint(3.2, true);
+    fit.joints[1].why_not =
+        "too slow: the elbow moved faster than 0.05 rad/s for 4.2 s (at least 10 s needed)";
+    w.sessionPage()->impedanceCard()->showResult(12, fit);
+    save(&w, out + "/" + lang + "-session-assessment-result.png");
     accountScreens(f, out + "/" + lang);
     f.tearDown();
     return 0;
