@@ -13,6 +13,7 @@ add_executable(exorehab_services_tests
   test_config_file.cpp
   test_exercise_phases.cpp
   test_impedance_estimate.cpp
+  test_assessment_run.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate exorehab_report_data GTest::gtest_main
   exorehab_warnings)
