@@ -181,8 +181,7 @@ TEST(Migrations, EndCauseKeepsOlderSessionsAsTextAndStoresNewOnesAsCodes) {
 TEST(Migrations, MigrationsAreNumberedInOrder) {
     int previous = 0;
     for (const Migration& m : migrations()) {
-        EXPECT_GT(m.version, previous);
-        EXPECT_LE(m.version, previous == 6 ? 8 : previous + 1);
+        EXPECT_EQ(m.version, previous + 1);
         previous = m.version;
     }
     EXPECT_EQ(migrations().front().version, 1);
