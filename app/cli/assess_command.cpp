@@ -57,7 +57,8 @@ void printEstimate(const services::ResolvedRun& run, const services::ImpedanceEs
         printFigure("damping", f.damping, t.damping, "N m s/rad");
         printFigure("rest_angle", f.rest_angle, t.rest_angle, "rad");
         printFigure("reflex_gain", f.reflex_gain, t.reflex_gain, "N m s/rad");
-        printFigure("reflex_threshold", f.reflex_threshold, t.reflex_threshold, "rad/s");
+        printFigure("reflex_threshold", f.reflex_threshold, t.reflex_threshold,
+                    f.threshold_identified ? "rad/s" : "rad/s (not identified: no reflex)");
         fmt::print("  R2 {:.4f}, {} samples{}{}\n", f.r2, f.samples,
                    f.catch_angle ? fmt::format(", catch angle {:.3f} rad", *f.catch_angle) : "",
                    f.single_speed_band ? " (one speed band: wider intervals)" : "");

@@ -108,35 +108,92 @@ ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, con
                                     const EstimateOptions& o) {
     o.validate();
     const ArmSamples all = armSamples(log, exo, o.filter_half_window, o.decimation);
+    // The systematic part of the intervals. The noise-only intervals (the blocks' sandwich)
+    // leave out what the model and the processing get wrong by a fixed amount (the gearbox's
+    // Coulomb friction left near rest, the kernel's smoothing of the ramps, the PD's lag), of
+    // the same order as the noise on a long log: a sensitivity analysis measures it on the
+    // data. Each joint is fitted again with the slow-row cut-off doubled, with the kernel
+    // twice as wide, and (an assessment) on its slow and its fast stretches apart; the largest
+    // change of each figure is added to its standard error in quadrature (withSystematic).
+    // The refits search the threshold only near the fit's (cheap: the fit's time about
+    // triples); a jackknife over the repeats would miss a bias common to them all.
+    const ArmSamples wide = armSamples(log, exo, 2 * o.filter_half_window, o.decimation);
     ImpedanceEstimate est;
     est.from_assessment = !o.segments.empty();
-    for (int j = 0; j < kJoints; ++j) {
+    // The joint's rows of `from` (an assessment: its stretches and holds), and their segments.
+    const auto jointRows = [&](const ArmSamples& from, int j, std::vector<int>& segment) {
         std::vector<ArmSample> rows;
-        std::vector<int> segment;
-        for (const ArmSample& a : all.samples) {
+        segment.clear();
+        for (const ArmSample& a : from.samples) {
             const int s = est.from_assessment ? segmentOf(o.segments, j, a.t) : -1;
             if (est.from_assessment && s < 0) continue;
             rows.push_back(a);
             segment.push_back(s);
         }
+        return rows;
+    };
+    // Near rest the gearbox's Coulomb friction turns within a few hundredths of a rad/s,
+    // faster than the log resolves: those rows would bias the spring; the fit leaves them.
+    const auto moving = [](std::vector<ArmSample>& rows, std::vector<int>& segment, int j,
+                           double min_speed) {
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            if (std::fabs(rows[i].dq[j]) < min_speed) continue;
+            rows[kept] = rows[i];
+            segment[kept++] = segment[i];
+        }
+        rows.resize(kept);
+        segment.resize(kept);
+    };
+    for (int j = 0; j < kJoints; ++j) {
+        std::vector<int> segment;
+        std::vector<ArmSample> rows = jointRows(all, j, segment);
         JointImpedance& ji = est.joints[j];
         ji.single_speed_band = !est.from_assessment;
         ji.why_not = whyNot(rows, j, all.period, o);
         if (!ji.why_not.empty()) continue;
-        // Near rest the gearbox's Coulomb friction turns within a few hundredths of a rad/s,
-        // faster than the log resolves: those rows would bias the spring; the fit leaves them.
-        std::vector<ArmSample> moving;
-        std::vector<int> moving_segment;
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            if (std::fabs(rows[i].dq[j]) < o.min_speed) continue;
-            moving.push_back(rows[i]);
-            moving_segment.push_back(segment[i]);
+        std::vector<ArmSample> faster = rows;
+        std::vector<int> faster_segment = segment;
+        moving(rows, segment, j, o.min_speed);
+        moving(faster, faster_segment, j, 2.0 * o.min_speed);
+        std::vector<int> wide_segment;
+        std::vector<ArmSample> wide_rows = jointRows(wide, j, wide_segment);
+        moving(wide_rows, wide_segment, j, o.min_speed);
+        const double min_threshold = minThreshold(rows, o.segments, j);
+        const JointFit fit = fitJoint(all, rows, j, exo.gravity(), o.block_s, min_threshold);
+        std::vector<JointFit> variants;
+        // A refit with too few rows would measure its own noise, not the processing's bias.
+        constexpr std::size_t kMinVariantRows = 100;
+        const auto refit = [&](const ArmSamples& from, const std::vector<ArmSample>& r) {
+            if (r.size() < kMinVariantRows) return;
+            variants.push_back(fitJoint(from, r, j, exo.gravity(), o.block_s, min_threshold,
+                                        fit.value[kFigThreshold]));
+        };
+        refit(all, faster);
+        refit(wide, wide_rows);
+        // An assessment's slow and fast stretches fitted apart: the spring (K, q0) must agree
+        // between them when the model holds; what the model misses with speed (friction, the
+        // PD's lag) shows as their difference. B and the reflex are not compared: within the
+        // fast stretches alone the damper and the reflex are nearly collinear.
+        if (est.from_assessment) {
+            for (const AssessmentBand band : {AssessmentBand::Slow, AssessmentBand::Fast}) {
+                std::vector<ArmSample> part;
+                for (std::size_t i = 0; i < rows.size(); ++i) {
+                    if (o.segments[static_cast<std::size_t>(segment[i])].band == band) {
+                        part.push_back(rows[i]);
+                    }
+                }
+                const std::size_t before = variants.size();
+                refit(all, part);
+                if (variants.size() > before) {
+                    JointFit& v = variants.back();
+                    for (const int i : {kFigDamping, kFigReflexGain, kFigThreshold}) {
+                        v.value[i] = fit.value[i];
+                    }
+                }
+            }
         }
-        rows = std::move(moving);
-        segment = std::move(moving_segment);
-        const JointFit fit =
-            fitJoint(all, rows, j, exo.gravity(), o.block_s, minThreshold(rows, o.segments, j));
-        ji = fit.figures;
+        ji = withSystematic(fit, variants);
         ji.single_speed_band = !est.from_assessment;
         ji.samples = rows.size() * static_cast<std::size_t>(o.decimation);
         if (est.from_assessment) {

@@ -14,7 +14,10 @@
 // same regression), v_th by a 1-D search over the residual. Intervals: a sandwich covariance
 // from 1 s blocks of residual scores (at 1 kHz the residual is strongly autocorrelated: the
 // naive LS covariance would be far too narrow), v_th by the linearisation of the fit at the
-// optimum, q0 by the delta method, Student's t on the blocks' degrees of freedom.
+// optimum, q0 by the delta method, Student's t on the blocks' degrees of freedom; each widened
+// by a systematic error in quadrature, the figure's largest change over refits with the
+// processing's choices changed (impedance_estimate.cpp: the model's bias is of the noise's
+// order on a long log, and the noise-only intervals missed the truth in up to half the seeds).
 // The catch angle: where, in the fast stretches toward smaller angles, the fast-minus-slow
 // resistance (the reflex term left once the rest of the fit is taken off) first reaches half
 // its plateau; only when R is significant.
@@ -46,6 +49,8 @@ struct JointImpedance {
     EstimateFigure rest_angle;   // rad
     EstimateFigure reflex_gain;  // N m s / rad
     EstimateFigure reflex_threshold;    // rad/s
+    bool threshold_identified = false;  // false: no reflex; reflex_threshold's interval is
+                                        // then the whole range searched
     double r2 = 0.0;                    // of the arm's torque
     std::optional<double> catch_angle;  // rad
     std::size_t samples = 0;            // at 1 kHz, used in the fit

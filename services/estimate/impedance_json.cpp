@@ -22,6 +22,7 @@ nlohmann::json impedanceJson(const ImpedanceEstimate& estimate) {
         joint["rest_angle"] = figureJson(f.rest_angle);
         joint["reflex_gain"] = figureJson(f.reflex_gain);
         joint["reflex_threshold"] = figureJson(f.reflex_threshold);
+        joint["reflex_threshold"]["identified"] = f.threshold_identified;
         joint["r2"] = f.r2;
         joint["catch_angle"] = f.catch_angle ? nlohmann::json(*f.catch_angle) : nlohmann::json();
         joint["samples"] = f.samples;

@@ -94,21 +94,30 @@ Solution solveAt(const Problem& p, double threshold) {
 }
 
 // The threshold minimising the residual: a grid over [low, high], then a golden-section
-// search in the best grid cell down to 1e-3 rad/s.
-Solution searchThreshold(const Problem& p, double low, double high) {
+// search in the best grid cell down to 1e-3 rad/s; with `near`, only the golden section
+// within a grid step of it.
+Solution searchThreshold(const Problem& p, double low, double high, std::optional<double> near) {
     constexpr int kGrid = 40;
     const double step = (high - low) / kGrid;
-    Solution best = solveAt(p, low);
-    int best_index = 0;
-    for (int i = 1; i <= kGrid; ++i) {
-        Solution s = solveAt(p, low + step * i);
-        if (s.rss < best.rss) {
-            best = std::move(s);
-            best_index = i;
+    double a = 0.0, b = 0.0;
+    Solution best;
+    if (near) {
+        a = std::max(low, *near - step);
+        b = std::min(high, *near + step);
+        best = solveAt(p, std::clamp(*near, low, high));
+    } else {
+        best = solveAt(p, low);
+        int best_index = 0;
+        for (int i = 1; i <= kGrid; ++i) {
+            Solution s = solveAt(p, low + step * i);
+            if (s.rss < best.rss) {
+                best = std::move(s);
+                best_index = i;
+            }
         }
+        a = low + step * std::max(0, best_index - 1);
+        b = low + step * std::min(kGrid, best_index + 1);
     }
-    double a = low + step * std::max(0, best_index - 1);
-    double b = low + step * std::min(kGrid, best_index + 1);
     const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
     double c = b - ratio * (b - a), d = a + ratio * (b - a);
     Solution sc = solveAt(p, c), sd = solveAt(p, d);
@@ -141,7 +150,8 @@ EstimateFigure figure(double value, double sd, double t, double low = -INFINITY,
 }  // namespace
 
 JointFit fitJoint(const ArmSamples& all, const std::vector<ArmSample>& rows, int joint,
-                  double gravity, double block_s, double min_threshold) {
+                  double gravity, double block_s, double min_threshold,
+                  std::optional<double> near) {
     const int k = columnCount(joint);
     const Eigen::Index n = static_cast<Eigen::Index>(rows.size());
     Problem p;
@@ -167,7 +177,7 @@ JointFit fitJoint(const ArmSamples& all, const std::vector<ArmSample>& rows, int
     // meant to be passive (an assessment's slow stretches).
     const double high = 0.9 * peak_speed;
     const double low = std::min(min_threshold, 0.5 * high);
-    const Solution best = searchThreshold(p, low, high);
+    const Solution best = searchThreshold(p, low, high, near);
 
     // The fit at the optimum, and the threshold's column of its linearisation:
     // d(R rho) / d v_th = -R sign(dq) where |dq| > v_th.
@@ -194,30 +204,54 @@ JointFit fitJoint(const ArmSamples& all, const std::vector<ArmSample>& rows, int
     const double t = studentT975(std::max(1, blocks - 1));
     const auto sd = [&](int i) { return std::sqrt(std::max(0.0, cov(i, i))); };
 
-    JointImpedance& f = out.figures;
-    f.fitted = true;
     const double stiffness = best.theta[kStiffness], offset = best.theta[kOffset];
-    f.stiffness = figure(stiffness, sd(kStiffness), t);
-    f.damping = figure(best.theta[kDamping], sd(kDamping), t);
-    f.reflex_gain = figure(gain, sd(kReflex), t);
     // q0 = -offset / K, by the delta method: grad = (offset / K^2, -1 / K).
     const double q0 = stiffness != 0.0 ? -offset / stiffness : 0.0;
     Eigen::Vector2d grad(offset / (stiffness * stiffness), -1.0 / stiffness);
     Eigen::Matrix2d c2;
     c2 << cov(kStiffness, kStiffness), cov(kStiffness, kOffset), cov(kOffset, kStiffness),
         cov(kOffset, kOffset);
-    f.rest_angle = figure(q0, std::sqrt(std::max(0.0, grad.dot(c2 * grad))), t);
-    // Without a reflex the threshold is not identified: its interval is the range searched.
-    if (f.reflex_gain.ci_low > 0.0 || f.reflex_gain.ci_high < 0.0) {
-        f.reflex_threshold = figure(best.threshold, sd(k), t, low, high);
-    } else {
-        f.reflex_threshold = {best.threshold, low, high};
-    }
+    out.value = {stiffness, best.theta[kDamping], q0, gain, best.threshold};
+    out.sd = {sd(kStiffness), sd(kDamping), std::sqrt(std::max(0.0, grad.dot(c2 * grad))),
+              sd(kReflex), sd(k)};
+    out.t = t;
+    out.threshold_low = low;
+    out.threshold_high = high;
+    JointImpedance& f = out.figures;
+    f = withSystematic(out, {});
     const double mean = n > 0 ? p.y.mean() : 0.0;
     const double tss = (p.y.array() - mean).square().sum();
     f.r2 = tss > 0.0 ? 1.0 - e.squaredNorm() / tss : 0.0;
     out.residual_rms = n > 0 ? std::sqrt(e.squaredNorm() / static_cast<double>(n)) : 0.0;
     return out;
+}
+
+JointImpedance withSystematic(const JointFit& fit, const std::vector<JointFit>& variants) {
+    std::array<double, kFigureCount> sd = fit.sd;
+    for (int i = 0; i < kFigureCount; ++i) {
+        double shift = 0.0;
+        for (const JointFit& v : variants) {
+            shift = std::max(shift, std::fabs(v.value[i] - fit.value[i]));
+        }
+        sd[i] = std::hypot(sd[i], shift);
+    }
+    JointImpedance f = fit.figures;
+    f.fitted = true;
+    const double t = fit.t;
+    f.stiffness = figure(fit.value[kFigStiffness], sd[kFigStiffness], t);
+    f.damping = figure(fit.value[kFigDamping], sd[kFigDamping], t);
+    f.rest_angle = figure(fit.value[kFigRestAngle], sd[kFigRestAngle], t);
+    f.reflex_gain = figure(fit.value[kFigReflexGain], sd[kFigReflexGain], t);
+    // Without a reflex the threshold is not identified: its interval is the range searched
+    // (threshold_identified = false says so, in the JSON too).
+    f.threshold_identified = f.reflex_gain.ci_low > 0.0 || f.reflex_gain.ci_high < 0.0;
+    if (f.threshold_identified) {
+        f.reflex_threshold = figure(fit.value[kFigThreshold], sd[kFigThreshold], t,
+                                    fit.threshold_low, fit.threshold_high);
+    } else {
+        f.reflex_threshold = {fit.value[kFigThreshold], fit.threshold_low, fit.threshold_high};
+    }
+    return f;
 }
 
 }  // namespace exo::services

@@ -83,14 +83,16 @@ int run(int argc, char** argv) {
     }
     fmt::print("\nsubject {}, backend {}, velocity noise {} rad/s, {} seeds, {} repeats\n",
                spec.label, backend, noise, seeds, protocol.repeats);
-    fmt::print("{:<9} {:<17} {:>9} {:>9} {:>9} {:>10} {:>9} {:>9}\n", "joint", "figure", "truth",
-               "mean", "sd", "max err %", "covered", "MDC95");
+    // covered: over the seeds whose figure is identified (a threshold without a reflex is not:
+    // its interval is then the range searched); width: the intervals' mean width.
+    fmt::print("{:<9} {:<17} {:>9} {:>9} {:>9} {:>10} {:>9} {:>9} {:>9}\n", "joint", "figure",
+               "truth", "mean", "sd", "max err %", "covered", "MDC95", "width");
     for (int j = 0; j < kJoints; ++j) {
         const JointImpedanceTruth truth = runs.front().truth(j);
         for (const Figure& fig : kFigures) {
             const double t = truth.*fig.truth;
-            double sum = 0.0, sum2 = 0.0, worst = 0.0;
-            int covered = 0, n = 0;
+            double sum = 0.0, sum2 = 0.0, worst = 0.0, width = 0.0;
+            int covered = 0, n = 0, identified = 0;
             for (const auto& a : runs) {
                 const auto& ji = a.estimate.joints[j];
                 if (!ji.fitted) continue;
@@ -99,6 +101,12 @@ int run(int argc, char** argv) {
                 sum += e.value;
                 sum2 += e.value * e.value;
                 worst = std::max(worst, std::fabs(e.value - t));
+                width += e.ci_high - e.ci_low;
+                if (fig.member == &services::JointImpedance::reflex_threshold &&
+                    !ji.threshold_identified) {
+                    continue;
+                }
+                ++identified;
                 covered += e.ci_low <= t && t <= e.ci_high;
             }
             if (n == 0) continue;
@@ -107,9 +115,12 @@ int run(int argc, char** argv) {
                 n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0;
             const std::string err = t != 0.0 ? fmt::format("{:.1f}", 100.0 * worst / std::fabs(t))
                                              : fmt::format("abs {:.3f}", worst);
-            fmt::print("{:<9} {:<17} {:9.4f} {:9.4f} {:9.4f} {:>10} {:>5}/{:<3} {:9.4f}\n",
-                       kJointNames[j], fig.name, t, mean, sd, err, covered, n,
-                       1.96 * std::sqrt(2.0) * sd);
+            const std::string cover = identified > 0
+                                          ? fmt::format("{:>5}/{:<3}", covered, identified)
+                                          : std::string("  not id.");
+            fmt::print("{:<9} {:<17} {:9.4f} {:9.4f} {:9.4f} {:>10} {:>9} {:9.4f} {:9.4f}\n",
+                       kJointNames[j], fig.name, t, mean, sd, err, cover,
+                       1.96 * std::sqrt(2.0) * sd, width / n);
         }
     }
     return 0;

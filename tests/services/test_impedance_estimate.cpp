@@ -59,6 +59,9 @@ TEST(ImpedanceEstimate, ZeroReflexGetsAnIntervalContainingZero) {
         EXPECT_LE(f.reflex_gain.ci_low, 0.0) << kJointNames[j];
         EXPECT_GE(f.reflex_gain.ci_high, 0.0) << kJointNames[j];
         EXPECT_FALSE(f.catch_angle.has_value());
+        // No reflex, no threshold: said so, its interval the range searched.
+        EXPECT_FALSE(f.threshold_identified) << kJointNames[j];
+        EXPECT_LT(f.reflex_threshold.ci_low, f.reflex_threshold.ci_high) << kJointNames[j];
         expectNearTruth(a, j);
     }
 }
@@ -157,6 +160,7 @@ TEST(ImpedanceEstimate, JsonHasTheIssuesKeysInSiUnits) {
     EXPECT_EQ(j["elbow"]["stiffness"]["ci_high"], 15.3);
     EXPECT_EQ(j["elbow"]["catch_angle"], 1.1);
     EXPECT_TRUE(j["shoulder"]["catch_angle"].is_null());
+    EXPECT_EQ(j["elbow"]["reflex_threshold"]["identified"], false);
 }
 
 TEST(ImpedanceEstimate, RefusesBadOptions) {
