@@ -145,9 +145,9 @@ accounts_no_secrets)
     run audit list --db $db --as root --password-fd 3 --json 3<admin.pw
     expect_error "wrong user name or password" subject list --db $db --user anna \
         --password-fd 3 3<wrong.pw
-    sqlite3 $db "SELECT password_hash FROM account WHERE password_hash IS NOT NULL" >hashes.txt
-    [ "$(wc -l <hashes.txt)" -eq 2 ] || fail "expected 2 hashes: $(cat hashes.txt)"
-    grep -q '^\$argon2id\$v=19\$m=' hashes.txt || fail "not Argon2id: $(cat hashes.txt)"
+    sqlite3 $db "SELECT password_hash FROM account WHERE password_hash IS NOT NULL" >hashes.secret
+    [ "$(wc -l <hashes.secret)" -eq 2 ] || fail "expected 2 hashes: $(cat hashes.secret)"
+    grep -q '^\$argon2id\$v=19\$m=' hashes.secret || fail "not Argon2id: $(cat hashes.secret)"
     sqlite3 $db "SELECT * FROM audit" >audit_rows.txt
     outputs=(out.*.txt err.*.txt s.csv s.json audit_rows.txt)
     for secret in "$admin_pw" "$anna_pw" 'a-wrong-password'; do
@@ -157,7 +157,7 @@ accounts_no_secrets)
         grep -lF -- "$hash" "${outputs[@]}" && fail "a password hash appears in the outputs above"
         # The salt and digest part alone neither.
         grep -lF -- "${hash##*\$}" "${outputs[@]}" && fail "a digest appears in the outputs above"
-    done <hashes.txt
+    done <hashes.secret
     ;;
 *)
     fail "unknown case $case_name"
