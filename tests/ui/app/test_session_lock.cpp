@@ -2,7 +2,6 @@
 // trail: real paced sessions on the simulator (seconds each), the real database file.
 #include <QApplication>
 #include <QComboBox>
-#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -11,7 +10,6 @@
 #include <QTest>
 
 #include "db/audit_actions.h"
-#include "db/exercise_repository.h"
 #include "db/session_repository.h"
 #include "ui/app/audit_page.h"
 #include "ui/app/audit_table_model.h"
@@ -46,23 +44,10 @@ class SessionLockTests : public QObject {
 void SessionLockTests::init() {
     fixture_.setUp();
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
-    db::ExerciseRepository exercises(fixture_.database().connection());
-    db::ExerciseRecord five = exercises.getByName("paper");
-    five.id = 0;
-    five.exercise.name = "five-seconds";
-    five.exercise.duration = 5.0;
-    five.is_preset = false;
-    exercises.add(five, fixture_.context().device_limits);
+    addFiveSecondExercise(fixture_.database(), fixture_.context().device_limits);
     page_ = fixture_.window().sessionPage();
-    // These tests check the lock, not the machine's latency (see test_session_page.cpp).
-    const QString config = fixture_.dir() + QStringLiteral("/tolerant-timing.yaml");
-    QFile out(config);
-    QVERIFY(out.open(QIODevice::WriteOnly));
-    out.write(
-        "safety:\n  stall_warning: 0.05\n  max_control_gap: 0.5\n"
-        "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
-    out.close();
-    page_->setConfigPath(config);
+    // These tests check the lock, not the machine's latency.
+    page_->setConfigPath(tolerantTimingConfig(fixture_.dir()));
     fixture_.window().pages()->setCurrentWidget(page_);
     page_->refresh();
     for (const auto& [picker, text] : {std::pair{"sessionSubjectPicker", "P-0042"},

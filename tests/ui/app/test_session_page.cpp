@@ -4,7 +4,6 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
@@ -15,7 +14,6 @@
 #include <QTableView>
 #include <QTest>
 
-#include "db/exercise_repository.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
 #include "db/weights_repository.h"
@@ -69,13 +67,7 @@ class SessionPageTests : public QObject {
 void SessionPageTests::init() {
     fixture_.setUp();
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
-    db::ExerciseRepository exercises(fixture_.database().connection());
-    db::ExerciseRecord five = exercises.getByName("paper");
-    five.id = 0;
-    five.exercise.name = "five-seconds";
-    five.exercise.duration = 5.0;
-    five.is_preset = false;
-    exercises.add(five, fixture_.context().device_limits);
+    addFiveSecondExercise(fixture_.database(), fixture_.context().device_limits);
     page_ = fixture_.window().sessionPage();
     page_->setConfigPath(tolerantTimingConfig(fixture_.dir()));
     fixture_.window().pages()->setCurrentWidget(page_);

@@ -4,6 +4,7 @@
 #include <QSettings>
 #include <QTest>
 
+#include "db/exercise_repository.h"
 #include "db/subject_repository.h"
 #include "services/accounts/account_service.h"
 #include "ui/app/units.h"
@@ -96,6 +97,16 @@ void addSubjectWithElbowRange(db::Database& database, const std::string& code) {
     s.height_m = 1.65;
     s.rom[1] = db::RangeOfMotion{0.0, toRadians(130.0)};
     db::SubjectRepository(database.connection()).add(s, PlantParams{}.limits);
+}
+
+void addFiveSecondExercise(db::Database& database, const std::array<JointLimits, kJoints>& limits) {
+    db::ExerciseRepository exercises(database.connection());
+    db::ExerciseRecord five = exercises.getByName("paper");
+    five.id = 0;
+    five.exercise.name = "five-seconds";
+    five.exercise.duration = 5.0;
+    five.is_preset = false;
+    exercises.add(five, limits);
 }
 
 }  // namespace exo::ui::test

@@ -3,12 +3,14 @@
 // QSettings and the default database are the test's own), a real database file in it,
 // and the real main window over it, logged in as an administrator (or, on request, on a
 // database without an account and nobody logged in).
+#include <array>
 #include <memory>
 
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QWidget>
 
+#include "core/model/plant_params.h"
 #include "db/database.h"
 #include "services/accounts/account_service.h"
 #include "ui/app/app_context.h"
@@ -72,5 +74,8 @@ QString tolerantTimingConfig(const QString& dir);
 
 // A subject stored through the repository: F, 1961, 64 kg, 1.65 m, elbow 0..130 degrees.
 void addSubjectWithElbowRange(db::Database& database, const std::string& code);
+
+// The preset "paper" cut to 5 s, stored as the exercise "five-seconds": a short real session.
+void addFiveSecondExercise(db::Database& database, const std::array<JointLimits, kJoints>& limits);
 
 }  // namespace exo::ui::test
