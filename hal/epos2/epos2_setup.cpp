@@ -43,6 +43,10 @@ void configureDrive(canopen::SdoClient& sdo, const HeartbeatSetup& heartbeat) {
     sdo.writeU16(kProducerHeartbeat, 0, static_cast<std::uint16_t>(heartbeat.producer_ms));
     const std::uint32_t consumer =
         consumerHeartbeatEntry(heartbeat.master_node_id, heartbeat.master_timeout_ms);
+    // Cleared first, so the drive watches for our first heartbeat, not the last one of a
+    // master that died less than its timeout ago (the same entry written again would
+    // leave that watch running, and it would fault the drive after we enabled it).
+    sdo.writeU32(kConsumerHeartbeat, 1, 0);
     sdo.writeU32(kConsumerHeartbeat, 1, consumer);
     // Read back what matters: a drive that accepted the writes but ignores them is caught here.
     const auto mode = static_cast<std::int8_t>(sdo.readUnsigned(kModesOfOperationDisplay, 0, 1));

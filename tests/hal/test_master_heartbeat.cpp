@@ -177,6 +177,30 @@ TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason)
     }
 }
 
+// A session killed while driving, and the next one started at once (the VM test does
+// this): its set-up ends within the dead master's timeout, and its loop's first cycle comes
+// after it. The drives watch the new master from its own first heartbeat, so the dead one's
+// silence does not fault them under the new session.
+TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeartbeat) {
+    for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
+    const double last = drives.drive(0).lastMasterHeartbeat();
+    CanExo next{drives.masterBus(), config(), kDt};
+    next.configure();
+    next.activate();
+    ASSERT_LT(clock.now() - last, 0.050) << "the set-up must end inside the dead master's watch";
+    clock.advanceTo(last + 0.070);  // the new loop's thread starts late
+    for (int k = 0; k < 100; ++k) {
+        ASSERT_TRUE(next.read(reading) == HwStatus::Ok &&
+                    next.write(Vec2(2.0, 1.0)) == HwStatus::Ok)
+            << "cycle " << k << ": " << next.fault().message.data();
+        clock.advance(kDt);
+    }
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_EQ(drives.drive(j).state(), cia402::State::OperationEnabled) << "drive " << j;
+        EXPECT_TRUE(drives.drive(j).watchingMaster()) << "drive " << j;
+    }
+}
+
 TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     clock.advance(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
