@@ -172,11 +172,13 @@ void SessionLoop::followTrajectoryPhase(double t, bool approaching) noexcept {
     }
 }
 
-void SessionLoop::publish(double t, const HardwareReading& r, const DesiredState& d,
-                          const ControlOutput& out, std::uint32_t flags) noexcept {
+void SessionLoop::publish(double t, double exercise_time, const HardwareReading& r,
+                          const DesiredState& d, const ControlOutput& out,
+                          std::uint32_t flags) noexcept {
     TelemetrySample s;
     s.cycle = cycle_;
     s.t = t;
+    s.exercise_time = exercise_time;
     s.q = r.q;
     s.dq = r.dq;
     s.q_des = d.q;
@@ -247,13 +249,15 @@ bool SessionLoop::cycle() noexcept {
               FaultCode::SafetyTrip);
     }
     if (finished()) {  // an emergency stop or a trip before the controller ran
-        publish(t, reading, DesiredState{reading.q}, ControlOutput{}, kFlagSafeState);
+        publish(t, trajectory_.exerciseTime(), reading, DesiredState{reading.q}, ControlOutput{},
+                kFlagSafeState);
         compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
         ++cycle_;
         ++schedule_index_;
         return false;
     }
     const bool approaching = trajectory_.approaching();  // of the state `next` returns
+    const double exercise_time = trajectory_.exerciseTime();
     const DesiredState desired = trajectory_.next(params_.period);
     followTrajectoryPhase(t, approaching);
     ControlOutput out = controller_.step({t, reading.q, reading.dq, desired});
@@ -288,7 +292,7 @@ bool SessionLoop::cycle() noexcept {
         flags |= kFlagSafeState;
     }
     if (safety_.saturatedNow()) flags |= kFlagTorqueSaturated;
-    publish(t, reading, desired, out, flags);
+    publish(t, exercise_time, reading, desired, out, flags);
 
     if (!aborted_ && rest_reached_at_ >= 0.0 && t - rest_reached_at_ >= params_.rest_hold_time) {
         if (fault_stop_) {

@@ -102,7 +102,7 @@ class SessionLoop {
     void checkStartPosture(const HardwareReading& reading) const;
     // Grades the gap before this cycle's torque command; false when it must not be written.
     bool superviseControlGap(double t) noexcept;
-    void publish(double t, const HardwareReading& r, const DesiredState& d,
+    void publish(double t, double exercise_time, const HardwareReading& r, const DesiredState& d,
                  const ControlOutput& out, std::uint32_t flags) noexcept;
 
     // Exactly one of `owned` and `trajectory` is set.

@@ -57,6 +57,11 @@ struct TelemetrySample {
     // Each drive's CiA 402 statusword as read this cycle (0 on the simulator). For the
     // live display; the session log does not store it.
     std::array<std::uint16_t, kJoints> statusword{};
+    // The exercise's own clock tau at this sample: negative on the approach, held by a
+    // pause, past the duration only while the final stop slows down. For the live
+    // display's exercise clock; the session log does not store it (t and the events
+    // imply it).
+    double exercise_time = 0.0;
 };
 
 enum class EventCode : std::uint16_t {

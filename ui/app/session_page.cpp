@@ -306,14 +306,23 @@ void SessionPage::tick() {
 }
 
 void SessionPage::advanceClocks(const TelemetrySample& s) {
-    // The exercise's own time runs while it moves (a pause holds it); the smooth return
-    // to rest after it is counted apart, so the clock never passes the exercise's length.
+    // The exercise's clock is the trajectory's own (a pause holds it), so it reads exactly
+    // the exercise's length at its end, whatever samples the live feed dropped; it never
+    // passes that length. The approach and the smooth return to rest are counted apart.
     // Times on the approach are negative: no sentinel value, the first sample has none.
     const double dt = last_t_ ? s.t - *last_t_ : 0.0;
     last_t_ = s.t;
-    if (s.state == SessionState::Running || s.state == SessionState::Pausing)
-        exercise_s_ = std::min(exercise_s_ + dt, total_s_);
-    else if (s.state == SessionState::Stopping)
+    switch (s.state) {
+        case SessionState::Running:
+        case SessionState::Pausing:
+        case SessionState::Paused:
+        case SessionState::Stopping:
+            exercise_s_ = std::clamp(s.exercise_time, exercise_s_, total_s_);
+            break;
+        default:
+            break;
+    }
+    if (s.state == SessionState::Stopping)
         rest_s_ += dt;
     else if (s.state == SessionState::Approaching)
         approach_s_ += dt;

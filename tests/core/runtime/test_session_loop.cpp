@@ -84,6 +84,44 @@ TEST(SessionLoop, PauseHoldsAndResumesWithoutAJump) {
     EXPECT_TRUE(hasEvent(events, EventCode::StateChanged));
 }
 
+TEST(SessionLoop, ExerciseClockHoldsInAPauseAndEndsExactlyAtTheDuration) {
+    // The live display's exercise clock: k * dt exactly at full speed, held while paused,
+    // and exactly the duration on the sample where the exercise ends.
+    SessionRig rig(defaultSessionParams(), 5.0);
+    rig.loop.prepare();
+    long cycle = 0;
+    while (rig.loop.cycle()) {
+        if (++cycle == 2000) rig.commands.post(SessionCommand::Pause);
+        if (cycle == 4000) rig.commands.post(SessionCommand::Resume);
+    }
+    ASSERT_EQ(rig.loop.result().final_state, SessionState::Completed);
+    const auto samples = rig.drainTelemetry();
+    ASSERT_GT(samples.size(), 4000u);
+    EXPECT_EQ(samples[0].exercise_time, 0.0);
+    EXPECT_EQ(samples[1000].exercise_time, 1000 * 0.001);
+    double held = -1.0;
+    bool ended = false;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+        const TelemetrySample& s = samples[i];
+        if (s.state == SessionState::Paused) {
+            if (held < 0.0) held = s.exercise_time;
+            EXPECT_EQ(s.exercise_time, held) << "t = " << s.t;
+        }
+        EXPECT_GE(s.exercise_time, samples[i - 1].exercise_time) << "t = " << s.t;
+        if (!ended && s.state == SessionState::Stopping) {
+            ended = true;
+            EXPECT_GE(s.exercise_time, 5.0);
+            EXPECT_LT(samples[i - 1].exercise_time, 5.0);
+        }
+    }
+    // Paused at 2 s; the smoothstep slow-down to the hold adds half its ramp time.
+    const double ramp = defaultSessionParams().pause_ramp_time;
+    EXPECT_NEAR(held, 2.0 + 0.5 * ramp, 0.01);
+    EXPECT_TRUE(ended);
+    // The paused time is not exercise: the exercise ended about 2 s after t = 5.
+    EXPECT_GT(samples.back().t, 7.0);
+}
+
 TEST(SessionLoop, StopCommandReturnsToRest) {
     SessionRig rig(defaultSessionParams(), 40.0);
     rig.loop.prepare();
