@@ -16,6 +16,7 @@ add_library(exorehab_db STATIC
   exercise_repository.cpp
   exercise_snapshot.cpp
   session_repository.cpp
+  end_cause_columns.cpp
   telemetry_chunk_codec.cpp
   telemetry_chunk_v3.cpp
   telemetry_column_coding.cpp

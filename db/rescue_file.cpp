@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "db/db_error.h"
+#include "db/end_cause_columns.h"
 #include "db/statement.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/transaction.h"
@@ -31,7 +32,11 @@ CREATE TABLE rescue_session (
   exercise_name TEXT NOT NULL, exercise_snapshot TEXT NOT NULL, controller_kind TEXT NOT NULL,
   config_snapshot TEXT NOT NULL, backend TEXT NOT NULL, realtime INTEGER NOT NULL,
   status TEXT, end_reason TEXT, timing_json TEXT, metrics_json TEXT,
-  user_name TEXT);  -- who ran it; absent from files written before accounts
+  user_name TEXT,  -- who ran it; absent from files written before accounts
+  -- Absent from files written before these: the session's kind, and how it ended as data
+  -- (the session table's end_* columns), so that the import keeps both.
+  kind TEXT, end_code INTEGER, end_event INTEGER, end_t REAL, end_joint INTEGER,
+  end_value1 REAL, end_value2 REAL);
 CREATE TABLE rescue_chunk (
   seq INTEGER PRIMARY KEY, first_cycle INTEGER NOT NULL, sample_count INTEGER NOT NULL,
   t_first REAL NOT NULL, t_last REAL NOT NULL, layout_version INTEGER NOT NULL,
@@ -109,7 +114,7 @@ RescueFile::RescueFile(const std::string& path, const RescueHeader& h, std::stri
     const SessionStart& st = h.start;
     c_.prepare(
           "INSERT INTO rescue_session (exercise_name, exercise_snapshot, controller_kind, "
-          "config_snapshot, backend, realtime, user_name) VALUES (?, ?, ?, ?, ?, ?, ?)")
+          "config_snapshot, backend, realtime, user_name, kind) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
         .bind(1, st.exercise_name)
         .bind(2, st.exercise_snapshot)
         .bind(3, st.controller_kind)
@@ -117,6 +122,7 @@ RescueFile::RescueFile(const std::string& path, const RescueHeader& h, std::stri
         .bind(5, st.backend)
         .bind(6, st.realtime ? 1 : 0)
         .bind(7, h.user_name)
+        .bind(8, toString(st.kind))
         .run();
     tx.commit();
 }
@@ -178,14 +184,16 @@ void RescueFile::append(std::span<const TelemetrySample> samples,
 }
 
 void RescueFile::finish(const SessionEnd& end) {
-    c_.prepare(
-          "UPDATE rescue_session SET status = ?, end_reason = ?, timing_json = ?, "
-          "metrics_json = ?")
-        .bind(1, toString(end.status))
+    Statement st = c_.prepare(
+        "UPDATE rescue_session SET status = ?, end_reason = ?, timing_json = ?, "
+        "metrics_json = ?, end_code = ?, end_event = ?, end_t = ?, end_joint = ?, "
+        "end_value1 = ?, end_value2 = ?");
+    st.bind(1, toString(end.status))
         .bind(2, end.end_reason)
         .bind(3, end.timing_json)
-        .bind(4, end.metrics_json)
-        .run();
+        .bind(4, end.metrics_json);
+    bindEndCause(st, 5, end.end_cause);
+    st.run();
 }
 
 void RescueFile::saveWeights(std::string_view controller_kind,

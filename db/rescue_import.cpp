@@ -7,6 +7,7 @@
 
 #include "db/account_repository.h"
 #include "db/db_error.h"
+#include "db/end_cause_columns.h"
 #include "db/exercise_repository.h"
 #include "db/exercise_snapshot.h"
 #include "db/migrations.h"
@@ -90,13 +91,34 @@ struct RescuedSession {
     std::string user_name;  // empty: not recorded (a file from before accounts)
 };
 
-// Rescue files written before accounts have no user_name column.
+// Columns added to rescue_session after its first files: user_name (accounts), then kind
+// and the end cause. An older file lacks them and is read without.
+bool hasColumn(Connection& c, const char* column) {
+    Statement st =
+        c.prepare("SELECT count(*) FROM pragma_table_info('rescue_session') WHERE name = ?");
+    st.bind(1, column);
+    return st.step() && st.getInt(0) > 0;
+}
+
 std::string rescuedUserName(Connection& c) {
-    if (c.queryInt("SELECT count(*) FROM pragma_table_info('rescue_session') "
-                   "WHERE name = 'user_name'") == 0)
-        return {};
+    if (!hasColumn(c, "user_name")) return {};
     Statement st = c.prepare("SELECT coalesce(user_name, '') FROM rescue_session");
     return st.step() ? st.getText(0) : std::string();
+}
+
+SessionKind rescuedKind(Connection& c) {
+    if (!hasColumn(c, "kind")) return SessionKind::Exercise;
+    Statement st = c.prepare("SELECT kind FROM rescue_session");
+    const auto kind = st.step() ? st.getOptionalText(0) : std::nullopt;
+    return kind ? parseSessionKind(*kind) : SessionKind::Exercise;
+}
+
+std::optional<EndCause> rescuedEndCause(Connection& c) {
+    if (!hasColumn(c, "end_code")) return std::nullopt;
+    Statement st = c.prepare(
+        "SELECT end_code, end_event, end_t, end_joint, end_value1, end_value2 FROM "
+        "rescue_session");
+    return st.step() ? readEndCause(st, 0) : std::nullopt;
 }
 
 RescuedSession readSession(Connection& c) {
@@ -111,15 +133,28 @@ RescuedSession readSession(Connection& c) {
     r.start.config_snapshot = st.getText(3);
     r.start.backend = st.getText(4);
     r.start.realtime = st.getInt(5) != 0;
-    const auto status = st.getOptionalText(6);
-    // A rescue whose process died before the end: the session did not end as recorded.
-    r.end.status = status ? parseSessionStatus(*status) : SessionStatus::Aborted;
-    if (r.end.status == SessionStatus::Running) r.end.status = SessionStatus::Aborted;
-    r.end.end_reason =
-        st.getOptionalText(7).value_or("its end was not recorded (the process stopped before it)");
+    r.start.kind = rescuedKind(c);
     r.end.timing_json = st.getOptionalText(8).value_or("{}");
     r.end.metrics_json = st.getOptionalText(9).value_or("{}");
     r.user_name = rescuedUserName(c);
+    const auto status = st.getOptionalText(6);
+    if (!status || parseSessionStatus(*status) == SessionStatus::Running) {
+        // Its process died before the end, as a session in the database whose process died
+        // is marked (markRunningSessionsInterrupted): interrupted at the log's last t.
+        Statement last = c.prepare("SELECT coalesce(max(t_last), 0.0) FROM rescue_chunk");
+        const double last_t = last.step() ? last.getDouble(0) : 0.0;
+        r.end.status = SessionStatus::Interrupted;
+        r.end.end_cause = EndCause(EndCode::Interrupted);
+        r.end.end_cause->value1 = last_t;
+        r.end.end_reason = fmt::format(
+            "its end was not recorded (the process stopped before it); the log holds what was "
+            "committed, up to t = {:.3f} s",
+            last_t);
+        return r;
+    }
+    r.end.status = parseSessionStatus(*status);
+    r.end.end_reason = st.getOptionalText(7).value_or("");
+    r.end.end_cause = rescuedEndCause(c);
     return r;
 }
 

@@ -8,7 +8,10 @@
 #include <unistd.h>
 
 #include "db/db_error.h"
+#include "db/end_cause_columns.h"
+#include "db/session_audit.h"
 #include "db/statement.h"
+#include "db/transaction.h"
 
 namespace exo::db {
 namespace {
@@ -22,19 +25,8 @@ constexpr const char* kSelect =
     "FROM session s JOIN subject subj ON subj.id = s.subject_id "
     "LEFT JOIN account a ON a.id = s.user_id ";
 
-// Columns 18 to 23 of kSelect; a row without a code (before schema 6) has none.
-std::optional<EndCause> readEndCause(const Statement& st) {
-    const auto code = st.getOptionalInt(18);
-    if (!code) return std::nullopt;
-    EndCause c;
-    c.code = static_cast<EndCode>(*code);
-    c.event_code = static_cast<int>(st.getOptionalInt(19).value_or(0));
-    c.t = st.getOptionalDouble(20).value_or(0.0);
-    if (const auto joint = st.getOptionalInt(21)) c.joint = static_cast<int>(*joint);
-    c.value1 = st.getOptionalDouble(22).value_or(0.0);
-    c.value2 = st.getOptionalDouble(23).value_or(0.0);
-    return c;
-}
+// Columns 18 to 23 of kSelect are the end cause (db/end_cause_columns.h).
+constexpr int kEndCauseColumn = 18;
 
 SessionRecord readSession(const Statement& st) {
     SessionRecord r;
@@ -56,7 +48,7 @@ SessionRecord readSession(const Statement& st) {
     r.metrics_json = st.getOptionalText(15);
     r.initial_weights_id = st.getOptionalInt(16);
     r.note = st.getText(17);
-    r.end_cause = readEndCause(st);
+    r.end_cause = readEndCause(st, kEndCauseColumn);
     r.user_id = st.getInt(24);
     r.user_name = st.getText(25);
     r.user_display_name = st.getText(26);
@@ -142,13 +134,7 @@ void SessionRepository::finish(std::int64_t id, const SessionEnd& end) {
     st.bind(1, toString(end.status)).bind(2, end.end_reason);
     st.bind(3, end.timing_json.empty() ? "{}" : end.timing_json);
     st.bind(4, end.metrics_json.empty() ? "{}" : end.metrics_json);
-    if (const auto& c = end.end_cause) {
-        st.bind(5, static_cast<std::int64_t>(c->code))
-            .bind(6, static_cast<std::int64_t>(c->event_code))
-            .bind(7, c->t);
-        if (c->joint) st.bind(8, static_cast<std::int64_t>(*c->joint));
-        st.bind(9, c->value1).bind(10, c->value2);
-    }
+    bindEndCause(st, 5, end.end_cause);
     st.bind(11, id).run();
     if (c_.changes() != 1) {
         throw DbError(fmt::format("database '{}': session {} is unknown or no longer running",
@@ -217,9 +203,16 @@ int markRunningSessionsInterrupted(Connection& c) {
         "what was committed, up to t = ' || printf('%.3f', coalesce((SELECT max(t_last) FROM "
         "telemetry_chunk WHERE session_id = session.id), 0)) || ' s' "
         "WHERE id = ? AND status = 'running'");
+    SessionRepository sessions(c);
     for (auto id : orphans) {
+        // The end's audit row, which the dead process could not write, with the mark itself.
+        Transaction tx(c);
         mark.reset();
         mark.bind(1, static_cast<std::int64_t>(EndCode::Interrupted)).bind(2, id).run();
+        const SessionRecord r = sessions.get(id);
+        auditSessionEnd(c, SessionAudit{AuditUser{r.user_id, r.user_name}, r.subject_code}, id,
+                        toString(r.status), r.end_reason.value_or(""), nullptr);
+        tx.commit();
     }
     return static_cast<int>(orphans.size());
 }

@@ -60,3 +60,8 @@ add_executable(exorehab_seed001_no_alloc_tests test_seed001_no_allocation.cpp)
 target_link_libraries(exorehab_seed001_no_alloc_tests PRIVATE exorehab_config exorehab_alloc_counter
   GTest::gtest_main exorehab_warnings)
 gtest_discover_tests(exorehab_seed001_no_alloc_tests PROPERTIES LABELS core)
+
+add_executable(exorehab_assessment_no_alloc_tests test_assessment_no_allocation.cpp)
+target_link_libraries(exorehab_assessment_no_alloc_tests PRIVATE exorehab_config
+  exorehab_alloc_counter GTest::gtest_main exorehab_warnings)
+gtest_discover_tests(exorehab_assessment_no_alloc_tests PROPERTIES LABELS core)

@@ -243,6 +243,74 @@ TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
     EXPECT_EQ(SessionRepository(fresh.connection()).get(theirs.session_id).user_name, "anna");
 }
 
+// A rescue file keeps the session's kind and how it ended as data; one whose process died
+// before the end imports as interrupted at its log's last t, as the database marks such a
+// session; a file written before those columns existed still imports.
+TEST(DatabaseMoved, ARescueKeepsTheKindAndTheEndCauseAndAnUnfinishedOneIsInterrupted) {
+    TempDir dir;
+    Database db(dir.file("clinic.sqlite"));
+    std::int64_t id = 0;
+    RescueHeader header = headerFor(db, id);
+    header.start.kind = SessionKind::Assessment;
+    std::vector<TelemetrySample> samples;
+    for (std::uint64_t k = 0; k < 1500; ++k) samples.push_back(test::sampleAt(k));
+    EndCause trip(EndCode::SafeState);
+    trip.event_code = static_cast<int>(EventCode::TrackingError);
+    trip.t = 1.25;
+    trip.joint = 1;
+    trip.value1 = 0.21;
+    trip.value2 = 0.2;
+    const SessionEnd tripped{SessionStatus::Aborted, "tracking error", "{}", "{}", trip};
+    const auto write = [&](const std::string& name, bool finished) {
+        RescueFile file(dir.file(name), header, "the database file was removed (test)");
+        file.append(samples, {});
+        if (finished) file.finish(tripped);
+        return dir.file(name);
+    };
+    const std::string finished = write("finished.sqlite", true);
+    const std::string unfinished = write("unfinished.sqlite", false);
+    const std::string older = write("older.sqlite", true);
+    {
+        // The session row as files before kind and end cause had it.
+        Connection c(older, Connection::Mode::ReadWrite);
+        c.exec(
+            "CREATE TABLE before AS SELECT exercise_name, exercise_snapshot, controller_kind, "
+            "config_snapshot, backend, realtime, status, end_reason, timing_json, metrics_json, "
+            "user_name FROM rescue_session; DROP TABLE rescue_session; "
+            "ALTER TABLE before RENAME TO rescue_session");
+    }
+    Database target(dir.file("new.sqlite"));
+    SessionRepository sessions(target.connection());
+
+    const SessionRecord a =
+        sessions.get(importRescue(target, finished, test::deviceLimits()).session_id);
+    EXPECT_EQ(a.kind, SessionKind::Assessment);
+    EXPECT_EQ(a.status, SessionStatus::Aborted);
+    ASSERT_TRUE(a.end_cause.has_value());
+    EXPECT_EQ(a.end_cause->code, EndCode::SafeState);
+    EXPECT_EQ(a.end_cause->event_code, trip.event_code);
+    EXPECT_EQ(a.end_cause->t, 1.25);
+    EXPECT_EQ(a.end_cause->joint, std::optional<int>(1));
+    EXPECT_EQ(a.end_cause->value1, 0.21);
+    EXPECT_EQ(a.end_cause->value2, 0.2);
+
+    const SessionRecord b =
+        sessions.get(importRescue(target, unfinished, test::deviceLimits()).session_id);
+    EXPECT_EQ(b.kind, SessionKind::Assessment);
+    EXPECT_EQ(b.status, SessionStatus::Interrupted);
+    ASSERT_TRUE(b.end_cause.has_value());
+    EXPECT_EQ(b.end_cause->code, EndCode::Interrupted);
+    EXPECT_EQ(b.end_cause->value1, samples.back().t);
+    EXPECT_NE(b.end_reason->find("up to t = 1.499 s"), std::string::npos) << *b.end_reason;
+
+    const SessionRecord c =
+        sessions.get(importRescue(target, older, test::deviceLimits()).session_id);
+    EXPECT_EQ(c.kind, SessionKind::Exercise);
+    EXPECT_EQ(c.status, SessionStatus::Aborted);
+    EXPECT_FALSE(c.end_cause.has_value());
+    EXPECT_NE(c.end_reason->find("tracking error"), std::string::npos) << *c.end_reason;
+}
+
 TEST(DatabaseMoved, ImportRefusesWhatIsNotARescueFile) {
     TempDir dir;
     Database db(dir.file("clinic.sqlite"));

@@ -5,6 +5,8 @@
 
 #include <thread>
 
+#include "db/audit_actions.h"
+#include "db/audit_log.h"
 #include "db/db_error.h"
 #include "db/migrations.h"
 #include "db/session_recorder.h"
@@ -161,6 +163,18 @@ TEST(CrashRecovery, RunningSessionsOfAGoneProcessBecomeInterruptedWithTheirLog) 
     EXPECT_EQ(TelemetryLogReader(db.connection()).readAll(crashed).size(), 1500u);
     // This process still owns the other one: it is running, not interrupted.
     EXPECT_EQ(sessions.get(live).status, SessionStatus::Running);
+    // The end's audit row, which the dead process never wrote, and the chain still holds.
+    int ends = 0;
+    for (const AuditRow& row : audit::list(db.connection())) {
+        if (row.action != audit_action::kSessionEnd) continue;
+        ++ends;
+        EXPECT_EQ(row.object_id, std::to_string(crashed));
+        EXPECT_EQ(row.user_name, r.user_name);
+        EXPECT_NE(row.changes.find("\"status\":\"interrupted\""), std::string::npos) << row.changes;
+        EXPECT_NE(row.changes.find("up to t = 1.499 s"), std::string::npos) << row.changes;
+    }
+    EXPECT_EQ(ends, 1);
+    EXPECT_TRUE(audit::verify(db.connection()).ok);
 }
 
 TEST(CrashRecovery, ASessionFromBeforeARebootIsInterrupted) {
