@@ -11,6 +11,7 @@ packages=(
   sqlite3  # tests/cli: the audit tampering tests edit the file with the sqlite3 shell
   libgtest-dev libbenchmark-dev
   qt6-base-dev qt6-tools-dev qt6-l10n-tools  # ui/, app/gui: Widgets, Test, linguist tools
+  qt6-translations-l10n  # Qt's own French (file dialog, standard buttons); a ui test checks it
   fonts-dejavu-core  # text on the offscreen platform (fontconfig)
   xvfb xauth imagemagick poppler-utils  # screenshots (xvfb-run, import), PDF checks
   clang-format-14  # the formatting test

@@ -43,6 +43,9 @@ deb)
         libyaml-cpp0.7 libzstd1 libsodium23; do
         grep -qxF "$lib" "$work/depends.txt" || fail "Depends lacks $lib: $depends"
     done
+    # Qt's own French (file dialog, standard buttons): apt installs Recommends by default.
+    grep -q "^ Recommends: .*qt6-translations-l10n" "$work/info.txt" ||
+        fail "Recommends lacks qt6-translations-l10n: $(cat "$work/info.txt")"
     dpkg-deb -c "$deb" >"$work/contents.txt" || fail "dpkg-deb -c $deb"
     dpkg -x "$deb" "$root" || fail "dpkg -x $deb"
     ;;

@@ -101,6 +101,20 @@ class EventWordingTests : public QObject {
         QCOMPARE(fr, expected_fr);
     }
 
+    // Qt's own words come in French too (qtbase_fr, Debian's qt6-translations-l10n): the
+    // export's file dialog and the standard buttons are not left in English.
+    void qtsOwnWordsAreInFrench() {
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Cancel"));
+        QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"),
+                 QStringLiteral("Annuler"));
+        QCOMPARE(QCoreApplication::translate("QFileDialog", "Look in:"),
+                 QStringLiteral("Voir dans :"));
+        installTranslation(*qApp, QStringLiteral("en"));
+        QCOMPARE(QCoreApplication::translate("QFileDialog", "Look in:"),
+                 QStringLiteral("Look in:"));
+    }
+
     void jointEventsNameTheJointInDegrees() {
         const db::StoredEvent limit = stored(3.5, EventCode::PositionLimit, 1.9, 1.8, 1);
         QCOMPARE(EventText::event(limit),
