@@ -2085,7 +2085,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+31"/>
+        <location filename="../../ui/app/main_window.cpp" line="+33"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -2120,7 +2120,7 @@ peak |u|</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+28"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -2140,7 +2140,7 @@ peak |u|</source>
         <translation>Échec de « %1 » : %2</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
@@ -2395,6 +2395,24 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::SessionBanner</name>
+    <message>
+        <location filename="../../ui/app/session_banner.cpp" line="+18"/>
+        <source>Running session</source>
+        <translation>Séance en cours</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Show the session</source>
+        <translation>Afficher la séance</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Session: %1 · %2</source>
+        <translation>Séance : %1 · %2</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::SessionControls</name>
     <message>
         <location filename="../../ui/app/session_controls.cpp" line="+49"/>
@@ -2552,12 +2570,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+46"/>
+        <location filename="../../ui/app/session_page.cpp" line="+44"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location filename="../../ui/app/estop_button.cpp" line="+11"/>
+        <location filename="../../ui/app/estop_button.cpp" line="+13"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -2569,7 +2587,7 @@ peak |u|</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+23"/>
+        <location filename="../../ui/app/session_page.cpp" line="+19"/>
         <source>Safety and session events</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
@@ -2609,7 +2627,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+91"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>

@@ -19,6 +19,7 @@ add_library(exorehab_ui STATIC
   exercises_page.cpp
   drive_state_text.cpp
   estop_button.cpp
+  session_banner.cpp
   first_admin_dialog.cpp
   idle_watcher.cpp
   lock_screen.cpp

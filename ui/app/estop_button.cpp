@@ -1,7 +1,9 @@
 #include "ui/app/estop_button.h"
 
 #include <QCoreApplication>
+#include <QKeySequence>
 #include <QPushButton>
+#include <QShortcut>
 #include <QString>
 
 namespace exo::ui {
@@ -18,6 +20,14 @@ QPushButton* makeEmergencyStopButton(const QString& object_name, QWidget* parent
         "border: 3px solid #7a0019; border-radius: 8px; } QPushButton:pressed { background: "
         "#7a0019; }"));
     return b;
+}
+
+void addEmergencyStopKeys(QWidget* window, std::function<void()> stop) {
+    for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)}) {
+        auto* shortcut = new QShortcut(key, window);
+        shortcut->setContext(Qt::ApplicationShortcut);  // whatever has focus
+        QObject::connect(shortcut, &QShortcut::activated, window, stop);
+    }
 }
 
 }  // namespace exo::ui

@@ -16,8 +16,10 @@
 
 #include "ui/app/app_settings.h"
 #include "ui/app/database_worker.h"
+#include "ui/app/estop_button.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
+#include "ui/app/session_banner.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
@@ -63,6 +65,8 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
     layout->addWidget(header_);
+    banner_ = new SessionBanner(*session_, *tabs_, central);
+    layout->addWidget(banner_);
     layout->addWidget(tabs_, 1);
     setCentralWidget(central);
     buildEditMenu();
@@ -108,6 +112,7 @@ void MainWindow::wireSessionPage() {
         context_.worker.announce(DatabaseWorker::Change::Sessions, 0);
         context_.worker.announce(DatabaseWorker::Change::Weights, 0);
     });
+    addEmergencyStopKeys(this, [this] { session_->emergencyStop(); });
     setCloseGuard([this] { return session_->sessionRunning(); },
                   [this](std::function<void()> stopped) { session_->stopThen(stopped); });
 }

@@ -20,6 +20,7 @@ namespace exo::ui {
 
 class ExercisesPage;
 class HistoryPage;
+class SessionBanner;
 class SessionPage;
 class SubjectsPage;
 class WindowAccess;
@@ -41,6 +42,8 @@ class MainWindow : public QMainWindow {
     SessionPage* sessionPage() const { return session_; }
     HistoryPage* historyPage() const { return history_; }
     QTabWidget* pages() const { return tabs_; }
+    // The running session over the other pages: its state and its emergency stop.
+    SessionBanner* sessionBanner() const { return banner_; }
     // Who uses the window: the user bar, the lock screen, the Audit page.
     WindowAccess* access() const { return access_; }
 
@@ -67,6 +70,7 @@ class MainWindow : public QMainWindow {
     ExercisesPage* exercises_ = nullptr;
     SessionPage* session_ = nullptr;
     HistoryPage* history_ = nullptr;
+    SessionBanner* banner_ = nullptr;
     WindowAccess* access_ = nullptr;
     QLabel* header_ = nullptr;
     QString subject_, exercise_, backend_;

@@ -5,12 +5,10 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
-#include <QKeySequence>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
-#include <QShortcut>
 #include <QStackedWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -56,11 +54,7 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
 
     // Never greyed, never moved: outside the stacked column, enabled at all times.
     estop_ = makeEmergencyStopButton(QStringLiteral("sessionEmergencyStopButton"), this);
-    for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)}) {
-        auto* shortcut = new QShortcut(key, this);
-        shortcut->setContext(Qt::ApplicationShortcut);  // whatever has focus
-        connect(shortcut, &QShortcut::activated, this, &SessionPage::emergencyStop);
-    }
+    // Escape and F12 are the window's (MainWindow), so that they work from every page.
     connect(estop_, &QPushButton::clicked, this, &SessionPage::emergencyStop);
 
     plots_ = new SessionPlots(this);

@@ -2,8 +2,8 @@
 // The Session page: choose subject, exercise, controller and backend, run the session
 // through the session service on a worker (SessionWorker), follow it live (state bar,
 // large readouts, events, plots fed from the LiveFeed at ~30 Hz), then its summary and
-// note. The emergency stop is always visible and enabled, and Escape / F12 trigger it
-// whatever has focus.
+// note. The emergency stop is always visible and enabled; Escape / F12 (the window's keys)
+// and the banner other pages show during a session (SessionBanner) trigger it too.
 #include <functional>
 #include <memory>
 #include <optional>

@@ -24,6 +24,7 @@
 #include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/first_admin_dialog.h"
+#include "ui/app/history_page.h"
 #include "ui/app/impedance_result_card.h"
 #include "ui/app/impedance_trend_panel.h"
 #include "ui/app/lock_screen.h"
@@ -129,11 +130,16 @@ void accountScreens(ui::test::UiAppFixture& f, const QString& prefix) {
     w.access()->accountsDialog()->close();
     ui::SessionPage* session = w.sessionPage();
     w.pages()->setCurrentWidget(session);
+    w.resize(1600, 1000);  // the screen's size again, after the taller assessment card
     session->refresh();
     auto* subject = session->findChild<QComboBox*>("sessionSubjectPicker");
     subject->setCurrentIndex(subject->findText("P-0042"));
     session->findChild<QPushButton*>("sessionStartButton")->click();
-    QTest::qWait(6000);  // on the approach or into the exercise
+    QTest::qWait(6000);                            // on the approach or into the exercise
+    w.pages()->setCurrentWidget(w.historyPage());  // the banner keeps the session in view
+    QTest::qWait(500);
+    save(&w, prefix + "-session-banner.png");
+    w.pages()->setCurrentWidget(session);
     w.access()->lock();
     QTest::qWait(500);
     save(&w, prefix + "-lock-screen.png");
@@ -218,6 +224,9 @@ int main(int argc, char** argv) {
         "too slow: the elbow moved faster than 0.05 rad/s for 4.2 s (at least 10 s needed)";
     w.sessionPage()->impedanceCard()->showResult(12, fit);
     save(&w, out + "/" + lang + "-session-assessment-result.png");
+    // The session the account screens run is an ordinary one: no assessment card (as after
+    // "New session"), which would make the window taller than the screen.
+    w.sessionPage()->impedanceCard()->clear();
     accountScreens(f, out + "/" + lang);
     f.tearDown();
     return 0;

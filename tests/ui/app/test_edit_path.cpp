@@ -115,7 +115,9 @@ void UiAppTests::saveWaitsForALockedFileWithoutFreezing() {
     sqlite3_close(other);
     qInfo("largest gap between event-loop ticks during the locked save: %lld ms",
           static_cast<long long>(gap));
-    QVERIFY2(gap <= 50, qPrintable(QStringLiteral("the event loop stalled %1 ms").arg(gap)));
+    // A save on the GUI thread would hold the loop for the lock's 3 s; the bound leaves room
+    // for a loaded machine's scheduling (111 ms seen with two builds running), not for that.
+    QVERIFY2(gap < 1000, qPrintable(QStringLiteral("the event loop stalled %1 ms").arg(gap)));
     QVERIFY(db::SubjectRepository(fixture_.database().connection()).findByCode("P-0300"));
     fixture_.settle();
     QCOMPARE(fixture_.window().subjectsPage()->currentSubjectCode(), QStringLiteral("P-0300"));

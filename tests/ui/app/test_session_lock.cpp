@@ -13,8 +13,11 @@
 #include "db/session_repository.h"
 #include "ui/app/audit_page.h"
 #include "ui/app/audit_table_model.h"
+#include "ui/app/history_page.h"
 #include "ui/app/lock_screen.h"
 #include "ui/app/login_form.h"
+#include "ui/app/main_window.h"
+#include "ui/app/session_banner.h"
 #include "ui/app/session_page.h"
 #include "ui/app/session_state_bar.h"
 #include "ui/app/translation.h"
@@ -34,6 +37,7 @@ class SessionLockTests : public QObject {
     void idleLockLeavesTheSessionRunningAndItsEmergencyStopWorks();
     void onlyTheRunningUserOrAnAdministratorUnlocksDuringASession();
     void aShortSessionsStartAndEndAreInTheAuditPage();
+    void fromAnotherPageTheBannerAndTheKeysStopTheSession();
 
   private:
     void startSession();
@@ -153,6 +157,48 @@ void SessionLockTests::aShortSessionsStartAndEndAreInTheAuditPage() {
              qPrintable(found.join(',')));
     QVERIFY2(found.contains(QString::fromLatin1(db::audit_action::kSessionEnd)),
              qPrintable(found.join(',')));
+}
+
+// The therapist looks at the History page while the session runs: the banner over the pages
+// names the session's state and holds the emergency stop, and Escape still stops it.
+void SessionLockTests::fromAnotherPageTheBannerAndTheKeysStopTheSession() {
+    MainWindow& window = fixture_.window();
+    SessionBanner* banner = window.sessionBanner();
+    QVERIFY(!banner->isVisible());
+    auto* estop = banner->findChild<QPushButton*>(QStringLiteral("bannerEmergencyStopButton"));
+    QVERIFY(estop != nullptr);
+    const auto runOnHistoryPage = [&] {
+        startSession();
+        if (QTest::currentTestFailed()) return;
+        QVERIFY(!banner->isVisible());  // the Session page shows the session itself
+        window.pages()->setCurrentWidget(window.historyPage());
+        QTRY_VERIFY(banner->isVisible());
+        QTRY_VERIFY2(banner->line().contains(QStringLiteral("RUNNING")) ||
+                         banner->line().contains(QStringLiteral("MOVING TO THE START")),
+                     qPrintable(banner->line()));
+    };
+    const auto expectAborted = [&] {
+        QTRY_VERIFY_WITH_TIMEOUT(!page_->sessionRunning(), kSessionTimeoutMs);
+        QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("aborted"));
+        QTRY_VERIFY(!banner->isVisible());
+    };
+
+    runOnHistoryPage();
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(estop->isEnabled());
+    QTest::mouseClick(estop, Qt::LeftButton);
+    expectAborted();
+
+    window.pages()->setCurrentWidget(page_);
+    page_->findChild<QPushButton*>(QStringLiteral("sessionNewButton"))->click();
+    runOnHistoryPage();
+    if (QTest::currentTestFailed()) return;
+    QWidget* focused = QApplication::focusWidget() ? QApplication::focusWidget()
+                                                   : static_cast<QWidget*>(window.historyPage());
+    QTest::keyClick(focused, Qt::Key_Escape);
+    expectAborted();
+    const auto sessions = db::SessionRepository(fixture_.database().connection()).list();
+    QCOMPARE(sessions.size(), std::size_t{2});
 }
 
 }  // namespace exo::ui::test
