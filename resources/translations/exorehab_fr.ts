@@ -813,11 +813,12 @@
     </message>
     <message>
         <location line="+3"/>
+        <location line="+79"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-77"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
@@ -885,6 +886,46 @@
         <location line="+1"/>
         <source>The display skipped %1 samples; the recording is complete</source>
         <translation>L&apos;affichage a sauté %1 échantillons ; l&apos;enregistrement est complet</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Therapist</source>
+        <translation>Thérapeute</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start refused</source>
+        <translation>Démarrage refusé</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Timing warning</source>
+        <translation>Alerte de cadence</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Timing stop</source>
+        <translation>Arrêt de cadence</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Recording</source>
+        <translation>Enregistrement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Safety trip</source>
+        <translation>Déclenchement de sécurité</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Other</source>
+        <translation>Autre</translation>
     </message>
 </context>
 <context>
@@ -2407,7 +2448,7 @@ peak |u|</source>
         <translation>Afficher la séance</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+32"/>
         <source>Session: %1 · %2</source>
         <translation>Séance : %1 · %2</translation>
     </message>
@@ -3326,8 +3367,8 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>Event</source>
-        <translation>Événement</translation>
+        <source>Kind</source>
+        <translation>Type</translation>
     </message>
     <message>
         <location line="+1"/>

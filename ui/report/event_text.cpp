@@ -184,4 +184,28 @@ bool EventText::isTrip(int code) {
     return code >= 100 && code < 200 && code != static_cast<int>(EventCode::ControlStall);
 }
 
+QString EventText::kind(int code) {
+    switch (static_cast<EventCode>(code)) {
+        case EventCode::StateChanged:
+        case EventCode::SafeStateReached:
+            return tr("Session");
+        case EventCode::StopRequested:
+            return tr("Therapist");
+        case EventCode::StartRefused:
+            return tr("Start refused");
+        case EventCode::EmergencyStop:
+            return tr("Emergency stop");
+        case EventCode::ControlStall:
+            return tr("Timing warning");
+        case EventCode::ControlGap:
+        case EventCode::MissedDeadlines:
+            return tr("Timing stop");
+        case EventCode::TelemetryDropped:
+        case EventCode::WriteFailed:
+            return tr("Recording");
+        default:
+            return isTrip(code) ? tr("Safety trip") : tr("Other");
+    }
+}
+
 }  // namespace exo::ui

@@ -35,6 +35,9 @@ class EventText {
     static QString displayDrops(std::uint64_t samples);
     // A safety trip (the lists make it stand out); a stall warning is not one.
     static bool isTrip(int code);
+    // What kind of event it is, in a word or two, for the report's event table ("Safety
+    // trip", "Timing warning", "Therapist"...); the code's name stays in the CSV and JSON.
+    static QString kind(int code);
 };
 
 }  // namespace exo::ui

@@ -295,7 +295,7 @@ TextTable timing(const report::SessionReportData& d) {
 
 TextTable events(const report::SessionReportData& d) {
     TextTable t({{Tr::tr("t (s)"), 0.8, Qt::AlignRight},
-                 {Tr::tr("Event"), 1.5},
+                 {Tr::tr("Kind"), 1.5},
                  {Tr::tr("Joint"), 0.6},
                  {Tr::tr("What happened"), 5.0}},
                 cellFont(), headFont());
@@ -306,7 +306,7 @@ TextTable events(const report::SessionReportData& d) {
         if (words.isEmpty()) continue;  // the state machine's internal steps
         // The safety trips stand out; a stall warning is not one.
         t.addRow(
-            {fixed(e.t, 3), qs(e.code_name),
+            {fixed(e.t, 3), EventText::kind(e.code),
              e.joint ? (*e.joint == 0 ? Tr::tr("shoulder") : Tr::tr("elbow")) : QString(), words},
             line.stalls <= 1 && EventText::isTrip(e.code));
     }

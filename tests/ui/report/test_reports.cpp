@@ -109,7 +109,9 @@ class ReportTests : public QObject {
             if (words.isEmpty()) continue;
             ++shown;
             QVERIFY2(flowing.contains(words), qPrintable(words));
-            QVERIFY(text.contains(QString::fromStdString(e.code_name)));
+            QVERIFY2(text.contains(EventText::kind(e.code)), qPrintable(EventText::kind(e.code)));
+            // The code's name is for the CSV and JSON, not the therapist's report.
+            QVERIFY2(!text.contains(QString::fromStdString(e.code_name)), e.code_name.c_str());
         }
         QVERIFY(shown >= 2);
         QVERIFY(!text.contains(QStringLiteral("->")));
@@ -303,7 +305,7 @@ class ReportTests : public QObject {
         QVERIFY2(at.contains(QStringLiteral("Session %1 · P-0003 · aborted").arg(aborted)),
                  qPrintable(at.left(500)));
         QVERIFY(at.contains(QStringLiteral("ABORTED: the session was stopped before its end")));
-        QVERIFY(at.contains(QStringLiteral("emergency")));
+        QVERIFY(at.contains(QStringLiteral("Emergency stop")));
 
         const auto i = report::loadSessionReportData(f.database(), cut);
         QVERIFY(i.session.status == db::SessionStatus::Interrupted);
