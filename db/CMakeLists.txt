@@ -34,6 +34,7 @@ add_library(exorehab_db STATIC
   session_audit.cpp
   impedance_schema.cpp
   impedance_repository.cpp
+  impedance_reason_schema.cpp
 )
 target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -24,14 +24,24 @@ std::array<const StoredFigure*, 5> figures(const StoredJointImpedance& j) {
 void check(const StoredImpedance& imp) {
     for (int j = 0; j < kJoints; ++j) {
         const StoredJointImpedance& joint = imp.joints[static_cast<std::size_t>(j)];
+        const int code = static_cast<int>(joint.reason.code);
+        if (code < 0 || code > kLastNotFittedCode)
+            throw ValidationError(
+                fmt::format("session {}: the {} joint's reason code {} is unknown (0 to {})",
+                            imp.session_id, kJointName[j], code, kLastNotFittedCode));
         if (!joint.fitted) {
-            if (joint.why_not.empty())
+            if (joint.why_not.empty() || joint.reason.code == NotFittedCode::None)
                 throw ValidationError(fmt::format(
                     "session {}: the {} joint is marked not fitted without a reason (why_not "
-                    "must say why)",
+                    "must say why, and its reason must have a code other than None)",
                     imp.session_id, kJointName[j]));
             continue;
         }
+        if (joint.reason.code != NotFittedCode::None || !joint.why_not.empty())
+            throw ValidationError(fmt::format(
+                "session {}: the {} joint is marked fitted with a reason why it was not (a "
+                "fitted joint has the code None and no why_not)",
+                imp.session_id, kJointName[j]));
         bool finite = std::isfinite(joint.r2);
         for (const StoredFigure* f : figures(joint))
             finite = finite && std::isfinite(f->value) && std::isfinite(f->ci_low) &&
@@ -48,8 +58,9 @@ constexpr const char* kSelectJoints =
     "SELECT joint, fitted, why_not, stiffness, stiffness_low, stiffness_high, damping, "
     "damping_low, damping_high, rest_angle, rest_angle_low, rest_angle_high, reflex_gain, "
     "reflex_gain_low, reflex_gain_high, reflex_threshold, reflex_threshold_low, "
-    "reflex_threshold_high, r2, catch_angle, samples, single_speed_band "
-    "FROM session_impedance_joint WHERE session_id = ? ORDER BY joint";
+    "reflex_threshold_high, r2, catch_angle, samples, single_speed_band, why_not_code, "
+    "why_not_measured, why_not_needed FROM session_impedance_joint WHERE session_id = ? ORDER BY "
+    "joint";
 
 void readJoints(Connection& c, StoredImpedance& imp) {
     Statement st = c.prepare(kSelectJoints);
@@ -71,6 +82,16 @@ void readJoints(Connection& c, StoredImpedance& imp) {
         joint.catch_angle = st.getOptionalDouble(19);
         joint.samples = st.getInt(20);
         joint.single_speed_band = st.getInt(21) != 0;
+        // A code this version does not know (a later program's): its stored words.
+        const auto code = st.getInt(22);
+        joint.reason.code = code >= 0 && code <= kLastNotFittedCode
+                                ? static_cast<NotFittedCode>(code)
+                                : NotFittedCode::TextOnly;
+        if (!joint.fitted && joint.reason.code == NotFittedCode::None)
+            joint.reason.code = NotFittedCode::TextOnly;
+        joint.reason.joint = static_cast<int>(j);
+        joint.reason.measured = st.getOptionalDouble(23).value_or(0.0);
+        joint.reason.needed = st.getOptionalDouble(24).value_or(0.0);
     }
 }
 
@@ -98,8 +119,8 @@ void ImpedanceRepository::save(const StoredImpedance& imp) {
         "stiffness_low, stiffness_high, damping, damping_low, damping_high, rest_angle, "
         "rest_angle_low, rest_angle_high, reflex_gain, reflex_gain_low, reflex_gain_high, "
         "reflex_threshold, reflex_threshold_low, reflex_threshold_high, r2, catch_angle, "
-        "samples, single_speed_band) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-        "?, ?, ?, ?, ?, ?)");
+        "samples, single_speed_band, why_not_code, why_not_measured, why_not_needed) VALUES (?, ?, "
+        "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (int j = 0; j < kJoints; ++j) {
         const StoredJointImpedance& joint = imp.joints[static_cast<std::size_t>(j)];
         st.reset();
@@ -119,7 +140,13 @@ void ImpedanceRepository::save(const StoredImpedance& imp) {
         else
             st.bindNull(20);
         st.bind(21, joint.catch_angle).bind(22, joint.samples);
-        st.bind(23, joint.single_speed_band ? 1 : 0).run();
+        st.bind(23, joint.single_speed_band ? 1 : 0);
+        st.bind(24, static_cast<int>(joint.reason.code));
+        if (hasFigures(joint.reason.code))
+            st.bind(25, joint.reason.measured).bind(26, joint.reason.needed);
+        else
+            st.bindNull(25).bindNull(26);
+        st.run();
     }
     tx.commit();
 }

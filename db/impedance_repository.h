@@ -11,6 +11,7 @@
 
 #include "core/math/types.h"
 #include "db/connection.h"
+#include "db/impedance_reason.h"
 #include "db/session_repository.h"
 
 namespace exo::db {
@@ -24,7 +25,10 @@ struct StoredFigure {
 
 struct StoredJointImpedance {
     bool fitted = false;
-    std::string why_not;                // plain words when not fitted; empty when fitted
+    // Why not, when not fitted: the code with its figures (the GUI words it), and its English
+    // text (the CLI prints it; a row older than schema 9 has only the text: code TextOnly).
+    NotFittedReason reason;
+    std::string why_not;                // empty when fitted
     StoredFigure stiffness;             // K, N m/rad
     StoredFigure damping;               // B, N m s/rad
     StoredFigure rest_angle;            // q0, rad
@@ -58,8 +62,8 @@ class ImpedanceRepository {
     explicit ImpedanceRepository(Connection& connection) : c_(connection) {}
 
     // Stores the fit of `impedance.session_id`, replacing an earlier fit of it. Throws
-    // ValidationError for an unknown session, or a joint fitted with a non-finite figure or
-    // not fitted without a reason.
+    // ValidationError for an unknown session, a joint fitted with a non-finite figure or
+    // with a reason, or not fitted without a reason code and its text.
     void save(const StoredImpedance& impedance);
     std::optional<StoredImpedance> find(std::int64_t session_id) const;
     // A subject's fits in the time order of their sessions (oldest first).

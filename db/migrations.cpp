@@ -4,6 +4,7 @@
 
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
+#include "db/impedance_reason_schema.h"
 #include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
 #include "db/transaction.h"
@@ -180,6 +181,8 @@ const Migration kMigrations[] = {
     {7, "accounts, who ran each session, the audit trail", addAccountsAndAudit},
     {8, "the session's kind and the joint impedance fitted from its log",
      addSessionKindAndImpedance},  // db/impedance_schema.cpp
+    {9, "why a joint was not fitted, as a code with its figures",
+     addNotFittedReasonCode},  // db/impedance_reason_schema.cpp
 };
 
 }  // namespace

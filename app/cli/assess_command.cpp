@@ -10,6 +10,7 @@
 #include "core/model/subject_impedance.h"
 #include "core/runtime/log_setup.h"
 #include "services/estimate/log_collector.h"
+#include "services/estimate/not_fitted_text.h"
 #include "services/estimate/run_estimate.h"
 #include "services/session/session_json.h"
 #include "services/session/session_service.h"
@@ -49,7 +50,7 @@ void printEstimate(const services::ResolvedRun& run, const services::ImpedanceEs
         const services::JointImpedance& f = e.joints[j];
         fmt::print("{}:\n", kJointNames[j]);
         if (!f.fitted) {
-            fmt::print("  not fitted: {}\n", f.why_not);
+            fmt::print("  not fitted: {}\n", services::notFittedText(f.why_not));
             continue;
         }
         const JointImpedanceTruth t = impedanceTruth(run.plant.params, run.plant.subject, j);

@@ -75,7 +75,8 @@ void runAssess(AssessOptions o) {
                stored.subject.code, controller->kind(), db::toString(r.recorded.status),
                r.recorded.end_reason);
     if (!r.impedance) {
-        fmt::print("  joint impedance not estimated: {}\n", r.impedance_not_estimated);
+        fmt::print("  joint impedance not estimated: {}\n",
+                   services::notEstimatedText(r.impedance_not_estimated));
     } else {
         fmt::print("  joint impedance (95 % intervals), stored with the session:\n");
         printImpedance(*r.impedance);

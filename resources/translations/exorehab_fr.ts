@@ -1737,6 +1737,16 @@ peak |u|</source>
     </message>
     <message>
         <location line="+8"/>
+        <source>the shoulder</source>
+        <translation>l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the elbow</source>
+        <translation>le coude</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -1845,12 +1855,57 @@ peak |u|</source>
         <translation> · une seule plage de vitesse (séance ordinaire) : intervalles plus larges</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+12"/>
+        <source>no samples of %1 while the session ran</source>
+        <translation>aucun échantillon pendant la séance pour %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>too slow: %1 never moved faster than %2 rad/s (a fit needs more than %3 rad/s)</source>
+        <translation>trop lent : %1 n&apos;a jamais dépassé %2 rad/s (un ajustement demande plus de %3 rad/s)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>too short: %1 moved for %2 s (a fit needs at least %3 s of motion)</source>
+        <translation>trop court : %1 n&apos;a bougé que %2 s (un ajustement demande au moins %3 s de mouvement)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>too small a range: %1 moved through %2 rad (a fit needs at least %3 rad)</source>
+        <translation>amplitude trop faible : %1 n&apos;a parcouru que %2 rad (un ajustement demande au moins %3 rad)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the fit gave no result</source>
+        <translation>l&apos;ajustement n&apos;a donné aucun résultat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the estimate failed (its log could not be read or fitted)</source>
+        <translation>l&apos;estimation a échoué (son enregistrement n&apos;a pu être lu ou ajusté)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Could not be fitted: %1</source>
         <translation>Ajustement impossible : %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
+        <source>the database file was removed or replaced while the session ran</source>
+        <translation>le fichier de la base de données a été supprimé ou remplacé pendant la séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>only completed sessions are fitted</source>
+        <translation>seules les séances terminées sont ajustées</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the estimate could not be stored in the database</source>
+        <translation>l&apos;estimation n&apos;a pu être enregistrée dans la base de données</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Figure (95 % interval)</source>
         <translation>Grandeur (intervalle à 95 %)</translation>
     </message>
@@ -1919,6 +1974,11 @@ peak |u|</source>
         <location line="+4"/>
         <source>No minimal detectable change yet: it needs two assessments on the same day.</source>
         <translation>Pas encore de changement minimal détectable : il faut deux évaluations le même jour.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: sessions not fitted: %2 of %3, not drawn; the latest: %4.</source>
+        <translation>%1 : séances non ajustées : %2 sur %3, non tracées ; la dernière : %4.</translation>
     </message>
 </context>
 <context>
@@ -2552,7 +2612,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+46"/>
+        <location filename="../../ui/app/session_page.cpp" line="+47"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -2609,7 +2669,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+91"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
@@ -2624,7 +2684,7 @@ peak |u|</source>
         <translation>de la séance n° %1 (inachevée)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Saving the note…</source>
         <translation>Enregistrement de la note…</translation>
     </message>

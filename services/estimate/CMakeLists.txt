@@ -6,6 +6,7 @@ add_library(exorehab_estimate STATIC
   catch_angle.cpp
   impedance_estimate.cpp
   impedance_json.cpp
+  not_fitted_text.cpp
   run_estimate.cpp)
 target_include_directories(exorehab_estimate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_estimate

@@ -26,13 +26,11 @@ int segmentOf(const std::vector<AssessmentSegment>& segments, int joint, double 
     return static_cast<int>(it - 1 - segments.begin());
 }
 
-// Why the joint's samples cannot support a fit, or nothing when they can.
-std::string whyNot(const std::vector<ArmSample>& rows, int joint, double period,
-                   const EstimateOptions& o) {
-    const char* name = kJointNames[joint];
-    if (rows.empty()) {
-        return fmt::format("no samples of the {} while the session ran", name);
-    }
+// Why the joint's samples cannot support a fit, or None when they can.
+db::NotFittedReason whyNot(const std::vector<ArmSample>& rows, int joint, double period,
+                           const EstimateOptions& o) {
+    using db::NotFittedCode;
+    if (rows.empty()) return {NotFittedCode::NoSamples, joint};
     double peak = 0.0, low = rows.front().q[joint], high = low;
     std::size_t moving = 0;
     for (const ArmSample& a : rows) {
@@ -42,26 +40,15 @@ std::string whyNot(const std::vector<ArmSample>& rows, int joint, double period,
         low = std::min(low, a.q[joint]);
         high = std::max(high, a.q[joint]);
     }
-    if (peak <= o.min_speed) {
-        return fmt::format(
-            "too slow: the {} never moved faster than {:.3f} rad/s (a fit needs "
-            "more than {} rad/s)",
-            name, peak, o.min_speed);
-    }
+    if (peak <= o.min_speed) return {NotFittedCode::TooSlow, joint, peak, o.min_speed};
     const double moving_s = static_cast<double>(moving) * period;
     if (moving_s < o.min_motion_s) {
-        return fmt::format(
-            "too short: the {} moved for {:.1f} s (a fit needs at least {} s of "
-            "motion faster than {} rad/s)",
-            name, moving_s, o.min_motion_s, o.min_speed);
+        return {NotFittedCode::TooShort, joint, moving_s, o.min_motion_s};
     }
     if (high - low < o.min_range) {
-        return fmt::format(
-            "too small a range: the {} moved through {:.3f} rad (a fit needs at "
-            "least {} rad)",
-            name, high - low, o.min_range);
+        return {NotFittedCode::TooSmallRange, joint, high - low, o.min_range};
     }
-    return {};
+    return {NotFittedCode::None, joint};
 }
 
 // Where the threshold's search starts: above an assessment's slow stretches (meant to be
@@ -102,6 +89,14 @@ void EstimateOptions::validate() const {
             throw std::invalid_argument("estimate segments must be in time order");
         }
     }
+}
+
+db::NotFittedReason notFittedReason(const JointImpedance& joint, int index) {
+    if (joint.fitted) return {db::NotFittedCode::None, index};
+    if (joint.why_not.code == db::NotFittedCode::None) return {db::NotFittedCode::NoResult, index};
+    db::NotFittedReason r = joint.why_not;
+    r.joint = index;
+    return r;
 }
 
 ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
@@ -151,7 +146,7 @@ ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, con
         JointImpedance& ji = est.joints[j];
         ji.single_speed_band = !est.from_assessment;
         ji.why_not = whyNot(rows, j, all.period, o);
-        if (!ji.why_not.empty()) continue;
+        if (ji.why_not.code != db::NotFittedCode::None) continue;
         std::vector<ArmSample> faster = rows;
         std::vector<int> faster_segment = segment;
         moving(rows, segment, j, o.min_speed);

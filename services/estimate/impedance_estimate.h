@@ -32,6 +32,7 @@
 #include "core/exercise/assessment_protocol.h"
 #include "core/model/arm_dynamics.h"
 #include "core/runtime/session_types.h"
+#include "db/impedance_reason.h"
 
 namespace exo::services {
 
@@ -43,11 +44,12 @@ struct EstimateFigure {
 
 struct JointImpedance {
     bool fitted = false;
-    std::string why_not;         // English, when not fitted: too short, too slow, too small a range
-    EstimateFigure stiffness;    // N m / rad
-    EstimateFigure damping;      // N m s / rad
-    EstimateFigure rest_angle;   // rad
-    EstimateFigure reflex_gain;  // N m s / rad
+    db::NotFittedReason why_not;        // when not fitted: too short, too slow, too small a range
+                                        // (in English: not_fitted_text.h)
+    EstimateFigure stiffness;           // N m / rad
+    EstimateFigure damping;             // N m s / rad
+    EstimateFigure rest_angle;          // rad
+    EstimateFigure reflex_gain;         // N m s / rad
     EstimateFigure reflex_threshold;    // rad/s
     bool threshold_identified = false;  // false: no reflex; reflex_threshold's interval is
                                         // then the whole range searched
@@ -90,9 +92,15 @@ struct EstimateOptions {
 ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
                                     const EstimateOptions& options);
 
+// Why joint `index` of an estimate was not fitted: its reason, NoResult when it has none;
+// None when it was fitted.
+db::NotFittedReason notFittedReason(const JointImpedance& joint, int index);
+
 // {shoulder: {stiffness: {value, ci_low, ci_high}, damping, rest_angle, reflex_gain,
-//  reflex_threshold, r2, fitted, why_not, catch_angle (null when none), samples,
-//  single_speed_band}, elbow: {...}, from_assessment}, SI units.
+//  reflex_threshold, r2, fitted, why_not (English), why_not_code ("too_slow", ...; null when
+//  fitted), why_not_measured and why_not_needed (null when the code has no figures),
+//  catch_angle (null when none), samples, single_speed_band}, elbow: {...}, from_assessment},
+//  SI units.
 nlohmann::json impedanceJson(const ImpedanceEstimate& estimate);
 
 }  // namespace exo::services

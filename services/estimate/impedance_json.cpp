@@ -1,5 +1,6 @@
 // impedanceJson (impedance_estimate.h).
 #include "services/estimate/impedance_estimate.h"
+#include "services/estimate/not_fitted_text.h"
 
 namespace exo::services {
 namespace {
@@ -16,7 +17,17 @@ nlohmann::json impedanceJson(const ImpedanceEstimate& estimate) {
         const JointImpedance& f = estimate.joints[j];
         nlohmann::json joint;
         joint["fitted"] = f.fitted;
-        joint["why_not"] = f.why_not;
+        // "why_not" stays the English sentence (scripts read it); the code and its figures
+        // beside it.
+        const db::NotFittedReason why = notFittedReason(f, j);
+        const bool reason = why.code != db::NotFittedCode::None;
+        joint["why_not"] = reason ? notFittedText(why) : std::string();
+        joint["why_not_code"] =
+            reason ? nlohmann::json(std::string(db::toKey(why.code))) : nlohmann::json();
+        joint["why_not_measured"] =
+            reason && db::hasFigures(why.code) ? nlohmann::json(why.measured) : nlohmann::json();
+        joint["why_not_needed"] =
+            reason && db::hasFigures(why.code) ? nlohmann::json(why.needed) : nlohmann::json();
         joint["stiffness"] = figureJson(f.stiffness);
         joint["damping"] = figureJson(f.damping);
         joint["rest_angle"] = figureJson(f.rest_angle);

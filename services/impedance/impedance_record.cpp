@@ -1,5 +1,7 @@
 #include "services/impedance/impedance_record.h"
 
+#include "services/estimate/not_fitted_text.h"
+
 namespace exo::services {
 namespace {
 
@@ -16,8 +18,8 @@ db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEsti
         const JointImpedance& from = e.joints[static_cast<std::size_t>(j)];
         db::StoredJointImpedance& to = s.joints[static_cast<std::size_t>(j)];
         to.fitted = from.fitted;
-        to.why_not = from.fitted ? std::string() : from.why_not;
-        if (!to.fitted && to.why_not.empty()) to.why_not = "the fit gave no result";
+        to.reason = notFittedReason(from, j);
+        to.why_not = notFittedText(to.reason);
         to.stiffness = stored(from.stiffness);
         to.damping = stored(from.damping);
         to.rest_angle = stored(from.rest_angle);
@@ -32,12 +34,16 @@ db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEsti
 }
 
 db::StoredImpedance notFittedImpedance(std::int64_t session_id, bool from_assessment,
-                                       const std::string& why) {
+                                       const std::string& error) {
     db::StoredImpedance s;
     s.session_id = session_id;
     s.from_assessment = from_assessment;
     s.estimator_version = kImpedanceEstimatorVersion;
-    for (db::StoredJointImpedance& j : s.joints) j.why_not = why;
+    for (int j = 0; j < kJoints; ++j) {
+        db::StoredJointImpedance& joint = s.joints[static_cast<std::size_t>(j)];
+        joint.reason = {db::NotFittedCode::EstimateFailed, j};
+        joint.why_not = notFittedText(joint.reason) + ": " + error;
+    }
     return s;
 }
 

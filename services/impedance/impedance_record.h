@@ -13,8 +13,9 @@ namespace exo::services {
 inline constexpr int kImpedanceEstimatorVersion = 1;
 
 db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEstimate& estimate);
-// Both joints not fitted, for `why` (the estimate itself failed).
+// Both joints not fitted: the estimate itself failed with `error` (EstimateFailed, its text
+// "the estimate failed: <error>").
 db::StoredImpedance notFittedImpedance(std::int64_t session_id, bool from_assessment,
-                                       const std::string& why);
+                                       const std::string& error);
 
 }  // namespace exo::services

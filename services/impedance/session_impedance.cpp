@@ -16,11 +16,11 @@ SessionImpedance storeSessionImpedance(db::Database& database, const db::Recorde
                                        const ResolvedRun& run) {
     SessionImpedance out;
     if (recorded.file_moved) {
-        out.not_estimated = "the database file was removed or replaced";
+        out.not_estimated.code = NotEstimatedCode::FileMoved;
         return out;
     }
     if (!run.isAssessment() && recorded.status != db::SessionStatus::Completed) {
-        out.not_estimated = "only completed sessions are fitted";
+        out.not_estimated.code = NotEstimatedCode::NotCompleted;
         return out;
     }
     db::StoredImpedance stored;
@@ -29,14 +29,13 @@ SessionImpedance storeSessionImpedance(db::Database& database, const db::Recorde
         stored = storedImpedance(recorded.session_id, estimateRun(run, log));
         stored.from_assessment = run.isAssessment();
     } catch (const std::exception& e) {
-        stored = notFittedImpedance(recorded.session_id, run.isAssessment(),
-                                    fmt::format("the estimate failed: {}", e.what()));
+        stored = notFittedImpedance(recorded.session_id, run.isAssessment(), e.what());
     }
     try {
         db::ImpedanceRepository(database.connection()).save(stored);
         out.stored = std::move(stored);
     } catch (const std::exception& e) {
-        out.not_estimated = fmt::format("the estimate could not be stored: {}", e.what());
+        out.not_estimated = {NotEstimatedCode::StoreFailed, e.what()};
     }
     return out;
 }

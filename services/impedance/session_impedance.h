@@ -18,7 +18,7 @@ namespace exo::services {
 
 struct SessionImpedance {
     std::optional<db::StoredImpedance> stored;  // what was stored; none when not estimated
-    std::string not_estimated;                  // why not, when none
+    ImpedanceNotEstimated not_estimated;        // why not, when none
 };
 
 // After a recorded session: an assessment (whatever its end) and a completed ordinary session

@@ -49,7 +49,7 @@ ImpedanceTrend impedanceTrend(const std::vector<db::ImpedanceHistoryEntry>& hist
             JointTrend& jt = trend.joints[static_cast<std::size_t>(j)];
             if (!joint.fitted) {
                 ++jt.not_fitted;
-                jt.last_why_not = joint.why_not;
+                jt.last_not_fitted = joint;
                 continue;
             }
             for (ImpedanceQuantity q : kTrendQuantityList) {

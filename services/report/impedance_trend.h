@@ -47,8 +47,9 @@ struct QuantityTrend {
 
 struct JointTrend {
     std::array<QuantityTrend, kTrendQuantities> quantities{};
-    int not_fitted = 0;        // sessions whose fit of this joint failed
-    std::string last_why_not;  // the newest such session's reason
+    int not_fitted = 0;  // sessions whose fit of this joint failed
+    // The newest such session's joint: its reason (code and figures) and English text.
+    std::optional<db::StoredJointImpedance> last_not_fitted;
     const QuantityTrend& of(ImpedanceQuantity q) const {
         return quantities[static_cast<std::size_t>(q)];
     }

@@ -14,6 +14,7 @@ add_library(exorehab_services STATIC
   resource_paths.cpp
   live_feed.cpp
   event_lines.cpp
+  impedance_not_estimated.cpp
 )
 target_include_directories(exorehab_services PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_services

@@ -18,6 +18,7 @@
 #include "db/database.h"
 #include "db/impedance_repository.h"
 #include "db/session_recording.h"
+#include "services/session/impedance_not_estimated.h"
 #include "services/session/run_request.h"
 #include "services/session/session_control.h"
 #include "services/session/session_listener.h"
@@ -75,7 +76,7 @@ struct RecordedReport {
     // The joint impedance fitted from its log and stored (services/impedance's
     // runRecordedSessionAndEstimate fills these; runRecordedSession leaves them empty).
     std::optional<db::StoredImpedance> impedance;
-    std::string impedance_not_estimated;  // why none, when none
+    ImpedanceNotEstimated impedance_not_estimated;  // why none, when none
 };
 
 // The same session recorded in the database: its row, the 1 kHz log, events, metrics,

@@ -14,6 +14,7 @@
 
 #include "core/config/subject_file.h"
 #include "core/runtime/log_setup.h"
+#include "services/estimate/not_fitted_text.h"
 #include "tests/services/assessment_test_support.h"
 
 namespace exo {
@@ -70,7 +71,8 @@ int run(int argc, char** argv) {
         for (int j = 0; j < kJoints; ++j) {
             const auto& f = a.estimate.joints[j];
             if (!f.fitted) {
-                fmt::print("  {} not fitted ({})", kJointNames[j], f.why_not);
+                fmt::print("  {} not fitted ({})", kJointNames[j],
+                           services::notFittedText(f.why_not));
                 continue;
             }
             fmt::print("  {} K {:.3f} B {:.3f} q0 {:.3f} R {:.3f} vth {:.3f} R2 {:.4f}",

@@ -55,7 +55,7 @@ session_estimate_short)
     grep -q "  shoulder: not fitted: ." out.txt || fail "no reason for the shoulder: $(cat out.txt)"
     grep -q "  elbow: not fitted: ." out.txt || fail "no reason for the elbow: $(cat out.txt)"
     grep -q "stiffness [-0-9]" out.txt && fail "a figure was printed for a session too short: $(cat out.txt)"
-    python3 -c "import json,sys; j=json.load(open('fit.json')); assert not j['shoulder']['fitted'] and j['shoulder']['why_not']" ||
+    python3 -c "import json,sys; j=json.load(open('fit.json')); s=j['shoulder']; assert not s['fitted'] and s['why_not'].startswith('too short') and s['why_not_code'] == 'too_short' and 0 <= s['why_not_measured'] < s['why_not_needed'] == 10" ||
         fail "fit.json: $(cat fit.json)"
     expect_error "no session with id 9" session estimate --db $db --id 9
     ;;

@@ -12,6 +12,7 @@ add_executable(exorehab_db_tests
   test_audit_log.cpp
   test_impedance_repository.cpp
   test_migration_impedance.cpp
+  test_migration_reason.cpp
 )
 target_link_libraries(exorehab_db_tests PRIVATE exorehab_db GTest::gtest_main exorehab_warnings)
 gtest_discover_tests(exorehab_db_tests PROPERTIES LABELS db)

@@ -59,7 +59,8 @@ TEST(ImpedanceRepository, AFitReadsBackFigureForFigure) {
     imp.estimator_version = 3;
     imp.joints[0] = fittedJoint(3.0);
     imp.joints[1].fitted = false;
-    imp.joints[1].why_not = "the elbow moved too slowly to tell damping from stiffness";
+    imp.joints[1].reason = {NotFittedCode::TooSlow, 1, 0.031, 0.05};
+    imp.joints[1].why_not = "too slow: the elbow never moved faster than 0.031 rad/s";
     imp.joints[1].samples = 120;
     imp.joints[1].single_speed_band = true;
     ImpedanceRepository repo(t.db.connection());
@@ -86,6 +87,11 @@ TEST(ImpedanceRepository, AFitReadsBackFigureForFigure) {
     const StoredJointImpedance& e = back->joints[1];
     EXPECT_FALSE(e.fitted);
     EXPECT_EQ(e.why_not, imp.joints[1].why_not);
+    EXPECT_EQ(e.reason.code, NotFittedCode::TooSlow);
+    EXPECT_EQ(e.reason.joint, 1);
+    EXPECT_EQ(e.reason.measured, 0.031);
+    EXPECT_EQ(e.reason.needed, 0.05);
+    EXPECT_EQ(s.reason.code, NotFittedCode::None);
     EXPECT_EQ(e.samples, 120);
     EXPECT_TRUE(e.single_speed_band);
     EXPECT_FALSE(e.catch_angle.has_value());
@@ -166,6 +172,26 @@ TEST(ImpedanceRepository, RefusesAnUnknownSessionANonFiniteFigureAndAMissingReas
         FAIL() << "a joint not fitted without a reason was accepted";
     } catch (const ValidationError& e) {
         EXPECT_NE(std::string(e.what()).find("why_not must say why"), std::string::npos);
+    }
+    imp.joints[1].why_not = "too short";  // words without a code
+    EXPECT_THROW(repo.save(imp), ValidationError);
+    imp.joints[1].reason.code = static_cast<NotFittedCode>(kLastNotFittedCode + 1);
+    try {
+        repo.save(imp);
+        FAIL() << "an unknown reason code was accepted";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("reason code 8 is unknown (0 to 7)"),
+                  std::string::npos)
+            << e.what();
+    }
+    imp.joints[1] = fittedJoint(6.0);  // fitted, with a reason why not
+    imp.joints[1].reason.code = NotFittedCode::TooShort;
+    try {
+        repo.save(imp);
+        FAIL() << "a fitted joint with a reason was accepted";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("marked fitted with a reason"), std::string::npos)
+            << e.what();
     }
     EXPECT_FALSE(repo.find(id).has_value());  // nothing was written
 }

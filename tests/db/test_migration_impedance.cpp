@@ -48,7 +48,10 @@ TEST(Migrations, ImpedanceVersionKeepsOlderSessionsAsOrdinaryExercisesAndStoresF
     // The old session's log can now be fitted and stored.
     StoredImpedance imp;
     imp.session_id = 1;
-    for (StoredJointImpedance& j : imp.joints) j.why_not = "too short";
+    for (StoredJointImpedance& j : imp.joints) {
+        j.reason.code = NotFittedCode::TooShort;
+        j.why_not = "too short";
+    }
     ImpedanceRepository(db.connection()).save(imp);
     EXPECT_EQ(ImpedanceRepository(db.connection()).listForSubject(1).size(), 1u);
     EXPECT_EQ(db.connection().queryInt("SELECT count(*) FROM pragma_foreign_key_check"), 0);

@@ -3,8 +3,10 @@
 // few seeds of a shortened protocol, so that the test stays short on a loaded machine.
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "services/estimate/not_fitted_text.h"
 #include "tests/services/assessment_test_support.h"
 
 namespace exo {
@@ -21,7 +23,7 @@ AssessmentOptions shortProtocol() {
 void expectNearTruth(const test::AssessmentRun& a, int j) {
     const services::JointImpedance& f = a.estimate.joints[j];
     const JointImpedanceTruth t = a.truth(j);
-    ASSERT_TRUE(f.fitted) << f.why_not;
+    ASSERT_TRUE(f.fitted) << services::notFittedText(f.why_not);
     EXPECT_NEAR(f.stiffness.value, t.stiffness, 0.10 * t.stiffness) << kJointNames[j];
     EXPECT_NEAR(f.damping.value, t.damping, 0.10 * t.damping) << kJointNames[j];
     EXPECT_LT(f.stiffness.ci_low, f.stiffness.ci_high);
@@ -55,7 +57,7 @@ TEST(ImpedanceEstimate, ZeroReflexGetsAnIntervalContainingZero) {
         test::runAssessment(parseSubject("s2"), 3, 0.01, "sim", shortProtocol());
     for (int j = 0; j < kJoints; ++j) {
         const auto& f = a.estimate.joints[j];
-        ASSERT_TRUE(f.fitted) << f.why_not;
+        ASSERT_TRUE(f.fitted) << services::notFittedText(f.why_not);
         EXPECT_LE(f.reflex_gain.ci_low, 0.0) << kJointNames[j];
         EXPECT_GE(f.reflex_gain.ci_high, 0.0) << kJointNames[j];
         EXPECT_FALSE(f.catch_angle.has_value());
@@ -114,7 +116,7 @@ TEST(ImpedanceEstimate, OrdinarySessionIsFittedWithOneSpeedBandSaid) {
     EXPECT_FALSE(a.estimate.from_assessment);
     for (int j = 0; j < kJoints; ++j) {
         const auto& f = a.estimate.joints[j];
-        ASSERT_TRUE(f.fitted) << f.why_not;
+        ASSERT_TRUE(f.fitted) << services::notFittedText(f.why_not);
         EXPECT_TRUE(f.single_speed_band);
         const JointImpedanceTruth t = a.truth(j);
         EXPECT_LE(f.stiffness.ci_low, t.stiffness * 1.1) << kJointNames[j];
@@ -122,23 +124,66 @@ TEST(ImpedanceEstimate, OrdinarySessionIsFittedWithOneSpeedBandSaid) {
     }
 }
 
-TEST(ImpedanceEstimate, TooShortOrTooSlowSaysSoInsteadOfANumber) {
+TEST(ImpedanceEstimate, TooShortOrTooSlowSaysSoWithItsFiguresInsteadOfANumber) {
     const test::AssessmentRun short_run = ordinarySession(5.0);
+    const services::EstimateOptions defaults;
     for (int j = 0; j < kJoints; ++j) {
         const auto& f = short_run.estimate.joints[j];
         EXPECT_FALSE(f.fitted);
-        EXPECT_EQ(f.why_not.rfind("too short", 0), 0u) << f.why_not;
-        EXPECT_NE(f.why_not.find(kJointNames[j]), std::string::npos) << f.why_not;
+        EXPECT_EQ(f.why_not.code, db::NotFittedCode::TooShort) << kJointNames[j];
+        EXPECT_EQ(f.why_not.joint, j);
+        // 5 s of exercise: some but less than 5 s of it faster than the minimum speed.
+        EXPECT_GT(f.why_not.measured, 0.0) << kJointNames[j];
+        EXPECT_LE(f.why_not.measured, 5.0) << kJointNames[j];
+        EXPECT_EQ(f.why_not.needed, defaults.min_motion_s);
+        const std::string text = services::notFittedText(f.why_not);
+        EXPECT_EQ(text.rfind("too short", 0), 0u) << text;
+        EXPECT_NE(text.find(kJointNames[j]), std::string::npos) << text;
+        EXPECT_NE(text.find(fmt::format("{:.1f} s", f.why_not.measured)), std::string::npos)
+            << text;
     }
     const test::AssessmentRun slow_run = ordinarySession(20.0, 0.05);  // 0.016 rad of motion
     for (int j = 0; j < kJoints; ++j) {
         const auto& f = slow_run.estimate.joints[j];
         EXPECT_FALSE(f.fitted);
-        EXPECT_EQ(f.why_not.rfind("too slow", 0), 0u) << f.why_not;
+        EXPECT_EQ(f.why_not.code, db::NotFittedCode::TooSlow) << kJointNames[j];
+        EXPECT_GT(f.why_not.measured, 0.0);
+        EXPECT_LE(f.why_not.measured, defaults.min_speed);
+        EXPECT_EQ(f.why_not.needed, defaults.min_speed);
+        EXPECT_EQ(services::notFittedText(f.why_not).rfind("too slow", 0), 0u);
     }
     const nlohmann::json json = services::impedanceJson(slow_run.estimate);
+    const auto& elbow = slow_run.estimate.joints[1].why_not;
     EXPECT_FALSE(json["elbow"]["fitted"].get<bool>());
-    EXPECT_EQ(json["elbow"]["why_not"], slow_run.estimate.joints[1].why_not);
+    EXPECT_EQ(json["elbow"]["why_not"], services::notFittedText(elbow));
+    EXPECT_EQ(json["elbow"]["why_not_code"], "too_slow");
+    EXPECT_EQ(json["elbow"]["why_not_measured"].get<double>(), elbow.measured);
+    EXPECT_EQ(json["elbow"]["why_not_needed"].get<double>(), elbow.needed);
+}
+
+TEST(ImpedanceEstimate, EachReasonHasItsEnglishWordsAndKey) {
+    using db::NotFittedCode;
+    EXPECT_EQ(services::notFittedText({NotFittedCode::TooSlow, 1, 0.031, 0.05}),
+              "too slow: the elbow never moved faster than 0.031 rad/s (a fit needs more than "
+              "0.05 rad/s)");
+    EXPECT_EQ(services::notFittedText({NotFittedCode::TooShort, 0, 4.04, 10}),
+              "too short: the shoulder moved for 4.0 s (a fit needs at least 10 s of motion)");
+    EXPECT_EQ(services::notFittedText({NotFittedCode::TooSmallRange, 1, 0.1234, 0.2}),
+              "too small a range: the elbow moved through 0.123 rad (a fit needs at least 0.2 "
+              "rad)");
+    EXPECT_EQ(services::notFittedText({NotFittedCode::NoSamples, 0}),
+              "no samples of the shoulder while the session ran");
+    EXPECT_EQ(services::notFittedText({NotFittedCode::NoResult, 0}), "the fit gave no result");
+    EXPECT_EQ(services::notFittedText({NotFittedCode::None, 0}), "");
+    EXPECT_EQ(db::toKey(NotFittedCode::TooSmallRange), "too_small_range");
+    // A joint left unfitted without a reason is "no result", in the JSON as in the database.
+    services::ImpedanceEstimate e;
+    e.joints[0].fitted = true;
+    const nlohmann::json j = services::impedanceJson(e);
+    EXPECT_EQ(j["elbow"]["why_not_code"], "no_result");
+    EXPECT_TRUE(j["elbow"]["why_not_measured"].is_null());
+    EXPECT_TRUE(j["shoulder"]["why_not_code"].is_null());
+    EXPECT_EQ(j["shoulder"]["why_not"], "");
 }
 
 TEST(ImpedanceEstimate, JsonHasTheIssuesKeysInSiUnits) {

@@ -45,6 +45,7 @@ db::ImpedanceHistoryEntry entry(std::int64_t id, const std::string& at, bool ass
     }
     if (!elbow_fitted) {
         e.impedance.joints[1] = {};
+        e.impedance.joints[1].reason = {db::NotFittedCode::TooShort, 1, 4.0, 10.0};
         e.impedance.joints[1].why_not = "too short";
     }
     return e;
@@ -77,7 +78,10 @@ TEST(ImpedanceTrend, TheMdcComesFromTheSameDaysAssessmentsOnly) {
     const JointTrend& elbow = trend.joints[1];
     EXPECT_EQ(elbow.of(ImpedanceQuantity::Damping).points.size(), 4u);
     EXPECT_EQ(elbow.not_fitted, 1);
-    EXPECT_EQ(elbow.last_why_not, "too short");
+    ASSERT_TRUE(elbow.last_not_fitted.has_value());
+    EXPECT_EQ(elbow.last_not_fitted->reason.code, db::NotFittedCode::TooShort);
+    EXPECT_EQ(elbow.last_not_fitted->reason.measured, 4.0);
+    EXPECT_EQ(elbow.last_not_fitted->why_not, "too short");
 }
 
 TEST(ImpedanceTrend, NoMdcBeforeADayWithTwoAssessments) {

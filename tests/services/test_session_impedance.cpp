@@ -43,7 +43,7 @@ TEST(SessionImpedance, ACompletedSessionIsFittedAndStoredAtItsEnd) {
     const auto stored = test::storeSubjectAndResolve(t.database, 12.0);
     const auto r = runStored(t.database, stored);
     ASSERT_EQ(r.recorded.status, db::SessionStatus::Completed);
-    ASSERT_TRUE(r.impedance.has_value()) << r.impedance_not_estimated;
+    ASSERT_TRUE(r.impedance.has_value()) << services::notEstimatedText(r.impedance_not_estimated);
     EXPECT_FALSE(r.impedance->from_assessment);
     EXPECT_EQ(r.impedance->estimator_version, services::kImpedanceEstimatorVersion);
     const auto back = db::ImpedanceRepository(t.database.connection()).find(r.recorded.session_id);
@@ -51,8 +51,10 @@ TEST(SessionImpedance, ACompletedSessionIsFittedAndStoredAtItsEnd) {
     for (int j = 0; j < kJoints; ++j) {
         const auto& joint = back->joints[static_cast<std::size_t>(j)];
         EXPECT_EQ(joint.fitted, r.impedance->joints[static_cast<std::size_t>(j)].fitted);
+        EXPECT_EQ(joint.reason.code, r.impedance->joints[static_cast<std::size_t>(j)].reason.code);
         if (!joint.fitted) {
             EXPECT_FALSE(joint.why_not.empty());
+            EXPECT_NE(joint.reason.code, db::NotFittedCode::None);
         }
     }
     EXPECT_EQ(db::SessionRepository(t.database.connection()).get(r.recorded.session_id).kind,
@@ -65,7 +67,9 @@ TEST(SessionImpedance, AnOrdinarySessionThatDidNotCompleteIsNotFitted) {
     const auto r = runStored(t.database, stored, {"estop@2"});
     ASSERT_EQ(r.recorded.status, db::SessionStatus::Aborted);
     EXPECT_FALSE(r.impedance.has_value());
-    EXPECT_EQ(r.impedance_not_estimated, "only completed sessions are fitted");
+    EXPECT_EQ(r.impedance_not_estimated.code, services::NotEstimatedCode::NotCompleted);
+    EXPECT_EQ(services::notEstimatedText(r.impedance_not_estimated),
+              "only completed sessions are fitted");
     EXPECT_FALSE(
         db::ImpedanceRepository(t.database.connection()).find(r.recorded.session_id).has_value());
 }
@@ -81,7 +85,7 @@ TEST(SessionImpedance, AnAssessmentIsStoredWithItsKindAndFitsAgainTheSame) {
     const auto id = r.recorded.session_id;
     EXPECT_EQ(db::SessionRepository(t.database.connection()).get(id).kind,
               db::SessionKind::Assessment);
-    ASSERT_TRUE(r.impedance.has_value()) << r.impedance_not_estimated;
+    ASSERT_TRUE(r.impedance.has_value()) << services::notEstimatedText(r.impedance_not_estimated);
     EXPECT_TRUE(r.impedance->from_assessment);
     EXPECT_TRUE(r.impedance->joints[0].fitted) << r.impedance->joints[0].why_not;
     EXPECT_TRUE(r.impedance->joints[1].fitted) << r.impedance->joints[1].why_not;

@@ -1,7 +1,8 @@
 #pragma once
 // A subject's stored joint impedance for the GUI's tests and screenshots: three passive
 // stretch assessments on one day (their spread gives the MDC), an ordinary session later that
-// day, and a fourth assessment a week later whose stiffness has risen beyond the band.
+// day, a fourth assessment a week later whose stiffness has risen beyond the band, and an
+// ordinary session after it too short to fit the elbow.
 #include <string>
 #include <vector>
 
@@ -19,13 +20,17 @@ struct SeededFit {
     bool assessment;
     double shoulder_k;
     double elbow_k;
+    bool elbow_fitted = true;
 };
 
 inline const std::vector<SeededFit>& seededFits() {
     static const std::vector<SeededFit> fits = {
-        {"2026-12-01T09:00:00.000Z", true, 3.0, 6.0}, {"2026-12-01T09:20:00.000Z", true, 3.2, 6.3},
-        {"2026-12-01T09:40:00.000Z", true, 3.4, 5.7}, {"2026-12-01T11:00:00.000Z", false, 3.1, 6.1},
+        {"2026-12-01T09:00:00.000Z", true, 3.0, 6.0},
+        {"2026-12-01T09:20:00.000Z", true, 3.2, 6.3},
+        {"2026-12-01T09:40:00.000Z", true, 3.4, 5.7},
+        {"2026-12-01T11:00:00.000Z", false, 3.1, 6.1},
         {"2026-12-08T09:00:00.000Z", true, 4.4, 7.6},
+        {"2026-12-08T11:00:00.000Z", false, 4.3, 0.0, false},
     };
     return fits;
 }
@@ -43,6 +48,15 @@ inline db::StoredJointImpedance seededJoint(double k, bool assessment) {
     if (assessment) j.catch_angle = 1.05;
     j.samples = assessment ? 96000 : 60000;
     j.single_speed_band = !assessment;
+    return j;
+}
+
+// The elbow of the last ordinary session: 4.2 s of motion, 10 s needed.
+inline db::StoredJointImpedance tooShortElbow() {
+    db::StoredJointImpedance j;
+    j.reason = {db::NotFittedCode::TooShort, 1, 4.2, 10.0};
+    j.why_not = "too short: the elbow moved for 4.2 s (a fit needs at least 10 s of motion)";
+    j.single_speed_band = true;
     return j;
 }
 
@@ -66,7 +80,7 @@ inline void seedImpedanceHistory(db::Database& database, const std::string& code
         imp.session_id = id;
         imp.from_assessment = f.assessment;
         imp.joints = {seededJoint(f.shoulder_k, f.assessment),
-                      seededJoint(f.elbow_k, f.assessment)};
+                      f.elbow_fitted ? seededJoint(f.elbow_k, f.assessment) : tooShortElbow()};
         fits.save(imp);
     }
 }

@@ -36,6 +36,7 @@
 #include "ui/app/session_summary_card.h"
 #include "ui/app/session_worker.h"
 #include "ui/report/event_text.h"
+#include "ui/report/impedance_text.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui {
@@ -369,8 +370,9 @@ void SessionPage::onFinished() {
                                : tr("from session #%1 (did not complete)").arg(*w->session_id));
         summary_->show(*o.report);
         if (assessment_)
-            impedance_card_->showResult(o.report->recorded.session_id, o.report->impedance,
-                                        QString::fromStdString(o.report->impedance_not_estimated));
+            impedance_card_->showResult(
+                o.report->recorded.session_id, o.report->impedance,
+                ImpedanceText::notEstimated(o.report->impedance_not_estimated));
     }
     left_->setCurrentWidget(summary_);
     emit sessionEnded();

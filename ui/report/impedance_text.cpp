@@ -27,6 +27,14 @@ QString interval(const db::StoredFigure& f, double scale, int decimals, const QS
              ImpedanceText::number(f.ci_high * scale, decimals), unit);
 }
 
+// "the shoulder": the joint inside a sentence.
+QString jointInSentence(int joint) {
+    return joint == 0 ? ImpedanceText::tr("the shoulder") : ImpedanceText::tr("the elbow");
+}
+
+// A limit as given (0.05, 10): no trailing zeros.
+QString limit(double value) { return QLocale().toString(value, 'g', 6); }
+
 }  // namespace
 
 QString ImpedanceText::jointName(int joint) { return joint == 0 ? tr("Shoulder") : tr("Elbow"); }
@@ -95,8 +103,49 @@ QString ImpedanceText::fitLine(const db::StoredJointImpedance& j) {
     return line;
 }
 
+QString ImpedanceText::reason(const db::StoredJointImpedance& j) {
+    const db::NotFittedReason& r = j.reason;
+    const QString joint = jointInSentence(r.joint);
+    switch (r.code) {
+        case db::NotFittedCode::None:
+        case db::NotFittedCode::TextOnly:
+            break;
+        case db::NotFittedCode::NoSamples:
+            return tr("no samples of %1 while the session ran").arg(joint);
+        case db::NotFittedCode::TooSlow:
+            return tr("too slow: %1 never moved faster than %2 rad/s (a fit needs more than %3 "
+                      "rad/s)")
+                .arg(joint, number(r.measured, 3), limit(r.needed));
+        case db::NotFittedCode::TooShort:
+            return tr("too short: %1 moved for %2 s (a fit needs at least %3 s of motion)")
+                .arg(joint, number(r.measured, 1), limit(r.needed));
+        case db::NotFittedCode::TooSmallRange:
+            return tr("too small a range: %1 moved through %2 rad (a fit needs at least %3 rad)")
+                .arg(joint, number(r.measured, 3), limit(r.needed));
+        case db::NotFittedCode::NoResult:
+            return tr("the fit gave no result");
+        case db::NotFittedCode::EstimateFailed:
+            return tr("the estimate failed (its log could not be read or fitted)");
+    }
+    return QString::fromStdString(j.why_not);
+}
+
 QString ImpedanceText::notFitted(const db::StoredJointImpedance& j) {
-    return tr("Could not be fitted: %1").arg(QString::fromStdString(j.why_not));
+    return tr("Could not be fitted: %1").arg(reason(j));
+}
+
+QString ImpedanceText::notEstimated(const services::ImpedanceNotEstimated& why) {
+    switch (why.code) {
+        case services::NotEstimatedCode::None:
+            return {};
+        case services::NotEstimatedCode::FileMoved:
+            return tr("the database file was removed or replaced while the session ran");
+        case services::NotEstimatedCode::NotCompleted:
+            return tr("only completed sessions are fitted");
+        case services::NotEstimatedCode::StoreFailed:
+            return tr("the estimate could not be stored in the database");
+    }
+    return {};
 }
 
 QString ImpedanceText::tableHeader(int column) {

@@ -10,6 +10,7 @@
 
 #include "db/impedance_repository.h"
 #include "services/report/impedance_trend.h"
+#include "services/session/impedance_not_estimated.h"
 
 namespace exo::ui {
 
@@ -28,8 +29,14 @@ class ImpedanceText {
     // "R² 0.97 · 42 000 samples", with the catch angle when there is one and the
     // single-speed-band caveat when it applies.
     static QString fitLine(const db::StoredJointImpedance& joint);
+    // Why the joint was not fitted, worded from its code with its figures in the locale's
+    // digits ("too slow: the elbow never moved faster than 0.031 rad/s ..."); a row stored
+    // before the codes (TextOnly) in its stored words.
+    static QString reason(const db::StoredJointImpedance& joint);
     // "Could not be fitted: <reason>".
     static QString notFitted(const db::StoredJointImpedance& joint);
+    // Why a session's impedance was not estimated at its end (the result card).
+    static QString notEstimated(const services::ImpedanceNotEstimated& why);
     static QString tableHeader(int column);  // Figure, SI units, clinical units
 };
 

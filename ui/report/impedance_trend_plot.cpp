@@ -171,6 +171,19 @@ QString impedanceTrendSummary(const report::ImpedanceTrend& trend) {
                     : ImpedanceTrendPlot::tr(
                           "No minimal detectable change yet: it needs two assessments on the "
                           "same day.");
+    // The sessions whose fit of a joint failed are not drawn: say how many and the latest's
+    // reason.
+    for (int j = 0; j < kJoints; ++j) {
+        const report::JointTrend& jt = trend.joints[static_cast<std::size_t>(j)];
+        if (jt.not_fitted == 0 || !jt.last_not_fitted) continue;
+        text += QLatin1Char(' ') + ImpedanceTrendPlot::tr(
+                                       "%1: sessions not fitted: %2 of %3, not drawn; the "
+                                       "latest: %4.")
+                                       .arg(ImpedanceText::jointName(j))
+                                       .arg(jt.not_fitted)
+                                       .arg(trend.sessions.size())
+                                       .arg(ImpedanceText::reason(*jt.last_not_fitted));
+    }
     return text;
 }
 

@@ -55,6 +55,16 @@ add_test(NAME ui.event_wording COMMAND exorehab_ui_wording_tests)
 set_tests_properties(ui.event_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# Why a joint was not fitted, and why a session's impedance was not estimated, in both
+# languages (issue 25).
+add_executable(exorehab_ui_impedance_wording_tests test_impedance_wording.cpp)
+set_target_properties(exorehab_ui_impedance_wording_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(exorehab_ui_impedance_wording_tests PRIVATE exorehab_ui Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.impedance_wording COMMAND exorehab_ui_impedance_wording_tests)
+set_tests_properties(ui.impedance_wording PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The executable's command line: --help, no display, a bad option, a bad idle time.
 foreach(case IN ITEMS help no_display bad_option bad_idle_lock)
   add_test(NAME ui.gui_cli.${case}

@@ -214,8 +214,10 @@ int main(int argc, char** argv) {
     fit.session_id = 12;
     fit.from_assessment = true;
     fit.joints[0] = ui::test::seededJoint(3.2, true);
+    fit.joints[1].reason = {db::NotFittedCode::TooSlow, 1, 0.031, 0.05};
     fit.joints[1].why_not =
-        "too slow: the elbow moved faster than 0.05 rad/s for 4.2 s (at least 10 s needed)";
+        "too slow: the elbow never moved faster than 0.031 rad/s (a fit needs more than 0.05 "
+        "rad/s)";
     w.sessionPage()->impedanceCard()->showResult(12, fit);
     save(&w, out + "/" + lang + "-session-assessment-result.png");
     accountScreens(f, out + "/" + lang);

@@ -18,6 +18,7 @@
 #include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/translation.h"
+#include "ui/report/impedance_text.h"
 #include "ui_app_fixture.h"
 
 namespace exo::ui::test {
@@ -65,7 +66,12 @@ void ImpedanceTrendTests::theBandIsTheSameDaysMdcWide() {
     const QString summary =
         panel->findChild<QLabel*>(QStringLiteral("impedanceTrendSummary"))->text();
     QVERIFY2(summary.contains(QStringLiteral("Assessments: 4 ")), qPrintable(summary));
-    QVERIFY2(summary.contains(QStringLiteral("Ordinary sessions: 1 ")), qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("Ordinary sessions: 2 ")), qPrintable(summary));
+    // The last ordinary session's elbow was not fitted: counted, with its reason, not drawn.
+    QVERIFY2(summary.contains(QStringLiteral(
+                 "Elbow: sessions not fitted: 1 of 6, not drawn; the latest: too short: the "
+                 "elbow moved for 4.2 s (a fit needs at least 10 s of motion).")),
+             qPrintable(summary));
 
     ImpedanceTrendView* view = panel->view();
     QVERIFY(view->isVisible());
@@ -121,7 +127,8 @@ void ImpedanceTrendTests::theResultCardGivesEachFigureInBothUnits() {
     fit.session_id = 5;
     fit.from_assessment = true;
     fit.joints[0] = seededJoint(3.2, true);
-    fit.joints[1].why_not = "too slow: the elbow moved for 4.0 s";
+    fit.joints[1].reason = {db::NotFittedCode::TooSlow, 1, 0.031, 0.05};
+    fit.joints[1].why_not = "the estimator's English words";
     fixture_.window().pages()->setCurrentWidget(fixture_.window().sessionPage());
     card->showResult(5, fit);
     QVERIFY(card->isVisible());
@@ -132,9 +139,10 @@ void ImpedanceTrendTests::theResultCardGivesEachFigureInBothUnits() {
     QVERIFY(shoulder.contains(QStringLiteral("R² 0.960")));
     QVERIFY(shoulder.contains(QStringLiteral("catch angle 60.2°")));
     const QString elbow = card->jointText(1);
-    QVERIFY2(
-        elbow.contains(QStringLiteral("Could not be fitted: too slow: the elbow moved for 4.0 s")),
-        qPrintable(elbow));
+    QVERIFY2(elbow.contains(QStringLiteral("Could not be fitted: too slow: the elbow never moved "
+                                           "faster than 0.031 rad/s (a fit needs more than "
+                                           "0.05 rad/s)")),
+             qPrintable(elbow));
     QVERIFY(!elbow.contains(QStringLiteral("N·m/rad")));  // no number for a joint not fitted
 }
 
@@ -169,8 +177,14 @@ void ImpedanceTrendTests::anAssessmentTooShortToFitSaysSoOnTheCard() {
         const auto& joint = fit->joints[static_cast<std::size_t>(j)];
         QVERIFY(!joint.fitted);
         const QString text = card->jointText(j);
-        QVERIFY2(text.contains(QStringLiteral("Could not be fitted: ") +
-                               QString::fromStdString(joint.why_not)),
+        // Worded from the stored code (an e-stop after 2 s leaves a joint no or too little
+        // motion), naming the joint; not the estimator's English text.
+        QVERIFY(joint.reason.code == db::NotFittedCode::NoSamples ||
+                joint.reason.code == db::NotFittedCode::TooShort);
+        QVERIFY2(
+            text.contains(QStringLiteral("Could not be fitted: ") + ImpedanceText::reason(joint)),
+            qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("the ") + QString::fromLatin1(kJointNames[j])),
                  qPrintable(text));
     }
 }

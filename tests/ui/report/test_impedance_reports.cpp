@@ -11,6 +11,7 @@
 #include "impedance_history.h"
 #include "report_fixture.h"
 #include "services/impedance/session_impedance.h"
+#include "ui/report/impedance_text.h"
 #include "ui/report/progress_report.h"
 #include "ui/report/report_document.h"
 #include "ui/report/session_report.h"
@@ -124,6 +125,7 @@ class ImpedanceReportTests : public QObject {
         for (const auto& j : stored->joints) {
             QVERIFY(!j.fitted);
             QVERIFY(!j.why_not.empty());
+            QVERIFY(j.reason.code != db::NotFittedCode::None);
         }
         const auto data = report::loadSessionReportData(f.database(), id);
         QVERIFY(data.impedance.has_value());
@@ -131,7 +133,7 @@ class ImpedanceReportTests : public QObject {
         writeSessionReport(data, pdf);
         const QString text = plainText(pdf);
         QVERIFY(text.contains(QStringLiteral("Could not be fitted: ") +
-                              QString::fromStdString(stored->joints[0].why_not).simplified()));
+                              ImpedanceText::reason(stored->joints[0]).simplified()));
         QVERIFY(text.contains(QStringLiteral("Shoulder: no fitted torque to plot.")));
     }
 };
