@@ -24,6 +24,7 @@ target_sources(exorehab_cli_commands PRIVATE
   session_command.cpp
   session_run_command.cpp
   session_assess_command.cpp
+  impedance_print.cpp
 )
 target_link_libraries(exorehab_cli_commands PUBLIC exorehab_db exorehab_impedance)
 

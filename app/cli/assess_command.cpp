@@ -5,13 +5,14 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
+#include "app/cli/impedance_print.h"
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/model/subject_impedance.h"
 #include "core/runtime/log_setup.h"
 #include "services/estimate/log_collector.h"
-#include "services/estimate/not_fitted_text.h"
 #include "services/estimate/run_estimate.h"
+#include "services/impedance/impedance_record.h"
 #include "services/session/session_json.h"
 #include "services/session/session_service.h"
 
@@ -39,30 +40,20 @@ nlohmann::json truthJson(const services::ResolvedRun& run) {
     return out;
 }
 
-void printFigure(const char* name, const services::EstimateFigure& f, double truth,
-                 const char* unit) {
-    fmt::print("  {:<17} {:9.4f}  [{:9.4f}, {:9.4f}]  truth {:8.4f}  {}\n", name, f.value, f.ci_low,
-               f.ci_high, truth, unit);
-}
-
+// The fit as every command prints it (impedance_print.h), then per joint the truth the
+// subject was simulated with.
 void printEstimate(const services::ResolvedRun& run, const services::ImpedanceEstimate& e) {
+    printImpedance(services::storedImpedance(0, e));
+    fmt::print("truth (the simulated subject):\n");
     for (int j = 0; j < kJoints; ++j) {
-        const services::JointImpedance& f = e.joints[j];
-        fmt::print("{}:\n", kJointNames[j]);
-        if (!f.fitted) {
-            fmt::print("  not fitted: {}\n", services::notFittedText(f.why_not));
-            continue;
-        }
         const JointImpedanceTruth t = impedanceTruth(run.plant.params, run.plant.subject, j);
-        printFigure("stiffness", f.stiffness, t.stiffness, "N m/rad");
-        printFigure("damping", f.damping, t.damping, "N m s/rad");
-        printFigure("rest_angle", f.rest_angle, t.rest_angle, "rad");
-        printFigure("reflex_gain", f.reflex_gain, t.reflex_gain, "N m s/rad");
-        printFigure("reflex_threshold", f.reflex_threshold, t.reflex_threshold,
-                    f.threshold_identified ? "rad/s" : "rad/s (not identified: no reflex)");
-        fmt::print("  R2 {:.4f}, {} samples{}{}\n", f.r2, f.samples,
-                   f.catch_angle ? fmt::format(", catch angle {:.3f} rad", *f.catch_angle) : "",
-                   f.single_speed_band ? " (one speed band: wider intervals)" : "");
+        fmt::print(
+            "  {}: stiffness {:.3f} N m/rad, damping {:.3f} N m s/rad, rest angle {:.3f} rad, "
+            "reflex gain {:.3f} N m s/rad, threshold {:.3f} rad/s{}\n",
+            kJointNames[j], t.stiffness, t.damping, t.rest_angle, t.reflex_gain, t.reflex_threshold,
+            e.joints[j].fitted && !e.joints[j].threshold_identified
+                ? " (the fit's threshold is not identified: no reflex)"
+                : "");
     }
 }
 

@@ -8,6 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
+#include "app/cli/impedance_print.h"
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
@@ -105,6 +106,7 @@ void runSessionRun(SessionRunOptions o) {
     } else if (!r.recorded.weights_not_saved.empty()) {
         fmt::print("  learned weights not saved: {}\n", r.recorded.weights_not_saved);
     }
+    printSessionImpedance(r);
     if (r.recorded.status != db::SessionStatus::Completed) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
                                              db::toString(r.recorded.status),

@@ -30,14 +30,15 @@ case $case_name in
 assess_subject_file)
     "$cli" assess --subject issue.yaml --velocity-noise 0.01 --seed 3 --repeats 1 --hold 0.5 \
         --json out.json --csv log.csv >out.txt 2>err.txt || fail "assess failed: $(cat err.txt)"
-    grep -q "^elbow:" out.txt || fail "no elbow figures: $(cat out.txt)"
-    grep -q "reflex_threshold" out.txt || fail "no threshold printed"
+    grep -q "^  elbow: stiffness [-0-9.]* \\[" out.txt || fail "no elbow figures: $(cat out.txt)"
+    grep -q "^truth (the simulated subject):" out.txt || fail "no truth printed: $(cat out.txt)"
+    grep -q "threshold [-0-9.]* \[" out.txt || fail "no threshold printed: $(cat out.txt)"
     for key in '"shoulder"' '"elbow"' '"stiffness"' '"damping"' '"rest_angle"' '"reflex_gain"' \
         '"reflex_threshold"' '"ci_low"' '"ci_high"' '"value"' '"r2"' '"truth"'; do
         grep -qF "$key" out.json || fail "out.json lacks $key"
     done
     # The elbow's fitted reflex gain is near the file's 2.0 N m s/rad.
-    gain=$(sed -n '/^elbow:/,$p' out.txt | awk '$1 == "reflex_gain" { print $2 }')
+    gain=$(sed -n 's/^  elbow: stiffness .* reflex gain \([-0-9.]*\) \[.*/\1/p' out.txt | head -1)
     awk -v g="$gain" 'BEGIN { exit !(g > 1.6 && g < 2.4) }' ||
         fail "elbow reflex gain $gain not within 20 % of 2: $(cat out.txt)"
     head -1 log.csv | grep -q "u_meas" || fail "log.csv has no header with u_meas"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# impedance_cli_test.sh CASE CLI WORKDIR: `session assess` and `session estimate` (issue 21).
+# impedance_cli_test.sh CASE CLI WORKDIR: `session assess` and `session estimate` (issue 21), and
+# the fit that `session run` prints (issue 25).
 set -uo pipefail
 case_name=$1
 cli=$2
@@ -46,9 +47,36 @@ for joint in ("shoulder", "elbow"):
 assert j["from_assessment"] is True
 PY
     ;;
+session_run_prints_fit)
+    add_s2
+    # A completed ordinary session: the fit stored at its end, printed as `session assess`
+    # prints it, with the caveat of its single speed band.
+    run session run --subject S2 --duration 15
+    grep -q ": completed:" out.txt || fail "session run did not complete: $(cat out.txt)"
+    grep -q "^  joint impedance (95 % intervals), stored with the session:$" out.txt ||
+        fail "session run printed no fit: $(cat out.txt)"
+    for joint in shoulder elbow; do
+        grep -q "^  $joint: stiffness [-0-9.]* \[[-0-9.]*, [-0-9.]*\] N m/rad .*R2 [0-9.]*, [0-9]* samples (one speed band: an ordinary session, wider intervals)$" out.txt ||
+            fail "no $joint fit with its caveat: $(cat out.txt)"
+    done
+    # The same lines as `session estimate` prints for that session (one formatter).
+    ran=$(grep "^  shoulder:" out.txt)
+    run session estimate --id 1
+    [ "$(grep "^  shoulder:" out.txt)" = "$ran" ] ||
+        fail "session run and session estimate differ: $ran vs $(grep "^  shoulder:" out.txt)"
+    # A session that did not complete is not fitted, and says so.
+    if "$cli" session run --db "$db" --subject S2 --duration 15 --inject estop@3 >out.txt 2>err.txt; then
+        fail "an e-stopped session exited 0"
+    fi
+    grep -q "^  joint impedance not estimated: only completed sessions are fitted$" out.txt ||
+        fail "no reason for the aborted session: $(cat out.txt)"
+    ;;
 session_estimate_short)
     add_s2
     run session run --subject S2 --duration 2
+    # Too short to fit: `session run` itself says why, per joint, with the figures.
+    grep -q "^  shoulder: not fitted: too short: the shoulder moved for [0-9.]* s (a fit needs at least 10 s of motion)$" out.txt ||
+        fail "session run gave no reason for the shoulder: $(cat out.txt)"
     run session estimate --id 1 --json fit.json
     grep -q "from an ordinary session" out.txt || fail "estimate: $(cat out.txt)"
     # Too short to fit: the reason, never a number.
