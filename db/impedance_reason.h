@@ -1,6 +1,6 @@
 #pragma once
 // Why a joint's impedance could not be fitted, as a code with its figures, so that each layer
-// words it in its own language (issue 25, as db::EndCause does for a session's end): the
+// words it in its own language (as db::EndCause does for a session's end): the
 // estimator gives it (services/estimate), the database keeps it beside its English text
 // (db/impedance_repository.h), the CLI and the JSON print the English text
 // (services/estimate/not_fitted_text.h), the GUI and the PDF word the code

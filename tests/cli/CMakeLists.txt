@@ -55,7 +55,7 @@ foreach(case IN ITEMS assess_subject_file assess_bad_subject_file assess_bad_opt
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
 endforeach()
 
-# `session assess` and `session estimate` (issue 21); the fit `session run` prints (issue 25).
+# `session assess` and `session estimate` (issue 21); the fit `session run` prints.
 foreach(case IN ITEMS session_assess session_estimate_short session_run_prints_fit)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/impedance_cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # impedance_cli_test.sh CASE CLI WORKDIR: `session assess` and `session estimate` (issue 21), and
-# the fit that `session run` prints (issue 25).
+# the fit that `session run` prints.
 set -uo pipefail
 case_name=$1
 cli=$2

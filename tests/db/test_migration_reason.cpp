@@ -1,4 +1,4 @@
-// Schema 9 (issue 25): why a joint was not fitted, as a code with its figures. A file of
+// Schema 9 (after issue 21): why a joint was not fitted, as a code with its figures. A file of
 // version 8 keeps its fits: a joint not fitted keeps its English words and reads back with the
 // code TextOnly (shown in those words), a fitted one with None; new fits store their code.
 #include <gtest/gtest.h>

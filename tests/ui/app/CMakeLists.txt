@@ -56,7 +56,7 @@ set_tests_properties(ui.event_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
 # Why a joint was not fitted, and why a session's impedance was not estimated, in both
-# languages (issue 25).
+# languages (after issue 21).
 add_executable(exorehab_ui_impedance_wording_tests test_impedance_wording.cpp)
 set_target_properties(exorehab_ui_impedance_wording_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(exorehab_ui_impedance_wording_tests PRIVATE exorehab_ui Qt6::Test
