@@ -40,12 +40,22 @@
         <translation>Trop de mots de passe erronés : ce compte est bloqué pour quelques minutes.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Too many wrong passwords: this account is locked until %1.</source>
         <translation>Trop de mots de passe erronés : ce compte est bloqué jusqu&apos;à %1.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
+        <source>Too many wrong passwords: this account is locked for 1 more minute, until %1.</source>
+        <translation>Trop de mots de passe erronés : ce compte est bloqué encore 1 minute, jusqu&apos;à %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Too many wrong passwords: this account is locked for %1 more minutes, until %2.</source>
+        <translation>Trop de mots de passe erronés : ce compte est bloqué encore %1 minutes, jusqu&apos;à %2.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>This account is disabled. Ask an administrator.</source>
         <translation>Ce compte est désactivé. Adressez-vous à un administrateur.</translation>
     </message>
@@ -55,7 +65,7 @@
         <translation>La connexion a été refusée.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>The password is too short: it needs at least %1 characters (it has %2).</source>
         <translation>Le mot de passe est trop court : il lui faut au moins %1 caractères (il en a %2).</translation>
     </message>
@@ -65,7 +75,37 @@
         <translation>Le mot de passe ne doit pas être le nom d&apos;utilisateur.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+2"/>
+        <source>The user name “%1” cannot be used: give 1 to %2 letters, digits, dots, hyphens or underscores, without spaces.</source>
+        <translation>Le nom d&apos;utilisateur « %1 » ne convient pas : donnez de 1 à %2 lettres, chiffres, points, tirets ou soulignés, sans espace.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The user name “%1” is kept for the sessions from before accounts: choose another.</source>
+        <translation>Le nom d&apos;utilisateur « %1 » est réservé aux séances d&apos;avant les comptes : choisissez-en un autre.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>An account named “%1” exists already: choose another user name.</source>
+        <translation>Un compte nommé « %1 » existe déjà : choisissez un autre nom d&apos;utilisateur.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>There is no account named “%1”.</source>
+        <translation>Il n&apos;y a pas de compte nommé « %1 ».</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>You cannot disable your own account: another administrator can.</source>
+        <translation>Vous ne pouvez pas désactiver votre propre compte : un autre administrateur le peut.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The first administrator exists already (perhaps created meanwhile from another window): log in; an administrator adds the next accounts.</source>
+        <translation>Le premier administrateur existe déjà (peut-être créé entre-temps depuis une autre fenêtre) : connectez-vous ; un administrateur ajoute les comptes suivants.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Needs the %1 role</source>
         <translation>Nécessite le rôle %1</translation>
     </message>
@@ -101,6 +141,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+137"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -112,6 +153,7 @@
     <message>
         <location line="+0"/>
         <location line="+36"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+4"/>
         <source>Role</source>
         <translation>Rôle</translation>
     </message>
@@ -128,6 +170,7 @@
     <message>
         <location line="+1"/>
         <location line="+26"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-2"/>
         <source>Display name</source>
         <translation>Nom affiché</translation>
     </message>
@@ -239,6 +282,244 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::AuditChangeText</name>
+    <message>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-55"/>
+        <source>Archived</source>
+        <translation>Archivé</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Shoulder motion</source>
+        <translation>Mouvement de l&apos;épaule</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Elbow motion</source>
+        <translation>Mouvement du coude</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Starting weights</source>
+        <translation>Poids de départ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercise time</source>
+        <translation>Temps d&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Event</source>
+        <translation>Événement</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How it ended</source>
+        <translation>Fin</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Learned in</source>
+        <translation>Appris en</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Note</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rows</source>
+        <translation>Lignes</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Report</source>
+        <translation>Rapport</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lost session</source>
+        <translation>Séance perdue</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples</source>
+        <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Subject added</source>
+        <translation>Sujet ajouté</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercise added</source>
+        <translation>Exercice ajouté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run by</source>
+        <translation>Menée par</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Run by an account of this station</source>
+        <translation>Menée par un compte de ce poste</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Configuration text</source>
+        <translation>Texte de la configuration</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Disabled</source>
+        <translation>Désactivé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where</source>
+        <translation>Où</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reason</source>
+        <translation>Raison</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Failed attempts</source>
+        <translation>Tentatives échouées</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Locked until</source>
+        <translation>Bloqué jusqu&apos;à</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>(none)</source>
+        <translation>(aucun)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>yes</source>
+        <translation>oui</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no</source>
+        <translation>non</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>(empty)</source>
+        <translation>(vide)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>A %1, B %2, ω %3 rad/s, φ %4</source>
+        <translation>A %1, B %2, ω %3 rad/s, φ %4</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>SocketCAN %1</source>
+        <translation>SocketCAN %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>wrong password</source>
+        <translation>mot de passe erroné</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no account of that name</source>
+        <translation>aucun compte de ce nom</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>account locked out</source>
+        <translation>compte bloqué</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>account disabled</source>
+        <translation>compte désactivé</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>stop asked</source>
+        <translation>arrêt demandé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>emergency stop</source>
+        <translation>arrêt d&apos;urgence</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>change of state</source>
+        <translation>changement d&apos;état</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>in the application</source>
+        <translation>dans l&apos;application</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>on the command line</source>
+        <translation>en ligne de commande</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>session #%1</source>
+        <translation>séance n° %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>none (learning from zero)</source>
+        <translation>aucun (apprentissage depuis zéro)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>weights #%1</source>
+        <translation>poids n° %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>progress report</source>
+        <translation>rapport de progression</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::AuditPage</name>
     <message>
         <location filename="../../ui/app/audit_page.cpp" line="+26"/>
@@ -319,7 +600,7 @@
 <context>
     <name>exo::ui::AuditTableModel</name>
     <message>
-        <location filename="../../ui/app/audit_table_model.cpp" line="+55"/>
+        <location filename="../../ui/app/audit_table_model.cpp" line="+56"/>
         <source>Row</source>
         <translation>Ligne</translation>
     </message>
@@ -352,27 +633,7 @@
 <context>
     <name>exo::ui::AuditText</name>
     <message>
-        <location filename="../../ui/app/audit_text.cpp" line="+21"/>
-        <source>(none)</source>
-        <translation>(aucun)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>yes</source>
-        <translation>oui</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>no</source>
-        <translation>non</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>(empty)</source>
-        <translation>(vide)</translation>
-    </message>
-    <message>
-        <location line="+13"/>
+        <location filename="../../ui/app/audit_text.cpp" line="+26"/>
         <source>Logged in</source>
         <translation>Connexion</translation>
     </message>
@@ -562,17 +823,19 @@
         <translation>configuration %1</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+28"/>
         <source>%1: %2 → %3</source>
         <translation>%1 : %2 → %3</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-6"/>
+        <location line="+2"/>
+        <location line="+2"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>The audit trail is intact: all %1 rows checked, none changed or removed.</source>
         <translation>Le journal d&apos;audit est intact : les %1 lignes ont été vérifiées, aucune n&apos;a été modifiée ni supprimée.</translation>
     </message>
@@ -1053,22 +1316,25 @@
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-217"/>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+1"/>
         <source>Duration</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+1"/>
         <source>Ramp-in</source>
         <translation>Montée progressive</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+1"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
@@ -2408,19 +2674,21 @@ peak |u|</source>
         <translation>Sujet</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+7"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-24"/>
         <location line="+25"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="+2"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-24"/>
         <location line="+25"/>
         <source>Controller</source>
         <translation>Contrôleur</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-24"/>
         <source>NN-ITSM (learning)</source>
         <translation>NN-ITSM (apprentissage)</translation>
     </message>
@@ -2440,13 +2708,14 @@ peak |u|</source>
         <translation>PD</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/session_controls.cpp" line="+1"/>
         <location line="+21"/>
         <source>Backend</source>
         <translation>Matériel</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-18"/>
         <location line="+2"/>
         <location line="+89"/>
         <source>Start from this subject&apos;s learned weights</source>
@@ -2609,7 +2878,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+91"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
@@ -3748,18 +4017,20 @@ peak |u|</source>
         <translation>Un code pseudonyme, jamais un nom</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-41"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+1"/>
         <source>Code</source>
         <translation>Code</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
         <location line="+3"/>
         <source>Sex</source>
         <translation>Sexe</translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="-2"/>
         <source>F</source>
         <translation>F</translation>
     </message>
@@ -3769,13 +4040,14 @@ peak |u|</source>
         <translation>H</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+2"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+4"/>
         <location line="+1"/>
         <source>Birth year</source>
         <translation>Année de naissance</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="-1"/>
         <source>e.g. 1961</source>
         <translation>p. ex. 1961</translation>
     </message>
@@ -3790,12 +4062,13 @@ peak |u|</source>
         <translation>p. ex. 72,5</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
         <source>Body mass</source>
         <translation>Masse corporelle</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+0"/>
         <source>kg</source>
         <translation>kg</translation>
     </message>
@@ -3810,23 +4083,25 @@ peak |u|</source>
         <translation>p. ex. 1,72</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+1"/>
         <source>Height</source>
         <translation>Taille</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+0"/>
         <source>m</source>
         <translation>m</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+2"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
         <location line="+4"/>
         <source>Dominant side</source>
         <translation>Côté dominant</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="-3"/>
         <source>not given</source>
         <translation>non précisé</translation>
     </message>
@@ -3841,23 +4116,26 @@ peak |u|</source>
         <translation>droite</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+4"/>
         <source>Shoulder range</source>
         <translation>Plage de l&apos;épaule</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+1"/>
         <source>Elbow range</source>
         <translation>Plage du coude</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+4"/>
         <location line="+3"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="-2"/>
         <source>Clinical notes (no names)</source>
         <translation>Notes cliniques (sans nom)</translation>
     </message>

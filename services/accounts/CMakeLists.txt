@@ -5,6 +5,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 add_library(exorehab_accounts STATIC
   role.cpp
   permission_denied.cpp
+  account_problem.cpp
   password_policy.cpp
   password_hash.cpp
   account_service.cpp

@@ -1,7 +1,6 @@
 #include "services/accounts/account_service.h"
 
 #include <regex>
-#include <stdexcept>
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -40,6 +39,14 @@ AccountInfo infoOf(const db::AccountRow& row) {
 // A hash in libsodium's format with the cost of real ones and a salt and digest that no
 // password gives: checking an unknown user's password against it costs what a real check
 // costs, so the time of a refusal does not tell which names exist.
+[[noreturn]] void refuse(AccountProblem problem) { throw AccountRefused({std::move(problem)}); }
+
+// Whole minutes left of a lock-out, rounded up: "locked for 1 more minute" until its end.
+int minutesLeft(std::chrono::system_clock::time_point now,
+                std::chrono::system_clock::time_point until) {
+    return static_cast<int>(std::chrono::ceil<std::chrono::minutes>(until - now).count());
+}
+
 std::string decoyHash(PasswordCost cost) {
     return fmt::format("$argon2id$v=19$m={},t={},p=1$c29tZXNhbHRzb21lc2FsdA${}",
                        cost.memory_bytes / 1024, cost.ops, std::string(43, 'A'));
@@ -49,16 +56,10 @@ std::string decoyHash(PasswordCost cost) {
 
 void checkUserName(const std::string& user_name) {
     static const std::regex form(R"([A-Za-z0-9._-]{1,32})");
-    if (!std::regex_match(user_name, form)) {
-        throw std::invalid_argument(fmt::format(
-            "user name '{}': give 1 to 32 letters, digits, '.', '-' or '_'", user_name));
-    }
-    if (user_name == db::kBeforeAccountsUserName) {
-        throw std::invalid_argument(
-            fmt::format("user name '{}' is reserved for sessions from before accounts: "
-                        "choose another",
-                        user_name));
-    }
+    if (!std::regex_match(user_name, form))
+        refuse({AccountProblemCode::UserNameForm, user_name, 0, 32});
+    if (user_name == db::kBeforeAccountsUserName)
+        refuse({AccountProblemCode::UserNameReserved, user_name});
 }
 
 AccountService::AccountService(db::Connection& connection, Clock clock, PasswordCost cost)
@@ -98,10 +99,8 @@ Actor insertAccount(db::Connection& c, const std::string& user_name,
 
 void checkNewAccount(db::Connection& c, const std::string& user_name, const std::string& password) {
     checkUserName(user_name);
-    if (db::AccountRepository(c).findByName(user_name)) {
-        throw std::invalid_argument(
-            fmt::format("an account named '{}' exists already: choose another name", user_name));
-    }
+    if (db::AccountRepository(c).findByName(user_name))
+        refuse({AccountProblemCode::UserNameTaken, user_name});
     checkPassword(user_name, password);
 }
 
@@ -110,14 +109,11 @@ void checkNewAccount(db::Connection& c, const std::string& user_name, const std:
 Actor AccountService::createFirstAdmin(const std::string& user_name,
                                        const std::string& display_name,
                                        const std::string& password) {
-    if (hasAccounts()) {
-        throw std::logic_error(
-            "the first administrator exists already: an administrator adds the next accounts");
-    }
+    if (hasAccounts()) refuse({AccountProblemCode::FirstAdminExists});
     checkNewAccount(c_, user_name, password);
     const std::string hash = hashPassword(password, cost_);
     db::Transaction tx(c_);
-    if (hasAccounts()) throw std::logic_error("another first administrator was created meanwhile");
+    if (hasAccounts()) refuse({AccountProblemCode::FirstAdminExists});  // meanwhile
     const Actor admin = insertAccount(c_, user_name, display_name, Role::Admin, hash);
     recordCreate(c_, auditUser(admin), admin, clock_());
     tx.commit();
@@ -145,18 +141,15 @@ std::vector<AccountInfo> AccountService::list() const {
 
 AccountInfo AccountService::get(const std::string& user_name) const {
     const auto row = db::AccountRepository(c_).findByName(user_name);
-    if (!row || row->id == db::kBeforeAccountsUserId) {
-        throw std::invalid_argument(fmt::format("there is no account '{}'", user_name));
-    }
+    if (!row || row->id == db::kBeforeAccountsUserId)
+        refuse({AccountProblemCode::NoSuchAccount, user_name});
     return infoOf(*row);
 }
 
 void AccountService::disable(const Actor& by, const std::string& user_name) {
     require(by, Permission::ManageAccounts);
     const AccountInfo target = get(user_name);
-    if (target.id == by.user_id) {
-        throw std::invalid_argument("an administrator cannot disable their own account");
-    }
+    if (target.id == by.user_id) refuse({AccountProblemCode::DisableOwnAccount, user_name});
     if (target.disabled) return;
     db::Transaction tx(c_);
     db::AccountRepository(c_).setDisabled(target.id, true);
@@ -212,6 +205,7 @@ LoginResult AccountService::login(const std::string& user_name, const std::strin
         if (until && now < *until) {
             out.outcome = LoginOutcome::LockedOut;
             out.locked_until = until;
+            out.minutes_left = minutesLeft(now, *until);
             out.message = fmt::format(
                 "user '{}' is locked out after {} failed attempts until {} (UTC): try again "
                 "then, or ask an administrator to set a new password",
@@ -235,6 +229,7 @@ LoginResult AccountService::login(const std::string& user_name, const std::strin
             repo.setFailures(row->id, 0, db::isoUtc(until));
             out.outcome = LoginOutcome::LockedOut;
             out.locked_until = until;
+            out.minutes_left = minutesLeft(now, until);
             out.message = fmt::format(
                 "wrong user name or password for '{}': {} failed attempts, the account is "
                 "locked for {} minutes, until {} (UTC)",

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "db/connection.h"
+#include "services/accounts/account_problem.h"
 #include "services/accounts/actor.h"
 #include "services/accounts/password_hash.h"
 #include "services/accounts/permission_denied.h"
@@ -44,6 +45,7 @@ struct LoginResult {
     LoginOutcome outcome = LoginOutcome::UnknownUser;
     std::optional<Actor> actor;                                         // when Ok
     std::optional<std::chrono::system_clock::time_point> locked_until;  // when LockedOut
+    int minutes_left = 0;   // when LockedOut: whole minutes until locked_until, rounded up
     int attempts_left = 0;  // when WrongPassword: before the lock-out
     std::string message;    // plain English, for the CLI and logs
 
@@ -61,17 +63,17 @@ class AccountService {
     // Whether any real account exists (the "before accounts" pseudo-user does not count).
     bool hasAccounts() const;
     // The first administrator, on a database without a real account; no acting user.
-    // Throws std::logic_error when an account exists, std::invalid_argument for a bad name,
-    // display name or password.
+    // Throws AccountRefused (a std::invalid_argument; FirstAdminExists when an account
+    // exists) for a bad name or password.
     Actor createFirstAdmin(const std::string& user_name, const std::string& display_name,
                            const std::string& password);
-    // Throws PermissionDenied unless `by` manages accounts; std::invalid_argument for a
-    // name in use or a bad name or password.
+    // Throws PermissionDenied unless `by` manages accounts; AccountRefused for a name in use
+    // or a bad name or password.
     Actor addAccount(const Actor& by, const std::string& user_name, const std::string& display_name,
                      Role role, const std::string& password);
     // The real accounts, by name.
     std::vector<AccountInfo> list() const;
-    // Throws std::invalid_argument for an unknown name.
+    // Throws AccountRefused (NoSuchAccount) for an unknown name.
     AccountInfo get(const std::string& user_name) const;
     // Disabled accounts cannot log in; they stay, as the audit trail names them. Refuses to
     // disable oneself (so the acting administrator always remains: never none left).
@@ -96,7 +98,7 @@ class AccountService {
     PasswordCost cost_;
 };
 
-// Throws std::invalid_argument unless the name is 1-32 of letters, digits, '.', '-', '_'
+// Throws AccountRefused unless the name is 1-32 of letters, digits, '.', '-', '_'
 // (it goes on the command line and into the trail).
 void checkUserName(const std::string& user_name);
 

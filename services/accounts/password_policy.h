@@ -5,16 +5,18 @@
 #include <string>
 #include <vector>
 
+#include "services/accounts/account_problem.h"
+
 namespace exo::accounts {
 
 inline constexpr std::size_t kMinPasswordLength = 10;
 
-// Each problem in plain English ("the password has 6 characters: it needs at least 10");
-// empty when the password is acceptable.
-std::vector<std::string> passwordProblems(const std::string& user_name,
-                                          const std::string& password);
+// Each problem as a code with its figures (too short: has 6, needs 10); empty when the
+// password is acceptable. Characters are counted as UTF-8 code points, not bytes.
+std::vector<AccountProblem> passwordProblems(const std::string& user_name,
+                                             const std::string& password);
 
-// Throws std::invalid_argument with the problems joined, when there are any.
+// Throws AccountRefused with the problems, when there are any.
 void checkPassword(const std::string& user_name, const std::string& password);
 
 }  // namespace exo::accounts

@@ -86,6 +86,9 @@ accounts_users)
     run user disable --db $db --name anna "${as_admin[@]}" 3<admin.pw
     run audit list --db $db --as root --password-fd 3 --user anna 3<admin.pw
     grep -q "login.lockout" out.txt || fail "audit list: no lock-out: $(cat out.txt)"
+    # Scripts read the stored keys and values as they are (the GUI words them, not this).
+    grep -q ' login.lockout  *account anna  *{"failed_attempts":5,"locked_until":"[^"]*Z","via":"cli"}$' \
+        out.txt || fail "audit list: the lock-out's stored JSON changed: $(cat out.txt)"
     run audit list --db $db --as root --password-fd 3 --subject S2 --json 3<admin.pw
     grep -q '"action": "subject.archive"' out.txt || fail "audit list --subject: $(cat out.txt)"
     expect_error "is not a date" audit list --db $db --as root --password-fd 3 --since soon \

@@ -45,11 +45,71 @@ class AccountsTest : public ::testing::Test {
 };
 
 TEST(PasswordPolicy, NeedsTenCharactersAndNotTheUserName) {
-    EXPECT_EQ(passwordProblems("anna", "short").size(), 1u);
-    EXPECT_NE(passwordProblems("anna", "short")[0].find("at least 10"), std::string::npos);
-    EXPECT_EQ(passwordProblems("annabelle01", "AnnaBelle01").size(), 1u);
+    using C = AccountProblemCode;
+    const auto short_one = passwordProblems("anna", "short");
+    ASSERT_EQ(short_one.size(), 1u);
+    EXPECT_EQ(short_one[0].code, C::PasswordTooShort);
+    EXPECT_EQ(short_one[0].count, 5u);
+    EXPECT_EQ(short_one[0].limit, kMinPasswordLength);
+    EXPECT_EQ(describe(short_one[0]), "the password has 5 characters: it needs at least 10");
+    const auto named = passwordProblems("annabelle01", "AnnaBelle01");
+    ASSERT_EQ(named.size(), 1u);
+    EXPECT_EQ(named[0].code, C::PasswordIsUserName);
+    EXPECT_EQ(describe(named[0]), "the password is the user name: choose another");
+    // Both at once, in the policy's order; characters, not UTF-8 bytes ("é" is two).
+    const auto two = passwordProblems("anna", "ANNA");
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_EQ(two[0].code, C::PasswordTooShort);
+    EXPECT_EQ(two[1].code, C::PasswordIsUserName);
+    EXPECT_EQ(passwordProblems("x", "ééééééééé")[0].count, 9u);  // 18 bytes
+    EXPECT_TRUE(passwordProblems("x", "éééééééééé").empty());
     EXPECT_TRUE(passwordProblems("anna", "a long passphrase").empty());
-    EXPECT_THROW(checkPassword("anna", "anna"), std::invalid_argument);
+    try {
+        checkPassword("anna", "anna");
+        FAIL() << "accepted the user name as password";
+    } catch (const AccountRefused& e) {
+        EXPECT_EQ(e.problems(), two);
+        EXPECT_STREQ(e.what(),
+                     "the password has 4 characters: it needs at least 10; the password is the "
+                     "user name: choose another");
+    }
+}
+
+// Each refusal of a name or an account change: its code, its name, and the CLI's English.
+TEST_F(AccountsTest, RefusalsAreCodesWithTheirEnglishForTheCommandLine) {
+    using C = AccountProblemCode;
+    const auto refusal = [](auto&& call) -> AccountProblem {
+        try {
+            call();
+        } catch (const AccountRefused& e) {
+            EXPECT_EQ(e.problems().size(), 1u);
+            EXPECT_EQ(std::string(e.what()), describe(e.problems().front()));
+            return e.problems().front();
+        }
+        ADD_FAILURE() << "not refused";
+        return {};
+    };
+    const AccountProblem form =
+        refusal([&] { service_.createFirstAdmin("a b", "", "a long passphrase"); });
+    EXPECT_EQ(form, (AccountProblem{C::UserNameForm, "a b", 0, 32}));
+    EXPECT_EQ(describe(form), "user name 'a b': give 1 to 32 letters, digits, '.', '-' or '_'");
+    const Actor admin = service_.createFirstAdmin("root", "", "a long passphrase");
+    EXPECT_EQ(refusal([&] { service_.createFirstAdmin("root2", "", "a long passphrase"); }).code,
+              C::FirstAdminExists);
+    const AccountProblem reserved = refusal([&] {
+        service_.addAccount(admin, "before-accounts", "", Role::Therapist, "a long passphrase");
+    });
+    EXPECT_EQ(reserved, (AccountProblem{C::UserNameReserved, "before-accounts"}));
+    const AccountProblem taken = refusal(
+        [&] { service_.addAccount(admin, "root", "", Role::Therapist, "a long passphrase"); });
+    EXPECT_EQ(taken, (AccountProblem{C::UserNameTaken, "root"}));
+    EXPECT_EQ(describe(taken), "an account named 'root' exists already: choose another name");
+    const AccountProblem missing = refusal([&] { service_.disable(admin, "nobody"); });
+    EXPECT_EQ(missing, (AccountProblem{C::NoSuchAccount, "nobody"}));
+    EXPECT_EQ(describe(missing), "there is no account 'nobody'");
+    EXPECT_EQ(refusal([&] { service_.disable(admin, "root"); }).code, C::DisableOwnAccount);
+    EXPECT_EQ(refusal([&] { service_.changePassword(admin, "root", "short"); }).code,
+              C::PasswordTooShort);
 }
 
 TEST(PasswordHash, Argon2idWithItsSaltAndCostVerifiesOnlyThePassword) {
@@ -125,10 +185,15 @@ TEST_F(AccountsTest, FiveFailuresLockTheAccountForFiveMinutes) {
     EXPECT_EQ(locked.outcome, LoginOutcome::LockedOut);
     ASSERT_TRUE(locked.locked_until);
     EXPECT_EQ(*locked.locked_until, now_ + kLockoutDuration);
+    EXPECT_EQ(locked.minutes_left, 5);
     EXPECT_EQ(rowsWith(db::audit_action::kLockout), 1u);
     // Locked: even the right password is refused, until the time has passed.
-    now_ += kLockoutDuration - std::chrono::seconds(1);
-    EXPECT_EQ(service_.login("root", "a long passphrase").outcome, LoginOutcome::LockedOut);
+    now_ += std::chrono::seconds(61);  // 3 min 59 s left: "4 more minutes"
+    EXPECT_EQ(service_.login("root", "a long passphrase").minutes_left, 4);
+    now_ += kLockoutDuration - std::chrono::seconds(62);
+    const LoginResult last_second = service_.login("root", "a long passphrase");
+    EXPECT_EQ(last_second.outcome, LoginOutcome::LockedOut);
+    EXPECT_EQ(last_second.minutes_left, 1);
     now_ += std::chrono::seconds(2);
     EXPECT_TRUE(service_.login("root", "a long passphrase").ok());
     // The count starts again from zero.

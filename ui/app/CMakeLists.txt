@@ -8,6 +8,7 @@ add_library(exorehab_ui STATIC
   audit_page.cpp
   audit_table_model.cpp
   audit_text.cpp
+  audit_change_text.cpp
   current_user.cpp
   assessment_choice.cpp
   database_reads.cpp

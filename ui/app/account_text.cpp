@@ -37,7 +37,16 @@ QString AccountText::login(const accounts::LoginResult& result) {
         case accounts::LoginOutcome::LockedOut: {
             if (!result.locked_until)
                 return tr("Too many wrong passwords: this account is locked for a few minutes.");
-            return tr("Too many wrong passwords: this account is locked until %1.")
+            if (result.minutes_left <= 0)
+                return tr("Too many wrong passwords: this account is locked until %1.")
+                    .arg(clockTime(*result.locked_until));
+            if (result.minutes_left == 1)
+                return tr("Too many wrong passwords: this account is locked for 1 more minute, "
+                          "until %1.")
+                    .arg(clockTime(*result.locked_until));
+            return tr("Too many wrong passwords: this account is locked for %1 more minutes, "
+                      "until %2.")
+                .arg(result.minutes_left)
                 .arg(clockTime(*result.locked_until));
         }
         case accounts::LoginOutcome::Disabled:
@@ -47,21 +56,45 @@ QString AccountText::login(const accounts::LoginResult& result) {
 }
 
 QStringList AccountText::passwordProblems(const QString& user_name, const QString& password) {
-    // The policy (services/accounts) decides; its rules are put in words here.
-    const std::vector<std::string> problems =
-        accounts::passwordProblems(user_name.toStdString(), password.toStdString());
-    if (problems.empty()) return {};
+    // The policy (services/accounts) decides; its codes are put in words here.
+    return problems(accounts::passwordProblems(user_name.toStdString(), password.toStdString()));
+}
+
+QString AccountText::problem(const accounts::AccountProblem& p) {
+    const QString name = QString::fromStdString(p.user_name);
+    switch (p.code) {
+        case accounts::AccountProblemCode::PasswordTooShort:
+            return tr("The password is too short: it needs at least %1 characters (it has %2).")
+                .arg(p.limit)
+                .arg(p.count);
+        case accounts::AccountProblemCode::PasswordIsUserName:
+            return tr("The password must not be the user name.");
+        case accounts::AccountProblemCode::UserNameForm:
+            return tr("The user name “%1” cannot be used: give 1 to %2 letters, digits, dots, "
+                      "hyphens or underscores, without spaces.")
+                .arg(name)
+                .arg(p.limit);
+        case accounts::AccountProblemCode::UserNameReserved:
+            return tr("The user name “%1” is kept for the sessions from before accounts: "
+                      "choose another.")
+                .arg(name);
+        case accounts::AccountProblemCode::UserNameTaken:
+            return tr("An account named “%1” exists already: choose another user name.").arg(name);
+        case accounts::AccountProblemCode::NoSuchAccount:
+            return tr("There is no account named “%1”.").arg(name);
+        case accounts::AccountProblemCode::DisableOwnAccount:
+            return tr("You cannot disable your own account: another administrator can.");
+        case accounts::AccountProblemCode::FirstAdminExists:
+            return tr(
+                "The first administrator exists already (perhaps created meanwhile from "
+                "another window): log in; an administrator adds the next accounts.");
+    }
+    return QString::fromStdString(accounts::describe(p));  // a code with no words yet
+}
+
+QStringList AccountText::problems(const std::vector<accounts::AccountProblem>& problems) {
     QStringList words;
-    const auto minimum = static_cast<int>(accounts::kMinPasswordLength);
-    if (password.size() < minimum)
-        words << tr("The password is too short: it needs at least %1 characters (it has %2).")
-                     .arg(minimum)
-                     .arg(password.size());
-    if (!user_name.isEmpty() && password.compare(user_name, Qt::CaseInsensitive) == 0)
-        words << tr("The password must not be the user name.");
-    // A rule of the policy that has no words here yet: its own (English) words.
-    if (words.isEmpty())
-        for (const std::string& p : problems) words << QString::fromStdString(p);
+    for (const accounts::AccountProblem& p : problems) words << problem(p);
     return words;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Accounts in the user's words: roles, who is logged in, the answer to a login, what a new
-// password lacks, and a refusal for the role. The layers below give these as data (enums,
-// times, the policy's constants); the words are here, through tr().
+// password lacks, why the service refused a name or an account change, and a refusal for
+// the role. The layers below give these as data (enums, times, problem codes with their
+// figures); the words are here, through tr().
 #include <chrono>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ class AccountText {
     static QString login(const accounts::LoginResult& result);
     // What the new password lacks, one line each; empty when the policy accepts it.
     static QStringList passwordProblems(const QString& user_name, const QString& password);
+    // One refusal of the account service (services/accounts/account_problem.h), a sentence.
+    static QString problem(const accounts::AccountProblem& problem);
+    static QStringList problems(const std::vector<accounts::AccountProblem>& problems);
     // The tooltip of what the role may not do: "Needs the administrator role".
     static QString needsRole(accounts::Permission permission);
     // A refusal from below (PermissionDenied) in plain words.

@@ -41,8 +41,9 @@ QVariant AuditTableModel::data(const QModelIndex& index, int role) const {
             return AuditText::action(r.action);
         case Object:
             return AuditText::object(r);
-        case Changes:
-            return AuditText::changes(r.changes);
+        case Changes:  // the stored JSON in the tooltip, for a technical reader
+            return role == Qt::ToolTipRole ? QString::fromStdString(r.changes)
+                                           : AuditText::changes(r.action, r.changes);
         default:
             return {};
     }

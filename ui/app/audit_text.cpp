@@ -4,33 +4,19 @@
 
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QJsonValue>
 #include <QStringList>
 
 #include "db/audit_actions.h"
+#include "ui/app/audit_change_text.h"
 
 namespace exo::ui {
 namespace {
 
 namespace a = db::audit_action;
 
-QString valueText(const QJsonValue& v) {
-    switch (v.type()) {
-        case QJsonValue::Null:
-        case QJsonValue::Undefined:
-            return AuditText::tr("(none)");
-        case QJsonValue::Bool:
-            return v.toBool() ? AuditText::tr("yes") : AuditText::tr("no");
-        case QJsonValue::Double:
-            return QString::number(v.toDouble(), 'g', 6);
-        case QJsonValue::String:
-            return v.toString().isEmpty() ? AuditText::tr("(empty)") : v.toString();
-        case QJsonValue::Array:
-        case QJsonValue::Object:
-            return QString::fromUtf8(
-                QJsonDocument::fromVariant(v.toVariant()).toJson(QJsonDocument::Compact));
-    }
-    return {};
+bool endsWith(const std::string& s, const char* tail) {
+    const std::string t(tail);
+    return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
 }
 
 }  // namespace
@@ -98,18 +84,27 @@ QString AuditText::object(const db::AuditRow& row) {
     return text;
 }
 
-QString AuditText::changes(const std::string& json) {
+QString AuditText::changes(const std::string& action, const std::string& json) {
     const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
+    // A creation has only new values, a removal only old ones: "(none) →" would say nothing.
+    const bool created = endsWith(action, ".create");
+    const bool removed = endsWith(action, ".remove");
     QStringList parts;
     for (auto it = o.begin(); it != o.end(); ++it) {
+        const QString field = AuditChangeText::field(it.key());
         const QJsonObject edit = it.value().toObject();
-        if (it.value().isObject() && edit.contains(QStringLiteral("old")) &&
-            edit.contains(QStringLiteral("new")))
-            parts << tr("%1: %2 → %3")
-                         .arg(it.key(), valueText(edit.value(QStringLiteral("old"))),
-                              valueText(edit.value(QStringLiteral("new"))));
+        const auto value = [&](const char* side) {
+            return AuditChangeText::value(it.key(), edit.value(QLatin1String(side)));
+        };
+        if (!it.value().isObject() || !edit.contains(QStringLiteral("old")) ||
+            !edit.contains(QStringLiteral("new")))
+            parts << tr("%1: %2").arg(field, AuditChangeText::value(it.key(), it.value()));
+        else if (created && edit.value(QStringLiteral("old")).isNull())
+            parts << tr("%1: %2").arg(field, value("new"));
+        else if (removed && edit.value(QStringLiteral("new")).isNull())
+            parts << tr("%1: %2").arg(field, value("old"));
         else
-            parts << tr("%1: %2").arg(it.key(), valueText(it.value()));
+            parts << tr("%1: %2 → %3").arg(field, value("old"), value("new"));
     }
     return parts.join(QStringLiteral("; "));
 }

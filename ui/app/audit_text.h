@@ -18,8 +18,10 @@ class AuditText {
     static QString action(const std::string& action);
     // "subject P-0042", "session #12 (P-0042)"
     static QString object(const db::AuditRow& row);
-    // "height_m: 1.65 → 1.70; notes: (empty) → tires fast"; empty for "{}".
-    static QString changes(const std::string& json);
+    // "Height: 1.65 m → 1.70 m; Notes: (empty) → tires fast" (AuditChangeText words each
+    // key); a creation (action "*.create") shows its new values, a removal its old ones.
+    // Empty for "{}".
+    static QString changes(const std::string& action, const std::string& json);
     static QString verification(const db::AuditVerification& v);
 };
 

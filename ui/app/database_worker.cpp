@@ -17,6 +17,8 @@ void fillError(QString& error, ValidationIssues& issues, bool& busy) {
         throw;
     } catch (const accounts::PermissionDenied& e) {
         error = AccountText::refused(e.permission());  // the role it needs, in words
+    } catch (const accounts::AccountRefused& e) {
+        error = AccountText::problems(e.problems()).join(QLatin1Char(' '));
     } catch (const db::ValidationError& e) {
         error = QString::fromUtf8(e.what());
         issues = e.issues();

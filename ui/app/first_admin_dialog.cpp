@@ -111,7 +111,7 @@ void FirstAdminDialog::create() {
         [this](DbResult<accounts::Actor> r) {
             create_->setEnabled(true);
             if (!r.ok()) {
-                // A name the service refuses (characters, length): its own words.
+                // A name the service refuses (characters, length): worded from its code.
                 setFieldError(result_, tr("The account was not created: %1").arg(r.error));
                 return;
             }

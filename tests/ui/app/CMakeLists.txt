@@ -55,6 +55,15 @@ add_test(NAME ui.event_wording COMMAND exorehab_ui_wording_tests)
 set_tests_properties(ui.event_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# The Audit page's "what changed" and the account refusals, in English and French.
+add_executable(exorehab_ui_audit_wording_tests test_audit_wording.cpp)
+set_target_properties(exorehab_ui_audit_wording_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(exorehab_ui_audit_wording_tests PRIVATE exorehab_ui Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.audit_wording COMMAND exorehab_ui_audit_wording_tests)
+set_tests_properties(ui.audit_wording PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The executable's command line: --help, no display, a bad option, a bad idle time.
 foreach(case IN ITEMS help no_display bad_option bad_idle_lock)
   add_test(NAME ui.gui_cli.${case}

@@ -17,10 +17,13 @@
 #include <QTest>
 
 #include "core/control/learned_state_blob.h"
+#include "db/session_audit.h"
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "impedance_history.h"
+#include "services/records/session_records.h"
 #include "services/records/subject_records.h"
+#include "ui/app/account_requests.h"
 #include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/first_admin_dialog.h"
@@ -41,7 +44,9 @@ namespace {
 
 using namespace exo;
 
-void seed(db::Database& database) {
+// Subjects, two sessions of P-0042 with their learned weights, and their audit rows by `who`
+// (start, end, weights saved), as a session run writes them.
+void seed(db::Database& database, const db::AuditUser& who) {
     ui::test::addSubjectWithElbowRange(database, "P-0042");
     db::Subject s;
     s.code = "P-0107";
@@ -71,6 +76,8 @@ void seed(db::Database& database) {
         start.backend = "simulator";
         start.realtime = true;
         const auto id = sessions.begin(start);
+        const db::SessionAudit audit{who, "P-0042"};
+        db::auditSessionStart(database.connection(), audit, id, "paper", "nn-itsm", "sim", nullptr);
         db::SessionEnd end;
         end.status = i == 0 ? db::SessionStatus::Completed : db::SessionStatus::Aborted;
         end.end_reason = i == 0 ? "completed" : "emergency stop (key)";
@@ -86,8 +93,11 @@ void seed(db::Database& database) {
         {  // kept for the aborted session too: listed, not offered by default
             LearnedState st{"nn-itsm", 2, {3, 3, 3, 3}, std::vector<double>(24, 0.1 * (i + 1))};
             try {
-                db::WeightsRepository(database.connection())
-                    .save(subject.id, "nn-itsm", encodeLearnedState(st), id);
+                const db::WeightsRecord saved =
+                    db::WeightsRepository(database.connection())
+                        .save(subject.id, "nn-itsm", encodeLearnedState(st), id);
+                db::auditSessionEnd(database.connection(), audit, id, db::toString(end.status),
+                                    end.end_reason, &saved);
             } catch (const std::exception& e) {
                 std::fprintf(stderr, "weights not seeded: %s\n", e.what());
             }
@@ -160,12 +170,17 @@ int main(int argc, char** argv) {
     ui::installTranslation(app, lang);
     ui::test::UiAppFixture f;
     f.setUp();
-    seed(f.database());
-    {  // an edit by the logged-in administrator, for the Audit page's "what changed"
-        db::Subject s = db::SubjectRepository(f.database().connection()).getByCode("P-0042");
+    seed(f.database(), accounts::auditUser(f.user().actor()));
+    {  // an edit, an export and a failed login, for the Audit page's "what changed"
+        db::Connection& c = f.database().connection();
+        db::Subject s = db::SubjectRepository(c).getByCode("P-0042");
         s.notes = "tires after 15 min";
-        records::SubjectRecords(f.database().connection(), f.user().actor())
-            .update(s, PlantParams{}.limits);
+        s.body_mass_kg += 1.5;
+        records::SubjectRecords(c, f.user().actor()).update(s, PlantParams{}.limits);
+        records::recordReportExport(c, f.user().actor(),
+                                    {1, "P-0042", "/home/admin/reports/P-0042-session-1.pdf"});
+        (void)ui::accountService(c, f.context().password_cost)
+            .login("admin", "not-the-password", "gui");
     }
     ui::test::seedImpedanceHistory(f.database(), "P-0107");
     f.reopenWindow();

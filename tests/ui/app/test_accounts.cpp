@@ -61,7 +61,10 @@ QStringList actions(AuditPage* page) {
 class AccountTests : public QObject {
     Q_OBJECT
   private slots:
-    void cleanup() { fixture_.tearDown(); }
+    void cleanup() {
+        fixture_.tearDown();
+        installTranslation(*qApp, QStringLiteral("en"));  // after a French check that failed
+    }
     void firstStartAsksForTheAdministratorBeforeAnythingElse();
     void loginAnswersInPlainWordsAndLocksOut();
     void therapistSeesAdministratorActionsDisabledWithTheReason();
@@ -142,10 +145,11 @@ void AccountTests::loginAnswersInPlainWordsAndLocksOut() {
     QString answer;
     for (int i = 0; i < 5 && !answer.contains(QStringLiteral("locked")); ++i)
         answer = attempt(QStringLiteral("bnoel"), QStringLiteral("still-not-it"));
-    QVERIFY2(answer.contains(QStringLiteral("locked until")), qPrintable(answer));
+    QVERIFY2(answer.contains(QStringLiteral("locked for 5 more minutes, until")),
+             qPrintable(answer));
     // Even the right password waits for the lock-out's end.
     QVERIFY(attempt(QStringLiteral("bnoel"), QString::fromLatin1(kTherapistPassword))
-                .contains(QStringLiteral("locked until")));
+                .contains(QStringLiteral("more minute")));
     QVERIFY(dialog.isVisible());
 }
 
@@ -303,20 +307,39 @@ void AccountTests::administratorAddsResetsAndDisablesAnAccount() {
     QVERIFY(row >= 0);
     QCOMPARE(table->item(row, 2)->text(), QStringLiteral("therapist"));
     QCOMPARE(table->item(row, 3)->text(), QStringLiteral("active"));
+    // The service's refusals in the dialog's words (from their codes), in French too.
+    auto* message = child<QLabel>(d, "accountsMessage");
+    QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
+    fill(d, "accountPasswordEdit", QStringLiteral("first-password-1"));
+    fill(d, "accountRepeatEdit", QStringLiteral("first-password-1"));
+    QTest::mouseClick(child<QPushButton>(d, "accountAddButton"), Qt::LeftButton);  // again
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 2, 10000);
+    QVERIFY(!changed.at(1).at(0).toBool());
+    QCOMPARE(message->text(),
+             QStringLiteral("Non effectué : Un compte nommé « bnoel » existe déjà : "
+                            "choisissez un autre nom d'utilisateur."));
+    for (int r = 0; r < table->rowCount(); ++r)
+        if (table->item(r, 0)->text() == QString::fromLatin1(kAdminName)) table->selectRow(r);
+    QTest::mouseClick(child<QPushButton>(d, "accountDisableButton"), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 3, 10000);
+    QCOMPARE(message->text(),
+             QStringLiteral("Non effectué : Vous ne pouvez pas désactiver votre propre compte : un "
+                            "autre administrateur le peut."));
+    installTranslation(*qApp, QStringLiteral("en"));
 
     // A new password for them, then disabled: they can no longer log in.
     table->selectRow(row);
     fill(d, "accountPasswordEdit", QStringLiteral("second-password-2"));
     fill(d, "accountRepeatEdit", QStringLiteral("second-password-2"));
     QTest::mouseClick(child<QPushButton>(d, "accountSetPasswordButton"), Qt::LeftButton);
-    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 2, 10000);
-    QVERIFY(changed.at(1).at(0).toBool());
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 4, 10000);
+    QVERIFY(changed.at(3).at(0).toBool());
     fixture_.settle();  // the table read again
     for (int r = 0; r < table->rowCount(); ++r)
         if (table->item(r, 0)->text() == QStringLiteral("bnoel")) table->selectRow(r);
     QTest::mouseClick(child<QPushButton>(d, "accountDisableButton"), Qt::LeftButton);
-    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 3, 10000);
-    QVERIFY(changed.at(2).at(0).toBool());
+    QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 5, 10000);
+    QVERIFY(changed.at(4).at(0).toBool());
     fixture_.settle();
     bool disabled = false;
     for (int r = 0; r < table->rowCount(); ++r)
