@@ -141,7 +141,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+137"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+138"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -284,7 +284,7 @@
 <context>
     <name>exo::ui::AuditChangeText</name>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-55"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-56"/>
         <source>Archived</source>
         <translation>Archivé</translation>
     </message>
@@ -335,11 +335,11 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Learned in</source>
-        <translation>Appris en</translation>
+        <source>Learned in session</source>
+        <translation>Appris lors de la séance</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Note</source>
         <translation>Note</translation>
     </message>
@@ -500,8 +500,8 @@
     </message>
     <message>
         <location line="+12"/>
-        <source>session #%1</source>
-        <translation>séance n° %1</translation>
+        <source>#%1</source>
+        <translation>n° %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -522,7 +522,7 @@
 <context>
     <name>exo::ui::AuditPage</name>
     <message>
-        <location filename="../../ui/app/audit_page.cpp" line="+26"/>
+        <location filename="../../ui/app/audit_page.cpp" line="+28"/>
         <source>Audit</source>
         <translation>Audit</translation>
     </message>
@@ -582,7 +582,7 @@
         <translation>Utilisateur</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+59"/>
         <source>The audit trail cannot be read: %1</source>
         <translation>Le journal d&apos;audit ne peut pas être lu : %1</translation>
     </message>
@@ -600,7 +600,7 @@
 <context>
     <name>exo::ui::AuditTableModel</name>
     <message>
-        <location filename="../../ui/app/audit_table_model.cpp" line="+56"/>
+        <location filename="../../ui/app/audit_table_model.cpp" line="+61"/>
         <source>Row</source>
         <translation>Ligne</translation>
     </message>
@@ -633,7 +633,7 @@
 <context>
     <name>exo::ui::AuditText</name>
     <message>
-        <location filename="../../ui/app/audit_text.cpp" line="+26"/>
+        <location filename="../../ui/app/audit_text.cpp" line="+27"/>
         <source>Logged in</source>
         <translation>Connexion</translation>
     </message>
@@ -823,12 +823,13 @@
         <translation>configuration %1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+32"/>
         <source>%1: %2 → %3</source>
         <translation>%1 : %2 → %3</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-10"/>
+        <location line="+4"/>
         <location line="+2"/>
         <location line="+2"/>
         <source>%1: %2</source>
@@ -1316,7 +1317,7 @@
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-217"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-218"/>
         <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>

@@ -9,6 +9,7 @@ add_library(exorehab_ui STATIC
   audit_table_model.cpp
   audit_text.cpp
   audit_change_text.cpp
+  audit_end_causes.cpp
   current_user.cpp
   assessment_choice.cpp
   database_reads.cpp

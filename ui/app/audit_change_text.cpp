@@ -113,7 +113,8 @@ const std::map<QString, Field>& fields() {
          {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Session"), Kind::Session}},
         {"version", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Version"), Kind::Plain}},
         {"learned_in_session",
-         {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Learned in"), Kind::Session}},
+         {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Learned in session"),
+          Kind::Session}},
         {"note", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Note"), Kind::Plain}},
         // Exports and the rescue import (services/records/session_records).
         {"path", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "File"), Kind::Plain}},
@@ -294,7 +295,7 @@ std::optional<QString> worded(Kind kind, const QJsonValue& v) {
             return v.isString() ? std::optional(backend(v.toString())) : std::nullopt;
         case Kind::Session:
             if (!v.isDouble()) return std::nullopt;
-            return AuditChangeText::tr("session #%1").arg(v.toInteger());
+            return AuditChangeText::tr("#%1").arg(v.toInteger());
         case Kind::Weights:
             if (v.isNull()) return AuditChangeText::tr("none (learning from zero)");
             if (!v.isDouble()) return std::nullopt;

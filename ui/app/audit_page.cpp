@@ -1,5 +1,7 @@
 #include "ui/app/audit_page.h"
 
+#include <utility>
+
 #include <QCheckBox>
 #include <QDateEdit>
 #include <QHBoxLayout>
@@ -109,16 +111,19 @@ void AuditPage::refresh() {
         const QDateTime start(since_->date(), QTime(0, 0), QTimeZone::systemTimeZone());
         filter.since = start.toUTC().toString(Qt::ISODateWithMs).toStdString();
     }
-    context_.worker.request<std::vector<db::AuditRow>>(
+    using Read = std::pair<std::vector<db::AuditRow>, AuditEndCauses>;
+    context_.worker.request<Read>(
         this,
         [filter, actor = context_.user.actor()](db::Connection& c) {
             accounts::require(actor, accounts::Permission::ViewAudit);
-            return db::audit::list(c, filter);
+            std::vector<db::AuditRow> rows = db::audit::list(c, filter);
+            AuditEndCauses ends = readAuditEndCauses(c, rows);
+            return Read{std::move(rows), std::move(ends)};
         },
-        [this](DbResult<std::vector<db::AuditRow>> r) {
+        [this](DbResult<Read> r) {
             setFieldError(
                 error_, r.ok() ? QString() : tr("The audit trail cannot be read: %1").arg(r.error));
-            if (r.ok()) model_->setRows(std::move(*r.value));
+            if (r.ok()) model_->setRows(std::move(r.value->first), std::move(r.value->second));
             emit refreshed();
         });
 }

@@ -9,9 +9,10 @@ namespace exo::ui {
 
 AuditTableModel::AuditTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-void AuditTableModel::setRows(std::vector<db::AuditRow> rows) {
+void AuditTableModel::setRows(std::vector<db::AuditRow> rows, AuditEndCauses ends) {
     beginResetModel();
     rows_ = std::move(rows);
+    ends_ = std::move(ends);
     std::reverse(rows_.begin(), rows_.end());
     endResetModel();
 }
@@ -41,9 +42,13 @@ QVariant AuditTableModel::data(const QModelIndex& index, int role) const {
             return AuditText::action(r.action);
         case Object:
             return AuditText::object(r);
-        case Changes:  // the stored JSON in the tooltip, for a technical reader
-            return role == Qt::ToolTipRole ? QString::fromStdString(r.changes)
-                                           : AuditText::changes(r.action, r.changes);
+        case Changes: {  // the stored JSON in the tooltip, for a technical reader
+            if (role == Qt::ToolTipRole) return QString::fromStdString(r.changes);
+            const auto end = ends_.find(r.id);
+            return AuditText::changes(
+                r.action, r.changes,
+                end == ends_.end() ? std::nullopt : std::optional<db::EndCause>(end->second));
+        }
         default:
             return {};
     }

@@ -6,6 +6,7 @@
 #include <QAbstractTableModel>
 
 #include "db/audit_log.h"
+#include "ui/app/audit_end_causes.h"
 
 namespace exo::ui {
 
@@ -16,8 +17,9 @@ class AuditTableModel : public QAbstractTableModel {
     enum Role { IdRole = Qt::UserRole + 1, ActionRole };
 
     explicit AuditTableModel(QObject* parent = nullptr);
-    // Oldest first, as db::audit::list gives them; shown newest first.
-    void setRows(std::vector<db::AuditRow> rows);
+    // Oldest first, as db::audit::list gives them; shown newest first. `ends`: the end rows'
+    // session causes (readAuditEndCauses), for their words.
+    void setRows(std::vector<db::AuditRow> rows, AuditEndCauses ends = {});
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -26,6 +28,7 @@ class AuditTableModel : public QAbstractTableModel {
 
   private:
     std::vector<db::AuditRow> rows_;  // newest first
+    AuditEndCauses ends_;
 };
 
 }  // namespace exo::ui

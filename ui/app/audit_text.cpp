@@ -8,6 +8,7 @@
 
 #include "db/audit_actions.h"
 #include "ui/app/audit_change_text.h"
+#include "ui/report/event_text.h"
 
 namespace exo::ui {
 namespace {
@@ -84,7 +85,8 @@ QString AuditText::object(const db::AuditRow& row) {
     return text;
 }
 
-QString AuditText::changes(const std::string& action, const std::string& json) {
+QString AuditText::changes(const std::string& action, const std::string& json,
+                           const std::optional<db::EndCause>& end) {
     const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
     // A creation has only new values, a removal only old ones: "(none) →" would say nothing.
     const bool created = endsWith(action, ".create");
@@ -96,8 +98,11 @@ QString AuditText::changes(const std::string& action, const std::string& json) {
         const auto value = [&](const char* side) {
             return AuditChangeText::value(it.key(), edit.value(QLatin1String(side)));
         };
-        if (!it.value().isObject() || !edit.contains(QStringLiteral("old")) ||
-            !edit.contains(QStringLiteral("new")))
+        if (end && it.key() == QLatin1String("end_reason"))
+            parts << tr("%1: %2").arg(
+                field, EventText::endReason(end, it.value().toString().toStdString()));
+        else if (!it.value().isObject() || !edit.contains(QStringLiteral("old")) ||
+                 !edit.contains(QStringLiteral("new")))
             parts << tr("%1: %2").arg(field, AuditChangeText::value(it.key(), it.value()));
         else if (created && edit.value(QStringLiteral("old")).isNull())
             parts << tr("%1: %2").arg(field, value("new"));

@@ -12,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -135,6 +136,16 @@ void accountScreens(ui::test::UiAppFixture& f, const QString& prefix) {
     ui::MainWindow& w = f.window();
     w.access()->openAccounts();
     f.settle();
+    {  // a name that is taken: the service's refusal, in the dialog's words
+        ui::AccountsDialog* d = w.access()->accountsDialog();
+        d->findChild<QLineEdit*>("accountUserEdit")->setText("admin");
+        d->findChild<QLineEdit*>("accountDisplayEdit")->setText("Bruno Noël");
+        d->findChild<QLineEdit*>("accountPasswordEdit")->setText("first-password-1");
+        d->findChild<QLineEdit*>("accountRepeatEdit")->setText("first-password-1");
+        QSignalSpy changed(d, &ui::AccountsDialog::changed);
+        d->findChild<QPushButton*>("accountAddButton")->click();
+        if (!changed.wait(10000)) std::fprintf(stderr, "the accounts dialog did not answer\n");
+    }
     save(w.access()->accountsDialog(), prefix + "-accounts.png");
     w.access()->accountsDialog()->close();
     ui::SessionPage* session = w.sessionPage();

@@ -17,6 +17,8 @@
 #include "db/audit_log.h"
 #include "db/database.h"
 #include "db/session_audit.h"
+#include "db/session_repository.h"
+#include "db/subject_repository.h"
 #include "db/weights_repository.h"
 #include "services/accounts/account_service.h"
 #include "services/records/change_set.h"
@@ -24,6 +26,7 @@
 #include "services/records/subject_records.h"
 #include "ui/app/account_text.h"
 #include "ui/app/audit_change_text.h"
+#include "ui/app/audit_end_causes.h"
 #include "ui/app/audit_table_model.h"
 #include "ui/app/audit_text.h"
 #include "ui/app/translation.h"
@@ -216,8 +219,8 @@ class AuditWordingTests : public QObject {
                  QStringLiteral("Fin : emergency_stop at t = 12.500 s; État : interrompue "
                                 "(arrêt)"));
         QCOMPARE(fr("weights.saved"),
-                 QStringLiteral("Contrôleur : NN-ITSM (apprentissage); Appris en : séance n° 5; "
-                                "Séance : séance n° 7; Version : 2"));
+                 QStringLiteral("Contrôleur : NN-ITSM (apprentissage); Appris lors de la séance : "
+                                "n° 5; Séance : n° 7; Version : 2"));
         QCOMPARE(fr("weights.reused"), fr("weights.saved"));
         QCOMPARE(AuditChangeText::value(QStringLiteral("initial_weights_id"), QJsonValue()),
                  QStringLiteral("aucun (apprentissage depuis zéro)"));
@@ -238,7 +241,7 @@ class AuditWordingTests : public QObject {
         QCOMPARE(fr("export.csv"), QStringLiteral("Fichier : /tmp/s.csv; Lignes : 60000"));
         QCOMPARE(fr("session.note"), QStringLiteral("Note : (vide) → tired"));
         QCOMPARE(fr("rescue.import"),
-                 QStringLiteral("Exercice ajouté : oui; Séance perdue : séance n° 4; Fichier : "
+                 QStringLiteral("Exercice ajouté : oui; Séance perdue : n° 4; Fichier : "
                                 "/tmp/r.rescue; Menée par : anna; Menée par un compte de ce "
                                 "poste : oui; Échantillons : 1200; Sujet ajouté : non"));
         QCOMPARE(fr("config.change"), QStringLiteral("Texte de la configuration : a: 1 → a: 2"));
@@ -276,6 +279,52 @@ class AuditWordingTests : public QObject {
                  QStringLiteral("Désactivé : non → oui"));
         QCOMPARE(AuditChangeText::value(QStringLiteral("reason"), QStringLiteral("disabled")),
                  QStringLiteral("compte désactivé"));
+    }
+
+    // An end row reads as History words its session's end, from the session's own cause, when
+    // the session's stored text is the row's; otherwise the row's text as it is.
+    void endReasonWordedFromTheSessionsOwnCause() {
+        db::Database database((dir_.path() + QStringLiteral("/ends.sqlite")).toStdString());
+        db::Connection& c = database.connection();
+        const std::int64_t subject_id =
+            db::SubjectRepository(c).add(subject(), PlantParams{}.limits);
+        const db::SessionAudit who{db::AuditUser{}, "P-0042"};
+        const auto session = [&](db::EndCause cause, const std::string& text,
+                                 const std::string& recorded) {
+            db::SessionStart start;
+            start.subject_id = subject_id;
+            start.exercise_name = "paper";
+            start.controller_kind = "nn-itsm";
+            start.backend = "sim";
+            db::SessionRepository sessions(c);
+            const std::int64_t id = sessions.begin(start);
+            db::SessionEnd end;
+            end.status = cause.code == db::EndCode::Completed ? db::SessionStatus::Completed
+                                                              : db::SessionStatus::Aborted;
+            end.end_reason = text;
+            end.end_cause = cause;
+            end.timing_json = "{}";
+            end.metrics_json = "{}";
+            sessions.finish(id, end);
+            db::auditSessionEnd(c, who, id, db::toString(end.status), recorded, nullptr);
+        };
+        db::EndCause estop(db::EndCode::SafeState);
+        estop.event_code = static_cast<int>(EventCode::EmergencyStop);
+        estop.t = 12.4;
+        const std::string estop_text = "emergency_stop at t = 12.400 s: emergency stop";
+        session(estop, estop_text, estop_text);
+        session(db::EndCause(db::EndCode::Completed), "completed", "not what the session says");
+        const std::vector<db::AuditRow> rows = db::audit::list(c);
+        AuditTableModel model;
+        model.setRows(rows, readAuditEndCauses(c, rows));
+        QCOMPARE(model.rowCount(), 2);
+        QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
+        const auto cell = [&](int row) {
+            return model.index(row, AuditTableModel::Changes).data().toString();
+        };
+        QCOMPARE(cell(1), QStringLiteral("Fin : Arrêt d'urgence (t = 12,4 s) : état sûr; État : "
+                                         "interrompue (arrêt)"));
+        QCOMPARE(cell(0), QStringLiteral("Fin : not what the session says; État : terminée"));
     }
 
     // A key or a value with no words yet reads as stored: nothing is hidden.
