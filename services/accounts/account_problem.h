@@ -12,7 +12,7 @@ namespace exo::accounts {
 enum class AccountProblemCode {
     PasswordTooShort,    // count: the characters it has; limit: the characters it needs
     PasswordIsUserName,  // the password is the user name (in any case)
-    UserNameForm,        // not 1-32 of letters, digits, '.', '-', '_'; limit: 32
+    UserNameForm,        // not 1 to limit (32) of letters, digits, '.', '-', '_'
     UserNameReserved,    // the "before accounts" pseudo-user's name
     UserNameTaken,       // an account has that name already
     NoSuchAccount,       // no account has that name

@@ -36,9 +36,6 @@ AccountInfo infoOf(const db::AccountRow& row) {
     return info;
 }
 
-// A hash in libsodium's format with the cost of real ones and a salt and digest that no
-// password gives: checking an unknown user's password against it costs what a real check
-// costs, so the time of a refusal does not tell which names exist.
 [[noreturn]] void refuse(AccountProblem problem) { throw AccountRefused({std::move(problem)}); }
 
 // Whole minutes left of a lock-out, rounded up: "locked for 1 more minute" until its end.
@@ -47,6 +44,9 @@ int minutesLeft(std::chrono::system_clock::time_point now,
     return static_cast<int>(std::chrono::ceil<std::chrono::minutes>(until - now).count());
 }
 
+// A hash in libsodium's format with the cost of real ones and a salt and digest that no
+// password gives: checking an unknown user's password against it costs what a real check
+// costs, so the time of a refusal does not tell which names exist.
 std::string decoyHash(PasswordCost cost) {
     return fmt::format("$argon2id$v=19$m={},t={},p=1$c29tZXNhbHRzb21lc2FsdA${}",
                        cost.memory_bytes / 1024, cost.ops, std::string(43, 'A'));
@@ -55,9 +55,9 @@ std::string decoyHash(PasswordCost cost) {
 }  // namespace
 
 void checkUserName(const std::string& user_name) {
-    static const std::regex form(R"([A-Za-z0-9._-]{1,32})");
+    static const std::regex form(fmt::format(R"([A-Za-z0-9._-]{{1,{}}})", kMaxUserNameLength));
     if (!std::regex_match(user_name, form))
-        refuse({AccountProblemCode::UserNameForm, user_name, 0, 32});
+        refuse({AccountProblemCode::UserNameForm, user_name, 0, kMaxUserNameLength});
     if (user_name == db::kBeforeAccountsUserName)
         refuse({AccountProblemCode::UserNameReserved, user_name});
 }

@@ -4,6 +4,7 @@
 // and the permission check. Every change and every login attempt goes into the audit
 // trail. Qt-free: the CLI and the GUI share it.
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -98,8 +99,10 @@ class AccountService {
     PasswordCost cost_;
 };
 
-// Throws AccountRefused unless the name is 1-32 of letters, digits, '.', '-', '_'
-// (it goes on the command line and into the trail).
+inline constexpr std::size_t kMaxUserNameLength = 32;
+
+// Throws AccountRefused unless the name is 1 to kMaxUserNameLength of letters, digits, '.',
+// '-', '_' (it goes on the command line and into the trail).
 void checkUserName(const std::string& user_name);
 
 }  // namespace exo::accounts
