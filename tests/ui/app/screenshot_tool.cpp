@@ -12,15 +12,19 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include "core/control/learned_state_blob.h"
+#include "db/session_audit.h"
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "impedance_history.h"
+#include "services/records/session_records.h"
 #include "services/records/subject_records.h"
+#include "ui/app/account_requests.h"
 #include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/first_admin_dialog.h"
@@ -42,7 +46,9 @@ namespace {
 
 using namespace exo;
 
-void seed(db::Database& database) {
+// Subjects, two sessions of P-0042 with their learned weights, and their audit rows by `who`
+// (start, end, weights saved), as a session run writes them.
+void seed(db::Database& database, const db::AuditUser& who) {
     ui::test::addSubjectWithElbowRange(database, "P-0042");
     db::Subject s;
     s.code = "P-0107";
@@ -72,6 +78,8 @@ void seed(db::Database& database) {
         start.backend = "simulator";
         start.realtime = true;
         const auto id = sessions.begin(start);
+        const db::SessionAudit audit{who, "P-0042"};
+        db::auditSessionStart(database.connection(), audit, id, "paper", "nn-itsm", "sim", nullptr);
         db::SessionEnd end;
         end.status = i == 0 ? db::SessionStatus::Completed : db::SessionStatus::Aborted;
         end.end_reason = i == 0 ? "completed" : "emergency stop (key)";
@@ -87,8 +95,11 @@ void seed(db::Database& database) {
         {  // kept for the aborted session too: listed, not offered by default
             LearnedState st{"nn-itsm", 2, {3, 3, 3, 3}, std::vector<double>(24, 0.1 * (i + 1))};
             try {
-                db::WeightsRepository(database.connection())
-                    .save(subject.id, "nn-itsm", encodeLearnedState(st), id);
+                const db::WeightsRecord saved =
+                    db::WeightsRepository(database.connection())
+                        .save(subject.id, "nn-itsm", encodeLearnedState(st), id);
+                db::auditSessionEnd(database.connection(), audit, id, db::toString(end.status),
+                                    end.end_reason, &saved);
             } catch (const std::exception& e) {
                 std::fprintf(stderr, "weights not seeded: %s\n", e.what());
             }
@@ -126,6 +137,16 @@ void accountScreens(ui::test::UiAppFixture& f, const QString& prefix) {
     ui::MainWindow& w = f.window();
     w.access()->openAccounts();
     f.settle();
+    {  // a name that is taken: the service's refusal, in the dialog's words
+        ui::AccountsDialog* d = w.access()->accountsDialog();
+        d->findChild<QLineEdit*>("accountUserEdit")->setText("admin");
+        d->findChild<QLineEdit*>("accountDisplayEdit")->setText("Bruno Noël");
+        d->findChild<QLineEdit*>("accountPasswordEdit")->setText("first-password-1");
+        d->findChild<QLineEdit*>("accountRepeatEdit")->setText("first-password-1");
+        QSignalSpy changed(d, &ui::AccountsDialog::changed);
+        d->findChild<QPushButton*>("accountAddButton")->click();
+        if (!changed.wait(10000)) std::fprintf(stderr, "the accounts dialog did not answer\n");
+    }
     save(w.access()->accountsDialog(), prefix + "-accounts.png");
     w.access()->accountsDialog()->close();
     ui::SessionPage* session = w.sessionPage();
@@ -166,12 +187,17 @@ int main(int argc, char** argv) {
     ui::installTranslation(app, lang);
     ui::test::UiAppFixture f;
     f.setUp();
-    seed(f.database());
-    {  // an edit by the logged-in administrator, for the Audit page's "what changed"
-        db::Subject s = db::SubjectRepository(f.database().connection()).getByCode("P-0042");
+    seed(f.database(), accounts::auditUser(f.user().actor()));
+    {  // an edit, an export and a failed login, for the Audit page's "what changed"
+        db::Connection& c = f.database().connection();
+        db::Subject s = db::SubjectRepository(c).getByCode("P-0042");
         s.notes = "tires after 15 min";
-        records::SubjectRecords(f.database().connection(), f.user().actor())
-            .update(s, PlantParams{}.limits);
+        s.body_mass_kg += 1.5;
+        records::SubjectRecords(c, f.user().actor()).update(s, PlantParams{}.limits);
+        records::recordReportExport(c, f.user().actor(),
+                                    {1, "P-0042", "/home/admin/reports/P-0042-session-1.pdf"});
+        (void)ui::accountService(c, f.context().password_cost)
+            .login("admin", "not-the-password", "gui");
     }
     ui::test::seedImpedanceHistory(f.database(), "P-0107");
     f.reopenWindow();
