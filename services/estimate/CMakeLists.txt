@@ -1,6 +1,7 @@
 # exorehab_estimate: the patient's joint impedance fitted from a recorded log (issue 21). The
 # pure numerics (the Savitzky-Golay filter, least squares) are in core/estimate.
 add_library(exorehab_estimate STATIC
+  motion_log.cpp
   impedance_samples.cpp
   joint_fit.cpp
   catch_angle.cpp

@@ -99,7 +99,7 @@ db::NotFittedReason notFittedReason(const JointImpedance& joint, int index) {
     return r;
 }
 
-ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
+ImpedanceEstimate estimateImpedance(const MotionLog& log, const ArmDynamics& exo,
                                     const EstimateOptions& o) {
     o.validate();
     const ArmSamples all = armSamples(log, exo, o.filter_half_window, o.decimation);

@@ -33,6 +33,7 @@
 #include "core/model/arm_dynamics.h"
 #include "core/runtime/session_types.h"
 #include "db/impedance_reason.h"
+#include "services/estimate/motion_log.h"
 
 namespace exo::services {
 
@@ -89,7 +90,7 @@ struct EstimateOptions {
 // or the return). `exo`: the exoskeleton's model as this subject wore it. Throws
 // std::invalid_argument when the options are invalid; a joint whose data cannot support a fit
 // comes back with fitted = false and why_not.
-ImpedanceEstimate estimateImpedance(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
+ImpedanceEstimate estimateImpedance(const MotionLog& log, const ArmDynamics& exo,
                                     const EstimateOptions& options);
 
 // Why joint `index` of an estimate was not fitted: its reason, NoResult when it has none;

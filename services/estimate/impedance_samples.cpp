@@ -7,7 +7,7 @@
 namespace exo::services {
 namespace {
 
-double logPeriod(const std::vector<TelemetrySample>& log) {
+double logPeriod(const MotionLog& log) {
     for (std::size_t i = 1; i < log.size(); ++i) {
         if (log[i].cycle == log[i - 1].cycle + 1 && log[i].t > log[i - 1].t) {
             return log[i].t - log[i - 1].t;
@@ -17,9 +17,8 @@ double logPeriod(const std::vector<TelemetrySample>& log) {
 }
 
 // One contiguous stretch of running samples [first, last).
-void addRun(const std::vector<TelemetrySample>& log, std::size_t first, std::size_t last,
-            const ArmDynamics& exo, const SmoothDerivative& kernel, int decimation, double dt,
-            ArmSamples& out) {
+void addRun(const MotionLog& log, std::size_t first, std::size_t last, const ArmDynamics& exo,
+            const SmoothDerivative& kernel, int decimation, double dt, ArmSamples& out) {
     const std::size_t n = last - first;
     const std::size_t m = static_cast<std::size_t>(kernel.halfWindow());
     if (n < 2 * m + 2) return;
@@ -31,11 +30,11 @@ void addRun(const std::vector<TelemetrySample>& log, std::size_t first, std::siz
         u[j].resize(n);
         nonlinear[j].resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            const TelemetrySample& s = log[first + i];
+            const MotionSample& s = log[first + i];
             q[j][i] = s.q[j];
             // The drives measure the torque that acted over the period ending at t_k (the
             // simulator and the emulator alike): with the next one, centred on t_k.
-            const TelemetrySample& after = log[first + (i + 1 < n ? i + 1 : i)];
+            const MotionSample& after = log[first + (i + 1 < n ? i + 1 : i)];
             u[j][i] = 0.5 * (s.u_meas[j] + after.u_meas[j]);
         }
         for (std::size_t i = 0; i < n; ++i) {
@@ -76,8 +75,8 @@ void addRun(const std::vector<TelemetrySample>& log, std::size_t first, std::siz
 
 }  // namespace
 
-ArmSamples armSamples(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
-                      int half_window, int decimation) {
+ArmSamples armSamples(const MotionLog& log, const ArmDynamics& exo, int half_window,
+                      int decimation) {
     const double period = logPeriod(log);
     const SmoothDerivative kernel(half_window, period);
     ArmSamples out;

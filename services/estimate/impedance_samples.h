@@ -9,6 +9,7 @@
 #include "core/math/types.h"
 #include "core/model/arm_dynamics.h"
 #include "core/runtime/session_types.h"
+#include "services/estimate/motion_log.h"
 
 namespace exo::services {
 
@@ -47,7 +48,7 @@ struct ArmSamples {
 };
 
 // The log's period is taken from its time stamps (0.001 s when it has fewer than two).
-ArmSamples armSamples(const std::vector<TelemetrySample>& log, const ArmDynamics& exo,
-                      int half_window, int decimation);
+ArmSamples armSamples(const MotionLog& log, const ArmDynamics& exo, int half_window,
+                      int decimation);
 
 }  // namespace exo::services

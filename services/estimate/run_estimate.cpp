@@ -8,7 +8,7 @@ EstimateOptions estimateOptionsFor(const ResolvedRun& run) {
     return o;
 }
 
-ImpedanceEstimate estimateRun(const ResolvedRun& run, const std::vector<TelemetrySample>& log) {
+ImpedanceEstimate estimateRun(const ResolvedRun& run, const MotionLog& log) {
     return estimateImpedance(log, ArmDynamics::exoAlone(run.plant.params, run.plant.subject),
                              estimateOptionsFor(run));
 }

@@ -10,6 +10,6 @@
 namespace exo::services {
 
 EstimateOptions estimateOptionsFor(const ResolvedRun& run);
-ImpedanceEstimate estimateRun(const ResolvedRun& run, const std::vector<TelemetrySample>& log);
+ImpedanceEstimate estimateRun(const ResolvedRun& run, const MotionLog& log);
 
 }  // namespace exo::services

@@ -11,6 +11,19 @@
 #include "services/impedance/recorded_run.h"
 
 namespace exo::services {
+namespace {
+
+// The stored log's motion, chunk by chunk: never the whole TelemetrySample log in memory.
+MotionLog readMotion(db::Connection& c, std::int64_t session_id) {
+    const db::TelemetryLogReader reader(c);
+    MotionLog log;
+    log.reserve(static_cast<std::size_t>(reader.totals(session_id).samples));
+    reader.forEachChunk(session_id,
+                        [&](std::span<const TelemetrySample> chunk) { appendMotion(chunk, log); });
+    return log;
+}
+
+}  // namespace
 
 SessionImpedance storeSessionImpedance(db::Database& database, const db::RecordedSession& recorded,
                                        const ResolvedRun& run) {
@@ -25,7 +38,7 @@ SessionImpedance storeSessionImpedance(db::Database& database, const db::Recorde
     }
     db::StoredImpedance stored;
     try {
-        const auto log = db::TelemetryLogReader(database.connection()).readAll(recorded.session_id);
+        const MotionLog log = readMotion(database.connection(), recorded.session_id);
         stored = storedImpedance(recorded.session_id, estimateRun(run, log));
         stored.from_assessment = run.isAssessment();
     } catch (const std::exception& e) {
@@ -57,9 +70,9 @@ ImpedanceEstimate estimateStoredSession(db::Database& database, std::int64_t ses
     const db::SessionRecord session = db::SessionRepository(c).get(session_id);
     const db::Subject subject = db::SubjectRepository(c).getByCode(session.subject_code);
     const ResolvedRun run = recordedRun(session, subject);
-    std::vector<TelemetrySample> log;
+    MotionLog log;
     try {
-        log = db::TelemetryLogReader(c).readAll(session_id);
+        log = readMotion(c, session_id);
     } catch (const db::DbError& e) {
         throw std::invalid_argument(
             fmt::format("session {}: its log cannot be read: {}", session_id, e.what()));

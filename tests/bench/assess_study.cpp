@@ -67,6 +67,7 @@ int run(int argc, char** argv) {
         a.estimate = services::estimateImpedance(
             a.log, ArmDynamics::exoAlone(a.run.plant.params, a.run.plant.subject), o);
         a.log = {};  // the figures are all that is kept
+        a.samples = {};
         fmt::print("seed {:3}:", first + s);
         for (int j = 0; j < kJoints; ++j) {
             const auto& f = a.estimate.joints[j];

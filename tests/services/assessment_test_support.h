@@ -1,6 +1,7 @@
 #pragma once
 // Runs the passive stretch assessment on a simulated subject the way `assess` does, and fits it.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config/controller_factory.h"
@@ -20,11 +21,20 @@ inline SubjectSpec issueSubject() {
     return s;
 }
 
+// Every sample whole, for the tests that look at more than the fit reads.
+class SampleRecorder final : public services::SessionListener {
+  public:
+    void onSample(const TelemetrySample& sample) override { samples.push_back(sample); }
+    void onEvent(const SessionEvent&) override {}
+    std::vector<TelemetrySample> samples;
+};
+
 struct AssessmentRun {
     services::ResolvedRun run;
     services::SessionReport report;
-    std::vector<TelemetrySample> log;
+    services::MotionLog log;  // what the fit reads
     services::ImpedanceEstimate estimate;
+    std::vector<TelemetrySample> samples;  // the whole log
 
     JointImpedanceTruth truth(int joint) const {
         return impedanceTruth(run.plant.params, run.plant.subject, joint);
@@ -39,7 +49,7 @@ inline AssessmentRun runAssessment(const SubjectSpec& subject, std::uint64_t see
     request.seed = seed;
     request.velocity_noise = noise;
     request.assessment = protocol;
-    AssessmentRun a{services::resolveRun(request), {}, {}, {}};
+    AssessmentRun a{services::resolveRun(request), {}, {}, {}, {}};
     a.run.subject = subject;
     a.run.plant.subject = subject;
     auto controller = makeController(a.run.config, a.run.plant);
@@ -47,9 +57,10 @@ inline AssessmentRun runAssessment(const SubjectSpec& subject, std::uint64_t see
     options.command = "test";
     options.backend = backend;
     services::SessionControl control;
-    services::LogCollector log;
-    a.report = services::runSession(a.run, *controller, options, control, &log);
-    a.log = log.log();
+    SampleRecorder recorder;
+    a.report = services::runSession(a.run, *controller, options, control, &recorder);
+    a.samples = std::move(recorder.samples);
+    a.log = services::motionLog(a.samples);
     a.estimate = services::estimateRun(a.run, a.log);
     return a;
 }

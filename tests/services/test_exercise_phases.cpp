@@ -49,7 +49,11 @@ TEST(ExercisePhases, LiveMetricsAndTheReportsDigestAgreeOnASessionWithAPause) {
     fs::create_directories(dir);
     {
         db::Database database((dir / "s.sqlite").string());
-        const services::StoredRun stored = test::storeSubjectAndResolve(database, 12.0);
+        services::StoredRun stored = test::storeSubjectAndResolve(database, 12.0);
+        // Free-running, the loop may run as far ahead of this listener (the recorder's
+        // thread) as the ring holds: 4 s of samples keeps the pause asked at t = 3 s inside
+        // the 12 s exercise however slowly the recorder commits (65 s let it miss it).
+        stored.run.config_file.session.telemetry_capacity = 4096;
         auto controller = makeController(stored.run.config, stored.run.plant);
         services::SessionOptions options;
         options.command = "test";

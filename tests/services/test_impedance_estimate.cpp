@@ -74,7 +74,7 @@ TEST(ImpedanceEstimate, RecordedMotionStaysInsideTheRangeAndBelowTheVelocityLimi
     const auto& range = a.run.range_of_motion;
     const double velocity_limit = a.run.config_file.session.safety.velocity_limit.minCoeff();
     std::size_t running = 0;
-    for (const TelemetrySample& s : a.log) {
+    for (const TelemetrySample& s : a.samples) {
         for (int j = 0; j < kJoints; ++j) {
             ASSERT_GE(s.q[j], range[j].position_min) << "t " << s.t;
             ASSERT_LE(s.q[j], range[j].position_max) << "t " << s.t;
@@ -98,7 +98,7 @@ test::AssessmentRun ordinarySession(double duration, double amplitude_scale = 1.
     services::RunRequest request;
     request.subject = "s1";
     request.duration = duration;
-    test::AssessmentRun a{services::resolveRun(request), {}, {}, {}};
+    test::AssessmentRun a{services::resolveRun(request), {}, {}, {}, {}};
     for (auto& joint : a.run.exercise.joints) joint.B *= amplitude_scale;
     a.run.config.controller_kind = "pd";
     auto controller = makeController(a.run.config, a.run.plant);
