@@ -14,7 +14,7 @@
 // it gets its lock and fails at once opening the bus), and the difference is checked.
 // Both run at SCHED_FIFO 90, above the session's 80: on the one emulated CPU the running
 // session's SCHED_FIFO threads leave a normal process a few per cent of it. The drives
-// and the master get a second of silence before they call it a fault: the emulated CPU
+// and the master get two seconds of silence before they call it a fault: the emulated CPU
 // stalls the session now and then, and the watch is not what this tests. The refused
 // sessions listen for up to 2 x 100 ms (their own drives file) so that such a stall of
 // the first session cannot hide it; they are refused at its first SYNC.
@@ -74,10 +74,12 @@ class GuestOneMaster : public ::testing::Test {
         emulator_log = dir + "/one-master-" + test + ".log";
         unlink(emulator_log.c_str());  // waited for below: not an earlier test's
         BenchTimeouts tolerant;
-        tolerant.master_heartbeat_timeout_ms = 1000;
-        tolerant.heartbeat_consumer_timeout_ms = 1000;
+        tolerant.master_heartbeat_timeout_ms = 2000;
+        tolerant.heartbeat_consumer_timeout_ms = 2000;
         tolerant.missing_tpdo_cycles = 250;
-        tolerant.max_control_gap_s = 0.5;
+        // Each timed start below freezes the session for 0.3 s, and up to 0.5 s when the host
+        // is busy (505 ms seen with ctest -j2): the limit leaves room for that.
+        tolerant.max_control_gap_s = 1.5;
         tolerant.max_missed_share = 0.99;  // the timed runs below freeze it for ~0.3 s each
         bench = writeBenchFiles(dir, "one-master", tolerant);
         tolerant.master_heartbeat_ms = 100;
