@@ -307,16 +307,8 @@ void SessionPage::advanceClocks(const TelemetrySample& s) {
     // Times on the approach are negative: no sentinel value, the first sample has none.
     const double dt = last_t_ ? s.t - *last_t_ : 0.0;
     last_t_ = s.t;
-    switch (s.state) {
-        case SessionState::Running:
-        case SessionState::Pausing:
-        case SessionState::Paused:
-        case SessionState::Stopping:
-            exercise_s_ = std::clamp(s.exercise_time, exercise_s_, total_s_);
-            break;
-        default:
-            break;
-    }
+    // tau is negative on the approach and never goes back: no state to ask.
+    exercise_s_ = std::clamp(s.exercise_time, exercise_s_, total_s_);
     if (s.state == SessionState::Stopping)
         rest_s_ += dt;
     else if (s.state == SessionState::Approaching)
