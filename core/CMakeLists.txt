@@ -28,6 +28,9 @@ add_library(exorehab_core STATIC
   runtime/realtime_setup.cpp
   runtime/session_trajectory.cpp
   runtime/approach.cpp
+  runtime/arm_hold.cpp
+  runtime/device_loop.cpp
+  runtime/direction_probe.cpp
   runtime/control_timing.cpp
   runtime/session_params.cpp
   runtime/safety_supervisor.cpp

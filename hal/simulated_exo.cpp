@@ -14,9 +14,37 @@ SimulatedExo::SimulatedExo(const PlantChoice& plant, double dt, std::uint64_t se
                            const Vec2& initial_position)
     : sim_(plant, dt, seed), initial_position_(initial_position) {}
 
+void SimulatedExo::commandBrake(bool engage) noexcept {
+    const double delay = engage ? brake_engage_delay_ : brake_release_delay_;
+    if (engage ? brake_ == BrakeState::Engaged || brake_ == BrakeState::Engaging
+               : brake_ == BrakeState::Released || brake_ == BrakeState::Releasing) {
+        return;
+    }
+    if (delay <= 0.0) {
+        sim_.setBrake(engage);
+        brake_ = engage ? BrakeState::Engaged : BrakeState::Released;
+        return;
+    }
+    brake_ = engage ? BrakeState::Engaging : BrakeState::Releasing;
+    brake_due_ = sim_.time() + delay;
+}
+
+void SimulatedExo::updateBrake() noexcept {
+    if (brake_ != BrakeState::Releasing && brake_ != BrakeState::Engaging) return;
+    if (sim_.time() < brake_due_ - 1e-9) return;
+    const bool engage = brake_ == BrakeState::Engaging;
+    sim_.setBrake(engage);
+    brake_ = engage ? BrakeState::Engaged : BrakeState::Released;
+}
+
+void SimulatedExo::engageBrake() noexcept {
+    if (state_ == HardwareState::Active) commandBrake(true);
+}
+
 void SimulatedExo::configure() {
     sim_.reset(initial_position_, Vec2::Zero());
     sim_.setBrake(true);
+    brake_ = BrakeState::Engaged;
     held_torque_.setZero();
     applied_torque_.setZero();
     sampled_once_ = false;
@@ -32,13 +60,14 @@ void SimulatedExo::activate() {
                   "(configure() clears the fault first)"
                 : "simulated exoskeleton: activate() needs the Configured state");
     }
-    sim_.setBrake(false);
     state_ = HardwareState::Active;
+    commandBrake(false);
 }
 
 void SimulatedExo::deactivate() noexcept {
     held_torque_.setZero();
     sim_.setBrake(true);
+    brake_ = BrakeState::Engaged;
     if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
 }
 
@@ -46,6 +75,7 @@ HwStatus SimulatedExo::read(HardwareReading& out) noexcept {
     if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
     if (sampled_once_) applied_torque_ = sim_.step(held_torque_);
     sampled_once_ = true;
+    updateBrake();
     const Measurement m = sim_.measure();
     out.time = sim_.time();
     out.q = m.q;
@@ -53,6 +83,7 @@ HwStatus SimulatedExo::read(HardwareReading& out) noexcept {
     out.current = Vec2::Zero();
     out.torque_measured = applied_torque_;
     out.statusword = {};
+    out.brake = brake_;
     return state_ == HardwareState::Error ? HwStatus::Fault : HwStatus::Ok;
 }
 
@@ -69,7 +100,7 @@ HwStatus SimulatedExo::write(const Vec2& torque) noexcept {
 
 void SimulatedExo::enterSafeState(FaultCode code, const char* reason) noexcept {
     held_torque_.setZero();
-    sim_.setBrake(true);
+    commandBrake(true);
     if (code == FaultCode::None) {
         if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
         return;

@@ -13,8 +13,16 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
         const std::string k = "session";
         f.allowOnly(n, k,
                     {"period", "wake_spin_us", "pause_ramp_time", "return_speed", "rest_hold_time",
-                     "approach", "approach_speed", "approach_min_time", "realtime_priority",
-                     "telemetry_capacity", "event_capacity"});
+                     "approach", "approach_speed", "approach_min_time", "hold", "hold_kp",
+                     "hold_kd", "hold_ki", "hold_integral_limit", "hold_release_time",
+                     "hold_error_ok", "realtime_priority", "telemetry_capacity", "event_capacity"});
+        f.read(n, k, "hold", params.hold.enabled);
+        f.read(n, k, "hold_kp", params.hold.kp);
+        f.read(n, k, "hold_kd", params.hold.kd);
+        f.read(n, k, "hold_ki", params.hold.ki);
+        f.read(n, k, "hold_integral_limit", params.hold.integral_limit);
+        f.read(n, k, "hold_release_time", params.hold.release_time);
+        f.read(n, k, "hold_error_ok", params.hold.error_ok);
         f.read(n, k, "approach", params.approach.enabled);
         f.read(n, k, "approach_speed", params.approach.speed);
         f.read(n, k, "approach_min_time", params.approach.min_time);

@@ -2,7 +2,9 @@
 // The "session" and "safety" sections of a config file into SessionParams:
 //   session: {period (read into RunConfig::period and passed in here), pause_ramp_time,
 //             return_speed, rest_hold_time, approach (on|off), approach_speed,
-//             approach_min_time, realtime_priority, telemetry_capacity, event_capacity}
+//             approach_min_time, hold (on|off), hold_kp, hold_kd, hold_ki,
+//             hold_integral_limit, hold_release_time,
+//             hold_error_ok, realtime_priority, telemetry_capacity, event_capacity}
 //   safety:  {position_margin, velocity_limit: [.., ..], tracking_error_limit,
 //             saturation_cycles_limit, stall_warning, max_control_gap, max_missed_share,
 //             watchdog_timeout}

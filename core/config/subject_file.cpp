@@ -67,7 +67,7 @@ SubjectSpec parseSubjectFile(const YAML::Node& root, const std::string& source) 
     f.allowOnly(root, "", {"subject"});
     const YAML::Node node = root["subject"];
     const std::string key = "subject";
-    f.allowOnly(node, key, {"mass", "height", "passive", "reflex"});
+    f.allowOnly(node, key, {"mass", "height", "segment_mass_scale", "passive", "reflex"});
     Anthropometry body;
     if (!node["mass"]) f.fail(node, "'subject.mass' (kg) is required");
     if (!node["height"]) f.fail(node, "'subject.height' (m) is required");
@@ -76,6 +76,7 @@ SubjectSpec parseSubjectFile(const YAML::Node& root, const std::string& source) 
     SubjectSpec s;
     s.label = source;
     s.body = body;
+    readInRange(f, node, key, "segment_mass_scale", 0.5, 1.5, "(a factor)", s.segment_mass_scale);
     if (const YAML::Node passive = node["passive"]) readPassive(f, passive, s);
     if (const YAML::Node reflex = node["reflex"]) readReflex(f, reflex, s);
     return s;

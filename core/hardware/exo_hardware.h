@@ -19,7 +19,16 @@
 //                    out of Error: it clears fault(). On failure it throws with the
 //                    reason and leaves Unconfigured (Error stays Error, fault kept).
 //   activate()       Configured -> Active; any other state throws (from Error:
-//                    configure() first), the state unchanged.
+//                    configure() first), the state unchanged. It starts the enable
+//                    sequence: the amplifiers enabled, then the brakes released. Where
+//                    that takes time (CAN: CiA 402 by PDO, the brake's release delay) it
+//                    goes on in the cycles that follow, within enableTimeLimit(); until
+//                    HardwareReading::brake says Released, the torque written holds the
+//                    arm on engaged brakes (the hold the session computes).
+//   engageBrake()    Active: the brakes commanded on while the torque written is still
+//                    applied (the first half of a controlled stop, IEC 60204-1 category
+//                    1); after brakeEngageDelay() the reading says Engaged and
+//                    enterSafeState(None) takes the current off without a drop.
 //   deactivate()     Active -> Configured, safe state; Unconfigured, Configured and
 //                    Error stay as they are (a fault is kept until configure()).
 //   read()           Unconfigured: HwStatus::NotActive, `out` untouched. Otherwise one
@@ -27,9 +36,11 @@
 //   write()          Active: Ok (Fault if the command or the hardware failed);
 //                    Error: Fault; Unconfigured, Configured: NotActive. Never applied
 //                    outside Active. A non-finite torque -> Error (NonFiniteCommand).
-//   enterSafeState() zero torque from now on, from any state. With a code: Error with
-//                    the reason, unless already in Error. code None (an orderly stop):
-//                    Active -> Configured; other states unchanged (not out of Error).
+//   enterSafeState() zero torque from now on, from any state, and the brakes commanded on
+//                    (category 0 when they were released: they fall on after their delay).
+//                    With a code: Error with the reason, unless already in Error. code None
+//                    (an orderly stop): Active -> Configured; other states unchanged (not
+//                    out of Error).
 //   fault()          code None unless in Error; the first fault is kept: later trips
 //                    and enterSafeState() calls change neither its code nor its message.
 #include <array>
@@ -40,6 +51,10 @@
 namespace exo {
 
 enum class HardwareState : std::uint8_t { Unconfigured, Configured, Active, Error };
+
+// The holding brakes as the hardware knows them: what was commanded, and whether its delay
+// has passed. Engaged: the joints cannot move; Released: the torque written moves them.
+enum class BrakeState : std::uint8_t { Engaged, Releasing, Released, Engaging };
 
 enum class HwStatus : std::uint8_t {
     Ok,
@@ -84,6 +99,14 @@ struct HardwareReading {
     // SimulatedExo: what the plant received, after the actuator limits (0 when braked).
     Vec2 torque_measured = Vec2::Zero();
     std::array<std::uint16_t, kJoints> statusword{};  // CiA 402 statusword (0 for the simulator)
+    BrakeState brake = BrakeState::Engaged;
+    // Each joint's zero is known (CAN: the drive homed since its power-on, statusword bit
+    // 15; the simulator: always).
+    std::array<bool, kJoints> referenced{true, true};
+    // A limit switch at the joint's low or high end is active (CAN: the drives' digital
+    // inputs; the simulator: never).
+    std::array<bool, kJoints> limit_low{};
+    std::array<bool, kJoints> limit_high{};
 };
 
 class ExoHardware {
@@ -108,6 +131,15 @@ class ExoHardware {
     virtual void enterSafeState(FaultCode code, const char* reason) noexcept = 0;
 
     virtual Vec2 torqueLimits() const noexcept = 0;
+
+    // Real-time: the controlled stop's first half (see the contract above). Outside Active
+    // it does nothing.
+    virtual void engageBrake() noexcept = 0;
+    // s: the longest the enable sequence after activate() may take before the brakes are
+    // released (0: at once, in activate() itself); and the brakes' engage delay, which a
+    // controlled stop waits for and the safe state's report names.
+    virtual double enableTimeLimit() const noexcept = 0;
+    virtual double brakeEngageDelay() const noexcept = 0;
 };
 
 }  // namespace exo

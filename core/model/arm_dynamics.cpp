@@ -30,9 +30,16 @@ LinkMass combine(const ExoLink& exo, const Segment* body) {
 
 }  // namespace
 
-LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject) {
+LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject,
+                  double segment_mass_scale) {
     std::optional<ArmSegments> segments;
     if (subject) segments = armSegmentsFromAnthropometry(*subject);
+    if (segments) {
+        for (Segment* s : {&segments->upper_arm, &segments->forearm_hand}) {
+            s->mass *= segment_mass_scale;
+            s->inertia_com *= segment_mass_scale;
+        }
+    }
     const LinkMass link1 = combine(plant.links[0], segments ? &segments->upper_arm : nullptr);
     const LinkMass link2 = combine(plant.links[1], segments ? &segments->forearm_hand : nullptr);
     LumpedArm arm;
@@ -59,7 +66,8 @@ ArmDynamics::ArmDynamics(const LumpedArm& arm, const PlantParams& plant, bool ha
       passive_(plant.passive) {}
 
 ArmDynamics::ArmDynamics(const PlantParams& plant, const SubjectSpec& subject)
-    : ArmDynamics(plant, subject.body) {
+    : ArmDynamics(lumpArm(plant, subject.body, subject.segment_mass_scale), plant,
+                  subject.body.has_value()) {
     if (!has_subject_) return;  // nobody wears the device: no joint impedance
     impedance_ = subject.impedance;
     for (const auto& z : impedance_) has_impedance_ = has_impedance_ || !z.isZero();

@@ -27,12 +27,15 @@ struct LumpedArm {
     Vec2 rotor = Vec2::Zero();  // kg m^2, reflected motor inertia on each joint
 };
 
-LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject);
+// `segment_mass_scale`: the subject's segments weigh this many times what Winter's tables say.
+LumpedArm lumpArm(const PlantParams& plant, const std::optional<Anthropometry>& subject,
+                  double segment_mass_scale = 1.0);
 
 class ArmDynamics final : public PlantDynamics {
   public:
     ArmDynamics(const PlantParams& plant, const std::optional<Anthropometry>& subject);
-    // The subject with its joint impedance: the plant a simulator runs.
+    // The subject with its joint impedance and its true segment masses: the plant a
+    // simulator runs.
     ArmDynamics(const PlantParams& plant, const SubjectSpec& subject);
     // The exoskeleton's own model as this subject wears it: its links and rotors (the upper
     // link slid to the subject's upper-arm length) and its gearbox friction, without the

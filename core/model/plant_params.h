@@ -125,6 +125,10 @@ struct SubjectSpec {
     std::string label = "exo";
     std::optional<Anthropometry> body;
     std::array<JointImpedanceSpec, kJoints> impedance{};
+    // A simulated subject's segments weigh this many times what Winter's tables give for their
+    // mass and height (a subject file's `segment_mass_scale`): what every model built from the
+    // tables (the arm's hold, the estimates) gets wrong about a real person.
+    double segment_mass_scale = 1.0;
 };
 
 // "exo", "s1" (72 kg, 1.69 m), "s2" (95 kg, 1.88 m) or "MASS:HEIGHT" (e.g. 80:1.75).

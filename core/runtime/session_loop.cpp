@@ -94,14 +94,50 @@ void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
     aborted_ = true;
     abort_event_ = reason;
     publishEvent(reason);
-    publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, 0.0, 0.0,
-                           "safe state: zero current, amplifiers off, brakes on"));
+    const double delay = hardware_.brakeEngageDelay();
+    if (delay > 0.0) {
+        publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, delay, 0.0,
+                               "safe state: current off and amplifiers disabled at once; brakes "
+                               "commanded on, holding after their %.0f ms delay",
+                               delay * 1e3));
+    } else {
+        publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, 0.0, 0.0,
+                               "safe state: zero current, amplifiers off, brakes on"));
+    }
     setState(SessionState::Aborted, reason.t);
 }
 
+bool SessionLoop::abortIfEmergencyStop(double t) noexcept {
+    if (finished() || !commands_.emergencyStopRequested()) return false;
+    abort(makeEvent(t, EventCode::EmergencyStop, -1, 0.0, 0.0, "emergency stop"),
+          FaultCode::EmergencyStop);
+    return true;
+}
+
 void SessionLoop::handleCommands(double t) noexcept {
+    if (abortIfEmergencyStop(t)) return;
+    if (commands_.takeStop()) {
+        if (!handed_over_) {
+            // Nothing has moved yet: end where the arm is, brakes first.
+            if (!stop_before_handover_) {
+                publishEvent(makeEvent(t, EventCode::StopRequested, -1, 0.0, 0.0,
+                                       "stop requested before the exercise began: the "
+                                       "brakes hold the arm where it is"));
+            }
+            stop_before_handover_ = true;
+        } else if (const TrajectoryPhase p = trajectory_.phase();
+                   p != TrajectoryPhase::Decelerating && p != TrajectoryPhase::Returning &&
+                   p != TrajectoryPhase::AtRest) {
+            publishEvent(makeEvent(t, EventCode::StopRequested, -1, 0.0, 0.0,
+                                   "stop requested: the smooth stop and the return to rest"));
+            trajectory_.stop();
+        } else {
+            trajectory_.stop();
+        }
+    }
     SessionCommand command;
     while (commands_.take(command)) {
+        if (!handed_over_) continue;  // the trajectory starts at the hand-over
         switch (command) {
             case SessionCommand::Pause:
                 trajectory_.pause();
@@ -110,19 +146,8 @@ void SessionLoop::handleCommands(double t) noexcept {
                 trajectory_.resume();
                 break;
             case SessionCommand::Stop:
-                if (const TrajectoryPhase p = trajectory_.phase();
-                    p != TrajectoryPhase::Decelerating && p != TrajectoryPhase::Returning &&
-                    p != TrajectoryPhase::AtRest) {
-                    publishEvent(makeEvent(t, EventCode::StopRequested, -1, 0.0, 0.0,
-                                           "stop requested: the smooth stop and the return "
-                                           "to rest"));
-                }
-                trajectory_.stop();
-                break;
             case SessionCommand::EmergencyStop:
-                abort(makeEvent(t, EventCode::EmergencyStop, -1, 0.0, 0.0, "emergency stop"),
-                      FaultCode::EmergencyStop);
-                return;
+                break;  // latched flags, never queued (command_mailbox.h)
         }
     }
 }
@@ -189,6 +214,8 @@ void SessionLoop::publish(double t, double exercise_time, const HardwareReading&
     s.u_model = out.u_model;
     s.u_robust = out.u_robust;
     s.u_meas = r.torque_measured;
+    s.u_hold = hold_torque_;
+    s.hold_share = hold_share_;
     s.statusword = r.statusword;
     s.s_norm = out.s_norm;
     s.w_norm = out.w_norm;
@@ -223,15 +250,15 @@ bool SessionLoop::cycle() noexcept {
     const bool rate_lost = params_.realtime && timing_.onDeadlines(1 + wake.skipped, missed);
 
     // Session time follows the schedule, skipped deadlines included; 0 where the exercise
-    // starts, after the approach.
+    // starts, after the enable window and the approach.
     const double t =
         static_cast<double>(static_cast<std::int64_t>(schedule_index_) - approach_cycles_) *
         params_.period;
+    // The emergency stop first: a latched flag, so nothing queued or lost holds it back.
+    abortIfEmergencyStop(t);
     HardwareReading reading;
     const HwStatus read_status = hardware_.read(reading);
-    if (cycle_ == 0 && approach_cycles_ > 0 && read_status == HwStatus::Ok) {
-        anchorApproach(reading, t);
-    }
+    if (cycle_ == 0) enable_posture_ = reading.q;
     applyInjections(t);
     if (stall_hold_s_ > 0.0) {  // an injected stall: the thread held, as a busy PC holds it
         const double until = monotonicSeconds() + stall_hold_s_;
@@ -248,6 +275,8 @@ bool SessionLoop::cycle() noexcept {
                         timing_.missedShare() * 100.0, params_.safety.max_missed_share * 100.0),
               FaultCode::SafetyTrip);
     }
+    hold_torque_.setZero();
+    hold_share_ = 0.0;
     if (finished()) {  // an emergency stop or a trip before the controller ran
         publish(t, trajectory_.exerciseTime(), reading, DesiredState{reading.q}, ControlOutput{},
                 kFlagSafeState);
@@ -256,57 +285,162 @@ bool SessionLoop::cycle() noexcept {
         ++schedule_index_;
         return false;
     }
+    std::uint32_t flags = wake.overrun ? kFlagOverrun : 0u;
+    if (!handed_over_ && !enabling(reading, read_status, t, wake.woke, flags)) {
+        compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
+        ++cycle_;
+        ++schedule_index_;
+        return !finished();
+    }
     const bool approaching = trajectory_.approaching();  // of the state `next` returns
     const double exercise_time = trajectory_.exerciseTime();
     const DesiredState desired = trajectory_.next(params_.period);
     followTrajectoryPhase(t, approaching);
-    ControlOutput out = controller_.step({t, reading.q, reading.dq, desired});
+    ControlOutput out =
+        withHold(controller_.step({t, reading.q, reading.dq, desired}), reading, desired);
     if (nan_injected_) out.u.setConstant(std::numeric_limits<double>::quiet_NaN());
+    superviseAndWrite(t, reading, read_status, desired.q, out.u, wake.woke, flags);
+    publish(t, exercise_time, reading, desired, out, flags);
+    if (transfer_ && !transfer_->released() && !finished()) {
+        transfer_->advance((desired.q - reading.q).cwiseAbs(), params_.period);
+        if (transfer_->released()) {
+            hold_released_at_ = t;
+            publishEvent(makeEvent(t, EventCode::HoldReleased, -1, 0.0, 0.0,
+                                   "hold released: the controller carries the arm alone"));
+        }
+    }
+    finishAtRest(reading, t);
+    compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
+    ++cycle_;
+    ++schedule_index_;
+    return !finished();
+}
 
+bool SessionLoop::superviseAndWrite(double t, const HardwareReading& reading, HwStatus read_status,
+                                    const Vec2& q_des, const Vec2& u, double woke,
+                                    std::uint32_t& flags) noexcept {
     const std::uint64_t beats = commands_.heartbeats();
     if (beats != last_heartbeats_) {
         last_heartbeats_ = beats;
-        last_heartbeat_at_ = wake.woke;
+        last_heartbeat_at_ = woke;
     }
     CycleSignals signals;
     signals.t = t;
     signals.q = reading.q;
     signals.dq = reading.dq;
-    signals.q_des = desired.q;
-    signals.u_cmd = out.u;
+    signals.q_des = q_des;
+    signals.u_cmd = u;
     signals.hardware_fault =
         read_status == HwStatus::Fault || hardware_.state() == HardwareState::Error;
     signals.fault = &hardware_.fault();
-    signals.heartbeat_age = wake.woke - last_heartbeat_at_;
-
-    std::uint32_t flags = wake.overrun ? kFlagOverrun : 0u;
+    signals.heartbeat_age = woke - last_heartbeat_at_;
+    bool written = false;
     if (const auto trip = safety_.check(signals)) {
         abort(*trip, faultCodeFor(trip->code));
         flags |= kFlagSafeState;
     } else if (!superviseControlGap(t)) {
         flags |= kFlagSafeState;
-    } else if (hardware_.write(out.u) == HwStatus::Fault) {
+    } else if (hardware_.write(u) == HwStatus::Fault) {
         abort(makeEvent(t, EventCode::HardwareFault, hardware_.fault().joint, 0.0, 0.0,
                         "hardware: %s", hardware_.fault().message.data()),
               FaultCode::DriveFault);
         flags |= kFlagSafeState;
+    } else {
+        written = true;
     }
     if (safety_.saturatedNow()) flags |= kFlagTorqueSaturated;
-    publish(t, exercise_time, reading, desired, out, flags);
+    return written;
+}
 
-    if (!aborted_ && rest_reached_at_ >= 0.0 && t - rest_reached_at_ >= params_.rest_hold_time) {
-        if (fault_stop_) {
-            hardware_.enterSafeState(FaultCode::None, "session ended early, back at rest");
-            setState(SessionState::EndedEarly, t);
-        } else {
-            hardware_.enterSafeState(FaultCode::None, "session completed");
-            setState(SessionState::Completed, t);
+bool SessionLoop::enabling(const HardwareReading& reading, HwStatus read_status, double t,
+                           double woke, std::uint32_t flags) noexcept {
+    const bool released = reading.brake == BrakeState::Released;
+    if (released && !brakes_released_noted_) {
+        brakes_released_noted_ = true;
+        enable_time_ = static_cast<double>(schedule_index_) * params_.period;
+        if (enable_cycles_ > 0) {
+            publishEvent(makeEvent(t, EventCode::BrakesReleased, -1, enable_time_, 0.0,
+                                   "drives enabled and brakes released %.0f ms after enable: "
+                                   "the hold carries the arm",
+                                   enable_time_ * 1e3));
         }
     }
-    compute_stats_.add((monotonicSeconds() - wake.woke) * 1e6);
-    ++cycle_;
-    ++schedule_index_;
-    return !finished();
+    const bool exercise_due = params_.approach.enabled || t >= -1e-9;
+    if (released && exercise_due && !stop_before_handover_) {
+        handed_over_ = true;
+        if (params_.approach.enabled) {
+            if (!anchorApproach(reading, t)) return false;
+            if (hold_ && params_.hold.enabled) transfer_.emplace(params_.hold);
+        }
+        return true;
+    }
+    // The window closes where the approach (without one: the exercise) was to start.
+    const double window_end = params_.approach.enabled ? -planned_approach_.duration() : 0.0;
+    if (!released && !stop_before_handover_ && t >= window_end - 1e-9) {
+        abort(makeEvent(t, EventCode::HardwareFault, -1, hardware_.enableTimeLimit(), 0.0,
+                        "enable: the drives did not release the brakes within %.0f ms of "
+                        "enable (%s)",
+                        hardware_.enableTimeLimit() * 1e3,
+                        hardware_.state() == HardwareState::Error ? hardware_.fault().message.data()
+                                                                  : "no fault reported"),
+              FaultCode::DriveFault);
+        publish(t, trajectory_.exerciseTime(), reading, DesiredState{enable_posture_},
+                ControlOutput{}, flags | kFlagSafeState);
+        return false;
+    }
+    ControlOutput out;
+    if (hold_ && params_.hold.enabled) {
+        out.u = hold_->torque(reading.q, reading.dq, DesiredState{enable_posture_}, params_.period);
+        hold_torque_ = out.u;
+        hold_share_ = 1.0;
+    }
+    superviseAndWrite(t, reading, read_status, enable_posture_, out.u, woke, flags);
+    publish(t, trajectory_.exerciseTime(), reading, DesiredState{enable_posture_}, out, flags);
+    if (stop_before_handover_ && !finished()) {
+        if (rest_reached_at_ < 0.0) rest_reached_at_ = t - params_.rest_hold_time;
+        finishAtRest(reading, t);
+    }
+    return false;
+}
+
+ControlOutput SessionLoop::withHold(const ControlOutput& controller, const HardwareReading& reading,
+                                    const DesiredState& desired) noexcept {
+    if (!transfer_) return controller;
+    const Vec2 hold = hold_->torque(reading.q, reading.dq, desired, params_.period);
+    if (!transfer_begun_) {
+        transfer_->begin(controller.u, hold);
+        transfer_begun_ = true;
+    }
+    if (transfer_->released()) return controller;
+    ControlOutput out = controller;
+    hold_torque_ = transfer_->share().cwiseProduct(hold);
+    hold_share_ = transfer_->share().maxCoeff();
+    out.u = controller.u + hold_torque_;
+    return out;
+}
+
+void SessionLoop::finishAtRest(const HardwareReading& reading, double t) noexcept {
+    if (aborted_ || finished() || rest_reached_at_ < 0.0 ||
+        t - rest_reached_at_ < params_.rest_hold_time - 1e-9) {
+        return;
+    }
+    const double delay = hardware_.brakeEngageDelay();
+    if (!brake_engaging_) {
+        brake_engaging_ = true;
+        brake_engaging_since_ = t;
+        hardware_.engageBrake();
+        if (delay > 0.0) return;  // the current stays on until the brakes hold
+    } else if (reading.brake != BrakeState::Engaged &&
+               t - brake_engaging_since_ < 2.0 * delay + 0.05) {
+        return;
+    }
+    if (fault_stop_) {
+        hardware_.enterSafeState(FaultCode::None, "session ended early, back at rest");
+        setState(SessionState::EndedEarly, t);
+    } else {
+        hardware_.enterSafeState(FaultCode::None, "session completed");
+        setState(SessionState::Completed, t);
+    }
 }
 
 bool SessionLoop::superviseControlGap(double t) noexcept {
@@ -369,6 +503,11 @@ SessionResult SessionLoop::result() const {
     r.fault_event = fault_event_;
     r.control_timing = timing_.figures();
     r.approach_time = static_cast<double>(approach_cycles_) * params_.period;
+    r.enable_time = enable_time_;
+    r.hold_used = hold_ != nullptr && params_.hold.enabled;
+    r.hold_released_at = transfer_ && transfer_->released()
+                             ? hold_released_at_
+                             : std::numeric_limits<double>::quiet_NaN();
     return r;
 }
 

@@ -8,6 +8,19 @@
 //   any other fault, a second long gap, or an emergency stop -> aborted (safe state).
 // Session time t is the exercise's clock: negative on the approach, 0 where the exercise
 // starts, so every figure "from the exercise's start" reads t as it is.
+//
+// The arm is held from the first cycle (arm_hold.h): while the hardware's enable sequence
+// runs (brakes engaged, then releasing; state preparing) the torque is the hold's alone, at
+// the posture measured then; from the hand-over (brakes released) the controller runs and a
+// HoldTransfer blends the hold out as the controller proves it tracks. The enable sequence
+// has a window of hardware.enableTimeLimit() before the approach's planned start, so t stays
+// one clock: an enable that ends early starts a longer (slower) approach, one that does not
+// end in its window aborts. Without an approach (seed 000's step start) there is no
+// transfer: the hold carries the arm until t = 0 and the controller alone from then.
+// Ends: a normal end engages the brakes first and takes the current off after their delay
+// (category 1); a fault or an emergency stop takes it off at once (category 0).
+// The emergency stop is a latched flag (CommandMailbox), read before the drives are
+// enabled and first in every cycle.
 // prepare() runs on the application thread (it may throw); run()/cycle() on the
 // real-time thread: noexcept, no allocation, no locks, no logging. Everything the
 // loop has to say goes out through the telemetry and event rings.
@@ -15,11 +28,13 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "core/control/controller.h"
 #include "core/exercise/trajectory.h"
 #include "core/hardware/exo_hardware.h"
 #include "core/hardware/fault_injector.h"
+#include "core/runtime/arm_hold.h"
 #include "core/runtime/command_mailbox.h"
 #include "core/runtime/control_timing.h"
 #include "core/runtime/loop_pacer.h"
@@ -59,6 +74,13 @@ struct SessionResult {
     SessionEvent fault_event;  // why, when ended early
     ControlTimingFigures control_timing;
     double approach_time = 0.0;  // s before the exercise's t = 0 (0: no approach)
+    // s from activate() until the brakes were released (the hold carried the arm meanwhile);
+    // negative when they never were.
+    double enable_time = -1.0;
+    // t when the controller took the arm over from the hold entirely; NaN when it never did
+    // (or when no hold ran).
+    double hold_released_at = 0.0;
+    bool hold_used = false;
 };
 
 class SessionLoop {
@@ -74,9 +96,14 @@ class SessionLoop {
                 EventRing& events, CommandMailbox& commands, FaultInjector* injector = nullptr,
                 const InjectionPlan& plan = {});
 
+    // The hold that carries the arm from the first cycle (none: zero torque until the
+    // controller runs, as seed 000 has it). Before prepare().
+    void setHold(std::unique_ptr<ArmHold> hold) noexcept { hold_ = std::move(hold); }
+
     // Configure and enable the drives, check the start posture against the exercise
     // and the range of motion. Throws std::runtime_error with the reason (the hardware
-    // is then in the safe state and the session Aborted).
+    // is then in the safe state and the session Aborted). An emergency stop already
+    // latched aborts it before the drives are enabled.
     void prepare();
     // Cycles until completed or aborted.
     void run() noexcept;
@@ -96,14 +123,29 @@ class SessionLoop {
     void applyInjections(double t) noexcept;
     void followTrajectoryPhase(double t, bool approaching) noexcept;
     void planApproach(const HardwareReading& reading);
-    // On the first cycle: the approach from that cycle's reading; false (aborted) when the
-    // arm moved since prepare() checked the path.
+    // At the hand-over: the approach from that cycle's reading to t = 0; false (aborted)
+    // when the arm moved since prepare() checked the path.
     bool anchorApproach(const HardwareReading& reading, double t) noexcept;
+    // Before the hand-over: the hold alone at the posture of the first cycle; true once the
+    // brakes are released and the controller may run (and t has reached 0 without an
+    // approach). Aborts when the enable window closes first.
+    bool enabling(const HardwareReading& reading, HwStatus read_status, double t, double woke,
+                  std::uint32_t flags) noexcept;
+    // The torque to write: the controller's, blended with the hold while it hands over.
+    ControlOutput withHold(const ControlOutput& controller, const HardwareReading& reading,
+                           const DesiredState& desired) noexcept;
+    // At rest after the hold time: the brakes engaged first, then the current off.
+    void finishAtRest(const HardwareReading& reading, double t) noexcept;
+    bool abortIfEmergencyStop(double t) noexcept;
     void checkStartPosture(const HardwareReading& reading) const;
     // Grades the gap before this cycle's torque command; false when it must not be written.
     bool superviseControlGap(double t) noexcept;
     void publish(double t, double exercise_time, const HardwareReading& r, const DesiredState& d,
                  const ControlOutput& out, std::uint32_t flags) noexcept;
+    // Supervision, then the write: false when the session was aborted.
+    bool superviseAndWrite(double t, const HardwareReading& reading, HwStatus read_status,
+                           const Vec2& q_des, const Vec2& u, double woke,
+                           std::uint32_t& flags) noexcept;
 
     // Exactly one of `owned` and `trajectory` is set.
     SessionLoop(std::unique_ptr<const Trajectory> owned, ExoHardware& hardware,
@@ -132,8 +174,23 @@ class SessionLoop {
     std::atomic<SessionState> state_{SessionState::Idle};
     std::uint64_t cycle_ = 0;
     std::uint64_t schedule_index_ = 0;  // cycles plus skipped deadlines
-    std::int64_t approach_cycles_ = 0;  // t = (schedule_index_ - approach_cycles_) * period
-    QuinticMove planned_approach_;      // checked in prepare(), anchored on the first cycle
+    // t = (schedule_index_ - approach_cycles_) * period: the enable window and the approach.
+    std::int64_t approach_cycles_ = 0;
+    std::int64_t enable_cycles_ = 0;  // the enable window (0: enabled in activate())
+    QuinticMove planned_approach_;    // checked in prepare(), anchored at the hand-over
+    std::unique_ptr<ArmHold> hold_;
+    std::optional<HoldTransfer> transfer_;  // from the hand-over, with an approach
+    bool handed_over_ = false;
+    bool transfer_begun_ = false;
+    Vec2 enable_posture_ = Vec2::Zero();  // what the hold holds before the hand-over
+    double enable_time_ = -1.0;
+    double hold_released_at_ = 0.0;
+    bool brake_engaging_ = false;        // the controlled stop's first half
+    double brake_engaging_since_ = 0.0;  // t
+    bool brakes_released_noted_ = false;
+    bool stop_before_handover_ = false;  // Stop while enabling: end where the arm is
+    Vec2 hold_torque_ = Vec2::Zero();    // this cycle's part of u_cmd, for the sample
+    double hold_share_ = 0.0;            // the larger joint's share
     double last_wake_ = 0.0;
     std::uint64_t overruns_ = 0;
     ControlTimingMonitor timing_;

@@ -43,9 +43,10 @@ void SessionLoop::planApproach(const HardwareReading& reading) {
     planned_approach_ = exo::planApproach(reading.q, trajectory_.exerciseStart(), params_.approach,
                                           params_.safety.range_of_motion, params_.period);
     trajectory_.beginWithApproach(planned_approach_);
-    approach_cycles_ = std::llround(planned_approach_.duration() / params_.period);
 }
 
+// At the hand-over, t = -(what is left of the enable window + the planned approach): the same
+// path from the hand-over's reading, over all that time (no faster than planned).
 bool SessionLoop::anchorApproach(const HardwareReading& reading, double t) noexcept {
     const double drift = (reading.q - planned_approach_.from()).cwiseAbs().maxCoeff();
     if (drift > kApproachStartDrift) {
@@ -56,14 +57,23 @@ bool SessionLoop::anchorApproach(const HardwareReading& reading, double t) noexc
               FaultCode::SafetyTrip);
         return false;
     }
-    // The same length, from the first cycle's own reading: what a replay starts from.
-    trajectory_.beginWithApproach(
-        QuinticMove(reading.q, trajectory_.exerciseStart(), planned_approach_.duration()));
+    // From the hand-over's own reading: what a replay starts from.
+    trajectory_.beginWithApproach(QuinticMove(reading.q, trajectory_.exerciseStart(), -t));
     return true;
 }
 
 void SessionLoop::prepare() {
     setState(SessionState::Preparing, 0.0);
+    const auto refuseOnEmergencyStop = [this] {
+        if (!commands_.emergencyStopRequested()) return;
+        abort(makeEvent(0.0, EventCode::EmergencyStop, -1, 0.0, 0.0,
+                        "emergency stop while preparing: the drives were not enabled"),
+              FaultCode::EmergencyStop);
+        throw std::runtime_error(
+            "emergency stop pressed while the session was being prepared: the drives were not "
+            "enabled");
+    };
+    refuseOnEmergencyStop();
     try {
         hardware_.configure();
         HardwareReading reading;
@@ -73,6 +83,13 @@ void SessionLoop::prepare() {
         }
         checkStartPosture(reading);
         planApproach(reading);  // refused here, before the drives are enabled
+    } catch (const std::exception& e) {
+        SessionEvent reason = makeEvent(0.0, EventCode::StartRefused, -1, 0.0, 0.0, "%s", e.what());
+        abort(reason, FaultCode::Communication);
+        throw std::runtime_error(e.what());
+    }
+    refuseOnEmergencyStop();  // the last moment before anything is enabled
+    try {
         hardware_.activate();
     } catch (const std::exception& e) {
         SessionEvent reason = makeEvent(0.0, EventCode::StartRefused, -1, 0.0, 0.0, "%s", e.what());
@@ -80,8 +97,13 @@ void SessionLoop::prepare() {
         throw std::runtime_error(e.what());
     }
     controller_.reset();
+    enable_cycles_ =
+        static_cast<std::int64_t>(std::ceil(hardware_.enableTimeLimit() / params_.period - 1e-9));
+    approach_cycles_ = enable_cycles_ + std::llround(planned_approach_.duration() / params_.period);
     const double t0 = -static_cast<double>(approach_cycles_) * params_.period;
-    setState(approach_cycles_ > 0 ? SessionState::Approaching : SessionState::Running, t0);
+    if (enable_cycles_ == 0) {
+        setState(params_.approach.enabled ? SessionState::Approaching : SessionState::Running, t0);
+    }
 }
 
 }  // namespace exo

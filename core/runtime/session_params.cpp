@@ -79,6 +79,7 @@ void SessionParams::validate() const {
     if (!std::isfinite(rest_hold_time) || rest_hold_time < 0.0) {
         throw std::invalid_argument("session.rest_hold_time must be zero or positive");
     }
+    hold.validate();
     if (telemetry_capacity < 16 || event_capacity < 16) {
         throw std::invalid_argument("session ring capacities must be at least 16");
     }

@@ -7,6 +7,7 @@
 #include "core/math/types.h"
 #include "core/model/plant_params.h"
 #include "core/runtime/approach.h"
+#include "core/runtime/arm_hold.h"
 
 namespace exo {
 
@@ -44,6 +45,7 @@ struct SessionParams {
     double return_speed = 0.3;     // rad/s peak speed of the return to rest
     double rest_hold_time = 0.5;   // s held at rest before completing
     ApproachSettings approach;     // from the measured posture to the exercise's start
+    HoldSettings hold;             // the arm held from the first cycle, then handed over
     std::size_t telemetry_capacity = std::size_t{1} << 16;  // samples (65 s at 1 kHz)
     std::size_t event_capacity = 1024;
     SafetyLimits safety;

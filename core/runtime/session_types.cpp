@@ -38,6 +38,10 @@ const char* toString(EventCode code) noexcept {
             return "stop_requested";
         case EventCode::StartRefused:
             return "start_refused";
+        case EventCode::BrakesReleased:
+            return "brakes_released";
+        case EventCode::HoldReleased:
+            return "hold_released";
         case EventCode::PositionLimit:
             return "position_limit";
         case EventCode::VelocityLimit:

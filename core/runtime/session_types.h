@@ -44,7 +44,7 @@ struct TelemetrySample {
     Vec2 q_des = Vec2::Zero();
     Vec2 dq_des = Vec2::Zero();
     Vec2 u = Vec2::Zero();         // applied (after limits)
-    Vec2 u_cmd = Vec2::Zero();     // commanded by the controller
+    Vec2 u_cmd = Vec2::Zero();     // commanded: the controller's, blended with the hold
     Vec2 u_model = Vec2::Zero();   // model part (NN-ITSM: u_NN; seed 001: the Y theta term)
     Vec2 u_robust = Vec2::Zero();  // robust part (NN-ITSM: u_SM; seed 001: the feedback)
     Vec2 u_meas = Vec2::Zero();    // what the drives measured, N m (simulator: plant input)
@@ -62,13 +62,20 @@ struct TelemetrySample {
     // display's exercise clock; the session log does not store it (t and the events
     // imply it).
     double exercise_time = 0.0;
+    // The arm's hold (arm_hold.h): its part of u_cmd this cycle (u_cmd = u_model + u_robust +
+    // u_hold), and the larger joint's share of the hold (1: all of it, 0: none). The log does
+    // not store them: u_hold is u_cmd - u_model - u_robust there.
+    Vec2 u_hold = Vec2::Zero();
+    double hold_share = 0.0;
 };
 
 enum class EventCode : std::uint16_t {
     StateChanged = 1,  // values = {previous, next} SessionState
     SafeStateReached,
-    StopRequested,  // the therapist's Stop: the smooth stop and the return to rest
-    StartRefused,   // prepare() failed (drives, posture, approach): the message says why
+    StopRequested,   // the therapist's Stop: the smooth stop and the return to rest
+    StartRefused,    // prepare() failed (drives, posture, approach): the message says why
+    BrakesReleased,  // the enable sequence's end: value1 its time, s; the hold carries the arm
+    HoldReleased,    // the controller took the arm over from the hold entirely
     // Safety trips
     PositionLimit = 100,
     VelocityLimit,

@@ -78,6 +78,20 @@ session:
   approach: on
   approach_speed: 0.2           # rad/s peak joint speed of the approach
   approach_min_time: 1.0        # s, the shortest approach
+  # The arm is held from the first cycle after enable, whatever the controller and its
+  # weights: the device's and the subject's model (Winter's tables) as a computed torque
+  # along the posture held (the measured one at enable, then the session's trajectory), with
+  # a PID for what the model gets wrong. From the approach on it is blended out, no faster
+  # than hold_release_time and only while the session tracks within hold_error_ok (rad);
+  # above it the hold takes the arm back. off: the controller alone from enable (a cold
+  # NN-ITSM then lets the forearm fall until it has learned).
+  hold: on
+  hold_kp: [80.0, 50.0]         # N m/rad
+  hold_kd: [10.0, 4.0]          # N m s/rad
+  hold_ki: [160.0, 100.0]       # N m/(rad s)
+  hold_integral_limit: 8.0      # N m
+  hold_release_time: 3.0        # s
+  hold_error_ok: 0.0087         # rad (0.5 degree)
   realtime_priority: 80         # SCHED_FIFO priority when permitted
   telemetry_capacity: 65536     # samples in the real-time -> consumers ring (65 s)
   event_capacity: 1024

@@ -72,3 +72,11 @@ set_tests_properties(bench.estimate_smoke PROPERTIES LABELS "bench;services" TIM
 #   build/tests/bench/exorehab_assess_study --seeds 20 --subject issue
 add_executable(exorehab_assess_study assess_study.cpp)
 target_link_libraries(exorehab_assess_study PRIVATE exorehab_estimate CLI11::CLI11 exorehab_warnings)
+
+# The arm's hold (issue 27): peak tracking error from enable to the end, per controller and
+# subject, cold and warm, with and without the hold, and a subject 30 % off the tables (read by
+# hand, never asserted):
+#   build/tests/bench/exorehab_hold_figures --duration 40
+add_executable(exorehab_hold_figures hold_figures.cpp)
+target_link_libraries(exorehab_hold_figures PRIVATE exorehab_services exorehab_warnings)
+target_compile_definitions(exorehab_hold_figures PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")

@@ -31,6 +31,8 @@ add_executable(exorehab_runtime_tests
   runtime/test_control_timing.cpp
   runtime/test_session_timing.cpp
   runtime/test_session_approach.cpp
+  runtime/test_session_hold.cpp
+  runtime/test_session_estop.cpp
   runtime/test_safety_supervisor.cpp
   runtime/test_session_loop.cpp
 )

@@ -82,14 +82,24 @@ QString EventText::event(const db::StoredEvent& e) {
             return stateChange(static_cast<SessionState>(std::lround(v1)),
                                static_cast<SessionState>(std::lround(v2)));
         case EventCode::SafeStateReached:
+            if (v1 > 0.0) {
+                return tr("Safe state: current off at once, amplifiers off, brakes commanded on "
+                          "(holding after %1 ms)")
+                    .arg(milliseconds(v1));
+            }
             return tr("Safe state: no current, amplifiers off, brakes on");
+        case EventCode::BrakesReleased:
+            return tr("Drives enabled and brakes released after %1 ms: the arm is held")
+                .arg(milliseconds(v1));
+        case EventCode::HoldReleased:
+            return tr("The controller carries the arm on its own");
         case EventCode::StopRequested:
             return tr("Stopped by the therapist");
         case EventCode::StartRefused:
             return tr("The session could not start: %1").arg(QString::fromStdString(e.message));
         case EventCode::PositionLimit:
             if (!e.joint) {
-                return tr("The arm moved %1° before the first cycle (limit %2°): the planned "
+                return tr("The arm moved %1° before the approach began (limit %2°): the planned "
                           "approach no longer starts where it is")
                     .arg(degrees(v1), degrees(v2));
             }
@@ -188,6 +198,8 @@ QString EventText::kind(int code) {
     switch (static_cast<EventCode>(code)) {
         case EventCode::StateChanged:
         case EventCode::SafeStateReached:
+        case EventCode::BrakesReleased:
+        case EventCode::HoldReleased:
             return tr("Session");
         case EventCode::StopRequested:
             return tr("Therapist");

@@ -15,7 +15,10 @@ class RecordingExo final : public ExoHardware {
         : sim_(plant, parseSubject(subject), 0.001, 1, startPosition(paperProtocol())) {}
 
     void configure() override { sim_.configure(); }
-    void activate() override { sim_.activate(); }
+    void activate() override {
+        ++activations;
+        sim_.activate();
+    }
     void deactivate() noexcept override { sim_.deactivate(); }
     HardwareState state() const noexcept override { return sim_.state(); }
     const HardwareFault& fault() const noexcept override { return sim_.fault(); }
@@ -31,18 +34,28 @@ class RecordingExo final : public ExoHardware {
     }
     HwStatus write(const Vec2& torque) noexcept override {
         ++writes;
+        last_torque = torque;
         return sim_.write(torque);
     }
     void enterSafeState(FaultCode code, const char* reason) noexcept override {
         safe_state_at_read = reads;
         safe_code = code;
+        last_torque.setZero();  // what the plant gets from now on
         sim_.enterSafeState(code, reason);
     }
     Vec2 torqueLimits() const noexcept override { return sim_.torqueLimits(); }
+    void engageBrake() noexcept override { sim_.engageBrake(); }
+    double enableTimeLimit() const noexcept override { return sim_.enableTimeLimit(); }
+    double brakeEngageDelay() const noexcept override { return sim_.brakeEngageDelay(); }
+    void setBrakeDelays(double release_s, double engage_s) noexcept {
+        sim_.setBrakeDelays(release_s, engage_s);
+    }
     const Simulator& simulator() const { return sim_.simulator(); }
 
     long reads = 0;
     long writes = 0;
+    long activations = 0;
+    Vec2 last_torque = Vec2::Zero();  // the torque the plant holds now
     long fail_from_read = -1;
     long safe_state_at_read = -1;
     FaultCode safe_code = FaultCode::None;

@@ -111,6 +111,9 @@ class LateExo final : public ExoHardware {
         inner.enterSafeState(code, reason);
     }
     Vec2 torqueLimits() const noexcept override { return inner.torqueLimits(); }
+    void engageBrake() noexcept override { inner.engageBrake(); }
+    double enableTimeLimit() const noexcept override { return inner.enableTimeLimit(); }
+    double brakeEngageDelay() const noexcept override { return inner.brakeEngageDelay(); }
 
     test::RecordingExo inner;
     long reads = 0;
