@@ -17,6 +17,7 @@ add_library(exorehab_hal STATIC
   cia402/cia402_device.cpp
   epos2/drive_config.cpp
   epos2/epos2_setup.cpp
+  epos2/homing_setup.cpp
   epos2/epos2_object_dictionary.cpp
   epos2/emulated_plant.cpp
   epos2/epos2_emulator.cpp

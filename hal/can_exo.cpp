@@ -1,6 +1,7 @@
 // CanExo's lifecycle (not real-time: SDO, may throw) and its safe state.
 #include "hal/can_exo.h"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include "hal/canopen/other_master.h"
 #include "hal/canopen/pdo_mapping.h"
 #include "hal/epos2/epos2_objects.h"
+#include "hal/epos2/homing_setup.h"
 
 namespace exo::hal {
 namespace {
@@ -97,6 +99,28 @@ void CanExo::requireOnlyMaster() {
         canopen::describeOtherMaster(seen, config_.master_node_id, window, bus_name_), bus_name_));
 }
 
+// Before anything is configured: the commissioned drive, homed since its power-on.
+void CanExo::requireReady(int joint, canopen::SdoClient& sdo) {
+    const std::uint32_t expected = expected_serials_[joint];
+    if (purpose_ == CanPurpose::Session && expected != 0 &&
+        identity_[joint].serial_number != expected) {
+        throw std::runtime_error(fmt::format(
+            "serial number 0x{:08X} is not the commissioned drive's (0x{:08X}): this station's "
+            "commissioning record is for other drives. Commission this device (exorehab-cli "
+            "device home, or the Device page, with no patient attached) before a session",
+            identity_[joint].serial_number, expected));
+    }
+    const auto sw = static_cast<std::uint16_t>(sdo.readUnsigned(epos2::kStatusword, 0, 2));
+    if (purpose_ == CanPurpose::Session && (sw & epos2::kStatusReferenced) == 0) {
+        throw std::runtime_error(fmt::format(
+            "the {} has not been homed since the drive's power-on (statusword 0x{:04X}: position "
+            "not referenced), so its angle is not known. Home the device first, with no patient "
+            "attached: exorehab-cli device home --backend {} (or the Device page)",
+            kJointNames[joint], sw, bus_name_));
+    }
+    referenced_[joint] = (sw & epos2::kStatusReferenced) != 0;
+}
+
 void CanExo::configureDrives() {
     for (int j = 0; j < kJoints; ++j) {
         const int node = config_.joints[j].node_id;
@@ -107,8 +131,17 @@ void CanExo::configureDrives() {
             }
             canopen::SdoClient sdo(bus_, node, config_.sdo_timeout_s);
             identity_[j] = epos2::readIdentity(sdo);
-            epos2::configureDrive(sdo, {config_.heartbeat_producer_ms, config_.master_node_id,
-                                        config_.master_heartbeat_timeout_ms});
+            requireReady(j, sdo);
+            epos2::DriveSetup setup;
+            setup.heartbeat = {config_.heartbeat_producer_ms, config_.master_node_id,
+                               config_.master_heartbeat_timeout_ms};
+            setup.layout = config_.pdo_layout;
+            setup.tpdo3_inhibit_100us = config_.tpdo3_inhibit_100us;
+            setup.parameters =
+                epos2::driveParametersFor(config_.joints[j], config_.software_limit_margin,
+                                          purpose_ == CanPurpose::Session && referenced_[j]);
+            epos2::configureDrive(sdo, setup);
+            parameters_[j] = setup.parameters;
             sdo.writeU16(epos2::kCurrentModeSetpoint, 0, 0);
             runStateMachine(j, cia402::Target::ReadyToSwitchOn);
             if (bus_.send(canopen::makeNmtFrame(canopen::NmtCommand::Start, node)) !=
@@ -119,6 +152,8 @@ void CanExo::configureDrives() {
         } catch (const canopen::SdoError& e) {
             throw std::runtime_error(
                 fmt::format("{}: configuration failed: {}", driveName(j), e.what()));
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error(fmt::format("{}: {}", driveName(j), e.what()));
         }
     }
 }
@@ -136,6 +171,12 @@ void CanExo::configure() {
         throw;
     }
     channels_ = {};
+    homing_joint_ = -1;
+    in_use_ = {true, true};
+    homing_ = HomingProgress{};
+    for (int j = 0; j < kJoints; ++j) {
+        channels_[j].driver = cia402::Driver(config_.enable_timeout_s);
+    }
     counters_.reset();
     bus_dropped_seen_ = bus_.counters().dropped;
     fault_ = HardwareFault{};
@@ -152,14 +193,18 @@ void CanExo::activate() {
             "CAN exoskeleton: activate() needs the Configured state, not {}{}", stateName(state_),
             state_ == HardwareState::Error ? " (configure() clears the fault first)" : ""));
     }
+    // The rest happens in the cycle, with the SYNC and our heartbeat running (stepSequences).
     for (int j = 0; j < kJoints; ++j) {
-        try {
-            runStateMachine(j, cia402::Target::OperationEnabled);
-        } catch (const std::exception& e) {
-            deactivate();  // a drive already enabled goes back off
-            throw std::runtime_error(
-                fmt::format("{}: enabling failed: {}", driveName(j), e.what()));
-        }
+        Channel& c = channels_[j];
+        c.in_use = homing_joint_ < 0 ? in_use_[j] : homing_joint_ == j;
+        c.phase = c.in_use ? Phase::Enabling : Phase::Off;
+        c.phase_since = now_;
+        c.driver.setTarget(cia402::Target::OperationEnabled, now_);
+    }
+    if (homing_joint_ >= 0) {
+        homing_ = HomingProgress{};
+        homing_.joint = homing_joint_;
+        homing_.stage = HomingProgress::Stage::Starting;
     }
     heartbeat_on_ = true;
     heartbeat_started_ = false;
@@ -169,17 +214,86 @@ void CanExo::activate() {
     state_ = HardwareState::Active;
 }
 
+double CanExo::enableTimeLimit() const noexcept {
+    double release = 0.0;
+    for (const DriveJointConfig& d : config_.joints) {
+        release = std::max(release, d.brake_release_delay_s);
+    }
+    // The CiA 402 transitions, one cycle of the hold, the brake, and a cycle of slack.
+    return config_.enable_timeout_s + release + 3.0 * dt_;
+}
+
+double CanExo::brakeEngageDelay() const noexcept {
+    double delay = 0.0;
+    for (const DriveJointConfig& d : config_.joints)
+        delay = std::max(delay, d.brake_engage_delay_s);
+    return delay;
+}
+
+void CanExo::engageBrake() noexcept {
+    if (state_ != HardwareState::Active) return;
+    for (int j = 0; j < kJoints; ++j) {
+        Channel& c = channels_[j];
+        if (c.phase == Phase::Off || c.phase == Phase::Engaging || c.phase == Phase::Engaged) {
+            continue;
+        }
+        sendControl(j, cia402::kEnableOperation, false);
+        c.phase = Phase::Engaging;
+        c.phase_since = now_;
+    }
+}
+
 void CanExo::deactivate() noexcept {
     if (state_ == HardwareState::Unconfigured) return;
-    for (int j = 0; j < kJoints; ++j) sendRpdo(j, cia402::kShutdown, 0);
+    for (int j = 0; j < kJoints; ++j) {
+        sendControl(j, cia402::kShutdown, false);
+        sendSetpoint(j, 0);
+        channels_[j].phase = Phase::Off;
+    }
     if (state_ == HardwareState::Active) state_ = HardwareState::Configured;
 }
 
-void CanExo::sendRpdo(int joint, std::uint16_t controlword, std::int16_t current_ma) noexcept {
-    const std::uint32_t values[2] = {controlword, canopen::asRaw(current_ma, 16)};
-    const CanFrame frame =
-        epos2::kRpdo1Mapping.encode(canopen::rpdoId(0, config_.joints[joint].node_id), values);
-    checkSend(transmit(frame));
+void CanExo::prepareHoming(int joint) {
+    if (state_ != HardwareState::Configured || purpose_ != CanPurpose::Commissioning || joint < 0 ||
+        joint >= kJoints) {
+        throw std::logic_error(
+            "CAN exoskeleton: homing needs the Configured state, the "
+            "commissioning purpose and a joint");
+    }
+    canopen::SdoClient sdo(bus_, config_.joints[joint].node_id, config_.sdo_timeout_s);
+    try {
+        epos2::enterHomingMode(sdo, epos2::homingParametersFor(config_.joints[joint]));
+    } catch (const canopen::SdoError& e) {
+        throw std::runtime_error(
+            fmt::format("{}: homing could not be set up: {}", driveName(joint), e.what()));
+    }
+    homing_joint_ = joint;
+}
+
+void CanExo::finishHoming() {
+    if (homing_joint_ < 0) return;
+    const int joint = homing_joint_;
+    homing_joint_ = -1;
+    if (state_ == HardwareState::Active) deactivate();
+    canopen::SdoClient sdo(bus_, config_.joints[joint].node_id, config_.sdo_timeout_s);
+    try {
+        epos2::enterCurrentMode(sdo);
+    } catch (const canopen::SdoError& e) {
+        throw std::runtime_error(fmt::format(
+            "{}: could not go back to current mode after homing: {}", driveName(joint), e.what()));
+    }
+}
+
+void CanExo::sendSetpoint(int joint, std::int16_t current_ma) noexcept {
+    const std::uint32_t values[1] = {canopen::asRaw(current_ma, 16)};
+    checkSend(transmit(epos2::kRpdo1SetpointMapping.encode(
+        canopen::rpdoId(0, config_.joints[joint].node_id), values)));
+}
+
+void CanExo::sendControl(int joint, std::uint16_t controlword, bool brake_released) noexcept {
+    const std::uint32_t values[2] = {controlword, brake_released ? epos2::kBrakeReleaseBit : 0u};
+    checkSend(transmit(
+        epos2::kRpdo2Mapping.encode(canopen::rpdoId(1, config_.joints[joint].node_id), values)));
 }
 
 // Sends and counts; no supervision (the safe state uses it too).
@@ -206,12 +320,17 @@ bool CanExo::checkSend(CanStatus status) noexcept {
 }
 
 void CanExo::enterSafeState(FaultCode code, const char* reason) noexcept {
-    // Zero current and amplifiers off ("shutdown"); the brakes engage with them.
+    // Category 0: the power stage off and the brake commanded on, on arrival (RPDO2); the
+    // synchronous setpoint at 0 mA too, so a later SYNC cannot bring the current back.
     if (state_ != HardwareState::Unconfigured) {
         for (int j = 0; j < kJoints; ++j) {
-            const std::uint32_t values[2] = {cia402::kShutdown, 0};
-            transmit(
-                epos2::kRpdo1Mapping.encode(canopen::rpdoId(0, config_.joints[j].node_id), values));
+            const std::uint32_t control[2] = {cia402::kShutdown, 0u};
+            transmit(epos2::kRpdo2Mapping.encode(canopen::rpdoId(1, config_.joints[j].node_id),
+                                                 control));
+            const std::uint32_t setpoint[1] = {0u};
+            transmit(epos2::kRpdo1SetpointMapping.encode(
+                canopen::rpdoId(0, config_.joints[j].node_id), setpoint));
+            channels_[j].phase = Phase::Off;
         }
     }
     if (code == FaultCode::None) {

@@ -33,6 +33,7 @@ struct CanMaster {
 // Fills what both CAN backends share.
 void exposeMaster(HardwareBackend& b, CanMaster& master) {
     b.hardware = &master.exo;
+    b.can = &master.exo;
     if (master.recorder) b.frames = &master.recorder->ring();
     b.can_counters = [m = &master] { return m->counters(); };
 }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/hardware/exo_hardware.h"
@@ -22,11 +23,17 @@ struct HardwareBackendOptions {
     DriveConfig drives;                   // CAN backends: nodes, units, supervision
     bool record_frames = false;           // CAN backends: fill `frames`
     std::size_t ring_capacity = 1 << 16;  // frames between two drains
+    // can-emulated: the arm's posture when the emulated drives power up (none: the paper's
+    // rest posture).
+    std::optional<Vec2> power_on_posture;
 };
+
+class CanExo;
 
 struct HardwareBackend {
     std::shared_ptr<void> owner;  // keeps the bus, drives and hardware alive
     ExoHardware* hardware = nullptr;
+    CanExo* can = nullptr;  // the CAN backends: the master itself (commissioning, identities)
     FaultInjector* injector = nullptr;  // can-emulated only
     CanFrameRing* frames = nullptr;     // when recording
     std::string interface_name;         // for the candump log

@@ -1,6 +1,9 @@
 # The Qt-free application layer, shared by the CLI and the GUI (no Qt anywhere below here).
 # session/: resolving a run, the hardware behind it, running a (recorded) session.
 add_subdirectory(session)
+# device/: commissioning a device with no patient attached (the direction check, the drives'
+# homing, the move to rest); part of exorehab_services, since `--home` runs it before a session.
+add_subdirectory(device)
 # report/: a stored session's data for its report and plots (loaders, digest, series).
 add_subdirectory(report)
 # accounts/: roles, passwords (Argon2id), logins and lock-outs, the permission check.

@@ -18,6 +18,20 @@ services::SessionOptions RunOptions::session(const std::string& command, bool re
     s.realtime = realtime;
     s.injections = injections;
     s.csv_path = csv_path;
+    s.home = home;
+    if (!power_on_posture.empty()) {
+        if (backend != "can-emulated") {
+            throw std::invalid_argument(
+                "--power-on-posture: only the emulated drives (--backend can-emulated) power up "
+                "where they are told; a real arm is where it is");
+        }
+        s.power_on_posture = Vec2(power_on_posture[0], power_on_posture[1]);
+    }
+    if (home && backend == "sim") {
+        throw std::invalid_argument(
+            "--home: the simulator needs no homing (its angles are absolute); it homes the CAN "
+            "drives: --backend can-emulated or can:IFACE");
+    }
     return s;
 }
 
@@ -111,7 +125,15 @@ void addBackendOptions(CLI::App& cmd, RunOptions& o) {
                    "those of the plant; see resources/config/drives.yaml)");
     cmd.add_option("--inject", o.injections,
                    "NAME@SECONDS: estop, nan, or a backend fault (can-emulated: heartbeat-loss, "
-                   "emcy-overcurrent, ...); repeatable");
+                   "emcy-overcurrent, power-cycle, ...); repeatable");
+    cmd.add_flag("--home", o.home,
+                 "CAN backends: commission the drives first, in the same process (the direction "
+                 "check, homing, the move to the rest posture), as `device home` does; with no "
+                 "patient attached");
+    cmd.add_option("--power-on-posture", o.power_on_posture,
+                   "can-emulated: SHOULDER ELBOW, rad: where the emulated arm is when its drives "
+                   "power up (default the paper's rest posture 0 0.785)")
+        ->expected(2);
 }
 
 void loadWeightsFile(Controller& controller, const std::string& path) {

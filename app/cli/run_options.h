@@ -24,6 +24,8 @@ struct RunOptions {
     std::string can_log_path;
     std::string drives_path;
     std::vector<std::string> injections;
+    bool home = false;                     // --home: commission the CAN drives first
+    std::vector<double> power_on_posture;  // --power-on-posture SHOULDER ELBOW (can-emulated)
 
     services::SessionOptions session(const std::string& command, bool realtime) const;
 };
@@ -40,7 +42,7 @@ void addSimulationOptions(CLI::App& cmd, RunOptions& o);
 void addPlantOptions(CLI::App& cmd, services::RunRequest& request);
 // --rom-shoulder MIN MAX, --rom-elbow MIN MAX (rad): the subject's range (`simulate`, `run`).
 void addRangeOfMotionOptions(CLI::App& cmd, services::RunRequest& request);
-// --backend, --can-log, --drives, --inject (`simulate` and `run`).
+// --backend, --can-log, --drives, --inject, --home, --power-on-posture (`simulate` and `run`).
 void addBackendOptions(CLI::App& cmd, RunOptions& o);
 
 // --weights-in FILE into the controller (a no-op for an empty path); throws naming the file.

@@ -33,7 +33,7 @@ void requireGapBelowDriveTimeout(const SafetyLimits& safety, const std::string& 
 
 SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& run,
                                   std::uint64_t seed, const std::string& drives_path,
-                                  bool record_frames) {
+                                  bool record_frames, const std::optional<Vec2>& power_on_posture) {
     hal::HardwareBackendOptions b;
     b.name = name;
     b.drives = sessionDriveConfig(run, drives_path);
@@ -43,6 +43,7 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
             "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");
     }
     const Vec2 start = run.line_trajectory ? LineTrajectory().start() : startPosition(run.exercise);
+    b.power_on_posture = power_on_posture;
     return hal::makeHardwareBackend(b, run.plant, run.config.period, seed, start);
 }
 

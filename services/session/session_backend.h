@@ -2,6 +2,7 @@
 // The hardware a session runs against, chosen by --backend, and the fault injections
 // of --inject NAME@SECONDS resolved against it.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,12 @@ using SessionBackend = hal::HardwareBackend;
 // drives_path: a drive config instead of the plant's defaults; record_frames: keep every
 // CAN frame for --can-log (CAN backends only). Throws std::invalid_argument for an
 // unknown backend, std::runtime_error when the transport cannot be opened.
+// power_on_posture: can-emulated, where the arm is when the emulated drives power up (rad;
+// none: the paper's rest posture).
 SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& run,
                                   std::uint64_t seed, const std::string& drives_path = "",
-                                  bool record_frames = false);
+                                  bool record_frames = false,
+                                  const std::optional<Vec2>& power_on_posture = std::nullopt);
 
 // The drives' config a CAN backend uses: the plant's, or `drives_path` over it.
 hal::DriveConfig sessionDriveConfig(const ResolvedRun& run, const std::string& drives_path);

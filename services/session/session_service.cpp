@@ -1,12 +1,16 @@
 #include "services/session/session_service.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <thread>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/runtime/session_runner.h"
+#include "hal/can_exo.h"
+#include "services/device/commissioning.h"
 #include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_consumers.h"
@@ -17,6 +21,7 @@ namespace {
 
 // Everything a session is made of, built (and checked) before anything moves.
 struct Assembly {
+    bool home = false;  // --home: commission the device first
     SessionParams params;
     hal::HardwareBackend backend;
     InjectionPlan plan;
@@ -28,6 +33,7 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
                   SessionListener* listener) {
     requirePacedForRealHardware(o.backend, o.realtime, o.command);
     Assembly a;
+    a.home = o.home;
     a.params = run.config_file.session;
     a.params.safety.range_of_motion = run.range_of_motion;
     a.params.realtime = o.realtime;
@@ -41,8 +47,10 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     }
     // Checked before the bus is opened.
     requireGapBelowDriveTimeout(a.params.safety, o.backend, sessionDriveConfig(run, o.drives_path));
-    a.backend =
-        makeSessionBackend(o.backend, run, run.seed, o.drives_path, !o.can_log_path.empty());
+    a.backend = o.station_backend ? *o.station_backend
+                                  : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
+                                                       !o.can_log_path.empty(), o.power_on_posture);
+    if (a.backend.can != nullptr) a.backend.can->setExpectedSerials(o.expected_serials);
     a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
     a.trajectory = makeRunTrajectory(run);
     ConsumerOptions c;
@@ -57,6 +65,22 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     c.can_log_path = o.can_log_path;
     a.consumers = std::make_unique<SessionConsumers>(c, a.backend, listener);
     return a;
+}
+
+// --home: the device commissioned on the session's own drives, with no patient (the subject's
+// run, without the subject), before the session itself.
+CommissioningRecord commission(Assembly& a, const ResolvedRun& run, SessionControl& control) {
+    ResolvedRun device = run;
+    device.subject = parseSubject("exo");
+    device.plant.subject = device.subject;
+    CommissioningOptions options;
+    options.realtime = a.params.realtime;
+    CommissioningRecord record = commissionDevice(a.backend, device, options, control.mailbox());
+    if (!record.ok) throw std::runtime_error("--home: " + record.outcome);
+    for (const std::string& w : record.warnings) spdlog::warn("commissioning: {}", w);
+    spdlog::info("commissioning: homed; the arm at rest ({:.3f}, {:.3f}) rad",
+                 record.rest_posture[0], record.rest_posture[1]);
+    return record;
 }
 
 void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers) {
@@ -125,10 +149,13 @@ void runInline(SessionLoop& loop, SessionControl& control, TelemetryRing& teleme
 SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& controller,
                         SessionControl& control, TelemetryRing& telemetry, EventRing& events,
                         const db::SessionRecorder* recorder) {
+    std::optional<CommissioningRecord> report_commissioning;
+    if (a.home) report_commissioning = commission(a, run, control);
     const bool inline_run = !a.params.realtime && recorder == nullptr;
     if (inline_run) a.params.wait_for_consumers = false;  // it is its own consumer
     SessionLoop loop(*a.backend.hardware, controller, *a.trajectory, run.duration, a.params,
                      telemetry, events, control.mailbox(), a.backend.injector, a.plan);
+    loop.setHold(armHoldFor(run.plant, a.params.hold));
     SessionRunner runner(loop, a.params);
     const auto drain = [&] {
         if (recorder == nullptr) drainRings(telemetry, events, *a.consumers);
@@ -167,6 +194,7 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
     control.publishState(loop.state());
 
     SessionReport report;
+    report.commissioning = std::move(report_commissioning);
     report.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.loop = loop.result();
@@ -295,6 +323,12 @@ nlohmann::json SessionReport::toJson(const ResolvedRun& run, const SessionOption
     j["period_s"] = run.config.period;
     j["final_state"] = toString(loop.final_state);
     j["approach"] = {{"used", loop.approach_time > 0.0}, {"duration_s", loop.approach_time}};
+    j["hold"] = {{"used", loop.hold_used},
+                 {"released_at_s", std::isnan(loop.hold_released_at)
+                                       ? nlohmann::json(nullptr)
+                                       : nlohmann::json(loop.hold_released_at)}};
+    j["enable_time_s"] = loop.enable_time;
+    j["commissioning"] = commissioning ? commissioning->toJson() : nlohmann::json(nullptr);
     j["end_reason"] = end_reason;
     j["events"] = events;
     j["timing"] = timingJson(*this);

@@ -4,7 +4,9 @@
 // or free-running as fast as the consumers allow), the consumers drained at one rate,
 // a smooth stop when recording fails, the result. Blocking: the GUI calls it from a
 // worker thread and follows it through SessionControl and a SessionListener.
+#include <array>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,8 @@
 #include "db/database.h"
 #include "db/impedance_repository.h"
 #include "db/session_recording.h"
+#include "hal/hardware_backend.h"
+#include "services/device/commissioning.h"
 #include "services/session/impedance_not_estimated.h"
 #include "services/session/run_request.h"
 #include "services/session/session_control.h"
@@ -42,6 +46,17 @@ struct SessionOptions {
     // Who runs a recorded session (accounts::auditUser of the logged-in actor): its row and
     // its audit rows name them.
     db::AuditUser user;
+    // CAN backends: commission the device first on the same drives (the direction check, the
+    // homing, the move to rest: services/device/commissioning.h), as `--home` asks.
+    bool home = false;
+    // can-emulated: where the emulated arm is when its drives power up (rad); none: the
+    // paper's rest posture.
+    std::optional<Vec2> power_on_posture;
+    // A backend the caller holds (the GUI's bench, commissioning's move to rest) instead of a
+    // new one; its hardware is configured again by the session.
+    std::shared_ptr<hal::HardwareBackend> station_backend;
+    // can:IFACE: the commissioned drives' serial numbers (0: not checked).
+    std::array<std::uint32_t, kJoints> expected_serials{};
 };
 
 struct SessionReport {
@@ -57,6 +72,7 @@ struct SessionReport {
     std::string realtime_setup;
     std::string end_reason;  // in plain words (English)
     db::EndCause end_cause;  // the same as data, for the GUI and the reports to word
+    std::optional<CommissioningRecord> commissioning;  // --home: what the homing found
 
     bool aborted() const noexcept { return loop.aborted; }
     // The run's JSON: the summary keys, final_state, events, timing, can, ...

@@ -294,7 +294,9 @@ TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     ForgetfulDrive drive(net);
     canopen::SdoClient sdo(master, 1);
     try {
-        epos2::configureDrive(sdo, {10, 127, 50});
+        epos2::DriveSetup setup;
+        setup.heartbeat = {10, 127, 50};
+        epos2::configureDrive(sdo, setup);
         FAIL() << "accepted a drive that does not watch the master";
     } catch (const canopen::SdoError& e) {
         const std::string what = e.what();
