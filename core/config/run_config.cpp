@@ -110,7 +110,7 @@ void applyController(const YAML::Node& node, const YamlFields& f, RunConfig& con
 
 void applyJoint(const YAML::Node& node, const std::string& key, const YamlFields& f,
                 PlantParams& plant, int j) {
-    f.allowOnly(node, key, {"link", "actuator", "friction", "passive", "limits"});
+    f.allowOnly(node, key, {"link", "actuator", "friction", "passive", "limits", "stop"});
     if (const auto n = node["link"]) {
         const std::string k = key + ".link";
         f.allowOnly(n, k, {"mass", "com", "inertia_com", "length"});
@@ -156,6 +156,15 @@ void applyJoint(const YAML::Node& node, const std::string& key, const YamlFields
         f.read(n, k, "position_max", l.position_max);
         f.read(n, k, "velocity_max", l.velocity_max);
         f.read(n, k, "acceleration_max", l.acceleration_max);
+    }
+    if (const auto n = node["stop"]) {
+        const std::string k = key + ".stop";
+        f.allowOnly(n, k, {"position_min", "position_max", "stiffness", "damping"});
+        auto& s = plant.stops[j];
+        f.read(n, k, "position_min", s.position_min);
+        f.read(n, k, "position_max", s.position_max);
+        f.read(n, k, "stiffness", s.stiffness);
+        f.read(n, k, "damping", s.damping);
     }
 }
 

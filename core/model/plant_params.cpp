@@ -53,6 +53,14 @@ void PlantParams::validate() const {
         }
         requirePositive(l.velocity_max, "limits" + idx + ".velocity_max");
         requirePositive(l.acceleration_max, "limits" + idx + ".acceleration_max");
+        const auto& st = stops[j];
+        if (!(st.position_min < st.position_max)) {
+            throw std::invalid_argument(
+                fmt::format("plant.stops{}: position_min ({}) must be below position_max ({})", idx,
+                            st.position_min, st.position_max));
+        }
+        requireNonNegative(st.stiffness, "stops" + idx + ".stiffness");
+        requireNonNegative(st.damping, "stops" + idx + ".damping");
     }
     requirePositive(sensor.encoder_counts_per_motor_rev, "sensor.encoder_counts_per_motor_rev");
     requirePositive(sensor.velocity_filter_cutoff_hz, "sensor.velocity_filter_cutoff_hz");

@@ -64,6 +64,18 @@ struct JointLimits {
     bool operator==(const JointLimits&) const = default;
 };
 
+// The device's mechanical end stop of a joint: a stiff spring with a damper beyond each
+// end (one-sided: it pushes, never pulls), just outside the range of motion, so that
+// only a runaway or a homing against the stop reaches it (safety trips first).
+struct MechanicalStop {
+    double position_min = 0.0;  // rad
+    double position_max = 0.0;  // rad
+    double stiffness = 0.0;     // N m / rad, 0: no stop
+    double damping = 0.0;       // N m s / rad, while in contact
+
+    bool operator==(const MechanicalStop&) const = default;
+};
+
 struct SensorParams {
     double encoder_counts_per_motor_rev = 2000.0;  // 500-line encoder, quadrature
     double velocity_filter_cutoff_hz = 50.0;       // first-order low-pass on the difference
@@ -92,6 +104,9 @@ struct PlantParams {
     // Relaxed-joint torque of the subject (applied only when a subject wears the device).
     std::array<PassiveJoint, kJoints> passive{{{10.8, 0.76, 0.0}, {8.7, 0.61, 0.0}}};
     std::array<JointLimits, kJoints> limits{{{-0.5, 2.6, 2.0, 10.0}, {0.0, 2.4, 2.0, 10.0}}};
+    // 0.2 rad outside the range of motion: the safety margin (0.1 rad) trips first.
+    std::array<MechanicalStop, kJoints> stops{
+        {{-0.70, 2.80, 3000.0, 30.0}, {-0.20, 2.60, 3000.0, 30.0}}};
     SensorParams sensor;
     Disturbance disturbance;
     double gravity = 9.81;  // m/s^2

@@ -2,7 +2,11 @@
 // The simulated plant: a PlantDynamics (the exoskeleton + subject, or the payload arm
 // of seed 001) integrated by classical RK4 at a sub-step of the control period, the
 // torque held constant over the period (zero-order hold) after the actuators' torque
-// limits, plus the sensor model and a disturbance torque.
+// limits, plus the sensor model and a disturbance torque. The exoskeleton's mechanical
+// stops (PlantParams::stops) push back as stiff springs inside every RK4 evaluation; a
+// braked joint is held where it is while the other moves (its acceleration with the
+// braked joint's held at zero).
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -29,6 +33,9 @@ class Simulator {
     Vec2 step(const Vec2& u_command) noexcept;
     // The safe state: the brakes hold the joints where they are.
     void setBrake(bool engaged) noexcept;
+    // One joint's brake (each joint has its own).
+    void setBrake(int joint, bool engaged) noexcept;
+    bool braked(int joint) const noexcept { return braked_[joint]; }
 
     double time() const noexcept { return time_; }
     const Vec2& position() const noexcept { return q_; }
@@ -39,6 +46,8 @@ class Simulator {
 
   private:
     Vec2 disturbance(double t) const noexcept;
+    Vec2 stopTorque(const Vec2& q, const Vec2& dq) const noexcept;
+    Vec2 acceleration(const Vec2& q, const Vec2& dq, const Vec2& tau) const noexcept;
 
     std::shared_ptr<const PlantDynamics> dynamics_;  // immutable: copies may share it
     SensorModel sensor_;
@@ -46,8 +55,9 @@ class Simulator {
     Vec2 torque_limits_;
     double dt_;
     int substeps_;
+    std::array<MechanicalStop, kJoints> stops_{};  // stiffness 0: none (the payload arm)
     double time_ = 0.0;
-    bool braked_ = false;
+    std::array<bool, kJoints> braked_{};
     Vec2 q_ = Vec2::Zero();
     Vec2 dq_ = Vec2::Zero();
 };

@@ -47,12 +47,17 @@ plant:
     # Relaxed shoulder of the subject (only when a subject wears the exoskeleton).
     passive: {stiffness: 10.8, damping: 0.76, rest_angle: 0.0}
     limits: {position_min: -0.5, position_max: 2.6, velocity_max: 2.0, acceleration_max: 10.0}
+    # The mechanical end stops: stiff springs (one-sided, with damping while in contact)
+    # 0.2 rad outside the range of motion; the device's limit switches sit 0.06 rad inside
+    # them (hal/epos2/emulated_device.h). stiffness 0: no stop.
+    stop: {position_min: -0.70, position_max: 2.80, stiffness: 3000.0, damping: 30.0}
   elbow:
     link: {mass: 1.0, com: 0.12, inertia_com: 0.006, length: 0.28}
     actuator: {torque_constant: 0.0302, gear_ratio: 100.0, efficiency: 0.72, current_limit: 12.0, rotor_inertia: 1.34e-5}
     friction: {viscous: 0.2, coulomb: 0.4, smoothing_velocity: 0.01}
     passive: {stiffness: 8.7, damping: 0.61, rest_angle: 0.0}
     limits: {position_min: 0.0, position_max: 2.4, velocity_max: 2.0, acceleration_max: 10.0}
+    stop: {position_min: -0.20, position_max: 2.60, stiffness: 3000.0, damping: 30.0}
   sensor:
     encoder_counts_per_motor_rev: 2000.0   # 500 lines, quadrature
     velocity_filter_cutoff_hz: 50.0

@@ -17,6 +17,8 @@ PlantParams frictionless() {
         f.coulomb = 0.0;
     }
     for (auto& j : p.passive) j.damping = 0.0;
+    // The mechanical stops damp what runs into them (the free swing reaches the elbow's).
+    for (auto& s : p.stops) s.stiffness = s.damping = 0.0;
     return p;
 }
 

@@ -52,6 +52,20 @@ TEST(RunConfig, PartialFileKeepsTheOtherDefaults) {
     EXPECT_DOUBLE_EQ(c.plant.friction[0].coulomb, PlantParams{}.friction[0].coulomb);
 }
 
+TEST(RunConfig, ReadsTheMechanicalStops) {
+    RunConfig c;
+    applyRunConfig(YAML::Load("plant: {elbow: {stop: {position_max: 2.7, stiffness: 1500}}}\n"),
+                   "stops.yaml", c);
+    EXPECT_DOUBLE_EQ(c.plant.stops[1].position_max, 2.7);
+    EXPECT_DOUBLE_EQ(c.plant.stops[1].stiffness, 1500.0);
+    EXPECT_DOUBLE_EQ(c.plant.stops[1].position_min, PlantParams{}.stops[1].position_min);
+    EXPECT_TRUE(c.plant.stops[0] == PlantParams{}.stops[0]);
+    EXPECT_NE(configError("plant: {shoulder: {stop: {position_min: 3.0}}}").find("plant.stops[0]"),
+              std::string::npos);
+    EXPECT_NE(configError("plant: {shoulder: {stop: {stiff: 3.0}}}").find("stiffness"),
+              std::string::npos);
+}
+
 TEST(RunConfig, UnknownKeyNamesItTheLineAndTheKnownKeys) {
     const std::string e = configError("controller:\n  delta: 0.2\n  alpah: [1, 1]\n");
     EXPECT_NE(e.find("test.yaml:3"), std::string::npos) << e;

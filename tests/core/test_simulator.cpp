@@ -54,6 +54,59 @@ TEST(Simulator, BrakeHoldsTheJoints) {
     EXPECT_DOUBLE_EQ(sim.velocity().norm(), 0.0);
 }
 
+// A brake per joint: the braked joint stays put while the other moves under its torque.
+TEST(Simulator, OneJointsBrakeHoldsOnlyThatJoint) {
+    Simulator sim(PlantParams{}, parseSubject("exo"), 0.001, 1);
+    sim.reset(Vec2(0.6, 1.0), Vec2::Zero());
+    sim.setBrake(0, true);
+    EXPECT_TRUE(sim.braked(0));
+    EXPECT_FALSE(sim.braked(1));
+    for (int k = 0; k < 200; ++k) sim.step(Vec2(5.0, 0.0));
+    EXPECT_DOUBLE_EQ(sim.position()[0], 0.6);
+    EXPECT_EQ(sim.velocity()[0], 0.0);
+    EXPECT_LT(sim.position()[1], 0.95) << "the free elbow falls under gravity";
+    sim.setBrake(0, false);
+    sim.setBrake(1, true);
+    const double elbow = sim.position()[1];
+    for (int k = 0; k < 200; ++k) sim.step(Vec2(5.0, 0.0));
+    EXPECT_GT(sim.position()[0], 0.6) << "the released shoulder follows its torque";
+    EXPECT_DOUBLE_EQ(sim.position()[1], elbow);
+}
+
+// The mechanical stops are stiff springs just outside the range of motion: a joint driven
+// into one stops a few hundredths of a radian inside it, and comes back out when let go.
+TEST(Simulator, MechanicalStopsHoldAJointDrivenIntoThem) {
+    const PlantParams plant;
+    Simulator sim(plant, parseSubject("exo"), 0.001, 1);
+    sim.reset(Vec2(2.5, 1.0), Vec2::Zero());
+    for (int k = 0; k < 3000; ++k) sim.step(Vec2(30.0, -20.0));
+    const double shoulder_in = sim.position()[0] - plant.stops[0].position_max;
+    const double elbow_in = plant.stops[1].position_min - sim.position()[1];
+    EXPECT_GT(shoulder_in, 0.0);
+    EXPECT_LT(shoulder_in, 30.0 / 3000.0 * 1.5);  // about torque / stiffness
+    EXPECT_GT(elbow_in, 0.0);
+    EXPECT_LT(elbow_in, 20.0 / 3000.0 * 1.5);
+    EXPECT_LT(sim.velocity().norm(), 1e-3) << "damped: at rest against the stops";
+    for (int k = 0; k < 500; ++k) sim.step(Vec2::Zero());
+    EXPECT_LT(sim.position()[0], plant.stops[0].position_max + 1e-4) << "pushed back out";
+}
+
+// Away from the stops the trajectory is bit for bit the one without stops.
+TEST(Simulator, StopsChangeNothingInsideTheRangeOfMotion) {
+    PlantParams none;
+    none.stops[0].stiffness = none.stops[1].stiffness = 0.0;
+    Simulator a(PlantParams{}, parseSubject("s1"), 0.001, 1);
+    Simulator b(none, parseSubject("s1"), 0.001, 1);
+    a.reset(Vec2(1.0, 0.2), Vec2::Zero());
+    b.reset(Vec2(1.0, 0.2), Vec2::Zero());
+    for (int k = 0; k < 2000; ++k) {
+        a.step(Vec2(2.0, 1.0));
+        b.step(Vec2(2.0, 1.0));
+    }
+    EXPECT_EQ(a.position(), b.position());
+    EXPECT_EQ(a.velocity(), b.velocity());
+}
+
 TEST(SensorModel, QuantizesAndEstimatesVelocity) {
     const PlantParams plant;
     SensorModel sensor(plant, 0.001, 1);
