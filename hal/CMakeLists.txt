@@ -4,6 +4,8 @@ add_library(exorehab_hal STATIC
   clock/monotonic_clock.cpp
   can/socket_can_bus.cpp
   can/virtual_can_bus.cpp
+  can/virtual_can_wire.cpp
+  can/can_bit_timing.cpp
   can/candump_log.cpp
   can/interface_lock.cpp
   canopen/pdo_mapping.cpp

@@ -1,20 +1,37 @@
 #pragma once
 // An in-process CAN bus: several endpoints, every frame one endpoint sends is delivered
-// to all the others (subject to their filters), in one global order. Deterministic and
-// thread-free: an endpoint that has a responder attached (a drive emulator) is served
-// synchronously by pump(), which the other endpoints call when they wait for a frame
-// and their queue is empty. Errors can be injected: bus-off, dropped or delayed frames.
-// Frames are stamped on the network's clock when they are queued. On a ManualClock a
-// receive() that finds nothing (after pumping) moves the clock to its deadline: nothing
-// arrives by waiting, but the wait takes its time, so SDO timeouts end. Not thread-safe:
-// one thread drives the whole network.
+// to all the others (subject to their filters). Thread-free and deterministic: an
+// endpoint with a responder attached (a drive emulator) is served synchronously, from
+// the other endpoints' receive(). Errors can be injected: bus-off, dropped or delayed
+// frames. Not thread-safe: one thread drives the whole network.
+//
+// Timed (on a ManualClock with a bitrate, the default 1 Mbit/s): the network is a
+// discrete-event simulation on that clock. A sent frame waits for the wire, from its
+// send time on; the wire carries one frame at a time, the lowest identifier of those
+// waiting winning arbitration, for its length in bits with its actual bit stuffing
+// (can_bit_timing.h); the frame is receivable, and stamped, at its last bit. Responders
+// handle each frame at its arrival time and may ask for timed work (their own timers:
+// a drive's TPDOs after its processing time, its heartbeat). A receive() with a deadline
+// runs the simulation until a frame for it arrives (the clock is then at the frame's
+// arrival) or the deadline passes (the clock is then at the deadline): nothing arrives
+// by waiting, but the wait takes its time. A poll (deadline in the past) brings the
+// simulation up to the clock's now. A clock moved ahead by hand (a stalled loop) is
+// caught up in time order at the next receive: what the drives did meanwhile happens
+// at its own times.
+//
+// Untimed (CLOCK_MONOTONIC, or bitrate 0): a frame is delivered to the other endpoints
+// when it is sent, stamped with the clock's now; responders are served by pump(), which
+// a receiving endpoint with an empty queue calls; a ManualClock moves to a receive's
+// deadline when nothing came.
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "hal/can/can_bit_timing.h"
 #include "hal/can/can_bus.h"
+#include "hal/can/virtual_can_wire.h"
 #include "hal/clock/manual_clock.h"
 
 namespace exo::hal {
@@ -27,6 +44,19 @@ class CanResponder {
     virtual ~CanResponder() = default;
     // Handles at most one received frame; false when there was none.
     virtual bool serviceOneFrame() noexcept = 0;
+    // Timed networks: when the responder next has work of its own (kNever: none), and
+    // that work, called at that time (the network's event time; the clock may be ahead).
+    // onTimer(t) must move nextTimerTime() past t.
+    virtual double nextTimerTime() const noexcept { return kNever; }
+    virtual void onTimer(double /*time*/) noexcept {}
+};
+
+// Told of every frame an endpoint sends, before the network takes it (may move the
+// network's ManualClock: the frame is then sent at the new time).
+class CanTransmitObserver {
+  public:
+    virtual ~CanTransmitObserver() = default;
+    virtual void onTransmit(int endpoint, const CanFrame& frame) noexcept = 0;
 };
 
 class VirtualCanEndpoint final : public CanBus {
@@ -36,15 +66,17 @@ class VirtualCanEndpoint final : public CanBus {
     VirtualCanEndpoint(VirtualCanNetwork& network, int index) : network_(network), index_(index) {}
 
     CanStatus send(const CanFrame& frame) noexcept override;
-    // Polls; when the queue is empty it pumps the responders once, then polls again.
-    // The deadline is not waited for (nothing arrives by waiting); a ManualClock is
-    // moved to it when nothing came.
+    // See the network: timed, runs the bus until a frame arrives or the deadline;
+    // untimed, polls, pumping the responders when the queue is empty.
     CanStatus receive(CanFrame& frame, double deadline) noexcept override;
     void setFilters(const CanFilter* filters, int count) override;
     const CanBusCounters& counters() const noexcept override { return counters_; }
     const MonotonicClock& clock() const noexcept override;
 
     int queued() const noexcept { return count_; }
+    int index() const noexcept { return index_; }
+    // The network's time of the frame being handled (a responder's), else the clock's.
+    double now() const noexcept;
 
   private:
     friend class VirtualCanNetwork;
@@ -53,7 +85,7 @@ class VirtualCanEndpoint final : public CanBus {
         std::uint64_t sequence = 0;
     };
     bool accepts(const CanFrame& frame) const noexcept;
-    void enqueue(const CanFrame& frame, std::uint64_t sequence) noexcept;
+    void enqueue(const CanFrame& frame, std::uint64_t sequence, double stamp) noexcept;
     bool pop(CanFrame& frame) noexcept;
     std::uint64_t headSequence() const noexcept { return slots_[head_].sequence; }
 
@@ -72,10 +104,14 @@ class VirtualCanNetwork {
   public:
     static constexpr int kMaxDelayed = 32;
 
-    // On CLOCK_MONOTONIC.
+    // On CLOCK_MONOTONIC, untimed.
     VirtualCanNetwork() = default;
-    // On `clock` (it must outlive the network), which receive() moves to its deadlines.
-    explicit VirtualCanNetwork(ManualClock& clock) noexcept : clock_(&clock), manual_(&clock) {}
+    // On `clock` (it must outlive the network), timed at `bitrate` bit/s (0: untimed).
+    explicit VirtualCanNetwork(ManualClock& clock, double bitrate = kDefaultCanBitrate) noexcept
+        : clock_(&clock),
+          manual_(&clock),
+          wire_(bitrate > 0.0 ? bitrate : 1.0),
+          timed_(bitrate > 0.0) {}
     VirtualCanNetwork(const VirtualCanNetwork&) = delete;
     VirtualCanNetwork& operator=(const VirtualCanNetwork&) = delete;
 
@@ -83,9 +119,12 @@ class VirtualCanNetwork {
     VirtualCanEndpoint& addEndpoint();
     // `responder` serves `endpoint` when the network is pumped.
     void attachResponder(VirtualCanEndpoint& endpoint, CanResponder& responder);
+    // One observer of every send (nullptr: none).
+    void setTransmitObserver(CanTransmitObserver* observer) noexcept { observer_ = observer; }
 
-    // Serves every responder, in the global order of the frames they have queued,
-    // until all their queues are empty. Re-entrant calls do nothing.
+    // Timed: runs the bus up to the clock's now. Untimed: serves every responder, in the
+    // global order of the frames they have queued, until their queues are empty.
+    // Re-entrant calls do nothing.
     void pump() noexcept;
 
     // Injected errors. While bus-off every send() and receive() returns BusOff.
@@ -97,6 +136,14 @@ class VirtualCanNetwork {
     void delayFrames(std::uint32_t match, std::uint32_t mask, int count, int frames_later) noexcept;
     std::uint64_t framesSent() const noexcept { return sequence_; }
     const MonotonicClock& clock() const noexcept { return *clock_; }
+
+    bool timed() const noexcept { return timed_; }
+    double bitrate() const noexcept { return timed_ ? wire_.bitrate() : 0.0; }
+    // Timed: seconds the wire was occupied and bits sent, since construction.
+    double wireBusySeconds() const noexcept { return wire_.busySeconds(); }
+    std::uint64_t wireBits() const noexcept { return wire_.bits(); }
+    // Timed: the time the simulation has reached (<= the clock's now).
+    double simulatedTime() const noexcept { return sim_time_; }
 
   private:
     friend class VirtualCanEndpoint;
@@ -115,12 +162,24 @@ class VirtualCanNetwork {
         int frames_left = 0;
     };
     CanStatus transmit(int sender, const CanFrame& frame) noexcept;
-    void deliver(int sender, const CanFrame& frame) noexcept;
-    void releaseDelayed() noexcept;
+    void deliver(int sender, const CanFrame& frame, double stamp) noexcept;
+    void releaseDelayed(double time) noexcept;
+    void putOnWire(int sender, const CanFrame& frame, double time) noexcept;
+    double sendTime() const noexcept;
+    // Timed: the simulation up to `until`; stops early once `waiting` has a frame.
+    void runUntil(double until, const VirtualCanEndpoint* waiting) noexcept;
+    void serveResponders() noexcept;
+    CanResponder* nextTimer(double& time) const noexcept;
 
     std::vector<std::unique_ptr<VirtualCanEndpoint>> endpoints_;
     const MonotonicClock* clock_ = &systemMonotonicClock();
     ManualClock* manual_ = nullptr;
+    CanTransmitObserver* observer_ = nullptr;
+    VirtualCanWire wire_{1.0};
+    bool timed_ = false;
+    bool simulating_ = false;  // inside runUntil(): sends happen at event_time_
+    double sim_time_ = -kNever;
+    double event_time_ = 0.0;
     bool bus_off_ = false;
     bool pumping_ = false;
     std::uint64_t sequence_ = 0;

@@ -13,6 +13,8 @@ add_executable(exorehab_hal_tests
   test_emulator_log.cpp
   test_interface_lock.cpp
   test_other_master.cpp
+  test_can_bit_timing.cpp
+  test_virtual_can_timing.cpp
 )
 target_link_libraries(exorehab_hal_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_hal_tests
