@@ -20,8 +20,12 @@ add_library(exorehab_hal STATIC
   epos2/drive_config.cpp
   epos2/epos2_setup.cpp
   epos2/epos2_object_dictionary.cpp
+  epos2/epos2_device_objects.cpp
+  epos2/epos2_homing.cpp
   epos2/emulated_plant.cpp
   epos2/epos2_emulator.cpp
+  epos2/epos2_emulator_pdo.cpp
+  epos2/epos2_emulator_drive.cpp
   epos2/emulated_drives.cpp
   epos2/emulator_log.cpp
   epos2/socket_can_drives.cpp

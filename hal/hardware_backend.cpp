@@ -39,8 +39,8 @@ void exposeMaster(HardwareBackend& b, CanMaster& master) {
 
 struct EmulatedSetup {
     EmulatedSetup(const HardwareBackendOptions& o, const PlantParams& plant,
-                  const SubjectSpec& subject, double dt, std::uint64_t seed, const Vec2& start)
-        : drives(plant, subject, dt, seed, start, o.drives),
+                  const SubjectSpec& subject, double dt, std::uint64_t seed)
+        : drives(plant, subject, dt, seed, o.device, o.drives),
           injector(drives),
           master(drives.masterBus(), o, dt, "the virtual bus") {}
     EmulatedDrives drives;
@@ -77,8 +77,7 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
             o.name));
     }
     if (o.name == "can-emulated") {
-        auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed,
-                                                     start_position);
+        auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed);
         exposeMaster(b, setup->master);
         b.injector = &setup->injector;
         b.interface_name = o.drives.log_interface;

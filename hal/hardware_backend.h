@@ -14,12 +14,14 @@
 #include "hal/can/can_counters.h"
 #include "hal/can/candump_log.h"
 #include "hal/epos2/drive_config.h"
+#include "hal/epos2/emulated_device.h"
 
 namespace exo::hal {
 
 struct HardwareBackendOptions {
     std::string name = "sim";
     DriveConfig drives;                   // CAN backends: nodes, units, supervision
+    EmulatedDevice device;                // can-emulated: the emulated bench's truth
     bool record_frames = false;           // CAN backends: fill `frames`
     std::size_t ring_capacity = 1 << 16;  // frames between two drains
 };
@@ -44,7 +46,9 @@ struct HardwareBackend {
 // machine throws std::runtime_error naming the holder, before the bus is opened; sim and
 // can-emulated take none (simulated sessions may run side by side). Clocks: can:IFACE
 // measures its CAN timeouts on CLOCK_MONOTONIC; can-emulated on the emulated drives' time
-// (one period per SYNC).
+// (frames take their bit time, a SYNC no sooner than a period after the last). The
+// can-emulated arm starts where options.device says it was at power-on, not at
+// `start_position` (sim only): the session starts where the arm is.
 HardwareBackend makeHardwareBackend(const HardwareBackendOptions& options, const PlantChoice& plant,
                                     double dt, std::uint64_t seed, const Vec2& start_position);
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -26,6 +27,8 @@ struct DriveEmulatorOptions {
     std::string drives_path;
     std::string log_path;
     services::RunRequest request;
+    std::vector<double> power_on_posture;  // rad, shoulder and elbow (empty: the default)
+    double processing_time_us = -1.0;      // < 0: the device's default
     bool realtime = false;
 };
 
@@ -78,10 +81,15 @@ void runDriveEmulator(const DriveEmulatorOptions& o) {
     hal::DriveConfig drives = hal::driveConfigFor(run.config.plant);
     if (!o.drives_path.empty()) drives = hal::loadDriveConfig(o.drives_path, drives);
     const double dt = run.config.period;
+    hal::EmulatedDevice device;
+    if (o.power_on_posture.size() == 2) {
+        device.power_on_posture = Vec2(o.power_on_posture[0], o.power_on_posture[1]);
+    }
+    if (o.processing_time_us >= 0.0) device.processing_time_s = o.processing_time_us * 1e-6;
     std::optional<hal::SocketCanDrives> bench_slot;
     try {
-        bench_slot.emplace(iface, run.plant.params, run.plant.subject, dt, run.seed,
-                           startPosition(run.exercise), drives);
+        bench_slot.emplace(iface, run.plant.params, run.plant.subject, dt, run.seed, device,
+                           drives);
     } catch (const std::runtime_error& e) {
         // The bus's own advice names the session's emulated backend: say how it applies here.
         throw std::runtime_error(fmt::format(
@@ -101,9 +109,11 @@ void runDriveEmulator(const DriveEmulatorOptions& o) {
     }
     log.comment(
         "exorehab drive-emulator on %s: shoulder node %d, elbow node %d, subject %s, "
-        "period %.4f s; the master's heartbeat (node %d) as the drives are told",
+        "period %.4f s; the master's heartbeat (node %d) as the drives are told; powered on at "
+        "q = (%.3f, %.3f) rad",
         iface.c_str(), drives.joints[0].node_id, drives.joints[1].node_id,
-        o.request.subject.c_str(), dt, drives.master_node_id);
+        o.request.subject.c_str(), dt, drives.master_node_id, device.power_on_posture[0],
+        device.power_on_posture[1]);
     log.comment("times: CLOCK_MONOTONIC seconds; torque: N m at the joints; %s", realtime.c_str());
     g_stop = false;
     installStopHandlers();
@@ -132,6 +142,12 @@ void addDriveEmulatorCommand(CLI::App& app) {
     cmd->add_option("--log", o->log_path,
                     "FILE: each drive's state changes, the master's heartbeats and the plant's "
                     "torque, with CLOCK_MONOTONIC times (default: standard output)");
+    cmd->add_option("--power-on-posture", o->power_on_posture,
+                    "SHOULDER ELBOW: where the arm is when the drives power on (rad; default "
+                    "0 0.785, the rest posture): their positions count from there")
+        ->expected(2);
+    cmd->add_option("--processing-time-us", o->processing_time_us,
+                    "the drives' SYNC-to-TPDO processing time (us; default 150)");
     cmd->add_flag("--realtime", o->realtime,
                   "SCHED_FIFO (priority 70, under the master's) and mlockall when permitted");
     cmd->callback([o] { runDriveEmulator(*o); });

@@ -26,6 +26,12 @@ class SdoServer {
     // The response to a request frame (addressed to 0x600 + node); false when the
     // frame is not an SDO request for this node.
     bool handle(const CanFrame& request, CanFrame& response) noexcept;
+    // Forgets a transfer in progress (the device was reset).
+    void reset() noexcept {
+        upload_size_ = 0;
+        upload_offset_ = -1;
+        toggle_ = false;
+    }
 
   private:
     int node_;

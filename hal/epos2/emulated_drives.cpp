@@ -5,25 +5,40 @@
 #include "hal/canopen/cob_id.h"
 
 namespace exo::hal {
+namespace {
 
-// Watches the SYNCs on its own endpoint: advances the emulated clock one period per
-// SYNC (after the drives have handled it: they see the SYNC at its own time) and sets
-// the network bus-off when due.
-class EmulatedDrives::SyncWatcher final : public CanResponder {
+EmulatedDevice deviceAt(const Vec2& posture) {
+    EmulatedDevice d;
+    d.power_on_posture = posture;
+    return d;
+}
+
+}  // namespace
+
+// Watches the SYNCs: as the master sends one, paces the emulated clock (timed network,
+// own clock: no sooner than a period after the last SYNC); as it arrives (after the
+// drives, which see it at its own time), advances an untimed network's own clock one
+// period and sets the network bus-off when due.
+class EmulatedDrives::SyncWatcher final : public CanResponder, public CanTransmitObserver {
   public:
-    SyncWatcher(EmulatedDrives& drives, VirtualCanEndpoint& endpoint, double dt,
-                ManualClock* advanced)
-        : drives_(drives), endpoint_(endpoint), dt_(dt), advanced_(advanced) {}
+    SyncWatcher(EmulatedDrives& drives, VirtualCanEndpoint& endpoint, double dt, ManualClock* own)
+        : drives_(drives), endpoint_(endpoint), dt_(dt), own_(own) {}
     void arm(double at) noexcept {
         at_ = at;
         armed_ = true;
+    }
+    void onTransmit(int, const CanFrame& f) noexcept override {
+        if (f.id != canopen::kSyncId || own_ == nullptr || !drives_.network_.timed()) return;
+        if (sent_ > 0) own_->advanceTo(last_sent_ + dt_);
+        last_sent_ = own_->now();
+        ++sent_;
     }
     bool serviceOneFrame() noexcept override {
         CanFrame f;
         if (endpoint_.receive(f, 0.0) != CanStatus::Ok) return false;
         if (f.id != canopen::kSyncId) return true;
         const double now = static_cast<double>(syncs_++) * dt_;
-        if (advanced_ != nullptr) advanced_->advance(dt_);
+        if (own_ != nullptr && !drives_.network_.timed()) own_->advance(dt_);
         if (armed_ && now >= at_ - 1e-9) {
             armed_ = false;
             drives_.inject(EmulatedFault::BusOff);
@@ -35,22 +50,26 @@ class EmulatedDrives::SyncWatcher final : public CanResponder {
     EmulatedDrives& drives_;
     VirtualCanEndpoint& endpoint_;
     double dt_;
-    ManualClock* advanced_;
+    ManualClock* own_;
     long syncs_ = 0;
+    long sent_ = 0;
+    double last_sent_ = 0.0;
     double at_ = 0.0;
     bool armed_ = false;
 };
 
 EmulatedDrives::EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
-                               std::uint64_t seed, const Vec2& initial_position,
+                               std::uint64_t seed, const EmulatedDevice& device,
                                const DriveConfig& drives, ManualClock* clock)
     : clock_(clock != nullptr ? clock : &own_clock_),
-      network_(*clock_),
-      plant_(plant, subject, dt, seed, initial_position) {
+      network_(*clock_, device.bitrate),
+      plant_(plant, subject, dt, seed, device) {
     master_ = &network_.addEndpoint();
     for (int j = 0; j < kJoints; ++j) {
         VirtualCanEndpoint& endpoint = network_.addEndpoint();
         drives_[j] = std::make_unique<Epos2Emulator>(endpoint, drives.joints[j].node_id, j, plant_);
+        // Untimed, a TPDO queued for later would wait for a frame that never comes.
+        drives_[j]->setProcessingTime(network_.timed() ? device.processing_time_s : 0.0);
         network_.attachResponder(endpoint, *drives_[j]);
     }
     VirtualCanEndpoint& watcher = network_.addEndpoint();
@@ -59,7 +78,13 @@ EmulatedDrives::EmulatedDrives(const PlantParams& plant, const SubjectSpec& subj
     watcher_ =
         std::make_unique<SyncWatcher>(*this, watcher, dt, clock != nullptr ? nullptr : &own_clock_);
     network_.attachResponder(watcher, *watcher_);
+    network_.setTransmitObserver(watcher_.get());
 }
+
+EmulatedDrives::EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
+                               std::uint64_t seed, const Vec2& power_on_posture,
+                               const DriveConfig& drives, ManualClock* clock)
+    : EmulatedDrives(plant, subject, dt, seed, deviceAt(power_on_posture), drives, clock) {}
 
 EmulatedDrives::~EmulatedDrives() = default;
 

@@ -1,16 +1,22 @@
 #pragma once
 // The `can-emulated` hardware: a virtual CAN network with the simulated plant behind
 // two emulated EPOS2 drives, and one free endpoint for the master (CanExo). Faults by
-// name go to a drive (all but bus-off) or to the network (bus-off).
-// Time: by default the network runs on its own ManualClock advanced one control period
-// per SYNC, the time of the emulated plant (the emulated world has no wall-clock
-// stalls). A test passes its own ManualClock and moves it itself, e.g. to stall the loop.
+// name go to a drive (all but bus-off) or to the network (bus-off). The EmulatedDevice
+// is the bench's truth: wiring, index, switches, brakes, processing time, the posture
+// at power-on and the bus's bitrate (frames take their bit time on the wire).
+// Time: by default the network runs on its own ManualClock, the time of the emulated
+// plant, which moves with the frames on the wire and the waits of the master's
+// receive(); and, as a paced loop would sleep until its next period, the master's SYNC
+// goes out no sooner than one control period after the one before (the clock jumps to
+// that time as the SYNC is sent). A test passes its own ManualClock and moves it
+// itself, e.g. to pace or stall the loop. Untimed (bitrate 0): one period per SYNC.
 #include <array>
 #include <memory>
 
 #include "hal/can/virtual_can_bus.h"
 #include "hal/clock/manual_clock.h"
 #include "hal/epos2/drive_config.h"
+#include "hal/epos2/emulated_device.h"
 #include "hal/epos2/emulated_fault.h"
 #include "hal/epos2/emulated_plant.h"
 #include "hal/epos2/epos2_emulator.h"
@@ -20,7 +26,11 @@ namespace exo::hal {
 class EmulatedDrives {
   public:
     EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
-                   std::uint64_t seed, const Vec2& initial_position, const DriveConfig& drives,
+                   std::uint64_t seed, const EmulatedDevice& device, const DriveConfig& drives,
+                   ManualClock* clock = nullptr);
+    // The default device, powered on at `power_on_posture`.
+    EmulatedDrives(const PlantParams& plant, const SubjectSpec& subject, double dt,
+                   std::uint64_t seed, const Vec2& power_on_posture, const DriveConfig& drives,
                    ManualClock* clock = nullptr);
     ~EmulatedDrives();
     EmulatedDrives(const EmulatedDrives&) = delete;

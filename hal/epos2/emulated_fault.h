@@ -15,12 +15,16 @@ enum class EmulatedFault {
     CorruptFrame,        // one cycle: TPDO1 with a wrong length and a frame on an unused COB-ID
     EncoderJump,         // the position jumps by a quarter turn of the joint
     BusOff,              // the bus goes bus-off (acts on the network, not on a drive)
+    PowerCycle,          // the drive loses its supply and boots again: position from 0,
+                         // home lost, its object dictionary at power-on, boot-up message
 };
 
 inline constexpr EmulatedFault kAllEmulatedFaults[] = {
     EmulatedFault::HeartbeatLoss, EmulatedFault::EmcyOverCurrent, EmulatedFault::EmcyFollowingError,
     EmulatedFault::DriveFault,    EmulatedFault::SyncSilence,     EmulatedFault::CorruptFrame,
-    EmulatedFault::EncoderJump,   EmulatedFault::BusOff};
+    EmulatedFault::EncoderJump,   EmulatedFault::BusOff,          EmulatedFault::PowerCycle};
+inline constexpr int kEmulatedFaultCount =
+    static_cast<int>(sizeof(kAllEmulatedFaults) / sizeof(kAllEmulatedFaults[0]));
 
 constexpr std::string_view faultName(EmulatedFault f) {
     switch (f) {
@@ -40,6 +44,8 @@ constexpr std::string_view faultName(EmulatedFault f) {
             return "encoder-jump";
         case EmulatedFault::BusOff:
             return "bus-off";
+        case EmulatedFault::PowerCycle:
+            return "power-cycle";
     }
     return "";
 }

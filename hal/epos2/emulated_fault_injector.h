@@ -24,7 +24,7 @@ class EmulatedFaultInjector final : public FaultInjector {
         return static_cast<int>(*fault) * kJoints + joint;
     }
     void inject(int fault_id) noexcept override {
-        if (fault_id < 0 || fault_id >= 8 * kJoints) return;
+        if (fault_id < 0 || fault_id >= kEmulatedFaultCount * kJoints) return;
         drives_.inject(static_cast<EmulatedFault>(fault_id / kJoints), fault_id % kJoints);
     }
 

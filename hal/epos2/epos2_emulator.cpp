@@ -1,7 +1,6 @@
 #include "hal/epos2/epos2_emulator.h"
 
-#include <cmath>
-#include <numbers>
+#include <algorithm>
 
 #include "hal/canopen/cob_id.h"
 #include "hal/canopen/emcy.h"
@@ -18,12 +17,25 @@ bool consumerEnabled(std::uint32_t entry) {
     return consumerNode(entry) >= 1 && consumerNode(entry) <= 127 && (entry & 0xFFFF) != 0;
 }
 
+// Error register: generic (bit 0), and bit 7 for the EPOS2's own 0xFFxx codes.
+constexpr std::uint8_t kManufacturerError = 0x80;
+
 }  // namespace
 
 Epos2Emulator::Epos2Emulator(CanBus& bus, int node_id, int joint, EmulatedPlant& plant)
-    : bus_(bus), node_(node_id), joint_(joint), plant_(plant), od_(node_id), sdo_(node_id, od_) {
+    : bus_(bus),
+      node_(node_id),
+      joint_(joint),
+      plant_(plant),
+      od_(node_id, plant.device(), joint),
+      sdo_(node_id, od_),
+      encoder_(plant.params().sensor.encoder_counts_per_motor_rev,
+               plant.device().joints[joint].index_angle),
+      processing_time_(plant.device().processing_time_s) {
     device_.powerUp();
     noted_state_ = device_.state();
+    encoder_.powerOn(plant_.motorAngle(joint_));
+    last_motor_angle_ = plant_.motorAngle(joint_);
     refreshValues();
 }
 
@@ -47,11 +59,25 @@ int Epos2Emulator::serviceAll() noexcept {
     return handled;
 }
 
-void Epos2Emulator::checkTimeouts() noexcept {
-    const double now = bus_.clock().now();
+void Epos2Emulator::checkTimeouts() noexcept { runTimers(bus_.clock().now()); }
+
+double Epos2Emulator::nextTimerTime() const noexcept {
+    double t = nextPdoTimer();
+    if (od_.heartbeat_producer_ms != 0 && !heartbeat_lost_) t = std::min(t, next_heartbeat_);
+    if (consumer_armed_) t = std::min(t, master_last_ + consumerTimeout(consumer_entry_));
+    return t;
+}
+
+void Epos2Emulator::onTimer(double time) noexcept { runTimers(time); }
+
+// Everything due by `now`, in the order a drive would do it: what it queued earlier
+// goes out first.
+void Epos2Emulator::runTimers(double now) noexcept {
     if (now > now_) now_ = now;
+    flushDue(now_);
     superviseMaster(now_);
     produceHeartbeat(now_);
+    if (nmt_ == canopen::NmtState::Operational) checkAsyncTpdos();
 }
 
 void Epos2Emulator::produceHeartbeat(double now) noexcept {
@@ -67,7 +93,7 @@ void Epos2Emulator::superviseMaster(double now) noexcept {
     consumer_armed_ = false;  // watching again from the next heartbeat
     if (device_.state() == cia402::State::Fault) return;
     device_.quickStop();
-    plant_.setTorqueEnabled(joint_, device_.torqueEnabled());
+    driveMotor();
     refreshValues();
     od_.error_register |= 0x10;  // communication error
     enterFault(canopen::kEmcyHeartbeatError, true);
@@ -88,9 +114,9 @@ void Epos2Emulator::noteState() noexcept {
 
 void Epos2Emulator::handle(const CanFrame& frame) noexcept {
     if (frame.error || frame.extended || frame.rtr) return;
-    if (frame.timestamp > now_) now_ = frame.timestamp;
-    // Did the master fall silent before this frame came? (A master back from a stall.)
-    superviseMaster(frame.timestamp);
+    // What fell due before this frame came happens first (a master back from a stall
+    // finds the drive faulted).
+    runTimers(frame.timestamp);
     if (frame.id == canopen::kNmtId) {
         onNmt(frame);
     } else if (frame.id == canopen::kSyncId) {
@@ -99,10 +125,7 @@ void Epos2Emulator::handle(const CanFrame& frame) noexcept {
         if (nmt_ == canopen::NmtState::Stopped) return;
         CanFrame response;
         if (sdo_.handle(frame, response)) send(response);
-        if (od_.controlword_written) {
-            od_.controlword_written = false;
-            applyControlword(od_.controlword);
-        }
+        afterWrite();
         if (od_.heartbeat_consumer != consumer_entry_) {  // a new entry: wait for a first one
             consumer_entry_ = od_.heartbeat_consumer;
             consumer_armed_ = false;
@@ -117,6 +140,7 @@ void Epos2Emulator::handle(const CanFrame& frame) noexcept {
 
 void Epos2Emulator::onNmt(const CanFrame& frame) noexcept {
     if (frame.dlc != 2 || (frame.data[1] != 0 && frame.data[1] != node_)) return;
+    const canopen::NmtState before = nmt_;
     switch (static_cast<canopen::NmtCommand>(frame.data[0])) {
         case canopen::NmtCommand::Start:
             nmt_ = canopen::NmtState::Operational;
@@ -128,45 +152,79 @@ void Epos2Emulator::onNmt(const CanFrame& frame) noexcept {
             nmt_ = canopen::NmtState::PreOperational;
             break;
         case canopen::NmtCommand::ResetNode:
+            // The firmware restarts: the application's state as at power-on, counting
+            // from here (the power stage off meanwhile).
+            resetApplication();
+            return;
         case canopen::NmtCommand::ResetCommunication:
-            nmt_ = canopen::NmtState::PreOperational;
+            resetCommunication();
             send(canopen::makeHeartbeatFrame(node_, canopen::NmtState::BootUp));
-            break;
+            return;
     }
     od_.pre_operational = nmt_ == canopen::NmtState::PreOperational;
+    if (nmt_ != before) {
+        // Event-driven TPDOs start afresh in operational (their first goes out at once);
+        // synchronous ones count SYNCs from here.
+        tpdo_state_ = {};
+        for (Latched& l : latched_) l.pending = false;
+        if (nmt_ == canopen::NmtState::Operational) checkAsyncTpdos();
+    }
 }
 
-void Epos2Emulator::applyControlword(std::uint16_t controlword) noexcept {
+// Everything a written object may change: the controlword's transition, the mode, the
+// outputs (the brake), the inputs' configuration, the motor's current.
+void Epos2Emulator::afterWrite() noexcept {
+    if (od_.mode != last_mode_) {
+        if (last_mode_ == epos2::kHomingMode) homing_.stop();
+        last_mode_ = od_.mode;
+    }
+    if (od_.controlword_written) {
+        od_.controlword_written = false;
+        applyControlword(od_.controlword);
+    } else {
+        driveMotor();
+        updateOutputs();
+        superviseInputs();
+        refreshValues();
+    }
+    if (nmt_ == canopen::NmtState::Operational) checkAsyncTpdos();
+}
+
+void Epos2Emulator::applyControlword(std::uint16_t cw) noexcept {
     const bool was_fault = device_.state() == cia402::State::Fault;
-    device_.onControlword(controlword);
+    device_.onControlword(cw);
     if (was_fault && device_.state() != cia402::State::Fault) {
         od_.error_register = 0;
         send(canopen::encodeEmcy(node_, 0x0000, 0));  // error reset
     }
-    plant_.setTorqueEnabled(joint_, device_.torqueEnabled() && od_.mode == epos2::kCurrentMode);
-    refreshValues();
-}
-
-void Epos2Emulator::onRpdo(const CanFrame& frame) noexcept {
-    for (const epos2::PdoParameters& p : od_.rpdo) {
-        if (!p.enabled() || frame.id != (p.cob_id & 0x7FF)) continue;
-        std::uint32_t values[canopen::PdoMapping::kMaxEntries];
-        if (!p.mapping.decode(frame, values)) {
-            send(canopen::encodeEmcy(node_, 0x8210, 0x11));  // PDO length error; not a fault
-            return;
+    const bool enabled = device_.state() == cia402::State::OperationEnabled;
+    if (od_.mode == epos2::kHomingMode && enabled) {
+        const bool start_edge = (cw & epos2::kControlHomingStart) != 0 &&
+                                (last_controlword_ & epos2::kControlHomingStart) == 0;
+        const bool start_dropped = (cw & epos2::kControlHomingStart) == 0 &&
+                                   (last_controlword_ & epos2::kControlHomingStart) != 0;
+        if ((cw & epos2::kControlHalt) != 0 || start_dropped) {
+            homing_.interrupt();
+        } else if (start_edge) {
+            referenced_ = false;  // a new homing: the old reference is gone
+            homing_.start(od_.homing, plant_.motorAngle(joint_));
         }
-        for (int i = 0; i < p.mapping.size(); ++i) od_.writeMapped(p.mapping.entry(i), values[i]);
-        od_.controlword_written = false;
-        applyControlword(od_.controlword);
-        plant_.setCurrent(joint_, od_.current_setpoint * 1e-3);
-        return;
     }
+    if (!enabled) homing_.stop();
+    last_controlword_ = cw;
+    driveMotor();
+    updateOutputs();
+    superviseInputs();
+    refreshValues();
 }
 
 void Epos2Emulator::enterFault(std::uint16_t emcy_code, bool send_emcy) noexcept {
     device_.raiseFault();
     od_.error_register |= 0x01;
-    plant_.setTorqueEnabled(joint_, false);
+    if ((emcy_code & 0xFF00) == 0xFF00) od_.error_register |= kManufacturerError;
+    homing_.stop();
+    driveMotor();
+    updateOutputs();  // ready/fault off: the brake's coil too
     if (send_emcy) send(canopen::encodeEmcy(node_, emcy_code, od_.error_register));
     refreshValues();
 }
@@ -196,11 +254,14 @@ void Epos2Emulator::inject(EmulatedFault fault) noexcept {
         case EmulatedFault::EncoderJump: {
             // A quarter turn of the joint, in motor encoder counts.
             const auto& a = plant_.params().actuators[joint_];
-            position_offset_ += static_cast<std::int32_t>(
-                plant_.params().sensor.encoder_counts_per_motor_rev * a.gear_ratio / 4.0);
+            encoder_.jump(static_cast<std::int64_t>(
+                plant_.params().sensor.encoder_counts_per_motor_rev * a.gear_ratio / 4.0));
             refreshValues();
             break;
         }
+        case EmulatedFault::PowerCycle:
+            resetApplication();
+            break;
         case EmulatedFault::BusOff:
             break;
     }
@@ -215,39 +276,47 @@ bool Epos2Emulator::schedule(EmulatedFault fault, double at) noexcept {
     return false;
 }
 
-void Epos2Emulator::refreshValues() noexcept {
-    const JointActuator& a = plant_.params().actuators[joint_];
-    const double counts_per_rad = plant_.params().sensor.encoder_counts_per_motor_rev *
-                                  a.gear_ratio / (2.0 * std::numbers::pi);
-    const double rpm_per_rad_s = a.gear_ratio * 60.0 / (2.0 * std::numbers::pi);
-    const Measurement& m = plant_.measured();
-    od_.values.statusword = device_.statusword();
-    od_.values.position =
-        static_cast<std::int32_t>(std::lround(m.q[joint_] * counts_per_rad)) + position_offset_;
-    od_.values.velocity = static_cast<std::int32_t>(std::lround(m.dq[joint_] * rpm_per_rad_s));
-    od_.values.current =
-        static_cast<std::int16_t>(std::lround(plant_.appliedCurrent(joint_) * 1000.0));
-    noteState();
+void Epos2Emulator::resetCommunication() noexcept {
+    od_.resetCommunication();
+    nmt_ = canopen::NmtState::PreOperational;
+    od_.pre_operational = true;
+    consumer_entry_ = 0;
+    consumer_armed_ = false;
+    next_heartbeat_ = 0.0;
+    tpdo_state_ = {};
+    latched_ = {};
+    for (Timed& t : transmit_) t.used = false;
+    sdo_.reset();
 }
 
-void Epos2Emulator::sendTpdos() noexcept {
-    for (int n = 0; n < 4; ++n) {
-        const epos2::PdoParameters& p = od_.tpdo[n];
-        if (!p.enabled() || p.transmission == 0 || p.transmission > 240) continue;
-        std::uint32_t values[canopen::PdoMapping::kMaxEntries]{};
-        for (int i = 0; i < p.mapping.size(); ++i) od_.readMapped(p.mapping.entry(i), values[i]);
-        CanFrame frame = p.mapping.encode(p.cob_id & 0x7FF, values);
-        if (corrupt_next_ && n == 0) {
-            frame.dlc = static_cast<std::uint8_t>(frame.dlc - 1);  // wrong length
-            CanFrame stray = frame;
-            stray.id = canopen::tpdoId(3, node_);  // TPDO4: not configured, unknown to the master
-            send(stray);
-        }
-        send(frame);
-    }
-    corrupt_next_ = false;
+// Supply lost and back (or the firmware restarted): power stage and outputs off at once,
+// the dictionary as at power-on, the CiA 402 machine from the start, counting from the
+// motor's angle now, no home; then the boot-up message, pre-operational.
+void Epos2Emulator::resetApplication() noexcept {
+    plant_.setTorqueEnabled(joint_, false, now_);
+    plant_.setMotorCurrent(joint_, 0.0, now_);
+    plant_.setBrakeCoil(joint_, false, now_);
+    od_ = epos2::Epos2ObjectDictionary(node_, plant_.device(), joint_);
+    resetCommunication();
+    device_.powerUp();
+    homing_.stop();
+    homing_current_ = 0.0;
+    referenced_ = false;
+    internal_limit_ = false;
+    last_controlword_ = 0;
+    last_mode_ = od_.mode;
+    heartbeat_lost_ = sync_silent_ = corrupt_next_ = false;
+    encoder_.powerOn(plant_.motorAngle(joint_));
+    last_motor_angle_ = plant_.motorAngle(joint_);
+    send(canopen::makeHeartbeatFrame(node_, canopen::NmtState::BootUp));
+    driveMotor();
+    updateOutputs();
+    refreshValues();
 }
 
+// At the SYNC: the plant moves on a period, the drive samples, supervises, answers with
+// the samples (after its processing time), then acts for the coming period: the homing
+// loop and the synchronous RPDOs received since the last SYNC.
 void Epos2Emulator::onSync() noexcept {
     ++syncs_;
     const double now = time();
@@ -257,13 +326,16 @@ void Epos2Emulator::onSync() noexcept {
             inject(s.fault);
         }
     }
-    plant_.onSync(syncs_);
+    plant_.onSync(syncs_, now_);
     refreshValues();
-    // The heartbeat runs on the bus's clock, as the master's consumer does, and goes out
-    // before the TPDOs: a master that stalled sees a live drive's heartbeat in the same
-    // cycle as its first TPDOs after the stall (a real drive's would already be queued).
-    produceHeartbeat(bus_.clock().now());
-    if (nmt_ == canopen::NmtState::Operational && !sync_silent_) sendTpdos();
+    superviseInputs();
+    const bool operational = nmt_ == canopen::NmtState::Operational;
+    if (operational && !sync_silent_) sendSyncTpdos();
+    stepHoming();
+    last_motor_angle_ = plant_.motorAngle(joint_);
+    if (operational) applyLatchedRpdos();
+    refreshValues();
+    if (operational) checkAsyncTpdos();
 }
 
 }  // namespace exo::hal

@@ -18,33 +18,93 @@ bool isValidMode(std::int8_t m) {
            m == -6;
 }
 
-bool tpdoMappable(std::uint16_t index) {
-    return index == kStatusword || index == kPositionActual || index == kVelocityActual ||
-           index == kCurrentActual || index == kModesOfOperationDisplay;
-}
-bool rpdoMappable(std::uint16_t index) {
-    return index == kControlword || index == kCurrentModeSetpoint || index == kModesOfOperation;
-}
+}  // namespace
 
-std::uint8_t bitsOf(std::uint16_t index) {
+int tpdoMappableBits(std::uint16_t index, std::uint8_t sub) noexcept {
     switch (index) {
+        case kStatusword:
+        case kCurrentActual:
+            return sub == 0 ? 16 : 0;
         case kPositionActual:
         case kVelocityActual:
-            return 32;
-        case kModesOfOperation:
+            return sub == 0 ? 32 : 0;
         case kModesOfOperationDisplay:
-            return 8;
+            return sub == 0 ? 8 : 0;
+        case kDigitalInputFunctionalities:
+            return sub == 1 ? 16 : 0;
         default:
-            return 16;
+            return 0;
     }
 }
 
-}  // namespace
+int rpdoMappableBits(std::uint16_t index, std::uint8_t sub) noexcept {
+    switch (index) {
+        case kControlword:
+        case kCurrentModeSetpoint:
+            return sub == 0 ? 16 : 0;
+        case kModesOfOperation:
+            return sub == 0 ? 8 : 0;
+        case kDigitalOutputFunctionalities:
+            return sub == 1 ? 16 : 0;
+        default:
+            return 0;
+    }
+}
 
-Epos2ObjectDictionary::Epos2ObjectDictionary(int node) : node_(node) {
+Epos2ObjectDictionary::Epos2ObjectDictionary(int node)
+    : Epos2ObjectDictionary(node, EmulatedDevice{}, node == 2 ? 1 : 0) {}
+
+Epos2ObjectDictionary::Epos2ObjectDictionary(int node, const EmulatedDevice& device, int joint)
+    : node_(node) {
+    resetCommunication();
+    serial_number = device.joints[joint].serial_number;
+    motor.continuous_current_ma = device.continuous_current_limit_ma;
+    motor.output_current_ma = device.output_current_limit_ma;
+    inputs.execution = device.input_execution_mask;
+}
+
+void Epos2ObjectDictionary::resetCommunication() noexcept {
     for (int n = 0; n < 4; ++n) {
-        rpdo[n].cob_id = canopen::rpdoId(n, node) | kPdoDisabled;
-        tpdo[n].cob_id = canopen::tpdoId(n, node) | kPdoDisabled;
+        rpdo[n] = PdoParameters{};
+        tpdo[n] = PdoParameters{};
+        rpdo[n].cob_id = canopen::rpdoId(n, node_) | kPdoDisabled;
+        tpdo[n].cob_id = canopen::tpdoId(n, node_) | kPdoDisabled;
+    }
+    heartbeat_producer_ms = 0;
+    heartbeat_consumer = 0;
+}
+
+std::uint32_t Epos2ObjectDictionary::readPdo(std::uint16_t index, std::uint8_t sub,
+                                             std::uint32_t& v, int& size) noexcept {
+    const bool rpdo_comm = index >= kRpdoCommunication && index < kRpdoCommunication + 4;
+    const bool rpdo_map = index >= kRpdoMapping && index < kRpdoMapping + 4;
+    const bool tpdo_map = index >= kTpdoMapping && index < kTpdoMapping + 4;
+    auto answer = [&](std::uint32_t value, int bytes) -> std::uint32_t {
+        v = value;
+        size = bytes;
+        return 0;
+    };
+    if (rpdo_map || tpdo_map) {
+        const PdoParameters& p = rpdo_map ? rpdo[index - kRpdoMapping] : tpdo[index - kTpdoMapping];
+        if (sub == 0) return answer(static_cast<std::uint32_t>(p.mapping.size()), 1);
+        if (sub > 8) return sdo::kAbortNoSubindex;
+        return answer(p.words[sub - 1], 4);
+    }
+    const PdoParameters& p =
+        rpdo_comm ? rpdo[index - kRpdoCommunication] : tpdo[index - kTpdoCommunication];
+    switch (sub) {
+        case 0:
+            return answer(rpdo_comm ? 2 : 5, 1);
+        case 1:
+            return answer(p.cob_id, 4);
+        case 2:
+            return answer(p.transmission, 1);
+        case 3:
+            return rpdo_comm ? sdo::kAbortNoSubindex : answer(p.inhibit_100us, 2);
+        case 5:
+            return rpdo_comm ? sdo::kAbortNoSubindex : answer(p.event_timer_ms, 2);
+        default:
+            return sdo::kAbortNoSubindex;
     }
 }
 
@@ -56,41 +116,10 @@ std::uint32_t Epos2ObjectDictionary::readValue(std::uint16_t index, std::uint8_t
         size = bytes;
         return 0;
     };
-    const bool rpdo_comm = index >= kRpdoCommunication && index < kRpdoCommunication + 4;
-    const bool tpdo_comm = index >= kTpdoCommunication && index < kTpdoCommunication + 4;
-    const bool rpdo_map = index >= kRpdoMapping && index < kRpdoMapping + 4;
-    const bool tpdo_map = index >= kTpdoMapping && index < kTpdoMapping + 4;
-    if (rpdo_comm || tpdo_comm) {
-        const PdoParameters& p =
-            rpdo_comm ? rpdo[index - kRpdoCommunication] : tpdo[index - kTpdoCommunication];
-        if (sub == 0) {
-            v = 2;
-            size = 1;
-            return 0;
-        }
-        if (sub == 1) {
-            v = p.cob_id;
-            size = 4;
-            return 0;
-        }
-        if (sub == 2) {
-            v = p.transmission;
-            size = 1;
-            return 0;
-        }
-        return sdo::kAbortNoSubindex;
-    }
-    if (rpdo_map || tpdo_map) {
-        const PdoParameters& p = rpdo_map ? rpdo[index - kRpdoMapping] : tpdo[index - kTpdoMapping];
-        if (sub == 0) {
-            v = static_cast<std::uint32_t>(p.mapping.size());
-            size = 1;
-            return 0;
-        }
-        if (sub > 8) return sdo::kAbortNoSubindex;
-        v = p.words[sub - 1];
-        size = 4;
-        return 0;
+    const unsigned base = index & 0xFF00u;
+    if ((index & 0xFFu) < 4 && (base == kRpdoCommunication || base == kRpdoMapping ||
+                                base == kTpdoCommunication || base == kTpdoMapping)) {
+        return readPdo(index, sub, v, size);
     }
     switch (index) {
         case kDeviceType:
@@ -128,7 +157,7 @@ std::uint32_t Epos2ObjectDictionary::readValue(std::uint16_t index, std::uint8_t
         case kCurrentActual:
             return scalar(static_cast<std::uint16_t>(values.current), 2);
         default:
-            return sdo::kAbortNoObject;
+            return readDevice(index, sub, v, size);
     }
 }
 
@@ -155,13 +184,21 @@ std::uint32_t Epos2ObjectDictionary::writePdo(std::array<PdoParameters, 4>& pdos
         if (sub == 0) return sdo::kAbortReadOnly;
         if (sub == 1) {
             if (size != 4) return sdo::kAbortLength;
-            // The node-id part of a predefined COB-ID cannot change while valid.
             p.cob_id = value;
             return 0;
         }
         if (sub == 2) {
             if (size != 1) return sdo::kAbortLength;
+            // 241..253 are reserved; 252/253 (RTR only) are not for RPDOs either.
+            if (value > 240 && value < 254) return sdo::kAbortValueRange;
             p.transmission = static_cast<std::uint8_t>(value);
+            return 0;
+        }
+        if (!receive && (sub == 3 || sub == 5)) {
+            if (size != 2) return sdo::kAbortLength;
+            // CiA 301: the inhibit time may not change while the PDO is valid.
+            if (sub == 3 && p.enabled()) return sdo::kAbortDeviceState;
+            (sub == 3 ? p.inhibit_100us : p.event_timer_ms) = static_cast<std::uint16_t>(value);
             return 0;
         }
         return sdo::kAbortNoSubindex;
@@ -183,8 +220,9 @@ std::uint32_t Epos2ObjectDictionary::writePdo(std::array<PdoParameters, 4>& pdos
     if (size != 4) return sdo::kAbortLength;
     if (p.mapping.size() != 0) return sdo::kAbortDeviceState;  // sub 0 must be 0 first
     const canopen::PdoEntry e = canopen::PdoEntry::fromMappingWord(value);
-    const bool mappable = receive ? rpdoMappable(e.index) : tpdoMappable(e.index);
-    if (!mappable || e.subindex != 0 || e.bits != bitsOf(e.index)) return sdo::kAbortNotMappable;
+    const int bits =
+        receive ? rpdoMappableBits(e.index, e.subindex) : tpdoMappableBits(e.index, e.subindex);
+    if (bits == 0 || e.bits != bits) return sdo::kAbortNotMappable;
     p.words[sub - 1] = value;
     return 0;
 }
@@ -193,6 +231,12 @@ std::uint32_t Epos2ObjectDictionary::write(std::uint16_t index, std::uint8_t sub
                                            const std::uint8_t* bytes, int size) noexcept {
     std::uint32_t value = 0;
     for (int b = 0; b < size && b < 4; ++b) value |= std::uint32_t{bytes[b]} << (8 * b);
+    if (size > 4) return sdo::kAbortLength;
+    return writeValue(index, sub, value, size);
+}
+
+std::uint32_t Epos2ObjectDictionary::writeValue(std::uint16_t index, std::uint8_t sub,
+                                                std::uint32_t value, int size) noexcept {
     auto expect = [&](int bytes_expected) -> std::uint32_t {
         if (sub != 0) return sdo::kAbortNoSubindex;
         return size == bytes_expected ? 0 : sdo::kAbortLength;
@@ -245,7 +289,7 @@ std::uint32_t Epos2ObjectDictionary::write(std::uint16_t index, std::uint8_t sub
         case kCurrentActual:
             return sdo::kAbortReadOnly;
         default:
-            return sdo::kAbortNoObject;
+            return writeDevice(index, sub, value, size);
     }
 }
 
@@ -255,9 +299,8 @@ bool Epos2ObjectDictionary::readMapped(const canopen::PdoEntry& e, std::uint32_t
 }
 
 bool Epos2ObjectDictionary::writeMapped(const canopen::PdoEntry& e, std::uint32_t raw) noexcept {
-    std::uint8_t bytes[4];
-    for (int b = 0; b < 4; ++b) bytes[b] = static_cast<std::uint8_t>(raw >> (8 * b));
-    return write(e.index, e.subindex, bytes, e.bits / 8) == 0;
+    const std::uint32_t value = e.bits >= 32 ? raw : raw & ((1u << e.bits) - 1u);
+    return writeValue(e.index, e.subindex, value, e.bits / 8) == 0;
 }
 
 }  // namespace exo::hal::epos2

@@ -63,6 +63,7 @@ inline constexpr std::int8_t kHomingCurrentThresholdPositiveAndIndex = -1;
 inline constexpr std::int8_t kHomingCurrentThresholdNegativeAndIndex = -2;
 inline constexpr std::int8_t kHomingIndexNegative = 33;
 inline constexpr std::int8_t kHomingIndexPositive = 34;
+inline constexpr std::int8_t kHomingActualPosition = 35;  // home = where the motor is
 
 // Digital input functionalities (0x2070 values; bit n of 0x2071 sub 1..4).
 inline constexpr std::uint16_t kInputFunctionNegativeLimitSwitch = 0;
@@ -91,6 +92,9 @@ inline constexpr std::uint16_t kControlHalt = 1u << 8;
 inline constexpr std::uint16_t kEmcyNegativeLimitSwitch = 0xFF06;
 inline constexpr std::uint16_t kEmcyPositiveLimitSwitch = 0xFF07;
 inline constexpr std::uint16_t kEmcySoftwarePositionLimit = 0xFF09;
+// PDO communication objects' sub-indices beyond COB-ID and type (TPDOs only).
+inline constexpr std::uint8_t kPdoInhibitTime = 3;  // UINT16, 100 us
+inline constexpr std::uint8_t kPdoEventTimer = 5;   // UINT16, ms (0: off)
 // Bit 31 of a PDO COB-ID entry: PDO not valid (disabled).
 inline constexpr std::uint32_t kPdoDisabled = 0x80000000u;
 // Transmission type 1: on every SYNC (TPDO) / applied at the next SYNC (RPDO).

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <cerrno>
 
 #include "hal/canopen/cob_id.h"
@@ -11,8 +12,8 @@ namespace exo::hal {
 
 SocketCanDrives::SocketCanDrives(const std::string& interface_name, const PlantParams& plant,
                                  const SubjectSpec& subject, double dt, std::uint64_t seed,
-                                 const Vec2& initial_position, const DriveConfig& drives)
-    : plant_(plant, subject, dt, seed, initial_position) {
+                                 const EmulatedDevice& device, const DriveConfig& drives)
+    : plant_(plant, subject, dt, seed, device) {
     drives.validate();
     for (int j = 0; j < kJoints; ++j) {
         const int node = drives.joints[j].node_id;
@@ -29,9 +30,7 @@ SocketCanDrives::SocketCanDrives(const std::string& interface_name, const PlantP
 
 Vec2 SocketCanDrives::plantTorque() const noexcept {
     Vec2 torque;
-    for (int j = 0; j < kJoints; ++j) {
-        torque[j] = plant_.appliedCurrent(j) * plant_.params().actuators[j].torquePerAmp();
-    }
+    for (int j = 0; j < kJoints; ++j) torque[j] = plant_.jointTorque(j);
     return torque;
 }
 
@@ -39,9 +38,15 @@ void SocketCanDrives::serve(const std::atomic<bool>& stop, EmulatorLog* log) {
     for (auto& drive : drives_) drive->setObserver(log);
     std::array<pollfd, kJoints> fds{};
     for (int j = 0; j < kJoints; ++j) fds[j] = {buses_[j]->fileDescriptor(), POLLIN, 0};
-    const timespec tick{0, 1'000'000};
+    const MonotonicClock& clock = systemMonotonicClock();
     while (!stop.load(std::memory_order_relaxed)) {
-        // EINTR (the stopping signal) just ends the wait.
+        // Until a frame, the next timer or a millisecond; EINTR (the stopping signal)
+        // just ends the wait.
+        double wait = 1e-3;
+        for (const auto& drive : drives_)
+            wait = std::min(wait, drive->nextTimerTime() - clock.now());
+        const long ns = wait <= 0.0 ? 0 : static_cast<long>(wait * 1e9);
+        const timespec tick{0, ns};
         ppoll(fds.data(), fds.size(), &tick, nullptr);
         for (auto& drive : drives_) drive->serviceAll();
         if (log != nullptr) log->noteTorque(plantTorque(), systemMonotonicClock().now());

@@ -4,10 +4,13 @@
 // (`run --backend can:IFACE`, the GUI) drives as it would the real bench. One socket per
 // drive, filtered by the kernel to NMT, SYNC, the drive's own COB-IDs and the master's
 // heartbeat. Time is the drives' own: CLOCK_MONOTONIC (the sockets' receive timestamps);
-// serve() wakes on a frame and at least every millisecond, so the heartbeat consumer's
-// timeout is seen within about a millisecond of falling due whether or not the master
-// sends anything. The plant advances one control period per SYNC, as on the in-process
-// bus (the drives sample and apply on SYNC).
+// serve() wakes on a frame, at the drives' next timer (the TPDOs their processing time
+// after a SYNC, the heartbeats) and at least every millisecond, so the heartbeat
+// consumer's timeout is seen within about a millisecond of falling due whether or not
+// the master sends anything. The plant advances one control period per SYNC, as on the
+// in-process bus (the drives sample and apply on SYNC). The EmulatedDevice is the
+// bench's truth (wiring, index, switches, brakes, processing time, power-on posture);
+// its bitrate is the interface's business, not ours.
 #include <array>
 #include <atomic>
 #include <memory>
@@ -26,7 +29,7 @@ class SocketCanDrives {
     // Throws std::runtime_error when the interface cannot be opened (the reason named).
     SocketCanDrives(const std::string& interface_name, const PlantParams& plant,
                     const SubjectSpec& subject, double dt, std::uint64_t seed,
-                    const Vec2& initial_position, const DriveConfig& drives);
+                    const EmulatedDevice& device, const DriveConfig& drives);
 
     // Serves the drives until `stop` is set (a signal handler may set it); every state
     // change, master heartbeat and the plant's torque go to `log` when given.

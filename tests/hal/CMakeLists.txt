@@ -15,6 +15,13 @@ add_executable(exorehab_hal_tests
   test_other_master.cpp
   test_can_bit_timing.cpp
   test_virtual_can_timing.cpp
+  test_epos2_encoder.cpp
+  test_epos2_pdo.cpp
+  test_epos2_digital_io.cpp
+  test_epos2_brake.cpp
+  test_epos2_homing.cpp
+  test_epos2_power_cycle.cpp
+  test_epos2_objects.cpp
 )
 target_link_libraries(exorehab_hal_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_hal_tests

@@ -13,6 +13,9 @@ namespace {
 
 using test::CanExoFixture;
 
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, FramesSentAndReceivedGrowEveryCycle) {
     ASSERT_TRUE(cycle());
     const CanCounters before = exo.counters();
@@ -27,6 +30,9 @@ TEST_F(CanExoFixture, FramesSentAndReceivedGrowEveryCycle) {
               0u);
 }
 
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, ACorruptFrameRaisesWrongLengthAndUnknown) {
     ASSERT_TRUE(cycle());
     drives.inject(EmulatedFault::CorruptFrame, 0);
@@ -36,6 +42,9 @@ TEST_F(CanExoFixture, ACorruptFrameRaisesWrongLengthAndUnknown) {
     EXPECT_EQ(exo.counters().missed_feedback, 1u);
 }
 
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, ErrorFramesAndAFullReceiveQueueAreCounted) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     ASSERT_TRUE(cycle());

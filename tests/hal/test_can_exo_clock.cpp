@@ -47,6 +47,8 @@ class StalledLoop : public ::testing::Test {
     HardwareReading reading;
 };
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
+// cycle takes its wire time besides the test's period)
 TEST_F(StalledLoop, HeartbeatLossIsReportedByTheFirstReadAfterTheStall) {
     const double last_good = reading.time;
     drives.inject(EmulatedFault::HeartbeatLoss, 1);  // the elbow's drive falls silent
@@ -66,6 +68,7 @@ TEST_F(StalledLoop, AStallWithLiveDrivesIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
 }
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it
 TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
     drives.inject(EmulatedFault::SyncSilence, 0);
     clock.advance(kStall);
@@ -86,6 +89,8 @@ TEST_F(StalledLoop, MissingTpdosOnTimeTripAfterTheLimit) {
     EXPECT_EQ(good, 2);
 }
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
+// SDO request's own bits before the timeout)
 TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
     ManualClock clock(5.0);
     DriveConfig c = config();
@@ -104,6 +109,9 @@ TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
 // The session's prepare() reads once (configure, read, activate); mlockall and the
 // thread's start may then take long before the loop's first cycle, whose TPDOs may be
 // late. Their silence counts from that cycle's SYNC, not from prepare()'s read.
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST(CanExoClock, ASlowStartIsNoFault) {
     ManualClock clock;
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), config(),
@@ -135,7 +143,8 @@ TEST(CanExoClock, FramesAreStampedOnTheNetworkClock) {
     clock.advance(0.25);
     CanFrame got;
     ASSERT_EQ(b.receive(got, 0.0), CanStatus::Ok);
-    EXPECT_EQ(got.timestamp, 1.5);
+    // Sent at 1.5, received at its last bit (1 Mbit/s): stamped with its arrival.
+    EXPECT_NEAR(got.timestamp, 1.5 + frameBits(f) * 1e-6, 1e-12);
     EXPECT_EQ(&b.clock(), &clock);
     // Nothing to receive: the wait takes until the deadline, and no longer.
     EXPECT_EQ(b.receive(got, 2.0), CanStatus::WouldBlock);

@@ -26,6 +26,10 @@ class FaultReaction : public CanExoFixture, public ::testing::WithParamInterface
 
 // Within 3 control periods of the injection, the hardware is in Error with the reason,
 // and both drives stopped applying torque.
+// master: RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop needs an
+// asynchronous RPDO (README: RPDO2, type 255); and the TPDOs now arrive 628 us after the SYNC
+// (classic mapping, 1 Mbit/s, 150 us processing), past tpdo_wait_s = 0.5 ms, and can-emulated's
+// clock jumps to the next period as the SYNC is sent, after read() took its time
 TEST_P(FaultReaction, SafeStateWithinThreePeriods) {
     const Expected& e = GetParam();
     drives.schedule(e.fault, kInjectAt, e.joint);
@@ -85,6 +89,9 @@ TEST_F(CanExoFixture, NoFaultWithoutInjection) {
     EXPECT_EQ(exo.counters().wrong_length + exo.counters().unknown_frames, 0u);
 }
 
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     drives.schedule(EmulatedFault::CorruptFrame, kInjectAt, 0);
     EXPECT_EQ(runUntilFault(kCycles), kCycles) << exo.fault().message.data();
@@ -94,6 +101,9 @@ TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     EXPECT_EQ(exo.state(), HardwareState::Active);
 }
 
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     auto frame = [](std::uint32_t id, std::uint8_t dlc) {
@@ -119,6 +129,9 @@ TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     EXPECT_EQ(runUntilFault(50), 50);
 }
 
+// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
+// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
+// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, LostTpdosForFewerCyclesThanTheLimitAreTolerated) {
     ASSERT_TRUE(cycle());
     drives.network().dropFrames(canopen::tpdoId(0, 1), 0x7FF, 2);  // two cycles of TPDO1

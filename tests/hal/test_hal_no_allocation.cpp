@@ -8,8 +8,12 @@
 
 #include "hal/can/candump_log.h"
 #include "hal/can_exo.h"
+#include "hal/canopen/cob_id.h"
+#include "hal/canopen/nmt.h"
+#include "hal/canopen/sdo_client.h"
 #include "hal/clock/manual_clock.h"
 #include "hal/epos2/emulated_drives.h"
+#include "hal/epos2/epos2_objects.h"
 #include "hal/simulated_exo.h"
 
 namespace exo::hal {
@@ -108,6 +112,8 @@ TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
 
 // The master's heartbeat goes out from the cycle; the drives watching it fault when the
 // loop stalls past their timeout, and the master's first read after the stall finds it.
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
+// heartbeat count over 300 longer cycles)
 TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
     const DriveConfig config = driveConfigFor(PlantParams{});
     ManualClock clock;
@@ -139,6 +145,74 @@ TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
     EXPECT_EQ(status, HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::DriveEmergency);
     EXPECT_EQ(exo.fault().detail, 0x8130u);
+    EXPECT_EQ(test::allocationCount(), 0);
+}
+
+// The emulator's own real-time paths on the timed bus, without our master: SYNC, the
+// TPDOs after the processing time, synchronous and asynchronous RPDOs, the brake, the
+// homing loop, a limit switch fault, a power cycle.
+TEST(HalNoAllocation, TheEmulatedDrivesOnTheTimedBusAllocateNothing) {
+    const DriveConfig config = driveConfigFor(PlantParams{});
+    ManualClock clock;
+    EmulatedDrives drives(PlantParams{}, parseSubject("exo"), 0.001, 1, Vec2(0.0, 0.785), config,
+                          &clock);
+    CanBus& bus = drives.masterBus();
+    for (int node = 1; node <= 2; ++node) {
+        canopen::SdoClient sdo(bus, node);
+        auto map = [&](std::uint16_t comm, std::uint16_t mapping, std::uint32_t cob,
+                       const canopen::PdoMapping& m, std::uint8_t type) {
+            sdo.writeU32(comm, 1, cob | epos2::kPdoDisabled);
+            sdo.writeU8(mapping, 0, 0);
+            for (int i = 0; i < m.size(); ++i) {
+                sdo.writeU32(mapping, static_cast<std::uint8_t>(i + 1), m.entry(i).mappingWord());
+            }
+            sdo.writeU8(mapping, 0, static_cast<std::uint8_t>(m.size()));
+            sdo.writeU8(comm, 2, type);
+            sdo.writeU32(comm, 1, cob);
+        };
+        map(epos2::kRpdoCommunication, epos2::kRpdoMapping, canopen::rpdoId(0, node),
+            epos2::kRpdo1SetpointMapping, 1);
+        map(epos2::kRpdoCommunication + 1, epos2::kRpdoMapping + 1, canopen::rpdoId(1, node),
+            epos2::kRpdo2Mapping, 255);
+        map(epos2::kTpdoCommunication, epos2::kTpdoMapping, canopen::tpdoId(0, node),
+            epos2::kTpdo1CompactMapping, 1);
+        map(epos2::kTpdoCommunication + 2, epos2::kTpdoMapping + 2, canopen::tpdoId(2, node),
+            epos2::kTpdo3Mapping, 255);
+        sdo.writeU16(epos2::kDigitalOutputConfiguration, 2, epos2::kOutputFunctionReadyFault);
+        sdo.writeU16(epos2::kDigitalInputConfiguration, 1,
+                     epos2::kInputFunctionNegativeLimitSwitch);
+        sdo.writeU16(epos2::kProducerHeartbeat, 0, 10);
+        sdo.writeI8(epos2::kHomingMethod, 0, epos2::kHomingIndexPositive);
+        sdo.writeI8(epos2::kModesOfOperation, 0,
+                    node == 1 ? epos2::kHomingMode : epos2::kCurrentMode);
+        bus.send(canopen::makeNmtFrame(canopen::NmtCommand::Start, node));
+    }
+    auto rpdo2 = [](int node, std::uint16_t cw) {
+        const std::uint32_t v[] = {cw, epos2::kBrakeReleaseBit};
+        return epos2::kRpdo2Mapping.encode(canopen::rpdoId(1, node), v);
+    };
+    CanFrame got;
+    double t = clock.now();
+    long frames = 0;
+    test::resetAllocationCount();
+    test::countAllocations(true);
+    for (int k = 0; k < 3000; ++k) {
+        clock.advanceTo(t);
+        bus.send(canopen::makeSyncFrame());
+        while (bus.receive(got, t + 0.0006) == CanStatus::Ok) ++frames;
+        if (k == 2 || k == 3) {
+            bus.send(rpdo2(1, k == 2 ? cia402::kShutdown : cia402::kEnableOperation));
+            bus.send(rpdo2(2, k == 2 ? cia402::kShutdown : cia402::kEnableOperation));
+        }
+        if (k == 40) bus.send(rpdo2(1, cia402::kEnableOperation | epos2::kControlHomingStart));
+        const std::uint32_t v[] = {canopen::asRaw(2000, 16)};  // the elbow down onto its switch
+        bus.send(epos2::kRpdo1SetpointMapping.encode(canopen::rpdoId(0, 2), v));
+        if (k == 2500) drives.inject(EmulatedFault::PowerCycle, 0);
+        while (bus.receive(got, t + 0.00099) == CanStatus::Ok) ++frames;
+        t += 0.001;
+    }
+    test::countAllocations(false);
+    EXPECT_GT(frames, 6000);
     EXPECT_EQ(test::allocationCount(), 0);
 }
 

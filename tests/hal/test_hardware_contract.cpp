@@ -73,6 +73,8 @@ TYPED_TEST(HardwareContract, ReadBeforeConfigureIsNotActiveAndLeavesTheSampleAlo
     EXPECT_EQ(this->hw.state(), HardwareState::Unconfigured);
 }
 
+// master: (CanExo) the drives' positions count from 0 at power-on: q is the start posture only
+// after homing, with home_angle
 TYPED_TEST(HardwareContract, LifecycleConfigureActivateDeactivate) {
     this->hw.configure();
     EXPECT_EQ(this->hw.state(), HardwareState::Configured);
@@ -130,6 +132,8 @@ TYPED_TEST(HardwareContract, TheFirstFaultIsKept) {
     EXPECT_EQ(this->message(), first);
 }
 
+// master: (CanExo) RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop
+// needs an asynchronous RPDO (README: RPDO2, type 255)
 TYPED_TEST(HardwareContract, TheSafeStateGivesZeroTorqueFromThenOn) {
     this->start();
     for (int k = 0; k < 5; ++k) this->cycle(Vec2(2.0, 1.0));
@@ -143,6 +147,8 @@ TYPED_TEST(HardwareContract, TheSafeStateGivesZeroTorqueFromThenOn) {
     EXPECT_EQ(this->message(), "velocity limit");
 }
 
+// master: (CanExo) RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop
+// needs an asynchronous RPDO (README: RPDO2, type 255)
 TYPED_TEST(HardwareContract, AnOrderlyStopGoesBackToConfigured) {
     this->start();
     for (int k = 0; k < 5; ++k) this->cycle(Vec2(2.0, 1.0));
@@ -156,6 +162,10 @@ TYPED_TEST(HardwareContract, AnOrderlyStopGoesBackToConfigured) {
 }
 
 // What the actuators gave: the command within the limits, the limit beyond them.
+// master: (CanExo) the elbow's motor is wired -1, the output current limit is 10 A at power-on
+// (0x6410 sub 2), RPDO1 acts at the next SYNC; and the TPDOs now arrive 628 us after the SYNC
+// (classic mapping, 1 Mbit/s, 150 us processing), past tpdo_wait_s = 0.5 ms, and can-emulated's
+// clock jumps to the next period as the SYNC is sent, after read() took its time
 TYPED_TEST(HardwareContract, MeasuredTorqueIsWhatTheCommandMade) {
     this->start();
     const Vec2 command(3.479, -1.25);
@@ -169,6 +179,8 @@ TYPED_TEST(HardwareContract, MeasuredTorqueIsWhatTheCommandMade) {
     EXPECT_NEAR(this->reading.torque_measured[1], -limits[1], 5e-3);
 }
 
+// master: (CanExo) take the cycle's time after the SYNC is sent: can-emulated's clock jumps to the
+// next period as the SYNC goes out
 TYPED_TEST(HardwareContract, SampleTimesAdvanceOnePeriodPerCycle) {
     this->start();
     this->hw.read(this->reading);

@@ -93,6 +93,8 @@ TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     EXPECT_EQ(epos2::consumerHeartbeatEntry(127, 50), 0x007F0032u);
 }
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (a
+// cycle is the test's 1 ms plus the TPDO wait)
 TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty()) << "none before the session's first cycle";
     const double first = clock.now();
@@ -109,6 +111,9 @@ TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty());
 }
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
+// cycles are longer than 1 ms; the EMCYs arrive their bits after the timeout, not at the poll at
+// it)
 TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     DriveLog log;
     for (int j = 0; j < kJoints; ++j) drives.drive(j).setObserver(&log);
@@ -210,6 +215,8 @@ TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
 
 // A drive heartbeat sent just before the drive handled NMT start still says
 // pre-operational: no fault within one producer period of the start, a fault after it.
+// master: the drives' heartbeats leave at their own times (timers on the bus clock): a pre-
+// operational one can come later than one producer period after NMT start
 TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     const CanFrame pre_operational =

@@ -77,6 +77,7 @@ TEST_F(OtherMaster, FramesQueuedBeforeTheListeningAreNotCounted) {
 }
 
 // The set-up's first frame goes out two master heartbeat periods after configure() began.
+// master: frames take their bit time on the wire: times measured on the bus clock move by it
 TEST_F(OtherMaster, TheSetUpWaitsTwoMasterHeartbeatPeriodsOfTheBusClock) {
     exo.configure();
     drives.network().pump();
@@ -135,6 +136,8 @@ TEST(OtherMasterFrames, OnlyAMastersFramesCount) {
 }
 
 // The first sign refuses at once, and the refusal says when it was heard.
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
+// SYNC is heard at its last bit)
 TEST(OtherMasterFrames, TheListeningEndsAtTheFirstSign) {
     ManualClock clock(3.0);
     VirtualCanNetwork net(clock);
