@@ -22,6 +22,7 @@ add_executable(exorehab_hal_tests
   test_epos2_homing.cpp
   test_epos2_power_cycle.cpp
   test_epos2_objects.cpp
+  test_can_cycle_timing.cpp
 )
 target_link_libraries(exorehab_hal_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_hal_tests

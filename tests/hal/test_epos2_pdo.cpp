@@ -5,6 +5,7 @@
 
 #include "emulator_fixture.h"
 #include "hal/can/can_bit_timing.h"
+#include "hal/canopen/sdo_client.h"
 
 namespace exo::hal {
 namespace {
@@ -111,6 +112,32 @@ TEST_F(Pdos, TypeNGoesOutEveryNthSyncAndTypeZeroOnChange) {
     master.currentMode(kShoulder, 1000);
     const std::vector<CanFrame> got = master.cycle();
     EXPECT_NE(find(got, 0x281), nullptr) << "the current changed";
+}
+
+// Bitrate 0: the untimed bus of before (frames arrive as they are sent, the TPDOs with
+// the SYNC, one period per SYNC on the drives' own clock).
+TEST(PdosUntimed, TpdosComeWithTheSync) {
+    EmulatedDevice device;
+    device.bitrate = 0.0;
+    EmulatedDrives drives(PlantParams{}, parseSubject("exo"), test::kPeriod, 1, device,
+                          driveConfigFor(PlantParams{}));
+    EXPECT_FALSE(drives.network().timed());
+    CanBus& bus = drives.masterBus();
+    canopen::SdoClient sdo(bus, kShoulder);
+    sdo.writeU32(epos2::kTpdoCommunication, 1, canopen::tpdoId(0, kShoulder) | epos2::kPdoDisabled);
+    sdo.writeU8(epos2::kTpdoMapping, 0, 0);
+    sdo.writeU32(epos2::kTpdoMapping, 1, epos2::kTpdo1Mapping.entry(0).mappingWord());
+    sdo.writeU8(epos2::kTpdoMapping, 0, 1);
+    sdo.writeU8(epos2::kTpdoCommunication, 2, 1);
+    sdo.writeU32(epos2::kTpdoCommunication, 1, canopen::tpdoId(0, kShoulder));
+    bus.send(canopen::makeNmtFrame(canopen::NmtCommand::Start, kShoulder));
+    const double before = drives.clock().now();
+    bus.send(canopen::makeSyncFrame());
+    CanFrame got;
+    ASSERT_EQ(bus.receive(got, 0.0), CanStatus::Ok);
+    EXPECT_EQ(got.id, 0x181u);
+    EXPECT_EQ(got.timestamp, before);
+    EXPECT_NEAR(drives.clock().now(), before + test::kPeriod, 1e-12);
 }
 
 }  // namespace
