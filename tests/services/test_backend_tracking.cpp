@@ -19,6 +19,10 @@ TrackingSummary runProtocol(const std::string& backend_name) {
     return r.summary;
 }
 
+// master: (and services) the drives count from 0 at power-on: q reads 0 (not the start posture)
+// until the drives are homed and home_angle applied; the setpoint is a motor current (elbow wired
+// -1), RPDO1 acts at the next SYNC, the brake needs output 1 and output 2 ready/fault, the TPDOs
+// arrive 628 us after the SYNC and the SYNC's time must be taken after it is sent (hal/README.md)
 TEST(BackendTracking, CanEmulatedMatchesSimWithinTenPercentRms) {
     const TrackingSummary sim = runProtocol("sim");
     const TrackingSummary can = runProtocol("can-emulated");
