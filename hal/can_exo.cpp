@@ -136,6 +136,7 @@ void CanExo::configureDrives() {
             setup.heartbeat = {config_.heartbeat_producer_ms, config_.master_node_id,
                                config_.master_heartbeat_timeout_ms};
             setup.layout = config_.pdo_layout;
+            setup.direction = config_.joints[j].direction;
             setup.tpdo3_inhibit_100us = config_.tpdo3_inhibit_100us;
             setup.parameters =
                 epos2::driveParametersFor(config_.joints[j], config_.software_limit_margin,

@@ -406,7 +406,10 @@ void CanExo::produceHeartbeat() noexcept {
 
 HwStatus CanExo::read(HardwareReading& out) noexcept {
     if (state_ == HardwareState::Unconfigured) return HwStatus::NotActive;
-    // One time for the whole cycle: the frames this cycle brings in are newer than it.
+    // The SYNC first: the cycle's time is when it left (on the emulated bench the clock
+    // moves to the period's start as it is sent, as a paced loop wakes there). One time for
+    // the whole cycle: the frames this cycle brings in are newer than it.
+    const bool sync_sent = checkSend(transmit(canopen::makeSyncFrame()));
     now_ = clock_.now();
     // The grace for the TPDOs starts with the first SYNC after configure() and again
     // with the loop's first, after activate().
@@ -418,7 +421,7 @@ HwStatus CanExo::read(HardwareReading& out) noexcept {
         first_cycle_ = false;
     }
     produceHeartbeat();
-    if (checkSend(transmit(canopen::makeSyncFrame()))) collectFeedback();
+    if (sync_sent) collectFeedback();
     supervise(out);
     stepSequences();
     const std::uint64_t dropped = bus_.counters().dropped;

@@ -25,9 +25,6 @@ struct HardwareBackendOptions {
     EmulatedDevice device;                // can-emulated: the emulated bench's truth
     bool record_frames = false;           // CAN backends: fill `frames`
     std::size_t ring_capacity = 1 << 16;  // frames between two drains
-    // can-emulated: the arm's posture when the emulated drives power up (none: the paper's
-    // rest posture).
-    std::optional<Vec2> power_on_posture;
 };
 
 class CanExo;

@@ -19,7 +19,8 @@ struct HomingName {
 };
 constexpr HomingName kHomingNames[] = {{"negative-limit-switch", 1}, {"positive-limit-switch", 2},
                                        {"positive-stop", -1},        {"negative-stop", -2},
-                                       {"index-negative", 33},       {"index-positive", 34}};
+                                       {"index-negative", 33},       {"index-positive", 34},
+                                       {"current-position", 35}};
 
 }  // namespace
 
@@ -69,8 +70,11 @@ DriveConfig::DriveConfig() {
         d.position_min = plant.limits[j].position_min;
         d.position_max = plant.limits[j].position_max;
     }
-    joints[0].home_angle = kDefaultHomeAngle[0];
-    joints[1].home_angle = kDefaultHomeAngle[1];
+    for (int j = 0; j < kJoints; ++j) {
+        joints[j].direction = kDefaultDirection[j];
+        joints[j].homing_method = kDefaultHomingMethod[j];
+        joints[j].home_angle = kDefaultHomeAngle[j];
+    }
 }
 
 DriveConfig driveConfigFor(const PlantParams& plant) {
@@ -136,7 +140,8 @@ void DriveConfig::validate() const {
             throw std::invalid_argument(fmt::format(
                 "{}.homing_method must be one of the EPOS2's: 1 (negative limit switch and index), "
                 "2 (positive limit switch and index), -1 / -2 (current threshold against the "
-                "positive / negative stop and index), 33 / 34 (index, negative / positive); got {}",
+                "positive / negative stop and index), 33 / 34 (index, negative / positive), 35 "
+                "(where a jig holds the arm at home_angle); got {}",
                 key, d.homing_method));
         }
         positive(d.homing_switch_speed, key + ".homing_switch_speed");
@@ -296,7 +301,7 @@ DriveConfig loadDriveConfig(const std::string& path, const DriveConfig& base) {
                        fmt::format("'{}.homing_method': '{}' is none of negative-limit-switch "
                                    "(1), positive-limit-switch (2), positive-stop (-1), "
                                    "negative-stop (-2), index-negative (33), "
-                                   "index-positive (34)",
+                                   "index-positive (34), current-position (35)",
                                    k, text));
             }
             d.homing_method = *parsed;

@@ -94,9 +94,13 @@ bool isHomingMethod(int method);
 const char* homingMethodName(int method);
 std::optional<int> parseHomingMethod(const std::string& text);
 
-// The joints' angles at the default device's homes (the emulated device's index pulses past
-// its negative limit switches), as resources/config/drives.yaml gives them.
-inline constexpr double kDefaultHomeAngle[kJoints] = {-0.6, -0.1};
+// The default device (as resources/config/drives.yaml has it, and the emulated bench is): the
+// elbow's motor turns the joint the other way round; both joints home at their low ends' limit
+// switches (the shoulder's motor-negative switch, the elbow's motor-positive one), on the
+// index pulse 0.40 and 0.45 of a motor turn past the switch; the joints' angles there.
+inline constexpr int kDefaultDirection[kJoints] = {1, -1};
+inline constexpr int kDefaultHomingMethod[kJoints] = {1, 2};
+inline constexpr double kDefaultHomeAngle[kJoints] = {-0.624292, -0.111726};
 
 // The drive parameters that match a plant's actuators and sensor (what the emulator uses).
 DriveConfig driveConfigFor(const PlantParams& plant);

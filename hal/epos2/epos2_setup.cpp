@@ -70,12 +70,18 @@ void mapCycle(canopen::SdoClient& sdo, const DriveSetup& setup) {
 constexpr std::uint16_t kLimitSwitchBits =
     (1u << kInputFunctionNegativeLimitSwitch) | (1u << kInputFunctionPositiveLimitSwitch);
 
-// Input 1 the negative limit switch, input 2 the positive one, both acted on by the drive
-// itself (execution mask): a switch reached faults it. Output 1 the brake (general purpose A),
-// output 2 ready/fault, in series with it; the brake engaged until the cycle releases it.
-void configureInputsAndOutputs(canopen::SdoClient& sdo) {
-    sdo.writeU16(kDigitalInputConfiguration, 1, kInputFunctionNegativeLimitSwitch);
-    sdo.writeU16(kDigitalInputConfiguration, 2, kInputFunctionPositiveLimitSwitch);
+// Input 1 (the switch at the joint's low end) and input 2 (the high end) as the limit switches
+// the motor's directions reach, both acted on by the drive itself (execution mask): a switch
+// reached faults it. Output 1 the brake (general purpose A), output 2 ready/fault, in series
+// with it; the brake engaged until the cycle releases it.
+void configureInputsAndOutputs(canopen::SdoClient& sdo, int direction) {
+    const bool with_joint = direction > 0;
+    sdo.writeU16(
+        kDigitalInputConfiguration, 1,
+        with_joint ? kInputFunctionNegativeLimitSwitch : kInputFunctionPositiveLimitSwitch);
+    sdo.writeU16(
+        kDigitalInputConfiguration, 2,
+        with_joint ? kInputFunctionPositiveLimitSwitch : kInputFunctionNegativeLimitSwitch);
     sdo.writeU16(kDigitalInputFunctionalities, 2, kLimitSwitchBits);  // mask
     sdo.writeU16(kDigitalInputFunctionalities, 3, 0);                 // polarity: active high
     sdo.writeU16(kDigitalInputFunctionalities, 4, kLimitSwitchBits);  // execution mask
@@ -148,7 +154,7 @@ void configureDrive(canopen::SdoClient& sdo, const DriveSetup& setup) {
     const int node = sdo.node();
     sdo.writeI8(kModesOfOperation, 0, kCurrentMode);
     mapCycle(sdo, setup);
-    configureInputsAndOutputs(sdo);
+    configureInputsAndOutputs(sdo, setup.direction);
     writeParameters(sdo, setup.parameters);
     sdo.writeU16(kProducerHeartbeat, 0, static_cast<std::uint16_t>(setup.heartbeat.producer_ms));
     const std::uint32_t consumer =

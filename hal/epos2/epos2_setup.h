@@ -59,6 +59,9 @@ DriveParameters driveParametersFor(const DriveJointConfig& joint, double softwar
 
 struct DriveSetup {
     HeartbeatSetup heartbeat;
+    // The transmission's direction: the drive's negative limit switch is the one its motor
+    // reaches turning negative, the joint's low end when the motor turns with the joint.
+    int direction = 1;
     PdoLayout layout = PdoLayout::Compact;
     int tpdo3_inhibit_100us = 10;
     DriveParameters parameters;

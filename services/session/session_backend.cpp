@@ -43,7 +43,8 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
             "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");
     }
     const Vec2 start = run.line_trajectory ? LineTrajectory().start() : startPosition(run.exercise);
-    b.power_on_posture = power_on_posture;
+    if (power_on_posture) b.device.power_on_posture = *power_on_posture;
+    b.device.bitrate = b.drives.bitrate;  // one bus: the emulated wire runs at drives.yaml's
     return hal::makeHardwareBackend(b, run.plant, run.config.period, seed, start);
 }
 

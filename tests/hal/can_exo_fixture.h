@@ -5,6 +5,7 @@
 
 #include "hal/can_exo.h"
 #include "hal/epos2/emulated_drives.h"
+#include "homing_helpers.h"
 
 namespace exo::hal::test {
 
@@ -13,14 +14,16 @@ inline constexpr double kDt = 0.001;
 class CanExoFixture : public ::testing::Test {
   protected:
     CanExoFixture()
-        : drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), config()),
+        : drives(PlantParams{}, parseSubject("s2"), kDt, 1, kPowerOn, config()),
           exo(drives.masterBus(), config(), kDt) {}
 
-    static DriveConfig config() { return driveConfigFor(PlantParams{}); }
+    inline static const Vec2 kPowerOn = Vec2(0.2, 0.8);  // where the arm is at power-on
+    static DriveConfig config() { return homedInPlaceConfig(kPowerOn); }
 
+    // Homed where the arm is, configured for a session, enabled, brakes released.
     void SetUp() override {
-        exo.configure();
-        exo.activate();
+        homeDrives(exo);
+        enableAndRelease(exo);
     }
 
     // One control period; false once the hardware reports a fault.
