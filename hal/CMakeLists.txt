@@ -12,6 +12,7 @@ add_library(exorehab_hal STATIC
   canopen/sdo_protocol.cpp
   canopen/sdo_client.cpp
   canopen/sdo_server.cpp
+  canopen/bus_budget.cpp
   canopen/emcy.cpp
   canopen/other_master.cpp
   cia402/cia402_state.cpp

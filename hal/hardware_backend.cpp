@@ -8,6 +8,7 @@
 #include "hal/can/interface_lock.h"
 #include "hal/can/socket_can_bus.h"
 #include "hal/can_exo.h"
+#include "hal/canopen/bus_budget.h"
 #include "hal/epos2/emulated_drives.h"
 #include "hal/epos2/emulated_fault_injector.h"
 #include "hal/simulated_exo.h"
@@ -77,6 +78,8 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
             "--plant exo (or --backend sim)",
             o.name));
     }
+    // Before any bus is opened: the cycle must fit the bus (the emulated wire too).
+    if (can) requireBusBudget(o.drives, dt);
     if (o.name == "can-emulated") {
         auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed);
         exposeMaster(b, setup->master);

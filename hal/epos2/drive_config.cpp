@@ -204,6 +204,11 @@ void DriveConfig::validate() const {
     if (missing_tpdo_cycles < 1)
         throw std::invalid_argument("drives.missing_tpdo_cycles must be >= 1");
     positive(tpdo_wait_s, "drives.tpdo_wait_s");
+    if (!(sync_response_s >= 0.0 && sync_response_s < tpdo_wait_s)) {
+        throw std::invalid_argument(fmt::format(
+            "drives.sync_response_s ({} s) must be zero or more and below tpdo_wait_s ({} s)",
+            sync_response_s, tpdo_wait_s));
+    }
     positive(sdo_timeout_s, "drives.sdo_timeout_s");
     positive(state_transition_timeout_s, "drives.state_transition_timeout_s");
 }
@@ -217,13 +222,28 @@ DriveConfig loadDriveConfig(const std::string& path, const DriveConfig& base) {
     const YAML::Node n = root["drives"];
     if (!n) return c;
     const std::string key = "drives";
-    f.allowOnly(
-        n, key,
-        {"shoulder", "elbow", "heartbeat_producer_ms", "heartbeat_consumer_timeout_ms",
-         "master_node_id", "master_heartbeat_ms", "master_heartbeat_timeout_ms",
-         "missing_tpdo_cycles", "tpdo_wait_s", "sdo_timeout_s", "state_transition_timeout_s",
-         "log_interface", "bitrate", "pdo_mapping", "bus_load_limit", "velocity_filter_hz",
-         "enable_timeout_s", "software_limit_margin", "tpdo3_inhibit_100us"});
+    f.allowOnly(n, key,
+                {"shoulder",
+                 "elbow",
+                 "heartbeat_producer_ms",
+                 "heartbeat_consumer_timeout_ms",
+                 "master_node_id",
+                 "master_heartbeat_ms",
+                 "master_heartbeat_timeout_ms",
+                 "missing_tpdo_cycles",
+                 "tpdo_wait_s",
+                 "sdo_timeout_s",
+                 "state_transition_timeout_s",
+                 "log_interface",
+                 "bitrate",
+                 "pdo_mapping",
+                 "bus_load_limit",
+                 "velocity_filter_hz",
+                 "enable_timeout_s",
+                 "software_limit_margin",
+                 "tpdo3_inhibit_100us",
+                 "sync_response_s"});
+    f.read(n, key, "sync_response_s", c.sync_response_s);
     f.read(n, key, "bitrate", c.bitrate);
     if (const YAML::Node mapping = n["pdo_mapping"]) {
         std::string name;

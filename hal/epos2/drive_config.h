@@ -80,6 +80,9 @@ struct DriveConfig {
     int master_heartbeat_timeout_ms = 50;
     int missing_tpdo_cycles = 3;  // consecutive cycles without TPDOs -> fault
     double tpdo_wait_s = 0.0005;  // after SYNC, how long to wait for the TPDOs
+    // The drive's time from a SYNC to its TPDOs, which the bus budget assumes (maxon publishes
+    // no figure: measure it on the bench, candump -t on the SYNC and the TPDOs).
+    double sync_response_s = 0.00015;
     double sdo_timeout_s = 0.1;
     double state_transition_timeout_s = 0.5;  // every CiA 402 transition
     std::string log_interface = "can0";       // name written in the candump log

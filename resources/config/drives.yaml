@@ -10,6 +10,7 @@ drives:
   master_heartbeat_timeout_ms: 50    # each drive's 0x1016: faults (EMCY 0x8130) after this
   missing_tpdo_cycles: 3             # consecutive SYNC cycles without a drive's TPDOs
   tpdo_wait_s: 0.0005                # how long read() waits for the TPDOs after SYNC
+  sync_response_s: 0.00015           # the drive's SYNC-to-TPDO time (measure it: candump -t)
   sdo_timeout_s: 0.1
   state_transition_timeout_s: 0.5    # every CiA 402 transition by SDO (set-up)
   enable_timeout_s: 0.2              # to "operation enabled" in the cycle, at every start

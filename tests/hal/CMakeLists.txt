@@ -13,6 +13,9 @@ add_executable(exorehab_hal_tests
   test_emulator_log.cpp
   test_interface_lock.cpp
   test_other_master.cpp
+  test_bus_budget.cpp
+  test_can_exo_stops.cpp
+  test_can_exo_homing.cpp
   test_can_bit_timing.cpp
   test_virtual_can_timing.cpp
   test_epos2_encoder.cpp
