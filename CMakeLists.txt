@@ -35,6 +35,7 @@ add_subdirectory(db)
 add_subdirectory(services)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ExoRehabInstall)
