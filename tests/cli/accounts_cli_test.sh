@@ -47,6 +47,7 @@ verify_fails() {
 }
 
 case $case_name in
+# verifies: RC-35 RC-36
 accounts_users)
     expect_error "the first account must be an administrator" user add --db $db --name anna \
         --role therapist --new-password-fd 4 4<anna.pw
@@ -96,6 +97,7 @@ accounts_users)
     run audit verify --db $db "${as_admin[@]}" 3<admin.pw
     grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
     ;;
+# verifies: RC-34
 accounts_audit_tamper)
     # A day of use: accounts, a subject, sessions (one e-stopped), exports, a report.
     setup_accounts
@@ -135,6 +137,7 @@ accounts_audit_tamper)
     # The original still holds.
     run audit verify --db $db "${as_admin[@]}" 3<admin.pw
     ;;
+# verifies: RC-35
 accounts_no_secrets)
     # Commands run with known passwords; neither a password nor its hash may appear in any
     # output: files written, stdout, stderr, the trail.

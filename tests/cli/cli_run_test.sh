@@ -24,6 +24,7 @@ run_completes)
     [ -s "$XDG_DATA_HOME/exorehab/logs/exorehab.log" ] || fail "no log file"
     has "stopping -> completed" "$XDG_DATA_HOME/exorehab/logs/exorehab.log"
     ;;
+# verifies: RC-8
 run_estop)
     "$cli" run --subject s2 --duration 6 --inject estop@2 --json run.json >out.txt 2>err.txt ||
         fail "run failed: $(cat err.txt)"
@@ -31,6 +32,7 @@ run_estop)
     has '"code": "emergency_stop"' run.json
     has '"code": "safe_state_reached"' run.json
     ;;
+# verifies: RC-5
 run_nan)
     "$cli" run --subject s2 --duration 6 --inject nan@1.5 --json run.json >out.txt 2>err.txt ||
         fail "run failed: $(cat err.txt)"
@@ -53,6 +55,7 @@ timing_baseline)
     has '"p99"' base.json
     has '"overruns"' base.json
     ;;
+# verifies: RC-24
 run_rom_options)
     "$cli" simulate --subject s2 --duration 2 --rom-elbow 0.46 1.2 --json sim.json >out.txt \
         2>err.txt || fail "simulate with --rom-elbow failed: $(cat err.txt)"
@@ -102,6 +105,7 @@ YAML
     "$cli" run --exercise neg.yaml >out.txt 2>err.txt && fail "a negative ramp-in was run"
     has "'exercise.ramp_in' must be 0 (no ramp-in) or a positive number of seconds" err.txt
     ;;
+# verifies: RC-12
 run_stall)
     # One 15 ms stall: a warning, and the session completes. One of 30 ms: the smooth stop.
     "$cli" run --realtime --subject s2 --duration 1.5 --inject stall:15@0.5 --json warn.json \
@@ -118,6 +122,7 @@ run_stall)
     has 'timing: the control loop was held for 3' stop.json
     has '(limit 25 ms)' stop.json
     ;;
+# verifies: RC-13 RC-39
 run_stall_refusals)
     if "$cli" run --duration 1 --inject stall:30@0.5 >out.txt 2>err.txt; then fail "accepted"; fi
     has "a stall needs a paced session (--realtime" err.txt
@@ -143,6 +148,7 @@ run_stall_refusals)
     if "$cli" simulate --config share.yaml --duration 1 >out.txt 2>err.txt; then fail "accepted"; fi
     has "safety.max_missed_share must be a share between 0 and 1" err.txt
     ;;
+# verifies: RC-25
 run_approach)
     # On by default: the run's JSON says so; off: the step start, as the paper measures it.
     "$cli" simulate --subject s2 --duration 2 --json on.json --csv on.csv >out.txt 2>err.txt ||

@@ -23,12 +23,14 @@ unknown_option)
 unknown_subject)
     expect_error "MASS:HEIGHT" simulate --subject s9
     ;;
+# verifies: RC-39
 bad_config_key)
     printf 'controller:\n  delta: 0.2\n  detla: 0.1\n' >bad.yaml
     expect_error "bad.yaml:3: unknown key 'controller.detla'" simulate --config bad.yaml
     printf 'controller:\n  K: [1.0, -2.0]\n' >neg.yaml
     expect_error "controller.K[1] must be a positive number" simulate --config neg.yaml
     ;;
+# verifies: RC-24
 bad_exercise)
     cat >wide.yaml <<'YAML'
 exercise:
@@ -72,6 +74,7 @@ replay_reproduces_simulate)
     printf 't,q_1,dq_1\n0,0,0\n' >cols.csv
     expect_error "missing column 'q_2'" replay --in cols.csv --out x.csv
     ;;
+# verifies: RC-28
 mismatched_weights_refused)
     "$cli" simulate --subject s2 --duration 1 --weights-out w.bin >/dev/null 2>err.txt ||
         fail "simulate failed: $(cat err.txt)"

@@ -53,6 +53,7 @@ YAML
     grep -q "^reach " out.txt || fail "no reach: $(cat out.txt)"
     grep -q "^wide " out.txt && fail "a refused exercise was stored"
     ;;
+# verifies: RC-30
 db_foreign_file_refused)
     printf 'not a database, just text %.0s' $(seq 1 40) >notes.txt
     cp notes.txt before.txt
@@ -96,6 +97,7 @@ db_compact)
     cmp -s before.csv after.csv || fail "the export changed"
     expect_error "--batch" db compact --db $db --batch 0
     ;;
+# verifies: RC-41
 db_report)
     add_s2
     run session run --subject S2 --exercise paper --duration 12
@@ -134,6 +136,7 @@ db_weight_reuse)
         fail "peak ||s|| with reused weights $second > 0.3 x $first"
     echo "peak ||s||: first $first, with reused weights $second"
     ;;
+# verifies: RC-29
 db_weights_unfinished)
     add_s2
     run session run --subject S2 --exercise paper --duration 3
@@ -160,6 +163,7 @@ db_weights_unfinished)
     expect_error "excludes" session run --db $db --subject S2 --reuse-weights --weights-from-session 1
     expect_error "no session with id 5" session show --db $db --id 5
     ;;
+# verifies: RC-31
 db_crash_sigkill)
     add_s2
     # A loaded build machine may starve the application thread: this test is about the kill.
@@ -189,6 +193,7 @@ db_crash_sigkill)
         fail "$samples samples for cycles $first..$last: some are missing"
     echo "killed at $at_kill s into the session; log holds $samples samples up to $t_last s"
     ;;
+# verifies: RC-32
 db_removed_mid_session)
     # Tried as a new user would: the file (and its -wal, -shm) deleted during the session.
     add_s2
@@ -216,6 +221,7 @@ db_removed_mid_session)
     grep -qF "removed or replaced" out.txt || fail "reason lost: $(head -c 800 out.txt)"
     echo "rescued and imported: $samples samples"
     ;;
+# verifies: RC-32
 db_import_rescue_bad_input)
     echo "not a database" >notes.txt
     expect_error "is not a rescue file" db import-rescue notes.txt --db $db

@@ -10,6 +10,7 @@
 
 namespace exo {
 
+// verifies: RC-15
 TEST(AssessmentNoAllocation, ControllerTrajectoryAndPlantStepsAllocateNothing) {
     RunConfig config;
     config.controller_kind = "assessment-pd";

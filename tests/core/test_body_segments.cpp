@@ -18,6 +18,7 @@ TEST(BodySegments, WintersTableForSubjectTwo) {
     EXPECT_NEAR(arm.forearm_hand.com, 0.682 * 0.146 * 1.88, 1e-12);
 }
 
+// verifies: RC-40
 TEST(BodySegments, RefusesImplausibleBodies) {
     EXPECT_THROW(armSegmentsFromAnthropometry({5.0, 1.7}), std::invalid_argument);
     EXPECT_THROW(armSegmentsFromAnthropometry({70.0, 3.0}), std::invalid_argument);

@@ -46,6 +46,7 @@ TEST(Exercise, DerivativesMatchFiniteDifferences) {
     EXPECT_LT((ddq - d.ddq).norm(), 1e-8);
 }
 
+// verifies: RC-24
 TEST(Exercise, OutOfRangeNamesJointLimitAndValue) {
     Exercise e = paperProtocol();
     e.joints[1].A = 2.3;  // elbow up to 2.614 rad, above 2.4
@@ -55,6 +56,7 @@ TEST(Exercise, OutOfRangeNamesJointLimitAndValue) {
     expectMentions(validationError(e), {"joint 1 (shoulder)", "-0.7142", "minimum -0.5000"});
 }
 
+// verifies: RC-24
 TEST(Exercise, VelocityAndAccelerationLimits) {
     Exercise e = paperProtocol();
     e.joints[0].omega = 8.0;  // |B| omega = 2.51 rad/s > 2.0
@@ -65,6 +67,7 @@ TEST(Exercise, VelocityAndAccelerationLimits) {
     expectMentions(validationError(e), {"joint 2 (elbow)", "acceleration", "14.4000", "10.0000"});
 }
 
+// verifies: RC-24
 TEST(Exercise, BadDurationStartAndNumbers) {
     Exercise e = paperProtocol();
     e.duration = 0.0;

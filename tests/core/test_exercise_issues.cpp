@@ -27,6 +27,7 @@ TEST(ExerciseIssues, AValidExerciseHasNone) {
     EXPECT_TRUE(exerciseIssues(still(), limits()).empty());
 }
 
+// verifies: RC-24 RC-43
 TEST(ExerciseIssues, EveryFaultIsNamedNotOnlyTheFirst) {
     Exercise e = still();
     e.joints[0].B = 3.0;       // far beyond the shoulder's range, and too fast
@@ -54,6 +55,7 @@ TEST(ExerciseIssues, EveryFaultIsNamedNotOnlyTheFirst) {
     }
 }
 
+// verifies: RC-24 RC-27
 TEST(ExerciseIssues, ARampInTooShortNamesTheShortestThatWould) {
     Exercise e = shoulderOnly();
     e.joints[0].B = 0.5;

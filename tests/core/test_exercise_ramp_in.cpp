@@ -85,6 +85,7 @@ TEST(SmootherStep, EndsAndDerivatives) {
     EXPECT_GT(max_curvature, kSmootherStepMaxCurvature - 1e-3);
 }
 
+// verifies: RC-27
 TEST(ExerciseRampIn, StartsAtRestOnTheCentre) {
     const Exercise e = rampedExercise();
     const DesiredState d = desiredAt(e, 0.0);
@@ -101,6 +102,7 @@ TEST(ExerciseRampIn, StartsAtRestOnTheCentre) {
     EXPECT_GT(std::fabs(startPosition(plain)[0] - e.joints[0].A), 0.1);
 }
 
+// verifies: RC-27
 TEST(ExerciseRampIn, NoJumpAtEitherEndOfTheRamp) {
     const Exercise e = rampedExercise();
     Exercise plain = e;
@@ -137,6 +139,7 @@ TEST(ExerciseRampIn, AnalyticDerivativesInsideTheRamp) {
     }
 }
 
+// verifies: RC-27
 TEST(ExerciseRampIn, AmplitudeStaysInsideTheEnvelope) {
     const Exercise e = rampedExercise();
     bool grew = false;
@@ -199,6 +202,7 @@ exercise:
     EXPECT_DOUBLE_EQ(e.ramp_in, 5.0);
 }
 
+// verifies: RC-39
 TEST(ExerciseRampIn, YamlRefusesANegativeOrTooLongRampIn) {
     const std::string joints =
         "shoulder: {A: 0.4, B: 0.2, omega: 0.3}, elbow: {A: 0.9, B: 0.3, omega: 0.3}}";

@@ -46,6 +46,7 @@ TEST(LearnedState, HeaderCarriesKindJointsAndHiddenSizes) {
     EXPECT_EQ(static_cast<long>(s.values.size()), c.adaptiveState().size());
 }
 
+// verifies: RC-28
 TEST(LearnedState, RefusesOtherHiddenSizesSayingWhy) {
     NnItsmParams small;
     small.hidden = {5, 5, 5, 5};
@@ -59,6 +60,7 @@ TEST(LearnedState, RefusesOtherHiddenSizesSayingWhy) {
     EXPECT_EQ(to.adaptiveState().norm(), 0.0);  // nothing half-loaded
 }
 
+// verifies: RC-28
 TEST(LearnedState, RefusesCorruptTruncatedForeignAndOtherKinds) {
     NnItsmController c(NnItsmParams{});
     test::loadRandomState(c, 2, 1.0);

@@ -218,6 +218,7 @@ TEST(NnItsm, WeightRateOfAFreshNetIsGammaTimesHalfS) {
     EXPECT_EQ(dx.segment(100, 10).norm(), 0.0);  // dW1_G
 }
 
+// verifies: RC-39
 TEST(NnItsm, InvalidParametersAreClearErrors) {
     NnItsmParams p;
     p.hidden.C = 0;

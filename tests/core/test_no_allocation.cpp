@@ -10,6 +10,7 @@
 
 namespace exo {
 
+// verifies: RC-15
 TEST(NoAllocation, ControllerAndSimulatorStepsAllocateNothing) {
     NnItsmParams params;
     params.hidden = {16, 16, 16, 16};  // the largest nets allowed

@@ -41,6 +41,7 @@ TEST(Seed001Config, EachKindReadsItsOwnSection) {
     EXPECT_EQ(c.pd.gravity_model, ModelEstimate::Device);
 }
 
+// verifies: RC-39
 TEST(Seed001Config, UnknownKeysAndBadValuesAreErrors) {
     EXPECT_NE(configError("controller: {berghuis: {kp: [1, 1], kpp: 2}}")
                   .find("unknown key 'controller.berghuis.kpp'"),

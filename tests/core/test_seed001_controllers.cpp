@@ -138,6 +138,7 @@ TEST(Seed001Params, InvalidValuesAreRefusedWithTheKey) {
     EXPECT_THROW(parseModelEstimate("guess"), std::invalid_argument);
 }
 
+// verifies: RC-28
 TEST(Seed001LearnedState, RoundTripsAndRefusesAnotherPlantOrKind) {
     RunConfig config;
     config.controller_kind = "berghuis";

@@ -12,6 +12,7 @@ namespace exo {
 
 class Seed001NoAllocation : public ::testing::TestWithParam<const char*> {};
 
+// verifies: RC-15
 TEST_P(Seed001NoAllocation, ControllerAndPlantStepsAllocateNothing) {
     for (PlantKind kind : {PlantKind::Exo, PlantKind::PayloadArm}) {
         RunConfig config;

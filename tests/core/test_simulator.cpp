@@ -7,6 +7,7 @@
 
 namespace exo {
 
+// verifies: RC-6
 TEST(Simulator, AppliesTorqueWithinTheActuatorLimits) {
     const PlantParams plant;
     Simulator sim(plant, parseSubject("s2"), 0.001, 1);
@@ -21,6 +22,7 @@ TEST(Simulator, AppliesTorqueWithinTheActuatorLimits) {
     EXPECT_DOUBLE_EQ(inside[1], -2.5);
 }
 
+// verifies: RC-5
 TEST(Simulator, NonFiniteCommandNeverReachesTheMotors) {
     Simulator sim(PlantParams{}, parseSubject("exo"), 0.001, 1);
     sim.reset(Vec2(0.3, 0.8), Vec2::Zero());

@@ -52,6 +52,7 @@ TEST(SubjectFile, LeftOutTermsAreZero) {
     EXPECT_TRUE(s.impedance[1].isZero());
 }
 
+// verifies: RC-39
 TEST(SubjectFile, ErrorsNameTheKeyAndTheFile) {
     struct Case {
         const char* text;

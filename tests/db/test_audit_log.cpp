@@ -28,6 +28,7 @@ std::int64_t appendMany(Connection& c, int n) {
     return last;
 }
 
+// verifies: RC-34
 TEST(AuditLog, AChainOfAppendsVerifies) {
     TempDir dir;
     Database db(dir.file("a.sqlite"));
@@ -44,6 +45,7 @@ TEST(AuditLog, AChainOfAppendsVerifies) {
     EXPECT_EQ(rows[0].t_utc.size(), std::string("2026-12-17T16:40:10.123Z").size());
 }
 
+// verifies: RC-34
 TEST(AuditLog, TriggersRefuseUpdateDeleteAndAHeadThatDoesNotFollow) {
     TempDir dir;
     Database db(dir.file("a.sqlite"));
@@ -60,6 +62,7 @@ TEST(AuditLog, TriggersRefuseUpdateDeleteAndAHeadThatDoesNotFollow) {
     EXPECT_TRUE(audit::verify(c).ok);
 }
 
+// verifies: RC-34
 TEST(AuditLog, AnEditedRowIsNamed) {
     TempDir dir;
     Database db(dir.file("a.sqlite"));
@@ -73,6 +76,7 @@ TEST(AuditLog, AnEditedRowIsNamed) {
     EXPECT_NE(v.problem.find("row 17"), std::string::npos) << v.problem;
 }
 
+// verifies: RC-34
 TEST(AuditLog, ARowRemovedFromTheMiddleIsNamedByTheRowAfterIt) {
     TempDir dir;
     Database db(dir.file("a.sqlite"));
@@ -86,6 +90,7 @@ TEST(AuditLog, ARowRemovedFromTheMiddleIsNamedByTheRowAfterIt) {
     EXPECT_NE(v.problem.find("row 10"), std::string::npos) << v.problem;
 }
 
+// verifies: RC-34
 TEST(AuditLog, RowsRemovedFromTheEndAreCaughtByTheHead) {
     TempDir dir;
     Database db(dir.file("a.sqlite"));

@@ -146,12 +146,14 @@ void recordAcrossASwap(TempDir& dir, const std::string& path, Swap swap) {
 
 }  // namespace
 
+// verifies: RC-32
 TEST(DatabaseMoved, RecorderNoticesTheRemovedFileAndKeepsTheSessionInARescueFile) {
     TempDir dir;
     const std::string path = dir.file("clinic.sqlite");
     recordAcrossASwap(dir, path, [&] { removeDatabaseFiles(path); });
 }
 
+// verifies: RC-32
 TEST(DatabaseMoved, RecorderNoticesAReplacedFileAndLeavesTheNewOneAlone) {
     TempDir dir;
     const std::string path = dir.file("clinic.sqlite");
@@ -166,6 +168,7 @@ TEST(DatabaseMoved, RecorderNoticesAReplacedFileAndLeavesTheNewOneAlone) {
     EXPECT_FALSE(SubjectRepository(replacement.connection()).findByCode("S2-0001").has_value());
 }
 
+// verifies: RC-32
 TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
     TempDir dir;
     const std::string path = dir.file("clinic.sqlite");
@@ -246,6 +249,7 @@ TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
 // A rescue file keeps the session's kind and how it ended as data; one whose process died
 // before the end imports as interrupted at its log's last t, as the database marks such a
 // session; a file written before those columns existed still imports.
+// verifies: RC-32
 TEST(DatabaseMoved, ARescueKeepsTheKindAndTheEndCauseAndAnUnfinishedOneIsInterrupted) {
     TempDir dir;
     Database db(dir.file("clinic.sqlite"));
@@ -311,6 +315,7 @@ TEST(DatabaseMoved, ARescueKeepsTheKindAndTheEndCauseAndAnUnfinishedOneIsInterru
     EXPECT_NE(c.end_reason->find("tracking error"), std::string::npos) << *c.end_reason;
 }
 
+// verifies: RC-32
 TEST(DatabaseMoved, ImportRefusesWhatIsNotARescueFile) {
     TempDir dir;
     Database db(dir.file("clinic.sqlite"));

@@ -34,6 +34,7 @@ class FilePermissions : public ::testing::Test {
     mode_t old_umask_ = 022;
 };
 
+// verifies: RC-38
 TEST_F(FilePermissions, NewFileIs0600AndNewFoldersAre0700) {
     TempDir dir;
     const std::string file = dir.file("a/b/exorehab.sqlite");
@@ -47,6 +48,7 @@ TEST_F(FilePermissions, NewFileIs0600AndNewFoldersAre0700) {
     EXPECT_EQ(modeOf(dir.file("a/b")), 0700u);
 }
 
+// verifies: RC-38
 TEST_F(FilePermissions, DefaultFolderIs0700) {
     TempDir dir;
     const char* old = std::getenv("XDG_DATA_HOME");
@@ -64,6 +66,7 @@ TEST_F(FilePermissions, DefaultFolderIs0700) {
     EXPECT_EQ(modeOf(path), 0600u);
 }
 
+// verifies: RC-38
 TEST_F(FilePermissions, OurWorldReadableFileIsNarrowedTo0600) {
     TempDir dir;
     const std::string file = dir.file("old.sqlite");

@@ -51,6 +51,7 @@ TEST(Migrations, ReopeningTheLatestVersionChangesNothing) {
 
 // A file made by each earlier build (migrations up to `from`, with data of that
 // version) is brought to the latest version with its data kept.
+// verifies: RC-30
 TEST(Migrations, EveryEarlierVersionIsMigratedKeepingItsData) {
     for (const Migration& m : migrations()) {
         const int from = m.version;
@@ -199,6 +200,7 @@ void expectRefusedAndUntouched(const std::string& path, const std::string& needl
     EXPECT_EQ(test::fileBytes(path), before);
 }
 
+// verifies: RC-30
 TEST(Migrations, NewerVersionIsRefusedAndLeftUntouched) {
     TempDir dir;
     const std::string path = dir.file("newer.sqlite");
@@ -209,6 +211,7 @@ TEST(Migrations, NewerVersionIsRefusedAndLeftUntouched) {
     expectRefusedAndUntouched(path, "schema version 99, newer than this build reads");
 }
 
+// verifies: RC-30
 TEST(Migrations, AnotherApplicationsSqliteFileIsRefusedAndLeftUntouched) {
     TempDir dir;
     const std::string path = dir.file("other.sqlite");
@@ -219,6 +222,7 @@ TEST(Migrations, AnotherApplicationsSqliteFileIsRefusedAndLeftUntouched) {
     expectRefusedAndUntouched(path, "another application");
 }
 
+// verifies: RC-30
 TEST(Migrations, AnSqliteFileWithTablesButNoApplicationIdIsRefused) {
     TempDir dir;
     const std::string path = dir.file("plain.sqlite");
@@ -229,6 +233,7 @@ TEST(Migrations, AnSqliteFileWithTablesButNoApplicationIdIsRefused) {
     expectRefusedAndUntouched(path, "another application");
 }
 
+// verifies: RC-30
 TEST(Migrations, AFileThatIsNotSqliteIsRefusedAndLeftUntouched) {
     TempDir dir;
     const std::string path = dir.file("notes.txt");

@@ -55,6 +55,7 @@ TEST(Subjects, AddListShowArchive) {
     EXPECT_TRUE(subjects.list(true)[0].archived);
 }
 
+// verifies: RC-40
 TEST(Subjects, InvalidSubjectsAreRefusedWithTheReason) {
     TempDir dir;
     Database db(dir.file("db.sqlite"));
@@ -120,6 +121,7 @@ TEST(Exercises, RoundTripAndList) {
     EXPECT_EQ(all[1].exercise.name, "paper");
 }
 
+// verifies: RC-24
 TEST(Exercises, InvalidExercisesAreRefusedWithTheReason) {
     TempDir dir;
     Database db(dir.file("db.sqlite"));

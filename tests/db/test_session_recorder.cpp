@@ -60,6 +60,7 @@ SessionEvent eventAt(double t, EventCode code, const char* message) {
     return e;
 }
 
+// verifies: RC-31
 TEST(SessionRecorder, WritesEverySampleAndEventInChunks) {
     TempDir dir;
     Database db(dir.file("db.sqlite"));
@@ -96,6 +97,7 @@ TEST(SessionRecorder, WritesEverySampleAndEventInChunks) {
     EXPECT_EQ(totals.t_last, 2.499);
 }
 
+// verifies: RC-32
 TEST(SessionRecorder, AFullDiskStopsRecordingWithTheReasonAndKeepsCommittedChunks) {
     TempDir dir;
     Database db(dir.file("db.sqlite"));
@@ -129,6 +131,7 @@ TEST(SessionRecorder, AFullDiskStopsRecordingWithTheReasonAndKeepsCommittedChunk
         test::expectSameSample(back[k], test::sampleAt(k));
 }
 
+// verifies: RC-31
 TEST(CrashRecovery, RunningSessionsOfAGoneProcessBecomeInterruptedWithTheirLog) {
     TempDir dir;
     const std::string path = dir.file("db.sqlite");
@@ -177,6 +180,7 @@ TEST(CrashRecovery, RunningSessionsOfAGoneProcessBecomeInterruptedWithTheirLog) 
     EXPECT_TRUE(audit::verify(db.connection()).ok);
 }
 
+// verifies: RC-31
 TEST(CrashRecovery, ASessionFromBeforeARebootIsInterrupted) {
     TempDir dir;
     const std::string path = dir.file("db.sqlite");

@@ -149,6 +149,7 @@ std::vector<std::uint8_t> stateWithValue(const Controller& c, double value) {
     return encodeLearnedState(s);
 }
 
+// verifies: RC-29
 TEST(Weights, LatestMatchingSetIsLoadedAndVersionsCount) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
@@ -176,6 +177,7 @@ TEST(Weights, LatestMatchingSetIsLoadedAndVersionsCount) {
     EXPECT_EQ(r.saved_weights->blob, second.blob);
 }
 
+// verifies: RC-28 RC-29
 TEST(Weights, AMismatchedSetIsRefusedWithTheReasonAndAnOlderMatchOffered) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
@@ -207,6 +209,7 @@ TEST(Weights, AMismatchedSetIsRefusedWithTheReasonAndAnOlderMatchOffered) {
 
 // Aborted, interrupted and rescued (imported: aborted) sessions' sets are kept, and so is
 // one from no session, but --reuse-weights and the GUI's offer take the latest completed.
+// verifies: RC-29
 TEST(Weights, OnlyACompletedSessionsSetIsOfferedByDefault) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
@@ -265,6 +268,7 @@ TEST(Weights, OnlyACompletedSessionsSetIsOfferedByDefault) {
 }
 
 // An unfinished session's set is used when that session is named, and marked as such.
+// verifies: RC-29
 TEST(Weights, AnUnfinishedSessionsSetCanBeChosenOnPurpose) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
@@ -288,6 +292,7 @@ TEST(Weights, AnUnfinishedSessionsSetCanBeChosenOnPurpose) {
     EXPECT_EQ(fresh.saveLearnedState(), aborted.blob);
 }
 
+// verifies: RC-29
 TEST(Weights, ANamedSessionThatCannotGiveWeightsOpensNoSession) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
@@ -346,6 +351,7 @@ class NanLearner final : public Controller {
     NnItsmController inner_{NnItsmParams{}};
 };
 
+// verifies: RC-5
 TEST(Weights, ANonFiniteValueIsNeverSaved) {
     Fixture f;
     NanLearner controller;
@@ -378,6 +384,7 @@ TEST(Weights, ANonFiniteValueIsNeverSaved) {
     EXPECT_TRUE(weights.list(f.subject.id).empty());
 }
 
+// verifies: RC-40
 TEST(RecordSession, ArchivedSubjectsGetNoNewSession) {
     Fixture f;
     SubjectRepository(f.db.connection()).setArchived("S2-0001", true);

@@ -13,6 +13,7 @@ std::vector<TelemetrySample> samples(std::size_t n, std::uint64_t first = 0) {
     return out;
 }
 
+// verifies: RC-33
 TEST(TelemetryChunkCodec, RoundTripIsExactSampleForSample) {
     auto in = samples(1000, 5000);
     in[3].parameter_count = 2;  // fewer parameters than the others
@@ -50,6 +51,7 @@ TEST(TelemetryChunkCodec, HeaderIsDocumentedLittleEndian) {
     EXPECT_EQ(blob[8], 3);  // samples
 }
 
+// verifies: RC-33
 TEST(TelemetryChunkCodec, ForeignTruncatedOrNewerBlobsAreRefused) {
     auto blob = encodeTelemetryChunk(samples(100));
     auto newer = blob;

@@ -41,6 +41,7 @@ void expectRoundTrip(const std::vector<TelemetrySample>& in) {
     }
 }
 
+// verifies: RC-33
 TEST(TelemetryChunkV3, RandomBitsRoundTrip) {
     std::mt19937_64 rng(19);
     std::vector<TelemetrySample> in(1000);
@@ -120,6 +121,7 @@ TEST(TelemetryChunkV3, EmptyAndSingleSampleChunks) {
 }
 
 // Cut off anywhere: refused. Any bit flipped: never read back as other values.
+// verifies: RC-33
 TEST(TelemetryChunkV3, DamagedChunksAreRefused) {
     std::vector<TelemetrySample> in;
     for (std::uint64_t k = 0; k < 100; ++k) in.push_back(test::sampleAt(k));

@@ -91,6 +91,7 @@ std::int64_t layoutCount(Database& db, int layout) {
                                     std::to_string(layout));
 }
 
+// verifies: RC-33
 TEST(TelemetryCompaction, RewritesOlderLayoutsBitForBitAndOnlyOnce) {
     OldLog log;
     Database db(log.path);
@@ -115,6 +116,7 @@ TEST(TelemetryCompaction, RewritesOlderLayoutsBitForBitAndOnlyOnce) {
 
 // Killed inside its third batch's transaction: the two batches before stay rewritten, the
 // third is rolled back, and a second run finishes with every sample as it was.
+// verifies: RC-33
 TEST(TelemetryCompaction, KilledMidBatchLosesNothingAndResumes) {
     OldLog log(12);
     const pid_t child = fork();
@@ -153,6 +155,7 @@ TEST(TelemetryCompaction, KilledMidBatchLosesNothingAndResumes) {
     EXPECT_EQ(check.getText(0), "ok");
 }
 
+// verifies: RC-33
 TEST(TelemetryCompaction, ChunkThatDoesNotDecodeIsNamedAndLeftAlone) {
     OldLog log;
     Database db(log.path);
@@ -182,6 +185,7 @@ void setChunkData(Database& db, std::int64_t session, int seq, std::span<const s
     st.bind(1, data).bind(2, session).bind(3, seq).run();
 }
 
+// verifies: RC-33
 TEST(TelemetryLogReader, DamagedChunkIsRefusedNamingSessionAndChunk) {
     OldLog log;
     Database db(log.path);

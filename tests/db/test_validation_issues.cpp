@@ -21,6 +21,7 @@ const ValidationIssue* issueOf(const ValidationIssues& issues, const char* field
     return nullptr;
 }
 
+// verifies: RC-40
 TEST(SubjectIssues, EachFieldHasItsOwn) {
     Subject s = subjectS2("Ana Lopez");
     s.body_mass_kg = 300.0;
@@ -67,6 +68,7 @@ TEST(SubjectIssues, TheThrownErrorCarriesThemWithItsEnglishText) {
     }
 }
 
+// verifies: RC-40
 TEST(SubjectIssues, ADuplicateCodeIsItsOwnRule) {
     TempDir dir;
     Database db(dir.file("db.sqlite"));

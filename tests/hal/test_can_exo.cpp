@@ -12,6 +12,7 @@ namespace {
 using test::CanExoFixture;
 using test::kDt;
 
+// verifies: RC-20
 TEST_F(CanExoFixture, ConfiguresBothDrivesAndEnablesThem) {
     EXPECT_EQ(exo.state(), HardwareState::Active);
     for (int j = 0; j < kJoints; ++j) {
@@ -43,6 +44,7 @@ TEST_F(CanExoFixture, ReadsJointUnitsFromMotorUnits) {
     EXPECT_NEAR(reading.time, 2 * kDt, 1e-12);
 }
 
+// verifies: RC-6
 TEST_F(CanExoFixture, CommandsAreClampedToTheCurrentLimit) {
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(cycle(Vec2(1000.0, -1000.0)));
     EXPECT_NEAR(reading.current[0], 12.0, 1e-3);
@@ -64,6 +66,7 @@ TEST_F(CanExoFixture, OrderlyStopShutsTheDrivesDown) {
     EXPECT_TRUE(cycle());
 }
 
+// verifies: RC-5 RC-7
 TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.write(Vec2(std::nan(""), 0.0)), HwStatus::Fault);
@@ -72,6 +75,7 @@ TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     EXPECT_NE(drives.drive(0).state(), cia402::State::OperationEnabled);
 }
 
+// verifies: RC-20
 TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     drives.inject(EmulatedFault::DriveFault, 1);
     EXPECT_FALSE(cycle());
@@ -82,6 +86,7 @@ TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     EXPECT_EQ(exo.fault().code, FaultCode::None);
 }
 
+// verifies: RC-20
 TEST(CanExoStartUp, AMissingDriveFailsConfigureNamingIt) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.sdo_timeout_s = 0.02;

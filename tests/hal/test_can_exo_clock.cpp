@@ -47,6 +47,7 @@ class StalledLoop : public ::testing::Test {
     HardwareReading reading;
 };
 
+// verifies: RC-17
 TEST_F(StalledLoop, HeartbeatLossIsReportedByTheFirstReadAfterTheStall) {
     const double last_good = reading.time;
     drives.inject(EmulatedFault::HeartbeatLoss, 1);  // the elbow's drive falls silent
@@ -66,6 +67,7 @@ TEST_F(StalledLoop, AStallWithLiveDrivesIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
 }
 
+// verifies: RC-18
 TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
     drives.inject(EmulatedFault::SyncSilence, 0);
     clock.advance(kStall);
@@ -77,6 +79,7 @@ TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
 }
 
 // Without a stall, lost TPDOs still need missing_tpdo_cycles periods of silence.
+// verifies: RC-18
 TEST_F(StalledLoop, MissingTpdosOnTimeTripAfterTheLimit) {
     drives.inject(EmulatedFault::SyncSilence, 0);
     int good = 0;

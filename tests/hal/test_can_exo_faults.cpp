@@ -26,6 +26,7 @@ class FaultReaction : public CanExoFixture, public ::testing::WithParamInterface
 
 // Within 3 control periods of the injection, the hardware is in Error with the reason,
 // and both drives stopped applying torque.
+// verifies: RC-19 RC-18 RC-7
 TEST_P(FaultReaction, SafeStateWithinThreePeriods) {
     const Expected& e = GetParam();
     drives.schedule(e.fault, kInjectAt, e.joint);
@@ -65,6 +66,7 @@ INSTANTIATE_TEST_SUITE_P(
         return name;
     });
 
+// verifies: RC-17
 TEST_F(CanExoFixture, HeartbeatLossWithinTheConsumerTimeout) {
     drives.schedule(EmulatedFault::HeartbeatLoss, kInjectAt, 1);
     runUntilFault(kCycles);
@@ -85,6 +87,7 @@ TEST_F(CanExoFixture, NoFaultWithoutInjection) {
     EXPECT_EQ(exo.counters().wrong_length + exo.counters().unknown_frames, 0u);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     drives.schedule(EmulatedFault::CorruptFrame, kInjectAt, 0);
     EXPECT_EQ(runUntilFault(kCycles), kCycles) << exo.fault().message.data();
@@ -94,6 +97,7 @@ TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     EXPECT_EQ(exo.state(), HardwareState::Active);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     auto frame = [](std::uint32_t id, std::uint8_t dlc) {
@@ -119,6 +123,7 @@ TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     EXPECT_EQ(runUntilFault(50), 50);
 }
 
+// verifies: RC-18
 TEST_F(CanExoFixture, LostTpdosForFewerCyclesThanTheLimitAreTolerated) {
     ASSERT_TRUE(cycle());
     drives.network().dropFrames(canopen::tpdoId(0, 1), 0x7FF, 2);  // two cycles of TPDO1
@@ -130,6 +135,7 @@ TEST_F(CanExoFixture, LostTpdosForFewerCyclesThanTheLimitAreTolerated) {
     EXPECT_EQ(exo.fault().joint, 1);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, AnErrorResetEmcyIsNotAFault) {
     ASSERT_TRUE(cycle());
     drives.network().addEndpoint().send(canopen::encodeEmcy(1, 0x0000, 0));

@@ -6,6 +6,7 @@
 namespace exo::hal::cia402 {
 namespace {
 
+// verifies: RC-20
 TEST(Cia402Statusword, DecodesEveryStateIgnoringTheOtherBits) {
     EXPECT_EQ(decodeStatusword(0x0000), State::NotReadyToSwitchOn);
     EXPECT_EQ(decodeStatusword(0x0240), State::SwitchOnDisabled);
@@ -60,6 +61,7 @@ INSTANTIATE_TEST_SUITE_P(
         Step{Target::QuickStop, State::OperationEnabled, kQuickStop},              // 11
         Step{Target::QuickStop, State::ReadyToSwitchOn, kDisableVoltage}));
 
+// verifies: RC-20
 TEST(Cia402Driver, ReachedOnlyWhenTheStatuswordSaysSo) {
     Driver d(0.5);
     d.setTarget(Target::OperationEnabled, 0.0);
@@ -73,6 +75,7 @@ TEST(Cia402Driver, ReachedOnlyWhenTheStatuswordSaysSo) {
 class DriverTimeout : public ::testing::TestWithParam<State> {};
 
 // Every state on the way: stuck there longer than the timeout is flagged, not before.
+// verifies: RC-20
 TEST_P(DriverTimeout, FlagsAStateHeldPastTheTransitionTimeout) {
     const State stuck = GetParam();
     Driver d(0.5);

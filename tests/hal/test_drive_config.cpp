@@ -31,6 +31,7 @@ TEST(DriveConfig, TheShippedFileMatchesTheDefaultPlant) {
     EXPECT_EQ(loaded.master_heartbeat_timeout_ms, 50);
 }
 
+// verifies: RC-21 RC-39
 TEST(DriveConfig, TheMastersHeartbeatIsConfigurableAndChecked) {
     const DriveConfig base = driveConfigFor(PlantParams{});
     const DriveConfig c =
@@ -52,6 +53,7 @@ TEST(DriveConfig, TheMastersHeartbeatIsConfigurableAndChecked) {
     }
 }
 
+// verifies: RC-39
 TEST(DriveConfig, UnknownKeysAreErrorsWithTheLine) {
     const std::string path =
         writeFile("drives_typo.yaml", "drives:\n  elbow:\n    node_id: 3\n    gear_raito: 2\n");
@@ -65,6 +67,7 @@ TEST(DriveConfig, UnknownKeysAreErrorsWithTheLine) {
     }
 }
 
+// verifies: RC-39
 TEST(DriveConfig, InvalidValuesAreRefused) {
     EXPECT_THROW(
         loadDriveConfig(writeFile("d1.yaml", "drives:\n  elbow: {node_id: 1}\n"), DriveConfig{}),

@@ -15,6 +15,7 @@
 namespace exo::hal {
 namespace {
 
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
     const DriveConfig config = driveConfigFor(PlantParams{});
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config);
@@ -44,6 +45,7 @@ TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
 
 // The monotonic-clock paths: a stall, the heartbeat loss it reveals, missing TPDOs over
 // it, the counters read back, an orderly stop and the safe state.
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.master_heartbeat_timeout_ms = 500;  // the drives outlast the stalls: master side
@@ -80,6 +82,7 @@ TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
     EXPECT_EQ(test::allocationCount(), 0);
 }
 
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.master_heartbeat_timeout_ms = 500;
@@ -108,6 +111,7 @@ TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
 
 // The master's heartbeat goes out from the cycle; the drives watching it fault when the
 // loop stalls past their timeout, and the master's first read after the stall finds it.
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
     const DriveConfig config = driveConfigFor(PlantParams{});
     ManualClock clock;

@@ -94,6 +94,7 @@ TYPED_TEST(HardwareContract, LifecycleConfigureActivateDeactivate) {
     EXPECT_EQ(this->hw.write(Vec2(1.0, 1.0)), HwStatus::NotActive);
 }
 
+// verifies: RC-7
 TYPED_TEST(HardwareContract, AFaultIsKeptUntilConfigure) {
     this->start();
     this->cycle(Vec2(1.0, 1.0));
@@ -117,6 +118,7 @@ TYPED_TEST(HardwareContract, AFaultIsKeptUntilConfigure) {
     EXPECT_EQ(this->cycle(Vec2(1.0, 1.0)), std::make_pair(HwStatus::Ok, HwStatus::Ok));
 }
 
+// verifies: RC-7
 TYPED_TEST(HardwareContract, TheFirstFaultIsKept) {
     this->start();
     this->cycle(Vec2(1.0, 1.0));
@@ -130,6 +132,7 @@ TYPED_TEST(HardwareContract, TheFirstFaultIsKept) {
     EXPECT_EQ(this->message(), first);
 }
 
+// verifies: RC-7
 TYPED_TEST(HardwareContract, TheSafeStateGivesZeroTorqueFromThenOn) {
     this->start();
     for (int k = 0; k < 5; ++k) this->cycle(Vec2(2.0, 1.0));

@@ -48,6 +48,7 @@ class InterfaceLockTest : public ::testing::Test {
     std::string folder;
 };
 
+// verifies: RC-22
 TEST_F(InterfaceLockTest, ASecondLockOnTheSameInterfaceIsRefusedNamingTheHolder) {
     const InterfaceLock first("can0", folder);
     const std::string why = refusal("can0", folder);
@@ -58,6 +59,7 @@ TEST_F(InterfaceLockTest, ASecondLockOnTheSameInterfaceIsRefusedNamingTheHolder)
     EXPECT_NE(why.find(folder + "/exorehab-can-can0.lock"), std::string::npos) << why;
 }
 
+// verifies: RC-22
 TEST_F(InterfaceLockTest, OtherInterfacesAreNotLockedAndAReleasedLockIsFree) {
     {
         const InterfaceLock can0("can0", folder);
@@ -66,6 +68,7 @@ TEST_F(InterfaceLockTest, OtherInterfacesAreNotLockedAndAReleasedLockIsFree) {
     EXPECT_EQ(refusal("can0", folder), "") << "the lock outlived its object";
 }
 
+// verifies: RC-22
 TEST_F(InterfaceLockTest, TheHolderWritesItsPidAndStartTime) {
     const std::time_t before = std::time(nullptr);
     const InterfaceLock lock("vcan0", folder);
@@ -75,6 +78,7 @@ TEST_F(InterfaceLockTest, TheHolderWritesItsPidAndStartTime) {
     EXPECT_LE(h.since, std::time(nullptr));
 }
 
+// verifies: RC-22
 TEST_F(InterfaceLockTest, AHolderThatHasNotSignedYetIsStillAHolder) {
     const std::string path = interfaceLockPath(folder, "can0");
     const int fd = open(path.c_str(), O_RDWR | O_CREAT, 0644);  // locked, nothing written
@@ -89,6 +93,7 @@ TEST_F(InterfaceLockTest, AHolderThatHasNotSignedYetIsStillAHolder) {
 
 // A child process holds the lock: the parent is refused with the child's pid; once the
 // child is killed (SIGKILL: no clean-up of its own) the lock is free again.
+// verifies: RC-22
 TEST_F(InterfaceLockTest, AnotherProcessesLockRefusesUntilItIsKilled) {
     int ready[2];
     ASSERT_EQ(pipe(ready), 0);

@@ -84,6 +84,7 @@ class MasterHeartbeat : public ::testing::Test {
     double start = 0.0;  // s, bus clock: the set-up's end (it listened for another master)
 };
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     for (int j = 0; j < kJoints; ++j) {
         canopen::SdoClient sdo(drives.masterBus(), config().joints[j].node_id);
@@ -93,6 +94,7 @@ TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     EXPECT_EQ(epos2::consumerHeartbeatEntry(127, 50), 0x007F0032u);
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty()) << "none before the session's first cycle";
     const double first = clock.now();
@@ -109,6 +111,7 @@ TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty());
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     DriveLog log;
     for (int j = 0; j < kJoints; ++j) drives.drive(j).setObserver(&log);
@@ -158,6 +161,7 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     EXPECT_EQ(emcy, 2);
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     clock.advance(0.100);  // the loop stalls, longer than the drives' 50 ms
@@ -181,6 +185,7 @@ TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason)
 // this): its set-up ends within the dead master's timeout, and its loop's first cycle comes
 // after it. The drives watch the new master from its own first heartbeat, so the dead one's
 // silence does not fault them under the new session.
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeartbeat) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     const double last = drives.drive(0).lastMasterHeartbeat();
@@ -201,6 +206,7 @@ TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeart
     }
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     clock.advance(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
@@ -224,6 +230,7 @@ TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
 }
 
 // The supervised loop: a stall mid-session ends it aborted with the reason in words.
+// verifies: RC-21
 TEST(MasterHeartbeatSession, AStalledLoopEndsTheSessionAbortedWithTheReason) {
     ManualClock clock;
     const Exercise exercise = paperProtocol();
@@ -287,6 +294,7 @@ class ForgetfulDrive final : public CanResponder, public canopen::ObjectAccess {
     canopen::SdoServer server_;
 };
 
+// verifies: RC-21
 TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     ManualClock clock;
     VirtualCanNetwork net(clock);
@@ -305,6 +313,7 @@ TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     }
 }
 
+// verifies: RC-39
 TEST(MasterHeartbeatConfig, BadValuesNameTheKey) {
     DriveConfig c = config();
     c.master_node_id = 2;

@@ -43,6 +43,7 @@ class OtherMaster : public ::testing::Test {
     CanExo exo{drives.masterBus(), config, kDt, "vcan9"};
 };
 
+// verifies: RC-23
 TEST_F(OtherMaster, ASyncFromAnotherMasterIsRefusedBeforeAnythingIsSent) {
     const std::string why = configureAfter(frameOf(0x080, {}));
     EXPECT_NE(why.find("another CANopen master is active: SYNC frames from another master on "
@@ -53,6 +54,7 @@ TEST_F(OtherMaster, ASyncFromAnotherMasterIsRefusedBeforeAnythingIsSent) {
     EXPECT_EQ(sentByUs(), 0u) << "the refused master sent frames";
 }
 
+// verifies: RC-23
 TEST_F(OtherMaster, AnotherMastersHeartbeatIsRefused) {
     const std::string why = configureAfter(frameOf(0x77F, {0x05}));
     EXPECT_NE(why.find("heartbeats of master node 127 from another master on vcan9"),
@@ -61,6 +63,7 @@ TEST_F(OtherMaster, AnotherMastersHeartbeatIsRefused) {
     EXPECT_EQ(sentByUs(), 0u);
 }
 
+// verifies: RC-23
 TEST_F(OtherMaster, RpdosToOurDrivesAreRefused) {
     const std::string why = configureAfter(frameOf(0x202, {0x0F, 0, 0x10, 0}));
     EXPECT_NE(why.find("RPDOs to our drive node 2 from another master on vcan9"), std::string::npos)
@@ -69,6 +72,7 @@ TEST_F(OtherMaster, RpdosToOurDrivesAreRefused) {
 }
 
 // A master that stopped before we listened left frames in our queue; it is no master now.
+// verifies: RC-23
 TEST_F(OtherMaster, FramesQueuedBeforeTheListeningAreNotCounted) {
     other.send(frameOf(0x080, {}));
     clock.advance(0.001);
@@ -77,6 +81,7 @@ TEST_F(OtherMaster, FramesQueuedBeforeTheListeningAreNotCounted) {
 }
 
 // The set-up's first frame goes out two master heartbeat periods after configure() began.
+// verifies: RC-23
 TEST_F(OtherMaster, TheSetUpWaitsTwoMasterHeartbeatPeriodsOfTheBusClock) {
     exo.configure();
     drives.network().pump();
@@ -89,6 +94,7 @@ TEST_F(OtherMaster, TheSetUpWaitsTwoMasterHeartbeatPeriodsOfTheBusClock) {
 }
 
 // Another master's own set-up: it is silent between that and its first SYNC.
+// verifies: RC-23
 TEST_F(OtherMaster, AnotherMastersSetUpIsRefused) {
     const std::string sdo = configureAfter(frameOf(0x601, {0x40, 0x00, 0x10, 0, 0, 0, 0, 0}));
     EXPECT_NE(sdo.find("SDO requests to our drive node 1 (a set-up or a tool) from another "
@@ -100,6 +106,7 @@ TEST_F(OtherMaster, AnotherMastersSetUpIsRefused) {
     EXPECT_EQ(sentByUs(), 0u);
 }
 
+// verifies: RC-23
 TEST(OtherMasterFrames, OnlyAMastersFramesCount) {
     const std::array<int, 2> drives = {1, 2};
     auto sign = [&](CanFrame f) {

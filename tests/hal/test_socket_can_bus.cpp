@@ -96,6 +96,7 @@ TEST(SocketCanFrame, ExtendedRtrAndErrorFlagsMapToKernelBits) {
     EXPECT_EQ(again.can_id, error_raw.can_id);
 }
 
+// verifies: RC-19
 TEST(SocketCanErrorFrame, DecodesBusOffPassiveAndCounters) {
     CanFrame frame;
     frame.error = true;

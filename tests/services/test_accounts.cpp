@@ -44,6 +44,7 @@ class AccountsTest : public ::testing::Test {
     AccountService service_;
 };
 
+// verifies: RC-35
 TEST(PasswordPolicy, NeedsTenCharactersAndNotTheUserName) {
     using C = AccountProblemCode;
     const auto short_one = passwordProblems("anna", "short");
@@ -112,6 +113,7 @@ TEST_F(AccountsTest, RefusalsAreCodesWithTheirEnglishForTheCommandLine) {
               C::PasswordTooShort);
 }
 
+// verifies: RC-35
 TEST(PasswordHash, Argon2idWithItsSaltAndCostVerifiesOnlyThePassword) {
     const std::string h = hashPassword("a long passphrase", kTestCost);
     EXPECT_EQ(h.rfind("$argon2id$v=19$m=8,t=1,p=1$", 0), 0u) << h;
@@ -123,6 +125,7 @@ TEST(PasswordHash, Argon2idWithItsSaltAndCostVerifiesOnlyThePassword) {
     EXPECT_TRUE(needsRehash(h, kLoginCost));
 }
 
+// verifies: RC-36
 TEST(Roles, TherapistsMayRunAndEditAdministratorsMayAlsoManage) {
     EXPECT_TRUE(allows(Role::Therapist, Permission::RunSession));
     EXPECT_TRUE(allows(Role::Therapist, Permission::WriteNotes));
@@ -138,6 +141,7 @@ TEST(Roles, TherapistsMayRunAndEditAdministratorsMayAlsoManage) {
     }
 }
 
+// verifies: RC-36
 TEST_F(AccountsTest, TheFirstAdministratorOnlyOnAnEmptyDatabase) {
     EXPECT_FALSE(service_.hasAccounts());
     const Actor admin = service_.createFirstAdmin("root", "The Admin", "a long passphrase");
@@ -152,6 +156,7 @@ TEST_F(AccountsTest, TheFirstAdministratorOnlyOnAnEmptyDatabase) {
     EXPECT_EQ(rowsWith(db::audit_action::kAccountCreate), 1u);
 }
 
+// verifies: RC-35 RC-34
 TEST_F(AccountsTest, AWrongPasswordIsRefusedAndRecorded) {
     service_.createFirstAdmin("root", "", "a long passphrase");
     const LoginResult r = service_.login("root", "the wrong one");
@@ -175,6 +180,7 @@ TEST_F(AccountsTest, AWrongPasswordIsRefusedAndRecorded) {
     EXPECT_EQ(rowsWith(db::audit_action::kLogin), 1u);
 }
 
+// verifies: RC-35
 TEST_F(AccountsTest, FiveFailuresLockTheAccountForFiveMinutes) {
     service_.createFirstAdmin("root", "", "a long passphrase");
     for (int i = 1; i < kMaxFailedLogins; ++i) {
@@ -210,6 +216,7 @@ TEST_F(AccountsTest, FiveFailuresLockTheAccountForFiveMinutes) {
     EXPECT_EQ(anna.role, Role::Therapist);
 }
 
+// verifies: RC-36
 TEST_F(AccountsTest, ATherapistIsRefusedAnAdministratorsActionWithTheRoleItNeeds) {
     const Actor admin = service_.createFirstAdmin("root", "", "a long passphrase");
     const Actor anna =
@@ -246,6 +253,7 @@ TEST_F(AccountsTest, ATherapistIsRefusedAnAdministratorsActionWithTheRoleItNeeds
     EXPECT_THROW(service_.disable(admin, "root"), std::invalid_argument);  // not oneself
 }
 
+// verifies: RC-34
 TEST_F(AccountsTest, AnEditRecordsItsOldAndNewValues) {
     const Actor admin = service_.createFirstAdmin("root", "", "a long passphrase");
     records::SubjectRecords subjects(database_.connection(), admin);

@@ -58,6 +58,7 @@ std::string fileText(const std::filesystem::path& p) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// verifies: RC-34
 TEST(AuditedDay, TheChainHoldsAndNamesEveryoneAfterADayOfUse) {
     const auto dir = std::filesystem::temp_directory_path() /
                      ("exorehab-audited-day-" + std::to_string(::getpid()));

@@ -31,6 +31,7 @@ std::string fileText(const fs::path& path) {
     return text.str();
 }
 
+// verifies: RC-39
 TEST(ConfigFile, ARunKeepsWhatItReadAfterTheFileIsGone) {
     const fs::path path = tempFile("once.yaml");
     const std::string text =
@@ -75,6 +76,7 @@ TEST(ConfigFile, TheDefaultsRecordTheShippedDefaultYaml) {
     EXPECT_EQ(snapshot.find("could not be found"), std::string::npos) << snapshot;
 }
 
+// verifies: RC-39
 TEST(ConfigFile, AFileThatCannotBeReadOrParsedIsRefusedNamingIt) {
     const fs::path missing = tempFile("missing.yaml");
     try {

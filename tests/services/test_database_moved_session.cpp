@@ -38,6 +38,7 @@ class RemovingListener final : public services::SessionListener {
     double at_;
 };
 
+// verifies: RC-32
 TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
     const auto dir = std::filesystem::temp_directory_path() /
                      ("exorehab-service-moved-" + std::to_string(::getpid()));

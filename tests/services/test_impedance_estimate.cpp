@@ -124,6 +124,7 @@ TEST(ImpedanceEstimate, OrdinarySessionIsFittedWithOneSpeedBandSaid) {
     }
 }
 
+// verifies: RC-42
 TEST(ImpedanceEstimate, TooShortOrTooSlowSaysSoWithItsFiguresInsteadOfANumber) {
     const test::AssessmentRun short_run = ordinarySession(5.0);
     const services::EstimateOptions defaults;

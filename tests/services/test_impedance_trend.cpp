@@ -84,6 +84,7 @@ TEST(ImpedanceTrend, TheMdcComesFromTheSameDaysAssessmentsOnly) {
     EXPECT_EQ(elbow.last_not_fitted->why_not, "too short");
 }
 
+// verifies: RC-42
 TEST(ImpedanceTrend, NoMdcBeforeADayWithTwoAssessments) {
     const auto trend = impedanceTrend({
         entry(1, "2026-12-01T09:00:00.000Z", true, 3.0),

@@ -24,6 +24,7 @@ std::string resolveError(const services::RunRequest& request) {
     return "";
 }
 
+// verifies: RC-24 RC-1
 TEST(RunRequest, RangeOfMotionNarrowsTheDevicesAndReachesTheSafetyLimits) {
     services::RunRequest request;
     request.range_of_motion[1] = services::JointRange{0.3, 1.9};  // the paper's elbow: 0.47..1.10
@@ -34,6 +35,7 @@ TEST(RunRequest, RangeOfMotionNarrowsTheDevicesAndReachesTheSafetyLimits) {
     EXPECT_EQ(run.range_of_motion[1].velocity_max, PlantParams{}.limits[1].velocity_max);
 }
 
+// verifies: RC-24
 TEST(RunRequest, BadRangesOfMotionAreRefusedNamingTheOption) {
     services::RunRequest request;
     request.range_of_motion[0] = services::JointRange{0.5, 0.2};
@@ -57,6 +59,7 @@ TEST(RunRequest, BadRangesOfMotionAreRefusedNamingTheOption) {
     EXPECT_NE(resolveError(request).find("not for --plant payload-arm"), std::string::npos);
 }
 
+// verifies: RC-24 RC-1
 TEST(RunRequest, ASessionRunsInsideTheRequestedRangeAndRecordsIt) {
     // The paper's elbow moves over [0.471, 1.100] rad and starts at pi/4: inside.
     services::RunRequest request;
@@ -71,6 +74,7 @@ TEST(RunRequest, ASessionRunsInsideTheRequestedRangeAndRecordsIt) {
     EXPECT_NE(snapshot.find("[0.46000000000000002, 1.2]"), std::string::npos) << snapshot;
 }
 
+// verifies: RC-27
 TEST(RunRequest, AnExerciseFilesRampInReachesTheSession) {
     const auto dir =
         std::filesystem::temp_directory_path() / ("exorehab-ramp-" + std::to_string(::getpid()));

@@ -57,6 +57,7 @@ ApproachRun runFromRest(const char* subject, const std::vector<std::uint8_t>& we
 // From rest at (0, 45 deg), the paper's exercise asked (18, 27 deg) at once: 18 degrees of
 // error on both joints and 2.5 rad/s on the elbow. With the approach, the exoskeleton alone and
 // every warm start stay within 5 degrees over the whole session.
+// verifies: RC-25
 TEST(SessionApproach, FromRestTheExoAndAWarmStartStayWithinFiveDegrees) {
     const ApproachRun exo = runFromRest("exo");
     EXPECT_EQ(exo.listener.samples.front().state, SessionState::Approaching);
@@ -112,6 +113,7 @@ TEST(SessionApproach, AHeavyTallSubjectCompletes) {
     }
 }
 
+// verifies: RC-13
 TEST(SessionTiming, TheControlGapMustBeBelowTheDrivesHeartbeatTimeout) {
     SafetyLimits safety;
     hal::DriveConfig drives;  // 10 ms master heartbeat, 50 ms timeout

@@ -75,6 +75,7 @@ class SessionExport : public ::testing::Test {
     std::int64_t session_id_ = 0;
 };
 
+// verifies: RC-41
 TEST_F(SessionExport, CsvReadsBackToTheRecordedSamples) {
     const fs::path csv = dir_ / "session.csv";
     const std::int64_t rows = services::exportSessionCsv(*database_, session_id_, csv.string());
@@ -132,6 +133,7 @@ TEST_F(SessionExport, UnknownSessionIsAnErrorAndWritesNothing) {
     EXPECT_FALSE(fs::exists(csv));
 }
 
+// verifies: RC-41
 TEST_F(SessionExport, UnwritablePathIsAnErrorAndLeavesNoFile) {
     const fs::path csv = dir_ / "missing-folder" / "session.csv";
     try {
@@ -145,6 +147,7 @@ TEST_F(SessionExport, UnwritablePathIsAnErrorAndLeavesNoFile) {
                  std::runtime_error);
 }
 
+// verifies: RC-41
 TEST_F(SessionExport, AnExistingFileIsReplacedWhole) {
     const fs::path csv = dir_ / "session.csv";
     std::ofstream(csv) << "old content that is longer than nothing\n";

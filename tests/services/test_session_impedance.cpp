@@ -61,6 +61,7 @@ TEST(SessionImpedance, ACompletedSessionIsFittedAndStoredAtItsEnd) {
               db::SessionKind::Exercise);
 }
 
+// verifies: RC-42
 TEST(SessionImpedance, AnOrdinarySessionThatDidNotCompleteIsNotFitted) {
     TempDatabase t;
     const auto stored = test::storeSubjectAndResolve(t.database, 12.0);

@@ -36,6 +36,7 @@ TEST(SessionService, SimulationRunsTheExerciseThenReturnsToRestAndCompletes) {
     EXPECT_EQ(r.end_cause.value1, static_cast<double>(r.loop.cycles));
 }
 
+// verifies: RC-8 RC-7
 TEST(SessionService, InjectedEmergencyStopAbortsAndZeroesTheTorqueAtOnce) {
     const services::ResolvedRun run = test::resolve("s2", 6.0);
     auto controller = makeController(run.config, run.plant);
@@ -88,6 +89,7 @@ services::ResolvedRun withSmallRing(services::ResolvedRun run) {
     return run;
 }
 
+// verifies: RC-10
 TEST(SessionService, StopFromTheCallerReturnsToRestAndCompletes) {
     const services::ResolvedRun run = withSmallRing(test::resolve("s1", 20.0));
     auto controller = makeController(run.config, run.plant);
@@ -103,6 +105,7 @@ TEST(SessionService, StopFromTheCallerReturnsToRestAndCompletes) {
     EXPECT_LT(r.summary.duration, 1.0 + 0.256 + 0.02);  // the exercise ended at the stop
 }
 
+// verifies: RC-8
 TEST(SessionService, EmergencyStopFromTheCallerAborts) {
     const services::ResolvedRun run = withSmallRing(test::resolve("s1", 20.0));
     auto controller = makeController(run.config, run.plant);
@@ -117,6 +120,7 @@ TEST(SessionService, EmergencyStopFromTheCallerAborts) {
     EXPECT_LT(r.loop.abort_event.t, 1.0 + 0.256 + 0.02);
 }
 
+// verifies: RC-16
 TEST(SessionService, ARealCanInterfaceIsNeverDrivenFreeRunning) {
     const services::ResolvedRun run = test::resolve("s1", 1.0);
     auto controller = makeController(run.config, run.plant);
@@ -143,6 +147,7 @@ TEST(SessionService, BadInjectionIsRefusedBeforeAnythingMoves) {
     EXPECT_THROW(test::simulate(run, *controller, options), std::invalid_argument);
 }
 
+// verifies: RC-29
 TEST(SessionService, RecordedSessionsReuseTheLearnedWeights) {
     const auto dir =
         std::filesystem::temp_directory_path() / ("exorehab-service-" + std::to_string(::getpid()));

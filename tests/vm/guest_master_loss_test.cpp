@@ -228,10 +228,12 @@ void runCase(const char* name, int signal) {
     }
 }
 
+// verifies: RC-21
 TEST(GuestMasterLoss, AKilledSessionProcessLeavesTheDrivesStoppedByThemselves) {
     runCase("kill", SIGKILL);
 }
 
+// verifies: RC-21
 TEST(GuestMasterLoss, AStoppedSessionProcessLeavesTheDrivesStoppedByThemselves) {
     runCase("stop", SIGSTOP);
 }

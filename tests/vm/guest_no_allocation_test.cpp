@@ -18,6 +18,7 @@ double monotonicNow() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// verifies: RC-15
 TEST(GuestSocketCanRealtime, SendAndReceiveDoNotAllocate) {
     SocketCanBus a("vcan0");
     SocketCanBus b("vcan0");

@@ -180,6 +180,7 @@ class GuestOneMaster : public ::testing::Test {
     pid_t emulator = -1;
 };
 
+// verifies: RC-22 RC-23
 TEST_F(GuestOneMaster, ASecondMasterIsRefusedAndTheFirstCompletesUndisturbed) {
     const pid_t first = startSession("first", 20.0);
     ASSERT_TRUE(waitDriving(first, 0))
@@ -236,6 +237,7 @@ TEST_F(GuestOneMaster, ASecondMasterIsRefusedAndTheFirstCompletesUndisturbed) {
     }
 }
 
+// verifies: RC-22
 TEST_F(GuestOneMaster, AfterTheHolderIsKilledTheNextSessionStartsNormally) {
     const pid_t killed = startSession("killed", 20.0);
     ASSERT_TRUE(waitDriving(killed, 0)) << readFile(out("killed"));

@@ -274,6 +274,7 @@ TEST(GuestSession, SeedZeroProtocolOverSocketCanTracksAsTheVirtualBus) {
     }
 }
 
+// verifies: RC-17
 TEST(GuestSession, HeartbeatLossEndsInTheSafeStateWithinTheConsumerTimeout) {
     constexpr double kAt = 1.0;
     Faults faults;
@@ -303,6 +304,7 @@ TEST(GuestSession, HeartbeatLossEndsInTheSafeStateWithinTheConsumerTimeout) {
         cia402::stateName(s.drive_state[0]), cia402::stateName(s.drive_state[1]));
 }
 
+// verifies: RC-19
 TEST(GuestSession, BusOffErrorFrameEndsInTheSafeStateWithinThreeCycles) {
     Faults faults;
     faults.error_frames_step = 900;  // error-passive at step 900, bus-off at step 1000

@@ -240,6 +240,7 @@ TEST(GuestSocketCan, SlowReaderLosesFramesAtItsOwnQueue) {
         kFrames, queued, static_cast<unsigned long long>(dropped), would_block);
 }
 
+// verifies: RC-19
 TEST(GuestSocketCan, InterfaceTakenDownMidSession) {
     SocketCanBus a(kInterface);
     SocketCanBus b(kInterface);

@@ -36,6 +36,7 @@ TEST(QuinticMove, DerivativesMatchFiniteDifferences) {
     }
 }
 
+// verifies: RC-25
 TEST(QuinticMove, StartsAtRestAndArrivesWithTheTargetsDerivatives) {
     const DesiredState to = state(Vec2(0.4, 0.5), Vec2(0.12, -0.3), Vec2(-0.2, 0.6));
     const QuinticMove move(Vec2(0.0, 0.8), to, 2.5);
@@ -64,6 +65,7 @@ TEST(QuinticMove, RestToRestIsTheClassicQuinticDigitForDigit) {
     }
 }
 
+// verifies: RC-25
 TEST(QuinticMove, PlanKeepsThePeakSpeedAndAWholeNumberOfPeriods) {
     const DesiredState to = state(Vec2(0.314, 0.471), Vec2(0.126, 0.0), Vec2(0.0, 0.079));
     const QuinticMove move = planQuinticMove(Vec2(0.0, 0.785), to, 0.2, 1.0, kDt);
@@ -77,6 +79,7 @@ TEST(QuinticMove, PlanKeepsThePeakSpeedAndAWholeNumberOfPeriods) {
     EXPECT_NEAR(near.duration(), 1.0, 1e-12);
 }
 
+// verifies: RC-25
 TEST(Approach, APathLeavingTheRangeOfMotionIsRefusedNamingTheJointAndLimit) {
     std::array<JointLimits, kJoints> rom = PlantParams{}.limits;
     rom[0].position_min = 0.0;
@@ -98,6 +101,7 @@ TEST(Approach, APathLeavingTheRangeOfMotionIsRefusedNamingTheJointAndLimit) {
 
 // No step in q_d, dq_d or ddq_d where the approach starts, where it hands over to the exercise
 // and on into the exercise: each step changes q_d by about dq_d dt, dq_d by about ddq_d dt.
+// verifies: RC-25 RC-10
 TEST(Approach, SessionTrajectoryHasNoStepAnywhere) {
     const Exercise e = paperProtocol();
     const ExerciseTrajectory source(e);
@@ -133,6 +137,7 @@ TEST(Approach, SessionTrajectoryHasNoStepAnywhere) {
     EXPECT_LT(worst_ddq, 1e-3);  // ~ dddq dt: no jump
 }
 
+// verifies: RC-10
 TEST(Approach, StopDuringTheApproachSlowsToAHoldAndReturnsToRest) {
     const Exercise e = paperProtocol();
     const ExerciseTrajectory source(e);

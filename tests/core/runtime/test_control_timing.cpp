@@ -10,6 +10,7 @@ using Gap = ControlTimingMonitor::Gap;
 
 SafetyLimits defaults() { return SafetyLimits{}; }
 
+// verifies: RC-12
 TEST(ControlTiming, GapsAreGradedByTheirLength) {
     ControlTimingMonitor m(defaults(), 0.001);
     EXPECT_EQ(m.onGap(0.0011), Gap::Normal);
@@ -28,6 +29,7 @@ TEST(ControlTiming, GapsAreGradedByTheirLength) {
     EXPECT_EQ(f.gap_histogram, expected);
 }
 
+// verifies: RC-12
 TEST(ControlTiming, OneLongStallIsOneGapHoweverManyDeadlinesItSkipped) {
     ControlTimingMonitor m(defaults(), 0.001);
     // 14 ms: today's "14 consecutive overruns" abort. Now one warning, and 14 of 1000 missed.
@@ -37,6 +39,7 @@ TEST(ControlTiming, OneLongStallIsOneGapHoweverManyDeadlinesItSkipped) {
     EXPECT_NEAR(m.missedShare(), 0.015, 1e-12);
 }
 
+// verifies: RC-12
 TEST(ControlTiming, RepeatedShortStallsTripTheMissedShare) {
     // A 3 ms stall every 5 ms: no gap reaches the 5 ms warning, but 3 deadlines in 5 are
     // missed: the rate is lost.
@@ -59,6 +62,7 @@ TEST(ControlTiming, RepeatedShortStallsTripTheMissedShare) {
     EXPECT_EQ(m.figures().stalls, 0u);
 }
 
+// verifies: RC-12
 TEST(ControlTiming, TheWindowForgetsWhatIsOlderThanOneSecond) {
     ControlTimingMonitor m(defaults(), 0.001);
     EXPECT_FALSE(m.onDeadlines(150, 150));  // 15 % in one go

@@ -8,6 +8,7 @@
 
 namespace exo {
 
+// verifies: RC-15
 TEST(RuntimeNoAllocation, SessionCyclesAllocateNothing) {
     InjectionPlan plan;
     plan.items[0] = {6.0, Injection::Kind::NonFiniteTorque, -1};  // the abort path too

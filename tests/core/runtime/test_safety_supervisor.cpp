@@ -39,6 +39,7 @@ TEST(SafetySupervisor, NominalCyclePasses) {
     EXPECT_FALSE(sup.check(nominal()).has_value());
 }
 
+// verifies: RC-1 RC-2 RC-3 RC-5 RC-14
 TEST(SafetySupervisor, EachLimitTripsWithItsCodeAndValues) {
     SafetySupervisor sup(limits(), Vec2(40.0, 25.0));
     CycleSignals s = nominal();
@@ -75,6 +76,7 @@ TEST(SafetySupervisor, EachLimitTripsWithItsCodeAndValues) {
     EXPECT_EQ(tripOf(sup, s), EventCode::CommandWatchdog);
 }
 
+// verifies: RC-4
 TEST(SafetySupervisor, SaturationIsCountedAndTripsOnlyWhenItPersists) {
     SafetySupervisor sup(limits(), Vec2(40.0, 25.0));
     CycleSignals s = nominal();
@@ -115,6 +117,7 @@ TEST(SessionConfig, DefaultYamlHoldsTheBuiltInSessionDefaults) {
     EXPECT_EQ(from_file.safety.watchdog_timeout, built_in.safety.watchdog_timeout);
 }
 
+// verifies: RC-39
 TEST(SessionConfig, BadSafetyValuesAreClearErrors) {
     SessionParams p;
     p.safety.range_of_motion = PlantParams{}.limits;

@@ -17,6 +17,7 @@ SessionParams withApproach() {
     return p;
 }
 
+// verifies: RC-25
 TEST(SessionApproach, RunsBeforeTheExerciseClockWithItsOwnState) {
     test::SessionRig rig(withApproach(), 3.0);
     rig.loop.prepare();
@@ -49,6 +50,7 @@ TEST(SessionApproach, RunsBeforeTheExerciseClockWithItsOwnState) {
     EXPECT_TRUE(exercise_started);
 }
 
+// verifies: RC-8
 TEST(SessionApproach, EmergencyStopDuringTheApproachIsTheSafeState) {
     InjectionPlan plan;
     plan.items[0] = Injection{-1.0, Injection::Kind::EmergencyStop, -1, 0.0};
@@ -63,6 +65,7 @@ TEST(SessionApproach, EmergencyStopDuringTheApproachIsTheSafeState) {
     EXPECT_EQ(rig.hw.safe_code, FaultCode::EmergencyStop);
 }
 
+// verifies: RC-10
 TEST(SessionApproach, PauseAndStopDuringTheApproachWork) {
     test::SessionRig rig(withApproach(), 3.0);
     rig.loop.prepare();
@@ -95,6 +98,7 @@ class FastStart final : public Trajectory {
     Vec2 start() const noexcept override { return startPosition(paperProtocol()); }
 };
 
+// verifies: RC-25
 TEST(SessionApproach, APathLeavingTheRangeOfMotionIsRefusedBeforeTheDrivesAreEnabled) {
     SessionParams p = withApproach();
     p.safety.range_of_motion[0].position_min = -0.05;

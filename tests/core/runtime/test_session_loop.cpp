@@ -22,6 +22,7 @@ bool hasEvent(const std::vector<SessionEvent>& events, EventCode code) {
 
 }  // namespace
 
+// verifies: RC-10
 TEST(SessionLoop, RunsTheExerciseReturnsToRestAndCompletes) {
     SessionRig rig(defaultSessionParams(), 12.0);
     rig.loop.prepare();
@@ -53,6 +54,7 @@ TEST(SessionLoop, RunsTheExerciseReturnsToRestAndCompletes) {
               "idle -> preparing;preparing -> running;running -> stopping;stopping -> completed;");
 }
 
+// verifies: RC-10
 TEST(SessionLoop, PauseHoldsAndResumesWithoutAJump) {
     SessionRig rig(defaultSessionParams(), 14.0);
     rig.loop.prepare();
@@ -122,6 +124,7 @@ TEST(SessionLoop, ExerciseClockHoldsInAPauseAndEndsExactlyAtTheDuration) {
     EXPECT_GT(samples.back().t, 7.0);
 }
 
+// verifies: RC-10
 TEST(SessionLoop, StopCommandReturnsToRest) {
     SessionRig rig(defaultSessionParams(), 40.0);
     rig.loop.prepare();
@@ -140,6 +143,7 @@ TEST(SessionLoop, StopCommandReturnsToRest) {
     EXPECT_LT((rig.hw.simulator().position() - startPosition(paperProtocol())).norm(), 0.03);
 }
 
+// verifies: RC-8 RC-7
 TEST(SessionLoop, EmergencyStopFromEveryStateGoesStraightToTheSafeState) {
     for (SessionState when : {SessionState::Running, SessionState::Pausing, SessionState::Paused,
                               SessionState::Stopping}) {
@@ -170,6 +174,7 @@ TEST(SessionLoop, EmergencyStopFromEveryStateGoesStraightToTheSafeState) {
     }
 }
 
+// verifies: RC-8
 TEST(SessionLoop, EmergencyStopBeforeTheFirstCycle) {
     SessionRig rig;
     rig.loop.prepare();
@@ -179,6 +184,7 @@ TEST(SessionLoop, EmergencyStopBeforeTheFirstCycle) {
     EXPECT_EQ(rig.hw.writes, 0);
 }
 
+// verifies: RC-5
 TEST(SessionLoop, NonFiniteControllerOutputAborts) {
     InjectionPlan plan;
     plan.items[0] = {2.5, Injection::Kind::NonFiniteTorque, -1};
@@ -195,6 +201,7 @@ TEST(SessionLoop, NonFiniteControllerOutputAborts) {
     EXPECT_TRUE(rig.hw.simulator().position().allFinite());
 }
 
+// verifies: RC-3
 TEST(SessionLoop, TrackingErrorTripsInTheSameCycle) {
     SessionParams p = defaultSessionParams();
     p.safety.tracking_error_limit = 0.35;  // the paper's transient reaches about 0.41 rad
@@ -208,6 +215,7 @@ TEST(SessionLoop, TrackingErrorTripsInTheSameCycle) {
     EXPECT_EQ(rig.hw.safe_code, FaultCode::SafetyTrip);
 }
 
+// verifies: RC-1
 TEST(SessionLoop, PositionLimitTrips) {
     SessionParams p = defaultSessionParams();
     PlantParams plant;
@@ -222,6 +230,7 @@ TEST(SessionLoop, PositionLimitTrips) {
     EXPECT_EQ(rig.loop.result().abort_event.joint, 0);
 }
 
+// verifies: RC-7
 TEST(SessionLoop, HardwareFaultAbortsWithItsReason) {
     SessionRig rig(defaultSessionParams(), 8.0);
     rig.hw.fail_from_read = 1500;
@@ -234,6 +243,7 @@ TEST(SessionLoop, HardwareFaultAbortsWithItsReason) {
     EXPECT_EQ(rig.hw.writes, 1500 - 1 - 1);  // prepare's read + the failing cycle wrote nothing
 }
 
+// verifies: RC-4
 TEST(SessionLoop, SaturationThatPersistsTrips) {
     SessionParams p = defaultSessionParams();
     p.safety.saturation_cycles_limit = 50;
@@ -248,6 +258,7 @@ TEST(SessionLoop, SaturationThatPersistsTrips) {
 
 // The watchdog measures time on the monotonic clock, not cycles: paced at 1 kHz, the
 // heartbeats stop after 0.5 s and the loop trips once 0.2 s have passed without one.
+// verifies: RC-14
 TEST(SessionLoop, CommandWatchdogTripsWithoutHeartbeats) {
     SessionParams p = defaultSessionParams();
     p.realtime = true;
@@ -278,6 +289,7 @@ TEST(SessionLoop, FullTelemetryRingIsCountedAndTheLoopGoesOn) {
     EXPECT_EQ(r.telemetry_dropped, r.cycles - 64);
 }
 
+// verifies: RC-26
 TEST(SessionLoop, StartPostureIsChecked) {
     SessionRig rig;
     Exercise moved = paperProtocol();
@@ -297,6 +309,7 @@ TEST(SessionLoop, StartPostureIsChecked) {
 
 // With a ramp-in the trajectory starts at the centre A at rest, and that is the posture the
 // loop checks: the same exercise without its ramp-in starts elsewhere and is refused.
+// verifies: RC-26 RC-27
 TEST(SessionLoop, StartPostureIsTheRampedTrajectorysStart) {
     Exercise ramped;
     ramped.name = "ramped";

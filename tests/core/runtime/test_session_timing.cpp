@@ -38,6 +38,7 @@ long countEvents(const std::vector<SessionEvent>& events, EventCode code, double
     });
 }
 
+// verifies: RC-12
 TEST(SessionTiming, AFifteenMillisecondStallIsOneWarningAndTheSessionCompletes) {
     test::SessionRig rig(pacedParams(), 1.0, stalls({{0.5, 15.0}}));
     rig.loop.prepare();
@@ -52,6 +53,7 @@ TEST(SessionTiming, AFifteenMillisecondStallIsOneWarningAndTheSessionCompletes) 
     EXPECT_GE(r.control_timing.longest_gap_s, 0.015);
 }
 
+// verifies: RC-12
 TEST(SessionTiming, AThirtyMillisecondGapEndsTheExerciseWithTheSmoothStop) {
     const SessionParams p = pacedParams();
     test::SessionRig rig(p, 1.0, stalls({{0.5, 30.0}}));
@@ -76,6 +78,7 @@ TEST(SessionTiming, AThirtyMillisecondGapEndsTheExerciseWithTheSmoothStop) {
     EXPECT_EQ(rig.hw.safe_code, FaultCode::None);  // back at rest, not braked by a fault
 }
 
+// verifies: RC-12
 TEST(SessionTiming, ASecondLongGapDuringTheStopIsTheSafeState) {
     test::SessionRig rig(pacedParams(), 1.0, stalls({{0.5, 30.0}, {1.0, 30.0}}));
     rig.loop.prepare();
@@ -116,6 +119,7 @@ class LateExo final : public ExoHardware {
     long reads = 0;
 };
 
+// verifies: RC-12
 TEST(SessionTiming, RepeatedShortStallsLoseTheRateAndReachTheSafeState) {
     const SessionParams p = pacedParams();
     LateExo hw;

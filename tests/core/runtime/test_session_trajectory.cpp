@@ -26,6 +26,7 @@ TEST(SessionTrajectory, FollowsTheExerciseWhileRunning) {
     }
 }
 
+// verifies: RC-10
 TEST(SessionTrajectory, PauseAndResumeAreContinuous) {
     const Exercise e = paperProtocol();
     const ExerciseTrajectory source(e);
@@ -55,6 +56,7 @@ TEST(SessionTrajectory, PauseAndResumeAreContinuous) {
     EXPECT_LT(worst_dq, 0.3 * kDt);
 }
 
+// verifies: RC-10
 TEST(SessionTrajectory, StopSlowsThenReturnsToRest) {
     const Exercise e = paperProtocol();
     const ExerciseTrajectory source(e);
@@ -74,6 +76,7 @@ TEST(SessionTrajectory, StopSlowsThenReturnsToRest) {
     EXPECT_LT(worst_dq, 0.3 * kDt);
 }
 
+// verifies: RC-10
 TEST(SessionTrajectory, EndOfTheExerciseStopsByItself) {
     const Exercise e = paperProtocol();
     const ExerciseTrajectory source(e);

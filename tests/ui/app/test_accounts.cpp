@@ -76,6 +76,7 @@ class AccountTests : public QObject {
     UiAppFixture fixture_;
 };
 
+// verifies: RC-36
 void AccountTests::firstStartAsksForTheAdministratorBeforeAnythingElse() {
     fixture_.setUp(UiAppFixture::Start::NoAccount);
     SignInFlow flow(fixture_.context());
@@ -120,6 +121,7 @@ void AccountTests::firstStartAsksForTheAdministratorBeforeAnythingElse() {
     QCOMPARE(fixture_.user().who(), QStringLiteral("Anna Martin (administrator)"));
 }
 
+// verifies: RC-35 RC-43
 void AccountTests::loginAnswersInPlainWordsAndLocksOut() {
     fixture_.setUp();
     fixture_.addTherapist("bnoel", "Bruno Noël");
@@ -153,6 +155,7 @@ void AccountTests::loginAnswersInPlainWordsAndLocksOut() {
     QVERIFY(dialog.isVisible());
 }
 
+// verifies: RC-36
 void AccountTests::therapistSeesAdministratorActionsDisabledWithTheReason() {
     fixture_.setUp();
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
@@ -184,6 +187,7 @@ void AccountTests::therapistSeesAdministratorActionsDisabledWithTheReason() {
     QVERIFY(accounts->isEnabled());
 }
 
+// verifies: RC-37
 void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
     fixture_.setUp();
     fixture_.addTherapist("bnoel", "Bruno Noël");
@@ -225,6 +229,7 @@ void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
     QCOMPARE(lock->form()->userName(), QString());
 }
 
+// verifies: RC-34
 void AccountTests::auditPageListsTheLoginAndTheChainVerifies() {
     fixture_.setUp();
     MainWindow& w = fixture_.window();

@@ -346,6 +346,7 @@ class AuditWordingTests : public QObject {
     }
 
     // Each refusal code of the account service in the dialogs' words, with its figures.
+    // verifies: RC-43
     void accountRefusalsInFrench() {
         using C = AccountProblemCode;
         QCOMPARE(AccountText::problem({C::PasswordTooShort, "anna", 6, 10}),
@@ -387,6 +388,7 @@ class AuditWordingTests : public QObject {
     }
 
     // The lock-out's answer says how long is left, in minutes, and until when.
+    // verifies: RC-35 RC-43
     void lockOutSaysTheMinutesLeft() {
         accounts::LoginResult r;
         r.outcome = accounts::LoginOutcome::LockedOut;

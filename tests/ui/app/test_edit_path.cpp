@@ -186,6 +186,7 @@ void UiAppTests::exerciseCreationIsUndoneAndRedone() {
         0);
 }
 
+// verifies: RC-40
 void UiAppTests::duplicateCodeAndNameLandOnTheirFields() {
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
     SubjectFormDialog* form = openSubjectForm(fixture_, "addSubjectButton");
@@ -206,6 +207,7 @@ void UiAppTests::duplicateCodeAndNameLandOnTheirFields() {
              QStringLiteral("Another exercise already has this name: choose another."));
 }
 
+// verifies: RC-43
 void UiAppTests::fieldErrorsAreWordedInFrench() {
     struct BackToEnglish {
         ~BackToEnglish() {
@@ -238,6 +240,7 @@ void UiAppTests::fieldErrorsAreWordedInFrench() {
     form->reject();
 }
 
+// verifies: RC-24 RC-43
 void UiAppTests::rampInTooShortSaysHowLong() {
     newExercise(fixture_, QStringLiteral("quick start"));
     setSpin(fixture_, "shoulderBSpin", 30.0);  // 0.52 rad/s at full amplitude: within limits

@@ -72,6 +72,7 @@ class EventWordingTests : public QObject {
   private slots:
     void cleanup() { installTranslation(*qApp, QStringLiteral("en")); }
 
+    // verifies: RC-43
     void eventsReadAsATherapistSpeaks() {
         const QStringList en = words(session());
         const QStringList expected_en = {
@@ -115,6 +116,7 @@ class EventWordingTests : public QObject {
                  QStringLiteral("Look in:"));
     }
 
+    // verifies: RC-43
     void jointEventsNameTheJointInDegrees() {
         const db::StoredEvent limit = stored(3.5, EventCode::PositionLimit, 1.9, 1.8, 1);
         QCOMPARE(EventText::event(limit),
@@ -125,6 +127,7 @@ class EventWordingTests : public QObject {
     }
 
     // From the code when the row has one; the stored text (an older row) as it is.
+    // verifies: RC-43
     void endReasonsFromTheirCodeOrAsStored() {
         db::EndCause estop(db::EndCode::SafeState);
         estop.event_code = static_cast<int>(EventCode::EmergencyStop);

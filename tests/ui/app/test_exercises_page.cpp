@@ -69,6 +69,7 @@ void UiAppTests::presetIsReadOnlyAndCanBeDuplicated() {
     QVERIFY(copy.exercise.start_position.has_value());  // the preset's rest start is kept
 }
 
+// verifies: RC-24 RC-43
 void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
     ExercisesPage* page = fixture_.window().exercisesPage();
@@ -109,6 +110,7 @@ void UiAppTests::exerciseBeyondTheSubjectsRangeIsRefused() {
     QCOMPARE(storedExercises(fixture_, "wide elbow"), 1);
 }
 
+// verifies: RC-24 RC-43
 void UiAppTests::speedLimitIsExplained() {
     newExercise(fixture_, QStringLiteral("fast shoulder"));
     setSpin(fixture_, "shoulderBSpin", 60.0);

@@ -148,6 +148,7 @@ void ImpedanceTrendTests::theResultCardGivesEachFigureInBothUnits() {
 
 // The whole path: the exercise list's assessment, a paced session e-stopped after 2 s, its
 // fit stored as not fitted, the card saying why instead of a number.
+// verifies: RC-42
 void ImpedanceTrendTests::anAssessmentTooShortToFitSaysSoOnTheCard() {
     addSubjectWithElbowRange(fixture_.database(), "P-0009");
     SessionPage* page = fixture_.window().sessionPage();

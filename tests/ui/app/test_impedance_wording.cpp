@@ -28,6 +28,7 @@ class ImpedanceWordingTests : public QObject {
   private slots:
     void cleanup() { installTranslation(*qApp, QStringLiteral("en")); }
 
+    // verifies: RC-42
     void eachReasonInEnglishWithItsFigures() {
         using db::NotFittedCode;
         QCOMPARE(ImpedanceText::notFitted(notFitted(NotFittedCode::TooSlow, 1, 0.0314, 0.05)),

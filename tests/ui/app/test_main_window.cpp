@@ -31,6 +31,7 @@ void UiAppTests::sessionAndHistoryPagesExist() {
     QVERIFY(fixture_.find<QLabel>(QStringLiteral("sessionPageText")) == nullptr);
 }
 
+// verifies: RC-44
 void UiAppTests::headerNamesSubjectAndExercise() {
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
     fixture_.window().subjectsPage()->refresh();
@@ -60,6 +61,7 @@ void UiAppTests::lastChoicesAreKeptInSettings() {
     QCOMPARE(fixture_.window().size(), size);
 }
 
+// verifies: RC-11
 void UiAppTests::closingDuringASessionAsksFirst() {
     MainWindow& w = fixture_.window();
     bool running = true;

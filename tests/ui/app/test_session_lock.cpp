@@ -69,6 +69,7 @@ void SessionLockTests::startSession() {
     QVERIFY(page_->sessionRunning());
 }
 
+// verifies: RC-37 RC-9
 void SessionLockTests::idleLockLeavesTheSessionRunningAndItsEmergencyStopWorks() {
     WindowAccess* access = fixture_.window().access();
     // The user goes away from a running session: no input, and the window locks.
@@ -100,6 +101,7 @@ void SessionLockTests::idleLockLeavesTheSessionRunningAndItsEmergencyStopWorks()
     QCOMPARE(sessions.front().status, db::SessionStatus::Aborted);
 }
 
+// verifies: RC-37
 void SessionLockTests::onlyTheRunningUserOrAnAdministratorUnlocksDuringASession() {
     fixture_.addTherapist("bnoel", "Bruno Noël");
     fixture_.addTherapist("cdupont", "Claire Dupont");
@@ -131,6 +133,7 @@ void SessionLockTests::onlyTheRunningUserOrAnAdministratorUnlocksDuringASession(
     QTRY_VERIFY_WITH_TIMEOUT(!page_->sessionRunning(), kSessionTimeoutMs);
 }
 
+// verifies: RC-34
 void SessionLockTests::aShortSessionsStartAndEndAreInTheAuditPage() {
     startSession();
     if (QTest::currentTestFailed()) return;
@@ -161,6 +164,7 @@ void SessionLockTests::aShortSessionsStartAndEndAreInTheAuditPage() {
 
 // The therapist looks at the History page while the session runs: the banner over the pages
 // names the session's state and holds the emergency stop, and Escape still stops it.
+// verifies: RC-9
 void SessionLockTests::fromAnotherPageTheBannerAndTheKeysStopTheSession() {
     MainWindow& window = fixture_.window();
     SessionBanner* banner = window.sessionBanner();

@@ -232,6 +232,7 @@ void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
     QCOMPARE(learned, 1);
 }
 
+// verifies: RC-29
 void SessionPageTests::anAbortedSessionsWeightsAreUsedOnlyOnPurpose() {
     auto* weights = find<QCheckBox>("sessionWeightsCheck");
     auto* pick = find<QComboBox>("sessionWeightsPicker");
@@ -285,6 +286,7 @@ void SessionPageTests::anAbortedSessionsWeightsAreUsedOnlyOnPurpose() {
              qPrintable(find<QLabel>("sessionWarmStartLabel")->text()));
 }
 
+// verifies: RC-9 RC-8
 void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
     startSession();
     if (QTest::currentTestFailed()) return;
@@ -319,6 +321,7 @@ void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
 
 // Two held control loops in a row (80 ms each: warnings under the tolerant config) are one
 // line of the event list with the count and the longest, not one line each.
+// verifies: RC-43
 void SessionPageTests::repeatedStallWarningsAreOneLine() {
     page_->setInjections({"stall:80@1", "stall:80@1.5"});
     startSession();
@@ -344,6 +347,7 @@ void SessionPageTests::repeatedStallWarningsAreOneLine() {
 // A session with a pause and its resume, two stall warnings and an emergency stop: the event
 // list and History's end reason read as a therapist speaks, in English and in French (from
 // the stored codes); an older row, with its end as text only, is shown as stored.
+// verifies: RC-43
 void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench() {
     page_->setInjections({"stall:80@1", "stall:80@1.5"});
     startSession();
@@ -426,6 +430,7 @@ void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench
              QStringLiteral("overruns at t = 7.091 s: 14 consecutive cycle overruns"));
 }
 
+// verifies: RC-11
 void SessionPageTests::closingDuringASessionStopsItSmoothlyThenCloses() {
     startSession();
     if (QTest::currentTestFailed()) return;

@@ -71,6 +71,7 @@ void UiAppTests::subjectCreatedThroughTheForm() {
     QCOMPARE(fixture_.window().subjectsPage()->currentSubjectCode(), QStringLiteral("P-0042"));
 }
 
+// verifies: RC-40 RC-43
 void UiAppTests::heightOutOfRangeIsShownNextToTheField() {
     SubjectFormDialog* form = openAddForm(fixture_);
     QVERIFY(form != nullptr);
@@ -95,6 +96,7 @@ void UiAppTests::heightOutOfRangeIsShownNextToTheField() {
     QCOMPARE(fixture_.database().connection().queryInt("SELECT count(*) FROM subject"), 0);
 }
 
+// verifies: RC-43
 void UiAppTests::everyFaultyFieldHasItsOwnMessage() {
     SubjectFormDialog* form = openAddForm(fixture_);
     QVERIFY(form != nullptr);
@@ -160,6 +162,7 @@ void UiAppTests::searchFiltersTheTable() {
 
 // The Subjects page's list of learned sets: a set of a session that did not complete
 // says so (it is kept, but only used on purpose).
+// verifies: RC-29
 void UiAppTests::weightsOfAnUnfinishedSessionAreMarked() {
     db::WeightsRecord completed;
     completed.version = 1;

@@ -47,6 +47,7 @@ class ReportTests : public QObject {
         if (!havePoppler()) QSKIP("poppler-utils (pdftotext, pdftoppm) are not installed");
     }
 
+    // verifies: RC-41
     void sessionReportHoldsTheSessionAndDrawsEachPlot() {
         ReportFixture f;
         f.addSubject("P-0042");
@@ -270,6 +271,7 @@ class ReportTests : public QObject {
         }
     }
 
+    // verifies: RC-41
     void unwritablePathLeavesNoFile() {
         ReportFixture f;
         f.addSubject("P-0001");
@@ -290,6 +292,7 @@ class ReportTests : public QObject {
         }
     }
 
+    // verifies: RC-41
     void unfinishedSessionsAreMarked() {
         ReportFixture f;
         f.addSubject("P-0003");
