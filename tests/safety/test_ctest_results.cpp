@@ -89,6 +89,10 @@ TEST(GTestNames, TypedAndParameterizedInstancesAreTheTest) {
         isGTestInstance("EachFault/FaultReaction.SafeState/bus_off", "FaultReaction.SafeState"));
     EXPECT_TRUE(isGTestInstance("HardwareContract/sim.TheFirstFaultIsKept",
                                 "HardwareContract.TheFirstFaultIsKept"));
+    EXPECT_TRUE(
+        isGTestInstance("HardwareContract.TheFirstFaultIsKept<HardwareContract/"
+                        "SimulatedExo.  # TypeParam = exo::hal::SimBackend>",
+                        "HardwareContract.TheFirstFaultIsKept"));
     EXPECT_FALSE(isGTestInstance("Suite.NameLonger", "Suite.Name"));
     EXPECT_FALSE(isGTestInstance("OtherSuite.Name", "Suite.Name"));
 }

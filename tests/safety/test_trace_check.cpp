@@ -63,8 +63,10 @@ struct Fixture {
         scan(kGuestTests, kTag + " RC-1\nTEST(Guest, StopsOnBusOff) {}\n");
         inventory = parseInventory(
             test::ctestJsonOf(
-                {{"Limits.TripAtTheRange", {"/b/tests/hal/hal_tests"}},
-                 {"Limits.TripAtTheSpeed", {"/b/tests/hal/hal_tests"}},
+                {{"Limits.TripAtTheRange",
+                  {"/b/tests/hal/hal_tests", "--gtest_filter=Limits.TripAtTheRange"}},
+                 {"Limits.TripAtTheSpeed",
+                  {"/b/tests/hal/hal_tests", "--gtest_filter=Limits.TripAtTheSpeed"}},
                  {"ui.page", {"/b/tests/ui/ui_page_tests"}},
                  {"cli.run_estop", {"/usr/bin/bash", kScript, "run_estop", "/b/x"}},
                  {"vm.guest",
@@ -212,6 +214,18 @@ TEST(TraceCheck, ATaggedTestNoCtestTestRunsFails) {
     f.scan("/repo/tests/hal/test_unbuilt.cpp", kTag + " RC-1\nTEST(Unbuilt, Test) {}\n");
     f.check();
     EXPECT_TRUE(mentions(f.problems, "test_unbuilt.cpp:2", "no CTest test runs it"))
+        << allOf(f.problems);
+}
+
+TEST(TraceCheck, ATaggedTestItsExecutablesCtestTestsLackFails) {
+    Fixture f;
+    f.inventory.tests.push_back(
+        {"Limits.Other", {"/b/tests/hal/hal_tests", "--gtest_filter=Limits.Other"}, {}});
+    f.scan(kHalTests, kTag + " RC-1\nTEST(Limits, Renamed) {}\n");
+    f.check();
+    EXPECT_TRUE(mentions(f.problems, "Limits.Renamed",
+                         "its executable's CTest tests do not "
+                         "include it"))
         << allOf(f.problems);
 }
 

@@ -60,7 +60,7 @@ std::vector<const CtestTest*> runnersOf(const Inventory& inventory, const Tagged
         for (const auto& t : inventory.tests) {
             bool script = false, the_case = false;
             for (std::size_t i = 0; i < t.command.size(); ++i) {
-                if (!script && t.canonical_command[i] == source) {
+                if (!script && i < t.canonical_command.size() && t.canonical_command[i] == source) {
                     script = true;
                 } else if (script && t.command[i] == test.name) {
                     the_case = true;
@@ -87,11 +87,14 @@ bool isGTestInstance(const std::string& ctest_name, const std::string& suite_dot
     const auto dot = suite_dot_name.find('.');
     const std::string suite = suite_dot_name.substr(0, dot);
     const std::string name = suite_dot_name.substr(dot + 1);
-    // [Prefix/]Suite[/Type].Name[/param]
+    // [Prefix/]Suite[/Type].Name[/param], or a typed test as gtest_discover_tests names it:
+    // Suite.Name<Suite/Type.  # TypeParam = ...>
     const auto split = ctest_name.find('.');
     if (split == std::string::npos) return false;
     const std::string right = ctest_name.substr(split + 1);
-    if (right != name && right.rfind(name + "/", 0) != 0) return false;
+    if (right != name && right.rfind(name + "/", 0) != 0 && right.rfind(name + "<", 0) != 0) {
+        return false;
+    }
     std::vector<std::string> parts;
     std::istringstream left(ctest_name.substr(0, split));
     for (std::string part; std::getline(left, part, '/');) parts.push_back(part);

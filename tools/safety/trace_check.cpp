@@ -1,5 +1,6 @@
 #include "tools/safety/trace_check.h"
 
+#include <algorithm>
 #include <set>
 
 namespace exo::safety {
@@ -58,9 +59,21 @@ Result resultOf(const TaggedTest& test, const std::vector<const CtestTest*>& run
         }
         return result;
     }
+    // Otherwise the CTest tests that run the whole executable (the Qt tests, the VM's
+    // script), not those that pick one GoogleTest test each with --gtest_filter.
     for (const auto* t : runners) {
+        const bool picks_one = std::any_of(t->command.begin(), t->command.end(), [](const auto& a) {
+            return a.rfind("--gtest_filter=", 0) == 0;
+        });
+        if (picks_one) continue;
         names.push_back(t->name);
         combine(result, reportedIn(run, *t, test, where, problems));
+    }
+    if (names.empty()) {
+        problems.push_back({where,
+                            "its executable's CTest tests do not include it (renamed, "
+                            "disabled, or not rediscovered?)"});
+        return {Outcome::Failed, "not registered"};
     }
     return result;
 }
