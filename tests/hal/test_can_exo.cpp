@@ -12,6 +12,7 @@ namespace {
 using test::CanExoFixture;
 using test::kDt;
 
+// verifies: RC-20
 TEST_F(CanExoFixture, ConfiguresBothDrivesAndEnablesThem) {
     EXPECT_EQ(exo.state(), HardwareState::Active);
     for (int j = 0; j < kJoints; ++j) {
@@ -54,6 +55,7 @@ TEST_F(CanExoFixture, ReadsJointUnitsFromMotorUnits) {
 // arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us processing), past tpdo_wait_s =
 // 0.5 ms, and can-emulated's clock jumps to the next period as the SYNC is sent, after read() took
 // its time
+// verifies: RC-6
 TEST_F(CanExoFixture, CommandsAreClampedToTheCurrentLimit) {
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(cycle(Vec2(1000.0, -1000.0)));
     EXPECT_NEAR(reading.current[0], 12.0, 1e-3);
@@ -79,6 +81,7 @@ TEST_F(CanExoFixture, OrderlyStopShutsTheDrivesDown) {
 
 // master: RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop needs an
 // asynchronous RPDO (README: RPDO2, type 255)
+// verifies: RC-5 RC-7
 TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.write(Vec2(std::nan(""), 0.0)), HwStatus::Fault);
@@ -87,6 +90,7 @@ TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     EXPECT_NE(drives.drive(0).state(), cia402::State::OperationEnabled);
 }
 
+// verifies: RC-20
 TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     drives.inject(EmulatedFault::DriveFault, 1);
     EXPECT_FALSE(cycle());
@@ -97,6 +101,7 @@ TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     EXPECT_EQ(exo.fault().code, FaultCode::None);
 }
 
+// verifies: RC-20
 TEST(CanExoStartUp, AMissingDriveFailsConfigureNamingIt) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.sdo_timeout_s = 0.02;

@@ -49,6 +49,7 @@ class StalledLoop : public ::testing::Test {
 
 // master: frames take their bit time on the wire: times measured on the bus clock move by it (the
 // cycle takes its wire time besides the test's period)
+// verifies: RC-17
 TEST_F(StalledLoop, HeartbeatLossIsReportedByTheFirstReadAfterTheStall) {
     const double last_good = reading.time;
     drives.inject(EmulatedFault::HeartbeatLoss, 1);  // the elbow's drive falls silent
@@ -69,6 +70,7 @@ TEST_F(StalledLoop, AStallWithLiveDrivesIsNoFault) {
 }
 
 // master: frames take their bit time on the wire: times measured on the bus clock move by it
+// verifies: RC-18
 TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
     drives.inject(EmulatedFault::SyncSilence, 0);
     clock.advance(kStall);
@@ -80,6 +82,7 @@ TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
 }
 
 // Without a stall, lost TPDOs still need missing_tpdo_cycles periods of silence.
+// verifies: RC-18
 TEST_F(StalledLoop, MissingTpdosOnTimeTripAfterTheLimit) {
     drives.inject(EmulatedFault::SyncSilence, 0);
     int good = 0;

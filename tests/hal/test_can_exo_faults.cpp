@@ -30,6 +30,7 @@ class FaultReaction : public CanExoFixture, public ::testing::WithParamInterface
 // asynchronous RPDO (README: RPDO2, type 255); and the TPDOs now arrive 628 us after the SYNC
 // (classic mapping, 1 Mbit/s, 150 us processing), past tpdo_wait_s = 0.5 ms, and can-emulated's
 // clock jumps to the next period as the SYNC is sent, after read() took its time
+// verifies: RC-19 RC-18 RC-7
 TEST_P(FaultReaction, SafeStateWithinThreePeriods) {
     const Expected& e = GetParam();
     drives.schedule(e.fault, kInjectAt, e.joint);
@@ -69,6 +70,7 @@ INSTANTIATE_TEST_SUITE_P(
         return name;
     });
 
+// verifies: RC-17
 TEST_F(CanExoFixture, HeartbeatLossWithinTheConsumerTimeout) {
     drives.schedule(EmulatedFault::HeartbeatLoss, kInjectAt, 1);
     runUntilFault(kCycles);
@@ -92,6 +94,7 @@ TEST_F(CanExoFixture, NoFaultWithoutInjection) {
 // master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
 // processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
 // SYNC is sent, after read() took its time
+// verifies: RC-19
 TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     drives.schedule(EmulatedFault::CorruptFrame, kInjectAt, 0);
     EXPECT_EQ(runUntilFault(kCycles), kCycles) << exo.fault().message.data();
@@ -104,6 +107,7 @@ TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
 // master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
 // processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
 // SYNC is sent, after read() took its time
+// verifies: RC-19
 TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     auto frame = [](std::uint32_t id, std::uint8_t dlc) {
@@ -132,6 +136,7 @@ TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
 // master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
 // processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
 // SYNC is sent, after read() took its time
+// verifies: RC-18
 TEST_F(CanExoFixture, LostTpdosForFewerCyclesThanTheLimitAreTolerated) {
     ASSERT_TRUE(cycle());
     drives.network().dropFrames(canopen::tpdoId(0, 1), 0x7FF, 2);  // two cycles of TPDO1
@@ -143,6 +148,7 @@ TEST_F(CanExoFixture, LostTpdosForFewerCyclesThanTheLimitAreTolerated) {
     EXPECT_EQ(exo.fault().joint, 1);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, AnErrorResetEmcyIsNotAFault) {
     ASSERT_TRUE(cycle());
     drives.network().addEndpoint().send(canopen::encodeEmcy(1, 0x0000, 0));

@@ -19,6 +19,7 @@
 namespace exo::hal {
 namespace {
 
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
     const DriveConfig config = driveConfigFor(PlantParams{});
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config);
@@ -48,6 +49,7 @@ TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
 
 // The monotonic-clock paths: a stall, the heartbeat loss it reveals, missing TPDOs over
 // it, the counters read back, an orderly stop and the safe state.
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.master_heartbeat_timeout_ms = 500;  // the drives outlast the stalls: master side
@@ -84,6 +86,7 @@ TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
     EXPECT_EQ(test::allocationCount(), 0);
 }
 
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.master_heartbeat_timeout_ms = 500;
@@ -114,6 +117,7 @@ TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
 // loop stalls past their timeout, and the master's first read after the stall finds it.
 // master: frames take their bit time on the wire: times measured on the bus clock move by it (the
 // heartbeat count over 300 longer cycles)
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
     const DriveConfig config = driveConfigFor(PlantParams{});
     ManualClock clock;

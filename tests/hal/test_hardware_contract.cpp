@@ -96,6 +96,7 @@ TYPED_TEST(HardwareContract, LifecycleConfigureActivateDeactivate) {
     EXPECT_EQ(this->hw.write(Vec2(1.0, 1.0)), HwStatus::NotActive);
 }
 
+// verifies: RC-7
 TYPED_TEST(HardwareContract, AFaultIsKeptUntilConfigure) {
     this->start();
     this->cycle(Vec2(1.0, 1.0));
@@ -119,6 +120,7 @@ TYPED_TEST(HardwareContract, AFaultIsKeptUntilConfigure) {
     EXPECT_EQ(this->cycle(Vec2(1.0, 1.0)), std::make_pair(HwStatus::Ok, HwStatus::Ok));
 }
 
+// verifies: RC-7
 TYPED_TEST(HardwareContract, TheFirstFaultIsKept) {
     this->start();
     this->cycle(Vec2(1.0, 1.0));
@@ -134,6 +136,7 @@ TYPED_TEST(HardwareContract, TheFirstFaultIsKept) {
 
 // master: (CanExo) RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop
 // needs an asynchronous RPDO (README: RPDO2, type 255)
+// verifies: RC-7
 TYPED_TEST(HardwareContract, TheSafeStateGivesZeroTorqueFromThenOn) {
     this->start();
     for (int k = 0; k < 5; ++k) this->cycle(Vec2(2.0, 1.0));
