@@ -186,6 +186,32 @@ void CanExo::configure() {
     heartbeat_.start({config_.joints[0].node_id, config_.joints[1].node_id},
                      config_.heartbeat_consumer_timeout_ms * 1e-3, now_);
     state_ = HardwareState::Configured;
+    primeFeedback();
+}
+
+// The drives answer the cycle before configure() returns, so the first reading is theirs and
+// not the zeros of a channel that has heard nothing yet (a posture check would read the home).
+void CanExo::primeFeedback() {
+    constexpr int kMaxCycles = 20;
+    for (int k = 0; k < kMaxCycles; ++k) {
+        HardwareReading reading;
+        read(reading);
+        if (state_ == HardwareState::Error) {
+            throw std::runtime_error(fmt::format("after the set-up: {}", fault_.message.data()));
+        }
+        if (channels_[0].have_position && channels_[1].have_position) {
+            counters_.reset();
+            bus_dropped_seen_ = bus_.counters().dropped;
+            epoch_ = now_;
+            first_cycle_ = true;
+            return;
+        }
+    }
+    const int silent = channels_[0].have_position ? 1 : 0;
+    state_ = HardwareState::Unconfigured;
+    throw std::runtime_error(
+        fmt::format("{}: sent no TPDO in {} cycles after its start (is its PDO set-up right?)",
+                    driveName(silent), kMaxCycles));
 }
 
 void CanExo::activate() {

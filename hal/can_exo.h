@@ -98,11 +98,13 @@ class CanExo final : public ExoHardware {
         Stage stage = Stage::Idle;
         int joint = -1;
         double started_at = 0.0;  // s since configure()
-        // Where the drive last turned back before its home (the switch, or the stop), in the
-        // counts before homing, and its home (the index) in the same counts: the distance
-        // from the switch to the index, which the commissioning record keeps.
+        // Where the drive left its switch (the switch methods) or last turned back (against a
+        // stop), in the counts before homing, and its home (the index) in the same counts:
+        // the distance from the switch to the index, which the commissioning record keeps.
         bool have_reference = false;
+        bool reference_is_switch = false;  // the switch's edge, else where it turned back
         std::int32_t reference_counts = 0;
+        bool have_index = false;
         std::int32_t index_counts = 0;
     };
     void prepareHoming(int joint);
@@ -154,11 +156,13 @@ class CanExo final : public ExoHardware {
         double phase_since = 0.0;  // s, bus clock
         bool in_use = false;       // activate() enables it (homing: one drive only)
         double last_motion = 0.0;  // counts per cycle, homing: to see where it turns back
+        bool homing_on_switch = false;
         cia402::Driver driver = cia402::Driver(0.5);  // enable_timeout_s at configure()
     };
 
     void requireOnlyMaster();
     void configureDrives();
+    void primeFeedback();
     void collectFeedback() noexcept;
     void dispatch(const CanFrame& frame) noexcept;
     int jointOfNode(int node) const noexcept;

@@ -197,7 +197,7 @@ void CanExo::supervise(HardwareReading& out) noexcept {
         // Homing attained: the drive's zero moved to its home, the counts with it.
         const bool rezeroed = j == homing_joint_ && c.got_status_position &&
                               (c.statusword & epos2::kStatusHomingAttained) != 0 &&
-                              homing_.stage == HomingProgress::Stage::Running;
+                              !homing_.have_index;
         if (j == homing_joint_ && c.got_status_position && c.have_position) {
             followHoming(j, c.last_counts);
         }
@@ -208,7 +208,8 @@ void CanExo::supervise(HardwareReading& out) noexcept {
                  d.node_id, q - c.last_q, periods);
         }
         if (c.got_status_position) {
-            if (config_.pdo_layout == PdoLayout::Compact) estimateVelocity(j, q);
+            // Not across the re-zero: the counts jumped, the joint did not.
+            if (config_.pdo_layout == PdoLayout::Compact && !rezeroed) estimateVelocity(j, q);
             c.last_q = q;
             c.last_q_time = now_;
             c.last_counts = c.position;
@@ -358,12 +359,27 @@ void CanExo::followHoming(int joint, std::int32_t previous_counts) noexcept {
     Channel& c = channels_[joint];
     const double motion = static_cast<double>(c.position) - previous_counts;
     const bool attained = (c.statusword & epos2::kStatusHomingAttained) != 0;
-    if (attained && homing_.stage == HomingProgress::Stage::Running) {
-        homing_.index_counts =
-            previous_counts + static_cast<std::int32_t>(c.last_motion) - c.position;
+    if (attained) {
+        if (!homing_.have_index) {  // the first TPDO in the drive's new counts
+            homing_.index_counts =
+                previous_counts + static_cast<std::int32_t>(c.last_motion) - c.position;
+            homing_.have_index = true;
+        }
         return;
     }
-    if (c.last_motion != 0.0 && motion != 0.0 && (motion > 0.0) != (c.last_motion > 0.0)) {
+    // The switch's edge as the drive leaves it (TPDO3): the reference of the switch methods.
+    constexpr std::uint16_t kSwitches = (1u << epos2::kInputFunctionNegativeLimitSwitch) |
+                                        (1u << epos2::kInputFunctionPositiveLimitSwitch);
+    const bool on_switch = (c.inputs & kSwitches) != 0;
+    if (c.homing_on_switch && !on_switch) {
+        homing_.reference_counts = c.position;
+        homing_.have_reference = true;
+        homing_.reference_is_switch = true;
+    }
+    c.homing_on_switch = on_switch;
+    // Without a switch (against a stop): where the drive turned back.
+    if (!homing_.reference_is_switch && c.last_motion != 0.0 && motion != 0.0 &&
+        (motion > 0.0) != (c.last_motion > 0.0)) {
         homing_.reference_counts = previous_counts;
         homing_.have_reference = true;
     }

@@ -81,7 +81,11 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
     // Before any bus is opened: the cycle must fit the bus (the emulated wire too).
     if (can) requireBusBudget(o.drives, dt);
     if (o.name == "can-emulated") {
-        auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed);
+        auto setup = std::make_shared<EmulatedSetup>(
+            o, plant.params, o.without_subject ? parseSubject("exo") : plant.subject, dt, seed);
+        b.attach_subject = [drives = &setup->drives](const SubjectSpec& s) {
+            drives->attachSubject(s);
+        };
         exposeMaster(b, setup->master);
         b.injector = &setup->injector;
         b.interface_name = o.drives.log_interface;

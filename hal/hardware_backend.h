@@ -21,6 +21,9 @@ namespace exo::hal {
 
 struct HardwareBackendOptions {
     std::string name = "sim";
+    // can-emulated: the bench powers up with nobody strapped in (commissioning first); the
+    // plant's subject is attached later (HardwareBackend::attach_subject).
+    bool without_subject = false;
     DriveConfig drives;                   // CAN backends: nodes, units, supervision
     EmulatedDevice device;                // can-emulated: the emulated bench's truth
     bool record_frames = false;           // CAN backends: fill `frames`
@@ -33,6 +36,9 @@ struct HardwareBackend {
     std::shared_ptr<void> owner;  // keeps the bus, drives and hardware alive
     ExoHardware* hardware = nullptr;
     CanExo* can = nullptr;  // the CAN backends: the master itself (commissioning, identities)
+    // can-emulated: straps a (simulated) patient in or takes them out, where the arm is: the
+    // bench is commissioned with nobody in it. Empty on the other backends.
+    std::function<void(const SubjectSpec&)> attach_subject;
     FaultInjector* injector = nullptr;  // can-emulated only
     CanFrameRing* frames = nullptr;     // when recording
     std::string interface_name;         // for the candump log

@@ -11,8 +11,8 @@
 namespace exo {
 
 struct DirectionProbeSettings {
-    Vec2 torque = Vec2(6.0, 3.0);  // N m on the joint probed
-    double segment = 0.04;         // s
+    Vec2 torque = Vec2(3.0, 1.5);  // N m on the joint probed
+    double segment = 0.03;         // s
     double min_response = 0.5;     // 1/(kg m^2): less is "no motion"
 };
 

@@ -95,7 +95,10 @@ void SessionLoop::abort(const SessionEvent& reason, FaultCode code) noexcept {
     abort_event_ = reason;
     publishEvent(reason);
     const double delay = hardware_.brakeEngageDelay();
-    if (delay > 0.0) {
+    if (!activated_) {
+        publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, -1.0, 0.0,
+                               "safe state: the drives were not enabled; the brakes stayed on"));
+    } else if (delay > 0.0) {
         publishEvent(makeEvent(reason.t, EventCode::SafeStateReached, -1, delay, 0.0,
                                "safe state: current off and amplifiers disabled at once; brakes "
                                "commanded on, holding after their %.0f ms delay",

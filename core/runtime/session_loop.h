@@ -180,6 +180,7 @@ class SessionLoop {
     QuinticMove planned_approach_;    // checked in prepare(), anchored at the hand-over
     std::unique_ptr<ArmHold> hold_;
     std::optional<HoldTransfer> transfer_;  // from the hand-over, with an approach
+    bool activated_ = false;  // prepare() enabled the hardware: the brakes may be released
     bool handed_over_ = false;
     bool transfer_begun_ = false;
     Vec2 enable_posture_ = Vec2::Zero();  // what the hold holds before the hand-over

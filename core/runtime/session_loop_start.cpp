@@ -91,6 +91,7 @@ void SessionLoop::prepare() {
     refuseOnEmergencyStop();  // the last moment before anything is enabled
     try {
         hardware_.activate();
+        activated_ = true;
     } catch (const std::exception& e) {
         SessionEvent reason = makeEvent(0.0, EventCode::StartRefused, -1, 0.0, 0.0, "%s", e.what());
         abort(reason, FaultCode::Communication);

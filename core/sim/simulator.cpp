@@ -53,6 +53,10 @@ void Simulator::reset(const Vec2& q0, const Vec2& dq0) noexcept {
     sensor_.reset(q0, dq0);
 }
 
+void Simulator::setSubject(const PlantParams& plant, const SubjectSpec& subject) {
+    dynamics_ = std::make_shared<const ArmDynamics>(plant, subject);
+}
+
 Measurement Simulator::measure() noexcept { return sensor_.sample(q_, dq_); }
 
 void Simulator::setBrake(bool engaged) noexcept {

@@ -33,6 +33,9 @@ class Simulator {
     Vec2 step(const Vec2& u_command) noexcept;
     // The safe state: the brakes hold the joints where they are.
     void setBrake(bool engaged) noexcept;
+    // Someone puts the device on, or takes it off (a subject "exo": nobody): the dynamics
+    // change, the posture and the velocity stay. Not real-time (it allocates).
+    void setSubject(const PlantParams& plant, const SubjectSpec& subject);
     // One joint's brake (each joint has its own).
     void setBrake(int joint, bool engaged) noexcept;
     bool braked(int joint) const noexcept { return braked_[joint]; }

@@ -41,6 +41,8 @@ class EmulatedDrives {
     const ManualClock& clock() const noexcept { return *clock_; }
     Epos2Emulator& drive(int joint) noexcept { return *drives_[joint]; }
     const EmulatedPlant& plant() const noexcept { return plant_; }
+    // The bench's patient: the one strapped in from now on (subject "exo": nobody).
+    void attachSubject(const SubjectSpec& subject) { plant_.attachSubject(subject); }
 
     // Now, or at session time `at` (seconds; the drives' SYNC clock). bus-off acts on
     // the network; a scheduled bus-off starts at the first SYNC at or after `at`.

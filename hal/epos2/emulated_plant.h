@@ -56,6 +56,8 @@ class EmulatedPlant {
     const PlantParams& params() const noexcept { return params_; }
     const EmulatedDevice& device() const noexcept { return device_; }
     const Simulator& simulator() const noexcept { return sim_; }
+    // A patient strapped in, or taken out (subject "exo"), where the arm is. Not real-time.
+    void attachSubject(const SubjectSpec& subject) { sim_.setSubject(params_, subject); }
     // The joint's inertia about its axis at the present posture (kg m^2, rotor included).
     double jointInertia(int joint) const noexcept;
 

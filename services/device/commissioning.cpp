@@ -1,5 +1,6 @@
 #include "services/device/commissioning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -127,6 +128,14 @@ bool moveToRest(hal::HardwareBackend& backend, const ResolvedRun& device,
     rest.config.controller_kind = "pd";
     rest.config.pd.gravity_model = ModelEstimate::Plant;  // the device alone: no patient
     rest.approach = true;
+    // No patient: the device's own range, down to where its homes are (by its limit
+    // switches, outside the range a patient's session may use).
+    const hal::DriveConfig& drives = backend.can->config();
+    for (int j = 0; j < kJoints; ++j) {
+        const hal::DriveJointConfig& d = drives.joints[j];
+        rest.range_of_motion[j].position_min = std::min(d.position_min, d.home_angle - 0.05);
+        rest.range_of_motion[j].position_max = std::max(d.position_max, d.home_angle + 0.05);
+    }
     auto controller = makeController(rest.config, rest.plant);
     SessionOptions options;
     options.command = "device home";

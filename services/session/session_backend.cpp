@@ -33,11 +33,13 @@ void requireGapBelowDriveTimeout(const SafetyLimits& safety, const std::string& 
 
 SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& run,
                                   std::uint64_t seed, const std::string& drives_path,
-                                  bool record_frames, const std::optional<Vec2>& power_on_posture) {
+                                  bool record_frames, const std::optional<Vec2>& power_on_posture,
+                                  bool without_subject) {
     hal::HardwareBackendOptions b;
     b.name = name;
     b.drives = sessionDriveConfig(run, drives_path);
     b.record_frames = record_frames;
+    b.without_subject = without_subject;
     if (record_frames && name == "sim") {
         throw std::invalid_argument(
             "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");

@@ -22,11 +22,13 @@ using SessionBackend = hal::HardwareBackend;
 // CAN frame for --can-log (CAN backends only). Throws std::invalid_argument for an
 // unknown backend, std::runtime_error when the transport cannot be opened.
 // power_on_posture: can-emulated, where the arm is when the emulated drives power up (rad;
-// none: the paper's rest posture).
+// none: the paper's rest posture); without_subject: the emulated bench powers up with nobody
+// in it (to be commissioned first; attach_subject straps the run's subject in).
 SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& run,
                                   std::uint64_t seed, const std::string& drives_path = "",
                                   bool record_frames = false,
-                                  const std::optional<Vec2>& power_on_posture = std::nullopt);
+                                  const std::optional<Vec2>& power_on_posture = std::nullopt,
+                                  bool without_subject = false);
 
 // The drives' config a CAN backend uses: the plant's, or `drives_path` over it.
 hal::DriveConfig sessionDriveConfig(const ResolvedRun& run, const std::string& drives_path);

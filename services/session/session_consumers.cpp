@@ -45,7 +45,8 @@ void SessionConsumers::onSample(const TelemetrySample& s) {
 
 void SessionConsumers::onEvent(const SessionEvent& e) {
     // Transitions are news; anything else (trips, faults, recording trouble) is a warning.
-    if (e.code == EventCode::StateChanged || e.code == EventCode::SafeStateReached) {
+    if (e.code == EventCode::StateChanged || e.code == EventCode::SafeStateReached ||
+        e.code == EventCode::BrakesReleased || e.code == EventCode::HoldReleased) {
         spdlog::info("t={:.3f} s {}", e.t, e.message.data());
     } else {
         spdlog::warn("t={:.3f} s {}: {}", e.t, toString(e.code), e.message.data());

@@ -47,9 +47,10 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     }
     // Checked before the bus is opened.
     requireGapBelowDriveTimeout(a.params.safety, o.backend, sessionDriveConfig(run, o.drives_path));
-    a.backend = o.station_backend ? *o.station_backend
-                                  : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
-                                                       !o.can_log_path.empty(), o.power_on_posture);
+    a.backend = o.station_backend
+                    ? *o.station_backend
+                    : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
+                                         !o.can_log_path.empty(), o.power_on_posture, o.home);
     if (a.backend.can != nullptr) a.backend.can->setExpectedSerials(o.expected_serials);
     a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
     a.trajectory = makeRunTrajectory(run);
@@ -77,6 +78,8 @@ CommissioningRecord commission(Assembly& a, const ResolvedRun& run, SessionContr
     options.realtime = a.params.realtime;
     CommissioningRecord record = commissionDevice(a.backend, device, options, control.mailbox());
     if (!record.ok) throw std::runtime_error("--home: " + record.outcome);
+    // Now, at rest, the patient is strapped in (on the emulated bench: the run's subject).
+    if (a.backend.attach_subject) a.backend.attach_subject(run.plant.subject);
     for (const std::string& w : record.warnings) spdlog::warn("commissioning: {}", w);
     spdlog::info("commissioning: homed; the arm at rest ({:.3f}, {:.3f}) rad",
                  record.rest_posture[0], record.rest_posture[1]);

@@ -82,6 +82,8 @@ QString EventText::event(const db::StoredEvent& e) {
             return stateChange(static_cast<SessionState>(std::lround(v1)),
                                static_cast<SessionState>(std::lround(v2)));
         case EventCode::SafeStateReached:
+            if (v1 < 0.0)
+                return tr("Safe state: the drives were not enabled, the brakes stayed on");
             if (v1 > 0.0) {
                 return tr("Safe state: current off at once, amplifiers off, brakes commanded on "
                           "(holding after %1 ms)")
