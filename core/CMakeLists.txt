@@ -31,6 +31,7 @@ add_library(exorehab_core STATIC
   runtime/arm_hold.cpp
   runtime/device_loop.cpp
   runtime/direction_probe.cpp
+  runtime/gravity_check.cpp
   runtime/control_timing.cpp
   runtime/session_params.cpp
   runtime/safety_supervisor.cpp

@@ -86,6 +86,9 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
         b.attach_subject = [drives = &setup->drives](const SubjectSpec& s) {
             drives->attachSubject(s);
         };
+        b.true_posture = [drives = &setup->drives] {
+            return Vec2(drives->plant().simulator().position());
+        };
         exposeMaster(b, setup->master);
         b.injector = &setup->injector;
         b.interface_name = o.drives.log_interface;

@@ -39,6 +39,9 @@ struct HardwareBackend {
     // can-emulated: straps a (simulated) patient in or takes them out, where the arm is: the
     // bench is commissioned with nobody in it. Empty on the other backends.
     std::function<void(const SubjectSpec&)> attach_subject;
+    // can-emulated: the emulated arm's true angles (rad), which the master must find by
+    // homing: for tests and diagnostics only. Empty on the other backends.
+    std::function<Vec2()> true_posture;
     FaultInjector* injector = nullptr;  // can-emulated only
     CanFrameRing* frames = nullptr;     // when recording
     std::string interface_name;         // for the candump log

@@ -1,11 +1,14 @@
 #pragma once
-// The direction check of commissioning: with no patient attached and the other joint on its
+// The motor check of commissioning: with no patient attached and the other joint on its
 // brake, a small torque each way on one joint (+T for one segment, -T for two, +T for one: no
-// net push) and the sign of the motion it makes. The response is the correlation of the torque
-// with the velocity's change, sum(tau_k (dq_{k+1} - dq_k)) / sum(tau_k^2 dt): about one over the
-// joint's inertia when the transmission's direction is right, as much below zero when it is
-// reversed (positive feedback in every session), near zero when nothing moved. Gravity and
-// friction push the same way in every segment and cancel out of the sum.
+// net push) and the sign of the motion it makes, as its encoder counts it. A motor whose leads
+// are swapped turns against its encoder: every session would push the wrong way (positive
+// feedback). The transmission's own direction is checked against gravity (gravity_check.h). The
+// response is the correlation of the torque with the velocity's change, sum(tau_k (dq_{k+1} -
+// dq_k)) / sum(tau_k^2 dt): about one over the joint's inertia when the transmission's direction is
+// right, as much below zero when it is reversed (positive feedback in every session), near zero
+// when nothing moved. Gravity and friction push the same way in every segment and cancel out of the
+// sum.
 #include "core/runtime/device_loop.h"
 
 namespace exo {

@@ -17,6 +17,10 @@ struct EmulatedJointDevice {
     // Motor angle = polarity * gear_ratio * q (+1 or -1: how the motor is wired and
     // mounted). Position, velocity and current of the drive are the motor's.
     int polarity = 1;
+    // The motor's two leads swapped at the drive: its current turns the motor against the
+    // encoder's count (a wiring fault; the drive's current loop does not see it). A master
+    // that trusts the encoder then pushes the wrong way: positive feedback.
+    bool leads_swapped = false;
     // The index pulse's angle in the motor turn (rad, 0..2 pi, motor angle 0 at q = 0):
     // a fixed phase of the encoder disc. See the defaults' distances below.
     double index_angle = 0.0;
@@ -34,8 +38,8 @@ struct EmulatedDevice {
     // switch at the joint's low end, in the direction that leaves the switch, the next
     // index is 0.40 of a motor turn away on the shoulder and 0.45 on the elbow (and 0.67
     // and 0.20 from the high end's switches), with the default plant's stops and gears.
-    std::array<EmulatedJointDevice, kJoints> joints{
-        {{1, 0.6442, 0.06, 0.06, 0x3A6B1201u}, {-1, 4.8894, 0.06, 0.06, 0x3A6B1202u}}};
+    std::array<EmulatedJointDevice, kJoints> joints{{{1, false, 0.6442, 0.06, 0.06, 0x3A6B1201u},
+                                                     {-1, false, 4.8894, 0.06, 0.06, 0x3A6B1202u}}};
     // The holding brakes (spring-applied, released by their coil): time from the coil's
     // switching on to the brake free, and from its switching off to the brake holding.
     double brake_release_delay_s = 0.025;

@@ -38,7 +38,7 @@ double EmulatedPlant::effective(int joint) const noexcept {
 double EmulatedPlant::appliedCurrent(int joint) const noexcept { return effective(joint); }
 
 double EmulatedPlant::jointTorque(int joint) const noexcept {
-    return polarity(joint) * effective(joint) * params_.actuators[joint].torquePerAmp();
+    return torquePolarity(joint) * effective(joint) * params_.actuators[joint].torquePerAmp();
 }
 
 double EmulatedPlant::motorAngle(int joint) const noexcept {
@@ -97,7 +97,7 @@ void EmulatedPlant::onSync(long sync_index, double time) noexcept {
         for (int j = 0; j < kJoints; ++j) {
             accumulate(j, time);
             const double amps = period > 1e-12 ? charge_[j] / period : effective(j);
-            torque[j] = polarity(j) * amps * params_.actuators[j].torquePerAmp();
+            torque[j] = torquePolarity(j) * amps * params_.actuators[j].torquePerAmp();
             // The brake as it was when the period began.
             sim_.setBrake(j, brakes_[j].engaged(last_step_time_));
         }

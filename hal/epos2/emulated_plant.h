@@ -45,6 +45,10 @@ class EmulatedPlant {
     bool brakeEngaged(int joint) const noexcept { return sim_.braked(joint); }
     bool brakeCoil(int joint) const noexcept { return brakes_[joint].coil(); }
     int polarity(int joint) const noexcept { return device_.joints[joint].polarity; }
+    // The sign from the motor's current to its torque in the encoder's direction.
+    int torquePolarity(int joint) const noexcept {
+        return device_.joints[joint].leads_swapped ? -polarity(joint) : polarity(joint);
+    }
     // The limit switches' contacts (the joint's low / high end).
     bool lowSwitch(int joint) const noexcept;
     bool highSwitch(int joint) const noexcept;

@@ -9,8 +9,10 @@
 #include <spdlog/spdlog.h>
 
 #include "core/config/controller_factory.h"
+#include "core/model/arm_dynamics.h"
 #include "core/runtime/device_loop.h"
 #include "core/runtime/direction_probe.h"
+#include "core/runtime/gravity_check.h"
 #include "hal/can_exo.h"
 #include "services/session/session_control.h"
 #include "services/session/session_service.h"
@@ -58,12 +60,69 @@ bool checkDirection(hal::CanExo& can, int joint, double dt, const CommissioningO
     }
     if (out.measured_direction < 0) {
         rec.outcome = fmt::format(
-            "the {}'s motor turns the joint the other way than drives.yaml says (direction: {}): "
-            "a torque pushed it backwards (response {:.2f} per kg m^2). Set drives.{}.direction: "
-            "{} and commission again; no session may run before",
-            kJointNames[joint], out.direction, out.direction_response, kJointNames[joint],
-            -out.direction);
+            "the {}'s motor turns against its own encoder: a torque moved the joint the other way "
+            "than the encoder counts (response {:.2f} per kg m^2), and every session would push it "
+            "the wrong way. Its two motor leads are swapped at the drive: swap them back, then "
+            "commission again; no session may run before",
+            kJointNames[joint], out.direction_response);
         return false;
+    }
+    return true;
+}
+
+// At the home posture (known now), the joint let go for a moment: gravity must move it the way
+// the device's model says, as the master counts it.
+bool checkGravity(hal::CanExo& can, const ResolvedRun& device, int joint, double dt,
+                  const CommissioningOptions& o, CommandMailbox& commands, JointCommissioning& out,
+                  CommissioningRecord& rec) {
+    Vec2 home;
+    for (int j = 0; j < kJoints; ++j) home[j] = can.config().joints[j].home_angle;
+    const ArmDynamics model = ArmDynamics::exoAlone(device.plant.params, device.plant.subject);
+    Vec2 free_joint = Vec2::Zero();
+    free_joint[joint] = 1.0;
+    // The free joint's acceleration under gravity alone, the other held by its brake.
+    const double accel = -model.potentialTorque(home)[joint] / model.inertia(home)(joint, joint);
+    if (std::fabs(accel) < 0.5) {
+        rec.warnings.push_back(fmt::format(
+            "the {}'s direction could not be checked against gravity at its home ({:.2f} rad): "
+            "too little gravity there ({:.2f} rad/s^2); check it by hand before the first "
+            "session",
+            kJointNames[joint], home[joint], accel));
+        return true;
+    }
+    can.configure();
+    std::array<bool, kJoints> in_use{};
+    in_use[joint] = true;
+    can.setJointsInUse(in_use);
+    can.activate();
+    GravityCheck check(joint, accel > 0.0 ? 1 : -1, GravityCheckSettings{});
+    DeviceLimits limits;
+    limits.travel = 0.1;
+    limits.timeout = 2.0;
+    DeviceLoop loop(can, commands, dt, o.realtime, limits);
+    const DeviceRunResult r = loop.run(check);
+    out.gravity_motion_rad = check.motion();
+    if (!r.ok) {
+        rec.outcome =
+            fmt::format("the {}'s gravity check stopped: {}", kJointNames[joint], failureText(r));
+        return false;
+    }
+    if (check.agreement() < 0) {
+        rec.outcome = fmt::format(
+            "the {} fell the other way than gravity pulls it, as the master counts it ({:+.4f} rad "
+            "where the model says {}): its motor is mounted the other way round than drives.yaml's "
+            "direction ({}) says. Set drives.{}.direction: {} (with the homing_method and "
+            "home_angle for that direction) and commission again; no session may run before",
+            kJointNames[joint], check.motion(), accel > 0.0 ? "up" : "down", out.direction,
+            kJointNames[joint], -out.direction);
+        out.measured_direction = -1;
+        return false;
+    }
+    if (check.agreement() == 0) {
+        rec.warnings.push_back(fmt::format(
+            "the {} did not move under gravity at its home: its direction was not checked "
+            "(friction, or the other joint's brake): check it by hand",
+            kJointNames[joint]));
     }
     return true;
 }
@@ -186,6 +245,7 @@ nlohmann::json CommissioningRecord::toJson() const {
             {"direction", c.direction},
             {"measured_direction", c.measured_direction},
             {"direction_response", c.direction_response},
+            {"gravity_motion_rad", c.gravity_motion_rad},
             {"homing_method", c.homing_method},
             {"homed", c.homed},
             {"homing_time_s", c.homing_time_s},
@@ -231,6 +291,8 @@ CommissioningRecord commissionDevice(hal::HardwareBackend& backend, const Resolv
             out.identity = can.identity(j);
             spdlog::info("commissioning: homing the {} ({})", kJointNames[j], out.homing_method);
             if (!home(can, j, dt, o, commands, out, rec)) break;
+            spdlog::info("commissioning: the {}'s direction against gravity", kJointNames[j]);
+            if (!checkGravity(can, device, j, dt, o, commands, out, rec)) break;
         } catch (const std::exception& e) {
             rec.outcome =
                 fmt::format("the {}'s commissioning failed: {}", kJointNames[j], e.what());

@@ -23,8 +23,11 @@ struct JointCommissioning {
     hal::epos2::DriveIdentity identity;
     hal::epos2::DriveParameters parameters;  // as written and read back
     int direction = 1;                       // drives.yaml's
-    int measured_direction = 0;              // the check's: +1 agrees, -1 reversed, 0 nothing
-    double direction_response = 0.0;         // 1/(kg m^2)
+    // The checks: the motor against its encoder (+1 agrees, -1 leads swapped, 0 no motion),
+    // then the transmission against gravity at home (-1 also when that is reversed).
+    int measured_direction = 0;
+    double direction_response = 0.0;  // 1/(kg m^2)
+    double gravity_motion_rad = 0.0;  // the fall at home, as the master counted it
     std::string homing_method;
     bool homed = false;
     double homing_time_s = 0.0;
