@@ -11,6 +11,7 @@ add_library(exorehab_db STATIC
   connection.cpp
   statement.cpp
   migrations.cpp
+  commissioning_repository.cpp
   database.cpp
   subject_repository.cpp
   exercise_repository.cpp

@@ -33,6 +33,7 @@ inline constexpr const char* kAccountCreate = "account.create";
 inline constexpr const char* kAccountDisable = "account.disable";
 inline constexpr const char* kAccountPassword = "account.password";
 inline constexpr const char* kConfigChange = "config.change";
+inline constexpr const char* kDeviceCommission = "device.commission";
 
 }  // namespace exo::db::audit_action
 
@@ -45,5 +46,6 @@ inline constexpr const char* kSession = "session";
 inline constexpr const char* kWeights = "weights";
 inline constexpr const char* kConfig = "config";
 inline constexpr const char* kReport = "report";
+inline constexpr const char* kDevice = "device";
 
 }  // namespace exo::db::audit_object

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "db/commissioning_repository.h"
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/impedance_reason_schema.h"
@@ -183,6 +184,8 @@ const Migration kMigrations[] = {
      addSessionKindAndImpedance},  // db/impedance_schema.cpp
     {9, "why a joint was not fitted, as a code with its figures",
      addNotFittedReasonCode},  // db/impedance_reason_schema.cpp
+    {10, "the stations' device commissioning records",
+     addCommissioning},  // db/commissioning_repository.cpp
 };
 
 }  // namespace

@@ -33,6 +33,7 @@ target_sources(exorehab_cli_commands PRIVATE
   password_input.cpp
   user_command.cpp
   audit_command.cpp
+  device_command.cpp
 )
 target_link_libraries(exorehab_cli_commands PUBLIC exorehab_accounts exorehab_records)
 

@@ -25,6 +25,7 @@ struct AssessOptions {
     std::string backend = "sim";
     std::string json_path;
     std::string csv_path;
+    RunOptions::Commissioning commissioning;
 };
 
 nlohmann::json truthJson(const services::ResolvedRun& run) {
@@ -72,6 +73,7 @@ void runAssess(AssessOptions o) {
     session.command = "assess";
     session.backend = o.backend;
     session.csv_path = o.csv_path;
+    o.commissioning.applyTo(session);
     services::SessionControl control;
     services::LogCollector log;
     const services::SessionReport r =
@@ -119,6 +121,7 @@ void addAssessCommand(CLI::App& app) {
     cmd->add_option("--backend", o->backend,
                     "sim, or can-emulated (the torque from the drives' measured current)")
         ->capture_default_str();
+    addCommissioningOptions(*cmd, o->commissioning);
     cmd->add_option("--velocity-noise", o->request.velocity_noise,
                     "rad/s, Gaussian noise on the measured velocity");
     cmd->add_option("--seed", o->request.seed, "of the measurement noise")->capture_default_str();

@@ -25,5 +25,7 @@ void addReportCommand(CLI::App& app);
 // Local accounts (user add|list|disable|passwd) and the audit trail (audit verify|list).
 void addUserCommand(CLI::App& app);
 void addAuditCommand(CLI::App& app);
+// The station's device: `device home` (commissioning, no patient attached) and `device show`.
+void addDeviceCommand(CLI::App& app);
 
 }  // namespace exo::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     exo::cli::addReportCommand(app);
     exo::cli::addUserCommand(app);
     exo::cli::addAuditCommand(app);
+    exo::cli::addDeviceCommand(app);
     exo::cli::addAssessCommand(app);
     try {
         app.parse(argc, argv);

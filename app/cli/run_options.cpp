@@ -18,21 +18,25 @@ services::SessionOptions RunOptions::session(const std::string& command, bool re
     s.realtime = realtime;
     s.injections = injections;
     s.csv_path = csv_path;
+    commissioning.applyTo(s);
+    return s;
+}
+
+void RunOptions::Commissioning::applyTo(services::SessionOptions& s) const {
     s.home = home;
     if (!power_on_posture.empty()) {
-        if (backend != "can-emulated") {
+        if (s.backend != "can-emulated") {
             throw std::invalid_argument(
                 "--power-on-posture: only the emulated drives (--backend can-emulated) power up "
                 "where they are told; a real arm is where it is");
         }
         s.power_on_posture = Vec2(power_on_posture[0], power_on_posture[1]);
     }
-    if (home && backend == "sim") {
+    if (home && s.backend == "sim") {
         throw std::invalid_argument(
             "--home: the simulator needs no homing (its angles are absolute); it homes the CAN "
             "drives: --backend can-emulated or can:IFACE");
     }
-    return s;
 }
 
 std::string configOptionHelp() {
@@ -126,10 +130,14 @@ void addBackendOptions(CLI::App& cmd, RunOptions& o) {
     cmd.add_option("--inject", o.injections,
                    "NAME@SECONDS: estop, nan, or a backend fault (can-emulated: heartbeat-loss, "
                    "emcy-overcurrent, power-cycle, ...); repeatable");
+    addCommissioningOptions(cmd, o.commissioning);
+}
+
+void addCommissioningOptions(CLI::App& cmd, RunOptions::Commissioning& o) {
     cmd.add_flag("--home", o.home,
-                 "CAN backends: commission the drives first, in the same process (the direction "
-                 "check, homing, the move to the rest posture), as `device home` does; with no "
-                 "patient attached");
+                 "CAN backends: commission the drives first, in the same process (the motor "
+                 "check, homing, the direction against gravity, the move to the rest posture), "
+                 "as `device home` does; the emulated bench has nobody in it until then");
     cmd.add_option("--power-on-posture", o.power_on_posture,
                    "can-emulated: SHOULDER ELBOW, rad: where the emulated arm is when its drives "
                    "power up (default the paper's rest posture 0 0.785)")

@@ -24,8 +24,13 @@ struct RunOptions {
     std::string can_log_path;
     std::string drives_path;
     std::vector<std::string> injections;
-    bool home = false;                     // --home: commission the CAN drives first
-    std::vector<double> power_on_posture;  // --power-on-posture SHOULDER ELBOW (can-emulated)
+    struct Commissioning {
+        bool home = false;                     // --home: commission the CAN drives first
+        std::vector<double> power_on_posture;  // --power-on-posture SHOULDER ELBOW (emulated)
+        // Into `session`, whose backend must be set; throws naming the option when it does not
+        // fit the backend.
+        void applyTo(services::SessionOptions& session) const;
+    } commissioning;
 
     services::SessionOptions session(const std::string& command, bool realtime) const;
 };
@@ -44,6 +49,9 @@ void addPlantOptions(CLI::App& cmd, services::RunRequest& request);
 void addRangeOfMotionOptions(CLI::App& cmd, services::RunRequest& request);
 // --backend, --can-log, --drives, --inject, --home, --power-on-posture (`simulate` and `run`).
 void addBackendOptions(CLI::App& cmd, RunOptions& o);
+
+// --home and --power-on-posture (simulate, run, session run, session assess, assess).
+void addCommissioningOptions(CLI::App& cmd, RunOptions::Commissioning& o);
 
 // --weights-in FILE into the controller (a no-op for an empty path); throws naming the file.
 void loadWeightsFile(Controller& controller, const std::string& path);

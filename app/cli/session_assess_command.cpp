@@ -30,10 +30,12 @@ struct AssessOptions {
     std::string subject;
     services::RunRequest request;
     services::SessionOptions session;
+    RunOptions::Commissioning commissioning;
 };
 
 void runAssess(AssessOptions o) {
     setUpLogging(false);
+    o.commissioning.applyTo(o.session);
     db::Database database = openDatabase(o.db);
     const services::StoredRun stored =
         services::resolveStoredAssessment(database, o.subject, o.request);
@@ -97,6 +99,7 @@ void addSessionAssessCommands(CLI::App& session) {
                        "CAN backends: every frame in candump log format to FILE");
     assess->add_option("--inject", a->session.injections,
                        "NAME@SECONDS: estop, nan, or a backend fault");
+    addCommissioningOptions(*assess, a->commissioning);
     assess->callback([a] { runAssess(*a); });
 
     auto e = std::make_shared<EstimateOptions>();

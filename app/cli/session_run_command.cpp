@@ -27,6 +27,7 @@ struct SessionRunOptions {
     services::SessionOptions session;
     bool reuse_weights = false;
     std::int64_t weights_from_session = 0;  // 0: not given
+    RunOptions::Commissioning commissioning;
 };
 
 // "learned weights version 2 (id 2), learned in session 1 (completed)"
@@ -62,6 +63,7 @@ void runSessionRun(SessionRunOptions o) {
     db::Database& database = opened.database;
     accounts::require(opened.actor, accounts::Permission::RunSession);
     o.session.user = accounts::auditUser(opened.actor);
+    o.commissioning.applyTo(o.session);
     const services::StoredRun stored =
         services::resolveStoredRun(database, o.subject, o.exercise, o.request);
     auto controller = makeController(stored.run.config, stored.run.plant);
@@ -152,6 +154,7 @@ void addSessionRunCommand(CLI::App& session) {
                     "CAN backends: every frame in candump log format to FILE");
     cmd->add_option("--inject", o->session.injections,
                     "NAME@SECONDS: estop, nan, or a backend fault");
+    addCommissioningOptions(*cmd, o->commissioning);
     cmd->callback([o] { runSessionRun(*o); });
 }
 

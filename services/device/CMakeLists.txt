@@ -1,2 +1,2 @@
 # Commissioning (issue 26): in exorehab_services, whose session service runs it for --home.
-target_sources(exorehab_services PRIVATE commissioning.cpp)
+target_sources(exorehab_services PRIVATE commissioning.cpp station_name.cpp)

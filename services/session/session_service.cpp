@@ -9,8 +9,10 @@
 #include <spdlog/spdlog.h>
 
 #include "core/runtime/session_runner.h"
+#include "db/commissioning_repository.h"
 #include "hal/can_exo.h"
 #include "services/device/commissioning.h"
+#include "services/device/station_name.h"
 #include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_consumers.h"
@@ -84,6 +86,24 @@ CommissioningRecord commission(Assembly& a, const ResolvedRun& run, SessionContr
     spdlog::info("commissioning: homed; the arm at rest ({:.3f}, {:.3f}) rad",
                  record.rest_posture[0], record.rest_posture[1]);
     return record;
+}
+
+// A real interface drives the drives of this station's last good commissioning record, and
+// no others: a session is refused on a station without one (db/commissioning_repository.h).
+SessionOptions withCommissionedDrives(db::Database& database, SessionOptions options) {
+    if (options.backend.rfind("can:", 0) != 0 || options.station_backend) return options;
+    const std::string station = stationName();
+    const auto last =
+        db::CommissioningRepository(database.connection()).latestGood(station, options.backend);
+    if (!last) {
+        throw std::runtime_error(fmt::format(
+            "this station ('{}') has no commissioning record for {}: commission the device "
+            "first, with no patient attached (exorehab-cli device home --backend {}, or the "
+            "Device page)",
+            station, options.backend, options.backend));
+    }
+    options.expected_serials = {last->shoulder_serial, last->elbow_serial};
+    return options;
 }
 
 void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers) {
@@ -263,7 +283,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
                                   const SessionOptions& options, SessionControl& control,
                                   SessionListener* listener) {
     const ResolvedRun& run = stored.run;
-    Assembly a = assemble(run, controller, options, listener);
+    Assembly a = assemble(run, controller, withCommissionedDrives(database, options), listener);
     TelemetryRing telemetry(a.params.telemetry_capacity);
     EventRing events(a.params.event_capacity);
 
