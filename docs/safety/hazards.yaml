@@ -44,10 +44,13 @@ hazards:
     probability_before: 4
     probability_after: 2
     residual: >-
-      The supervisor's limits act on the same angle, so they cannot see a wrong zero: only
-      homing, the direction check and the refusal of an unhomed drive (planned, issue 26),
-      with the mechanical end stops and limit switches, answer it. Until issue 26 has landed
-      the software must not drive a real exoskeleton with a patient in it.
+      The supervisor's limits act on the same angle, so they cannot see a wrong zero: the
+      drives' homing once per power-on, the motor check and the direction against gravity
+      at commissioning, the refusal of an unhomed or uncommissioned drive (RC-45 to RC-49),
+      with the mechanical end stops and limit switches, answer it. Left: a home_angle
+      measured wrong at commissioning (the file's figure is the clinical engineer's), which
+      no software check can see; the commissioning procedure (README) has a goniometer check
+      of the rest posture for it.
 
   - id: HAZ-2
     title: Runaway torque
@@ -97,8 +100,11 @@ hazards:
     probability_before: 5
     probability_after: 2
     residual: >-
-      Open until the hold from the first cycle and the brake sequence land (issues 27 and
-      26). The approach and the velocity trip do not prevent the drop.
+      The hold from the first cycle and the brake released only once it is applied (RC-55,
+      RC-51): the peak tracking error from enable to the end is under 2 degrees for every
+      controller and subject simulated, under 4 with segments 30 % off the tables (issue 27's
+      figures). Left: a patient far from Winter's tables, and a cold NN-ITSM that never
+      learns, carried by the hold for the whole session (it is recorded).
 
   - id: HAZ-4
     title: A stall of the control loop

@@ -181,8 +181,7 @@ requirements:
       its direction checked and its drives matched with the commissioning record, and shall
       compute every angle, velocity and torque through the joint's transmission.
     hazards: [HAZ-1]
-    status: planned
-    issue: 26
+    status: implemented
 
   - id: REQ-21
     title: The stop reaches the drives; the brake sequenced
@@ -190,15 +189,13 @@ requirements:
       A stop shall reach the drives within one period whatever the PDO transmission type, and
       the holding brake shall be engaged and released in the order that keeps the arm held.
     hazards: [HAZ-19, HAZ-13]
-    status: planned
-    issue: 26
+    status: implemented
 
   - id: REQ-22
     title: The limit switches heard
     text: The software shall put the device in the safe state when a limit switch is reached.
     hazards: [HAZ-10]
-    status: planned
-    issue: 26
+    status: implemented
 
   - id: REQ-23
     title: A bus that carries the cycle
@@ -206,8 +203,7 @@ requirements:
       The software shall refuse a PDO mapping and bitrate whose cycle does not fit the bus's
       budget, before the bus is opened.
     hazards: [HAZ-5]
-    status: planned
-    issue: 26
+    status: implemented
 
   - id: REQ-24
     title: The arm held from the first cycle
@@ -215,8 +211,7 @@ requirements:
       Whatever the controller and its weights, the arm shall be held against gravity from
       the first cycle after enable, and handed to the controller without a bump.
     hazards: [HAZ-3]
-    status: planned
-    issue: 27
+    status: implemented
 
   - id: REQ-25
     title: The window watched

@@ -608,9 +608,8 @@ controls:
       of the EPOS2 run once per power-on with no patient attached.
     hazards: [HAZ-1]
     requirements: [REQ-20]
-    where: [hal/can_exo.cpp]
-    status: planned
-    issue: 26
+    where: [hal/can_exo.cpp, services/device/commissioning.cpp, hal/epos2/homing_setup.cpp]
+    status: implemented
 
   - id: RC-46
     title: The joint's zero and direction through a transmission
@@ -620,9 +619,8 @@ controls:
       velocity, the measured current and the current setpoint.
     hazards: [HAZ-1]
     requirements: [REQ-20]
-    where: [hal/can_exo_cycle.cpp, hal/epos2/drive_config.cpp]
-    status: planned
-    issue: 26
+    where: [hal/epos2/drive_config.h, hal/can_exo_cycle.cpp]
+    status: implemented
 
   - id: RC-47
     title: The direction checked at homing
@@ -632,9 +630,8 @@ controls:
       with `direction`: a reversed motor is caught before any session.
     hazards: [HAZ-1]
     requirements: [REQ-20]
-    where: [hal/can_exo.cpp]
-    status: planned
-    issue: 26
+    where: [core/runtime/direction_probe.cpp, core/runtime/gravity_check.cpp, services/device/commissioning.cpp]
+    status: implemented
 
   - id: RC-48
     title: The drives on the bus are the commissioned ones
@@ -645,9 +642,8 @@ controls:
       when the drives now on the bus do not match it.
     hazards: [HAZ-1, HAZ-21]
     requirements: [REQ-20]
-    where: [hal/epos2/epos2_setup.cpp]
-    status: planned
-    issue: 26
+    where: [hal/can_exo.cpp, db/commissioning_repository.cpp, services/records/device_records.cpp, services/session/session_service.cpp]
+    status: implemented
 
   - id: RC-49
     title: A drive's power cycle detected during a session
@@ -658,8 +654,7 @@ controls:
     hazards: [HAZ-1, HAZ-5]
     requirements: [REQ-20]
     where: [hal/can_exo_cycle.cpp]
-    status: planned
-    issue: 26
+    status: implemented
 
   - id: RC-50
     title: Stops reach the drives at once
@@ -671,9 +666,8 @@ controls:
       RPDO1 is set to 0 mA at either stop.
     hazards: [HAZ-19, HAZ-13]
     requirements: [REQ-21]
-    where: [hal/can_exo.cpp]
-    status: planned
-    issue: 26
+    where: [hal/can_exo.cpp, core/runtime/session_loop.cpp]
+    status: implemented
 
   - id: RC-51
     title: The holding brake sequenced
@@ -684,9 +678,8 @@ controls:
       says what happened to the brake.
     hazards: [HAZ-13, HAZ-3]
     requirements: [REQ-21]
-    where: [hal/can_exo.cpp]
-    status: planned
-    issue: 26
+    where: [hal/can_exo_cycle.cpp, core/runtime/session_loop.cpp, hal/simulated_exo.cpp]
+    status: implemented
 
   - id: RC-52
     title: The limit switches read
@@ -696,9 +689,8 @@ controls:
       EMCY 0xFF06/0xFF07 trip the safe state, naming the joint and the side.
     hazards: [HAZ-10, HAZ-1]
     requirements: [REQ-22]
-    where: [hal/can_exo_cycle.cpp]
-    status: planned
-    issue: 26
+    where: [hal/epos2/epos2_setup.cpp, hal/can_exo_cycle.cpp]
+    status: implemented
 
   - id: RC-53
     title: The bus budget checked before the bus is opened
@@ -708,9 +700,8 @@ controls:
       included) and a mapping or bitrate above the limit is refused naming the figure.
     hazards: [HAZ-5]
     requirements: [REQ-23]
-    where: [hal/epos2/drive_config.cpp]
-    status: planned
-    issue: 26
+    where: [hal/canopen/bus_budget.cpp, hal/hardware_backend.cpp]
+    status: implemented
 
   - id: RC-54
     title: The drive's own safety parameters written and read back
@@ -722,8 +713,7 @@ controls:
     hazards: [HAZ-2, HAZ-21, HAZ-10]
     requirements: [REQ-20]
     where: [hal/epos2/epos2_setup.cpp]
-    status: planned
-    issue: 26
+    status: implemented
 
   # --- Planned: issue 27, first contact ---------------------------------------------------
   - id: RC-55
@@ -735,9 +725,8 @@ controls:
       by a bumpless transfer over the approach; the brake released only once it is applied.
     hazards: [HAZ-3]
     requirements: [REQ-24]
-    where: [core/runtime/session_loop.cpp]
-    status: planned
-    issue: 27
+    where: [core/runtime/arm_hold.cpp, core/runtime/session_loop.cpp]
+    status: implemented
 
   - id: RC-56
     title: The latched emergency-stop flag
@@ -748,9 +737,8 @@ controls:
       posted; an emergency stop while preparing never enables the drives.
     hazards: [HAZ-19]
     requirements: [REQ-6]
-    where: [core/runtime/command_mailbox.h, core/runtime/session_loop.cpp]
-    status: planned
-    issue: 27
+    where: [core/runtime/command_mailbox.h, core/runtime/session_loop.cpp, core/runtime/session_loop_start.cpp]
+    status: implemented
 
   - id: RC-57
     title: The window watched

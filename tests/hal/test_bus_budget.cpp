@@ -17,6 +17,7 @@ DriveConfig drives(PdoLayout layout, int bitrate) {
     return d;
 }
 
+// verifies: RC-53
 TEST(BusBudget, TheCompactMappingFitsAtOneMegabit) {
     const BusBudget b = busBudget(drives(PdoLayout::Compact, 1000000), 0.001);
     EXPECT_EQ(b.tpdo_frames, 2);
@@ -28,6 +29,7 @@ TEST(BusBudget, TheCompactMappingFitsAtOneMegabit) {
     EXPECT_NO_THROW(requireBusBudget(drives(PdoLayout::Compact, 1000000), 0.001));
 }
 
+// verifies: RC-53
 TEST(BusBudget, TheClassicMappingIsRefusedNamingTheFiguresAndTheFix) {
     const BusBudget b = busBudget(drives(PdoLayout::Classic, 1000000), 0.001);
     EXPECT_EQ(b.tpdo_frames, 4);
@@ -44,12 +46,14 @@ TEST(BusBudget, TheClassicMappingIsRefusedNamingTheFiguresAndTheFix) {
     }
 }
 
+// verifies: RC-53
 TEST(BusBudget, HalfTheBitrateDoesNotFitEvenCompact) {
     const BusBudget b = busBudget(drives(PdoLayout::Compact, 500000), 0.001);
     EXPECT_GT(b.cycle_share, 0.9);
     EXPECT_FALSE(b.fits());
 }
 
+// verifies: RC-53
 TEST(BusBudget, ARefusedMappingNeverOpensTheBus) {
     HardwareBackendOptions o;
     o.name = "can:exorehab-no-such-interface";

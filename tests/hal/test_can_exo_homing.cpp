@@ -33,6 +33,7 @@ struct Bench {
     CanExo exo;
 };
 
+// verifies: RC-45
 TEST(MasterHoming, ASessionIsRefusedBeforeTheDrivesAreHomedNamingTheJointAndWhatToDo) {
     Bench bench;
     try {
@@ -47,6 +48,7 @@ TEST(MasterHoming, ASessionIsRefusedBeforeTheDrivesAreHomedNamingTheJointAndWhat
     }
 }
 
+// verifies: RC-45 RC-46
 TEST(MasterHoming, TheDefaultMethodsFindTheJointZeroWhereverTheArmWasAtPowerOn) {
     Bench bench;
     homeDrives(bench.exo);  // drives.yaml's: the limit switches and their indexes
@@ -64,6 +66,7 @@ TEST(MasterHoming, TheDefaultMethodsFindTheJointZeroWhereverTheArmWasAtPowerOn) 
 class EachMethod : public ::testing::TestWithParam<int> {};
 
 // Every index method ends on an index pulse: the motor's true angle there is the index's.
+// verifies: RC-45
 TEST_P(EachMethod, EndsOnAnIndexPulseOfTheMotor) {
     DriveConfig config = driveConfigFor(PlantParams{});
     const int method = GetParam();
@@ -89,6 +92,7 @@ std::string methodName(const ::testing::TestParamInfo<int>& param) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, EachMethod, ::testing::Values(1, 2, 33, 34), methodName);
 
+// verifies: RC-45
 TEST(MasterHoming, TheCurrentThresholdMethodEndsNearItsStopOnAnIndex) {
     DriveConfig config = driveConfigFor(PlantParams{});
     // Against the stops the joints' motors reach turning positive: the shoulder's high stop,
@@ -102,6 +106,7 @@ TEST(MasterHoming, TheCurrentThresholdMethodEndsNearItsStopOnAnIndex) {
     EXPECT_NEAR(home[1], plant.stops[1].position_min, 0.1);
 }
 
+// verifies: RC-49
 TEST(MasterHoming, APowerCycleEndsTheSessionAndTheNextOneIsRefused) {
     Bench bench;
     homeDrives(bench.exo);
@@ -123,6 +128,7 @@ TEST(MasterHoming, APowerCycleEndsTheSessionAndTheNextOneIsRefused) {
     }
 }
 
+// verifies: RC-48
 TEST(MasterHoming, AnotherDrivesSerialNumberIsRefused) {
     Bench bench;
     homeDrives(bench.exo);

@@ -6,13 +6,16 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/model/plant_choice.h"
 #include "core/runtime/arm_hold.h"
 #include "hal/can_exo.h"
+#include "hal/canopen/sdo_client.h"
 #include "hal/epos2/emulated_drives.h"
+#include "hal/epos2/epos2_objects.h"
 #include "homing_helpers.h"
 
 namespace exo::hal::test {
@@ -65,6 +68,7 @@ class Stops : public ::testing::Test {
     HardwareReading reading;
 };
 
+// verifies: RC-50
 TEST_F(Stops, TheSafeStateTakesTheCurrentOffAtTheDrivesWithinOnePeriod) {
     ASSERT_FALSE(currentOff());
     const double fault_at = drives.clock().now();
@@ -85,6 +89,7 @@ TEST_F(Stops, TheSafeStateTakesTheCurrentOffAtTheDrivesWithinOnePeriod) {
     }
 }
 
+// verifies: RC-50
 TEST_F(Stops, ASynchronousZeroAloneWaitsForTheDrivesOwnHeartbeatWatch) {
     // Before: a stop sent only as a synchronous setpoint after the loop's last SYNC is never
     // applied; the drives keep the last current until they miss the master's heartbeat.
@@ -106,6 +111,7 @@ TEST_F(Stops, ASynchronousZeroAloneWaitsForTheDrivesOwnHeartbeatWatch) {
     EXPECT_EQ(drives.drive(0).state(), cia402::State::Fault);  // EMCY 0x8130, by the drive
 }
 
+// verifies: RC-50 RC-51
 TEST_F(Stops, ANormalEndHoldsTheArmWhileTheBrakesEngage) {
     const Vec2 before = armAngle();
     exo.engageBrake();
@@ -119,6 +125,7 @@ TEST_F(Stops, ANormalEndHoldsTheArmWhileTheBrakesEngage) {
     EXPECT_TRUE(currentOff());
 }
 
+// verifies: RC-51
 TEST_F(Stops, CurrentOffBeforeTheBrakesLetsTheArmDrop) {
     // What a stop without the brake's delay does: the joints fall for the engage delay.
     const Vec2 before = armAngle();
@@ -127,6 +134,49 @@ TEST_F(Stops, CurrentOffBeforeTheBrakesLetsTheArmDrop) {
     const double moved = (armAngle() - before).cwiseAbs().maxCoeff();
     std::printf("current off first: the arm moved %.2f mrad\n", moved * 1e3);
     EXPECT_GT(moved, 0.002);
+}
+
+// verifies: RC-52
+TEST_F(Stops, ALimitSwitchReachedStopsTheDriveNamingTheJointAndItsEnd) {
+    // The elbow pushed down onto its low switch (its motor is reversed: the drive's positive
+    // limit switch, EMCY 0xFF07).
+    HwStatus status = HwStatus::Ok;
+    for (int k = 0; k < 3000 && status == HwStatus::Ok; ++k) {
+        status = exo.read(reading);
+        if (status == HwStatus::Ok)
+            exo.write(
+                Vec2(hold->torque(reading.q, reading.dq, DesiredState{kPosture}, kDt)[0], -2.0));
+    }
+    ASSERT_EQ(status, HwStatus::Fault);
+    const std::string why = exo.fault().message.data();
+    EXPECT_NE(why.find("drive elbow (node 2) stopped at the limit switch at the low end"),
+              std::string::npos)
+        << why;
+    EXPECT_EQ(exo.fault().detail, 0xFF07u);
+    exo.read(reading);  // the inputs' TPDO3 may come a cycle after the drive's EMCY
+    EXPECT_TRUE(reading.limit_low[1]);
+    EXPECT_FALSE(reading.limit_high[1]);
+    EXPECT_LT(armAngle()[1], PlantParams{}.limits[1].position_min);  // beyond the range, not
+    EXPECT_GT(armAngle()[1], PlantParams{}.stops[1].position_min);   // at the stop
+}
+
+// verifies: RC-54
+TEST_F(Stops, TheDrivesOwnLimitsAreWrittenAndHeld) {
+    const DriveConfig config = homedInPlaceConfig(kPosture);
+    for (int j = 0; j < kJoints; ++j) {
+        canopen::SdoClient sdo(drives.masterBus(), config.joints[j].node_id);
+        const epos2::DriveParameters expected =
+            epos2::driveParametersFor(config.joints[j], config.software_limit_margin, true);
+        EXPECT_EQ(sdo.readUnsigned(epos2::kMotorData, 1, 2), expected.continuous_current_ma);
+        EXPECT_EQ(sdo.readUnsigned(epos2::kMotorData, 2, 2), expected.output_current_ma);
+        EXPECT_EQ(sdo.readUnsigned(epos2::kMaxFollowingError, 0, 4), expected.max_following_error);
+        EXPECT_EQ(static_cast<std::int32_t>(sdo.readUnsigned(epos2::kSoftwarePositionLimit, 1, 4)),
+                  expected.software_limit_min);
+        EXPECT_EQ(static_cast<std::int32_t>(sdo.readUnsigned(epos2::kSoftwarePositionLimit, 2, 4)),
+                  expected.software_limit_max);
+        EXPECT_LT(expected.software_limit_min, expected.software_limit_max);
+        EXPECT_EQ(exo.parameters(j).output_current_ma, expected.output_current_ma);
+    }
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ hal::HardwareBackend emulatedBench(const ResolvedRun& run, const std::string& dr
     return makeSessionBackend("can-emulated", run, 1, drives_path, false, kPowerOn, true);
 }
 
+// verifies: RC-45 RC-46 RC-47 RC-48
 TEST(Commissioning, TheDefaultBenchIsHomedCheckedAndBroughtToRest) {
     const ResolvedRun run = deviceRun();
     hal::HardwareBackend bench = emulatedBench(run);
@@ -62,6 +63,7 @@ std::string writeDrives(const std::string& name, const std::string& text) {
     return path;
 }
 
+// verifies: RC-47
 TEST(Commissioning, AMotorMountedTheOtherWayThanDrivesYamlSaysIsCaughtAgainstGravity) {
     const ResolvedRun run = deviceRun();
     // drives.yaml says the elbow's motor turns with the joint; on this bench it does not. An
@@ -83,6 +85,7 @@ TEST(Commissioning, AMotorMountedTheOtherWayThanDrivesYamlSaysIsCaughtAgainstGra
     EXPECT_FALSE(record.moved_to_rest);
 }
 
+// verifies: RC-47
 TEST(Commissioning, SwappedMotorLeadsAreCaughtBeforeTheHoming) {
     const ResolvedRun run = deviceRun();
     hal::HardwareBackendOptions o;
@@ -102,6 +105,7 @@ TEST(Commissioning, SwappedMotorLeadsAreCaughtBeforeTheHoming) {
     EXPECT_NE(record.outcome.find("motor leads are swapped"), std::string::npos) << record.outcome;
 }
 
+// verifies: RC-45
 TEST(Commissioning, AHomingToTheWrongSwitchNamesTheDirectionAndTheWiring) {
     const ResolvedRun run = deviceRun();
     const std::string path = writeDrives(
@@ -114,6 +118,7 @@ TEST(Commissioning, AHomingToTheWrongSwitchNamesTheDirectionAndTheWiring) {
     EXPECT_NE(record.outcome.find("motor's direction"), std::string::npos) << record.outcome;
 }
 
+// verifies: RC-45
 TEST(Commissioning, ASessionBeforeHomingIsRefusedNamingWhatToDo) {
     RunRequest request;
     request.duration = 1.0;
@@ -144,6 +149,7 @@ class FirstSample final : public SessionListener {
     TelemetrySample first;
 };
 
+// verifies: RC-45 RC-46 RC-55
 TEST(Commissioning, ASessionOnABenchPoweredUpAwayFromRestStartsWhereTheArmReallyIs) {
     RunRequest request;
     request.duration = 3.0;

@@ -8,6 +8,7 @@
 namespace exo {
 namespace {
 
+// verifies: RC-56
 TEST(SessionEmergencyStop, PressedWhilePreparingTheDrivesAreNeverEnabled) {
     test::SessionRig rig(test::defaultSessionParams(), 2.0);
     rig.commands.post(SessionCommand::EmergencyStop);
@@ -19,6 +20,7 @@ TEST(SessionEmergencyStop, PressedWhilePreparingTheDrivesAreNeverEnabled) {
     EXPECT_EQ(rig.loop.result().abort_event.code, EventCode::EmergencyStop);
 }
 
+// verifies: RC-56
 TEST(SessionEmergencyStop, AFullMailboxCannotHoldItBack) {
     test::SessionRig rig(test::defaultSessionParams(), 2.0);
     rig.loop.prepare();
@@ -35,6 +37,7 @@ TEST(SessionEmergencyStop, AFullMailboxCannotHoldItBack) {
     EXPECT_EQ(rig.hw.last_torque, Vec2::Zero());
 }
 
+// verifies: RC-56
 TEST(SessionEmergencyStop, TheStopIsLatchedToo) {
     test::SessionRig rig(test::defaultSessionParams(), 3.0);
     rig.loop.prepare();

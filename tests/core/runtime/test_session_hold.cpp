@@ -35,6 +35,7 @@ double peakTrackingError(const std::vector<TelemetrySample>& samples, int joint)
     return peak;
 }
 
+// verifies: RC-55
 TEST(SessionHold, WithoutTheHoldAColdNnItsmLetsTheForearmFall) {
     // The paper's controller alone, as seed 000 has it: zero torque until it learns.
     test::SessionRig rig(approachParams(), 3.0);
@@ -44,6 +45,7 @@ TEST(SessionHold, WithoutTheHoldAColdNnItsmLetsTheForearmFall) {
     EXPECT_GT(peakTrackingError(rig.drainTelemetry(), 1), 10.0 * kDeg);
 }
 
+// verifies: RC-55
 TEST(SessionHold, AColdNnItsmSessionIsHeldFromTheFirstCycleToTheEnd) {
     const SessionParams p = approachParams();
     test::SessionRig rig(p, 12.0);
@@ -64,6 +66,7 @@ TEST(SessionHold, AColdNnItsmSessionIsHeldFromTheFirstCycleToTheEnd) {
     }
 }
 
+// verifies: RC-55
 TEST(SessionHold, TheShareFallsOnlyWhileTheControllerTracksAndNeverJumps) {
     const SessionParams p = approachParams();
     test::SessionRig rig(p, 12.0);
@@ -80,6 +83,7 @@ TEST(SessionHold, TheShareFallsOnlyWhileTheControllerTracksAndNeverJumps) {
     }
 }
 
+// verifies: RC-55 RC-51
 TEST(SessionHold, TheEnableWindowHoldsOnEngagedBrakesAndTheExerciseStillStartsAtZero) {
     const SessionParams p = approachParams();
     test::SessionRig rig(p, 3.0);
@@ -113,6 +117,7 @@ TEST(SessionHold, TheEnableWindowHoldsOnEngagedBrakesAndTheExerciseStillStartsAt
     }
 }
 
+// verifies: RC-51
 TEST(SessionHold, ANormalEndEngagesTheBrakesBeforeTheCurrentGoesOff) {
     const SessionParams p = approachParams();
     test::SessionRig rig(p, 2.0);
@@ -130,6 +135,7 @@ TEST(SessionHold, ANormalEndEngagesTheBrakesBeforeTheCurrentGoesOff) {
     EXPECT_LT((rig.hw.simulator().position() - rest).cwiseAbs().maxCoeff(), 0.2 * kDeg);
 }
 
+// verifies: RC-55
 TEST(SessionHold, WithoutAnApproachTheEnableAndTheFirstCyclesAreSeed000s) {
     // --approach off on the simulator: no window, no hand-over: the controller from t = 0.
     SessionParams p = test::defaultSessionParams();
