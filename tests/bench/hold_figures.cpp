@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/config/controller_factory.h"
 #include "services/session/session_service.h"
@@ -91,6 +92,7 @@ std::string cell(const Peaks& p) {
 
 int main(int argc, char** argv) {
     using namespace exo;
+    spdlog::set_level(spdlog::level::warn);
     double duration = 40.0;
     std::string resources = EXOREHAB_RESOURCE_DIR;
     for (int i = 1; i + 1 < argc; i += 2) {
