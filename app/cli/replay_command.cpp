@@ -84,7 +84,7 @@ void runReplay(const ReplayOptions& o) {
     const auto parameter_count = controller->parameters().size();
     fmt::format_to(it, "t,u_nn_1,u_nn_2,u_sm_1,u_sm_2,s_norm,w_norm");
     for (std::size_t i = 1; i <= parameter_count; ++i) fmt::format_to(it, ",{}_{}", label, i);
-    fmt::format_to(it, ",u_1,u_2\n");
+    fmt::format_to(it, ",u_1,u_2,u_hold_1,u_hold_2,u_cmd_1,u_cmd_2\n");
     controller->reset();
     for (const auto& row : rows) {
         const ControlOutput c =
@@ -92,7 +92,11 @@ void runReplay(const ReplayOptions& o) {
         fmt::format_to(it, "{},{},{},{},{},{},{}", row.t, c.u_model[0], c.u_model[1], c.u_robust[0],
                        c.u_robust[1], c.s_norm, c.w_norm);
         for (double p : controller->parameters()) fmt::format_to(it, ",{}", p);
-        fmt::format_to(it, ",{},{}\n", c.u[0], c.u[1]);
+        // The command: the controller's torque and the arm's hold as recorded (the hold is the
+        // subject's model, which a replay does not have).
+        const Vec2 command = c.u + row.u_hold;
+        fmt::format_to(it, ",{},{},{},{},{},{}\n", c.u[0], c.u[1], row.u_hold[0], row.u_hold[1],
+                       command[0], command[1]);
         out.rowDone();
     }
     out.close();

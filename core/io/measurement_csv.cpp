@@ -59,6 +59,13 @@ std::vector<MeasuredRow> readMeasurementCsv(const std::string& path, double dt) 
         }
         column[n] = i;
     }
+    // Optional: the arm's hold (u_hold_1, u_hold_2), both or neither.
+    std::array<std::size_t, 2> hold_column{header.size(), header.size()};
+    for (std::size_t i = 0; i < header.size(); ++i) {
+        if (trim(header[i]) == "u_hold_1") hold_column[0] = i;
+        if (trim(header[i]) == "u_hold_2") hold_column[1] = i;
+    }
+    const bool has_hold = hold_column[0] < header.size() && hold_column[1] < header.size();
     std::vector<MeasuredRow> rows;
     while (std::getline(in, line)) {
         ++line_number;
@@ -78,6 +85,18 @@ std::vector<MeasuredRow> readMeasurementCsv(const std::string& path, double dt) 
             }
         }
         MeasuredRow row{v[0], Vec2(v[1], v[2]), Vec2(v[3], v[4])};
+        for (int j = 0; has_hold && j < kJoints; ++j) {
+            const auto text =
+                hold_column[j] < fields.size() ? trim(fields[hold_column[j]]) : std::string_view();
+            const auto [end, ec] =
+                std::from_chars(text.data(), text.data() + text.size(), row.u_hold[j]);
+            if (ec != std::errc() || end != text.data() + text.size() ||
+                !std::isfinite(row.u_hold[j])) {
+                throw std::runtime_error(
+                    fmt::format("{}:{}: column 'u_hold_{}' is not a number: '{}'", path,
+                                line_number, j + 1, text));
+            }
+        }
         if (!rows.empty() && std::fabs(row.t - rows.back().t - dt) > 1e-3 * dt) {
             throw std::runtime_error(fmt::format(
                 "{}:{}: t steps from {} to {} s; replay needs one row per {} s control period",

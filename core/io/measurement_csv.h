@@ -13,6 +13,9 @@ struct MeasuredRow {
     double t = 0.0;
     Vec2 q = Vec2::Zero();
     Vec2 dq = Vec2::Zero();
+    // The arm's hold in that step's command (columns u_hold_1, u_hold_2 when the file has them;
+    // 0 otherwise).
+    Vec2 u_hold = Vec2::Zero();
 };
 
 // Throws std::runtime_error naming the file, the line and the column on bad input,

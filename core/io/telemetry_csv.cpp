@@ -14,8 +14,8 @@ std::vector<std::string> TelemetryCsvWriter::columnNames(std::string_view parame
     for (int i = 1; i <= parameter_count; ++i) {
         names.push_back(fmt::format("{}_{}", parameter_label, i));
     }
-    for (const char* n :
-         {"dq_des_1", "dq_des_2", "e_1", "e_2", "u_cmd_1", "u_cmd_2", "u_meas_1", "u_meas_2"}) {
+    for (const char* n : {"dq_des_1", "dq_des_2", "e_1", "e_2", "u_cmd_1", "u_cmd_2", "u_meas_1",
+                          "u_meas_2", "u_hold_1", "u_hold_2"}) {
         names.emplace_back(n);
     }
     return names;
@@ -52,8 +52,10 @@ void TelemetryCsvWriter::writeRow(const Row& r) {
         fmt::format_to(out, ",{}", value);
     }
     const Vec2 e = r.q_des - r.q;
-    fmt::format_to(out, ",{},{},{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1],
-                   r.u_cmd[0], r.u_cmd[1], r.u_meas[0], r.u_meas[1]);
+    // The arm's hold: what the command adds to the controller's own torque.
+    const Vec2 hold = r.u_cmd - (r.u_model + r.u_robust);
+    fmt::format_to(out, ",{},{},{},{},{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1],
+                   r.u_cmd[0], r.u_cmd[1], r.u_meas[0], r.u_meas[1], hold[0], hold[1]);
     file_.rowDone();
 }
 

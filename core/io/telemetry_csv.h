@@ -2,9 +2,11 @@
 // The per-step CSV of a run. Required columns first, in this order:
 //   t, q_1, q_2, dq_1, dq_2, q_des_1, q_des_2, u_1, u_2, u_nn_1, u_nn_2, u_sm_1, u_sm_2,
 //   s_norm, w_norm, <label>_1 .. <label>_p   (label "theta" for NN-ITSM)
-// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2, u_meas_1, u_meas_2.
+// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2, u_meas_1, u_meas_2, u_hold_1, u_hold_2.
+// u_cmd is the command: the controller's u_nn + u_sm and the arm's hold u_hold, which carries the
+// arm from the first cycle until the controller has taken it over (core/runtime/arm_hold.h).
 // q and dq are the measured values the controller saw, so the file replays exactly;
-// u is the torque applied after the limits, u_cmd the controller's command, u_meas what
+// u is the torque applied after the limits, u_cmd the command, u_meas what
 // the drives measured (their current as joint torque; the simulator: what the plant got),
 // all N m. u_nn/u_sm keep the names of seed 000: the controller's model part and its
 // robust part (for the seed-001 controllers: the regressor term Y theta_hat and the

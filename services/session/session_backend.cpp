@@ -40,6 +40,8 @@ SessionBackend makeSessionBackend(const std::string& name, const ResolvedRun& ru
     b.drives = sessionDriveConfig(run, drives_path);
     b.record_frames = record_frames;
     b.without_subject = without_subject;
+    // The commissioning's tens of thousands of frames come before the session drains any.
+    if (record_frames && without_subject) b.ring_capacity = std::size_t{1} << 20;
     if (record_frames && name == "sim") {
         throw std::invalid_argument(
             "--can-log needs a CAN backend: --backend can-emulated or can:IFACE");

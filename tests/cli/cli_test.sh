@@ -60,6 +60,25 @@ simulate_outputs)
     done
     [ -s w.bin ] || fail "no weights written"
     ;;
+replay_adds_the_hold)
+    # The hold carries the arm of a cold NN-ITSM at first: recorded, and added back by replay.
+    "$cli" simulate --subject s2 --duration 3 --csv run.csv >/dev/null 2>err.txt ||
+        fail "simulate failed: $(cat err.txt)"
+    "$cli" replay --exercise paper --in run.csv --out replay.csv >/dev/null 2>err.txt ||
+        fail "replay failed: $(cat err.txt)"
+    col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+    for name in u_hold_1 u_cmd_1 u_cmd_2; do
+        [ -n "$(col run.csv $name)" ] || fail "simulate's CSV has no $name"
+        [ -n "$(col replay.csv $name)" ] || fail "replay's CSV has no $name"
+    done
+    first_hold=$(sed -n 2p run.csv | cut -d, -f"$(col run.csv u_hold_2)")
+    awk -v h="$first_hold" 'BEGIN { exit !(h > 1.0) }' || fail "no hold at the first cycle: $first_hold"
+    paste -d, <(cut -d, -f"$(col run.csv u_cmd_1),$(col run.csv u_cmd_2)" run.csv) \
+        <(cut -d, -f"$(col replay.csv u_cmd_1),$(col replay.csv u_cmd_2)" replay.csv) |
+        awk -F, 'NR > 1 { for (i = 1; i <= 2; ++i) { d = $i - $(i + 2); if (d < 0) d = -d;
+                 if (d > 1e-9) { print NR ": " $0; exit 1 } } }' ||
+        fail "replay's command differs from the session's"
+    ;;
 replay_reproduces_simulate)
     "$cli" simulate --subject s2 --duration 3 --csv run.csv >/dev/null 2>err.txt ||
         fail "simulate failed: $(cat err.txt)"
@@ -133,19 +152,25 @@ can_backend_without_kernel_support)
     expect_error "--can-log needs a CAN backend" simulate --can-log x.log --duration 1
     ;;
 can_emulated_session)
-    "$cli" simulate --subject s2 --duration 2 --backend can-emulated --can-log run.log \
+    # The emulated drives power up with the command: not homed, so refused, naming what to do.
+    expect_error "has not been homed since the drive's power-on" \
+        simulate --subject s2 --duration 1 --backend can-emulated
+    "$cli" simulate --subject s2 --duration 2 --backend can-emulated --home --can-log run.log \
         --json run.json >out.txt 2>err.txt || fail "can-emulated failed: $(cat err.txt)"
     grep -qF '"backend": "can-emulated"' run.json || fail "JSON lacks the backend"
+    grep -qF '"outcome": "homed"' run.json || fail "JSON lacks the commissioning record"
     bad=$(grep -cvE '^\([0-9]+\.[0-9]{6}\) can0 [0-9A-F]{3}#([0-9A-F]{2})*$' run.log)
     [ "$bad" -eq 0 ] || fail "$bad lines not in candump format: $(grep -vE '#' run.log | head -2)"
-    # One SYNC per control cycle (the 2 s exercise, then the stop and the return to rest),
-    # and one for the start-posture check before the first cycle.
+    # A SYNC for every control cycle of the session (the 2 s exercise, then the stop and the
+    # return to rest), and before them those of the commissioning and the start checks.
     syncs=$(grep -c ' can0 080#$' run.log)
     cycles=$(grep -o '"cycles": [0-9]*' run.json | head -1 | grep -o '[0-9]*$')
     [ "$cycles" -gt 2000 ] || fail "expected more than 2000 cycles, got $cycles"
-    [ "$syncs" -eq $((cycles + 1)) ] || fail "expected $((cycles + 1)) SYNC frames, got $syncs"
+    [ "$syncs" -gt "$cycles" ] || fail "expected more than $cycles SYNC frames, got $syncs"
     grep -q ' can0 181#' run.log || fail "no TPDO1 of node 1"
-    grep -q ' can0 202#' run.log || fail "no RPDO1 of node 2"
+    grep -q ' can0 202#' run.log || fail "no RPDO1 (the setpoint) of node 2"
+    grep -q ' can0 302#1F00' run.log || fail "no RPDO2 starting a homing (controlword 0x001F)"
+    grep -q ' can0 301#0F000080' run.log || fail "no RPDO2 releasing node 1's brake"
     grep -q ' can0 701#05$' run.log || fail "no heartbeat of node 1"
     printf 'drives:\n  elbow:\n    node_id: 7\n    gear_raito: 2\n' >typo.yaml
     expect_error "unknown key 'drives.elbow.gear_raito'" simulate --backend can-emulated --drives typo.yaml
