@@ -166,8 +166,9 @@ TEST(SessionLoop, EmergencyStopFromEveryStateGoesStraightToTheSafeState) {
         EXPECT_EQ(rig.loop.result().final_state, SessionState::Aborted) << toString(when);
         EXPECT_EQ(rig.hw.state(), HardwareState::Error);
         EXPECT_EQ(rig.hw.safe_code, FaultCode::EmergencyStop);
-        // The cycle that took the command wrote no torque.
-        EXPECT_EQ(rig.hw.writes, rig.hw.safe_state_at_read - 2);
+        // The cycle that took the command wrote no torque: the latched flag is read first
+        // in the cycle, before the hardware's read (prepare() reads once, writing nothing).
+        EXPECT_EQ(rig.hw.writes, rig.hw.safe_state_at_read - 1);
         const auto events = rig.drainEvents();
         EXPECT_TRUE(hasEvent(events, EventCode::EmergencyStop));
         EXPECT_TRUE(hasEvent(events, EventCode::SafeStateReached));
