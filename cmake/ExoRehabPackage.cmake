@@ -4,7 +4,7 @@ set(CPACK_PACKAGE_NAME exorehab)
 set(CPACK_PACKAGE_VENDOR "ExoRehab")
 # A clinic's own build names its packager: -DEXOREHAB_PACKAGE_MAINTAINER="Name <mail>".
 set(EXOREHAB_PACKAGE_MAINTAINER
-  "Exorehab maintainers <maintainers@users.noreply.exorehab.example>"
+  "ExoRehab project <maintainers@exorehab.invalid>"
   CACHE STRING "The Maintainer field of the .deb")
 set(CPACK_PACKAGE_CONTACT "${EXOREHAB_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY

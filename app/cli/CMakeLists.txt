@@ -38,7 +38,7 @@ target_sources(exorehab_cli_commands PRIVATE
 target_link_libraries(exorehab_cli_commands PUBLIC exorehab_accounts exorehab_records)
 
 add_executable(exorehab-cli main.cpp)
-target_link_libraries(exorehab-cli PRIVATE exorehab_cli_commands exorehab_warnings)
+target_link_libraries(exorehab-cli PRIVATE exorehab_cli_commands exorehab_version exorehab_warnings)
 
 # The PDF reports: the report layer of ui/ (Qt Gui, QPdfWriter); the other commands stay Qt-free.
 target_sources(exorehab_cli_commands PRIVATE report_command.cpp)

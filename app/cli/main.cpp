@@ -6,10 +6,12 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/commands.h"
+#include "app/version/version_text.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"ExoRehab: passive-motion rehabilitation on a 2-DOF upper-limb exoskeleton"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", exo::build::versionLine("exorehab-cli"));
     exo::cli::addSimulateCommand(app);
     exo::cli::addReplayCommand(app);
     exo::cli::addDemoCommand(app);

@@ -10,7 +10,7 @@ bool isEmpty(const char* value) { return value == nullptr || *value == '\0'; }
 
 }  // namespace
 
-std::string guiUsage() {
+std::string guiUsage(const std::string& program) {
     return "Usage: exorehab [--db FILE] [--lang en|fr] [--config FILE] [--inject NAME@S]...\n"
            "                [--idle-lock-minutes M]\n"
            "\n"
@@ -28,9 +28,11 @@ std::string guiUsage() {
            "  --idle-lock-minutes M  lock the window after M minutes without input (decimals\n"
            "                 allowed, e.g. 0.1 for tests; default: the setting\n"
            "                 security/idle_lock_minutes, 15). A running session goes on.\n"
+           "  --version      the version and the commit it was built from\n"
            "  --help         this text\n"
            "\n"
-           "Without a display: xvfb-run ./build/app/gui/exorehab\n";
+           "Without a display: xvfb-run " +
+           program + "\n";
 }
 
 ParsedOptions parseGuiOptions(int argc, char** argv) {
@@ -48,6 +50,8 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
         };
         if (arg == "--help" || arg == "-h") {
             p.options.help = true;
+        } else if (arg == "--version") {
+            p.options.version = true;
         } else if (arg == "--db" || arg.starts_with("--db=")) {
             if (!value(p.options.db) || p.options.db.empty()) {
                 p.error = "--db needs a FILE, e.g. --db ~/exorehab-test.sqlite";
@@ -90,13 +94,21 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
     return p;
 }
 
-std::string missingDisplayMessage() {
+std::string invokedAs(const char* argv0) {
+    if (isEmpty(argv0) || std::string_view(argv0).find('/') == std::string_view::npos) {
+        return "exorehab";  // found on PATH: the installed copy
+    }
+    return argv0;
+}
+
+std::string missingDisplayMessage(const std::string& program) {
     const char* platform = std::getenv("QT_QPA_PLATFORM");
     const bool x11 = isEmpty(platform) || std::string_view(platform).starts_with("xcb");
     if (!x11) return {};  // offscreen, wayland, vnc...: Qt reports its own problems
     if (!isEmpty(std::getenv("DISPLAY")) || !isEmpty(std::getenv("WAYLAND_DISPLAY"))) return {};
     return "exorehab: no display available (DISPLAY is not set). Run it on a desktop, or "
-           "headless with: xvfb-run ./build/app/gui/exorehab\n";
+           "headless with: xvfb-run " +
+           program + "\n";
 }
 
 }  // namespace exo::gui

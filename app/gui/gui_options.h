@@ -9,6 +9,7 @@ namespace exo::gui {
 
 struct GuiOptions {
     bool help = false;
+    bool version = false;
     std::string db;                           // empty: db::defaultDatabasePath(), the CLI's file
     std::string lang;                         // empty: the system locale
     std::string config;                       // empty: the built-in defaults
@@ -22,10 +23,15 @@ struct ParsedOptions {
 };
 
 ParsedOptions parseGuiOptions(int argc, char** argv);
-std::string guiUsage();
+// `program` is how the user ran it (argv[0]): the hints repeat it, so an installed copy reads
+// "xvfb-run exorehab" and a build tree's "xvfb-run ./build/app/gui/exorehab".
+std::string guiUsage(const std::string& program = "exorehab");
 
 // Empty when a display is there (or another platform was asked for with
 // QT_QPA_PLATFORM); else the message for stderr.
-std::string missingDisplayMessage();
+std::string missingDisplayMessage(const std::string& program = "exorehab");
+
+// How to run `argv0` again from a shell: its path when it was run by one, else "exorehab".
+std::string invokedAs(const char* argv0);
 
 }  // namespace exo::gui

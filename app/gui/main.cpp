@@ -10,6 +10,7 @@
 #include <QUndoStack>
 
 #include "app/gui/gui_options.h"
+#include "app/version/version_text.h"
 #include "core/runtime/realtime_setup.h"
 #include "db/database.h"
 #include "ui/app/app_context.h"
@@ -48,12 +49,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "exorehab: %s\n", parsed.error.c_str());
         return 1;
     }
+    const std::string program = exo::gui::invokedAs(argv[0]);
     if (parsed.options.help) {
-        std::fputs(exo::gui::guiUsage().c_str(), stdout);
+        std::fputs(exo::gui::guiUsage(program).c_str(), stdout);
+        return 0;
+    }
+    if (parsed.options.version) {
+        std::puts(exo::build::versionLine("exorehab").c_str());
         return 0;
     }
     // Before QApplication: without a display Qt would abort with a core dump.
-    if (const std::string message = exo::gui::missingDisplayMessage(); !message.empty()) {
+    if (const std::string message = exo::gui::missingDisplayMessage(program); !message.empty()) {
         std::fputs(message.c_str(), stderr);
         return 1;
     }

@@ -1,6 +1,6 @@
 # End-to-end checks of exorehab-cli: each case is its own CTest test.
 set(cli_cases
-  unknown_option unknown_subject bad_config_key bad_exercise missing_weights
+  version unknown_option unknown_subject bad_config_key bad_exercise missing_weights
   simulate_outputs replay_reproduces_simulate replay_adds_the_hold mismatched_weights_refused
   seed001_payload_arm_csv seed001_bad_options check_gains)
 foreach(case IN LISTS cli_cases)

@@ -17,6 +17,15 @@ expect_error() {
 }
 
 case $case_name in
+version)
+    "$cli" --version >out.txt 2>err.txt || fail "--version exited $?: $(cat err.txt)"
+    grep -qE '^exorehab-cli [0-9]+\.[0-9]+\.[0-9]+( \(commit [0-9a-f]{12}\))?$' out.txt ||
+        fail "version line: $(cat out.txt)"
+    # In this checkout the commit is known, and it is this one.
+    if commit=$(git -C "$(dirname "$0")" rev-parse --short=12 HEAD 2>/dev/null); then
+        grep -qF "(commit $commit)" out.txt || fail "not this commit ($commit): $(cat out.txt)"
+    fi
+    ;;
 unknown_option)
     expect_error "--bogus" simulate --bogus 1
     ;;

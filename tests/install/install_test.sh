@@ -35,7 +35,7 @@ deb)
     dpkg-deb -I "$deb" >"$work/info.txt" || fail "dpkg-deb -I $deb"
     grep -q "^ Package: exorehab$" "$work/info.txt" || fail "package name: $(cat "$work/info.txt")"
     grep -q "^ Section: science$" "$work/info.txt" || fail "no section: $(cat "$work/info.txt")"
-    grep -q "^ Maintainer: ." "$work/info.txt" || fail "no maintainer: $(cat "$work/info.txt")"
+    grep -q "^ Maintainer: ExoRehab " "$work/info.txt" || fail "the Maintainer does not name the project: $(grep Maintainer "$work/info.txt")"
     # shlibdeps: the libraries the executables link, with versions, not a hand-written list.
     depends=$(sed -n 's/^ Depends: //p' "$work/info.txt")
     tr ',' '\n' <<<"$depends" | sed 's/^ *//; s/ .*//' >"$work/depends.txt"

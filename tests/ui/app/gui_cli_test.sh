@@ -22,8 +22,25 @@ no_display)
     rc=$?
     [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1; stderr: $(cat err.txt)"
     grep -qF "exorehab: no display available (DISPLAY is not set)" err.txt || fail "stderr: $(cat err.txt)"
-    grep -qF "xvfb-run ./build/app/gui/exorehab" err.txt || fail "no xvfb-run hint: $(cat err.txt)"
+    grep -qF "xvfb-run $app" err.txt || fail "no xvfb-run hint naming how it was run: $(cat err.txt)"
     [ ! -e "$work/x.sqlite" ] || fail "the database was created without a window"
+    ;;
+installed_hints)
+    # Run as an installed user runs it: found on PATH, so the hints say "xvfb-run exorehab".
+    mkdir -p bin && ln -sf "$app" bin/exorehab
+    env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM PATH="$work/bin:$PATH" exorehab --help \
+        >out.txt 2>err.txt || fail "--help exited $?: $(cat err.txt)"
+    grep -qxF "Without a display: xvfb-run exorehab" out.txt || fail "help's hint: $(tail -1 out.txt)"
+    grep -q "build/" out.txt && fail "an installed copy is told about a build tree: $(cat out.txt)"
+    env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM HOME="$work" XDG_DATA_HOME="$work/data" \
+        PATH="$work/bin:$PATH" exorehab >out.txt 2>err.txt
+    grep -qF "headless with: xvfb-run exorehab" err.txt || fail "no-display hint: $(cat err.txt)"
+    ;;
+version)
+    env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$app" --version >out.txt 2>err.txt ||
+        fail "--version exited $?: $(cat err.txt)"
+    grep -qE '^exorehab [0-9]+\.[0-9]+\.[0-9]+( \(commit [0-9a-f]{12}\))?$' out.txt ||
+        fail "version line: $(cat out.txt)"
     ;;
 bad_option)
     "$app" --lang de >out.txt 2>err.txt
