@@ -18,6 +18,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/exorehab.desktop
   DESTINATION share/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/exorehab.svg
   DESTINATION share/icons/hicolor/scalable/apps)
+# Help > Therapist's manual opens it (ui/app/manual_dialog.h).
+install(FILES ${PROJECT_SOURCE_DIR}/docs/manual/therapist-manual.md DESTINATION share/doc/exorehab)
 
 # The build tree: the same layout under <build>/share/exorehab, marked as the build's, so that
 # ./build/app/cli/exorehab-cli (and the tests) find it as an installed one finds its own.
@@ -35,6 +37,13 @@ foreach(src IN LISTS EXOREHAB_CONFIG_FILES EXOREHAB_EXERCISE_FILES)
     DEPENDS ${src} COMMENT "Copying resources/${rel} into the build tree" VERBATIM)
   list(APPEND EXOREHAB_BUILD_DATA_FILES ${out})
 endforeach()
+set(manual_out ${PROJECT_BINARY_DIR}/share/doc/exorehab/therapist-manual.md)
+add_custom_command(OUTPUT ${manual_out}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/docs/manual/therapist-manual.md
+          ${manual_out}
+  DEPENDS ${PROJECT_SOURCE_DIR}/docs/manual/therapist-manual.md
+  COMMENT "Copying the therapist's manual into the build tree" VERBATIM)
+list(APPEND EXOREHAB_BUILD_DATA_FILES ${manual_out})
 add_custom_target(exorehab_build_tree_resources ALL DEPENDS ${EXOREHAB_BUILD_DATA_FILES})
 add_dependencies(exorehab exorehab_build_tree_resources)
 add_dependencies(exorehab-cli exorehab_build_tree_resources)

@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
     QCoreApplication::setApplicationName(QStringLiteral("exorehab"));
+    QCoreApplication::setApplicationVersion(
+        QString::fromStdString(exo::build::versionLine("exorehab")));
     {
         // --lang, remembered; without it the last one given, or the system's.
         exo::ui::AppSettings settings;

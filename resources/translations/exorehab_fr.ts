@@ -2,6 +2,75 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>AboutBox</name>
+    <message>
+        <location filename="../../ui/app/about_box.cpp" line="+62"/>
+        <source>About ExoRehab</source>
+        <translation>À propos d&apos;ExoRehab</translation>
+    </message>
+</context>
+<context>
+    <name>QMainWindow</name>
+    <message>
+        <location filename="../../ui/app/app_menus.cpp" line="+14"/>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Therapist&apos;s &amp;manual</source>
+        <translation>&amp;Manuel du thérapeute</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;About ExoRehab</source>
+        <translation>À &amp;propos d&apos;ExoRehab</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui</name>
+    <message>
+        <location filename="../../ui/app/about_box.cpp" line="-29"/>
+        <source>Passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.</source>
+        <translation>Séances de rééducation en mobilisation passive sur un exosquelette du membre supérieur à 2 degrés de liberté.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The licence of ExoRehab itself is not decided yet: until it is, this copy is for evaluation within the project.</source>
+        <translation>La licence d&apos;ExoRehab lui-même n&apos;est pas encore décidée : d&apos;ici là, cette copie sert à l&apos;évaluation au sein du projet.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Built with Qt %1, used under the GNU Lesser General Public License version 3 (LGPL-3.0): Qt&apos;s libraries are linked dynamically and may be replaced by the user; Qt&apos;s source is available from https://download.qt.io and from Debian.</source>
+        <translation>Construit avec Qt %1, utilisé sous la licence publique générale limitée GNU version 3 (LGPL-3.0) : les bibliothèques de Qt sont liées dynamiquement et l&apos;utilisateur peut les remplacer ; le code source de Qt est disponible sur https://download.qt.io et chez Debian.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The other software this build relies on (its SOUP list), each under its own licence, shipped by Debian with its notices in /usr/share/doc/&lt;package&gt;/copyright:</source>
+        <translation>Les autres logiciels dont dépend cette version (sa liste SOUP), chacun sous sa propre licence, fournis par Debian avec leurs mentions dans /usr/share/doc/&lt;paquet&gt;/copyright :</translation>
+    </message>
+    <message>
+        <location filename="../../ui/app/manual_dialog.cpp" line="+28"/>
+        <source>ExoRehab: the therapist&apos;s manual</source>
+        <translation>ExoRehab : le manuel du thérapeute</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The manual is not installed with this copy of ExoRehab (it is /usr/share/doc/exorehab/therapist-manual.md in the package).</source>
+        <translation>Le manuel n&apos;est pas installé avec cette copie d&apos;ExoRehab (dans le paquet, c&apos;est /usr/share/doc/exorehab/therapist-manual.md).</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::AccountText</name>
     <message>
         <location filename="../../ui/app/account_requests.cpp" line="+50"/>
@@ -1026,9 +1095,29 @@
         <translation>%1, code d&apos;erreur 0x%2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
+        <source>Safe state: the drives were not enabled, the brakes stayed on</source>
+        <translation>État sûr : les variateurs n&apos;ont pas été activés, les freins sont restés serrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Safe state: current off at once, amplifiers off, brakes commanded on (holding after %1 ms)</source>
+        <translation>État sûr : courant coupé immédiatement, amplificateurs coupés, freins commandés (serrés après %1 ms)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Safe state: no current, amplifiers off, brakes on</source>
         <translation>État sûr : courant nul, amplificateurs coupés, freins serrés</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drives enabled and brakes released after %1 ms: the arm is held</source>
+        <translation>Variateurs activés et freins desserrés après %1 ms : le bras est maintenu</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The controller carries the arm on its own</source>
+        <translation>Le contrôleur porte le bras seul</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1042,8 +1131,8 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>The arm moved %1° before the first cycle (limit %2°): the planned approach no longer starts where it is</source>
-        <translation>Le bras a bougé de %1° avant le premier cycle (limite %2°) : l&apos;approche prévue ne part plus de sa position</translation>
+        <source>The arm moved %1° before the approach began (limit %2°): the planned approach no longer starts where it is</source>
+        <translation>Le bras a bougé de %1° avant le début de l&apos;approche (limite %2°) : l&apos;approche prévue ne part plus de là où il est</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1077,12 +1166,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+79"/>
+        <location line="+81"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="-77"/>
+        <location line="-79"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
@@ -1152,7 +1241,7 @@
         <translation>L&apos;affichage a sauté %1 échantillons ; l&apos;enregistrement est complet</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -2383,11 +2472,17 @@ peak |u|</source>
     </message>
     <message>
         <location line="+4"/>
+        <location line="+22"/>
         <source>Unlock</source>
         <translation>Déverrouiller</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+0"/>
+        <source>Log in</source>
+        <translation>Se connecter</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>Session: %1   %2</source>
         <translation>Séance : %1   %2</translation>
     </message>
@@ -2453,12 +2548,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+33"/>
+        <location filename="../../ui/app/main_window.cpp" line="+35"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Current subject, exercise and backend</source>
         <translation>Sujet, exercice et matériel actuels</translation>
     </message>
@@ -2488,7 +2583,7 @@ peak |u|</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -2998,7 +3093,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+83"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
@@ -4731,7 +4826,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+33"/>
+        <location filename="../../app/gui/main.cpp" line="+34"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>

@@ -4,6 +4,9 @@ add_library(exorehab_ui STATIC
   account_text.cpp
   accounts_dialog.cpp
   app_settings.cpp
+  about_box.cpp
+  app_icon.cpp
+  app_menus.cpp
   approach_estimate.cpp
   audit_page.cpp
   audit_table_model.cpp
@@ -37,6 +40,7 @@ add_library(exorehab_ui STATIC
   impedance_trend_panel.cpp
   joint_sinusoid_editor.cpp
   main_window.cpp
+  manual_dialog.cpp
   role_gate.cpp
   session_controls.cpp
   session_event_list.cpp
@@ -75,3 +79,7 @@ target_link_libraries(exorehab_ui
 qt_add_translations(exorehab_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/exorehab_fr.ts
   RESOURCE_PREFIX /i18n)
+
+# Help > About lists the build's SOUP (docs/safety/soup.yaml, the risk file's).
+qt_add_resources(exorehab_ui "about" PREFIX /about BASE ${PROJECT_SOURCE_DIR}/docs/safety
+  FILES ${PROJECT_SOURCE_DIR}/docs/safety/soup.yaml)

@@ -64,6 +64,8 @@ LockScreen::LockScreen(QWidget* area) : QWidget(area) {
 
 void LockScreen::lock(const QString& why, const QString& user_name) {
     who_->setText(why);
+    // Nobody to unlock for after a log-out: the button says what it does then.
+    form_->button()->setText(user_name.isEmpty() ? tr("Log in") : tr("Unlock"));
     form_->setUserName(user_name);
     form_->clearPassword();
     form_->setMessage(QString());

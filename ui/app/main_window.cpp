@@ -14,6 +14,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "ui/app/app_icon.h"
+#include "ui/app/app_menus.h"
 #include "ui/app/app_settings.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/estop_button.h"
@@ -31,6 +33,7 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     : QMainWindow(parent), context_(context) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(tr("ExoRehab"));
+    setWindowIcon(applicationIcon());
     header_ = new QLabel(this);
     header_->setObjectName(QStringLiteral("headerLabel"));
     header_->setAccessibleName(tr("Current subject, exercise and backend"));
@@ -69,7 +72,9 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     layout->addWidget(banner_);
     layout->addWidget(tabs_, 1);
     setCentralWidget(central);
+    addFileMenu(*this);
     buildEditMenu();
+    addHelpMenu(*this);
     wireSessionPage();
     access_ = new WindowAccess(*this, context_);  // adds the Audit page
     exercise_ = exercises_->currentExerciseName();

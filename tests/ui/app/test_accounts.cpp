@@ -227,6 +227,10 @@ void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
     QVERIFY(!fixture_.user().signedIn());
     QVERIFY(lock->isVisible());
     QCOMPARE(lock->form()->userName(), QString());
+    // Nobody to unlock for: the button says what it does.
+    QCOMPARE(lock->form()->button()->text(), QStringLiteral("Log in"));
+    w.access()->lockScreen()->lock(QStringLiteral("Locked."), QStringLiteral("bnoel"));
+    QCOMPARE(lock->form()->button()->text(), QStringLiteral("Unlock"));
 }
 
 // verifies: RC-34

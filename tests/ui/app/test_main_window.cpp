@@ -1,13 +1,20 @@
+#include <QAction>
 #include <QApplication>
+#include <QDialog>
 #include <QLabel>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTest>
+#include <QTextBrowser>
 
+#include "ui/app/about_box.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
+#include "ui/app/main_window.h"
+#include "ui/app/manual_dialog.h"
 #include "ui/app/session_page.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/translation.h"
@@ -92,6 +99,69 @@ void UiAppTests::closingDuringASessionAsksFirst() {
     running = false;
     when_stopped();
     QTRY_VERIFY(!w.isVisible());
+}
+
+// verifies: RC-11
+void UiAppTests::quitIsCtrlQAndAsksDuringASession() {
+    MainWindow& w = fixture_.window();
+    auto* quit = w.findChild<QAction*>(QStringLiteral("quitAction"));
+    QVERIFY(quit != nullptr);
+    QCOMPARE(quit->shortcut(), QKeySequence(QStringLiteral("Ctrl+Q")));
+    QVERIFY(w.findChild<QMenu*>(QStringLiteral("fileMenu"))->actions().contains(quit));
+    bool running = true;
+    bool stop_asked = false;
+    w.setCloseGuard([&] { return running; }, [&](std::function<void()>) { stop_asked = true; });
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTest::keyClick(&w, Qt::Key_Q, Qt::ControlModifier);
+    // A session runs: Quit asks first, like the window's close, and stops nothing yet.
+    QTRY_VERIFY(w.closeQuestion() != nullptr);
+    QVERIFY(w.isVisible());
+    QVERIFY(!stop_asked);
+    QTest::mouseClick(
+        w.closeQuestion()->findChild<QPushButton*>(QStringLiteral("stopAndCloseButton")),
+        Qt::LeftButton);
+    QTRY_VERIFY(stop_asked);
+    QVERIFY(w.isVisible());  // until the session has stopped
+    running = false;
+    quit->trigger();  // nothing runs now: Quit closes at once
+    QTRY_VERIFY(!w.isVisible());
+}
+
+void UiAppTests::aboutGivesTheVersionTheLicencesAndTheSoup() {
+    QCoreApplication::setApplicationVersion(QStringLiteral("exorehab 9.8.7 (commit 0123456789ab)"));
+    const QString text = aboutText();
+    QVERIFY2(text.contains(QStringLiteral("exorehab 9.8.7 (commit 0123456789ab)")),
+             qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("LGPL-3.0")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("not decided yet")), qPrintable(text));
+    // The SOUP list compiled in from docs/safety/soup.yaml: its first entry and Eigen.
+    QVERIFY2(text.contains(QStringLiteral("<li>Qt 6 (Core, Gui, Widgets, Concurrent, Test)</li>")),
+             qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("Eigen")), qPrintable(text));
+    MainWindow& w = fixture_.window();
+    w.findChild<QAction*>(QStringLiteral("aboutAction"))->trigger();
+    QMessageBox* box = nullptr;
+    QTRY_VERIFY((box = w.findChild<QMessageBox*>(QStringLiteral("aboutBox"))) != nullptr);
+    QTRY_VERIFY(box->isVisible());
+    QVERIFY(box->text().contains(QStringLiteral("9.8.7")));
+    box->close();
+}
+
+void UiAppTests::theManualOpensFromHelp() {
+    // The build tree's copy (build/share/doc/exorehab), where an installed one has its own.
+    const QString path = manualPath();
+    QVERIFY2(path.endsWith(QStringLiteral("share/doc/exorehab/therapist-manual.md")),
+             qPrintable(path));
+    MainWindow& w = fixture_.window();
+    w.findChild<QAction*>(QStringLiteral("manualAction"))->trigger();
+    QDialog* dialog = nullptr;
+    QTRY_VERIFY((dialog = w.findChild<QDialog*>(QStringLiteral("manualDialog"))) != nullptr);
+    const QString text =
+        dialog->findChild<QTextBrowser*>(QStringLiteral("manualText"))->toPlainText();
+    QVERIFY2(text.contains(QStringLiteral("EMERGENCY STOP")), qPrintable(text.left(300)));
+    QVERIFY(!text.contains(QStringLiteral("not installed")));
+    dialog->close();
 }
 
 void UiAppTests::frenchLocaleShowsFrenchLabels() {

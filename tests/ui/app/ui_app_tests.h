@@ -34,6 +34,9 @@ class UiAppTests : public QObject {
     void lastChoicesAreKeptInSettings();
     void closingDuringASessionAsksFirst();
     void frenchLocaleShowsFrenchLabels();
+    void quitIsCtrlQAndAsksDuringASession();
+    void aboutGivesTheVersionTheLicencesAndTheSoup();
+    void theManualOpensFromHelp();
 
     // test_history_page.cpp
     void historyListsSessionsWithMetricsAndFilters();
