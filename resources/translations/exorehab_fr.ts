@@ -2641,7 +2641,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+283"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+295"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -4240,7 +4240,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Sex</source>
         <translation>Sexe</translation>
     </message>
@@ -4344,30 +4344,35 @@ peak |u|</source>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+4"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="+9"/>
         <location line="+3"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="-2"/>
+        <location filename="../../ui/app/subject_form_dialog.cpp" line="-36"/>
+        <source>choose…</source>
+        <translation>à choisir…</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>Clinical notes (no names)</source>
         <translation>Notes cliniques (sans nom)</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+119"/>
+        <location line="+140"/>
         <source>Save changes</source>
         <translation>Enregistrer les modifications</translation>
     </message>
     <message>
-        <location line="-119"/>
-        <location line="+119"/>
+        <location line="-140"/>
+        <location line="+140"/>
         <source>Add subject</source>
         <translation>Ajouter le sujet</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-136"/>
         <location line="+2"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
@@ -4413,7 +4418,12 @@ peak |u|</source>
         <translation>° (vide : plage de l&apos;appareil)</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+23"/>
+        <source>Choose F or M</source>
+        <translation>Choisissez F ou M</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Enter the year of birth, e.g. 1961</source>
         <translation>Saisissez l&apos;année de naissance, p. ex. 1961</translation>
     </message>
@@ -4433,7 +4443,7 @@ peak |u|</source>
         <translation>Donnez le minimum et le maximum en degrés, ou aucun des deux</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+46"/>
         <source>Saving…</source>
         <translation>Enregistrement…</translation>
     </message>

@@ -15,6 +15,11 @@ QLabel* makeErrorLabel(const QString& object_name, QWidget* parent) {
     label->setWordWrap(true);
     // Dark red: readable on the light window background (contrast over 4.5:1).
     label->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    // Its line is kept while it is hidden: a message coming or going moves no field.
+    label->setMinimumHeight(label->fontMetrics().height());
+    QSizePolicy policy = label->sizePolicy();
+    policy.setRetainSizeWhenHidden(true);
+    label->setSizePolicy(policy);
     label->setVisible(false);
     return label;
 }

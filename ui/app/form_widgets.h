@@ -14,7 +14,7 @@ class QWidget;
 namespace exo::ui {
 
 // Hidden until setFieldError() gives it a message; red, word-wrapped, read by screen
-// readers with the field.
+// readers with the field. Its line stays kept when hidden, so that the form holds still.
 QLabel* makeErrorLabel(const QString& object_name, QWidget* parent);
 void setFieldError(QLabel* label, const QString& message);
 

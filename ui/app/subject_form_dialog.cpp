@@ -54,6 +54,8 @@ void SubjectFormDialog::buildForm(const std::optional<db::Subject>& existing) {
     addRow(SubjectField::Code, tr("Code"), code_, {}, QStringLiteral("codeError"));
 
     sex_ = makeCombo(QStringLiteral("sexCombo"), tr("Sex"), this);
+    // Nothing chosen for a new subject: a record says F or M because someone chose it.
+    sex_->addItem(tr("choose…"), QString());
     sex_->addItem(tr("F"), QStringLiteral("F"));
     sex_->addItem(tr("M"), QStringLiteral("M"));
     addRow(SubjectField::Sex, tr("Sex"), sex_, {}, QStringLiteral("sexError"));
@@ -78,6 +80,11 @@ void SubjectFormDialog::buildForm(const std::optional<db::Subject>& existing) {
 
     form->addRow(tr("Shoulder range"), romRow(0));
     form->addRow(tr("Elbow range"), romRow(1));
+    for (QLineEdit* edit : findChildren<QLineEdit*>())
+        connect(edit, &QLineEdit::textChanged, this, &SubjectFormDialog::recheckShownErrors);
+    for (QComboBox* combo : {sex_, side_})
+        connect(combo, &QComboBox::currentIndexChanged, this,
+                &SubjectFormDialog::recheckShownErrors);
 
     notes_ = new QPlainTextEdit(this);
     notes_->setObjectName(QStringLiteral("notesEdit"));
@@ -130,7 +137,7 @@ QWidget* SubjectFormDialog::romRow(int joint) {
 
 void SubjectFormDialog::fill(const db::Subject& s) {
     code_->setText(QString::fromStdString(s.code));
-    sex_->setCurrentIndex(s.sex == 'M' ? 1 : 0);
+    sex_->setCurrentIndex(s.sex == 'M' ? 2 : 1);
     birth_year_->setText(QString::number(s.birth_year));
     mass_->setText(formatNumber(s.body_mass_kg, 1));
     height_->setText(formatNumber(s.height_m, 2));
@@ -146,7 +153,10 @@ void SubjectFormDialog::fill(const db::Subject& s) {
 db::Subject SubjectFormDialog::draft(SubjectFieldErrors& typing) const {
     db::Subject s;
     s.code = code_->text().trimmed().toStdString();
-    s.sex = sex_->currentData().toString().toStdString()[0];
+    if (const QString sex = sex_->currentData().toString(); sex.isEmpty())
+        typing[SubjectField::Sex] = tr("Choose F or M");
+    else
+        s.sex = sex.toStdString()[0];
     bool year_ok = false;
     s.birth_year = birth_year_->text().trimmed().toInt(&year_ok);
     if (!year_ok) typing[SubjectField::BirthYear] = tr("Enter the year of birth, e.g. 1961");
@@ -176,6 +186,25 @@ db::Subject SubjectFormDialog::draft(SubjectFieldErrors& typing) const {
     return s;
 }
 
+SubjectFieldErrors SubjectFormDialog::currentErrors() const {
+    SubjectFieldErrors typing;
+    const db::Subject s = draft(typing);
+    SubjectFieldErrors errors = check_.check(s);
+    for (auto& [field, message] : typing) errors[field] = message;  // typing first
+    return errors;
+}
+
+void SubjectFormDialog::recheckShownErrors() {
+    // Only the messages on screen follow the typing: one goes (or changes) as the value
+    // does; a field not yet complained about is not judged while it is being typed.
+    const SubjectFieldErrors errors = currentErrors();
+    for (auto& [field, label] : errors_) {
+        if (label->isHidden()) continue;
+        const auto it = errors.find(field);
+        setFieldError(label, it == errors.end() ? QString() : it->second);
+    }
+}
+
 void SubjectFormDialog::showErrors(const SubjectFieldErrors& errors) {
     for (auto& [field, label] : errors_) {
         const auto it = errors.find(field);
@@ -187,8 +216,7 @@ bool SubjectFormDialog::save() {
     if (saving_) return false;
     SubjectFieldErrors typing;
     const db::Subject s = draft(typing);
-    SubjectFieldErrors errors = check_.check(s);
-    for (auto& [field, message] : typing) errors[field] = message;  // typing first
+    const SubjectFieldErrors errors = currentErrors();
     showErrors(errors);
     setFieldError(form_error_, {});
     if (!errors.empty()) return false;

@@ -52,7 +52,10 @@ class SubjectFormDialog : public QDialog {
     void fill(const db::Subject& s);
     // The draft and the faults of typing (empty or non-numeric fields).
     db::Subject draft(SubjectFieldErrors& typing) const;
+    // The faults of typing and of the rules, typing first.
+    SubjectFieldErrors currentErrors() const;
     void showErrors(const SubjectFieldErrors& errors);
+    void recheckShownErrors();
     void onStored(const db::Subject& s, const DbResult<Done>& r);
 
     SubjectFieldCheck check_;

@@ -56,7 +56,7 @@ void TrajectoryPreview::setExercise(const Exercise& exercise,
     }
     for (int j = 0; j < kJoints; ++j) {
         const auto ju = static_cast<size_t>(j);
-        desired_[ju] = SeriesData::fromPoints(points[ju]);  // same object: the canvas keeps it
+        desired_[ju].replacePoints(points[ju]);  // same object: the canvas keeps it
         PlotCanvas& c = plot_->canvas(j);
         c.setFixedTimeRange(0.0, duration);
         // The allowed range and the curve with a margin; a span of whole 40° so that the

@@ -114,6 +114,18 @@ int PlotCanvas::lastDrawnPointCount(int series) const {
     return series_[static_cast<std::size_t>(series)].drawn;
 }
 
+std::pair<double, double> PlotCanvas::lastDrawnValueSpan(int series) const {
+    std::pair<double, double> span{std::numeric_limits<double>::infinity(),
+                                   -std::numeric_limits<double>::infinity()};
+    if (series < 0 || series >= seriesCount()) return span;
+    for (const ColumnStats& c : series_[static_cast<std::size_t>(series)].columns) {
+        if (c.empty()) continue;
+        span.first = std::min(span.first, c.min);
+        span.second = std::max(span.second, c.max);
+    }
+    return span;
+}
+
 QRectF PlotCanvas::lastPlotArea() const {
     return QRectF(origin_ + plotArea_.topLeft() * scale_, plotArea_.size() * scale_);
 }

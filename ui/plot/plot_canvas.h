@@ -43,6 +43,7 @@
 #include <QRectF>
 #include <QString>
 #include <QStringList>
+#include <utility>
 #include <vector>
 
 #include "ui/plot/axis_range.h"
@@ -111,6 +112,9 @@ class PlotCanvas {
 
     // What the last paint() drew: polyline points per series, the axes' ranges.
     int lastDrawnPointCount(int series) const;
+    // The lowest and highest value the last paint's columns of `series` held ({inf, -inf}
+    // when none): what the curve showed, not what the axis allowed.
+    std::pair<double, double> lastDrawnValueSpan(int series) const;
     const AxisRange& lastYRange() const { return yRange_; }
     const TimeWindow& lastTimeWindow() const { return window_; }
     QRectF lastPlotArea() const;  // in the painter's coordinates

@@ -20,6 +20,14 @@ SeriesData SeriesData::fromPoints(std::span<const report::Sample> points) {
     return data;
 }
 
+void SeriesData::replacePoints(std::span<const report::Sample> points) {
+    // Counted as a clear: the reductions compare counts, and a plain assignment of a new
+    // series with as many points looked like the same series.
+    const std::uint64_t clears = clears_ + 1;
+    *this = fromPoints(points);
+    clears_ = clears;
+}
+
 void SeriesData::append(double t, double value) {
     recent_.push(t, value);  // checks the time first
     ++appended_;

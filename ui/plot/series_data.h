@@ -40,6 +40,9 @@ class SeriesData {
     // A static series (e.g. an exercise preview): exactly these points, no history.
     // Throws std::invalid_argument when points is empty or its times go back.
     static SeriesData fromPoints(std::span<const report::Sample> points);
+    // This series becomes fromPoints(points), and its plots know it changed: a canvas that
+    // already reduced it reduces it again, even over the same times (an edited preview).
+    void replacePoints(std::span<const report::Sample> points);
 
     // Throws std::invalid_argument when a time is not finite or goes back.
     void append(double t, double value);

@@ -2,6 +2,7 @@
 // The steps a test takes on the subject form, as a user would: open it by its button, type
 // into a field, fill the fields every subject needs. Shared by the Subjects page's tests and
 // the edit path's.
+#include <QComboBox>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QString>
@@ -28,9 +29,13 @@ inline void typeInto(SubjectFormDialog* form, const char* name, const QString& t
     QTest::keyClicks(edit, text);
 }
 
-// The required fields, valid: code, birth year, mass and height.
+// The required fields, valid: code, sex (F, chosen: nothing is preselected), birth year,
+// mass and height.
 inline void fillRequiredSubjectFields(SubjectFormDialog* form, const QString& code) {
     typeInto(form, "codeEdit", code);
+    auto* sex = form->findChild<QComboBox*>(QStringLiteral("sexCombo"));
+    QVERIFY(sex != nullptr);
+    sex->setCurrentIndex(sex->findData(QStringLiteral("F")));
     typeInto(form, "birthYearEdit", QStringLiteral("1961"));
     typeInto(form, "massEdit", QStringLiteral("72.5"));
     typeInto(form, "heightEdit", QStringLiteral("1.72"));

@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -131,6 +133,24 @@ void UiAppTests::previewDrawsBothJoints() {
     preview->plot()->grab();  // paints
     QVERIFY(preview->plot()->lastDrawnPointCount(0, 0) > 10);
     QVERIFY(preview->plot()->lastDrawnPointCount(1, 0) > 10);
+
+    // Every edit redraws it, the duration unchanged (the time axis the same): a new exercise
+    // stands still at its centre, then swings 30 degrees each side once its amplitude is set.
+    newExercise(fixture_, QStringLiteral("preview follows"));
+    preview->plot()->grab();
+    const auto still = preview->plot()->canvas(0).lastDrawnValueSpan(0);
+    QVERIFY2(still.second - still.first < 0.5,
+             qPrintable(QString::number(still.second - still.first)));
+    setSpin(fixture_, "shoulderBSpin", 30.0);
+    preview->plot()->grab();
+    const auto swing = preview->plot()->canvas(0).lastDrawnValueSpan(0);
+    QVERIFY2(swing.second - swing.first > 59.0,
+             qPrintable(QString::number(swing.second - swing.first)));
+    setSpin(fixture_, "shoulderBSpin", 15.0);
+    preview->plot()->grab();
+    const auto smaller = preview->plot()->canvas(0).lastDrawnValueSpan(0);
+    QVERIFY2(std::abs(smaller.second - smaller.first - 30.0) < 1.0,
+             qPrintable(QString::number(smaller.second - smaller.first)));
 }
 
 }  // namespace exo::ui::test

@@ -332,8 +332,15 @@ void SessionPageTests::repeatedStallWarningsAreOneLine() {
     auto* events = find<QListWidget>("sessionEventList");
     QStringList lines;
     for (int i = 0; i < events->count(); ++i) lines << events->item(i)->text();
-    const QStringList groups = lines.filter(QStringLiteral("stalls of the control loop"));
+    // The two held at 1 s and 1.5 s are one line; a loaded machine may add stalls of its
+    // own elsewhere (seen: 61 ms at 1.78 s, with two builds running), in that line or others.
+    const QStringList groups = lines.filter(
+        QRegularExpression(QStringLiteral("^00:01\\.[0-9]   .*stalls of the control loop")));
     QVERIFY2(groups.size() == 1, qPrintable(lines.join(QLatin1Char('\n'))));
+    QVERIFY2(lines.filter(QStringLiteral("held for"))
+                 .filter(QRegularExpression(QStringLiteral("^00:01\\.[05]")))
+                 .isEmpty(),
+             qPrintable(lines.join(QLatin1Char('\n'))));
     const QRegularExpression group(QStringLiteral(
         "^00:01\\.[0-9]   ([0-9]+) stalls of the control loop from 00:01\\.[0-9] to [0-9:.]+, "
         "the "

@@ -119,6 +119,40 @@ void UiAppTests::everyFaultyFieldHasItsOwnMessage() {
     QCOMPARE(fixture_.database().connection().queryInt("SELECT count(*) FROM subject"), 0);
 }
 
+void UiAppTests::theFormHoldsStillAndItsMessagesFollowTheTyping() {
+    SubjectFormDialog* form = openAddForm(fixture_);
+    QVERIFY(form != nullptr);
+    auto* sex = form->findChild<QComboBox*>(QStringLiteral("sexCombo"));
+    QVERIFY(sex->currentData().toString().isEmpty());  // nobody chose yet
+    auto* height = form->findChild<QLineEdit*>(QStringLiteral("heightEdit"));
+    auto* mass = form->findChild<QLineEdit*>(QStringLiteral("massEdit"));
+    const int height_y = height->mapTo(form, QPoint(0, 0)).y();
+    const int mass_y = mass->mapTo(form, QPoint(0, 0)).y();
+
+    typeInto(form, "codeEdit", QStringLiteral("P-0044"));
+    typeInto(form, "birthYearEdit", QStringLiteral("1961"));
+    typeInto(form, "massEdit", QStringLiteral("72.5"));
+    typeInto(form, "heightEdit", QStringLiteral("3.5"));
+    QVERIFY(!form->save());
+    QCOMPARE(label(form, "sexError")->text(), QStringLiteral("Choose F or M"));
+    QVERIFY(label(form, "heightError")->isVisible());
+    // The messages took no room from the fields: nothing moved.
+    QCOMPARE(height->mapTo(form, QPoint(0, 0)).y(), height_y);
+    QCOMPARE(mass->mapTo(form, QPoint(0, 0)).y(), mass_y);
+
+    // A valid value takes its message away as it is typed, before any save.
+    typeInto(form, "heightEdit", QStringLiteral("1.72"));
+    QVERIFY(!label(form, "heightError")->isVisible());
+    QVERIFY(label(form, "sexError")->isVisible());
+    sex->setCurrentIndex(sex->findData(QStringLiteral("M")));
+    QVERIFY(!label(form, "sexError")->isVisible());
+    QCOMPARE(height->mapTo(form, QPoint(0, 0)).y(), height_y);
+    // A field not complained about is not judged while it is typed.
+    typeInto(form, "massEdit", QStringLiteral("3"));
+    QVERIFY(!label(form, "massError")->isVisible());
+    QCOMPARE(fixture_.database().connection().queryInt("SELECT count(*) FROM subject"), 0);
+}
+
 void UiAppTests::editAndArchiveASubject() {
     addSubjectWithElbowRange(fixture_.database(), "S-01");
     SubjectsPage* page = fixture_.window().subjectsPage();

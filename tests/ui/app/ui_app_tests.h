@@ -18,6 +18,7 @@ class UiAppTests : public QObject {
     void subjectCreatedThroughTheForm();
     void heightOutOfRangeIsShownNextToTheField();
     void everyFaultyFieldHasItsOwnMessage();
+    void theFormHoldsStillAndItsMessagesFollowTheTyping();
     void editAndArchiveASubject();
     void searchFiltersTheTable();
     void weightsOfAnUnfinishedSessionAreMarked();
