@@ -105,11 +105,16 @@ void CanExo::decodeFeedback(int joint, const CanFrame& f) noexcept {
     std::uint32_t values[canopen::PdoMapping::kMaxEntries];
     const bool compact = config_.pdo_layout == PdoLayout::Compact;
     const canopen::PdoMapping& tpdo1 = compact ? epos2::kTpdo1CompactMapping : epos2::kTpdo1Mapping;
+    // A synchronous TPDO stamped before this cycle's SYNC answered an earlier one and came after
+    // that cycle's deadline: taken as this cycle's, it would leave the joint a period behind the
+    // other from then on.
+    const bool stale = f.timestamp < now_;
     if (f.id == canopen::tpdoId(0, node)) {
         if (!tpdo1.decode(f, values)) {
             AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
+        if (stale) return;
         c.statusword = static_cast<std::uint16_t>(values[0]);
         c.position = canopen::asSigned(values[1], 32);
         c.got_status_position = true;
@@ -123,6 +128,7 @@ void CanExo::decodeFeedback(int joint, const CanFrame& f) noexcept {
             AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
+        if (stale) return;
         c.velocity = canopen::asSigned(values[0], 32);
         c.current = static_cast<std::int16_t>(canopen::asSigned(values[1], 16));
         c.got_velocity_current = true;

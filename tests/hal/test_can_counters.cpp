@@ -13,38 +13,34 @@ namespace {
 
 using test::CanExoFixture;
 
-// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
-// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
-// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, FramesSentAndReceivedGrowEveryCycle) {
     ASSERT_TRUE(cycle());
     const CanCounters before = exo.counters();
     for (int k = 0; k < 10; ++k) ASSERT_TRUE(cycle());
     const CanCounters after = exo.counters();
-    // SYNC and two RPDOs out, the master's heartbeat every 10 ms; two TPDOs per drive in,
-    // a heartbeat per drive every 10 ms.
+    // SYNC and two RPDOs out, the master's heartbeat every 10 ms; one TPDO per drive in
+    // (compact), a heartbeat per drive every 10 ms.
     EXPECT_EQ(after.frames_sent - before.frames_sent, 31u);
-    EXPECT_GE(after.frames_received - before.frames_received, 40u);
-    EXPECT_LE(after.frames_received - before.frames_received, 44u);
+    EXPECT_GE(after.frames_received - before.frames_received, 20u);
+    EXPECT_LE(after.frames_received - before.frames_received, 24u);
     EXPECT_EQ(after.wrong_length + after.unknown_frames + after.error_frames + after.queue_drops,
               0u);
 }
 
-// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
-// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
-// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, ACorruptFrameRaisesWrongLengthAndUnknown) {
     ASSERT_TRUE(cycle());
+    const std::uint64_t missed = exo.counters().missed_feedback;
     drives.inject(EmulatedFault::CorruptFrame, 0);
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.counters().wrong_length, 1u);
+    EXPECT_EQ(exo.counters().missed_feedback - missed, 1u);
+    // The stray frame (TPDO4) loses arbitration to the TPDO1s and comes after the deadline: the
+    // next cycle reads it.
+    ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.counters().unknown_frames, 1u);
-    EXPECT_EQ(exo.counters().missed_feedback, 1u);
+    EXPECT_EQ(exo.counters().missed_feedback - missed, 1u);
 }
 
-// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
-// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
-// SYNC is sent, after read() took its time
 TEST_F(CanExoFixture, ErrorFramesAndAFullReceiveQueueAreCounted) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     ASSERT_TRUE(cycle());
@@ -55,13 +51,20 @@ TEST_F(CanExoFixture, ErrorFramesAndAFullReceiveQueueAreCounted) {
     stranger.send(error);
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.counters().error_frames, 1u);
+    // A stalled loop's receive queue (512 frames) overflows: the frames it lost are counted.
+    // Each frame takes its time on the wire (the flood about 30 ms, within the drives' 50 ms
+    // watch of the master's heartbeat), and the wire's transmit queue holds 512 in all, so the
+    // flood goes out in two batches.
     CanFrame noise;
     noise.id = 0x555;
-    noise.dlc = 1;
-    const int flood = VirtualCanEndpoint::kQueueCapacity + 20;
-    for (int k = 0; k < flood; ++k) stranger.send(noise);
-    exo.read(reading);
-    EXPECT_EQ(exo.counters().queue_drops, 20u);
+    noise.dlc = 0;
+    for (int k = 0; k < 400; ++k) ASSERT_EQ(stranger.send(noise), CanStatus::Ok);
+    runBus(0.021);
+    for (int k = 0; k < 150; ++k) ASSERT_EQ(stranger.send(noise), CanStatus::Ok);
+    runBus(0.008);
+    EXPECT_EQ(exo.read(reading), HwStatus::Ok) << exo.fault().message.data();
+    EXPECT_GE(exo.counters().queue_drops, 550u - VirtualCanEndpoint::kQueueCapacity);
+    EXPECT_EQ(exo.counters().queue_drops, drives.masterBus().counters().dropped);
 }
 
 TEST_F(CanExoFixture, ConfigureStartsTheCountsAgain) {
@@ -78,23 +81,38 @@ TEST(BackendCounters, CanBackendsExposeTheirCountersTheSimulatorDoesNot) {
     EXPECT_FALSE(makeHardwareBackend(options, plant, 0.001, 1, Vec2(0.2, 0.8)).can_counters);
 
     options.name = "can-emulated";
-    options.drives = driveConfigFor(plant.params);
+    options.device.power_on_posture = Vec2(0.2, 0.8);
+    options.drives = test::homedInPlaceConfig(options.device.power_on_posture);
     options.record_frames = true;
     options.ring_capacity = 8;  // nobody drains it: the recorder drops
     HardwareBackend b = makeHardwareBackend(options, plant, 0.001, 1, Vec2(0.2, 0.8));
     ASSERT_TRUE(b.can_counters);
-    b.hardware->configure();
+    ASSERT_NE(b.can, nullptr);
+    test::homeDrives(*b.can);
+    if (HasFatalFailure()) return;
     b.hardware->activate();
+    test::HeldArm arm(options.device.power_on_posture);
     HardwareReading reading;
+    auto cycle = [&] {
+        ASSERT_EQ(b.hardware->read(reading), HwStatus::Ok) << b.hardware->fault().message.data();
+        ASSERT_EQ(b.hardware->write(arm.torque(reading, 0.001)), HwStatus::Ok);
+    };
+    while (reading.brake != BrakeState::Released) {
+        cycle();
+        if (HasFatalFailure()) return;
+        ASSERT_LT(reading.time, b.hardware->enableTimeLimit());
+    }
+    const CanCounters before = b.can_counters();
     for (int k = 0; k < 20; ++k) {
-        ASSERT_EQ(b.hardware->read(reading), HwStatus::Ok);
-        ASSERT_EQ(b.hardware->write(Vec2(1.0, 1.0)), HwStatus::Ok);
+        cycle();
+        if (HasFatalFailure()) return;
     }
     CanCounters seen;
     std::thread reader([&] { seen = b.can_counters(); });  // another thread may read them
     reader.join();
-    EXPECT_EQ(seen.frames_sent, 62u);  // 20 x (SYNC + 2 RPDOs) + 2 master heartbeats
-    EXPECT_GE(seen.frames_received, 80u);
+    // 20 x (SYNC + 2 RPDOs) + 2 master heartbeats; a TPDO per drive and cycle (compact).
+    EXPECT_EQ(seen.frames_sent - before.frames_sent, 62u);
+    EXPECT_GE(seen.frames_received - before.frames_received, 40u);
     EXPECT_GT(seen.queue_drops, 0u);
     EXPECT_EQ(seen.queue_drops, b.frames->dropped());
 }

@@ -22,47 +22,54 @@ TEST_F(CanExoFixture, ConfiguresBothDrivesAndEnablesThem) {
     }
 }
 
-// master: the setpoint is a motor current (the elbow's motor is wired -1), RPDO1 acts at the next
-// SYNC and its TPDO shows it a SYNC later, the brake needs output 1 (0x2078) and output 2
-// ready/fault, and the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
-// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
-// SYNC is sent, after read() took its time
+// The transmission both ways: q from the counts (homed in place: the power-on posture), the
+// torque as the motor current that makes it (the elbow's motor reversed), and that current
+// back. A setpoint written in cycle k acts from SYNC k+1, whose TPDO was sampled before it:
+// the current shows two reads after the write.
 TEST_F(CanExoFixture, ReadsJointUnitsFromMotorUnits) {
-    ASSERT_TRUE(cycle(Vec2::Zero()));
-    // The drives' encoders are incremental and count from 0 at power-on: before a homing
-    // the master reads 0 wherever the arm is (here (0.2, 0.8)).
-    EXPECT_NEAR(reading.q[0], 0.0, 1e-4);
-    EXPECT_NEAR(reading.q[1], 0.0, 1e-4);
+    ASSERT_TRUE(cycle());
+    EXPECT_NEAR(reading.q[0], kPowerOn[0], 1e-3);
+    EXPECT_NEAR(reading.q[1], kPowerOn[1], 1e-3);
     for (int j = 0; j < kJoints; ++j) {
         EXPECT_EQ(cia402::decodeStatusword(reading.statusword[j]), cia402::State::OperationEnabled);
     }
+    const double start = reading.time;
+    ASSERT_TRUE(cycle(Vec2::Zero()));  // cycle k
+    ASSERT_TRUE(cycle(Vec2(3.479, 1.0)));
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_GT(std::abs(reading.current[j]), 0.1) << "SYNC k+1: still the hold's current";
+    }
+    ASSERT_TRUE(cycle(Vec2(3.479, 1.0)));
+    EXPECT_EQ(reading.current[0], 0.0) << "SYNC k+2: the zero written in cycle k";
+    EXPECT_EQ(reading.current[1], 0.0);
+    ASSERT_TRUE(cycle(Vec2(3.479, 1.0)));
     // A torque command arrives as the current that makes it: tau / (kt N eta), in mA.
-    ASSERT_TRUE(cycle(Vec2(3.479, 1.0)));
-    ASSERT_TRUE(cycle(Vec2(3.479, 1.0)));
     const double per_amp_0 = PlantParams{}.actuators[0].torquePerAmp();
     const double per_amp_1 = PlantParams{}.actuators[1].torquePerAmp();
     EXPECT_NEAR(reading.current[0], 3.479 / per_amp_0, 1e-3);
     EXPECT_NEAR(reading.current[1], 1.0 / per_amp_1, 1e-3);
+    // The elbow's motor turns the joint the other way round: its drive makes the opposite current.
+    EXPECT_NEAR(drives.drive(1).objects().values.current, -1000.0 / per_amp_1, 1.0);
+    EXPECT_NEAR(drives.drive(0).objects().values.current, 3479.0 / per_amp_0, 1.0);
     // The measured current (0x6078) back as joint torque: the setpoint's conversion inverted.
     EXPECT_NEAR(reading.torque_measured[0], reading.current[0] * per_amp_0, 1e-12);
     EXPECT_NEAR(reading.torque_measured[1], reading.current[1] * per_amp_1, 1e-12);
     EXPECT_NEAR(reading.torque_measured[0], 3.479, 0.5e-3 * per_amp_0);
-    EXPECT_NEAR(reading.time, 2 * kDt, 1e-12);
+    EXPECT_NEAR(reading.time, start + 4 * kDt, 1e-9);
 }
 
-// master: 0x6410 sub 2 (output current limit) is 10 A at power-on: write 12 A; and the TPDOs now
-// arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us processing), past tpdo_wait_s =
-// 0.5 ms, and can-emulated's clock jumps to the next period as the SYNC is sent, after read() took
-// its time
+// The clamp is the master's current_limit (12 A), which configure() also writes as the drive's
+// output current limit (0x6410 sub 2; 10 A at power-on).
 TEST_F(CanExoFixture, CommandsAreClampedToTheCurrentLimit) {
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(cycle(Vec2(1000.0, -1000.0)));
     EXPECT_NEAR(reading.current[0], 12.0, 1e-3);
     EXPECT_NEAR(reading.current[1], -12.0, 1e-3);
     EXPECT_NEAR(exo.torqueLimits()[0], PlantParams{}.torqueLimits()[0], 1e-9);
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_EQ(drives.drive(j).objects().motor.output_current_ma, 12000);
+    }
 }
 
-// master: RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop needs an
-// asynchronous RPDO (README: RPDO2, type 255)
 TEST_F(CanExoFixture, OrderlyStopShutsTheDrivesDown) {
     ASSERT_TRUE(cycle());
     exo.enterSafeState(FaultCode::None, "end of session");
@@ -77,8 +84,6 @@ TEST_F(CanExoFixture, OrderlyStopShutsTheDrivesDown) {
     EXPECT_TRUE(cycle());
 }
 
-// master: RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop needs an
-// asynchronous RPDO (README: RPDO2, type 255)
 TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.write(Vec2(std::nan(""), 0.0)), HwStatus::Fault);
@@ -91,7 +96,7 @@ TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     drives.inject(EmulatedFault::DriveFault, 1);
     EXPECT_FALSE(cycle());
     exo.configure();
-    exo.activate();
+    enableHolding();  // the enable sequence runs in the cycle
     EXPECT_EQ(drives.drive(1).state(), cia402::State::OperationEnabled);
     EXPECT_TRUE(cycle());
     EXPECT_EQ(exo.fault().code, FaultCode::None);
@@ -103,6 +108,7 @@ TEST(CanExoStartUp, AMissingDriveFailsConfigureNamingIt) {
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), config);
     config.joints[1].node_id = 9;  // nobody there
     CanExo exo(drives.masterBus(), config, kDt);
+    exo.setPurpose(CanPurpose::Commissioning);  // no home needed: the missing drive is the matter
     try {
         exo.configure();
         FAIL() << "configure() succeeded";
