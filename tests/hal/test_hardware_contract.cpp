@@ -9,6 +9,8 @@
 #include "hal/can_exo.h"
 #include "hal/epos2/emulated_drives.h"
 #include "hal/simulated_exo.h"
+#include "held_arm.h"
+#include "homing_helpers.h"
 
 namespace exo::hal {
 namespace {
@@ -19,32 +21,52 @@ const Vec2 kStart(0.2, 0.8);
 struct SimBackend {
     static constexpr const char* kName = "SimulatedExo";
     SimulatedExo exo{PlantParams{}, parseSubject("s2"), kDt, 1, kStart};
+    bool homed = true;  // the simulator knows its zero
 };
 
+// The drives as a session finds them: homed since their power-on (here where the arm is, by a
+// commissioning master that is gone again), the master under test not yet configured.
 struct CanBackend {
     static constexpr const char* kName = "CanExoOverVirtualBus";
-    static DriveConfig config() { return driveConfigFor(PlantParams{}); }
+    static DriveConfig config() { return test::homedInPlaceConfig(kStart); }
+    static bool homeInPlace(EmulatedDrives& drives) {
+        CanExo commissioning(drives.masterBus(), config(), kDt);
+        test::homeDrives(commissioning);
+        return !::testing::Test::HasFatalFailure();
+    }
     EmulatedDrives drives{PlantParams{}, parseSubject("s2"), kDt, 1, kStart, config()};
+    bool homed = homeInPlace(drives);
     CanExo exo{drives.masterBus(), config(), kDt};
 };
 
 template <class Backend>
 class HardwareContract : public ::testing::Test {
   protected:
+    void SetUp() override { ASSERT_TRUE(backend.homed) << "the set-up's homing failed"; }
     // One control period: read, then write; the statuses of both.
     std::pair<HwStatus, HwStatus> cycle(const Vec2& torque) {
         const HwStatus r = hw.read(reading);
         return {r, hw.write(torque)};
     }
+    // configure(), activate(), then the enable sequence (CAN: in the cycle, the brakes' release
+    // delay) with the arm held until the brakes are released, within enableTimeLimit().
     void start() {
         hw.configure();
         hw.activate();
         ASSERT_EQ(hw.state(), HardwareState::Active);
+        hw.read(reading);
+        const double activated = reading.time;
+        while (reading.brake != BrakeState::Released) {
+            ASSERT_EQ(hw.write(arm.torque(reading, kDt)), HwStatus::Ok) << message();
+            ASSERT_EQ(hw.read(reading), HwStatus::Ok) << message();
+            ASSERT_LE(reading.time - activated, hw.enableTimeLimit() + 1e-9);
+        }
     }
     std::string message() const { return hw.fault().message.data(); }
 
     Backend backend;
     ExoHardware& hw = backend.exo;
+    test::HeldArm arm{kStart};
     HardwareReading reading;
 };
 
@@ -73,8 +95,6 @@ TYPED_TEST(HardwareContract, ReadBeforeConfigureIsNotActiveAndLeavesTheSampleAlo
     EXPECT_EQ(this->hw.state(), HardwareState::Unconfigured);
 }
 
-// master: (CanExo) the drives' positions count from 0 at power-on: q is the start posture only
-// after homing, with home_angle
 TYPED_TEST(HardwareContract, LifecycleConfigureActivateDeactivate) {
     this->hw.configure();
     EXPECT_EQ(this->hw.state(), HardwareState::Configured);
@@ -132,8 +152,6 @@ TYPED_TEST(HardwareContract, TheFirstFaultIsKept) {
     EXPECT_EQ(this->message(), first);
 }
 
-// master: (CanExo) RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop
-// needs an asynchronous RPDO (README: RPDO2, type 255)
 TYPED_TEST(HardwareContract, TheSafeStateGivesZeroTorqueFromThenOn) {
     this->start();
     for (int k = 0; k < 5; ++k) this->cycle(Vec2(2.0, 1.0));
@@ -147,8 +165,6 @@ TYPED_TEST(HardwareContract, TheSafeStateGivesZeroTorqueFromThenOn) {
     EXPECT_EQ(this->message(), "velocity limit");
 }
 
-// master: (CanExo) RPDO1 (type 1) acts at the next SYNC: the shutdown of the safe state / stop
-// needs an asynchronous RPDO (README: RPDO2, type 255)
 TYPED_TEST(HardwareContract, AnOrderlyStopGoesBackToConfigured) {
     this->start();
     for (int k = 0; k < 5; ++k) this->cycle(Vec2(2.0, 1.0));
@@ -162,10 +178,6 @@ TYPED_TEST(HardwareContract, AnOrderlyStopGoesBackToConfigured) {
 }
 
 // What the actuators gave: the command within the limits, the limit beyond them.
-// master: (CanExo) the elbow's motor is wired -1, the output current limit is 10 A at power-on
-// (0x6410 sub 2), RPDO1 acts at the next SYNC; and the TPDOs now arrive 628 us after the SYNC
-// (classic mapping, 1 Mbit/s, 150 us processing), past tpdo_wait_s = 0.5 ms, and can-emulated's
-// clock jumps to the next period as the SYNC is sent, after read() took its time
 TYPED_TEST(HardwareContract, MeasuredTorqueIsWhatTheCommandMade) {
     this->start();
     const Vec2 command(3.479, -1.25);
@@ -179,8 +191,6 @@ TYPED_TEST(HardwareContract, MeasuredTorqueIsWhatTheCommandMade) {
     EXPECT_NEAR(this->reading.torque_measured[1], -limits[1], 5e-3);
 }
 
-// master: (CanExo) take the cycle's time after the SYNC is sent: can-emulated's clock jumps to the
-// next period as the SYNC goes out
 TYPED_TEST(HardwareContract, SampleTimesAdvanceOnePeriodPerCycle) {
     this->start();
     this->hw.read(this->reading);
