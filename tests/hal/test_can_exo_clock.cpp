@@ -11,6 +11,9 @@
 #include "hal/canopen/cob_id.h"
 #include "hal/clock/manual_clock.h"
 #include "hal/epos2/emulated_drives.h"
+#include "held_arm.h"
+#include "homing_helpers.h"
+#include "paced_loop.h"
 
 namespace exo::hal {
 namespace {
@@ -18,41 +21,44 @@ namespace {
 constexpr double kDt = 0.001;
 constexpr double kStall = 0.100;
 
+const Vec2 kPowerOn(0.2, 0.8);
+
 DriveConfig config() {
-    DriveConfig c = driveConfigFor(PlantParams{});
+    DriveConfig c = test::homedInPlaceConfig(kPowerOn);
     c.master_heartbeat_timeout_ms = 500;  // longer than kStall
     return c;
 }
 
 class StalledLoop : public ::testing::Test {
   protected:
+    // Homed in place, enabled with the arm held, brakes released; then cycling on time.
     void SetUp() override {
-        exo.configure();
+        loop.homeDrives(exo);
+        if (HasFatalFailure()) return;
         exo.activate();
         for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << exo.fault().message.data();
+        ASSERT_EQ(reading.brake, BrakeState::Released);
     }
-    // One control period on time: read, write, then the period passes.
+    // One control period on time: wake, read, write the hold.
     bool cycle() {
-        const bool ok =
-            exo.read(reading) == HwStatus::Ok && exo.write(Vec2(2.0, 1.0)) == HwStatus::Ok;
-        clock.advance(kDt);
-        return ok;
+        loop.wake();
+        return exo.read(reading) == HwStatus::Ok &&
+               exo.write(arm.torque(reading, kDt)) == HwStatus::Ok;
     }
     std::string message() const { return exo.fault().message.data(); }
 
     ManualClock clock;
-    EmulatedDrives drives{PlantParams{},  parseSubject("s2"), kDt,   1,
-                          Vec2(0.2, 0.8), config(),           &clock};
+    EmulatedDrives drives{PlantParams{}, parseSubject("s2"), kDt, 1, kPowerOn, config(), &clock};
     CanExo exo{drives.masterBus(), config(), kDt};
+    test::PacedLoop loop{clock, kDt};
+    test::HeldArm arm{kPowerOn};
     HardwareReading reading;
 };
 
-// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
-// cycle takes its wire time besides the test's period)
 TEST_F(StalledLoop, HeartbeatLossIsReportedByTheFirstReadAfterTheStall) {
     const double last_good = reading.time;
     drives.inject(EmulatedFault::HeartbeatLoss, 1);  // the elbow's drive falls silent
-    clock.advance(kStall);                           // the loop stalls: no read for 100 ms
+    loop.stall(kStall);                              // the loop stalls: no read for 100 ms
     ASSERT_EQ(exo.read(reading), HwStatus::Fault) << "the stall's end did not see the loss";
     EXPECT_NEAR(reading.time - last_good, kDt + kStall, 1e-9);
     EXPECT_EQ(exo.fault().code, FaultCode::HeartbeatLost) << message();
@@ -64,14 +70,13 @@ TEST_F(StalledLoop, HeartbeatLossIsReportedByTheFirstReadAfterTheStall) {
 // The healthy drives' heartbeats and TPDOs of the first cycle after the stall are fresh:
 // a stall alone is no fault.
 TEST_F(StalledLoop, AStallWithLiveDrivesIsNoFault) {
-    clock.advance(kStall);
+    loop.stall(kStall);
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
 }
 
-// master: frames take their bit time on the wire: times measured on the bus clock move by it
 TEST_F(StalledLoop, MissingTpdosOverTheStallTripInItsFirstCycle) {
     drives.inject(EmulatedFault::SyncSilence, 0);
-    clock.advance(kStall);
+    loop.stall(kStall);
     ASSERT_EQ(exo.read(reading), HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::MissingFeedback) << message();
     EXPECT_EQ(exo.fault().joint, 0);
@@ -85,20 +90,25 @@ TEST_F(StalledLoop, MissingTpdosOnTimeTripAfterTheLimit) {
     int good = 0;
     while (cycle() && good < 50) ++good;
     EXPECT_EQ(exo.fault().code, FaultCode::MissingFeedback) << message();
-    // Each silent cycle also waits tpdo_wait_s for the TPDOs: 1.5 ms per cycle on this clock.
+    // Paced: the third silent cycle's SYNC is 3 ms after the last TPDOs'.
     EXPECT_EQ(good, 2);
 }
 
-// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
-// SDO request's own bits before the timeout)
+// The first drive configured is missing: its first SDO request waits the timeout.
 TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
     ManualClock clock(5.0);
     DriveConfig c = config();
     c.sdo_timeout_s = 0.02;
-    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), c, &clock);
-    c.joints[1].node_id = 9;  // nobody there
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, kPowerOn, c, &clock);
+    c.joints[0].node_id = 9;  // nobody there
     CanExo exo(drives.masterBus(), c, kDt);
-    EXPECT_THROW(exo.configure(), std::runtime_error);
+    try {
+        exo.configure();
+        FAIL() << "configure() succeeded";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("drive shoulder (node 9)"), std::string::npos)
+            << e.what();
+    }
     EXPECT_EQ(exo.state(), HardwareState::Unconfigured);
     // The listening for another master (two master heartbeat periods), then the timeout.
     const double listening = 2 * c.master_heartbeat_ms * 1e-3;
@@ -109,27 +119,30 @@ TEST(CanExoClock, TheSdoTimeoutRunsOnTheBusClock) {
 // The session's prepare() reads once (configure, read, activate); mlockall and the
 // thread's start may then take long before the loop's first cycle, whose TPDOs may be
 // late. Their silence counts from that cycle's SYNC, not from prepare()'s read.
-// master: the TPDOs now arrive 628 us after the SYNC (classic mapping, 1 Mbit/s, 150 us
-// processing), past tpdo_wait_s = 0.5 ms, and can-emulated's clock jumps to the next period as the
-// SYNC is sent, after read() took its time
 TEST(CanExoClock, ASlowStartIsNoFault) {
     ManualClock clock;
-    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, Vec2(0.2, 0.8), config(),
-                          &clock);
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, kPowerOn, config(), &clock);
     CanExo exo(drives.masterBus(), config(), kDt);
+    test::PacedLoop loop(clock, kDt);
+    loop.homeDrives(exo);
+    if (::testing::Test::HasFatalFailure()) return;
     HardwareReading reading;
     exo.configure();
     ASSERT_EQ(exo.read(reading), HwStatus::Ok) << exo.fault().message.data();
     exo.activate();
-    clock.advance(0.4);
+    const std::uint64_t missed = exo.counters().missed_feedback;
+    loop.stall(0.4);
     drives.network().dropFrames(0x181, 0x7FF, 1);  // the first cycle misses drive 1's TPDO1
+    test::HeldArm arm(kPowerOn);
     for (int k = 0; k < 100; ++k) {
+        if (k > 0) loop.wake();
         ASSERT_EQ(exo.read(reading), HwStatus::Ok)
             << "cycle " << k << ": " << exo.fault().message.data();
-        ASSERT_EQ(exo.write(Vec2(2.0, 1.0)), HwStatus::Ok);
-        clock.advance(kDt);
+        ASSERT_EQ(exo.write(arm.torque(reading, kDt)), HwStatus::Ok);
     }
-    EXPECT_EQ(exo.counters().missed_feedback, 1u) << "the first cycle's TPDO was not missed";
+    EXPECT_EQ(reading.brake, BrakeState::Released);
+    EXPECT_EQ(exo.counters().missed_feedback - missed, 1u)
+        << "the first cycle's TPDO was not missed";
 }
 
 TEST(CanExoClock, FramesAreStampedOnTheNetworkClock) {

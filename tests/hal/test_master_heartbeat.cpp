@@ -5,6 +5,7 @@
 // Deterministic: every clock here is a ManualClock the test moves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@
 #include "hal/epos2/epos2_object_dictionary.h"
 #include "hal/epos2/epos2_objects.h"
 #include "hal/epos2/epos2_setup.h"
+#include "held_arm.h"
+#include "homing_helpers.h"
+#include "paced_loop.h"
 
 namespace exo::hal {
 namespace {
@@ -29,7 +33,15 @@ namespace {
 constexpr double kDt = 0.001;
 constexpr std::uint32_t kMasterHeartbeatId = 0x77F;  // 0x700 + the default node 127
 
-DriveConfig config() { return driveConfigFor(PlantParams{}); }
+const Vec2 kPowerOn(0.2, 0.8);
+
+DriveConfig config() { return test::homedInPlaceConfig(kPowerOn); }
+
+// The master's heartbeat reaches the drives after the SYNC it follows and its own bits.
+double heartbeatWireTime() {
+    CanFrame heartbeat = canopen::makeHeartbeatFrame(127, canopen::NmtState::Operational);
+    return (frameBits(canopen::makeSyncFrame()) + frameBits(heartbeat)) / 1e6;
+}
 
 // Everything the drives see and do, as a bench log would record it.
 struct DriveLog final : Epos2Observer {
@@ -48,18 +60,22 @@ struct DriveLog final : Epos2Observer {
 
 class MasterHeartbeat : public ::testing::Test {
   protected:
+    // The drives homed in place (the commissioning's heartbeats discarded), then a session's
+    // set-up: configure() and activate().
     void SetUp() override {
         listener.setFilters(&heartbeat_only, 1);
+        loop.homeDrives(exo);
+        if (HasFatalFailure()) return;
+        heartbeatTimes();
         exo.configure();
         exo.activate();
         start = clock.now();
     }
-    // One control period on time: read, write, then the period passes.
+    // One control period on time: wake at its start, read, write the hold.
     bool cycle() {
-        const bool ok =
-            exo.read(reading) == HwStatus::Ok && exo.write(Vec2(2.0, 1.0)) == HwStatus::Ok;
-        clock.advance(kDt);
-        return ok;
+        loop.wake();
+        return exo.read(reading) == HwStatus::Ok &&
+               exo.write(arm.torque(reading, kDt)) == HwStatus::Ok;
     }
     // The master's heartbeats that went out, by their time on the bus clock.
     std::vector<double> heartbeatTimes() {
@@ -75,11 +91,12 @@ class MasterHeartbeat : public ::testing::Test {
     std::string message() const { return exo.fault().message.data(); }
 
     ManualClock clock;
-    EmulatedDrives drives{PlantParams{},  parseSubject("s2"), kDt,   1,
-                          Vec2(0.2, 0.8), config(),           &clock};
+    EmulatedDrives drives{PlantParams{}, parseSubject("s2"), kDt, 1, kPowerOn, config(), &clock};
     VirtualCanEndpoint& listener = drives.network().addEndpoint();
     const CanFilter heartbeat_only{kMasterHeartbeatId, 0x7FF};
     CanExo exo{drives.masterBus(), config(), kDt};
+    test::PacedLoop loop{clock, kDt};
+    test::HeldArm arm{kPowerOn};
     HardwareReading reading;
     double start = 0.0;  // s, bus clock: the set-up's end (it listened for another master)
 };
@@ -93,16 +110,19 @@ TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     EXPECT_EQ(epos2::consumerHeartbeatEntry(127, 50), 0x007F0032u);
 }
 
-// master: frames take their bit time on the wire: times measured on the bus clock move by it (a
-// cycle is the test's 1 ms plus the TPDO wait)
 TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty()) << "none before the session's first cycle";
     const double first = clock.now();
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     const std::vector<double> times = heartbeatTimes();
     ASSERT_EQ(times.size(), 10u);
-    for (std::size_t i = 0; i < times.size(); ++i) {
-        EXPECT_NEAR(times[i], first + 0.010 * static_cast<double>(i), 1e-9) << "heartbeat " << i;
+    // Sent right after the SYNC of every tenth cycle, stamped at its arrival; the first also
+    // waited for the set-up's last frame (the elbow's NMT start) to leave the wire.
+    EXPECT_GE(times[0], first + heartbeatWireTime() - 1e-9);
+    EXPECT_LE(times[0], first + heartbeatWireTime() + 100e-6);
+    for (std::size_t i = 1; i < times.size(); ++i) {
+        EXPECT_NEAR(times[i], first + 0.010 * static_cast<double>(i) + heartbeatWireTime(), 1e-9)
+            << "heartbeat " << i;
     }
     EXPECT_TRUE(drives.drive(0).watchingMaster());
     EXPECT_TRUE(drives.drive(1).watchingMaster());
@@ -111,9 +131,6 @@ TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty());
 }
 
-// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
-// cycles are longer than 1 ms; the EMCYs arrive their bits after the timeout, not at the poll at
-// it)
 TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     DriveLog log;
     for (int j = 0; j < kJoints; ++j) drives.drive(j).setObserver(&log);
@@ -121,7 +138,10 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     ASSERT_GT(log.heartbeats, 0);
     const double last = drives.drive(0).lastMasterHeartbeat();
     EXPECT_NEAR(last, drives.drive(1).lastMasterHeartbeat(), 1e-12);
-    EXPECT_NEAR(last, start + 0.090, 1e-9) << "the cycle at 90 ms sent the last one";
+    EXPECT_NEAR(last, start + 0.090 + heartbeatWireTime(), 1e-9)
+        << "the cycle at 90 ms sent the last one";
+    ASSERT_EQ(reading.brake, BrakeState::Released);
+    log.changes.clear();  // the enable sequence's
     // The master falls silent (killed); the drives run on, checking every millisecond.
     auto checkAt = [&](double t) {
         clock.advanceTo(t);
@@ -150,9 +170,10 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
         EXPECT_NEAR(log.changes[2 * j + 1].time, last + 0.050, 1e-9);
     }
     // Each drive said why: EMCY 0x8130, communication error in the error register.
+    // The EMCYs left at the timeout; they arrive after their bits on the wire.
     int emcy = 0;
     CanFrame f;
-    while (drives.masterBus().receive(f, 0.0) == CanStatus::Ok) {
+    while (drives.masterBus().receive(f, last + 0.052) == CanStatus::Ok) {
         if (canopen::functionOf(f.id) != canopen::kEmcyBase || f.id == canopen::kSyncId) continue;
         const auto m = canopen::decodeEmcy(f);
         ASSERT_TRUE(m);
@@ -165,7 +186,7 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
 
 TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
-    clock.advance(0.100);  // the loop stalls, longer than the drives' 50 ms
+    loop.stall(0.100);  // the loop stalls, longer than the drives' 50 ms
     ASSERT_EQ(exo.read(reading), HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::DriveEmergency);
     EXPECT_EQ(exo.fault().joint, 0);
@@ -183,60 +204,67 @@ TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason)
 }
 
 // A session killed while driving, and the next one started at once (the VM test does
-// this): its set-up ends within the dead master's timeout, and its loop's first cycle comes
-// after it. The drives watch the new master from its own first heartbeat, so the dead one's
-// silence does not fault them under the new session.
+// this). Its set-up's SDO traffic takes longer than the dead master's watch (at 1 Mbit/s), and
+// its loop's first cycle comes later still: each drive's watch of the dead master ends when the
+// set-up rewrites its consumer entry (a drive whose watch ran out first faults, and the set-up
+// resets it), and the drives watch the new master from its own first heartbeat, so the dead
+// one's silence does not fault them under the new session.
 TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeartbeat) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     const double last = drives.drive(0).lastMasterHeartbeat();
     CanExo next{drives.masterBus(), config(), kDt};
     next.configure();
     next.activate();
-    ASSERT_LT(clock.now() - last, 0.050) << "the set-up must end inside the dead master's watch";
-    clock.advanceTo(last + 0.070);  // the new loop's thread starts late
+    // The new loop's thread starts late, past the dead master's watch.
+    clock.advanceTo(std::max(clock.now(), last + 0.050) + 0.020);
     for (int k = 0; k < 100; ++k) {
+        loop.wake();
         ASSERT_TRUE(next.read(reading) == HwStatus::Ok &&
-                    next.write(Vec2(2.0, 1.0)) == HwStatus::Ok)
+                    next.write(arm.torque(reading, kDt)) == HwStatus::Ok)
             << "cycle " << k << ": " << next.fault().message.data();
-        clock.advance(kDt);
     }
+    EXPECT_EQ(reading.brake, BrakeState::Released);
     for (int j = 0; j < kJoints; ++j) {
         EXPECT_EQ(drives.drive(j).state(), cia402::State::OperationEnabled) << "drive " << j;
         EXPECT_TRUE(drives.drive(j).watchingMaster()) << "drive " << j;
+        EXPECT_GT(drives.drive(j).lastMasterHeartbeat(), last + 0.050) << "drive " << j;
     }
 }
 
 TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
-    clock.advance(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
+    loop.stall(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << "cycle " << k << ": " << message();
     EXPECT_EQ(drives.drive(0).state(), cia402::State::OperationEnabled);
 }
 
 // A drive heartbeat sent just before the drive handled NMT start still says
-// pre-operational: no fault within one producer period of the start, a fault after it.
-// master: the drives' heartbeats leave at their own times (timers on the bus clock): a pre-
-// operational one can come later than one producer period after NMT start
+// pre-operational: no fault within one producer period of the start, a fault after it. The
+// elbow is the drive configure() started last, right before this.
 TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     const CanFrame pre_operational =
-        canopen::makeHeartbeatFrame(1, canopen::NmtState::PreOperational);
+        canopen::makeHeartbeatFrame(2, canopen::NmtState::PreOperational);
     stranger.send(pre_operational);
     ASSERT_TRUE(cycle()) << message();
     clock.advance(0.010);
     stranger.send(pre_operational);
     EXPECT_FALSE(cycle());
     EXPECT_EQ(exo.fault().code, FaultCode::Communication);
-    EXPECT_EQ(message(), "drive shoulder (node 1): NMT state pre-operational");
+    EXPECT_EQ(message(), "drive elbow (node 2): NMT state pre-operational");
 }
 
 // The supervised loop: a stall mid-session ends it aborted with the reason in words.
 TEST(MasterHeartbeatSession, AStalledLoopEndsTheSessionAbortedWithTheReason) {
     ManualClock clock;
     const Exercise exercise = paperProtocol();
+    const DriveConfig drive_config = test::homedInPlaceConfig(startPosition(exercise));
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, startPosition(exercise),
-                          config(), &clock);
-    CanExo exo(drives.masterBus(), config(), kDt);
+                          drive_config, &clock);
+    CanExo exo(drives.masterBus(), drive_config, kDt);
+    test::PacedLoop paced(clock, kDt);
+    paced.homeDrives(exo);
+    if (::testing::Test::HasFatalFailure()) return;
     NnItsmController controller{NnItsmParams{}};
     SessionParams params;
     params.period = kDt;
@@ -248,9 +276,12 @@ TEST(MasterHeartbeatSession, AStalledLoopEndsTheSessionAbortedWithTheReason) {
     loop.prepare();
     long k = 0;
     for (; k < 2000; ++k) {
-        if (k == 500) clock.advance(0.080);  // the real-time thread stalls 80 ms
+        if (k == 500) {
+            paced.stall(0.080);  // the real-time thread stalls 80 ms
+        } else {
+            paced.wake();
+        }
         if (!loop.cycle()) break;
-        clock.advance(kDt);
         TelemetrySample s;
         while (telemetry.pop(s)) {
         }
