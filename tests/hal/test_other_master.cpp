@@ -6,7 +6,9 @@
 
 #include <string>
 
+#include "hal/can/can_bit_timing.h"
 #include "hal/can_exo.h"
+#include "hal/canopen/nmt.h"
 #include "hal/canopen/other_master.h"
 #include "hal/clock/manual_clock.h"
 #include "hal/epos2/emulated_drives.h"
@@ -19,8 +21,11 @@ using test::frameOf;
 
 constexpr double kDt = 0.001;
 
+// Commissioning: the drives need no home for it (the listening comes first, whatever the
+// purpose).
 class OtherMaster : public ::testing::Test {
   protected:
+    OtherMaster() { exo.setPurpose(CanPurpose::Commissioning); }
     // The other master's frame on the bus, then our configure(); its error, or "".
     std::string configureAfter(const CanFrame& foreign) {
         other.send(foreign);
@@ -76,8 +81,8 @@ TEST_F(OtherMaster, FramesQueuedBeforeTheListeningAreNotCounted) {
     EXPECT_EQ(exo.state(), HardwareState::Configured);
 }
 
-// The set-up's first frame goes out two master heartbeat periods after configure() began.
-// master: frames take their bit time on the wire: times measured on the bus clock move by it
+// The set-up's first frame goes out two master heartbeat periods after configure() began (and
+// arrives its bits later).
 TEST_F(OtherMaster, TheSetUpWaitsTwoMasterHeartbeatPeriodsOfTheBusClock) {
     exo.configure();
     drives.network().pump();
@@ -86,7 +91,10 @@ TEST_F(OtherMaster, TheSetUpWaitsTwoMasterHeartbeatPeriodsOfTheBusClock) {
         if (f.id == 0x000 && first == nullptr) first = &f;
     }
     ASSERT_NE(first, nullptr);
-    EXPECT_NEAR(first->timestamp, 10.0 + 2 * config.master_heartbeat_ms * 1e-3, 1e-12);
+    const double bits =
+        frameBits(canopen::makeNmtFrame(canopen::NmtCommand::EnterPreOperational, 1));
+    EXPECT_NEAR(first->timestamp, 10.0 + 2 * config.master_heartbeat_ms * 1e-3 + bits * 1e-6,
+                1e-12);
 }
 
 // Another master's own set-up: it is silent between that and its first SYNC.
@@ -135,9 +143,8 @@ TEST(OtherMasterFrames, OnlyAMastersFramesCount) {
     EXPECT_EQ(sign(error), is(S::None, 0));
 }
 
-// The first sign refuses at once, and the refusal says when it was heard.
-// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
-// SYNC is heard at its last bit)
+// The first sign refuses at once (the SYNC heard at its last bit), and the refusal says when it
+// was heard.
 TEST(OtherMasterFrames, TheListeningEndsAtTheFirstSign) {
     ManualClock clock(3.0);
     VirtualCanNetwork net(clock);
@@ -147,12 +154,13 @@ TEST(OtherMasterFrames, TheListeningEndsAtTheFirstSign) {
     const canopen::OtherMasterSeen seen =
         canopen::listenForOtherMaster(us, 0.02, 127, {1, 2}, "vcan9");
     EXPECT_EQ(seen.sign, canopen::OtherMasterSign::Sync);
-    EXPECT_EQ(clock.now(), 3.0) << "listened on after the SYNC";
+    const double heard = 3.0 + frameBits(frameOf(0x080, {})) * 1e-6;
+    EXPECT_NEAR(clock.now(), heard, 1e-12) << "listened on after the SYNC";
     EXPECT_EQ(canopen::describeOtherMaster(seen, 127, 0.02, "vcan9"),
               "SYNC frames from another master on vcan9 (heard 0 ms into 20 ms of listening)");
     // All quiet: the whole window on the bus clock.
     EXPECT_FALSE(canopen::listenForOtherMaster(us, 0.02, 127, {1, 2}, "vcan9").seen());
-    EXPECT_NEAR(clock.now(), 3.02, 1e-12);
+    EXPECT_NEAR(clock.now(), heard + 0.02, 1e-12);
 }
 
 }  // namespace
