@@ -15,142 +15,160 @@
 #include "hal/epos2/emulated_drives.h"
 #include "hal/epos2/epos2_objects.h"
 #include "hal/simulated_exo.h"
+#include "tests/hal/held_arm.h"
+#include "tests/hal/homing_helpers.h"
+#include "tests/hal/paced_loop.h"
 
 namespace exo::hal {
 namespace {
 
+const Vec2 kPowerOn(0.2, 0.8);
+
+// The drives homed where the arm is: a session's set-up finds them referenced.
+DriveConfig homedConfig() { return test::homedInPlaceConfig(kPowerOn); }
+
+// The cycle from activate() on: the enable sequence and the brakes' release in it, the arm held,
+// a corrupt frame, an EMCY.
 TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
-    const DriveConfig config = driveConfigFor(PlantParams{});
-    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config);
+    const DriveConfig config = homedConfig();
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, kPowerOn, config);
     RecordingCanBus recorder(drives.masterBus(), 1 << 16);
     CanExo exo(recorder, config, 0.001);
-    exo.configure();
+    test::homeDrives(exo);
+    if (::testing::Test::HasFatalFailure()) return;
     exo.activate();
+    test::HeldArm arm(kPowerOn);
     LoggedCanFrame drained;
     while (recorder.ring().pop(drained)) {
     }
     HardwareReading reading;
     long good = 0;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     for (int k = 0; k < 2000; ++k) {
         if (k == 500) drives.inject(EmulatedFault::CorruptFrame, 0);
         if (k == 1500) drives.inject(EmulatedFault::EmcyOverCurrent, 1);
-        if (exo.read(reading) == HwStatus::Ok && exo.write(Vec2(3.0, -2.0)) == HwStatus::Ok) ++good;
+        if (exo.read(reading) == HwStatus::Ok &&
+            exo.write(arm.torque(reading, 0.001)) == HwStatus::Ok) {
+            ++good;
+        }
         while (recorder.ring().pop(drained)) {
         }
     }
-    test::countAllocations(false);
-    EXPECT_EQ(good, 1500);
+    exo::test::countAllocations(false);
+    EXPECT_EQ(good, 1500) << exo.fault().message.data();
     EXPECT_EQ(exo.fault().code, FaultCode::DriveEmergency);
-    EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
 // The monotonic-clock paths: a stall, the heartbeat loss it reveals, missing TPDOs over
 // it, the counters read back, an orderly stop and the safe state.
 TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
-    DriveConfig config = driveConfigFor(PlantParams{});
+    DriveConfig config = homedConfig();
     config.master_heartbeat_timeout_ms = 500;  // the drives outlast the stalls: master side
     ManualClock clock;
-    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
-                          &clock);
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, kPowerOn, config, &clock);
     CanExo exo(drives.masterBus(), config, 0.001);
-    exo.configure();
+    test::PacedLoop loop(clock, 0.001);
+    loop.homeDrives(exo);
+    if (::testing::Test::HasFatalFailure()) return;
     exo.activate();
+    test::HeldArm arm(kPowerOn);
     HardwareReading reading;
     CanCounters counters;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     for (int k = 0; k < 200; ++k) {
+        loop.wake();
         exo.read(reading);
-        exo.write(Vec2(3.0, -2.0));
+        exo.write(arm.torque(reading, 0.001));
         counters = exo.counters();
-        clock.advance(0.001);
     }
-    clock.advance(0.1);  // a stall with live drives
+    loop.stall(0.1);  // a stall with live drives
     exo.read(reading);
     exo.enterSafeState(FaultCode::None, "orderly stop");
+    loop.wake();
     exo.read(reading);
     drives.inject(EmulatedFault::SyncSilence, 0);
-    clock.advance(0.1);
+    loop.stall(0.1);
     const HwStatus after_silence = exo.read(reading);
     exo.enterSafeState(FaultCode::SafetyTrip, "a second reason, ignored");
+    loop.wake();
     exo.read(reading);
     counters = exo.counters();
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     EXPECT_EQ(after_silence, HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::MissingFeedback);
     EXPECT_GT(counters.frames_sent, 600u);
-    EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
 TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
-    DriveConfig config = driveConfigFor(PlantParams{});
+    DriveConfig config = homedConfig();
     config.master_heartbeat_timeout_ms = 500;
     ManualClock clock;
-    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
-                          &clock);
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, kPowerOn, config, &clock);
     CanExo exo(drives.masterBus(), config, 0.001);
-    exo.configure();
+    test::PacedLoop loop(clock, 0.001);
+    loop.homeDrives(exo);
+    if (::testing::Test::HasFatalFailure()) return;
     exo.activate();
+    test::HeldArm arm(kPowerOn);
     HardwareReading reading;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     for (int k = 0; k < 50; ++k) {
+        loop.wake();
         exo.read(reading);
-        exo.write(Vec2(3.0, -2.0));
-        clock.advance(0.001);
+        exo.write(arm.torque(reading, 0.001));
     }
     drives.inject(EmulatedFault::HeartbeatLoss, 1);
-    clock.advance(0.1);
+    loop.stall(0.1);
     const HwStatus status = exo.read(reading);
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     EXPECT_EQ(status, HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::HeartbeatLost);
-    EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
 // The master's heartbeat goes out from the cycle; the drives watching it fault when the
 // loop stalls past their timeout, and the master's first read after the stall finds it.
-// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
-// heartbeat count over 300 longer cycles)
 TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
-    const DriveConfig config = driveConfigFor(PlantParams{});
+    const DriveConfig config = homedConfig();
     ManualClock clock;
-    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8), config,
-                          &clock);
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, kPowerOn, config, &clock);
     RecordingCanBus recorder(drives.masterBus(), 1 << 16);
     CanExo exo(recorder, config, 0.001);
-    exo.configure();
+    test::PacedLoop loop(clock, 0.001);
+    loop.homeDrives(exo);
+    if (::testing::Test::HasFatalFailure()) return;
     exo.activate();
+    test::HeldArm arm(kPowerOn);
     LoggedCanFrame drained;
     while (recorder.ring().pop(drained)) {
     }
     HardwareReading reading;
     int heartbeats = 0;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     for (int k = 0; k < 300; ++k) {
+        loop.wake();
         exo.read(reading);
-        exo.write(Vec2(3.0, -2.0));
+        exo.write(arm.torque(reading, 0.001));
         while (recorder.ring().pop(drained)) {
             if (drained.frame.id == 0x77F) ++heartbeats;  // only the master sends it
         }
-        clock.advance(0.001);
     }
-    clock.advance(0.1);  // past the drives' 50 ms
+    loop.stall(0.1);  // past the drives' 50 ms
     const HwStatus status = exo.read(reading);
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     EXPECT_EQ(heartbeats, 30);
     EXPECT_EQ(status, HwStatus::Fault);
     EXPECT_EQ(exo.fault().code, FaultCode::DriveEmergency);
     EXPECT_EQ(exo.fault().detail, 0x8130u);
-    EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
-// The emulator's own real-time paths on the timed bus, without our master: SYNC, the
-// TPDOs after the processing time, synchronous and asynchronous RPDOs, the brake, the
-// homing loop, a limit switch fault, a power cycle.
 TEST(HalNoAllocation, TheEmulatedDrivesOnTheTimedBusAllocateNothing) {
     const DriveConfig config = driveConfigFor(PlantParams{});
     ManualClock clock;
@@ -194,8 +212,8 @@ TEST(HalNoAllocation, TheEmulatedDrivesOnTheTimedBusAllocateNothing) {
     CanFrame got;
     double t = clock.now();
     long frames = 0;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     for (int k = 0; k < 3000; ++k) {
         clock.advanceTo(t);
         bus.send(canopen::makeSyncFrame());
@@ -211,24 +229,24 @@ TEST(HalNoAllocation, TheEmulatedDrivesOnTheTimedBusAllocateNothing) {
         while (bus.receive(got, t + 0.00099) == CanStatus::Ok) ++frames;
         t += 0.001;
     }
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     EXPECT_GT(frames, 6000);
-    EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
 TEST(HalNoAllocation, SimulatedExoAllocatesNothing) {
     SimulatedExo exo(PlantParams{}, parseSubject("s2"), 0.001, 1, Vec2(0.2, 0.8));
     HardwareReading before;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     const HwStatus unconfigured = exo.read(before);
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     EXPECT_EQ(unconfigured, HwStatus::NotActive);
     exo.configure();
     exo.activate();
     HardwareReading reading;
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     for (int k = 0; k < 1000; ++k) {
         exo.read(reading);
         exo.write(Vec2(3.0, -2.0));
@@ -236,18 +254,18 @@ TEST(HalNoAllocation, SimulatedExoAllocatesNothing) {
     exo.enterSafeState(FaultCode::EmergencyStop, "test");
     exo.enterSafeState(FaultCode::SafetyTrip, "a second reason, ignored");
     exo.read(reading);
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     EXPECT_EQ(reading.torque_measured, Vec2::Zero());
-    EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
 TEST(HalNoAllocation, TheCounterSeesAnAllocation) {
-    test::resetAllocationCount();
-    test::countAllocations(true);
+    exo::test::resetAllocationCount();
+    exo::test::countAllocations(true);
     auto* p = new std::vector<double>(100);
-    test::countAllocations(false);
+    exo::test::countAllocations(false);
     delete p;
-    EXPECT_GE(test::allocationCount(), 1);
+    EXPECT_GE(exo::test::allocationCount(), 1);
 }
 
 }  // namespace
