@@ -151,7 +151,14 @@ void CanExo::collectFeedback() noexcept {
         }
         return true;
     };
-    const double deadline = now_ + config_.tpdo_wait_s;
+    // The first sample after configure(): the drives' TPDO3s of their entry to operational take
+    // the wire before this SYNC's TPDOs, which may come past tpdo_wait_s; wait up to a period
+    // rather than report positions never received.
+    double wait = config_.tpdo_wait_s;
+    for (const Channel& c : channels_) {
+        if (!c.have_position) wait = std::max(wait, dt_);
+    }
+    const double deadline = now_ + wait;
     bool waiting = true;
     for (;;) {
         CanFrame frame;
@@ -214,7 +221,8 @@ void CanExo::supervise(HardwareReading& out) noexcept {
                  d.node_id, q - c.last_q, periods);
         }
         if (c.got_status_position) {
-            if (config_.pdo_layout == PdoLayout::Compact) estimateVelocity(j, q);
+            // Across the zero's move the counts say nothing of the speed: the estimate stays.
+            if (config_.pdo_layout == PdoLayout::Compact && !rezeroed) estimateVelocity(j, q);
             c.last_q = q;
             c.last_q_time = now_;
             c.last_counts = c.position;

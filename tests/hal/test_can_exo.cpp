@@ -1,4 +1,5 @@
 // CanExo over the emulated drives: start-up, the cycle's units, safe state.
+#include <algorithm>
 #include <cmath>
 
 #include "can_exo_fixture.h"
@@ -92,6 +93,20 @@ TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     EXPECT_NE(drives.drive(0).state(), cia402::State::OperationEnabled);
 }
 
+// A session's set-up reads once after configure() (the start posture): both drives' samples
+// of that SYNC, though the drives' TPDO3s of their entry to operational took the wire first.
+TEST_F(CanExoFixture, TheFirstReadAfterConfigureHasBothDrivesSamples) {
+    exo.configure();
+    ASSERT_EQ(exo.read(reading), HwStatus::Ok) << exo.fault().message.data();
+    EXPECT_EQ(exo.counters().missed_feedback, 0u);
+    for (int j = 0; j < kJoints; ++j) {
+        EXPECT_EQ(cia402::decodeStatusword(reading.statusword[j]), cia402::State::ReadyToSwitchOn)
+            << kJointNames[j];
+        EXPECT_TRUE(reading.referenced[j]) << kJointNames[j];
+        EXPECT_NEAR(reading.q[j], kPowerOn[j], 1e-3) << kJointNames[j];
+    }
+}
+
 TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     drives.inject(EmulatedFault::DriveFault, 1);
     EXPECT_FALSE(cycle());
@@ -118,6 +133,34 @@ TEST(CanExoStartUp, AMissingDriveFailsConfigureNamingIt) {
         EXPECT_NE(std::string(e.what()).find("no response"), std::string::npos) << e.what();
     }
     EXPECT_NE(exo.state(), HardwareState::Configured);
+}
+
+// Homing attained moves the drive's zero to its home: the counts jump, and the velocity the
+// compact mapping derives from them must not (the drive holds its index, at rest).
+TEST(CanExoHoming, TheVelocityDoesNotJumpWhereTheHomingMovesTheZero) {
+    const Vec2 power_on(0.2, 0.8);
+    DriveConfig config = test::homedInPlaceConfig(power_on);
+    // Back to the index below, most of a motor turn away (0.04 rad of the joint), slowly.
+    config.joints[0].homing_method = epos2::kHomingIndexNegative;
+    EmulatedDrives drives(PlantParams{}, parseSubject("s2"), kDt, 1, power_on, config);
+    CanExo exo(drives.masterBus(), config, kDt);
+    exo.setPurpose(CanPurpose::Commissioning);
+    exo.configure();
+    exo.prepareHoming(0);
+    exo.activate();
+    double fastest = 0.0;  // rad/s, from the first TPDO that says attained (the zero moved)
+    int after = 0;
+    ASSERT_TRUE(test::cycleUntil(
+        exo,
+        [&](const HardwareReading& r) {
+            if ((r.statusword[0] & epos2::kStatusHomingAttained) == 0) return false;
+            fastest = std::max(fastest, std::abs(r.dq[0]));
+            return ++after > 20 && exo.homing().stage == CanExo::HomingProgress::Stage::Attained;
+        },
+        20000))
+        << exo.fault().message.data();
+    // The zero moved by 0.04 rad in a period: 40 rad/s if taken for motion.
+    EXPECT_LT(fastest, 0.1) << "rad/s";
 }
 
 TEST(Epos2Emulator, RefusesWhatTheRealDriveRefuses) {
