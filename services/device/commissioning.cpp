@@ -127,6 +127,15 @@ bool moveToRest(hal::HardwareBackend& backend, const ResolvedRun& device,
     rest.config.controller_kind = "pd";
     rest.config.pd.gravity_model = ModelEstimate::Plant;  // the device alone: no patient
     rest.approach = true;
+    // No patient: the device's own range (drives.yaml's, with the drives' software-limit
+    // margin). The homing leaves the arm at its home, by the switches outside a subject's range.
+    const hal::DriveConfig& drives = backend.can->config();
+    for (int j = 0; j < kJoints; ++j) {
+        rest.range_of_motion[j].position_min =
+            drives.joints[j].position_min - drives.software_limit_margin;
+        rest.range_of_motion[j].position_max =
+            drives.joints[j].position_max + drives.software_limit_margin;
+    }
     auto controller = makeController(rest.config, rest.plant);
     SessionOptions options;
     options.command = "device home";

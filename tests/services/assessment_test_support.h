@@ -41,6 +41,12 @@ struct AssessmentRun {
     }
 };
 
+// Where the emulated arm is when its drives power up before a commissioned CAN session: the
+// forearm hanging low. At the rest posture (0, 0.785) the direction check's +-3 N m on the elbow,
+// with no gravity compensation, lets the subject's forearm fall faster than the commissioning's
+// 1.5 rad/s limit (the emulated plant carries the subject; commissioning assumes no patient).
+inline const Vec2 kCanPowerOnPosture{0.0, 0.2};
+
 inline AssessmentRun runAssessment(const SubjectSpec& subject, std::uint64_t seed, double noise,
                                    const std::string& backend = "sim",
                                    const AssessmentOptions& protocol = {}) {
@@ -56,6 +62,12 @@ inline AssessmentRun runAssessment(const SubjectSpec& subject, std::uint64_t see
     services::SessionOptions options;
     options.command = "test";
     options.backend = backend;
+    // The CAN drives count from 0 at their power-on: commissioned (homed) first, on the same
+    // drives, the arm powered on with its forearm hanging (kCanPowerOnPosture).
+    if (backend != "sim") {
+        options.home = true;
+        options.power_on_posture = kCanPowerOnPosture;
+    }
     services::SessionControl control;
     SampleRecorder recorder;
     a.report = services::runSession(a.run, *controller, options, control, &recorder);

@@ -2,6 +2,7 @@
 // tracking figures through can-emulated as through sim, both through the supervised loop.
 #include <gtest/gtest.h>
 
+#include "assessment_test_support.h"
 #include "hal/hardware_backend.h"
 #include "service_test_support.h"
 
@@ -13,16 +14,18 @@ TrackingSummary runProtocol(const std::string& backend_name) {
     auto controller = makeController(run.config, run.plant);
     services::SessionOptions options;
     options.backend = backend_name;
+    // The CAN drives count from 0 at their power-on: commissioned (homed) first, on the same
+    // drives, the arm powered on with its forearm hanging (assessment_test_support.h says why).
+    if (backend_name != "sim") {
+        options.home = true;
+        options.power_on_posture = test::kCanPowerOnPosture;
+    }
     const services::SessionReport r = test::simulate(run, *controller, options);
     EXPECT_EQ(r.loop.final_state, SessionState::Completed) << r.end_reason;
     EXPECT_EQ(r.summary.steps, 40000);
     return r.summary;
 }
 
-// master: (and services) the drives count from 0 at power-on: q reads 0 (not the start posture)
-// until the drives are homed and home_angle applied; the setpoint is a motor current (elbow wired
-// -1), RPDO1 acts at the next SYNC, the brake needs output 1 and output 2 ready/fault, the TPDOs
-// arrive 628 us after the SYNC and the SYNC's time must be taken after it is sent (hal/README.md)
 TEST(BackendTracking, CanEmulatedMatchesSimWithinTenPercentRms) {
     const TrackingSummary sim = runProtocol("sim");
     const TrackingSummary can = runProtocol("can-emulated");

@@ -86,9 +86,6 @@ TEST(ImpedanceEstimate, RecordedMotionStaysInsideTheRangeAndBelowTheVelocityLimi
     EXPECT_EQ(a.report.loop.final_state, SessionState::Completed);
 }
 
-// master: (and services) as BackendTracking.CanEmulatedMatchesSimWithinTenPercentRms: counts from
-// 0 at power-on (homing), motor currents with polarity, RPDO1 at the next SYNC, the brake's
-// outputs, the TPDO wait and the SYNC's time
 TEST(ImpedanceEstimate, SameOnTheCanEmulatorFromTheMeasuredCurrent) {
     const test::AssessmentRun a =
         test::runAssessment(test::issueSubject(), 5, 0.01, "can-emulated", shortProtocol());
