@@ -191,6 +191,7 @@ class CanExo final : public ExoHardware {
     HardwareFault fault_;
     double epoch_ = 0.0;                  // s, bus clock at the last configure()
     double now_ = 0.0;                    // s, bus clock: the time of the current (last) sample
+    double sync_queued_at_ = 0.0;         // s, bus clock just before this cycle's SYNC was sent
     bool first_cycle_ = true;             // the next read() restarts the TPDO-silence clocks
     bool heartbeat_on_ = false;           // from activate() to the next configure()
     bool heartbeat_started_ = false;      // the first cycle after activate() sends one at once

@@ -105,10 +105,14 @@ void CanExo::decodeFeedback(int joint, const CanFrame& f) noexcept {
     std::uint32_t values[canopen::PdoMapping::kMaxEntries];
     const bool compact = config_.pdo_layout == PdoLayout::Compact;
     const canopen::PdoMapping& tpdo1 = compact ? epos2::kTpdo1CompactMapping : epos2::kTpdo1Mapping;
-    // A synchronous TPDO stamped before this cycle's SYNC answered an earlier one and came after
-    // that cycle's deadline: taken as this cycle's, it would leave the joint a period behind the
-    // other from then on.
-    const bool stale = f.timestamp < now_;
+    // A synchronous TPDO that answered an earlier SYNC, late for its cycle, is not this cycle's:
+    // taken for it, it would leave the joint a period behind the other from then on. Stamped
+    // before this SYNC was sent, it is one. The emulated clock jumps to the period's start as
+    // the SYNC is sent: after a cycle that missed the joint's TPDO, one stamped before this
+    // cycle's time is the late one too (on SocketCAN a fresh one may be, when the loop was held
+    // between the send and its clock).
+    const bool stale =
+        f.timestamp < sync_queued_at_ || (c.missing_cycles > 0 && f.timestamp < now_);
     if (f.id == canopen::tpdoId(0, node)) {
         if (!tpdo1.decode(f, values)) {
             AtomicCanCounters::add(counters_.wrong_length);
@@ -423,6 +427,7 @@ HwStatus CanExo::read(HardwareReading& out) noexcept {
     // The SYNC first: the cycle's time is when it left (on the emulated bench the clock
     // moves to the period's start as it is sent, as a paced loop wakes there). One time for
     // the whole cycle: the frames this cycle brings in are newer than it.
+    sync_queued_at_ = clock_.now();
     const bool sync_sent = checkSend(transmit(canopen::makeSyncFrame()));
     now_ = clock_.now();
     // The grace for the TPDOs starts with the first SYNC after configure() and again
