@@ -45,8 +45,11 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
         // a patient's arm may see, and no patient inside.
         a.params.safety.velocity_limit = Vec2::Constant(20.0);
     }
-    // Checked before the bus is opened.
-    requireGapBelowDriveTimeout(a.params.safety, o.backend, sessionDriveConfig(run, o.drives_path));
+    // Checked before the bus is opened; a backend the caller holds against the drives it has.
+    const hal::DriveConfig drives = o.station_backend && o.station_backend->can != nullptr
+                                        ? o.station_backend->can->config()
+                                        : sessionDriveConfig(run, o.drives_path);
+    requireGapBelowDriveTimeout(a.params.safety, o.backend, drives);
     a.backend = o.station_backend ? *o.station_backend
                                   : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
                                                        !o.can_log_path.empty(), o.power_on_posture);

@@ -37,6 +37,36 @@ TEST(BackendTracking, CanEmulatedMatchesSimWithinTenPercentRms) {
     }
 }
 
+// A backend the caller holds (commissioning's move to rest, the GUI's bench) runs with its own
+// drives: the control gap is checked against their watch of the master, not the default file's.
+TEST(BackendChoice, AHeldBackendIsCheckedAgainstItsOwnDrives) {
+    services::ResolvedRun run = test::resolve("s2", 1.0, true);
+    run.config_file.session.safety.max_control_gap = 0.5;  // above the default drives' 40 ms
+    HardwareBackendOptions options;
+    options.name = "can-emulated";
+    options.device.power_on_posture = test::kCanPowerOnPosture;
+    options.drives = driveConfigFor(run.plant.params);
+    options.drives.master_heartbeat_timeout_ms = 2000;
+    for (int j = 0; j < kJoints; ++j) {
+        options.drives.joints[j].homing_method = 35;  // homed where the arm is
+        options.drives.joints[j].home_angle = options.device.power_on_posture[j];
+    }
+    auto backend = std::make_shared<HardwareBackend>(
+        makeHardwareBackend(options, run.plant, run.config.period, run.seed, Vec2::Zero()));
+    CommandMailbox commands;
+    services::CommissioningOptions commissioning;
+    commissioning.move_to_rest = false;
+    const services::CommissioningRecord homed =
+        services::commissionDevice(*backend, run, commissioning, commands);
+    ASSERT_TRUE(homed.ok) << homed.outcome;
+    auto controller = makeController(run.config, run.plant);
+    services::SessionOptions session;
+    session.backend = "can-emulated";
+    session.station_backend = backend;
+    const services::SessionReport r = test::simulate(run, *controller, session);
+    EXPECT_EQ(r.loop.final_state, SessionState::Completed) << r.end_reason;
+}
+
 TEST(BackendChoice, UnknownNamesAndPlantsAreRefused) {
     PlantChoice plant;
     HardwareBackendOptions options;
