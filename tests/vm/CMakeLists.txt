@@ -17,4 +17,6 @@ target_link_libraries(exorehab_vm_guest_tests PRIVATE exorehab_hal exorehab_allo
 add_test(NAME vm.socketcan_on_real_kernel
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vm_test.sh $<TARGET_FILE:exorehab_vm_guest_tests>
           ${CMAKE_CURRENT_BINARY_DIR}/vm-log --with $<TARGET_FILE:exorehab-cli>)
-set_tests_properties(vm.socketcan_on_real_kernel PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The process tests home their bench's drives first (a `run --home`, about 20 s on the emulated
+# CPU, once per drive emulator): the guest's timeout (run_vm_test.sh) is 420 s.
+set_tests_properties(vm.socketcan_on_real_kernel PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 480)

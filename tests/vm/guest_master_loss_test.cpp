@@ -1,6 +1,7 @@
 // Inside the VM on vcan0: the faults only a separate process shows (issue 13). The drive
 // emulator (`exorehab-cli drive-emulator`) and a `run --backend can:vcan0 --realtime`
-// session run as two processes; at 2 s of the session the session process is (a) killed
+// session run as two processes (the drives homed first, once per emulator power-on, by a
+// short `run --home`); at 2 s of the session the session process is (a) killed
 // (SIGKILL) or (b) stopped (SIGSTOP, a hung process). Both drives must leave "Operation
 // enabled" on their own within the consumer timeout plus one heartbeat period of the
 // master's last heartbeat, and the plant's torque must be 0 from then on. Times are
@@ -90,9 +91,11 @@ Attempt runAttempt(const char* name, int signal) {
     const std::string emulator_log = dir + "/emulator-" + name + ".log";
     const std::string run_out = dir + "/run-" + name + ".out";
     Attempt a;
-    const pid_t emulator = spawn({cliPath(), "drive-emulator", "--bus", "can:vcan0", "--drives",
-                                  drives, "--log", emulator_log, "--config", config, "--realtime"},
-                                 dir + "/emulator-" + name + ".out");
+    std::vector<std::string> emulator_args = {
+        cliPath(), "drive-emulator", "--bus",    "can:vcan0", "--drives",  drives,
+        "--log",   emulator_log,     "--config", config,      "--realtime"};
+    for (const std::string& arg : powerOnArgs()) emulator_args.push_back(arg);
+    const pid_t emulator = spawn(emulator_args, dir + "/emulator-" + name + ".out");
     if (!waitForLog(emulator_log, 30.0, [](const std::string& log) {
             return log.find("# times:") != std::string::npos;
         })) {
@@ -102,16 +105,29 @@ Attempt runAttempt(const char* name, int signal) {
             "the drive emulator did not start: " + readFile(dir + "/emulator-" + name + ".out");
         return a;
     }
+    // Once per power-on, before the session: the drives homed.
+    std::string homing;
+    if (!homeBench(dir, std::string("master-loss-") + name, homing)) {
+        kill(emulator, SIGKILL);
+        waitExit(emulator, 10.0);
+        a.run_output = "the bench's homing failed: " + homing;
+        return a;
+    }
+    const std::size_t homed_at = readFile(emulator_log).size();
     HeartbeatCapture capture;
     const pid_t master =
         spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--drives", drives,
                "--config", config, "--controller", "pd", "--duration", "20"},
               run_out);
+    // The session's own enable, not the homing's.
+    auto sessionEnabled = [homed_at](const std::string& log) {
+        return log.size() > homed_at && bothEnabled(log.substr(homed_at));
+    };
     a.enabled = waitForLog(emulator_log, 60.0,
-                           [master](const std::string& log) {
-                               return bothEnabled(log) || hasExited(master);
+                           [&](const std::string& log) {
+                               return sessionEnabled(log) || hasExited(master);
                            }) &&
-                bothEnabled(readFile(emulator_log));
+                sessionEnabled(readFile(emulator_log));
     a.session_start = monotonicNow();
     if (a.enabled) sleepFor(2.0);
     a.signalled = monotonicNow();

@@ -1,6 +1,6 @@
-// Inside the VM on vcan0: one master per bus (issue 17). The drive emulator and a
-// `run --backend can:vcan0 --realtime` session run as processes; next to the running
-// session a second one is started:
+// Inside the VM on vcan0: one master per bus (issue 17). The drive emulator (its drives homed
+// once, by a short `run --home`) and a `run --backend can:vcan0 --realtime` session run as
+// processes; next to the running session a second one is started:
 //   - on this machine: refused by the interface lock, naming the first's pid;
 //   - as if from another PC (its own $XDG_RUNTIME_DIR, so another lock file): refused by
 //     what it hears on the wire, the first session's SYNC.
@@ -72,7 +72,6 @@ class GuestOneMaster : public ::testing::Test {
     void SetUp() override {
         const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
         emulator_log = dir + "/one-master-" + test + ".log";
-        unlink(emulator_log.c_str());  // waited for below: not an earlier test's
         BenchTimeouts tolerant;
         tolerant.master_heartbeat_timeout_ms = 2000;
         tolerant.heartbeat_consumer_timeout_ms = 2000;
@@ -84,19 +83,42 @@ class GuestOneMaster : public ::testing::Test {
         bench = writeBenchFiles(dir, "one-master", tolerant);
         tolerant.master_heartbeat_ms = 100;
         second_bench = writeBenchFiles(dir, "one-master-second", tolerant);
-        emulator =
-            spawn({cliPath(), "drive-emulator", "--bus", "can:vcan0", "--drives", bench.drives,
-                   "--log", emulator_log, "--config", bench.config, "--realtime"},
-                  dir + "/one-master-emulator.out");
-        ASSERT_TRUE(waitForLog(
-            emulator_log, 30.0,
-            [](const std::string& log) { return log.find("# times:") != std::string::npos; }))
-            << "the drive emulator did not start: " << readFile(dir + "/one-master-emulator.out");
+        // The drives homed once after the emulator's power-on; a homing a stall of the emulated
+        // CPU spoiled is tried again on a freshly powered emulator, three tries at most.
+        std::string why;
+        for (int attempt = 1; attempt <= 3; ++attempt) {
+            if (startEmulatorAndHome(why)) return;
+            std::printf("[one-master] attempt %d: %s\n", attempt, why.c_str());
+            stopEmulator();
+        }
+        FAIL() << why;
     }
-    void TearDown() override {
+    bool startEmulatorAndHome(std::string& why) {
+        unlink(emulator_log.c_str());  // waited for below: not an earlier test's or try's
+        std::vector<std::string> args = {cliPath(),  "drive-emulator", "--bus",     "can:vcan0",
+                                         "--drives", bench.drives,     "--log",     emulator_log,
+                                         "--config", bench.config,     "--realtime"};
+        for (const std::string& arg : powerOnArgs()) args.push_back(arg);
+        emulator = spawn(args, dir + "/one-master-emulator.out");
+        if (!waitForLog(emulator_log, 30.0, [](const std::string& log) {
+                return log.find("# times:") != std::string::npos;
+            })) {
+            why = "the drive emulator did not start: " + readFile(dir + "/one-master-emulator.out");
+            return false;
+        }
+        std::string homing;
+        if (!homeBench(dir, "one-master", homing)) {
+            why = "the bench's homing failed: " + homing;
+            return false;
+        }
+        homed_at = readFile(emulator_log).size();
+        return true;
+    }
+    void stopEmulator() {
         kill(emulator, SIGTERM);
         if (waitExit(emulator, 10.0) < 0) kill(emulator, SIGKILL);
     }
+    void TearDown() override { stopEmulator(); }
 
     // The refused sessions (priority > 0) take their own drives file.
     pid_t startSession(const std::string& name, double duration, int priority = 0,
@@ -178,11 +200,12 @@ class GuestOneMaster : public ::testing::Test {
     BenchFiles bench;
     BenchFiles second_bench;
     pid_t emulator = -1;
+    std::size_t homed_at = 0;  // the emulator's log up to the end of the homing
 };
 
 TEST_F(GuestOneMaster, ASecondMasterIsRefusedAndTheFirstCompletesUndisturbed) {
     const pid_t first = startSession("first", 20.0);
-    ASSERT_TRUE(waitDriving(first, 0))
+    ASSERT_TRUE(waitDriving(first, homed_at))
         << "the first session never drove: " << readFile(out("first"));
     const std::size_t log_at_second = readFile(emulator_log).size();
 
@@ -238,7 +261,7 @@ TEST_F(GuestOneMaster, ASecondMasterIsRefusedAndTheFirstCompletesUndisturbed) {
 
 TEST_F(GuestOneMaster, AfterTheHolderIsKilledTheNextSessionStartsNormally) {
     const pid_t killed = startSession("killed", 20.0);
-    ASSERT_TRUE(waitDriving(killed, 0)) << readFile(out("killed"));
+    ASSERT_TRUE(waitDriving(killed, homed_at)) << readFile(out("killed"));
     kill(killed, SIGKILL);
     waitExit(killed, 10.0);
     const std::size_t log_at_next = readFile(emulator_log).size();

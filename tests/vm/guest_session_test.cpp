@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -26,10 +27,12 @@
 #include "hal/can/socket_can_bus.h"
 #include "hal/can_exo.h"
 #include "hal/canopen/cob_id.h"
+#include "hal/clock/monotonic_clock.h"
 #include "hal/epos2/emulated_plant.h"
 #include "hal/epos2/epos2_emulator.h"
 #include "hal/hardware_backend.h"
 #include "supervised_run.h"
+#include "tests/hal/homing_helpers.h"
 
 namespace exo::hal {
 namespace {
@@ -56,25 +59,35 @@ PlantChoice protocolPlant() {
 }
 
 // Serves both emulated drives from their sockets until stopped: one thread, as the
-// drives share the plant.
+// drives share the plant. It wakes on a frame, at the drives' next timer (the TPDOs their
+// processing time after a SYNC, the heartbeats) and at least every millisecond, as
+// SocketCanDrives::serve() does.
 class DriveThread {
   public:
     DriveThread(std::array<Epos2Emulator*, kJoints> drives,
                 std::array<SocketCanBus*, kJoints> buses)
         : drives_(drives), buses_(buses), thread_([this] { run(); }) {}
     ~DriveThread() { stop(); }
+    // Then the frames sent to the drives before (the safe state's) are handled, on this thread.
     void stop() {
         stop_ = true;
-        if (thread_.joinable()) thread_.join();
+        if (!thread_.joinable()) return;
+        thread_.join();
+        for (Epos2Emulator* drive : drives_) drive->serviceAll();
     }
 
   private:
     void run() {
         std::array<pollfd, kJoints> fds{};
         for (int j = 0; j < kJoints; ++j) fds[j] = {buses_[j]->fileDescriptor(), POLLIN, 0};
-        const timespec timeout{0, 5'000'000};
+        const MonotonicClock& clock = systemMonotonicClock();
         while (!stop_) {
-            ppoll(fds.data(), fds.size(), &timeout, nullptr);
+            double wait = 1e-3;
+            for (const Epos2Emulator* drive : drives_) {
+                wait = std::min(wait, drive->nextTimerTime() - clock.now());
+            }
+            const timespec tick{0, wait <= 0.0 ? 0 : static_cast<long>(wait * 1e9)};
+            ppoll(fds.data(), fds.size(), &tick, nullptr);
             for (Epos2Emulator* drive : drives_) drive->serviceAll();
         }
     }
@@ -154,8 +167,14 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
     const double dt = params.dt;
     const PlantChoice plant = protocolPlant();
     const Exercise exercise = paperProtocol();
-    DriveConfig drives = driveConfigFor(plant.params);
+    // Homed where the arm is at power-on (the drives count from 0 there): the session starts
+    // where the exercise does.
+    DriveConfig drives = test::homedInPlaceConfig(startPosition(exercise));
     drives.tpdo_wait_s = kVmTpdoWait;
+    // The velocity the drives measure (TPDO2): the loop runs as fast as they answer, so its SYNCs
+    // are not a period apart, while the emulated plant steps a period per SYNC; compact's
+    // velocity, from the positions over the bus clock, would not be the plant's.
+    drives.pdo_layout = PdoLayout::Classic;
 
     EmulatedPlant emulated(plant.params, plant.subject, dt, kSeed, startPosition(exercise));
     std::array<std::unique_ptr<SocketCanBus>, kJoints> drive_buses;
@@ -170,11 +189,23 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
         drive[j] =
             std::make_unique<Epos2Emulator>(*drive_buses[j], static_cast<int>(node), j, emulated);
     }
-    if (faults.drive_fault) drive[0]->schedule(*faults.drive_fault, faults.drive_fault_at);
     SocketCanBus master_bus(kInterface);
     CanExo exo(master_bus, drives, dt);
-
+    {
+        DriveThread homing({drive[0].get(), drive[1].get()},
+                           {drive_buses[0].get(), drive_buses[1].get()});
+        test::homeDrives(exo);
+    }
     SocketSession out;
+    if (::testing::Test::HasFatalFailure()) return out;
+    // The drives count SYNCs since their power-on (the homing's too): the session's step k is
+    // the (k + 2)-th SYNC from here (prepare()'s read first).
+    if (faults.drive_fault) {
+        drive[0]->schedule(*faults.drive_fault,
+                           drive[0]->time() + 2.0 * dt + faults.drive_fault_at);
+    }
+    const long syncs_before = drive[0]->syncCount();
+    const CanBusCounters master_before = master_bus.counters();
     {
         DriveThread thread({drive[0].get(), drive[1].get()},
                            {drive_buses[0].get(), drive_buses[1].get()});
@@ -188,7 +219,7 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
             observers.push_back(&*injector);
         }
         const double start = monotonicNow();
-        out.loop = runSupervised(exo, controller, exercise, duration, dt, observers);
+        out.loop = runSupervised(exo, controller, plant, exercise, duration, dt, observers);
         const double end = monotonicNow();
         out.wall_s = end - start;
         if (injector && injector->bus_off_sent_at > 0.0)
@@ -197,7 +228,10 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
         if (faults.drive_fault) out.drive_fault_due_mono = due.at;
         thread.stop();
     }
-    out.master = master_bus.counters();
+    out.master = master_bus.counters();  // the session's: the homing's traffic taken off
+    out.master.sent -= master_before.sent;
+    out.master.received -= master_before.received;
+    out.master.error_frames -= master_before.error_frames;
     out.master_errors = master_bus.errorCounters();
     for (int j = 0; j < kJoints; ++j) {
         out.drives.sent += drive_buses[j]->counters().sent;
@@ -207,7 +241,7 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
     out.exo = exo.counters();
     if (out.loop.faulted) out.fault_mono = exo.clockEpoch() + out.loop.fault.time;
     out.master_still_bus_off = master_bus.busOff();
-    out.syncs = drive[0]->syncCount();
+    out.syncs = drive[0]->syncCount() - syncs_before;
     return out;
 }
 
@@ -217,14 +251,17 @@ TrackingSummary runOverVirtualBus(double duration) {
     const Exercise exercise = paperProtocol();
     HardwareBackendOptions options;
     options.name = "can-emulated";
-    options.drives = driveConfigFor(plant.params);
+    options.device.power_on_posture = startPosition(exercise);
+    options.drives = test::homedInPlaceConfig(options.device.power_on_posture);
     HardwareBackend backend =
         makeHardwareBackend(options, plant, params.dt, kSeed, startPosition(exercise));
+    test::homeDrives(*backend.can);
+    if (::testing::Test::HasFatalFailure()) return {};
     NnItsmController controller(params);
     TrackingMetrics metrics(params.dt, params.delta, backend.hardware->torqueLimits());
     StepObserver* observers[] = {&metrics};
-    const SupervisedRun loop =
-        runSupervised(*backend.hardware, controller, exercise, duration, params.dt, observers);
+    const SupervisedRun loop = runSupervised(*backend.hardware, controller, plant, exercise,
+                                             duration, params.dt, observers);
     EXPECT_FALSE(loop.faulted) << loop.fault.message.data();
     return metrics.summary();
 }

@@ -6,7 +6,7 @@
 #
 # usage: run_vm_test.sh BINARY LOGDIR [--with PROGRAM]... [-- GUEST_ARGS...]
 #        (each PROGRAM goes to /guest/NAME in the guest, with its shared libraries)
-# env:   EXOREHAB_VM_TIMEOUT (s, default 240), EXOREHAB_VM_KERNEL (a /boot/vmlinuz-* path)
+# env:   EXOREHAB_VM_TIMEOUT (s, default 420), EXOREHAB_VM_KERNEL (a /boot/vmlinuz-* path)
 set -euo pipefail
 
 skip() { echo "SKIPPED: $*" >&2; exit 77; }
@@ -24,7 +24,7 @@ while [ "${1:-}" = "--with" ]; do
 done
 [ "${1:-}" = "--" ] && shift
 guest_args="$*"
-timeout_s="${EXOREHAB_VM_TIMEOUT:-240}"
+timeout_s="${EXOREHAB_VM_TIMEOUT:-420}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 
 [ -x "$binary" ] || fail "guest test binary '$binary' is missing or not executable"

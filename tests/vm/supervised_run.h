@@ -1,12 +1,15 @@
 #pragma once
 // The guest tests' session: the supervised SessionLoop (the one loop of every command),
 // driven cycle by cycle on the test's thread for `duration` seconds of the exercise,
-// each cycle's telemetry handed to the observers at once.
+// each cycle's telemetry handed to the observers at once; the arm held as a session holds it
+// (the hold on `plant`'s model, handed over to the controller), from the enable sequence on.
 #include <cmath>
 #include <span>
 
 #include "core/exercise/trajectory.h"
 #include "core/hardware/exo_hardware.h"
+#include "core/model/plant_choice.h"
+#include "core/runtime/arm_hold.h"
 #include "core/runtime/session_loop.h"
 #include "core/runtime/telemetry_record.h"
 
@@ -20,7 +23,8 @@ struct SupervisedRun {
 };
 
 inline SupervisedRun runSupervised(ExoHardware& hardware, Controller& controller,
-                                   const Exercise& exercise, double duration, double dt,
+                                   const PlantChoice& plant, const Exercise& exercise,
+                                   double duration, double dt,
                                    std::span<StepObserver* const> observers) {
     SessionParams params;
     params.period = dt;
@@ -31,6 +35,7 @@ inline SupervisedRun runSupervised(ExoHardware& hardware, Controller& controller
     const ExerciseTrajectory trajectory(exercise);
     SessionLoop loop(hardware, controller, trajectory, duration, params, telemetry, events,
                      commands);
+    loop.setHold(armHoldFor(plant, params.hold));
     loop.prepare();
     SupervisedRun run;
     const long cycles = std::lround(duration / dt);
