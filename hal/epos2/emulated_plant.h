@@ -45,6 +45,10 @@ class EmulatedPlant {
     bool brakeEngaged(int joint) const noexcept { return sim_.braked(joint); }
     bool brakeCoil(int joint) const noexcept { return brakes_[joint].coil(); }
     int polarity(int joint) const noexcept { return device_.joints[joint].polarity; }
+    // The sign from the motor's current to its torque in the encoder's direction.
+    int torquePolarity(int joint) const noexcept {
+        return device_.joints[joint].leads_swapped ? -polarity(joint) : polarity(joint);
+    }
     // The limit switches' contacts (the joint's low / high end).
     bool lowSwitch(int joint) const noexcept;
     bool highSwitch(int joint) const noexcept;
@@ -56,6 +60,8 @@ class EmulatedPlant {
     const PlantParams& params() const noexcept { return params_; }
     const EmulatedDevice& device() const noexcept { return device_; }
     const Simulator& simulator() const noexcept { return sim_; }
+    // A patient strapped in, or taken out (subject "exo"), where the arm is. Not real-time.
+    void attachSubject(const SubjectSpec& subject) { sim_.setSubject(params_, subject); }
     // The joint's inertia about its axis at the present posture (kg m^2, rotor included).
     double jointInertia(int joint) const noexcept;
 

@@ -9,8 +9,10 @@
 #include <spdlog/spdlog.h>
 
 #include "core/runtime/session_runner.h"
+#include "db/commissioning_repository.h"
 #include "hal/can_exo.h"
 #include "services/device/commissioning.h"
+#include "services/device/station_name.h"
 #include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_consumers.h"
@@ -50,9 +52,10 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
                                         ? o.station_backend->can->config()
                                         : sessionDriveConfig(run, o.drives_path);
     requireGapBelowDriveTimeout(a.params.safety, o.backend, drives);
-    a.backend = o.station_backend ? *o.station_backend
-                                  : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
-                                                       !o.can_log_path.empty(), o.power_on_posture);
+    a.backend = o.station_backend
+                    ? *o.station_backend
+                    : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
+                                         !o.can_log_path.empty(), o.power_on_posture, o.home);
     if (a.backend.can != nullptr) a.backend.can->setExpectedSerials(o.expected_serials);
     a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
     a.trajectory = makeRunTrajectory(run);
@@ -80,10 +83,30 @@ CommissioningRecord commission(Assembly& a, const ResolvedRun& run, SessionContr
     options.realtime = a.params.realtime;
     CommissioningRecord record = commissionDevice(a.backend, device, options, control.mailbox());
     if (!record.ok) throw std::runtime_error("--home: " + record.outcome);
+    // Now, at rest, the patient is strapped in (on the emulated bench: the run's subject).
+    if (a.backend.attach_subject) a.backend.attach_subject(run.plant.subject);
     for (const std::string& w : record.warnings) spdlog::warn("commissioning: {}", w);
     spdlog::info("commissioning: homed; the arm at rest ({:.3f}, {:.3f}) rad",
                  record.rest_posture[0], record.rest_posture[1]);
     return record;
+}
+
+// A real interface drives the drives of this station's last good commissioning record, and
+// no others: a session is refused on a station without one (db/commissioning_repository.h).
+SessionOptions withCommissionedDrives(db::Database& database, SessionOptions options) {
+    if (options.backend.rfind("can:", 0) != 0 || options.station_backend) return options;
+    const std::string station = stationName();
+    const auto last =
+        db::CommissioningRepository(database.connection()).latestGood(station, options.backend);
+    if (!last) {
+        throw std::runtime_error(fmt::format(
+            "this station ('{}') has no commissioning record for {}: commission the device "
+            "first, with no patient attached (exorehab-cli device home --backend {}, or the "
+            "Device page)",
+            station, options.backend, options.backend));
+    }
+    options.expected_serials = {last->shoulder_serial, last->elbow_serial};
+    return options;
 }
 
 void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers) {
@@ -263,7 +286,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
                                   const SessionOptions& options, SessionControl& control,
                                   SessionListener* listener) {
     const ResolvedRun& run = stored.run;
-    Assembly a = assemble(run, controller, options, listener);
+    Assembly a = assemble(run, controller, withCommissionedDrives(database, options), listener);
     TelemetryRing telemetry(a.params.telemetry_capacity);
     EventRing events(a.params.event_capacity);
 

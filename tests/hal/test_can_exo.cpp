@@ -13,6 +13,7 @@ namespace {
 using test::CanExoFixture;
 using test::kDt;
 
+// verifies: RC-20
 TEST_F(CanExoFixture, ConfiguresBothDrivesAndEnablesThem) {
     EXPECT_EQ(exo.state(), HardwareState::Active);
     for (int j = 0; j < kJoints; ++j) {
@@ -61,6 +62,7 @@ TEST_F(CanExoFixture, ReadsJointUnitsFromMotorUnits) {
 
 // The clamp is the master's current_limit (12 A), which configure() also writes as the drive's
 // output current limit (0x6410 sub 2; 10 A at power-on).
+// verifies: RC-6
 TEST_F(CanExoFixture, CommandsAreClampedToTheCurrentLimit) {
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(cycle(Vec2(1000.0, -1000.0)));
     EXPECT_NEAR(reading.current[0], 12.0, 1e-3);
@@ -85,6 +87,7 @@ TEST_F(CanExoFixture, OrderlyStopShutsTheDrivesDown) {
     EXPECT_TRUE(cycle());
 }
 
+// verifies: RC-5 RC-7
 TEST_F(CanExoFixture, NonFiniteTorqueIsRefusedIntoTheSafeState) {
     ASSERT_TRUE(cycle());
     EXPECT_EQ(exo.write(Vec2(std::nan(""), 0.0)), HwStatus::Fault);
@@ -107,6 +110,7 @@ TEST_F(CanExoFixture, TheFirstReadAfterConfigureHasBothDrivesSamples) {
     }
 }
 
+// verifies: RC-20
 TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     drives.inject(EmulatedFault::DriveFault, 1);
     EXPECT_FALSE(cycle());
@@ -117,6 +121,7 @@ TEST_F(CanExoFixture, ConfigureResetsADriveFault) {
     EXPECT_EQ(exo.fault().code, FaultCode::None);
 }
 
+// verifies: RC-20
 TEST(CanExoStartUp, AMissingDriveFailsConfigureNamingIt) {
     DriveConfig config = driveConfigFor(PlantParams{});
     config.sdo_timeout_s = 0.02;

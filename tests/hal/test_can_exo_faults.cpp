@@ -27,6 +27,7 @@ class FaultReaction : public CanExoFixture, public ::testing::WithParamInterface
 
 // Within 3 control periods of the injection, the hardware is in Error with the reason,
 // and both drives stopped applying torque.
+// verifies: RC-19 RC-18 RC-7
 TEST_P(FaultReaction, SafeStateWithinThreePeriods) {
     const Expected& e = GetParam();
     const double inject_at = scheduleIn(e.fault, kInjectIn, e.joint);
@@ -75,6 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
         return name;
     });
 
+// verifies: RC-17
 TEST_F(CanExoFixture, HeartbeatLossWithinTheConsumerTimeout) {
     const double inject_at = scheduleIn(EmulatedFault::HeartbeatLoss, kInjectIn, 1);
     runUntilFault(kCycles);
@@ -98,6 +100,7 @@ TEST_F(CanExoFixture, NoFaultWithoutInjection) {
     EXPECT_NEAR(reading.q[1], kPowerOn[1], 0.01);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     const std::uint64_t missed = exo.counters().missed_feedback;
     scheduleIn(EmulatedFault::CorruptFrame, kInjectIn, 0);
@@ -109,6 +112,7 @@ TEST_F(CanExoFixture, ACorruptFrameIsCountedAndIgnored) {
     EXPECT_EQ(exo.state(), HardwareState::Active);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     auto frame = [](std::uint32_t id, std::uint8_t dlc) {
@@ -134,6 +138,7 @@ TEST_F(CanExoFixture, MalformedFramesFromAnotherNodeAreCountedAndIgnored) {
     EXPECT_EQ(runUntilFault(50), 50);
 }
 
+// verifies: RC-18
 TEST_F(CanExoFixture, LostTpdosForFewerCyclesThanTheLimitAreTolerated) {
     ASSERT_TRUE(cycle());
     const std::uint64_t missed = exo.counters().missed_feedback;
@@ -165,6 +170,7 @@ TEST_F(CanExoFixture, ATpdoPastItsDeadlineIsNotTheNextCycles) {
     EXPECT_EQ(exo.counters().missed_feedback - missed, 1u);
 }
 
+// verifies: RC-19
 TEST_F(CanExoFixture, AnErrorResetEmcyIsNotAFault) {
     ASSERT_TRUE(cycle());
     drives.network().addEndpoint().send(canopen::encodeEmcy(1, 0x0000, 0));

@@ -29,6 +29,7 @@ DriveConfig homedConfig() { return test::homedInPlaceConfig(kPowerOn); }
 
 // The cycle from activate() on: the enable sequence and the brakes' release in it, the arm held,
 // a corrupt frame, an EMCY.
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
     const DriveConfig config = homedConfig();
     EmulatedDrives drives(PlantParams{}, parseSubject("s2"), 0.001, 1, kPowerOn, config);
@@ -63,6 +64,7 @@ TEST(HalNoAllocation, CanExoCyclesAndFaultsAllocateNothing) {
 
 // The monotonic-clock paths: a stall, the heartbeat loss it reveals, missing TPDOs over
 // it, the counters read back, an orderly stop and the safe state.
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
     DriveConfig config = homedConfig();
     config.master_heartbeat_timeout_ms = 500;  // the drives outlast the stalls: master side
@@ -103,6 +105,7 @@ TEST(HalNoAllocation, CanExoStallsTimeoutsCountersAndSafeStateAllocateNothing) {
     EXPECT_EQ(exo::test::allocationCount(), 0);
 }
 
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
     DriveConfig config = homedConfig();
     config.master_heartbeat_timeout_ms = 500;
@@ -133,6 +136,7 @@ TEST(HalNoAllocation, CanExoHeartbeatLossAfterAStallAllocatesNothing) {
 
 // The master's heartbeat goes out from the cycle; the drives watching it fault when the
 // loop stalls past their timeout, and the master's first read after the stall finds it.
+// verifies: RC-15
 TEST(HalNoAllocation, CanExoMasterHeartbeatAndTheDrivesTimeoutAllocateNothing) {
     const DriveConfig config = homedConfig();
     ManualClock clock;

@@ -101,6 +101,7 @@ class MasterHeartbeat : public ::testing::Test {
     double start = 0.0;  // s, bus clock: the set-up's end (it listened for another master)
 };
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     for (int j = 0; j < kJoints; ++j) {
         canopen::SdoClient sdo(drives.masterBus(), config().joints[j].node_id);
@@ -110,6 +111,7 @@ TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     EXPECT_EQ(epos2::consumerHeartbeatEntry(127, 50), 0x007F0032u);
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty()) << "none before the session's first cycle";
     const double first = clock.now();
@@ -131,6 +133,7 @@ TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty());
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     DriveLog log;
     for (int j = 0; j < kJoints; ++j) drives.drive(j).setObserver(&log);
@@ -184,6 +187,7 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     EXPECT_EQ(emcy, 2);
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     loop.stall(0.100);  // the loop stalls, longer than the drives' 50 ms
@@ -209,6 +213,7 @@ TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason)
 // set-up rewrites its consumer entry (a drive whose watch ran out first faults, and the set-up
 // resets it), and the drives watch the new master from its own first heartbeat, so the dead
 // one's silence does not fault them under the new session.
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeartbeat) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     const double last = drives.drive(0).lastMasterHeartbeat();
@@ -231,6 +236,7 @@ TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeart
     }
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     loop.stall(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
@@ -255,6 +261,7 @@ TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
 }
 
 // The supervised loop: a stall mid-session ends it aborted with the reason in words.
+// verifies: RC-21
 TEST(MasterHeartbeatSession, AStalledLoopEndsTheSessionAbortedWithTheReason) {
     ManualClock clock;
     const Exercise exercise = paperProtocol();
@@ -325,6 +332,7 @@ class ForgetfulDrive final : public CanResponder, public canopen::ObjectAccess {
     canopen::SdoServer server_;
 };
 
+// verifies: RC-21
 TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     ManualClock clock;
     VirtualCanNetwork net(clock);
@@ -345,6 +353,7 @@ TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     }
 }
 
+// verifies: RC-39
 TEST(MasterHeartbeatConfig, BadValuesNameTheKey) {
     DriveConfig c = config();
     c.master_node_id = 2;

@@ -203,6 +203,7 @@ class GuestOneMaster : public ::testing::Test {
     std::size_t homed_at = 0;  // the emulator's log up to the end of the homing
 };
 
+// verifies: RC-22 RC-23
 TEST_F(GuestOneMaster, ASecondMasterIsRefusedAndTheFirstCompletesUndisturbed) {
     const pid_t first = startSession("first", 20.0);
     ASSERT_TRUE(waitDriving(first, homed_at))
@@ -259,6 +260,7 @@ TEST_F(GuestOneMaster, ASecondMasterIsRefusedAndTheFirstCompletesUndisturbed) {
     }
 }
 
+// verifies: RC-22
 TEST_F(GuestOneMaster, AfterTheHolderIsKilledTheNextSessionStartsNormally) {
     const pid_t killed = startSession("killed", 20.0);
     ASSERT_TRUE(waitDriving(killed, homed_at)) << readFile(out("killed"));
