@@ -106,6 +106,7 @@ class CanExo final : public ExoHardware {
         std::int32_t reference_counts = 0;
         bool have_index = false;
         std::int32_t index_counts = 0;
+        int attained_samples = 0;  // the homing joint's TPDOs saying "attained" so far (to 2)
     };
     void prepareHoming(int joint);
     // Commissioning: which drives the next activate() enables (the direction check probes one

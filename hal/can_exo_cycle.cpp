@@ -15,6 +15,8 @@ namespace exo::hal {
 namespace {
 
 constexpr std::uint8_t kCanErrorBusOff = 0x40;  // SocketCAN CAN_ERR_BUSOFF class bit
+// The homing joint's TPDOs saying "attained" whose counts may be the drive's re-zero.
+constexpr int kRezeroSamples = 2;
 
 }  // namespace
 
@@ -204,10 +206,13 @@ void CanExo::supervise(HardwareReading& out) noexcept {
         const double q = d.jointAngle(c.position);
         // The step allowed grows with the time since the last position (a stalled loop).
         const double periods = c.have_position ? std::max(1.0, (now_ - c.last_q_time) / dt_) : 1.0;
-        // Homing attained: the drive's zero moved to its home, the counts with it.
+        // Homing attained: the drive's zero moved to its home, the counts with it. The drive
+        // sets the bit and moves its zero as it finds the home; a TPDO sampled between the two
+        // says attained in the old counts (the emulated EPOS2 does, homing where it is, method
+        // 35), so the first two TPDOs that say attained are not taken for motion.
         const bool rezeroed = j == homing_joint_ && c.got_status_position &&
                               (c.statusword & epos2::kStatusHomingAttained) != 0 &&
-                              !homing_.have_index;
+                              homing_.attained_samples < kRezeroSamples;
         if (j == homing_joint_ && c.got_status_position && c.have_position) {
             followHoming(j, c.last_counts);
         }
@@ -370,6 +375,7 @@ void CanExo::followHoming(int joint, std::int32_t previous_counts) noexcept {
     const double motion = static_cast<double>(c.position) - previous_counts;
     const bool attained = (c.statusword & epos2::kStatusHomingAttained) != 0;
     if (attained) {
+        if (homing_.attained_samples < kRezeroSamples) ++homing_.attained_samples;
         if (!homing_.have_index) {  // the first TPDO in the drive's new counts
             homing_.index_counts =
                 previous_counts + static_cast<std::int32_t>(c.last_motion) - c.position;
