@@ -184,6 +184,10 @@ bool moveToRest(hal::HardwareBackend& backend, const ResolvedRun& device,
         rest.exercise.joints[j].A = (*rest.exercise.start_position)[j];
     rest.exercise.duration = 0.5;
     rest.duration = 0.5;
+    // The rest exercise whatever the session after it is (an assessment's protocol or the
+    // payload arm's line would otherwise be the trajectory, and its start the "rest").
+    rest.assessment.reset();
+    rest.line_trajectory = false;
     rest.config.controller_kind = "pd";
     rest.config.pd.gravity_model = ModelEstimate::Plant;  // the device alone: no patient
     rest.approach = true;

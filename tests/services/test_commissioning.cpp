@@ -55,6 +55,24 @@ TEST(Commissioning, TheDefaultBenchIsHomedCheckedAndBroughtToRest) {
     EXPECT_TRUE(record.warnings.empty());
 }
 
+// The move to rest is the rest exercise whatever run the device is commissioned for: an
+// assessment's (its protocol's start is not the rest posture) ends at rest too.
+TEST(Commissioning, AnAssessmentsCommissioningBringsTheArmToRestNotToItsProtocol) {
+    RunRequest request;
+    request.subject = "exo";
+    request.duration = 2.0;
+    request.assessment = AssessmentOptions{};
+    const ResolvedRun run = resolveRun(request);
+    ASSERT_TRUE(run.isAssessment());
+    hal::HardwareBackend bench = emulatedBench(run);
+    CommandMailbox commands;
+    const CommissioningRecord record = commissionDevice(bench, run, {}, commands);
+    ASSERT_TRUE(record.ok) << record.outcome;
+    EXPECT_NEAR(record.rest_posture[0], 0.0, 0.01);
+    EXPECT_NEAR(record.rest_posture[1], 0.785, 0.01);
+    EXPECT_LT((record.rest_posture - bench.true_posture()).cwiseAbs().maxCoeff(), 2e-3);
+}
+
 std::string writeDrives(const std::string& name, const std::string& text) {
     const std::string path = ::testing::TempDir() + name;
     FILE* f = std::fopen(path.c_str(), "w");
