@@ -119,9 +119,10 @@ TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     const std::vector<double> times = heartbeatTimes();
     ASSERT_EQ(times.size(), 10u);
     // Sent right after the SYNC of every tenth cycle, stamped at its arrival; the first also
-    // waited for the set-up's last frame (the elbow's NMT start) to leave the wire.
+    // waited for what the set-up left on the wire (configure() reads the drives' first TPDOs,
+    // which may still be leaving it): within the first cycle, not the tenth.
     EXPECT_GE(times[0], first + heartbeatWireTime() - 1e-9);
-    EXPECT_LE(times[0], first + heartbeatWireTime() + 100e-6);
+    EXPECT_LT(times[0], first + kDt);
     for (std::size_t i = 1; i < times.size(); ++i) {
         EXPECT_NEAR(times[i], first + 0.010 * static_cast<double>(i) + heartbeatWireTime(), 1e-9)
             << "heartbeat " << i;
