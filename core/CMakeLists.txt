@@ -37,6 +37,7 @@ add_library(exorehab_core STATIC
   runtime/safety_supervisor.cpp
   runtime/session_loop.cpp
   runtime/session_loop_start.cpp
+  runtime/session_loop_enable.cpp
   runtime/session_runner.cpp
   runtime/log_setup.cpp
   io/app_paths.cpp
