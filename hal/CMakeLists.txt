@@ -33,6 +33,7 @@ add_library(exorehab_hal STATIC
   epos2/socket_can_drives.cpp
   can_exo.cpp
   can_exo_cycle.cpp
+  can_exo_sequences.cpp
   hardware_backend.cpp
 )
 target_link_libraries(exorehab_hal PUBLIC exorehab_core PRIVATE exorehab_config exorehab_warnings)

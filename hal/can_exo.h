@@ -161,6 +161,9 @@ class CanExo final : public ExoHardware {
         cia402::Driver driver = cia402::Driver(0.5);  // enable_timeout_s at configure()
     };
 
+    // The homing joint's TPDOs saying "attained" whose counts may be the drive's re-zero.
+    static constexpr int kRezeroSamples = 2;
+
     void requireOnlyMaster();
     void configureDrives();
     void primeFeedback();

@@ -608,7 +608,7 @@ controls:
       of the EPOS2 run once per power-on with no patient attached.
     hazards: [HAZ-1]
     requirements: [REQ-20]
-    where: [hal/can_exo.cpp, services/device/commissioning.cpp, hal/epos2/homing_setup.cpp]
+    where: [hal/can_exo.cpp, hal/can_exo_sequences.cpp, services/device/commissioning.cpp, hal/epos2/homing_setup.cpp]
     status: implemented
 
   - id: RC-46
@@ -678,7 +678,7 @@ controls:
       says what happened to the brake.
     hazards: [HAZ-13, HAZ-3]
     requirements: [REQ-21]
-    where: [hal/can_exo_cycle.cpp, core/runtime/session_loop.cpp, hal/simulated_exo.cpp]
+    where: [hal/can_exo_sequences.cpp, core/runtime/session_loop.cpp, core/runtime/session_loop_enable.cpp, hal/simulated_exo.cpp]
     status: implemented
 
   - id: RC-52
@@ -725,7 +725,7 @@ controls:
       by a bumpless transfer over the approach; the brake released only once it is applied.
     hazards: [HAZ-3]
     requirements: [REQ-24]
-    where: [core/runtime/arm_hold.cpp, core/runtime/session_loop.cpp]
+    where: [core/runtime/arm_hold.cpp, core/runtime/session_loop.cpp, core/runtime/session_loop_enable.cpp]
     status: implemented
 
   - id: RC-56
