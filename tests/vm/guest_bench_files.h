@@ -18,9 +18,14 @@ inline constexpr int kConsumerTimeoutMs = 50;
 // the drives file homes it ("current-position": a jig holds it there): the drives count from 0
 // at power-on, so a session needs them homed (homeBench()). The arm hangs: the direction check's
 // pushes, with no gravity compensation, then move it the same either way (at the rest posture
-// the subject's forearm falls faster than the commissioning's limit), and leave it a few
+// the forearm falls faster than the commissioning's limit), and leave it a few
 // hundredths of a rad from there, which the homing in place takes for its home; none of these
 // tests looks at that. The VM tests are not about homing (tests/hal's homing tests are).
+// Nobody in the device, as commissioning requires: the drive emulator's plant (powerOnArgs())
+// and the sessions' model of it (their hold and approach), so that the hold holds the arm that
+// is there (with the emulator's default subject and the sessions' own, the approach found the
+// arm moved 0.1-0.18 rad by the enable window's hold).
+inline constexpr const char* kBenchSubject = "exo";
 inline constexpr double kPowerOnShoulder = 0.0;
 inline constexpr double kPowerOnElbow = 0.0;
 
@@ -87,9 +92,12 @@ inline BenchFiles writeBenchFiles(const std::string& dir, const std::string& nam
     return f;
 }
 
-// The drive emulator's arguments for the bench's power-on posture.
+// The drive emulator's arguments for the bench's power-on: the posture, and nobody in the
+// device (commissioning's condition: with the default subject strapped in, the shoulder's
+// direction check at this posture saw a third of the bare arm's response, under its threshold).
 inline std::vector<std::string> powerOnArgs() {
-    return {"--power-on-posture", std::to_string(kPowerOnShoulder), std::to_string(kPowerOnElbow)};
+    return {"--power-on-posture", std::to_string(kPowerOnShoulder), std::to_string(kPowerOnElbow),
+            "--subject", kBenchSubject};
 }
 
 // Commissions the bench's drives once after the emulator's power-on, as `device home` would:
@@ -108,10 +116,10 @@ inline bool homeBench(const std::string& dir, const std::string& name, std::stri
     tolerant.max_missed_share = 0.99;
     const BenchFiles f = writeBenchFiles(dir, name + "-homing", tolerant);
     const std::string out_path = dir + "/" + name + "-homing.out";
-    const pid_t pid = spawn(
-        {cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--home", "--approach", "off",
-         "--drives", f.drives, "--config", f.config, "--controller", "pd", "--duration", "0.5"},
-        out_path);
+    const pid_t pid = spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--home",
+                             "--approach", "off", "--drives", f.drives, "--config", f.config,
+                             "--controller", "pd", "--duration", "0.5", "--subject", kBenchSubject},
+                            out_path);
     const int status = waitExit(pid, 120.0);
     if (status < 0) {
         kill(pid, SIGKILL);

@@ -115,10 +115,10 @@ Attempt runAttempt(const char* name, int signal) {
     }
     const std::size_t homed_at = readFile(emulator_log).size();
     HeartbeatCapture capture;
-    const pid_t master =
-        spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--drives", drives,
-               "--config", config, "--controller", "pd", "--duration", "20"},
-              run_out);
+    const pid_t master = spawn(
+        {cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--drives", drives, "--config",
+         config, "--controller", "pd", "--duration", "20", "--subject", kBenchSubject},
+        run_out);
     // The session's own enable, not the homing's.
     auto sessionEnabled = [homed_at](const std::string& log) {
         return log.size() > homed_at && bothEnabled(log.substr(homed_at));

@@ -127,7 +127,7 @@ class GuestOneMaster : public ::testing::Test {
         return spawnAt(priority,
                        {cliPath(), "run", "--backend", backend, "--realtime", "--drives",
                         files.drives, "--config", files.config, "--controller", "pd", "--duration",
-                        std::to_string(duration)},
+                        std::to_string(duration), "--subject", kBenchSubject},
                        out(name));
     }
     std::string out(const std::string& name) const { return dir + "/one-master-" + name + ".out"; }

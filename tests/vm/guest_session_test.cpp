@@ -190,12 +190,20 @@ SocketSession runOverSocketCan(double duration, const Faults& faults = {}) {
             std::make_unique<Epos2Emulator>(*drive_buses[j], static_cast<int>(node), j, emulated);
     }
     SocketCanBus master_bus(kInterface);
-    CanExo exo(master_bus, drives, dt);
     {
+        // Homed by a master of its own whose watch of the drives tolerates the emulated CPU's
+        // stalls (the unpaced homing loop is not what these tests are about; tests/hal's homing
+        // tests are): the drives keep their home, and the session's set-up writes its own watch.
+        DriveConfig tolerant = drives;
+        tolerant.missing_tpdo_cycles = 250;
+        tolerant.heartbeat_consumer_timeout_ms = 2000;
+        tolerant.master_heartbeat_timeout_ms = 2000;
+        CanExo homer(master_bus, tolerant, dt);
         DriveThread homing({drive[0].get(), drive[1].get()},
                            {drive_buses[0].get(), drive_buses[1].get()});
-        test::homeDrives(exo);
+        test::homeDrives(homer);
     }
+    CanExo exo(master_bus, drives, dt);
     SocketSession out;
     if (::testing::Test::HasFatalFailure()) return out;
     // The drives count SYNCs since their power-on (the homing's too): the session's step k is
