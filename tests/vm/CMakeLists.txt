@@ -18,5 +18,8 @@ add_test(NAME vm.socketcan_on_real_kernel
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vm_test.sh $<TARGET_FILE:exorehab_vm_guest_tests>
           ${CMAKE_CURRENT_BINARY_DIR}/vm-log --with $<TARGET_FILE:exorehab-cli>)
 # The process tests home their bench's drives first (a `run --home`, about 20 s on the emulated
-# CPU, once per drive emulator): the guest's timeout (run_vm_test.sh) is 420 s.
-set_tests_properties(vm.socketcan_on_real_kernel PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 480)
+# CPU, once per drive emulator): the guest's timeout (run_vm_test.sh) is 420 s. Alone: the guest's
+# one emulated CPU keeps its 4 ms sessions only with a host core of its own (next to `ctest -j2`'s
+# other tests a session missed 99 % of its deadlines).
+set_tests_properties(vm.socketcan_on_real_kernel PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 480
+  RUN_SERIAL TRUE)
