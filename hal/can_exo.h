@@ -106,6 +106,7 @@ class CanExo final : public ExoHardware {
         std::int32_t reference_counts = 0;
         bool have_index = false;
         std::int32_t index_counts = 0;
+        int attained_samples = 0;  // the homing joint's TPDOs saying "attained" so far (to 2)
     };
     void prepareHoming(int joint);
     // Commissioning: which drives the next activate() enables (the direction check probes one
@@ -160,6 +161,9 @@ class CanExo final : public ExoHardware {
         cia402::Driver driver = cia402::Driver(0.5);  // enable_timeout_s at configure()
     };
 
+    // The homing joint's TPDOs saying "attained" whose counts may be the drive's re-zero.
+    static constexpr int kRezeroSamples = 2;
+
     void requireOnlyMaster();
     void configureDrives();
     void primeFeedback();
@@ -195,6 +199,7 @@ class CanExo final : public ExoHardware {
     HardwareFault fault_;
     double epoch_ = 0.0;                  // s, bus clock at the last configure()
     double now_ = 0.0;                    // s, bus clock: the time of the current (last) sample
+    double sync_queued_at_ = 0.0;         // s, bus clock just before this cycle's SYNC was sent
     bool first_cycle_ = true;             // the next read() restarts the TPDO-silence clocks
     bool heartbeat_on_ = false;           // from activate() to the next configure()
     bool heartbeat_started_ = false;      // the first cycle after activate() sends one at once

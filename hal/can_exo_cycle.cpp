@@ -105,11 +105,20 @@ void CanExo::decodeFeedback(int joint, const CanFrame& f) noexcept {
     std::uint32_t values[canopen::PdoMapping::kMaxEntries];
     const bool compact = config_.pdo_layout == PdoLayout::Compact;
     const canopen::PdoMapping& tpdo1 = compact ? epos2::kTpdo1CompactMapping : epos2::kTpdo1Mapping;
+    // A synchronous TPDO that answered an earlier SYNC, late for its cycle, is not this cycle's:
+    // taken for it, it would leave the joint a period behind the other from then on. Stamped
+    // before this SYNC was sent, it is one. The emulated clock jumps to the period's start as
+    // the SYNC is sent: after a cycle that missed the joint's TPDO, one stamped before this
+    // cycle's time is the late one too (on SocketCAN a fresh one may be, when the loop was held
+    // between the send and its clock).
+    const bool stale =
+        f.timestamp < sync_queued_at_ || (c.missing_cycles > 0 && f.timestamp < now_);
     if (f.id == canopen::tpdoId(0, node)) {
         if (!tpdo1.decode(f, values)) {
             AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
+        if (stale) return;
         c.statusword = static_cast<std::uint16_t>(values[0]);
         c.position = canopen::asSigned(values[1], 32);
         c.got_status_position = true;
@@ -123,6 +132,7 @@ void CanExo::decodeFeedback(int joint, const CanFrame& f) noexcept {
             AtomicCanCounters::add(counters_.wrong_length);
             return;
         }
+        if (stale) return;
         c.velocity = canopen::asSigned(values[0], 32);
         c.current = static_cast<std::int16_t>(canopen::asSigned(values[1], 16));
         c.got_velocity_current = true;
@@ -194,10 +204,13 @@ void CanExo::supervise(HardwareReading& out) noexcept {
         const double q = d.jointAngle(c.position);
         // The step allowed grows with the time since the last position (a stalled loop).
         const double periods = c.have_position ? std::max(1.0, (now_ - c.last_q_time) / dt_) : 1.0;
-        // Homing attained: the drive's zero moved to its home, the counts with it.
+        // Homing attained: the drive's zero moved to its home, the counts with it. The drive
+        // sets the bit and moves its zero as it finds the home; a TPDO sampled between the two
+        // says attained in the old counts (the emulated EPOS2 does, homing where it is, method
+        // 35), so the first two TPDOs that say attained are not taken for motion.
         const bool rezeroed = j == homing_joint_ && c.got_status_position &&
                               (c.statusword & epos2::kStatusHomingAttained) != 0 &&
-                              !homing_.have_index;
+                              homing_.attained_samples < kRezeroSamples;
         if (j == homing_joint_ && c.got_status_position && c.have_position) {
             followHoming(j, c.last_counts);
         }
@@ -267,143 +280,6 @@ void CanExo::estimateVelocity(int joint, double q) noexcept {
     c.velocity_estimate += alpha * (raw - c.velocity_estimate);
 }
 
-void CanExo::stepSequences() noexcept {
-    if (state_ != HardwareState::Active) return;
-    for (int j = 0; j < kJoints; ++j) {
-        Channel& c = channels_[j];
-        const DriveJointConfig& d = config_.joints[j];
-        switch (c.phase) {
-            case Phase::Enabling: {
-                if (!c.status_since_start) break;  // no statusword of this cycle yet
-                const std::uint16_t cw = c.driver.update(c.statusword, now_);
-                if (c.driver.reached()) {
-                    c.phase = Phase::Holding;
-                    c.phase_since = now_;
-                } else if (c.driver.timedOut()) {
-                    trip(FaultCode::DriveFault, j, c.statusword,
-                         "drive %s (node %d): not enabled within %.0f ms (still '%s', statusword "
-                         "0x%04X)",
-                         kJointNames[j], d.node_id, config_.enable_timeout_s * 1e3,
-                         cia402::stateName(c.driver.stuckIn()), c.statusword);
-                    return;
-                } else {
-                    sendControl(j, cw, false);
-                }
-                break;
-            }
-            case Phase::Holding:
-                // The hold's current has flowed for a cycle on the engaged brake: release it.
-                sendControl(j, cia402::kEnableOperation, true);
-                c.phase = Phase::Releasing;
-                c.phase_since = now_;
-                break;
-            case Phase::Releasing:
-                if (now_ - c.phase_since >= d.brake_release_delay_s - 1e-9) {
-                    c.phase = Phase::Released;
-                    if (j == homing_joint_) {
-                        // The drive holds its position by itself: start its homing (bit 4).
-                        sendControl(j, cia402::kEnableOperation | epos2::kControlHomingStart, true);
-                        c.phase = Phase::Homing;
-                        homing_.stage = HomingProgress::Stage::Running;
-                        homing_.started_at = now_ - epoch_;
-                    }
-                }
-                break;
-            case Phase::Homing:
-                stepHoming(j);
-                if (state_ == HardwareState::Error) return;
-                break;
-            case Phase::Engaging:
-                if (now_ - c.phase_since >= d.brake_engage_delay_s - 1e-9) {
-                    c.phase = Phase::Engaged;
-                }
-                break;
-            case Phase::Off:
-            case Phase::Released:
-            case Phase::Engaged:
-            case Phase::Homed:
-                break;
-        }
-    }
-}
-
-// The drive's statusword says where its homing is; a timeout is ours.
-void CanExo::stepHoming(int joint) noexcept {
-    Channel& c = channels_[joint];
-    const DriveJointConfig& d = config_.joints[joint];
-    if ((c.statusword & epos2::kStatusHomingError) != 0) {
-        trip(FaultCode::DriveFault, joint, c.statusword,
-             "drive %s (node %d): homing error (statusword 0x%04X, method %d %s): check the "
-             "switch's wiring and the motor's direction",
-             kJointNames[joint], d.node_id, c.statusword, d.homing_method,
-             homingMethodName(d.homing_method));
-        return;
-    }
-    if ((c.statusword & epos2::kStatusHomingAttained) != 0 &&
-        (c.statusword & epos2::kStatusTargetReached) != 0) {
-        c.phase = Phase::Homed;
-        homing_.stage = HomingProgress::Stage::Attained;
-        return;
-    }
-    if (now_ - c.phase_since > d.homing_timeout_s) {
-        trip(FaultCode::DriveFault, joint, c.statusword,
-             "drive %s (node %d): homing not attained within %.0f s (statusword 0x%04X)",
-             kJointNames[joint], d.node_id, d.homing_timeout_s, c.statusword);
-    }
-}
-
-// Where the homing joint turned back last (its switch, or its stop), and its home in the same
-// counts: the TPDO that first says "attained" carries the drive's new zero, a cycle's motion
-// past the last count before it.
-void CanExo::followHoming(int joint, std::int32_t previous_counts) noexcept {
-    Channel& c = channels_[joint];
-    const double motion = static_cast<double>(c.position) - previous_counts;
-    const bool attained = (c.statusword & epos2::kStatusHomingAttained) != 0;
-    if (attained) {
-        if (!homing_.have_index) {  // the first TPDO in the drive's new counts
-            homing_.index_counts =
-                previous_counts + static_cast<std::int32_t>(c.last_motion) - c.position;
-            homing_.have_index = true;
-        }
-        return;
-    }
-    // The switch's edge as the drive leaves it (TPDO3): the reference of the switch methods.
-    constexpr std::uint16_t kSwitches = (1u << epos2::kInputFunctionNegativeLimitSwitch) |
-                                        (1u << epos2::kInputFunctionPositiveLimitSwitch);
-    const bool on_switch = (c.inputs & kSwitches) != 0;
-    if (c.homing_on_switch && !on_switch) {
-        homing_.reference_counts = c.position;
-        homing_.have_reference = true;
-        homing_.reference_is_switch = true;
-    }
-    c.homing_on_switch = on_switch;
-    // Without a switch (against a stop): where the drive turned back.
-    if (!homing_.reference_is_switch && c.last_motion != 0.0 && motion != 0.0 &&
-        (motion > 0.0) != (c.last_motion > 0.0)) {
-        homing_.reference_counts = previous_counts;
-        homing_.have_reference = true;
-    }
-    if (motion != 0.0) c.last_motion = motion;
-}
-
-BrakeState CanExo::brakeState() const noexcept {
-    bool all_released = true;
-    bool any_engaging = false;
-    bool any_releasing = false;
-    for (const Channel& c : channels_) {
-        if (!c.in_use) continue;
-        all_released = all_released && (c.phase == Phase::Released || c.phase == Phase::Homing ||
-                                        c.phase == Phase::Homed);
-        any_engaging = any_engaging || c.phase == Phase::Engaging;
-        any_releasing = any_releasing || c.phase == Phase::Releasing || c.phase == Phase::Holding ||
-                        c.phase == Phase::Enabling;
-    }
-    if (all_released) return BrakeState::Released;
-    if (any_engaging) return BrakeState::Engaging;
-    if (any_releasing) return BrakeState::Releasing;
-    return BrakeState::Engaged;
-}
-
 // While enabled, and after a fault found then (the loop still cycles: the master lives).
 // Due every master_heartbeat_ms of the bus clock, with half a control period of slack
 // so that a cycle a hair early does not push it a whole period later; after a stall the
@@ -425,6 +301,7 @@ HwStatus CanExo::read(HardwareReading& out) noexcept {
     // The SYNC first: the cycle's time is when it left (on the emulated bench the clock
     // moves to the period's start as it is sent, as a paced loop wakes there). One time for
     // the whole cycle: the frames this cycle brings in are newer than it.
+    sync_queued_at_ = clock_.now();
     const bool sync_sent = checkSend(transmit(canopen::makeSyncFrame()));
     now_ = clock_.now();
     // The grace for the TPDOs starts with the first SYNC after configure() and again
