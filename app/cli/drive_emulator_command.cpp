@@ -1,7 +1,8 @@
 // `drive-emulator`: the two emulated EPOS2 drives and the simulated plant on a SocketCAN
 // interface, in real time on their own clock, as a process of their own: a bench
 // stand-in that `run --backend can:IFACE --realtime` (or the GUI) drives end to end, on
-// vcan as against the real bench. Ends cleanly on SIGINT or SIGTERM.
+// vcan as against the real bench. Ends cleanly on SIGINT or SIGTERM; SIGUSR1 power-cycles
+// one drive (--power-cycle-on-signal).
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -30,10 +31,14 @@ struct DriveEmulatorOptions {
     std::vector<double> power_on_posture;  // rad, shoulder and elbow (empty: the default)
     double processing_time_us = -1.0;      // < 0: the device's default
     bool realtime = false;
+    std::string power_cycle_joint = "elbow";  // the drive SIGUSR1 power-cycles
 };
 
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
+std::atomic<bool> g_power_cycle{false};
+
+extern "C" void onPowerCycleSignal(int) { g_power_cycle.store(true, std::memory_order_relaxed); }
 
 extern "C" void onStopSignal(int signal) {
     g_signal.store(signal, std::memory_order_relaxed);
@@ -47,6 +52,11 @@ void installStopHandlers() {
     action.sa_flags = 0;  // no SA_RESTART: the wait ends at once
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+    struct sigaction cycle {};
+    cycle.sa_handler = onPowerCycleSignal;
+    sigemptyset(&cycle.sa_mask);
+    cycle.sa_flags = 0;
+    sigaction(SIGUSR1, &cycle, nullptr);
 }
 
 std::string interfaceOf(const std::string& bus) {
@@ -116,8 +126,9 @@ void runDriveEmulator(const DriveEmulatorOptions& o) {
         device.power_on_posture[1]);
     log.comment("times: CLOCK_MONOTONIC seconds; torque: N m at the joints; %s", realtime.c_str());
     g_stop = false;
+    g_power_cycle = false;
     installStopHandlers();
-    bench.serve(g_stop, &log);
+    bench.serve(g_stop, &log, &g_power_cycle, o.power_cycle_joint == "shoulder" ? 0 : 1);
     log.comment("stopped by signal %d", g_signal.load());
 }
 
@@ -150,6 +161,11 @@ void addDriveEmulatorCommand(CLI::App& app) {
                     "the drives' SYNC-to-TPDO processing time (us; default 150)");
     cmd->add_flag("--realtime", o->realtime,
                   "SCHED_FIFO (priority 70, under the master's) and mlockall when permitted");
+    cmd->add_option("--power-cycle-on-signal", o->power_cycle_joint,
+                    "shoulder|elbow: the drive whose supply SIGUSR1 cuts and restores (it boots "
+                    "again at 0 counts, its home lost), as a pulled plug on the bench")
+        ->check(CLI::IsMember({"shoulder", "elbow"}))
+        ->capture_default_str();
     cmd->callback([o] { runDriveEmulator(*o); });
 }
 

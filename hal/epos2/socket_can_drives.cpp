@@ -34,7 +34,8 @@ Vec2 SocketCanDrives::plantTorque() const noexcept {
     return torque;
 }
 
-void SocketCanDrives::serve(const std::atomic<bool>& stop, EmulatorLog* log) {
+void SocketCanDrives::serve(const std::atomic<bool>& stop, EmulatorLog* log,
+                            std::atomic<bool>* power_cycle, int power_cycle_joint) {
     for (auto& drive : drives_) drive->setObserver(log);
     std::array<pollfd, kJoints> fds{};
     for (int j = 0; j < kJoints; ++j) fds[j] = {buses_[j]->fileDescriptor(), POLLIN, 0};
@@ -48,6 +49,13 @@ void SocketCanDrives::serve(const std::atomic<bool>& stop, EmulatorLog* log) {
         const long ns = wait <= 0.0 ? 0 : static_cast<long>(wait * 1e9);
         const timespec tick{0, ns};
         ppoll(fds.data(), fds.size(), &tick, nullptr);
+        if (power_cycle != nullptr && power_cycle->exchange(false)) {
+            if (log != nullptr) {
+                log->comment("power cycle of node %d (its supply cut and restored)",
+                             drives_[power_cycle_joint]->nodeId());
+            }
+            drives_[power_cycle_joint]->inject(EmulatedFault::PowerCycle);
+        }
         for (auto& drive : drives_) drive->serviceAll();
         if (log != nullptr) log->noteTorque(plantTorque(), systemMonotonicClock().now());
     }

@@ -32,8 +32,11 @@ class SocketCanDrives {
                     const EmulatedDevice& device, const DriveConfig& drives);
 
     // Serves the drives until `stop` is set (a signal handler may set it); every state
-    // change, master heartbeat and the plant's torque go to `log` when given.
-    void serve(const std::atomic<bool>& stop, EmulatorLog* log);
+    // change, master heartbeat and the plant's torque go to `log` when given. Each time
+    // `power_cycle` is set (a signal handler may set it) the drive of `power_cycle_joint`
+    // loses its supply and boots again (EmulatedFault::PowerCycle), and the flag is cleared.
+    void serve(const std::atomic<bool>& stop, EmulatorLog* log,
+               std::atomic<bool>* power_cycle = nullptr, int power_cycle_joint = 1);
 
     Epos2Emulator& drive(int joint) noexcept { return *drives_[joint]; }
     const EmulatedPlant& plant() const noexcept { return plant_; }

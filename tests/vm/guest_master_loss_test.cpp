@@ -254,5 +254,89 @@ TEST(GuestMasterLoss, AStoppedSessionProcessLeavesTheDrivesStoppedByThemselves) 
     runCase("stop", SIGSTOP);
 }
 
+// The elbow's drive loses its supply 2 s into a session over SocketCAN (SIGUSR1 to the
+// drive-emulator process: its power cycle, a boot-up message, its position back to 0 and
+// its home lost): the session ends in the safe state, saying which drive restarted and that
+// the device must be homed again. One attempt per fresh emulator, at most four (a session
+// the emulated machine's stalls ended before the signal proves nothing).
+// verifies: RC-49
+TEST(GuestMasterLoss, APowerCycledDriveEndsTheSessionInTheSafeStateWithTheReason) {
+    const std::string dir = "/tmp";
+    std::string why;
+    for (int attempt = 1; attempt <= 4; ++attempt) {
+        const BenchFiles bench = writeBenchFiles(dir, "power-cycle");
+        const std::string emulator_log = dir + "/emulator-power-cycle.log";
+        const std::string run_out = dir + "/run-power-cycle.out";
+        std::vector<std::string> emulator_args = {
+            cliPath(),  "drive-emulator", "--bus",      "can:vcan0",
+            "--drives", bench.drives,     "--log",      emulator_log,
+            "--config", bench.config,     "--realtime", "--power-cycle-on-signal",
+            "elbow"};
+        for (const std::string& arg : powerOnArgs()) emulator_args.push_back(arg);
+        const pid_t emulator = spawn(emulator_args, dir + "/emulator-power-cycle.out");
+        const auto stopEmulator = [&] {
+            kill(emulator, SIGTERM);
+            if (waitExit(emulator, 10.0) < 0) {
+                kill(emulator, SIGKILL);
+                waitExit(emulator, 10.0);
+            }
+        };
+        if (!waitForLog(emulator_log, 30.0, [](const std::string& log) {
+                return log.find("# times:") != std::string::npos;
+            })) {
+            why =
+                "the drive emulator did not start: " + readFile(dir + "/emulator-power-cycle.out");
+            stopEmulator();
+            continue;
+        }
+        std::string homing;
+        if (!homeBench(dir, "power-cycle", homing)) {
+            why = "the bench's homing failed: " + homing;
+            stopEmulator();
+            continue;
+        }
+        const std::size_t homed_at = readFile(emulator_log).size();
+        const pid_t master =
+            spawn({cliPath(), "run", "--backend", "can:vcan0", "--realtime", "--drives",
+                   bench.drives, "--config", bench.config, "--controller", "pd", "--duration", "20",
+                   "--subject", kBenchSubject},
+                  run_out);
+        auto sessionEnabled = [homed_at](const std::string& log) {
+            return log.size() > homed_at && bothEnabled(log.substr(homed_at));
+        };
+        const bool enabled = waitForLog(emulator_log, 60.0,
+                                        [&](const std::string& log) {
+                                            return sessionEnabled(log) || hasExited(master);
+                                        }) &&
+                             sessionEnabled(readFile(emulator_log));
+        if (enabled) sleepFor(2.0);
+        const bool running = enabled && !hasExited(master);
+        if (running) kill(emulator, SIGUSR1);
+        const int status = waitExit(master, 30.0);
+        if (status < 0) {
+            kill(master, SIGKILL);
+            waitExit(master, 10.0);
+        }
+        const std::string output = readFile(run_out);
+        const std::string log = readFile(emulator_log);
+        stopEmulator();
+        if (!running) {
+            why = "the session was not running 2 s after its enable: " + output;
+            std::printf("[power-cycle] attempt %d: %s\n", attempt, why.c_str());
+            continue;
+        }
+        std::printf("[power-cycle] the session said:\n%s", output.c_str());
+        ASSERT_GE(status, 0) << "the session did not end within 30 s of the power cycle";
+        EXPECT_NE(log.find("# power cycle of node 2"), std::string::npos) << "not power-cycled";
+        EXPECT_NE(output.find("session aborted"), std::string::npos) << output;
+        EXPECT_NE(output.find("drive elbow (node 2) restarted (boot-up message)"),
+                  std::string::npos)
+            << output;
+        EXPECT_NE(output.find("home the device again"), std::string::npos) << output;
+        return;
+    }
+    FAIL() << "no attempt had a session running at the power cycle; the last: " << why;
+}
+
 }  // namespace
 }  // namespace exo::hal
