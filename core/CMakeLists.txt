@@ -37,6 +37,11 @@ add_library(exorehab_core STATIC
   runtime/safety_supervisor.cpp
   runtime/session_loop.cpp
   runtime/session_loop_start.cpp
+  runtime/session_loop_window.cpp
+  runtime/memory_lock.cpp
+  runtime/realtime_grant.cpp
+  runtime/loop_thread_setup.cpp
+  runtime/bare_loop.cpp
   runtime/session_runner.cpp
   runtime/log_setup.cpp
   io/app_paths.cpp

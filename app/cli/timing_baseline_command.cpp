@@ -1,14 +1,12 @@
 // `timing-baseline`: the bare loop that only sleeps to the same absolute deadlines as
-// a session, so a session's wake-up latency can be compared with what the machine
-// gives an empty loop.
+// a session (core/runtime/bare_loop.h, the station check's too), so a session's wake-up
+// latency can be compared with what the machine gives an empty loop.
 #include <string>
 
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
-#include "core/runtime/loop_pacer.h"
-#include "core/runtime/realtime_setup.h"
-#include "core/runtime/timing_stats.h"
+#include "core/runtime/bare_loop.h"
 #include "services/session/session_json.h"
 
 namespace exo::cli {
@@ -27,37 +25,27 @@ nlohmann::json timingJson(const TimingFigures& f) {
 }
 
 void runBaseline(const BaselineOptions& o) {
-    RealtimeSetup setup = setUpRealtimeThread(o.priority);
-    // Same placement as a session's thread, for a like-for-like comparison.
-    const int cpu = pinToLastCpu();
-    setup.message += cpu >= 0 ? fmt::format("; pinned to CPU {}", cpu) : "; not pinned";
-    LoopPacer pacer(o.period, true, o.wake_spin_us * 1e-6);
-    TimingStats latency, period;
-    std::uint64_t overruns = 0;
-    const auto cycles = static_cast<std::uint64_t>(o.duration / o.period);
-    pacer.start();
-    double last = 0.0;
-    for (std::uint64_t k = 0; k < cycles; ++k) {
-        const WakeUp w = pacer.waitNextCycle();
-        latency.add((w.woke - w.deadline) * 1e6);
-        if (k > 0) period.add((w.woke - last) * 1e6);
-        last = w.woke;
-        if (w.overrun) overruns += static_cast<std::uint64_t>(1 + w.skipped);
-    }
-    const TimingFigures l = latency.figures();
-    const TimingFigures p = period.figures();
+    BareLoopOptions bare;
+    bare.duration = o.duration;
+    bare.period = o.period;
+    bare.wake_spin_us = o.wake_spin_us;
+    bare.priority = o.priority;
+    const BareLoopResult r = runBareLoop(bare);  // the station check's loop, one copy
+    const TimingFigures& l = r.wakeup_latency_us;
+    const TimingFigures& p = r.period_us;
     fmt::print(
         "bare loop, {} cycles of {:.0f} us ({}): wake-up latency mean {:.1f} us, p99 {:.1f} "
         "us, max {:.1f} us; period p99 {:.1f} us, max {:.1f} us; overruns {}\n",
-        cycles, o.period * 1e6, setup.message, l.mean, l.p99, l.max, p.p99, p.max, overruns);
+        r.cycles, o.period * 1e6, r.setup.text(), l.mean, l.p99, l.max, p.p99, p.max, r.overruns);
     if (!o.json_path.empty()) {
         nlohmann::json j;
         j["command"] = "timing-baseline";
-        j["realtime_setup"] = setup.message;
-        j["cycles"] = cycles;
+        j["realtime_setup"] = r.setup.text();
+        j["cycles"] = r.cycles;
         j["timing"] = {{"period_us", timingJson(p)},
                        {"wakeup_latency_us", timingJson(l)},
-                       {"overruns", overruns}};
+                       {"overruns", r.overruns},
+                       {"longest_gap_ms", r.gaps.longest_gap_s * 1e3}};
         services::writeJsonFile(o.json_path, j);
     }
 }

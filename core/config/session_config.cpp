@@ -51,10 +51,10 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
                    "with the smooth stop), 'safety.stall_warning' (s, default 0.005) and "
                    "'safety.max_missed_share' (default 0.2 of the deadlines in any 1 s)");
         }
-        f.allowOnly(
-            n, k,
-            {"position_margin", "velocity_limit", "tracking_error_limit", "saturation_cycles_limit",
-             "stall_warning", "max_control_gap", "max_missed_share", "watchdog_timeout"});
+        f.allowOnly(n, k,
+                    {"position_margin", "velocity_limit", "tracking_error_limit",
+                     "saturation_cycles_limit", "stall_warning", "max_control_gap",
+                     "max_missed_share", "watchdog_timeout", "window_silence"});
         f.read(n, k, "position_margin", s.position_margin);
         f.read(n, k, "velocity_limit", s.velocity_limit);
         f.read(n, k, "tracking_error_limit", s.tracking_error_limit);
@@ -65,6 +65,7 @@ void applySessionConfig(const YAML::Node& root, const std::string& source, Sessi
         f.read(n, k, "max_control_gap", s.max_control_gap);
         f.read(n, k, "max_missed_share", s.max_missed_share);
         f.read(n, k, "watchdog_timeout", s.watchdog_timeout);
+        f.read(n, k, "window_silence", s.window_silence);
     }
     try {
         params.validate();

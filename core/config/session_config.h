@@ -7,7 +7,7 @@
 //             hold_error_ok, realtime_priority, telemetry_capacity, event_capacity}
 //   safety:  {position_margin, velocity_limit: [.., ..], tracking_error_limit,
 //             saturation_cycles_limit, stall_warning, max_control_gap, max_missed_share,
-//             watchdog_timeout}
+//             watchdog_timeout, window_silence}
 // A config that still has safety.max_consecutive_overruns is refused, naming its successor.
 // The range of motion comes from the plant's joint limits (or the subject's record).
 #include <string>

@@ -6,6 +6,8 @@
 // The two stops are latched flags, not queued messages: a full queue cannot drop them, and
 // the loop reads the emergency stop before it enables the drives and first in every cycle.
 // Pause and resume are queued (64 at most; post() says when one was refused).
+// The application window's beat is its own counter, apart from the service's heartbeat: the
+// GUI thread beats it while a session runs, and the loop watches it once the GUI armed it.
 #include <atomic>
 #include <cstdint>
 
@@ -32,6 +34,9 @@ class CommandMailbox {
         }
     }
     void heartbeat() noexcept { heartbeats_.fetch_add(1, std::memory_order_relaxed); }
+    // The GUI: arms the window's watch (before the session starts), then beats it.
+    void armWindowWatch() noexcept { window_watched_.store(true, std::memory_order_release); }
+    void windowBeat() noexcept { window_beats_.fetch_add(1, std::memory_order_relaxed); }
 
     // Real-time side (one consumer). The emergency stop stays latched once set.
     bool emergencyStopRequested() const noexcept {
@@ -43,6 +48,10 @@ class CommandMailbox {
     std::uint64_t heartbeats() const noexcept {
         return heartbeats_.load(std::memory_order_relaxed);
     }
+    bool windowWatched() const noexcept { return window_watched_.load(std::memory_order_acquire); }
+    std::uint64_t windowBeats() const noexcept {
+        return window_beats_.load(std::memory_order_relaxed);
+    }
 
   private:
     // Fixed capacity: storage inside the object, nothing allocated after construction.
@@ -50,6 +59,8 @@ class CommandMailbox {
     std::atomic<bool> emergency_stop_{false};
     std::atomic<bool> stop_{false};
     std::atomic<std::uint64_t> heartbeats_{0};
+    std::atomic<bool> window_watched_{false};
+    std::atomic<std::uint64_t> window_beats_{0};
 };
 
 }  // namespace exo

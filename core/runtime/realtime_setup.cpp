@@ -50,16 +50,4 @@ bool keepOffLastCpu() noexcept {
     return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
 }
 
-RealtimeSetup setUpRealtimeThread(int priority) {
-    RealtimeSetup r;
-    std::string lock_error, fifo_error;
-    r.memory_locked = lockProcessMemory(lock_error);
-    r.fifo_scheduling = useFifoScheduling(priority, fifo_error);
-    r.message = fmt::format(
-        "real-time thread: memory {}, scheduling {}",
-        r.memory_locked ? "locked" : "NOT locked (" + lock_error + ")",
-        r.fifo_scheduling ? fmt::format("SCHED_FIFO {}", priority) : "normal (" + fifo_error + ")");
-    return r;
-}
-
 }  // namespace exo

@@ -1,16 +1,13 @@
 #pragma once
-// Real-time privileges for the session thread, where the process may have them.
+// Real-time privileges for a thread, where the process may have them. A paced loop takes
+// them through loop_thread_setup.h (within what this login is granted, its own memory
+// locked); these are the pieces.
 #include <string>
 
 namespace exo {
 
-struct RealtimeSetup {
-    bool memory_locked = false;
-    bool fifo_scheduling = false;
-    std::string message;  // one line for the log: what was and was not granted
-};
-
-// mlockall(MCL_CURRENT | MCL_FUTURE) for the process.
+// mlockall(MCL_CURRENT | MCL_FUTURE) for the whole process: only for a process that is
+// nothing but its loop (drive-emulator). A session locks its own memory (memory_lock.h).
 bool lockProcessMemory(std::string& why_not);
 // SCHED_FIFO at `priority` for the calling thread.
 bool useFifoScheduling(int priority, std::string& why_not);
@@ -22,7 +19,5 @@ int pinToLastCpu() noexcept;
 // loop for that core. Call it first thing in main(). Returns false (and changes nothing)
 // on a single-CPU machine or when refused.
 bool keepOffLastCpu() noexcept;
-// Both, with one log line that says what happened.
-RealtimeSetup setUpRealtimeThread(int priority);
 
 }  // namespace exo

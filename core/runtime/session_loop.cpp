@@ -242,6 +242,8 @@ bool SessionLoop::cycle() noexcept {
         pacer_.start();
         last_heartbeats_ = commands_.heartbeats();
         last_heartbeat_at_ = monotonicSeconds();
+        last_window_beats_ = commands_.windowBeats();
+        last_window_beat_at_ = last_heartbeat_at_;
     }
     const WakeUp wake = pacer_.waitNextCycle();
     if (cycle_ > 0) period_stats_.add((wake.woke - last_wake_) * 1e6);
@@ -270,6 +272,7 @@ bool SessionLoop::cycle() noexcept {
         }
     }
     if (!finished()) handleCommands(t);
+    if (!finished()) watchWindow(t, wake.woke);
     if (rate_lost && !finished()) {
         abort(makeEvent(t, EventCode::MissedDeadlines, -1, timing_.missedShare(),
                         params_.safety.max_missed_share,

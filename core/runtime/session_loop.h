@@ -112,6 +112,10 @@ class SessionLoop {
 
     SessionState state() const noexcept { return state_.load(std::memory_order_acquire); }
     bool finished() const noexcept;
+    // The rings' storage, which the loop's thread locks in memory (memory_lock.h).
+    std::array<MemoryRegion, 2> ringStorage() const noexcept {
+        return {telemetry_.storage(), events_.storage()};
+    }
     // Valid once finished() (read from the application thread after join).
     SessionResult result() const;
 
@@ -137,6 +141,9 @@ class SessionLoop {
     // At rest after the hold time: the brakes engaged first, then the current off.
     void finishAtRest(const HardwareReading& reading, double t) noexcept;
     bool abortIfEmergencyStop(double t) noexcept;
+    // The application window's watch (session_loop_window.cpp): when the GUI armed it, its
+    // silence past safety.window_silence makes the smooth stop, ending ended_early.
+    void watchWindow(double t, double woke) noexcept;
     void checkStartPosture(const HardwareReading& reading) const;
     // Grades the gap before this cycle's torque command; false when it must not be written.
     bool superviseControlGap(double t) noexcept;
@@ -201,6 +208,8 @@ class SessionLoop {
     SessionEvent fault_event_;
     std::uint64_t last_heartbeats_ = 0;
     double last_heartbeat_at_ = 0.0;  // monotonic s: the watchdog measures time, not cycles
+    std::uint64_t last_window_beats_ = 0;
+    double last_window_beat_at_ = 0.0;  // monotonic s
     bool nan_injected_ = false;
     double rest_reached_at_ = -1.0;
     bool aborted_ = false;

@@ -48,6 +48,11 @@ void SafetyLimits::validate() const {
             max_missed_share));
     }
     requirePositive(watchdog_timeout, "safety.watchdog_timeout");
+    // The GUI beats every 100 ms: a shorter silence would stop sessions on one late beat.
+    if (!std::isfinite(window_silence) || window_silence < 0.3) {
+        throw std::invalid_argument(fmt::format(
+            "safety.window_silence must be at least 0.3 s, e.g. 1.0 (got {})", window_silence));
+    }
 }
 
 void SessionParams::validate() const {

@@ -27,6 +27,9 @@ struct SafetyLimits {
     double max_missed_share = 0.2;   // of the deadlines in any 1 s window
     double watchdog_timeout = 0.5;   // s without a heartbeat from the non-RT side
     bool watchdog_enabled = false;   // on for paced (real-time) sessions
+    // s of silence from the application window (the GUI thread's beat, when the GUI armed
+    // the watch) before the smooth stop; the CLI has no window and arms nothing.
+    double window_silence = 1.0;
 
     void validate() const;
 };

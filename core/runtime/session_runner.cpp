@@ -4,49 +4,86 @@
 
 #include <fmt/format.h>
 
-#include "core/runtime/realtime_setup.h"
+#include "core/runtime/memory_lock.h"
 
 namespace exo {
+namespace {
+
+double mb(std::size_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
+
+}  // namespace
 
 SessionRunner::SessionRunner(SessionLoop& loop, const SessionParams& params)
     : loop_(loop), params_(params) {}
 
-SessionRunner::~SessionRunner() { join(); }
+SessionRunner::~SessionRunner() {
+    release(Go::Quit);  // a thread still waiting for its go ends without a cycle
+    join();
+}
+
+void SessionRunner::release(Go go) {
+    {
+        const std::lock_guard<std::mutex> hold(mutex_);
+        if (go_ == Go::Waiting) go_ = go;
+    }
+    changed_.notify_all();
+}
 
 void SessionRunner::start() {
+    if (params_.realtime) {
+        startPaced();
+        return;
+    }
     loop_.prepare();
-    if (params_.realtime) {
-        std::string why_not;
-        const bool locked = lockProcessMemory(why_not);
-        realtime_report_ = locked ? "memory locked" : "memory NOT locked: " + why_not;
-    } else {
-        realtime_report_ = "free-running (not paced): no real-time privileges requested";
-    }
-    thread_ = std::thread([this] {
-        if (params_.realtime) {
-            std::string why_not;
-            // The thread sets its own policy before its first cycle; nothing is logged here.
-            if (!useFifoScheduling(params_.realtime_priority, why_not)) {
-                fifo_refused_ = why_not;
-            }
-            pinned_cpu_ = pinToLastCpu();
-        }
-        started_.store(true, std::memory_order_release);
-        loop_.run();
-    });
-    while (!started_.load(std::memory_order_acquire)) std::this_thread::yield();
-    if (params_.realtime) {
-        realtime_report_ += fifo_refused_.empty()
-                                ? fmt::format("; SCHED_FIFO priority {}", params_.realtime_priority)
-                                : "; normal scheduling: " + fifo_refused_;
-        realtime_report_ += pinned_cpu_ >= 0 ? fmt::format("; pinned to CPU {}", pinned_cpu_)
-                                             : std::string("; not pinned");
-    }
+    realtime_report_ = "free-running (not paced): no real-time privileges requested";
+    thread_ = std::thread([this] { loop_.run(); });
     spdlog::info("session thread: {}", realtime_report_);
 }
 
+void SessionRunner::startPaced() {
+    const ProcessMemory before = processMemory();
+    thread_ = std::thread([this] {
+        MemoryLock lock;  // held until the loop ends
+        const auto rings = loop_.ringStorage();
+        LoopThreadSetup setup = setUpLoopThread(params_.realtime_priority, rings, lock);
+        std::unique_lock<std::mutex> hold(mutex_);
+        setup_ = std::move(setup);
+        set_up_ = true;
+        changed_.notify_all();
+        changed_.wait(hold, [this] { return go_ != Go::Waiting; });
+        const bool run = go_ == Go::Run;
+        hold.unlock();
+        if (run) loop_.run();
+    });
+    {
+        std::unique_lock<std::mutex> hold(mutex_);
+        changed_.wait(hold, [this] { return set_up_; });
+    }
+    realtime_report_ = setup_.text();
+    const ProcessMemory locked = processMemory();
+    spdlog::info(
+        "session thread: {}; process memory before the session: {:.1f} MB resident, {:.1f} MB "
+        "locked; after the loop's set-up: {:.1f} MB resident, {:.1f} MB locked",
+        realtime_report_, mb(before.resident), mb(before.locked), mb(locked.resident),
+        mb(locked.locked));
+    try {
+        loop_.prepare();
+    } catch (...) {
+        release(Go::Quit);
+        join();
+        throw;
+    }
+    release(Go::Run);
+}
+
 void SessionRunner::join() {
-    if (thread_.joinable()) thread_.join();
+    if (!thread_.joinable()) return;
+    thread_.join();
+    if (params_.realtime) {
+        const ProcessMemory after = processMemory();
+        spdlog::info("session thread ended: {:.1f} MB resident, {:.1f} MB locked",
+                     mb(after.resident), mb(after.locked));
+    }
 }
 
 }  // namespace exo

@@ -66,6 +66,8 @@ const char* toString(EventCode code) noexcept {
             return "control_gap";
         case EventCode::MissedDeadlines:
             return "missed_deadlines";
+        case EventCode::WindowSilent:
+            return "window_silent";
         case EventCode::TelemetryDropped:
             return "telemetry_dropped";
         case EventCode::WriteFailed:

@@ -90,6 +90,9 @@ enum class EventCode : std::uint16_t {
     ControlStall,     // a warning: values = {gap, stall_warning} s
     ControlGap,       // a gap over max_control_gap: the smooth stop, or the safe state
     MissedDeadlines,  // too many deadlines missed in a 1 s window: the safe state
+    // The application window did not beat for safety.window_silence: the smooth stop,
+    // ended early. values = {silence, limit} s
+    WindowSilent,
     // Recorder / persistence
     TelemetryDropped = 200,
     WriteFailed,

@@ -115,3 +115,5 @@ safety:
                                 # heartbeat timeout minus one heartbeat period (drives.yaml)
   max_missed_share: 0.2         # more deadlines missed in any 1 s window: the safe state
   watchdog_timeout: 0.5         # s without a heartbeat from the application (paced sessions)
+  window_silence: 1.0           # s the GUI's window may stop responding before the smooth
+                                # stop (ended early); the CLI has no window to watch

@@ -16,6 +16,11 @@ class SessionControl {
     bool resume() noexcept { return mailbox_.post(SessionCommand::Resume); }
     bool stop() noexcept { return mailbox_.post(SessionCommand::Stop); }
     bool emergencyStop() noexcept { return mailbox_.post(SessionCommand::EmergencyStop); }
+    // The application window's watch (the GUI only): armed before the session starts, then
+    // beaten by the GUI thread while it runs; its silence past safety.window_silence ends the
+    // session early with the smooth stop. The CLI arms nothing.
+    void watchWindow() noexcept { mailbox_.armWindowWatch(); }
+    void beat() noexcept { mailbox_.windowBeat(); }
 
     // The loop's state, refreshed by the service at its drain rate.
     SessionState state() const noexcept { return state_.load(std::memory_order_acquire); }

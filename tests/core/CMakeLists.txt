@@ -35,6 +35,8 @@ add_executable(exorehab_runtime_tests
   runtime/test_session_estop.cpp
   runtime/test_safety_supervisor.cpp
   runtime/test_session_loop.cpp
+  runtime/test_session_window.cpp
+  runtime/test_memory_lock.cpp
 )
 target_link_libraries(exorehab_runtime_tests PRIVATE exorehab_hal exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_runtime_tests PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")
