@@ -12,6 +12,7 @@ add_library(exorehab_db STATIC
   statement.cpp
   migrations.cpp
   commissioning_repository.cpp
+  station_check_repository.cpp
   database.cpp
   subject_repository.cpp
   exercise_repository.cpp

@@ -8,6 +8,7 @@
 #include "db/impedance_reason_schema.h"
 #include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
+#include "db/station_check_repository.h"
 #include "db/transaction.h"
 
 namespace exo::db {
@@ -186,6 +187,9 @@ const Migration kMigrations[] = {
      addNotFittedReasonCode},  // db/impedance_reason_schema.cpp
     {10, "the stations' device commissioning records",
      addCommissioning},  // db/commissioning_repository.cpp
+    // 13, not 11: issue 27's; 11 and 12 are another branch's, landing in parallel.
+    {13, "the stations' checks before their sessions",
+     addStationChecks},  // db/station_check_repository.cpp
 };
 
 }  // namespace

@@ -8,6 +8,7 @@ add_library(exorehab_hal STATIC
   can/can_bit_timing.cpp
   can/candump_log.cpp
   can/interface_lock.cpp
+  can/can_link_info.cpp
   canopen/pdo_mapping.cpp
   canopen/sdo_protocol.cpp
   canopen/sdo_client.cpp

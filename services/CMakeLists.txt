@@ -4,6 +4,9 @@ add_subdirectory(session)
 # device/: commissioning a device with no patient attached (the direction check, the drives'
 # homing, the move to rest); part of exorehab_services, since `--home` runs it before a session.
 add_subdirectory(device)
+# station/: the station checked before the patient: the bare loop's timing, the real-time
+# set-up, the CAN interface and the drives' presence (issue 27); part of exorehab_services.
+add_subdirectory(station)
 # report/: a stored session's data for its report and plots (loaders, digest, series).
 add_subdirectory(report)
 # accounts/: roles, passwords (Argon2id), logins and lock-outs, the permission check.

@@ -34,6 +34,7 @@ target_sources(exorehab_cli_commands PRIVATE
   user_command.cpp
   audit_command.cpp
   device_command.cpp
+  station_command.cpp
 )
 target_link_libraries(exorehab_cli_commands PUBLIC exorehab_accounts exorehab_records)
 

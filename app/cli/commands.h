@@ -27,5 +27,7 @@ void addUserCommand(CLI::App& app);
 void addAuditCommand(CLI::App& app);
 // The station's device: `device home` (commissioning, no patient attached) and `device show`.
 void addDeviceCommand(CLI::App& app);
+// The station checked before the patient: `station check` (issue 27).
+void addStationCommand(CLI::App& app);
 
 }  // namespace exo::cli

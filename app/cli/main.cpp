@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     exo::cli::addUserCommand(app);
     exo::cli::addAuditCommand(app);
     exo::cli::addDeviceCommand(app);
+    exo::cli::addStationCommand(app);
     exo::cli::addAssessCommand(app);
     try {
         app.parse(argc, argv);

@@ -223,6 +223,10 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
     report.loop = loop.result();
     report.realtime_setup =
         inline_run ? "free-running on the caller's thread (not paced)" : runner.realtimeReport();
+    if (!inline_run) {
+        report.realtime_priority = runner.realtimeSetup().priority;
+        report.memory_locked = runner.realtimeSetup().memory_locked;
+    }
     const bool recording_stop = stop_sent && !report.loop.aborted;
     report.end_reason =
         recording_stop ? "stopped because recording failed" : endReason(report.loop);
@@ -248,6 +252,9 @@ nlohmann::json timingJson(const SessionReport& r) {
     nlohmann::json j = timingToJson(r.loop);
     j["wall_time_s"] = r.wall_time_s;
     j["realtime_setup"] = r.realtime_setup;
+    j["realtime_scheduling"] = r.realtime_priority > 0;  // kept with the row (issue 27)
+    j["realtime_priority"] = r.realtime_priority;
+    j["memory_locked"] = r.memory_locked;
     if (!r.can.is_null()) j["can"] = r.can;  // the session row keeps the bus's health too
     return j;
 }

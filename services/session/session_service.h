@@ -70,6 +70,10 @@ struct SessionReport {
     nlohmann::json can;  // the CAN backend's counters; null on the simulator
     double wall_time_s = 0.0;
     std::string realtime_setup;
+    // The same as data (paced sessions): SCHED_FIFO priority obtained (0: normal scheduling)
+    // and whether the loop's memory was locked; the session row's timing keeps both.
+    int realtime_priority = 0;
+    bool memory_locked = false;
     std::string end_reason;  // in plain words (English)
     db::EndCause end_cause;  // the same as data, for the GUI and the reports to word
     std::optional<CommissioningRecord> commissioning;  // --home: what the homing found

@@ -55,6 +55,60 @@ timing_baseline)
     has '"p99"' base.json
     has '"overruns"' base.json
     ;;
+# The station check (issue 27): the JSON's top-level keys, kept in the database per station.
+# verifies: RC-58
+station_check_json)
+    EXOREHAB_STATION=bench-7 "$cli" station check --duration 0.5 --json check.json \
+        --db st.sqlite >out.txt 2>err.txt || fail "station check failed: $(cat err.txt)"
+    jq -e '(.timing | has("wakeup_p99_us") and has("longest_gap_ms") and has("ok"))
+        and (.timing.ok | type == "boolean") and (.timing.wakeup_p99_us | type == "number")
+        and (.realtime | has("scheduling") and has("memory_locked"))
+        and (.realtime.scheduling == "SCHED_FIFO" or .realtime.scheduling == "SCHED_OTHER")
+        and (.can == null) and (.station == "bench-7") and (.checked_at | type == "string")' \
+        check.json >/dev/null || fail "station check JSON: $(head -c 800 check.json)"
+    has "station check of 'bench-7'" out.txt
+    has "kept for station 'bench-7'" out.txt
+    "$cli" station check --duration 0.3 --db st.sqlite >out2.txt 2>err.txt ||
+        fail "second check failed: $(cat err.txt)"
+    ;;
+# A stall injected into the check's loop (not waited for): told in plain words with the
+# figure, and the check still exits 0 (a session may still start).
+# verifies: RC-58
+station_check_stall)
+    "$cli" station check --duration 0.6 --inject stall:60@0.2 --json check.json --db st.sqlite \
+        >out.txt 2>err.txt || fail "station check failed: $(cat err.txt)"
+    jq -e '(.timing.ok == false) and (.timing.longest_gap_ms >= 60)
+        and ([.findings[].code] | index("long_gap") != null) and (.ok == false)' check.json \
+        >/dev/null || fail "stall not found: $(head -c 800 check.json)"
+    has "this station held its control loop for" out.txt
+    has "a session may end early" out.txt
+    has "found (a session may still start)" out.txt
+    ;;
+# Bad input gets a clear error, and nothing is kept.
+station_check_bad_input)
+    for args in "--duration -1" "--duration 7200" "--backend foo" "--inject stall:abc@1" \
+        "--inject stall:60"; do
+        # shellcheck disable=SC2086
+        "$cli" station check $args --db st.sqlite >out.txt 2>err.txt &&
+            fail "'$args' exited 0"
+        case $args in
+        "--duration -1") has "--duration" err.txt ;;
+        "--duration 7200") has "the check runs 0 to 3600 s" err.txt ;;
+        "--backend foo") has "the station check asks can:IFACE" err.txt ;;
+        *) has "the station check takes stall:MS@SECONDS" err.txt ;;
+        esac
+    done
+    ;;
+# The emulated bench: the drives answer, the wire's bitrate is drives.yaml's.
+# verifies: RC-58
+station_check_can_emulated)
+    "$cli" station check --duration 0.3 --backend can-emulated --json check.json --db st.sqlite \
+        >out.txt 2>err.txt || fail "station check failed: $(cat err.txt)"
+    jq -e '(.can != null) and (.can.backend == "can-emulated")
+        and ([.can.drives[].present] == [true, true]) and (.can.bitrate | type == "number")' \
+        check.json >/dev/null || fail "can part: $(head -c 1200 check.json)"
+    has "shoulder drive (node" out.txt
+    ;;
 # verifies: RC-24
 run_rom_options)
     "$cli" simulate --subject s2 --duration 2 --rom-elbow 0.46 1.2 --json sim.json >out.txt \

@@ -179,10 +179,13 @@ TEST(Migrations, EndCauseKeepsOlderSessionsAsTextAndStoresNewOnesAsCodes) {
 
 // Version 7 (issue 20) and 8 (issue 21) are written on separate branches: until both are
 // merged one of them is missing, so the numbers only have to rise from 1.
+// In order, never twice; a gap is a number another branch holds until it lands (11 and 12:
+// issue 27's station checks are 13).
 TEST(Migrations, MigrationsAreNumberedInOrder) {
     int previous = 0;
     for (const Migration& m : migrations()) {
-        EXPECT_EQ(m.version, previous + 1);
+        EXPECT_GT(m.version, previous);
+        EXPECT_LE(m.version, previous + 3) << "a gap of more than the two numbers held";
         previous = m.version;
     }
     EXPECT_EQ(migrations().front().version, 1);

@@ -17,6 +17,7 @@ add_executable(exorehab_services_tests
   test_impedance_estimate.cpp
   test_assessment_run.cpp
   test_commissioning.cpp
+  test_station_check.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate
   exorehab_report_data exorehab_impedance GTest::gtest_main
