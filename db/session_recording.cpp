@@ -62,6 +62,22 @@ void finishInRescue(RescueFile& rescue, const SessionEnd& end, const Controller&
     }
 }
 
+// A session that ran but could not be closed in the file: its end, what it learned and its log
+// in a rescue file beside it, so that nothing of it is lost (db import-rescue brings it back).
+void keepInRescue(Database& db, const RescueHeader& header, const SessionEnd& end,
+                  const Controller& controller, RecordedSession& out) {
+    const std::string path = rescuePathFor(db.path(), out.session_id);
+    try {
+        RescueFile rescue(path, header, out.close_error);
+        rescue.copyCommitted(db.connection(), out.session_id);
+        finishInRescue(rescue, end, controller, out.session_id);
+        out.rescue_path = rescue.path();
+    } catch (const DbError& e) {
+        out.close_error +=
+            fmt::format("; nor could the rescue file '{}' be written: {}", path, e.what());
+    }
+}
+
 }  // namespace
 
 RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,
@@ -153,8 +169,10 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
         }
         return out;
     }
+    bool closed = false;
     try {
         sessions.finish(out.session_id, end);
+        closed = true;
         // Kept whatever the end; the lookup offers only a completed session's by default
         // (an aborted one may have adapted to a fault). A non-finite value is never kept.
         const auto blob = controller.saveLearnedState();
@@ -167,11 +185,16 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
         auditSessionEnd(db.connection(), who, out.session_id, toString(outcome.status),
                         outcome.end_reason, out.saved_weights ? &*out.saved_weights : nullptr);
     } catch (const DbError& e) {
-        throw DbError(
-            fmt::format("session {} ({}: {}) could not be closed in the file: {}; it "
-                        "will show as interrupted, with its log, on the next start",
-                        out.session_id, toString(outcome.status), outcome.end_reason, e.what()),
-            e.sqliteCode());
+        out.close_error =
+            closed ? fmt::format(
+                         "session {} ({}: {}) was closed in the file, but what it learned "
+                         "or its audit row could not be written: {}",
+                         out.session_id, toString(outcome.status), outcome.end_reason, e.what())
+                   : fmt::format(
+                         "session {} ({}: {}) could not be closed in the file: {}; it "
+                         "will show as interrupted, with its log, on the next start",
+                         out.session_id, toString(outcome.status), outcome.end_reason, e.what());
+        keepInRescue(db, *recorder_options.rescue, end, controller, out);
     }
     return out;
 }

@@ -68,11 +68,17 @@ struct RecordedSession {
     // that keeps it (its log, events, end and learned weights), empty when none could be made.
     bool file_moved = false;
     std::string rescue_path;
+    // Not empty when the session ran but its row could not be closed in the file (a full disk,
+    // a failing write): why, in English. Its end, learned weights and log then went into the
+    // rescue file (rescue_path, empty when even that failed); its row shows as interrupted,
+    // with its log, on the next start.
+    std::string close_error;
 };
 
-// Throws DbError when the session cannot be opened or closed in the file (a session
-// that cannot be closed shows as `interrupted` on the next open). When the file is removed
-// or replaced while the session runs, the session ends aborted with that reason and
+// Throws DbError when the session cannot be opened in the file. A session that ran but cannot
+// be closed is not lost: RecordedSession::close_error says why and its end and learned weights
+// are kept in a rescue file (its row shows as `interrupted` on the next open). When the file is
+// removed or replaced while the session runs, the session ends aborted with that reason and
 // whatever it recorded goes into a rescue file (RecordedSession::rescue_path), never into
 // the lost file.
 RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,

@@ -48,6 +48,12 @@ void runAssess(AssessOptions o) {
                stored.subject.code, controller->kind(), db::toString(r.recorded.status),
                r.recorded.end_reason);
     printSessionImpedance(r);
+    if (!r.recorded.close_error.empty()) {
+        throw std::runtime_error(r.recorded.close_error +
+                                 (r.recorded.rescue_path.empty()
+                                      ? std::string()
+                                      : "; kept in the rescue file " + r.recorded.rescue_path));
+    }
     if (r.recorded.status != db::SessionStatus::Completed) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
                                              db::toString(r.recorded.status),

@@ -97,6 +97,16 @@ void runSessionRun(SessionRunOptions o) {
     } else {
         fmt::print("  {} samples in {} chunks recorded", rec.samples_written, rec.chunks_written);
     }
+    if (!r.recorded.close_error.empty()) {
+        // It ran: say what happened to it and where what it learned is, not "could not start".
+        fmt::print("\n  {}\n", r.recorded.close_error);
+        if (!r.recorded.rescue_path.empty()) {
+            fmt::print(
+                "  its end, its log and the learned weights are kept in the rescue file {}\n  "
+                "bring them back with: exorehab-cli db import-rescue {} --db {}\n",
+                r.recorded.rescue_path, r.recorded.rescue_path, database.path());
+        }
+    }
     fmt::print("{}peak ||s|| {:.4f}; RMS error after 10 s {:.5f} / {:.5f} rad\n",
                r.recorded.file_moved ? "  " : "; ", summary.peak_s_norm,
                summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
@@ -109,6 +119,7 @@ void runSessionRun(SessionRunOptions o) {
         fmt::print("  learned weights not saved: {}\n", r.recorded.weights_not_saved);
     }
     printSessionImpedance(r);
+    if (!r.recorded.close_error.empty()) throw std::runtime_error(r.recorded.close_error);
     if (r.recorded.status != db::SessionStatus::Completed) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
                                              db::toString(r.recorded.status),

@@ -32,6 +32,10 @@ SessionImpedance storeSessionImpedance(db::Database& database, const db::Recorde
         out.not_estimated.code = NotEstimatedCode::FileMoved;
         return out;
     }
+    if (!recorded.close_error.empty()) {  // the file refuses writes: no fit could be kept
+        out.not_estimated = {NotEstimatedCode::StoreFailed, recorded.close_error};
+        return out;
+    }
     if (!run.isAssessment() && recorded.status != db::SessionStatus::Completed) {
         out.not_estimated.code = NotEstimatedCode::NotCompleted;
         return out;

@@ -8,6 +8,7 @@
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/exercise_snapshot.h"
+#include "db/rescue_import.h"
 #include "db/session_recording.h"
 #include "db/telemetry_log.h"
 #include "db_test_support.h"
@@ -397,4 +398,32 @@ TEST(RecordSession, ArchivedSubjectsGetNoNewSession) {
 }
 
 }  // namespace
+}  // namespace exo::db
+
+namespace exo::db {
+
+// A session that ran but whose row cannot be closed (here a trigger refuses the update, as a
+// full disk would): nothing is thrown at the caller as if it had not run; it says what
+// happened, and its end, log and learned weights are kept in the rescue file, from which
+// import-rescue brings them back (issue 27).
+TEST(RecordSession, ASessionThatCannotBeClosedKeepsItsWeightsInTheRescueFile) {
+    Fixture f;
+    f.db.connection().exec(
+        "CREATE TRIGGER refuse_the_close BEFORE UPDATE OF status ON session "
+        "BEGIN SELECT RAISE(ABORT, 'database or disk is full'); END");
+    NnItsmController controller{NnItsmParams{}};
+    const RecordedSession r = recordSession(f.db, f.request(), controller, f.telemetry, f.events,
+                                            bodyPushing(2500, SessionStatus::Completed, "done"));
+    EXPECT_NE(r.close_error.find("could not be closed in the file"), std::string::npos)
+        << r.close_error;
+    EXPECT_NE(r.close_error.find("disk is full"), std::string::npos) << r.close_error;
+    EXPECT_FALSE(r.saved_weights.has_value());
+    ASSERT_FALSE(r.rescue_path.empty()) << r.close_error;
+    f.db.connection().exec("DROP TRIGGER refuse_the_close");
+    const RescueImport back = importRescue(f.db, r.rescue_path, test::deviceLimits());
+    EXPECT_EQ(back.status, "completed");
+    EXPECT_EQ(back.samples, 2500);
+    ASSERT_TRUE(back.weights_version.has_value()) << back.weights_refused;
+}
+
 }  // namespace exo::db
