@@ -18,6 +18,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/exorehab.desktop
   DESTINATION share/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/exorehab.svg
   DESTINATION share/icons/hicolor/scalable/apps)
+# Real-time privileges for the `exorehab` group (issue 27): the .deb's postinst makes the
+# group; pam_limits applies the rule at login. An absolute destination: /etc, not <prefix>/etc.
+install(FILES ${PROJECT_SOURCE_DIR}/resources/realtime/95-exorehab.conf
+  DESTINATION /etc/security/limits.d)
 
 # The build tree: the same layout under <build>/share/exorehab, marked as the build's, so that
 # ./build/app/cli/exorehab-cli (and the tests) find it as an installed one finds its own.

@@ -46,6 +46,15 @@ deb)
     # Qt's own French (file dialog, standard buttons): apt installs Recommends by default.
     grep -q "^ Recommends: .*qt6-translations-l10n" "$work/info.txt" ||
         fail "Recommends lacks qt6-translations-l10n: $(cat "$work/info.txt")"
+    # Real-time privileges (issue 27): the group made at install, its rule a conffile.
+    for f in postinst conffiles; do
+        grep -qE "^ +[0-9]+ bytes, +[0-9]+ lines +\*? *$f" "$work/info.txt" ||
+            fail "no $f in the control: $(cat "$work/info.txt")"
+    done
+    dpkg-deb -e "$deb" "$work/control"
+    grep -q "addgroup --system exorehab" "$work/control/postinst" || fail "postinst: no group"
+    grep -qxF /etc/security/limits.d/95-exorehab.conf "$work/control/conffiles" ||
+        fail "conffiles: $(cat "$work/control/conffiles")"
     dpkg-deb -c "$deb" >"$work/contents.txt" || fail "dpkg-deb -c $deb"
     dpkg -x "$deb" "$root" || fail "dpkg -x $deb"
     ;;
@@ -61,6 +70,9 @@ for f in bin/exorehab bin/exorehab-cli share/exorehab/config/default.yaml \
     share/applications/exorehab.desktop share/icons/hicolor/scalable/apps/exorehab.svg; do
     [ -f "$usr/$f" ] || fail "not installed: /usr/$f ($(cd "$root" && find . -type f | sort))"
 done
+limits=$root/etc/security/limits.d/95-exorehab.conf
+[ -f "$limits" ] || fail "not installed: /etc/security/limits.d/95-exorehab.conf"
+grep -qE "^@exorehab +- +rtprio +[0-9]+" "$limits" || fail "no rtprio rule: $(cat "$limits")"
 [ ! -e "$data/.build-tree" ] || fail "the build tree's marker was installed"
 grep -q "^Exec=exorehab$" "$usr/share/applications/exorehab.desktop" || fail "desktop Exec"
 desktop-file-validate "$usr/share/applications/exorehab.desktop" >"$work/desktop.txt" 2>&1 ||
