@@ -1,7 +1,10 @@
 #include "app/gui/gui_options.h"
 
 #include <cstdlib>
+#include <stdexcept>
 #include <string_view>
+
+#include "ui/app/window_freeze.h"
 
 namespace exo::gui {
 namespace {
@@ -24,7 +27,8 @@ std::string guiUsage() {
            "                 sessions (YAML; keys not given keep their defaults)\n"
            "  --inject NAME@S  a fault in every session, at S s of the exercise: estop,\n"
            "                 nan, stall:MS (the control loop held MS ms), or a backend\n"
-           "                 fault; for testing, repeatable\n"
+           "                 fault, or window-freeze:MS (the window itself blocked MS ms:\n"
+           "                 the session must stop smoothly); for testing, repeatable\n"
            "  --idle-lock-minutes M  lock the window after M minutes without input (decimals\n"
            "                 allowed, e.g. 0.1 for tests; default: the setting\n"
            "                 security/idle_lock_minutes, 15). A running session goes on.\n"
@@ -67,6 +71,12 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
             std::string injection;
             if (!value(injection) || injection.find('@') == std::string::npos) {
                 p.error = "--inject needs NAME@SECONDS, e.g. --inject stall:30@5";
+                return p;
+            }
+            try {
+                exo::ui::WindowFreeze::parse(injection);  // the GUI's own: checked here
+            } catch (const std::invalid_argument& e) {
+                p.error = e.what();
                 return p;
             }
             p.options.injections.push_back(injection);

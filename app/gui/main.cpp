@@ -10,12 +10,14 @@
 #include <QUndoStack>
 
 #include "app/gui/gui_options.h"
+#include "core/runtime/log_setup.h"
 #include "core/runtime/realtime_setup.h"
 #include "db/database.h"
 #include "ui/app/app_context.h"
 #include "ui/app/app_settings.h"
 #include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
+#include "ui/app/device_page.h"
 #include "ui/app/main_window.h"
 #include "ui/app/session_page.h"
 #include "ui/app/sign_in_flow.h"
@@ -58,6 +60,12 @@ int main(int argc, char** argv) {
         return 1;
     }
 
+    // The GUI logs where the CLI does: $XDG_DATA_HOME/exorehab/logs/exorehab.log.
+    try {
+        exo::setUpLogging(false);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "exorehab: no log file (%s); logging to the console only\n", e.what());
+    }
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
     QCoreApplication::setApplicationName(QStringLiteral("exorehab"));
@@ -100,7 +108,11 @@ int main(int argc, char** argv) {
         if (parsed.options.idle_lock_minutes)
             window->access()->setIdleTimeout(std::chrono::milliseconds(
                 static_cast<long long>(*parsed.options.idle_lock_minutes * 60'000.0)));
+        window->devicePage()->setConfigPath(QString::fromStdString(parsed.options.config));
         window->show();
+        // At login, before any session: the station check (the Device page shows its result
+        // and a session waits for its end, about 10 s).
+        window->devicePage()->checkStation();
     });
     sign_in.start();
     const int status = app.exec();

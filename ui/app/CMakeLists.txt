@@ -57,6 +57,12 @@ add_library(exorehab_ui STATIC
   user_bar.cpp
   weights_history_model.cpp
   window_access.cpp
+  device_page.cpp
+  device_tasks.cpp
+  background_task.h
+  realtime_notice.cpp
+  station_check_text.cpp
+  window_freeze.cpp
 )
 set_target_properties(exorehab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})

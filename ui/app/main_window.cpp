@@ -16,6 +16,7 @@
 
 #include "ui/app/app_settings.h"
 #include "ui/app/database_worker.h"
+#include "ui/app/device_page.h"
 #include "ui/app/estop_button.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
@@ -51,6 +52,8 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     tabs_->addTab(exercises_, tr("Exercises"));
     tabs_->addTab(session_, tr("Session"));
     tabs_->addTab(history_, tr("History"));
+    device_ = new DevicePage(context_, tabs_);
+    tabs_->addTab(device_, tr("Device"));
 
     connect(subjects_, &SubjectsPage::subjectSelected, this, [this](const QString& code) {
         subject_ = code;
@@ -112,6 +115,9 @@ void MainWindow::wireSessionPage() {
         context_.worker.announce(DatabaseWorker::Change::Sessions, 0);
         context_.worker.announce(DatabaseWorker::Change::Weights, 0);
     });
+    // The station check and a session never run together: the one waits for the other.
+    session_->setStartBlocker([this] { return device_->busyReason(); });
+    device_->setSessionRunning([this] { return session_->sessionRunning(); });
     addEmergencyStopKeys(this, [this] { session_->emergencyStop(); });
     setCloseGuard([this] { return session_->sessionRunning(); },
                   [this](std::function<void()> stopped) { session_->stopThen(stopped); });

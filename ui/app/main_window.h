@@ -1,5 +1,6 @@
 #pragma once
-// The main window only assembles the pages (Subjects | Exercises | Session | History),
+// The main window only assembles the pages (Subjects | Exercises | Session | History |
+// Device),
 // built once here, under a header naming the current subject, exercise and backend, with
 // Undo/Redo of the pages' edits in its Edit menu; WindowAccess adds who is logged in, the
 // lock screen and the Audit page. It keeps its geometry, the open page and the last
@@ -18,6 +19,7 @@ class QTabWidget;
 
 namespace exo::ui {
 
+class DevicePage;
 class ExercisesPage;
 class HistoryPage;
 class SessionBanner;
@@ -41,6 +43,7 @@ class MainWindow : public QMainWindow {
     ExercisesPage* exercisesPage() const { return exercises_; }
     SessionPage* sessionPage() const { return session_; }
     HistoryPage* historyPage() const { return history_; }
+    DevicePage* devicePage() const { return device_; }
     QTabWidget* pages() const { return tabs_; }
     // The running session over the other pages: its state and its emergency stop.
     SessionBanner* sessionBanner() const { return banner_; }
@@ -70,6 +73,7 @@ class MainWindow : public QMainWindow {
     ExercisesPage* exercises_ = nullptr;
     SessionPage* session_ = nullptr;
     HistoryPage* history_ = nullptr;
+    DevicePage* device_ = nullptr;
     SessionBanner* banner_ = nullptr;
     WindowAccess* access_ = nullptr;
     QLabel* header_ = nullptr;

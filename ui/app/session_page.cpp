@@ -26,6 +26,7 @@
 #include "ui/app/drive_state_text.h"
 #include "ui/app/estop_button.h"
 #include "ui/app/impedance_result_card.h"
+#include "ui/app/realtime_notice.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
@@ -33,6 +34,7 @@
 #include "ui/app/session_state_bar.h"
 #include "ui/app/session_summary_card.h"
 #include "ui/app/session_worker.h"
+#include "ui/app/window_freeze.h"
 #include "ui/report/event_text.h"
 #include "ui/report/impedance_text.h"
 #include "ui/report/session_text.h"
@@ -65,7 +67,10 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     events_->setMaximumHeight(130);
     event_lines_ = std::make_unique<SessionEventList>(events_);
 
+    // Before Start: whether real-time scheduling is in effect for this login, and what to do.
+    realtime_ = new RealtimeNotice(this);
     auto* left_column = new QVBoxLayout;
+    left_column->addWidget(realtime_);
     left_column->addWidget(left_, 1);
     left_column->addWidget(estop_);
     auto* left_box = new QWidget(this);
@@ -156,6 +161,7 @@ void SessionPage::refresh() {
 }
 
 void SessionPage::setInjections(std::vector<std::string> injections) {
+    freezes_ = WindowFreeze::take(injections);  // the GUI's own; the rest go to the loop
     worker_->setInjections(std::move(injections));
 }
 
@@ -226,6 +232,13 @@ void SessionPage::start() {
         controls_->setStartReason(error);
         return;
     }
+    if (start_blocker_) {  // the station check on the Device page
+        if (const QString busy = start_blocker_(); !busy.isEmpty()) {
+            controls_->setStartReason(busy);
+            return;
+        }
+    }
+    for (WindowFreeze& f : freezes_) f.rearm();
     QSettings settings;
     settings.setValue(QStringLiteral("session/subject"), controls_->subjectPicker()->currentText());
     settings.setValue(QStringLiteral("session/exercise"),
@@ -293,6 +306,9 @@ void SessionPage::tick() {
             bar_->setDrives(DriveStateText::drives(last->statusword));
     }
     event_lines_->setDisplayDrops(worker_->feed().droppedSamples(), last_t_.value_or(0.0));
+    if (last_t_) {
+        for (WindowFreeze& f : freezes_) f.maybeFreeze(exercise_s_);  // --inject window-freeze
+    }
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
     bar_->setState(state, abort_reason_);

@@ -14,6 +14,7 @@
 #include "core/runtime/session_types.h"
 #include "services/session/stored_run.h"
 #include "ui/app/app_context.h"
+#include "ui/app/window_freeze.h"
 
 class QLabel;
 class QListWidget;
@@ -24,6 +25,7 @@ class QTimer;
 namespace exo::ui {
 
 class ImpedanceResultCard;
+class RealtimeNotice;
 class SessionControls;
 class SessionEventList;
 class SessionPlots;
@@ -47,6 +49,9 @@ class SessionPage : public QWidget {
     void setInjections(std::vector<std::string> injections);
     // The loop's e-stop (the button, Esc, F12 and the lock screen's button all call it).
     void emergencyStop();
+    // Why a session may not start now (the Device page's station check runs); empty: it may.
+    void setStartBlocker(std::function<QString()> blocker) { start_blocker_ = std::move(blocker); }
+    RealtimeNotice* realtimeNotice() const { return realtime_; }
 
     SessionStateBar* stateBar() const { return bar_; }
     SessionControls* controls() const { return controls_; }
@@ -97,6 +102,9 @@ class SessionPage : public QWidget {
     QString backend_;
     QString abort_reason_;
     QString config_path_;
+    std::vector<WindowFreeze> freezes_;  // --inject window-freeze:MS@S
+    std::function<QString()> start_blocker_;
+    RealtimeNotice* realtime_ = nullptr;
 };
 
 }  // namespace exo::ui

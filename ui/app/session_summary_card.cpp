@@ -99,6 +99,17 @@ void SessionSummaryCard::show(const services::RecordedReport& r) {
         lines << tr("Learned weights not saved: %1")
                      .arg(QString::fromStdString(r.recorded.weights_not_saved));
     }
+    if (!r.recorded.close_error.empty()) {
+        // It ran: what happened to its record, and where what it learned is kept.
+        lines << tr("The session ran but its record could not be closed in the database: %1")
+                     .arg(QString::fromStdString(r.recorded.close_error));
+        lines << (r.recorded.rescue_path.empty()
+                      ? tr("Nothing of its end could be kept: ask the administrator to check the "
+                           "disk.")
+                      : tr("Its end, its log and the learned weights are kept in %1 (the "
+                           "administrator brings them back with: exorehab-cli db import-rescue).")
+                            .arg(QString::fromStdString(r.recorded.rescue_path)));
+    }
     body_->setText(lines.join(QLatin1Char('\n')));
     note_->clear();
     note_->setEnabled(true);

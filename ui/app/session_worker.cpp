@@ -3,6 +3,7 @@
 #include <exception>
 
 #include <QMetaObject>
+#include <QTimer>
 
 #include "core/config/controller_factory.h"
 #include "db/database.h"
@@ -11,7 +12,13 @@
 
 namespace exo::ui {
 
-SessionWorker::SessionWorker(QObject* parent) : QObject(parent) {}
+SessionWorker::SessionWorker(QObject* parent) : QObject(parent) {
+    beat_ = new QTimer(this);
+    beat_->setInterval(kWindowBeatMs);
+    connect(beat_, &QTimer::timeout, this, [this] {
+        if (control_) control_->beat();
+    });
+}
 
 SessionWorker::~SessionWorker() {
     if (thread_.joinable()) {
@@ -30,6 +37,8 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
     feed_ = std::make_unique<services::LiveFeed>();
     services::SessionControl* control = control_.get();
     services::LiveFeed* feed = feed_.get();
+    control->watchWindow();  // the loop watches this thread's beat from its first cycle
+    beat_->start();
     thread_ = std::thread([this, database_path, stored = std::move(stored), weights, backend,
                            control, feed, injections = injections_, user = std::move(user)] {
         auto outcome = std::make_shared<SessionOutcome>();
@@ -57,6 +66,7 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
 }
 
 void SessionWorker::deliver(std::shared_ptr<SessionOutcome> outcome) {
+    beat_->stop();
     outcome_ = std::move(*outcome);
     thread_.join();  // it has returned from its body: this does not wait
     emit finished();

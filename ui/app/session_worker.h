@@ -3,7 +3,9 @@
 // services::runRecordedSession (the same code as `exorehab-cli session run`) on its own
 // db::Database connection to the same file. The GUI follows it through control() and
 // feed() and learns of its end from the queued signal finished(); it joins the thread
-// only after that signal, so it never waits on a running session.
+// only after that signal, so it never waits on a running session. While it runs the GUI
+// thread beats it every 100 ms (SessionControl::beat): the loop stops the session smoothly
+// when the window falls silent for safety.window_silence.
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +21,8 @@
 #include "services/session/session_control.h"
 #include "services/session/stored_run.h"
 
+class QTimer;
+
 namespace exo::services {
 struct RecordedReport;
 }
@@ -31,6 +35,8 @@ struct SessionOutcome {
     // Set when started; shared: the type stays out of Qt headers (see session_worker.cpp).
     std::shared_ptr<services::RecordedReport> report;
 };
+
+inline constexpr int kWindowBeatMs = 100;
 
 class SessionWorker : public QObject {
     Q_OBJECT
@@ -64,6 +70,7 @@ class SessionWorker : public QObject {
     std::optional<SessionOutcome> outcome_;
     std::thread thread_;
     std::vector<std::string> injections_;
+    QTimer* beat_ = nullptr;  // the window's beat, on the GUI thread
 };
 
 }  // namespace exo::ui

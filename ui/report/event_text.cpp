@@ -137,6 +137,9 @@ QString EventText::event(const db::StoredEvent& e) {
         case EventCode::MissedDeadlines:
             return tr("%1 % of the last second's control deadlines were missed (limit %2 %)")
                 .arg(number(v1 * 100.0, 0), number(v2 * 100.0, 0));
+        case EventCode::WindowSilent:
+            return tr("The application window stopped responding for %1 s (limit %2 s)")
+                .arg(number(v1, 1), number(v2, 1));
         case EventCode::TelemetryDropped:
             return tr("Samples were not recorded");
         case EventCode::WriteFailed:
@@ -214,6 +217,8 @@ QString EventText::kind(int code) {
         case EventCode::ControlGap:
         case EventCode::MissedDeadlines:
             return tr("Timing stop");
+        case EventCode::WindowSilent:
+            return tr("Window stop");
         case EventCode::TelemetryDropped:
         case EventCode::WriteFailed:
             return tr("Recording");

@@ -49,7 +49,17 @@ TextTable keyValues(const std::vector<std::pair<QString, QString>>& kv, bool pai
 
 QString realtimeSetup(const nlohmann::json& timing) {
     const auto it = timing.find("realtime_setup");
-    return it != timing.end() && it->is_string() ? qs(it->get<std::string>()) : QStringLiteral("—");
+    const QString setup =
+        it != timing.end() && it->is_string() ? qs(it->get<std::string>()) : QStringLiteral("—");
+    // Kept as data since issue 27: said first, in the reader's language.
+    const auto fifo = timing.find("realtime_scheduling");
+    if (fifo == timing.end() || !fifo->is_boolean()) return setup;
+    const QString head =
+        fifo->get<bool>()
+            ? Tr::tr("real-time scheduling in effect (priority %1)")
+                  .arg(timing.value("realtime_priority", 0))
+            : Tr::tr("real-time scheduling NOT in effect: the loop ran with normal scheduling");
+    return head + QStringLiteral(". ") + setup;
 }
 
 }  // namespace
@@ -76,9 +86,8 @@ QString statusNotice(const report::SessionReportData& d) {
             return Tr::tr("STILL RUNNING: the session had not ended when this report was made. ") +
                    recorded;
         case db::SessionStatus::EndedEarly:
-            return Tr::tr(
-                       "ENDED EARLY: a fault ended the exercise before its end and the arm "
-                       "was returned to rest: %1. ")
+            // EventText::endReason says the arm was returned to rest: once, not twice.
+            return Tr::tr("ENDED EARLY: a fault ended the exercise before its end. %1. ")
                        .arg(EventText::endReason(d.session.end_cause, d.session.end_reason)) +
                    recorded;
     }

@@ -75,7 +75,7 @@ set_tests_properties(ui.audit_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
 # The executable's command line: --help, no display, a bad option, a bad idle time.
-foreach(case IN ITEMS help no_display bad_option bad_idle_lock)
+foreach(case IN ITEMS help no_display bad_option bad_idle_lock bad_window_freeze)
   add_test(NAME ui.gui_cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_cli_test.sh ${case} $<TARGET_FILE:exorehab>
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})

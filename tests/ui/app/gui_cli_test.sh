@@ -31,6 +31,12 @@ bad_option)
     [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1"
     grep -qF -- "--lang takes en or fr (got 'de')" err.txt || fail "stderr: $(cat err.txt)"
     ;;
+bad_window_freeze)
+    "$app" --inject window-freeze:abc@2 >out.txt 2>err.txt
+    rc=$?
+    [ "$rc" -eq 1 ] || fail "exit code $rc, expected 1"
+    grep -qF -- "expected window-freeze:MS@SECONDS" err.txt || fail "stderr: $(cat err.txt)"
+    ;;
 bad_idle_lock)
     "$app" --idle-lock-minutes 0 >out.txt 2>err.txt
     rc=$?

@@ -18,12 +18,16 @@
 #include <QTest>
 
 #include "core/control/learned_state_blob.h"
+#include "db/commissioning_repository.h"
 #include "db/session_audit.h"
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "impedance_history.h"
+#include "services/device/station_name.h"
 #include "services/records/session_records.h"
 #include "services/records/subject_records.h"
+#include "services/station/station_check.h"
+#include "services/station/station_check_record.h"
 #include "ui/app/account_requests.h"
 #include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
@@ -200,14 +204,33 @@ int main(int argc, char** argv) {
             .login("admin", "not-the-password", "gui");
     }
     ui::test::seedImpedanceHistory(f.database(), "P-0107");
+    {  // the Device page: this station's commissioning record and a check that found a stall
+        db::Connection& c = f.database().connection();
+        db::CommissioningRow row;
+        row.station = services::stationName();
+        row.backend = "can:can0";
+        row.created_at = "2026-12-24T07:42:10.000Z";
+        row.user_id = f.user().actor().user_id;
+        row.ok = true;
+        row.outcome = "homed";
+        row.no_patient_confirmed = "prompt";
+        row.shoulder_serial = 0x3A6B1201;
+        row.elbow_serial = 0x3A6B1202;
+        row.record_json = "{}";
+        db::CommissioningRepository(c).insert(row);
+        services::StationCheckOptions o;
+        o.duration = 1.0;
+        services::parseStationInjection("stall:61@0.4", o);
+        services::storeStationCheck(c, services::runStationCheck(o), f.user().actor().user_id);
+    }
     f.reopenWindow();
     ui::MainWindow& w = f.window();
     f.settle();
     w.resize(1600, 1000);
     w.subjectsPage()->selectSubject(QStringLiteral("P-0042"));
     f.settle();
-    const QString names[] = {"subjects", "exercises", "session", "history", "audit"};
-    for (int i = 0; i < 5; ++i) {
+    const QString names[] = {"subjects", "exercises", "session", "history", "device", "audit"};
+    for (int i = 0; i < 6; ++i) {
         w.pages()->setCurrentIndex(i);
         f.settle();  // a page reads through the database worker when shown
         save(&w, out + "/" + lang + "-" + names[i] + ".png");

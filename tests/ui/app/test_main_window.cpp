@@ -6,6 +6,12 @@
 #include <QTableView>
 #include <QTest>
 
+#include <stdexcept>
+
+#include "db/commissioning_repository.h"
+#include "services/device/station_name.h"
+#include "services/station/station_check_record.h"
+#include "ui/app/device_page.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
 #include "ui/app/session_page.h"
@@ -17,12 +23,14 @@ namespace exo::ui::test {
 
 void UiAppTests::sessionAndHistoryPagesExist() {
     QTabWidget* tabs = fixture_.window().pages();
-    QCOMPARE(tabs->count(), 5);  // the fixture logs in an administrator: Audit too
+    QCOMPARE(tabs->count(), 6);  // the fixture logs in an administrator: Audit too
     QCOMPARE(tabs->tabText(0), QStringLiteral("Subjects"));
     QCOMPARE(tabs->tabText(1), QStringLiteral("Exercises"));
     QCOMPARE(tabs->tabText(2), QStringLiteral("Session"));
     QCOMPARE(tabs->tabText(3), QStringLiteral("History"));
-    QCOMPARE(tabs->tabText(4), QStringLiteral("Audit"));
+    QCOMPARE(tabs->tabText(4), QStringLiteral("Device"));
+    QCOMPARE(tabs->tabText(5), QStringLiteral("Audit"));
+    QCOMPARE(tabs->widget(4), static_cast<QWidget*>(fixture_.window().devicePage()));
     QCOMPARE(tabs->widget(2)->objectName(), QStringLiteral("sessionPage"));
     QCOMPARE(tabs->widget(3)->objectName(), QStringLiteral("historyPage"));
     // Built once with the window: the real pages, no placeholder replaced later.
@@ -116,6 +124,57 @@ void UiAppTests::frenchLocaleShowsFrenchLabels() {
              QStringLiteral("1,65 m"));  // decimal comma
     const QString summary = fixture_.find<QLabel>(QStringLiteral("exerciseCheckSummary"))->text();
     QVERIFY2(summary.startsWith(QStringLiteral("Compatible avec")), qPrintable(summary));
+}
+
+// The Device page: this station's last commissioning record with its date and serial
+// numbers, and the station check on demand, whose result (a stall injected, not waited for)
+// is told with its figure and kept; no session starts while it runs.
+// verifies: RC-58
+void UiAppTests::devicePageShowsTheRecordAndChecksTheStation() {
+    {
+        db::CommissioningRow row;
+        row.station = services::stationName();
+        row.backend = "can:can0";
+        row.created_at = "2026-12-24T07:42:10.000Z";
+        row.user_id = fixture_.user().actor().user_id;
+        row.ok = true;
+        row.outcome = "homed";
+        row.no_patient_confirmed = "prompt";
+        row.shoulder_serial = 0x3A6B1201;
+        row.elbow_serial = 0x3A6B1202;
+        row.record_json = "{}";
+        db::CommissioningRepository(fixture_.database().connection()).insert(row);
+    }
+    DevicePage* page = fixture_.window().devicePage();
+    fixture_.window().pages()->setCurrentWidget(page);
+    QTRY_VERIFY(page->recordText().contains(QStringLiteral("Last commissioning")));
+    QVERIFY2(page->recordText().contains(QStringLiteral("0x3A6B1201")),
+             qPrintable(page->recordText()));
+    QVERIFY2(page->recordText().contains(QStringLiteral("homed")), qPrintable(page->recordText()));
+    QVERIFY2(page->checkText().contains(QStringLiteral("not been checked yet")),
+             qPrintable(page->checkText()));
+
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, page->setCheckInjection("stall:60"));
+    page->setCheckSeconds(0.5);
+    page->setCheckInjection("stall:60@0.1");
+    auto* button = page->findChild<QPushButton*>(QStringLiteral("deviceCheckButton"));
+    QVERIFY(button != nullptr);
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(page->checking());
+    QVERIFY(!button->isEnabled());
+    QVERIFY(!fixture_.window().sessionPage()->sessionRunning());
+    QVERIFY(page->busyReason().contains(QStringLiteral("station check is running")));
+    QTRY_VERIFY_WITH_TIMEOUT(page->checkText().contains(QStringLiteral("Last check")), 30'000);
+    QVERIFY(!page->checking());
+    QVERIFY(button->isEnabled());
+    const QString text = page->checkText();
+    QVERIFY2(text.contains(QStringLiteral("held the control loop for")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("a session may end early")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("Real-time scheduling:")), qPrintable(text));
+    const auto kept =
+        services::latestStationCheck(fixture_.database().connection(), services::stationName());
+    QVERIFY(kept.has_value());
+    QVERIFY(kept->row.longest_gap_ms >= 60.0);
 }
 
 }  // namespace exo::ui::test

@@ -14,6 +14,8 @@
 #include <QTableView>
 #include <QTest>
 
+#include <nlohmann/json.hpp>
+
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
 #include "db/weights_repository.h"
@@ -43,6 +45,8 @@ class SessionPageTests : public QObject {
     void secondSessionOffersAndUsesTheFirstsWeights();
     void anAbortedSessionsWeightsAreUsedOnlyOnPurpose();
     void escapeKeyAbortsWithZeroTorqueFromTheNextCycle();
+    void aFrozenWindowEndsTheSessionEarlyWithTheSmoothStop();
+    void theRealtimeNoticeSaysWhetherItIsInEffect();
     void repeatedStallWarningsAreOneLine();
     void eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench();
     void closingDuringASessionStopsItSmoothlyThenCloses();
@@ -317,6 +321,50 @@ void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
     }
     QVERIFY(aborted);
     QVERIFY(after > 0);
+}
+
+// The GUI thread blocked 2 s mid-session on purpose (--inject window-freeze:2000@1): the loop
+// hears no beat for over safety.window_silence (1 s) and makes the smooth stop, ending early
+// with the window's silence in the therapist's words; the row says so too.
+// verifies: RC-57
+void SessionPageTests::aFrozenWindowEndsTheSessionEarlyWithTheSmoothStop() {
+    page_->setInjections({"window-freeze:2000@1"});
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("ended_early"), &id);
+    if (QTest::currentTestFailed()) return;
+    const QString reason = page_->stateBar()->stateText();
+    QVERIFY2(reason.contains(QStringLiteral("The application window stopped responding for")),
+             qPrintable(reason));
+    QVERIFY2(reason.count(QStringLiteral("returned to rest")) == 1, qPrintable(reason));
+    const db::SessionRecord row = db::SessionRepository(fixture_.database().connection()).get(id);
+    QCOMPARE(row.status, db::SessionStatus::EndedEarly);
+    QVERIFY2(row.end_reason && row.end_reason->find("window_silent") != std::string::npos,
+             row.end_reason ? row.end_reason->c_str() : "no end reason");
+}
+
+// Before Start the page says whether real-time scheduling is in effect for this login and,
+// if not, what to do; a session's row keeps what it got.
+void SessionPageTests::theRealtimeNoticeSaysWhetherItIsInEffect() {
+    auto* notice = find<QLabel>("sessionRealtimeNotice");
+    QVERIFY(notice->isVisible());
+    const QString text = notice->text();
+    QVERIFY2(text.startsWith(QStringLiteral("Real-time scheduling is in effect")) ||
+                 (text.startsWith(QStringLiteral("Real-time scheduling is NOT in effect")) &&
+                  text.contains(QStringLiteral("To fix it"))),
+             qPrintable(text));
+    startSession();
+    if (QTest::currentTestFailed()) return;
+    std::int64_t id = 0;
+    runToEnd(QStringLiteral("completed"), &id);
+    if (QTest::currentTestFailed()) return;
+    const db::SessionRecord row = db::SessionRepository(fixture_.database().connection()).get(id);
+    const auto timing = nlohmann::json::parse(row.timing_json.value_or("{}"));
+    QVERIFY2(timing.contains("realtime_scheduling") && timing.contains("memory_locked"),
+             row.timing_json.value_or("").c_str());
+    QCOMPARE(timing["realtime_scheduling"].get<bool>(),
+             text.startsWith(QStringLiteral("Real-time scheduling is in effect")));
 }
 
 // Two held control loops in a row (80 ms each: warnings under the tolerant config) are one

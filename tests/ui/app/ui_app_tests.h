@@ -34,6 +34,7 @@ class UiAppTests : public QObject {
     void lastChoicesAreKeptInSettings();
     void closingDuringASessionAsksFirst();
     void frenchLocaleShowsFrenchLabels();
+    void devicePageShowsTheRecordAndChecksTheStation();
 
     // test_history_page.cpp
     void historyListsSessionsWithMetricsAndFilters();

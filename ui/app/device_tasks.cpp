@@ -1,0 +1,17 @@
+#include "ui/app/device_tasks.h"
+
+#include <exception>
+
+namespace exo::ui {
+
+StationCheckOutcome checkStation(const services::StationCheckOptions& options) {
+    StationCheckOutcome out;
+    try {
+        out.result = services::runStationCheck(options);
+    } catch (const std::exception& e) {
+        out.error = e.what();
+    }
+    return out;
+}
+
+}  // namespace exo::ui
