@@ -217,8 +217,7 @@ requirements:
     title: The window watched
     text: A GUI session shall stop smoothly when the window stops responding.
     hazards: [HAZ-8]
-    status: planned
-    issue: 27
+    status: implemented
 
   - id: REQ-26
     title: The station checked before the patient
@@ -226,8 +225,7 @@ requirements:
       The station's timing, its real-time privileges, the CAN interface and the drives shall
       be checked before a patient is attached, and a failing figure told in plain words.
     hazards: [HAZ-4]
-    status: planned
-    issue: 27
+    status: implemented
 
   - id: REQ-27
     title: Honest records

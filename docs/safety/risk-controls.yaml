@@ -715,7 +715,7 @@ controls:
     where: [hal/epos2/epos2_setup.cpp]
     status: implemented
 
-  # --- Planned: issue 27, first contact ---------------------------------------------------
+  # --- Issue 27, first contact ------------------------------------------------------------
   - id: RC-55
     title: The arm held from the first cycle
     kind: by design
@@ -746,12 +746,11 @@ controls:
     description: >-
       While a GUI session runs the GUI thread beats the session; silence for
       `safety.window_silence` (1 s) makes the smooth stop, ending `ended_early` with "the
-      application window stopped responding for N s".
+      application window stopped responding for N s". The CLI arms no watch.
     hazards: [HAZ-8]
     requirements: [REQ-25]
-    where: [ui/app/session_worker.cpp]
-    status: planned
-    issue: 27
+    where: [ui/app/session_worker.cpp, core/runtime/session_loop_window.cpp, core/runtime/command_mailbox.h]
+    status: implemented
 
   - id: RC-58
     title: The station checked before the patient
@@ -760,12 +759,12 @@ controls:
       At login and on demand (`exorehab-cli station check`, the Device page) a 10 s bare-loop
       check, the CAN interface's state and the drives' presence; a station that stalls past
       the limits is told so in plain words before the session; real-time scheduling and the
-      memory lock are granted by the package and shown before Start.
+      memory lock are granted by the package (the `exorehab` group's limits.d rule) and shown
+      before Start; the session's row keeps what it got. Nothing found refuses a session.
     hazards: [HAZ-4]
     requirements: [REQ-26]
-    where: [app/cli]
-    status: planned
-    issue: 27
+    where: [services/station/station_check.cpp, app/cli/station_command.cpp, ui/app/device_page.cpp, core/runtime/loop_thread_setup.cpp]
+    status: implemented
 
   # --- Planned: issue 30, honest records and a window that fits ---------------------------
   - id: RC-59
