@@ -74,9 +74,10 @@ std::string LoopThreadSetup::text() const {
             "loop up): " +
             scheduling_refused;
     }
-    t += memory_locked ? fmt::format("; the loop's memory locked ({}: its stack and rings)",
-                                     megabytes(locked_bytes))
-                       : "; the loop's memory NOT all locked: " + lock_refused;
+    t += memory_locked
+             ? fmt::format("; the loop's memory locked ({}: its stack{})", megabytes(locked_bytes),
+                           locked_bytes > kLoopStackLockBytes ? " and rings" : "")
+             : "; the loop's memory NOT all locked: " + lock_refused;
     t += cpu >= 0 ? fmt::format("; pinned to CPU {}", cpu) : std::string("; not pinned");
     return t;
 }
