@@ -20,6 +20,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/exorehab.svg
   DESTINATION share/icons/hicolor/scalable/apps)
 # Help > Therapist's manual opens it (ui/app/manual_dialog.h).
 install(FILES ${PROJECT_SOURCE_DIR}/docs/manual/therapist-manual.md DESTINATION share/doc/exorehab)
+# Real-time privileges for the `exorehab` group (issue 27): the .deb's postinst makes the
+# group; pam_limits applies the rule at login. An absolute destination: /etc, not <prefix>/etc.
+install(FILES ${PROJECT_SOURCE_DIR}/resources/realtime/95-exorehab.conf
+  DESTINATION /etc/security/limits.d)
 
 # The build tree: the same layout under <build>/share/exorehab, marked as the build's, so that
 # ./build/app/cli/exorehab-cli (and the tests) find it as an installed one finds its own.

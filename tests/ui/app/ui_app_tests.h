@@ -38,6 +38,7 @@ class UiAppTests : public QObject {
     void quitIsCtrlQAndAsksDuringASession();
     void aboutGivesTheVersionTheLicencesAndTheSoup();
     void theManualOpensFromHelp();
+    void devicePageShowsTheRecordAndChecksTheStation();
 
     // test_history_page.cpp
     void historyListsSessionsWithMetricsAndFilters();
