@@ -921,6 +921,209 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::DevicePage</name>
+    <message>
+        <location filename="../../ui/app/device_page.cpp" line="+27"/>
+        <source>unknown</source>
+        <translation>inconnu</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the emulated CAN bench</source>
+        <translation>le banc CAN émulé</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the CAN interface %1</source>
+        <translation>l&apos;interface CAN %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>in the application&apos;s dialog</source>
+        <translation>dans la boîte de dialogue de l&apos;application</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>at the command line&apos;s question</source>
+        <translation>à la question de la ligne de commande</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on the command line (--no-patient)</source>
+        <translation>sur la ligne de commande (--no-patient)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>when a session was started with --home</source>
+        <translation>lors d&apos;une séance lancée avec --home</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Station: %1</source>
+        <translation>Poste : %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Commissioning</source>
+        <translation>Mise en service</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The device is commissioned with no patient attached, after each power-on of the drives: exorehab-cli device home --backend can:can0 (see the README, &quot;Commissioning a device&quot;).</source>
+        <translation>L&apos;appareil est mis en service sans patient installé, après chaque mise sous tension des variateurs : exorehab-cli device home --backend can:can0 (voir le README, « Commissioning a device »).</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Station check</source>
+        <translation>Vérification du poste</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Before the patient is strapped in: a 10 s check of this computer&apos;s timing and real-time set-up and, with a CAN interface, of the interface and the drives (nothing is moved). It runs at login, and here on demand. What it finds never prevents a session.</source>
+        <translation>Avant d&apos;installer le patient : une vérification de 10 s de la régularité de cet ordinateur et de sa configuration temps réel et, avec une interface CAN, de l&apos;interface et des variateurs (rien ne bouge). Elle se fait à la connexion, et ici à la demande. Ce qu&apos;elle trouve n&apos;empêche jamais une séance.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>This computer only (no CAN)</source>
+        <translation>Cet ordinateur seul (sans CAN)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Emulated CAN bench</source>
+        <translation>Banc CAN émulé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CAN interface can0</source>
+        <translation>Interface CAN can0</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Check the station</source>
+        <translation>Vérifier le poste</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Check with:</source>
+        <translation>Vérifier avec :</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>The station check is running (Device page, about %1 s): a session may start once it is done.</source>
+        <translation>La vérification du poste est en cours (page Appareil, environ %1 s) : une séance pourra démarrer ensuite.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>The station&apos;s records cannot be read: %1</source>
+        <translation>Les enregistrements du poste ne peuvent pas être lus : %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>This station has no commissioning record: commission the device, with no patient attached, before its first session.</source>
+        <translation>Ce poste n&apos;a aucune mise en service enregistrée : mettez l&apos;appareil en service, sans patient installé, avant sa première séance.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Last commissioning: %1, on %2</source>
+        <translation>Dernière mise en service : %1, sur %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Result: homed, both drives ready</source>
+        <translation>Résultat : origine prise, les deux variateurs prêts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Result: NOT completed: %1</source>
+        <translation>Résultat : NON terminée : %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drives: shoulder serial %1, elbow serial %2</source>
+        <translation>Variateurs : épaule n° de série %1, coude n° de série %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Nobody was in the device: confirmed %1</source>
+        <translation>Personne n&apos;était dans l&apos;appareil : confirmé %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>This station has not been checked yet.</source>
+        <translation>Ce poste n&apos;a pas encore été vérifié.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Last check: %1%2</source>
+        <translation>Dernière vérification : %1%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>, with %1</source>
+        <translation>, avec %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Timing: wake-up latency %1 µs (99th percentile); the longest hold-up of the loop %2 ms</source>
+        <translation>Régularité : latence de réveil %1 µs (99e centile) ; la plus longue retenue de la boucle %2 ms</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Real-time scheduling: in effect (priority %1)</source>
+        <translation>Ordonnancement temps réel : actif (priorité %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Real-time scheduling: NOT in effect</source>
+        <translation>Ordonnancement temps réel : NON actif</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The control loop&apos;s memory: locked</source>
+        <translation>Mémoire de la boucle de commande : verrouillée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The control loop&apos;s memory: NOT locked</source>
+        <translation>Mémoire de la boucle de commande : NON verrouillée</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Nothing found: the station is ready for a session.</source>
+        <translation>Rien à signaler : le poste est prêt pour une séance.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Found (a session may still start):</source>
+        <translation>Constaté (une séance peut tout de même démarrer) :</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>To get real-time scheduling, %1</source>
+        <translation>Pour obtenir l&apos;ordonnancement temps réel, %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>A session is running: check the station once it has ended.</source>
+        <translation>Une séance est en cours : vérifiez le poste une fois qu&apos;elle sera finie.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Checking the station (about %1 s): no session starts meanwhile…</source>
+        <translation>Vérification du poste (environ %1 s) : aucune séance ne démarre d&apos;ici là…</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The station check could not run: %1</source>
+        <translation>La vérification du poste n&apos;a pas pu se faire : %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The check ran but could not be kept in the database: %1</source>
+        <translation>La vérification s&apos;est faite mais n&apos;a pas pu être conservée dans la base de données : %1</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::DriveState</name>
     <message>
         <location filename="../../ui/app/drive_state_text.cpp" line="+11"/>
@@ -1166,12 +1369,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+81"/>
+        <location line="+84"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-82"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
@@ -1184,6 +1387,11 @@
         <location line="+3"/>
         <source>%1 % of the last second&apos;s control deadlines were missed (limit %2 %)</source>
         <translation>%1 % des échéances de commande de la dernière seconde ont été manquées (limite %2 %)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The application window stopped responding for %1 s (limit %2 s)</source>
+        <translation>La fenêtre de l&apos;application a cessé de répondre pendant %1 s (limite %2 s)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1264,6 +1472,11 @@
         <location line="+3"/>
         <source>Timing stop</source>
         <translation>Arrêt de cadence</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Window stop</source>
+        <translation>Arrêt (fenêtre)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2548,7 +2761,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+35"/>
+        <location filename="../../ui/app/main_window.cpp" line="+36"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -2583,6 +2796,11 @@ peak |u|</source>
         <translation>Historique</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>Device</source>
+        <translation>Appareil</translation>
+    </message>
+    <message>
         <location line="+30"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
@@ -2603,7 +2821,7 @@ peak |u|</source>
         <translation>Échec de « %1 » : %2</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+45"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
@@ -3036,7 +3254,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+45"/>
+        <location filename="../../ui/app/session_page.cpp" line="+47"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -3058,12 +3276,12 @@ peak |u|</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+88"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -3078,7 +3296,7 @@ peak |u|</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+52"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -3093,7 +3311,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+86"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
@@ -3294,11 +3512,6 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+79"/>
-        <source>ENDED EARLY: a fault ended the exercise before its end and the arm was returned to rest: %1. </source>
-        <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
-    </message>
-    <message>
         <location filename="../../ui/report/session_report.cpp" line="+35"/>
         <source>No samples were recorded: nothing to plot.</source>
         <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
@@ -3375,7 +3588,17 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="-19"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+59"/>
+        <source>real-time scheduling in effect (priority %1)</source>
+        <translation>ordonnancement temps réel actif (priorité %1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>real-time scheduling NOT in effect: the loop ran with normal scheduling</source>
+        <translation>ordonnancement temps réel NON actif : la boucle a tourné en ordonnancement normal</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
         <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
     </message>
@@ -3395,7 +3618,12 @@ peak |u|</source>
         <translation>TOUJOURS EN COURS : la séance n&apos;était pas terminée lorsque ce rapport a été établi. </translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+4"/>
+        <source>ENDED EARLY: a fault ended the exercise before its end. %1. </source>
+        <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme. %1. </translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <location line="+14"/>
         <source>Code</source>
         <translation>Code</translation>
@@ -4083,7 +4311,22 @@ peak |u|</source>
         <translation>Poids appris non enregistrés : %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+5"/>
+        <source>The session ran but its record could not be closed in the database: %1</source>
+        <translation>La séance a eu lieu mais son enregistrement n&apos;a pas pu être clos dans la base de données : %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Nothing of its end could be kept: ask the administrator to check the disk.</source>
+        <translation>Rien de sa fin n&apos;a pu être conservé : demandez à l&apos;administrateur de vérifier le disque.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Its end, its log and the learned weights are kept in %1 (the administrator brings them back with: exorehab-cli db import-rescue).</source>
+        <translation>Sa fin, son journal et les poids appris sont conservés dans %1 (l&apos;administrateur les récupère avec : exorehab-cli db import-rescue).</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>The session could not start</source>
         <translation>La séance n&apos;a pas pu démarrer</translation>
     </message>
@@ -4139,6 +4382,104 @@ peak |u|</source>
         <location line="+1"/>
         <source>The accounts cannot be read: %1</source>
         <translation>Les comptes ne peuvent pas être lus : %1</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::StationCheckText</name>
+    <message>
+        <location filename="../../ui/app/station_check_text.cpp" line="+13"/>
+        <source>shoulder</source>
+        <translation>épaule</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>elbow</source>
+        <translation>coude</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>ask the administrator to install the ExoRehab package (it adds the &apos;%1&apos; group and its real-time rule) and to add the user &apos;%2&apos; to that group; then log out of the computer and in again.</source>
+        <translation>demandez à l&apos;administrateur d&apos;installer le paquet ExoRehab (il ajoute le groupe « %1 » et sa règle temps réel) et d&apos;ajouter l&apos;utilisateur « %2 » à ce groupe ; puis fermez la session de l&apos;ordinateur et rouvrez-la.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ask the administrator to add the user &apos;%1&apos; to the &apos;%2&apos; group (sudo adduser %1 %2), then log out of the computer and in again.</source>
+        <translation>demandez à l&apos;administrateur d&apos;ajouter l&apos;utilisateur « %1 » au groupe « %2 » (sudo adduser %1 %2), puis fermez la session de l&apos;ordinateur et rouvrez-la.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the user &apos;%1&apos; was added to the &apos;%2&apos; group after this login: log out of the computer and in again.</source>
+        <translation>l&apos;utilisateur « %1 » a été ajouté au groupe « %2 » après l&apos;ouverture de cette session : fermez la session de l&apos;ordinateur et rouvrez-la.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the user &apos;%1&apos; is in the &apos;%2&apos; group but this login did not apply its limits: start ExoRehab from the desktop&apos;s own login.</source>
+        <translation>l&apos;utilisateur « %1 » est dans le groupe « %2 » mais cette session n&apos;a pas appliqué ses limites : lancez ExoRehab depuis la connexion du bureau.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Real-time scheduling is in effect: the control loop runs ahead of the other programs on this computer.</source>
+        <translation>L&apos;ordonnancement temps réel est actif : la boucle de commande passe avant les autres programmes de cet ordinateur.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Real-time scheduling is NOT in effect: other programs may hold the control loop up and end a session early. To fix it, %1</source>
+        <translation>L&apos;ordonnancement temps réel n&apos;est PAS actif : d&apos;autres programmes peuvent retenir la boucle de commande et arrêter une séance avant son terme. Pour y remédier, %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>This computer held the control loop for %1 ms during the check, longer than the %2 ms after which a session ends its exercise early: a session may end early. Close other programs before the patient is strapped in.</source>
+        <translation>Cet ordinateur a retenu la boucle de commande %1 ms pendant la vérification, plus que les %2 ms au-delà desquels une séance arrête son exercice : une séance peut s&apos;arrêter tôt. Fermez les autres programmes avant d&apos;installer le patient.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>This computer held the control loop for %1 ms during the check (a session notes a warning above %2 ms): sessions will run, with timing warnings.</source>
+        <translation>Cet ordinateur a retenu la boucle de commande %1 ms pendant la vérification (une séance note un avertissement au-delà de %2 ms) : les séances se dérouleront, avec des avertissements de régularité.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Real-time scheduling is not in effect.</source>
+        <translation>L&apos;ordonnancement temps réel n&apos;est pas actif.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The control loop&apos;s memory is not locked in RAM (this login&apos;s limit is too low): a page fault may hold the loop up.</source>
+        <translation>La mémoire de la boucle de commande n&apos;est pas verrouillée en RAM (la limite de cette session est trop basse) : un défaut de page peut retenir la boucle.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The CAN interface %1 does not exist on this computer.</source>
+        <translation>L&apos;interface CAN %1 n&apos;existe pas sur cet ordinateur.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The network interface %1 is not a CAN interface.</source>
+        <translation>L&apos;interface réseau %1 n&apos;est pas une interface CAN.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The CAN interface %1 is down: bring it up at %2 bit/s.</source>
+        <translation>L&apos;interface CAN %1 est désactivée : activez-la à %2 bit/s.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The CAN controller reports the state %1: check the cables and the terminations.</source>
+        <translation>Le contrôleur CAN indique l&apos;état %1 : vérifiez les câbles et les terminaisons.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The CAN interface runs at %1 bit/s but the drives&apos; configuration says %2 bit/s.</source>
+        <translation>L&apos;interface CAN fonctionne à %1 bit/s mais la configuration des variateurs indique %2 bit/s.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The CAN interface is in use by another ExoRehab program: the drives were not asked.</source>
+        <translation>L&apos;interface CAN est utilisée par un autre programme ExoRehab : les variateurs n&apos;ont pas été interrogés.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The %1 drive did not answer.</source>
+        <translation>Le variateur (%1) n&apos;a pas répondu.</translation>
     </message>
 </context>
 <context>
@@ -4836,7 +5177,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+34"/>
+        <location filename="../../app/gui/main.cpp" line="+36"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>
