@@ -2,9 +2,9 @@
 // The main window only assembles the pages (Subjects | Exercises | Session | History |
 // Device),
 // built once here, under a header naming the current subject, exercise and backend, with
-// File (Quit), Edit (Undo/Redo of the pages' edits) and Help (the manual, About); WindowAccess adds who is logged in, the
-// lock screen and the Audit page. It keeps its geometry, the open page and the last
-// choices in AppSettings (restored once the pages exist), and asks before closing while a
+// File (Quit), Edit (Undo/Redo of the pages' edits) and Help (the manual, About); WindowAccess adds
+// who is logged in, the lock screen and the Audit page. It keeps its geometry, the open page and
+// the last choices in AppSettings (restored once the pages exist), and asks before closing while a
 // session runs.
 #include <functional>
 
