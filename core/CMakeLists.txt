@@ -7,6 +7,8 @@ add_library(exorehab_core STATIC
   model/arm_dynamics.cpp
   model/subject_impedance.cpp
   exercise/assessment_protocol.cpp
+  exercise/end_feel_watch.cpp
+  exercise/assessment_plan_v1.cpp
   estimate/smooth_derivative.cpp
   estimate/least_squares.cpp
   control/assessment_pd_controller.cpp
@@ -19,6 +21,7 @@ add_library(exorehab_core STATIC
   control/nn_itsm_networks.cpp
   control/nn_itsm_controller.cpp
   metrics/tracking_metrics.cpp
+  metrics/event_clock.cpp
   io/csv_file.cpp
   io/telemetry_csv.cpp
   io/measurement_csv.cpp

@@ -29,6 +29,9 @@ add_library(exorehab_db STATIC
   rescue_file.cpp
   rescue_import.cpp
   migration_accounts.cpp
+  migration_records.cpp
+  migration_end_feel.cpp
+  assessment_segments.cpp
   account_repository.cpp
   audit_log.cpp
   utc_time.cpp

@@ -18,21 +18,26 @@ enum class NotFittedCode : int {
     TooSmallRange = 5,   // measured: the range travelled; needed: the range a fit needs (rad)
     NoResult = 6,        // the fit gave no result
     EstimateFailed = 7,  // the estimate itself failed (why_not holds the error)
+    // Schema 11: the assessment's stretches met the patient's end-feel before the joint moved
+    // far or long enough. measured: the range reached; needed: the range a fit needs (rad);
+    // torque: the resistance where it stopped (N m).
+    TooStiff = 8,
 };
 
-inline constexpr int kLastNotFittedCode = static_cast<int>(NotFittedCode::EstimateFailed);
+inline constexpr int kLastNotFittedCode = static_cast<int>(NotFittedCode::TooStiff);
 
 struct NotFittedReason {
     NotFittedCode code = NotFittedCode::None;
     int joint = 0;          // 0 shoulder, 1 elbow
     double measured = 0.0;  // what the joint's data showed (the code says its unit)
     double needed = 0.0;    // what a fit needs
+    double torque = 0.0;    // N m, TooStiff's
 };
 
 // Whether `measured` and `needed` mean something for this code.
 constexpr bool hasFigures(NotFittedCode c) {
     return c == NotFittedCode::TooSlow || c == NotFittedCode::TooShort ||
-           c == NotFittedCode::TooSmallRange;
+           c == NotFittedCode::TooSmallRange || c == NotFittedCode::TooStiff;
 }
 
 // A stable lower-case key for scripts (the JSON's why_not_code): "too_slow", ...
@@ -54,6 +59,8 @@ constexpr std::string_view toKey(NotFittedCode c) {
             return "no_result";
         case NotFittedCode::EstimateFailed:
             return "estimate_failed";
+        case NotFittedCode::TooStiff:
+            return "too_stiff";
     }
     return "text_only";
 }

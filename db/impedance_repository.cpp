@@ -59,8 +59,19 @@ constexpr const char* kSelectJoints =
     "damping_low, damping_high, rest_angle, rest_angle_low, rest_angle_high, reflex_gain, "
     "reflex_gain_low, reflex_gain_high, reflex_threshold, reflex_threshold_low, "
     "reflex_threshold_high, r2, catch_angle, samples, single_speed_band, why_not_code, "
-    "why_not_measured, why_not_needed FROM session_impedance_joint WHERE session_id = ? ORDER BY "
-    "joint";
+    "why_not_measured, why_not_needed, why_not_torque, rom_low, rom_low_end, rom_low_torque, "
+    "rom_high, rom_high_end, rom_high_torque, rom_end_feel_torque FROM session_impedance_joint "
+    "WHERE session_id = ? ORDER BY joint";
+
+StretchEnd stretchEnd(std::int64_t v) {
+    return v == 1 ? StretchEnd::EndFeel : v == 2 ? StretchEnd::DriveLimit : StretchEnd::Plan;
+}
+
+// Columns first..first+2: angle, why, torque.
+StoredRangeEnd readEnd(const Statement& st, int first) {
+    return {st.getDouble(first), stretchEnd(st.getOptionalInt(first + 1).value_or(0)),
+            st.getOptionalDouble(first + 2).value_or(0.0)};
+}
 
 void readJoints(Connection& c, StoredImpedance& imp) {
     Statement st = c.prepare(kSelectJoints);
@@ -92,6 +103,11 @@ void readJoints(Connection& c, StoredImpedance& imp) {
         joint.reason.joint = static_cast<int>(j);
         joint.reason.measured = st.getOptionalDouble(23).value_or(0.0);
         joint.reason.needed = st.getOptionalDouble(24).value_or(0.0);
+        joint.reason.torque = st.getOptionalDouble(25).value_or(0.0);
+        if (!st.isNull(26) && !st.isNull(29)) {
+            joint.range = StoredRange{readEnd(st, 26), readEnd(st, 29),
+                                      st.getOptionalDouble(32).value_or(0.0)};
+        }
     }
 }
 
@@ -119,8 +135,11 @@ void ImpedanceRepository::save(const StoredImpedance& imp) {
         "stiffness_low, stiffness_high, damping, damping_low, damping_high, rest_angle, "
         "rest_angle_low, rest_angle_high, reflex_gain, reflex_gain_low, reflex_gain_high, "
         "reflex_threshold, reflex_threshold_low, reflex_threshold_high, r2, catch_angle, "
-        "samples, single_speed_band, why_not_code, why_not_measured, why_not_needed) VALUES (?, ?, "
-        "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "samples, single_speed_band, why_not_code, why_not_measured, why_not_needed, "
+        "why_not_torque, rom_low, rom_low_end, rom_low_torque, rom_high, rom_high_end, "
+        "rom_high_torque, rom_end_feel_torque) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+        "?, "
+        "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (int j = 0; j < kJoints; ++j) {
         const StoredJointImpedance& joint = imp.joints[static_cast<std::size_t>(j)];
         st.reset();
@@ -146,6 +165,16 @@ void ImpedanceRepository::save(const StoredImpedance& imp) {
             st.bind(25, joint.reason.measured).bind(26, joint.reason.needed);
         else
             st.bindNull(25).bindNull(26);
+        if (joint.reason.code == NotFittedCode::TooStiff) st.bind(27, joint.reason.torque);
+        if (const auto& r = joint.range) {
+            int at = 28;
+            for (const StoredRangeEnd& e : {r->low, r->high}) {
+                st.bind(at, e.angle).bind(at + 1, static_cast<int>(e.ended_by));
+                st.bind(at + 2, e.torque);
+                at += 3;
+            }
+            st.bind(34, r->end_feel_torque);
+        }
         st.run();
     }
     tx.commit();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/exercise/end_feel_watch.h"
 #include "core/math/types.h"
 #include "db/connection.h"
 #include "db/impedance_reason.h"
@@ -21,6 +22,20 @@ struct StoredFigure {
     double value = 0.0;
     double ci_low = 0.0;
     double ci_high = 0.0;
+};
+
+// One end of the range an assessment reached (schema 11).
+struct StoredRangeEnd {
+    double angle = 0.0;  // rad, measured (the mean over the slow stretches toward it)
+    StretchEnd ended_by = StretchEnd::Plan;
+    double torque = 0.0;  // N m, the tissue's resistance there
+};
+
+// The joint's passive range of motion at its end-feel torque.
+struct StoredRange {
+    StoredRangeEnd low, high;
+    double end_feel_torque = 0.0;  // N m
+    double range() const noexcept { return high.angle - low.angle; }
 };
 
 struct StoredJointImpedance {
@@ -38,6 +53,7 @@ struct StoredJointImpedance {
     std::optional<double> catch_angle;  // rad; none when no catch was found
     std::int64_t samples = 0;           // used by the fit
     bool single_speed_band = false;     // one speed band only (a sinusoid): wider intervals
+    std::optional<StoredRange> range;   // an assessment's, fitted or not (schema 11)
 };
 
 struct StoredImpedance {

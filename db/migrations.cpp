@@ -7,6 +7,8 @@
 #include "db/impedance_reason_schema.h"
 #include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
+#include "db/migration_end_feel.h"
+#include "db/migration_records.h"
 #include "db/transaction.h"
 
 namespace exo::db {
@@ -183,6 +185,10 @@ const Migration kMigrations[] = {
      addSessionKindAndImpedance},  // db/impedance_schema.cpp
     {9, "why a joint was not fitted, as a code with its figures",
      addNotFittedReasonCode},  // db/impedance_reason_schema.cpp
+    {10, "the status 'stopped', the exercise time delivered and planned, each event's clock",
+     addStoppedStatusAndEventClock},  // db/migration_records.cpp
+    {11, "the assessment's segments as run and each joint's range at its end-feel torque",
+     addEndFeelRangeAndSegments},  // db/migration_end_feel.cpp
 };
 
 }  // namespace

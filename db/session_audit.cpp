@@ -4,6 +4,7 @@
 
 #include "db/audit_actions.h"
 #include "db/audit_log.h"
+#include "db/stop_cause.h"
 #include "db/weights_repository.h"
 
 namespace exo::db {
@@ -63,11 +64,22 @@ const char* sessionEventAction(const SessionEvent& e) noexcept {
 }
 
 bool auditSessionEvent(Connection& c, const SessionAudit& who, std::int64_t session_id,
-                       const SessionEvent& e) {
+                       const SessionEvent& e, const EventTime* time) {
     const char* what = sessionEventAction(e);
     if (what == nullptr) return false;
-    append(c, who, what, audit_object::kSession, session_id,
-           {{"t", e.t}, {"event", toString(e.code)}});
+    nlohmann::json changes{{"t", e.t}, {"event", toString(e.code)}};
+    if (time != nullptr) {
+        changes["tau"] = time->tau;
+        if (time->phase != ClockPhase::Exercise) {
+            changes["phase"] = toString(time->phase);
+            changes["phase_elapsed"] = time->phase_elapsed;
+        }
+    }
+    if (e.code == EventCode::StopRequested) {
+        const StopCause by = stopCauseOf(e.values[0]);
+        if (by != StopCause::Unknown) changes["stopped_by"] = std::string(toKey(by));
+    }
+    append(c, who, what, audit_object::kSession, session_id, changes);
     return true;
 }
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/metrics/event_clock.h"
 #include "core/runtime/session_types.h"
 #include "db/audit_user.h"
 #include "db/connection.h"
@@ -26,9 +27,11 @@ void auditSessionStart(Connection& c, const SessionAudit& who, std::int64_t sess
                        const std::string& backend, const WeightsRecord* reused);
 // The action a loop event stands for (session.pause, .resume, .stop, .estop), if any.
 const char* sessionEventAction(const SessionEvent& e) noexcept;
-// Appends the event's row when it stands for one; returns whether it did.
+// Appends the event's row when it stands for one; returns whether it did. Its changes:
+// {t, tau, event} with the phase and its elapsed time where tau stands still (`time`:
+// EventClock's; none: t alone), and for a stop who asked for it (stopped_by).
 bool auditSessionEvent(Connection& c, const SessionAudit& who, std::int64_t session_id,
-                       const SessionEvent& e);
+                       const SessionEvent& e, const EventTime* time = nullptr);
 // session.abort for an aborted session, else session.end; then weights.saved.
 void auditSessionEnd(Connection& c, const SessionAudit& who, std::int64_t session_id,
                      const std::string& status, const std::string& end_reason,

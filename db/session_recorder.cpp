@@ -107,7 +107,9 @@ void SessionRecorder::commitToRescue() {
         samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
     } else {
         try {
-            rescue_->append(chunk_, pending_events_);
+            std::vector<SessionEvent> events;  // a rescue file keeps no clock: told by t
+            for (const TimedEvent& e : pending_events_) events.push_back(e.event);
+            rescue_->append(chunk_, events);
         } catch (const std::exception& e) {
             // What the rescue file holds so far stays in it; the rest of the log is lost.
             rescue_failed_ = true;
@@ -137,6 +139,8 @@ void SessionRecorder::run() {
             std::this_thread::sleep_for(options_.idle_sleep);
         }
     }
+    clock_.flush();  // what waits for a sample that will not come
+    takeTimedEvents();
     commitChunk();  // the last, partial second (into the rescue file after a move)
     log_ = nullptr;
 }
@@ -146,13 +150,17 @@ bool SessionRecorder::drainOnce() {
     SessionEvent event;
     while (events_.pop(event)) {
         popped = true;
+        if (options_.annotate) options_.annotate(event);
         if (options_.on_event) options_.on_event(event);
-        if (!failed() || rescue_) pending_events_.push_back(event);
+        clock_.onEvent(event);
     }
+    takeTimedEvents();
     TelemetrySample sample;
     while (telemetry_.pop(sample)) {
         popped = true;
         if (options_.on_sample) options_.on_sample(sample);
+        clock_.onSample(sample);
+        takeTimedEvents();
         if (failed() && !rescue_) {
             samples_lost_.fetch_add(1, std::memory_order_relaxed);
             continue;
@@ -161,6 +169,12 @@ bool SessionRecorder::drainOnce() {
         if (chunk_.size() >= options_.samples_per_chunk) commitChunk();
     }
     return popped;
+}
+
+void SessionRecorder::takeTimedEvents() {
+    for (TimedEvent& e : clock_.take()) {
+        if (!failed() || rescue_) pending_events_.push_back(e);
+    }
 }
 
 void SessionRecorder::commitChunk() {
@@ -172,9 +186,10 @@ void SessionRecorder::commitChunk() {
     try {
         Transaction tx(connection_);
         log_->appendChunk(chunk_);
-        for (const SessionEvent& e : pending_events_) {
-            log_->appendEvent(e);
-            if (options_.audit) auditSessionEvent(connection_, *options_.audit, session_id_, e);
+        for (const TimedEvent& e : pending_events_) {
+            log_->appendEvent(e.event, e.time);
+            if (options_.audit)
+                auditSessionEvent(connection_, *options_.audit, session_id_, e.event, &e.time);
         }
         tx.commit();
         samples_written_.fetch_add(chunk_.size(), std::memory_order_relaxed);

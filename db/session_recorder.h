@@ -2,7 +2,9 @@
 // The recorder: a non-real-time thread that drains the runtime's telemetry and event
 // rings into the database, ~1 s of samples per chunk, each chunk (with the events that
 // came with it) committed in its own transaction, so a crash loses at most the chunk
-// being filled. A write failure (disk full, file removed, I/O error) stops recording:
+// being filled. Each event is stored with its exercise clock (core/metrics/event_clock.h),
+// from the sample of its own cycle: an event whose sample is still to come waits for the
+// next commit. A write failure (disk full, file removed, I/O error) stops recording:
 // failed() turns true for the runtime to poll and stop the session safely, the reason
 // says why, and every chunk committed before stays readable.
 // After each commit it also checks that the file at the database's path is still the one it
@@ -23,6 +25,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/metrics/event_clock.h"
 #include "core/runtime/spsc_ring.h"
 #include "db/connection.h"
 #include "db/rescue_file.h"
@@ -39,6 +42,9 @@ struct RecorderOptions {
     // metrics, the log); read what they build after stop().
     std::function<void(const TelemetrySample&)> on_sample;
     std::function<void(const SessionEvent&)> on_event;
+    // Called on each event as it is popped, before anything sees or stores it: the session
+    // service writes who asked for a stop into the loop's stop_requested (db/stop_cause.h).
+    std::function<void(SessionEvent&)> annotate;
     // The session's identity for a rescue file; none: a moved file only fails recording.
     std::optional<RescueHeader> rescue;
     // Who runs it: the therapist's commands among the events (pause, resume, stop, e-stop)
@@ -93,6 +99,7 @@ class SessionRecorder {
     void run();
     // Pops what is there; returns whether anything was popped.
     bool drainOnce();
+    void takeTimedEvents();  // the events the clock has timed, to pending_events_
     void commitChunk();
     void fail(const std::string& reason, int sqlite_code);
     // The file moved: fail, and go on in a rescue file when there is a header.
@@ -105,7 +112,8 @@ class SessionRecorder {
     EventRing& events_;
     RecorderOptions options_;
     std::vector<TelemetrySample> chunk_;
-    std::vector<SessionEvent> pending_events_;
+    EventClock clock_;
+    std::vector<TimedEvent> pending_events_;   // timed, to go with the next commit
     class TelemetryLogWriter* log_ = nullptr;  // the thread's, while it runs
 
     std::thread thread_;

@@ -49,11 +49,12 @@ std::string timingWithRecorder(const std::string& timing_json, const RecorderSta
 
 // The session's end and what it learned, in the rescue file instead of the lost database.
 void finishInRescue(RescueFile& rescue, const SessionEnd& end, const Controller& controller,
-                    std::int64_t session_id) {
+                    std::int64_t session_id, bool keeps_weights) {
     try {
         rescue.finish(end);
         const auto blob = controller.saveLearnedState();
-        if (nonFiniteWeights(blob).empty()) rescue.saveWeights(controller.kind(), blob);
+        if (keeps_weights && nonFiniteWeights(blob).empty())
+            rescue.saveWeights(controller.kind(), blob);
     } catch (const DbError& e) {
         throw DbError(fmt::format("session {} ({}): its end and learned weights could not be "
                                   "written to the rescue file '{}': {}",
@@ -128,12 +129,17 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
         rescue = recorder.rescue();
         if (outcome.metrics_after_recording)
             outcome.metrics_json = outcome.metrics_after_recording();
+        if (outcome.end_after_recording) outcome.end_after_recording(outcome);
         if (recorder.failed()) {
-            outcome.status = SessionStatus::Aborted;
+            // A stop the application made itself: ended early, unless the loop had aborted.
+            if (outcome.status != SessionStatus::Aborted) {
+                outcome.status = SessionStatus::EndedEarly;
+                if (!outcome.end_cause || outcome.end_cause->code != EndCode::RecordingFailed)
+                    outcome.end_cause = EndCause(EndCode::RecordingFailed);
+            }
             outcome.end_reason = outcome.end_reason.empty()
                                      ? recorder.failureReason()
                                      : outcome.end_reason + "; " + recorder.failureReason();
-            outcome.end_cause = EndCause(EndCode::RecordingFailed);
         }
     }
     if (outcome.status == SessionStatus::Running || outcome.status == SessionStatus::Interrupted) {
@@ -142,24 +148,30 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     out.status = outcome.status;
     out.end_reason = outcome.end_reason;
     out.end_cause = outcome.end_cause;
-    const SessionEnd end{outcome.status, outcome.end_reason,
+    const SessionEnd end{outcome.status,
+                         outcome.end_reason,
                          timingWithRecorder(outcome.timing_json, out.recorder),
-                         outcome.metrics_json, outcome.end_cause};
+                         outcome.metrics_json,
+                         outcome.end_cause,
+                         outcome.exercise};
     if (out.file_moved) {
         // Nothing goes to the lost file: whoever opens the path again would not see it.
         if (rescue != nullptr) {
-            finishInRescue(*rescue, end, controller, out.session_id);
+            finishInRescue(*rescue, end, controller, out.session_id,
+                           request.kind != SessionKind::Assessment);
             out.rescue_path = rescue->path();
         }
         return out;
     }
     try {
         sessions.finish(out.session_id, end);
-        // Kept whatever the end; the lookup offers only a completed session's by default
-        // (an aborted one may have adapted to a fault). A non-finite value is never kept.
-        const auto blob = controller.saveLearnedState();
+        // Kept whatever the end; the lookup offers only a completed or stopped session's by
+        // default (an aborted one may have adapted to a fault). A non-finite value is never
+        // kept. An assessment's fixed-gain controller learns nothing: no set to keep.
+        const auto blob = request.kind == SessionKind::Assessment ? std::vector<std::uint8_t>{}
+                                                                  : controller.saveLearnedState();
         out.weights_not_saved = nonFiniteWeights(blob);
-        if (out.weights_not_saved.empty()) {
+        if (request.kind != SessionKind::Assessment && out.weights_not_saved.empty()) {
             out.saved_weights =
                 WeightsRepository(db.connection())
                     .save(request.subject.id, controller.kind(), blob, out.session_id);

@@ -35,14 +35,18 @@ struct SessionRequest {
 
 // What the runtime reports when it has stopped (it must have stopped producing).
 struct SessionOutcome {
-    SessionStatus status = SessionStatus::Completed;  // Completed or Aborted
+    SessionStatus status = SessionStatus::Completed;  // how the runtime ended it
     std::string end_reason;
-    std::optional<EndCause> end_cause;  // end_reason as data
-    std::string timing_json;            // JSON object
-    std::string metrics_json;           // JSON object
+    std::optional<EndCause> end_cause;     // end_reason as data
+    std::optional<ExerciseTime> exercise;  // tau delivered and planned
+    std::string timing_json;               // JSON object
+    std::string metrics_json;              // JSON object
     // When set, replaces metrics_json and is called once the recorder has drained the
     // rings: for metrics the recorder's on_sample builds.
     std::function<std::string()> metrics_after_recording;
+    // When set, called once the recorder has drained the rings, before the row is closed: for
+    // an end decided from what the recorder's on_event saw (who asked for a stop, its tau).
+    std::function<void(SessionOutcome&)> end_after_recording;
 };
 
 // Runs the session: pushes into the rings, polls recorder.failed() and stops the
@@ -59,8 +63,9 @@ struct RecordedSession {
     std::optional<WeightsRecord> initial_weights;   // what it started from
     std::vector<std::string> weights_refused;       // newer sets that do not fit, and why
     std::vector<WeightsRecord> weights_unfinished;  // newer sets of unfinished sessions
-    // What it learned, kept whatever the end (only a completed session's set is offered
-    // by default); none when a value was not finite, with why in weights_not_saved.
+    // What it learned, kept whatever the end (only a completed or stopped session's set is
+    // offered by default); none when a value was not finite, with why in weights_not_saved,
+    // and none for an assessment, whose fixed-gain controller learns nothing.
     std::optional<WeightsRecord> saved_weights;
     std::string weights_not_saved;
     RecorderStats recorder;
@@ -71,8 +76,9 @@ struct RecordedSession {
 };
 
 // Throws DbError when the session cannot be opened or closed in the file (a session
-// that cannot be closed shows as `interrupted` on the next open). When the file is removed
-// or replaced while the session runs, the session ends aborted with that reason and
+// that cannot be closed shows as `interrupted` on the next open). A recorder that fails ends
+// the session ended_early (the runtime stops it smoothly), unless the runtime aborted it.
+// When the file is removed or replaced while the session runs, the session ends so and
 // whatever it recorded goes into a rescue file (RecordedSession::rescue_path), never into
 // the lost file.
 RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,

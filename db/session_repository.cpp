@@ -21,7 +21,8 @@ constexpr const char* kSelect =
     "s.controller_kind, s.config_snapshot, s.backend, s.realtime, s.started_at, s.ended_at, "
     "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id, s.note, "
     "s.end_code, s.end_event, s.end_t, s.end_joint, s.end_value1, s.end_value2, "
-    "coalesce(s.user_id, 0), coalesce(a.user_name, ''), coalesce(a.display_name, ''), s.kind "
+    "coalesce(s.user_id, 0), coalesce(a.user_name, ''), coalesce(a.display_name, ''), s.kind, "
+    "s.exercise_delivered_s, s.exercise_planned_s "
     "FROM session s JOIN subject subj ON subj.id = s.subject_id "
     "LEFT JOIN account a ON a.id = s.user_id ";
 
@@ -53,6 +54,8 @@ SessionRecord readSession(const Statement& st) {
     r.user_name = st.getText(25);
     r.user_display_name = st.getText(26);
     r.kind = parseSessionKind(st.getText(27));
+    const auto delivered = st.getOptionalDouble(28), planned = st.getOptionalDouble(29);
+    if (delivered && planned) r.exercise = ExerciseTime{*delivered, *planned};
     return r;
 }
 
@@ -83,18 +86,20 @@ const char* toString(SessionStatus status) noexcept {
             return "interrupted";
         case SessionStatus::EndedEarly:
             return "ended_early";
+        case SessionStatus::Stopped:
+            return "stopped";
     }
     return "unknown";
 }
 
 SessionStatus parseSessionStatus(const std::string& text) {
     for (auto s : {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Aborted,
-                   SessionStatus::Interrupted, SessionStatus::EndedEarly}) {
+                   SessionStatus::Interrupted, SessionStatus::EndedEarly, SessionStatus::Stopped}) {
         if (text == toString(s)) return s;
     }
     throw DbError(
         fmt::format("unknown session status '{}' (expected running, completed, "
-                    "aborted, interrupted or ended_early)",
+                    "aborted, interrupted, ended_early or stopped)",
                     text));
 }
 
@@ -130,12 +135,14 @@ void SessionRepository::finish(std::int64_t id, const SessionEnd& end) {
     Statement st = c_.prepare(
         "UPDATE session SET status = ?, end_reason = ?, timing_json = ?, metrics_json = ?, "
         "end_code = ?, end_event = ?, end_t = ?, end_joint = ?, end_value1 = ?, end_value2 = ?, "
+        "exercise_delivered_s = ?, exercise_planned_s = ?, "
         "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status = 'running'");
     st.bind(1, toString(end.status)).bind(2, end.end_reason);
     st.bind(3, end.timing_json.empty() ? "{}" : end.timing_json);
     st.bind(4, end.metrics_json.empty() ? "{}" : end.metrics_json);
     bindEndCause(st, 5, end.end_cause);
-    st.bind(11, id).run();
+    if (end.exercise) st.bind(11, end.exercise->delivered).bind(12, end.exercise->planned);
+    st.bind(13, id).run();
     if (c_.changes() != 1) {
         throw DbError(fmt::format("database '{}': session {} is unknown or no longer running",
                                   c_.path(), id));

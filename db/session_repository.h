@@ -11,13 +11,19 @@
 
 namespace exo::db {
 
-// EndedEarly: a timing fault ended the exercise with the smooth stop (back at rest).
-enum class SessionStatus { Running, Completed, Aborted, Interrupted, EndedEarly };
+// EndedEarly: a fault or the application itself ended the exercise with the smooth stop (back
+// at rest). Stopped (schema 10): the therapist's Stop before the planned end (back at rest).
+enum class SessionStatus { Running, Completed, Aborted, Interrupted, EndedEarly, Stopped };
 
 const char* toString(SessionStatus status) noexcept;
 // Throws DbError for a text that is none of running, completed, aborted, interrupted,
-// ended_early.
+// ended_early, stopped.
 SessionStatus parseSessionStatus(const std::string& text);
+// Whether the loop ran as it should to the end it was given (completed, or stopped by the
+// therapist): the sessions whose learned weights are offered next time.
+constexpr bool ranToItsEnd(SessionStatus s) {
+    return s == SessionStatus::Completed || s == SessionStatus::Stopped;
+}
 
 // What a session is for (schema 8): an ordinary exercise, or the passive stretch assessment
 // that measures the patient's joint impedance (db/impedance_repository.h).
@@ -34,15 +40,20 @@ enum class EndCode : int {
     Completed = 1,        // the exercise ran (or was stopped) and the arm is at rest
     SafeState = 2,        // an event (event_code, t, joint, values) put it in the safe state
     EndedEarly = 3,       // a timing event ended the exercise; the arm returned to rest
-    RecordingFailed = 4,  // the recorder failed (the text says why): stopped
+    RecordingFailed = 4,  // the recorder failed (the text says why): ended early
     RuntimeFailed = 5,    // the runtime failed or could not start (the text says why)
     Interrupted = 6,      // the program ended while it ran; value1: the log's last t (s)
+    // Schema 10. t: the exercise's clock tau at the stop; value1: s of exercise delivered,
+    // value2: s planned.
+    Stopped = 7,       // the therapist's Stop (the button, the CLI, --inject stop@S)
+    WindowSilent = 8,  // the application window stopped responding: ended early
+    Quit = 9,          // the application was closed during the session: ended early
 };
 
 struct EndCause {
     EndCode code = EndCode::Completed;
     int event_code = 0;  // exo::EventCode, for SafeState and EndedEarly
-    double t = 0.0;      // s, the event's time
+    double t = 0.0;      // s, the event's time: its exercise clock tau from schema 10 (t before)
     std::optional<int> joint;
     double value1 = 0.0;  // the event's values; Completed: the cycles run
     double value2 = 0.0;
@@ -65,12 +76,19 @@ struct SessionStart {
     SessionKind kind = SessionKind::Exercise;
 };
 
+// The exercise's own clock tau reached and planned, s (schema 10): what the patient was given.
+struct ExerciseTime {
+    double delivered = 0.0;
+    double planned = 0.0;
+};
+
 struct SessionEnd {
     SessionStatus status = SessionStatus::Completed;
     std::string end_reason;
     std::string timing_json;   // JSON object
     std::string metrics_json;  // JSON object
     std::optional<EndCause> end_cause;
+    std::optional<ExerciseTime> exercise;
 };
 
 struct SessionRecord {
@@ -98,6 +116,7 @@ struct SessionRecord {
     std::string user_name;
     std::string user_display_name;
     SessionKind kind = SessionKind::Exercise;  // rows before schema 8: Exercise
+    std::optional<ExerciseTime> exercise;      // none before schema 10
 };
 
 class SessionRepository {

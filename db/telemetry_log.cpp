@@ -16,7 +16,7 @@ TelemetryLogWriter::TelemetryLogWriter(Connection& c, std::int64_t session_id)
           "t_last, layout_version, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")),
       insert_event_(c.prepare(
           "INSERT INTO session_event (session_id, t, code, code_name, joint, value1, value2, "
-          "message) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")) {
+          "message, tau, phase, phase_elapsed) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")) {
     // Continue the sequence when a writer is made again for a session with chunks.
     Statement st =
         c.prepare("SELECT coalesce(max(seq) + 1, 0) FROM telemetry_chunk WHERE session_id = ?");
@@ -39,7 +39,7 @@ void TelemetryLogWriter::appendChunk(std::span<const TelemetrySample> samples) {
     ++next_seq_;
 }
 
-void TelemetryLogWriter::appendEvent(const SessionEvent& e) {
+void TelemetryLogWriter::appendEvent(const SessionEvent& e, const std::optional<EventTime>& time) {
     // The message is NUL-terminated within its array; never read past it.
     const std::size_t length = strnlen(e.message.data(), e.message.size());
     insert_event_.reset();
@@ -52,6 +52,12 @@ void TelemetryLogWriter::appendEvent(const SessionEvent& e) {
     }
     insert_event_.bind(6, e.values[0]).bind(7, e.values[1]);
     insert_event_.bind(8, std::string_view(e.message.data(), length));
+    if (time) {
+        insert_event_.bind(9, time->tau).bind(10, static_cast<int>(time->phase));
+        insert_event_.bind(11, time->phase_elapsed);
+    } else {
+        insert_event_.bindNull(9).bindNull(10).bindNull(11);
+    }
     insert_event_.run();
 }
 
@@ -84,8 +90,8 @@ std::vector<TelemetrySample> TelemetryLogReader::readAll(std::int64_t session_id
 
 std::vector<StoredEvent> TelemetryLogReader::events(std::int64_t session_id) const {
     Statement st = c_.prepare(
-        "SELECT t, code, code_name, joint, value1, value2, message FROM session_event "
-        "WHERE session_id = ? ORDER BY t, id");
+        "SELECT t, code, code_name, joint, value1, value2, message, tau, phase, phase_elapsed "
+        "FROM session_event WHERE session_id = ? ORDER BY t, id");
     st.bind(1, session_id);
     std::vector<StoredEvent> out;
     while (st.step()) {
@@ -97,6 +103,11 @@ std::vector<StoredEvent> TelemetryLogReader::events(std::int64_t session_id) con
         e.value1 = st.getDouble(4);
         e.value2 = st.getDouble(5);
         e.message = st.getText(6);
+        const auto phase = st.getOptionalInt(8);
+        if (!st.isNull(7) && phase && *phase >= 0 && *phase <= kLastClockPhase) {
+            e.time = EventTime{st.getDouble(7), static_cast<ClockPhase>(*phase),
+                               st.getOptionalDouble(9).value_or(0.0)};
+        }
         out.push_back(std::move(e));
     }
     return out;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/metrics/event_clock.h"
 #include "core/runtime/session_types.h"
 #include "db/connection.h"
 #include "db/statement.h"
@@ -21,6 +22,9 @@ struct StoredEvent {
     double value1 = 0.0;
     double value2 = 0.0;
     std::string message;
+    // The exercise's clock at the event (schema 10); none for an event stored before: it is
+    // told by t.
+    std::optional<EventTime> time;
 };
 
 // Writes one session's log; statements prepared once (the recorder calls it every second).
@@ -30,7 +34,8 @@ class TelemetryLogWriter {
 
     // Within the caller's transaction.
     void appendChunk(std::span<const TelemetrySample> samples);
-    void appendEvent(const SessionEvent& event);
+    // `time`: the event's exercise clock (EventClock); none: told by its t.
+    void appendEvent(const SessionEvent& event, const std::optional<EventTime>& time = {});
     std::int64_t chunksWritten() const { return next_seq_; }
 
   private:

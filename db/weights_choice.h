@@ -1,6 +1,7 @@
 #pragma once
 // Which learned weights a session starts from: none, the subject's latest set from a
-// completed session (the default offer), or the set of one named session, chosen on
+// completed or stopped session (the default offer: WeightsRecord::fromFinishedSession), or
+// the set of one named session, chosen on
 // purpose, which may be one that did not finish.
 #include <cstdint>
 #include <optional>

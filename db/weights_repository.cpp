@@ -130,7 +130,7 @@ WeightsLookup WeightsRepository::latestMatching(std::int64_t subject_id,
         if (!why.empty()) {
             lookup.refused.push_back(fmt::format("learned weights version {} (id {}) refused: {}",
                                                  r.version, r.id, why));
-        } else if (!r.fromCompletedSession()) {
+        } else if (!r.fromFinishedSession()) {
             lookup.unfinished.push_back(std::move(r));
         } else {
             lookup.match = std::move(r);

@@ -26,11 +26,13 @@ struct WeightsRecord {
     // How the session that produced it ended; none when it came from no session.
     std::optional<SessionStatus> session_status;
 
-    bool fromCompletedSession() const { return session_status == SessionStatus::Completed; }
+    // From a session whose loop ran as it should (completed, or stopped by the therapist):
+    // offered by default. Any other end (ended early, aborted, interrupted) only when chosen.
+    bool fromFinishedSession() const { return session_status && ranToItsEnd(*session_status); }
 };
 
 struct WeightsLookup {
-    std::optional<WeightsRecord> match;  // the newest fitting set from a completed session
+    std::optional<WeightsRecord> match;  // the newest fitting set of a completed or stopped session
     std::vector<std::string> refused;    // why each newer set that does not fit was refused
     // Newer sets that fit but whose session did not complete (newest first): kept, and
     // only used when chosen on purpose.

@@ -81,9 +81,9 @@ void runAssess(AssessOptions o) {
     fmt::print(
         "assessment of {} on {}: {:.1f} s ({} repeats, slow {:.3f} rad/s, fast {:.3f} "
         "rad/s), {}\n",
-        run.subject.label, o.backend, protocol.duration(), protocol.options().repeats,
+        run.subject.label, o.backend, r.planned, protocol.options().repeats,
         protocol.options().slow_velocity, protocol.options().fast_velocity, r.end_reason);
-    const services::ImpedanceEstimate estimate = services::estimateRun(run, log.log());
+    const services::ImpedanceEstimate estimate = services::estimateRun(run, log.log(), r.segments);
     printEstimate(run, estimate);
     if (!o.json_path.empty()) {
         nlohmann::json j = services::impedanceJson(estimate);
@@ -92,13 +92,13 @@ void runAssess(AssessOptions o) {
         j["backend"] = o.backend;
         j["seed"] = run.seed;
         j["velocity_noise"] = run.config.plant.sensor.velocity_noise_sigma;
-        j["protocol"] = {{"duration", protocol.duration()},
+        j["protocol"] = {{"duration", r.planned},  // as it ran: stretches end at end-feel
                          {"slow_velocity", protocol.options().slow_velocity},
                          {"fast_velocity", protocol.options().fast_velocity},
                          {"hold_s", protocol.options().hold_s},
                          {"repeats", protocol.options().repeats},
                          {"margin", protocol.options().margin}};
-        j["session"] = {{"final_state", toString(r.loop.final_state)},
+        j["session"] = {{"final_state", db::toString(r.status)},
                         {"end_reason", r.end_reason},
                         {"cycles", r.loop.cycles}};
         services::writeJsonFile(o.json_path, j);

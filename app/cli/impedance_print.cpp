@@ -14,11 +14,26 @@ std::string figure(const db::StoredFigure& f, int decimals, double scale = 1.0) 
                        decimals, f.ci_high * scale, decimals);
 }
 
+const char* endWords(StretchEnd e) {
+    return e == StretchEnd::EndFeel      ? "end-feel"
+           : e == StretchEnd::DriveLimit ? "drive near its limit"
+                                         : "edge of the allowed range";
+}
+
+void printRange(const db::StoredJointImpedance& f, int j) {
+    if (!f.range) return;
+    const db::StoredRange& r = *f.range;
+    fmt::print("  {}: range at {:.1f} N m: {:.1f} deg ({}) to {:.1f} deg ({}), {:.1f} deg\n",
+               kJointNames[j], r.end_feel_torque, r.low.angle / kDegree, endWords(r.low.ended_by),
+               r.high.angle / kDegree, endWords(r.high.ended_by), r.range() / kDegree);
+}
+
 }  // namespace
 
 void printImpedance(const db::StoredImpedance& imp) {
     for (int j = 0; j < kJoints; ++j) {
         const db::StoredJointImpedance& f = imp.joints[static_cast<std::size_t>(j)];
+        printRange(f, j);
         if (!f.fitted) {
             fmt::print("  {}: not fitted: {}\n", kJointNames[j], f.why_not);
             continue;

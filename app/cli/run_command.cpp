@@ -31,10 +31,11 @@ void runSession(const RunCommandOptions& o) {
         writeBinaryFile(o.run.weights_out, controller->saveLearnedState());
     }
     fmt::print("session {}: {} cycles in {:.3f} s{}; RMS error after 10 s {:.5f} / {:.5f} rad\n",
-               toString(r.loop.final_state), r.loop.cycles, r.wall_time_s,
+               db::toString(r.status), r.loop.cycles, r.wall_time_s,
                o.realtime ? " (real time)" : "", r.summary.rms_error_after_settle[0],
                r.summary.rms_error_after_settle[1]);
-    if (r.aborted()) fmt::print("  aborted: {}\n", r.end_reason);
+    if (r.status != db::SessionStatus::Completed)
+        fmt::print("  {}: {}\n", db::toString(r.status), r.end_reason);
     if (!o.run.json_path.empty()) {
         services::writeJsonFile(o.run.json_path, r.toJson(run, session, *controller));
     }

@@ -45,7 +45,12 @@ nlohmann::json listEntry(const db::SessionRecord& r) {
             {"status", db::toString(r.status)},
             {"started_at", r.started_at},
             {"ended_at", optionalText(r.ended_at)},
-            {"end_reason", optionalText(r.end_reason)}};
+            {"end_reason", optionalText(r.end_reason)},
+            // s of the exercise's own clock; null for a session stored before schema 10.
+            {"exercise_delivered_s",
+             r.exercise ? nlohmann::json(r.exercise->delivered) : nlohmann::json()},
+            {"exercise_planned_s",
+             r.exercise ? nlohmann::json(r.exercise->planned) : nlohmann::json()}};
 }
 
 void runList(const SessionOptions& o) {
@@ -124,7 +129,8 @@ void addSessionCommand(CLI::App& app) {
     CLI::App* list = session->add_subcommand("list", "list sessions");
     addDbOption(*list, o->db);
     list->add_flag("--json", o->json,
-                   "as JSON: [{id, subject, exercise, status, started_at, ended_at, end_reason}]");
+                   "as JSON: [{id, subject, exercise, status, started_at, ended_at, end_reason, "
+                   "exercise_delivered_s, exercise_planned_s}]");
     list->callback([o] { runList(*o); });
 
     CLI::App* show =

@@ -51,7 +51,7 @@ void printStartingWeights(const SessionRunOptions& o, const db::RecordedSession&
         return;
     }
     fmt::print("  started from {}{}\n", weightsName(*r.initial_weights),
-               r.initial_weights->fromCompletedSession()
+               r.initial_weights->fromFinishedSession()
                    ? ""
                    : ": chosen on purpose, although that session did not complete");
 }
@@ -100,14 +100,16 @@ void runSessionRun(SessionRunOptions o) {
                summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
     if (r.recorded.saved_weights) {
         fmt::print("  learned weights saved as version {}{}\n", r.recorded.saved_weights->version,
-                   r.recorded.status == db::SessionStatus::Completed
-                       ? ""
+                   r.recorded.status == db::SessionStatus::Completed ? ""
+                   : r.recorded.status == db::SessionStatus::Stopped
+                       ? " (offered next time as those of a stopped session)"
                        : " (kept, but not offered by default: the session did not complete)");
     } else if (!r.recorded.weights_not_saved.empty()) {
         fmt::print("  learned weights not saved: {}\n", r.recorded.weights_not_saved);
     }
     printSessionImpedance(r);
-    if (r.recorded.status != db::SessionStatus::Completed) {
+    // The therapist's Stop is an end they asked for, not a failure.
+    if (!db::ranToItsEnd(r.recorded.status)) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
                                              db::toString(r.recorded.status),
                                              r.recorded.end_reason));

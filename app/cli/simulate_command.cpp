@@ -32,7 +32,7 @@ void printDrift(const services::ResolvedRun& run, const services::SessionReport&
 void printSummary(const std::string& subject, const services::SessionReport& r) {
     const auto& s = r.summary;
     fmt::print("{}: {} ({} steps of the exercise, {} cycles in {:.3f} s, {:.0f}x real time)\n",
-               subject, toString(r.loop.final_state), s.steps, r.loop.cycles, r.wall_time_s,
+               subject, db::toString(r.status), s.steps, r.loop.cycles, r.wall_time_s,
                s.duration / r.wall_time_s);
     fmt::print("  RMS error after 10 s: shoulder {:.5f} rad, elbow {:.5f} rad\n",
                s.rms_error_after_settle[0], s.rms_error_after_settle[1]);
@@ -44,7 +44,8 @@ void printSummary(const std::string& subject, const services::SessionReport& r) 
         "last ||s|| >= delta: {}\n",
         s.peak_abs_u[0], s.peak_abs_u[1], r.torque_limits[0], r.torque_limits[1], s.peak_s_norm,
         last < 0.0 ? std::string("never") : fmt::format("{:.3f} s", last));
-    if (r.aborted()) fmt::print("  aborted: {}\n", r.end_reason);
+    if (r.status != db::SessionStatus::Completed)
+        fmt::print("  {}: {}\n", db::toString(r.status), r.end_reason);
 }
 
 void runSimulate(const RunOptions& o) {

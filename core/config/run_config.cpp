@@ -1,5 +1,7 @@
 #include "core/config/run_config.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/config/yaml_fields.h"
@@ -204,7 +206,7 @@ void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig
     const YamlFields f(source);
     if (!root || root.IsNull()) return;  // an empty file changes nothing
     // "session" and "safety" belong to the session runtime (core/config/session_config.h).
-    f.allowOnly(root, "", {"controller", "plant", "session", "safety"});
+    f.allowOnly(root, "", {"controller", "plant", "assessment", "session", "safety"});
     if (const auto session = root["session"]; session && session.IsMap() && session["period"]) {
         f.read(session, "session", "period", config.period);
         if (!(config.period > 0.0) || config.period > 0.1) {
@@ -226,6 +228,18 @@ void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig
     }
     config.nn_itsm.dt = config.period;
     if (const auto n = root["plant"]) applyPlant(n, f, config.plant);
+    if (const auto n = root["assessment"]) {
+        f.allowOnly(n, "assessment", {"end_feel_torque"});
+        f.read(n, "assessment", "end_feel_torque", config.end_feel_torque);
+        for (int j = 0; j < kJoints; ++j) {
+            if (!(config.end_feel_torque[j] > 0.0) || !std::isfinite(config.end_feel_torque[j])) {
+                f.fail(n["end_feel_torque"],
+                       fmt::format("assessment.end_feel_torque must be a positive torque for each "
+                                   "joint, N m (got {} for the {})",
+                                   config.end_feel_torque[j], kJointNames[j]));
+            }
+        }
+    }
     try {
         config.nn_itsm.validate();
         config.berghuis.validate("berghuis");

@@ -32,9 +32,12 @@ struct RunConfig {
     PdGravityParams pd;
     AssessmentPdParams assessment_pd;  // the passive stretch assessment's (issue 21)
     PlantParams plant;
+    // assessment.end_feel_torque: N m per joint at which an assessment's stretch ends (the
+    // patient's end-feel, core/exercise/end_feel_watch.h).
+    Vec2 end_feel_torque = Vec2(10.0, 8.0);
 };
 
-// Applies the keys present in `root` (sections "controller" and "plant", and
+// Applies the keys present in `root` (sections "controller", "plant" and "assessment", and
 // `session.period`); throws ConfigError for unknown keys, wrong types, values that fail
 // validation, or a `controller.dt` that differs from `session.period`.
 void applyRunConfig(const YAML::Node& root, const std::string& source, RunConfig& config);

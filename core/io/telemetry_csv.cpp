@@ -1,6 +1,7 @@
 #include "core/io/telemetry_csv.h"
 
 #include <iterator>
+#include <limits>
 
 #include <fmt/ranges.h>
 
@@ -14,8 +15,8 @@ std::vector<std::string> TelemetryCsvWriter::columnNames(std::string_view parame
     for (int i = 1; i <= parameter_count; ++i) {
         names.push_back(fmt::format("{}_{}", parameter_label, i));
     }
-    for (const char* n :
-         {"dq_des_1", "dq_des_2", "e_1", "e_2", "u_cmd_1", "u_cmd_2", "u_meas_1", "u_meas_2"}) {
+    for (const char* n : {"dq_des_1", "dq_des_2", "e_1", "e_2", "u_cmd_1", "u_cmd_2", "u_meas_1",
+                          "u_meas_2", "tau"}) {
         names.emplace_back(n);
     }
     return names;
@@ -33,13 +34,15 @@ void TelemetryCsvWriter::onStep(const StepRecord& r) {
     const auto& m = r.measured;
     const auto& d = r.desired;
     const auto& c = r.control;
+    // A step record carries no exercise clock: tau not known.
     writeRow({r.t, c.s_norm, c.w_norm, m.q, m.dq, d.q, d.dq, r.u_applied, c.u_model, c.u_robust,
-              c.u, r.u_measured, r.parameters});
+              c.u, r.u_measured, r.parameters, std::numeric_limits<double>::quiet_NaN()});
 }
 
 void TelemetryCsvWriter::writeSample(const TelemetrySample& s) {
     writeRow({s.t, s.s_norm, s.w_norm, s.q, s.dq, s.q_des, s.dq_des, s.u, s.u_model, s.u_robust,
-              s.u_cmd, s.u_meas, std::span<const double>(s.parameters.data(), s.parameter_count)});
+              s.u_cmd, s.u_meas, std::span<const double>(s.parameters.data(), s.parameter_count),
+              s.exercise_time});
 }
 
 void TelemetryCsvWriter::writeRow(const Row& r) {
@@ -52,8 +55,8 @@ void TelemetryCsvWriter::writeRow(const Row& r) {
         fmt::format_to(out, ",{}", value);
     }
     const Vec2 e = r.q_des - r.q;
-    fmt::format_to(out, ",{},{},{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1],
-                   r.u_cmd[0], r.u_cmd[1], r.u_meas[0], r.u_meas[1]);
+    fmt::format_to(out, ",{},{},{},{},{},{},{},{},{}\n", r.dq_des[0], r.dq_des[1], e[0], e[1],
+                   r.u_cmd[0], r.u_cmd[1], r.u_meas[0], r.u_meas[1], r.tau);
     file_.rowDone();
 }
 

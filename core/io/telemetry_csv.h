@@ -2,7 +2,9 @@
 // The per-step CSV of a run. Required columns first, in this order:
 //   t, q_1, q_2, dq_1, dq_2, q_des_1, q_des_2, u_1, u_2, u_nn_1, u_nn_2, u_sm_1, u_sm_2,
 //   s_norm, w_norm, <label>_1 .. <label>_p   (label "theta" for NN-ITSM)
-// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2, u_meas_1, u_meas_2.
+// then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2, u_meas_1, u_meas_2, tau.
+// tau is the exercise's own clock beside the session time t (a pause holds it; NaN where it is
+// not known: a log stored before layout 4, a row from a StepRecord).
 // q and dq are the measured values the controller saw, so the file replays exactly;
 // u is the torque applied after the limits, u_cmd the controller's command, u_meas what
 // the drives measured (their current as joint torque; the simulator: what the plant got),
@@ -39,6 +41,7 @@ class TelemetryCsvWriter final : public StepObserver {
         double t, s_norm, w_norm;
         const Vec2 &q, &dq, &q_des, &dq_des, &u, &u_model, &u_robust, &u_cmd, &u_meas;
         std::span<const double> parameters;
+        double tau;
     };
     void writeRow(const Row& r);
 

@@ -130,7 +130,8 @@ void SessionLoop::handleCommands(double t) noexcept {
 void SessionLoop::applyInjections(double t) noexcept {
     for (int i = 0; i < plan_.count; ++i) {
         const Injection& inj = plan_.items[i];
-        if (injected_[i] || t + 1e-9 < inj.time) continue;
+        const double clock = inj.kind == Injection::Kind::Stop ? trajectory_.exerciseTime() : t;
+        if (injected_[i] || clock + 1e-9 < inj.time) continue;
         injected_[i] = true;
         switch (inj.kind) {
             case Injection::Kind::EmergencyStop:
@@ -144,6 +145,9 @@ void SessionLoop::applyInjections(double t) noexcept {
                 break;
             case Injection::Kind::Stall:
                 if (params_.realtime) stall_hold_s_ = inj.hold_s;  // free-running: no clock
+                break;
+            case Injection::Kind::Stop:
+                commands_.post(SessionCommand::Stop);
                 break;
         }
     }
@@ -369,6 +373,7 @@ SessionResult SessionLoop::result() const {
     r.fault_event = fault_event_;
     r.control_timing = timing_.figures();
     r.approach_time = static_cast<double>(approach_cycles_) * params_.period;
+    r.exercise_time = trajectory_.exerciseTime();
     return r;
 }
 

@@ -33,8 +33,9 @@ namespace exo {
 
 struct Injection {
     // Stall: the real-time thread held for `hold_s` (paced sessions: a machine's stall).
-    enum class Kind : std::uint8_t { EmergencyStop, NonFiniteTorque, Hardware, Stall };
-    double time = 0.0;  // s of session time (negative: on the approach)
+    // Stop: the therapist's Stop pressed at `time` on the exercise's own clock tau.
+    enum class Kind : std::uint8_t { EmergencyStop, NonFiniteTorque, Hardware, Stall, Stop };
+    double time = 0.0;  // s of session time (Stop: of tau; negative: on the approach)
     Kind kind = Kind::EmergencyStop;
     int fault_id = -1;  // for Kind::Hardware, from FaultInjector::faultId
     double hold_s = 0.0;
@@ -59,6 +60,9 @@ struct SessionResult {
     SessionEvent fault_event;  // why, when ended early
     ControlTimingFigures control_timing;
     double approach_time = 0.0;  // s before the exercise's t = 0 (0: no approach)
+    // The exercise's clock tau when the session ended: negative when it ended on the
+    // approach, past the duration while the final stop slowed down.
+    double exercise_time = 0.0;
 };
 
 class SessionLoop {

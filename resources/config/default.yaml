@@ -63,6 +63,16 @@ plant:
     frequency_hz: 0.0
     start_time: 0.0
 
+# The passive stretch assessment: each stretch ends where the joint's passive torque (the
+# measured torque less the arm's gravity and inertia and the gearbox friction) reaches this,
+# N m per joint (shoulder, elbow), or where the drive's torque reaches 0.85 of its limit,
+# whichever comes first. Chosen from the drives (limits 41.7 and 26.1 N m): with the arm's
+# gravity (up to about 19 N m at a horizontal shoulder for a 95 kg subject, 5 N m at the elbow)
+# and the fast stretch's damping and reflex (up to about 4 N m) on top, the drive stays below
+# 0.8 of its limit (33 and 17 N m); and within the torques clinicians stretch to by hand.
+assessment:
+  end_feel_torque: [10.0, 8.0]
+
 # The session runtime (every session: simulate, run, session run, the GUI).
 session:
   period: 0.001                 # s, the control period: the one clock of the controllers,

@@ -2,6 +2,7 @@
 # pure numerics (the Savitzky-Golay filter, least squares) are in core/estimate.
 add_library(exorehab_estimate STATIC
   motion_log.cpp
+  range_at_torque.cpp
   impedance_samples.cpp
   joint_fit.cpp
   catch_angle.cpp

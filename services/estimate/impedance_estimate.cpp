@@ -51,6 +51,20 @@ db::NotFittedReason whyNot(const std::vector<ArmSample>& rows, int joint, double
     return {NotFittedCode::None, joint};
 }
 
+// A joint whose stretches met the patient's end-feel before it moved far or long enough for a
+// fit: too stiff, with the range it reached and the resistance there.
+db::NotFittedReason tooStiff(const db::NotFittedReason& why,
+                             const std::optional<RangeAtTorque>& range, const EstimateOptions& o) {
+    // Said so when the range reached is what a fit lacks; a range wide enough moved too briefly
+    // (a protocol too short) keeps its own reason.
+    const bool short_of =
+        why.code == db::NotFittedCode::TooSmallRange || why.code == db::NotFittedCode::TooShort;
+    if (!short_of || !range || !range->stoppedShort() || range->range() >= o.min_range) return why;
+    db::NotFittedReason r{db::NotFittedCode::TooStiff, why.joint, range->range(), o.min_range};
+    r.torque = std::max(range->low.torque, range->high.torque);
+    return r;
+}
+
 // Where the threshold's search starts: above an assessment's slow stretches (meant to be
 // passive), else a fifth of the joint's peak speed.
 double minThreshold(const std::vector<ArmSample>& rows,
@@ -145,8 +159,14 @@ ImpedanceEstimate estimateImpedance(const MotionLog& log, const ArmDynamics& exo
         std::vector<ArmSample> rows = jointRows(all, j, segment);
         JointImpedance& ji = est.joints[j];
         ji.single_speed_band = !est.from_assessment;
+        std::optional<RangeAtTorque> range;
+        if (o.end_feel) range = rangeAtTorque(log, o.segments, *o.end_feel, j);
+        ji.range = range;
         ji.why_not = whyNot(rows, j, all.period, o);
-        if (ji.why_not.code != db::NotFittedCode::None) continue;
+        if (ji.why_not.code != db::NotFittedCode::None) {
+            ji.why_not = tooStiff(ji.why_not, range, o);
+            continue;
+        }
         std::vector<ArmSample> faster = rows;
         std::vector<int> faster_segment = segment;
         moving(rows, segment, j, o.min_speed);
@@ -189,6 +209,7 @@ ImpedanceEstimate estimateImpedance(const MotionLog& log, const ArmDynamics& exo
             }
         }
         ji = withSystematic(fit, variants);
+        ji.range = range;
         ji.single_speed_band = !est.from_assessment;
         ji.samples = rows.size() * static_cast<std::size_t>(o.decimation);
         if (est.from_assessment) {

@@ -34,6 +34,7 @@
 #include "core/runtime/session_types.h"
 #include "db/impedance_reason.h"
 #include "services/estimate/motion_log.h"
+#include "services/estimate/range_at_torque.h"
 
 namespace exo::services {
 
@@ -58,6 +59,8 @@ struct JointImpedance {
     std::optional<double> catch_angle;  // rad
     std::size_t samples = 0;            // at 1 kHz, used in the fit
     bool single_speed_band = false;     // an ordinary session: wider intervals
+    // An assessment's: the passive range of motion at the end-feel torque, fitted or not.
+    std::optional<RangeAtTorque> range;
 };
 
 struct ImpedanceEstimate {
@@ -81,15 +84,18 @@ struct EstimateOptions {
                                      // rest the Coulomb friction turns faster than the log shows)
     double min_range = 0.2;          // rad travelled between its extremes
     std::size_t plot_points = 2000;  // per joint, at most
+    // An assessment's: the range reached at the end-feel torque, and why a joint too stiff to
+    // stretch far enough for a fit was not fitted (NotFittedCode::TooStiff).
+    std::optional<EndFeelSettings> end_feel;
 
     // Throws std::invalid_argument naming the option.
     void validate() const;
 };
 
 // Fits the samples recorded while the session ran (state Running: not the approach, the stop
-// or the return). `exo`: the exoskeleton's model as this subject wore it. Throws
-// std::invalid_argument when the options are invalid; a joint whose data cannot support a fit
-// comes back with fitted = false and why_not.
+// or the return); an assessment's segments are timed by the exercise's clock (segmentTime). `exo`:
+// the exoskeleton's model as this subject wore it. Throws std::invalid_argument when the options
+// are invalid; a joint whose data cannot support a fit comes back with fitted = false and why_not.
 ImpedanceEstimate estimateImpedance(const MotionLog& log, const ArmDynamics& exo,
                                     const EstimateOptions& options);
 

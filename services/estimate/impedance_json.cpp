@@ -9,6 +9,24 @@ nlohmann::json figureJson(const EstimateFigure& f) {
     return {{"value", f.value}, {"ci_low", f.ci_low}, {"ci_high", f.ci_high}};
 }
 
+const char* endKey(StretchEnd e) {
+    return e == StretchEnd::EndFeel      ? "end_feel"
+           : e == StretchEnd::DriveLimit ? "drive_limit"
+                                         : "range";
+}
+
+nlohmann::json rangeJson(const std::optional<RangeAtTorque>& r) {
+    if (!r) return nullptr;
+    const auto end = [](const RangeEnd& e) {
+        return nlohmann::json{
+            {"angle", e.angle}, {"ended_by", endKey(e.ended_by)}, {"torque", e.torque}};
+    };
+    return {{"low", end(r->low)},
+            {"high", end(r->high)},
+            {"range", r->range()},
+            {"end_feel_torque", r->end_feel_torque}};
+}
+
 }  // namespace
 
 nlohmann::json impedanceJson(const ImpedanceEstimate& estimate) {
@@ -28,6 +46,10 @@ nlohmann::json impedanceJson(const ImpedanceEstimate& estimate) {
             reason && db::hasFigures(why.code) ? nlohmann::json(why.measured) : nlohmann::json();
         joint["why_not_needed"] =
             reason && db::hasFigures(why.code) ? nlohmann::json(why.needed) : nlohmann::json();
+        joint["why_not_torque"] =
+            why.code == db::NotFittedCode::TooStiff ? nlohmann::json(why.torque) : nlohmann::json();
+        // The passive range of motion at the end-feel torque (an assessment's; rad, N m).
+        joint["range_at_end_feel"] = rangeJson(f.range);
         joint["stiffness"] = figureJson(f.stiffness);
         joint["damping"] = figureJson(f.damping);
         joint["rest_angle"] = figureJson(f.rest_angle);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/estimate/smooth_derivative.h"
+#include "services/estimate/range_at_torque.h"
 
 namespace exo::services {
 namespace {
@@ -54,7 +55,7 @@ void addRun(const MotionLog& log, std::size_t first, std::size_t last, const Arm
     const std::size_t step = static_cast<std::size_t>(decimation);
     for (std::size_t i = m; i + m + 1 < n; i += step) {  // u[i + m] is a real pair
         ArmSample a;
-        a.t = log[first + i].t;
+        a.t = segmentTime(log[first + i]);  // the exercise's clock: what segments are timed by
         a.centre = base + i;
         Vec2 measured, smoothed_nonlinear;
         for (int j = 0; j < kJoints; ++j) {

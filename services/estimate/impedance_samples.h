@@ -14,7 +14,7 @@
 namespace exo::services {
 
 struct ArmSample {
-    double t = 0.0;  // s, the session's exercise time
+    double t = 0.0;  // s, the exercise's clock tau (the session time t in older logs)
     Vec2 q = Vec2::Zero();
     Vec2 dq = Vec2::Zero();
     Vec2 ddq = Vec2::Zero();

@@ -6,6 +6,7 @@ MotionSample motionOf(const TelemetrySample& s) noexcept {
     MotionSample m;
     m.cycle = s.cycle;
     m.t = s.t;
+    m.tau = s.exercise_time;
     m.q = s.q;
     m.u_meas = s.u_meas;
     m.state = s.state;

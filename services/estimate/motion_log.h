@@ -1,7 +1,7 @@
 #pragma once
-// What the impedance fit reads of each logged sample (its cycle, time, state, position and
-// measured torque): 56 bytes where a whole TelemetrySample takes about 330, so that the log
-// of a 10-minute session is 34 MB in memory during the fit, not 200.
+// What the impedance fit reads of each logged sample (its cycle, times, state, position and
+// measured torque): 64 bytes where a whole TelemetrySample takes about 330, so that the log
+// of a 10-minute session is 38 MB in memory during the fit, not 200.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -14,6 +14,9 @@ namespace exo::services {
 struct MotionSample {
     std::uint64_t cycle = 0;
     double t = 0.0;
+    // The exercise's clock: what an assessment's segments are timed by (NaN in a log stored
+    // before it was kept, layout 4: then t stands in for it).
+    double tau = 0.0;
     Vec2 q = Vec2::Zero();
     Vec2 u_meas = Vec2::Zero();
     SessionState state = SessionState::Idle;

@@ -32,6 +32,11 @@ std::string notFittedText(const db::NotFittedReason& r) {
             return "the fit gave no result";
         case db::NotFittedCode::EstimateFailed:
             return "the estimate failed";
+        case db::NotFittedCode::TooStiff:
+            return fmt::format(
+                "too stiff to stretch far enough: the {} reached {:.3f} rad of range, where it "
+                "resisted with {:.1f} N m (a fit needs at least {} rad)",
+                name, r.measured, r.torque, r.needed);
     }
     return {};
 }

@@ -7,6 +7,8 @@ namespace {
 
 db::StoredFigure stored(const EstimateFigure& f) { return {f.value, f.ci_low, f.ci_high}; }
 
+db::StoredRangeEnd stored(const RangeEnd& e) { return {e.angle, e.ended_by, e.torque}; }
+
 }  // namespace
 
 db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEstimate& e) {
@@ -29,6 +31,10 @@ db::StoredImpedance storedImpedance(std::int64_t session_id, const ImpedanceEsti
         to.catch_angle = from.catch_angle;
         to.samples = static_cast<std::int64_t>(from.samples);
         to.single_speed_band = from.single_speed_band;
+        if (from.range) {
+            to.range = db::StoredRange{stored(from.range->low), stored(from.range->high),
+                                       from.range->end_feel_torque};
+        }
     }
     return s;
 }

@@ -15,6 +15,9 @@ std::optional<AssessmentOptions> assessmentOptions(const YAML::Node& snapshot) {
     o.hold_s = a["hold_s"].as<double>(o.hold_s);
     o.repeats = a["repeats"].as<int>(o.repeats);
     o.margin = a["margin"].as<double>(o.margin);
+    if (const YAML::Node t = a["end_feel_torque"]; t && t.IsSequence() && t.size() == kJoints) {
+        for (std::size_t j = 0; j < kJoints; ++j) o.end_feel_torque[j] = t[j].as<double>();
+    }
     return o;
 }
 
@@ -48,8 +51,13 @@ ResolvedRun recordedRun(const db::SessionRecord& session, const db::Subject& sub
     if (session.kind == db::SessionKind::Assessment) {
         // The protocol again, from the options and range it ran with: its segments tell the
         // estimate each joint's stretches.
-        request.assessment = assessmentOptions(snapshot).value_or(AssessmentOptions{});
+        const auto options = assessmentOptions(snapshot);
+        request.assessment = options.value_or(AssessmentOptions{});
         run = resolveRun(request);
+        // The end-feel torque it ran with (resolveRun took the built-in config's).
+        run.assessment->end_feel_torque = options && snapshot["assessment"]["end_feel_torque"]
+                                              ? options->end_feel_torque
+                                              : file.run.end_feel_torque;
     } else {
         run.subject = parseSubject(request.subject);
         run.plant.kind = PlantKind::Exo;

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "db/assessment_segments.h"
 #include "db/db_error.h"
 #include "db/telemetry_log.h"
 #include "services/estimate/run_estimate.h"
@@ -26,20 +27,26 @@ MotionLog readMotion(db::Connection& c, std::int64_t session_id) {
 }  // namespace
 
 SessionImpedance storeSessionImpedance(db::Database& database, const db::RecordedSession& recorded,
-                                       const ResolvedRun& run) {
+                                       const ResolvedRun& run,
+                                       const std::vector<AssessmentSegment>& segments) {
     SessionImpedance out;
     if (recorded.file_moved) {
         out.not_estimated.code = NotEstimatedCode::FileMoved;
         return out;
     }
-    if (!run.isAssessment() && recorded.status != db::SessionStatus::Completed) {
+    // A stopped session's log is as sound as a completed one's, only shorter.
+    if (!run.isAssessment() && !db::ranToItsEnd(recorded.status)) {
         out.not_estimated.code = NotEstimatedCode::NotCompleted;
         return out;
     }
     db::StoredImpedance stored;
     try {
+        // Where each stretch met the patient's end-feel: kept with the session, for every
+        // later estimate of it.
+        if (run.isAssessment())
+            db::saveAssessmentSegments(database.connection(), recorded.session_id, segments);
         const MotionLog log = readMotion(database.connection(), recorded.session_id);
-        stored = storedImpedance(recorded.session_id, estimateRun(run, log));
+        stored = storedImpedance(recorded.session_id, estimateRun(run, log, segments));
         stored.from_assessment = run.isAssessment();
     } catch (const std::exception& e) {
         stored = notFittedImpedance(recorded.session_id, run.isAssessment(), e.what());
@@ -59,7 +66,8 @@ RecordedReport runRecordedSessionAndEstimate(db::Database& database, const Store
                                              SessionControl& control, SessionListener* listener) {
     RecordedReport r =
         runRecordedSession(database, stored, weights, controller, options, control, listener);
-    SessionImpedance imp = storeSessionImpedance(database, r.recorded, stored.run);
+    SessionImpedance imp =
+        storeSessionImpedance(database, r.recorded, stored.run, r.session.segments);
     r.impedance = std::move(imp.stored);
     r.impedance_not_estimated = std::move(imp.not_estimated);
     return r;
@@ -77,7 +85,9 @@ ImpedanceEstimate estimateStoredSession(db::Database& database, std::int64_t ses
         throw std::invalid_argument(
             fmt::format("session {}: its log cannot be read: {}", session_id, e.what()));
     }
-    ImpedanceEstimate estimate = estimateRun(run, log);
+    // The segments as it ran them; none stored: an assessment that ran all of its plan.
+    const auto segments = db::loadAssessmentSegments(c, session_id);
+    ImpedanceEstimate estimate = estimateRun(run, log, segments);
     estimate.from_assessment = session.kind == db::SessionKind::Assessment;
     return estimate;
 }

@@ -25,8 +25,10 @@ struct SessionImpedance {
 // are fitted and stored; a fit that fails is stored as not fitted with the reason. Others, and
 // a session whose database file was lost, are not estimated. Never throws for the estimate's
 // sake: a failure to store comes back in not_estimated.
+// `segments`: an assessment's as it ran them (SessionReport::segments), stored with it.
 SessionImpedance storeSessionImpedance(db::Database& database, const db::RecordedSession& recorded,
-                                       const ResolvedRun& run);
+                                       const ResolvedRun& run,
+                                       const std::vector<AssessmentSegment>& segments = {});
 
 // runRecordedSession, then storeSessionImpedance: the one way a recorded session runs (`session
 // run`, `session assess`, the GUI), its impedance in the report's `impedance` fields.

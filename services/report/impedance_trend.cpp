@@ -1,10 +1,18 @@
 #include "services/report/impedance_trend.h"
 
+#include <cmath>
 #include <map>
 
 namespace exo::report {
 
-const db::StoredFigure& figureOf(const db::StoredJointImpedance& joint, ImpedanceQuantity q) {
+std::optional<db::StoredFigure> figureOf(const db::StoredJointImpedance& joint,
+                                         ImpedanceQuantity q) {
+    if (q == ImpedanceQuantity::RangeOfMotion) {
+        if (!joint.range) return std::nullopt;
+        const double r = joint.range->range();
+        return db::StoredFigure{r, r, r};
+    }
+    if (!joint.fitted) return std::nullopt;
     switch (q) {
         case ImpedanceQuantity::Stiffness:
             return joint.stiffness;
@@ -12,9 +20,13 @@ const db::StoredFigure& figureOf(const db::StoredJointImpedance& joint, Impedanc
             return joint.damping;
         case ImpedanceQuantity::ReflexGain:
             return joint.reflex_gain;
+        case ImpedanceQuantity::RangeOfMotion:
+            break;
     }
-    return joint.stiffness;
+    return std::nullopt;
 }
+
+bool notReliable(const db::StoredFigure& f) { return f.ci_high - f.ci_low > std::abs(f.value); }
 
 namespace {
 
@@ -50,11 +62,12 @@ ImpedanceTrend impedanceTrend(const std::vector<db::ImpedanceHistoryEntry>& hist
             if (!joint.fitted) {
                 ++jt.not_fitted;
                 jt.last_not_fitted = joint;
-                continue;
             }
             for (ImpedanceQuantity q : kTrendQuantityList) {
+                const auto figure = figureOf(joint, q);
+                if (!figure) continue;
                 QuantityTrend& qt = jt.quantities[static_cast<std::size_t>(q)];
-                qt.points.push_back({index, figureOf(joint, q), assessment});
+                qt.points.push_back({index, *figure, assessment});
             }
         }
     }

@@ -18,10 +18,13 @@
 
 namespace exo::report {
 
-enum class ImpedanceQuantity { Stiffness, Damping, ReflexGain };
-inline constexpr int kTrendQuantities = 3;
+// RangeOfMotion: an assessment's passive range at the end-feel torque (rad; no interval), for
+// every assessment that measured it, fitted or not.
+enum class ImpedanceQuantity { Stiffness, Damping, ReflexGain, RangeOfMotion };
+inline constexpr int kTrendQuantities = 4;
 inline constexpr std::array<ImpedanceQuantity, kTrendQuantities> kTrendQuantityList = {
-    ImpedanceQuantity::Stiffness, ImpedanceQuantity::Damping, ImpedanceQuantity::ReflexGain};
+    ImpedanceQuantity::Stiffness, ImpedanceQuantity::Damping, ImpedanceQuantity::ReflexGain,
+    ImpedanceQuantity::RangeOfMotion};
 
 // A session with a stored fit, at x = its index in ImpedanceTrend::sessions.
 struct TrendSession {
@@ -63,7 +66,13 @@ struct ImpedanceTrend {
     bool empty() const { return sessions.empty(); }
 };
 
-const db::StoredFigure& figureOf(const db::StoredJointImpedance& joint, ImpedanceQuantity q);
+// The joint's figure (RangeOfMotion: its range, an interval of zero width; none when the
+// joint has no measured range or, for the others, was not fitted).
+std::optional<db::StoredFigure> figureOf(const db::StoredJointImpedance& joint,
+                                         ImpedanceQuantity q);
+// A figure whose 95 % interval is wider than the figure itself says little: shown greyed,
+// "not reliable" (the card, the trends, the PDF).
+bool notReliable(const db::StoredFigure& f);
 
 // From a subject's stored fits in time order (db::ImpedanceRepository::listForSubject).
 ImpedanceTrend impedanceTrend(const std::vector<db::ImpedanceHistoryEntry>& history);

@@ -3,12 +3,14 @@
 add_library(exorehab_services STATIC
   run_request.cpp
   run_trajectory.cpp
+  assessment_session.cpp
   stored_run.cpp
   session_backend.cpp
   session_consumers.cpp
   session_export.cpp
   session_json.cpp
   session_service.cpp
+  session_ending.cpp
   config_snapshot.cpp
   config_file.cpp
   resource_paths.cpp

@@ -32,7 +32,9 @@ std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
             << "slow_velocity" << YAML::Value << a.slow_velocity << YAML::Key << "fast_velocity"
             << YAML::Value << a.fast_velocity << YAML::Key << "hold_s" << YAML::Value << a.hold_s
             << YAML::Key << "repeats" << YAML::Value << a.repeats << YAML::Key << "margin"
-            << YAML::Value << a.margin << YAML::EndMap;
+            << YAML::Value << a.margin << YAML::Key << "end_feel_torque" << YAML::Value
+            << YAML::Flow << YAML::BeginSeq << a.end_feel_torque[0] << a.end_feel_torque[1]
+            << YAML::EndSeq << YAML::EndMap;
     }
     // The text the run was configured from, as read (not read again here).
     out << YAML::Key << "config_file" << YAML::Value << file.path;

@@ -7,11 +7,11 @@ LiveFeed::LiveFeed(std::size_t sample_capacity, std::size_t event_capacity)
 
 void LiveFeed::onSample(const TelemetrySample& sample) { samples_.push(sample); }
 
-void LiveFeed::onEvent(const SessionEvent& event) { events_.push(event); }
+void LiveFeed::onTimedEvent(const TimedEvent& event) { events_.push(event); }
 
-std::size_t LiveFeed::drain(const std::function<void(const SessionEvent&)>& on_event,
+std::size_t LiveFeed::drain(const std::function<void(const TimedEvent&)>& on_event,
                             const std::function<void(const TelemetrySample&)>& on_sample) {
-    SessionEvent event;
+    TimedEvent event;
     while (events_.pop(event)) {
         if (on_event) on_event(event);
     }

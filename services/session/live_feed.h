@@ -23,13 +23,15 @@ class LiveFeed final : public SessionListener {
     explicit LiveFeed(std::size_t sample_capacity = kDefaultSampleCapacity,
                       std::size_t event_capacity = kDefaultEventCapacity);
 
-    // Producer side (the session's consumer thread): wait-free.
+    // Producer side (the session's consumer thread): wait-free. The events come with their
+    // exercise clock (onTimedEvent), a sample after they happened at most.
     void onSample(const TelemetrySample& sample) override;
-    void onEvent(const SessionEvent& event) override;
+    void onEvent(const SessionEvent& /*event*/) override {}
+    void onTimedEvent(const TimedEvent& event) override;
 
     // Consumer side (the GUI thread): everything pushed so far, events first, then the
     // samples in order. Returns how many samples were drained.
-    std::size_t drain(const std::function<void(const SessionEvent&)>& on_event,
+    std::size_t drain(const std::function<void(const TimedEvent&)>& on_event,
                       const std::function<void(const TelemetrySample&)>& on_sample);
 
     void onSessionOpened(std::int64_t session_id) override {
@@ -43,7 +45,7 @@ class LiveFeed final : public SessionListener {
 
   private:
     TelemetryRing samples_;
-    EventRing events_;
+    SpscRing<TimedEvent> events_;
     std::atomic<std::int64_t> session_id_{0};
 };
 

@@ -77,7 +77,8 @@ void resolveAssessment(const RunRequest& o, ResolvedRun& run) {
     }
     run.config.controller_kind = std::string(AssessmentPdController::kKind);
     run.assessment = *o.assessment;
-    const AssessmentProtocol protocol = assessmentProtocol(run);  // throws when it does not fit
+    run.assessment->end_feel_torque = run.config.end_feel_torque;  // assessment.end_feel_torque
+    const AssessmentProtocol protocol = assessmentProtocol(run);   // throws when it does not fit
     run.exercise = assessmentExercise(protocol);
 }
 

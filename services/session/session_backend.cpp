@@ -87,10 +87,11 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
         const auto seconds =
             at == std::string::npos ? std::nullopt : parseNumberText(text.substr(at + 1));
         if (!seconds || !std::isfinite(*seconds)) {
-            throw std::invalid_argument(fmt::format(
-                "--inject '{}': expected NAME@SECONDS, e.g. estop@2.5, nan@3 or stall:30@5 "
-                "(seconds of the exercise's clock; negative: on the approach)",
-                text));
+            throw std::invalid_argument(
+                fmt::format("--inject '{}': expected NAME@SECONDS, e.g. stop@20, estop@2.5, nan@3 "
+                            "or stall:30@5 "
+                            "(seconds of the exercise's clock; negative: on the approach)",
+                            text));
         }
         if (plan.count == static_cast<int>(plan.items.size())) {
             throw std::invalid_argument(
@@ -104,6 +105,8 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
             inj.hold_s = *hold;
         } else if (name == "estop") {
             inj.kind = Injection::Kind::EmergencyStop;
+        } else if (name == "stop") {
+            inj.kind = Injection::Kind::Stop;  // the therapist's Stop, at S of tau
         } else if (name == "nan") {
             inj.kind = Injection::Kind::NonFiniteTorque;
         } else {
@@ -111,7 +114,7 @@ InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInject
             if (id < 0) {
                 throw std::invalid_argument(fmt::format(
                     "--inject '{}': '{}' is not a fault this backend can inject (any backend: "
-                    "estop, nan, stall:MS; with --backend can-emulated: heartbeat-loss, "
+                    "stop, estop, nan, stall:MS; with --backend can-emulated: heartbeat-loss, "
                     "emcy-overcurrent, "
                     "emcy-following-error, drive-fault, sync-silence, corrupt-frame, "
                     "encoder-jump, bus-off)",

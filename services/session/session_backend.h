@@ -39,8 +39,9 @@ void requireGapBelowDriveTimeout(const SafetyLimits& safety, const std::string& 
 void requirePacedForRealHardware(const std::string& backend, bool realtime,
                                  const std::string& command);
 
-// "estop@2.5", "nan@3", "stall:30@5" (the real-time thread held 30 ms; paced sessions only), or
-// a backend fault name; negative times fall on the approach. Throws with the accepted forms.
+// "stop@20" (the therapist's Stop at 20 s of the exercise's clock tau), "estop@2.5", "nan@3",
+// "stall:30@5" (the real-time thread held 30 ms; paced sessions only), or a backend fault name;
+// negative times fall on the approach. Throws with the accepted forms.
 InjectionPlan parseInjections(const std::vector<std::string>& texts, FaultInjector* injector,
                               bool realtime);
 

@@ -38,9 +38,11 @@ void SessionConsumers::onSample(const TelemetrySample& s) {
         metrics_.onStep(r);
         drift_.onStep(r);
     }
-    if (csv_ && (!options_.csv_exercise_only || replayable(s))) csv_->onStep(r);
+    if (csv_ && (!options_.csv_exercise_only || replayable(s))) csv_->writeSample(s);
     if (can_log_) can_log_->onStep(r);
     if (listener_ != nullptr) listener_->onSample(s);
+    clock_.onSample(s);
+    takeTimedEvents();
 }
 
 void SessionConsumers::onEvent(const SessionEvent& e) {
@@ -50,11 +52,29 @@ void SessionConsumers::onEvent(const SessionEvent& e) {
     } else {
         spdlog::warn("t={:.3f} s {}: {}", e.t, toString(e.code), e.message.data());
     }
-    events_.push_back(eventToJson(e));
     if (listener_ != nullptr) listener_->onEvent(e);
+    clock_.onEvent(e);
+    takeTimedEvents();
+}
+
+void SessionConsumers::takeTimedEvents() {
+    for (const TimedEvent& e : clock_.take()) {
+        events_.push_back(eventToJson(e.event, &e.time));
+        if (e.event.code == EventCode::StateChanged && !end_tau_) {
+            const auto to = static_cast<SessionState>(static_cast<int>(e.event.values[1]));
+            if (to == SessionState::Stopping || to == SessionState::Aborted) end_tau_ = e.time.tau;
+        }
+        if (listener_ != nullptr) listener_->onTimedEvent(e);
+    }
+}
+
+void SessionConsumers::flushEvents() {
+    clock_.flush();
+    takeTimedEvents();
 }
 
 void SessionConsumers::close() {
+    flushEvents();
     if (can_log_) can_log_->close();
     if (csv_) csv_->close();
 }

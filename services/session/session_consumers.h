@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/telemetry_csv.h"
+#include "core/metrics/event_clock.h"
 #include "core/metrics/parameter_drift.h"
 #include "core/metrics/tracking_metrics.h"
 #include "hal/can/candump_log.h"
@@ -37,12 +38,17 @@ class SessionConsumers {
 
     void onSample(const TelemetrySample& s);
     void onEvent(const SessionEvent& e);
-    // Files closed (throws when one could not be written).
+    // The events still waiting for their sample, timed by the last one (the session is over).
+    void flushEvents();
+    // Files closed (throws when one could not be written), after flushEvents().
     void close();
 
     TrackingSummary summary() const { return metrics_.summary(); }
     std::vector<double> parameterDrift() const { return drift_.ratePerSecond(); }
+    // {t, tau, code, message[, joint][, phase, phase_elapsed]}: eventToJson's, with the clock.
     const nlohmann::json& events() const { return events_; }
+    // tau where the exercise ended (the stop, the end, an abort); none while it goes on.
+    std::optional<double> exerciseEndTau() const { return end_tau_; }
 
   private:
     ConsumerOptions options_;
@@ -50,8 +56,12 @@ class SessionConsumers {
     ParameterDrift drift_;
     std::optional<TelemetryCsvWriter> csv_;
     std::optional<hal::CandumpWriter> can_log_;
+    void takeTimedEvents();
+
     SessionListener* listener_;
+    EventClock clock_;
     nlohmann::json events_ = nlohmann::json::array();
+    std::optional<double> end_tau_;
 };
 
 }  // namespace exo::services

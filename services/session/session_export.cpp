@@ -45,7 +45,7 @@ std::runtime_error unwritable(const std::string& path, const std::string& why) {
 
 std::string csvUnit(const std::string& column) {
     const auto starts = [&](const char* prefix) { return column.rfind(prefix, 0) == 0; };
-    if (column == "t") return "s";
+    if (column == "t" || column == "tau") return "s";
     if (starts("dq_")) return "rad/s";  // dq_1, dq_des_1
     if (starts("q_") || starts("e_")) return "rad";
     if (starts("u_")) return "N m";  // u, u_nn, u_sm, u_cmd, u_meas
@@ -147,7 +147,7 @@ SessionEvent toSessionEvent(const db::StoredEvent& e) {
 nlohmann::json storedEventsJson(const db::TelemetryLogReader& log, std::int64_t session_id) {
     nlohmann::json events = nlohmann::json::array();
     for (const auto& e : log.events(session_id)) {
-        nlohmann::json j = eventToJson(toSessionEvent(e));
+        nlohmann::json j = eventToJson(toSessionEvent(e), e.time ? &*e.time : nullptr);
         j["code"] = e.code_name;  // as stored, also for a code this build does not know
         events.push_back(std::move(j));
     }
@@ -169,30 +169,34 @@ nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_i
         }
     }
     const nlohmann::json events = storedEventsJson(log, r.id);
-    return {{"id", r.id},
-            {"subject", r.subject_code},
-            {"exercise", r.exercise_name},
-            {"controller", r.controller_kind},
-            {"backend", r.backend},
-            {"realtime", r.realtime},
-            {"status", db::toString(r.status)},
-            {"started_at", r.started_at},
-            {"ended_at", textOrNull(r.ended_at)},
-            {"end_reason", textOrNull(r.end_reason)},
-            {"note", r.note},
-            {"therapist", {{"user_name", r.user_name}, {"display_name", r.user_display_name}}},
-            {"initial_weights", weights},
-            {"log",
-             {{"samples", totals.samples},
-              {"chunks", totals.chunks},
-              {"t_last", totals.t_last},
-              {"first_cycle", totals.first_cycle},
-              {"last_cycle", totals.last_cycle}}},
-            {"metrics", objectOrNull(r.metrics_json)},
-            {"timing", objectOrNull(r.timing_json)},
-            {"events", events},
-            {"exercise_snapshot", r.exercise_snapshot},
-            {"config_snapshot", r.config_snapshot}};
+    return {
+        {"id", r.id},
+        {"subject", r.subject_code},
+        {"exercise", r.exercise_name},
+        {"controller", r.controller_kind},
+        {"backend", r.backend},
+        {"realtime", r.realtime},
+        {"status", db::toString(r.status)},
+        {"started_at", r.started_at},
+        {"ended_at", textOrNull(r.ended_at)},
+        {"end_reason", textOrNull(r.end_reason)},
+        {"note", r.note},
+        {"therapist", {{"user_name", r.user_name}, {"display_name", r.user_display_name}}},
+        {"initial_weights", weights},
+        {"log",
+         {{"samples", totals.samples},
+          {"chunks", totals.chunks},
+          {"t_last", totals.t_last},
+          {"first_cycle", totals.first_cycle},
+          {"last_cycle", totals.last_cycle}}},
+        {"metrics", objectOrNull(r.metrics_json)},
+        {"timing", objectOrNull(r.timing_json)},
+        {"events", events},
+        {"exercise_delivered_s",
+         r.exercise ? nlohmann::json(r.exercise->delivered) : nlohmann::json()},
+        {"exercise_planned_s", r.exercise ? nlohmann::json(r.exercise->planned) : nlohmann::json()},
+        {"exercise_snapshot", r.exercise_snapshot},
+        {"config_snapshot", r.config_snapshot}};
 }
 
 void exportSessionJson(db::Database& database, std::int64_t session_id, const std::string& path) {

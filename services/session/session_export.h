@@ -30,11 +30,12 @@ std::string csvUnitsLine(const std::vector<std::string>& columns);
 // {id, subject, exercise, controller, backend, realtime, status, started_at, ended_at,
 //  end_reason, note, therapist {user_name, display_name}, initial_weights {id, version,
 //  learned_in_session} | null, log {samples, chunks, t_last, first_cycle, last_cycle}, metrics
-//  (summaryToJson keys), timing, events [{t, code, message[, joint]}], exercise_snapshot,
-//  config_snapshot}.
+//  (summaryToJson keys), timing, events [{t, tau, code, message[, joint][, phase,
+//  phase_elapsed][, stopped_by]}], exercise_delivered_s, exercise_planned_s (null before
+//  schema 10), exercise_snapshot, config_snapshot}.
 // Throws std::invalid_argument for an unknown session.
 nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_id);
-// A stored session's events as eventToJson writes them ({t, code, message, joint}).
+// A stored session's events as eventToJson writes them ({t, tau, code, message, ...}).
 nlohmann::json storedEventsJson(const db::TelemetryLogReader& log, std::int64_t session_id);
 // Writes sessionSummaryJson to `path` (a temporary file renamed: no partial file).
 void exportSessionJson(db::Database& database, std::int64_t session_id, const std::string& path);

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "db/stop_cause.h"
+
 namespace exo::services {
 namespace {
 
@@ -39,9 +41,20 @@ nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2&
     return j;
 }
 
-nlohmann::json eventToJson(const SessionEvent& e) {
-    nlohmann::json j{{"t", e.t}, {"code", toString(e.code)}, {"message", e.message.data()}};
+nlohmann::json eventToJson(const SessionEvent& e, const EventTime* time) {
+    nlohmann::json j{{"t", e.t},
+                     {"tau", time != nullptr ? nlohmann::json(time->tau) : nlohmann::json()},
+                     {"code", toString(e.code)},
+                     {"message", e.message.data()}};
     if (e.joint >= 0) j["joint"] = e.joint + 1;
+    if (time != nullptr && time->phase != ClockPhase::Exercise) {
+        j["phase"] = toString(time->phase);
+        j["phase_elapsed"] = time->phase_elapsed;
+    }
+    if (e.code == EventCode::StopRequested) {
+        const db::StopCause by = db::stopCauseOf(e.values[0]);
+        if (by != db::StopCause::Unknown) j["stopped_by"] = std::string(db::toKey(by));
+    }
     return j;
 }
 

@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/metrics/event_clock.h"
+
+#include "core/metrics/event_clock.h"
 #include "core/metrics/tracking_metrics.h"
 #include "core/runtime/session_loop.h"
 #include "core/runtime/session_types.h"
@@ -13,7 +16,10 @@ namespace exo::services {
 // The JSON keys of a run summary (scripts read these names: keep them).
 nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2& torque_limits);
 // {t, code, message[, joint]}: one event of a session.
-nlohmann::json eventToJson(const SessionEvent& e);
+// {t, tau, code, message[, joint][, phase, phase_elapsed][, stopped_by]}: t the session time (what
+// joins the log), tau the exercise's clock (null when not known: an event stored before
+// schema 10), the phase and its elapsed s where tau stands still, who asked for a stop.
+nlohmann::json eventToJson(const SessionEvent& e, const EventTime* time = nullptr);
 // {cycles, period_us, wakeup_latency_us, compute_us ({mean, p99, max}), overruns, ...}.
 // The control gaps of a paced session: stalls, the longest, a histogram.
 nlohmann::json controlGapJson(const ControlTimingFigures& figures);

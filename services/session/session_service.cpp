@@ -7,9 +7,11 @@
 #include <fmt/format.h>
 
 #include "core/runtime/session_runner.h"
+#include "services/session/assessment_session.h"
 #include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_consumers.h"
+#include "services/session/session_ending.h"
 #include "services/session/session_json.h"
 
 namespace exo::services {
@@ -22,6 +24,16 @@ struct Assembly {
     InjectionPlan plan;
     std::unique_ptr<Trajectory> trajectory;
     std::unique_ptr<SessionConsumers> consumers;
+    AssessmentWatch assessment;  // an assessment's end-feel watch; empty otherwise
+    double duration = 0.0;       // the loop's: the exercise's, or the assessment's longest plan
+
+    ExoHardware& loopHardware() {
+        return assessment.hardware ? *assessment.hardware : *backend.hardware;
+    }
+    // The exercise's length as planned now (an assessment's shrinks as stretches end early).
+    double planned() const {
+        return assessment.protocol != nullptr ? assessment.protocol->duration() : duration;
+    }
 };
 
 Assembly assemble(const ResolvedRun& run, const Controller& controller, const SessionOptions& o,
@@ -45,6 +57,9 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
         makeSessionBackend(o.backend, run, run.seed, o.drives_path, !o.can_log_path.empty());
     a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
     a.trajectory = makeRunTrajectory(run);
+    a.duration = run.duration;
+    if (auto* protocol = dynamic_cast<AssessmentProtocol*>(a.trajectory.get()))
+        a.assessment = watchAssessment(*protocol, *a.backend.hardware, run);
     ConsumerOptions c;
     c.period = run.config.period;
     c.delta = run.config.nn_itsm.delta;
@@ -59,45 +74,19 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     return a;
 }
 
-void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers) {
+void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers,
+                SessionControl& control) {
     SessionEvent e;
-    while (events.pop(e)) consumers.onEvent(e);
+    while (events.pop(e)) {
+        annotateStop(e, control);
+        consumers.onEvent(e);
+    }
     TelemetrySample s;
     while (telemetry.pop(s)) consumers.onSample(s);
-    while (events.pop(e)) consumers.onEvent(e);
-}
-
-std::string endReason(const SessionResult& r) {
-    if (r.aborted) {
-        return fmt::format("{} at t = {:.3f} s: {}", toString(r.abort_event.code), r.abort_event.t,
-                           r.abort_event.message.data());
+    while (events.pop(e)) {
+        annotateStop(e, control);
+        consumers.onEvent(e);
     }
-    if (r.ended_early) {
-        return fmt::format(
-            "{} at t = {:.3f} s: {}; the exercise ended early and the arm was "
-            "returned to rest",
-            toString(r.fault_event.code), r.fault_event.t, r.fault_event.message.data());
-    }
-    return fmt::format("{} after {} cycles", toString(r.final_state), r.cycles);
-}
-
-db::EndCause causeOf(db::EndCode code, const SessionEvent& e) {
-    db::EndCause c(code);
-    c.event_code = static_cast<int>(e.code);
-    c.t = e.t;
-    if (e.joint >= 0) c.joint = e.joint;
-    c.value1 = e.values[0];
-    c.value2 = e.values[1];
-    return c;
-}
-
-// endReason's data.
-db::EndCause endCause(const SessionResult& r) {
-    if (r.aborted) return causeOf(db::EndCode::SafeState, r.abort_event);
-    if (r.ended_early) return causeOf(db::EndCode::EndedEarly, r.fault_event);
-    db::EndCause c(db::EndCode::Completed);
-    c.value1 = static_cast<double>(r.cycles);
-    return c;
 }
 
 // A free-running session that nobody records runs on the caller's thread: the same loop,
@@ -105,16 +94,24 @@ db::EndCause endCause(const SessionResult& r) {
 // ring) so that nothing is dropped, with no thread hand-off. Twice as fast on two cores.
 constexpr std::uint64_t kInlineDrainCycles = 1024;
 
-void runInline(SessionLoop& loop, SessionControl& control, TelemetryRing& telemetry,
+// An assessment whose last stretch ended before its longest plan: its end, claimed once.
+void endFinishedAssessment(Assembly& a, SessionControl& control, bool& sent) {
+    if (sent || a.assessment.protocol == nullptr || !a.assessment.protocol->finished()) return;
+    sent = control.stop(db::StopCause::AssessmentDone);
+}
+
+void runInline(SessionLoop& loop, Assembly& a, SessionControl& control, TelemetryRing& telemetry,
                EventRing& events, SessionConsumers& consumers, std::size_t capacity) {
     const std::uint64_t every =
         std::max<std::uint64_t>(1, std::min<std::uint64_t>(kInlineDrainCycles, capacity / 2));
     loop.prepare();  // throws with the reason when the drives or the posture are not ready
     std::uint64_t n = 0;
+    bool assessment_ended = false;
     while (loop.cycle()) {
+        endFinishedAssessment(a, control, assessment_ended);
         if (++n % every == 0) {
             control.publishState(loop.state());
-            drainRings(telemetry, events, consumers);
+            drainRings(telemetry, events, consumers, control);
         }
     }
 }
@@ -127,16 +124,17 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
                         const db::SessionRecorder* recorder) {
     const bool inline_run = !a.params.realtime && recorder == nullptr;
     if (inline_run) a.params.wait_for_consumers = false;  // it is its own consumer
-    SessionLoop loop(*a.backend.hardware, controller, *a.trajectory, run.duration, a.params,
-                     telemetry, events, control.mailbox(), a.backend.injector, a.plan);
+    SessionLoop loop(a.loopHardware(), controller, *a.trajectory, a.duration, a.params, telemetry,
+                     events, control.mailbox(), a.backend.injector, a.plan);
     SessionRunner runner(loop, a.params);
     const auto drain = [&] {
-        if (recorder == nullptr) drainRings(telemetry, events, *a.consumers);
+        if (recorder == nullptr) drainRings(telemetry, events, *a.consumers, control);
     };
     const auto start = std::chrono::steady_clock::now();
     if (inline_run) {
         try {
-            runInline(loop, control, telemetry, events, *a.consumers, a.params.telemetry_capacity);
+            runInline(loop, a, control, telemetry, events, *a.consumers,
+                      a.params.telemetry_capacity);
         } catch (...) {
             drain();
             control.publishState(loop.state());
@@ -151,13 +149,16 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
         throw;
     }
     bool stop_sent = false;
+    bool assessment_ended = false;
     while (!inline_run && !runner.finished()) {
         control.mailbox().heartbeat();
         control.publishState(loop.state());
+        control.publishPlannedDuration(a.planned());
+        endFinishedAssessment(a, control, assessment_ended);
         drain();
         if (recorder != nullptr && recorder->failed() && !stop_sent) {
             // Without a record the session must not go on; a smooth stop is the safe end.
-            stop_sent = control.stop();
+            stop_sent = control.stop(db::StopCause::RecordingFailed);
         }
         std::this_thread::sleep_for(kDrainInterval);
     }
@@ -167,16 +168,14 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
     control.publishState(loop.state());
 
     SessionReport report;
+    report.assessment = run.isAssessment();
+    if (a.assessment.protocol != nullptr) report.segments = a.assessment.protocol->segments();
+    report.planned = a.planned();
     report.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.loop = loop.result();
     report.realtime_setup =
         inline_run ? "free-running on the caller's thread (not paced)" : runner.realtimeReport();
-    const bool recording_stop = stop_sent && !report.loop.aborted;
-    report.end_reason =
-        recording_stop ? "stopped because recording failed" : endReason(report.loop);
-    report.end_cause =
-        recording_stop ? db::EndCause(db::EndCode::RecordingFailed) : endCause(report.loop);
     if (a.backend.can_counters) report.can = canCountersToJson(a.backend.can_counters());
     report.delta = run.config.nn_itsm.delta;
     report.torque_limits = a.backend.hardware->torqueLimits();
@@ -191,6 +190,18 @@ void collect(SessionConsumers& consumers, SessionReport& report) {
     report.summary = consumers.summary();
     report.parameter_drift = consumers.parameterDrift();
     report.events = consumers.events();
+}
+
+// How it ended, once the consumers have seen every event (who asked for a stop, its tau).
+void decideEnd(SessionReport& report, const SessionControl& control, SessionConsumers& consumers,
+               double planned) {
+    consumers.flushEvents();
+    const SessionEnding end =
+        sessionEnding(report.loop, control.effectiveStop(), consumers.exerciseEndTau(), planned);
+    report.status = end.status;
+    report.end_reason = end.reason;
+    report.end_cause = end.cause;
+    report.exercise = end.exercise;
 }
 
 nlohmann::json timingJson(const SessionReport& r) {
@@ -224,6 +235,7 @@ SessionReport runSession(const ResolvedRun& run, Controller& controller,
         throw std::runtime_error(fmt::format("the session could not start: {}", e.what()));
     }
     collect(*a.consumers, report);
+    decideEnd(report, control, *a.consumers, report.planned);
     return report;
 }
 
@@ -249,6 +261,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     SessionConsumers& consumers = *a.consumers;
     request.recorder.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };
     request.recorder.on_event = [&consumers](const SessionEvent& e) { consumers.onEvent(e); };
+    request.recorder.annotate = [&control](SessionEvent& e) { annotateStop(e, control); };
 
     RecordedReport out;
     const db::SessionBody body = [&](Controller& c, TelemetryRing& t, EventRing& e,
@@ -256,16 +269,20 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
         if (listener != nullptr) listener->onSessionOpened(recorder.sessionId());
         out.session = supervise(a, run, c, control, t, e, &recorder);
         db::SessionOutcome outcome;
-        const bool recording_failed = recorder.failed();
-        outcome.status = out.session.aborted() || recording_failed ? db::SessionStatus::Aborted
-                         : out.session.loop.ended_early            ? db::SessionStatus::EndedEarly
-                                                                   : db::SessionStatus::Completed;
-        outcome.end_reason = out.session.end_reason;
-        outcome.end_cause = out.session.end_cause;
+        outcome.status =
+            out.session.aborted() ? db::SessionStatus::Aborted : db::SessionStatus::Completed;
         outcome.timing_json = timingJson(out.session).dump();
-        const SessionReport& r = out.session;
+        SessionReport& r = out.session;
         outcome.metrics_after_recording = [&consumers, &r] {
             return summaryToJson(consumers.summary(), r.delta, r.torque_limits).dump();
+        };
+        // Decided once the recorder has passed every event on (the stop's cause and tau).
+        outcome.end_after_recording = [&r, &control, &consumers](db::SessionOutcome& o) {
+            decideEnd(r, control, consumers, r.planned);
+            o.status = r.status;
+            o.end_reason = r.end_reason;
+            o.end_cause = r.end_cause;
+            o.exercise = r.exercise;
         };
         return outcome;
     };
@@ -293,7 +310,10 @@ nlohmann::json SessionReport::toJson(const ResolvedRun& run, const SessionOption
     j["seed"] = run.seed;
     j["velocity_noise"] = run.config.plant.sensor.velocity_noise_sigma;
     j["period_s"] = run.config.period;
-    j["final_state"] = toString(loop.final_state);
+    // As the database words it: completed, stopped, ended_early, aborted.
+    j["final_state"] = db::toString(status);
+    j["exercise_delivered_s"] = exercise.delivered;
+    j["exercise_planned_s"] = exercise.planned;
     j["approach"] = {{"used", loop.approach_time > 0.0}, {"duration_s", loop.approach_time}};
     j["end_reason"] = end_reason;
     j["events"] = events;

@@ -57,6 +57,14 @@ struct SessionReport {
     std::string realtime_setup;
     std::string end_reason;  // in plain words (English)
     db::EndCause end_cause;  // the same as data, for the GUI and the reports to word
+    // Completed, stopped (the therapist's Stop), ended_early (a fault, or a stop the
+    // application made itself) or aborted: services/session/session_ending.h.
+    db::SessionStatus status = db::SessionStatus::Completed;
+    db::ExerciseTime exercise;  // tau delivered against planned, s
+    bool assessment = false;    // the passive stretch assessment (its fixed-gain controller)
+    // An assessment's segments as it ran them (where each stretch ended, and why).
+    std::vector<AssessmentSegment> segments;
+    double planned = 0.0;  // the exercise's planned length at the end, s
 
     bool aborted() const noexcept { return loop.aborted; }
     // The run's JSON: the summary keys, final_state, events, timing, can, ...

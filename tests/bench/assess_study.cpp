@@ -63,7 +63,10 @@ int run(int argc, char** argv) {
         test::AssessmentRun a = test::runAssessment(spec, static_cast<std::uint64_t>(first + s),
                                                     noise, backend, protocol);
         services::EstimateOptions o = fit;
-        o.segments = services::estimateOptionsFor(a.run).segments;
+        const services::EstimateOptions as_run =
+            services::estimateOptionsFor(a.run, a.report.segments);
+        o.segments = as_run.segments;
+        o.end_feel = as_run.end_feel;
         a.estimate = services::estimateImpedance(
             a.log, ArmDynamics::exoAlone(a.run.plant.params, a.run.plant.subject), o);
         a.log = {};  // the figures are all that is kept

@@ -18,7 +18,8 @@ const test::AssessmentRun& tenMinuteAssessment() {
 
 void BM_ImpedanceFit10min(benchmark::State& state) {
     const test::AssessmentRun& a = tenMinuteAssessment();
-    const services::EstimateOptions options = services::estimateOptionsFor(a.run);
+    const services::EstimateOptions options =
+        services::estimateOptionsFor(a.run, a.report.segments);
     const ArmDynamics exo = ArmDynamics::exoAlone(a.run.plant.params, a.run.plant.subject);
     for (auto _ : state) {
         benchmark::DoNotOptimize(services::estimateImpedance(a.log, exo, options).joints[1].r2);

@@ -146,13 +146,13 @@ GuiRun runWithGui(QApplication& app, double seconds, const std::string& config, 
     QObject::connect(&timer, &QTimer::timeout, [&] {
         const auto start = std::chrono::steady_clock::now();
         if (spin_ms > 0.0) {
-            feed.drain([](const SessionEvent&) {}, [](const TelemetrySample&) {});
+            feed.drain([](const TimedEvent&) {}, [](const TelemetrySample&) {});
             while (
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count() < spin_ms) {
             }
         } else {
-            feed.drain([](const SessionEvent&) {},
+            feed.drain([](const TimedEvent&) {},
                        [&](const TelemetrySample& s) { plots.append(s); });
             plots.plotWidget()->repaint();  // synchronous: the frame's whole cost is measured
         }

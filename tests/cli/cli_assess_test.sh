@@ -28,7 +28,7 @@ YAML
 
 case $case_name in
 assess_subject_file)
-    "$cli" assess --subject issue.yaml --velocity-noise 0.01 --seed 3 --repeats 1 --hold 0.5 \
+    "$cli" assess --subject issue.yaml --velocity-noise 0.01 --seed 3 --repeats 2 --hold 0.5 \
         --json out.json --csv log.csv >out.txt 2>err.txt || fail "assess failed: $(cat err.txt)"
     grep -q "^  elbow: stiffness [-0-9.]* \\[" out.txt || fail "no elbow figures: $(cat out.txt)"
     grep -q "^truth (the simulated subject):" out.txt || fail "no truth printed: $(cat out.txt)"

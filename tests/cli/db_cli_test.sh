@@ -90,7 +90,7 @@ db_compact)
     run session run --subject S2 --exercise paper --duration 3
     run session export --id 1 --csv before.csv
     run db compact --batch 7
-    grep -q "0 chunks of older layouts to rewrite in layout 3" out.txt || fail "compact: $(cat out.txt)"
+    grep -q "0 chunks of older layouts to rewrite in layout 4" out.txt || fail "compact: $(cat out.txt)"
     grep -q "^0 chunks (0 samples) rewritten" out.txt || fail "compact: $(cat out.txt)"
     run session export --id 1 --csv after.csv
     cmp -s before.csv after.csv || fail "the export changed"
@@ -207,7 +207,7 @@ db_removed_mid_session)
     rescue=$(ls $db.rescue-*.sqlite) || fail "no rescue file beside the database: $(ls)"
     [ "$(stat -c %a "$rescue")" = 600 ] || fail "rescue file mode $(stat -c %a "$rescue")"
     run db import-rescue "$rescue"
-    grep -q "imported into .* as session 1: aborted" out.txt || fail "import: $(cat out.txt)"
+    grep -q "imported into .* as session 1: ended_early" out.txt || fail "import: $(cat out.txt)"
     grep -q "subject S2 created" out.txt || fail "subject not created: $(cat out.txt)"
     grep -q "learned weights stored as version 1" out.txt || fail "weights: $(cat out.txt)"
     run session show --id 1 --json

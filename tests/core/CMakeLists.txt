@@ -12,6 +12,7 @@ add_executable(exorehab_core_tests
   test_subject_file.cpp
   test_subject_impedance.cpp
   test_assessment_protocol.cpp
+  test_event_clock.cpp
 )
 target_link_libraries(exorehab_core_tests PRIVATE exorehab_config GTest::gtest_main exorehab_warnings)
 target_compile_definitions(exorehab_core_tests

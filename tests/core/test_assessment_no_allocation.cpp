@@ -1,11 +1,13 @@
-// The passive stretch assessment (issue 21) in the real-time step: its controller and its
-// trajectory never touch the heap (tests/support/allocation_counter).
+// The passive stretch assessment (issue 21) in the real-time step: its controller, its
+// trajectory, its end-feel watch and the replanning when a stretch ends early never touch the
+// heap (tests/support/allocation_counter).
 #include <gtest/gtest.h>
 
 #include "tests/support/allocation_counter.h"
 
 #include "core/config/controller_factory.h"
 #include "core/exercise/assessment_protocol.h"
+#include "core/exercise/end_feel_watch.h"
 #include "core/sim/simulator.h"
 
 namespace exo {
@@ -17,20 +19,30 @@ TEST(AssessmentNoAllocation, ControllerTrajectoryAndPlantStepsAllocateNothing) {
     plant.subject = parseSubject("s2");
     plant.params.sensor.velocity_noise_sigma = 0.05;
     auto controller = makeController(config, plant);
-    const AssessmentProtocol protocol(AssessmentOptions{}, plant.params.limits, Vec2(2.5, 2.5));
+    AssessmentProtocol protocol(AssessmentOptions{}, plant.params.limits, Vec2(2.5, 2.5));
+    EndFeelLimits limits;
+    limits.drive_limit = plant.params.torqueLimits();
+    EndFeelWatch watch(EndFeelWatch::rigidArm(plant.params, plant.subject), limits, 0.001);
+    protocol.watchEndFeel(&watch);
+    const double planned = protocol.duration();
     Simulator sim(plant, 0.001, 1);
     sim.reset(protocol.start(), Vec2::Zero());
-    // Through the first stretches, transits and holds of both joints' bands.
-    const int steps = static_cast<int>(protocol.duration() / 0.001);
+    // Through every stretch, hold and transit of both joints, each ended at the end-feel.
+    Vec2 applied = Vec2::Zero();
+    int steps = 0;
     test::resetAllocationCount();
     test::countAllocations(true);
-    for (int k = 0; k < steps; ++k) {
+    for (int k = 0; !protocol.finished() && k < 1'000'000; ++k, ++steps) {
         const double t = k * 0.001;
         const Measurement m = sim.measure();
-        sim.step(controller->step({t, m.q, m.dq, protocol.at(t)}).u);
+        protocol.observe(m.q, m.dq, applied);
+        applied = controller->step({t, m.q, m.dq, protocol.at(t)}).u;
+        sim.step(applied);
     }
     test::countAllocations(false);
     EXPECT_EQ(test::allocationCount(), 0);
+    EXPECT_TRUE(protocol.finished());
+    EXPECT_LT(protocol.duration(), planned) << "no stretch ended early: nothing was replanned";
     EXPECT_GT(steps, 10000) << "the whole protocol, not a few cycles";
 }
 

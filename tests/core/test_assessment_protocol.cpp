@@ -1,10 +1,14 @@
 // The passive stretch assessment's trajectory (issue 21): inside the range, below the limits,
-// smooth, with segments that say what moves when.
+// smooth, with segments that say what moves when; each joint stretched from the rest posture,
+// the other held there; and (issue 30) each stretch ended at the patient's end-feel, what
+// follows planned again from there, the fast stretches never past the slow ones' ends.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "core/exercise/assessment_protocol.h"
+#include "core/exercise/end_feel_watch.h"
+#include "core/model/arm_dynamics.h"
 
 namespace exo {
 namespace {
@@ -61,9 +65,111 @@ TEST(AssessmentProtocol, SegmentsTileTheDurationOneJointAtATime) {
         EXPECT_EQ(stretches[j][0], 2 * o.repeats);  // there and back, each repeat
         EXPECT_EQ(stretches[j][1], 2 * o.repeats);
     }
-    // Held mid-range while the other joint moves.
-    EXPECT_NEAR(p.heldAt(1), 0.5 * (deviceRange()[1].position_min + deviceRange()[1].position_max),
-                1e-12);
+    // Held at the rest posture while the other joint moves: where the arm starts and ends.
+    EXPECT_EQ(p.heldAt(0), kAssessmentRestShoulder);
+    EXPECT_EQ(p.heldAt(1), kAssessmentRestElbow);
+    EXPECT_EQ(p.start(), Vec2(kAssessmentRestShoulder, kAssessmentRestElbow));
+    EXPECT_EQ(p.at(0.0).q, p.start());
+}
+
+// A stand-in for the patient: the tissue's resistance is a spring of `stiffness` about
+// `rest`, and the arm follows the desired state exactly.
+struct Patient {
+    Vec2 stiffness, rest;
+    Vec2 resistance(const Vec2& q) const { return stiffness.cwiseProduct(q - rest); }
+};
+
+// Runs the protocol against the stand-in as a session would (its clock at 1 ms steps, the
+// reading first), with the watch on the rigid arm of the bare exoskeleton; returns the
+// desired positions.
+std::vector<Vec2> run(AssessmentProtocol& p, const Patient& patient) {
+    const PlantParams plant;
+    const ArmDynamics rigid = EndFeelWatch::rigidArm(plant, parseSubject("exo"));
+    EndFeelLimits limits;
+    limits.end_feel_torque = p.options().end_feel_torque;
+    EndFeelWatch watch(rigid, limits, 0.001);
+    p.watchEndFeel(&watch);
+    std::vector<Vec2> q;
+    DesiredState d = p.at(0.0);
+    for (int k = 1; !p.finished() && k < 1'000'000; ++k) {
+        // What the drives would measure: the rigid arm's torque plus the tissue's.
+        const Vec2 torque = EndFeelWatch::resistance(rigid, d.q, d.dq, d.ddq, Vec2::Zero()) * -1.0 +
+                            patient.resistance(d.q);
+        p.observe(d.q, d.dq, torque);
+        d = p.at(k * 0.001);
+        q.push_back(d.q);
+    }
+    return q;
+}
+
+TEST(AssessmentProtocol, AStretchEndsAtTheEndFeelAndTheRestIsPlannedFromThere) {
+    AssessmentOptions o;
+    o.repeats = 1;
+    AssessmentProtocol p(o, deviceRange(), Vec2(2.5, 2.5));
+    const double planned = p.duration();
+    // Springs of 20 N m/rad about 0.3 and 1.0 rad: the end-feel torques (10, 8 N m) are reached
+    // 0.5 and 0.4 rad either side, inside the device's range.
+    const Patient patient{Vec2(20.0, 20.0), Vec2(0.3, 1.0)};
+    const std::vector<Vec2> q = run(p, patient);
+    ASSERT_TRUE(p.finished());
+    EXPECT_LT(p.duration(), planned);  // shorter than the plan to the range's edges
+    for (int j = 0; j < kJoints; ++j) {
+        double lo = 1e9, hi = -1e9;
+        for (const Vec2& x : q) {
+            lo = std::min(lo, x[j]);
+            hi = std::max(hi, x[j]);
+        }
+        const double reach = o.end_feel_torque[j] / patient.stiffness[j];
+        // Past the end-feel by the slow stretch's deceleration (0.5 degrees) and the watch's
+        // 20 ms filter (0.2 degrees) at most.
+        EXPECT_GT(hi, patient.rest[j] + reach - 1e-3) << kJointNames[j];
+        EXPECT_LT(hi, patient.rest[j] + reach + 0.015) << kJointNames[j];
+        EXPECT_LT(lo, patient.rest[j] - reach + 1e-3) << kJointNames[j];
+        EXPECT_GT(lo, patient.rest[j] - reach - 0.015) << kJointNames[j];
+    }
+    int ended = 0;
+    for (const AssessmentSegment& s : p.segments()) {
+        if (s.band == AssessmentBand::Slow) ended += s.ended_by == StretchEnd::EndFeel;
+    }
+    EXPECT_EQ(ended, 2 * kJoints);  // every slow stretch, both ways, both joints
+}
+
+TEST(AssessmentProtocol, TheFastStretchNeverGoesPastWhereTheSlowOneStopped) {
+    AssessmentOptions o;
+    o.repeats = 2;
+    AssessmentProtocol p(o, deviceRange(), Vec2(2.5, 2.5));
+    const Patient patient{Vec2(15.0, 25.0), Vec2(0.5, 0.9)};
+    const std::vector<Vec2> q = run(p, patient);
+    for (int j = 0; j < kJoints; ++j) {
+        double slow_lo = 1e9, slow_hi = -1e9;
+        for (const AssessmentSegment& s : p.segments()) {
+            if (s.joint != j || (s.band != AssessmentBand::Slow && s.band != AssessmentBand::Fast))
+                continue;
+            double lo = 1e9, hi = -1e9;
+            for (std::size_t k = static_cast<std::size_t>(s.start * 1000.0);
+                 k < q.size() && k <= static_cast<std::size_t>(s.end * 1000.0); ++k) {
+                lo = std::min(lo, q[k][j]);
+                hi = std::max(hi, q[k][j]);
+            }
+            if (s.band == AssessmentBand::Slow) {
+                if (s.velocity > 0.0) slow_hi = hi;
+                if (s.velocity < 0.0) slow_lo = lo;
+                continue;
+            }
+            EXPECT_LE(hi, slow_hi + 1e-9) << kJointNames[j] << " at " << s.start;
+            EXPECT_GE(lo, slow_lo - 1e-9) << kJointNames[j] << " at " << s.start;
+        }
+    }
+}
+
+// Its plan's storage is reserved when it is made (and when it is copied): replanning on the
+// real-time thread never allocates; a copy keeps the plan as it stands.
+TEST(AssessmentProtocol, ACopyKeepsItsPlan) {
+    const AssessmentProtocol p(AssessmentOptions{}, deviceRange(), Vec2(2.5, 2.5));
+    const AssessmentProtocol copy(p);
+    EXPECT_EQ(copy.duration(), p.duration());
+    ASSERT_EQ(copy.segments().size(), p.segments().size());
+    EXPECT_EQ(copy.at(12.3).q, p.at(12.3).q);
 }
 
 TEST(AssessmentProtocol, FastVelocityIsClampedBelowTheVelocityLimit) {

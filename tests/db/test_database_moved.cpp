@@ -115,7 +115,7 @@ void recordAcrossASwap(TempDir& dir, const std::string& path, Swap swap) {
         EXPECT_EQ(st.st_mode & 0777, 0600u);  // health data
         EXPECT_EQ(std::filesystem::path(rescue_path).parent_path(),
                   std::filesystem::path(path).parent_path());
-        recorder.rescue()->finish({SessionStatus::Aborted, "stopped", "{}", "{}", {}});
+        recorder.rescue()->finish({SessionStatus::Aborted, "stopped", "{}", "{}", {}, {}});
     }
     // Back into a database (a new file at the old path): every sample, the event.
     std::string rescue_path;
@@ -166,7 +166,7 @@ TEST(DatabaseMoved, RecorderNoticesAReplacedFileAndLeavesTheNewOneAlone) {
     EXPECT_FALSE(SubjectRepository(replacement.connection()).findByCode("S2-0001").has_value());
 }
 
-TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
+TEST(DatabaseMoved, RecordSessionEndsEarlyAndRescuesTheLogAndTheWeights) {
     TempDir dir;
     const std::string path = dir.file("clinic.sqlite");
     NnItsmController controller{NnItsmParams{}};
@@ -202,7 +202,10 @@ TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
         };
         r = recordSession(db, request, controller, telemetry, events, body);
     }
-    EXPECT_EQ(r.status, SessionStatus::Aborted);
+    // The application stopped it itself (its record was gone): ended early, not aborted.
+    EXPECT_EQ(r.status, SessionStatus::EndedEarly);
+    ASSERT_TRUE(r.end_cause.has_value());
+    EXPECT_EQ(r.end_cause->code, EndCode::RecordingFailed);
     EXPECT_TRUE(r.file_moved);
     EXPECT_FALSE(r.saved_weights.has_value());  // not into the lost file
     EXPECT_NE(r.end_reason.find("the database file was removed or replaced"), std::string::npos)
@@ -217,7 +220,7 @@ TEST(DatabaseMoved, RecordSessionEndsAbortedAndRescuesTheLogAndTheWeights) {
     ASSERT_TRUE(imported.weights_version.has_value()) << imported.weights_refused;
     EXPECT_EQ(*imported.weights_version, 1);
     const SessionRecord row = SessionRepository(fresh.connection()).get(imported.session_id);
-    EXPECT_EQ(row.status, SessionStatus::Aborted);
+    EXPECT_EQ(row.status, SessionStatus::EndedEarly);  // as it ended
     EXPECT_NE(row.end_reason->find("removed or replaced"), std::string::npos);
     EXPECT_NE(row.end_reason->find("imported from the rescue file"), std::string::npos);
     const auto weights = WeightsRepository(fresh.connection()).list(row.subject_id);
@@ -260,7 +263,7 @@ TEST(DatabaseMoved, ARescueKeepsTheKindAndTheEndCauseAndAnUnfinishedOneIsInterru
     trip.joint = 1;
     trip.value1 = 0.21;
     trip.value2 = 0.2;
-    const SessionEnd tripped{SessionStatus::Aborted, "tracking error", "{}", "{}", trip};
+    const SessionEnd tripped{SessionStatus::Aborted, "tracking error", "{}", "{}", trip, {}};
     const auto write = [&](const std::string& name, bool finished) {
         RescueFile file(dir.file(name), header, "the database file was removed (test)");
         file.append(samples, {});

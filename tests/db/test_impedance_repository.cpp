@@ -180,7 +180,7 @@ TEST(ImpedanceRepository, RefusesAnUnknownSessionANonFiniteFigureAndAMissingReas
         repo.save(imp);
         FAIL() << "an unknown reason code was accepted";
     } catch (const ValidationError& e) {
-        EXPECT_NE(std::string(e.what()).find("reason code 8 is unknown (0 to 7)"),
+        EXPECT_NE(std::string(e.what()).find("reason code 9 is unknown (0 to 8)"),
                   std::string::npos)
             << e.what();
     }

@@ -196,8 +196,9 @@ TEST(Sessions, FinishIsRefusedForASessionThatIsNotRunning) {
     Database db(dir.file("db.sqlite"));
     const auto id = beginSession(db);
     SessionRepository sessions(db.connection());
-    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}", {}});
-    EXPECT_THROW(sessions.finish(id, {SessionStatus::Aborted, "again", "{}", "{}", {}}), DbError);
+    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}", {}, {}});
+    EXPECT_THROW(sessions.finish(id, {SessionStatus::Aborted, "again", "{}", "{}", {}, {}}),
+                 DbError);
     EXPECT_EQ(sessions.get(id).status, SessionStatus::Completed);
     EXPECT_TRUE(sessions.get(id).ended_at.has_value());
 }
@@ -208,7 +209,7 @@ TEST(Sessions, NoteIsSavedAfterTheEndAndReadBack) {
     const auto id = beginSession(db);
     SessionRepository sessions(db.connection());
     EXPECT_EQ(sessions.get(id).note, "");  // the default
-    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}", {}});
+    sessions.finish(id, {SessionStatus::Completed, "done", "{}", "{}", {}, {}});
     sessions.setNote(id, "tolerated well; elbow stiff at the end");
     EXPECT_EQ(sessions.get(id).note, "tolerated well; elbow stiff at the end");
     sessions.setNote(id, "");

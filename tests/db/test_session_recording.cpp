@@ -46,7 +46,7 @@ struct Fixture {
         start.controller_kind = "nn-itsm";
         start.backend = "sim";
         const auto id = sessions.begin(start);
-        sessions.finish(id, {status, "stand-in", "{}", "{}", {}});
+        sessions.finish(id, {status, "stand-in", "{}", "{}", {}, {}});
         return id;
     }
     std::int64_t sessionCount() { return db.connection().queryInt("SELECT count(*) FROM session"); }
@@ -127,7 +127,7 @@ TEST(RecordSession, AbortedSessionsKeepTheirReasonAndTheirWeightsMarkedAsAborted
     ASSERT_TRUE(r.saved_weights.has_value());
     EXPECT_EQ(r.saved_weights->session_id, std::optional<std::int64_t>(r.session_id));
     EXPECT_EQ(r.saved_weights->session_status, SessionStatus::Aborted);
-    EXPECT_FALSE(r.saved_weights->fromCompletedSession());
+    EXPECT_FALSE(r.saved_weights->fromFinishedSession());
     EXPECT_EQ(SessionRepository(f.db.connection()).get(r.session_id).end_reason,
               std::optional<std::string>("emergency stop"));
     const auto thrower = [](Controller&, TelemetryRing&, EventRing&,
@@ -228,7 +228,7 @@ TEST(Weights, OnlyACompletedSessionsSetIsOfferedByDefault) {
     const WeightsLookup lookup = weights.latestMatching(f.subject.id, controller);
     ASSERT_TRUE(lookup.match.has_value());
     EXPECT_EQ(lookup.match->id, offered.id);
-    EXPECT_TRUE(lookup.match->fromCompletedSession());
+    EXPECT_TRUE(lookup.match->fromFinishedSession());
     EXPECT_TRUE(lookup.refused.empty());
     ASSERT_EQ(lookup.unfinished.size(), 3u);  // newest first
     EXPECT_EQ(lookup.unfinished[0].id, orphan.id);
@@ -282,7 +282,7 @@ TEST(Weights, AnUnfinishedSessionsSetCanBeChosenOnPurpose) {
     ASSERT_TRUE(r.initial_weights.has_value());
     EXPECT_EQ(r.initial_weights->id, aborted.id);
     EXPECT_EQ(r.initial_weights->session_status, SessionStatus::Aborted);
-    EXPECT_FALSE(r.initial_weights->fromCompletedSession());
+    EXPECT_FALSE(r.initial_weights->fromFinishedSession());
     EXPECT_EQ(SessionRepository(f.db.connection()).get(r.session_id).initial_weights_id,
               std::optional<std::int64_t>(aborted.id));
     EXPECT_EQ(fresh.saveLearnedState(), aborted.blob);
@@ -301,7 +301,7 @@ TEST(Weights, ANamedSessionThatCannotGiveWeightsOpensNoSession) {
     start.exercise_name = "paper";
     start.controller_kind = "nn-itsm";
     const auto others = sessions.begin(start);
-    sessions.finish(others, {SessionStatus::Completed, "done", "{}", "{}", {}});
+    sessions.finish(others, {SessionStatus::Completed, "done", "{}", "{}", {}, {}});
     WeightsRepository(f.db.connection())
         .save(start.subject_id, "nn-itsm", controller.saveLearnedState(), others);
     const auto without = f.sessionEnded(SessionStatus::Interrupted);

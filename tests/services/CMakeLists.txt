@@ -16,6 +16,9 @@ add_executable(exorehab_services_tests
   test_session_impedance.cpp
   test_impedance_estimate.cpp
   test_assessment_run.cpp
+  test_session_stops.cpp
+  test_one_clock.cpp
+  test_end_feel_assessment.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate
   exorehab_report_data exorehab_impedance GTest::gtest_main

@@ -61,7 +61,7 @@ inline AssessmentRun runAssessment(const SubjectSpec& subject, std::uint64_t see
     a.report = services::runSession(a.run, *controller, options, control, &recorder);
     a.samples = std::move(recorder.samples);
     a.log = services::motionLog(a.samples);
-    a.estimate = services::estimateRun(a.run, a.log);
+    a.estimate = services::estimateRun(a.run, a.log, a.report.segments);
     return a;
 }
 

@@ -74,7 +74,10 @@ TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
         learned = controller->saveLearnedState();
     }
     ASSERT_TRUE(listener.removed);
-    EXPECT_EQ(r.recorded.status, db::SessionStatus::Aborted);
+    // The application stopped it itself: ended early, with the recording's failure as reason.
+    EXPECT_EQ(r.recorded.status, db::SessionStatus::EndedEarly);
+    ASSERT_TRUE(r.recorded.end_cause.has_value());
+    EXPECT_EQ(r.recorded.end_cause->code, db::EndCode::RecordingFailed);
     EXPECT_NE(r.recorded.end_reason.find("the database file was removed or replaced"),
               std::string::npos)
         << r.recorded.end_reason;
@@ -102,7 +105,7 @@ TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
     ASSERT_EQ(imported.weights_version, std::optional<int>(1)) << imported.weights_refused;
     const db::SessionRecord row =
         db::SessionRepository(fresh.connection()).get(imported.session_id);
-    EXPECT_EQ(row.status, db::SessionStatus::Aborted);
+    EXPECT_EQ(row.status, db::SessionStatus::EndedEarly);  // as it ended
     EXPECT_NE(row.metrics_json->find("rms"), std::string::npos) << *row.metrics_json;
     const auto weights = db::WeightsRepository(fresh.connection()).list(row.subject_id);
     ASSERT_EQ(weights.size(), 1u);
@@ -113,7 +116,7 @@ TEST(SessionService, ARemovedDatabaseStopsTheSessionAndItsDataIsRescued) {
     EXPECT_FALSE(offer.match.has_value());
     ASSERT_EQ(offer.unfinished.size(), 1u);
     EXPECT_EQ(offer.unfinished[0].session_id, std::optional<std::int64_t>(imported.session_id));
-    EXPECT_EQ(offer.unfinished[0].session_status, db::SessionStatus::Aborted);
+    EXPECT_EQ(offer.unfinished[0].session_status, db::SessionStatus::EndedEarly);
     std::filesystem::remove_all(dir);
 }
 

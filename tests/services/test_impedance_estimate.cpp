@@ -12,10 +12,10 @@
 namespace exo {
 namespace {
 
-// One repeat, short holds: about 70 s of session.
+// Two repeats, short holds: about 60 s of session (the stretches stop at the end-feel).
 AssessmentOptions shortProtocol() {
     AssessmentOptions o;
-    o.repeats = 1;
+    o.repeats = 2;
     o.hold_s = 0.5;
     return o;
 }
@@ -82,8 +82,9 @@ TEST(ImpedanceEstimate, RecordedMotionStaysInsideTheRangeAndBelowTheVelocityLimi
         }
         running += s.state == SessionState::Running;
     }
-    EXPECT_GT(running, 60000u);
-    EXPECT_EQ(a.report.loop.final_state, SessionState::Completed);
+    // The whole protocol ran (as it planned itself from where the stretches stopped).
+    EXPECT_GT(static_cast<double>(running), 0.95 * a.report.planned / a.run.config.period);
+    EXPECT_EQ(a.report.status, db::SessionStatus::Completed);
 }
 
 TEST(ImpedanceEstimate, SameOnTheCanEmulatorFromTheMeasuredCurrent) {

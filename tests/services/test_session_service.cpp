@@ -195,7 +195,7 @@ TEST(SessionService, LiveFeedDropsAreTheDisplaysNotTheLogs) {
             database, stored, db::WeightsChoice::scratch(), *controller, options, control, &feed);
         ASSERT_EQ(r.recorded.status, db::SessionStatus::Completed) << r.recorded.end_reason;
         const std::size_t kept =
-            feed.drain([](const SessionEvent&) {}, [](const TelemetrySample&) {});
+            feed.drain([](const TimedEvent&) {}, [](const TelemetrySample&) {});
         EXPECT_GT(feed.droppedSamples(), 0u);
         EXPECT_EQ(kept + feed.droppedSamples(), r.session.loop.cycles);
         EXPECT_EQ(r.recorded.recorder.samples_written, r.session.loop.cycles);
