@@ -22,6 +22,7 @@ add_library(exorehab_core STATIC
   control/nn_itsm_controller.cpp
   metrics/tracking_metrics.cpp
   metrics/event_clock.cpp
+  metrics/exercise_clock_replay.cpp
   io/csv_file.cpp
   io/telemetry_csv.cpp
   io/measurement_csv.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
-#include <limits>
 
 #include <fmt/format.h>
 #include <zlib.h>
@@ -139,12 +138,8 @@ T get(std::span<const std::uint8_t> in, std::size_t offset) {
 
 std::vector<std::uint8_t> encodeTelemetryChunk(std::span<const TelemetrySample> samples,
                                                std::uint16_t layout_version) {
-    if (layout_version == 3 || layout_version == 4) {
-        v3::EncodeOptions options;
-        options.layout = layout_version;
-        return v3::encode(samples, options);
-    }
-    if (layout_version < 1 || layout_version > 4) {
+    if (layout_version == 3) return v3::encode(samples);
+    if (layout_version < 1 || layout_version > 3) {
         throw DbError(fmt::format("cannot write telemetry layout version {}", layout_version));
     }
     int parameter_columns = 0;
@@ -188,7 +183,7 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
             "{})",
             version, kTelemetryLayoutVersion));
     }
-    if (version >= 3) return v3::decode(blob);
+    if (version == 3) return v3::decode(blob);
     const int vectors = vectorColumns(version);
     const int parameter_columns = get<std::uint8_t>(blob, 6);
     const auto n = get<std::uint32_t>(blob, 8);
@@ -215,8 +210,7 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
     std::vector<TelemetrySample> samples(n);
     Decoder dec{samples, ColumnBlock(n, std::move(raw))};
     walkColumns(dec, vectors, parameter_columns);
-    for (auto& s : samples) {
-        s.exercise_time = std::numeric_limits<double>::quiet_NaN();  // not stored before 4
+    for (const auto& s : samples) {
         if (static_cast<std::uint8_t>(s.state) > kLastSessionState ||
             s.parameter_count > parameter_columns) {
             throw DbError(
@@ -226,12 +220,11 @@ std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> 
     return samples;
 }
 
-bool sameStoredBits(const TelemetrySample& a, const TelemetrySample& b, std::uint16_t layout) {
+bool sameStoredBits(const TelemetrySample& a, const TelemetrySample& b) {
     const auto same = [](double x, double y) {
         return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
     };
     bool equal = a.cycle == b.cycle && same(a.t, b.t) && same(a.s_norm, b.s_norm) &&
-                 (layout < 4 || same(a.exercise_time, b.exercise_time)) &&
                  same(a.w_norm, b.w_norm) && a.parameter_count == b.parameter_count &&
                  a.state == b.state && a.flags == b.flags;
     const auto va = vectorsOf(a);

@@ -5,10 +5,7 @@
 // P = the largest parameter_count in the chunk; parameters past a sample's count read back
 // as 0. Any change of a layout takes a new version number; old ones stay readable.
 //
-// Layout 4 (written now, schema 10): layout 3 with one more coded column after the parameters,
-// the exercise's clock tau (TelemetrySample::exercise_time), so that an export can give it
-// beside t. Chunks of older layouts read back tau as NaN: not stored.
-// Layout 3 (read; telemetry_chunk_v3.cpp): a zstd frame of m bytes when decompressed,
+// Layout 3 (written now; telemetry_chunk_v3.cpp): a zstd frame of m bytes when decompressed,
 // the n samples column by column, each 64-bit column coded on its own (the coding that needs
 // the fewest bits, telemetry_column_coding.h: raw, d-th difference, XOR with the previous
 // value, XOR with a prediction from other columns, or integers times or over a scale) and byte-
@@ -32,10 +29,7 @@
 
 namespace exo::db {
 
-inline constexpr std::uint16_t kTelemetryLayoutVersion = 4;
-// `db compact` rewrites the chunks of layouts below this one (zlib, twice the size): a chunk of
-// layout 3 gains nothing from being rewritten (its tau is not known).
-inline constexpr std::uint16_t kCompactBelowLayout = 3;
+inline constexpr std::uint16_t kTelemetryLayoutVersion = 3;
 
 // `layout_version` other than the current one: for tests and benchmarks of the old layouts.
 std::vector<std::uint8_t> encodeTelemetryChunk(
@@ -45,9 +39,8 @@ std::vector<std::uint8_t> encodeTelemetryChunk(
 // corrupt, or of another layout version (the caller adds which chunk it was).
 std::vector<TelemetrySample> decodeTelemetryChunk(std::span<const std::uint8_t> blob);
 
-// Whether two samples hold the same bits in every field layout `layout` stores (NaN payloads
-// and the sign of zero included; not the statusword, which no layout stores; tau from 4 on).
-bool sameStoredBits(const TelemetrySample& a, const TelemetrySample& b,
-                    std::uint16_t layout = kTelemetryLayoutVersion);
+// Whether two samples hold the same bits in every field the log stores (NaN payloads and
+// the sign of zero included; not the statusword, which it does not store).
+bool sameStoredBits(const TelemetrySample& a, const TelemetrySample& b);
 
 }  // namespace exo::db

@@ -4,7 +4,6 @@
 #include <array>
 #include <bit>
 #include <cstring>
-#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -16,6 +15,7 @@ namespace exo::db::v3 {
 namespace {
 
 constexpr char kMagic[4] = {'E', 'X', 'T', 'C'};
+constexpr std::uint16_t kVersion = 3;
 constexpr std::size_t kHeaderSize = 16;
 constexpr std::uint32_t kMaxSamples = 1u << 24;  // far above a chunk's; bounds a corrupt count
 
@@ -34,13 +34,8 @@ enum Column : int {
     kUMeas = kU + 2,
     kSNorm = kUMeas + 2,
     kWNorm,
-    kParameters,  // then P parameter columns, then (layout 4) tau
+    kParameters,  // then P parameter columns
 };
-
-// The columns of a chunk: P parameters, and tau from layout 4 on.
-std::size_t columnCount(int p, std::uint16_t layout) {
-    return static_cast<std::size_t>(kParameters + p + (layout >= 4 ? 1 : 0));
-}
 
 template <typename Sample>
 auto vectorsOf(Sample& s) {  // the Vec2 members in stream order, from kQ
@@ -79,7 +74,7 @@ void hint(const std::vector<std::vector<std::uint64_t>>& cols, int c, int h,
 
 // The stream's largest size for n samples: bounds m before anything is allocated.
 std::size_t maxStreamSize(std::size_t n, int p) {
-    return static_cast<std::size_t>(kParameters + p + 1) * (2 + 8 + 8 * n) + n * (1 + 1 + 4);
+    return static_cast<std::size_t>(kParameters + p) * (2 + 8 + 8 * n) + n * (1 + 1 + 4);
 }
 
 struct ZstdContexts {  // one per thread: a context is costly to make for every chunk
@@ -107,11 +102,7 @@ std::vector<std::uint8_t> encode(std::span<const TelemetrySample> samples,
     for (const auto& s : samples) {
         p = std::max(p, std::min<int>(s.parameter_count, kMaxLoggedParameters));
     }
-    const std::uint16_t layout = options.layout;
-    if (layout != 3 && layout != 4) {
-        throw DbError(fmt::format("cannot write telemetry layout version {}", layout));
-    }
-    std::vector<std::vector<std::uint64_t>> cols(columnCount(p, layout),
+    std::vector<std::vector<std::uint64_t>> cols(static_cast<std::size_t>(kParameters + p),
                                                  std::vector<std::uint64_t>(n));
     std::vector<std::uint8_t> counts(n), states(n);
     std::vector<std::uint32_t> flags(n);
@@ -130,8 +121,6 @@ std::vector<std::uint8_t> encode(std::span<const TelemetrySample> samples,
             cols[static_cast<std::size_t>(kParameters + k)][i] =
                 bitsOf(k < s.parameter_count ? s.parameters[k] : 0.0);
         }
-        if (layout >= 4)
-            cols[static_cast<std::size_t>(kParameters + p)][i] = bitsOf(s.exercise_time);
         counts[i] = std::min<std::uint8_t>(s.parameter_count, kMaxLoggedParameters);
         states[i] = static_cast<std::uint8_t>(s.state);
         flags[i] = s.flags;
@@ -150,8 +139,8 @@ std::vector<std::uint8_t> encode(std::span<const TelemetrySample> samples,
 
     std::vector<std::uint8_t> out(kHeaderSize + ZSTD_compressBound(stream.size()));
     std::memcpy(out.data(), kMagic, 4);
-    const std::array<std::uint8_t, 4> version_p{static_cast<std::uint8_t>(layout & 0xff),
-                                                static_cast<std::uint8_t>(layout >> 8),
+    const std::array<std::uint8_t, 4> version_p{static_cast<std::uint8_t>(kVersion & 0xff),
+                                                static_cast<std::uint8_t>(kVersion >> 8),
                                                 static_cast<std::uint8_t>(p), 0};
     std::memcpy(out.data() + 4, version_p.data(), 4);
     const auto n32 = static_cast<std::uint32_t>(n);
@@ -173,7 +162,6 @@ std::vector<std::uint8_t> encode(std::span<const TelemetrySample> samples,
 }
 
 std::vector<TelemetrySample> decode(std::span<const std::uint8_t> blob) {
-    const auto layout = read<std::uint16_t>(blob, 4);
     const int p = read<std::uint8_t>(blob, 6);
     const auto n = read<std::uint32_t>(blob, 8);
     const auto m = read<std::uint32_t>(blob, 12);
@@ -192,7 +180,7 @@ std::vector<TelemetrySample> decode(std::span<const std::uint8_t> blob) {
             ZSTD_isError(unpacked) ? ZSTD_getErrorName(unpacked) : "a different size"));
     }
     column::ByteReader in(stream);
-    std::vector<std::vector<std::uint64_t>> cols(columnCount(p, layout),
+    std::vector<std::vector<std::uint64_t>> cols(static_cast<std::size_t>(kParameters + p),
                                                  std::vector<std::uint64_t>(n));
     for (int c = 0; c < static_cast<int>(cols.size()); ++c) {
         column::decodeColumn(in, cols[static_cast<std::size_t>(c)],
@@ -226,9 +214,6 @@ std::vector<TelemetrySample> decode(std::span<const std::uint8_t> blob) {
                 counts[i], p));
         }
         s.parameter_count = counts[i];
-        // Layout 3 did not store the exercise's clock: unknown, not 0.
-        s.exercise_time = layout >= 4 ? asDouble(cols[static_cast<std::size_t>(kParameters + p)][i])
-                                      : std::numeric_limits<double>::quiet_NaN();
         s.state = static_cast<SessionState>(states[i]);  // opaque here: newer states read back
         s.flags = flags[i];
     }

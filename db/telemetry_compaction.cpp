@@ -28,7 +28,7 @@ std::vector<std::uint8_t> rewritten(std::span<const std::uint8_t> old_blob) {
 
 std::int64_t chunksToCompact(Connection& c) {
     return c.queryInt(fmt::format("SELECT count(*) FROM telemetry_chunk WHERE layout_version < {}",
-                                  kCompactBelowLayout));
+                                  kTelemetryLayoutVersion));
 }
 
 CompactionProgress compactTelemetry(Connection& c, const CompactionOptions& options) {
@@ -41,7 +41,7 @@ CompactionProgress compactTelemetry(Connection& c, const CompactionOptions& opti
         Statement select = c.prepare(
             fmt::format("SELECT id, session_id, seq, sample_count, data FROM telemetry_chunk "
                         "WHERE layout_version < {} AND id > ? ORDER BY id LIMIT ?",
-                        kCompactBelowLayout));
+                        kTelemetryLayoutVersion));
         select.bind(1, after_id).bind(2, batch);
         Statement update =
             c.prepare("UPDATE telemetry_chunk SET data = ?, layout_version = ? WHERE id = ?");

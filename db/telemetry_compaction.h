@@ -1,5 +1,5 @@
 #pragma once
-// Rewrites the chunks of the zlib telemetry layouts (1, 2) in the current one, in batches,
+// Rewrites the chunks of older telemetry layouts (1, 2) in the current one (3), in batches,
 // one transaction each: an interruption (even SIGKILL) loses nothing, and running it again
 // carries on where it stopped (the chunks left are those still of an older layout). Every
 // rewritten chunk is decoded again and compared bit for bit with the original before it is
@@ -34,7 +34,7 @@ struct CompactionOptions {
 
 CompactionProgress compactTelemetry(Connection& connection, const CompactionOptions& options = {});
 
-// How many chunks are of a layout below kCompactBelowLayout (the zlib ones).
+// How many chunks are of an older layout than the current one.
 std::int64_t chunksToCompact(Connection& connection);
 
 }  // namespace exo::db

@@ -3,7 +3,9 @@
 #include <cstring>
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
+#include "core/metrics/exercise_clock_replay.h"
 #include "db/db_error.h"
 #include "db/telemetry_chunk_codec.h"
 
@@ -61,9 +63,47 @@ void TelemetryLogWriter::appendEvent(const SessionEvent& e, const std::optional<
     insert_event_.run();
 }
 
+namespace {
+
+// What the session ran its exercise clock with, from its config snapshot: the keys `period`
+// and `pause_ramp_time` (written since the log stopped at layout 3 with tau derived), else
+// the session section of the config text it recorded, else the built-in defaults.
+ExerciseClockParams clockParams(Connection& c, std::int64_t session_id) {
+    ExerciseClockParams p;
+    Statement st = c.prepare("SELECT config_snapshot FROM session WHERE id = ?");
+    st.bind(1, session_id);
+    if (!st.step() || st.isNull(0)) return p;
+    try {
+        const YAML::Node root = YAML::Load(st.getText(0));
+        if (!root.IsMap()) return p;
+        YAML::Node session;
+        if (const YAML::Node text = root["config"]; text && text.IsScalar()) {
+            const YAML::Node file = YAML::Load(text.as<std::string>());
+            if (file.IsMap()) session = file["session"];
+        }
+        if (session && session.IsMap()) {
+            if (session["period"]) p.period = session["period"].as<double>();
+            if (session["pause_ramp_time"]) {
+                p.pause_ramp_time = session["pause_ramp_time"].as<double>();
+            }
+        }
+        if (root["period"]) p.period = root["period"].as<double>();
+        if (root["pause_ramp_time"]) p.pause_ramp_time = root["pause_ramp_time"].as<double>();
+    } catch (const YAML::Exception&) {
+        // A snapshot that does not parse: the defaults.
+    }
+    if (!(p.period > 0.0)) p.period = ExerciseClockParams{}.period;
+    if (!(p.pause_ramp_time >= 0.0)) p.pause_ramp_time = ExerciseClockParams{}.pause_ramp_time;
+    return p;
+}
+
+}  // namespace
+
 void TelemetryLogReader::forEachChunk(
     std::int64_t session_id,
     const std::function<void(std::span<const TelemetrySample>)>& chunk) const {
+    // The log stores no tau (layout 3): each sample's is derived here, the one place.
+    ExerciseClockReplay clock(clockParams(c_, session_id));
     Statement st =
         c_.prepare("SELECT seq, data FROM telemetry_chunk WHERE session_id = ? ORDER BY seq");
     st.bind(1, session_id);
@@ -76,6 +116,7 @@ void TelemetryLogReader::forEachChunk(
                                       session_id, st.getInt(0), e.what()),
                           e.sqliteCode());
         }
+        for (auto& s : samples) s.exercise_time = clock.next(s);
         chunk(samples);
     }
 }

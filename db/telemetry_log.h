@@ -49,7 +49,9 @@ class TelemetryLogReader {
   public:
     explicit TelemetryLogReader(Connection& connection) : c_(connection) {}
 
-    // Calls `chunk` with each chunk's samples in time order. Throws DbError for a bad chunk.
+    // Calls `chunk` with each chunk's samples in time order, each with its exercise_time (tau)
+    // derived from the samples' states (core/metrics/exercise_clock_replay.h: the log does not
+    // store it). Throws DbError for a bad chunk.
     void forEachChunk(std::int64_t session_id,
                       const std::function<void(std::span<const TelemetrySample>)>& chunk) const;
     std::vector<TelemetrySample> readAll(std::int64_t session_id) const;

@@ -4,7 +4,8 @@
 //   s_norm, w_norm, <label>_1 .. <label>_p   (label "theta" for NN-ITSM)
 // then: dq_des_1, dq_des_2, e_1, e_2, u_cmd_1, u_cmd_2, u_meas_1, u_meas_2, tau.
 // tau is the exercise's own clock beside the session time t (a pause holds it; NaN where it is
-// not known: a log stored before layout 4, a row from a StepRecord).
+// not known: a row from a StepRecord). A stored log's tau is derived when it is read
+// (db::TelemetryLogReader, core/metrics/exercise_clock_replay.h): the log does not store it.
 // q and dq are the measured values the controller saw, so the file replays exactly;
 // u is the torque applied after the limits, u_cmd the controller's command, u_meas what
 // the drives measured (their current as joint torque; the simulator: what the plant got),

@@ -14,8 +14,8 @@ namespace exo::services {
 struct MotionSample {
     std::uint64_t cycle = 0;
     double t = 0.0;
-    // The exercise's clock: what an assessment's segments are timed by (NaN in a log stored
-    // before it was kept, layout 4: then t stands in for it).
+    // The exercise's clock: what an assessment's segments are timed by (a stored log's is
+    // derived as it is read, db::TelemetryLogReader; NaN: not known, then t stands in for it).
     double tau = 0.0;
     Vec2 q = Vec2::Zero();
     Vec2 u_meas = Vec2::Zero();

@@ -12,6 +12,9 @@ std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
     out << YAML::Key << "backend" << YAML::Value << o.backend;
     out << YAML::Key << "realtime" << YAML::Value << o.realtime;
     out << YAML::Key << "period" << YAML::Value << run.config.period;
+    // With the period, what the exercise's clock of the stored log is derived from
+    // (core/metrics/exercise_clock_replay.h).
+    out << YAML::Key << "pause_ramp_time" << YAML::Value << run.config_file.session.pause_ramp_time;
     out << YAML::Key << "duration" << YAML::Value << run.duration;
     out << YAML::Key << "seed" << YAML::Value << run.seed;
     out << YAML::Key << "velocity_noise" << YAML::Value

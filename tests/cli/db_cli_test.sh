@@ -90,7 +90,7 @@ db_compact)
     run session run --subject S2 --exercise paper --duration 3
     run session export --id 1 --csv before.csv
     run db compact --batch 7
-    grep -q "0 chunks of older layouts to rewrite in layout 4" out.txt || fail "compact: $(cat out.txt)"
+    grep -q "0 chunks of older layouts to rewrite in layout 3" out.txt || fail "compact: $(cat out.txt)"
     grep -q "^0 chunks (0 samples) rewritten" out.txt || fail "compact: $(cat out.txt)"
     run session export --id 1 --csv after.csv
     cmp -s before.csv after.csv || fail "the export changed"

@@ -59,7 +59,6 @@ inline TelemetrySample sampleAt(std::uint64_t k) {
     for (int p = 0; p < 8; ++p) s.parameters[p] = std::sin(t * (p + 1)) / 3.0;
     s.state = k % 7 == 0 ? SessionState::Running : SessionState::Paused;
     s.flags = static_cast<std::uint32_t>(k % 5);
-    s.exercise_time = k % 7 == 0 ? t - 2.5 : 0.5 * t;  // stored from layout 4 on
     return s;
 }
 
@@ -81,7 +80,6 @@ inline void expectSameSample(const TelemetrySample& a, const TelemetrySample& b)
     for (int p = 0; p < a.parameter_count; ++p) EXPECT_EQ(a.parameters[p], b.parameters[p]);
     EXPECT_EQ(a.state, b.state);
     EXPECT_EQ(a.flags, b.flags);
-    EXPECT_EQ(a.exercise_time, b.exercise_time);
 }
 
 inline Subject subjectS2(const std::string& code = "S2-0001") {

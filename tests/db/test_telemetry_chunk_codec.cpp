@@ -1,5 +1,3 @@
-#include <cmath>
-
 #include <gtest/gtest.h>
 
 #include "db/db_error.h"
@@ -27,11 +25,10 @@ TEST(TelemetryChunkCodec, RoundTripIsExactSampleForSample) {
     EXPECT_EQ(out[3].parameters[2], 0.0);  // past its count: zero, not another sample's value
 }
 
-// Layouts 1 to 3 are still read (written here as an older build wrote them); 1 had no u_meas,
-// none had tau.
+// Layouts 1 and 2 are still read (written here as an older build wrote them); 1 had no u_meas.
 TEST(TelemetryChunkCodec, OlderLayoutsStillRead) {
     const auto in = samples(500, 70);
-    for (std::uint16_t layout : {std::uint16_t{1}, std::uint16_t{2}, std::uint16_t{3}}) {
+    for (std::uint16_t layout : {std::uint16_t{1}, std::uint16_t{2}}) {
         const auto blob = encodeTelemetryChunk(in, layout);
         EXPECT_EQ(blob[4], layout);
         const auto out = decodeTelemetryChunk(blob);
@@ -39,9 +36,7 @@ TEST(TelemetryChunkCodec, OlderLayoutsStillRead) {
         for (std::size_t i = 0; i < in.size(); ++i) {
             TelemetrySample expected = in[i];
             if (layout == 1) expected.u_meas = Vec2::Zero();
-            EXPECT_TRUE(sameStoredBits(expected, out[i], layout))
-                << "layout " << layout << " sample " << i;
-            EXPECT_TRUE(std::isnan(out[i].exercise_time));  // not stored before layout 4
+            EXPECT_TRUE(sameStoredBits(expected, out[i])) << "layout " << layout << " sample " << i;
         }
     }
 }
@@ -64,7 +59,7 @@ TEST(TelemetryChunkCodec, ForeignTruncatedOrNewerBlobsAreRefused) {
             try {
                 decodeTelemetryChunk(newer);
             } catch (const DbError& e) {
-                EXPECT_NE(std::string(e.what()).find("layout version 5 is not supported"),
+                EXPECT_NE(std::string(e.what()).find("layout version 4 is not supported"),
                           std::string::npos);
                 throw;
             }

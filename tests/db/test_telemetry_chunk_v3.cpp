@@ -1,4 +1,4 @@
-// Layouts 3 and 4 (db/telemetry_chunk_v3.h): every stored field back bit for bit, whatever the
+// Layout 3 (db/telemetry_chunk_v3.h): every stored field back bit for bit, whatever the
 // values (random bits, NaN payloads, infinities, -0, denormals, parameter counts changing
 // inside the chunk, states this build does not know), and a damaged chunk refused.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ namespace {
 
 // Every double field of a sample, in one list (to fill or damage them alike).
 std::vector<double*> doublesOf(TelemetrySample& s) {
-    std::vector<double*> out = {&s.t, &s.s_norm, &s.w_norm, &s.exercise_time};
+    std::vector<double*> out = {&s.t, &s.s_norm, &s.w_norm};
     for (Vec2* v :
          {&s.q, &s.dq, &s.q_des, &s.dq_des, &s.u, &s.u_cmd, &s.u_model, &s.u_robust, &s.u_meas}) {
         out.push_back(&(*v)[0]);

@@ -1,4 +1,4 @@
-// `db compact` (db/telemetry_compaction.h): chunks of layouts 1 and 2 rewritten in layout 4,
+// `db compact` (db/telemetry_compaction.h): chunks of layouts 1 and 2 rewritten in layout 3,
 // every sample back bit for bit; killed (SIGKILL) inside a batch's transaction and run again,
 // nothing lost; a chunk that does not decode left alone and named; the reader naming the
 // session and chunk of a damaged one.
@@ -8,7 +8,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <limits>
 #include <map>
 
 #include "db/db_error.h"
@@ -52,7 +51,7 @@ struct OldLog {
             start.backend = "sim";
             const auto id = SessionRepository(db.connection()).begin(start);
             for (int seq = 0; seq < chunks_per_session; ++seq) {
-                // Layout 1, then 2, then 3: as a file kept across upgrades.
+                // Layout 1, then 2, then this build's: as a file kept across upgrades.
                 const std::uint16_t layout = seq < chunks_per_session / 3       ? 1
                                              : seq < 2 * chunks_per_session / 3 ? 2
                                                                                 : 3;
@@ -70,8 +69,6 @@ struct OldLog {
                 insert.bind(8, std::span<const std::uint8_t>(blob)).run();
                 for (auto& s : samples) {
                     if (layout == 1) s.u_meas = Vec2::Zero();  // layout 1 did not store it
-                    // Nor did any before 4 store tau: unknown, and so it stays once rewritten.
-                    s.exercise_time = std::numeric_limits<double>::quiet_NaN();
                     expected[id].push_back(s);
                 }
                 if (layout < 3) ++old_chunks;
@@ -111,9 +108,7 @@ TEST(TelemetryCompaction, RewritesOlderLayoutsBitForBitAndOnlyOnce) {
     EXPECT_EQ(batches, (log.old_chunks + 2) / 3);
     EXPECT_LT(p.bytes_after, p.bytes_before);
     EXPECT_EQ(chunksToCompact(db.connection()), 0);
-    // The zlib chunks in this build's layout; those of layout 3 left as they were.
-    EXPECT_EQ(layoutCount(db, kTelemetryLayoutVersion), log.old_chunks);
-    EXPECT_EQ(layoutCount(db, 3), 12 - log.old_chunks);
+    EXPECT_EQ(layoutCount(db, 3), 12);
     log.expectEverySample(db);
     EXPECT_EQ(compactTelemetry(db.connection()).chunks_rewritten, 0);  // nothing left to do
 }

@@ -18,6 +18,7 @@ add_executable(exorehab_services_tests
   test_assessment_run.cpp
   test_session_stops.cpp
   test_one_clock.cpp
+  test_derived_clock.cpp
   test_end_feel_assessment.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate

@@ -21,7 +21,7 @@ void expectEveryChunkBack(const std::vector<TelemetrySample>& all) {
         ASSERT_EQ(v3.size(), chunk.size());
         for (std::size_t i = 0; i < chunk.size(); ++i) {
             ASSERT_TRUE(db::sameStoredBits(chunk[i], v3[i])) << "sample " << first + i;
-            ASSERT_TRUE(db::sameStoredBits(v2[i], v3[i], 2)) << "sample " << first + i;
+            ASSERT_TRUE(db::sameStoredBits(v2[i], v3[i])) << "sample " << first + i;
         }
     }
 }
