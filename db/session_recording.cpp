@@ -170,7 +170,7 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
         // kept. An assessment's fixed-gain controller learns nothing: no set to keep.
         const auto blob = request.kind == SessionKind::Assessment ? std::vector<std::uint8_t>{}
                                                                   : controller.saveLearnedState();
-        out.weights_not_saved = nonFiniteWeights(blob);
+        if (request.kind != SessionKind::Assessment) out.weights_not_saved = nonFiniteWeights(blob);
         if (request.kind != SessionKind::Assessment && out.weights_not_saved.empty()) {
             out.saved_weights =
                 WeightsRepository(db.connection())

@@ -41,12 +41,15 @@ void EventClock::onEvent(const SessionEvent& e) {
 }
 
 void EventClock::onSample(const TelemetrySample& s) {
+    // What came before the first cycle (the start: idle -> preparing -> approaching, stamped
+    // t = 0 before the approach's t was known) is told by the first sample.
+    const bool first = !have_sample_;
     have_sample_ = true;
     last_t_ = s.t;
     last_tau_ = s.exercise_time;
     recent_[recent_count_++ % kRecent] = {s.t, s.exercise_time};
     std::size_t done = 0;
-    while (done < pending_.size() && pending_[done].t <= s.t) {
+    while (done < pending_.size() && (first || pending_[done].t <= s.t)) {
         // Its own cycle's sample, or the first one after it when that one was not seen.
         time(pending_[done], s.exercise_time);
         ++done;

@@ -7,7 +7,8 @@
 // reads "paused for 5.2 s" rather than the same tau as "Paused".
 // The session time t stays what joins the events with the log; tau comes from the sample of
 // the event's own cycle (TelemetrySample::exercise_time), so an event waits in the clock until
-// that sample has been seen. Fed on one consumer thread, in the order it pops them.
+// that sample has been seen (those of the start, before the first cycle, take the first
+// sample's). Fed on one consumer thread, in the order it pops them.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -141,7 +141,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+138"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+148"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -284,7 +284,7 @@
 <context>
     <name>exo::ui::AuditChangeText</name>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-56"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-64"/>
         <source>Archived</source>
         <translation>Archivé</translation>
     </message>
@@ -305,8 +305,28 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>Session time</source>
+        <translation>Temps de séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Exercise time</source>
         <translation>Temps d&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Phase</source>
+        <translation>Phase</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time in the phase</source>
+        <translation>Temps dans la phase</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stopped by</source>
+        <translation>Arrêtée par</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -444,7 +464,7 @@
         <translation>A %1, B %2, ω %3 rad/s, φ %4</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source>SocketCAN %1</source>
         <translation>SocketCAN %1</translation>
     </message>
@@ -467,6 +487,51 @@
         <location line="+1"/>
         <source>account disabled</source>
         <translation>compte désactivé</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>moving to the start position</source>
+        <translation>mise en position de départ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>paused</source>
+        <translation>en pause</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>returning to rest</source>
+        <translation>retour au repos</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the exercise</source>
+        <translation>l&apos;exercice</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the therapist</source>
+        <translation>le thérapeute</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the application: the recording failed</source>
+        <translation>l&apos;application : l&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the application: its window stopped responding</source>
+        <translation>l&apos;application : sa fenêtre ne répondait plus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the application: it was closed during the session</source>
+        <translation>l&apos;application : elle a été fermée pendant la séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the assessment: its last stretch was done</source>
+        <translation>l&apos;évaluation : son dernier étirement était fait</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -499,7 +564,7 @@
         <translation>en ligne de commande</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>#%1</source>
         <translation>n° %1</translation>
     </message>
@@ -934,9 +999,36 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::EventClockText</name>
+    <message>
+        <location filename="../../ui/report/event_clock_text.cpp" line="+24"/>
+        <source>approach</source>
+        <comment>the move to the start position, before its elapsed time</comment>
+        <translation>approche</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>pause</source>
+        <comment>a pause, before its elapsed time</comment>
+        <translation>pause</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>return</source>
+        <comment>the return to rest, before its elapsed time</comment>
+        <translation>retour</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 %2</source>
+        <comment>a phase and the time since it began</comment>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::EventText</name>
     <message>
-        <location filename="../../ui/report/event_text.cpp" line="+24"/>
+        <location filename="../../ui/report/event_text.cpp" line="+25"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -946,12 +1038,13 @@
         <translation>Coude</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Moving the arm to the start position</source>
         <translation>Déplacement du bras vers la position de départ</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-1"/>
+        <location line="+3"/>
         <source>Resumed</source>
         <translation>Reprise</translation>
     </message>
@@ -961,7 +1054,7 @@
         <translation>Exercice commencé</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
@@ -976,11 +1069,12 @@
         <translation>Arrêté : retour au repos</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Session completed: the arm is at rest</source>
         <translation>Séance terminée : le bras est au repos</translation>
     </message>
     <message>
+        <location line="+3"/>
         <location line="+2"/>
         <source>Session ended early: the arm is back at rest</source>
         <translation>Séance terminée avant la fin : le bras est revenu au repos</translation>
@@ -1026,17 +1120,43 @@
         <translation>%1, code d&apos;erreur 0x%2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+31"/>
         <source>Safe state: no current, amplifiers off, brakes on</source>
         <translation>État sûr : courant nul, amplificateurs coupés, freins serrés</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-20"/>
+        <location line="+10"/>
         <source>Stopped by the therapist</source>
         <translation>Arrêté par le thérapeute</translation>
     </message>
     <message>
+        <location line="-52"/>
+        <source>Session stopped: the arm is at rest</source>
+        <translation>Séance arrêtée : le bras est au repos</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>Stopped by the application: the recording failed</source>
+        <translation>Arrêtée par l&apos;application : l&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>Stopped by the application: its window stopped responding</source>
+        <translation>Arrêtée par l&apos;application : sa fenêtre ne répondait plus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stopped by the application: it was closed during the session</source>
+        <translation>Arrêtée par l&apos;application : elle a été fermée pendant la séance</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Assessment finished: returning to rest</source>
+        <translation>Évaluation finie : retour au repos</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>The session could not start: %1</source>
         <translation>La séance n&apos;a pas pu démarrer : %1</translation>
     </message>
@@ -1077,12 +1197,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+79"/>
+        <location line="+95"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="-77"/>
+        <location line="-93"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
@@ -1107,32 +1227,58 @@
         <translation>L&apos;enregistrement a échoué</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
         <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
+        <source>at %1 of %2</source>
+        <comment>the exercise time delivered, then planned</comment>
+        <translation>à %1 sur %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Completed</source>
         <translation>Terminée</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>%1 (t = %2 s): safe state</source>
-        <translation>%1 (t = %2 s) : état sûr</translation>
+        <source>%1 (at %2): safe state</source>
+        <translation>%1 (à %2) : état sûr</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Ended early: %1 (t = %2 s); the arm was returned to rest</source>
-        <translation>Fin anticipée : %1 (t = %2 s) ; le bras a été ramené au repos</translation>
+        <source>Ended early: %1 (at %2); the arm was returned to rest</source>
+        <translation>Fin anticipée : %1 (à %2) ; le bras a été ramené au repos</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stopped by the therapist %1; the arm was returned to rest</source>
+        <translation>Arrêtée par le thérapeute %1 ; le bras a été ramené au repos</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ended early: the recording failed</source>
+        <translation>Fin anticipée : l&apos;enregistrement a échoué</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ended early: the recording failed, %1; the arm was returned to rest</source>
+        <translation>Fin anticipée : l&apos;enregistrement a échoué, %1 ; le bras a été ramené au repos</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Stopped: the recording failed</source>
-        <translation>Arrêtée : l&apos;enregistrement a échoué</translation>
+        <source>Ended early: the application window stopped responding, %1; the arm was returned to rest</source>
+        <translation>Fin anticipée : la fenêtre de l&apos;application ne répondait plus, %1 ; le bras a été ramené au repos</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <source>Ended early: the application was closed during the session, %1; the arm was returned to rest</source>
+        <translation>Fin anticipée : l&apos;application a été fermée pendant la séance, %1 ; le bras a été ramené au repos</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>The session could not start or its runtime failed</source>
         <translation>La séance n&apos;a pas pu démarrer ou son exécution a échoué</translation>
     </message>
@@ -1358,7 +1504,7 @@
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-218"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-254"/>
         <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
@@ -1728,12 +1874,12 @@
         <translation>La séance %1 n&apos;a aucun échantillon enregistré à tracer.</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Session %1: %2 samples over %3 s, plotted over the whole session.</source>
-        <translation>Séance %1 : %2 échantillons sur %3 s, tracés sur toute la séance.</translation>
+        <location line="+8"/>
+        <source>Session %1: %2, plotted over the whole session.</source>
+        <translation>Séance %1 : %2, tracé sur toute la séance.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Export the session&apos;s log as CSV</source>
         <translation>Exporter le journal de la séance en CSV</translation>
     </message>
@@ -1933,7 +2079,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::ImpedanceReport</name>
     <message>
-        <location filename="../../ui/report/impedance_report_pages.cpp" line="+27"/>
+        <location filename="../../ui/report/impedance_report_pages.cpp" line="+28"/>
         <source>Figure</source>
         <translation>Grandeur</translation>
     </message>
@@ -1958,7 +2104,7 @@ peak |u|</source>
         <translation>Calculé sur</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+16"/>
         <source>days with repeats: %1; their assessments: %2</source>
         <translation>jours avec répétitions : %1 ; leurs évaluations : %2</translation>
     </message>
@@ -1998,7 +2144,7 @@ peak |u|</source>
         <translation>modèle ajusté</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>Joint impedance over the sessions (● assessment, ○ ordinary session; whiskers: 95 % intervals; band: MDC)</source>
         <translation>Impédance articulaire au fil des séances (● évaluation, ○ séance ordinaire ; moustaches : intervalles à 95 % ; bande : CMD)</translation>
     </message>
@@ -2039,12 +2185,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::ImpedanceText</name>
     <message>
-        <location filename="../../ui/report/impedance_text.cpp" line="+24"/>
+        <location filename="../../ui/report/impedance_text.cpp" line="+42"/>
         <source>%1 [%2, %3] %4</source>
         <translation>%1 [%2 ; %3] %4</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+29"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -2064,7 +2210,7 @@ peak |u|</source>
         <translation>le coude</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>%1 stiffness K</source>
         <translation>%1 : raideur K</translation>
     </message>
@@ -2079,7 +2225,7 @@ peak |u|</source>
         <translation>%1 : gain réflexe R</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+21"/>
         <location line="+10"/>
         <source>N·m/rad</source>
         <translation>N·m/rad</translation>
@@ -2123,12 +2269,55 @@ peak |u|</source>
         <translation>rad</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-13"/>
+        <location line="+13"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
+        <location line="-84"/>
+        <source>%1 %2 (no interval: noiseless data)</source>
+        <translation>%1 %2 (pas d&apos;intervalle : données sans bruit)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 %2 (interval narrower than the digits shown)</source>
+        <translation>%1 %2 (intervalle plus étroit que les chiffres affichés)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1, not reliable</source>
+        <comment>an interval wider than the figure</comment>
+        <translation>%1, peu fiable</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>edge of the allowed range</source>
+        <translation>bord de l&apos;amplitude permise</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>end-feel</source>
+        <translation>sensation de fin de course</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>drive near its limit</source>
+        <translation>variateur près de sa limite</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>%1 range at end-feel</source>
+        <translation>amplitude %1 à la sensation de fin de course</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>ROM</source>
+        <comment>passive range of motion</comment>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>Reflex gain R</source>
         <translation>Gain réflexe R</translation>
     </message>
@@ -2148,7 +2337,12 @@ peak |u|</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+22"/>
+        <source>Range at %1 N m: %2° (%3) to %4° (%5), %6°</source>
+        <translation>Amplitude à %1 N m : de %2° (%3) à %4° (%5), %6°</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>R² %1 · %2 samples</source>
         <translation>R² %1 · %2 échantillons</translation>
     </message>
@@ -2193,7 +2387,12 @@ peak |u|</source>
         <translation>l&apos;estimation a échoué (son enregistrement n&apos;a pu être lu ou ajusté)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+2"/>
+        <source>too stiff to stretch far enough: %1 reached %2° of range, where it resisted with %3 N m (a fit needs at least %4°)</source>
+        <translation>trop raide pour un étirement suffisant : %1 a atteint %2° d&apos;amplitude, où il résistait avec %3 N m (un ajustement demande au moins %4°)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Could not be fitted: %1</source>
         <translation>Ajustement impossible : %1</translation>
     </message>
@@ -2254,12 +2453,17 @@ peak |u|</source>
 <context>
     <name>exo::ui::ImpedanceTrendPlot</name>
     <message>
-        <location filename="../../ui/report/impedance_trend_plot.cpp" line="+52"/>
+        <location filename="../../ui/report/impedance_trend_plot.cpp" line="+53"/>
         <source>fitted value</source>
         <translation>valeur ajustée</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+48"/>
+        <source>grey: not reliable (interval wider than the figure)</source>
+        <translation>en gris : peu fiable (intervalle plus large que la valeur)</translation>
+    </message>
+    <message>
+        <location line="+38"/>
         <source>MDC ± %1</source>
         <translation>CMD ± %1</translation>
     </message>
@@ -2453,7 +2657,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+33"/>
+        <location filename="../../ui/app/main_window.cpp" line="+35"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -2556,7 +2760,7 @@ peak |u|</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+59"/>
         <source>No data</source>
         <translation>Aucune donnée</translation>
     </message>
@@ -2765,7 +2969,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionBanner</name>
     <message>
-        <location filename="../../ui/app/session_banner.cpp" line="+18"/>
+        <location filename="../../ui/app/session_banner.cpp" line="+22"/>
         <source>Running session</source>
         <translation>Séance en cours</translation>
     </message>
@@ -2775,7 +2979,7 @@ peak |u|</source>
         <translation>Afficher la séance</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>Session: %1 · %2</source>
         <translation>Séance : %1 · %2</translation>
     </message>
@@ -2837,12 +3041,12 @@ peak |u|</source>
     <message>
         <location filename="../../ui/app/session_controls.cpp" line="-18"/>
         <location line="+2"/>
-        <location line="+89"/>
+        <location line="+91"/>
         <source>Start from this subject&apos;s learned weights</source>
         <translation>Partir des poids appris de ce sujet</translation>
     </message>
     <message>
-        <location line="-87"/>
+        <location line="-89"/>
         <source>Which learned weights</source>
         <translation>Quels poids appris</translation>
     </message>
@@ -2853,12 +3057,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+118"/>
+        <location line="+146"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="-145"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -2888,12 +3092,12 @@ peak |u|</source>
         <translation>cet ordinateur n&apos;a pas d&apos;interface SocketCAN can0</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <source>v%1 of session #%2 (completed)</source>
-        <translation>v%1 de la séance n° %2 (terminée)</translation>
+        <location line="+14"/>
+        <source>v%1 of session #%2 (%3)</source>
+        <translation>v%1 de la séance n° %2 (%3)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>v%1 of session #%2 (%3, did not complete)</source>
         <translation>v%1 de la séance n° %2 (%3, inachevée)</translation>
     </message>
@@ -2903,7 +3107,12 @@ peak |u|</source>
         <translation>Partir des poids appris v%1 de la séance n° %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
+        <source>The assessment runs its own fixed-gain controller: it starts from no learned weights and saves none.</source>
+        <translation>L&apos;évaluation utilise son propre contrôleur à gains fixes : elle ne part d&apos;aucun poids appris et n&apos;en enregistre aucun.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>no learned weights for this controller yet</source>
         <translation>pas encore de poids appris pour ce contrôleur</translation>
     </message>
@@ -2923,9 +3132,19 @@ peak |u|</source>
         <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
+        <source>Assessment (fixed gains, learns nothing)</source>
+        <translation>Évaluation (gains fixes, n&apos;apprend rien)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>locked while a session runs</source>
         <translation>verrouillé pendant une séance</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the assessment runs its own fixed-gain controller</source>
+        <translation>l&apos;évaluation utilise son propre contrôleur à gains fixes</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -2941,7 +3160,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+45"/>
+        <location filename="../../ui/app/session_page.cpp" line="+47"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -2963,7 +3182,7 @@ peak |u|</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+19"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>
@@ -2978,12 +3197,12 @@ peak |u|</source>
         <translation>Ajoutez d&apos;abord un exercice sur la page Exercices.</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+48"/>
         <source>unknown</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+41"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -2998,12 +3217,12 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+71"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+21"/>
         <source>from session #%1</source>
         <translation>de la séance n° %1</translation>
     </message>
@@ -3013,7 +3232,7 @@ peak |u|</source>
         <translation>de la séance n° %1 (inachevée)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+8"/>
         <source>Saving the note…</source>
         <translation>Enregistrement de la note…</translation>
     </message>
@@ -3199,7 +3418,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+79"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+85"/>
         <source>ENDED EARLY: a fault ended the exercise before its end and the arm was returned to rest: %1. </source>
         <translation>ARRÊTÉE TÔT : un défaut a mis fin à l&apos;exercice avant son terme et le bras a été ramené au repos : %1. </translation>
     </message>
@@ -3275,17 +3494,12 @@ peak |u|</source>
         <translation>Courbes sur toute la séance : couples (N m), variable de glissement et poids du réseau</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Events (%1)</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="-19"/>
-        <source>This report shows what was recorded: %1 samples, up to t = %2 s.</source>
-        <translation>Ce rapport présente ce qui a été enregistré : %1 échantillons, jusqu&apos;à t = %2 s.</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="-12"/>
         <source>INTERRUPTED: the program ended before the session did (a crash, a kill or a power cut). </source>
         <translation>INTERROMPUE (PLANTAGE) : le programme s&apos;est arrêté avant la fin de la séance (plantage, arrêt forcé ou coupure de courant). </translation>
     </message>
@@ -3396,7 +3610,7 @@ peak |u|</source>
         <translation>oui : jeu de poids appris %1 (n&apos;est plus enregistré)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>Started</source>
         <translation>Début</translation>
     </message>
@@ -3416,9 +3630,30 @@ peak |u|</source>
         <translation>Durée</translation>
     </message>
     <message>
+        <location line="-80"/>
+        <source>This report shows what was recorded: %1.</source>
+        <translation>Ce rapport montre ce qui a été enregistré : %1.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>STOPPED: the therapist stopped the session before its planned end (exercise given: %1); the arm was returned to rest. </source>
+        <translation>ARRÊTÉE : le thérapeute a arrêté la séance avant sa fin prévue (exercice donné : %1) ; le bras a été ramené au repos. </translation>
+    </message>
+    <message>
+        <location line="+68"/>
+        <source>exercise %1</source>
+        <translation>exercice %1</translation>
+    </message>
+    <message>
         <location line="+1"/>
-        <source>exercise %1 s; recorded %2 s (%3 samples)</source>
-        <translation>exercice %1 s ; enregistré %2 s (%3 échantillons)</translation>
+        <source>exercise %1 s</source>
+        <translation>exercice %1 s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1; recorded: %2</source>
+        <comment>the exercise, then the log&apos;s extent</comment>
+        <translation>%1 ; enregistré : %2</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3691,9 +3926,9 @@ peak |u|</source>
         <translation>Échantillons perdus par l&apos;enregistreur</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>t (s)</source>
-        <translation>t (s)</translation>
+        <location line="+14"/>
+        <source>Time</source>
+        <translation>Temps</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3711,12 +3946,7 @@ peak |u|</source>
         <translation>Ce qui s&apos;est passé</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>t = %1 s</source>
-        <translation>t = %1 s</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -3811,7 +4041,12 @@ peak |u|</source>
         <translation>État des variateurs</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+34"/>
+        <source>STOPPED, back at rest</source>
+        <translation>ARRÊTÉE, bras au repos</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>%1: %2</source>
         <comment>the state, then why it ended</comment>
         <translation>%1 : %2</translation>
@@ -3823,8 +4058,14 @@ peak |u|</source>
     </message>
     <message>
         <location line="+4"/>
+        <location line="+10"/>
         <source>return to rest %1</source>
         <translation>retour au repos %1</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>paused for %1</source>
+        <translation>en pause depuis %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3832,7 +4073,7 @@ peak |u|</source>
         <translation>vers la position de départ %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+13"/>
         <source>Ready: about %1 s to the start position,</source>
         <translation>Prêt : environ %1 s pour rejoindre la position de départ,</translation>
     </message>
@@ -3917,32 +4158,52 @@ peak |u|</source>
         <translation>Note</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Session #%1 completed</source>
         <translation>Séance n° %1 terminée</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Session #%1 stopped</source>
+        <translation>Séance n° %1 arrêtée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session #%1 ended early</source>
+        <translation>Séance n° %1 arrêtée tôt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Session #%1 aborted</source>
         <translation>Séance n° %1 interrompue</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+14"/>
         <source>End: %1</source>
         <translation>Fin : %1</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Exercise given: %1</source>
+        <translation>Exercice donné : %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>RMS error after the transient: shoulder %1°, elbow %2°</source>
         <translation>Erreur RMS après le transitoire : épaule %1°, coude %2°</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>RMS error after the transient: — (the exercise was 10 s or shorter)</source>
+        <translation>Erreur RMS après le transitoire : — (l&apos;exercice a duré 10 s ou moins)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Peak torque: %1 N m</source>
         <translation>Couple maximal : %1 N m</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Time to the sliding surface: %1 s</source>
         <translation>Temps pour atteindre la surface de glissement : %1 s</translation>
     </message>
@@ -3952,23 +4213,23 @@ peak |u|</source>
         <translation>Temps pour atteindre la surface de glissement : immédiat (||s|| resté sous delta)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Warm start: learned weights version %1 from session #%2</source>
         <translation>Reprise : poids appris version %1 de la séance n° %2</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>unknown</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="-4"/>
+        <location line="-5"/>
         <source>Warm start: no (started from scratch)</source>
         <translation>Reprise : non (départ de zéro)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>  (chosen on purpose: that session was %1, it did not complete)</source>
         <translation>  (choisis à dessein : cette séance a été %1, elle ne s&apos;est pas terminée)</translation>
     </message>
@@ -3979,6 +4240,11 @@ peak |u|</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>Learned weights saved as version %1, offered next time as those of a stopped session</source>
+        <translation>Poids appris enregistrés en version %1, proposés la prochaine fois comme ceux d&apos;une séance arrêtée</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Learned weights kept as version %1, not offered next time: the session did not complete</source>
         <translation>Poids appris conservés en version %1, non proposés la prochaine fois : la séance ne s&apos;est pas terminée</translation>
     </message>
@@ -4021,7 +4287,23 @@ peak |u|</source>
         <translation>interrompue (plantage)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+4"/>
+        <source>stopped</source>
+        <translation>arrêtée</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 samples over %2 s</source>
+        <translation>%1 échantillons sur %2 s</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 of %2</source>
+        <comment>exercise time delivered of planned, mm:ss</comment>
+        <translation>%1 sur %2</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>d MMM yyyy</source>
         <extracomment>The date in a sentence, in QDate&apos;s format letters (MMM: the month&apos;s short name).</extracomment>
         <translation>d MMM yyyy</translation>

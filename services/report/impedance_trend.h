@@ -71,7 +71,8 @@ struct ImpedanceTrend {
 std::optional<db::StoredFigure> figureOf(const db::StoredJointImpedance& joint,
                                          ImpedanceQuantity q);
 // A figure whose 95 % interval is wider than the figure itself says little: shown greyed,
-// "not reliable" (the card, the trends, the PDF).
+// "not reliable" (the card, the trends, the PDF). Not for an angle (the rest angle q0), whose
+// size is where it points, not how much there is.
 bool notReliable(const db::StoredFigure& f);
 
 // From a subject's stored fits in time order (db::ImpedanceRepository::listForSubject).

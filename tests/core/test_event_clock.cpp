@@ -32,6 +32,16 @@ TelemetrySample sample(double t, double tau) {
 
 TEST(EventClock, AnEventWaitsForItsCyclesSampleAndTakesItsExerciseClock) {
     EventClock clock;
+    // The start's, before the first cycle (stamped t = 0 while the approach starts at -3 s):
+    // told by the first sample, at once.
+    clock.onEvent(changed(0.0, SessionState::Idle, SessionState::Preparing));
+    clock.onEvent(changed(-3.0, SessionState::Preparing, SessionState::Approaching));
+    clock.onSample(sample(-3.0, -3.0));
+    const auto start = clock.take();
+    ASSERT_EQ(start.size(), 2u);
+    EXPECT_EQ(start[1].time.tau, -3.0);
+    EXPECT_EQ(start[1].time.phase, ClockPhase::Approach);
+    clock.onSample(sample(1.0, 1.0));
     clock.onEvent(event(1.5, EventCode::ControlStall));
     EXPECT_TRUE(clock.waiting());
     EXPECT_TRUE(clock.take().empty());

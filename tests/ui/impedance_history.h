@@ -45,7 +45,12 @@ inline db::StoredJointImpedance seededJoint(double k, bool assessment) {
     j.reflex_gain = {k / 2.0, k / 2.0 - 0.2 * w, k / 2.0 + 0.2 * w};
     j.reflex_threshold = {0.8, 0.7, 0.9};
     j.r2 = assessment ? 0.96 : 0.81;
-    if (assessment) j.catch_angle = 1.05;
+    if (assessment) {
+        j.catch_angle = 1.05;
+        // The range at the end-feel torque, narrower as the joint stiffens.
+        j.range = db::StoredRange{
+            {-0.3, StretchEnd::Plan, 3.1}, {1.6 - 0.1 * k, StretchEnd::EndFeel, 10.0}, 10.0};
+    }
     j.samples = assessment ? 96000 : 60000;
     j.single_speed_band = !assessment;
     return j;

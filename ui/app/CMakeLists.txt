@@ -40,6 +40,8 @@ add_library(exorehab_ui STATIC
   role_gate.cpp
   session_controls.cpp
   session_event_list.cpp
+  scroll_column.cpp
+  session_clock.cpp
   session_page.cpp
   session_plots.cpp
   session_readout.cpp

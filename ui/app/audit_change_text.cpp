@@ -35,6 +35,8 @@ enum class Kind {
     Via,         // "gui", "cli"
     Reason,      // why a login was refused
     Event,       // the session event's code name
+    Phase,       // where the exercise's clock stood still: approach, hold, return
+    StoppedBy,   // who asked for a stop (db/stop_cause.h's keys)
     Controller,  // "nn-itsm", ...
     Backend,     // "sim", "can-emulated", "can:IFACE"
     Session,     // a session's id
@@ -103,8 +105,15 @@ const std::map<QString, Field>& fields() {
          {kSessionForm, QT_TRANSLATE_NOOP("exo::ui::SessionControls", "Backend"), Kind::Backend}},
         {"initial_weights_id",
          {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Starting weights"), Kind::Weights}},
-        {"t",
+        // A session event's times: t joins the log; tau is the exercise's clock the lists show.
+        {"t", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Session time"), Kind::Seconds}},
+        {"tau",
          {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Exercise time"), Kind::Seconds}},
+        {"phase", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Phase"), Kind::Phase}},
+        {"phase_elapsed",
+         {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Time in the phase"), Kind::Seconds}},
+        {"stopped_by",
+         {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Stopped by"), Kind::StoppedBy}},
         {"event", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Event"), Kind::Event}},
         {"status", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Status"), Kind::Status}},
         {"end_reason",
@@ -201,6 +210,8 @@ QString controller(const QString& kind) {
     if (kind == QLatin1String("berghuis")) return fromContext(kSessionForm, "Berghuis");
     if (kind == QLatin1String("slotine-li")) return fromContext(kSessionForm, "Slotine-Li");
     if (kind == QLatin1String("pd")) return fromContext(kSessionForm, "PD");
+    if (kind == QLatin1String("assessment-pd"))
+        return fromContext(kSessionForm, "Assessment (fixed gains, learns nothing)");
     return kind;
 }
 
@@ -218,6 +229,28 @@ QString reason(const QString& r) {
     if (r == QLatin1String("locked out")) return AuditChangeText::tr("account locked out");
     if (r == QLatin1String("disabled")) return AuditChangeText::tr("account disabled");
     return r;
+}
+
+QString phase(const QString& key) {
+    if (key == QLatin1String("approach"))
+        return AuditChangeText::tr("moving to the start position");
+    if (key == QLatin1String("hold")) return AuditChangeText::tr("paused");
+    if (key == QLatin1String("return")) return AuditChangeText::tr("returning to rest");
+    if (key == QLatin1String("exercise")) return AuditChangeText::tr("the exercise");
+    return key;
+}
+
+QString stoppedBy(const QString& key) {
+    if (key == QLatin1String("therapist")) return AuditChangeText::tr("the therapist");
+    if (key == QLatin1String("recording_failed"))
+        return AuditChangeText::tr("the application: the recording failed");
+    if (key == QLatin1String("window_silent"))
+        return AuditChangeText::tr("the application: its window stopped responding");
+    if (key == QLatin1String("quit"))
+        return AuditChangeText::tr("the application: it was closed during the session");
+    if (key == QLatin1String("assessment_done"))
+        return AuditChangeText::tr("the assessment: its last stretch was done");
+    return key;
 }
 
 QString event(const QString& code) {
@@ -289,6 +322,10 @@ std::optional<QString> worded(Kind kind, const QJsonValue& v) {
             return v.isString() ? std::optional(reason(v.toString())) : std::nullopt;
         case Kind::Event:
             return v.isString() ? std::optional(event(v.toString())) : std::nullopt;
+        case Kind::Phase:
+            return v.isString() ? std::optional(phase(v.toString())) : std::nullopt;
+        case Kind::StoppedBy:
+            return v.isString() ? std::optional(stoppedBy(v.toString())) : std::nullopt;
         case Kind::Controller:
             return v.isString() ? std::optional(controller(v.toString())) : std::nullopt;
         case Kind::Backend:

@@ -9,7 +9,9 @@ class QWidget;
 
 namespace exo::ui {
 
-QPushButton* makeEmergencyStopButton(const QString& object_name, QWidget* parent);
+// `point_size`: its words' size (the banner's, in a single row, is smaller).
+QPushButton* makeEmergencyStopButton(const QString& object_name, QWidget* parent,
+                                     int point_size = 17);
 
 // Escape and F12 call `stop` whatever has focus and whichever page is open: shortcuts of
 // `window` (a shortcut on a hidden page would not fire while another page is shown).

@@ -246,10 +246,10 @@ void HistoryPage::onLoaded(const std::shared_ptr<const report::SessionSeries>& s
     const auto* metrics = row >= 0 ? model_->metrics(row) : nullptr;
     const double delta = metrics && metrics->delta ? *metrics->delta : kDefaultDelta;
     plots_->show(series, delta);
-    status_->setText(tr("Session %1: %2 samples over %3 s, plotted over the whole session.")
-                         .arg(series->session_id)
-                         .arg(series->samples)
-                         .arg(series->t_last - series->t_first, 0, 'f', 1));
+    status_->setText(
+        tr("Session %1: %2, plotted over the whole session.")
+            .arg(series->session_id)
+            .arg(SessionText::recorded(series->samples, series->t_last - series->t_first)));
     emit sessionLoaded(series->session_id);
 }
 

@@ -82,8 +82,13 @@ void ImpedanceResultCard::showResult(std::int64_t session_id,
             continue;
         }
         const db::StoredJointImpedance& joint = fit->joints[ju];
+        // The range reached at the end-feel torque, fitted or not (a joint too stiff for a fit).
+        const QString range = ImpedanceText::range(joint);
+        const auto with_range = [&range](const QString& text) {
+            return range.isEmpty() ? text : text + QLatin1Char('\n') + range;
+        };
         if (!joint.fitted) {
-            fit_lines_[ju]->setText(ImpedanceText::notFitted(joint));
+            fit_lines_[ju]->setText(with_range(ImpedanceText::notFitted(joint)));
             continue;
         }
         for (int c = 0; c < 3; ++c) {
@@ -92,11 +97,18 @@ void ImpedanceResultCard::showResult(std::int64_t session_id,
             grid->addWidget(h, 0, c);
         }
         const auto rows = ImpedanceText::figureRows(joint);
+        const auto unreliable = ImpedanceText::rowsNotReliable(joint);
         for (int r = 0; r < kFigureRows && r < static_cast<int>(rows.size()); ++r) {
-            for (int c = 0; c < 3; ++c)
-                grid->addWidget(new QLabel(rows[static_cast<std::size_t>(r)][c], this), r + 1, c);
+            for (int c = 0; c < 3; ++c) {
+                auto* cell = new QLabel(rows[static_cast<std::size_t>(r)][c], this);
+                // Greyed: its interval is wider than the figure (the text says so too).
+                if (unreliable[static_cast<std::size_t>(r)])
+                    cell->setStyleSheet(QStringLiteral("color: #8a8a8a;"));
+                cell->setWordWrap(c > 0);
+                grid->addWidget(cell, r + 1, c);
+            }
         }
-        fit_lines_[ju]->setText(ImpedanceText::fitLine(joint));
+        fit_lines_[ju]->setText(with_range(ImpedanceText::fitLine(joint)));
     }
     show();
 }

@@ -3,11 +3,13 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
@@ -65,9 +67,9 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
     layout->addWidget(header_);
-    banner_ = new SessionBanner(*session_, *tabs_, central);
-    layout->addWidget(banner_);
     layout->addWidget(tabs_, 1);
+    // Not in the layout: it floats over the header and tab rows (nothing moves when it shows).
+    banner_ = new SessionBanner(*session_, *tabs_, *header_, central);
     setCentralWidget(central);
     buildEditMenu();
     wireSessionPage();
@@ -182,11 +184,25 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::restoreSettings() {
     const AppSettings settings;
     if (!restoreGeometry(settings.windowGeometry())) resize(1400, 900);
+    fitScreen();
     subjects_->selectSubject(settings.subject());
     if (const QString exercise = settings.exercise(); !exercise.isEmpty()) {
         exercises_->selectExercise(exercise);
     }
     tabs_->setCurrentIndex(settings.lastPage());
+}
+
+void MainWindow::fitScreen() {
+    // Never larger than the screen it opens on (a laptop's 1366x768), wherever it was saved.
+    const QScreen* screen = QGuiApplication::screenAt(geometry().center());
+    if (screen == nullptr) screen = QGuiApplication::primaryScreen();
+    if (screen == nullptr) return;
+    const QRect room = screen->availableGeometry();
+    const QSize frame = frameGeometry().size() - geometry().size();  // title bar and borders
+    const QSize most = room.size() - frame;
+    if (width() <= most.width() && height() <= most.height()) return;
+    resize(size().boundedTo(most));
+    move(room.topLeft());
 }
 
 void MainWindow::saveSettings() const {

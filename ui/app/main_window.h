@@ -62,6 +62,8 @@ class MainWindow : public QMainWindow {
     void wireSessionPage();
     void updateHeader();
     void restoreSettings();
+    // Shrinks the window to the screen it is on when it is larger (never grows it).
+    void fitScreen();
     void saveSettings() const;
 
     AppContext& context_;

@@ -123,13 +123,15 @@ void SessionControls::setWeightsChoices(const QList<WeightsItem>& items) {
     const QSignalBlocker block(weights_pick_);
     weights_pick_->clear();
     for (const WeightsItem& item : items) {
-        weights_pick_->addItem(
-            item.completed
-                ? tr("v%1 of session #%2 (completed)").arg(item.version).arg(item.session_id)
-                : tr("v%1 of session #%2 (%3, did not complete)")
-                      .arg(item.version)
-                      .arg(item.session_id)
-                      .arg(item.status));
+        // Named by how that session ended: completed, or stopped by the therapist.
+        weights_pick_->addItem(item.completed ? tr("v%1 of session #%2 (%3)")
+                                                    .arg(item.version)
+                                                    .arg(item.session_id)
+                                                    .arg(item.status)
+                                              : tr("v%1 of session #%2 (%3, did not complete)")
+                                                    .arg(item.version)
+                                                    .arg(item.session_id)
+                                                    .arg(item.status));
     }
     const bool offer = !items.isEmpty() && items.front().completed;
     weights_->setChecked(offer);  // an unfinished session's set only on purpose
@@ -149,7 +151,11 @@ void SessionControls::showWeightsPick() {
                                 .arg(weights_items_.front().version)
                                 .arg(weights_items_.front().session_id)
                           : tr("Start from this subject's learned weights"));
-    if (!has) {
+    if (assessment_) {
+        weights_why_->setText(
+            tr("The assessment runs its own fixed-gain controller: it starts "
+               "from no learned weights and saves none."));
+    } else if (!has) {
         weights_why_->setText(tr("no learned weights for this controller yet"));
     } else if (!weights_->isChecked()) {
         weights_why_->setText(tr("Starts from scratch."));
@@ -174,11 +180,33 @@ db::WeightsChoice SessionControls::weightsChoice() const {
                           : db::WeightsChoice::fromSession(item.session_id);
 }
 
+void SessionControls::setAssessment(bool chosen) {
+    if (chosen == assessment_) return;
+    assessment_ = chosen;
+    const QSignalBlocker block(controller_);
+    if (chosen) {
+        chosen_controller_ = controller_->currentIndex();
+        controller_->addItem(tr("Assessment (fixed gains, learns nothing)"),
+                             QStringLiteral("assessment-pd"));
+        controller_->setCurrentIndex(controller_->count() - 1);
+    } else {
+        controller_->removeItem(controller_->count() - 1);
+        controller_->setCurrentIndex(chosen_controller_);
+    }
+    setRunning(running_, false);
+    weights_->setVisible(!chosen);
+    showWeightsPick();
+}
+
 void SessionControls::setRunning(bool running, bool paused) {
     running_ = running;
     for (QComboBox* c : {subject_, exercise_, controller_, backend_}) {
         c->setEnabled(!running);
         c->setToolTip(running ? tr("locked while a session runs") : QString());
+    }
+    if (assessment_ && !running) {  // the assessment's own: nothing to choose
+        controller_->setEnabled(false);
+        controller_->setToolTip(tr("the assessment runs its own fixed-gain controller"));
     }
     weights_->setEnabled(!running && !weights_items_.isEmpty());
     weights_pick_->setEnabled(!running && weights_->isChecked() && weights_pick_->count() > 0);

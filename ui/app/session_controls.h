@@ -1,7 +1,7 @@
 #pragma once
 // The left column of the session page before and during a session: the pickers
 // (subject, exercise, controller, backend), "start from learned weights" (the latest set
-// of a completed session by default; a set of an unfinished session only when picked on
+// of a completed or stopped session by default; a set of an unfinished session only when picked on
 // purpose, marked as such), Start, Pause/Resume and Stop. The pickers lock while a session
 // runs, with the reason shown.
 // (The emergency stop is the page's own: it must never be hidden with this panel.)
@@ -41,7 +41,7 @@ class SessionControls : public QWidget {
     QCheckBox* weightsCheck() const { return weights_; }
     QComboBox* weightsPicker() const { return weights_pick_; }
 
-    QString controllerKind() const;  // nn-itsm, berghuis, slotine-li, pd
+    QString controllerKind() const;  // nn-itsm, berghuis, slotine-li, pd (assessment-pd)
     QString backendKey() const;      // sim, can-emulated, can:can0
 
     // `items`: the completed session's set first when there is one (then the box is
@@ -50,6 +50,9 @@ class SessionControls : public QWidget {
     void setWeightsChoices(const QList<WeightsItem>& items);
     // What Start uses: from scratch, the latest completed set, or the picked session's.
     db::WeightsChoice weightsChoice() const;
+    // The assessment is chosen: the controller reads as its own fixed-gain one, locked, and
+    // no learned weights are offered (it starts from none and saves none).
+    void setAssessment(bool chosen);
     // Running: pickers locked (with the reason), Start off, Pause and Stop on.
     void setRunning(bool running, bool paused);
     void setStartReason(const QString& why_not);  // empty: Start may be pressed
@@ -78,6 +81,8 @@ class SessionControls : public QWidget {
     QPushButton* pause_ = nullptr;
     QPushButton* stop_ = nullptr;
     bool running_ = false;
+    bool assessment_ = false;
+    int chosen_controller_ = 0;  // the one picked before the assessment took its place
 };
 
 }  // namespace exo::ui

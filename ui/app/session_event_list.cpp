@@ -4,23 +4,14 @@
 
 #include <QListWidget>
 
+#include "ui/report/event_clock_text.h"
 #include "ui/report/event_text.h"
 
 namespace exo::ui {
 namespace {
 
-// mm:ss.t of the exercise's clock; on the approach before it (t < 0) with a minus.
-QString clock(double t) {
-    const long tenths = static_cast<long>(std::abs(t) * 10.0);
-    return QStringLiteral("%1%2:%3%4%5")
-        .arg(t < 0.0 && tenths > 0 ? QStringLiteral("-") : QString())
-        .arg(tenths / 600, 2, 10, QLatin1Char('0'))
-        .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
-        .arg(QLocale().decimalPoint())
-        .arg(tenths % 10);
-}
-
-db::StoredEvent stored(const SessionEvent& e) {
+db::StoredEvent stored(const TimedEvent& timed) {
+    const SessionEvent& e = timed.event;
     db::StoredEvent s;
     s.t = e.t;
     s.code = static_cast<int>(e.code);
@@ -29,21 +20,23 @@ db::StoredEvent stored(const SessionEvent& e) {
     s.value1 = e.values[0];
     s.value2 = e.values[1];
     s.message = e.message.data();
+    s.time = timed.time;
     return s;
 }
 
 }  // namespace
 
-void SessionEventList::add(const SessionEvent& event) {
+void SessionEventList::add(const TimedEvent& event) {
     const bool joined = services::appendEventLine(last_, stored(event));
     if (last_.size() > 1) last_.erase(last_.begin(), last_.end() - 1);
     const services::EventLine& line = last_.back();
-    const QString words = EventText::line(line, clock);
+    const QString words = EventText::line(line, &EventClockText::at);
     if (words.isEmpty()) {  // an internal step: nothing to show
         last_item_ = nullptr;
         return;
     }
-    const QString text = QStringLiteral("%1   %2").arg(clock(line.event.t), words);
+    const QString text =
+        QStringLiteral("%1   %2").arg(EventClockText::at(line.event.time, line.event.t), words);
     if (joined && last_item_ != nullptr) {
         last_item_->setText(text);
     } else {
@@ -60,9 +53,10 @@ void SessionEventList::add(const SessionEvent& event) {
     list_->scrollToBottom();
 }
 
-void SessionEventList::setDisplayDrops(std::uint64_t samples, double t) {
+void SessionEventList::setDisplayDrops(std::uint64_t samples, double tau) {
     if (samples == 0 || samples == drops_shown_) return;
-    const QString text = QStringLiteral("%1   %2").arg(clock(t), EventText::displayDrops(samples));
+    const QString text =
+        QStringLiteral("%1   %2").arg(EventClockText::clock(tau), EventText::displayDrops(samples));
     if (drops_ == nullptr) {
         drops_ = new QListWidgetItem(list_);
         drops_->setForeground(QColor(0xa0, 0x60, 0x00));  // a warning, not a trip

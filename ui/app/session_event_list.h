@@ -1,12 +1,14 @@
 #pragma once
 // The Session page's events as they arrive, worded for the therapist (EventText), one line
-// each, except that a run of control-loop stall warnings stays one line with the count and
-// the longest (the grouping of the reports, services::appendEventLine), so a noisy PC does
-// not bury the other events. The state machine's internal steps are left out; the samples
-// the live display skipped show as one warning line, updated as they grow.
+// each, told by the one clock (EventClockText), except that a run of control-loop stall warnings
+// stays one line with the count and the longest (the grouping of the reports,
+// services::appendEventLine), so a noisy PC does not bury the other events. The state machine's
+// internal steps are left out; the samples the live display skipped show as one warning line,
+// updated as they grow.
 #include <cstdint>
 #include <vector>
 
+#include "core/metrics/event_clock.h"
 #include "core/runtime/session_types.h"
 #include "services/session/event_lines.h"
 
@@ -19,9 +21,11 @@ class SessionEventList {
   public:
     explicit SessionEventList(QListWidget* list) : list_(list) {}
 
-    void add(const SessionEvent& event);
-    // The live display's drops so far (services::LiveFeed::droppedSamples()), at `t`.
-    void setDisplayDrops(std::uint64_t samples, double t);
+    // An event with its exercise clock (EventClockText words the time).
+    void add(const TimedEvent& event);
+    // The live display's drops so far (services::LiveFeed::droppedSamples()), at exercise
+    // time `tau`.
+    void setDisplayDrops(std::uint64_t samples, double tau);
     void clear();
 
   private:

@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QTimer>
@@ -26,6 +27,7 @@
 #include "ui/app/drive_state_text.h"
 #include "ui/app/estop_button.h"
 #include "ui/app/impedance_result_card.h"
+#include "ui/app/scroll_column.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_event_list.h"
 #include "ui/app/session_plots.h"
@@ -62,24 +64,29 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     events_ = new QListWidget(this);
     events_->setObjectName(QStringLiteral("sessionEventList"));
     events_->setAccessibleName(tr("Safety and session events"));
-    events_->setMaximumHeight(130);
+    events_->setMaximumHeight(100);
     event_lines_ = std::make_unique<SessionEventList>(events_);
 
+    // The window fits a 1366x768 screen in every state: what may grow (the summary, an
+    // assessment's result card) scrolls inside its column; the state bar and the emergency
+    // stop stay outside the scrolling, always in view.
     auto* left_column = new QVBoxLayout;
-    left_column->addWidget(left_, 1);
+    left_column->addWidget(scrollColumn(left_, QStringLiteral("sessionLeftScroll"), this), 1);
     left_column->addWidget(estop_);
     auto* left_box = new QWidget(this);
     left_box->setLayout(left_column);
     left_box->setFixedWidth(380);
     impedance_card_ = new ImpedanceResultCard(this);  // an assessment's result, once it ended
-    auto* right = new QVBoxLayout;
+    auto* right_box = new QWidget(this);
+    auto* right = new QVBoxLayout(right_box);
+    right->setContentsMargins(0, 0, 0, 0);
     right->addWidget(impedance_card_);
     right->addWidget(plots_, 1);
     right->addWidget(new QLabel(tr("Events"), this));
     right->addWidget(events_);
     auto* body = new QHBoxLayout;
     body->addWidget(left_box);
-    body->addLayout(right, 1);
+    body->addWidget(scrollColumn(right_box, QStringLiteral("sessionRightScroll"), this), 1);
     auto* page = new QVBoxLayout(this);
     page->addWidget(bar_);
     page->addWidget(readout_);
@@ -110,7 +117,7 @@ void SessionPage::stopThen(std::function<void()> stopped) {
         return;
     }
     when_stopped_ = std::move(stopped);
-    worker_->control().stop();
+    worker_->control().stop(db::StopCause::Quit);  // the application's stop: ended early
 }
 
 void SessionPage::showEvent(QShowEvent* event) {
@@ -188,6 +195,8 @@ std::optional<services::StoredRun> SessionPage::resolveChoices(QString* error) c
 
 void SessionPage::refreshOffer() {
     if (refreshing_ || sessionRunning()) return;
+    // The assessment's own face: its fixed-gain controller, shown and locked.
+    controls_->setAssessment(AssessmentChoice::isChosen(controls_->exercisePicker()));
     QString error;
     const auto stored = resolveChoices(&error);
     controls_->setStartReason(error);
@@ -199,6 +208,10 @@ void SessionPage::refreshOffer() {
         return;
     }
     if (idle) bar_->setPlan(approachSeconds(stored->run), stored->run.duration);
+    if (stored->run.isAssessment()) {  // its own controller: no learned weights offered
+        controls_->setWeightsChoices({});
+        return;
+    }
     const auto controller = makeController(stored->run.config, stored->run.plant);
     const services::WeightsOffer offer =
         services::offerWeights(context_.database, stored->subject, *controller);
@@ -207,7 +220,7 @@ void SessionPage::refreshOffer() {
     QList<WeightsItem> items;
     const auto item = [](const db::WeightsRecord& w) {
         return WeightsItem{
-            w.version, *w.session_id, w.fromCompletedSession(),
+            w.version, *w.session_id, w.fromFinishedSession(),
             w.session_status ? SessionText::status(*w.session_status) : tr("unknown"),
             SessionText::localTimeInWords(w.created_at)};
     };
@@ -235,11 +248,7 @@ void SessionPage::start() {
     settings.setValue(QStringLiteral("session/backend"), controls_->backendPicker()->currentData());
     const db::WeightsChoice weights = controls_->weightsChoice();
     const bool reuse = weights.kind != db::WeightsChoice::Kind::Scratch;
-    total_s_ = stored->run.duration;
-    exercise_s_ = 0.0;
-    rest_s_ = 0.0;
-    approach_s_ = 0.0;
-    last_t_.reset();
+    clock_.reset(stored->run.duration);
     paused_ = false;
     abort_reason_.clear();
     backend_ = controls_->backendKey();
@@ -254,7 +263,7 @@ void SessionPage::start() {
     bar_->setState(SessionState::Preparing);
     bar_->setSessionId(0);
     bar_->setWarmStart(reuse ? tr("yes") : QString());
-    bar_->setTimes(0.0, total_s_, 0.0);
+    bar_->setTimes(0.0, clock_.total(), 0.0);
     bar_->setDrives(backend_ == QStringLiteral("sim") ? tr("drives: simulator")
                                                       : tr("drives: enabling"));
     timer_->start();
@@ -279,43 +288,33 @@ void SessionPage::tick() {
     if (!worker_->hasFeed()) return;
     const TelemetrySample* last = nullptr;
     TelemetrySample newest;
-    worker_->feed().drain([this](const SessionEvent& e) { onEvent(e); },
+    worker_->feed().drain([this](const TimedEvent& e) { onEvent(e); },
                           [&](const TelemetrySample& s) {
                               plots_->append(s);
-                              advanceClocks(s);
+                              clock_.add(s);
                               newest = s;
                               last = &newest;
                           });
     if (last != nullptr) {
-        showReadout(*last);
+        updateReadout(readout_, *last);
         // Each drive's own state, from its statusword (a fault event names it as well).
         if (backend_ != QStringLiteral("sim"))
             bar_->setDrives(DriveStateText::drives(last->statusword));
     }
-    event_lines_->setDisplayDrops(worker_->feed().droppedSamples(), last_t_.value_or(0.0));
+    event_lines_->setDisplayDrops(worker_->feed().droppedSamples(), clock_.exercise());
     const SessionState state = worker_->control().state();
     if (const auto id = worker_->feed().sessionId(); id > 0) bar_->setSessionId(id);
+    // An assessment's plan shrinks as its stretches meet the patient's end-feel.
+    if (const double planned = worker_->control().plannedDuration(); planned > 0.0)
+        clock_.setTotal(planned);
     bar_->setState(state, abort_reason_);
-    bar_->setTimes(exercise_s_, total_s_, rest_s_, approach_s_);
+    bar_->setTimes(clock_.exercise(), clock_.total(), clock_.rest(), clock_.approach(),
+                   clock_.pause());
     plots_->repaintPlots();
 }
 
-void SessionPage::advanceClocks(const TelemetrySample& s) {
-    // The exercise's clock is the trajectory's own (a pause holds it), so it reads exactly
-    // the exercise's length at its end, whatever samples the live feed dropped; it never
-    // passes that length. The approach and the smooth return to rest are counted apart.
-    // Times on the approach are negative: no sentinel value, the first sample has none.
-    const double dt = last_t_ ? s.t - *last_t_ : 0.0;
-    last_t_ = s.t;
-    // tau is negative on the approach and never goes back: no state to ask.
-    exercise_s_ = std::clamp(s.exercise_time, exercise_s_, total_s_);
-    if (s.state == SessionState::Stopping)
-        rest_s_ += dt;
-    else if (s.state == SessionState::Approaching)
-        approach_s_ += dt;
-}
-
-void SessionPage::onEvent(const SessionEvent& e) {
+void SessionPage::onEvent(const TimedEvent& timed) {
+    const SessionEvent& e = timed.event;
     // A stall warning is news, not the reason the session ended.
     if (EventText::isTrip(static_cast<int>(e.code))) {
         db::StoredEvent words;
@@ -327,10 +326,8 @@ void SessionPage::onEvent(const SessionEvent& e) {
         if (abort_reason_.isEmpty()) abort_reason_ = text;
         if (e.code == EventCode::HardwareFault) bar_->setDrives(text);
     }
-    event_lines_->add(e);
+    event_lines_->add(timed);
 }
-
-void SessionPage::showReadout(const TelemetrySample& s) { updateReadout(readout_, s); }
 
 void SessionPage::onFinished() {
     tick();  // what is left in the feed
@@ -342,27 +339,30 @@ void SessionPage::onFinished() {
         bar_->setState(SessionState::Aborted, tr("could not start"));
         summary_->showError(o.error);
     } else {
-        const db::SessionStatus status = o.report->recorded.status;
-        bar_->setState(
-            status == db::SessionStatus::Completed    ? SessionState::Completed
-            : status == db::SessionStatus::EndedEarly ? SessionState::EndedEarly
-                                                      : SessionState::Aborted,
-            EventText::endReason(o.report->recorded.end_cause, o.report->recorded.end_reason));
-        bar_->setSessionId(o.report->recorded.session_id);
-        const auto& w = o.report->recorded.initial_weights;
-        bar_->setWarmStart(!w || !w->session_id ? QString()
-                           : w->fromCompletedSession()
-                               ? tr("from session #%1").arg(*w->session_id)
-                               : tr("from session #%1 (did not complete)").arg(*w->session_id));
-        summary_->show(*o.report);
-        if (assessment_)
-            impedance_card_->showResult(
-                o.report->recorded.session_id, o.report->impedance,
-                ImpedanceText::notEstimated(o.report->impedance_not_estimated));
+        showEnd();
     }
     left_->setCurrentWidget(summary_);
     emit sessionEnded();
     if (when_stopped_) std::exchange(when_stopped_, nullptr)();
+}
+
+void SessionPage::showEnd() {
+    const services::RecordedReport& r = *worker_->outcome().report;
+    bar_->setEnded(r.recorded.status,
+                   EventText::endReason(r.recorded.end_cause, r.recorded.end_reason));
+    // The exercise given against the plan, as the records keep them.
+    const db::ExerciseTime& x = r.session.exercise;
+    bar_->setEndTimes(SessionText::exerciseTime(x), clock_.rest());
+    bar_->setSessionId(r.recorded.session_id);
+    const auto& w = r.recorded.initial_weights;
+    bar_->setWarmStart(!w || !w->session_id ? QString()
+                       : w->fromFinishedSession()
+                           ? tr("from session #%1").arg(*w->session_id)
+                           : tr("from session #%1 (did not complete)").arg(*w->session_id));
+    summary_->show(r);
+    if (assessment_)
+        impedance_card_->showResult(r.recorded.session_id, r.impedance,
+                                    ImpedanceText::notEstimated(r.impedance_not_estimated));
 }
 
 void SessionPage::saveNote(std::int64_t id, const QString& text) {
@@ -392,8 +392,7 @@ void SessionPage::backToControls() {
     event_lines_->clear();
     summary_->clear();
     impedance_card_->clear();
-    total_s_ = exercise_s_ = rest_s_ = approach_s_ = 0.0;
-    last_t_.reset();
+    clock_.reset(0.0);
     abort_reason_.clear();
     refresh();  // and the bar's plan for the chosen exercise
 }

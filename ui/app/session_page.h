@@ -11,9 +11,11 @@
 #include <QString>
 #include <QWidget>
 
+#include "core/metrics/event_clock.h"
 #include "core/runtime/session_types.h"
 #include "services/session/stored_run.h"
 #include "ui/app/app_context.h"
+#include "ui/app/session_clock.h"
 
 class QLabel;
 class QListWidget;
@@ -38,7 +40,8 @@ class SessionPage : public QWidget {
     ~SessionPage() override;
 
     bool sessionRunning() const;
-    // Stops the session smoothly; `stopped` is called on the GUI thread once it has ended.
+    // Stops the session smoothly for closing the window (the application's own stop: the
+    // session ends ended_early, Quit); `stopped` is called on the GUI thread once it ended.
     void stopThen(std::function<void()> stopped);
     void refresh();  // the pickers from the database
     // The run config file (RunRequest::config_path); empty: the built-in defaults.
@@ -66,9 +69,8 @@ class SessionPage : public QWidget {
     void togglePause();
     void tick();
     void onFinished();
-    void advanceClocks(const TelemetrySample& sample);
-    void onEvent(const SessionEvent& event);
-    void showReadout(const TelemetrySample& sample);
+    void onEvent(const TimedEvent& event);
+    void showEnd();
     void saveNote(std::int64_t id, const QString& text);
     void backToControls();
 
@@ -87,11 +89,7 @@ class SessionPage : public QWidget {
     QTimer* timer_ = nullptr;
     SessionWorker* worker_ = nullptr;
     std::function<void()> when_stopped_;
-    double total_s_ = 0.0;
-    double exercise_s_ = 0.0;       // time into the exercise (pauses hold it)
-    double rest_s_ = 0.0;           // time spent returning to rest
-    double approach_s_ = 0.0;       // time spent moving to the start position
-    std::optional<double> last_t_;  // the previous sample's session time
+    SessionClock clock_;
     bool paused_ = false;
     bool refreshing_ = false;
     QString backend_;

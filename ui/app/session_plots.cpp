@@ -45,6 +45,9 @@ void SessionPlots::build() {
         layout_->addWidget(plot_, 1);
     }
     plot_->setGridColumns(2);
+    // Four rows of 88 px fit a 1366x768 screen beside the bars and the event list; they grow
+    // with the window (the plot's own minimum, 140 px a row, would make the window taller).
+    plot_->setMinimumHeight(4 * 88);
     for (int i = 0; i < CanvasCount; ++i) {
         setUpSessionPlot(plot_->addCanvas(), static_cast<SessionPlot>(i), pointers_, delta_);
     }

@@ -89,14 +89,36 @@ void SessionStateBar::reset() {
 
 void SessionStateBar::setState(SessionState state, const QString& reason) {
     const Look look = lookOf(state);
-    key_ = QString::fromLatin1(look.key);
-    QString text = look.words;
-    if ((state == SessionState::Aborted || state == SessionState::EndedEarly) && !reason.isEmpty())
-        text = tr("%1: %2", "the state, then why it ended").arg(text, reason);
-    state_->setText(text);
+    const bool says_why = state == SessionState::Aborted || state == SessionState::EndedEarly;
+    setLook(look.key, look.words, look.background, says_why ? reason : QString());
+}
+
+void SessionStateBar::setEnded(db::SessionStatus status, const QString& reason) {
+    switch (status) {
+        case db::SessionStatus::Completed:
+            setState(SessionState::Completed);
+            return;
+        case db::SessionStatus::Stopped:
+            // The therapist's Stop: the arm is at rest, the exercise was not all given.
+            setLook("stopped", tr("STOPPED, back at rest"), "#56677a", QString());
+            return;
+        case db::SessionStatus::EndedEarly:
+            setState(SessionState::EndedEarly, reason);
+            return;
+        default:
+            setState(SessionState::Aborted, reason);
+            return;
+    }
+}
+
+void SessionStateBar::setLook(const char* key, const QString& words, const char* background,
+                              const QString& reason) {
+    key_ = QString::fromLatin1(key);
+    state_->setText(
+        reason.isEmpty() ? words : tr("%1: %2", "the state, then why it ended").arg(words, reason));
     // The palette, not a style sheet: white on the state's colour, whatever the style.
     QPalette p = palette();
-    p.setColor(QPalette::Window, QColor(QString::fromLatin1(look.background)));
+    p.setColor(QPalette::Window, QColor(QString::fromLatin1(background)));
     p.setColor(QPalette::WindowText, Qt::white);
     setPalette(p);
 }
@@ -110,15 +132,24 @@ QString SessionStateBar::timeText(double seconds) {
         .arg(total % 60, 2, 10, QLatin1Char('0'));
 }
 
-void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s, double approach_s) {
+void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s, double approach_s,
+                               double pause_s) {
     QString text = tr("%1 / %2 (%3 left)")
                        .arg(timeText(elapsed_s), timeText(total_s),
                             timeText(std::max(0.0, std::floor(total_s) - std::floor(elapsed_s))));
     if (rest_s > 0.0)
         text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
+    else if (pause_s > 0.0)
+        text += QLatin1Char('\n') + tr("paused for %1").arg(timeText(pause_s));
     else if (approach_s > 0.0)
         text += QLatin1Char('\n') + tr("to the start position %1").arg(timeText(approach_s));
     time_->setText(text);
+}
+
+void SessionStateBar::setEndTimes(const QString& given, double rest_s) {
+    time_->setText(rest_s > 0.0
+                       ? given + QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s))
+                       : given);
 }
 
 void SessionStateBar::setPlan(double approach_s, double exercise_s) {

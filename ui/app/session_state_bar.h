@@ -8,6 +8,7 @@
 #include <QWidget>
 
 #include "core/runtime/session_types.h"
+#include "db/session_repository.h"
 
 class QLabel;
 
@@ -20,9 +21,16 @@ class SessionStateBar : public QWidget {
 
     // `reason`: shown on the bar when aborted or ended early.
     void setState(SessionState state, const QString& reason = {});
-    // The exercise's elapsed and remaining time; `rest_s` > 0 adds the return to rest, else
-    // `approach_s` > 0 the move to the start position before it.
-    void setTimes(double elapsed_s, double total_s, double rest_s, double approach_s = 0.0);
+    // The session has ended with this status (stopped reads STOPPED, not the loop's last
+    // state); `reason` as for setState.
+    void setEnded(db::SessionStatus status, const QString& reason = {});
+    // The exercise's clock and planned length; `rest_s` > 0 adds the return to rest, else
+    // `pause_s` > 0 the pause going on, else `approach_s` > 0 the move to the start position.
+    void setTimes(double elapsed_s, double total_s, double rest_s, double approach_s = 0.0,
+                  double pause_s = 0.0);
+    // Once ended: the exercise given of the planned ("00:06 of 00:40", `given`: nothing is
+    // left to count down), and the return to rest's time when there was one.
+    void setEndTimes(const QString& given, double rest_s);
     // Idle: about `approach_s` to the start position, then `exercise_s` of exercise.
     void setPlan(double approach_s, double exercise_s);
     void clearPlan();  // idle with nothing that could start
@@ -40,6 +48,9 @@ class SessionStateBar : public QWidget {
     static QString timeText(double seconds);  // mm:ss
 
   private:
+    void setLook(const char* key, const QString& words, const char* background,
+                 const QString& reason);
+
     QLabel* state_ = nullptr;
     QLabel* time_ = nullptr;
     QLabel* session_ = nullptr;

@@ -62,35 +62,65 @@ SessionSummaryCard::SessionSummaryCard(QWidget* parent) : QWidget(parent) {
     connect(again_, &QPushButton::clicked, this, &SessionSummaryCard::newSessionRequested);
 }
 
+namespace {
+
+QString title(db::SessionStatus status, std::int64_t id) {
+    switch (status) {
+        case db::SessionStatus::Completed:
+            return SessionSummaryCard::tr("Session #%1 completed").arg(id);
+        case db::SessionStatus::Stopped:
+            return SessionSummaryCard::tr("Session #%1 stopped").arg(id);
+        case db::SessionStatus::EndedEarly:
+            return SessionSummaryCard::tr("Session #%1 ended early").arg(id);
+        default:
+            return SessionSummaryCard::tr("Session #%1 aborted").arg(id);
+    }
+}
+
+}  // namespace
+
 void SessionSummaryCard::show(const services::RecordedReport& r) {
     session_id_ = r.recorded.session_id;
-    const bool completed = r.recorded.status == db::SessionStatus::Completed;
-    title_->setText(completed ? tr("Session #%1 completed").arg(session_id_)
-                              : tr("Session #%1 aborted").arg(session_id_));
+    const db::SessionStatus status = r.recorded.status;
+    const bool assessment = r.session.assessment;
+    title_->setText(title(status, session_id_));
     const TrackingSummary& s = r.session.summary;
     const double peak = std::max(s.peak_abs_u[0], s.peak_abs_u[1]);
     QStringList lines;
     lines << tr("End: %1").arg(EventText::endReason(r.recorded.end_cause, r.recorded.end_reason));
-    lines << tr("RMS error after the transient: shoulder %1°, elbow %2°")
-                 .arg(formatNumber(toDegrees(s.rms_error_after_settle[0]), 2),
-                      formatNumber(toDegrees(s.rms_error_after_settle[1]), 2));
+    lines << tr("Exercise given: %1")
+                 .arg(SessionText::exerciseTime(std::optional(r.session.exercise)));
+    // An RMS "after the transient" needs an exercise longer than its 10 s (History says "—").
+    lines << (s.duration > 10.0
+                  ? tr("RMS error after the transient: shoulder %1°, elbow %2°")
+                        .arg(formatNumber(toDegrees(s.rms_error_after_settle[0]), 2),
+                             formatNumber(toDegrees(s.rms_error_after_settle[1]), 2))
+                  : tr("RMS error after the transient: — (the exercise was 10 s or shorter)"));
     lines << tr("Peak torque: %1 N m").arg(formatNumber(peak, 1));
-    lines << (s.last_time_s_at_or_above_delta >= 0.0
-                  ? tr("Time to the sliding surface: %1 s")
-                        .arg(formatNumber(s.last_time_s_at_or_above_delta, 1))
-                  : tr("Time to the sliding surface: at once (||s|| stayed below delta)"));
+    if (!assessment) {
+        lines << (s.last_time_s_at_or_above_delta >= 0.0
+                      ? tr("Time to the sliding surface: %1 s")
+                            .arg(formatNumber(s.last_time_s_at_or_above_delta, 1))
+                      : tr("Time to the sliding surface: at once (||s|| stayed below delta)"));
+    }
     const auto& w = r.recorded.initial_weights;
-    lines << (w ? tr("Warm start: learned weights version %1 from session #%2")
-                      .arg(w->version)
-                      .arg(w->session_id ? QString::number(*w->session_id) : tr("unknown"))
-                : tr("Warm start: no (started from scratch)"));
-    if (w && !w->fromCompletedSession()) {
+    if (!assessment) {
+        lines << (w ? tr("Warm start: learned weights version %1 from session #%2")
+                          .arg(w->version)
+                          .arg(w->session_id ? QString::number(*w->session_id) : tr("unknown"))
+                    : tr("Warm start: no (started from scratch)"));
+    }
+    if (w && !w->fromFinishedSession()) {
         lines << tr("  (chosen on purpose: that session was %1, it did not complete)")
                      .arg(w->session_status ? SessionText::status(*w->session_status)
                                             : tr("unknown"));
     }
-    if (r.recorded.saved_weights && completed) {
+    if (r.recorded.saved_weights && status == db::SessionStatus::Completed) {
         lines << tr("Learned weights saved as version %1").arg(r.recorded.saved_weights->version);
+    } else if (r.recorded.saved_weights && status == db::SessionStatus::Stopped) {
+        lines << tr("Learned weights saved as version %1, offered next time as those of a "
+                    "stopped session")
+                     .arg(r.recorded.saved_weights->version);
     } else if (r.recorded.saved_weights) {
         lines << tr("Learned weights kept as version %1, not offered next time: the session "
                     "did not complete")

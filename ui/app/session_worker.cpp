@@ -15,7 +15,7 @@ SessionWorker::SessionWorker(QObject* parent) : QObject(parent) {}
 
 SessionWorker::~SessionWorker() {
     if (thread_.joinable()) {
-        control_->stop();  // the arm returns to rest before the window goes
+        control_->stop(db::StopCause::Quit);  // the arm returns to rest before the window goes
         thread_.join();
     }
 }

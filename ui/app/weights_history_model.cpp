@@ -32,7 +32,7 @@ QVariant WeightsHistoryModel::data(const QModelIndex& index, int role) const {
             return QString::fromStdString(w.controller_kind);
         case FromSession:
             if (!w.session_id) return tr("not from a session");
-            if (w.fromCompletedSession()) return tr("#%1").arg(*w.session_id);
+            if (w.fromFinishedSession()) return tr("#%1").arg(*w.session_id);
             // Kept, but a session that did not complete is only used on purpose.
             return tr("#%1 (%2: not offered by default)")
                 .arg(*w.session_id)

@@ -324,7 +324,12 @@ void PlotCanvas::drawAxes(QPainter& p) const {
         const QRectF box(x - 50, a.bottom() + st::kTickLength, 100, h);
         p.drawText(box, Qt::AlignHCenter | Qt::AlignTop, xLabels_[k]);
     }
-    const QString yTitle = yUnit_.isEmpty() ? yLabel_ : yLabel_ + " (" + yUnit_ + ")";
+    // The axis title along the plot's height, never clipped: the label with its unit, else the
+    // unit alone, else nothing (a low plot row on a small screen).
+    const QString unit = yUnit_.isEmpty() ? QString() : "(" + yUnit_ + ")";
+    QString yTitle = yUnit_.isEmpty() ? yLabel_ : yLabel_ + " " + unit;
+    if (fm.horizontalAdvance(yTitle) > a.height()) yTitle = unit;
+    if (fm.horizontalAdvance(yTitle) > a.height()) yTitle.clear();
     if (!yTitle.isEmpty()) {
         p.save();
         p.translate(outer_.left() + st::kPadding, a.center().y());

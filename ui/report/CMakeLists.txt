@@ -3,6 +3,7 @@
 # the GUI (History page) and the CLI (`exorehab-cli report`); needs Qt Gui, no widgets shown.
 find_package(yaml-cpp REQUIRED)
 add_library(exorehab_ui_report STATIC
+  event_clock_text.cpp
   event_text.cpp
   impedance_report_pages.cpp
   impedance_text.cpp

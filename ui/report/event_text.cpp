@@ -5,6 +5,7 @@
 #include <QLocale>
 
 #include "core/runtime/session_types.h"
+#include "ui/report/event_clock_text.h"
 #include "ui/report/report_format.h"
 
 namespace exo::ui {
@@ -24,26 +25,33 @@ QString jointName(const std::optional<int>& joint) {
     return *joint == 0 ? EventText::tr("Shoulder") : EventText::tr("Elbow");
 }
 
-QString stateChange(SessionState from, SessionState to) {
+QString stateChange(SessionState from, SessionState to,
+                    const std::optional<db::StopCause>& after_stop) {
     const bool was_paused = from == SessionState::Paused || from == SessionState::Pausing;
     switch (to) {
         case SessionState::Approaching:
-            return EventText::tr("Moving the arm to the start position");
+            return was_paused ? EventText::tr("Resumed")
+                              : EventText::tr("Moving the arm to the start position");
         case SessionState::Running:
             return was_paused ? EventText::tr("Resumed") : EventText::tr("Exercise started");
-        case SessionState::Paused:
-            return EventText::tr("Paused");
+        case SessionState::Pausing:
+            // The therapist's Pause, when pressed: the hold it slows to is no news.
+            return was_paused ? QString() : EventText::tr("Paused");
         case SessionState::Stopping:
-            if (from == SessionState::Running)
+            if (from == SessionState::Running && !after_stop)
                 return EventText::tr("Exercise finished: returning to rest");
             return EventText::tr("Stopped: returning to rest");
         case SessionState::Completed:
-            return EventText::tr("Session completed: the arm is at rest");
+            if (!after_stop || *after_stop == db::StopCause::AssessmentDone)
+                return EventText::tr("Session completed: the arm is at rest");
+            if (*after_stop == db::StopCause::Therapist || *after_stop == db::StopCause::Unknown)
+                return EventText::tr("Session stopped: the arm is at rest");
+            return EventText::tr("Session ended early: the arm is back at rest");
         case SessionState::EndedEarly:
             return EventText::tr("Session ended early: the arm is back at rest");
         case SessionState::Idle:
         case SessionState::Preparing:
-        case SessionState::Pausing:
+        case SessionState::Paused:
         case SessionState::Aborted:  // the safe state event says it
             return {};
     }
@@ -75,16 +83,33 @@ QString hardwareFault(const db::StoredEvent& e) {
 
 }  // namespace
 
-QString EventText::event(const db::StoredEvent& e) {
+QString EventText::stop(db::StopCause by) {
+    switch (by) {
+        case db::StopCause::Unknown:
+        case db::StopCause::Therapist:
+            return tr("Stopped by the therapist");
+        case db::StopCause::RecordingFailed:
+            return tr("Stopped by the application: the recording failed");
+        case db::StopCause::WindowSilent:
+            return tr("Stopped by the application: its window stopped responding");
+        case db::StopCause::Quit:
+            return tr("Stopped by the application: it was closed during the session");
+        case db::StopCause::AssessmentDone:
+            return tr("Assessment finished: returning to rest");
+    }
+    return tr("Stopped by the therapist");
+}
+
+QString EventText::event(const db::StoredEvent& e, const std::optional<db::StopCause>& after_stop) {
     const double v1 = e.value1, v2 = e.value2;
     switch (static_cast<EventCode>(e.code)) {
         case EventCode::StateChanged:
             return stateChange(static_cast<SessionState>(std::lround(v1)),
-                               static_cast<SessionState>(std::lround(v2)));
+                               static_cast<SessionState>(std::lround(v2)), after_stop);
         case EventCode::SafeStateReached:
             return tr("Safe state: no current, amplifiers off, brakes on");
         case EventCode::StopRequested:
-            return tr("Stopped by the therapist");
+            return stop(db::stopCauseOf(v1));
         case EventCode::StartRefused:
             return tr("The session could not start: %1").arg(QString::fromStdString(e.message));
         case EventCode::PositionLimit:
@@ -133,14 +158,14 @@ QString EventText::event(const db::StoredEvent& e) {
     return QString::fromStdString(e.message);  // a code this build does not know
 }
 
-QString EventText::line(const services::EventLine& line,
-                        const std::function<QString(double)>& time) {
+QString EventText::line(const services::EventLine& line, const TimeText& time) {
     if (line.stalls > 1) {
         return tr("%1 stalls of the control loop from %2 to %3, the longest %4 ms")
             .arg(line.stalls)
-            .arg(time(line.event.t), time(line.last_t), milliseconds(line.longest_s));
+            .arg(time(line.event.time, line.event.t), time(line.last_time, line.last_t),
+                 milliseconds(line.longest_s));
     }
-    return event(line.event);
+    return event(line.event, line.after_stop);
 }
 
 QString EventText::endReason(const std::optional<db::EndCause>& cause,
@@ -153,16 +178,32 @@ QString EventText::endReason(const std::optional<db::EndCause>& cause,
     e.value1 = cause->value1;
     e.value2 = cause->value2;
     e.message = stored.value_or("");
+    // Schema 10 keeps the exercise's clock tau at the end in t (before: the session time).
+    const QString at = EventClockText::clock(cause->t);
+    const QString of =
+        tr("at %1 of %2", "the exercise time delivered, then planned")
+            .arg(EventClockText::clock(cause->value1), EventClockText::clock(cause->value2));
     switch (cause->code) {
         case db::EndCode::Completed:
             return tr("Completed");
         case db::EndCode::SafeState:
-            return tr("%1 (t = %2 s): safe state").arg(event(e), number(e.t, 1));
+            return tr("%1 (at %2): safe state").arg(event(e), at);
         case db::EndCode::EndedEarly:
-            return tr("Ended early: %1 (t = %2 s); the arm was returned to rest")
-                .arg(event(e), number(e.t, 1));
+            return tr("Ended early: %1 (at %2); the arm was returned to rest").arg(event(e), at);
+        case db::EndCode::Stopped:
+            return tr("Stopped by the therapist %1; the arm was returned to rest").arg(of);
         case db::EndCode::RecordingFailed:
-            return tr("Stopped: the recording failed");
+            if (cause->value2 <= 0.0) return tr("Ended early: the recording failed");
+            return tr("Ended early: the recording failed, %1; the arm was returned to rest")
+                .arg(of);
+        case db::EndCode::WindowSilent:
+            return tr("Ended early: the application window stopped responding, %1; the arm "
+                      "was returned to rest")
+                .arg(of);
+        case db::EndCode::Quit:
+            return tr("Ended early: the application was closed during the session, %1; the arm "
+                      "was returned to rest")
+                .arg(of);
         case db::EndCode::RuntimeFailed:
             return tr("The session could not start or its runtime failed");
         case db::EndCode::Interrupted:

@@ -11,6 +11,7 @@
 #include <QString>
 
 #include "db/session_repository.h"
+#include "db/stop_cause.h"
 #include "db/telemetry_log.h"
 #include "services/session/event_lines.h"
 
@@ -20,12 +21,17 @@ class EventText {
     Q_DECLARE_TR_FUNCTIONS(exo::ui::EventText)
   public:
     // The event as a sentence; empty for the state machine's internal steps (preparing,
-    // pausing, the abort that the safe state already tells), which the lists leave out.
-    static QString event(const db::StoredEvent& e);
+    // the hold reached after a pause, the abort that the safe state already tells), which the
+    // lists leave out. `after_stop`: who asked for the smooth stop before it, if one came
+    // (services::EventLine::after_stop): the arm at rest then ends a stopped session.
+    static QString event(const db::StoredEvent& e,
+                         const std::optional<db::StopCause>& after_stop = std::nullopt);
     // One line of services::eventLines: its event, or its run of stall warnings, with the
-    // run's first and last times written by `time`.
-    static QString line(const services::EventLine& line,
-                        const std::function<QString(double)>& time);
+    // run's first and last times written by `time` (from an event's clock, or its t).
+    using TimeText = std::function<QString(const std::optional<EventTime>&, double)>;
+    static QString line(const services::EventLine& line, const TimeText& time);
+    // Who asked for a smooth stop, as the lists word the stop_requested event.
+    static QString stop(db::StopCause by);
     // How a session ended: worded from its code, or its stored text when it has none (a
     // row older than schema 6, an imported rescue). Empty when neither is known.
     static QString endReason(const std::optional<db::EndCause>& cause,

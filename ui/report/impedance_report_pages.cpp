@@ -9,6 +9,7 @@
 #include "ui/plot/plot_style.h"
 #include "ui/report/impedance_text.h"
 #include "ui/report/report_document.h"
+#include "ui/report/report_format.h"
 
 namespace exo::ui {
 namespace {
@@ -34,8 +35,11 @@ TextTable mdcTable(const report::ImpedanceTrend& trend) {
         for (report::ImpedanceQuantity q : report::kTrendQuantityList) {
             const report::QuantityTrend& qt = trend.joints[static_cast<std::size_t>(j)].of(q);
             const QString unit = ImpedanceText::siUnit(q);
+            const double scale = q == report::ImpedanceQuantity::RangeOfMotion
+                                     ? report_format::kDegreesPerRadian
+                                     : 1.0;  // the range in degrees
             const auto value = [&](double v) {
-                return QStringLiteral("%1 %2").arg(ImpedanceText::number(v, 3), unit);
+                return QStringLiteral("%1 %2").arg(ImpedanceText::number(v * scale, 3), unit);
             };
             t.addRow({ImpedanceText::figureTitle(j, q),
                       qt.baseline ? value(*qt.baseline) : QStringLiteral("—"),
@@ -86,7 +90,9 @@ TextTable figuresTable(const db::StoredJointImpedance& joint) {
                  {ImpedanceText::tableHeader(1), 1.5, Qt::AlignRight},
                  {ImpedanceText::tableHeader(2), 1.5, Qt::AlignRight}},
                 ReportDocument::font(8.5), ReportDocument::font(8.5, true));
-    for (const QStringList& row : ImpedanceText::figureRows(joint)) t.addRow(row);
+    const auto rows = ImpedanceText::figureRows(joint);
+    const auto unreliable = ImpedanceText::rowsNotReliable(joint);
+    for (std::size_t r = 0; r < rows.size(); ++r) t.addRow(rows[r], false, unreliable[r]);
     return t;
 }
 
@@ -122,6 +128,8 @@ void addAssessmentPage(ReportFlow& flow, const report::SessionImpedanceData& d,
     for (int j = 0; j < kJoints; ++j) {
         const db::StoredJointImpedance& joint = d.fit->joints[static_cast<std::size_t>(j)];
         flow.addHeading(ImpedanceText::jointName(j));
+        if (const QString range = ImpedanceText::range(joint); !range.isEmpty())
+            flow.addTable(paragraph(range));
         if (!joint.fitted) {
             flow.addTable(paragraph(ImpedanceText::notFitted(joint)));
             continue;

@@ -1,5 +1,7 @@
 #include "ui/report/impedance_text.h"
 
+#include <cmath>
+
 #include <QLocale>
 
 #include "ui/report/report_format.h"
@@ -20,11 +22,40 @@ struct Row {
     int clinical_decimals;
 };
 
-QString interval(const db::StoredFigure& f, double scale, int decimals, const QString& unit) {
-    return ImpedanceText::tr("%1 [%2, %3] %4")
-        .arg(ImpedanceText::number(f.value * scale, decimals),
-             ImpedanceText::number(f.ci_low * scale, decimals),
-             ImpedanceText::number(f.ci_high * scale, decimals), unit);
+// `magnitude`: a figure of how much (a stiffness, a gain), which an interval wider than itself
+// makes unreliable; an angle is where, not how much.
+QString interval(const db::StoredFigure& f, double scale, int decimals, const QString& unit,
+                 bool magnitude) {
+    // Zero width: the data had no noise (a noiseless simulation), not an exact patient.
+    if (f.ci_high - f.ci_low <= 1e-12 * std::max(1.0, std::abs(f.value)))
+        return ImpedanceText::tr("%1 %2 (no interval: noiseless data)")
+            .arg(ImpedanceText::number(f.value * scale, decimals), unit);
+    const QString low = ImpedanceText::number(f.ci_low * scale, decimals);
+    const QString high = ImpedanceText::number(f.ci_high * scale, decimals);
+    // Narrower than the digits shown: "[0.000, 0.000]" would read as no interval at all.
+    const double digits = std::pow(10.0, decimals);
+    const bool same =
+        std::round(f.ci_low * scale * digits) == std::round(f.ci_high * scale * digits);
+    const QString text =
+        same ? ImpedanceText::tr("%1 %2 (interval narrower than the digits shown)")
+                   .arg(ImpedanceText::number(f.value * scale, decimals), unit)
+             : ImpedanceText::tr("%1 [%2, %3] %4")
+                   .arg(ImpedanceText::number(f.value * scale, decimals), low, high, unit);
+    if (magnitude && report::notReliable(f))
+        return ImpedanceText::tr("%1, not reliable", "an interval wider than the figure").arg(text);
+    return text;
+}
+
+QString endWords(StretchEnd why) {
+    switch (why) {
+        case StretchEnd::Plan:
+            return ImpedanceText::tr("edge of the allowed range");
+        case StretchEnd::EndFeel:
+            return ImpedanceText::tr("end-feel");
+        case StretchEnd::DriveLimit:
+            return ImpedanceText::tr("drive near its limit");
+    }
+    return {};
 }
 
 // "the shoulder": the joint inside a sentence.
@@ -41,6 +72,8 @@ QString ImpedanceText::jointName(int joint) { return joint == 0 ? tr("Shoulder")
 
 QString ImpedanceText::figureTitle(int joint, report::ImpedanceQuantity quantity) {
     switch (quantity) {
+        case report::ImpedanceQuantity::RangeOfMotion:
+            return tr("%1 range at end-feel").arg(jointName(joint));
         case report::ImpedanceQuantity::Stiffness:
             return tr("%1 stiffness K").arg(jointName(joint));
         case report::ImpedanceQuantity::Damping:
@@ -53,6 +86,8 @@ QString ImpedanceText::figureTitle(int joint, report::ImpedanceQuantity quantity
 
 QString ImpedanceText::symbol(report::ImpedanceQuantity quantity) {
     switch (quantity) {
+        case report::ImpedanceQuantity::RangeOfMotion:
+            return tr("ROM", "passive range of motion");
         case report::ImpedanceQuantity::Stiffness:
             return QStringLiteral("K");
         case report::ImpedanceQuantity::Damping:
@@ -64,6 +99,7 @@ QString ImpedanceText::symbol(report::ImpedanceQuantity quantity) {
 }
 
 QString ImpedanceText::siUnit(report::ImpedanceQuantity quantity) {
+    if (quantity == report::ImpedanceQuantity::RangeOfMotion) return tr("°");
     return quantity == report::ImpedanceQuantity::Stiffness ? tr("N·m/rad") : tr("N·m·s/rad");
 }
 
@@ -85,11 +121,26 @@ std::vector<QStringList> ImpedanceText::figureRows(const db::StoredJointImpedanc
     };
     std::vector<QStringList> out;
     for (const Row& r : rows) {
-        out.push_back(
-            {r.name, interval(*r.figure, 1.0, r.si_decimals, r.si_unit),
-             interval(*r.figure, r.clinical_scale, r.clinical_decimals, r.clinical_unit)});
+        const bool magnitude = r.figure != &j.rest_angle;
+        out.push_back({r.name, interval(*r.figure, 1.0, r.si_decimals, r.si_unit, magnitude),
+                       interval(*r.figure, r.clinical_scale, r.clinical_decimals, r.clinical_unit,
+                                magnitude)});
     }
     return out;
+}
+
+std::vector<bool> ImpedanceText::rowsNotReliable(const db::StoredJointImpedance& j) {
+    return {report::notReliable(j.stiffness), report::notReliable(j.damping), false,
+            report::notReliable(j.reflex_gain), report::notReliable(j.reflex_threshold)};
+}
+
+QString ImpedanceText::range(const db::StoredJointImpedance& j) {
+    if (!j.range) return {};
+    const db::StoredRange& r = *j.range;
+    const double deg = report_format::kDegreesPerRadian;
+    return tr("Range at %1 N m: %2° (%3) to %4° (%5), %6°")
+        .arg(number(r.end_feel_torque, 1), number(r.low.angle * deg, 1), endWords(r.low.ended_by),
+             number(r.high.angle * deg, 1), endWords(r.high.ended_by), number(r.range() * deg, 1));
 }
 
 QString ImpedanceText::fitLine(const db::StoredJointImpedance& j) {
@@ -126,6 +177,11 @@ QString ImpedanceText::reason(const db::StoredJointImpedance& j) {
             return tr("the fit gave no result");
         case db::NotFittedCode::EstimateFailed:
             return tr("the estimate failed (its log could not be read or fitted)");
+        case db::NotFittedCode::TooStiff:
+            return tr("too stiff to stretch far enough: %1 reached %2° of range, where it "
+                      "resisted with %3 N m (a fit needs at least %4°)")
+                .arg(joint, number(r.measured * report_format::kDegreesPerRadian, 1),
+                     number(r.torque, 1), number(r.needed * report_format::kDegreesPerRadian, 1));
     }
     return QString::fromStdString(j.why_not);
 }

@@ -20,12 +20,19 @@ class ImpedanceText {
     static QString jointName(int joint);  // "Shoulder", "Elbow"
     // "Shoulder stiffness K", ...
     static QString figureTitle(int joint, report::ImpedanceQuantity quantity);
-    static QString symbol(report::ImpedanceQuantity quantity);  // K, B, R
-    static QString siUnit(report::ImpedanceQuantity quantity);
-    static QString number(double value, int decimals);  // the locale's digits
+    static QString symbol(report::ImpedanceQuantity quantity);  // K, B, R, ROM
+    static QString siUnit(report::ImpedanceQuantity quantity);  // the range: in degrees
+    static QString number(double value, int decimals);          // the locale's digits
 
-    // One row per figure: name, "value [low, high] SI unit", the same in clinical units.
+    // One row per figure: name, "value [low, high] SI unit", the same in clinical units. An
+    // interval of zero width (a noiseless simulation) is no interval: the figure alone, said
+    // so; one wider than the figure ends in "not reliable" (figureNotReliable: shown greyed).
     static std::vector<QStringList> figureRows(const db::StoredJointImpedance& joint);
+    // figureRows' rows that are not reliable, in the same order.
+    static std::vector<bool> rowsNotReliable(const db::StoredJointImpedance& joint);
+    // "Range at 10.0 N m: -22.9° (edge of the allowed range) to 53.4° (end-feel), 76.3°": the
+    // passive range of motion at the end-feel torque; empty when it was not measured.
+    static QString range(const db::StoredJointImpedance& joint);
     // "R² 0.97 · 42 000 samples", with the catch angle when there is one and the
     // single-speed-band caveat when it applies.
     static QString fitLine(const db::StoredJointImpedance& joint);

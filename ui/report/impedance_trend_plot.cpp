@@ -11,6 +11,7 @@
 #include "ui/plot/plot_canvas.h"
 #include "ui/plot/plot_style.h"
 #include "ui/report/impedance_text.h"
+#include "ui/report/report_format.h"
 
 namespace exo::ui {
 
@@ -76,10 +77,13 @@ ImpedanceTrendPlot::Geometry ImpedanceTrendPlot::paint(QPainter& p, const QRectF
         p.drawText(band.adjusted(4 * px96, 1 * px96, -4 * px96, 0), Qt::AlignRight | Qt::AlignTop,
                    bandLabel);
     }
-    const QColor color = plot_style::seriesColor(colorIndex);
+    const QColor own = plot_style::seriesColor(colorIndex);
     const double cap = 3.0 * px96;
+    bool any_unreliable = false;
     for (const Point& pt : points) {
         const double cx = px(pt.session + 1.0);
+        const QColor color = pt.reliable ? own : plot_style::mutedText();
+        any_unreliable = any_unreliable || !pt.reliable;
         p.setPen(QPen(color, 1.2 * px96));
         const double top = py(std::min(pt.high, g.y.hi));
         const double bottom = py(std::max(pt.low, g.y.lo));
@@ -90,6 +94,11 @@ ImpedanceTrendPlot::Geometry ImpedanceTrendPlot::paint(QPainter& p, const QRectF
         p.setBrush(pt.assessment ? QBrush(color) : QBrush(Qt::white));
         p.drawEllipse(QPointF(cx, py(std::clamp(pt.value, g.y.lo, g.y.hi))), 3.5 * px96,
                       3.5 * px96);
+    }
+    if (any_unreliable) {
+        p.setPen(plot_style::mutedText());
+        p.drawText(a.adjusted(4 * px96, 1 * px96, -4 * px96, 0), Qt::AlignLeft | Qt::AlignTop,
+                   tr("grey: not reliable (interval wider than the figure)"));
     }
     // The sessions' ids under the axis; every k-th when they are many.
     p.setPen(plot_style::text());
@@ -114,16 +123,21 @@ ImpedanceTrendPlot impedanceTrendPlot(const report::ImpedanceTrend& trend, int j
     plot.decimals = quantity == report::ImpedanceQuantity::Damping ? 2 : 1;
     plot.colorIndex = joint;
     plot.sessionCount = static_cast<int>(trend.sessions.size());
+    // The range reads in degrees, as on the card.
+    const double scale = quantity == report::ImpedanceQuantity::RangeOfMotion
+                             ? report_format::kDegreesPerRadian
+                             : 1.0;
     for (const report::TrendSession& s : trend.sessions)
         plot.sessionLabels << QStringLiteral("#%1").arg(s.session_id);
     for (const report::TrendPoint& pt : q.points)
-        plot.points.push_back(
-            {pt.session, pt.figure.value, pt.figure.ci_low, pt.figure.ci_high, pt.from_assessment});
+        plot.points.push_back({pt.session, pt.figure.value * scale, pt.figure.ci_low * scale,
+                               pt.figure.ci_high * scale, pt.from_assessment,
+                               !report::notReliable(pt.figure)});
     if (q.mdc && q.baseline) {
-        plot.bandLow = *q.baseline - q.mdc->mdc95;
-        plot.bandHigh = *q.baseline + q.mdc->mdc95;
+        plot.bandLow = (*q.baseline - q.mdc->mdc95) * scale;
+        plot.bandHigh = (*q.baseline + q.mdc->mdc95) * scale;
         plot.bandLabel = ImpedanceTrendPlot::tr("MDC ± %1")
-                             .arg(ImpedanceText::number(q.mdc->mdc95, plot.decimals + 1));
+                             .arg(ImpedanceText::number(q.mdc->mdc95 * scale, plot.decimals + 1));
     }
     return plot;
 }

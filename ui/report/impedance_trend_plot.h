@@ -2,7 +2,8 @@
 // The patient's joint impedance over their sessions, one figure of one joint a plot (the
 // Subjects page and the progress report draw the same): each fitted session's value with
 // its 95 % interval as a whisker, filled for an assessment, hollow for an ordinary session
-// (one speed band, wider intervals), joined in time order; and, once a day has two
+// (one speed band, wider intervals), grey where the interval is wider than the figure ("not
+// reliable"), joined in time order; and, once a day has two
 // assessments, the minimal detectable change as a shaded band of baseline ± MDC95 (a point
 // outside it has changed by more than the measurement's error). The x axis is the sessions
 // in order, labelled with their ids. Paints into any QPainter, like the other plots.
@@ -30,6 +31,7 @@ struct ImpedanceTrendPlot {
         int session = 0;  // x = session + 1
         double value = 0.0, low = 0.0, high = 0.0;
         bool assessment = false;
+        bool reliable = true;  // false: its interval is wider than the figure: drawn grey
     };
     QString title;
     QString label;
@@ -51,12 +53,12 @@ struct ImpedanceTrendPlot {
     Geometry paint(QPainter& p, const QRectF& rect) const;
 };
 
-// The plot of `quantity` of `joint` (0 shoulder, 1 elbow), in SI units, titled
-// "Shoulder stiffness K" etc.
+// The plot of `quantity` of `joint` (0 shoulder, 1 elbow), in SI units (the range in degrees),
+// titled "Shoulder stiffness K" etc.
 ImpedanceTrendPlot impedanceTrendPlot(const report::ImpedanceTrend& trend, int joint,
                                       report::ImpedanceQuantity quantity);
 
-// The six plots in `area`: JointColumns (a page: rows stiffness, damping, reflex gain;
+// The eight plots in `area`: JointColumns (a page: rows stiffness, damping, reflex gain, range;
 // columns shoulder, elbow) or JointRows (a wide screen: a row per joint). Returns each one's
 // geometry, [quantity][joint].
 enum class ImpedanceTrendLayout { JointColumns, JointRows };

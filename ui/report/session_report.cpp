@@ -109,7 +109,8 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
         });
     }
     flow.addPageBreak();
-    flow.addHeading(Tr::tr("Events (%1)").arg(d.events.size()));
+    // The rows shown (a run of stalls is one), not the events stored.
+    flow.addHeading(Tr::tr("Events (%1)").arg(tables::eventRowCount(d)));
     flow.addTable(tables::events(d));
 
     layout.pages = flow.plan(doc.device(), doc.body());

@@ -2,6 +2,7 @@
 
 #include "db/audit_user.h"
 #include "services/session/event_lines.h"
+#include "ui/report/event_clock_text.h"
 #include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
 
@@ -55,14 +56,19 @@ QString realtimeSetup(const nlohmann::json& timing) {
 }  // namespace
 
 QString statusNotice(const report::SessionReportData& d) {
-    const auto& f = d.log.figures;
+    const auto& series = d.log.series;
     const QString recorded =
-        Tr::tr("This report shows what was recorded: %1 samples, up to t = %2 s.")
-            .arg(f.samples)
-            .arg(fixed(f.t_last, 3));
+        Tr::tr("This report shows what was recorded: %1.")
+            .arg(SessionText::recorded(series.samples, series.t_last - series.t_first));
     switch (d.session.status) {
         case db::SessionStatus::Completed:
             return QString();
+        case db::SessionStatus::Stopped:
+            return Tr::tr(
+                       "STOPPED: the therapist stopped the session before its planned end "
+                       "(exercise given: %1); the arm was returned to rest. ")
+                       .arg(SessionText::exerciseTime(d.session.exercise)) +
+                   recorded;
         case db::SessionStatus::Interrupted:
             return Tr::tr(
                        "INTERRUPTED: the program ended before the session did (a crash, a "
@@ -124,15 +130,18 @@ TextTable session(const report::SessionReportData& d) {
                       : Tr::tr("yes: learned weights set %1 (no longer stored)")
                             .arg(*r.initial_weights_id);
     }
-    const auto& f = d.log.figures;
+    const auto& series = d.log.series;
+    const QString exercise =
+        r.exercise ? Tr::tr("exercise %1").arg(SessionText::exerciseTime(r.exercise))
+                   : Tr::tr("exercise %1 s").arg(fixed(number(d.metrics, "duration_s"), 1));
     return keyValues(
         {{Tr::tr("Started"), SessionText::localTime(r.started_at, true)},
          {Tr::tr("Ended"),
           r.ended_at ? SessionText::localTime(*r.ended_at, true) : Tr::tr("— (no end stored)")},
          {Tr::tr("Duration"),
-          Tr::tr("exercise %1 s; recorded %2 s (%3 samples)")
-              .arg(fixed(number(d.metrics, "duration_s"), 1), fixed(f.t_last - f.t_first, 1))
-              .arg(f.samples)},
+          Tr::tr("%1; recorded: %2", "the exercise, then the log's extent")
+              .arg(exercise,
+                   SessionText::recorded(series.samples, series.t_last - series.t_first))},
          {Tr::tr("Run by"),
           r.user_id == db::kBeforeAccountsUserId
               ? Tr::tr("(before accounts)")
@@ -293,20 +302,27 @@ TextTable timing(const report::SessionReportData& d) {
     return t;
 }
 
+int eventRowCount(const report::SessionReportData& d) {
+    int rows = 0;
+    for (const services::EventLine& line : services::eventLines(d.events)) {
+        if (!EventText::line(line, &EventClockText::at).isEmpty()) ++rows;
+    }
+    return rows;
+}
+
 TextTable events(const report::SessionReportData& d) {
-    TextTable t({{Tr::tr("t (s)"), 0.8, Qt::AlignRight},
+    TextTable t({{Tr::tr("Time"), 1.1, Qt::AlignRight},
                  {Tr::tr("Kind"), 1.5},
                  {Tr::tr("Joint"), 0.6},
-                 {Tr::tr("What happened"), 5.0}},
+                 {Tr::tr("What happened"), 4.7}},
                 cellFont(), headFont());
-    const auto seconds = [](double at) { return Tr::tr("t = %1 s").arg(fixed(at, 1)); };
     for (const services::EventLine& line : services::eventLines(d.events)) {
         const db::StoredEvent& e = line.event;
-        const QString words = EventText::line(line, seconds);
+        const QString words = EventText::line(line, &EventClockText::at);
         if (words.isEmpty()) continue;  // the state machine's internal steps
         // The safety trips stand out; a stall warning is not one.
         t.addRow(
-            {fixed(e.t, 3), EventText::kind(e.code),
+            {EventClockText::at(e.time, e.t), EventText::kind(e.code),
              e.joint ? (*e.joint == 0 ? Tr::tr("shoulder") : Tr::tr("elbow")) : QString(), words},
             line.stalls <= 1 && EventText::isTrip(e.code));
     }

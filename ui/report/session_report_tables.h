@@ -16,6 +16,8 @@ TextTable adaptation(const report::SessionReportData& d);
 TextTable parameters(const report::ParameterList& list, const QString& empty_text);
 TextTable timing(const report::SessionReportData& d);
 TextTable events(const report::SessionReportData& d);
+// The rows events() shows: a run of stall warnings is one, internal steps none.
+int eventRowCount(const report::SessionReportData& d);
 // Empty for a completed session; else what happened and what the report holds.
 QString statusNotice(const report::SessionReportData& d);
 

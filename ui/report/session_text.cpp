@@ -19,8 +19,29 @@ QString SessionText::status(db::SessionStatus status) {
             return tr("interrupted");
         case db::SessionStatus::EndedEarly:
             return tr("ended early");
+        case db::SessionStatus::Stopped:
+            return tr("stopped");
     }
     return {};
+}
+
+QString SessionText::recorded(std::int64_t samples, double span_s) {
+    return tr("%1 samples over %2 s")
+        .arg(QLocale().toString(static_cast<qlonglong>(samples)),
+             QLocale().toString(span_s, 'f', 1));
+}
+
+QString SessionText::exerciseTime(const std::optional<db::ExerciseTime>& x) {
+    if (!x) return QStringLiteral("—");
+    return tr("%1 of %2", "exercise time delivered of planned, mm:ss")
+        .arg(minutes(x->delivered), minutes(x->planned));
+}
+
+QString SessionText::minutes(double s) {
+    const long total = s > 0.0 ? static_cast<long>(s + 1e-6) : 0;
+    return QStringLiteral("%1:%2")
+        .arg(total / 60, 2, 10, QLatin1Char('0'))
+        .arg(total % 60, 2, 10, QLatin1Char('0'));
 }
 
 namespace {

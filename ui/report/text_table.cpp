@@ -22,9 +22,9 @@ QColor headerTint() { return QColor(0xEE, 0xF2, 0xF7); }
 TextTable::TextTable(std::vector<Column> columns, QFont font, QFont header_font)
     : columns_(std::move(columns)), font_(std::move(font)), header_font_(std::move(header_font)) {}
 
-void TextTable::addRow(QStringList cells, bool marked) {
+void TextTable::addRow(QStringList cells, bool marked, bool muted) {
     while (cells.size() < static_cast<qsizetype>(columns_.size())) cells.append(QString());
-    rows_.push_back({std::move(cells), marked});
+    rows_.push_back({std::move(cells), marked, muted});
 }
 
 bool TextTable::hasHeader() const {
@@ -82,11 +82,11 @@ int TextTable::rowsThatFit(const QPaintDevice* device, int first, double width,
 }
 
 double TextTable::paintCells(QPainter& p, const QStringList& cells, const QFont& font, double x,
-                             double y, double width, double height) const {
+                             double y, double width, double height, bool muted) const {
     const double pad = cellPadding(p.device());
     const auto w = widths(width);
     p.setFont(font);
-    p.setPen(plot_style::text());
+    p.setPen(muted ? plot_style::mutedText() : plot_style::text());
     double cx = x;
     for (std::size_t i = 0; i < w.size(); ++i) {
         const QRectF box(cx + pad, y + pad / 2, std::max(1.0, w[i] - 2 * pad), height - pad / 2);
@@ -123,7 +123,7 @@ double TextTable::paintRows(QPainter& p, int first, int count, double x, double 
             p.setBrush(Qt::NoBrush);
             p.drawRect(QRectF(x, y, width, h));
         }
-        y = paintCells(p, row.cells, font_, x, y, width, h);
+        y = paintCells(p, row.cells, font_, x, y, width, h, row.muted);
         p.setPen(QPen(plot_style::grid(), hairline));
         p.drawLine(QPointF(x, y), QPointF(x + width, y));
     }

@@ -24,7 +24,8 @@ class TextTable {
 
     TextTable(std::vector<Column> columns, QFont font, QFont header_font);
 
-    void addRow(QStringList cells, bool marked = false);
+    // `muted`: drawn in grey (a figure that is not reliable).
+    void addRow(QStringList cells, bool marked = false, bool muted = false);
     // Marked rows get a frame in this colour too (a notice that must not be missed).
     void setMarkFrame(const QColor& color) { mark_frame_ = color; }
     int rowCount() const { return static_cast<int>(rows_.size()); }
@@ -46,13 +47,14 @@ class TextTable {
     struct Row {
         QStringList cells;
         bool marked;  // drawn on a tinted background (a warm start, an abort)
+        bool muted;   // drawn in grey
     };
     double cellPadding(const QPaintDevice* device) const;
     std::vector<double> widths(double width) const;
     double heightOf(const QPaintDevice* device, const QStringList& cells, const QFont& font,
                     double width) const;
     double paintCells(QPainter& p, const QStringList& cells, const QFont& font, double x, double y,
-                      double width, double height) const;
+                      double width, double height, bool muted = false) const;
 
     std::vector<Column> columns_;
     QFont font_;

@@ -28,6 +28,17 @@ add_test(NAME ui.session_page COMMAND exorehab_ui_session_tests)
 set_tests_properties(ui.session_page PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# The window fits 1366x768 and 1280x800 screens in every state of a session and an assessment,
+# the emergency stop always on it (issue 30): the guard of later work on the Session page.
+add_executable(exorehab_ui_window_fits_tests test_window_fits.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_window_fits_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_window_fits_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_window_fits_tests PRIVATE exorehab_ui Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.window_fits COMMAND exorehab_ui_window_fits_tests)
+set_tests_properties(ui.window_fits PROPERTIES LABELS ui TIMEOUT 600
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # Accounts in the GUI: first start, login, roles, the lock screen, the Audit page.
 add_executable(exorehab_ui_account_tests test_accounts.cpp ui_app_fixture.cpp)
 set_target_properties(exorehab_ui_account_tests PROPERTIES AUTOMOC ON)
@@ -83,7 +94,8 @@ foreach(case IN ITEMS help no_display bad_option bad_idle_lock)
 endforeach()
 
 # Not a test: saves each page as PNG to look at (xvfb-run ... OUTDIR [en|fr]).
-add_executable(exorehab_ui_screenshots screenshot_tool.cpp ui_app_fixture.cpp)
+add_executable(exorehab_ui_screenshots screenshot_tool.cpp screenshot_sessions.cpp
+  ui_app_fixture.cpp)
 set_target_properties(exorehab_ui_screenshots PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui_screenshots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/..)

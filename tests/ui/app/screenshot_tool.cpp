@@ -1,7 +1,9 @@
 // exorehab_ui_screenshots OUTDIR [en|fr]: the main window over a seeded database in a
-// temporary HOME, logged in as an administrator, each page (and the subject form with a
-// fault, an exercise that does not fit) saved as PNG, then the first-administrator and
-// login dialogs, the accounts and the lock screen over a running session, for looking at them as a
+// temporary HOME, logged in as an administrator, at the screen's size (xvfb-run -s "-screen 0
+// 1366x768x24"), each page (and the subject form with a fault, an exercise that does not fit)
+// saved as PNG, real sessions (running, paused, stopped, History, the stopped session's PDF
+// first page, an assessment and its card), then the first-administrator and login dialogs,
+// the accounts and the lock screen over a running session, for looking at them as a
 // therapist would. Run it under xvfb-run (or QT_QPA_PLATFORM=offscreen). Not a test: it
 // asserts nothing.
 #include <cstdio>
@@ -10,8 +12,10 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QGuiApplication>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -22,6 +26,7 @@
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "impedance_history.h"
+#include "screenshot_sessions.h"
 #include "services/records/session_records.h"
 #include "services/records/subject_records.h"
 #include "ui/app/account_requests.h"
@@ -107,6 +112,9 @@ void seed(db::Database& database, const db::AuditUser& who) {
     }
 }
 
+// The screen the tool runs on (xvfb-run -s "-screen 0 1366x768x24"): the window fills it.
+QSize screenSize() { return QGuiApplication::primaryScreen()->availableGeometry().size(); }
+
 void save(QWidget* w, const QString& path) {
     QCoreApplication::processEvents();
     if (!w->grab().save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
@@ -151,7 +159,7 @@ void accountScreens(ui::test::UiAppFixture& f, const QString& prefix) {
     w.access()->accountsDialog()->close();
     ui::SessionPage* session = w.sessionPage();
     w.pages()->setCurrentWidget(session);
-    w.resize(1600, 1000);  // the screen's size again, after the taller assessment card
+    w.resize(screenSize());
     session->refresh();
     auto* subject = session->findChild<QComboBox*>("sessionSubjectPicker");
     subject->setCurrentIndex(subject->findText("P-0042"));
@@ -203,7 +211,7 @@ int main(int argc, char** argv) {
     f.reopenWindow();
     ui::MainWindow& w = f.window();
     f.settle();
-    w.resize(1600, 1000);
+    w.resize(screenSize());
     w.subjectsPage()->selectSubject(QStringLiteral("P-0042"));
     f.settle();
     const QString names[] = {"subjects", "exercises", "session", "history", "audit"};
@@ -255,6 +263,8 @@ int main(int argc, char** argv) {
     // The session the account screens run is an ordinary one: no assessment card (as after
     // "New session"), which would make the window taller than the screen.
     w.sessionPage()->impedanceCard()->clear();
+    // Real sessions: running, paused, stopped; History; the report; an assessment and its card.
+    ui::test::sessionStateScreens(f, out + "/" + lang);
     accountScreens(f, out + "/" + lang);
     f.tearDown();
     return 0;

@@ -210,10 +210,12 @@ class AuditWordingTests : public QObject {
         QCOMPARE(fr("session.start"),
                  QStringLiteral("Matériel : Simulateur; Contrôleur : NN-ITSM (apprentissage); "
                                 "Exercice : paper; Poids de départ : poids n° 3"));
+        // A row stored with t alone (before the exercise's clock tau was kept beside it): the
+        // session time, named as such.
         QCOMPARE(fr("session.stop"),
-                 QStringLiteral("Événement : arrêt demandé; Temps d'exercice : 12,5 s"));
+                 QStringLiteral("Événement : arrêt demandé; Temps de séance : 12,5 s"));
         QCOMPARE(fr("session.estop"),
-                 QStringLiteral("Événement : arrêt d'urgence; Temps d'exercice : 12,5 s"));
+                 QStringLiteral("Événement : arrêt d'urgence; Temps de séance : 12,5 s"));
         // The end's reason is the session's stored text (English); its status is worded.
         QCOMPARE(fr("session.abort"),
                  QStringLiteral("Fin : emergency_stop at t = 12.500 s; État : interrompue "
@@ -322,7 +324,7 @@ class AuditWordingTests : public QObject {
         const auto cell = [&](int row) {
             return model.index(row, AuditTableModel::Changes).data().toString();
         };
-        QCOMPARE(cell(1), QStringLiteral("Fin : Arrêt d'urgence (t = 12,4 s) : état sûr; État : "
+        QCOMPARE(cell(1), QStringLiteral("Fin : Arrêt d'urgence (à 00:12,4) : état sûr; État : "
                                          "interrompue (arrêt)"));
         QCOMPARE(cell(0), QStringLiteral("Fin : not what the session says; État : terminée"));
     }

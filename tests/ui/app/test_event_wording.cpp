@@ -57,7 +57,9 @@ std::vector<db::StoredEvent> session() {
 
 QStringList words(const std::vector<db::StoredEvent>& events) {
     QStringList out;
-    const auto time = [](double t) { return QLocale().toString(t, 'f', 1); };
+    const auto time = [](const std::optional<EventTime>&, double t) {
+        return QLocale().toString(t, 'f', 1);
+    };
     for (const services::EventLine& line : services::eventLines(events)) {
         const QString text = EventText::line(line, time);
         if (!text.isEmpty()) out << text;
@@ -131,8 +133,9 @@ class EventWordingTests : public QObject {
         estop.t = 7.091;
         const std::optional<std::string> text =
             std::string("emergency_stop at t = 7.091 s: emergency stop");
+        // Told by the exercise's clock, as the state bar and the event list tell it.
         QCOMPARE(EventText::endReason(estop, text),
-                 QStringLiteral("Emergency stop (t = 7.1 s): safe state"));
+                 QStringLiteral("Emergency stop (at 00:07.0): safe state"));
         QCOMPARE(EventText::endReason(db::EndCause(db::EndCode::Completed), text),
                  QStringLiteral("Completed"));
         QCOMPARE(EventText::endReason(std::nullopt, text), QString::fromStdString(*text));
@@ -140,7 +143,7 @@ class EventWordingTests : public QObject {
 
         QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
         QCOMPARE(EventText::endReason(estop, text),
-                 QStringLiteral("Arrêt d'urgence (t = 7,1 s) : état sûr"));
+                 QStringLiteral("Arrêt d'urgence (à 00:07,0) : état sûr"));
         db::EndCause gap(db::EndCode::EndedEarly);
         gap.event_code = static_cast<int>(EventCode::ControlGap);
         gap.t = 6.0;
@@ -148,7 +151,7 @@ class EventWordingTests : public QObject {
         gap.value2 = 0.05;
         QCOMPARE(EventText::endReason(gap, text),
                  QStringLiteral("Fin anticipée : La boucle de commande a été bloquée 60 ms "
-                                "(limite 50 ms) (t = 6,0 s) ; le bras a été ramené au repos"));
+                                "(limite 50 ms) (à 00:06,0) ; le bras a été ramené au repos"));
         QCOMPARE(EventText::endReason(std::nullopt, text), QString::fromStdString(*text));
     }
 
@@ -195,7 +198,7 @@ class EventWordingTests : public QObject {
         start.code = EventCode::StateChanged;
         start.values = {static_cast<double>(SessionState::Approaching),
                         static_cast<double>(SessionState::Running)};
-        events.add(start);
+        events.add({start, {}});
         events.setDisplayDrops(0, 0.5);
         QCOMPARE(list.count(), 1);
         events.setDisplayDrops(feed.droppedSamples(), 2.0);
@@ -209,15 +212,16 @@ class EventWordingTests : public QObject {
         QCOMPARE(list.item(1)->text(),
                  QStringLiteral("00:03.0   The display skipped 1 sample; the recording is "
                                 "complete"));
-        // An internal step adds no line; the emergency stop does, below the warning.
-        SessionEvent pausing = start;
-        pausing.values = {static_cast<double>(SessionState::Running),
-                          static_cast<double>(SessionState::Pausing)};
-        events.add(pausing);
+        // An internal step (the hold a pause slows to) adds no line; the emergency stop does,
+        // below the warning, at its exercise clock.
+        SessionEvent held = start;
+        held.values = {static_cast<double>(SessionState::Pausing),
+                       static_cast<double>(SessionState::Paused)};
+        events.add({held, {}});
         SessionEvent estop;
-        estop.t = 4.0;
+        estop.t = 5.5;
         estop.code = EventCode::EmergencyStop;
-        events.add(estop);
+        events.add({estop, EventTime{4.0, ClockPhase::Exercise, 0.0}});
         QCOMPARE(list.count(), 3);
         QCOMPARE(list.item(2)->text(), QStringLiteral("00:04.0   Emergency stop"));
     }

@@ -104,7 +104,7 @@ void ImpedanceTrendTests::theBandIsTheSameDaysMdcWide() {
     const qreal dpr = image.devicePixelRatio();
     QVERIFY(image.pixelColor(inside * dpr) != QColor(Qt::white));
     QCOMPARE(image.pixelColor(outside * dpr), QColor(Qt::white));
-    // Each of the six plots has its band (every figure has a same-day spread here).
+    // Each of the eight plots has its band (every figure has a same-day spread here).
     for (const auto& row : geometry)
         for (const auto& plot : row) QVERIFY(plot.band.has_value());
 }

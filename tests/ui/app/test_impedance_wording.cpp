@@ -4,8 +4,12 @@
 #include <QApplication>
 #include <QTest>
 
+#include <QLabel>
+
 #include "db/impedance_repository.h"
 #include "services/report/impedance_trend.h"
+#include "services/session/session_service.h"
+#include "ui/app/session_summary_card.h"
 #include "ui/app/translation.h"
 #include "ui/report/impedance_text.h"
 #include "ui/report/impedance_trend_plot.h"
@@ -90,6 +94,70 @@ class ImpedanceWordingTests : public QObject {
                                 "pendant la séance"));
         QCOMPARE(ImpedanceText::notEstimated({NotEstimatedCode::StoreFailed, "disk full"}),
                  QStringLiteral("l'estimation n'a pu être enregistrée dans la base de données"));
+    }
+
+    // The assessment's own face (issue 30): an interval of zero width (a noiseless simulation)
+    // is not shown as an interval; a figure whose 95 % interval is wider than itself says so
+    // ("not reliable", and rowsNotReliable: the card greys it); the rest angle, an angle, never.
+    void aZeroWidthIntervalIsNoIntervalAndAWideOneIsNotReliable() {
+        db::StoredJointImpedance j;
+        j.fitted = true;
+        j.stiffness = {10.8, 10.8, 10.8};          // zero width
+        j.damping = {0.20, 0.05, 0.40};            // 0.35 wide: wider than 0.20
+        j.rest_angle = {0.0001, -0.0002, 0.0003};  // wide, but an angle; below the digits
+        j.reflex_gain = {0.50, 0.45, 0.55};        // narrow: reliable
+        j.reflex_threshold = {1.00, 0.90, 1.10};
+        const auto rows = ImpedanceText::figureRows(j);
+        QCOMPARE(rows.size(), std::size_t{5});
+        QCOMPARE(rows[0][1], QStringLiteral("10.80 N·m/rad (no interval: noiseless data)"));
+        QVERIFY2(!rows[0][1].contains(QLatin1Char('[')), qPrintable(rows[0][1]));
+        QCOMPARE(rows[1][1], QStringLiteral("0.200 [0.050, 0.400] N·m·s/rad, not reliable"));
+        QVERIFY2(rows[1][2].endsWith(QStringLiteral(", not reliable")), qPrintable(rows[1][2]));
+        // An interval whose ends read the same at the digits shown is not shown as "[0.000,
+        // 0.000]", nor called noiseless, nor (an angle) not reliable.
+        QCOMPARE(rows[2][1], QStringLiteral("0.000 rad (interval narrower than the digits shown)"));
+        QVERIFY2(!rows[2][2].contains(QLatin1Char('[')), qPrintable(rows[2][2]));
+        QCOMPARE(rows[3][1], QStringLiteral("0.500 [0.450, 0.550] N·m·s/rad"));
+        const std::vector<bool> grey = ImpedanceText::rowsNotReliable(j);
+        QCOMPARE(grey, (std::vector<bool>{false, true, false, false, false}));
+
+        QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
+        const auto fr = ImpedanceText::figureRows(j);
+        QCOMPARE(fr[0][1], QStringLiteral("10,80 N·m/rad (pas d'intervalle : données sans bruit)"));
+        QVERIFY2(fr[1][1].startsWith(QStringLiteral("0,200 [0,050 ; 0,400]")),
+                 qPrintable(fr[1][1]));
+        QVERIFY2(fr[1][1].endsWith(QStringLiteral(", peu fiable")), qPrintable(fr[1][1]));
+        QVERIFY2(!fr[3][1].contains(QStringLiteral("peu fiable")), qPrintable(fr[3][1]));
+        QCOMPARE(fr[2][1],
+                 QStringLiteral("0,000 rad (intervalle plus étroit que les chiffres affichés)"));
+    }
+
+    // A session too short for an RMS after the transient (a 5 s session stopped): the card
+    // shows "—", as History does, never "0.00°"; its title says stopped.
+    void aShortSessionsCardShowsNoRmsInEnglishAndFrench() {
+        services::RecordedReport r;
+        r.recorded.session_id = 3;
+        r.recorded.status = db::SessionStatus::Stopped;
+        r.session.summary.duration = 5.0;
+        r.session.summary.rms_error_after_settle = Vec2::Zero();
+        const auto texts = [&r] {
+            SessionSummaryCard card;
+            card.show(r);
+            QStringList all;
+            for (const QLabel* l : card.findChildren<QLabel*>()) all << l->text();
+            return all.join(QLatin1Char('\n'));
+        };
+        const QString en = texts();
+        QVERIFY2(en.contains(QStringLiteral("Session #3 stopped")), qPrintable(en));
+        QVERIFY2(en.contains(QStringLiteral(
+                     "RMS error after the transient: — (the exercise was 10 s or shorter)")),
+                 qPrintable(en));
+        QVERIFY2(!en.contains(QStringLiteral("0.00°")), qPrintable(en));
+        QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
+        const QString fr = texts();
+        QVERIFY2(fr.contains(QStringLiteral("Séance n° 3 arrêtée")), qPrintable(fr));
+        QVERIFY2(fr.contains(QStringLiteral("Erreur RMS après le transitoire : —")),
+                 qPrintable(fr));
     }
 
     // The Subjects page's trend says how many sessions a joint was not fitted in, and why the

@@ -1,7 +1,11 @@
+#include <algorithm>
+
 #include <QApplication>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTest>
@@ -57,7 +61,28 @@ void UiAppTests::lastChoicesAreKeptInSettings() {
     fixture_.reopenWindow();
     QCOMPARE(fixture_.window().subjectsPage()->currentSubjectCode(), QStringLiteral("B-2"));
     QCOMPARE(fixture_.window().pages()->currentIndex(), 1);
-    QCOMPARE(fixture_.window().size(), size);
+    // The size comes back fitted to the screen it opens on (issue 30: never larger than the
+    // screen, however large it was saved; never below its minimum, 944 wide here, which the
+    // test platform's 800x800 screen is narrower than).
+    MainWindow& w = fixture_.window();
+    const QScreen* screen = QGuiApplication::primaryScreen();
+    QVERIFY(screen != nullptr);
+    const QSize room = screen->availableGeometry().size();
+    const QSize least = w.minimumSizeHint().expandedTo(w.minimumSize());
+    const QString what =
+        QStringLiteral("restored %1x%2, saved %3x%4 on a %5x%6 screen, least %7x%8")
+            .arg(w.width())
+            .arg(w.height())
+            .arg(size.width())
+            .arg(size.height())
+            .arg(room.width())
+            .arg(room.height())
+            .arg(least.width())
+            .arg(least.height());
+    QVERIFY2(size.height() > room.height(), qPrintable(what));  // the case this checks
+    QVERIFY2(w.height() <= room.height() && w.height() >= least.height(), qPrintable(what));
+    QVERIFY2(w.width() <= std::max(room.width(), least.width()) && w.width() >= least.width(),
+             qPrintable(what));
 }
 
 void UiAppTests::closingDuringASessionAsksFirst() {

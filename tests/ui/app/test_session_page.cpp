@@ -169,7 +169,8 @@ void SessionPageTests::newSessionShowsAnEmptyPageAndTheNextPlan() {
     QVERIFY(events->count() > 0);
     QVERIFY(!drives->text().isEmpty());
     QCOMPARE(session->text(), QStringLiteral("session #%1").arg(id));
-    QVERIFY2(time->text().startsWith(QStringLiteral("00:05 / 00:05")), qPrintable(time->text()));
+    // Ended: the exercise given of the planned, nothing left to count down.
+    QVERIFY2(time->text().startsWith(QStringLiteral("00:05 of 00:05")), qPrintable(time->text()));
 
     QTest::mouseClick(find<QPushButton>("sessionNewButton"), Qt::LeftButton);
     QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("idle"));
@@ -331,10 +332,11 @@ void SessionPageTests::repeatedStallWarningsAreOneLine() {
     for (int i = 0; i < events->count(); ++i) lines << events->item(i)->text();
     const QStringList groups = lines.filter(QStringLiteral("stalls of the control loop"));
     QVERIFY2(groups.size() == 1, qPrintable(lines.join(QLatin1Char('\n'))));
+    // At about 1 s of the exercise's clock (a loaded machine's skipped deadlines put the
+    // session time t ahead of it: the stalls are injected at t = 1 s and 1.5 s).
     const QRegularExpression group(QStringLiteral(
-        "^00:01\\.[0-9]   ([0-9]+) stalls of the control loop from 00:01\\.[0-9] to [0-9:.]+, "
-        "the "
-        "longest ([0-9]+) ms$"));
+        "^00:0[01]\\.[0-9]   ([0-9]+) stalls of the control loop from 00:0[01]\\.[0-9] to "
+        "[0-9:.]+, the longest ([0-9]+) ms$"));
     const QRegularExpressionMatch m = group.match(groups.front());
     QVERIFY2(m.hasMatch(), qPrintable(groups.front()));
     QVERIFY(m.captured(1).toInt() >= 2);
@@ -410,14 +412,14 @@ void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench
         return QStringLiteral("(no row %1)").arg(session);
     };
     const QRegularExpression english(
-        QStringLiteral("^Emergency stop \\(t = [0-9]+\\.[0-9] s\\): safe state$"));
+        QStringLiteral("^Emergency stop \\(at [0-9]{2}:[0-9]{2}\\.[0-9]\\): safe state$"));
     QVERIFY2(english.match(endReason(id)).hasMatch(), qPrintable(endReason(id)));
     QCOMPARE(endReason(old),
              QStringLiteral("overruns at t = 7.091 s: 14 consecutive cycle overruns"));
 
     QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
     const QRegularExpression french(
-        QStringLiteral("^Arrêt d'urgence \\(t = [0-9]+,[0-9] s\\) : état sûr$"));
+        QStringLiteral("^Arrêt d'urgence \\(à [0-9]{2}:[0-9]{2},[0-9]\\) : état sûr$"));
     const QString in_french = endReason(id);
     const QString old_in_french = endReason(old);
     installTranslation(*qApp, QStringLiteral("en"));
@@ -436,10 +438,13 @@ void SessionPageTests::closingDuringASessionStopsItSmoothlyThenCloses() {
     QTRY_VERIFY(question->isVisible());
     QTest::mouseClick(question->findChild<QPushButton*>(QStringLiteral("stopAndCloseButton")),
                       Qt::LeftButton);
-    // The smooth stop: the session ends completed (returned to rest), then the window goes.
+    // The smooth stop (the arm returned to rest), then the window goes. The application
+    // stopped it, not the therapist: ended early, for closing.
     QTRY_VERIFY_WITH_TIMEOUT(!w.isVisible(), kSessionTimeoutMs);
     QVERIFY(!page_->sessionRunning());
-    QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("completed"));
+    QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("ended_early"));
+    QVERIFY2(page_->stateBar()->stateText().contains(QStringLiteral("closed during the session")),
+             qPrintable(page_->stateBar()->stateText()));
 }
 
 }  // namespace exo::ui::test
