@@ -7,6 +7,8 @@
 // where the slow ones stopped.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -35,7 +37,33 @@ std::pair<double, double> truthRange(const test::AssessmentRun& a, int j) {
             std::min(p.highEnd(j), t.rest_angle + torque / t.stiffness)};
 }
 
+// The figures for the record (the issue asks for them): per joint the truth, the estimate
+// with its 95 % interval, and the range reached at the end-feel torque against the truth's.
+void printFigures(const test::AssessmentRun& a) {
+    for (int j = 0; j < kJoints; ++j) {
+        const services::JointImpedance& f = a.estimate.joints[j];
+        const JointImpedanceTruth t = a.truth(j);
+        const auto [low, high] = truthRange(a, j);
+        std::string line = fmt::format("[figures] {} {}: truth K {:.2f} B {:.3f}; ",
+                                       a.run.subject.label, kJointNames[j], t.stiffness, t.damping);
+        if (f.fitted) {
+            line += fmt::format("K {:.2f} [{:.2f}, {:.2f}] B {:.3f} [{:.3f}, {:.3f}]; ",
+                                f.stiffness.value, f.stiffness.ci_low, f.stiffness.ci_high,
+                                f.damping.value, f.damping.ci_low, f.damping.ci_high);
+        } else {
+            line += "not fitted: " + services::notFittedText(f.why_not) + "; ";
+        }
+        if (f.range) {
+            line += fmt::format("ROM at {:.1f} N m {:.1f} to {:.1f} deg (truth {:.1f} to {:.1f})",
+                                a.run.assessment->end_feel_torque[j], f.range->low.angle / kDeg,
+                                f.range->high.angle / kDeg, low / kDeg, high / kDeg);
+        }
+        std::printf("%s\n", line.c_str());
+    }
+}
+
 void expectCompletedWithoutTrip(const test::AssessmentRun& a) {
+    printFigures(a);
     EXPECT_EQ(a.report.status, db::SessionStatus::Completed) << a.report.end_reason;
     for (const auto& e : a.report.events)
         EXPECT_NE(e["code"], "torque_saturation") << a.run.subject.label;
