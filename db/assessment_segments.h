@@ -1,5 +1,5 @@
 #pragma once
-// An assessment's segments as it ran them (schema 11): what the estimate of a stored
+// An assessment's segments as it ran them (schema 12): what the estimate of a stored
 // assessment times each joint's stretches by. An assessment stored before has none: it ran
 // all of its plan, which its options and range give again.
 #include <cstdint>

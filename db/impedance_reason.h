@@ -18,7 +18,7 @@ enum class NotFittedCode : int {
     TooSmallRange = 5,   // measured: the range travelled; needed: the range a fit needs (rad)
     NoResult = 6,        // the fit gave no result
     EstimateFailed = 7,  // the estimate itself failed (why_not holds the error)
-    // Schema 11: the assessment's stretches met the patient's end-feel before the joint moved
+    // Schema 12: the assessment's stretches met the patient's end-feel before the joint moved
     // far or long enough. measured: the range reached; needed: the range a fit needs (rad);
     // torque: the resistance where it stopped (N m).
     TooStiff = 8,

@@ -24,7 +24,7 @@ struct StoredFigure {
     double ci_high = 0.0;
 };
 
-// One end of the range an assessment reached (schema 11).
+// One end of the range an assessment reached (schema 12).
 struct StoredRangeEnd {
     double angle = 0.0;  // rad, measured (the mean over the slow stretches toward it)
     StretchEnd ended_by = StretchEnd::Plan;
@@ -53,7 +53,7 @@ struct StoredJointImpedance {
     std::optional<double> catch_angle;  // rad; none when no catch was found
     std::int64_t samples = 0;           // used by the fit
     bool single_speed_band = false;     // one speed band only (a sinusoid): wider intervals
-    std::optional<StoredRange> range;   // an assessment's, fitted or not (schema 11)
+    std::optional<StoredRange> range;   // an assessment's, fitted or not (schema 12)
 };
 
 struct StoredImpedance {

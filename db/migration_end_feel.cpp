@@ -6,7 +6,7 @@ void addEndFeelRangeAndSegments(Connection& c) {
     c.exec(R"sql(
 -- Where each slow stretch toward each end stopped, rad (mean), why (exo::StretchEnd: 0 the
 -- edge of the allowed range, 1 the end-feel torque, 2 the drive near its limit) and the
--- tissue's resistance there, N m; NULL for an ordinary session and before version 11.
+-- tissue's resistance there, N m; NULL for an ordinary session and before version 12.
 ALTER TABLE session_impedance_joint ADD COLUMN rom_low REAL;
 ALTER TABLE session_impedance_joint ADD COLUMN rom_low_end INTEGER;
 ALTER TABLE session_impedance_joint ADD COLUMN rom_low_torque REAL;

@@ -24,10 +24,10 @@ UPDATE sqlite_schema
         "sql LIKE '%''stopped''%'");
     if (edited != 1) throw DbError("the session table's status check was not found to extend");
     c.exec(R"sql(
--- s of the exercise's own clock: reached when the session ended, and planned. NULL before 10.
+-- s of the exercise's own clock: reached when the session ended, and planned. NULL before 11.
 ALTER TABLE session ADD COLUMN exercise_delivered_s REAL;
 ALTER TABLE session ADD COLUMN exercise_planned_s REAL;
--- The event's exercise clock; NULL before version 10 (such an event is told by its t).
+-- The event's exercise clock; NULL before version 11 (such an event is told by its t).
 ALTER TABLE session_event ADD COLUMN tau REAL;
 ALTER TABLE session_event ADD COLUMN phase INTEGER;        -- exo::ClockPhase
 ALTER TABLE session_event ADD COLUMN phase_elapsed REAL;   -- s since the phase began

@@ -1,5 +1,5 @@
 #pragma once
-// Schema 10: honest records. The status 'stopped' (the therapist's Stop before the planned
+// Schema 11: honest records. The status 'stopped' (the therapist's Stop before the planned
 // end), the exercise time delivered against the time planned on each session, and each
 // event's exercise clock (tau, and the phase with its elapsed time where tau stands still:
 // core/metrics/event_clock.h).

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "db/commissioning_repository.h"
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/impedance_reason_schema.h"
@@ -185,9 +186,11 @@ const Migration kMigrations[] = {
      addSessionKindAndImpedance},  // db/impedance_schema.cpp
     {9, "why a joint was not fitted, as a code with its figures",
      addNotFittedReasonCode},  // db/impedance_reason_schema.cpp
-    {10, "the status 'stopped', the exercise time delivered and planned, each event's clock",
+    {10, "the stations' device commissioning records",
+     addCommissioning},  // db/commissioning_repository.cpp
+    {11, "the status 'stopped', the exercise time delivered and planned, each event's clock",
      addStoppedStatusAndEventClock},  // db/migration_records.cpp
-    {11, "the assessment's segments as run and each joint's range at its end-feel torque",
+    {12, "the assessment's segments as run and each joint's range at its end-feel torque",
      addEndFeelRangeAndSegments},  // db/migration_end_feel.cpp
 };
 

@@ -12,7 +12,7 @@
 namespace exo::db {
 
 // EndedEarly: a fault or the application itself ended the exercise with the smooth stop (back
-// at rest). Stopped (schema 10): the therapist's Stop before the planned end (back at rest).
+// at rest). Stopped (schema 11): the therapist's Stop before the planned end (back at rest).
 enum class SessionStatus { Running, Completed, Aborted, Interrupted, EndedEarly, Stopped };
 
 const char* toString(SessionStatus status) noexcept;
@@ -43,7 +43,7 @@ enum class EndCode : int {
     RecordingFailed = 4,  // the recorder failed (the text says why): ended early
     RuntimeFailed = 5,    // the runtime failed or could not start (the text says why)
     Interrupted = 6,      // the program ended while it ran; value1: the log's last t (s)
-    // Schema 10. t: the exercise's clock tau at the stop; value1: s of exercise delivered,
+    // Schema 11. t: the exercise's clock tau at the stop; value1: s of exercise delivered,
     // value2: s planned.
     Stopped = 7,       // the therapist's Stop (the button, the CLI, --inject stop@S)
     WindowSilent = 8,  // the application window stopped responding: ended early
@@ -53,7 +53,7 @@ enum class EndCode : int {
 struct EndCause {
     EndCode code = EndCode::Completed;
     int event_code = 0;  // exo::EventCode, for SafeState and EndedEarly
-    double t = 0.0;      // s, the event's time: its exercise clock tau from schema 10 (t before)
+    double t = 0.0;      // s, the event's time: its exercise clock tau from schema 11 (t before)
     std::optional<int> joint;
     double value1 = 0.0;  // the event's values; Completed: the cycles run
     double value2 = 0.0;
@@ -76,7 +76,7 @@ struct SessionStart {
     SessionKind kind = SessionKind::Exercise;
 };
 
-// The exercise's own clock tau reached and planned, s (schema 10): what the patient was given.
+// The exercise's own clock tau reached and planned, s (schema 11): what the patient was given.
 struct ExerciseTime {
     double delivered = 0.0;
     double planned = 0.0;
@@ -116,7 +116,7 @@ struct SessionRecord {
     std::string user_name;
     std::string user_display_name;
     SessionKind kind = SessionKind::Exercise;  // rows before schema 8: Exercise
-    std::optional<ExerciseTime> exercise;      // none before schema 10
+    std::optional<ExerciseTime> exercise;      // none before schema 11
 };
 
 class SessionRepository {

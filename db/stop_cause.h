@@ -1,5 +1,5 @@
 #pragma once
-// Who asked for a session's smooth stop (schema 10): the therapist, or the application itself.
+// Who asked for a session's smooth stop (schema 11): the therapist, or the application itself.
 // The session service claims it when the stop is posted (services::SessionControl) and writes
 // it into the loop's stop_requested event as its value1 before the event is stored, so that
 // every list words that stop by who asked for it. Stored as integers: never renumber.
@@ -8,7 +8,7 @@
 namespace exo::db {
 
 enum class StopCause : int {
-    Unknown = 0,          // an event stored before schema 10 (then: the therapist's Stop)
+    Unknown = 0,          // an event stored before schema 11 (then: the therapist's Stop)
     Therapist = 1,        // the Stop button, the CLI, --inject stop@S
     RecordingFailed = 2,  // the recorder could not keep the session
     WindowSilent = 3,     // the application window stopped responding

@@ -22,7 +22,7 @@ struct StoredEvent {
     double value1 = 0.0;
     double value2 = 0.0;
     std::string message;
-    // The exercise's clock at the event (schema 10); none for an event stored before: it is
+    // The exercise's clock at the event (schema 11); none for an event stored before: it is
     // told by t.
     std::optional<EventTime> time;
 };

@@ -8,6 +8,7 @@
 #include "hal/can/interface_lock.h"
 #include "hal/can/socket_can_bus.h"
 #include "hal/can_exo.h"
+#include "hal/canopen/bus_budget.h"
 #include "hal/epos2/emulated_drives.h"
 #include "hal/epos2/emulated_fault_injector.h"
 #include "hal/simulated_exo.h"
@@ -33,14 +34,15 @@ struct CanMaster {
 // Fills what both CAN backends share.
 void exposeMaster(HardwareBackend& b, CanMaster& master) {
     b.hardware = &master.exo;
+    b.can = &master.exo;
     if (master.recorder) b.frames = &master.recorder->ring();
     b.can_counters = [m = &master] { return m->counters(); };
 }
 
 struct EmulatedSetup {
     EmulatedSetup(const HardwareBackendOptions& o, const PlantParams& plant,
-                  const SubjectSpec& subject, double dt, std::uint64_t seed, const Vec2& start)
-        : drives(plant, subject, dt, seed, start, o.drives),
+                  const SubjectSpec& subject, double dt, std::uint64_t seed)
+        : drives(plant, subject, dt, seed, o.device, o.drives),
           injector(drives),
           master(drives.masterBus(), o, dt, "the virtual bus") {}
     EmulatedDrives drives;
@@ -76,9 +78,17 @@ HardwareBackend makeHardwareBackend(const HardwareBackendOptions& o, const Plant
             "--plant exo (or --backend sim)",
             o.name));
     }
+    // Before any bus is opened: the cycle must fit the bus (the emulated wire too).
+    if (can) requireBusBudget(o.drives, dt);
     if (o.name == "can-emulated") {
-        auto setup = std::make_shared<EmulatedSetup>(o, plant.params, plant.subject, dt, seed,
-                                                     start_position);
+        auto setup = std::make_shared<EmulatedSetup>(
+            o, plant.params, o.without_subject ? parseSubject("exo") : plant.subject, dt, seed);
+        b.attach_subject = [drives = &setup->drives](const SubjectSpec& s) {
+            drives->attachSubject(s);
+        };
+        b.true_posture = [drives = &setup->drives] {
+            return Vec2(drives->plant().simulator().position());
+        };
         exposeMaster(b, setup->master);
         b.injector = &setup->injector;
         b.interface_name = o.drives.log_interface;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/hardware/exo_hardware.h"
@@ -14,19 +15,33 @@
 #include "hal/can/can_counters.h"
 #include "hal/can/candump_log.h"
 #include "hal/epos2/drive_config.h"
+#include "hal/epos2/emulated_device.h"
 
 namespace exo::hal {
 
 struct HardwareBackendOptions {
     std::string name = "sim";
+    // can-emulated: the bench powers up with nobody strapped in (commissioning first); the
+    // plant's subject is attached later (HardwareBackend::attach_subject).
+    bool without_subject = false;
     DriveConfig drives;                   // CAN backends: nodes, units, supervision
+    EmulatedDevice device;                // can-emulated: the emulated bench's truth
     bool record_frames = false;           // CAN backends: fill `frames`
     std::size_t ring_capacity = 1 << 16;  // frames between two drains
 };
 
+class CanExo;
+
 struct HardwareBackend {
     std::shared_ptr<void> owner;  // keeps the bus, drives and hardware alive
     ExoHardware* hardware = nullptr;
+    CanExo* can = nullptr;  // the CAN backends: the master itself (commissioning, identities)
+    // can-emulated: straps a (simulated) patient in or takes them out, where the arm is: the
+    // bench is commissioned with nobody in it. Empty on the other backends.
+    std::function<void(const SubjectSpec&)> attach_subject;
+    // can-emulated: the emulated arm's true angles (rad), which the master must find by
+    // homing: for tests and diagnostics only. Empty on the other backends.
+    std::function<Vec2()> true_posture;
     FaultInjector* injector = nullptr;  // can-emulated only
     CanFrameRing* frames = nullptr;     // when recording
     std::string interface_name;         // for the candump log
@@ -44,7 +59,9 @@ struct HardwareBackend {
 // machine throws std::runtime_error naming the holder, before the bus is opened; sim and
 // can-emulated take none (simulated sessions may run side by side). Clocks: can:IFACE
 // measures its CAN timeouts on CLOCK_MONOTONIC; can-emulated on the emulated drives' time
-// (one period per SYNC).
+// (frames take their bit time, a SYNC no sooner than a period after the last). The
+// can-emulated arm starts where options.device says it was at power-on, not at
+// `start_position` (sim only): the session starts where the arm is.
 HardwareBackend makeHardwareBackend(const HardwareBackendOptions& options, const PlantChoice& plant,
                                     double dt, std::uint64_t seed, const Vec2& start_position);
 

@@ -46,7 +46,7 @@ nlohmann::json listEntry(const db::SessionRecord& r) {
             {"started_at", r.started_at},
             {"ended_at", optionalText(r.ended_at)},
             {"end_reason", optionalText(r.end_reason)},
-            // s of the exercise's own clock; null for a session stored before schema 10.
+            // s of the exercise's own clock; null for a session stored before schema 11.
             {"exercise_delivered_s",
              r.exercise ? nlohmann::json(r.exercise->delivered) : nlohmann::json()},
             {"exercise_planned_s",

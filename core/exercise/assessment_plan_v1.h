@@ -1,6 +1,6 @@
 #pragma once
 // The passive stretch assessment's segments as it ran before it stopped at the patient's
-// end-feel (sessions recorded before schema 11 stored none): each joint from the low end of its
+// end-feel (sessions recorded before schema 12 stored none): each joint from the low end of its
 // range to the high end and back, the other held mid-range, for the estimate of such a stored
 // assessment. Times on the exercise's clock.
 #include <array>

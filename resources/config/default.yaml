@@ -47,12 +47,17 @@ plant:
     # Relaxed shoulder of the subject (only when a subject wears the exoskeleton).
     passive: {stiffness: 10.8, damping: 0.76, rest_angle: 0.0}
     limits: {position_min: -0.5, position_max: 2.6, velocity_max: 2.0, acceleration_max: 10.0}
+    # The mechanical end stops: stiff springs (one-sided, with damping while in contact)
+    # 0.2 rad outside the range of motion; the device's limit switches sit 0.06 rad inside
+    # them (hal/epos2/emulated_device.h). stiffness 0: no stop.
+    stop: {position_min: -0.70, position_max: 2.80, stiffness: 3000.0, damping: 30.0}
   elbow:
     link: {mass: 1.0, com: 0.12, inertia_com: 0.006, length: 0.28}
     actuator: {torque_constant: 0.0302, gear_ratio: 100.0, efficiency: 0.72, current_limit: 12.0, rotor_inertia: 1.34e-5}
     friction: {viscous: 0.2, coulomb: 0.4, smoothing_velocity: 0.01}
     passive: {stiffness: 8.7, damping: 0.61, rest_angle: 0.0}
     limits: {position_min: 0.0, position_max: 2.4, velocity_max: 2.0, acceleration_max: 10.0}
+    stop: {position_min: -0.20, position_max: 2.60, stiffness: 3000.0, damping: 30.0}
   sensor:
     encoder_counts_per_motor_rev: 2000.0   # 500 lines, quadrature
     velocity_filter_cutoff_hz: 50.0
@@ -88,6 +93,20 @@ session:
   approach: on
   approach_speed: 0.2           # rad/s peak joint speed of the approach
   approach_min_time: 1.0        # s, the shortest approach
+  # The arm is held from the first cycle after enable, whatever the controller and its
+  # weights: the device's and the subject's model (Winter's tables) as a computed torque
+  # along the posture held (the measured one at enable, then the session's trajectory), with
+  # a PID for what the model gets wrong. From the approach on it is blended out, no faster
+  # than hold_release_time and only while the session tracks within hold_error_ok (rad);
+  # above it the hold takes the arm back. off: the controller alone from enable (a cold
+  # NN-ITSM then lets the forearm fall until it has learned).
+  hold: on
+  hold_kp: [80.0, 50.0]         # N m/rad
+  hold_kd: [10.0, 4.0]          # N m s/rad
+  hold_ki: [160.0, 100.0]       # N m/(rad s)
+  hold_integral_limit: 8.0      # N m
+  hold_release_time: 3.0        # s
+  hold_error_ok: 0.0087         # rad (0.5 degree)
   realtime_priority: 80         # SCHED_FIFO priority when permitted
   telemetry_capacity: 65536     # samples in the real-time -> consumers ring (65 s)
   event_capacity: 1024

@@ -10,7 +10,7 @@ EstimateOptions estimateOptionsFor(const ResolvedRun& run,
     EstimateOptions o;
     if (!run.isAssessment()) return o;
     const AssessmentProtocol plan = assessmentProtocol(run);
-    // None stored: an assessment recorded before schema 11, which ran all of its first plan.
+    // None stored: an assessment recorded before schema 12, which ran all of its first plan.
     o.segments = !segments.empty()
                      ? segments
                      : assessmentSegmentsV1(*run.assessment, run.range_of_motion,

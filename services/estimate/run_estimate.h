@@ -11,7 +11,7 @@
 namespace exo::services {
 
 // `segments`: the assessment's as it ran (SessionReport::segments, or as stored); none: an
-// assessment recorded before schema 11, which ran all of its plan (assessment_plan_v1.h).
+// assessment recorded before schema 12, which ran all of its plan (assessment_plan_v1.h).
 EstimateOptions estimateOptionsFor(const ResolvedRun& run,
                                    const std::vector<AssessmentSegment>& segments = {});
 ImpedanceEstimate estimateRun(const ResolvedRun& run, const MotionLog& log,

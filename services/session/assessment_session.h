@@ -30,6 +30,9 @@ class ObservedHardware final : public ExoHardware {
         inner_.enterSafeState(code, reason);
     }
     Vec2 torqueLimits() const noexcept override { return inner_.torqueLimits(); }
+    void engageBrake() noexcept override { inner_.engageBrake(); }
+    double enableTimeLimit() const noexcept override { return inner_.enableTimeLimit(); }
+    double brakeEngageDelay() const noexcept override { return inner_.brakeEngageDelay(); }
 
   private:
     ExoHardware& inner_;

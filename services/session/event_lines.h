@@ -20,7 +20,7 @@ struct EventLine {
     std::optional<EventTime> last_time;  // its clock (none: told by last_t)
     double longest_s = 0.0;              // the group's longest gap
     // Who asked for the smooth stop before this line, if one came (Therapist for a stop
-    // stored before schema 10).
+    // stored before schema 11).
     std::optional<db::StopCause> after_stop;
 };
 

@@ -32,7 +32,7 @@ std::string csvUnitsLine(const std::vector<std::string>& columns);
 //  learned_in_session} | null, log {samples, chunks, t_last, first_cycle, last_cycle}, metrics
 //  (summaryToJson keys), timing, events [{t, tau, code, message[, joint][, phase,
 //  phase_elapsed][, stopped_by]}], exercise_delivered_s, exercise_planned_s (null before
-//  schema 10), exercise_snapshot, config_snapshot}.
+//  schema 11), exercise_snapshot, config_snapshot}.
 // Throws std::invalid_argument for an unknown session.
 nlohmann::json sessionSummaryJson(db::Database& database, std::int64_t session_id);
 // A stored session's events as eventToJson writes them ({t, tau, code, message, ...}).

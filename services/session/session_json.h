@@ -18,7 +18,7 @@ nlohmann::json summaryToJson(const TrackingSummary& s, double delta, const Vec2&
 // {t, code, message[, joint]}: one event of a session.
 // {t, tau, code, message[, joint][, phase, phase_elapsed][, stopped_by]}: t the session time (what
 // joins the log), tau the exercise's clock (null when not known: an event stored before
-// schema 10), the phase and its elapsed s where tau stands still, who asked for a stop.
+// schema 11), the phase and its elapsed s where tau stands still, who asked for a stop.
 nlohmann::json eventToJson(const SessionEvent& e, const EventTime* time = nullptr);
 // {cycles, period_us, wakeup_latency_us, compute_us ({mean, p99, max}), overruns, ...}.
 // The control gaps of a paced session: stalls, the longest, a histogram.

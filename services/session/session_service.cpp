@@ -1,12 +1,18 @@
 #include "services/session/session_service.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <thread>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/runtime/session_runner.h"
+#include "db/commissioning_repository.h"
+#include "hal/can_exo.h"
+#include "services/device/commissioning.h"
+#include "services/device/station_name.h"
 #include "services/session/assessment_session.h"
 #include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
@@ -19,6 +25,7 @@ namespace {
 
 // Everything a session is made of, built (and checked) before anything moves.
 struct Assembly {
+    bool home = false;  // --home: commission the device first
     SessionParams params;
     hal::HardwareBackend backend;
     InjectionPlan plan;
@@ -40,6 +47,7 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
                   SessionListener* listener) {
     requirePacedForRealHardware(o.backend, o.realtime, o.command);
     Assembly a;
+    a.home = o.home;
     a.params = run.config_file.session;
     a.params.safety.range_of_motion = run.range_of_motion;
     a.params.realtime = o.realtime;
@@ -53,8 +61,11 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     }
     // Checked before the bus is opened.
     requireGapBelowDriveTimeout(a.params.safety, o.backend, sessionDriveConfig(run, o.drives_path));
-    a.backend =
-        makeSessionBackend(o.backend, run, run.seed, o.drives_path, !o.can_log_path.empty());
+    a.backend = o.station_backend
+                    ? *o.station_backend
+                    : makeSessionBackend(o.backend, run, run.seed, o.drives_path,
+                                         !o.can_log_path.empty(), o.power_on_posture, o.home);
+    if (a.backend.can != nullptr) a.backend.can->setExpectedSerials(o.expected_serials);
     a.plan = parseInjections(o.injections, a.backend.injector, o.realtime);
     a.trajectory = makeRunTrajectory(run);
     a.duration = run.duration;
@@ -72,6 +83,42 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     c.can_log_path = o.can_log_path;
     a.consumers = std::make_unique<SessionConsumers>(c, a.backend, listener);
     return a;
+}
+
+// --home: the device commissioned on the session's own drives, with no patient (the subject's
+// run, without the subject), before the session itself.
+CommissioningRecord commission(Assembly& a, const ResolvedRun& run, SessionControl& control) {
+    ResolvedRun device = run;
+    device.subject = parseSubject("exo");
+    device.plant.subject = device.subject;
+    CommissioningOptions options;
+    options.realtime = a.params.realtime;
+    CommissioningRecord record = commissionDevice(a.backend, device, options, control.mailbox());
+    if (!record.ok) throw std::runtime_error("--home: " + record.outcome);
+    // Now, at rest, the patient is strapped in (on the emulated bench: the run's subject).
+    if (a.backend.attach_subject) a.backend.attach_subject(run.plant.subject);
+    for (const std::string& w : record.warnings) spdlog::warn("commissioning: {}", w);
+    spdlog::info("commissioning: homed; the arm at rest ({:.3f}, {:.3f}) rad",
+                 record.rest_posture[0], record.rest_posture[1]);
+    return record;
+}
+
+// A real interface drives the drives of this station's last good commissioning record, and
+// no others: a session is refused on a station without one (db/commissioning_repository.h).
+SessionOptions withCommissionedDrives(db::Database& database, SessionOptions options) {
+    if (options.backend.rfind("can:", 0) != 0 || options.station_backend) return options;
+    const std::string station = stationName();
+    const auto last =
+        db::CommissioningRepository(database.connection()).latestGood(station, options.backend);
+    if (!last) {
+        throw std::runtime_error(fmt::format(
+            "this station ('{}') has no commissioning record for {}: commission the device "
+            "first, with no patient attached (exorehab-cli device home --backend {}, or the "
+            "Device page)",
+            station, options.backend, options.backend));
+    }
+    options.expected_serials = {last->shoulder_serial, last->elbow_serial};
+    return options;
 }
 
 void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers,
@@ -122,10 +169,13 @@ void runInline(SessionLoop& loop, Assembly& a, SessionControl& control, Telemetr
 SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& controller,
                         SessionControl& control, TelemetryRing& telemetry, EventRing& events,
                         const db::SessionRecorder* recorder) {
+    std::optional<CommissioningRecord> report_commissioning;
+    if (a.home) report_commissioning = commission(a, run, control);
     const bool inline_run = !a.params.realtime && recorder == nullptr;
     if (inline_run) a.params.wait_for_consumers = false;  // it is its own consumer
     SessionLoop loop(a.loopHardware(), controller, *a.trajectory, a.duration, a.params, telemetry,
                      events, control.mailbox(), a.backend.injector, a.plan);
+    loop.setHold(armHoldFor(run.plant, a.params.hold));
     SessionRunner runner(loop, a.params);
     const auto drain = [&] {
         if (recorder == nullptr) drainRings(telemetry, events, *a.consumers, control);
@@ -171,6 +221,7 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
     report.assessment = run.isAssessment();
     if (a.assessment.protocol != nullptr) report.segments = a.assessment.protocol->segments();
     report.planned = a.planned();
+    report.commissioning = std::move(report_commissioning);
     report.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.loop = loop.result();
@@ -244,7 +295,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
                                   const SessionOptions& options, SessionControl& control,
                                   SessionListener* listener) {
     const ResolvedRun& run = stored.run;
-    Assembly a = assemble(run, controller, options, listener);
+    Assembly a = assemble(run, controller, withCommissionedDrives(database, options), listener);
     TelemetryRing telemetry(a.params.telemetry_capacity);
     EventRing events(a.params.event_capacity);
 
@@ -315,6 +366,12 @@ nlohmann::json SessionReport::toJson(const ResolvedRun& run, const SessionOption
     j["exercise_delivered_s"] = exercise.delivered;
     j["exercise_planned_s"] = exercise.planned;
     j["approach"] = {{"used", loop.approach_time > 0.0}, {"duration_s", loop.approach_time}};
+    j["hold"] = {{"used", loop.hold_used},
+                 {"released_at_s", std::isnan(loop.hold_released_at)
+                                       ? nlohmann::json(nullptr)
+                                       : nlohmann::json(loop.hold_released_at)}};
+    j["enable_time_s"] = loop.enable_time;
+    j["commissioning"] = commissioning ? commissioning->toJson() : nlohmann::json(nullptr);
     j["end_reason"] = end_reason;
     j["events"] = events;
     j["timing"] = timingJson(*this);

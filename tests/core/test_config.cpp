@@ -52,6 +52,21 @@ TEST(RunConfig, PartialFileKeepsTheOtherDefaults) {
     EXPECT_DOUBLE_EQ(c.plant.friction[0].coulomb, PlantParams{}.friction[0].coulomb);
 }
 
+TEST(RunConfig, ReadsTheMechanicalStops) {
+    RunConfig c;
+    applyRunConfig(YAML::Load("plant: {elbow: {stop: {position_max: 2.7, stiffness: 1500}}}\n"),
+                   "stops.yaml", c);
+    EXPECT_DOUBLE_EQ(c.plant.stops[1].position_max, 2.7);
+    EXPECT_DOUBLE_EQ(c.plant.stops[1].stiffness, 1500.0);
+    EXPECT_DOUBLE_EQ(c.plant.stops[1].position_min, PlantParams{}.stops[1].position_min);
+    EXPECT_TRUE(c.plant.stops[0] == PlantParams{}.stops[0]);
+    EXPECT_NE(configError("plant: {shoulder: {stop: {position_min: 3.0}}}").find("plant.stops[0]"),
+              std::string::npos);
+    EXPECT_NE(configError("plant: {shoulder: {stop: {stiff: 3.0}}}").find("stiffness"),
+              std::string::npos);
+}
+
+// verifies: RC-39
 TEST(RunConfig, UnknownKeyNamesItTheLineAndTheKnownKeys) {
     const std::string e = configError("controller:\n  delta: 0.2\n  alpah: [1, 1]\n");
     EXPECT_NE(e.find("test.yaml:3"), std::string::npos) << e;
@@ -59,6 +74,7 @@ TEST(RunConfig, UnknownKeyNamesItTheLineAndTheKnownKeys) {
     EXPECT_NE(e.find("alpha"), std::string::npos) << e;
 }
 
+// verifies: RC-39
 TEST(RunConfig, WrongTypesAndInvalidValues) {
     EXPECT_NE(configError("controller: {delta: small}").find("must be a number (got 'small')"),
               std::string::npos);
@@ -96,6 +112,7 @@ exercise:
     EXPECT_DOUBLE_EQ(e.joints[1].phi, 1.0);
 }
 
+// verifies: RC-39
 TEST(ExerciseFile, MissingAndUnknownKeys) {
     EXPECT_NE(exerciseError("name: x").find("top-level 'exercise:'"), std::string::npos);
     EXPECT_NE(exerciseError("exercise: {name: x, shoulder: {A: 0, B: 0, omega: 0}, elbow: {A: 0, "

@@ -84,6 +84,7 @@ class MasterHeartbeat : public ::testing::Test {
     double start = 0.0;  // s, bus clock: the set-up's end (it listened for another master)
 };
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     for (int j = 0; j < kJoints; ++j) {
         canopen::SdoClient sdo(drives.masterBus(), config().joints[j].node_id);
@@ -93,6 +94,9 @@ TEST_F(MasterHeartbeat, ConfigureSetsEachDrivesConsumerAndItReadsBack) {
     EXPECT_EQ(epos2::consumerHeartbeatEntry(127, 50), 0x007F0032u);
 }
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (a
+// cycle is the test's 1 ms plus the TPDO wait)
+// verifies: RC-21
 TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty()) << "none before the session's first cycle";
     const double first = clock.now();
@@ -109,6 +113,10 @@ TEST_F(MasterHeartbeat, IsProducedEveryPeriodFromTheCycleOnceEnabled) {
     EXPECT_TRUE(heartbeatTimes().empty());
 }
 
+// master: frames take their bit time on the wire: times measured on the bus clock move by it (the
+// cycles are longer than 1 ms; the EMCYs arrive their bits after the timeout, not at the poll at
+// it)
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     DriveLog log;
     for (int j = 0; j < kJoints; ++j) drives.drive(j).setObserver(&log);
@@ -158,6 +166,7 @@ TEST_F(MasterHeartbeat, ASilentMasterFaultsTheDrivesAtTheTimeoutAndNotBefore) {
     EXPECT_EQ(emcy, 2);
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     clock.advance(0.100);  // the loop stalls, longer than the drives' 50 ms
@@ -181,6 +190,7 @@ TEST_F(MasterHeartbeat, AMasterBackFromAStallFindsTheDrivesFaultedWithTheReason)
 // this): its set-up ends within the dead master's timeout, and its loop's first cycle comes
 // after it. The drives watch the new master from its own first heartbeat, so the dead one's
 // silence does not fault them under the new session.
+// verifies: RC-21
 TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeartbeat) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     const double last = drives.drive(0).lastMasterHeartbeat();
@@ -201,6 +211,7 @@ TEST_F(MasterHeartbeat, ANewMasterJustAfterADeadOneIsWatchedFromItsOwnFirstHeart
     }
 }
 
+// verifies: RC-21
 TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(cycle()) << message();
     clock.advance(0.025);  // + the 10 ms since the last heartbeat: 35 ms < 50 ms
@@ -210,6 +221,8 @@ TEST_F(MasterHeartbeat, AStallShorterThanTheTimeoutIsNoFault) {
 
 // A drive heartbeat sent just before the drive handled NMT start still says
 // pre-operational: no fault within one producer period of the start, a fault after it.
+// master: the drives' heartbeats leave at their own times (timers on the bus clock): a pre-
+// operational one can come later than one producer period after NMT start
 TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
     VirtualCanEndpoint& stranger = drives.network().addEndpoint();
     const CanFrame pre_operational =
@@ -224,6 +237,7 @@ TEST_F(MasterHeartbeat, APreOperationalHeartbeatInFlightAtTheStartIsNoFault) {
 }
 
 // The supervised loop: a stall mid-session ends it aborted with the reason in words.
+// verifies: RC-21
 TEST(MasterHeartbeatSession, AStalledLoopEndsTheSessionAbortedWithTheReason) {
     ManualClock clock;
     const Exercise exercise = paperProtocol();
@@ -287,6 +301,7 @@ class ForgetfulDrive final : public CanResponder, public canopen::ObjectAccess {
     canopen::SdoServer server_;
 };
 
+// verifies: RC-21
 TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     ManualClock clock;
     VirtualCanNetwork net(clock);
@@ -294,7 +309,9 @@ TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     ForgetfulDrive drive(net);
     canopen::SdoClient sdo(master, 1);
     try {
-        epos2::configureDrive(sdo, {10, 127, 50});
+        epos2::DriveSetup setup;
+        setup.heartbeat = {10, 127, 50};
+        epos2::configureDrive(sdo, setup);
         FAIL() << "accepted a drive that does not watch the master";
     } catch (const canopen::SdoError& e) {
         const std::string what = e.what();
@@ -305,6 +322,7 @@ TEST(MasterHeartbeatSetup, ADriveThatDoesNotHoldTheConsumerIsRefused) {
     }
 }
 
+// verifies: RC-39
 TEST(MasterHeartbeatConfig, BadValuesNameTheKey) {
     DriveConfig c = config();
     c.master_node_id = 2;

@@ -20,6 +20,7 @@ add_executable(exorehab_services_tests
   test_one_clock.cpp
   test_derived_clock.cpp
   test_end_feel_assessment.cpp
+  test_commissioning.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate
   exorehab_report_data exorehab_impedance GTest::gtest_main

@@ -87,6 +87,9 @@ TEST(ImpedanceEstimate, RecordedMotionStaysInsideTheRangeAndBelowTheVelocityLimi
     EXPECT_EQ(a.report.status, db::SessionStatus::Completed);
 }
 
+// master: (and services) as BackendTracking.CanEmulatedMatchesSimWithinTenPercentRms: counts from
+// 0 at power-on (homing), motor currents with polarity, RPDO1 at the next SYNC, the brake's
+// outputs, the TPDO wait and the SYNC's time
 TEST(ImpedanceEstimate, SameOnTheCanEmulatorFromTheMeasuredCurrent) {
     const test::AssessmentRun a =
         test::runAssessment(test::issueSubject(), 5, 0.01, "can-emulated", shortProtocol());
@@ -125,6 +128,7 @@ TEST(ImpedanceEstimate, OrdinarySessionIsFittedWithOneSpeedBandSaid) {
     }
 }
 
+// verifies: RC-42
 TEST(ImpedanceEstimate, TooShortOrTooSlowSaysSoWithItsFiguresInsteadOfANumber) {
     const test::AssessmentRun short_run = ordinarySession(5.0);
     const services::EstimateOptions defaults;

@@ -2,7 +2,7 @@
 // The time of a session's event as every list shows it (the Session page's events, History,
 // the PDF's event table, the state bar's second line), from the one clock of
 // core/metrics/event_clock.h: the exercise's clock tau as mm:ss.t, or where tau stands still
-// the phase and its own elapsed time ("pause 00:05.2"); an event stored before schema 10 by
+// the phase and its own elapsed time ("pause 00:05.2"); an event stored before schema 11 by
 // its session time t.
 #include <optional>
 

@@ -19,7 +19,7 @@ class SessionText {
     // "38367 samples over 38.4 s": a stored log's extent, as History and the PDF both say it
     // (every sample, the approach and the return to rest included).
     static QString recorded(std::int64_t samples, double span_s);
-    // "00:21 of 00:40": the exercise delivered against planned; "—" before schema 10.
+    // "00:21 of 00:40": the exercise delivered against planned; "—" before schema 11.
     static QString exerciseTime(const std::optional<db::ExerciseTime>& exercise);
     // mm:ss, whole seconds cut (as the state bar's clock).
     static QString minutes(double seconds);

@@ -21,6 +21,14 @@ SessionParams pacedParams() {
     return p;
 }
 
+// The gap tests judge the gaps alone: a loaded test machine misses a fifth of its 1 ms
+// deadlines by itself (seen at a load of 8 on 2 cores), which is the rate test's subject.
+SessionParams gapParams() {
+    SessionParams p = pacedParams();
+    p.safety.max_missed_share = 0.95;
+    return p;
+}
+
 InjectionPlan stalls(std::initializer_list<std::pair<double, double>> at_and_ms) {
     InjectionPlan plan;
     for (const auto& [t, ms] : at_and_ms) {
@@ -38,8 +46,9 @@ long countEvents(const std::vector<SessionEvent>& events, EventCode code, double
     });
 }
 
+// verifies: RC-12
 TEST(SessionTiming, AFifteenMillisecondStallIsOneWarningAndTheSessionCompletes) {
-    test::SessionRig rig(pacedParams(), 1.0, stalls({{0.5, 15.0}}));
+    test::SessionRig rig(gapParams(), 1.0, stalls({{0.5, 15.0}}));
     rig.loop.prepare();
     rig.loop.run();
     const SessionResult r = rig.loop.result();
@@ -52,8 +61,9 @@ TEST(SessionTiming, AFifteenMillisecondStallIsOneWarningAndTheSessionCompletes) 
     EXPECT_GE(r.control_timing.longest_gap_s, 0.015);
 }
 
+// verifies: RC-12
 TEST(SessionTiming, AThirtyMillisecondGapEndsTheExerciseWithTheSmoothStop) {
-    const SessionParams p = pacedParams();
+    const SessionParams p = gapParams();
     test::SessionRig rig(p, 1.0, stalls({{0.5, 30.0}}));
     rig.loop.prepare();
     rig.loop.run();
@@ -76,8 +86,9 @@ TEST(SessionTiming, AThirtyMillisecondGapEndsTheExerciseWithTheSmoothStop) {
     EXPECT_EQ(rig.hw.safe_code, FaultCode::None);  // back at rest, not braked by a fault
 }
 
+// verifies: RC-12
 TEST(SessionTiming, ASecondLongGapDuringTheStopIsTheSafeState) {
-    test::SessionRig rig(pacedParams(), 1.0, stalls({{0.5, 30.0}, {1.0, 30.0}}));
+    test::SessionRig rig(gapParams(), 1.0, stalls({{0.5, 30.0}, {1.0, 30.0}}));
     rig.loop.prepare();
     rig.loop.run();
     const SessionResult r = rig.loop.result();
@@ -111,11 +122,15 @@ class LateExo final : public ExoHardware {
         inner.enterSafeState(code, reason);
     }
     Vec2 torqueLimits() const noexcept override { return inner.torqueLimits(); }
+    void engageBrake() noexcept override { inner.engageBrake(); }
+    double enableTimeLimit() const noexcept override { return inner.enableTimeLimit(); }
+    double brakeEngageDelay() const noexcept override { return inner.brakeEngageDelay(); }
 
     test::RecordingExo inner;
     long reads = 0;
 };
 
+// verifies: RC-12
 TEST(SessionTiming, RepeatedShortStallsLoseTheRateAndReachTheSafeState) {
     const SessionParams p = pacedParams();
     LateExo hw;

@@ -76,6 +76,7 @@ class AccountTests : public QObject {
     UiAppFixture fixture_;
 };
 
+// verifies: RC-36
 void AccountTests::firstStartAsksForTheAdministratorBeforeAnythingElse() {
     fixture_.setUp(UiAppFixture::Start::NoAccount);
     SignInFlow flow(fixture_.context());
@@ -120,6 +121,7 @@ void AccountTests::firstStartAsksForTheAdministratorBeforeAnythingElse() {
     QCOMPARE(fixture_.user().who(), QStringLiteral("Anna Martin (administrator)"));
 }
 
+// verifies: RC-35 RC-43
 void AccountTests::loginAnswersInPlainWordsAndLocksOut() {
     fixture_.setUp();
     fixture_.addTherapist("bnoel", "Bruno Noël");
@@ -153,6 +155,7 @@ void AccountTests::loginAnswersInPlainWordsAndLocksOut() {
     QVERIFY(dialog.isVisible());
 }
 
+// verifies: RC-36
 void AccountTests::therapistSeesAdministratorActionsDisabledWithTheReason() {
     fixture_.setUp();
     addSubjectWithElbowRange(fixture_.database(), "P-0042");
@@ -184,6 +187,7 @@ void AccountTests::therapistSeesAdministratorActionsDisabledWithTheReason() {
     QVERIFY(accounts->isEnabled());
 }
 
+// verifies: RC-37
 void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
     fixture_.setUp();
     fixture_.addTherapist("bnoel", "Bruno Noël");
@@ -223,8 +227,13 @@ void AccountTests::lockNeedsThePasswordAndAnotherTherapistMayLogInWhenIdle() {
     QVERIFY(!fixture_.user().signedIn());
     QVERIFY(lock->isVisible());
     QCOMPARE(lock->form()->userName(), QString());
+    // Nobody to unlock for: the button says what it does.
+    QCOMPARE(lock->form()->button()->text(), QStringLiteral("Log in"));
+    w.access()->lockScreen()->lock(QStringLiteral("Locked."), QStringLiteral("bnoel"));
+    QCOMPARE(lock->form()->button()->text(), QStringLiteral("Unlock"));
 }
 
+// verifies: RC-34
 void AccountTests::auditPageListsTheLoginAndTheChainVerifies() {
     fixture_.setUp();
     MainWindow& w = fixture_.window();

@@ -348,6 +348,7 @@ class AuditWordingTests : public QObject {
     }
 
     // Each refusal code of the account service in the dialogs' words, with its figures.
+    // verifies: RC-43
     void accountRefusalsInFrench() {
         using C = AccountProblemCode;
         QCOMPARE(AccountText::problem({C::PasswordTooShort, "anna", 6, 10}),
@@ -389,6 +390,7 @@ class AuditWordingTests : public QObject {
     }
 
     // The lock-out's answer says how long is left, in minutes, and until when.
+    // verifies: RC-35 RC-43
     void lockOutSaysTheMinutesLeft() {
         accounts::LoginResult r;
         r.outcome = accounts::LoginOutcome::LockedOut;

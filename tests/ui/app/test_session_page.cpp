@@ -233,6 +233,7 @@ void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
     QCOMPARE(learned, 1);
 }
 
+// verifies: RC-29
 void SessionPageTests::anAbortedSessionsWeightsAreUsedOnlyOnPurpose() {
     auto* weights = find<QCheckBox>("sessionWeightsCheck");
     auto* pick = find<QComboBox>("sessionWeightsPicker");
@@ -286,6 +287,7 @@ void SessionPageTests::anAbortedSessionsWeightsAreUsedOnlyOnPurpose() {
              qPrintable(find<QLabel>("sessionWarmStartLabel")->text()));
 }
 
+// verifies: RC-9 RC-8
 void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
     startSession();
     if (QTest::currentTestFailed()) return;
@@ -320,6 +322,7 @@ void SessionPageTests::escapeKeyAbortsWithZeroTorqueFromTheNextCycle() {
 
 // Two held control loops in a row (80 ms each: warnings under the tolerant config) are one
 // line of the event list with the count and the longest, not one line each.
+// verifies: RC-43
 void SessionPageTests::repeatedStallWarningsAreOneLine() {
     page_->setInjections({"stall:80@1", "stall:80@1.5"});
     startSession();
@@ -346,6 +349,7 @@ void SessionPageTests::repeatedStallWarningsAreOneLine() {
 // A session with a pause and its resume, two stall warnings and an emergency stop: the event
 // list and History's end reason read as a therapist speaks, in English and in French (from
 // the stored codes); an older row, with its end as text only, is shown as stored.
+// verifies: RC-43
 void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench() {
     page_->setInjections({"stall:80@1", "stall:80@1.5"});
     startSession();
@@ -428,6 +432,7 @@ void SessionPageTests::eventsAndEndReasonsInTheTherapistsWordsInEnglishAndFrench
              QStringLiteral("overruns at t = 7.091 s: 14 consecutive cycle overruns"));
 }
 
+// verifies: RC-11
 void SessionPageTests::closingDuringASessionStopsItSmoothlyThenCloses() {
     startSession();
     if (QTest::currentTestFailed()) return;

@@ -51,6 +51,7 @@ class ReportTests : public QObject {
         if (!havePoppler()) QSKIP("poppler-utils (pdftotext, pdftoppm) are not installed");
     }
 
+    // verifies: RC-41
     void sessionReportHoldsTheSessionAndDrawsEachPlot() {
         ReportFixture f;
         f.addSubject("P-0042");
@@ -279,6 +280,7 @@ class ReportTests : public QObject {
         }
     }
 
+    // verifies: RC-41
     void unwritablePathLeavesNoFile() {
         ReportFixture f;
         f.addSubject("P-0001");
@@ -299,6 +301,7 @@ class ReportTests : public QObject {
         }
     }
 
+    // verifies: RC-41
     void unfinishedSessionsAreMarked() {
         ReportFixture f;
         f.addSubject("P-0003");
