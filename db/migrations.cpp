@@ -8,6 +8,8 @@
 #include "db/impedance_reason_schema.h"
 #include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
+#include "db/migration_end_feel.h"
+#include "db/migration_records.h"
 #include "db/station_check_repository.h"
 #include "db/transaction.h"
 
@@ -187,7 +189,10 @@ const Migration kMigrations[] = {
      addNotFittedReasonCode},  // db/impedance_reason_schema.cpp
     {10, "the stations' device commissioning records",
      addCommissioning},  // db/commissioning_repository.cpp
-    // 13, not 11: issue 27's; 11 and 12 are another branch's, landing in parallel.
+    {11, "the status 'stopped', the exercise time delivered and planned, each event's clock",
+     addStoppedStatusAndEventClock},  // db/migration_records.cpp
+    {12, "the assessment's segments as run and each joint's range at its end-feel torque",
+     addEndFeelRangeAndSegments},  // db/migration_end_feel.cpp
     {13, "the stations' checks before their sessions",
      addStationChecks},  // db/station_check_repository.cpp
 };

@@ -12,6 +12,9 @@ std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
     out << YAML::Key << "backend" << YAML::Value << o.backend;
     out << YAML::Key << "realtime" << YAML::Value << o.realtime;
     out << YAML::Key << "period" << YAML::Value << run.config.period;
+    // With the period, what the exercise's clock of the stored log is derived from
+    // (core/metrics/exercise_clock_replay.h).
+    out << YAML::Key << "pause_ramp_time" << YAML::Value << run.config_file.session.pause_ramp_time;
     out << YAML::Key << "duration" << YAML::Value << run.duration;
     out << YAML::Key << "seed" << YAML::Value << run.seed;
     out << YAML::Key << "velocity_noise" << YAML::Value
@@ -32,7 +35,9 @@ std::string configSnapshot(const ResolvedRun& run, const SessionOptions& o) {
             << "slow_velocity" << YAML::Value << a.slow_velocity << YAML::Key << "fast_velocity"
             << YAML::Value << a.fast_velocity << YAML::Key << "hold_s" << YAML::Value << a.hold_s
             << YAML::Key << "repeats" << YAML::Value << a.repeats << YAML::Key << "margin"
-            << YAML::Value << a.margin << YAML::EndMap;
+            << YAML::Value << a.margin << YAML::Key << "end_feel_torque" << YAML::Value
+            << YAML::Flow << YAML::BeginSeq << a.end_feel_torque[0] << a.end_feel_torque[1]
+            << YAML::EndSeq << YAML::EndMap;
     }
     // The text the run was configured from, as read (not read again here).
     out << YAML::Key << "config_file" << YAML::Value << file.path;

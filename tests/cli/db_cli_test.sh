@@ -212,7 +212,7 @@ db_removed_mid_session)
     rescue=$(ls $db.rescue-*.sqlite) || fail "no rescue file beside the database: $(ls)"
     [ "$(stat -c %a "$rescue")" = 600 ] || fail "rescue file mode $(stat -c %a "$rescue")"
     run db import-rescue "$rescue"
-    grep -q "imported into .* as session 1: aborted" out.txt || fail "import: $(cat out.txt)"
+    grep -q "imported into .* as session 1: ended_early" out.txt || fail "import: $(cat out.txt)"
     grep -q "subject S2 created" out.txt || fail "subject not created: $(cat out.txt)"
     grep -q "learned weights stored as version 1" out.txt || fail "weights: $(cat out.txt)"
     run session show --id 1 --json

@@ -177,17 +177,11 @@ TEST(Migrations, EndCauseKeepsOlderSessionsAsTextAndStoresNewOnesAsCodes) {
     EXPECT_EQ(r.end_reason, end.end_reason);  // the English text stays for the CLI
 }
 
-// Version 7 (issue 20) and 8 (issue 21) are written on separate branches: until both are
-// merged one of them is missing, so the numbers only have to rise from 1.
-// In order, never twice; a gap is a number another branch holds until it lands (11 and 12:
-// issue 27's station checks are 13).
+// One number each, in order, from 1 with no gap: every branch's migrations have landed, and a
+// gap would be a schema version some database may hold with other tables.
 TEST(Migrations, MigrationsAreNumberedInOrder) {
-    int previous = 0;
-    for (const Migration& m : migrations()) {
-        EXPECT_GT(m.version, previous);
-        EXPECT_LE(m.version, previous + 3) << "a gap of more than the two numbers held";
-        previous = m.version;
-    }
+    int expected = 1;
+    for (const Migration& m : migrations()) EXPECT_EQ(m.version, expected++) << m.description;
     EXPECT_EQ(migrations().front().version, 1);
 }
 

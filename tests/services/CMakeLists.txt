@@ -16,6 +16,10 @@ add_executable(exorehab_services_tests
   test_session_impedance.cpp
   test_impedance_estimate.cpp
   test_assessment_run.cpp
+  test_session_stops.cpp
+  test_one_clock.cpp
+  test_derived_clock.cpp
+  test_end_feel_assessment.cpp
   test_commissioning.cpp
   test_station_check.cpp
 )
