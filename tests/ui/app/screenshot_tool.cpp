@@ -27,6 +27,7 @@
 #include "db/session_repository.h"
 #include "db/weights_repository.h"
 #include "impedance_history.h"
+#include "screenshot_sessions.h"
 #include "services/device/station_name.h"
 #include "services/records/session_records.h"
 #include "services/records/subject_records.h"
