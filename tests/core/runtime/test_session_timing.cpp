@@ -54,8 +54,13 @@ TEST(SessionTiming, AFifteenMillisecondStallIsOneWarningAndTheSessionCompletes) 
     const SessionResult r = rig.loop.result();
     const auto events = rig.drainEvents();
     EXPECT_EQ(r.final_state, SessionState::Completed) << r.abort_event.message.data();
-    // The held one; the machine may add shorter stalls of its own.
-    EXPECT_EQ(countEvents(events, EventCode::ControlStall, 0.015), 1);
+    // The held one is one warning; a loaded machine may add stalls of its own elsewhere
+    // (seen: a second one over 15 ms with the whole suite running at -j2).
+    const long held = std::count_if(events.begin(), events.end(), [](const SessionEvent& e) {
+        return e.code == EventCode::ControlStall && e.values[0] >= 0.015 &&
+               std::abs(e.t - 0.5) < 0.1;
+    });
+    EXPECT_EQ(held, 1);
     EXPECT_EQ(countEvents(events, EventCode::ControlGap), 0);
     EXPECT_GE(r.control_timing.stalls, 1u);
     EXPECT_GE(r.control_timing.longest_gap_s, 0.015);
