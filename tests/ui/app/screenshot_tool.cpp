@@ -8,12 +8,14 @@
 // asserts nothing.
 #include <cstdio>
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QGuiApplication>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScreen>
 #include <QSignalSpy>
@@ -33,6 +35,7 @@
 #include "services/records/subject_records.h"
 #include "services/station/station_check.h"
 #include "services/station/station_check_record.h"
+#include "ui/app/about_box.h"
 #include "ui/app/account_requests.h"
 #include "ui/app/accounts_dialog.h"
 #include "ui/app/exercises_page.h"
@@ -243,6 +246,23 @@ int main(int argc, char** argv) {
         f.settle();  // a page reads through the database worker when shown
         save(&w, out + "/" + lang + "-" + names[i] + ".png");
     }
+    // Help > About, and Quit (Ctrl+Q) while a session runs: the question before anything stops.
+    ui::showAboutBox(&w);
+    if (auto* about = w.findChild<QMessageBox*>("aboutBox")) {
+        f.settle();
+        save(about, out + "/" + lang + "-about.png");
+        about->close();
+    }
+    w.setCloseGuard([] { return true; }, [](std::function<void()>) {});
+    w.findChild<QAction*>("quitAction")->trigger();
+    if (QMessageBox* question = w.closeQuestion()) {
+        f.settle();
+        save(question, out + "/" + lang + "-quit-during-session.png");
+        question->findChild<QPushButton*>("keepRunningButton")->click();
+    }
+    f.settle();
+    w.setCloseGuard([&w] { return w.sessionPage()->sessionRunning(); },
+                    [&w](std::function<void()> stopped) { w.sessionPage()->stopThen(stopped); });
     // The subject form with a height of 3.5 m.
     w.pages()->setCurrentIndex(0);
     w.subjectsPage()->addSubject();
