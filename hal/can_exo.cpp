@@ -107,16 +107,22 @@ void CanExo::requireReady(int joint, canopen::SdoClient& sdo) {
         throw std::runtime_error(fmt::format(
             "serial number 0x{:08X} is not the commissioned drive's (0x{:08X}): this station's "
             "commissioning record is for other drives. Commission this device (exorehab-cli "
-            "device home, or the Device page, with no patient attached) before a session",
+            "device home, with no patient attached) before a session",
             identity_[joint].serial_number, expected));
     }
     const auto sw = static_cast<std::uint16_t>(sdo.readUnsigned(epos2::kStatusword, 0, 2));
     if (purpose_ == CanPurpose::Session && (sw & epos2::kStatusReferenced) == 0) {
+        // An interface's name ("can0") says how to home it; the emulated bench's drives power
+        // up with each session's backend, so they are homed in the same run (--home).
+        const bool interface = bus_name_.find(' ') == std::string::npos;
         throw std::runtime_error(fmt::format(
             "the {} has not been homed since the drive's power-on (statusword 0x{:04X}: position "
             "not referenced), so its angle is not known. Home the device first, with no patient "
-            "attached: exorehab-cli device home --backend {} (or the Device page)",
-            kJointNames[joint], sw, bus_name_));
+            "attached: exorehab-cli device home --backend {}",
+            kJointNames[joint], sw,
+            interface ? "can:" + bus_name_
+                      : std::string("can:IFACE (an emulated bench powers up with each session: "
+                                    "add --home to the session's command)")));
     }
     referenced_[joint] = (sw & epos2::kStatusReferenced) != 0;
 }

@@ -50,6 +50,9 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
             options.command = "exorehab";
             options.backend = backend;
             options.realtime = true;  // sessions from the GUI always run paced
+            // The emulated bench powers up with each session's backend, its encoders at 0:
+            // it is commissioned first, empty, then the patient strapped in (as --home).
+            options.home = backend == "can-emulated";
             options.injections = injections;
             options.user = user;
             outcome->report =
