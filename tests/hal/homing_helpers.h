@@ -31,28 +31,35 @@ bool cycleUntil(CanExo& exo, Done done, int max_cycles = 3000) {
     return false;
 }
 
-// Homes each joint with its configured method; leaves `exo` Configured for a session.
-inline void homeDrives(CanExo& exo) {
+// Homes each joint with its configured method, cycling with `cycle_until` (a loop's own
+// cycleUntil: this file's, or PacedLoop's); leaves `exo` Configured for a session.
+template <typename CycleUntil>
+void homeDrivesWith(CanExo& exo, CycleUntil cycle_until) {
     exo.setPurpose(CanPurpose::Commissioning);
     for (int j = 0; j < kJoints; ++j) {
         exo.configure();
         exo.prepareHoming(j);
         exo.activate();
-        ASSERT_TRUE(cycleUntil(
-            exo,
+        ASSERT_TRUE(cycle_until(
             [&](const HardwareReading&) {
                 return exo.homing().stage == CanExo::HomingProgress::Stage::Attained;
             },
             120000))
             << "homing the " << kJointNames[j] << ": " << exo.fault().message.data();
         exo.engageBrake();
-        ASSERT_TRUE(cycleUntil(
-            exo, [](const HardwareReading& r) { return r.brake == BrakeState::Engaged; }));
+        ASSERT_TRUE(cycle_until(
+            [](const HardwareReading& r) { return r.brake == BrakeState::Engaged; }, 3000));
         exo.enterSafeState(FaultCode::None, "homed");
         exo.finishHoming();
     }
     exo.setPurpose(CanPurpose::Session);
     exo.configure();
+}
+
+// Homes each joint with its configured method, unpaced; leaves `exo` Configured for a session.
+inline void homeDrives(CanExo& exo) {
+    homeDrivesWith(exo,
+                   [&exo](auto done, int max_cycles) { return cycleUntil(exo, done, max_cycles); });
 }
 
 // activate(), then the cycle until the brakes are released.

@@ -7,6 +7,7 @@
 
 #include "hal/can_exo.h"
 #include "hal/clock/manual_clock.h"
+#include "homing_helpers.h"
 
 namespace exo::hal::test {
 
@@ -38,26 +39,9 @@ class PacedLoop {
     // homing_helpers.h's homeDrives() on this loop: each joint homed with its configured method
     // (homedInPlaceConfig(): where it is); `exo` left Configured for a session.
     void homeDrives(CanExo& exo) {
-        exo.setPurpose(CanPurpose::Commissioning);
-        for (int j = 0; j < kJoints; ++j) {
-            exo.configure();
-            exo.prepareHoming(j);
-            exo.activate();
-            ASSERT_TRUE(cycleUntil(
-                exo,
-                [&](const HardwareReading&) {
-                    return exo.homing().stage == CanExo::HomingProgress::Stage::Attained;
-                },
-                120000))
-                << "homing the " << kJointNames[j] << ": " << exo.fault().message.data();
-            exo.engageBrake();
-            ASSERT_TRUE(cycleUntil(
-                exo, [](const HardwareReading& r) { return r.brake == BrakeState::Engaged; }));
-            exo.enterSafeState(FaultCode::None, "homed");
-            exo.finishHoming();
-        }
-        exo.setPurpose(CanPurpose::Session);
-        exo.configure();
+        homeDrivesWith(exo, [this, &exo](auto done, int max_cycles) {
+            return cycleUntil(exo, done, max_cycles);
+        });
     }
 
   private:
