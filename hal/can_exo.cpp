@@ -112,17 +112,18 @@ void CanExo::requireReady(int joint, canopen::SdoClient& sdo) {
     }
     const auto sw = static_cast<std::uint16_t>(sdo.readUnsigned(epos2::kStatusword, 0, 2));
     if (purpose_ == CanPurpose::Session && (sw & epos2::kStatusReferenced) == 0) {
-        // An interface's name ("can0") says how to home it; the emulated bench's drives power
-        // up with each session's backend, so they are homed in the same run (--home).
+        // An interface's name ("can0") says how to home it; the command line's emulated bench
+        // powers up with each command, so it is homed in the same run (--home).
         const bool interface = bus_name_.find(' ') == std::string::npos;
         throw std::runtime_error(fmt::format(
             "the {} has not been homed since the drive's power-on (statusword 0x{:04X}: position "
             "not referenced), so its angle is not known. Home the device first, with no patient "
-            "attached: exorehab-cli device home --backend {}",
+            "attached: on the Device page, or exorehab-cli device home --backend {}",
             kJointNames[joint], sw,
             interface ? "can:" + bus_name_
-                      : std::string("can:IFACE (an emulated bench powers up with each session: "
-                                    "add --home to the session's command)")));
+                      : std::string("can:IFACE (on the command line an emulated bench powers "
+                                    "up with each command: add --home to the session's "
+                                    "command)")));
     }
     referenced_[joint] = (sw & epos2::kStatusReferenced) != 0;
 }

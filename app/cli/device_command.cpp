@@ -21,6 +21,7 @@
 #include "hal/can_exo.h"
 #include "services/accounts/permission_denied.h"
 #include "services/device/commissioning.h"
+#include "services/device/device_homing.h"
 #include "services/device/station_name.h"
 #include "services/records/device_records.h"
 #include "services/session/session_backend.h"
@@ -38,20 +39,6 @@ struct DeviceOptions {
     bool no_patient = false;
     std::vector<double> power_on_posture;
 };
-
-services::ResolvedRun deviceRun() {
-    services::RunRequest request;
-    request.subject = "exo";  // nobody in the device
-    return services::resolveRun(request);
-}
-
-void requireCanBackend(const std::string& backend) {
-    if (backend == "can-emulated" || (backend.rfind("can:", 0) == 0 && backend.size() > 4)) return;
-    throw std::invalid_argument(fmt::format(
-        "--backend {}: the device's drives are on CAN: --backend can:IFACE (e.g. can:can0), or "
-        "can-emulated for the emulated bench",
-        backend));
-}
 
 // Homing moves each joint to its end and the arm to rest: nobody may be in the device.
 std::string confirmNoPatient(const DeviceOptions& o) {
@@ -106,27 +93,19 @@ void printRecord(const services::CommissioningRecord& r) {
 
 void runHome(const DeviceOptions& o) {
     setUpLogging(false);
-    requireCanBackend(o.backend);
+    services::requireDriveBackend(o.backend);
     OpenedDatabase opened = openDatabaseAs(o.db);
     const std::string station = services::stationName();
     records::requireCommissioning(opened.database.connection(), opened.actor, station, o.backend);
     const std::string confirmation = confirmNoPatient(o);
-    const services::ResolvedRun run = deviceRun();
-    std::optional<Vec2> posture;
-    if (!o.power_on_posture.empty()) {
-        if (o.backend != "can-emulated") {
-            throw std::invalid_argument("--power-on-posture: for the emulated bench only");
-        }
-        posture = Vec2(o.power_on_posture[0], o.power_on_posture[1]);
-    }
-    hal::HardwareBackend backend =
-        services::makeSessionBackend(o.backend, run, run.seed, o.drives_path, false, posture, true);
-    services::CommissioningOptions options;
-    options.joint = jointOf(o.joint);
-    options.realtime = o.backend != "can-emulated";  // a real bench is only driven paced
+    services::HomingRequest request;
+    request.backend = o.backend;
+    request.drives_path = o.drives_path;
+    request.joint = jointOf(o.joint);
+    if (!o.power_on_posture.empty())
+        request.power_on_posture = Vec2(o.power_on_posture[0], o.power_on_posture[1]);
     CommandMailbox commands;
-    const services::CommissioningRecord record =
-        services::commissionDevice(backend, run, options, commands);
+    const services::CommissioningRecord record = services::homeDevice(request, commands);
     printRecord(record);
     const std::int64_t id = records::recordCommissioning(opened.database.connection(), opened.actor,
                                                          station, o.backend, record, confirmation);
@@ -142,8 +121,8 @@ void runShow(const DeviceOptions& o) {
     nlohmann::json out;
     out["station"] = station;
     if (!o.backend.empty()) {
-        requireCanBackend(o.backend);
-        const services::ResolvedRun run = deviceRun();
+        services::requireDriveBackend(o.backend);
+        const services::ResolvedRun run = services::deviceRun();
         hal::HardwareBackend backend =
             services::makeSessionBackend(o.backend, run, run.seed, o.drives_path);
         backend.can->setPurpose(hal::CanPurpose::Commissioning);

@@ -656,6 +656,20 @@ controls:
     where: [hal/can_exo_cycle.cpp]
     status: implemented
 
+  - id: RC-63
+    title: Homing only with nobody in the device
+    kind: protective measure
+    description: >-
+      Homing drives each joint to its limit switch, near its mechanical stop, and the arm to
+      its rest posture: it starts only after the user has confirmed that no patient is in the
+      device (the command line's --no-patient or its question, the Device page's dialog, whose
+      default is Cancel), never while a session runs, and the commissioning record keeps how
+      it was confirmed. A stop during the homing ends it at once.
+    hazards: [HAZ-1, HAZ-10]
+    requirements: [REQ-20]
+    where: [app/cli/device_command.cpp, ui/app/device_homing_panel.cpp, services/device/device_homing.cpp]
+    status: implemented
+
   - id: RC-50
     title: Stops reach the drives at once
     kind: protective measure

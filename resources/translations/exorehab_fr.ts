@@ -986,9 +986,108 @@
     </message>
 </context>
 <context>
+    <name>exo::ui::DeviceHomingPanel</name>
+    <message>
+        <location filename="../../ui/app/device_homing_panel.cpp" line="+23"/>
+        <source>Homed: the arm is at its rest posture, sessions may start.</source>
+        <translation>Référencé : le bras est en position de repos, les séances peuvent commencer.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>NOT homed: %1. Nothing else moves: sessions on these drives are refused until a homing succeeds.</source>
+        <translation>NON référencé : %1. Rien d&apos;autre ne bouge : les séances sur ces variateurs sont refusées jusqu&apos;à un référencement réussi.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>After each power-on of the drives, with no patient attached: each joint moves to its limit switch to find its zero, then the arm to its rest posture. The emulated bench powers up when ExoRehab starts.</source>
+        <translation>Après chaque mise sous tension des variateurs, sans patient installé : chaque articulation va jusqu&apos;à son fin de course pour trouver son zéro, puis le bras va en position de repos. Le banc émulé est mis sous tension au démarrage d&apos;ExoRehab.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Emulated CAN bench</source>
+        <translation>Banc CAN émulé</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CAN interface can0</source>
+        <translation>Interface CAN can0</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Home the device…</source>
+        <translation>Référencer l&apos;appareil…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the homing</source>
+        <translation>Arrêter le référencement</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Home:</source>
+        <translation>Référencer :</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Checking that you may home this device…</source>
+        <translation>Vérification de vos droits pour référencer cet appareil…</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Not homed: %1</source>
+        <translation>Non référencé : %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Is the device empty?</source>
+        <translation>L&apos;appareil est-il vide ?</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Homing moves each joint to its limit switch, then the arm to its rest posture.
+
+Is the device empty, with no patient attached?</source>
+        <translation>Le référencement amène chaque articulation à son fin de course, puis le bras en position de repos.
+
+L&apos;appareil est-il vide, sans patient installé ?</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The device is empty: home it</source>
+        <translation>L&apos;appareil est vide : référencer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Not homed: not confirmed, nothing moved.</source>
+        <translation>Non référencé : non confirmé, rien n&apos;a bougé.</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Homing: each joint to its limit switch, then the arm to rest. Keep clear of the device…</source>
+        <translation>Référencement : chaque articulation jusqu&apos;à son fin de course, puis le bras au repos. Tenez-vous à l&apos;écart de l&apos;appareil…</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The homing could not start: %1</source>
+        <translation>Le référencement n&apos;a pas pu démarrer : %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1
+The record could not be kept: %2</source>
+        <translation>%1
+L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::DevicePage</name>
     <message>
-        <location filename="../../ui/app/device_page.cpp" line="+27"/>
+        <location filename="../../ui/app/device_page.cpp" line="+28"/>
         <source>unknown</source>
         <translation>inconnu</translation>
     </message>
@@ -1033,12 +1132,17 @@
         <translation>Mise en service</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>The device is commissioned with no patient attached, after each power-on of the drives: exorehab-cli device home --backend can:can0 (see the README, &quot;Commissioning a device&quot;).</source>
-        <translation>L&apos;appareil est mis en service sans patient installé, après chaque mise sous tension des variateurs : exorehab-cli device home --backend can:can0 (voir le README, « Commissioning a device »).</translation>
+        <location line="+5"/>
+        <source>A session is running: home the device once it has ended, with the patient out.</source>
+        <translation>Une séance est en cours : référencez l&apos;appareil après sa fin, le patient désinstallé.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+3"/>
+        <source>The station check is running: home the device once it is done.</source>
+        <translation>La vérification du poste est en cours : référencez l&apos;appareil une fois terminée.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Station check</source>
         <translation>Vérification du poste</translation>
     </message>
@@ -1073,7 +1177,12 @@
         <translation>Vérifier avec :</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+36"/>
+        <source>The device is being homed (Device page): a session may start once it is done, with the patient attached at rest.</source>
+        <translation>L&apos;appareil est en cours de référencement (page Appareil) : une séance pourra commencer ensuite, le patient installé au repos.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>The station check is running (Device page, about %1 s): a session may start once it is done.</source>
         <translation>La vérification du poste est en cours (page Appareil, environ %1 s) : une séance pourra démarrer ensuite.</translation>
     </message>
@@ -1095,7 +1204,7 @@
     <message>
         <location line="+2"/>
         <source>Result: homed, both drives ready</source>
-        <translation>Résultat : origine prise, les deux variateurs prêts</translation>
+        <translation>Résultat : référencé, les deux variateurs prêts</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1168,12 +1277,17 @@
         <translation>Pour obtenir l&apos;ordonnancement temps réel, %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
+        <source>The device is being homed: check the station once it is done.</source>
+        <translation>L&apos;appareil est en cours de référencement : vérifiez le poste une fois terminé.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>A session is running: check the station once it has ended.</source>
         <translation>Une séance est en cours : vérifiez le poste une fois qu&apos;elle sera finie.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Checking the station (about %1 s): no session starts meanwhile…</source>
         <translation>Vérification du poste (environ %1 s) : aucune séance ne démarre d&apos;ici là…</translation>
     </message>
@@ -3515,7 +3629,12 @@ peak |u|</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+29"/>
+        <source>The emulated CAN bench has not been homed since ExoRehab started: home it on the Device page, with no patient attached, then start the session.</source>
+        <translation>Le banc CAN émulé n&apos;a pas été référencé depuis le démarrage d&apos;ExoRehab : référencez-le sur la page Appareil, sans patient installé, puis démarrez la séance.</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
@@ -3530,7 +3649,7 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+75"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>

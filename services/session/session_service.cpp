@@ -26,6 +26,7 @@ namespace {
 // Everything a session is made of, built (and checked) before anything moves.
 struct Assembly {
     bool home = false;  // --home: commission the device first
+    bool held = false;  // the caller's backend (SessionOptions::station_backend)
     SessionParams params;
     hal::HardwareBackend backend;
     InjectionPlan plan;
@@ -48,6 +49,7 @@ Assembly assemble(const ResolvedRun& run, const Controller& controller, const Se
     requirePacedForRealHardware(o.backend, o.realtime, o.command);
     Assembly a;
     a.home = o.home;
+    a.held = o.station_backend != nullptr;
     a.params = run.config_file.session;
     a.params.safety.range_of_motion = run.range_of_motion;
     a.params.realtime = o.realtime;
@@ -173,7 +175,12 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
                         SessionControl& control, TelemetryRing& telemetry, EventRing& events,
                         const db::SessionRecorder* recorder) {
     std::optional<CommissioningRecord> report_commissioning;
-    if (a.home) report_commissioning = commission(a, run, control);
+    if (a.home) {
+        report_commissioning = commission(a, run, control);
+    } else if (a.held && a.backend.attach_subject) {
+        // The caller's bench, homed before: the run's subject is strapped in now.
+        a.backend.attach_subject(run.plant.subject);
+    }
     const bool inline_run = !a.params.realtime && recorder == nullptr;
     if (inline_run) a.params.wait_for_consumers = false;  // it is its own consumer
     SessionLoop loop(a.loopHardware(), controller, *a.trajectory, a.duration, a.params, telemetry,

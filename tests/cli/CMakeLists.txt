@@ -25,7 +25,8 @@ endforeach()
 # `run` and `timing-baseline` (the session runtime).
 foreach(case IN ITEMS run_completes run_estop run_nan run_bad_injection timing_baseline
     run_rom_options run_ramp_in run_stall run_stall_refusals run_approach
-    station_check_json station_check_stall station_check_bad_input station_check_can_emulated)
+    station_check_json station_check_stall station_check_bad_input station_check_can_emulated
+    device_home_emulated)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh ${case} $<TARGET_FILE:exorehab-cli>
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})

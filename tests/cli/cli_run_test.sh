@@ -109,6 +109,27 @@ station_check_can_emulated)
         check.json >/dev/null || fail "can part: $(head -c 1200 check.json)"
     has "shoulder drive (node" out.txt
     ;;
+# `device home`: nothing moves until nobody in the device is confirmed; then the emulated
+# bench is homed and its record kept with how that was confirmed.
+# verifies: RC-63
+device_home_emulated)
+    "$cli" device home --backend can-emulated --db dev.sqlite </dev/null >out.txt 2>err.txt &&
+        fail "homed without the confirmation"
+    has "no patient may be in the device. Confirm it with --no-patient" err.txt
+    "$cli" device show --db dev.sqlite >show.txt 2>err.txt || fail "show failed: $(cat err.txt)"
+    has "no commissioning record for station" show.txt
+    "$cli" device home --backend can-emulated --no-patient --db dev.sqlite --json home.json \
+        >out.txt 2>err.txt || fail "homing failed: $(cat err.txt)"
+    has "homed: sessions may start" out.txt
+    jq -e '(.ok == true) and ([.drives[].homed] == [true, true])' home.json >/dev/null ||
+        fail "record: $(head -c 800 home.json)"
+    "$cli" device show --db dev.sqlite >show.txt 2>err.txt || fail "show failed: $(cat err.txt)"
+    has "homed; serials 0x" show.txt
+    has "no patient: --no-patient" show.txt
+    "$cli" device home --backend sim --no-patient --db dev.sqlite >out.txt 2>err.txt &&
+        fail "homed the simulator"
+    has "the device's drives are on CAN" err.txt
+    ;;
 # verifies: RC-24
 run_rom_options)
     "$cli" simulate --subject s2 --duration 2 --rom-elbow 0.46 1.2 --json sim.json >out.txt \

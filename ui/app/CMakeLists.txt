@@ -65,6 +65,7 @@ add_library(exorehab_ui STATIC
   window_access.cpp
   device_page.cpp
   device_tasks.cpp
+  device_homing_panel.cpp
   background_task.h
   realtime_notice.cpp
   station_check_text.cpp

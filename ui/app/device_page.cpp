@@ -16,6 +16,7 @@
 #include "ui/app/background_task.h"
 #include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
+#include "ui/app/device_homing_panel.h"
 #include "ui/app/device_tasks.h"
 #include "ui/app/station_check_text.h"
 #include "ui/report/session_text.h"
@@ -70,15 +71,22 @@ DevicePage::DevicePage(AppContext& context, QWidget* parent)
 
     auto* commissioning = new QGroupBox(tr("Commissioning"), this);
     record_ = wrapped(commissioning, "deviceCommissioningRecord");
-    auto* commissioning_hint = wrapped(commissioning, "deviceCommissioningHint");
-    commissioning_hint->setText(
-        tr("The device is commissioned with no patient attached, after each power-on of the "
-           "drives: exorehab-cli device home --backend can:can0 (see the README, "
-           "\"Commissioning a device\")."));
-    commissioning_hint->setStyleSheet(QStringLiteral("color: #555;"));
+    homing_ = new DeviceHomingPanel(context_, commissioning);
+    homing_->setBlocker([this]() -> QString {
+        if (session_running_ && session_running_())
+            return tr(
+                "A session is running: home the device once it has ended, with the "
+                "patient out.");
+        if (checking()) return tr("The station check is running: home the device once it is done.");
+        return {};
+    });
+    connect(homing_, &DeviceHomingPanel::homed, this, [this](bool ok) {
+        refresh();
+        emit deviceHomed(ok);
+    });
     auto* c_layout = new QVBoxLayout(commissioning);
     c_layout->addWidget(record_);
-    c_layout->addWidget(commissioning_hint);
+    c_layout->addWidget(homing_);
 
     auto* check = new QGroupBox(tr("Station check"), this);
     auto* intro = wrapped(check, "deviceCheckIntro");
@@ -129,8 +137,13 @@ void DevicePage::showEvent(QShowEvent* event) {
 }
 
 bool DevicePage::checking() const { return task_->running(); }
+bool DevicePage::homing() const { return homing_->homing(); }
 
 QString DevicePage::busyReason() const {
+    if (homing())
+        return tr(
+            "The device is being homed (Device page): a session may start once it is "
+            "done, with the patient attached at rest.");
     return checking() ? tr("The station check is running (Device page, about %1 s): a session "
                            "may start once it is done.")
                             .arg(number(check_seconds_, 0))
@@ -215,6 +228,12 @@ void DevicePage::showRecords(const Records& r) {
 
 void DevicePage::checkStation() {
     if (checking()) return;
+    if (homing()) {
+        check_progress_->setText(
+            tr("The device is being homed: check the station once it is "
+               "done."));
+        return;
+    }
     if (session_running_ && session_running_()) {
         check_progress_->setText(tr("A session is running: check the station once it has ended."));
         return;
@@ -223,6 +242,8 @@ void DevicePage::checkStation() {
     options.duration = check_seconds_;
     options.backend = backend_->currentData().toString().toStdString();
     options.config_path = config_path_.toStdString();
+    // The emulated bench powered with the application: its drives are the ones asked.
+    if (options.backend == "can-emulated") options.station_backend = context_.bench->backend();
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     options.cancel = cancel_.get();
     check_button_->setEnabled(false);

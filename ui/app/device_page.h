@@ -1,12 +1,12 @@
 #pragma once
 // Device: the station's device and the station itself, before the patient. The last
 // commissioning record of this station (services/device, db/commissioning_repository.h: its
-// date, the drives' serial numbers, what it found), read only: commissioning drives the device
-// and is done with no patient attached from `exorehab-cli device home`. The station check
+// date, the drives' serial numbers, what it found) and the homing that makes a new one, with
+// no patient attached (DeviceHomingPanel, as `exorehab-cli device home`). The station check
 // (services/station, issue 27): its last result with its date, and "Check the station", a
 // 10 s bare loop off the GUI thread with, on a CAN backend, the interface and the drives'
 // presence (read-only). The application runs it at login, before any session; a session does
-// not start while it runs (busyReason()).
+// not start while either runs (busyReason()), and neither starts during a session.
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -28,6 +28,7 @@ class QPushButton;
 namespace exo::ui {
 
 class BackgroundTask;
+class DeviceHomingPanel;
 
 class DevicePage : public QWidget {
     Q_OBJECT
@@ -47,6 +48,8 @@ class DevicePage : public QWidget {
     void refresh();       // the records from the database
     void checkStation();  // the button; at login the application calls it too
     bool checking() const;
+    bool homing() const;
+    DeviceHomingPanel* homingPanel() const { return homing_; }
     // Why a session may not start now (empty: it may).
     QString busyReason() const;
 
@@ -56,6 +59,7 @@ class DevicePage : public QWidget {
 
   signals:
     void stationChecked(bool ok);
+    void deviceHomed(bool ok);  // a homing ended and its record was kept (or refused)
     void recordsShown();
 
   protected:
@@ -72,6 +76,7 @@ class DevicePage : public QWidget {
     AppContext& context_;
     QLabel* station_ = nullptr;
     QLabel* record_ = nullptr;
+    DeviceHomingPanel* homing_ = nullptr;
     QComboBox* backend_ = nullptr;
     QLabel* check_ = nullptr;
     QPushButton* check_button_ = nullptr;

@@ -14,4 +14,14 @@ StationCheckOutcome checkStation(const services::StationCheckOptions& options) {
     return out;
 }
 
+HomingOutcome homeDevice(const services::HomingRequest& request, CommandMailbox& commands) {
+    HomingOutcome out;
+    try {
+        out.record = services::homeDevice(request, commands);
+    } catch (const std::exception& e) {
+        out.error = e.what();
+    }
+    return out;
+}
+
 }  // namespace exo::ui

@@ -251,6 +251,17 @@ void SessionPage::start() {
             return;
         }
     }
+    // The emulated bench stays powered while the application runs: homed once, there.
+    std::shared_ptr<hal::HardwareBackend> bench;
+    if (controls_->backendKey() == QStringLiteral("can-emulated")) {
+        if (!context_.bench->homed()) {
+            controls_->setStartReason(
+                tr("The emulated CAN bench has not been homed since ExoRehab started: home it "
+                   "on the Device page, with no patient attached, then start the session."));
+            return;
+        }
+        bench = context_.bench->backend();
+    }
     for (WindowFreeze& f : freezes_) f.rearm();
     QSettings settings;
     settings.setValue(QStringLiteral("session/subject"), controls_->subjectPicker()->currentText());
@@ -270,7 +281,8 @@ void SessionPage::start() {
     event_lines_->clear();
     // The session and its audit rows name who started it.
     if (!worker_->start(context_.database.path(), std::move(*stored), weights,
-                        backend_.toStdString(), accounts::auditUser(context_.user.actor())))
+                        backend_.toStdString(), accounts::auditUser(context_.user.actor()),
+                        std::move(bench)))
         return;
     controls_->setRunning(true, false);
     bar_->setState(SessionState::Preparing);

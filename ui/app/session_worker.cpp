@@ -28,8 +28,8 @@ SessionWorker::~SessionWorker() {
 }
 
 bool SessionWorker::start(const std::string& database_path, services::StoredRun stored,
-                          db::WeightsChoice weights, const std::string& backend,
-                          db::AuditUser user) {
+                          db::WeightsChoice weights, const std::string& backend, db::AuditUser user,
+                          std::shared_ptr<hal::HardwareBackend> bench) {
     if (running()) return false;
     if (thread_.joinable()) thread_.join();  // the previous one has already signalled
     outcome_.reset();
@@ -40,7 +40,8 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
     control->watchWindow();  // the loop watches this thread's beat from its first cycle
     beat_->start();
     thread_ = std::thread([this, database_path, stored = std::move(stored), weights, backend,
-                           control, feed, injections = injections_, user = std::move(user)] {
+                           control, feed, injections = injections_, user = std::move(user),
+                           bench = std::move(bench)] {
         auto outcome = std::make_shared<SessionOutcome>();
         try {
             // SQLite connections are per thread here: this session's own.
@@ -49,10 +50,8 @@ bool SessionWorker::start(const std::string& database_path, services::StoredRun 
             services::SessionOptions options;
             options.command = "exorehab";
             options.backend = backend;
-            options.realtime = true;  // sessions from the GUI always run paced
-            // The emulated bench powers up with each session's backend, its encoders at 0:
-            // it is commissioned first, empty, then the patient strapped in (as --home).
-            options.home = backend == "can-emulated";
+            options.realtime = true;          // sessions from the GUI always run paced
+            options.station_backend = bench;  // the emulated bench, homed on the Device page
             options.injections = injections;
             options.user = user;
             outcome->report =

@@ -17,6 +17,7 @@
 
 #include "db/audit_user.h"
 #include "db/weights_choice.h"
+#include "hal/hardware_backend.h"
 #include "services/session/live_feed.h"
 #include "services/session/session_control.h"
 #include "services/session/stored_run.h"
@@ -45,9 +46,12 @@ class SessionWorker : public QObject {
     ~SessionWorker() override;  // stops a running session smoothly and waits for it
 
     // Starts the session; false (and nothing started) while another one runs.
-    // `user`: who runs it (the session's row and its audit rows name them).
+    // `user`: who runs it (the session's row and its audit rows name them). `bench`: the
+    // held backend it runs on (the emulated bench, homed on the Device page), or none: the
+    // backend's own drives, opened for the session.
     bool start(const std::string& database_path, services::StoredRun stored,
-               db::WeightsChoice weights, const std::string& backend, db::AuditUser user);
+               db::WeightsChoice weights, const std::string& backend, db::AuditUser user,
+               std::shared_ptr<hal::HardwareBackend> bench = nullptr);
     // --inject NAME@S for every session this worker starts (tests of the timing faults).
     void setInjections(std::vector<std::string> injections) { injections_ = std::move(injections); }
     bool running() const { return thread_.joinable() && !outcome_; }

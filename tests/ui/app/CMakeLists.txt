@@ -28,6 +28,16 @@ add_test(NAME ui.session_page COMMAND exorehab_ui_session_tests)
 set_tests_properties(ui.session_page PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# The Device page's homing and the sessions on the emulated bench it homed (paced: tens of
+# seconds each), its own executable.
+add_executable(exorehab_ui_device_tests test_device_page.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_device_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_device_tests PRIVATE exorehab_ui Qt6::Test exorehab_warnings)
+add_test(NAME ui.device_page COMMAND exorehab_ui_device_tests)
+set_tests_properties(ui.device_page PROPERTIES LABELS ui TIMEOUT 600
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The window fits 1366x768 and 1280x800 screens in every state of a session and an assessment,
 # the emergency stop always on it (issue 30): the guard of later work on the Session page.
 add_executable(exorehab_ui_window_fits_tests test_window_fits.cpp ui_app_fixture.cpp)

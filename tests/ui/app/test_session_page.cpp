@@ -42,7 +42,6 @@ class SessionPageTests : public QObject {
     void init();
     void cleanup() { fixture_.tearDown(); }
     void fiveSecondSessionCompletesWithPlotsAndNote();
-    void anEmulatedCanSessionIsHomedFirstThenCompletes();
     void newSessionShowsAnEmptyPageAndTheNextPlan();
     void secondSessionOffersAndUsesTheFirstsWeights();
     void anAbortedSessionsWeightsAreUsedOnlyOnPurpose();
@@ -106,36 +105,6 @@ void SessionPageTests::runToEnd(const QString& expected_state, std::int64_t* id)
     QVERIFY(card->isVisible());
     *id = card->sessionId();
     QVERIFY(*id > 0);
-}
-
-// The emulated bench powers up with each session (its encoders at 0, not homed): the GUI
-// commissions it first, with nobody in it, then straps the patient in and runs the exercise,
-// as `--home` does on the command line; before, such a session was refused as not homed.
-void SessionPageTests::anEmulatedCanSessionIsHomedFirstThenCompletes() {
-    // The drives watch the master within 50 ms: a control gap allowed below that (35 ms),
-    // and a loaded machine may still end the exercise early, smoothly: either end proves the
-    // session was homed and ran, where before it was refused.
-    const QString config = fixture_.dir() + QStringLiteral("/can-timing.yaml");
-    QFile out(config);
-    QVERIFY(out.open(QIODevice::WriteOnly));
-    out.write(
-        "safety:\n  stall_warning: 0.02\n  max_control_gap: 0.035\n"
-        "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
-    out.close();
-    page_->setConfigPath(config);
-    choose("sessionBackendPicker", QStringLiteral("Emulated CAN"));
-    startSession();
-    if (QTest::currentTestFailed()) return;
-    // The homing is paced (about 25 s of commissioning), then the 5 s exercise.
-    QTRY_VERIFY_WITH_TIMEOUT(!page_->sessionRunning(), 3 * kSessionTimeoutMs);
-    const QString state = page_->stateBar()->stateKey();
-    QVERIFY2(state == QStringLiteral("completed") || state == QStringLiteral("ended_early"),
-             qPrintable(page_->stateBar()->stateText() + QStringLiteral(": ") +
-                        find<QLabel>("sessionSummaryBody")->text()));
-    QCOMPARE(fixture_.database().connection().queryInt(
-                 "SELECT count(*) FROM session WHERE backend = 'can-emulated' AND status IN "
-                 "('completed', 'ended_early')"),
-             1);
 }
 
 void SessionPageTests::fiveSecondSessionCompletesWithPlotsAndNote() {
