@@ -210,7 +210,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+147"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+148"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -533,7 +533,7 @@
         <translation>A %1, B %2, ω %3 rad/s, φ %4</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+13"/>
         <source>SocketCAN %1</source>
         <translation>SocketCAN %1</translation>
     </message>
@@ -983,6 +983,69 @@
         <location line="+3"/>
         <source>The audit trail has been changed: its last rows were removed (it ends before the last row recorded).</source>
         <translation>Le journal d&apos;audit a été modifié : ses dernières lignes ont été supprimées (il s&apos;arrête avant la dernière ligne enregistrée).</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ControllerText</name>
+    <message>
+        <location filename="../../ui/report/controller_text.cpp" line="+6"/>
+        <source>Adaptive neural network (NN-ITSM)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robust adaptive (Berghuis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robust, fixed model (Berghuis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive model (Slotine-Li)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fixed gains (PD)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Assessment (fixed gains, learns nothing)</source>
+        <translation type="unfinished">Évaluation (gains fixes, n&apos;apprend rien)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Learns the patient&apos;s arm during the session, and the next session can start from what it learned: the default.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Adapts a model of the arm and stays robust to what the model misses; for comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Follows the arm&apos;s model as it is, robust to what it misses; for comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adapts the parameters of a model of the arm; for comparison.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A fixed spring and damper towards the target, with the arm&apos;s weight carried; learns nothing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Moves the arm slowly through its range to measure its stiffness; learns nothing.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1920,7 +1983,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-253"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-245"/>
         <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
@@ -2220,7 +2283,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+45"/>
+        <location filename="../../ui/app/history_page.cpp" line="+46"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -2328,7 +2391,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Courbes de la séance ouverte</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Plots of the open session over the whole session</source>
         <translation>Courbes de la séance ouverte sur toute sa durée</translation>
     </message>
@@ -2404,7 +2467,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+73"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+74"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -2912,7 +2975,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::JointSinusoidEditor</name>
     <message>
-        <location filename="../../ui/app/joint_sinusoid_editor.cpp" line="+17"/>
+        <location filename="../../ui/app/joint_sinusoid_editor.cpp" line="+21"/>
         <source>Centre A</source>
         <translation>Centre A</translation>
     </message>
@@ -2924,12 +2987,12 @@ peak |u|</source>
     <message>
         <location line="+0"/>
         <location line="+3"/>
-        <location line="+6"/>
+        <location line="+13"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-15"/>
         <source>The angle the motion swings around</source>
         <translation>L&apos;angle autour duquel le mouvement oscille</translation>
     </message>
@@ -2969,7 +3032,7 @@ peak |u|</source>
         <translation>2π rad/s correspond à un cycle par seconde</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>Phase φ</source>
         <translation>Phase φ</translation>
     </message>
@@ -2982,6 +3045,16 @@ peak |u|</source>
         <location line="+1"/>
         <source>Where in its cycle the motion starts</source>
         <translation>Où, dans son cycle, le mouvement commence</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>no motion (ω is 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>one cycle every %1 s (%2 a minute)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3079,7 +3152,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+38"/>
+        <location filename="../../ui/app/main_window.cpp" line="+42"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -3119,7 +3192,7 @@ peak |u|</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -3139,7 +3212,22 @@ peak |u|</source>
         <translation>Échec de « %1 » : %2</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+14"/>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Engineering view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The controller&apos;s internals in the plots (u_NN, u_SM, ||s||, ||W_hat||), for the engineer; the therapist&apos;s view shows the angles, the errors and the torques</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+62"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
@@ -3203,7 +3291,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::ProgressReport</name>
     <message>
-        <location filename="../../ui/report/progress_report.cpp" line="+46"/>
+        <location filename="../../ui/report/progress_report.cpp" line="+47"/>
         <source>zero</source>
         <translation>zéro</translation>
     </message>
@@ -3414,53 +3502,33 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionControls</name>
     <message>
-        <location filename="../../ui/app/session_controls.cpp" line="+49"/>
+        <location filename="../../ui/app/session_controls.cpp" line="+51"/>
         <source>Session choices and controls</source>
         <translation>Choix et commandes de la séance</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>Subject</source>
         <translation>Sujet</translation>
     </message>
     <message>
         <location filename="../../ui/app/audit_change_text.cpp" line="+7"/>
-        <location filename="../../ui/app/session_controls.cpp" line="-24"/>
-        <location line="+25"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-28"/>
+        <location line="+29"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/app/session_controls.cpp" line="-24"/>
-        <location line="+25"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-28"/>
+        <location line="+29"/>
         <source>Controller</source>
         <translation>Contrôleur</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_controls.cpp" line="-24"/>
-        <source>NN-ITSM (learning)</source>
-        <translation>NN-ITSM (apprentissage)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Berghuis</source>
-        <translation>Berghuis</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Slotine-Li</source>
-        <translation>Slotine-Li</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PD</source>
-        <translation>PD</translation>
-    </message>
-    <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
-        <location filename="../../ui/app/session_controls.cpp" line="+1"/>
+        <location line="+3"/>
+        <location filename="../../ui/app/session_controls.cpp" line="-20"/>
         <location line="+21"/>
         <source>Backend</source>
         <translation>Matériel</translation>
@@ -3468,12 +3536,12 @@ peak |u|</source>
     <message>
         <location filename="../../ui/app/session_controls.cpp" line="-18"/>
         <location line="+2"/>
-        <location line="+91"/>
+        <location line="+99"/>
         <source>Start from this subject&apos;s learned weights</source>
         <translation>Partir des poids appris de ce sujet</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-97"/>
         <source>Which learned weights</source>
         <translation>Quels poids appris</translation>
     </message>
@@ -3484,17 +3552,17 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+146"/>
+        <location line="+155"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-154"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+38"/>
         <source>Simulator</source>
         <translation>Simulateur</translation>
     </message>
@@ -3519,7 +3587,7 @@ peak |u|</source>
         <translation>cet ordinateur n&apos;a pas d&apos;interface SocketCAN can0</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>v%1 of session #%2 (%3)</source>
         <translation>v%1 de la séance n° %2 (%3)</translation>
     </message>
@@ -3559,12 +3627,7 @@ peak |u|</source>
         <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>Assessment (fixed gains, learns nothing)</source>
-        <translation>Évaluation (gains fixes, n&apos;apprend rien)</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+38"/>
         <source>locked while a session runs</source>
         <translation>verrouillé pendant une séance</translation>
     </message>
@@ -3702,7 +3765,7 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+27"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+28"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>
@@ -3727,7 +3790,12 @@ peak |u|</source>
         <translation>consigne</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
+        <source>target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>measured</source>
         <translation>mesure</translation>
     </message>
@@ -3747,6 +3815,11 @@ peak |u|</source>
         <translation>q_des − q</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>target − measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+5"/>
         <source>Shoulder torque</source>
         <translation>Couple de l&apos;épaule</translation>
@@ -3757,7 +3830,7 @@ peak |u|</source>
         <translation>Couple du coude</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Sliding variable ||s||</source>
         <translation>Variable de glissement ||s||</translation>
     </message>
@@ -3772,27 +3845,28 @@ peak |u|</source>
         <translation>Poids du réseau ||W_hat||</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-27"/>
         <source>error</source>
         <translation>erreur</translation>
     </message>
     <message>
         <location line="+8"/>
+        <location line="+2"/>
         <source>torque</source>
         <translation>couple</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-28"/>
         <source>N m</source>
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>u_NN</source>
         <translation>u_NN</translation>
     </message>
@@ -3850,7 +3924,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReport</name>
     <message>
-        <location filename="../../ui/report/session_report.cpp" line="+35"/>
+        <location filename="../../ui/report/session_report.cpp" line="+36"/>
         <source>No samples were recorded: nothing to plot.</source>
         <translation>Aucun échantillon n&apos;a été enregistré : rien à tracer.</translation>
     </message>
@@ -3885,12 +3959,17 @@ peak |u|</source>
         <translation>Suivi, par articulation (sur l&apos;exercice ; le transitoire correspond aux 10 premières secondes)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+29"/>
+        <source>Appendix: the controller and its loop (for the engineer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Sliding surface and adaptation</source>
         <translation>Surface de glissement et adaptation</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+2"/>
         <source>Exercise parameters (SI units: rad, s, rad/s)</source>
         <translation>Paramètres de l&apos;exercice (unités SI : rad, s, rad/s)</translation>
     </message>
@@ -3911,7 +3990,7 @@ peak |u|</source>
         <translation>Mesures temporelles de la boucle de commande</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-24"/>
         <source>Plots over the whole session: angles and tracking errors (degrees)</source>
         <translation>Courbes sur toute la séance : angles et erreurs de suivi (degrés)</translation>
     </message>
@@ -3926,7 +4005,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+60"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+61"/>
         <source>real-time scheduling in effect (priority %1)</source>
         <translation>ordonnancement temps réel actif (priorité %1)</translation>
     </message>

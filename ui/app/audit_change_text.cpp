@@ -15,6 +15,7 @@
 #include "ui/app/account_text.h"
 #include "ui/app/subject_table_model.h"
 #include "ui/app/units.h"
+#include "ui/report/controller_text.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui {
@@ -205,15 +206,7 @@ QString motion(const QJsonObject& m) {
              degrees(m.value(QStringLiteral("phi_rad")).toDouble()));
 }
 
-QString controller(const QString& kind) {
-    if (kind == QLatin1String("nn-itsm")) return fromContext(kSessionForm, "NN-ITSM (learning)");
-    if (kind == QLatin1String("berghuis")) return fromContext(kSessionForm, "Berghuis");
-    if (kind == QLatin1String("slotine-li")) return fromContext(kSessionForm, "Slotine-Li");
-    if (kind == QLatin1String("pd")) return fromContext(kSessionForm, "PD");
-    if (kind == QLatin1String("assessment-pd"))
-        return fromContext(kSessionForm, "Assessment (fixed gains, learns nothing)");
-    return kind;
-}
+QString controller(const QString& kind) { return ControllerText::name(kind.toStdString()); }
 
 QString backend(const QString& name) {
     if (name == QLatin1String("sim")) return fromContext(kSessionForm, "Simulator");

@@ -24,6 +24,7 @@
 #include "ui/app/history_plots.h"
 #include "ui/app/history_report_actions.h"
 #include "ui/app/history_table_model.h"
+#include "ui/report/controller_text.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui {
@@ -223,7 +224,7 @@ bool HistoryPage::openSession(std::int64_t session_id) {
         tr("Session %1 · %2 · %3 · %4 on %5")
             .arg(session_id)
             .arg(QString::fromStdString(r.subject_code), SessionText::localTime(r.started_at),
-                 QString::fromStdString(r.controller_kind), QString::fromStdString(r.backend)));
+                 ControllerText::name(r.controller_kind), QString::fromStdString(r.backend)));
     status_->setText(tr("Loading session %1…").arg(session_id));
     loader_->load(session_id);
     updateButtons();

@@ -27,6 +27,7 @@ void HistoryPlots::clear() {
 
 void HistoryPlots::show(std::shared_ptr<const report::SessionSeries> series, double delta) {
     clear();
+    delta_ = delta;
     if (!series || series->samples == 0) return;
     series_ = std::move(series);
     data_ = std::make_unique<SessionPlotData>(*series_);
@@ -34,11 +35,17 @@ void HistoryPlots::show(std::shared_ptr<const report::SessionSeries> series, dou
     plots_->setObjectName(QStringLiteral("historyPlotWidget"));
     plots_->setAccessibleName(tr("Plots of the open session over the whole session"));
     plots_->setGridColumns(2);
-    for (int i = 0; i < CanvasCount; ++i) {
-        setUpSessionPlot(plots_->addCanvas(), static_cast<SessionPlot>(i), *data_, delta);
+    for (int i = 0; i < plotCount(view_); ++i) {
+        setUpSessionPlot(plots_->addCanvas(), static_cast<SessionPlot>(i), *data_, delta, view_);
     }
     layout_->addWidget(plots_);
     plots_->show();
+}
+
+void HistoryPlots::setView(PlotView view) {
+    if (view == view_) return;
+    view_ = view;
+    if (series_) show(series_, delta_);
 }
 
 }  // namespace exo::ui

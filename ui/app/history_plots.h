@@ -28,12 +28,16 @@ class HistoryPlots : public QWidget {
     void show(std::shared_ptr<const report::SessionSeries> series, double delta);
     void clear();
     PlotWidget* plotWidget() const { return plots_; }
+    // The therapist's plots (the default) or the engineer's: the open session's again.
+    void setView(PlotView view);
 
   private:
     std::shared_ptr<const report::SessionSeries> series_;
     std::unique_ptr<SessionPlotData> data_;
     PlotWidget* plots_ = nullptr;
     QVBoxLayout* layout_ = nullptr;
+    double delta_ = 0.2;
+    PlotView view_ = PlotView::Therapist;
 };
 
 }  // namespace exo::ui

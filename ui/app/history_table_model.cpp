@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ui/app/units.h"
+#include "ui/report/controller_text.h"
 #include "ui/report/event_text.h"
 #include "ui/report/report_format.h"
 #include "ui/report/session_text.h"
@@ -82,7 +83,7 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
         case Exercise:
             return QString::fromStdString(r.exercise_name);
         case Controller:
-            return QString::fromStdString(r.controller_kind);
+            return ControllerText::name(r.controller_kind);
         case Backend:
             return QString::fromStdString(r.backend);
         case Status:

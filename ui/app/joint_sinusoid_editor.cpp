@@ -1,7 +1,11 @@
 #include "ui/app/joint_sinusoid_editor.h"
 
+#include <numbers>
+
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QLabel>
+#include <QLocale>
 
 #include "ui/app/units.h"
 
@@ -23,6 +27,13 @@ JointSinusoidEditor::JointSinusoidEditor(const QString& key, const QString& titl
     omega_ = addField(key + QStringLiteral("OmegaSpin"), tr("Frequency ω"),
                       tr("%1 frequency omega in radians per second").arg(title), tr(" rad/s"), 0.0,
                       20.0, 3, tr("2π rad/s is one cycle a second"));
+    // The speed as a therapist counts it, beside the paper's rad/s.
+    period_ = new QLabel(this);
+    period_->setObjectName(key + QStringLiteral("PeriodLabel"));
+    period_->setStyleSheet(QStringLiteral("color: #555;"));
+    static_cast<QFormLayout*>(layout())->addRow(QString(), period_);
+    connect(omega_, &QDoubleSpinBox::valueChanged, this, &JointSinusoidEditor::showPeriod);
+    showPeriod();
     phi_ = addField(key + QStringLiteral("PhiSpin"), tr("Phase φ"),
                     tr("%1 phase phi in degrees").arg(title), tr(" °"), -360.0, 360.0, 1,
                     tr("Where in its cycle the motion starts"));
@@ -52,6 +63,22 @@ void JointSinusoidEditor::setSinusoid(const JointSinusoid& s) {
     b_->setValue(toDegrees(s.B));
     omega_->setValue(s.omega);
     phi_->setValue(toDegrees(s.phi));
+    showPeriod();
+}
+
+QString JointSinusoidEditor::periodText() const { return period_->text(); }
+
+void JointSinusoidEditor::showPeriod() {
+    const double omega = omega_->value();
+    if (omega <= 0.0) {
+        period_->setText(tr("no motion (ω is 0)"));
+        return;
+    }
+    const double period = 2.0 * std::numbers::pi / omega;
+    const QLocale locale;
+    period_->setText(
+        tr("one cycle every %1 s (%2 a minute)")
+            .arg(locale.toString(period, 'f', 1), locale.toString(60.0 / period, 'f', 1)));
 }
 
 JointSinusoid JointSinusoidEditor::sinusoid() const {

@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScreen>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
@@ -19,14 +20,17 @@
 #include "ui/app/app_icon.h"
 #include "ui/app/app_menus.h"
 #include "ui/app/app_settings.h"
+#include "ui/app/current_user.h"
 #include "ui/app/database_worker.h"
 #include "ui/app/device_page.h"
 #include "ui/app/estop_button.h"
 #include "ui/app/exercises_page.h"
 #include "ui/app/history_page.h"
+#include "ui/app/history_plots.h"
 #include "ui/app/session_banner.h"
 #include "ui/app/session_controls.h"
 #include "ui/app/session_page.h"
+#include "ui/app/session_plots.h"
 #include "ui/app/subjects_page.h"
 #include "ui/app/window_access.h"
 
@@ -79,6 +83,7 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     setCentralWidget(central);
     addFileMenu(*this);
     buildEditMenu();
+    buildViewMenu();
     addHelpMenu(*this);
     wireSessionPage();
     access_ = new WindowAccess(*this, context_);  // adds the Audit page
@@ -103,6 +108,44 @@ void MainWindow::buildEditMenu() {
             [this](const QString& what, const QString& error) {
                 statusBar()->showMessage(tr("Could not %1: %2").arg(what, error), 10000);
             });
+}
+
+namespace {
+
+QString viewKey(const CurrentUser& user) {
+    return QStringLiteral("view/engineering/") +
+           QString::fromStdString(user.signedIn() ? user.actor().user_name : std::string());
+}
+
+}  // namespace
+
+void MainWindow::buildViewMenu() {
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
+    QAction* engineering = view->addAction(tr("&Engineering view"));
+    engineering->setObjectName(QStringLiteral("engineeringViewAction"));
+    engineering->setCheckable(true);
+    engineering->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+E")));
+    engineering->setToolTip(
+        tr("The controller's internals in the plots (u_NN, u_SM, ||s||, ||W_hat||), for the "
+           "engineer; the therapist's view shows the angles, the errors and the torques"));
+    connect(engineering, &QAction::toggled, this, [this](bool on) {
+        if (context_.user.signedIn()) QSettings().setValue(viewKey(context_.user), on);
+        applyView(on);
+    });
+    // Each user's own choice, from their login on; the therapist's view by default.
+    const auto restore = [this, engineering] {
+        engineering->setChecked(QSettings().value(viewKey(context_.user), false).toBool());
+        applyView(engineering->isChecked());
+    };
+    connect(&context_.user, &CurrentUser::changed, this, restore);
+    restore();
+}
+
+void MainWindow::applyView(bool engineering) {
+    const PlotView view = engineering ? PlotView::Engineering : PlotView::Therapist;
+    session_->plots()->setView(view);
+    history_->plots()->setView(view);
 }
 
 void MainWindow::wireSessionPage() {

@@ -62,6 +62,9 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildEditMenu();
+    // View > Engineering view: the controller's internals in the plots, remembered per user.
+    void buildViewMenu();
+    void applyView(bool engineering);
     void wireSessionPage();
     void updateHeader();
     void restoreSettings();

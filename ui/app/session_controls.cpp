@@ -10,6 +10,8 @@
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
+#include "ui/report/controller_text.h"
+
 namespace exo::ui {
 namespace {
 
@@ -50,10 +52,14 @@ SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
     subject_ = picker(QStringLiteral("sessionSubjectPicker"), tr("Subject"), this);
     exercise_ = picker(QStringLiteral("sessionExercisePicker"), tr("Exercise"), this);
     controller_ = picker(QStringLiteral("sessionControllerPicker"), tr("Controller"), this);
-    controller_->addItem(tr("NN-ITSM (learning)"), QStringLiteral("nn-itsm"));
-    controller_->addItem(tr("Berghuis"), QStringLiteral("berghuis"));
-    controller_->addItem(tr("Slotine-Li"), QStringLiteral("slotine-li"));
-    controller_->addItem(tr("PD"), QStringLiteral("pd"));
+    // Named by what they do; each one's line under the picker and in its item's tooltip.
+    for (const char* kind : {"nn-itsm", "berghuis", "slotine-li", "pd"}) {
+        controller_->addItem(ControllerText::name(kind), QString::fromLatin1(kind));
+        controller_->setItemData(controller_->count() - 1, ControllerText::explanation(kind),
+                                 Qt::ToolTipRole);
+    }
+    controller_info_ = note(QStringLiteral("sessionControllerInfo"), this);
+    controller_info_->setStyleSheet(QStringLiteral("color: #555;"));
     backend_ = picker(QStringLiteral("sessionBackendPicker"), tr("Backend"), this);
     addBackends();
 
@@ -79,6 +85,7 @@ SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(0, 0, 0, 0);
     column->addLayout(form);
+    column->addWidget(controller_info_);
     column->addWidget(weights_);
     column->addWidget(weights_pick_);
     column->addWidget(weights_why_);
@@ -92,6 +99,9 @@ SessionControls::SessionControls(QWidget* parent) : QWidget(parent) {
     for (QComboBox* c : {subject_, exercise_, controller_, backend_}) {
         connect(c, &QComboBox::currentIndexChanged, this, &SessionControls::choicesChanged);
     }
+    connect(controller_, &QComboBox::currentIndexChanged, this,
+            &SessionControls::explainController);
+    explainController();
     connect(weights_, &QCheckBox::toggled, this, &SessionControls::showWeightsPick);
     connect(weights_pick_, &QComboBox::currentIndexChanged, this,
             &SessionControls::showWeightsPick);
@@ -115,6 +125,10 @@ void SessionControls::addBackends() {
 }
 
 QString SessionControls::controllerKind() const { return controller_->currentData().toString(); }
+
+void SessionControls::explainController() {
+    controller_info_->setText(ControllerText::explanation(controllerKind().toStdString()));
+}
 
 QString SessionControls::backendKey() const { return backend_->currentData().toString(); }
 
@@ -186,13 +200,14 @@ void SessionControls::setAssessment(bool chosen) {
     const QSignalBlocker block(controller_);
     if (chosen) {
         chosen_controller_ = controller_->currentIndex();
-        controller_->addItem(tr("Assessment (fixed gains, learns nothing)"),
+        controller_->addItem(ControllerText::name("assessment-pd"),
                              QStringLiteral("assessment-pd"));
         controller_->setCurrentIndex(controller_->count() - 1);
     } else {
         controller_->removeItem(controller_->count() - 1);
         controller_->setCurrentIndex(chosen_controller_);
     }
+    explainController();  // the picker's signals were blocked
     setRunning(running_, false);
     weights_->setVisible(!chosen);
     showWeightsPick();

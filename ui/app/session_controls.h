@@ -64,6 +64,7 @@ class SessionControls : public QWidget {
     void stopRequested();
 
   private:
+    void explainController();
     void addBackends();
     void showWeightsPick();
 
@@ -75,6 +76,7 @@ class SessionControls : public QWidget {
     QComboBox* weights_pick_ = nullptr;
     QList<WeightsItem> weights_items_;
     QLabel* weights_why_ = nullptr;
+    QLabel* controller_info_ = nullptr;  // what the chosen controller does, in one line
     QLabel* lock_reason_ = nullptr;
     QLabel* start_reason_ = nullptr;
     QPushButton* start_ = nullptr;

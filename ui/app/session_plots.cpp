@@ -45,11 +45,12 @@ void SessionPlots::build() {
         layout_->addWidget(plot_, 1);
     }
     plot_->setGridColumns(2);
-    // Four rows of 88 px fit a 1366x768 screen beside the bars and the event list; they grow
-    // with the window (the plot's own minimum, 140 px a row, would make the window taller).
-    plot_->setMinimumHeight(4 * 88);
-    for (int i = 0; i < CanvasCount; ++i) {
-        setUpSessionPlot(plot_->addCanvas(), static_cast<SessionPlot>(i), pointers_, delta_);
+    // Up to four rows of 88 px fit a 1366x768 screen beside the bars and the event list; they
+    // grow with the window (the plot's own minimum, 140 px a row, would make it taller).
+    const int count = plotCount(view_);
+    plot_->setMinimumHeight((count + 1) / 2 * 88);
+    for (int i = 0; i < count; ++i) {
+        setUpSessionPlot(plot_->addCanvas(), static_cast<SessionPlot>(i), pointers_, delta_, view_);
     }
     plot_->setWholeSession(whole_->isChecked());
 }
@@ -76,5 +77,12 @@ void SessionPlots::append(const TelemetrySample& x) {
 }
 
 void SessionPlots::repaintPlots() { plot_->update(); }
+
+void SessionPlots::setView(PlotView view) {
+    if (view == view_) return;
+    view_ = view;
+    build();
+    plot_->update();
+}
 
 }  // namespace exo::ui

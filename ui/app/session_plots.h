@@ -38,6 +38,9 @@ class SessionPlots : public QWidget {
     void repaintPlots();
 
     PlotWidget* plotWidget() const { return plot_; }
+    // The therapist's plots (the default) or the engineer's; the data is kept.
+    void setView(PlotView view);
+    PlotView view() const { return view_; }
 
   private:
     void build();
@@ -48,6 +51,7 @@ class SessionPlots : public QWidget {
     std::vector<SeriesData> channels_;  // by report::SessionChannel; never resized
     SessionChannelData pointers_{};
     double delta_ = 0.2;
+    PlotView view_ = PlotView::Therapist;
 };
 
 }  // namespace exo::ui

@@ -16,6 +16,7 @@ add_library(exorehab_ui_report STATIC
   session_report.cpp
   session_report_tables.cpp
   session_text.cpp
+  controller_text.cpp
   text_table.cpp
   trend_plot.cpp)
 target_include_directories(exorehab_ui_report PUBLIC ${PROJECT_SOURCE_DIR})

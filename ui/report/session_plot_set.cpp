@@ -11,7 +11,8 @@ struct Tr {
 }  // namespace
 
 void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData& data,
-                      double delta) {
+                      double delta, PlotView view) {
+    const bool engineer = view == PlotView::Engineering;
     using C = report::SessionChannel;
     const auto series = [&data](C channel) -> const SeriesData& {
         return *data[static_cast<std::size_t>(channel)];
@@ -26,7 +27,8 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData
             c.setTitle(j == 0 ? Tr::tr("Shoulder angle") : Tr::tr("Elbow angle"));
             c.setYAxis(Tr::tr("angle"), deg, 0);
             c.setYRangeAuto(5.0);  // a range of motion of a few degrees is not rescaled
-            c.addSeries(Tr::tr("desired"), series(j == 0 ? C::DesiredShoulder : C::DesiredElbow),
+            c.addSeries(engineer ? Tr::tr("desired") : Tr::tr("target"),
+                        series(j == 0 ? C::DesiredShoulder : C::DesiredElbow),
                         {.colorIndex = 6, .dashed = true});
             c.addSeries(Tr::tr("measured"), series(j == 0 ? C::MeasuredShoulder : C::MeasuredElbow),
                         {.colorIndex = 0});
@@ -36,16 +38,17 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData
             c.setTitle(j == 0 ? Tr::tr("Shoulder tracking error") : Tr::tr("Elbow tracking error"));
             c.setYAxis(Tr::tr("error"), deg, 1);
             c.setYRangeAuto(0.5);
-            c.addSeries(Tr::tr("q_des − q"), series(j == 0 ? C::ErrorShoulder : C::ErrorElbow),
-                        {.colorIndex = 1});
+            c.addSeries(engineer ? Tr::tr("q_des − q") : Tr::tr("target − measured"),
+                        series(j == 0 ? C::ErrorShoulder : C::ErrorElbow), {.colorIndex = 1});
             break;
         case ShoulderTorque:
         case ElbowTorque:
             c.setTitle(j == 0 ? Tr::tr("Shoulder torque") : Tr::tr("Elbow torque"));
             c.setYAxis(Tr::tr("torque"), nm, 1);
             c.setYRangeAuto(1.0);
-            c.addSeries(Tr::tr("u"), series(j == 0 ? C::TorqueShoulder : C::TorqueElbow),
-                        {.colorIndex = 6});
+            c.addSeries(engineer ? Tr::tr("u") : Tr::tr("torque"),
+                        series(j == 0 ? C::TorqueShoulder : C::TorqueElbow), {.colorIndex = 6});
+            if (!engineer) break;  // the controller's two parts are the engineer's
             c.addSeries(Tr::tr("u_NN"), series(j == 0 ? C::ModelShoulder : C::ModelElbow),
                         {.colorIndex = 0});
             c.addSeries(Tr::tr("u_SM"), series(j == 0 ? C::RobustShoulder : C::RobustElbow),
@@ -86,9 +89,9 @@ const SeriesData& SessionPlotData::data(report::SessionChannel channel) const {
 }
 
 void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionPlotData& data,
-                      double delta) {
+                      double delta, PlotView view) {
     canvas.setFixedTimeRange(data.t0(), data.t1());
-    setUpSessionPlot(canvas, which, data.channels(), delta);
+    setUpSessionPlot(canvas, which, data.channels(), delta, view);
 }
 
 }  // namespace exo::ui

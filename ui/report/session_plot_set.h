@@ -30,13 +30,24 @@ enum SessionPlot {
     CanvasCount
 };
 
+// Who reads the plots (issue 31). The therapist's view: the angles with their targets, the
+// tracking error in degrees and the joint torques, in words a physiotherapist uses. The
+// engineering view: the controller's internals as well (u_NN and u_SM in the torque plots,
+// ||s|| and ||W_hat||); the PDF's appendix always has them.
+enum class PlotView { Therapist, Engineering };
+
+// How many of the plots a view shows: the first ones of SessionPlot's order.
+constexpr int plotCount(PlotView view) {
+    return view == PlotView::Engineering ? CanvasCount : SNorm;
+}
+
 // The series each channel draws from, by report::SessionChannel; none is null.
 using SessionChannelData = std::array<const SeriesData*, report::kSessionChannels>;
 
 // Sets up `canvas` as plot `which`; `delta`: the ||s|| dead zone. The series must outlive
 // the canvas. Leaves the time axis as it is.
 void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionChannelData& data,
-                      double delta);
+                      double delta, PlotView view = PlotView::Engineering);
 
 // A stored session's channels as static series, over [t0, t1].
 class SessionPlotData {
@@ -58,6 +69,6 @@ class SessionPlotData {
 
 // setUpSessionPlot over the whole stored session (a fixed time range).
 void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionPlotData& data,
-                      double delta);
+                      double delta, PlotView view = PlotView::Engineering);
 
 }  // namespace exo::ui

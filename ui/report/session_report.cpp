@@ -8,6 +8,7 @@
 #include <QPainter>
 
 #include "ui/plot/plot_style.h"
+#include "ui/report/controller_text.h"
 #include "ui/report/impedance_report_pages.h"
 #include "ui/report/report_document.h"
 #include "ui/report/report_flow.h"
@@ -78,21 +79,11 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
     flow.addHeading(
         Tr::tr("Tracking, per joint (over the exercise; the transient is the first 10 s)"));
     flow.addTable(tables::metrics(d));
-    flow.addHeading(Tr::tr("Sliding surface and adaptation"));
-    flow.addTable(tables::adaptation(d));
     flow.addPageBreak();
     if (d.impedance) {  // an assessment: what it measured comes before how the loop ran
         addAssessmentPage(flow, *d.impedance, layout.torque_frames);
         flow.addPageBreak();
     }
-    flow.addHeading(Tr::tr("Exercise parameters (SI units: rad, s, rad/s)"));
-    flow.addTable(tables::parameters(d.exercise_parameters, Tr::tr("(not stored)")));
-    flow.addHeading(
-        Tr::tr("Controller gains (%1)").arg(QString::fromStdString(d.session.controller_kind)));
-    flow.addTable(tables::parameters(d.controller_gains, Tr::tr("(not stored)")));
-    flow.addHeading(Tr::tr("Timing of the control loop"));
-    flow.addTable(tables::timing(d));
-    flow.addPageBreak();
     // The series the plots point at: built once, shared by both pages.
     const std::unique_ptr<const SessionPlotData> data =
         d.log.series.samples > 0 ? std::make_unique<const SessionPlotData>(d.log.series) : nullptr;
@@ -112,6 +103,19 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
     // The rows shown (a run of stalls is one), not the events stored.
     flow.addHeading(Tr::tr("Events (%1)").arg(tables::eventRowCount(d)));
     flow.addTable(tables::events(d));
+    // The controller's internals, in SI units, for the engineer: after what the therapist
+    // reads (issue 31).
+    flow.addPageBreak();
+    flow.addTitle(Tr::tr("Appendix: the controller and its loop (for the engineer)"));
+    flow.addHeading(Tr::tr("Sliding surface and adaptation"));
+    flow.addTable(tables::adaptation(d));
+    flow.addHeading(Tr::tr("Exercise parameters (SI units: rad, s, rad/s)"));
+    flow.addTable(tables::parameters(d.exercise_parameters, Tr::tr("(not stored)")));
+    flow.addHeading(
+        Tr::tr("Controller gains (%1)").arg(ControllerText::name(d.session.controller_kind)));
+    flow.addTable(tables::parameters(d.controller_gains, Tr::tr("(not stored)")));
+    flow.addHeading(Tr::tr("Timing of the control loop"));
+    flow.addTable(tables::timing(d));
 
     layout.pages = flow.plan(doc.device(), doc.body());
     const int first_plot_block = d.impedance ? 1 : 0;

@@ -10,6 +10,7 @@
 
 #include <QCoreApplication>
 
+#include "ui/report/controller_text.h"
 #include "ui/report/report_document.h"
 #include "ui/report/report_format.h"
 
@@ -156,7 +157,7 @@ TextTable session(const report::SessionReportData& d) {
               ? Tr::tr("(before accounts)")
               : QStringLiteral("%1 (%2)").arg(qs(r.user_display_name), qs(r.user_name))},
          {Tr::tr("Exercise"), qs(r.exercise_name)},
-         {Tr::tr("Controller"), qs(r.controller_kind)},
+         {Tr::tr("Controller"), ControllerText::name(r.controller_kind)},
          {Tr::tr("Backend"), qs(r.backend) + (r.realtime ? Tr::tr(", paced at the control rate")
                                                          : Tr::tr(", free-running (simulation)"))},
          {Tr::tr("Real-time setup"), realtimeSetup(d.timing)},

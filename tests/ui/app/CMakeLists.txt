@@ -10,6 +10,7 @@ add_executable(exorehab_ui_app_tests
   test_main_window.cpp
   test_history_page.cpp
   test_edit_path.cpp
+  test_views.cpp
 )
 set_target_properties(exorehab_ui_app_tests PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

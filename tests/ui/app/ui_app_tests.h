@@ -56,6 +56,11 @@ class UiAppTests : public QObject {
     void aSessionsEndRefreshesTheLists();
     void theLibraryShowsWholeNames();
 
+    // test_views.cpp
+    void theTherapistsViewIsTheDefaultAndTheEngineersIsKeptPerUser();
+    void controllersAreNamedByWhatTheyDo();
+    void theExerciseEditorGivesThePeriodInSeconds();
+
   private:
     UiAppFixture fixture_;
 };

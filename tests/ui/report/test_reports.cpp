@@ -63,12 +63,13 @@ class ReportTests : public QObject {
         const QString pdf = f.path(QStringLiteral("session.pdf"));
         const SessionReportLayout layout = writeSessionReport(data, pdf);
 
-        // Summary; parameters and timing; angles and errors; torques, ||s||, ||W_hat||; events.
+        // Summary; angles and errors; torques, ||s||, ||W_hat||; events; the appendix (the
+        // controller's gains, its adaptation and the loop's timing, for the engineer).
         QCOMPARE(layout.pages, 5);
-        QCOMPARE(layout.plot_pages[ShoulderAngle], 3);
-        QCOMPARE(layout.plot_pages[ElbowError], 3);
-        QCOMPARE(layout.plot_pages[ShoulderTorque], 4);
-        QCOMPARE(layout.plot_pages[WNorm], 4);
+        QCOMPARE(layout.plot_pages[ShoulderAngle], 2);
+        QCOMPARE(layout.plot_pages[ElbowError], 2);
+        QCOMPARE(layout.plot_pages[ShoulderTorque], 3);
+        QCOMPARE(layout.plot_pages[WNorm], 3);
         QCOMPARE(pdfPages(pdf), 5);
         const QString text = pdfText(pdf);
         QCOMPARE(text.count(QChar('\f')), 5);
@@ -79,7 +80,12 @@ class ReportTests : public QObject {
         }
         for (int i = 1; i <= 5; ++i) QVERIFY(text.contains(QStringLiteral("Page %1 of 5").arg(i)));
         QVERIFY(text.contains(QStringLiteral("Arm relaxed, no pain.")));
-        QVERIFY(text.contains(QStringLiteral("nn-itsm")));
+        QVERIFY(text.contains(QStringLiteral("Adaptive neural network (NN-ITSM)")));
+        const QStringList texts = text.split(QChar('\f'));
+        QVERIFY2(texts.size() >= 5 && texts[4].contains(QStringLiteral("Appendix")) &&
+                     texts[4].contains(QStringLiteral("Controller gains")) &&
+                     !texts[0].contains(QStringLiteral("Controller gains")),
+                 qPrintable(text.left(2000)));
         QVERIFY(text.contains(QStringLiteral("born 1958")));
 
         // The stored metrics, as stored (degrees, three decimals).
@@ -127,10 +133,10 @@ class ReportTests : public QObject {
 
         // Each of the eight plots has its series drawn inside its frame.
         constexpr int kDpi = 100;  // a curve (1/96 inch wide) is about a pixel
-        QImage pages[2] = {pdfPage(pdf, 3, kDpi), pdfPage(pdf, 4, kDpi)};
+        QImage pages[2] = {pdfPage(pdf, 2, kDpi), pdfPage(pdf, 3, kDpi)};
         QVERIFY(!pages[0].isNull() && !pages[1].isNull());
         for (int i = 0; i < CanvasCount; ++i) {
-            const QImage& page = pages[layout.plot_pages[static_cast<std::size_t>(i)] - 3];
+            const QImage& page = pages[layout.plot_pages[static_cast<std::size_t>(i)] - 2];
             const QRect frame = scaled(layout.plot_frames[static_cast<std::size_t>(i)], kDpi);
             QVERIFY2(frame.width() > 100 && frame.height() > 50, qPrintable(QString::number(i)));
             QVERIFY(layout.drawn_points[static_cast<std::size_t>(i)] > 100);
@@ -210,9 +216,10 @@ class ReportTests : public QObject {
         QVERIFY(
             text.contains(QStringLiteral("Events (%1)").arg(session_tables::eventRowCount(data))));
         QVERIFY(session_tables::eventRowCount(data) >= 150);
-        // The table's header on each of its pages.
+        // The table's header on each of its pages (from the fourth; the appendix last).
         const QStringList pages = text.split(QChar('\f'));
-        for (int p = 5; p < layout.pages; ++p) {
+        QVERIFY(pages[layout.pages - 1].contains(QStringLiteral("Appendix")));
+        for (int p = 4; p < layout.pages - 1; ++p) {
             QVERIFY2(pages[p].contains(QStringLiteral("What happened")),
                      qPrintable(QString::number(p)));
         }
