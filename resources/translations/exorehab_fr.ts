@@ -210,7 +210,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+147"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+151"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -353,7 +353,7 @@
 <context>
     <name>exo::ui::AuditChangeText</name>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-63"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-67"/>
         <source>Archived</source>
         <translation>Archivé</translation>
     </message>
@@ -373,7 +373,12 @@
         <translation>Poids de départ</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Starting weights&apos; version</source>
+        <translation>Version des paramètres de départ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Session time</source>
         <translation>Temps de séance</translation>
     </message>
@@ -643,9 +648,9 @@
         <translation>aucun (apprentissage depuis zéro)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>weights #%1</source>
-        <translation>poids n° %1</translation>
+        <location line="+4"/>
+        <source>learned set, record %1</source>
+        <translation>jeu appris, enregistrement %1</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -767,7 +772,7 @@
 <context>
     <name>exo::ui::AuditText</name>
     <message>
-        <location filename="../../ui/app/audit_text.cpp" line="+27"/>
+        <location filename="../../ui/app/audit_text.cpp" line="+39"/>
         <source>Logged in</source>
         <translation>Connexion</translation>
     </message>
@@ -942,12 +947,7 @@
         <translation>compte %1</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>weights %1</source>
-        <translation>poids %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>report %1</source>
         <translation>rapport %1</translation>
     </message>
@@ -957,12 +957,13 @@
         <translation>configuration %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+43"/>
         <source>%1: %2 → %3</source>
         <translation>%1 : %2 → %3</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-19"/>
+        <location line="+9"/>
         <location line="+4"/>
         <location line="+2"/>
         <location line="+2"/>
@@ -970,7 +971,18 @@
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-102"/>
+        <location line="+86"/>
+        <source>learned weights v%1</source>
+        <translation>paramètres appris v%1</translation>
+    </message>
+    <message>
+        <location line="-85"/>
+        <source>learned weights, record %1</source>
+        <translation>paramètres appris, enregistrement %1</translation>
+    </message>
+    <message>
+        <location line="+110"/>
         <source>The audit trail is intact: all %1 rows checked, none changed or removed.</source>
         <translation>Le journal d&apos;audit est intact : les %1 lignes ont été vérifiées, aucune n&apos;a été modifiée ni supprimée.</translation>
     </message>
@@ -1489,17 +1501,24 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+100"/>
+        <location line="+110"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-108"/>
+        <location line="+29"/>
+        <source>%1: %2</source>
+        <comment>a stall, then what to do</comment>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location line="-28"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>The control loop was held for %1 ms (limit %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (limite %2 ms)</translation>
     </message>
@@ -1525,11 +1544,16 @@
     </message>
     <message>
         <location line="+7"/>
+        <source>the computer was busy; close other programs, and run the station check on the Device page to see whether real-time scheduling is in effect</source>
+        <translation>l&apos;ordinateur était occupé ; fermez les autres programmes et lancez la vérification du poste (page Appareil) pour savoir si l&apos;ordonnancement temps réel est en vigueur</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
         <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>at %1 of %2</source>
         <comment>the exercise time delivered, then planned</comment>
         <translation>à %1 sur %2</translation>
@@ -1806,7 +1830,7 @@
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-253"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-259"/>
         <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
@@ -3370,12 +3394,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+146"/>
+        <location line="+156"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-155"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -3445,7 +3469,17 @@ peak |u|</source>
         <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+12"/>
+        <source>v%1 of session #%2</source>
+        <translation>v%1 de la séance n° %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>v%1 of session #%2 (did not complete)</source>
+        <translation>v%1 de la séance n° %2 (inachevée)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>Assessment (fixed gains, learns nothing)</source>
         <translation>Évaluation (gains fixes, n&apos;apprend rien)</translation>
     </message>
@@ -3500,7 +3534,7 @@ peak |u|</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+89"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -3515,12 +3549,17 @@ peak |u|</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+48"/>
-        <source>yes</source>
-        <translation>oui</translation>
+        <location line="+154"/>
+        <source>v%1 of session #%2</source>
+        <translation>v%1 de la séance n° %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>v%1 of session #%2 (did not complete)</source>
+        <translation>v%1 de la séance n° %2 (inachevée)</translation>
+    </message>
+    <message>
+        <location line="-100"/>
         <source>drives: simulator</source>
         <translation>variateurs : simulateur</translation>
     </message>
@@ -3530,22 +3569,12 @@ peak |u|</source>
         <translation>variateurs : activation</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+75"/>
         <source>could not start</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>from session #%1</source>
-        <translation>de la séance n° %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>from session #%1 (did not complete)</source>
-        <translation>de la séance n° %1 (inachevée)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+32"/>
         <source>Saving the note…</source>
         <translation>Enregistrement de la note…</translation>
     </message>
@@ -3581,6 +3610,12 @@ peak |u|</source>
         <location line="+18"/>
         <source>Live plots of the session</source>
         <translation>Courbes en direct de la séance</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>%1: stopped</source>
+        <comment>a plot&apos;s title once the controller stopped</comment>
+        <translation>%1 : arrêté</translation>
     </message>
     <message>
         <location filename="../../ui/report/session_plot_set.cpp" line="+27"/>
@@ -3928,12 +3963,7 @@ peak |u|</source>
         <translation>(inconnue)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>yes: learned weights set %1 (no longer stored)</source>
-        <translation>oui : jeu de poids appris %1 (n&apos;est plus enregistré)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Started</source>
         <translation>Début</translation>
     </message>
@@ -3953,7 +3983,7 @@ peak |u|</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-80"/>
         <source>This report shows what was recorded: %1.</source>
         <translation>Ce rapport montre ce qui a été enregistré : %1.</translation>
     </message>
@@ -3963,7 +3993,12 @@ peak |u|</source>
         <translation>ARRÊTÉE : le thérapeute a arrêté la séance avant sa fin prévue (exercice donné : %1) ; le bras a été ramené au repos. </translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+63"/>
+        <source>yes: learned weights no longer stored (record %1)</source>
+        <translation>oui : paramètres appris qui ne sont plus conservés (enregistrement %1)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>exercise %1</source>
         <translation>exercice %1</translation>
     </message>
@@ -4380,7 +4415,7 @@ peak |u|</source>
         <translation>%1 / %2 (reste %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <location line="+10"/>
         <source>return to rest %1</source>
         <translation>retour au repos %1</translation>
@@ -4411,14 +4446,14 @@ peak |u|</source>
         <translation>rien à lancer pour le moment</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>session #%1</source>
         <translation>séance n° %1</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>no session yet</source>
-        <translation>pas encore de séance</translation>
+        <source>new session</source>
+        <translation>nouvelle séance</translation>
     </message>
     <message>
         <location line="+4"/>

@@ -169,6 +169,16 @@ void SessionControls::showWeightsPick() {
                "Use them only on purpose.")
                 .arg(weights_items_[i].session_id));
     }
+    emit weightsChanged();
+}
+
+QString SessionControls::weightsChosenText() const {
+    const int i = weights_pick_->currentIndex();
+    if (assessment_ || !weights_->isChecked() || i < 0 || i >= weights_items_.size()) return {};
+    const WeightsItem& item = weights_items_[i];
+    return item.completed
+               ? tr("v%1 of session #%2").arg(item.version).arg(item.session_id)
+               : tr("v%1 of session #%2 (did not complete)").arg(item.version).arg(item.session_id);
 }
 
 db::WeightsChoice SessionControls::weightsChoice() const {

@@ -50,6 +50,8 @@ class SessionControls : public QWidget {
     void setWeightsChoices(const QList<WeightsItem>& items);
     // What Start uses: from scratch, the latest completed set, or the picked session's.
     db::WeightsChoice weightsChoice() const;
+    // The set Start would use, in words ("v1 of session #3"); empty: from scratch.
+    QString weightsChosenText() const;
     // The assessment is chosen: the controller reads as its own fixed-gain one, locked, and
     // no learned weights are offered (it starts from none and saves none).
     void setAssessment(bool chosen);
@@ -59,6 +61,7 @@ class SessionControls : public QWidget {
 
   signals:
     void choicesChanged();
+    void weightsChanged();  // ticked, unticked, another set picked or offered
     void startRequested();
     void pauseToggled();
     void stopRequested();

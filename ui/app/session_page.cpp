@@ -102,6 +102,7 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     connect(timer_, &QTimer::timeout, this, &SessionPage::tick);
     connect(worker_, &SessionWorker::finished, this, &SessionPage::onFinished);
     connect(controls_, &SessionControls::choicesChanged, this, &SessionPage::refreshOffer);
+    connect(controls_, &SessionControls::weightsChanged, this, &SessionPage::showWarmOffer);
     connect(controls_, &SessionControls::startRequested, this, &SessionPage::start);
     connect(controls_, &SessionControls::pauseToggled, this, &SessionPage::togglePause);
     connect(controls_, &SessionControls::stopRequested, this, [this] {
@@ -237,6 +238,12 @@ void SessionPage::refreshOffer() {
     controls_->setWeightsChoices(items);
 }
 
+void SessionPage::showWarmOffer() {
+    // Idle, the bar says what Start would use; a session's own start and end say theirs.
+    if (!sessionRunning() && left_->currentWidget() == controls_)
+        bar_->setWarmStart(controls_->weightsChosenText());
+}
+
 void SessionPage::start() {
     if (sessionRunning()) return;
     QString error;
@@ -260,7 +267,6 @@ void SessionPage::start() {
                       controls_->controllerPicker()->currentData());
     settings.setValue(QStringLiteral("session/backend"), controls_->backendPicker()->currentData());
     const db::WeightsChoice weights = controls_->weightsChoice();
-    const bool reuse = weights.kind != db::WeightsChoice::Kind::Scratch;
     clock_.reset(stored->run.duration);
     paused_ = false;
     abort_reason_.clear();
@@ -275,7 +281,7 @@ void SessionPage::start() {
     controls_->setRunning(true, false);
     bar_->setState(SessionState::Preparing);
     bar_->setSessionId(0);
-    bar_->setWarmStart(reuse ? tr("yes") : QString());
+    bar_->setWarmStart(controls_->weightsChosenText());
     bar_->setTimes(0.0, clock_.total(), 0.0);
     bar_->setDrives(backend_ == QStringLiteral("sim") ? tr("drives: simulator")
                                                       : tr("drives: enabling"));
@@ -372,10 +378,12 @@ void SessionPage::showEnd() {
     bar_->setEndTimes(SessionText::exerciseTime(x), clock_.rest());
     bar_->setSessionId(r.recorded.session_id);
     const auto& w = r.recorded.initial_weights;
-    bar_->setWarmStart(!w || !w->session_id ? QString()
-                       : w->fromFinishedSession()
-                           ? tr("from session #%1").arg(*w->session_id)
-                           : tr("from session #%1 (did not complete)").arg(*w->session_id));
+    // Named as the weights' box named it: the set's version and the session that learned it.
+    bar_->setWarmStart(
+        !w || !w->session_id ? QString()
+        : w->fromFinishedSession()
+            ? tr("v%1 of session #%2").arg(w->version).arg(*w->session_id)
+            : tr("v%1 of session #%2 (did not complete)").arg(w->version).arg(*w->session_id));
     summary_->show(r);
     if (assessment_)
         impedance_card_->showResult(r.recorded.session_id, r.impedance,

@@ -69,6 +69,7 @@ class SessionPage : public QWidget {
 
   private:
     void refreshOffer();
+    void showWarmOffer();
     std::optional<services::StoredRun> resolveChoices(QString* error) const;
     void start();
     void togglePause();

@@ -60,6 +60,7 @@ void SessionPlots::begin(double delta) {
 }
 
 void SessionPlots::clear() {
+    stopped_ = false;
     for (SeriesData& d : channels_) d.clear();  // keeps the memory the last session used
     build();
     plot_->update();
@@ -71,8 +72,23 @@ bool SessionPlots::isEmpty() const {
 }
 
 void SessionPlots::append(const TelemetrySample& x) {
+    if ((x.flags & kFlagSafeState) != 0u && !stopped_) {
+        stopped_ = true;
+        for (const SessionPlot p : {SNorm, WNorm}) {
+            PlotCanvas& c = plot_->canvas(p);
+            c.setTitle(
+                tr("%1: stopped", "a plot's title once the controller stopped").arg(c.title()));
+        }
+    }
     const report::ChannelValues values = report::channelValues(x);
-    for (std::size_t c = 0; c < values.size(); ++c) channels_[c].append(x.t, values[c]);
+    for (std::size_t c = 0; c < values.size(); ++c) {
+        const auto channel = static_cast<report::SessionChannel>(c);
+        // The controller's own state: unknown once it stopped, not zero.
+        if (stopped_ &&
+            (channel == report::SessionChannel::SNorm || channel == report::SessionChannel::WNorm))
+            continue;
+        channels_[c].append(x.t, values[c]);
+    }
 }
 
 void SessionPlots::repaintPlots() { plot_->update(); }

@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include "core/runtime/session_types.h"
+#include "services/report/session_channels.h"
 #include "ui/plot/series_data.h"
 #include "ui/report/session_plot_set.h"
 
@@ -34,10 +35,17 @@ class SessionPlots : public QWidget {
     void begin(double delta);
     void clear();          // empty plots, as before any session
     bool isEmpty() const;  // no channel holds a sample
+    // From the first sample in the safe state (an e-stop, a trip) on, the controller no
+    // longer runs: ||s|| and ||W_hat|| are not drawn as the zeros it then reports (the weights
+    // were not lost), their lines end at the stop and their titles say "stopped".
     void append(const TelemetrySample& sample);
     void repaintPlots();
 
     PlotWidget* plotWidget() const { return plot_; }
+    const SeriesData& channel(report::SessionChannel c) const {
+        return channels_[static_cast<std::size_t>(c)];
+    }
+    bool stopped() const { return stopped_; }
 
   private:
     void build();
@@ -48,6 +56,7 @@ class SessionPlots : public QWidget {
     std::vector<SeriesData> channels_;  // by report::SessionChannel; never resized
     SessionChannelData pointers_{};
     double delta_ = 0.2;
+    bool stopped_ = false;
 };
 
 }  // namespace exo::ui

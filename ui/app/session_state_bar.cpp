@@ -137,11 +137,13 @@ void SessionStateBar::setTimes(double elapsed_s, double total_s, double rest_s, 
     QString text = tr("%1 / %2 (%3 left)")
                        .arg(timeText(elapsed_s), timeText(total_s),
                             timeText(std::max(0.0, std::floor(total_s) - std::floor(elapsed_s))));
-    if (rest_s > 0.0)
+    // Each phase's own time only while the bar shows that phase: none outlives it.
+    const bool pausing = key_ == QLatin1String("pausing") || key_ == QLatin1String("paused");
+    if (rest_s > 0.0 && key_ != QLatin1String("approaching") && !pausing)
         text += QLatin1Char('\n') + tr("return to rest %1").arg(timeText(rest_s));
-    else if (pause_s > 0.0)
+    else if (pause_s > 0.0 && pausing)
         text += QLatin1Char('\n') + tr("paused for %1").arg(timeText(pause_s));
-    else if (approach_s > 0.0)
+    else if (approach_s > 0.0 && key_ == QLatin1String("approaching"))
         text += QLatin1Char('\n') + tr("to the start position %1").arg(timeText(approach_s));
     time_->setText(text);
 }
@@ -162,7 +164,8 @@ void SessionStateBar::setPlan(double approach_s, double exercise_s) {
 void SessionStateBar::clearPlan() { time_->setText(tr("nothing to start yet")); }
 
 void SessionStateBar::setSessionId(long long id) {
-    session_->setText(id > 0 ? tr("session #%1").arg(id) : tr("no session yet"));
+    // Not yet recorded (idle, preparing): Start makes a new one, whatever came before.
+    session_->setText(id > 0 ? tr("session #%1").arg(id) : tr("new session"));
 }
 
 void SessionStateBar::setWarmStart(const QString& text) {

@@ -25,7 +25,8 @@ class SessionStateBar : public QWidget {
     // state); `reason` as for setState.
     void setEnded(db::SessionStatus status, const QString& reason = {});
     // The exercise's clock and planned length; `rest_s` > 0 adds the return to rest, else
-    // `pause_s` > 0 the pause going on, else `approach_s` > 0 the move to the start position.
+    // `pause_s` > 0 the pause going on, else `approach_s` > 0 the move to the start position,
+    // each only while the state set last is that phase (call setState first).
     void setTimes(double elapsed_s, double total_s, double rest_s, double approach_s = 0.0,
                   double pause_s = 0.0);
     // Once ended: the exercise given of the planned ("00:06 of 00:40", `given`: nothing is
@@ -36,7 +37,8 @@ class SessionStateBar : public QWidget {
     void clearPlan();  // idle with nothing that could start
     // Idle and empty, as before any session: no session, no warm start, no drive states.
     void reset();
-    void setSessionId(long long id);  // <= 0: not yet recorded
+    void setSessionId(long long id);  // <= 0: not yet recorded ("new session")
+    // What the session starts (idle: would start) from; empty: from scratch.
     void setWarmStart(const QString& text);
     void setDrives(const QString& text);
 

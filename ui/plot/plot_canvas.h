@@ -70,6 +70,7 @@ class PlotCanvas {
         title_ = title;
         ++generation_;
     }
+    const QString& title() const { return title_; }
     // The y axis title reads "label (unit)"; tick labels have at least `decimals` decimals
     // (more when the tick step needs them).
     void setYAxis(const QString& label, const QString& unit, int decimals);

@@ -85,6 +85,15 @@ add_test(NAME ui.audit_wording COMMAND exorehab_ui_audit_wording_tests)
 set_tests_properties(ui.audit_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# The Session page's state bar, clock and plots fed by hand: no session, no database.
+add_executable(exorehab_ui_live_parts_tests test_live_parts.cpp)
+set_target_properties(exorehab_ui_live_parts_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(exorehab_ui_live_parts_tests PRIVATE exorehab_ui Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.live_parts COMMAND exorehab_ui_live_parts_tests)
+set_tests_properties(ui.live_parts PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The executable's command line: --help, no display, a bad option, a bad idle time.
 foreach(case IN ITEMS help no_display installed_hints version bad_option bad_idle_lock
   bad_window_freeze)

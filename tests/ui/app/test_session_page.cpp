@@ -211,7 +211,8 @@ void SessionPageTests::newSessionShowsAnEmptyPageAndTheNextPlan() {
     QTest::mouseClick(find<QPushButton>("sessionNewButton"), Qt::LeftButton);
     QCOMPARE(page_->stateBar()->stateKey(), QStringLiteral("idle"));
     QCOMPARE(page_->stateBar()->stateText(), QStringLiteral("IDLE"));
-    QCOMPARE(session->text(), QStringLiteral("no session yet"));
+    // Not "no session yet" after one: the part says what Start makes.
+    QCOMPARE(session->text(), QStringLiteral("new session"));
     QCOMPARE(drives->text(), QString());
     QCOMPARE(time->text(), plan);
     QCOMPARE(readout->text(), no_numbers);
@@ -253,6 +254,14 @@ void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
                        .arg(first)
                        .arg(SessionText::localTimeInWords(saved.back().created_at)));
     QVERIFY2(!info.contains(QLatin1Char('Z')), qPrintable(info));
+    // Idle, the bar's warm start is the box's: ticked, the set it names; unticked, none.
+    auto* warm = find<QLabel>("sessionWarmStartLabel");
+    const QString offered = QStringLiteral("warm start: v1 of session #%1").arg(first);
+    QCOMPARE(warm->text(), offered);
+    weights->click();
+    QCOMPARE(warm->text(), QStringLiteral("warm start: no"));
+    weights->click();
+    QCOMPARE(warm->text(), offered);
 
     startSession();
     if (QTest::currentTestFailed()) return;
@@ -260,6 +269,7 @@ void SessionPageTests::secondSessionOffersAndUsesTheFirstsWeights() {
     runToEnd(QStringLiteral("completed"), &second);
     if (QTest::currentTestFailed()) return;
     QVERIFY(second != first);
+    QCOMPARE(warm->text(), offered);  // ended, the same words for the same set
     db::Connection& c = fixture_.database().connection();
     const auto initial = db::SessionRepository(c).get(second).initial_weights_id;
     QVERIFY(initial.has_value());
@@ -319,7 +329,7 @@ void SessionPageTests::anAbortedSessionsWeightsAreUsedOnlyOnPurpose() {
              qPrintable(body));
     QVERIFY2(find<QLabel>("sessionWarmStartLabel")
                  ->text()
-                 .contains(QStringLiteral("from session #%1 (did not complete)").arg(first)),
+                 .contains(QStringLiteral("of session #%1 (did not complete)").arg(first)),
              qPrintable(find<QLabel>("sessionWarmStartLabel")->text()));
 }
 
