@@ -36,7 +36,9 @@ void auditSessionStart(Connection& c, const SessionAudit& who, std::int64_t sess
            {{"exercise", exercise_name},
             {"controller", controller_kind},
             {"backend", backend},
-            {"initial_weights_id", reused ? nlohmann::json(reused->id) : nullptr}});
+            {"initial_weights_id", reused ? nlohmann::json(reused->id) : nullptr},
+            // The number the therapist sees for the set (the subject's vN); the id joins rows.
+            {"initial_weights_version", reused ? nlohmann::json(reused->version) : nullptr}});
     if (reused != nullptr) {
         append(c, who, action::kWeightsReused, audit_object::kWeights, reused->id,
                weightsJson(*reused, session_id));

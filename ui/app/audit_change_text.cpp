@@ -105,6 +105,10 @@ const std::map<QString, Field>& fields() {
          {kSessionForm, QT_TRANSLATE_NOOP("exo::ui::SessionControls", "Backend"), Kind::Backend}},
         {"initial_weights_id",
          {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Starting weights"), Kind::Weights}},
+        // Shown in place of the id it comes with (AuditText::changes), never on its own line.
+        {"initial_weights_version",
+         {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Starting weights' version"),
+          Kind::Plain}},
         // A session event's times: t joins the log; tau is the exercise's clock the lists show.
         {"t", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Session time"), Kind::Seconds}},
         {"tau",
@@ -336,7 +340,9 @@ std::optional<QString> worded(Kind kind, const QJsonValue& v) {
         case Kind::Weights:
             if (v.isNull()) return AuditChangeText::tr("none (learning from zero)");
             if (!v.isDouble()) return std::nullopt;
-            return AuditChangeText::tr("weights #%1").arg(v.toInteger());
+            // A row from before the version was stored beside the id: the id, named as a
+            // record's, so it is not read as the set's version.
+            return AuditChangeText::tr("learned set, record %1").arg(v.toInteger());
         case Kind::Report:
             if (v.toString() == QLatin1String("progress"))
                 return AuditChangeText::tr("progress report");

@@ -20,6 +20,18 @@ bool endsWith(const std::string& s, const char* tail) {
     return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
 }
 
+QJsonObject changesOf(const std::string& json) {
+    return QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
+}
+
+// A set of learned weights by the number the Session page and History give it: its version
+// for the subject (and controller), not its row's id.
+QString weightsName(const db::AuditRow& row) {
+    const QJsonValue version = changesOf(row.changes).value(QStringLiteral("version"));
+    if (version.isDouble()) return AuditText::tr("learned weights v%1").arg(version.toInteger());
+    return AuditText::tr("learned weights, record %1").arg(QString::fromStdString(row.object_id));
+}
+
 }  // namespace
 
 QString AuditText::action(const std::string& action) {
@@ -73,7 +85,7 @@ QString AuditText::object(const db::AuditRow& row) {
     else if (type == db::audit_object::kAccount)
         text = tr("account %1").arg(id);
     else if (type == db::audit_object::kWeights)
-        text = tr("weights %1").arg(id);
+        text = weightsName(row);
     else if (type == db::audit_object::kReport)
         text = tr("report %1").arg(id);
     else if (type == db::audit_object::kConfig)
@@ -87,13 +99,24 @@ QString AuditText::object(const db::AuditRow& row) {
 
 QString AuditText::changes(const std::string& action, const std::string& json,
                            const std::optional<db::EndCause>& end) {
-    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
+    const QJsonObject o = changesOf(json);
     // A creation has only new values, a removal only old ones: "(none) →" would say nothing.
     const bool created = endsWith(action, ".create");
     const bool removed = endsWith(action, ".remove");
+    // One number for a set of weights: its version, which the row's object already names.
+    const bool weights_row = action.rfind("weights.", 0) == 0;
+    const QJsonValue start_version = o.value(QStringLiteral("initial_weights_version"));
     QStringList parts;
     for (auto it = o.begin(); it != o.end(); ++it) {
         const QString field = AuditChangeText::field(it.key());
+        if (it.key() == QLatin1String("initial_weights_version") ||
+            (weights_row && it.key() == QLatin1String("version")))
+            continue;
+        if (it.key() == QLatin1String("initial_weights_id") && start_version.isDouble()) {
+            parts << tr("%1: %2").arg(field,
+                                      tr("learned weights v%1").arg(start_version.toInteger()));
+            continue;
+        }
         const QJsonObject edit = it.value().toObject();
         const auto value = [&](const char* side) {
             return AuditChangeText::value(it.key(), edit.value(QLatin1String(side)));

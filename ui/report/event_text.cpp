@@ -154,8 +154,10 @@ QString EventText::event(const db::StoredEvent& e, const std::optional<db::StopC
         case EventCode::EmergencyStop:
             return tr("Emergency stop");
         case EventCode::ControlStall:
-            return tr("The control loop was held for %1 ms (warning above %2 ms)")
-                .arg(milliseconds(v1), milliseconds(v2));
+            return tr("%1: %2", "a stall, then what to do")
+                .arg(tr("The control loop was held for %1 ms (warning above %2 ms)")
+                         .arg(milliseconds(v1), milliseconds(v2)),
+                     stallAdvice());
         case EventCode::ControlGap:
             return tr("The control loop was held for %1 ms (limit %2 ms)")
                 .arg(milliseconds(v1), milliseconds(v2));
@@ -173,12 +175,21 @@ QString EventText::event(const db::StoredEvent& e, const std::optional<db::StopC
     return QString::fromStdString(e.message);  // a code this build does not know
 }
 
+QString EventText::stallAdvice() {
+    // A stall is the computer busy elsewhere: what the therapist can do about it.
+    return tr(
+        "the computer was busy; close other programs, and run the station check on the "
+        "Device page to see whether real-time scheduling is in effect");
+}
+
 QString EventText::line(const services::EventLine& line, const TimeText& time) {
     if (line.stalls > 1) {
-        return tr("%1 stalls of the control loop from %2 to %3, the longest %4 ms")
-            .arg(line.stalls)
-            .arg(time(line.event.time, line.event.t), time(line.last_time, line.last_t),
-                 milliseconds(line.longest_s));
+        return tr("%1: %2", "a stall, then what to do")
+            .arg(tr("%1 stalls of the control loop from %2 to %3, the longest %4 ms")
+                     .arg(line.stalls)
+                     .arg(time(line.event.time, line.event.t), time(line.last_time, line.last_t),
+                          milliseconds(line.longest_s)),
+                 stallAdvice());
     }
     return event(line.event, line.after_stop);
 }

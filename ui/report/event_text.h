@@ -30,6 +30,8 @@ class EventText {
     // run's first and last times written by `time` (from an event's clock, or its t).
     using TimeText = std::function<QString(const std::optional<EventTime>&, double)>;
     static QString line(const services::EventLine& line, const TimeText& time);
+    // What to do about stalls of the control loop, said after each stall warning.
+    static QString stallAdvice();
     // Who asked for a smooth stop, as the lists word the stop_requested event.
     static QString stop(db::StopCause by);
     // How a session ended: worded from its code, or its stored text when it has none (a

@@ -136,7 +136,8 @@ TextTable session(const report::SessionReportData& d) {
                             .arg(d.initial_weights->session_id
                                      ? QString::number(*d.initial_weights->session_id)
                                      : Tr::tr("(unknown)"))
-                      : Tr::tr("yes: learned weights set %1 (no longer stored)")
+                      // Its version is gone with it: the record's id, named as such.
+                      : Tr::tr("yes: learned weights no longer stored (record %1)")
                             .arg(*r.initial_weights_id);
     }
     const auto& series = d.log.series;

@@ -205,11 +205,24 @@ class AuditWordingTests : public QObject {
         const db::AuditRow& start = first(rows_, "session.start");
         QCOMPARE(AuditText::changes(start.action, start.changes),
                  QStringLiteral("Backend: Simulator; Controller: NN-ITSM (learning); Exercise: "
-                                "paper; Starting weights: weights #3"));
+                                "paper; Starting weights: learned weights v2"));
+        // One number for a set, its version, as the Session page's "v2 of session #5": the
+        // row's id (3) is not shown beside it.
+        const db::AuditRow& saved = first(rows_, "weights.saved");
+        QCOMPARE(AuditText::object(saved), QStringLiteral("learned weights v2 (P-0042)"));
+        QCOMPARE(AuditText::changes(saved.action, saved.changes),
+                 QStringLiteral("Controller: NN-ITSM (learning); Learned in session: #5; "
+                                "Session: #7"));
+        // A row stored before the version was kept beside the id names it as a record.
+        db::AuditRow old_start;
+        old_start.action = "session.start";
+        old_start.changes = R"({"initial_weights_id": 3})";
+        QCOMPARE(AuditText::changes(old_start.action, old_start.changes),
+                 QStringLiteral("Starting weights: learned set, record 3"));
         QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
         QCOMPARE(fr("session.start"),
                  QStringLiteral("Matériel : Simulateur; Contrôleur : NN-ITSM (apprentissage); "
-                                "Exercice : paper; Poids de départ : poids n° 3"));
+                                "Exercice : paper; Poids de départ : paramètres appris v2"));
         // A row stored with t alone (before the exercise's clock tau was kept beside it): the
         // session time, named as such.
         QCOMPARE(fr("session.stop"),
@@ -222,7 +235,9 @@ class AuditWordingTests : public QObject {
                                 "(arrêt)"));
         QCOMPARE(fr("weights.saved"),
                  QStringLiteral("Contrôleur : NN-ITSM (apprentissage); Appris lors de la séance : "
-                                "n° 5; Séance : n° 7; Version : 2"));
+                                "n° 5; Séance : n° 7"));
+        QCOMPARE(AuditText::object(first(rows_, "weights.saved")),
+                 QStringLiteral("paramètres appris v2 (P-0042)"));
         QCOMPARE(fr("weights.reused"), fr("weights.saved"));
         QCOMPARE(AuditChangeText::value(QStringLiteral("initial_weights_id"), QJsonValue()),
                  QStringLiteral("aucun (apprentissage depuis zéro)"));

@@ -82,7 +82,10 @@ class EventWordingTests : public QObject {
             QStringLiteral("Exercise started"),
             QStringLiteral("Paused"),
             QStringLiteral("Resumed"),
-            QStringLiteral("2 stalls of the control loop from 5.0 to 5.5, the longest 34 ms"),
+            QStringLiteral("2 stalls of the control loop from 5.0 to 5.5, the longest 34 ms: "
+                           "the computer was busy; close other programs, and run the station "
+                           "check on the Device page to see whether real-time scheduling is in "
+                           "effect"),
             QStringLiteral("The control loop was held for 60 ms (limit 50 ms)"),
             QStringLiteral("Exercise finished: returning to rest"),
             QStringLiteral("Emergency stop"),
@@ -96,7 +99,10 @@ class EventWordingTests : public QObject {
             QStringLiteral("Exercice commencé"),
             QStringLiteral("En pause"),
             QStringLiteral("Reprise"),
-            QStringLiteral("2 blocages de la boucle de commande de 5,0 à 5,5, le plus long 34 ms"),
+            QStringLiteral("2 blocages de la boucle de commande de 5,0 à 5,5, le plus long 34 ms : "
+                           "l'ordinateur était occupé ; fermez les autres programmes et lancez la "
+                           "vérification du poste (page Appareil) pour savoir si l'ordonnancement "
+                           "temps réel est en vigueur"),
             QStringLiteral("La boucle de commande a été bloquée 60 ms (limite 50 ms)"),
             QStringLiteral("Exercice terminé : retour au repos"),
             QStringLiteral("Arrêt d'urgence"),

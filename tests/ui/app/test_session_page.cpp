@@ -434,7 +434,7 @@ void SessionPageTests::repeatedStallWarningsAreOneLine() {
              qPrintable(lines.join(QLatin1Char('\n'))));
     const QRegularExpression group(QStringLiteral(
         "^00:0[01]\\.[0-9]   ([0-9]+) stalls of the control loop from 00:0[01]\\.[0-9] to "
-        "[0-9:.]+, the longest ([0-9]+) ms$"));
+        "[0-9:.]+, the longest ([0-9]+) ms: the computer was busy; close other programs"));
     const QRegularExpressionMatch m = group.match(groups.front());
     QVERIFY2(m.hasMatch(), qPrintable(groups.front()));
     QVERIFY(m.captured(1).toInt() >= 2);
