@@ -1501,19 +1501,19 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+110"/>
+        <location line="+111"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="-108"/>
-        <location line="+29"/>
+        <location line="-109"/>
+        <location line="+30"/>
         <source>%1: %2</source>
         <comment>a stall, then what to do</comment>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location line="-28"/>
+        <location line="-29"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
@@ -1548,7 +1548,7 @@
         <translation>l&apos;ordinateur était occupé ; fermez les autres programmes et lancez la vérification du poste (page Appareil) pour savoir si l&apos;ordonnancement temps réel est en vigueur</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
         <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
     </message>
@@ -3612,13 +3612,13 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+72"/>
         <source>%1: stopped</source>
         <comment>a plot&apos;s title once the controller stopped</comment>
         <translation>%1 : arrêté</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+27"/>
+        <location line="-45"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>

@@ -31,6 +31,11 @@ inline constexpr int kSessionChannels = static_cast<int>(SessionChannel::Count);
 
 using ChannelValues = std::array<double, kSessionChannels>;
 
+// The controller's own state, unknown (not zero) once it stopped running: ||s||, ||W_hat||.
+inline constexpr bool controllerState(SessionChannel c) noexcept {
+    return c == SessionChannel::SNorm || c == SessionChannel::WNorm;
+}
+
 // Every channel's value in `s`, indexed by SessionChannel.
 inline ChannelValues channelValues(const TelemetrySample& s) noexcept {
     const Vec2 e = s.q_des - s.q;

@@ -15,9 +15,13 @@ void SessionSeriesDecimator::add(std::span<const TelemetrySample> samples) {
         if (out_.samples == 0) out_.t_first = s.t;
         out_.t_last = s.t;
         ++out_.samples;
+        if ((s.flags & kFlagSafeState) != 0u && !out_.controller_stopped_at)
+            out_.controller_stopped_at = s.t;
         const ChannelValues values = channelValues(s);
         for (std::size_t c = 0; c < values.size(); ++c) {
             if (!std::isfinite(values[c])) continue;
+            if (out_.controller_stopped_at && controllerState(static_cast<SessionChannel>(c)))
+                continue;
             Bucket& b = open_[c];
             const Sample p{s.t, values[c]};
             if (!b.used) {

@@ -6,6 +6,7 @@
 // GUI thread whole.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct SessionSeries {
     double t_first = 0.0;
     double t_last = 0.0;
     std::array<std::vector<Sample>, kSessionChannels> channels;
+    // The first sample in the safe state (an e-stop, a trip): the controller no longer ran,
+    // so ||s|| and ||W_hat|| end there rather than drop to the zeros it then reported.
+    std::optional<double> controller_stopped_at;
     std::string error;  // why the log could not be read; empty when it was
 
     const std::vector<Sample>& channel(SessionChannel c) const {

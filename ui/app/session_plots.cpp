@@ -74,19 +74,16 @@ bool SessionPlots::isEmpty() const {
 void SessionPlots::append(const TelemetrySample& x) {
     if ((x.flags & kFlagSafeState) != 0u && !stopped_) {
         stopped_ = true;
-        for (const SessionPlot p : {SNorm, WNorm}) {
+        for (int p = 0; p < CanvasCount; ++p) {
+            if (!showsControllerState(static_cast<SessionPlot>(p))) continue;
             PlotCanvas& c = plot_->canvas(p);
-            c.setTitle(
-                tr("%1: stopped", "a plot's title once the controller stopped").arg(c.title()));
+            c.setTitle(stoppedTitle(c.title()));
         }
     }
     const report::ChannelValues values = report::channelValues(x);
     for (std::size_t c = 0; c < values.size(); ++c) {
-        const auto channel = static_cast<report::SessionChannel>(c);
         // The controller's own state: unknown once it stopped, not zero.
-        if (stopped_ &&
-            (channel == report::SessionChannel::SNorm || channel == report::SessionChannel::WNorm))
-            continue;
+        if (stopped_ && report::controllerState(static_cast<report::SessionChannel>(c))) continue;
         channels_[c].append(x.t, values[c]);
     }
 }

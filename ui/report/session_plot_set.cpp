@@ -68,8 +68,17 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData
     }
 }
 
+QString stoppedTitle(const QString& title) {
+    return Tr::tr("%1: stopped", "a plot's title once the controller stopped").arg(title);
+}
+
+bool showsControllerState(SessionPlot which) { return which == SNorm || which == WNorm; }
+
 SessionPlotData::SessionPlotData(const report::SessionSeries& series)
-    : empty_(SeriesCapacity{1, 0, 0.1}), t0_(series.t_first), t1_(series.t_last) {
+    : empty_(SeriesCapacity{1, 0, 0.1}),
+      t0_(series.t_first),
+      t1_(series.t_last),
+      controller_stopped_(series.controller_stopped_at.has_value()) {
     // The canvas's fixed time range widens [t0, t1] to nice ticks itself.
     if (!(t1_ > t0_)) t1_ = t0_ + 1.0;
     data_.resize(report::kSessionChannels);
@@ -89,6 +98,8 @@ void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionPlotDa
                       double delta) {
     canvas.setFixedTimeRange(data.t0(), data.t1());
     setUpSessionPlot(canvas, which, data.channels(), delta);
+    if (data.controllerStopped() && showsControllerState(which))
+        canvas.setTitle(stoppedTitle(canvas.title()));
 }
 
 }  // namespace exo::ui

@@ -46,6 +46,7 @@ class SessionPlotData {
     const SeriesData& data(report::SessionChannel channel) const;
     const SessionChannelData& channels() const { return channels_; }
     double t0() const { return t0_; }
+    bool controllerStopped() const { return controller_stopped_; }
     double t1() const { return t1_; }
 
   private:
@@ -54,9 +55,16 @@ class SessionPlotData {
     SessionChannelData channels_{};
     double t0_ = 0.0;
     double t1_ = 1.0;
+    bool controller_stopped_ = false;
 };
 
-// setUpSessionPlot over the whole stored session (a fixed time range).
+// A plot's title once the controller stopped (an e-stop, a trip): its line ends there.
+QString stoppedTitle(const QString& title);
+// Whether plot `which` draws the controller's own state (ends where the controller stopped).
+bool showsControllerState(SessionPlot which);
+
+// setUpSessionPlot over the whole stored session (a fixed time range), its ||s|| and
+// ||W_hat|| titled stopped when the controller stopped before the log's end.
 void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionPlotData& data,
                       double delta);
 

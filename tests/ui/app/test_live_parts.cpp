@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QTest>
 
+#include "services/report/session_series.h"
 #include "ui/app/session_clock.h"
 #include "ui/app/session_plots.h"
 #include "ui/app/session_state_bar.h"
@@ -21,6 +22,7 @@ class LivePartsTests : public QObject {
     void anUnrecordedSessionIsANewOne();
     void theClockLeavesTheApproachWhenTheExerciseRuns();
     void theWeightsPlotHoldsAndSaysStoppedAfterAnEStop();
+    void theStoredWeightsPlotEndsAtTheEStopToo();
 };
 
 namespace {
@@ -114,6 +116,32 @@ void LivePartsTests::theWeightsPlotHoldsAndSaysStoppedAfterAnEStop() {
     QVERIFY(!plots.stopped());
     QVERIFY2(!plots.plotWidget()->canvas(WNorm).title().contains(QStringLiteral("stopped")),
              qPrintable(plots.plotWidget()->canvas(WNorm).title()));
+}
+
+// History and the PDF draw the stored log the same way.
+void LivePartsTests::theStoredWeightsPlotEndsAtTheEStopToo() {
+    std::vector<TelemetrySample> log;
+    for (int i = 0; i < 100; ++i) log.push_back(sample(0.001 * i, SessionState::Running, 1.5));
+    for (int i = 100; i < 120; ++i)
+        log.push_back(sample(0.001 * i, SessionState::Aborted, 0.0, kFlagSafeState));
+    report::SessionSeriesDecimator decimator;
+    decimator.add(log);
+    const report::SessionSeries series = decimator.finish(7);
+    QVERIFY(series.controller_stopped_at.has_value());
+    QCOMPARE(*series.controller_stopped_at, 0.1);
+    const auto& w = series.channel(report::SessionChannel::WNorm);
+    QVERIFY(!w.empty());
+    for (const report::Sample& p : w) QCOMPARE(p.value, 1.5);  // never drawn down to zero
+    QVERIFY(w.back().t < 0.1);
+    QVERIFY(series.channel(report::SessionChannel::TorqueShoulder).back().t >= 0.1);  // drawn
+
+    const SessionPlotData data(series);
+    PlotCanvas stopped;
+    setUpSessionPlot(stopped, WNorm, data, 0.2);
+    QVERIFY2(stopped.title().endsWith(QStringLiteral(": stopped")), qPrintable(stopped.title()));
+    PlotCanvas torque;
+    setUpSessionPlot(torque, ShoulderTorque, data, 0.2);
+    QVERIFY2(!torque.title().contains(QStringLiteral("stopped")), qPrintable(torque.title()));
 }
 
 }  // namespace exo::ui::test
