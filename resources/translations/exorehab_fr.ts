@@ -370,7 +370,7 @@
     <message>
         <location line="+10"/>
         <source>Starting weights</source>
-        <translation>Poids de départ</translation>
+        <translation>Paramètres de départ</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -538,7 +538,8 @@
         <translation>A %1, B %2, ω %3 rad/s, φ %4</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+12"/>
+        <location filename="../../ui/report/session_text.cpp" line="+47"/>
         <source>SocketCAN %1</source>
         <translation>SocketCAN %1</translation>
     </message>
@@ -879,12 +880,12 @@
     <message>
         <location line="+1"/>
         <source>Learned weights saved</source>
-        <translation>Poids appris enregistrés</translation>
+        <translation>Paramètres appris enregistrés</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Learned weights reused</source>
-        <translation>Poids appris réutilisés</translation>
+        <translation>Paramètres appris réutilisés</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1830,7 +1831,7 @@
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-259"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-250"/>
         <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
@@ -2130,7 +2131,7 @@
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+45"/>
+        <location filename="../../ui/app/history_page.cpp" line="+46"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -2180,12 +2181,12 @@
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>Loading session %1…</source>
         <translation>Chargement de la séance %1…</translation>
     </message>
@@ -2263,7 +2264,7 @@
     <message>
         <location line="+2"/>
         <source>A PDF of the subject&apos;s sessions with trends, warm-started sessions marked</source>
-        <translation>Un PDF des séances du sujet avec leurs tendances, les séances avec reprise des poids étant signalées</translation>
+        <translation>Un PDF des séances du sujet avec leurs tendances, les séances avec reprise des paramètres étant signalées</translation>
     </message>
     <message>
         <location line="+21"/>
@@ -2314,7 +2315,7 @@
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+73"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+74"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -2324,7 +2325,7 @@
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+78"/>
         <source>No figure after 10 s: the exercise was not longer than 10 s.</source>
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
@@ -3087,7 +3088,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+295"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+296"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -3160,7 +3161,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Started from</source>
-        <translation>Poids de départ</translation>
+        <translation>Paramètres de départ</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3267,17 +3268,17 @@ peak |u|</source>
     <message>
         <location line="+3"/>
         <source>%1, born %2, %3 kg, %4 m. %5 sessions, %6 of them started from learned weights (tinted rows, filled points).</source>
-        <translation>%1, né(e) en %2, %3 kg, %4 m. %5 séances, dont %6 démarrées à partir de poids appris (lignes teintées, points pleins).</translation>
+        <translation>%1, né(e) en %2, %3 kg, %4 m. %5 séances, dont %6 démarrées à partir de paramètres appris (lignes teintées, points pleins).</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Trends over the sessions (● from learned weights, ○ from zero, × did not complete)</source>
-        <translation>Tendances au fil des séances (● à partir de poids appris, ○ à partir de zéro, × non terminée)</translation>
+        <translation>Tendances au fil des séances (● à partir de paramètres appris, ○ à partir de zéro, × non terminée)</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>Sessions (oldest first; tinted: started from learned weights)</source>
-        <translation>Séances (les plus anciennes d&apos;abord ; teintées : démarrées à partir de poids appris)</translation>
+        <translation>Séances (les plus anciennes d&apos;abord ; teintées : démarrées à partir de paramètres appris)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3380,12 +3381,12 @@ peak |u|</source>
         <location line="+2"/>
         <location line="+91"/>
         <source>Start from this subject&apos;s learned weights</source>
-        <translation>Partir des poids appris de ce sujet</translation>
+        <translation>Partir des paramètres appris de ce sujet</translation>
     </message>
     <message>
         <location line="-89"/>
         <source>Which learned weights</source>
-        <translation>Quels poids appris</translation>
+        <translation>Quels paramètres appris</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -3441,17 +3442,17 @@ peak |u|</source>
     <message>
         <location line="+19"/>
         <source>Start from learned weights v%1 of session #%2</source>
-        <translation>Partir des poids appris v%1 de la séance n° %2</translation>
+        <translation>Partir des paramètres appris v%1 de la séance n° %2</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>The assessment runs its own fixed-gain controller: it starts from no learned weights and saves none.</source>
-        <translation>L&apos;évaluation utilise son propre contrôleur à gains fixes : elle ne part d&apos;aucun poids appris et n&apos;en enregistre aucun.</translation>
+        <translation>L&apos;évaluation utilise son propre contrôleur à gains fixes : elle ne part d&apos;aucun paramètre appris et n&apos;en enregistre aucun.</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>no learned weights for this controller yet</source>
-        <translation>pas encore de poids appris pour ce contrôleur</translation>
+        <translation>pas encore de paramètres appris pour ce contrôleur</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3466,7 +3467,7 @@ peak |u|</source>
     <message>
         <location line="+5"/>
         <source>Session #%1 did not complete: its weights may have adapted to a fault. Use them only on purpose.</source>
-        <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
+        <translation>La séance n° %1 ne s&apos;est pas terminée : ses paramètres ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -3612,7 +3613,7 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+72"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+74"/>
         <source>%1: stopped</source>
         <comment>a plot&apos;s title once the controller stopped</comment>
         <translation>%1 : arrêté</translation>
@@ -3685,7 +3686,7 @@ peak |u|</source>
     <message>
         <location line="+4"/>
         <source>Network weights ||W_hat||</source>
-        <translation>Poids du réseau ||W_hat||</translation>
+        <translation>Paramètres du réseau ||W_hat||</translation>
     </message>
     <message>
         <location line="-26"/>
@@ -3818,8 +3819,8 @@ peak |u|</source>
     </message>
     <message>
         <location line="-1"/>
-        <source>Controller gains (%1)</source>
-        <translation>Gains du contrôleur (%1)</translation>
+        <source>Controller gains: %1</source>
+        <translation>Gains du contrôleur : %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3834,7 +3835,7 @@ peak |u|</source>
     <message>
         <location line="+2"/>
         <source>Plots over the whole session: torques (N m), the sliding variable and the network weights</source>
-        <translation>Courbes sur toute la séance : couples (N m), variable de glissement et poids du réseau</translation>
+        <translation>Courbes sur toute la séance : couples (N m), variable de glissement et paramètres du réseau</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -3842,7 +3843,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+60"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+70"/>
         <source>real-time scheduling in effect (priority %1)</source>
         <translation>ordonnancement temps réel actif (priorité %1)</translation>
     </message>
@@ -3852,7 +3853,7 @@ peak |u|</source>
         <translation>ordonnancement temps réel NON actif : la boucle a tourné en ordonnancement normal</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+28"/>
         <source>INTERRUPTED: the program ended before the session did (a crash, a kill or a power cut). </source>
         <translation>INTERROMPUE (PLANTAGE) : le programme s&apos;est arrêté avant la fin de la séance (plantage, arrêt forcé ou coupure de courant). </translation>
     </message>
@@ -3950,12 +3951,12 @@ peak |u|</source>
     <message>
         <location line="+6"/>
         <source>no: the learned weights started at zero</source>
-        <translation>non : les poids appris sont partis de zéro</translation>
+        <translation>non : les paramètres appris sont partis de zéro</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>yes: learned weights version %1, learned in session %2</source>
-        <translation>oui : poids appris version %1, appris lors de la séance %2</translation>
+        <translation>oui : paramètres appris version %1, appris lors de la séance %2</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -3963,7 +3964,7 @@ peak |u|</source>
         <translation>(inconnue)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Started</source>
         <translation>Début</translation>
     </message>
@@ -3983,17 +3984,44 @@ peak |u|</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location line="-80"/>
+        <location line="-79"/>
         <source>This report shows what was recorded: %1.</source>
         <translation>Ce rapport montre ce qui a été enregistré : %1.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-32"/>
+        <source>left</source>
+        <comment>the dominant side</comment>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>right</source>
+        <comment>the dominant side</comment>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>the loop&apos;s memory locked</source>
+        <translation>mémoire de la boucle verrouillée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the loop&apos;s memory NOT all locked</source>
+        <translation>mémoire de la boucle PAS entièrement verrouillée</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>STOPPED: the therapist stopped the session before its planned end (exercise given: %1); the arm was returned to rest. </source>
         <translation>ARRÊTÉE : le thérapeute a arrêté la séance avant sa fin prévue (exercice donné : %1) ; le bras a été ramené au repos. </translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+39"/>
+        <source>%1° to %2°</source>
+        <translation>de %1° à %2°</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>yes: learned weights no longer stored (record %1)</source>
         <translation>oui : paramètres appris qui ne sont plus conservés (enregistrement %1)</translation>
     </message>
@@ -4008,7 +4036,7 @@ peak |u|</source>
         <translation>exercice %1 s</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>%1; recorded: %2</source>
         <comment>the exercise, then the log&apos;s extent</comment>
         <translation>%1 ; enregistré : %2</translation>
@@ -4019,12 +4047,12 @@ peak |u|</source>
         <translation>Menée par</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>(before accounts)</source>
         <translation>(avant les comptes)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>
@@ -4039,7 +4067,7 @@ peak |u|</source>
         <translation>Matériel</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>, paced at the control rate</source>
         <translation>, cadencé à la fréquence de commande</translation>
     </message>
@@ -4066,7 +4094,7 @@ peak |u|</source>
     <message>
         <location line="+3"/>
         <source>Learned weights</source>
-        <translation>Poids appris</translation>
+        <translation>Paramètres appris</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -4129,7 +4157,13 @@ peak |u|</source>
         <translation>Couple RMS (N m)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+3"/>
+        <source>%1 to %2</source>
+        <comment>a range reached</comment>
+        <translation>de %1 à %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Peak |torque| (N m)</source>
         <translation>|Couple| max (N m)</translation>
     </message>
@@ -4391,7 +4425,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Warm start</source>
-        <translation>Reprise des poids</translation>
+        <translation>Reprise des paramètres</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -4458,12 +4492,12 @@ peak |u|</source>
     <message>
         <location line="+4"/>
         <source>warm start: no</source>
-        <translation>reprise des poids : non</translation>
+        <translation>reprise des paramètres : non</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>warm start: %1</source>
-        <translation>reprise des poids : %1</translation>
+        <translation>reprise des paramètres : %1</translation>
     </message>
 </context>
 <context>
@@ -4573,7 +4607,7 @@ peak |u|</source>
     <message>
         <location line="+4"/>
         <source>Warm start: learned weights version %1 from session #%2</source>
-        <translation>Reprise : poids appris version %1 de la séance n° %2</translation>
+        <translation>Reprise : paramètres appris version %1 de la séance n° %2</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -4594,22 +4628,22 @@ peak |u|</source>
     <message>
         <location line="+5"/>
         <source>Learned weights saved as version %1</source>
-        <translation>Poids appris enregistrés en version %1</translation>
+        <translation>Paramètres appris enregistrés en version %1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Learned weights saved as version %1, offered next time as those of a stopped session</source>
-        <translation>Poids appris enregistrés en version %1, proposés la prochaine fois comme ceux d&apos;une séance arrêtée</translation>
+        <translation>Paramètres appris enregistrés en version %1, proposés la prochaine fois comme ceux d&apos;une séance arrêtée</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Learned weights kept as version %1, not offered next time: the session did not complete</source>
-        <translation>Poids appris conservés en version %1, non proposés la prochaine fois : la séance ne s&apos;est pas terminée</translation>
+        <translation>Paramètres appris conservés en version %1, non proposés la prochaine fois : la séance ne s&apos;est pas terminée</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Learned weights not saved: %1</source>
-        <translation>Poids appris non enregistrés : %1</translation>
+        <translation>Paramètres appris non enregistrés : %1</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -4624,7 +4658,7 @@ peak |u|</source>
     <message>
         <location line="+2"/>
         <source>Its end, its log and the learned weights are kept in %1 (the administrator brings them back with: exorehab-cli db import-rescue).</source>
-        <translation>Sa fin, son journal et les poids appris sont conservés dans %1 (l&apos;administrateur les récupère avec : exorehab-cli db import-rescue).</translation>
+        <translation>Sa fin, son journal et les paramètres appris sont conservés dans %1 (l&apos;administrateur les récupère avec : exorehab-cli db import-rescue).</translation>
     </message>
     <message>
         <location line="+13"/>
@@ -4635,7 +4669,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
-        <location filename="../../ui/report/session_text.cpp" line="+21"/>
+        <location filename="../../ui/report/session_text.cpp" line="-26"/>
         <source>ended early</source>
         <translation>arrêtée tôt</translation>
     </message>
@@ -4665,7 +4699,7 @@ peak |u|</source>
         <translation>arrêtée</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+30"/>
         <source>%1 samples over %2 s</source>
         <translation>%1 échantillons sur %2 s</translation>
     </message>
@@ -4986,7 +5020,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>right</source>
-        <translation>droite</translation>
+        <translation>droit</translation>
     </message>
     <message>
         <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
@@ -5156,7 +5190,7 @@ peak |u|</source>
     <message>
         <location line="+0"/>
         <source>right</source>
-        <translation>droite</translation>
+        <translation>droit</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -5275,7 +5309,7 @@ peak |u|</source>
     <message>
         <location line="+6"/>
         <source>Learned weights of the subject</source>
-        <translation>Poids appris du sujet</translation>
+        <translation>Paramètres appris du sujet</translation>
     </message>
     <message>
         <location line="+17"/>
@@ -5285,12 +5319,12 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Learned weights</source>
-        <translation>Poids appris</translation>
+        <translation>Paramètres appris</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Sessions and learned weights</source>
-        <translation>Séances et poids appris</translation>
+        <translation>Séances et paramètres appris</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -5315,7 +5349,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Select a subject to see their sessions and learned weights.</source>
-        <translation>Sélectionnez un sujet pour voir ses séances et ses poids appris.</translation>
+        <translation>Sélectionnez un sujet pour voir ses séances et ses paramètres appris.</translation>
     </message>
     <message>
         <location line="+7"/>

@@ -209,22 +209,13 @@ QString motion(const QJsonObject& m) {
              degrees(m.value(QStringLiteral("phi_rad")).toDouble()));
 }
 
-QString controller(const QString& kind) {
-    if (kind == QLatin1String("nn-itsm")) return fromContext(kSessionForm, "NN-ITSM (learning)");
-    if (kind == QLatin1String("berghuis")) return fromContext(kSessionForm, "Berghuis");
-    if (kind == QLatin1String("slotine-li")) return fromContext(kSessionForm, "Slotine-Li");
-    if (kind == QLatin1String("pd")) return fromContext(kSessionForm, "PD");
-    if (kind == QLatin1String("assessment-pd"))
-        return fromContext(kSessionForm, "Assessment (fixed gains, learns nothing)");
-    return kind;
-}
+// As the Session page's pickers (one list for every page and the reports).
+QString controller(const QString& kind) { return SessionText::controller(kind.toStdString()); }
 
 QString backend(const QString& name) {
-    if (name == QLatin1String("sim")) return fromContext(kSessionForm, "Simulator");
-    if (name == QLatin1String("can-emulated")) return fromContext(kSessionForm, "Emulated CAN");
-    if (name.startsWith(QLatin1String("can:")))
-        return AuditChangeText::tr("SocketCAN %1").arg(name.mid(4));
-    return name;
+    // Marked here so the string stays in this context's translations.
+    (void)QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "SocketCAN %1");
+    return SessionText::backend(name.toStdString());
 }
 
 QString reason(const QString& r) {

@@ -16,6 +16,7 @@
 
 #include "db/subject_repository.h"
 #include "services/records/session_records.h"
+#include "ui/app/audit_change_text.h"
 #include "ui/app/current_user.h"
 #include "ui/app/database_reads.h"
 #include "ui/app/database_worker.h"
@@ -219,11 +220,14 @@ bool HistoryPage::openSession(std::int64_t session_id) {
     const db::SessionRecord& r = *model_->session(row);
     open_id_ = session_id;
     plots_->clear();
-    open_title_->setText(
-        tr("Session %1 · %2 · %3 · %4 on %5")
-            .arg(session_id)
-            .arg(QString::fromStdString(r.subject_code), SessionText::localTime(r.started_at),
-                 QString::fromStdString(r.controller_kind), QString::fromStdString(r.backend)));
+    open_title_->setText(tr("Session %1 · %2 · %3 · %4 on %5")
+                             .arg(session_id)
+                             .arg(QString::fromStdString(r.subject_code),
+                                  SessionText::localTime(r.started_at),
+                                  AuditChangeText::value(QStringLiteral("controller"),
+                                                         QString::fromStdString(r.controller_kind)),
+                                  AuditChangeText::value(QStringLiteral("backend"),
+                                                         QString::fromStdString(r.backend))));
     status_->setText(tr("Loading session %1…").arg(session_id));
     loader_->load(session_id);
     updateButtons();

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ui/app/audit_change_text.h"
 #include "ui/app/units.h"
 #include "ui/report/event_text.h"
 #include "ui/report/report_format.h"
@@ -81,10 +82,13 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
             return QString::fromStdString(r.subject_code);
         case Exercise:
             return QString::fromStdString(r.exercise_name);
+        // As the Session page's pickers name them, not the stored keys.
         case Controller:
-            return QString::fromStdString(r.controller_kind);
+            return AuditChangeText::value(QStringLiteral("controller"),
+                                          QString::fromStdString(r.controller_kind));
         case Backend:
-            return QString::fromStdString(r.backend);
+            return AuditChangeText::value(QStringLiteral("backend"),
+                                          QString::fromStdString(r.backend));
         case Status:
             return SessionText::status(r.status);
         case EndReason:

@@ -1,6 +1,7 @@
 #include "ui/plot/plot_canvas.h"
 
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPaintDevice>
 #include <QPainter>
 #include <algorithm>
@@ -18,8 +19,8 @@ namespace {
 constexpr int kYIntervals = 4;
 
 QString tickText(double v, int decimals, double step, const QString& suffix) {
-    if (std::fabs(v) < std::fabs(step) * 1e-6) v = 0.0;  // no "-0"
-    return QString::number(v, 'f', decimals) + suffix;
+    if (std::fabs(v) < std::fabs(step) * 1e-6) v = 0.0;    // no "-0"
+    return QLocale().toString(v, 'f', decimals) + suffix;  // 0,5 in French
 }
 }  // namespace
 

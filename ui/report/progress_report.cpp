@@ -65,9 +65,9 @@ TextTable sessionsTable(const report::ProgressReportData& d) {
     for (const report::ProgressSession& s : d.sessions) {
         const db::SessionRecord& r = s.session;
         t.addRow({QString::number(r.id), SessionText::localTime(r.started_at), qs(r.exercise_name),
-                  qs(r.controller_kind), SessionText::status(r.status), startedFrom(s),
-                  fixed(rmsAfter(s, 0), 3), fixed(rmsAfter(s, 1), 3), fixed(surfaceTime(s), 3),
-                  fixed(number(s.metrics, "peak_abs_u", 0), 2),
+                  SessionText::controller(r.controller_kind), SessionText::status(r.status),
+                  startedFrom(s), fixed(rmsAfter(s, 0), 3), fixed(rmsAfter(s, 1), 3),
+                  fixed(surfaceTime(s), 3), fixed(number(s.metrics, "peak_abs_u", 0), 2),
                   fixed(number(s.metrics, "peak_abs_u", 1), 2)},
                  s.warm_started);
     }

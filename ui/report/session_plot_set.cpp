@@ -1,5 +1,7 @@
 #include "ui/report/session_plot_set.h"
 
+#include <QLocale>
+
 namespace exo::ui {
 namespace {
 
@@ -56,7 +58,7 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData
             c.setYAxis(Tr::tr("||s||"), Tr::tr("rad/s"), 2);
             c.setYRangeAuto(0.1, true);
             c.addSeries(Tr::tr("||s||"), series(C::SNorm), {.colorIndex = 2});
-            c.addMarker(Tr::tr("delta = %1").arg(delta), delta);
+            c.addMarker(Tr::tr("delta = %1").arg(QLocale().toString(delta)), delta);
             break;
         case WNorm:
         case CanvasCount:

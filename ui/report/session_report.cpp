@@ -88,7 +88,7 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
     flow.addHeading(Tr::tr("Exercise parameters (SI units: rad, s, rad/s)"));
     flow.addTable(tables::parameters(d.exercise_parameters, Tr::tr("(not stored)")));
     flow.addHeading(
-        Tr::tr("Controller gains (%1)").arg(QString::fromStdString(d.session.controller_kind)));
+        Tr::tr("Controller gains: %1").arg(SessionText::controller(d.session.controller_kind)));
     flow.addTable(tables::parameters(d.controller_gains, Tr::tr("(not stored)")));
     flow.addHeading(Tr::tr("Timing of the control loop"));
     flow.addTable(tables::timing(d));

@@ -6,9 +6,11 @@
 #include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
 
+#include <optional>
 #include <string_view>
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include "ui/report/report_document.h"
 #include "ui/report/report_format.h"
@@ -48,6 +50,14 @@ TextTable keyValues(const std::vector<std::pair<QString, QString>>& kv, bool pai
     return t;
 }
 
+// As stored: "left" or "right"; said in the reader's language.
+QString side(const std::optional<std::string>& stored) {
+    if (!stored) return QStringLiteral("—");
+    if (*stored == "left") return Tr::tr("left", "the dominant side");
+    if (*stored == "right") return Tr::tr("right", "the dominant side");
+    return qs(*stored);
+}
+
 QString realtimeSetup(const nlohmann::json& timing) {
     const auto it = timing.find("realtime_setup");
     const QString setup =
@@ -60,7 +70,14 @@ QString realtimeSetup(const nlohmann::json& timing) {
             ? Tr::tr("real-time scheduling in effect (priority %1)")
                   .arg(timing.value("realtime_priority", 0))
             : Tr::tr("real-time scheduling NOT in effect: the loop ran with normal scheduling");
-    return head + QStringLiteral(". ") + setup;
+    // The loop's own words (priority, memory, CPU) are English: kept in English alone, the
+    // stored facts said in the reader's language otherwise.
+    if (QLocale().language() == QLocale::English) return head + QStringLiteral(". ") + setup;
+    const auto locked = timing.find("memory_locked");
+    if (locked == timing.end() || !locked->is_boolean()) return head;
+    return head + QStringLiteral("; ") +
+           (locked->get<bool>() ? Tr::tr("the loop's memory locked")
+                                : Tr::tr("the loop's memory NOT all locked"));
 }
 
 }  // namespace
@@ -113,13 +130,13 @@ TextTable subject(const report::SessionReportData& d) {
         const auto& r = s.rom[static_cast<std::size_t>(j)];
         if (!rom.isEmpty()) rom += QStringLiteral("; ");
         rom += (j == 0 ? Tr::tr("shoulder ") : Tr::tr("elbow ")) +
-               (r ? QStringLiteral("%1° to %2°").arg(fixed(r->min, 0, kDeg), fixed(r->max, 0, kDeg))
+               (r ? Tr::tr("%1° to %2°").arg(fixed(r->min, 0, kDeg), fixed(r->max, 0, kDeg))
                   : Tr::tr("device limits"));
     }
     return keyValues({{Tr::tr("Code"), qs(s.code)},
                       {Tr::tr("Sex"), QString(QChar(s.sex))},
                       {Tr::tr("Age"), Tr::tr("%1 years (born %2)").arg(age).arg(s.birth_year)},
-                      {Tr::tr("Dominant side"), qs(s.dominant_side.value_or("—"))},
+                      {Tr::tr("Dominant side"), side(s.dominant_side)},
                       {Tr::tr("Body mass"), Tr::tr("%1 kg").arg(fixed(s.body_mass_kg, 1))},
                       {Tr::tr("Height"), Tr::tr("%1 m").arg(fixed(s.height_m, 2))},
                       {Tr::tr("Allowed range"), rom}},
@@ -144,30 +161,30 @@ TextTable session(const report::SessionReportData& d) {
     const QString exercise =
         r.exercise ? Tr::tr("exercise %1").arg(SessionText::exerciseTime(r.exercise))
                    : Tr::tr("exercise %1 s").arg(fixed(number(d.metrics, "duration_s"), 1));
-    return keyValues(
-        {{Tr::tr("Started"), SessionText::localTime(r.started_at, true)},
-         {Tr::tr("Ended"),
-          r.ended_at ? SessionText::localTime(*r.ended_at, true) : Tr::tr("— (no end stored)")},
-         {Tr::tr("Duration"),
-          Tr::tr("%1; recorded: %2", "the exercise, then the log's extent")
-              .arg(exercise,
-                   SessionText::recorded(series.samples, series.t_last - series.t_first))},
-         {Tr::tr("Run by"),
-          r.user_id == db::kBeforeAccountsUserId
-              ? Tr::tr("(before accounts)")
-              : QStringLiteral("%1 (%2)").arg(qs(r.user_display_name), qs(r.user_name))},
-         {Tr::tr("Exercise"), qs(r.exercise_name)},
-         {Tr::tr("Controller"), qs(r.controller_kind)},
-         {Tr::tr("Backend"), qs(r.backend) + (r.realtime ? Tr::tr(", paced at the control rate")
-                                                         : Tr::tr(", free-running (simulation)"))},
-         {Tr::tr("Real-time setup"), realtimeSetup(d.timing)},
-         {Tr::tr("Status"), SessionText::status(r.status)},
-         {Tr::tr("End reason"), r.end_reason || r.end_cause
-                                    ? EventText::endReason(r.end_cause, r.end_reason)
-                                    : QStringLiteral("—")},
-         {Tr::tr("Learned weights"), weights},
-         {Tr::tr("Therapist note"), r.note.empty() ? Tr::tr("(none)") : qs(r.note)}},
-        false);
+    return keyValues({{Tr::tr("Started"), SessionText::localTime(r.started_at, true)},
+                      {Tr::tr("Ended"), r.ended_at ? SessionText::localTime(*r.ended_at, true)
+                                                   : Tr::tr("— (no end stored)")},
+                      {Tr::tr("Duration"),
+                       Tr::tr("%1; recorded: %2", "the exercise, then the log's extent")
+                           .arg(exercise, SessionText::recorded(series.samples,
+                                                                series.t_last - series.t_first))},
+                      {Tr::tr("Run by"), r.user_id == db::kBeforeAccountsUserId
+                                             ? Tr::tr("(before accounts)")
+                                             : QStringLiteral("%1 (%2)").arg(
+                                                   qs(r.user_display_name), qs(r.user_name))},
+                      {Tr::tr("Exercise"), qs(r.exercise_name)},
+                      {Tr::tr("Controller"), SessionText::controller(r.controller_kind)},
+                      {Tr::tr("Backend"), SessionText::backend(r.backend) +
+                                              (r.realtime ? Tr::tr(", paced at the control rate")
+                                                          : Tr::tr(", free-running (simulation)"))},
+                      {Tr::tr("Real-time setup"), realtimeSetup(d.timing)},
+                      {Tr::tr("Status"), SessionText::status(r.status)},
+                      {Tr::tr("End reason"), r.end_reason || r.end_cause
+                                                 ? EventText::endReason(r.end_cause, r.end_reason)
+                                                 : QStringLiteral("—")},
+                      {Tr::tr("Learned weights"), weights},
+                      {Tr::tr("Therapist note"), r.note.empty() ? Tr::tr("(none)") : qs(r.note)}},
+                     false);
 }
 
 TextTable metrics(const report::SessionReportData& d) {
@@ -208,7 +225,7 @@ TextTable metrics(const report::SessionReportData& d) {
     QStringList rms{Tr::tr("RMS torque (N m)")};
     for (const auto& jf : d.log.figures.joint) {
         rom << (d.log.figures.exercise_samples
-                    ? QStringLiteral("%1 to %2")
+                    ? Tr::tr("%1 to %2", "a range reached")
                           .arg(fixed(jf.q_min, 1, kDeg), fixed(jf.q_max, 1, kDeg))
                     : QStringLiteral("—"));
         rms << (d.log.figures.exercise_samples ? fixed(jf.rms_u, 2) : QStringLiteral("—"));

@@ -25,6 +25,30 @@ QString SessionText::status(db::SessionStatus status) {
     return {};
 }
 
+namespace {
+// The Session page's pickers' context: one translation for the picker and every list.
+constexpr const char* kPickers = "exo::ui::SessionControls";
+QString picker(const char* text) { return QCoreApplication::translate(kPickers, text); }
+}  // namespace
+
+QString SessionText::controller(const std::string& kind) {
+    if (kind == "nn-itsm") return picker("NN-ITSM (learning)");
+    if (kind == "berghuis") return picker("Berghuis");
+    if (kind == "slotine-li") return picker("Slotine-Li");
+    if (kind == "pd") return picker("PD");
+    if (kind == "assessment-pd") return picker("Assessment (fixed gains, learns nothing)");
+    return QString::fromStdString(kind);
+}
+
+QString SessionText::backend(const std::string& name) {
+    if (name == "sim") return picker("Simulator");
+    if (name == "can-emulated") return picker("Emulated CAN");
+    if (name.rfind("can:", 0) == 0)
+        return QCoreApplication::translate("exo::ui::AuditChangeText", "SocketCAN %1")
+            .arg(QString::fromStdString(name.substr(4)));
+    return QString::fromStdString(name);
+}
+
 QString SessionText::recorded(std::int64_t samples, double span_s) {
     return tr("%1 samples over %2 s")
         .arg(QLocale().toString(static_cast<qlonglong>(samples)),

@@ -30,6 +30,10 @@ class SessionText {
     // The same for a sentence: "17 Dec 2026, 11:28" (the month's name in the locale's
     // language).
     static QString localTimeInWords(const std::string& iso_utc);
+    // A stored controller kind ("nn-itsm") and backend ("sim", "can:can0") as the Session
+    // page's pickers name them (their words, translated there); an unknown one as stored.
+    static QString controller(const std::string& kind);
+    static QString backend(const std::string& name);
 };
 
 }  // namespace exo::ui

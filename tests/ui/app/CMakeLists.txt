@@ -85,6 +85,18 @@ add_test(NAME ui.audit_wording COMMAND exorehab_ui_audit_wording_tests)
 set_tests_properties(ui.audit_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# Every page and the PDF reports in French: no English word from a kept list, no cut header.
+add_executable(exorehab_ui_french_tests test_french_words.cpp ui_app_fixture.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../report/report_fixture.cpp)
+set_target_properties(exorehab_ui_french_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_french_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/../report)
+target_link_libraries(exorehab_ui_french_tests PRIVATE exorehab_ui exorehab_services Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.french_words COMMAND exorehab_ui_french_tests)
+set_tests_properties(ui.french_words PROPERTIES LABELS ui TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The Session page's state bar, clock and plots fed by hand: no session, no database.
 add_executable(exorehab_ui_live_parts_tests test_live_parts.cpp)
 set_target_properties(exorehab_ui_live_parts_tests PROPERTIES AUTOMOC ON)

@@ -222,7 +222,7 @@ class AuditWordingTests : public QObject {
         QVERIFY(installTranslation(*qApp, QStringLiteral("fr")));
         QCOMPARE(fr("session.start"),
                  QStringLiteral("Matériel : Simulateur; Contrôleur : NN-ITSM (apprentissage); "
-                                "Exercice : paper; Poids de départ : paramètres appris v2"));
+                                "Exercice : paper; Paramètres de départ : paramètres appris v2"));
         // A row stored with t alone (before the exercise's clock tau was kept beside it): the
         // session time, named as such.
         QCOMPARE(fr("session.stop"),

@@ -73,7 +73,8 @@ void UiAppTests::historyListsSessionsWithMetricsAndFilters() {
         const int row = rowOf(table, id);
         QVERIFY(row >= 0);
         QCOMPARE(cell(table, row, HistoryTableModel::Status), QStringLiteral("completed"));
-        QCOMPARE(cell(table, row, HistoryTableModel::Controller), QStringLiteral("nn-itsm"));
+        QCOMPARE(cell(table, row, HistoryTableModel::Controller),
+                 QStringLiteral("NN-ITSM (learning)"));
         for (const int c :
              {HistoryTableModel::PeakTorqueShoulder, HistoryTableModel::PeakTorqueElbow}) {
             const QString torque = cell(table, row, c);

@@ -79,7 +79,7 @@ class ReportTests : public QObject {
         }
         for (int i = 1; i <= 5; ++i) QVERIFY(text.contains(QStringLiteral("Page %1 of 5").arg(i)));
         QVERIFY(text.contains(QStringLiteral("Arm relaxed, no pain.")));
-        QVERIFY(text.contains(QStringLiteral("nn-itsm")));
+        QVERIFY(text.contains(QStringLiteral("NN-ITSM (learning)")));
         QVERIFY(text.contains(QStringLiteral("born 1958")));
 
         // The stored metrics, as stored (degrees, three decimals).
