@@ -210,7 +210,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+148"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="+152"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -353,7 +353,7 @@
 <context>
     <name>exo::ui::AuditChangeText</name>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-63"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-67"/>
         <source>Archived</source>
         <translation>Archivé</translation>
     </message>
@@ -370,10 +370,15 @@
     <message>
         <location line="+10"/>
         <source>Starting weights</source>
-        <translation>Poids de départ</translation>
+        <translation>Paramètres de départ</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Starting weights&apos; version</source>
+        <translation>Version des paramètres de départ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Session time</source>
         <translation>Temps de séance</translation>
     </message>
@@ -533,7 +538,8 @@
         <translation>A %1, B %2, ω %3 rad/s, φ %4</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
+        <location filename="../../ui/report/session_text.cpp" line="+38"/>
         <source>SocketCAN %1</source>
         <translation>SocketCAN %1</translation>
     </message>
@@ -643,9 +649,9 @@
         <translation>aucun (apprentissage depuis zéro)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>weights #%1</source>
-        <translation>poids n° %1</translation>
+        <location line="+4"/>
+        <source>learned set, record %1</source>
+        <translation>jeu appris, enregistrement %1</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -767,7 +773,7 @@
 <context>
     <name>exo::ui::AuditText</name>
     <message>
-        <location filename="../../ui/app/audit_text.cpp" line="+27"/>
+        <location filename="../../ui/app/audit_text.cpp" line="+39"/>
         <source>Logged in</source>
         <translation>Connexion</translation>
     </message>
@@ -874,12 +880,12 @@
     <message>
         <location line="+1"/>
         <source>Learned weights saved</source>
-        <translation>Poids appris enregistrés</translation>
+        <translation>Paramètres appris enregistrés</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Learned weights reused</source>
-        <translation>Poids appris réutilisés</translation>
+        <translation>Paramètres appris réutilisés</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -942,12 +948,7 @@
         <translation>compte %1</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>weights %1</source>
-        <translation>poids %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>report %1</source>
         <translation>rapport %1</translation>
     </message>
@@ -957,12 +958,13 @@
         <translation>configuration %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+43"/>
         <source>%1: %2 → %3</source>
         <translation>%1 : %2 → %3</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-19"/>
+        <location line="+9"/>
         <location line="+4"/>
         <location line="+2"/>
         <location line="+2"/>
@@ -970,7 +972,18 @@
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-102"/>
+        <location line="+86"/>
+        <source>learned weights v%1</source>
+        <translation>paramètres appris v%1</translation>
+    </message>
+    <message>
+        <location line="-85"/>
+        <source>learned weights, record %1</source>
+        <translation>paramètres appris, enregistrement %1</translation>
+    </message>
+    <message>
+        <location line="+110"/>
         <source>The audit trail is intact: all %1 rows checked, none changed or removed.</source>
         <translation>Le journal d&apos;audit est intact : les %1 lignes ont été vérifiées, aucune n&apos;a été modifiée ni supprimée.</translation>
     </message>
@@ -990,62 +1003,62 @@
     <message>
         <location filename="../../ui/report/controller_text.cpp" line="+6"/>
         <source>Adaptive neural network (NN-ITSM)</source>
-        <translation type="unfinished"></translation>
+        <translation>Réseau de neurones adaptatif (NN-ITSM)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Robust adaptive (Berghuis)</source>
-        <translation type="unfinished"></translation>
+        <translation>Adaptatif robuste (Berghuis)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Robust, fixed model (Berghuis)</source>
-        <translation type="unfinished"></translation>
+        <translation>Robuste, modèle fixe (Berghuis)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Adaptive model (Slotine-Li)</source>
-        <translation type="unfinished"></translation>
+        <translation>Modèle adaptatif (Slotine-Li)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fixed gains (PD)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gains fixes (PD)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Assessment (fixed gains, learns nothing)</source>
-        <translation type="unfinished">Évaluation (gains fixes, n&apos;apprend rien)</translation>
+        <translation>Évaluation (gains fixes, n&apos;apprend rien)</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Learns the patient&apos;s arm during the session, and the next session can start from what it learned: the default.</source>
-        <translation type="unfinished"></translation>
+        <translation>Apprend le bras du patient pendant la séance, et la séance suivante peut partir de ce qu&apos;il a appris : le choix par défaut.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Adapts a model of the arm and stays robust to what the model misses; for comparison.</source>
-        <translation type="unfinished"></translation>
+        <translation>Adapte un modèle du bras et reste robuste à ce que le modèle ignore ; pour comparaison.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Follows the arm&apos;s model as it is, robust to what it misses; for comparison.</source>
-        <translation type="unfinished"></translation>
+        <translation>Suit le modèle du bras tel quel, robuste à ce qu&apos;il ignore ; pour comparaison.</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Adapts the parameters of a model of the arm; for comparison.</source>
-        <translation type="unfinished"></translation>
+        <translation>Adapte les paramètres d&apos;un modèle du bras ; pour comparaison.</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>A fixed spring and damper towards the target, with the arm&apos;s weight carried; learns nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un ressort et un amortisseur fixes vers la cible, la pesanteur du bras compensée ; n&apos;apprend rien.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Moves the arm slowly through its range to measure its stiffness; learns nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mobilise lentement le bras dans son amplitude pour mesurer sa raideur ; n&apos;apprend rien.</translation>
     </message>
 </context>
 <context>
@@ -1267,7 +1280,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
     <message>
         <location line="+2"/>
         <source>Result: homed, both drives ready</source>
-        <translation>Résultat : référencé, les deux variateurs prêts</translation>
+        <translation>Résultat : origine prise, les deux variateurs prêts</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1666,17 +1679,24 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+100"/>
+        <location line="+111"/>
         <source>Emergency stop</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-109"/>
+        <location line="+30"/>
+        <source>%1: %2</source>
+        <comment>a stall, then what to do</comment>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location line="-29"/>
         <source>The control loop was held for %1 ms (warning above %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (alerte au-delà de %2 ms)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>The control loop was held for %1 ms (limit %2 ms)</source>
         <translation>La boucle de commande a été bloquée %1 ms (limite %2 ms)</translation>
     </message>
@@ -1702,11 +1722,16 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
     </message>
     <message>
         <location line="+7"/>
+        <source>the computer was busy; close other programs, and run the station check on the Device page to see whether real-time scheduling is in effect</source>
+        <translation>l&apos;ordinateur était occupé ; fermez les autres programmes et lancez la vérification du poste (page Appareil) pour savoir si l&apos;ordonnancement temps réel est en vigueur</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>%1 stalls of the control loop from %2 to %3, the longest %4 ms</source>
         <translation>%1 blocages de la boucle de commande de %2 à %3, le plus long %4 ms</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>at %1 of %2</source>
         <comment>the exercise time delivered, then planned</comment>
         <translation>à %1 sur %2</translation>
@@ -1983,7 +2008,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-245"/>
+        <location filename="../../ui/app/audit_change_text.cpp" line="-250"/>
         <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
@@ -2283,7 +2308,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+46"/>
+        <location filename="../../ui/app/history_page.cpp" line="+47"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -2333,12 +2358,12 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Loading session %1…</source>
         <translation>Chargement de la séance %1…</translation>
     </message>
@@ -2416,7 +2441,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
     <message>
         <location line="+2"/>
         <source>A PDF of the subject&apos;s sessions with trends, warm-started sessions marked</source>
-        <translation>Un PDF des séances du sujet avec leurs tendances, les séances avec reprise des poids étant signalées</translation>
+        <translation>Un PDF des séances du sujet avec leurs tendances, les séances avec reprise des paramètres étant signalées</translation>
     </message>
     <message>
         <location line="+21"/>
@@ -2467,7 +2492,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+74"/>
+        <location filename="../../ui/app/history_table_model.cpp" line="+75"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -2477,7 +2502,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+77"/>
         <source>No figure after 10 s: the exercise was not longer than 10 s.</source>
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
@@ -3049,12 +3074,12 @@ peak |u|</source>
     <message>
         <location line="+35"/>
         <source>no motion (ω is 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun mouvement (ω vaut 0)</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>one cycle every %1 s (%2 a minute)</source>
-        <translation type="unfinished"></translation>
+        <translation>un cycle toutes les %1 s (%2 par minute)</translation>
     </message>
 </context>
 <context>
@@ -3214,17 +3239,17 @@ peak |u|</source>
     <message>
         <location line="+14"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Affichage</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Engineering view</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue &amp;ingénieur</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>The controller&apos;s internals in the plots (u_NN, u_SM, ||s||, ||W_hat||), for the engineer; the therapist&apos;s view shows the angles, the errors and the torques</source>
-        <translation type="unfinished"></translation>
+        <translation>Les grandeurs internes du contrôleur dans les courbes (u_NN, u_SM, ||s||, ||W_hat||), pour l&apos;ingénieur ; la vue du thérapeute montre les angles, les erreurs et les couples</translation>
     </message>
     <message>
         <location line="+62"/>
@@ -3265,7 +3290,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PlotCanvas</name>
     <message>
-        <location filename="../../ui/plot/plot_canvas.cpp" line="+295"/>
+        <location filename="../../ui/plot/plot_canvas.cpp" line="+296"/>
         <source> min</source>
         <translation> min</translation>
     </message>
@@ -3338,7 +3363,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Started from</source>
-        <translation>Poids de départ</translation>
+        <translation>Paramètres de départ</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3445,17 +3470,17 @@ peak |u|</source>
     <message>
         <location line="+3"/>
         <source>%1, born %2, %3 kg, %4 m. %5 sessions, %6 of them started from learned weights (tinted rows, filled points).</source>
-        <translation>%1, né(e) en %2, %3 kg, %4 m. %5 séances, dont %6 démarrées à partir de poids appris (lignes teintées, points pleins).</translation>
+        <translation>%1, né(e) en %2, %3 kg, %4 m. %5 séances, dont %6 démarrées à partir de paramètres appris (lignes teintées, points pleins).</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Trends over the sessions (● from learned weights, ○ from zero, × did not complete)</source>
-        <translation>Tendances au fil des séances (● à partir de poids appris, ○ à partir de zéro, × non terminée)</translation>
+        <translation>Tendances au fil des séances (● à partir de paramètres appris, ○ à partir de zéro, × non terminée)</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>Sessions (oldest first; tinted: started from learned weights)</source>
-        <translation>Séances (les plus anciennes d&apos;abord ; teintées : démarrées à partir de poids appris)</translation>
+        <translation>Séances (les plus anciennes d&apos;abord ; teintées : démarrées à partir de paramètres appris)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3538,12 +3563,12 @@ peak |u|</source>
         <location line="+2"/>
         <location line="+99"/>
         <source>Start from this subject&apos;s learned weights</source>
-        <translation>Partir des poids appris de ce sujet</translation>
+        <translation>Partir des paramètres appris de ce sujet</translation>
     </message>
     <message>
         <location line="-97"/>
         <source>Which learned weights</source>
-        <translation>Quels poids appris</translation>
+        <translation>Quels paramètres appris</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -3552,12 +3577,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+155"/>
+        <location line="+165"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-154"/>
+        <location line="-164"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -3599,17 +3624,17 @@ peak |u|</source>
     <message>
         <location line="+19"/>
         <source>Start from learned weights v%1 of session #%2</source>
-        <translation>Partir des poids appris v%1 de la séance n° %2</translation>
+        <translation>Partir des paramètres appris v%1 de la séance n° %2</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>The assessment runs its own fixed-gain controller: it starts from no learned weights and saves none.</source>
-        <translation>L&apos;évaluation utilise son propre contrôleur à gains fixes : elle ne part d&apos;aucun poids appris et n&apos;en enregistre aucun.</translation>
+        <translation>L&apos;évaluation utilise son propre contrôleur à gains fixes : elle ne part d&apos;aucun paramètre appris et n&apos;en enregistre aucun.</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>no learned weights for this controller yet</source>
-        <translation>pas encore de poids appris pour ce contrôleur</translation>
+        <translation>pas encore de paramètres appris pour ce contrôleur</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3624,10 +3649,20 @@ peak |u|</source>
     <message>
         <location line="+5"/>
         <source>Session #%1 did not complete: its weights may have adapted to a fault. Use them only on purpose.</source>
-        <translation>La séance n° %1 ne s&apos;est pas terminée : ses poids ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
+        <translation>La séance n° %1 ne s&apos;est pas terminée : ses paramètres ont pu s&apos;adapter à un défaut. Ne les utilisez qu&apos;à dessein.</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+12"/>
+        <source>v%1 of session #%2</source>
+        <translation>v%1 de la séance n° %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>v%1 of session #%2 (did not complete)</source>
+        <translation>v%1 de la séance n° %2 (inachevée)</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>locked while a session runs</source>
         <translation>verrouillé pendant une séance</translation>
     </message>
@@ -3677,7 +3712,7 @@ peak |u|</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+89"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -3692,17 +3727,22 @@ peak |u|</source>
         <translation>inconnue</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+35"/>
         <source>The emulated CAN bench has not been homed since ExoRehab started: home it on the Device page, with no patient attached, then start the session.</source>
         <translation>Le banc CAN émulé n&apos;a pas été référencé depuis le démarrage d&apos;ExoRehab : référencez-le sur la page Appareil, sans patient installé, puis démarrez la séance.</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>yes</source>
-        <translation>oui</translation>
+        <location line="+131"/>
+        <source>v%1 of session #%2</source>
+        <translation>v%1 de la séance n° %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>v%1 of session #%2 (did not complete)</source>
+        <translation>v%1 de la séance n° %2 (inachevée)</translation>
+    </message>
+    <message>
+        <location line="-100"/>
         <source>drives: simulator</source>
         <translation>variateurs : simulateur</translation>
     </message>
@@ -3717,17 +3757,7 @@ peak |u|</source>
         <translation>n&apos;a pas pu démarrer</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>from session #%1</source>
-        <translation>de la séance n° %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>from session #%1 (did not complete)</source>
-        <translation>de la séance n° %1 (inachevée)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+32"/>
         <source>Saving the note…</source>
         <translation>Enregistrement de la note…</translation>
     </message>
@@ -3765,7 +3795,13 @@ peak |u|</source>
         <translation>Courbes en direct de la séance</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_plot_set.cpp" line="+28"/>
+        <location filename="../../ui/report/session_plot_set.cpp" line="+77"/>
+        <source>%1: stopped</source>
+        <comment>a plot&apos;s title once the controller stopped</comment>
+        <translation>%1 : arrêté</translation>
+    </message>
+    <message>
+        <location line="-47"/>
         <source>angle</source>
         <translation>angle</translation>
     </message>
@@ -3792,7 +3828,7 @@ peak |u|</source>
     <message>
         <location line="+0"/>
         <source>target</source>
-        <translation type="unfinished"></translation>
+        <translation>cible</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3817,7 +3853,7 @@ peak |u|</source>
     <message>
         <location line="+0"/>
         <source>target − measured</source>
-        <translation type="unfinished"></translation>
+        <translation>cible − mesuré</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -3842,7 +3878,7 @@ peak |u|</source>
     <message>
         <location line="+4"/>
         <source>Network weights ||W_hat||</source>
-        <translation>Poids du réseau ||W_hat||</translation>
+        <translation>Paramètres du réseau ||W_hat||</translation>
     </message>
     <message>
         <location line="-27"/>
@@ -3961,7 +3997,7 @@ peak |u|</source>
     <message>
         <location line="+29"/>
         <source>Appendix: the controller and its loop (for the engineer)</source>
-        <translation type="unfinished"></translation>
+        <translation>Annexe : le contrôleur et sa boucle (pour l&apos;ingénieur)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3981,8 +4017,8 @@ peak |u|</source>
     </message>
     <message>
         <location line="-1"/>
-        <source>Controller gains (%1)</source>
-        <translation>Gains du contrôleur (%1)</translation>
+        <source>Controller gains: %1</source>
+        <translation>Gains du contrôleur : %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3997,7 +4033,7 @@ peak |u|</source>
     <message>
         <location line="+2"/>
         <source>Plots over the whole session: torques (N m), the sliding variable and the network weights</source>
-        <translation>Courbes sur toute la séance : couples (N m), variable de glissement et poids du réseau</translation>
+        <translation>Courbes sur toute la séance : couples (N m), variable de glissement et paramètres du réseau</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -4005,7 +4041,7 @@ peak |u|</source>
         <translation>Événements (%1)</translation>
     </message>
     <message>
-        <location filename="../../ui/report/session_report_tables.cpp" line="+61"/>
+        <location filename="../../ui/report/session_report_tables.cpp" line="+71"/>
         <source>real-time scheduling in effect (priority %1)</source>
         <translation>ordonnancement temps réel actif (priorité %1)</translation>
     </message>
@@ -4015,7 +4051,7 @@ peak |u|</source>
         <translation>ordonnancement temps réel NON actif : la boucle a tourné en ordonnancement normal</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+28"/>
         <source>INTERRUPTED: the program ended before the session did (a crash, a kill or a power cut). </source>
         <translation>INTERROMPUE (PLANTAGE) : le programme s&apos;est arrêté avant la fin de la séance (plantage, arrêt forcé ou coupure de courant). </translation>
     </message>
@@ -4113,12 +4149,12 @@ peak |u|</source>
     <message>
         <location line="+6"/>
         <source>no: the learned weights started at zero</source>
-        <translation>non : les poids appris sont partis de zéro</translation>
+        <translation>non : les paramètres appris sont partis de zéro</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>yes: learned weights version %1, learned in session %2</source>
-        <translation>oui : poids appris version %1, appris lors de la séance %2</translation>
+        <translation>oui : paramètres appris version %1, appris lors de la séance %2</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -4126,12 +4162,7 @@ peak |u|</source>
         <translation>(inconnue)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>yes: learned weights set %1 (no longer stored)</source>
-        <translation>oui : jeu de poids appris %1 (n&apos;est plus enregistré)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Started</source>
         <translation>Début</translation>
     </message>
@@ -4156,12 +4187,44 @@ peak |u|</source>
         <translation>Ce rapport montre ce qui a été enregistré : %1.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-32"/>
+        <source>left</source>
+        <comment>the dominant side</comment>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>right</source>
+        <comment>the dominant side</comment>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>the loop&apos;s memory locked</source>
+        <translation>mémoire de la boucle verrouillée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the loop&apos;s memory NOT all locked</source>
+        <translation>mémoire de la boucle PAS entièrement verrouillée</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>STOPPED: the therapist stopped the session before its planned end (exercise given: %1); the arm was returned to rest. </source>
         <translation>ARRÊTÉE : le thérapeute a arrêté la séance avant sa fin prévue (exercice donné : %1) ; le bras a été ramené au repos. </translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+39"/>
+        <source>%1° to %2°</source>
+        <translation>de %1° à %2°</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>yes: learned weights no longer stored (record %1)</source>
+        <translation>oui : paramètres appris qui ne sont plus conservés (enregistrement %1)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>exercise %1</source>
         <translation>exercice %1</translation>
     </message>
@@ -4171,7 +4234,7 @@ peak |u|</source>
         <translation>exercice %1 s</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>%1; recorded: %2</source>
         <comment>the exercise, then the log&apos;s extent</comment>
         <translation>%1 ; enregistré : %2</translation>
@@ -4182,12 +4245,12 @@ peak |u|</source>
         <translation>Menée par</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>(before accounts)</source>
         <translation>(avant les comptes)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>
@@ -4202,7 +4265,7 @@ peak |u|</source>
         <translation>Matériel</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>, paced at the control rate</source>
         <translation>, cadencé à la fréquence de commande</translation>
     </message>
@@ -4229,7 +4292,7 @@ peak |u|</source>
     <message>
         <location line="+3"/>
         <source>Learned weights</source>
-        <translation>Poids appris</translation>
+        <translation>Paramètres appris</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -4292,7 +4355,13 @@ peak |u|</source>
         <translation>Couple RMS (N m)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+3"/>
+        <source>%1 to %2</source>
+        <comment>a range reached</comment>
+        <translation>de %1 à %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Peak |torque| (N m)</source>
         <translation>|Couple| max (N m)</translation>
     </message>
@@ -4554,7 +4623,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Warm start</source>
-        <translation>Reprise des poids</translation>
+        <translation>Reprise des paramètres</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -4578,7 +4647,7 @@ peak |u|</source>
         <translation>%1 / %2 (reste %3)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <location line="+10"/>
         <source>return to rest %1</source>
         <translation>retour au repos %1</translation>
@@ -4609,24 +4678,24 @@ peak |u|</source>
         <translation>rien à lancer pour le moment</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>session #%1</source>
         <translation>séance n° %1</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>no session yet</source>
-        <translation>pas encore de séance</translation>
+        <source>new session</source>
+        <translation>nouvelle séance</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>warm start: no</source>
-        <translation>reprise des poids : non</translation>
+        <translation>reprise des paramètres : non</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>warm start: %1</source>
-        <translation>reprise des poids : %1</translation>
+        <translation>reprise des paramètres : %1</translation>
     </message>
 </context>
 <context>
@@ -4736,7 +4805,7 @@ peak |u|</source>
     <message>
         <location line="+4"/>
         <source>Warm start: learned weights version %1 from session #%2</source>
-        <translation>Reprise : poids appris version %1 de la séance n° %2</translation>
+        <translation>Reprise : paramètres appris version %1 de la séance n° %2</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -4757,22 +4826,22 @@ peak |u|</source>
     <message>
         <location line="+5"/>
         <source>Learned weights saved as version %1</source>
-        <translation>Poids appris enregistrés en version %1</translation>
+        <translation>Paramètres appris enregistrés en version %1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Learned weights saved as version %1, offered next time as those of a stopped session</source>
-        <translation>Poids appris enregistrés en version %1, proposés la prochaine fois comme ceux d&apos;une séance arrêtée</translation>
+        <translation>Paramètres appris enregistrés en version %1, proposés la prochaine fois comme ceux d&apos;une séance arrêtée</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Learned weights kept as version %1, not offered next time: the session did not complete</source>
-        <translation>Poids appris conservés en version %1, non proposés la prochaine fois : la séance ne s&apos;est pas terminée</translation>
+        <translation>Paramètres appris conservés en version %1, non proposés la prochaine fois : la séance ne s&apos;est pas terminée</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Learned weights not saved: %1</source>
-        <translation>Poids appris non enregistrés : %1</translation>
+        <translation>Paramètres appris non enregistrés : %1</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -4787,7 +4856,7 @@ peak |u|</source>
     <message>
         <location line="+2"/>
         <source>Its end, its log and the learned weights are kept in %1 (the administrator brings them back with: exorehab-cli db import-rescue).</source>
-        <translation>Sa fin, son journal et les poids appris sont conservés dans %1 (l&apos;administrateur les récupère avec : exorehab-cli db import-rescue).</translation>
+        <translation>Sa fin, son journal et les paramètres appris sont conservés dans %1 (l&apos;administrateur les récupère avec : exorehab-cli db import-rescue).</translation>
     </message>
     <message>
         <location line="+13"/>
@@ -4798,7 +4867,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionText</name>
     <message>
-        <location filename="../../ui/report/session_text.cpp" line="+21"/>
+        <location filename="../../ui/report/session_text.cpp" line="-17"/>
         <source>ended early</source>
         <translation>arrêtée tôt</translation>
     </message>
@@ -4828,7 +4897,7 @@ peak |u|</source>
         <translation>arrêtée</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+21"/>
         <source>%1 samples over %2 s</source>
         <translation>%1 échantillons sur %2 s</translation>
     </message>
@@ -5149,7 +5218,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>right</source>
-        <translation>droite</translation>
+        <translation>droit</translation>
     </message>
     <message>
         <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
@@ -5319,7 +5388,7 @@ peak |u|</source>
     <message>
         <location line="+0"/>
         <source>right</source>
-        <translation>droite</translation>
+        <translation>droit</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -5438,7 +5507,7 @@ peak |u|</source>
     <message>
         <location line="+6"/>
         <source>Learned weights of the subject</source>
-        <translation>Poids appris du sujet</translation>
+        <translation>Paramètres appris du sujet</translation>
     </message>
     <message>
         <location line="+17"/>
@@ -5448,12 +5517,12 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Learned weights</source>
-        <translation>Poids appris</translation>
+        <translation>Paramètres appris</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Sessions and learned weights</source>
-        <translation>Séances et poids appris</translation>
+        <translation>Séances et paramètres appris</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -5478,7 +5547,7 @@ peak |u|</source>
     <message>
         <location line="+1"/>
         <source>Select a subject to see their sessions and learned weights.</source>
-        <translation>Sélectionnez un sujet pour voir ses séances et ses poids appris.</translation>
+        <translation>Sélectionnez un sujet pour voir ses séances et ses paramètres appris.</translation>
     </message>
     <message>
         <location line="+7"/>

@@ -106,6 +106,10 @@ const std::map<QString, Field>& fields() {
          {kSessionForm, QT_TRANSLATE_NOOP("exo::ui::SessionControls", "Backend"), Kind::Backend}},
         {"initial_weights_id",
          {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Starting weights"), Kind::Weights}},
+        // Shown in place of the id it comes with (AuditText::changes), never on its own line.
+        {"initial_weights_version",
+         {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Starting weights' version"),
+          Kind::Plain}},
         // A session event's times: t joins the log; tau is the exercise's clock the lists show.
         {"t", {kOwn, QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "Session time"), Kind::Seconds}},
         {"tau",
@@ -206,14 +210,13 @@ QString motion(const QJsonObject& m) {
              degrees(m.value(QStringLiteral("phi_rad")).toDouble()));
 }
 
+// As the Session page's picker names it (one list for every page and the reports).
 QString controller(const QString& kind) { return ControllerText::name(kind.toStdString()); }
 
 QString backend(const QString& name) {
-    if (name == QLatin1String("sim")) return fromContext(kSessionForm, "Simulator");
-    if (name == QLatin1String("can-emulated")) return fromContext(kSessionForm, "Emulated CAN");
-    if (name.startsWith(QLatin1String("can:")))
-        return AuditChangeText::tr("SocketCAN %1").arg(name.mid(4));
-    return name;
+    // Marked here so the string stays in this context's translations.
+    (void)QT_TRANSLATE_NOOP("exo::ui::AuditChangeText", "SocketCAN %1");
+    return SessionText::backend(name.toStdString());
 }
 
 QString reason(const QString& r) {
@@ -329,7 +332,9 @@ std::optional<QString> worded(Kind kind, const QJsonValue& v) {
         case Kind::Weights:
             if (v.isNull()) return AuditChangeText::tr("none (learning from zero)");
             if (!v.isDouble()) return std::nullopt;
-            return AuditChangeText::tr("weights #%1").arg(v.toInteger());
+            // A row from before the version was stored beside the id: the id, named as a
+            // record's, so it is not read as the set's version.
+            return AuditChangeText::tr("learned set, record %1").arg(v.toInteger());
         case Kind::Report:
             if (v.toString() == QLatin1String("progress"))
                 return AuditChangeText::tr("progress report");

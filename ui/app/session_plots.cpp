@@ -52,7 +52,17 @@ void SessionPlots::build() {
     for (int i = 0; i < count; ++i) {
         setUpSessionPlot(plot_->addCanvas(), static_cast<SessionPlot>(i), pointers_, delta_, view_);
     }
+    if (stopped_) markStopped();  // a view chosen after the e-stop
     plot_->setWholeSession(whole_->isChecked());
+}
+
+void SessionPlots::markStopped() {
+    // Only the view's plots exist: the therapist's has none of the controller's state.
+    for (int p = 0; p < plot_->canvasCount(); ++p) {
+        if (!showsControllerState(static_cast<SessionPlot>(p))) continue;
+        PlotCanvas& c = plot_->canvas(p);
+        c.setTitle(stoppedTitle(c.title()));
+    }
 }
 
 void SessionPlots::begin(double delta) {
@@ -61,6 +71,7 @@ void SessionPlots::begin(double delta) {
 }
 
 void SessionPlots::clear() {
+    stopped_ = false;
     for (SeriesData& d : channels_) d.clear();  // keeps the memory the last session used
     build();
     plot_->update();
@@ -72,8 +83,16 @@ bool SessionPlots::isEmpty() const {
 }
 
 void SessionPlots::append(const TelemetrySample& x) {
+    if ((x.flags & kFlagSafeState) != 0u && !stopped_) {
+        stopped_ = true;
+        markStopped();
+    }
     const report::ChannelValues values = report::channelValues(x);
-    for (std::size_t c = 0; c < values.size(); ++c) channels_[c].append(x.t, values[c]);
+    for (std::size_t c = 0; c < values.size(); ++c) {
+        // The controller's own state: unknown once it stopped, not zero.
+        if (stopped_ && report::controllerState(static_cast<report::SessionChannel>(c))) continue;
+        channels_[c].append(x.t, values[c]);
+    }
 }
 
 void SessionPlots::repaintPlots() { plot_->update(); }

@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include "core/runtime/session_types.h"
+#include "services/report/session_channels.h"
 #include "ui/plot/series_data.h"
 #include "ui/report/session_plot_set.h"
 
@@ -34,6 +35,9 @@ class SessionPlots : public QWidget {
     void begin(double delta);
     void clear();          // empty plots, as before any session
     bool isEmpty() const;  // no channel holds a sample
+    // From the first sample in the safe state (an e-stop, a trip) on, the controller no
+    // longer runs: ||s|| and ||W_hat|| are not drawn as the zeros it then reports (the weights
+    // were not lost), their lines end at the stop and their titles say "stopped".
     void append(const TelemetrySample& sample);
     void repaintPlots();
 
@@ -41,9 +45,14 @@ class SessionPlots : public QWidget {
     // The therapist's plots (the default) or the engineer's; the data is kept.
     void setView(PlotView view);
     PlotView view() const { return view_; }
+    const SeriesData& channel(report::SessionChannel c) const {
+        return channels_[static_cast<std::size_t>(c)];
+    }
+    bool stopped() const { return stopped_; }
 
   private:
     void build();
+    void markStopped();  // the controller's plots titled stopped (after an e-stop)
 
     QVBoxLayout* layout_ = nullptr;
     QCheckBox* whole_ = nullptr;
@@ -52,6 +61,7 @@ class SessionPlots : public QWidget {
     SessionChannelData pointers_{};
     double delta_ = 0.2;
     PlotView view_ = PlotView::Therapist;
+    bool stopped_ = false;
 };
 
 }  // namespace exo::ui

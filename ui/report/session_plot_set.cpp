@@ -1,5 +1,7 @@
 #include "ui/report/session_plot_set.h"
 
+#include <QLocale>
+
 namespace exo::ui {
 namespace {
 
@@ -59,7 +61,7 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData
             c.setYAxis(Tr::tr("||s||"), Tr::tr("rad/s"), 2);
             c.setYRangeAuto(0.1, true);
             c.addSeries(Tr::tr("||s||"), series(C::SNorm), {.colorIndex = 2});
-            c.addMarker(Tr::tr("delta = %1").arg(delta), delta);
+            c.addMarker(Tr::tr("delta = %1").arg(QLocale().toString(delta)), delta);
             break;
         case WNorm:
         case CanvasCount:
@@ -71,8 +73,17 @@ void setUpSessionPlot(PlotCanvas& c, SessionPlot which, const SessionChannelData
     }
 }
 
+QString stoppedTitle(const QString& title) {
+    return Tr::tr("%1: stopped", "a plot's title once the controller stopped").arg(title);
+}
+
+bool showsControllerState(SessionPlot which) { return which == SNorm || which == WNorm; }
+
 SessionPlotData::SessionPlotData(const report::SessionSeries& series)
-    : empty_(SeriesCapacity{1, 0, 0.1}), t0_(series.t_first), t1_(series.t_last) {
+    : empty_(SeriesCapacity{1, 0, 0.1}),
+      t0_(series.t_first),
+      t1_(series.t_last),
+      controller_stopped_(series.controller_stopped_at.has_value()) {
     // The canvas's fixed time range widens [t0, t1] to nice ticks itself.
     if (!(t1_ > t0_)) t1_ = t0_ + 1.0;
     data_.resize(report::kSessionChannels);
@@ -92,6 +103,8 @@ void setUpSessionPlot(PlotCanvas& canvas, SessionPlot which, const SessionPlotDa
                       double delta, PlotView view) {
     canvas.setFixedTimeRange(data.t0(), data.t1());
     setUpSessionPlot(canvas, which, data.channels(), delta, view);
+    if (data.controllerStopped() && showsControllerState(which))
+        canvas.setTitle(stoppedTitle(canvas.title()));
 }
 
 }  // namespace exo::ui

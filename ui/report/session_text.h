@@ -30,6 +30,9 @@ class SessionText {
     // The same for a sentence: "17 Dec 2026, 11:28" (the month's name in the locale's
     // language).
     static QString localTimeInWords(const std::string& iso_utc);
+    // A stored backend ("sim", "can:can0") as the Session page's picker names it (its words,
+    // translated there); an unknown one as stored. Controllers: ControllerText::name.
+    static QString backend(const std::string& name);
 };
 
 }  // namespace exo::ui

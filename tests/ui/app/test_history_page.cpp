@@ -73,7 +73,8 @@ void UiAppTests::historyListsSessionsWithMetricsAndFilters() {
         const int row = rowOf(table, id);
         QVERIFY(row >= 0);
         QCOMPARE(cell(table, row, HistoryTableModel::Status), QStringLiteral("completed"));
-        QCOMPARE(cell(table, row, HistoryTableModel::Controller), QStringLiteral("nn-itsm"));
+        QCOMPARE(cell(table, row, HistoryTableModel::Controller),
+                 QStringLiteral("Adaptive neural network (NN-ITSM)"));
         for (const int c :
              {HistoryTableModel::PeakTorqueShoulder, HistoryTableModel::PeakTorqueElbow}) {
             const QString torque = cell(table, row, c);
@@ -113,7 +114,12 @@ void UiAppTests::historyOpensASessionsPlotsAndExportsIt() {
     auto* status = fixture_.find<QLabel>(QStringLiteral("historyStatusLabel"));
     QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("samples")), 30000);
 
+    // The therapist's view (the default): angles, errors, torques; the engineer's all eight.
     PlotWidget* plots = page->plots()->plotWidget();
+    QVERIFY(plots != nullptr);
+    QCOMPARE(plots->canvasCount(), plotCount(PlotView::Therapist));
+    page->plots()->setView(PlotView::Engineering);
+    plots = page->plots()->plotWidget();
     QVERIFY(plots != nullptr);
     QCOMPARE(plots->canvasCount(), static_cast<int>(HistoryPlots::CanvasCount));
     plots->repaint();
