@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <QApplication>
+#include <QAction>
 #include <QComboBox>
 #include <QProcess>
 #include <QPushButton>
@@ -58,6 +59,12 @@ void sessionStateScreens(UiAppFixture& f, const QString& prefix) {
     waitFor([&] { return state("running"); }, 60000, "running");
     QTest::qWait(4000);  // some exercise drawn
     saveWindow(&w, prefix + "-session-running.png");
+    // The same moment in the engineer's view (View > Engineering view), then back.
+    auto* engineering = w.findChild<QAction*>(QStringLiteral("engineeringViewAction"));
+    engineering->setChecked(true);
+    QTest::qWait(1000);
+    saveWindow(&w, prefix + "-session-running-engineering.png");
+    engineering->setChecked(false);
     auto* pause = page->findChild<QPushButton*>(QStringLiteral("sessionPauseButton"));
     pause->click();
     waitFor([&] { return state("paused"); }, 60000, "paused");
@@ -78,6 +85,10 @@ void sessionStateScreens(UiAppFixture& f, const QString& prefix) {
     history->refresh();
     f.settle();
     saveWindow(&w, prefix + "-history-stopped.png");
+    engineering->setChecked(true);
+    f.settle();
+    saveWindow(&w, prefix + "-history-stopped-engineering.png");
+    engineering->setChecked(false);
     const QString pdf = prefix + "-report-stopped.pdf";
     writeSessionReport(report::loadSessionReportData(f.database(), stopped), pdf);
     QProcess::execute(
