@@ -1973,7 +1973,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExerciseEditor</name>
     <message>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+26"/>
+        <location filename="../../ui/app/exercise_editor.cpp" line="+27"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -2036,7 +2036,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Chaque articulation suit q(t) = A + B sin(ω t + φ).</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>shoulder %1, elbow %2</source>
         <translation>épaule %1, coude %2</translation>
     </message>
@@ -2054,18 +2054,18 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExerciseTableModel</name>
     <message>
-        <location filename="../../ui/app/exercise_table_model.cpp" line="+42"/>
+        <location filename="../../ui/app/exercise_table_model.cpp" line="+47"/>
         <location line="+2"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-14"/>
         <source>Shipped with ExoRehab, read-only: duplicate it to change it</source>
         <translation>Fourni avec ExoRehab, en lecture seule : dupliquez-le pour le modifier</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>stored</source>
         <translation>enregistré</translation>
     </message>
@@ -2098,7 +2098,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExercisesPage</name>
     <message>
-        <location filename="../../ui/app/exercises_page.cpp" line="+44"/>
+        <location filename="../../ui/app/exercises_page.cpp" line="+45"/>
         <source>Save exercise</source>
         <translation>Enregistrer l&apos;exercice</translation>
     </message>
@@ -2188,7 +2188,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>copie de %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+22"/>
         <source>Fix what the check names first</source>
         <translation>Corrigez d&apos;abord ce que la vérification signale</translation>
     </message>
@@ -2358,12 +2358,12 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Tous les sujets</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>Session %1 · %2 · %3 · %4 on %5</source>
         <translation>Séance %1 · %2 · %3 · %4 sur %5</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>Loading session %1…</source>
         <translation>Chargement de la séance %1…</translation>
     </message>
@@ -3311,6 +3311,19 @@ peak |u|</source>
         <location filename="../../ui/plot/plot_widget.cpp" line="+17"/>
         <source>Plots</source>
         <translation>Courbes</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::PresetText</name>
+    <message>
+        <location filename="../../ui/app/preset_text.cpp" line="+12"/>
+        <source>The shoulder and the elbow together, slow and smooth: the study&apos;s protocol</source>
+        <translation>L&apos;épaule et le coude ensemble, lents et réguliers : le protocole de l&apos;étude</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>From the study of the adaptive neural network controller: Jebri, Madani, Djouani and Benallegue 2020, section 5.2</source>
+        <translation>D&apos;après l&apos;étude du contrôleur à réseau de neurones adaptatif : Jebri, Madani, Djouani et Benallegue 2020, section 5.2</translation>
     </message>
 </context>
 <context>

@@ -58,6 +58,7 @@ add_library(exorehab_ui STATIC
   subject_table_model.cpp
   subjects_page.cpp
   trajectory_preview.cpp
+  preset_text.cpp
   translation.cpp
   units.cpp
   user_bar.cpp

@@ -11,6 +11,7 @@
 #include "ui/app/exercise_check.h"
 #include "ui/app/form_widgets.h"
 #include "ui/app/joint_sinusoid_editor.h"
+#include "ui/app/preset_text.h"
 #include "ui/app/units.h"
 
 namespace exo::ui {
@@ -88,7 +89,8 @@ void ExerciseEditor::setRecord(const db::ExerciseRecord& record, bool editable) 
         name_->setText(QString::fromStdString(record.exercise.name));
         duration_->setValue(record.exercise.duration);
         ramp_in_->setValue(record.ramp_in_s);
-        notes_->setText(QString::fromStdString(record.notes));
+        notes_->setText(PresetText::note(record));
+        notes_->setToolTip(PresetText::source(record));  // the paper, for those who ask
         for (int j = 0; j < kJoints; ++j) {
             joints_[static_cast<size_t>(j)]->setSinusoid(
                 record.exercise.joints[static_cast<size_t>(j)]);

@@ -1,5 +1,6 @@
 #include "ui/app/exercise_table_model.h"
 
+#include "ui/app/preset_text.h"
 #include "ui/app/units.h"
 
 namespace exo::ui {
@@ -33,7 +34,11 @@ QVariant ExerciseTableModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::ToolTipRole && index.column() == Kind && r.is_preset) {
         return tr("Shipped with ExoRehab, read-only: duplicate it to change it");
     }
-    if (role == Qt::ToolTipRole && !r.notes.empty()) return QString::fromStdString(r.notes);
+    if (role == Qt::ToolTipRole && !r.notes.empty()) {
+        const QString source = PresetText::source(r);
+        return source.isEmpty() ? PresetText::note(r)
+                                : PresetText::note(r) + QStringLiteral("\n") + source;
+    }
     if (role != Qt::DisplayRole) return {};
     switch (index.column()) {
         case Name:

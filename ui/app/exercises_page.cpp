@@ -19,6 +19,7 @@
 #include "ui/app/exercise_editor.h"
 #include "ui/app/exercise_table_model.h"
 #include "ui/app/form_widgets.h"
+#include "ui/app/preset_text.h"
 #include "ui/app/trajectory_preview.h"
 
 namespace exo::ui {
@@ -249,6 +250,10 @@ void ExercisesPage::duplicateExercise() {
     db::ExerciseRecord r = model_->exerciseAt(index.row());
     r.exercise.name =
         uniqueName(tr("%1 copy").arg(QString::fromStdString(r.exercise.name))).toStdString();
+    // A copy of a preset keeps its words and names its source, in the therapist's language.
+    if (const QString source = PresetText::source(r); !source.isEmpty())
+        r.notes =
+            (PresetText::note(r) + QStringLiteral(" (") + source + QLatin1Char(')')).toStdString();
     editCopy(r);
 }
 

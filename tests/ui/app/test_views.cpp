@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTest>
 
@@ -71,6 +72,18 @@ void UiAppTests::controllersAreNamedByWhatTheyDo() {
         QVERIFY2(!picker->itemData(i, Qt::ToolTipRole).toString().isEmpty(),
                  qPrintable(picker->itemText(i)));
     }
+}
+
+// The preset says what it is in the therapist's words; the paper it comes from is a tooltip.
+void UiAppTests::thePresetsSourceIsATooltip() {
+    fixture_.window().pages()->setCurrentWidget(fixture_.window().exercisesPage());
+    QCOMPARE(fixture_.window().exercisesPage()->currentExerciseName(), QStringLiteral("paper"));
+    auto* notes = fixture_.find<QLineEdit>(QStringLiteral("exerciseNotesEdit"));
+    QVERIFY(notes != nullptr);
+    QVERIFY2(!notes->text().isEmpty() && !notes->text().contains(QStringLiteral("Seed")) &&
+                 !notes->text().contains(QStringLiteral("Jebri")),
+             qPrintable(notes->text()));
+    QVERIFY2(notes->toolTip().contains(QStringLiteral("Jebri")), qPrintable(notes->toolTip()));
 }
 
 void UiAppTests::theExerciseEditorGivesThePeriodInSeconds() {

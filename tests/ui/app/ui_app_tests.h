@@ -60,6 +60,7 @@ class UiAppTests : public QObject {
     void theTherapistsViewIsTheDefaultAndTheEngineersIsKeptPerUser();
     void controllersAreNamedByWhatTheyDo();
     void theExerciseEditorGivesThePeriodInSeconds();
+    void thePresetsSourceIsATooltip();
 
   private:
     UiAppFixture fixture_;
