@@ -18,7 +18,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/exorehab.desktop
   DESTINATION share/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/exorehab.svg
   DESTINATION share/icons/hicolor/scalable/apps)
-# Help > Therapist's manual opens it (ui/app/manual_dialog.h).
+# Help > Therapist's manual opens it (ui/app/window/manual_dialog.h).
 install(FILES ${PROJECT_SOURCE_DIR}/docs/manual/therapist-manual.md DESTINATION share/doc/exorehab)
 # Real-time privileges for the `exorehab` group (issue 27): the .deb's postinst makes the
 # group; pam_limits applies the rule at login. An absolute destination: /etc, not <prefix>/etc.

@@ -3,7 +3,7 @@
 // words it in its own language (as db::EndCause does for a session's end): the
 // estimator gives it (services/estimate), the database keeps it beside its English text
 // (db/impedance_repository.h), the CLI and the JSON print the English text
-// (services/estimate/not_fitted_text.h), the GUI and the PDF word the code
+// (services/impedance/not_fitted_text.h), the GUI and the PDF word the code
 // (ui/report/impedance_text.h). Stored as integers: never renumber.
 #include <string_view>
 

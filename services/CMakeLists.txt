@@ -13,8 +13,7 @@ add_subdirectory(report)
 add_subdirectory(accounts)
 # records/: the audited edits and exports (permission, change and audit row together).
 add_subdirectory(records)
-# estimate/: the patient's joint impedance from a recorded log (issue 21).
-add_subdirectory(estimate)
-# impedance/: the joint impedance of recorded sessions: stored at their end, fitted again, the
+# impedance/: the patient's joint impedance: fitted from a recorded log (exorehab_estimate), and
+# of recorded sessions: stored at their end, fitted again, the
 # assessment of a stored subject (issue 21).
 add_subdirectory(impedance)

@@ -10,9 +10,9 @@
 #include "core/config/controller_factory.h"
 #include "core/model/subject_impedance.h"
 #include "core/runtime/log_setup.h"
-#include "services/estimate/log_collector.h"
-#include "services/estimate/run_estimate.h"
 #include "services/impedance/impedance_record.h"
+#include "services/impedance/log_collector.h"
+#include "services/impedance/run_estimate.h"
 #include "services/session/session_json.h"
 #include "services/session/session_service.h"
 

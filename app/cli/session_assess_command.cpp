@@ -12,7 +12,7 @@
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
-#include "services/estimate/impedance_estimate.h"
+#include "services/impedance/impedance_estimate.h"
 #include "services/impedance/impedance_record.h"
 #include "services/impedance/session_impedance.h"
 #include "services/impedance/stored_assessment.h"

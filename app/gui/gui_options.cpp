@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "ui/app/window_freeze.h"
+#include "ui/app/session/window_freeze.h"
 
 namespace exo::gui {
 namespace {

@@ -130,10 +130,10 @@ controls:
     hazards: [HAZ-18, HAZ-19, HAZ-12]
     requirements: [REQ-6]
     where:
-      - ui/app/estop_button.cpp
-      - ui/app/session_banner.cpp
-      - ui/app/lock_screen.cpp
-      - ui/app/main_window.cpp
+      - ui/app/session/estop_button.cpp
+      - ui/app/session/session_banner.cpp
+      - ui/app/accounts/lock_screen.cpp
+      - ui/app/window/main_window.cpp
     status: implemented
 
   - id: RC-10
@@ -156,7 +156,7 @@ controls:
       session smoothly and closes only after the return to rest.
     hazards: [HAZ-18]
     requirements: [REQ-12]
-    where: [ui/app/main_window.cpp, ui/app/session_page.cpp]
+    where: [ui/app/window/main_window.cpp, ui/app/session/session_page.cpp]
     status: implemented
 
   # --- Timing -----------------------------------------------------------------------------
@@ -323,7 +323,7 @@ controls:
       ranges narrow the device's and reach the supervisor's limits.
     hazards: [HAZ-9, HAZ-20, HAZ-18]
     requirements: [REQ-1, REQ-2]
-    where: [core/exercise/exercise.cpp, services/session/run_request.cpp, ui/app/exercise_check.cpp]
+    where: [core/exercise/exercise.cpp, services/session/run_request.cpp, ui/app/exercises/exercise_check.cpp]
     status: implemented
 
   - id: RC-25
@@ -386,7 +386,7 @@ controls:
       session's set is used only when chosen on purpose (marked as unfinished in the GUI).
     hazards: [HAZ-14]
     requirements: [REQ-13]
-    where: [db/weights_choice.cpp, db/weights_repository.cpp, ui/app/weights_history_model.cpp]
+    where: [db/weights_choice.cpp, db/weights_repository.cpp, ui/app/subjects/weights_history_model.cpp]
     status: implemented
 
   # --- Records ----------------------------------------------------------------------------
@@ -483,7 +483,7 @@ controls:
       and the GUI shows such actions disabled with the reason.
     hazards: [HAZ-16]
     requirements: [REQ-16]
-    where: [services/accounts/role.cpp, ui/app/role_gate.cpp]
+    where: [services/accounts/role.cpp, ui/app/accounts/role_gate.cpp]
     status: implemented
 
   - id: RC-37
@@ -495,7 +495,7 @@ controls:
       who runs it or an administrator unlocks.
     hazards: [HAZ-16, HAZ-18]
     requirements: [REQ-16]
-    where: [ui/app/idle_watcher.cpp, ui/app/lock_screen.cpp]
+    where: [ui/app/accounts/idle_watcher.cpp, ui/app/accounts/lock_screen.cpp]
     status: implemented
 
   - id: RC-38
@@ -566,8 +566,8 @@ controls:
     hazards: [HAZ-17]
     requirements: [REQ-17]
     where:
-      - services/estimate/impedance_estimate.cpp
-      - services/estimate/not_fitted_text.cpp
+      - services/impedance/impedance_estimate.cpp
+      - services/impedance/not_fitted_text.cpp
       - services/report/impedance_trend.cpp
     status: implemented
 
@@ -582,9 +582,9 @@ controls:
     requirements: [REQ-19]
     where:
       - ui/report/event_text.cpp
-      - ui/app/account_text.cpp
-      - ui/app/subject_field_check.cpp
-      - ui/app/exercise_check.cpp
+      - ui/app/accounts/account_text.cpp
+      - ui/app/subjects/subject_field_check.cpp
+      - ui/app/exercises/exercise_check.cpp
     status: implemented
 
   - id: RC-44
@@ -595,7 +595,7 @@ controls:
       therapist checks them against the patient before Start.
     hazards: [HAZ-18]
     requirements: [REQ-19]
-    where: [ui/app/main_window.cpp]
+    where: [ui/app/window/main_window.cpp]
     status: implemented
 
   # --- Planned: issue 26, the real device -------------------------------------------------
@@ -667,7 +667,7 @@ controls:
       it was confirmed. A stop during the homing ends it at once.
     hazards: [HAZ-1, HAZ-10]
     requirements: [REQ-20]
-    where: [app/cli/device_command.cpp, ui/app/device_homing_panel.cpp, services/device/device_homing.cpp]
+    where: [app/cli/device_command.cpp, ui/app/device/device_homing_panel.cpp, services/device/device_homing.cpp]
     status: implemented
 
   - id: RC-50
@@ -763,7 +763,7 @@ controls:
       application window stopped responding for N s". The CLI arms no watch.
     hazards: [HAZ-8]
     requirements: [REQ-25]
-    where: [ui/app/session_worker.cpp, core/runtime/session_loop_window.cpp, core/runtime/command_mailbox.h]
+    where: [ui/app/session/session_worker.cpp, core/runtime/session_loop_window.cpp, core/runtime/command_mailbox.h]
     status: implemented
 
   - id: RC-58
@@ -777,7 +777,7 @@ controls:
       before Start; the session's row keeps what it got. Nothing found refuses a session.
     hazards: [HAZ-4]
     requirements: [REQ-26]
-    where: [services/station/station_check.cpp, app/cli/station_command.cpp, ui/app/device_page.cpp, core/runtime/loop_thread_setup.cpp]
+    where: [services/station/station_check.cpp, app/cli/station_command.cpp, ui/app/device/device_page.cpp, core/runtime/loop_thread_setup.cpp]
     status: implemented
 
   # --- Planned: issue 30, honest records and a window that fits ---------------------------
@@ -801,7 +801,7 @@ controls:
       the exercise clock; the PDF's counts match History's.
     hazards: [HAZ-17]
     requirements: [REQ-27]
-    where: [ui/app/session_state_bar.cpp]
+    where: [ui/app/session/session_state_bar.cpp]
     status: planned
     issue: 30
 
@@ -813,7 +813,7 @@ controls:
       every state, the result card included; the window never grows by itself.
     hazards: [HAZ-18]
     requirements: [REQ-6]
-    where: [ui/app/main_window.cpp]
+    where: [ui/app/window/main_window.cpp]
     status: planned
     issue: 30
 

@@ -4,7 +4,7 @@
 <context>
     <name>AboutBox</name>
     <message>
-        <location filename="../../ui/app/about_box.cpp" line="+62"/>
+        <location filename="../../ui/app/window/about_box.cpp" line="+62"/>
         <source>About ExoRehab</source>
         <translation>À propos d&apos;ExoRehab</translation>
     </message>
@@ -12,7 +12,7 @@
 <context>
     <name>QMainWindow</name>
     <message>
-        <location filename="../../ui/app/app_menus.cpp" line="+14"/>
+        <location filename="../../ui/app/window/app_menus.cpp" line="+14"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -40,7 +40,7 @@
 <context>
     <name>exo::ui</name>
     <message>
-        <location filename="../../ui/app/about_box.cpp" line="-29"/>
+        <location filename="../../ui/app/window/about_box.cpp" line="-29"/>
         <source>Passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.</source>
         <translation>Séances de rééducation en mobilisation passive sur un exosquelette du membre supérieur à 2 degrés de liberté.</translation>
     </message>
@@ -60,7 +60,7 @@
         <translation>Les autres logiciels dont dépend cette version (sa liste SOUP), chacun sous sa propre licence, fournis par Debian avec leurs mentions dans /usr/share/doc/&lt;paquet&gt;/copyright :</translation>
     </message>
     <message>
-        <location filename="../../ui/app/manual_dialog.cpp" line="+28"/>
+        <location filename="../../ui/app/window/manual_dialog.cpp" line="+28"/>
         <source>ExoRehab: the therapist&apos;s manual</source>
         <translation>ExoRehab : le manuel du thérapeute</translation>
     </message>
@@ -73,7 +73,7 @@
 <context>
     <name>exo::ui::AccountText</name>
     <message>
-        <location filename="../../ui/app/account_requests.cpp" line="+50"/>
+        <location filename="../../ui/app/accounts/account_requests.cpp" line="+50"/>
         <source>record the log-out</source>
         <translation>enregistrer la déconnexion</translation>
     </message>
@@ -83,7 +83,7 @@
         <translation>enregistrer le verrouillage</translation>
     </message>
     <message>
-        <location filename="../../ui/app/account_text.cpp" line="+13"/>
+        <location filename="../../ui/app/accounts/account_text.cpp" line="+13"/>
         <source>administrator</source>
         <translation>administrateur</translation>
     </message>
@@ -187,7 +187,7 @@
 <context>
     <name>exo::ui::AccountsDialog</name>
     <message>
-        <location filename="../../ui/app/accounts_dialog.cpp" line="+24"/>
+        <location filename="../../ui/app/accounts/accounts_dialog.cpp" line="+24"/>
         <source>disabled</source>
         <translation>désactivé</translation>
     </message>
@@ -210,7 +210,7 @@
         <location line="+3"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+152"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+152"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
     </message>
@@ -222,7 +222,7 @@
     <message>
         <location line="+0"/>
         <location line="+36"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+4"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+4"/>
         <source>Role</source>
         <translation>Rôle</translation>
     </message>
@@ -239,7 +239,7 @@
     <message>
         <location line="+1"/>
         <location line="+26"/>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-2"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="-2"/>
         <source>Display name</source>
         <translation>Nom affiché</translation>
     </message>
@@ -340,7 +340,7 @@
 <context>
     <name>exo::ui::AssessmentChoice</name>
     <message>
-        <location filename="../../ui/app/assessment_choice.cpp" line="+10"/>
+        <location filename="../../ui/app/session/assessment_choice.cpp" line="+10"/>
         <source>Passive stretch assessment</source>
         <translation>Évaluation par étirement passif</translation>
     </message>
@@ -353,7 +353,7 @@
 <context>
     <name>exo::ui::AuditChangeText</name>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-67"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="-67"/>
         <source>Archived</source>
         <translation>Archivé</translation>
     </message>
@@ -662,7 +662,7 @@
 <context>
     <name>exo::ui::AuditPage</name>
     <message>
-        <location filename="../../ui/app/audit_page.cpp" line="+28"/>
+        <location filename="../../ui/app/audit/audit_page.cpp" line="+28"/>
         <source>Audit</source>
         <translation>Audit</translation>
     </message>
@@ -740,7 +740,7 @@
 <context>
     <name>exo::ui::AuditTableModel</name>
     <message>
-        <location filename="../../ui/app/audit_table_model.cpp" line="+61"/>
+        <location filename="../../ui/app/audit/audit_table_model.cpp" line="+61"/>
         <source>Row</source>
         <translation>Ligne</translation>
     </message>
@@ -773,7 +773,7 @@
 <context>
     <name>exo::ui::AuditText</name>
     <message>
-        <location filename="../../ui/app/audit_text.cpp" line="+39"/>
+        <location filename="../../ui/app/audit/audit_text.cpp" line="+39"/>
         <source>Logged in</source>
         <translation>Connexion</translation>
     </message>
@@ -1064,7 +1064,7 @@
 <context>
     <name>exo::ui::DeviceHomingPanel</name>
     <message>
-        <location filename="../../ui/app/device_homing_panel.cpp" line="+23"/>
+        <location filename="../../ui/app/device/device_homing_panel.cpp" line="+23"/>
         <source>Homed: the arm is at its rest posture, sessions may start.</source>
         <translation>Référencé : le bras est en position de repos, les séances peuvent commencer.</translation>
     </message>
@@ -1163,7 +1163,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::DevicePage</name>
     <message>
-        <location filename="../../ui/app/device_page.cpp" line="+28"/>
+        <location filename="../../ui/app/device/device_page.cpp" line="+28"/>
         <source>unknown</source>
         <translation>inconnu</translation>
     </message>
@@ -1381,7 +1381,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::DriveState</name>
     <message>
-        <location filename="../../ui/app/drive_state_text.cpp" line="+11"/>
+        <location filename="../../ui/app/session/drive_state_text.cpp" line="+11"/>
         <location line="+16"/>
         <source>not ready</source>
         <translation>pas prêt</translation>
@@ -1430,7 +1430,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::EditCommands</name>
     <message>
-        <location filename="../../ui/app/edit_commands.cpp" line="+27"/>
+        <location filename="../../ui/app/common/edit_commands.cpp" line="+27"/>
         <source>nobody is logged in</source>
         <translation>personne n&apos;est connecté</translation>
     </message>
@@ -1845,7 +1845,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExerciseCheck</name>
     <message>
-        <location filename="../../ui/app/exercise_check.cpp" line="+32"/>
+        <location filename="../../ui/app/exercises/exercise_check.cpp" line="+32"/>
         <source>Shoulder</source>
         <translation>Épaule</translation>
     </message>
@@ -1973,7 +1973,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExerciseEditor</name>
     <message>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+27"/>
+        <location filename="../../ui/app/exercises/exercise_editor.cpp" line="+27"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -2008,25 +2008,25 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Notes sur l&apos;exercice</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-250"/>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+6"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="-250"/>
+        <location filename="../../ui/app/exercises/exercise_editor.cpp" line="+6"/>
         <source>Name</source>
         <translation>Nom</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+1"/>
+        <location filename="../../ui/app/exercises/exercise_editor.cpp" line="+1"/>
         <source>Duration</source>
         <translation>Durée</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+1"/>
+        <location filename="../../ui/app/exercises/exercise_editor.cpp" line="+1"/>
         <source>Ramp-in</source>
         <translation>Montée progressive</translation>
     </message>
     <message>
-        <location filename="../../ui/app/exercise_editor.cpp" line="+1"/>
+        <location filename="../../ui/app/exercises/exercise_editor.cpp" line="+1"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
@@ -2054,7 +2054,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExerciseTableModel</name>
     <message>
-        <location filename="../../ui/app/exercise_table_model.cpp" line="+47"/>
+        <location filename="../../ui/app/exercises/exercise_table_model.cpp" line="+47"/>
         <location line="+2"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
@@ -2098,7 +2098,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::ExercisesPage</name>
     <message>
-        <location filename="../../ui/app/exercises_page.cpp" line="+45"/>
+        <location filename="../../ui/app/exercises/exercises_page.cpp" line="+45"/>
         <source>Save exercise</source>
         <translation>Enregistrer l&apos;exercice</translation>
     </message>
@@ -2221,7 +2221,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::FirstAdminDialog</name>
     <message>
-        <location filename="../../ui/app/first_admin_dialog.cpp" line="+21"/>
+        <location filename="../../ui/app/accounts/first_admin_dialog.cpp" line="+21"/>
         <source>ExoRehab: first administrator</source>
         <translation>ExoRehab : premier administrateur</translation>
     </message>
@@ -2308,7 +2308,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryPage</name>
     <message>
-        <location filename="../../ui/app/history_page.cpp" line="+47"/>
+        <location filename="../../ui/app/history/history_page.cpp" line="+47"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
@@ -2411,7 +2411,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryPlots</name>
     <message>
-        <location filename="../../ui/app/history_plots.cpp" line="+11"/>
+        <location filename="../../ui/app/history/history_plots.cpp" line="+11"/>
         <source>Plots of the open session</source>
         <translation>Courbes de la séance ouverte</translation>
     </message>
@@ -2424,7 +2424,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryReportActions</name>
     <message>
-        <location filename="../../ui/app/history_report_actions.cpp" line="+33"/>
+        <location filename="../../ui/app/history/history_report_actions.cpp" line="+33"/>
         <source>Session report (PDF)…</source>
         <translation>Rapport de séance (PDF)…</translation>
     </message>
@@ -2492,7 +2492,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history_table_model.cpp" line="+75"/>
+        <location filename="../../ui/app/history/history_table_model.cpp" line="+75"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -2671,7 +2671,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::ImpedanceResultCard</name>
     <message>
-        <location filename="../../ui/app/impedance_result_card.cpp" line="+27"/>
+        <location filename="../../ui/app/impedance/impedance_result_card.cpp" line="+27"/>
         <source>Assessment result</source>
         <translation>Résultat de l&apos;évaluation</translation>
     </message>
@@ -2934,7 +2934,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::ImpedanceTrendPanel</name>
     <message>
-        <location filename="../../ui/app/impedance_trend_panel.cpp" line="+38"/>
+        <location filename="../../ui/app/impedance/impedance_trend_panel.cpp" line="+38"/>
         <source>Joint impedance over the sessions</source>
         <translation>Impédance articulaire au fil des séances</translation>
     </message>
@@ -3000,7 +3000,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::JointSinusoidEditor</name>
     <message>
-        <location filename="../../ui/app/joint_sinusoid_editor.cpp" line="+21"/>
+        <location filename="../../ui/app/exercises/joint_sinusoid_editor.cpp" line="+21"/>
         <source>Centre A</source>
         <translation>Centre A</translation>
     </message>
@@ -3085,7 +3085,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::LockScreen</name>
     <message>
-        <location filename="../../ui/app/lock_screen.cpp" line="+32"/>
+        <location filename="../../ui/app/accounts/lock_screen.cpp" line="+32"/>
         <source>Locked screen</source>
         <translation>Écran verrouillé</translation>
     </message>
@@ -3124,7 +3124,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::LoginDialog</name>
     <message>
-        <location filename="../../ui/app/login_dialog.cpp" line="+17"/>
+        <location filename="../../ui/app/accounts/login_dialog.cpp" line="+17"/>
         <source>ExoRehab: log in</source>
         <translation>ExoRehab : connexion</translation>
     </message>
@@ -3152,7 +3152,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::LoginForm</name>
     <message>
-        <location filename="../../ui/app/login_form.cpp" line="+16"/>
+        <location filename="../../ui/app/accounts/login_form.cpp" line="+16"/>
         <location line="+8"/>
         <source>User name</source>
         <translation>Nom d&apos;utilisateur</translation>
@@ -3177,7 +3177,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/main_window.cpp" line="+42"/>
+        <location filename="../../ui/app/window/main_window.cpp" line="+42"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -3316,7 +3316,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::PresetText</name>
     <message>
-        <location filename="../../ui/app/preset_text.cpp" line="+12"/>
+        <location filename="../../ui/app/exercises/preset_text.cpp" line="+12"/>
         <source>The shoulder and the elbow together, slow and smooth: the study&apos;s protocol</source>
         <translation>L&apos;épaule et le coude ensemble, lents et réguliers : le protocole de l&apos;étude</translation>
     </message>
@@ -3522,7 +3522,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionBanner</name>
     <message>
-        <location filename="../../ui/app/session_banner.cpp" line="+22"/>
+        <location filename="../../ui/app/session/session_banner.cpp" line="+22"/>
         <source>Running session</source>
         <translation>Séance en cours</translation>
     </message>
@@ -3540,7 +3540,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionControls</name>
     <message>
-        <location filename="../../ui/app/session_controls.cpp" line="+51"/>
+        <location filename="../../ui/app/session/session_controls.cpp" line="+51"/>
         <source>Session choices and controls</source>
         <translation>Choix et commandes de la séance</translation>
     </message>
@@ -3551,28 +3551,28 @@ peak |u|</source>
         <translation>Sujet</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+7"/>
-        <location filename="../../ui/app/session_controls.cpp" line="-28"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+7"/>
+        <location filename="../../ui/app/session/session_controls.cpp" line="-28"/>
         <location line="+29"/>
         <source>Exercise</source>
         <translation>Exercice</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/app/session_controls.cpp" line="-28"/>
+        <location filename="../../ui/app/session/session_controls.cpp" line="-28"/>
         <location line="+29"/>
         <source>Controller</source>
         <translation>Contrôleur</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../ui/app/session_controls.cpp" line="-20"/>
+        <location filename="../../ui/app/session/session_controls.cpp" line="-20"/>
         <location line="+21"/>
         <source>Backend</source>
         <translation>Matériel</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_controls.cpp" line="-18"/>
+        <location filename="../../ui/app/session/session_controls.cpp" line="-18"/>
         <location line="+2"/>
         <location line="+99"/>
         <source>Start from this subject&apos;s learned weights</source>
@@ -3698,12 +3698,12 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+49"/>
+        <location filename="../../ui/app/session/session_page.cpp" line="+49"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
     <message>
-        <location filename="../../ui/app/estop_button.cpp" line="+13"/>
+        <location filename="../../ui/app/session/estop_button.cpp" line="+13"/>
         <source>EMERGENCY STOP
 (Esc or F12)</source>
         <translation>ARRÊT D&apos;URGENCE
@@ -3715,7 +3715,7 @@ peak |u|</source>
         <translation>Arrêt d&apos;urgence</translation>
     </message>
     <message>
-        <location filename="../../ui/app/session_page.cpp" line="+19"/>
+        <location filename="../../ui/app/session/session_page.cpp" line="+19"/>
         <source>Safety and session events</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
@@ -3788,7 +3788,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPlots</name>
     <message>
-        <location filename="../../ui/app/session_plots.cpp" line="+15"/>
+        <location filename="../../ui/app/session/session_plots.cpp" line="+15"/>
         <source>Live plots</source>
         <translation>Courbes en direct</translation>
     </message>
@@ -3945,7 +3945,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionReadout</name>
     <message>
-        <location filename="../../ui/app/session_readout.cpp" line="+13"/>
+        <location filename="../../ui/app/session/session_readout.cpp" line="+13"/>
         <source>Angles and torques now</source>
         <translation>Angles et couples actuels</translation>
     </message>
@@ -4567,7 +4567,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionStateBar</name>
     <message>
-        <location filename="../../ui/app/session_state_bar.cpp" line="+50"/>
+        <location filename="../../ui/app/session/session_state_bar.cpp" line="+50"/>
         <source>MOVING TO THE START POSITION</source>
         <translation>MISE EN POSITION DE DÉPART</translation>
     </message>
@@ -4714,7 +4714,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionSummaryCard</name>
     <message>
-        <location filename="../../ui/app/session_summary_card.cpp" line="+17"/>
+        <location filename="../../ui/app/session/session_summary_card.cpp" line="+17"/>
         <source>Session summary</source>
         <translation>Résumé de la séance</translation>
     </message>
@@ -4936,7 +4936,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SignInFlow</name>
     <message>
-        <location filename="../../ui/app/sign_in_flow.cpp" line="+28"/>
+        <location filename="../../ui/app/accounts/sign_in_flow.cpp" line="+28"/>
         <source>ExoRehab cannot read its accounts</source>
         <translation>ExoRehab ne peut pas lire ses comptes</translation>
     </message>
@@ -4949,7 +4949,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::StationCheckText</name>
     <message>
-        <location filename="../../ui/app/station_check_text.cpp" line="+13"/>
+        <location filename="../../ui/app/device/station_check_text.cpp" line="+13"/>
         <source>shoulder</source>
         <translation>épaule</translation>
     </message>
@@ -5047,7 +5047,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectFieldCheck</name>
     <message>
-        <location filename="../../ui/app/subject_field_check.cpp" line="+37"/>
+        <location filename="../../ui/app/subjects/subject_field_check.cpp" line="+37"/>
         <source>Enter a code (1 to %1 characters)</source>
         <translation>Saisissez un code (1 à %1 caractères)</translation>
     </message>
@@ -5110,7 +5110,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectFormDialog</name>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+36"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+36"/>
         <source>Edit subject %1</source>
         <translation>Modifier le sujet %1</translation>
     </message>
@@ -5135,20 +5135,20 @@ peak |u|</source>
         <translation>Un code pseudonyme, jamais un nom</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="-41"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+1"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="-41"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+1"/>
         <source>Code</source>
         <translation>Code</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+2"/>
         <location line="+5"/>
         <source>Sex</source>
         <translation>Sexe</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="-2"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="-2"/>
         <source>F</source>
         <translation>F</translation>
     </message>
@@ -5158,14 +5158,14 @@ peak |u|</source>
         <translation>H</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+2"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+4"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+2"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+4"/>
         <location line="+1"/>
         <source>Birth year</source>
         <translation>Année de naissance</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="-1"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="-1"/>
         <source>e.g. 1961</source>
         <translation>p. ex. 1961</translation>
     </message>
@@ -5180,13 +5180,13 @@ peak |u|</source>
         <translation>p. ex. 72,5</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+2"/>
         <source>Body mass</source>
         <translation>Masse corporelle</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+0"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+0"/>
         <source>kg</source>
         <translation>kg</translation>
     </message>
@@ -5201,25 +5201,25 @@ peak |u|</source>
         <translation>p. ex. 1,72</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+1"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+1"/>
         <source>Height</source>
         <translation>Taille</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+0"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+0"/>
         <source>m</source>
         <translation>m</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+2"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+2"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+2"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+2"/>
         <location line="+4"/>
         <source>Dominant side</source>
         <translation>Côté dominant</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="-3"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="-3"/>
         <source>not given</source>
         <translation>non précisé</translation>
     </message>
@@ -5234,26 +5234,26 @@ peak |u|</source>
         <translation>droit</translation>
     </message>
     <message>
-        <location filename="../../ui/app/audit_change_text.cpp" line="+3"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+4"/>
+        <location filename="../../ui/app/audit/audit_change_text.cpp" line="+3"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+4"/>
         <source>Shoulder range</source>
         <translation>Plage de l&apos;épaule</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+1"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+1"/>
         <source>Elbow range</source>
         <translation>Plage du coude</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="+9"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="+9"/>
         <location line="+3"/>
         <source>Notes</source>
         <translation>Notes</translation>
     </message>
     <message>
-        <location filename="../../ui/app/subject_form_dialog.cpp" line="-36"/>
+        <location filename="../../ui/app/subjects/subject_form_dialog.cpp" line="-36"/>
         <source>choose…</source>
         <translation>à choisir…</translation>
     </message>
@@ -5369,7 +5369,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectTableModel</name>
     <message>
-        <location filename="../../ui/app/subject_table_model.cpp" line="+31"/>
+        <location filename="../../ui/app/subjects/subject_table_model.cpp" line="+31"/>
         <source>device range</source>
         <translation>plage de l&apos;appareil</translation>
     </message>
@@ -5472,7 +5472,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SubjectsPage</name>
     <message>
-        <location filename="../../ui/app/subjects_page.cpp" line="+53"/>
+        <location filename="../../ui/app/subjects/subjects_page.cpp" line="+53"/>
         <source>Search subjects</source>
         <translation>Rechercher des sujets</translation>
     </message>
@@ -5581,7 +5581,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::TrajectoryPreview</name>
     <message>
-        <location filename="../../ui/app/trajectory_preview.cpp" line="+18"/>
+        <location filename="../../ui/app/exercises/trajectory_preview.cpp" line="+18"/>
         <source>Preview of the desired joint angles over the exercise</source>
         <translation>Aperçu des angles articulaires désirés sur la durée de l&apos;exercice</translation>
     </message>
@@ -5619,7 +5619,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::UserBar</name>
     <message>
-        <location filename="../../ui/app/user_bar.cpp" line="+19"/>
+        <location filename="../../ui/app/accounts/user_bar.cpp" line="+19"/>
         <source>Lock</source>
         <translation>Verrouiller</translation>
     </message>
@@ -5652,7 +5652,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::WeightsHistoryModel</name>
     <message>
-        <location filename="../../ui/app/weights_history_model.cpp" line="+35"/>
+        <location filename="../../ui/app/subjects/weights_history_model.cpp" line="+35"/>
         <source>#%1</source>
         <translation>n° %1</translation>
     </message>
@@ -5700,7 +5700,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::WindowAccess</name>
     <message>
-        <location filename="../../ui/app/window_access.cpp" line="+41"/>
+        <location filename="../../ui/app/window/window_access.cpp" line="+41"/>
         <source>Audit</source>
         <translation>Audit</translation>
     </message>

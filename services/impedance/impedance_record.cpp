@@ -1,6 +1,6 @@
 #include "services/impedance/impedance_record.h"
 
-#include "services/estimate/not_fitted_text.h"
+#include "services/impedance/not_fitted_text.h"
 
 namespace exo::services {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "db/impedance_repository.h"
-#include "services/estimate/impedance_estimate.h"
+#include "services/impedance/impedance_estimate.h"
 
 namespace exo::services {
 

@@ -7,9 +7,9 @@
 #include "db/assessment_segments.h"
 #include "db/db_error.h"
 #include "db/telemetry_log.h"
-#include "services/estimate/run_estimate.h"
 #include "services/impedance/impedance_record.h"
 #include "services/impedance/recorded_run.h"
+#include "services/impedance/run_estimate.h"
 
 namespace exo::services {
 namespace {

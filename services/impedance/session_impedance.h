@@ -9,7 +9,7 @@
 #include "db/database.h"
 #include "db/impedance_repository.h"
 #include "db/session_recording.h"
-#include "services/estimate/impedance_estimate.h"
+#include "services/impedance/impedance_estimate.h"
 #include "services/report/session_impedance_data.h"
 #include "services/session/run_request.h"
 #include "services/session/session_service.h"

@@ -14,7 +14,7 @@
 
 #include "core/config/subject_file.h"
 #include "core/runtime/log_setup.h"
-#include "services/estimate/not_fitted_text.h"
+#include "services/impedance/not_fitted_text.h"
 #include "tests/services/assessment_test_support.h"
 
 namespace exo {

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "tests/bench/synthetic_telemetry.h"
-#include "ui/app/session_plots.h"
+#include "ui/app/session/session_plots.h"
 #include "ui/plot/plot_widget.h"
 
 namespace {

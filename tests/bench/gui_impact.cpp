@@ -36,7 +36,7 @@
 #include "core/runtime/realtime_setup.h"
 #include "services/session/live_feed.h"
 #include "services/session/session_service.h"
-#include "ui/app/session_plots.h"
+#include "ui/app/session/session_plots.h"
 #include "ui/plot/plot_widget.h"
 
 namespace {

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/bench/synthetic_telemetry.h"
-#include "ui/app/session_plots.h"
+#include "ui/app/session/session_plots.h"
 #include "ui/plot/plot_widget.h"
 
 namespace {

@@ -6,8 +6,8 @@
 
 #include "core/config/controller_factory.h"
 #include "core/model/subject_impedance.h"
-#include "services/estimate/log_collector.h"
-#include "services/estimate/run_estimate.h"
+#include "services/impedance/log_collector.h"
+#include "services/impedance/run_estimate.h"
 #include "services/session/session_service.h"
 
 namespace exo::test {

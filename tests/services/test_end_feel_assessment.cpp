@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "services/estimate/not_fitted_text.h"
+#include "services/impedance/not_fitted_text.h"
 #include "tests/services/assessment_test_support.h"
 
 namespace exo {

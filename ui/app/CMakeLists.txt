@@ -1,76 +1,87 @@
-# exorehab_ui (ui/app): the pages, their models, the main window, the translations.
+# exorehab_ui (ui/app): the pages, their models, the main window, the translations; a folder
+# per page, and common/ for what they share.
 add_library(exorehab_ui STATIC
-  account_requests.cpp
-  account_text.cpp
-  accounts_dialog.cpp
-  app_settings.cpp
-  about_box.cpp
-  app_icon.cpp
-  app_menus.cpp
-  approach_estimate.cpp
-  audit_page.cpp
-  audit_table_model.cpp
-  audit_text.cpp
-  audit_change_text.cpp
-  audit_end_causes.cpp
-  current_user.cpp
-  assessment_choice.cpp
-  database_reads.cpp
-  database_worker.cpp
-  edit_commands.cpp
-  exercise_check.cpp
-  exercise_editor.cpp
-  exercise_table_model.cpp
-  exercises_page.cpp
-  drive_state_text.cpp
-  estop_button.cpp
-  session_banner.cpp
-  first_admin_dialog.cpp
-  idle_watcher.cpp
-  lock_screen.cpp
-  login_dialog.cpp
-  login_form.cpp
-  form_widgets.cpp
-  history_log_loader.cpp
-  history_page.cpp
-  history_plots.cpp
-  history_report_actions.cpp
-  history_table_model.cpp
-  impedance_result_card.cpp
-  impedance_trend_panel.cpp
-  joint_sinusoid_editor.cpp
-  main_window.cpp
-  manual_dialog.cpp
-  role_gate.cpp
-  session_controls.cpp
-  session_event_list.cpp
-  scroll_column.cpp
-  session_clock.cpp
-  session_page.cpp
-  session_plots.cpp
-  session_readout.cpp
-  session_state_bar.cpp
-  session_summary_card.cpp
-  session_worker.cpp
-  sign_in_flow.cpp
-  subject_field_check.cpp
-  subject_form_dialog.cpp
-  subject_table_model.cpp
-  subjects_page.cpp
-  trajectory_preview.cpp
-  preset_text.cpp
-  translation.cpp
-  units.cpp
-  user_bar.cpp
-  weights_history_model.cpp
-  window_access.cpp
-  device_page.cpp
-  device_tasks.cpp
-  device_homing_panel.cpp
-  background_task.h
-  realtime_notice.cpp
-  station_check_text.cpp
-  window_freeze.cpp
+  # common/: what every page uses: the context, the database worker, edits, form widgets
+  common/background_task.h
+  common/database_reads.cpp
+  common/database_worker.cpp
+  common/edit_commands.cpp
+  common/form_widgets.cpp
+  common/scroll_column.cpp
+  common/units.cpp
+  # window/: the main window, its menus, settings and translation
+  window/about_box.cpp
+  window/app_icon.cpp
+  window/app_menus.cpp
+  window/app_settings.cpp
+  window/main_window.cpp
+  window/manual_dialog.cpp
+  window/translation.cpp
+  window/window_access.cpp
+  # accounts/: logins, the lock screen, the accounts dialog
+  accounts/account_requests.cpp
+  accounts/account_text.cpp
+  accounts/accounts_dialog.cpp
+  accounts/current_user.cpp
+  accounts/first_admin_dialog.cpp
+  accounts/idle_watcher.cpp
+  accounts/lock_screen.cpp
+  accounts/login_dialog.cpp
+  accounts/login_form.cpp
+  accounts/role_gate.cpp
+  accounts/sign_in_flow.cpp
+  accounts/user_bar.cpp
+  # audit/: the Audit page and its words
+  audit/audit_change_text.cpp
+  audit/audit_end_causes.cpp
+  audit/audit_page.cpp
+  audit/audit_table_model.cpp
+  audit/audit_text.cpp
+  # subjects/: the Subjects page and its form
+  subjects/subject_field_check.cpp
+  subjects/subject_form_dialog.cpp
+  subjects/subject_table_model.cpp
+  subjects/subjects_page.cpp
+  subjects/weights_history_model.cpp
+  # exercises/: the Exercises page and its editor
+  exercises/exercise_check.cpp
+  exercises/exercise_editor.cpp
+  exercises/exercise_table_model.cpp
+  exercises/exercises_page.cpp
+  exercises/joint_sinusoid_editor.cpp
+  exercises/preset_text.cpp
+  exercises/trajectory_preview.cpp
+  # session/: the Session page: controls, state bar, live plots, the worker
+  session/approach_estimate.cpp
+  session/assessment_choice.cpp
+  session/drive_state_text.cpp
+  session/estop_button.cpp
+  session/realtime_notice.cpp
+  session/session_banner.cpp
+  session/session_clock.cpp
+  session/session_controls.cpp
+  session/session_event_list.cpp
+  session/session_page.cpp
+  session/session_plots.cpp
+  session/session_readout.cpp
+  session/session_state_bar.cpp
+  session/session_summary_card.cpp
+  session/session_worker.cpp
+  session/window_freeze.cpp
+  # history/: the History page: the stored sessions, their plots and reports
+  history/history_log_loader.cpp
+  history/history_page.cpp
+  history/history_plots.cpp
+  history/history_report_actions.cpp
+  history/history_table_model.cpp
+  # device/: the Device page: homing and the station check
+  device/device_homing_panel.cpp
+  device/device_page.cpp
+  device/device_tasks.cpp
+  device/station_check_text.cpp
+  # impedance/: the patient's joint impedance: the assessment's card and its trend
+  impedance/impedance_result_card.cpp
+  impedance/impedance_trend_panel.cpp
 )
 set_target_properties(exorehab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(exorehab_ui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #include <QApplication>
 #include <QTest>
 
-#include "ui/app/translation.h"
+#include "ui/app/window/translation.h"
 #include "ui_app_tests.h"
 
 int main(int argc, char** argv) {

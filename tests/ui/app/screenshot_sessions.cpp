@@ -5,8 +5,8 @@
 
 #include <cstdio>
 
-#include <QApplication>
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QProcess>
 #include <QPushButton>
@@ -14,10 +14,10 @@
 #include <QTest>
 
 #include "services/report/session_report_data.h"
-#include "ui/app/history_page.h"
-#include "ui/app/session_page.h"
-#include "ui/app/session_state_bar.h"
-#include "ui/app/session_summary_card.h"
+#include "ui/app/history/history_page.h"
+#include "ui/app/session/session_page.h"
+#include "ui/app/session/session_state_bar.h"
+#include "ui/app/session/session_summary_card.h"
 #include "ui/report/session_report.h"
 
 namespace exo::ui::test {

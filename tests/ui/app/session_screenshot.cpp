@@ -12,8 +12,8 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "ui/app/session_page.h"
-#include "ui/app/translation.h"
+#include "ui/app/session/session_page.h"
+#include "ui/app/window/translation.h"
 #include "ui_app_fixture.h"
 
 int main(int argc, char** argv) {

@@ -8,8 +8,8 @@
 #include <QString>
 #include <QTest>
 
-#include "ui/app/subject_form_dialog.h"
-#include "ui/app/subjects_page.h"
+#include "ui/app/subjects/subject_form_dialog.h"
+#include "ui/app/subjects/subjects_page.h"
 #include "ui_app_fixture.h"
 
 namespace exo::ui::test {

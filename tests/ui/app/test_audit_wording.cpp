@@ -24,12 +24,12 @@
 #include "services/records/change_set.h"
 #include "services/records/session_records.h"
 #include "services/records/subject_records.h"
-#include "ui/app/account_text.h"
-#include "ui/app/audit_change_text.h"
-#include "ui/app/audit_end_causes.h"
-#include "ui/app/audit_table_model.h"
-#include "ui/app/audit_text.h"
-#include "ui/app/translation.h"
+#include "ui/app/accounts/account_text.h"
+#include "ui/app/audit/audit_change_text.h"
+#include "ui/app/audit/audit_end_causes.h"
+#include "ui/app/audit/audit_table_model.h"
+#include "ui/app/audit/audit_text.h"
+#include "ui/app/window/translation.h"
 #include "ui/report/session_text.h"
 
 namespace exo::ui::test {

@@ -10,10 +10,10 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "ui/app/device_homing_panel.h"
-#include "ui/app/device_page.h"
-#include "ui/app/session_page.h"
-#include "ui/app/session_state_bar.h"
+#include "ui/app/device/device_homing_panel.h"
+#include "ui/app/device/device_page.h"
+#include "ui/app/session/session_page.h"
+#include "ui/app/session/session_state_bar.h"
 #include "ui_app_fixture.h"
 
 namespace exo::ui::test {

@@ -10,9 +10,9 @@
 #include "db/telemetry_log.h"
 #include "services/session/event_lines.h"
 #include "services/session/live_feed.h"
-#include "ui/app/drive_state_text.h"
-#include "ui/app/session_event_list.h"
-#include "ui/app/translation.h"
+#include "ui/app/session/drive_state_text.h"
+#include "ui/app/session/session_event_list.h"
+#include "ui/app/window/translation.h"
 #include "ui/report/event_text.h"
 #include "ui/report/session_text.h"
 

@@ -9,8 +9,8 @@
 
 #include "db/exercise_repository.h"
 #include "db/statement.h"
-#include "ui/app/exercises_page.h"
-#include "ui/app/trajectory_preview.h"
+#include "ui/app/exercises/exercises_page.h"
+#include "ui/app/exercises/trajectory_preview.h"
 #include "ui/plot/plot_widget.h"
 #include "ui_app_tests.h"
 

@@ -12,10 +12,10 @@
 #include "services/session/session_service.h"
 
 #include "db/telemetry_log.h"
-#include "ui/app/history_page.h"
-#include "ui/app/history_plots.h"
-#include "ui/app/history_report_actions.h"
-#include "ui/app/history_table_model.h"
+#include "ui/app/history/history_page.h"
+#include "ui/app/history/history_plots.h"
+#include "ui/app/history/history_report_actions.h"
+#include "ui/app/history/history_table_model.h"
 #include "ui/plot/plot_widget.h"
 #include "ui_app_tests.h"
 

@@ -13,11 +13,11 @@
 
 #include "db/impedance_repository.h"
 #include "impedance_history.h"
-#include "ui/app/impedance_result_card.h"
-#include "ui/app/impedance_trend_panel.h"
-#include "ui/app/session_page.h"
-#include "ui/app/subjects_page.h"
-#include "ui/app/translation.h"
+#include "ui/app/impedance/impedance_result_card.h"
+#include "ui/app/impedance/impedance_trend_panel.h"
+#include "ui/app/session/session_page.h"
+#include "ui/app/subjects/subjects_page.h"
+#include "ui/app/window/translation.h"
 #include "ui/report/impedance_text.h"
 #include "ui_app_fixture.h"
 

@@ -9,8 +9,8 @@
 #include "db/impedance_repository.h"
 #include "services/report/impedance_trend.h"
 #include "services/session/session_service.h"
-#include "ui/app/session_summary_card.h"
-#include "ui/app/translation.h"
+#include "ui/app/session/session_summary_card.h"
+#include "ui/app/window/translation.h"
 #include "ui/report/impedance_text.h"
 #include "ui/report/impedance_trend_plot.h"
 

@@ -6,10 +6,10 @@
 #include <QTest>
 
 #include "services/report/session_series.h"
-#include "ui/app/session_clock.h"
-#include "ui/app/session_plots.h"
-#include "ui/app/session_state_bar.h"
-#include "ui/app/translation.h"
+#include "ui/app/session/session_clock.h"
+#include "ui/app/session/session_plots.h"
+#include "ui/app/session/session_state_bar.h"
+#include "ui/app/window/translation.h"
 #include "ui/plot/plot_widget.h"
 
 namespace exo::ui::test {

@@ -9,9 +9,9 @@
 
 #include "db/subject_repository.h"
 #include "subject_form_steps.h"
-#include "ui/app/subject_form_dialog.h"
-#include "ui/app/subjects_page.h"
-#include "ui/app/weights_history_model.h"
+#include "ui/app/subjects/subject_form_dialog.h"
+#include "ui/app/subjects/subjects_page.h"
+#include "ui/app/subjects/weights_history_model.h"
 #include "ui_app_tests.h"
 
 namespace exo::ui::test {

@@ -8,11 +8,11 @@
 #include <QPushButton>
 #include <QTest>
 
-#include "ui/app/exercises_page.h"
-#include "ui/app/history_page.h"
-#include "ui/app/history_plots.h"
-#include "ui/app/session_page.h"
-#include "ui/app/session_plots.h"
+#include "ui/app/exercises/exercises_page.h"
+#include "ui/app/history/history_page.h"
+#include "ui/app/history/history_plots.h"
+#include "ui/app/session/session_page.h"
+#include "ui/app/session/session_plots.h"
 #include "ui/plot/plot_widget.h"
 #include "ui_app_tests.h"
 

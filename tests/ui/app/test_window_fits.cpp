@@ -14,15 +14,15 @@
 #include <QTabWidget>
 #include <QTest>
 
-#include "ui/app/assessment_choice.h"
-#include "ui/app/history_page.h"
-#include "ui/app/impedance_result_card.h"
-#include "ui/app/session_banner.h"
-#include "ui/app/session_controls.h"
-#include "ui/app/session_page.h"
-#include "ui/app/session_state_bar.h"
-#include "ui/app/session_summary_card.h"
-#include "ui/app/translation.h"
+#include "ui/app/history/history_page.h"
+#include "ui/app/impedance/impedance_result_card.h"
+#include "ui/app/session/assessment_choice.h"
+#include "ui/app/session/session_banner.h"
+#include "ui/app/session/session_controls.h"
+#include "ui/app/session/session_page.h"
+#include "ui/app/session/session_state_bar.h"
+#include "ui/app/session/session_summary_card.h"
+#include "ui/app/window/translation.h"
 #include "ui_app_fixture.h"
 
 namespace exo::ui::test {

@@ -7,7 +7,7 @@
 #include "db/exercise_repository.h"
 #include "db/subject_repository.h"
 #include "services/accounts/account_service.h"
-#include "ui/app/units.h"
+#include "ui/app/common/units.h"
 
 namespace exo::ui::test {
 

@@ -13,10 +13,10 @@
 #include "core/model/plant_params.h"
 #include "db/database.h"
 #include "services/accounts/account_service.h"
-#include "ui/app/app_context.h"
-#include "ui/app/current_user.h"
-#include "ui/app/database_worker.h"
-#include "ui/app/main_window.h"
+#include "ui/app/accounts/current_user.h"
+#include "ui/app/common/app_context.h"
+#include "ui/app/common/database_worker.h"
+#include "ui/app/window/main_window.h"
 
 namespace exo::ui::test {
 
