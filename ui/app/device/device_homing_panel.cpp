@@ -68,9 +68,8 @@ DeviceHomingPanel::DeviceHomingPanel(AppContext& context, QWidget* parent)
     connect(stop_button_, &QPushButton::clicked, this, &DeviceHomingPanel::stop);
 }
 
-DeviceHomingPanel::~DeviceHomingPanel() {
-    if (commands_) commands_->post(SessionCommand::EmergencyStop);  // the task's own stop too
-}
+// The task's own stop (an emergency stop) ends a running homing, then it is waited for.
+DeviceHomingPanel::~DeviceHomingPanel() = default;
 
 bool DeviceHomingPanel::homing() const { return task_->running(); }
 QString DeviceHomingPanel::progressText() const { return progress_->text(); }
@@ -141,6 +140,7 @@ void DeviceHomingPanel::run(const std::string& backend) {
     }
     services::HomingRequest request;
     request.backend = backend;
+    request.config_path = config_path_;
     if (backend == kEmulatedBench) {
         request.held = context_.bench->backend();  // powered since the application started
         request.paced = true;                      // it moves as the real one would

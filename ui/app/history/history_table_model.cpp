@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ui/app/audit/audit_change_text.h"
 #include "ui/app/common/units.h"
 #include "ui/report/controller_text.h"
 #include "ui/report/event_text.h"
@@ -87,8 +86,7 @@ QVariant HistoryTableModel::display(const Row& row, int column) const {
         case Controller:
             return ControllerText::name(r.controller_kind);
         case Backend:
-            return AuditChangeText::value(QStringLiteral("backend"),
-                                          QString::fromStdString(r.backend));
+            return SessionText::backend(r.backend);
         case Status:
             return SessionText::status(r.status);
         case EndReason:
