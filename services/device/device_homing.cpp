@@ -8,9 +8,10 @@
 
 namespace exo::services {
 
-ResolvedRun deviceRun() {
+ResolvedRun deviceRun(const std::string& config_path) {
     RunRequest request;
     request.subject = "exo";  // nobody in the device
+    request.config_path = config_path;
     return resolveRun(request);
 }
 
@@ -26,7 +27,7 @@ CommissioningRecord homeDevice(const HomingRequest& request, CommandMailbox& com
     requireDriveBackend(request.backend);
     if (request.power_on_posture && request.backend != "can-emulated")
         throw std::invalid_argument("--power-on-posture: for the emulated bench only");
-    const ResolvedRun run = deviceRun();
+    const ResolvedRun run = deviceRun(request.config_path);
     std::shared_ptr<hal::HardwareBackend> backend = request.held;
     if (!backend) {
         backend = std::make_shared<hal::HardwareBackend>(

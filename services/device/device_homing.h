@@ -18,6 +18,7 @@ namespace exo::services {
 struct HomingRequest {
     std::string backend;      // can:IFACE or can-emulated
     std::string drives_path;  // a drive config instead of the plant's defaults
+    std::string config_path;  // the session config (its safety limits); empty: the built-in
     std::optional<int> joint;
     // can-emulated, a bench powered up for this homing: where its arm is (rad).
     std::optional<Vec2> power_on_posture;
@@ -29,8 +30,8 @@ struct HomingRequest {
     bool paced = false;
 };
 
-// The device alone: its run with nobody in it.
-ResolvedRun deviceRun();
+// The device alone: its run with nobody in it, under `config_path` (empty: the built-in config).
+ResolvedRun deviceRun(const std::string& config_path = "");
 
 // Throws std::invalid_argument, naming the backends that have drives, when `backend` has none.
 void requireDriveBackend(const std::string& backend);

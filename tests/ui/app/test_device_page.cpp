@@ -70,6 +70,7 @@ void DevicePageTests::init() {
         "  max_missed_share: 0.9\n  watchdog_timeout: 5.0\n");
     out.close();
     session_->setConfigPath(config);
+    device_->setConfigPath(config);  // the homing's move to rest too
     session_->refresh();
     choose("sessionSubjectPicker", QStringLiteral("P-0042"));
     choose("sessionExercisePicker", QStringLiteral("five-seconds"));

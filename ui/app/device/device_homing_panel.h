@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <QString>
 #include <QWidget>
@@ -35,6 +36,8 @@ class DeviceHomingPanel : public QWidget {
 
     // Whether something else that must not overlap a homing runs now: its reason, or empty.
     void setBlocker(std::function<QString()> blocker) { blocker_ = std::move(blocker); }
+    // --config FILE: the limits the move to rest runs under (as the sessions' own).
+    void setConfigPath(const QString& path) { config_path_ = path.toStdString(); }
 
     void home();  // the button: role check, question, homing
     void stop();  // the Stop button: the homing ends at once, the drives to zero current
@@ -61,6 +64,7 @@ class DeviceHomingPanel : public QWidget {
     std::shared_ptr<CommandMailbox> commands_;
     std::optional<accounts::Actor> actor_;  // who started the homing: its record names them
     std::function<QString()> blocker_;
+    std::string config_path_;
 };
 
 }  // namespace exo::ui

@@ -136,6 +136,11 @@ void DevicePage::showEvent(QShowEvent* event) {
     refresh();
 }
 
+void DevicePage::setConfigPath(const QString& path) {
+    config_path_ = path;
+    homing_->setConfigPath(path);
+}
+
 bool DevicePage::checking() const { return task_->running(); }
 bool DevicePage::homing() const { return homing_->homing(); }
 

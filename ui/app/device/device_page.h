@@ -39,7 +39,8 @@ class DevicePage : public QWidget {
     // --inject stall:MS@S for the station checks started here (tests); throws
     // std::invalid_argument for a malformed one.
     void setCheckInjection(const std::string& text);
-    void setConfigPath(const QString& path) { config_path_ = path; }
+    // --config FILE for the station check and the homing.
+    void setConfigPath(const QString& path);
     // Seconds of the check's bare loop (tests shorten it); 10 by default.
     void setCheckSeconds(double seconds) { check_seconds_ = seconds; }
     // Whether a session runs now (the Session page's): the check then waits for its end.

@@ -236,6 +236,8 @@ void SessionControls::setRunning(bool running, bool paused) {
     weights_->setEnabled(!running && !weights_items_.isEmpty());
     weights_pick_->setEnabled(!running && weights_->isChecked() && weights_pick_->count() > 0);
     lock_reason_->setText(running ? tr("The choices are locked while a session runs.") : QString());
+    // For choosing: while a session runs its room goes to the Stop button.
+    controller_info_->setVisible(!running);
     start_->setEnabled(!running && start_reason_->text().isEmpty());
     pause_->setEnabled(running);
     pause_->setText(paused ? tr("Resume") : tr("Pause"));
