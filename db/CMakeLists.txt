@@ -27,7 +27,6 @@ add_library(exorehab_db STATIC
   weights_repository.cpp
   weights_choice.cpp
   session_recorder.cpp
-  session_recording.cpp
   rescue_file.cpp
   rescue_import.cpp
   migration_accounts.cpp

@@ -12,15 +12,11 @@
 namespace exo::db {
 
 SessionRecorder::SessionRecorder(Connection connection, std::int64_t session_id,
-                                 TelemetryRing& telemetry, EventRing& events,
                                  RecorderOptions options)
-    : connection_(std::move(connection)),
-      session_id_(session_id),
-      telemetry_(telemetry),
-      events_(events),
-      options_(options) {
+    : connection_(std::move(connection)), session_id_(session_id), options_(std::move(options)) {
     if (options_.samples_per_chunk == 0) options_.samples_per_chunk = 1;
-    chunk_.reserve(options_.samples_per_chunk);
+    if (options_.max_pending_chunks == 0) options_.max_pending_chunks = 1;
+    filling_.samples.reserve(options_.samples_per_chunk);
 }
 
 SessionRecorder::~SessionRecorder() {
@@ -29,12 +25,65 @@ SessionRecorder::~SessionRecorder() {
 
 void SessionRecorder::start() {
     if (thread_.joinable()) return;
-    stop_requested_.store(false);
+    {
+        std::lock_guard lock(queue_mutex_);
+        stop_requested_ = false;
+    }
     thread_ = std::thread([this] { run(); });
 }
 
+void SessionRecorder::append(const SessionEvent& event) {
+    clock_.onEvent(event);
+    takeTimedEvents();
+}
+
+void SessionRecorder::append(const TelemetrySample& sample) {
+    clock_.onSample(sample);
+    takeTimedEvents();
+    filling_.samples.push_back(sample);
+    if (filling_.samples.size() >= options_.samples_per_chunk) handOver();
+}
+
+void SessionRecorder::takeTimedEvents() {
+    for (TimedEvent& e : clock_.take()) filling_.events.push_back(std::move(e));
+}
+
+void SessionRecorder::handOver() {
+    std::unique_lock lock(queue_mutex_);
+    // Before start() nothing commits: the batches wait (a test's way to fill the queue).
+    if (thread_.joinable() && queue_.size() >= options_.max_pending_chunks) {
+        if (options_.wait_when_behind) {
+            queue_changed_.wait(lock,
+                                [this] { return queue_.size() < options_.max_pending_chunks; });
+        } else {
+            // The disk is that far behind a paced session: this second of log is lost, the
+            // session is not held up. Its events still go with the next chunk.
+            samples_lost_.fetch_add(filling_.samples.size(), std::memory_order_relaxed);
+            filling_.samples.clear();
+            return;
+        }
+    }
+    queue_.push_back(std::move(filling_));
+    lock.unlock();
+    queue_changed_.notify_all();
+    filling_ = Batch{};
+    filling_.samples.reserve(options_.samples_per_chunk);
+}
+
 RecorderStats SessionRecorder::stop() {
-    stop_requested_.store(true, std::memory_order_release);
+    clock_.flush();  // what waits for a sample that will not come
+    takeTimedEvents();
+    if (!filling_.empty()) {
+        // The last, partial second (into the rescue file after a move).
+        std::lock_guard lock(queue_mutex_);
+        queue_.push_back(std::move(filling_));
+        filling_ = Batch{};
+    }
+    {
+        std::lock_guard lock(queue_mutex_);
+        stop_requested_ = true;
+    }
+    queue_changed_.notify_all();
     if (thread_.joinable()) thread_.join();
     return stats();
 }
@@ -55,7 +104,6 @@ RecorderStats SessionRecorder::stats() const {
     s.chunks_written = chunks_written_.load();
     s.events_written = events_written_.load();
     s.samples_lost = samples_lost_.load();
-    s.telemetry_dropped = telemetry_.dropped();
     if (rescue_ && !thread_.joinable()) {
         s.samples_rescued = static_cast<std::uint64_t>(rescue_->samples());
         s.chunks_rescued = static_cast<std::uint64_t>(rescue_->chunks());
@@ -102,26 +150,6 @@ RescueFile* SessionRecorder::rescueAfterStop(Connection& from) {
     return rescue_.get();
 }
 
-void SessionRecorder::commitToRescue() {
-    if (rescue_failed_) {
-        samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
-    } else {
-        try {
-            std::vector<SessionEvent> events;  // a rescue file keeps no clock: told by t
-            for (const TimedEvent& e : pending_events_) events.push_back(e.event);
-            rescue_->append(chunk_, events);
-        } catch (const std::exception& e) {
-            // What the rescue file holds so far stays in it; the rest of the log is lost.
-            rescue_failed_ = true;
-            samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
-            std::lock_guard lock(failure_mutex_);
-            failure_reason_ += fmt::format("; writing to the rescue file failed: {}", e.what());
-        }
-    }
-    chunk_.clear();
-    pending_events_.clear();
-}
-
 void SessionRecorder::run() {
     std::optional<TelemetryLogWriter> writer;
     try {
@@ -131,84 +159,72 @@ void SessionRecorder::run() {
     }
     log_ = writer ? &*writer : nullptr;
     for (;;) {
-        // Read the flag before draining: what the producer pushed before stop() is seen.
-        const bool stopping = stop_requested_.load(std::memory_order_acquire);
-        const bool popped = drainOnce();
-        if (!popped) {
-            if (stopping) break;
-            std::this_thread::sleep_for(options_.idle_sleep);
+        Batch batch;
+        {
+            std::unique_lock lock(queue_mutex_);
+            queue_changed_.wait(lock, [this] { return stop_requested_ || !queue_.empty(); });
+            if (queue_.empty()) break;  // stopping, and everything handed over is stored
+            batch = std::move(queue_.front());
+            queue_.pop_front();
         }
+        queue_changed_.notify_all();  // room for a waiting append()
+        commit(batch);
     }
-    clock_.flush();  // what waits for a sample that will not come
-    takeTimedEvents();
-    commitChunk();  // the last, partial second (into the rescue file after a move)
     log_ = nullptr;
 }
 
-bool SessionRecorder::drainOnce() {
-    bool popped = false;
-    SessionEvent event;
-    while (events_.pop(event)) {
-        popped = true;
-        if (options_.annotate) options_.annotate(event);
-        if (options_.on_event) options_.on_event(event);
-        clock_.onEvent(event);
-    }
-    takeTimedEvents();
-    TelemetrySample sample;
-    while (telemetry_.pop(sample)) {
-        popped = true;
-        if (options_.on_sample) options_.on_sample(sample);
-        clock_.onSample(sample);
-        takeTimedEvents();
-        if (failed() && !rescue_) {
-            samples_lost_.fetch_add(1, std::memory_order_relaxed);
-            continue;
-        }
-        chunk_.push_back(sample);
-        if (chunk_.size() >= options_.samples_per_chunk) commitChunk();
-    }
-    return popped;
-}
-
-void SessionRecorder::takeTimedEvents() {
-    for (TimedEvent& e : clock_.take()) {
-        if (!failed() || rescue_) pending_events_.push_back(e);
-    }
-}
-
-void SessionRecorder::commitChunk() {
-    if (rescue_) {
-        commitToRescue();
+void SessionRecorder::commitToRescue(Batch& batch) {
+    if (rescue_failed_) {
+        samples_lost_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
         return;
     }
-    if (failed() || log_ == nullptr || (chunk_.empty() && pending_events_.empty())) return;
+    try {
+        std::vector<SessionEvent> events;  // a rescue file keeps no clock: told by t
+        for (const TimedEvent& e : batch.events) events.push_back(e.event);
+        rescue_->append(batch.samples, events);
+    } catch (const std::exception& e) {
+        // What the rescue file holds so far stays in it; the rest of the log is lost.
+        rescue_failed_ = true;
+        samples_lost_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
+        std::lock_guard lock(failure_mutex_);
+        failure_reason_ += fmt::format("; writing to the rescue file failed: {}", e.what());
+    }
+}
+
+void SessionRecorder::commit(Batch& batch) {
+    if (rescue_) {
+        commitToRescue(batch);
+        return;
+    }
+    if (failed() || log_ == nullptr) {
+        samples_lost_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
+        return;
+    }
+    if (batch.empty()) return;
     try {
         Transaction tx(connection_);
-        log_->appendChunk(chunk_);
-        for (const TimedEvent& e : pending_events_) {
+        log_->appendChunk(batch.samples);
+        for (const TimedEvent& e : batch.events) {
             log_->appendEvent(e.event, e.time);
             if (options_.audit)
                 auditSessionEvent(connection_, *options_.audit, session_id_, e.event, &e.time);
         }
         tx.commit();
-        samples_written_.fetch_add(chunk_.size(), std::memory_order_relaxed);
-        if (!chunk_.empty()) chunks_written_.fetch_add(1, std::memory_order_relaxed);
-        events_written_.fetch_add(pending_events_.size(), std::memory_order_relaxed);
+        samples_written_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
+        if (!batch.samples.empty()) chunks_written_.fetch_add(1, std::memory_order_relaxed);
+        events_written_.fetch_add(batch.events.size(), std::memory_order_relaxed);
         if (connection_.fileHasMoved()) onFileMoved(connection_);
     } catch (const DbError& e) {
-        samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
-        fail(
-            fmt::format("recording stopped at t = {:.3f} s: {} ({} samples committed before "
-                        "stay readable)",
-                        chunk_.empty() ? 0.0 : chunk_.front().t, e.what(), samples_written_.load()),
-            e.sqliteCode());
+        samples_lost_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
+        fail(fmt::format("recording stopped at t = {:.3f} s: {} ({} samples committed before "
+                         "stay readable)",
+                         batch.samples.empty() ? 0.0 : batch.samples.front().t, e.what(),
+                         samples_written_.load()),
+             e.sqliteCode());
     } catch (const std::exception& e) {
-        samples_lost_.fetch_add(chunk_.size(), std::memory_order_relaxed);
+        samples_lost_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
         fail(fmt::format("recording stopped: {}", e.what()), 0);
     }
-    chunk_.clear();
-    pending_events_.clear();
 }
 
 }  // namespace exo::db

@@ -38,7 +38,7 @@ std::string weightsName(const db::WeightsRecord& w) {
                               w.session_status ? db::toString(*w.session_status) : "unknown");
 }
 
-void printStartingWeights(const SessionRunOptions& o, const db::RecordedSession& r) {
+void printStartingWeights(const SessionRunOptions& o, const services::RecordedSession& r) {
     for (const auto& why : r.weights_refused) fmt::print("  {}\n", why);
     for (const auto& w : r.weights_unfinished) {
         fmt::print(

@@ -535,7 +535,7 @@ controls:
       the exercise's limits), codes are unique, and an archived subject gets no new session.
     hazards: [HAZ-18, HAZ-21]
     requirements: [REQ-18]
-    where: [core/model/body_segments.cpp, db/subject_repository.cpp, db/session_recording.cpp]
+    where: [core/model/body_segments.cpp, db/subject_repository.cpp, services/session/session_recording.cpp]
     status: implemented
 
   # --- What the user reads ----------------------------------------------------------------

@@ -26,7 +26,7 @@ MotionLog readMotion(db::Connection& c, std::int64_t session_id) {
 
 }  // namespace
 
-SessionImpedance storeSessionImpedance(db::Database& database, const db::RecordedSession& recorded,
+SessionImpedance storeSessionImpedance(db::Database& database, const RecordedSession& recorded,
                                        const ResolvedRun& run,
                                        const std::vector<AssessmentSegment>& segments) {
     SessionImpedance out;

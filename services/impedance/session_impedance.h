@@ -8,10 +8,10 @@
 
 #include "db/database.h"
 #include "db/impedance_repository.h"
-#include "db/session_recording.h"
 #include "services/impedance/impedance_estimate.h"
 #include "services/report/session_impedance_data.h"
 #include "services/session/run_request.h"
+#include "services/session/session_recording.h"
 #include "services/session/session_service.h"
 
 namespace exo::services {
@@ -26,7 +26,7 @@ struct SessionImpedance {
 // a session whose database file was lost, are not estimated. Never throws for the estimate's
 // sake: a failure to store comes back in not_estimated.
 // `segments`: an assessment's as it ran them (SessionReport::segments), stored with it.
-SessionImpedance storeSessionImpedance(db::Database& database, const db::RecordedSession& recorded,
+SessionImpedance storeSessionImpedance(db::Database& database, const RecordedSession& recorded,
                                        const ResolvedRun& run,
                                        const std::vector<AssessmentSegment>& segments = {});
 

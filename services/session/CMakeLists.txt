@@ -10,6 +10,8 @@ add_library(exorehab_services STATIC
   session_export.cpp
   session_json.cpp
   session_service.cpp
+  session_recording.cpp
+  recording_feed.cpp
   session_ending.cpp
   config_snapshot.cpp
   config_file.cpp

@@ -1,8 +1,9 @@
 #pragma once
 // The GUI's own copy of a running session: a SessionListener whose callbacks (on the
-// recorder's thread) push into two fixed-capacity lock-free SPSC rings, dropping and
-// counting when full, never blocking; the GUI thread drains them on its timer. It adds
-// nothing to the real-time thread: the recorder calls it after its own ring.
+// session's supervising thread) push into two fixed-capacity lock-free SPSC rings, dropping
+// and counting when full, never blocking; the GUI thread drains them on its timer. It adds
+// nothing to the real-time thread: the session's feed calls it after its own ring, before
+// the recorder stores the sample.
 #include <atomic>
 #include <cstddef>
 #include <cstdint>

@@ -2,7 +2,8 @@
 // Everything that reads a session's telemetry and events, in one place: the metrics and
 // the parameter drift (over the exercise itself, not the return to rest), the CSV, the
 // CAN log, the event list and its log lines, and the caller's listener. Fed on one
-// thread: the recorder's when the session is recorded, the service's otherwise.
+// thread, the session's supervising one (services/session/recording_feed.h), whether the
+// session is recorded or not.
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // How a caller follows a running session: every telemetry sample and event, on the
-// session's consumer thread (the recorder's when recording). An implementation must not
+// session's supervising thread, before the recorder stores it. An implementation must not
 // block: a GUI copies into its own feed (services::LiveFeed) and reads that on its timer.
 #include <cstdint>
 

@@ -14,6 +14,7 @@
 #include "services/device/commissioning.h"
 #include "services/device/station_name.h"
 #include "services/session/assessment_session.h"
+#include "services/session/recording_feed.h"
 #include "services/session/run_trajectory.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_consumers.h"
@@ -126,19 +127,14 @@ SessionOptions withCommissionedDrives(db::Database& database, SessionOptions opt
     return options;
 }
 
-void drainRings(TelemetryRing& telemetry, EventRing& events, SessionConsumers& consumers,
-                SessionControl& control) {
-    SessionEvent e;
-    while (events.pop(e)) {
-        annotateStop(e, control);
-        consumers.onEvent(e);
-    }
-    TelemetrySample s;
-    while (telemetry.pop(s)) consumers.onSample(s);
-    while (events.pop(e)) {
-        annotateStop(e, control);
-        consumers.onEvent(e);
-    }
+// The consumers' side of the feed: who asked for a stop written into each event, then the
+// metrics, the plots and the CSV (services/session/session_consumers.h).
+FeedCallbacks consumerCallbacks(SessionConsumers& consumers, SessionControl& control) {
+    FeedCallbacks c;
+    c.annotate = [&control](SessionEvent& e) { annotateStop(e, control); };
+    c.on_event = [&consumers](const SessionEvent& e) { consumers.onEvent(e); };
+    c.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };
+    return c;
 }
 
 // A free-running session that nobody records runs on the caller's thread: the same loop,
@@ -152,8 +148,8 @@ void endFinishedAssessment(Assembly& a, SessionControl& control, bool& sent) {
     sent = control.stop(db::StopCause::AssessmentDone);
 }
 
-void runInline(SessionLoop& loop, Assembly& a, SessionControl& control, TelemetryRing& telemetry,
-               EventRing& events, SessionConsumers& consumers, std::size_t capacity) {
+void runInline(SessionLoop& loop, Assembly& a, SessionControl& control, RecordingFeed& feed,
+               std::size_t capacity) {
     const std::uint64_t every =
         std::max<std::uint64_t>(1, std::min<std::uint64_t>(kInlineDrainCycles, capacity / 2));
     loop.prepare();  // throws with the reason when the drives or the posture are not ready
@@ -163,17 +159,18 @@ void runInline(SessionLoop& loop, Assembly& a, SessionControl& control, Telemetr
         endFinishedAssessment(a, control, assessment_ended);
         if (++n % every == 0) {
             control.publishState(loop.state());
-            drainRings(telemetry, events, consumers, control);
+            feed.drain();
         }
     }
 }
 
 // Runs the loop until it ends: on its real-time thread, this thread beating the watchdog,
-// publishing the state, draining the rings (unless the recorder does) and stopping the
-// session smoothly when the recorder fails; or inline (free-running, not recorded).
+// publishing the state, draining the rings through the feed (the consumers first, then the
+// recorder) and stopping the session smoothly when recording fails; or inline (free-running,
+// not recorded).
 SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& controller,
                         SessionControl& control, TelemetryRing& telemetry, EventRing& events,
-                        const db::SessionRecorder* recorder) {
+                        RecordingFeed& feed) {
     std::optional<CommissioningRecord> report_commissioning;
     if (a.home) {
         report_commissioning = commission(a, run, control);
@@ -181,20 +178,17 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
         // The caller's bench, homed before: the run's subject is strapped in now.
         a.backend.attach_subject(run.plant.subject);
     }
-    const bool inline_run = !a.params.realtime && recorder == nullptr;
+    const bool inline_run = !a.params.realtime && !feed.recorded();
     if (inline_run) a.params.wait_for_consumers = false;  // it is its own consumer
     SessionLoop loop(a.loopHardware(), controller, *a.trajectory, a.duration, a.params, telemetry,
                      events, control.mailbox(), a.backend.injector, a.plan);
     loop.setHold(armHoldFor(run.plant, a.params.hold));
     SessionRunner runner(loop, a.params);
-    const auto drain = [&] {
-        if (recorder == nullptr) drainRings(telemetry, events, *a.consumers, control);
-    };
+    const auto drain = [&] { feed.drain(); };
     const auto start = std::chrono::steady_clock::now();
     if (inline_run) {
         try {
-            runInline(loop, a, control, telemetry, events, *a.consumers,
-                      a.params.telemetry_capacity);
+            runInline(loop, a, control, feed, a.params.telemetry_capacity);
         } catch (...) {
             drain();
             control.publishState(loop.state());
@@ -216,7 +210,7 @@ SessionReport supervise(Assembly& a, const ResolvedRun& run, Controller& control
         control.publishPlannedDuration(a.planned());
         endFinishedAssessment(a, control, assessment_ended);
         drain();
-        if (recorder != nullptr && recorder->failed() && !stop_sent) {
+        if (feed.failed() && !stop_sent) {
             // Without a record the session must not go on; a smooth stop is the safe end.
             stop_sent = control.stop(db::StopCause::RecordingFailed);
         }
@@ -297,7 +291,8 @@ SessionReport runSession(const ResolvedRun& run, Controller& controller,
     EventRing events(a.params.event_capacity);
     SessionReport report;
     try {
-        report = supervise(a, run, controller, control, telemetry, events, nullptr);
+        RecordingFeed feed(telemetry, events, consumerCallbacks(*a.consumers, control));
+        report = supervise(a, run, controller, control, telemetry, events, feed);
     } catch (const std::exception& e) {
         a.consumers->close();
         throw std::runtime_error(fmt::format("the session could not start: {}", e.what()));
@@ -316,7 +311,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     TelemetryRing telemetry(a.params.telemetry_capacity);
     EventRing events(a.params.event_capacity);
 
-    db::SessionRequest request;
+    SessionRequest request;
     request.subject = stored.subject;
     request.exercise = stored.exercise;
     request.config_snapshot = configSnapshot(run, options);
@@ -325,18 +320,24 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     request.weights = weights;
     request.user = options.user;
     request.kind = run.isAssessment() ? db::SessionKind::Assessment : db::SessionKind::Exercise;
-    request.recorder.idle_sleep = kDrainInterval;
+    // A paced session never waits on the disk (this thread beats the loop's watchdog): the
+    // recorder may fall as far behind as the ring would have held, then drops a second of log.
+    // A free-running one waits, two chunks behind at most, so that its loop (which waits for
+    // this thread) runs little ahead of what is stored and a failed recording stops it soon.
+    request.recorder.wait_when_behind = !options.realtime;
+    request.recorder.max_pending_chunks =
+        options.realtime ? std::max<std::size_t>(
+                               4, a.params.telemetry_capacity / request.recorder.samples_per_chunk)
+                         : 2;
     SessionConsumers& consumers = *a.consumers;
-    request.recorder.on_sample = [&consumers](const TelemetrySample& s) { consumers.onSample(s); };
-    request.recorder.on_event = [&consumers](const SessionEvent& e) { consumers.onEvent(e); };
-    request.recorder.annotate = [&control](SessionEvent& e) { annotateStop(e, control); };
+    request.feed = consumerCallbacks(consumers, control);
 
     RecordedReport out;
-    const db::SessionBody body = [&](Controller& c, TelemetryRing& t, EventRing& e,
-                                     const db::SessionRecorder& recorder) {
-        if (listener != nullptr) listener->onSessionOpened(recorder.sessionId());
-        out.session = supervise(a, run, c, control, t, e, &recorder);
-        db::SessionOutcome outcome;
+    const SessionBody body = [&](Controller& c, TelemetryRing& t, EventRing& e,
+                                 RecordingFeed& feed) {
+        if (listener != nullptr) listener->onSessionOpened(feed.sessionId());
+        out.session = supervise(a, run, c, control, t, e, feed);
+        SessionOutcome outcome;
         outcome.status =
             out.session.aborted() ? db::SessionStatus::Aborted : db::SessionStatus::Completed;
         outcome.timing_json = timingJson(out.session).dump();
@@ -344,8 +345,8 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
         outcome.metrics_after_recording = [&consumers, &r] {
             return summaryToJson(consumers.summary(), r.delta, r.torque_limits).dump();
         };
-        // Decided once the recorder has passed every event on (the stop's cause and tau).
-        outcome.end_after_recording = [&r, &control, &consumers](db::SessionOutcome& o) {
+        // Decided once the feed has passed every event on (the stop's cause and tau).
+        outcome.end_after_recording = [&r, &control, &consumers](SessionOutcome& o) {
             decideEnd(r, control, consumers, r.planned);
             o.status = r.status;
             o.end_reason = r.end_reason;
@@ -354,7 +355,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
         };
         return outcome;
     };
-    out.recorded = db::recordSession(database, request, controller, telemetry, events, body);
+    out.recorded = recordSession(database, request, controller, telemetry, events, body);
     collect(consumers, out.session);
     return out;
 }

@@ -19,13 +19,13 @@
 #include "db/audit_user.h"
 #include "db/database.h"
 #include "db/impedance_repository.h"
-#include "db/session_recording.h"
 #include "hal/hardware_backend.h"
 #include "services/device/commissioning.h"
 #include "services/session/impedance_not_estimated.h"
 #include "services/session/run_request.h"
 #include "services/session/session_control.h"
 #include "services/session/session_listener.h"
+#include "services/session/session_recording.h"
 #include "services/session/stored_run.h"
 
 namespace exo::services {
@@ -100,7 +100,7 @@ SessionReport runSession(const ResolvedRun& run, Controller& controller,
 
 struct RecordedReport {
     SessionReport session;
-    db::RecordedSession recorded;
+    RecordedSession recorded;
     // The joint impedance fitted from its log and stored (services/impedance's
     // runRecordedSessionAndEstimate fills these; runRecordedSession leaves them empty).
     std::optional<db::StoredImpedance> impedance;

@@ -42,12 +42,10 @@ struct BenchFile {
     ~BenchFile() { std::filesystem::remove_all(dir); }
 };
 
-// One recorded session: the file, its row, the rings and the recorder thread.
+// One recorded session: the file, its row and the recorder thread.
 struct Recording {
     BenchFile file;
     db::Database database{file.path};
-    TelemetryRing telemetry{std::size_t{1} << 16};
-    EventRing events{64};
     std::optional<db::SessionRecorder> recorder;
 
     Recording() {
@@ -64,18 +62,18 @@ struct Recording {
         start.controller_kind = "nn-itsm";
         start.backend = "bench";
         const auto session = db::SessionRepository(database.connection()).begin(start);
-        recorder.emplace(database.openAnotherConnection(), session, telemetry, events);
+        recorder.emplace(database.openAnotherConnection(), session);
         recorder->start();
     }
-    // Pushes `count` samples (the paper run repeated, time running on) as fast as the
-    // recorder takes them (waiting for room: nothing is dropped), then stops it.
+    // Hands over `count` samples (the paper run repeated, time running on) as fast as the
+    // recorder takes them (waiting while it is behind: nothing is dropped), then stops it.
     db::RecorderStats record(std::uint64_t count) {
         const auto& run = paperRun();
         for (std::uint64_t k = 0; k < count; ++k) {
             TelemetrySample s = run[k % run.size()];
             s.cycle = k;
             s.t = static_cast<double>(k) * 1e-3;
-            while (!telemetry.push(s)) std::this_thread::yield();
+            recorder->append(s);
         }
         return recorder->stop();
     }

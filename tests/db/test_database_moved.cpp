@@ -16,7 +16,6 @@
 #include "db/exercise_snapshot.h"
 #include "db/rescue_import.h"
 #include "db/session_recorder.h"
-#include "db/session_recording.h"
 #include "db/session_repository.h"
 #include "db/telemetry_log.h"
 #include "db/weights_repository.h"
@@ -48,11 +47,10 @@ RescueHeader headerFor(Database& db, std::int64_t& session_id) {
     return h;
 }
 
-void push(TelemetryRing& ring, std::uint64_t first, std::uint64_t count) {
-    for (std::uint64_t k = first; k < first + count; ++k) {
-        while (ring.readAvailable() > 4000) std::this_thread::yield();
-        ring.push(test::sampleAt(k));
-    }
+// The feed's side: every sample handed over in order (append() waits while 4 chunks wait
+// for their commit: nothing is dropped).
+void push(SessionRecorder& recorder, std::uint64_t first, std::uint64_t count) {
+    for (std::uint64_t k = first; k < first + count; ++k) recorder.append(test::sampleAt(k));
 }
 
 // Waits (without a time limit: the recorder gets there on a loaded machine too) until
@@ -79,25 +77,23 @@ void recordAcrossASwap(TempDir& dir, const std::string& path, Swap swap) {
     {
         Database db(path);
         header = headerFor(db, id);
-        TelemetryRing telemetry(8192);
-        EventRing events(16);
         RecorderOptions options;
         options.rescue = header;
-        SessionRecorder recorder(db.openAnotherConnection(), id, telemetry, events, options);
+        SessionRecorder recorder(db.openAnotherConnection(), id, options);
         recorder.start();
-        push(telemetry, 0, 2500);
+        push(recorder, 0, 2500);
         waitFor([&] { return recorder.stats().chunks_written >= 2; });
         swap();
-        // The ring holds at most ~4000 unread samples, so after these the recorder has
-        // committed the chunk that ends at 3000, after the swap, and checked the file.
-        push(telemetry, 2500, 6000);
+        // At most 4 chunks wait for their commit, so after these the recorder has committed
+        // the chunk that ends at 3000, after the swap, and checked the file.
+        push(recorder, 2500, 6000);
         ASSERT_TRUE(recorder.failed());
         SessionEvent e;
         e.t = 4.2;
         e.code = EventCode::StateChanged;
         std::snprintf(e.message.data(), e.message.size(), "running -> stopping");
-        events.push(e);
-        push(telemetry, 8500, 1234);  // the smooth stop: still recorded, in the rescue file
+        recorder.append(e);
+        push(recorder, 8500, 1234);  // the smooth stop: still recorded, in the rescue file
         const RecorderStats stats = recorder.stop();
 
         EXPECT_TRUE(recorder.fileMoved());
@@ -166,87 +162,6 @@ TEST(DatabaseMoved, RecorderNoticesAReplacedFileAndLeavesTheNewOneAlone) {
     Database replacement(path);
     EXPECT_TRUE(SessionRepository(replacement.connection()).list().empty());
     EXPECT_FALSE(SubjectRepository(replacement.connection()).findByCode("S2-0001").has_value());
-}
-
-// verifies: RC-32
-TEST(DatabaseMoved, RecordSessionEndsEarlyAndRescuesTheLogAndTheWeights) {
-    TempDir dir;
-    const std::string path = dir.file("clinic.sqlite");
-    NnItsmController controller{NnItsmParams{}};
-    RecordedSession r;
-    {
-        Database db(path);
-        SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
-        SessionRequest request;
-        request.subject = SubjectRepository(db.connection()).getByCode("S2-0001");
-        request.exercise = ExerciseRepository(db.connection()).getByName("paper");
-        request.config_snapshot = "{}";
-        request.backend = "sim";
-        AccountRow anna;
-        anna.user_name = "anna";
-        anna.display_name = "Anna";
-        anna.role = "therapist";
-        request.user = AuditUser{AccountRepository(db.connection()).insert(anna), "anna"};
-        TelemetryRing telemetry(8192);
-        EventRing events(16);
-        const SessionBody body = [&](Controller&, TelemetryRing& t, EventRing&,
-                                     const SessionRecorder& recorder) {
-            push(t, 0, 2200);
-            waitFor([&] { return recorder.stats().chunks_written >= 2; });
-            removeDatabaseFiles(path);
-            // The runtime goes on until the recorder says stop, then stops smoothly.
-            push(t, 2200, 6000);  // by then the recorder has committed a chunk after the removal
-            EXPECT_TRUE(recorder.failed());
-            push(t, 8200, 500);
-            SessionOutcome out;
-            out.status = SessionStatus::Completed;
-            out.end_reason = "stopped because recording failed";
-            return out;
-        };
-        r = recordSession(db, request, controller, telemetry, events, body);
-    }
-    // The application stopped it itself (its record was gone): ended early, not aborted.
-    EXPECT_EQ(r.status, SessionStatus::EndedEarly);
-    ASSERT_TRUE(r.end_cause.has_value());
-    EXPECT_EQ(r.end_cause->code, EndCode::RecordingFailed);
-    EXPECT_TRUE(r.file_moved);
-    EXPECT_FALSE(r.saved_weights.has_value());  // not into the lost file
-    EXPECT_NE(r.end_reason.find("the database file was removed or replaced"), std::string::npos)
-        << r.end_reason;
-    ASSERT_FALSE(r.rescue_path.empty());
-    EXPECT_EQ(r.recorder.samples_rescued, 8700u);
-
-    Database fresh(path);  // the path again: a new, empty database
-    EXPECT_TRUE(SessionRepository(fresh.connection()).list().empty());
-    const RescueImport imported = importRescue(fresh, r.rescue_path, test::deviceLimits());
-    EXPECT_EQ(static_cast<std::uint64_t>(imported.samples), r.recorder.samples_rescued);
-    ASSERT_TRUE(imported.weights_version.has_value()) << imported.weights_refused;
-    EXPECT_EQ(*imported.weights_version, 1);
-    const SessionRecord row = SessionRepository(fresh.connection()).get(imported.session_id);
-    EXPECT_EQ(row.status, SessionStatus::EndedEarly);  // as it ended
-    EXPECT_NE(row.end_reason->find("removed or replaced"), std::string::npos);
-    EXPECT_NE(row.end_reason->find("imported from the rescue file"), std::string::npos);
-    const auto weights = WeightsRepository(fresh.connection()).list(row.subject_id);
-    ASSERT_EQ(weights.size(), 1u);
-    EXPECT_EQ(weights[0].blob, controller.saveLearnedState());
-    EXPECT_EQ(weights[0].session_id, std::optional<std::int64_t>(imported.session_id));
-    // Imported twice: a second session and the next weights version, nothing overwritten.
-    const RescueImport again = importRescue(fresh, r.rescue_path, test::deviceLimits());
-    EXPECT_NE(again.session_id, imported.session_id);
-    EXPECT_FALSE(again.subject_created);
-    EXPECT_EQ(again.weights_version, std::optional<int>(2));
-    // Who ran it travels in the rescue file: the session is theirs where the account exists.
-    EXPECT_EQ(imported.run_by, "anna");
-    EXPECT_FALSE(imported.run_by_found);
-    EXPECT_EQ(row.user_id, kBeforeAccountsUserId);
-    AccountRow anna;
-    anna.user_name = "anna";
-    anna.display_name = "Anna";
-    anna.role = "therapist";
-    AccountRepository(fresh.connection()).insert(anna);
-    const RescueImport theirs = importRescue(fresh, r.rescue_path, test::deviceLimits());
-    EXPECT_TRUE(theirs.run_by_found);
-    EXPECT_EQ(SessionRepository(fresh.connection()).get(theirs.session_id).user_name, "anna");
 }
 
 // A rescue file keeps the session's kind and how it ended as data; one whose process died

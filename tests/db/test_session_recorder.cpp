@@ -37,16 +37,13 @@ std::int64_t beginSession(Database& db) {
     return SessionRepository(db.connection()).begin(startFor(subject));
 }
 
-// The producer side of a test: pushes, waiting for room (never drops).
-void pushAll(TelemetryRing& ring, std::uint64_t first, std::uint64_t count,
-             const SessionRecorder* stop_on_failure = nullptr) {
+// The feed's side of a test: every sample handed to the recorder, in order (append() waits
+// while the disk is behind: nothing is dropped); stops early once recording has failed.
+void pushAll(SessionRecorder& recorder, std::uint64_t first, std::uint64_t count,
+             bool stop_on_failure = false) {
     for (std::uint64_t k = first; k < first + count; ++k) {
-        const TelemetrySample s = test::sampleAt(k);
-        while (ring.readAvailable() > 4000) {
-            if (stop_on_failure && stop_on_failure->failed()) return;
-            std::this_thread::yield();
-        }
-        ring.push(s);
+        if (stop_on_failure && recorder.failed()) return;
+        recorder.append(test::sampleAt(k));
     }
 }
 
@@ -65,13 +62,11 @@ TEST(SessionRecorder, WritesEverySampleAndEventInChunks) {
     TempDir dir;
     Database db(dir.file("db.sqlite"));
     const auto id = beginSession(db);
-    TelemetryRing telemetry(8192);
-    EventRing events(64);
-    SessionRecorder recorder(db.openAnotherConnection(), id, telemetry, events);
+    SessionRecorder recorder(db.openAnotherConnection(), id);
     recorder.start();
-    events.push(eventAt(0.0, EventCode::StateChanged, "idle -> running"));
-    pushAll(telemetry, 0, 2500);
-    events.push(eventAt(2.4, EventCode::PositionLimit, "elbow at 2.5 rad beyond 2.4"));
+    recorder.append(eventAt(0.0, EventCode::StateChanged, "idle -> running"));
+    pushAll(recorder, 0, 2500);
+    recorder.append(eventAt(2.4, EventCode::PositionLimit, "elbow at 2.5 rad beyond 2.4"));
     const RecorderStats stats = recorder.stop();
     EXPECT_FALSE(recorder.failed());
     EXPECT_EQ(stats.samples_written, 2500u);
@@ -106,11 +101,9 @@ TEST(SessionRecorder, AFullDiskStopsRecordingWithTheReasonAndKeepsCommittedChunk
     // SQLite's stand-in for a full disk: the file may not grow past this many pages.
     const auto pages = limited.queryInt("PRAGMA page_count");
     limited.exec("PRAGMA max_page_count = " + std::to_string(pages + 60));
-    TelemetryRing telemetry(8192);
-    EventRing events(16);
-    SessionRecorder recorder(std::move(limited), id, telemetry, events);
+    SessionRecorder recorder(std::move(limited), id);
     recorder.start();
-    pushAll(telemetry, 0, 200000, &recorder);
+    pushAll(recorder, 0, 200000, true);
     const RecorderStats stats = recorder.stop();
     ASSERT_TRUE(recorder.failed());
     EXPECT_EQ(recorder.failureSqliteCode(), 13);  // SQLITE_FULL

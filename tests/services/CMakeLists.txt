@@ -22,6 +22,8 @@ add_executable(exorehab_services_tests
   test_end_feel_assessment.cpp
   test_commissioning.cpp
   test_station_check.cpp
+  test_session_recording.cpp
+  test_recording_feed.cpp
 )
 target_link_libraries(exorehab_services_tests PRIVATE exorehab_services exorehab_estimate
   exorehab_report_data exorehab_impedance GTest::gtest_main

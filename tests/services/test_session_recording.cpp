@@ -1,20 +1,27 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <limits>
 #include <thread>
 
 #include "core/control/learned_state_blob.h"
 #include "core/control/nn_itsm_controller.h"
+#include "db/account_repository.h"
 #include "db/db_error.h"
 #include "db/exercise_repository.h"
 #include "db/exercise_snapshot.h"
 #include "db/rescue_import.h"
-#include "db/session_recording.h"
 #include "db/telemetry_log.h"
-#include "db_test_support.h"
+#include "services/session/session_recording.h"
+#include "tests/db/db_test_support.h"
 
-namespace exo::db {
+// The recorded session's order of steps (services/session/session_recording.h) against a
+// stand-in runtime: the weights it starts from, its row, its log, its end, what it learned.
+namespace exo::services {
 namespace {
+
+using namespace db;
 
 using test::TempDir;
 
@@ -55,9 +62,9 @@ struct Fixture {
 
 // A stand-in runtime: `n` samples, then the given end.
 SessionBody bodyPushing(std::uint64_t n, SessionStatus status, std::string reason) {
-    return [=](Controller&, TelemetryRing& t, EventRing&, const SessionRecorder&) {
+    return [=](Controller&, TelemetryRing& t, EventRing&, RecordingFeed& feed) {
         for (std::uint64_t k = 0; k < n; ++k) {
-            while (t.readAvailable() > 4000) std::this_thread::yield();
+            if (t.readAvailable() > 4000) feed.drain();  // as the supervising thread does
             t.push(test::sampleAt(k));
         }
         SessionOutcome out;
@@ -98,17 +105,17 @@ TEST(RecordSession, RoundTripStoresRowLogAndLearnedWeights) {
         test::expectSameSample(back[k], test::sampleAt(k));
 }
 
-// Metrics built on the recorder thread are taken once it has drained the rings.
+// Metrics built on the feed's thread are taken once it has drained the rings.
 TEST(RecordSession, MetricsAfterRecordingSeeEverySample) {
     Fixture f;
     NnItsmController controller{NnItsmParams{}};
     std::uint64_t seen = 0;
     SessionRequest request = f.request();
-    request.recorder.on_sample = [&seen](const TelemetrySample&) { ++seen; };
+    request.feed.on_sample = [&seen](const TelemetrySample&) { ++seen; };
     const auto push = bodyPushing(2345, SessionStatus::Completed, "done");
     const SessionBody body = [&](Controller& c, TelemetryRing& t, EventRing& e,
-                                 const SessionRecorder& r) {
-        SessionOutcome out = push(c, t, e, r);
+                                 RecordingFeed& feed) {
+        SessionOutcome out = push(c, t, e, feed);
         out.metrics_after_recording = [&seen] {
             return "{\"samples\": " + std::to_string(seen) + "}";
         };
@@ -132,7 +139,7 @@ TEST(RecordSession, AbortedSessionsKeepTheirReasonAndTheirWeightsMarkedAsAborted
     EXPECT_EQ(SessionRepository(f.db.connection()).get(r.session_id).end_reason,
               std::optional<std::string>("emergency stop"));
     const auto thrower = [](Controller&, TelemetryRing&, EventRing&,
-                            const SessionRecorder&) -> SessionOutcome {
+                            RecordingFeed&) -> SessionOutcome {
         throw std::runtime_error("drive 2 did not enable");
     };
     const auto failed =
@@ -398,9 +405,11 @@ TEST(RecordSession, ArchivedSubjectsGetNoNewSession) {
 }
 
 }  // namespace
-}  // namespace exo::db
+}  // namespace exo::services
 
-namespace exo::db {
+namespace exo::services {
+
+using namespace db;
 
 // A session that ran but whose row cannot be closed (here a trigger refuses the update, as a
 // full disk would): nothing is thrown at the caller as if it had not run; it says what
@@ -426,4 +435,116 @@ TEST(RecordSession, ASessionThatCannotBeClosedKeepsItsWeightsInTheRescueFile) {
     ASSERT_TRUE(back.weights_version.has_value()) << back.weights_refused;
 }
 
-}  // namespace exo::db
+namespace {
+
+void removeDatabaseFiles(const std::string& path) {
+    for (const char* suffix : {"", "-wal", "-shm"}) ::unlink((path + suffix).c_str());
+}
+
+// The stand-in runtime's samples, drained through the feed as the supervising thread does
+// (whenever 1000 wait, and at the end), so the recorder has been handed every one.
+void pushDraining(TelemetryRing& t, RecordingFeed& feed, std::uint64_t first, std::uint64_t count) {
+    for (std::uint64_t k = first; k < first + count; ++k) {
+        if (t.readAvailable() >= 1000) feed.drain();
+        t.push(test::sampleAt(k));
+    }
+    feed.drain();
+}
+
+// Waits (without a time limit: the recorder gets there on a loaded machine too) until
+// `done` holds.
+template <typename Done>
+void waitFor(Done done) {
+    while (!done()) std::this_thread::yield();
+}
+
+}  // namespace
+
+// The database file removed while the session records: the recorder fails, the session ends
+// early, its log, events, end and weights are in the rescue file, and importRescue brings
+// them back.
+// verifies: RC-32
+TEST(DatabaseMoved, RecordSessionEndsEarlyAndRescuesTheLogAndTheWeights) {
+    TempDir dir;
+    const std::string path = dir.file("clinic.sqlite");
+    NnItsmController controller{NnItsmParams{}};
+    RecordedSession r;
+    {
+        Database db(path);
+        SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
+        SessionRequest request;
+        request.subject = SubjectRepository(db.connection()).getByCode("S2-0001");
+        request.exercise = ExerciseRepository(db.connection()).getByName("paper");
+        request.config_snapshot = "{}";
+        request.backend = "sim";
+        AccountRow anna;
+        anna.user_name = "anna";
+        anna.display_name = "Anna";
+        anna.role = "therapist";
+        request.user = AuditUser{AccountRepository(db.connection()).insert(anna), "anna"};
+        TelemetryRing telemetry(8192);
+        EventRing events(16);
+        const SessionBody body = [&](Controller&, TelemetryRing& t, EventRing&,
+                                     RecordingFeed& feed) {
+            pushDraining(t, feed, 0, 2200);
+            waitFor([&] { return feed.stats().chunks_written >= 2; });
+            removeDatabaseFiles(path);
+            // The runtime goes on until the recorder says stop, then stops smoothly.
+            // By then the recorder has committed a chunk after the removal: at most 4 chunks
+            // wait for their commit, so handing over the one that ends at 8000 waited for
+            // the one that ends at 3000 to be stored (and the file checked).
+            pushDraining(t, feed, 2200, 6000);
+            EXPECT_TRUE(feed.failed());
+            pushDraining(t, feed, 8200, 500);
+            SessionOutcome out;
+            out.status = SessionStatus::Completed;
+            out.end_reason = "stopped because recording failed";
+            return out;
+        };
+        r = recordSession(db, request, controller, telemetry, events, body);
+    }
+    // The application stopped it itself (its record was gone): ended early, not aborted.
+    EXPECT_EQ(r.status, SessionStatus::EndedEarly);
+    ASSERT_TRUE(r.end_cause.has_value());
+    EXPECT_EQ(r.end_cause->code, EndCode::RecordingFailed);
+    EXPECT_TRUE(r.file_moved);
+    EXPECT_FALSE(r.saved_weights.has_value());  // not into the lost file
+    EXPECT_NE(r.end_reason.find("the database file was removed or replaced"), std::string::npos)
+        << r.end_reason;
+    ASSERT_FALSE(r.rescue_path.empty());
+    EXPECT_EQ(r.recorder.samples_rescued, 8700u);
+
+    Database fresh(path);  // the path again: a new, empty database
+    EXPECT_TRUE(SessionRepository(fresh.connection()).list().empty());
+    const RescueImport imported = importRescue(fresh, r.rescue_path, test::deviceLimits());
+    EXPECT_EQ(static_cast<std::uint64_t>(imported.samples), r.recorder.samples_rescued);
+    ASSERT_TRUE(imported.weights_version.has_value()) << imported.weights_refused;
+    EXPECT_EQ(*imported.weights_version, 1);
+    const SessionRecord row = SessionRepository(fresh.connection()).get(imported.session_id);
+    EXPECT_EQ(row.status, SessionStatus::EndedEarly);  // as it ended
+    EXPECT_NE(row.end_reason->find("removed or replaced"), std::string::npos);
+    EXPECT_NE(row.end_reason->find("imported from the rescue file"), std::string::npos);
+    const auto weights = WeightsRepository(fresh.connection()).list(row.subject_id);
+    ASSERT_EQ(weights.size(), 1u);
+    EXPECT_EQ(weights[0].blob, controller.saveLearnedState());
+    EXPECT_EQ(weights[0].session_id, std::optional<std::int64_t>(imported.session_id));
+    // Imported twice: a second session and the next weights version, nothing overwritten.
+    const RescueImport again = importRescue(fresh, r.rescue_path, test::deviceLimits());
+    EXPECT_NE(again.session_id, imported.session_id);
+    EXPECT_FALSE(again.subject_created);
+    EXPECT_EQ(again.weights_version, std::optional<int>(2));
+    // Who ran it travels in the rescue file: the session is theirs where the account exists.
+    EXPECT_EQ(imported.run_by, "anna");
+    EXPECT_FALSE(imported.run_by_found);
+    EXPECT_EQ(row.user_id, kBeforeAccountsUserId);
+    AccountRow anna;
+    anna.user_name = "anna";
+    anna.display_name = "Anna";
+    anna.role = "therapist";
+    AccountRepository(fresh.connection()).insert(anna);
+    const RescueImport theirs = importRescue(fresh, r.rescue_path, test::deviceLimits());
+    EXPECT_TRUE(theirs.run_by_found);
+    EXPECT_EQ(SessionRepository(fresh.connection()).get(theirs.session_id).user_name, "anna");
+}
+
+}  // namespace exo::services

@@ -1,4 +1,4 @@
-#include "db/session_recording.h"
+#include "services/session/session_recording.h"
 
 #include <exception>
 #include <memory>
@@ -10,7 +10,10 @@
 #include "db/exercise_snapshot.h"
 #include "db/transaction.h"
 
-namespace exo::db {
+namespace exo::services {
+
+using namespace db;  // the stores this sequence calls, in its order
+
 namespace {
 
 void startFromChosenWeights(Database& db, const SessionRequest& request, Controller& controller,
@@ -82,8 +85,8 @@ void keepInRescue(Database& db, const RescueHeader& header, const SessionEnd& en
 
 }  // namespace
 
-RecordedSession recordSession(Database& db, const SessionRequest& request, Controller& controller,
-                              TelemetryRing& telemetry, EventRing& events,
+RecordedSession recordSession(db::Database& db, const SessionRequest& request,
+                              Controller& controller, TelemetryRing& telemetry, EventRing& events,
                               const SessionBody& body) {
     if (request.subject.id <= 0) throw DbError("recordSession: the subject must be stored first");
     if (request.subject.archived) {
@@ -123,24 +126,27 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     recorder_options.audit = who;
     SessionOutcome outcome;
     RescueFile* rescue = nullptr;
-    std::unique_ptr<SessionRecorder> recorder_owner;
+    std::unique_ptr<SessionRecorder> recorder_owner;  // keeps its rescue file to the end
     {
-        recorder_owner = std::make_unique<SessionRecorder>(
-            db.openAnotherConnection(), out.session_id, telemetry, events, recorder_options);
+        recorder_owner = std::make_unique<SessionRecorder>(db.openAnotherConnection(),
+                                                           out.session_id, recorder_options);
         SessionRecorder& recorder = *recorder_owner;
+        RecordingFeed feed(telemetry, events, request.feed, &recorder);
         recorder.start();
         try {
-            outcome = body(controller, telemetry, events, recorder);
+            outcome = body(controller, telemetry, events, feed);
         } catch (const std::exception& e) {
             outcome.status = SessionStatus::Aborted;
             outcome.end_reason = fmt::format("the runtime failed: {}", e.what());
             outcome.end_cause = EndCause(EndCode::RuntimeFailed);
         }
-        out.recorder = recorder.stop();
+        feed.drain();  // what the runtime left in the rings
+        recorder.stop();
+        out.recorder = feed.stats();
         // Moved after the last commit: the main connection still reads the old inode.
         if (!recorder.failed() && db.connection().fileHasMoved()) {
             recorder.rescueAfterStop(db.connection());
-            out.recorder = recorder.stats();
+            out.recorder = feed.stats();
         }
         out.file_moved = recorder.fileMoved();
         rescue = recorder.rescue();
@@ -213,4 +219,4 @@ RecordedSession recordSession(Database& db, const SessionRequest& request, Contr
     return out;
 }
 
-}  // namespace exo::db
+}  // namespace exo::services
