@@ -36,6 +36,7 @@ add_library(exorehab_db STATIC
   account_repository.cpp
   audit_log.cpp
   utc_time.cpp
+  database_backup.cpp
   session_audit.cpp
   impedance_schema.cpp
   impedance_repository.cpp

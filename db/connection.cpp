@@ -1,5 +1,11 @@
 #include "db/connection.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <utility>
 
 #include <fmt/format.h>
@@ -119,6 +125,53 @@ bool Connection::fileHasMoved() const {
 
 void Connection::fail(std::string_view what, int code) const {
     throw DbError(fmt::format("database '{}': {}: {}", path_, what, sqlite3_errmsg(db_)), code);
+}
+
+void Connection::backupTo(const std::string& target) const {
+    // Created here, exclusively and private, before SQLite opens it: never another file.
+    const int fd = ::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0) {
+        const int error = errno;
+        throw DbError(fmt::format("cannot create the backup file '{}': {}{}", target,
+                                  std::strerror(error),
+                                  error == EEXIST ? " (a backup never overwrites a file: name a "
+                                                    "new one, or move the old one away first)"
+                                                  : ""));
+    }
+    ::close(fd);
+    sqlite3* copy = nullptr;
+    int rc = sqlite3_open_v2(target.c_str(), &copy, SQLITE_OPEN_READWRITE, nullptr);
+    std::string reason;
+    if (rc == SQLITE_OK) {
+        sqlite3_backup* backup = sqlite3_backup_init(copy, "main", db_, "main");
+        if (backup == nullptr) {
+            rc = sqlite3_errcode(copy);
+            reason = sqlite3_errmsg(copy);
+        } else {
+            // -1: every page in one step, so one read transaction sees one moment.
+            do {
+                rc = sqlite3_backup_step(backup, -1);
+                if (rc == SQLITE_BUSY || rc == SQLITE_LOCKED) sqlite3_sleep(20);
+            } while (rc == SQLITE_OK || rc == SQLITE_BUSY || rc == SQLITE_LOCKED);
+            sqlite3_backup_finish(backup);
+            if (rc == SQLITE_DONE) {
+                // One self-contained file to carry away (the source's WAL mode came with the
+                // pages); whoever opens it for writing sets WAL again.
+                rc = sqlite3_exec(copy, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
+                if (rc != SQLITE_OK) reason = sqlite3_errmsg(copy);
+            } else {
+                reason = sqlite3_errstr(rc);
+            }
+        }
+    } else {
+        reason = copy != nullptr ? sqlite3_errmsg(copy) : sqlite3_errstr(rc);
+    }
+    if (copy != nullptr) sqlite3_close_v2(copy);
+    if (rc != SQLITE_OK) {
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+            std::remove((target + suffix).c_str());
+        throw DbError(fmt::format("{}: the backup to '{}' failed: {}", path_, target, reason), rc);
+    }
 }
 
 }  // namespace exo::db

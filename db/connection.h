@@ -43,6 +43,12 @@ class Connection {
     // renamed or replaced): SQLite's SQLITE_FCNTL_HAS_MOVED. Writes then go to an inode
     // nobody will open again.
     bool fileHasMoved() const;
+    // A consistent copy of the whole database as of one moment, taken while other
+    // connections go on writing (SQLite's online backup API, in one read transaction: WAL
+    // writers are not held up), into a new file at `target` (mode 0600: health data).
+    // Refused when `target` exists: a backup never overwrites a file.
+    void backupTo(const std::string& target) const;
+
     // "FILE: what failed: SQLite's message", with the current error code.
     [[noreturn]] void fail(std::string_view what, int code) const;
 

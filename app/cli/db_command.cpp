@@ -1,6 +1,7 @@
 // `db init`: create, migrate and check the database file. `db import-rescue`: bring back a
 // session kept in a rescue file when its database file was removed or replaced. `db compact`:
-// rewrite the log's chunks of older layouts in the current one.
+// rewrite the log's chunks of older layouts in the current one. `db backup`: a consistent copy
+// of the live file, checked.
 #include <memory>
 #include <stdexcept>
 
@@ -9,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
 #include "core/model/plant_params.h"
+#include "db/database_backup.h"
 #include "db/rescue_import.h"
 #include "db/statement.h"
 #include "db/telemetry_chunk_codec.h"
@@ -94,6 +96,32 @@ void runCompact(const std::string& path, int batch, bool vacuum) {
     }
 }
 
+void runBackup(const std::string& path, const std::string& to) {
+    db::Database database = openDatabase(path);
+    const db::BackupReport r = db::backupDatabase(database, to);
+    fmt::print("{}: backed up to {}: {:.3f} MB, schema version {}, {} sessions, {} log samples\n",
+               database.path(), r.path, megabytes(r.bytes), r.schema_version, r.sessions,
+               r.log_samples);
+    if (r.integrity_problems.empty()) {
+        fmt::print("integrity check: ok\n");
+    } else {
+        for (const std::string& p : r.integrity_problems)
+            fmt::print(stderr, "  integrity: {}\n", p);
+    }
+    if (r.audit.ok) {
+        fmt::print("audit chain: ok ({} rows)\n", r.audit.rows_checked);
+    } else {
+        fmt::print(stderr, "  audit chain: {}\n", r.audit.problem);
+    }
+    if (!r.ok()) {
+        throw std::runtime_error(fmt::format(
+            "the backup '{}' did not pass its checks (above): it is kept for inspection, but do "
+            "not restore from it; check the database itself with `exorehab-cli db init --db {}` "
+            "and `exorehab-cli audit verify --db {}`",
+            r.path, database.path(), database.path()));
+    }
+}
+
 }  // namespace
 
 void addDbCommand(CLI::App& app) {
@@ -117,6 +145,7 @@ void addDbCommand(CLI::App& app) {
     addDbOption(*import, *path);
     import->callback([rescue, path] { runImportRescue(*rescue, *path);
 });
+
 auto batch = std::make_shared<int>(100);
 auto vacuum = std::make_shared<bool>(false);
 CLI::App* compact = db->add_subcommand(
@@ -129,6 +158,15 @@ compact->add_option("--batch", *batch, "chunks per transaction (default 100)")
 compact->add_flag("--vacuum", *vacuum,
                   "then VACUUM, so the file shrinks (needs as much free disk as the file)");
 compact->callback([path, batch, vacuum] { runCompact(*path, *batch, *vacuum); });
+
+auto to = std::make_shared<std::string>();
+CLI::App* backup = db->add_subcommand(
+    "backup",
+    "a consistent copy of the database as of now, taken while sessions record (SQLite's "
+    "online backup API), then checked: its integrity and its audit chain");
+addDbOption(*backup, *path);
+backup->add_option("--to", *to, "the new file (never overwritten)")->required();
+backup->callback([path, to] { runBackup(*path, *to); });
 }  // namespace exo::cli
 
 }  // namespace exo::cli

@@ -14,7 +14,7 @@ endforeach()
 set(db_cli_cases
   db_subjects_exercises db_foreign_file_refused db_session_export db_weight_reuse
   db_weights_unfinished db_crash_sigkill db_removed_mid_session db_import_rescue_bad_input db_report
-  db_compact)
+  db_compact db_backup)
 foreach(case IN LISTS db_cli_cases)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.sh ${case} $<TARGET_FILE:exorehab-cli>

@@ -97,6 +97,30 @@ db_compact)
     cmp -s before.csv after.csv || fail "the export changed"
     expect_error "--batch" db compact --db $db --batch 0
     ;;
+db_backup)
+    # A consistent, checked copy; it exports what the original exports; never overwrites.
+    add_s2
+    run session run --subject S2 --exercise paper --duration 3
+    run db backup --to copy.sqlite
+    grep -q "backed up to copy.sqlite: .*, 1 sessions, [0-9]* log samples" out.txt ||
+        fail "backup: $(cat out.txt)"
+    grep -q "^integrity check: ok" out.txt || fail "backup: $(cat out.txt)"
+    grep -q "^audit chain: ok ([0-9]* rows)" out.txt || fail "backup: $(cat out.txt)"
+    [ "$(stat -c %a copy.sqlite)" = 600 ] || fail "the copy's mode is $(stat -c %a copy.sqlite)"
+    [ -e copy.sqlite-wal ] && fail "the copy is not one file: $(ls)"
+    run session export --id 1 --csv original.csv
+    "$cli" session export --id 1 --csv restored.csv --db copy.sqlite >out.txt 2>err.txt ||
+        fail "export from the copy: $(cat err.txt)"
+    cmp -s original.csv restored.csv || fail "the copy exports another session"
+    expect_error "never overwrites" db backup --db $db --to copy.sqlite
+    expect_error "--to" db backup --db $db
+    # An audit row edited in the database: the copy says so, and the command fails.
+    sqlite3 $db "DROP TRIGGER audit_append_only_update;
+        UPDATE audit SET user_name = 'bob' WHERE id = 1" || fail "could not edit"
+    expect_error "did not pass its checks" db backup --db $db --to edited.sqlite
+    grep -q "audit chain: row 1: its content does not match its hash" err.txt ||
+        fail "the edited row was not named: $(cat err.txt)"
+    ;;
 # verifies: RC-41
 db_report)
     add_s2

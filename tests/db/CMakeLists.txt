@@ -5,6 +5,7 @@ add_executable(exorehab_db_tests
   test_telemetry_chunk_v3.cpp
   test_telemetry_compaction.cpp
   test_session_recorder.cpp
+  test_database_backup.cpp
   test_file_permissions.cpp
   test_database_moved.cpp
   test_validation_issues.cpp
