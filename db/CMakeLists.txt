@@ -35,6 +35,7 @@ add_library(exorehab_db STATIC
   assessment_segments.cpp
   account_repository.cpp
   audit_log.cpp
+  audit_witness.cpp
   utc_time.cpp
   database_backup.cpp
   session_audit.cpp

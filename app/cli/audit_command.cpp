@@ -1,4 +1,6 @@
 // `audit verify|list`: the audit trail.
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 
@@ -8,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
 #include "db/audit_log.h"
+#include "db/audit_witness.h"
 #include "db/utc_time.h"
 #include "services/accounts/permission_denied.h"
 
@@ -20,19 +23,51 @@ struct AuditOptions {
     std::optional<std::string> user;
     std::optional<std::string> since;
     bool json = false;
+    std::string against;  // a witness file of heads (empty: none)
 };
+
+std::string readWitnessFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) {
+        throw std::runtime_error(fmt::format(
+            "cannot read the witness file '{}': give a text file of heads (\"audit head: row N, "
+            "sha256 HASH\" lines, as the PDF reports print them)",
+            path));
+    }
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 void runVerify(const AuditOptions& o) {
     db::Database database = openDatabaseOnly(o.db);
     // Walked before the login adds its row, so that the result is the file as it was found.
     const db::AuditVerification v = db::audit::verify(database.connection());
+    const db::audit::Head head = db::audit::currentHead(database.connection());
+    std::optional<db::audit::WitnessCheck> witnesses;
+    if (!o.against.empty()) {
+        witnesses = db::audit::checkWitnessedHeads(
+            database.connection(), db::audit::parseWitnessedHeads(readWitnessFile(o.against)));
+    }
     accounts::require(authenticate(database), accounts::Permission::ViewAudit);
     if (!v.ok) {
         throw std::runtime_error(
             fmt::format("the audit trail of {} does not verify: {}", database.path(), v.problem));
     }
+    if (witnesses && !witnesses->ok()) {
+        std::string lines;
+        for (const std::string& d : witnesses->disagreements) lines += "\n  " + d;
+        throw std::runtime_error(
+            fmt::format("the audit trail of {} holds together but disagrees with {} of the {} "
+                        "heads witnessed in {}:{}",
+                        database.path(), witnesses->disagreements.size(), witnesses->checked,
+                        o.against, lines));
+    }
     fmt::print("audit trail of {}: {} rows, the chain and its head hold\n", database.path(),
                v.rows_checked);
+    if (witnesses) {
+        fmt::print("{} heads witnessed in {}: each is in the chain, with its hash\n",
+                   witnesses->checked, o.against);
+    }
+    fmt::print("{}\n", db::audit::headLine(head));
 }
 
 nlohmann::json rowJson(const db::AuditRow& r) {
@@ -78,6 +113,9 @@ void addAuditCommand(CLI::App& app) {
     CLI::App* verify = audit->add_subcommand(
         "verify", "walk the hash chain: exit 0 when it holds, else name the first bad row");
     addDbOption(*verify, o->db);
+    verify->add_option("--against", o->against,
+                       "FILE: heads witnessed before (lines \"audit head: row N, sha256 HASH\", "
+                       "as the PDF reports print them): each must still be in the chain");
     verify->callback([o] { runVerify(*o); });
 
     // --user filters here, so who acts is --as.

@@ -451,10 +451,13 @@ controls:
       a row with its user; each row carries SHA-256 over its content and the previous row's
       hash; triggers refuse UPDATE, DELETE and a row that does not follow the head (kept in
       the same file); `audit verify` names the first row that does not match, or the
-      removed last rows.
+      removed last rows. The chain is unkeyed, so each PDF report prints the head of its
+      time and `audit verify --against FILE` checks such witnessed heads: a chain rewritten
+      with its hashes recomputed no longer holds them.
     hazards: [HAZ-16, HAZ-15]
     requirements: [REQ-15]
-    where: [db/audit_log.cpp, db/migration_accounts.cpp, db/session_audit.cpp]
+    where: [db/audit_log.cpp, db/migration_accounts.cpp, db/session_audit.cpp,
+            db/audit_witness.cpp]
     status: implemented
 
   # --- Who acts ---------------------------------------------------------------------------

@@ -1104,7 +1104,7 @@
         <translation>Référencer :</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+30"/>
         <source>Checking that you may home this device…</source>
         <translation>Vérification de vos droits pour référencer cet appareil…</translation>
     </message>
@@ -1143,7 +1143,7 @@ L&apos;appareil est-il vide, sans patient installé ?</translation>
         <translation>Non référencé : non confirmé, rien n&apos;a bougé.</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Homing: each joint to its limit switch, then the arm to rest. Keep clear of the device…</source>
         <translation>Référencement : chaque articulation jusqu&apos;à son fin de course, puis le bras au repos. Tenez-vous à l&apos;écart de l&apos;appareil…</translation>
     </message>
@@ -1253,7 +1253,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>Vérifier avec :</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+41"/>
         <source>The device is being homed (Device page): a session may start once it is done, with the patient attached at rest.</source>
         <translation>L&apos;appareil est en cours de référencement (page Appareil) : une séance pourra commencer ensuite, le patient installé au repos.</translation>
     </message>
@@ -2492,7 +2492,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
 <context>
     <name>exo::ui::HistoryTableModel</name>
     <message>
-        <location filename="../../ui/app/history/history_table_model.cpp" line="+75"/>
+        <location filename="../../ui/app/history/history_table_model.cpp" line="+74"/>
         <source>°</source>
         <translation>°</translation>
     </message>
@@ -2502,7 +2502,7 @@ L&apos;enregistrement n&apos;a pas pu être conservé : %2</translation>
         <translation>N m</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+76"/>
         <source>No figure after 10 s: the exercise was not longer than 10 s.</source>
         <translation>Pas de valeur après 10 s : l&apos;exercice n&apos;a pas duré plus de 10 s.</translation>
     </message>
@@ -3590,12 +3590,12 @@ peak |u|</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+165"/>
+        <location line="+167"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-164"/>
+        <location line="-166"/>
         <source>Stop (return to rest)</source>
         <translation>Arrêter (retour au repos)</translation>
     </message>
@@ -3690,7 +3690,7 @@ peak |u|</source>
         <translation>Les choix sont verrouillés pendant une séance.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
@@ -4039,7 +4039,12 @@ peak |u|</source>
         <translation>Mesures temporelles de la boucle de commande</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="+5"/>
+        <source>The audit trail when this report was made</source>
+        <translation>Le journal d&apos;audit au moment de ce rapport</translation>
+    </message>
+    <message>
+        <location line="-29"/>
         <source>Plots over the whole session: angles and tracking errors (degrees)</source>
         <translation>Courbes sur toute la séance : angles et erreurs de suivi (degrés)</translation>
     </message>

@@ -136,6 +136,7 @@ SessionReportData loadSessionReportData(db::Database& database, std::int64_t ses
     // An assessment's page: its log fitted again, for the torques the fit explains.
     if (d.session.kind == db::SessionKind::Assessment)
         d.impedance = services::loadSessionImpedance(database, session_id);
+    d.audit_head = db::audit::currentHead(c);
     return d;
 }
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "db/audit_witness.h"
 #include "db/database.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
@@ -40,6 +41,8 @@ struct SessionReportData {
     // An assessment's joint impedance (its own page); none for an ordinary session. Filled by
     // services/impedance's loadSessionImpedance, which runs the estimator on the log.
     std::optional<SessionImpedanceData> impedance;
+    // The audit chain's head when the report's data was read (db/audit_witness.h).
+    std::optional<db::audit::Head> audit_head;
 
     bool completed() const { return session.status == db::SessionStatus::Completed; }
 };

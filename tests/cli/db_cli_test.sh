@@ -138,7 +138,19 @@ db_report)
         pdftotext session.pdf session.txt && pdftotext progress.pdf progress.txt
         grep -q "learned in session 1" session.txt || fail "no warm start in the report"
         grep -q "Progress of subject S2" progress.txt || fail "no progress title"
+        # The report prints the audit chain's head of its time: a witness the chain must hold.
+        grep -q "audit head: row [0-9]*, sha256 [0-9a-f]\{64\}" session.txt ||
+            fail "no audit head in the report"
+        run audit verify --against session.txt
+        grep -q "1 heads witnessed in session.txt: each is in the chain" out.txt ||
+            fail "verify --against: $(cat out.txt)"
+        hash=$(grep -o "sha256 [0-9a-f]\{64\}" session.txt | head -1 | cut -d' ' -f2)
+        if [ "${hash:0:1}" = 0 ]; then forged="1${hash:1}"; else forged="0${hash:1}"; fi
+        sed "s/$hash/$forged/" session.txt >forged.txt
+        expect_error "disagrees with 1 of the 1 heads witnessed in forged.txt" \
+            audit verify --db $db --against forged.txt
     fi
+    expect_error "cannot read the witness file 'none.txt'" audit verify --db $db --against none.txt
     expect_error "no session with id 5" report --db $db --session 5 --pdf none.pdf
     expect_error "no subject with code 'S7'" report --db $db --subject S7 --pdf none.pdf
     expect_error "give either --session N" report --db $db --pdf none.pdf

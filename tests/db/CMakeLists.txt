@@ -10,6 +10,7 @@ add_executable(exorehab_db_tests
   test_database_moved.cpp
   test_validation_issues.cpp
   test_audit_log.cpp
+  test_audit_witness.cpp
   test_impedance_repository.cpp
   test_migration_impedance.cpp
   test_migration_reason.cpp

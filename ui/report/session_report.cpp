@@ -116,6 +116,23 @@ SessionReportLayout writeSessionReport(const report::SessionReportData& d, const
     flow.addTable(tables::parameters(d.controller_gains, Tr::tr("(not stored)")));
     flow.addHeading(Tr::tr("Timing of the control loop"));
     flow.addTable(tables::timing(d));
+    if (d.audit_head) {
+        // The head of its time, in words a witness file keeps as they are: a chain rewritten
+        // later no longer has this row with this hash (`audit verify --against`).
+        flow.addHeading(Tr::tr("The audit trail when this report was made"));
+        const QString line = QString::fromStdString(db::audit::headLine(*d.audit_head));
+        flow.addBlock(6.0, [line](QPainter& p, const QRectF& area) {
+            p.save();
+            p.setPen(plot_style::text());
+            // Monospaced, without ligatures: "ff" must stay two letters when copied out.
+            QFont mono = ReportDocument::font(8.0);
+            mono.setFamily(QStringLiteral("DejaVu Sans Mono"));
+            mono.setStyleHint(QFont::Monospace);
+            p.setFont(mono);
+            p.drawText(area, Qt::AlignLeft | Qt::AlignVCenter, line);
+            p.restore();
+        });
+    }
 
     layout.pages = flow.plan(doc.device(), doc.body());
     const int first_plot_block = d.impedance ? 1 : 0;
