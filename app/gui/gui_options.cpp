@@ -20,7 +20,9 @@ std::string guiUsage(const std::string& program) {
            "ExoRehab: passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.\n"
            "\n"
            "Options:\n"
-           "  --db FILE      the session database (default: the same file as exorehab-cli,\n"
+           "  --db FILE      the session database: a file, or a clinic server's URI\n"
+           "                 (postgresql://HOST/DATABASE); remembered for the next starts\n"
+           "                 (default: the same file as exorehab-cli,\n"
            "                 $XDG_DATA_HOME/exorehab/exorehab.sqlite, created on first start)\n"
            "  --lang en|fr   the interface language (default: the system locale)\n"
            "  --config FILE  controller, plant, session and safety parameters for the\n"
@@ -58,7 +60,7 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
             p.options.version = true;
         } else if (arg == "--db" || arg.starts_with("--db=")) {
             if (!value(p.options.db) || p.options.db.empty()) {
-                p.error = "--db needs a FILE, e.g. --db ~/exorehab-test.sqlite";
+                p.error = "--db needs a FILE or a URI, e.g. --db ~/exorehab-test.sqlite";
                 return p;
             }
         } else if (arg == "--lang" || arg.starts_with("--lang=")) {

@@ -9,6 +9,8 @@
 #include <QMessageBox>
 #include <QUndoStack>
 
+#include <spdlog/spdlog.h>
+
 #include "app/gui/gui_options.h"
 #include "app/version/version_text.h"
 #include "core/runtime/log_setup.h"
@@ -86,13 +88,33 @@ int main(int argc, char** argv) {
         exo::ui::installTranslation(app, lang);
     }
 
+    // --db, remembered once it opened; without it the last one given, else the default file.
     std::string path = parsed.options.db;
+    const bool given = !path.empty();
+    exo::ui::AppSettings settings;
+    if (!given) path = settings.database().toStdString();
+    const bool remembered = !given && !path.empty();
     std::unique_ptr<exo::db::Database> database;
     try {
         if (path.empty()) path = exo::db::defaultDatabasePath();
         database = std::make_unique<exo::db::Database>(path);
     } catch (const std::exception& e) {
-        return failToOpen(QString::fromStdString(path), QString::fromUtf8(e.what()));
+        QString reason = QString::fromUtf8(e.what());
+        if (remembered) {
+            reason += QCoreApplication::translate(
+                "exorehab",
+                "\n\nExoRehab remembered this database from an earlier start with --db. To open "
+                "another, start it with --db FILE or --db postgresql://HOST/DATABASE.");
+        }
+        return failToOpen(QString::fromStdString(path), reason);
+    }
+    spdlog::info("database {} ({}, schema version {})", path,
+                 given ? "--db" : (remembered ? "remembered from an earlier --db" : "the default"),
+                 database->openReport().version_after);
+    spdlog::default_logger()->flush();  // which database a station opened, kept whatever follows
+    if (given) {
+        settings.setDatabase(QString::fromStdString(path));
+        settings.sync();  // kept even if the application is killed, not closed
     }
     if (const int n = database->openReport().sessions_interrupted; n > 0) {
         std::fprintf(stderr, "exorehab: %d session(s) left running by a crash marked interrupted\n",

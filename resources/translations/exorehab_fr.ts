@@ -5744,7 +5744,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+36"/>
+        <location filename="../../app/gui/main.cpp" line="+38"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>
@@ -5756,6 +5756,15 @@ peak |u|</source>
         <translation>La base de données %1 ne peut pas être ouverte :
 
 %2</translation>
+    </message>
+    <message>
+        <location line="+65"/>
+        <source>
+
+ExoRehab remembered this database from an earlier start with --db. To open another, start it with --db FILE or --db postgresql://HOST/DATABASE.</source>
+        <translation>
+
+ExoRehab a gardé cette base de données d&apos;un démarrage précédent avec --db. Pour en ouvrir une autre, démarrez-le avec --db FICHIER ou --db postgresql://HÔTE/BASE.</translation>
     </message>
 </context>
 </TS>

@@ -25,6 +25,19 @@ no_display)
     grep -qF "xvfb-run $app" err.txt || fail "no xvfb-run hint naming how it was run: $(cat err.txt)"
     [ ! -e "$work/x.sqlite" ] || fail "the database was created without a window"
     ;;
+remembers_db)
+    # --db is remembered once it opened: the next start without it opens the same database.
+    export HOME="$work" XDG_DATA_HOME="$work/data" XDG_CONFIG_HOME="$work/config"
+    export QT_QPA_PLATFORM=offscreen
+    timeout 6 "$app" --db "$work/given.sqlite" >out.txt 2>err.txt
+    [ -e given.sqlite ] || fail "the given database was not opened: $(cat err.txt)"
+    grep -rqF "$work/given.sqlite" config || fail "--db not remembered: $(ls -R config)"
+    timeout 6 "$app" >out.txt 2>err.txt
+    grep -q "cannot open the database" err.txt && fail "the remembered database: $(cat err.txt)"
+    [ -e data/exorehab/exorehab.sqlite ] && fail "the default file was opened, not the remembered one"
+    grep -qF "database $work/given.sqlite (remembered from an earlier --db" \
+        data/exorehab/logs/exorehab.log || fail "log: $(cat data/exorehab/logs/exorehab.log)"
+    ;;
 installed_hints)
     # Run as an installed user runs it: found on PATH, so the hints say "xvfb-run exorehab".
     mkdir -p bin && ln -sf "$app" bin/exorehab

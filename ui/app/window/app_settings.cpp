@@ -8,6 +8,7 @@ const QString kPage = QStringLiteral("window/page");
 const QString kSubject = QStringLiteral("choices/subject");
 const QString kExercise = QStringLiteral("choices/exercise");
 const QString kLanguage = QStringLiteral("ui/language");
+const QString kDatabase = QStringLiteral("database/location");
 const QString kIdleLock = QStringLiteral("security/idle_lock_minutes");
 constexpr double kDefaultIdleLockMinutes = 15.0;
 
@@ -29,5 +30,7 @@ double AppSettings::idleLockMinutes() const {
 void AppSettings::setIdleLockMinutes(double minutes) { settings_.setValue(kIdleLock, minutes); }
 QString AppSettings::language() const { return settings_.value(kLanguage).toString(); }
 void AppSettings::setLanguage(const QString& language) { settings_.setValue(kLanguage, language); }
+QString AppSettings::database() const { return settings_.value(kDatabase).toString(); }
+void AppSettings::setDatabase(const QString& location) { settings_.setValue(kDatabase, location); }
 
 }  // namespace exo::ui

@@ -1,7 +1,7 @@
 #pragma once
 // The window's remembered choices, typed, in one place (QSettings behind it): the window's
 // geometry, the page that was open, the subject and exercise last chosen, the idle time
-// before the lock screen, the language.
+// before the lock screen, the language, the database last given with --db.
 #include <QByteArray>
 #include <QSettings>
 #include <QString>
@@ -25,6 +25,11 @@ class AppSettings {
     // "en", "fr"; empty: the system's.
     QString language() const;
     void setLanguage(const QString& language);
+    // The database last given with --db (a file path or a postgresql:// URI); empty: none,
+    // the default file.
+    QString database() const;
+    void setDatabase(const QString& location);
+    void sync() { settings_.sync(); }
 
   private:
     QSettings settings_;
