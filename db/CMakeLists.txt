@@ -5,11 +5,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 # libsodium: SHA-256 of the audit chain (and Argon2id in services/accounts).
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# libpq (PostgreSQL's C client, Debian's libpq-dev): the server engine, pg_engine.cpp.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 
-# SQLite persistence and the session recorder (a non-real-time thread). No Qt.
+# SQLite or PostgreSQL persistence and the session recorder (a non-real-time thread). No Qt.
 add_library(exorehab_db STATIC
   connection.cpp
   statement.cpp
+  sqlite_engine.cpp
+  pg_engine.cpp
+  pg_placeholders.cpp
   migrations.cpp
   commissioning_repository.cpp
   station_check_repository.cpp
@@ -46,4 +51,4 @@ target_include_directories(exorehab_db PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(exorehab_db
   PUBLIC exorehab_config SQLite::SQLite3 Threads::Threads
-  PRIVATE ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::SODIUM nlohmann_json::nlohmann_json exorehab_warnings)
+  PRIVATE PkgConfig::LIBPQ ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::SODIUM nlohmann_json::nlohmann_json exorehab_warnings)

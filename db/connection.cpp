@@ -1,100 +1,31 @@
 #include "db/connection.h"
 
-#include <utility>
-
 #include <fmt/format.h>
-#include <sqlite3.h>
 
+#include "db/database_location.h"
 #include "db/db_error.h"
+#include "db/engine.h"
 #include "db/statement.h"
 
 namespace exo::db {
 
-Connection::Connection(const std::string& path, Mode mode) : path_(path) {
-    int flags = SQLITE_OPEN_NOMUTEX;  // one connection per thread: no need for SQLite's mutex
-    switch (mode) {
-        case Mode::ReadWriteCreate:
-            flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-            break;
-        case Mode::ReadWrite:
-            flags |= SQLITE_OPEN_READWRITE;
-            break;
-        case Mode::ReadOnly:
-            flags |= SQLITE_OPEN_READONLY;
-            break;
-    }
-    const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
-    if (rc != SQLITE_OK) {
-        const std::string reason = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-        close();
-        throw DbError(fmt::format("cannot open database '{}': {}", path, reason), rc);
-    }
-    sqlite3_extended_result_codes(db_, 1);
-    // Another process (the GUI, a second CLI) may hold the write lock for a moment.
-    sqlite3_busy_timeout(db_, 5000);
-    // Subjects own sessions, sessions own chunks, events and weights: enforce it.
-    exec("PRAGMA foreign_keys = ON");
-}
+Connection::Connection(const std::string& location, Mode mode)
+    : engine_(isServerUri(location) ? engine::openPostgres(location, mode)
+                                    : engine::openSqlite(location, mode)),
+      path_(location) {}
 
-Connection::~Connection() { close(); }
+Connection::~Connection() = default;
 
-Connection::Connection(Connection&& other) noexcept
-    : db_(std::exchange(other.db_, nullptr)), path_(std::move(other.path_)) {}
+Connection::Connection(Connection&& other) noexcept = default;
 
-Connection& Connection::operator=(Connection&& other) noexcept {
-    if (this != &other) {
-        close();
-        db_ = std::exchange(other.db_, nullptr);
-        path_ = std::move(other.path_);
-    }
-    return *this;
-}
+Connection& Connection::operator=(Connection&& other) noexcept = default;
 
-void Connection::close() noexcept {
-    if (db_) sqlite3_close_v2(db_);
-    db_ = nullptr;
-}
+void Connection::configureForWriting() { engine_->configureForWriting(); }
 
-void Connection::configureForWriting() {
-    // WAL: readers (a report, the GUI's history page) never block the recorder, and a
-    // crash leaves the last committed chunk intact.
-    const std::string mode = [&] {
-        Statement s = prepare("PRAGMA journal_mode = WAL");
-        s.step();
-        return s.getText(0);
-    }();
-    if (mode != "wal") {
-        throw DbError(
-            fmt::format("database '{}': cannot switch to WAL journal mode (got '{}'); "
-                        "is it on a file system without shared memory?",
-                        path_, mode));
-    }
-    // FULL, not NORMAL: in WAL mode NORMAL survives a crash of the process but may lose
-    // the last commits on a power cut; FULL syncs the WAL at each commit. The recorder
-    // commits about once a second, so the extra fsync costs nothing measurable, and a
-    // clinic's power cut then loses at most the chunk being written.
-    exec("PRAGMA synchronous = FULL");
-}
-
-void Connection::exec(std::string_view sql) {
-    const std::string text(sql);
-    char* error = nullptr;
-    const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &error);
-    if (rc != SQLITE_OK) {
-        const std::string reason = error ? error : sqlite3_errstr(rc);
-        sqlite3_free(error);
-        throw DbError(fmt::format("database '{}': {} failed: {}", path_,
-                                  text.substr(0, text.find_first_of("(\n")), reason),
-                      rc);
-    }
-}
+void Connection::exec(std::string_view sql) { engine_->exec(sql); }
 
 Statement Connection::prepare(std::string_view sql) {
-    sqlite3_stmt* stmt = nullptr;
-    const int rc =
-        sqlite3_prepare_v2(db_, sql.data(), static_cast<int>(sql.size()), &stmt, nullptr);
-    if (rc != SQLITE_OK) fail(fmt::format("preparing '{}'", sql), rc);
-    return Statement(*this, stmt);
+    return Statement(*this, engine_->prepare(*this, sql));
 }
 
 std::int64_t Connection::queryInt(std::string_view sql) {
@@ -103,22 +34,20 @@ std::int64_t Connection::queryInt(std::string_view sql) {
     return s.getInt(0);
 }
 
-std::int64_t Connection::lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
+std::int64_t Connection::lastInsertId() const { return engine_->lastInsertId(); }
 
-int Connection::changes() const { return sqlite3_changes(db_); }
+int Connection::changes() const { return engine_->changes(); }
 
-bool Connection::inTransaction() const { return sqlite3_get_autocommit(db_) == 0; }
+bool Connection::inTransaction() const { return engine_->inTransaction(); }
 
-bool Connection::fileHasMoved() const {
-    int moved = 0;
-    if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_HAS_MOVED, &moved) != SQLITE_OK) {
-        return false;  // a VFS that cannot tell (an in-memory database)
-    }
-    return moved != 0;
-}
+Connection::Dialect Connection::dialect() const { return engine_->dialect(); }
+
+sqlite3* Connection::handle() const { return engine::sqliteHandle(*engine_); }
+
+bool Connection::fileHasMoved() const { return engine_->fileHasMoved(); }
 
 void Connection::fail(std::string_view what, int code) const {
-    throw DbError(fmt::format("database '{}': {}: {}", path_, what, sqlite3_errmsg(db_)), code);
+    throw DbError(fmt::format("database '{}': {}: {}", path_, what, engine_->lastError()), code);
 }
 
 }  // namespace exo::db

@@ -1,55 +1,74 @@
 #pragma once
-// An open SQLite database file (RAII over sqlite3*). One connection per thread: the
-// recorder thread owns its own. Settings applied on every open (why in connection.cpp).
+// An open database: an SQLite file (the embedded default) or a PostgreSQL server reached
+// through a libpq connection URI (db/database_location.h tells them apart). The engine is
+// behind db/engine.h; the repositories see only this class and Statement. One connection
+// per thread: the recorder thread owns its own. Settings applied on every open (why in
+// sqlite_engine.cpp and pg_engine.cpp).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
 struct sqlite3;
+struct sqlite3_stmt;
 
 namespace exo::db {
 
 class Statement;
+namespace engine {
+class ConnectionEngine;
+}
 
 class Connection {
   public:
     enum class Mode { ReadWriteCreate, ReadWrite, ReadOnly };
+    // Which SQL the engine speaks, for the few spots where the two differ (the current
+    // time as text, number formatting, the schema's version): see db/sql_dialect.h.
+    enum class Dialect { Sqlite, Postgres };
 
-    // Opens (and with ReadWriteCreate creates) the file; sets foreign keys and the busy
+    // `location` is a file path or a libpq URI ("postgresql://..." / "postgres://...").
+    // A file: opens (and with ReadWriteCreate creates) it; sets foreign keys and the busy
     // timeout only: journal mode and synchronous are set by configureForWriting(), after
     // the caller has checked that the file is ours (so a foreign file is never changed).
-    Connection(const std::string& path, Mode mode);
+    // A URI: connects (credentials from libpq's ~/.pgpass or service file, never the URI);
+    // Mode does not create a database on a server, and ReadOnly makes its transactions
+    // read-only. Throws DbError saying what is wrong with a bad URI or an unreachable server.
+    Connection(const std::string& location, Mode mode);
     ~Connection();
     Connection(Connection&& other) noexcept;
     Connection& operator=(Connection&& other) noexcept;
     Connection(const Connection&) = delete;
     Connection& operator=(const Connection&) = delete;
 
-    // WAL journal, synchronous=FULL.
+    // SQLite: WAL journal, synchronous=FULL. A server: nothing (its durability is its own).
     void configureForWriting();
 
     void exec(std::string_view sql);
     Statement prepare(std::string_view sql);
-    // The single integer a query such as "PRAGMA user_version" returns.
+    // The single integer a query such as "SELECT count(*) FROM subject" returns.
     std::int64_t queryInt(std::string_view sql);
+    // The id the last INSERT generated (SQLite's rowid; PostgreSQL's lastval()).
     std::int64_t lastInsertId() const;
     int changes() const;
-    // Whether a transaction is open on this connection (SQLite is not in autocommit mode).
+    // Whether a transaction is open on this connection (SQLite is not in autocommit mode;
+    // PostgreSQL's transaction status is not idle).
     bool inTransaction() const;
 
+    Dialect dialect() const;
+    bool isServer() const { return dialect() == Dialect::Postgres; }
+    // The file path, or the URI (which never carries a password: such a URI is refused).
     const std::string& path() const { return path_; }
-    sqlite3* handle() const { return db_; }
+    // SQLite's handle; nullptr on a server.
+    sqlite3* handle() const;
     // Whether the file at path() is no longer the one this connection has open (removed,
     // renamed or replaced): SQLite's SQLITE_FCNTL_HAS_MOVED. Writes then go to an inode
-    // nobody will open again.
+    // nobody will open again. Always false on a server.
     bool fileHasMoved() const;
-    // "FILE: what failed: SQLite's message", with the current error code.
+    // "LOCATION: what failed: the engine's message", with the current error code.
     [[noreturn]] void fail(std::string_view what, int code) const;
 
   private:
-    void close() noexcept;
-
-    sqlite3* db_ = nullptr;
+    std::unique_ptr<engine::ConnectionEngine> engine_;
     std::string path_;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
-// A prepared SQLite statement (RAII over sqlite3_stmt). Parameters are 1-based,
-// columns 0-based, as in the C API.
+// A prepared statement of a Connection's engine. Parameters (`?` or `?N` in the SQL) are
+// 1-based, columns 0-based, as in SQLite's C API.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -13,11 +14,15 @@ struct sqlite3_stmt;
 namespace exo::db {
 
 class Connection;
+namespace engine {
+class StatementEngine;
+}
 
 class Statement {
   public:
-    Statement(const Connection& connection, sqlite3_stmt* stmt) noexcept
-        : connection_(&connection), stmt_(stmt) {}
+    // Takes over an SQLite statement prepared on connection's handle().
+    Statement(const Connection& connection, sqlite3_stmt* stmt);
+    Statement(const Connection& connection, std::unique_ptr<engine::StatementEngine> impl) noexcept;
     ~Statement();
     Statement(Statement&& other) noexcept;
     Statement& operator=(Statement&&) = delete;
@@ -52,10 +57,8 @@ class Statement {
     std::vector<std::uint8_t> getBlob(int column) const;
 
   private:
-    void check(int rc, const char* what) const;
-
     const Connection* connection_;
-    sqlite3_stmt* stmt_;
+    std::unique_ptr<engine::StatementEngine> impl_;
 };
 
 }  // namespace exo::db

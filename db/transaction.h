@@ -1,6 +1,7 @@
 #pragma once
 // BEGIN IMMEDIATE ... COMMIT, rolled back when left without commit() (an exception).
 // IMMEDIATE takes the write lock up front, so a busy file fails at BEGIN, not halfway.
+// PostgreSQL has no IMMEDIATE (its writers lock rows, not the database): plain BEGIN.
 // Inside another transaction it is a savepoint, so that an action and its audit row (or a
 // repository's own transaction inside an audited edit) commit or roll back together.
 #include "db/connection.h"
@@ -11,7 +12,9 @@ class Transaction {
   public:
     explicit Transaction(Connection& connection)
         : connection_(connection), nested_(connection.inTransaction()) {
-        connection_.exec(nested_ ? "SAVEPOINT nested_transaction" : "BEGIN IMMEDIATE");
+        connection_.exec(nested_                 ? "SAVEPOINT nested_transaction"
+                         : connection.isServer() ? "BEGIN"
+                                                 : "BEGIN IMMEDIATE");
     }
     ~Transaction() {
         if (!done_) {
