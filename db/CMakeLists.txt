@@ -15,6 +15,7 @@ add_library(exorehab_db STATIC
   sqlite_engine.cpp
   pg_engine.cpp
   pg_placeholders.cpp
+  pg_schema.cpp
   migrations.cpp
   commissioning_repository.cpp
   station_check_repository.cpp

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/io/app_paths.h"
+#include "db/database_location.h"
 #include "db/db_error.h"
 #include "db/migrations.h"
 #include "db/session_repository.h"
@@ -48,6 +49,8 @@ void narrowToOwner(const std::string& path) {
 }
 
 Connection openCreatingFolder(const std::string& path) {
+    // A server: no file of ours to create, narrow or check for a foreign owner.
+    if (isServerUri(path)) return Connection(path, Connection::Mode::ReadWrite);
     createPrivateFolders(std::filesystem::path(path).parent_path());
     createPrivateFile(path);
     return Connection(path, Connection::Mode::ReadWriteCreate);
@@ -67,15 +70,33 @@ int checkOwnershipAndVersion(Connection& c) {
     std::int64_t application_id = 0;
     std::int64_t version = 0;
     std::int64_t objects = 0;
-    try {
-        application_id = c.queryInt("PRAGMA application_id");
-        version = c.queryInt("PRAGMA user_version");
-        objects = c.queryInt("SELECT count(*) FROM sqlite_schema");
-    } catch (const DbError& e) {
-        throw DbError(fmt::format("'{}' is not an ExoRehab database (SQLite cannot read it: {}); "
-                                  "it was left untouched: give --db another FILE",
-                                  c.path(), e.what()),
-                      e.sqliteCode());
+    if (c.isServer()) {
+        // A server database of ours has the one-row table schema_version.
+        objects = c.queryInt(
+            "SELECT count(*) FROM pg_class k JOIN pg_namespace n ON n.oid = k.relnamespace "
+            "WHERE n.nspname = current_schema() AND k.relkind IN ('r', 'v', 'm', 'p', 'f')");
+        version = schemaVersion(c);
+        if (objects != 0 && version == 0) {
+            throw DbError(fmt::format(
+                "'{}' is not an ExoRehab database (it has tables but no schema_version); it was "
+                "left untouched: give --db another database",
+                c.path()));
+        }
+        if (version != 0) {
+            application_id = c.queryInt("SELECT application_id FROM schema_version WHERE id = 1");
+        }
+    } else {
+        try {
+            application_id = c.queryInt("PRAGMA application_id");
+            version = c.queryInt("PRAGMA user_version");
+            objects = c.queryInt("SELECT count(*) FROM sqlite_schema");
+        } catch (const DbError& e) {
+            throw DbError(
+                fmt::format("'{}' is not an ExoRehab database (SQLite cannot read it: {}); "
+                            "it was left untouched: give --db another FILE",
+                            c.path(), e.what()),
+                e.sqliteCode());
+        }
     }
     const bool empty = application_id == 0 && version == 0 && objects == 0;
     if (!empty && application_id != kApplicationId) {
@@ -96,10 +117,14 @@ int checkOwnershipAndVersion(Connection& c) {
 
 Database::Database(const std::string& path) : connection_(openCreatingFolder(path)) {
     report_.version_before = checkOwnershipAndVersion(connection_);
-    narrowToOwner(path);  // only once the file is known to be ours
+    if (!connection_.isServer()) narrowToOwner(path);  // only once the file is known to be ours
     connection_.configureForWriting();
     report_.version_after = migrate(connection_);
-    report_.sessions_interrupted = markRunningSessionsInterrupted(connection_);
+    // On a server a `running` session may be another station's, alive: its owner's pid and
+    // boot id mean nothing here. Telling a dead station's session from a live one needs the
+    // stations' locks (issue 28, item 3); until then a server's sessions are left as they are.
+    report_.sessions_interrupted =
+        connection_.isServer() ? 0 : markRunningSessionsInterrupted(connection_);
 }
 
 Connection Database::openAnotherConnection() const {

@@ -10,6 +10,8 @@
 #include "db/migration_accounts.h"
 #include "db/migration_end_feel.h"
 #include "db/migration_records.h"
+#include "db/pg_schema.h"
+#include "db/statement.h"
 #include "db/station_check_repository.h"
 #include "db/transaction.h"
 
@@ -203,8 +205,68 @@ std::span<const Migration> migrations() { return kMigrations; }
 
 int latestSchemaVersion() { return kMigrations[std::size(kMigrations) - 1].version; }
 
+int schemaVersion(Connection& connection) {
+    if (!connection.isServer()) return static_cast<int>(connection.queryInt("PRAGMA user_version"));
+    if (connection.queryInt("SELECT count(*) FROM pg_tables WHERE schemaname = current_schema() "
+                            "AND tablename = 'schema_version'") == 0) {
+        return 0;
+    }
+    return static_cast<int>(connection.queryInt("SELECT version FROM schema_version WHERE id = 1"));
+}
+
+namespace {
+
+int migrateServer(Connection& connection, int target) {
+    int version = schemaVersion(connection);
+    if (version == 0 && target > 0) {
+        if (target < kFirstPostgresSchemaVersion) {
+            throw DbError(fmt::format(
+                "database '{}': a server database is created at schema version {}, not {}",
+                connection.path(), kFirstPostgresSchemaVersion, target));
+        }
+        Transaction tx(connection);
+        try {
+            createPostgresSchema(connection);
+        } catch (const std::exception& e) {
+            throw DbError(
+                fmt::format("database '{}': creating the schema (version {}) failed, "
+                            "the database stays empty: {}",
+                            connection.path(), kFirstPostgresSchemaVersion, e.what()));
+        }
+        tx.commit();
+        version = pgSchemaVersion();
+    }
+    for (const Migration& m : kMigrations) {
+        if (m.version <= version || m.version > target) continue;
+        if (!m.apply_postgres) {
+            throw DbError(fmt::format(
+                "database '{}': migration {} ({}) has no PostgreSQL form; the database stays at "
+                "version {}",
+                connection.path(), m.version, m.description, version));
+        }
+        Transaction tx(connection);
+        try {
+            m.apply_postgres(connection);
+        } catch (const std::exception& e) {
+            throw DbError(
+                fmt::format("database '{}': migration to version {} ({}) failed, the "
+                            "database stays at version {}: {}",
+                            connection.path(), m.version, m.description, version, e.what()));
+        }
+        connection.prepare("UPDATE schema_version SET version = ? WHERE id = 1")
+            .bind(1, m.version)
+            .run();
+        tx.commit();
+        version = m.version;
+    }
+    return version;
+}
+
+}  // namespace
+
 int migrate(Connection& connection, int target) {
-    int version = static_cast<int>(connection.queryInt("PRAGMA user_version"));
+    if (connection.isServer()) return migrateServer(connection, target);
+    int version = schemaVersion(connection);
     for (const Migration& m : kMigrations) {
         if (m.version <= version || m.version > target) continue;
         Transaction tx(connection);

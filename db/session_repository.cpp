@@ -10,6 +10,7 @@
 #include "db/db_error.h"
 #include "db/end_cause_columns.h"
 #include "db/session_audit.h"
+#include "db/sql_dialect.h"
 #include "db/statement.h"
 #include "db/transaction.h"
 
@@ -132,11 +133,12 @@ void SessionRepository::finish(std::int64_t id, const SessionEnd& end) {
     if (end.status == SessionStatus::Running) {
         throw DbError(fmt::format("session {}: cannot finish with status 'running'", id));
     }
-    Statement st = c_.prepare(
+    Statement st = c_.prepare(fmt::format(
         "UPDATE session SET status = ?, end_reason = ?, timing_json = ?, metrics_json = ?, "
         "end_code = ?, end_event = ?, end_t = ?, end_joint = ?, end_value1 = ?, end_value2 = ?, "
         "exercise_delivered_s = ?, exercise_planned_s = ?, "
-        "ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status = 'running'");
+        "ended_at = {} WHERE id = ? AND status = 'running'",
+        utcNowSql(c_)));
     st.bind(1, toString(end.status)).bind(2, end.end_reason);
     st.bind(3, end.timing_json.empty() ? "{}" : end.timing_json);
     st.bind(4, end.metrics_json.empty() ? "{}" : end.metrics_json);
@@ -203,13 +205,15 @@ int markRunningSessionsInterrupted(Connection& c) {
             if (!owner_alive) orphans.push_back(st.getInt(0));
         }
     }
-    Statement mark = c.prepare(
+    Statement mark = c.prepare(fmt::format(
         "UPDATE session SET status = 'interrupted', end_code = ?, end_value1 = coalesce((SELECT "
         "max(t_last) FROM telemetry_chunk WHERE session_id = session.id), 0), end_reason = "
         "'the program ended while the session ran (crash, kill or power cut); the log holds "
-        "what was committed, up to t = ' || printf('%.3f', coalesce((SELECT max(t_last) FROM "
-        "telemetry_chunk WHERE session_id = session.id), 0)) || ' s' "
-        "WHERE id = ? AND status = 'running'");
+        "what was committed, up to t = ' || {} || ' s' "
+        "WHERE id = ? AND status = 'running'",
+        fixed3Sql(c,
+                  "coalesce((SELECT max(t_last) FROM telemetry_chunk WHERE session_id = "
+                  "session.id), 0)")));
     SessionRepository sessions(c);
     for (auto id : orphans) {
         // The end's audit row, which the dead process could not write, with the mark itself.

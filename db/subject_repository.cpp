@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "db/db_error.h"
+#include "db/sql_dialect.h"
 #include "db/statement.h"
 
 namespace exo::db {
@@ -190,11 +191,11 @@ void SubjectRepository::update(const Subject& s,
                                const std::array<JointLimits, kJoints>& device_limits) {
     validateSubject(s, device_limits);
     getByCode(s.code);
-    Statement st = c_.prepare(
+    Statement st = c_.prepare(fmt::format(
         "UPDATE subject SET sex = ?, birth_year = ?, body_mass_kg = ?, height_m = ?, "
         "dominant_side = ?, rom_shoulder_min = ?, rom_shoulder_max = ?, rom_elbow_min = ?, "
-        "rom_elbow_max = ?, notes = ?, updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') "
-        "WHERE code = ?");
+        "rom_elbow_max = ?, notes = ?, updated_at = {} WHERE code = ?",
+        utcNowSql(c_)));
     st.bind(1, std::string(1, s.sex)).bind(2, s.birth_year);
     st.bind(3, s.body_mass_kg).bind(4, s.height_m).bind(5, s.dominant_side);
     for (int j = 0; j < kJoints; ++j) {
@@ -243,9 +244,8 @@ void SubjectRepository::remove(const std::string& code) {
 
 void SubjectRepository::setArchived(const std::string& code, bool archived) {
     getByCode(code);
-    Statement st = c_.prepare(
-        "UPDATE subject SET archived = ?, updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') "
-        "WHERE code = ?");
+    Statement st = c_.prepare(fmt::format(
+        "UPDATE subject SET archived = ?, updated_at = {} WHERE code = ?", utcNowSql(c_)));
     st.bind(1, archived ? 1 : 0).bind(2, code).run();
 }
 
