@@ -7,6 +7,8 @@ packages=(
   libboost-dev
   libsqlite3-dev zlib1g-dev  # db/: the session database
   libzstd-dev  # db/: telemetry chunk layout 3 (zstd; zlib still reads layouts 1 and 2)
+  libpq-dev  # db/: the PostgreSQL engine (libpq, the C client) for a postgresql:// --db
+  postgresql  # tests: the server tests start a PostgreSQL 15 of their own (initdb, pg_ctl)
   libsodium-dev  # db/, services/accounts: SHA-256 of the audit chain, Argon2id passwords
   sqlite3  # tests/cli: the audit tampering tests edit the file with the sqlite3 shell
   libgtest-dev libbenchmark-dev

@@ -14,5 +14,8 @@ add_executable(exorehab_db_tests
   test_migration_impedance.cpp
   test_migration_reason.cpp
 )
-target_link_libraries(exorehab_db_tests PRIVATE exorehab_db GTest::gtest_main exorehab_warnings)
-gtest_discover_tests(exorehab_db_tests PROPERTIES LABELS db)
+target_link_libraries(exorehab_db_tests PRIVATE exorehab_db exorehab_pg_test_server
+  GTest::gtest_main exorehab_warnings)
+# The instances on the tests' own PostgreSQL server (engine_fixture.h) also carry `server`.
+gtest_discover_tests(exorehab_db_tests TEST_FILTER "-*/Postgres" PROPERTIES LABELS db)
+gtest_discover_tests(exorehab_db_tests TEST_FILTER "*/Postgres" PROPERTIES LABELS "db;server")

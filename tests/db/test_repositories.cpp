@@ -6,13 +6,19 @@
 #include "db/exercise_repository.h"
 #include "db/exercise_snapshot.h"
 #include "db_test_support.h"
+#include "engine_fixture.h"
 
 namespace exo::db {
 namespace {
 
 using test::deviceLimits;
+using test::OnEachEngine;
 using test::subjectS2;
-using test::TempDir;
+
+class Subjects : public OnEachEngine {};
+class Exercises : public OnEachEngine {};
+EXO_ON_EACH_ENGINE(Subjects);
+EXO_ON_EACH_ENGINE(Exercises);
 
 // The add must fail with a message containing `needle`, and store nothing.
 template <typename Add>
@@ -27,9 +33,8 @@ void expectRefused(Connection& c, const std::string& table, Add add, const std::
     EXPECT_EQ(c.queryInt("SELECT count(*) FROM " + table), before);
 }
 
-TEST(Subjects, AddListShowArchive) {
-    TempDir dir;
-    Database db(dir.file("db.sqlite"));
+TEST_P(Subjects, AddListShowArchive) {
+    Database db(location());
     SubjectRepository subjects(db.connection());
     Subject s = subjectS2();
     s.dominant_side = "right";
@@ -56,9 +61,8 @@ TEST(Subjects, AddListShowArchive) {
 }
 
 // verifies: RC-40
-TEST(Subjects, InvalidSubjectsAreRefusedWithTheReason) {
-    TempDir dir;
-    Database db(dir.file("db.sqlite"));
+TEST_P(Subjects, InvalidSubjectsAreRefusedWithTheReason) {
+    Database db(location());
     SubjectRepository subjects(db.connection());
     auto with = [&](auto change, const std::string& needle) {
         Subject s = subjectS2();
@@ -98,9 +102,8 @@ ExerciseRecord gentleExercise() {
     return r;
 }
 
-TEST(Exercises, RoundTripAndList) {
-    TempDir dir;
-    Database db(dir.file("db.sqlite"));
+TEST_P(Exercises, RoundTripAndList) {
+    Database db(location());
     ExerciseRepository exercises(db.connection());
     exercises.add(gentleExercise(), deviceLimits());
     const ExerciseRecord back = exercises.getByName("gentle");
@@ -122,9 +125,8 @@ TEST(Exercises, RoundTripAndList) {
 }
 
 // verifies: RC-24
-TEST(Exercises, InvalidExercisesAreRefusedWithTheReason) {
-    TempDir dir;
-    Database db(dir.file("db.sqlite"));
+TEST_P(Exercises, InvalidExercisesAreRefusedWithTheReason) {
+    Database db(location());
     ExerciseRepository exercises(db.connection());
     auto with = [&](auto change, const std::string& needle) {
         ExerciseRecord r = gentleExercise();
@@ -140,7 +142,7 @@ TEST(Exercises, InvalidExercisesAreRefusedWithTheReason) {
     with([](ExerciseRecord& r) { r.exercise.name = "paper"; }, "already exists");
 }
 
-TEST(Exercises, SnapshotReadsBackBitForBit) {
+TEST(ExerciseSnapshot, ReadsBackBitForBit) {
     const ExerciseRecord want = gentleExercise();
     const ExerciseRecord back = exerciseFromSnapshotYaml(exerciseSnapshotYaml(want));
     EXPECT_EQ(back.exercise.name, want.exercise.name);

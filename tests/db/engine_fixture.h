@@ -1,0 +1,51 @@
+#pragma once
+// One test source, two engines: a value-parameterised fixture whose tests run on an SQLite
+// file in a fresh folder and on a fresh database of the tests' own PostgreSQL server
+// (tests/support/postgres_server.h), skipped with the reason when the server's programs
+// are missing. The Postgres instances carry the CTest label `server` (CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "db_test_support.h"
+#include "tests/support/postgres_server.h"
+
+namespace exo::db::test {
+
+enum class Engine { Sqlite, Postgres };
+
+inline std::string engineName(const ::testing::TestParamInfo<Engine>& info) {
+    return info.param == Engine::Sqlite ? "Sqlite" : "Postgres";
+}
+
+class OnEachEngine : public ::testing::TestWithParam<Engine> {
+  protected:
+    void SetUp() override {
+        if (GetParam() == Engine::Sqlite) {
+            location_ = dir_.file("db.sqlite");
+            return;
+        }
+        std::string why_not;
+        server_ = exo::test::PostgresServer::shared(why_not);
+        if (!server_) GTEST_SKIP() << why_not;
+        location_ = server_->createDatabase();
+    }
+    // A file path or a libpq URI, where no database of ours is yet.
+    const std::string& location() const { return location_; }
+    bool onServer() const { return GetParam() == Engine::Postgres; }
+    exo::test::PostgresServer* server() const { return server_; }
+
+  private:
+    TempDir dir_;
+    exo::test::PostgresServer* server_ = nullptr;
+    std::string location_;
+};
+
+}  // namespace exo::db::test
+
+// Runs the suite SUITE (a class derived from OnEachEngine) on both engines.
+#define EXO_ON_EACH_ENGINE(SUITE)                                                              \
+    INSTANTIATE_TEST_SUITE_P(                                                                  \
+        Engines, SUITE,                                                                        \
+        ::testing::Values(::exo::db::test::Engine::Sqlite, ::exo::db::test::Engine::Postgres), \
+        ::exo::db::test::engineName)
