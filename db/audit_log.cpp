@@ -180,10 +180,11 @@ AuditVerification verify(Connection& c) {
 }
 
 std::vector<AuditRow> list(Connection& c, const AuditFilter& filter) {
+    // CAST: PostgreSQL cannot tell the type of a parameter that is only tested for NULL.
     Statement st = c.prepare(std::string(kSelect) +
-                             "WHERE (?1 IS NULL OR subject_code = ?1) AND "
-                             "(?2 IS NULL OR user_name = ?2) AND (?3 IS NULL OR t_utc >= ?3) "
-                             "ORDER BY id");
+                             "WHERE (CAST(?1 AS TEXT) IS NULL OR subject_code = ?1) AND "
+                             "(CAST(?2 AS TEXT) IS NULL OR user_name = ?2) AND "
+                             "(CAST(?3 AS TEXT) IS NULL OR t_utc >= ?3) ORDER BY id");
     st.bind(1, filter.subject_code).bind(2, filter.user_name).bind(3, filter.since);
     std::vector<AuditRow> out;
     while (st.step()) out.push_back(readRow(st));

@@ -10,11 +10,19 @@
 #include "db/transaction.h"
 #include "db/utc_time.h"
 #include "db_test_support.h"
+#include "engine_fixture.h"
 
 namespace exo::db {
 namespace {
 
-using test::TempDir;
+class AuditLog : public test::OnEachEngine {
+  protected:
+    // SQLite names a trigger alone, PostgreSQL with its table.
+    void dropTrigger(Connection& c, const std::string& trigger) {
+        c.exec(onServer() ? "DROP TRIGGER " + trigger + " ON audit" : "DROP TRIGGER " + trigger);
+    }
+};
+EXO_ON_EACH_ENGINE(AuditLog);
 
 std::int64_t appendMany(Connection& c, int n) {
     std::int64_t last = 0;
@@ -29,9 +37,8 @@ std::int64_t appendMany(Connection& c, int n) {
 }
 
 // verifies: RC-34
-TEST(AuditLog, AChainOfAppendsVerifies) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, AChainOfAppendsVerifies) {
+    Database db(location());
     EXPECT_TRUE(audit::verify(db.connection()).ok);  // empty: holds
     EXPECT_EQ(appendMany(db.connection(), 20), 20);
     const AuditVerification v = audit::verify(db.connection());
@@ -46,9 +53,8 @@ TEST(AuditLog, AChainOfAppendsVerifies) {
 }
 
 // verifies: RC-34
-TEST(AuditLog, TriggersRefuseUpdateDeleteAndAHeadThatDoesNotFollow) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, TriggersRefuseUpdateDeleteAndAHeadThatDoesNotFollow) {
+    Database db(location());
     Connection& c = db.connection();
     appendMany(c, 3);
     EXPECT_THROW(c.exec("UPDATE audit SET changes = '{}' WHERE id = 2"), DbError);
@@ -63,12 +69,11 @@ TEST(AuditLog, TriggersRefuseUpdateDeleteAndAHeadThatDoesNotFollow) {
 }
 
 // verifies: RC-34
-TEST(AuditLog, AnEditedRowIsNamed) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, AnEditedRowIsNamed) {
+    Database db(location());
     Connection& c = db.connection();
     appendMany(c, 20);
-    c.exec("DROP TRIGGER audit_append_only_update");
+    dropTrigger(c, "audit_append_only_update");
     c.exec(R"(UPDATE audit SET changes = '{"notes":{"old":"a","new":"c"}}' WHERE id = 17)");
     const AuditVerification v = audit::verify(c);
     EXPECT_FALSE(v.ok);
@@ -77,12 +82,11 @@ TEST(AuditLog, AnEditedRowIsNamed) {
 }
 
 // verifies: RC-34
-TEST(AuditLog, ARowRemovedFromTheMiddleIsNamedByTheRowAfterIt) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, ARowRemovedFromTheMiddleIsNamedByTheRowAfterIt) {
+    Database db(location());
     Connection& c = db.connection();
     appendMany(c, 20);
-    c.exec("DROP TRIGGER audit_append_only_delete");
+    dropTrigger(c, "audit_append_only_delete");
     c.exec("DELETE FROM audit WHERE id = 9");
     const AuditVerification v = audit::verify(c);
     EXPECT_FALSE(v.ok);
@@ -91,12 +95,11 @@ TEST(AuditLog, ARowRemovedFromTheMiddleIsNamedByTheRowAfterIt) {
 }
 
 // verifies: RC-34
-TEST(AuditLog, RowsRemovedFromTheEndAreCaughtByTheHead) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, RowsRemovedFromTheEndAreCaughtByTheHead) {
+    Database db(location());
     Connection& c = db.connection();
     appendMany(c, 20);
-    c.exec("DROP TRIGGER audit_append_only_delete");
+    dropTrigger(c, "audit_append_only_delete");
     c.exec("DELETE FROM audit WHERE id >= 19");
     const AuditVerification v = audit::verify(c);
     EXPECT_FALSE(v.ok);
@@ -107,9 +110,8 @@ TEST(AuditLog, RowsRemovedFromTheEndAreCaughtByTheHead) {
     EXPECT_EQ(audit::verify(c).bad_row, 21);
 }
 
-TEST(AuditLog, ARowCommitsAndRollsBackWithTheCallersTransaction) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, ARowCommitsAndRollsBackWithTheCallersTransaction) {
+    Database db(location());
     Connection& c = db.connection();
     {
         Transaction tx(c);
@@ -131,9 +133,8 @@ TEST(AuditLog, ARowCommitsAndRollsBackWithTheCallersTransaction) {
     EXPECT_TRUE(audit::verify(c).ok);
 }
 
-TEST(AuditLog, ListFiltersBySubjectUserAndTime) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, ListFiltersBySubjectUserAndTime) {
+    Database db(location());
     Connection& c = db.connection();
     AuditRecord old_row =
         auditRecord(AuditUser{}, audit_action::kSubjectCreate, audit_object::kSubject, "P-1");
@@ -154,9 +155,8 @@ TEST(AuditLog, ListFiltersBySubjectUserAndTime) {
     EXPECT_NO_THROW(checkIsoDateOrTime("2026-03-01"));
 }
 
-TEST(AuditLog, ChangesMustBeJson) {
-    TempDir dir;
-    Database db(dir.file("a.sqlite"));
+TEST_P(AuditLog, ChangesMustBeJson) {
+    Database db(location());
     AuditRecord r = auditRecord(AuditUser{}, audit_action::kLogin, audit_object::kAccount, "x");
     r.changes = "not json";
     EXPECT_THROW(audit::append(db.connection(), r), DbError);

@@ -8,15 +8,14 @@
 #include "db/impedance_repository.h"
 #include "db/session_repository.h"
 #include "db_test_support.h"
+#include "engine_fixture.h"
 
 namespace exo::db {
 namespace {
 
-using test::TempDir;
-
 struct ImpedanceDb {
-    TempDir dir;
-    Database db{dir.file("db.sqlite")};
+    explicit ImpedanceDb(const std::string& location) : db(location) {}
+    Database db;
     std::int64_t subject =
         SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
 
@@ -36,6 +35,11 @@ struct ImpedanceDb {
     }
 };
 
+class ImpedanceRepositories : public test::OnEachEngine {};
+class SessionKinds : public test::OnEachEngine {};
+EXO_ON_EACH_ENGINE(ImpedanceRepositories);
+EXO_ON_EACH_ENGINE(SessionKinds);
+
 StoredJointImpedance fittedJoint(double k) {
     StoredJointImpedance j;
     j.fitted = true;
@@ -50,8 +54,8 @@ StoredJointImpedance fittedJoint(double k) {
     return j;
 }
 
-TEST(ImpedanceRepository, AFitReadsBackFigureForFigure) {
-    ImpedanceDb t;
+TEST_P(ImpedanceRepositories, AFitReadsBackFigureForFigure) {
+    ImpedanceDb t(location());
     const std::int64_t id = t.session(SessionKind::Assessment, "2026-12-01T09:00:00.000Z");
     StoredImpedance imp;
     imp.session_id = id;
@@ -98,8 +102,8 @@ TEST(ImpedanceRepository, AFitReadsBackFigureForFigure) {
     EXPECT_FALSE(repo.find(id + 1).has_value());
 }
 
-TEST(ImpedanceRepository, AFitOfTheSameSessionReplacesTheEarlierOne) {
-    ImpedanceDb t;
+TEST_P(ImpedanceRepositories, AFitOfTheSameSessionReplacesTheEarlierOne) {
+    ImpedanceDb t(location());
     const std::int64_t id = t.session(SessionKind::Exercise, "2026-12-01T09:00:00.000Z");
     StoredImpedance imp;
     imp.session_id = id;
@@ -114,8 +118,8 @@ TEST(ImpedanceRepository, AFitOfTheSameSessionReplacesTheEarlierOne) {
     EXPECT_EQ(repo.find(id)->estimator_version, 2);
 }
 
-TEST(ImpedanceRepository, ASubjectsFitsListInTheOrderOfTheirSessions) {
-    ImpedanceDb t;
+TEST_P(ImpedanceRepositories, ASubjectsFitsListInTheOrderOfTheirSessions) {
+    ImpedanceDb t(location());
     // Started out of id order: the list follows the sessions' start.
     const std::int64_t later = t.session(SessionKind::Exercise, "2026-12-08T10:00:00.000Z");
     const std::int64_t first = t.session(SessionKind::Assessment, "2026-12-01T09:00:00.000Z");
@@ -143,8 +147,8 @@ TEST(ImpedanceRepository, ASubjectsFitsListInTheOrderOfTheirSessions) {
     EXPECT_TRUE(repo.listForSubject(other).empty());
 }
 
-TEST(ImpedanceRepository, RefusesAnUnknownSessionANonFiniteFigureAndAMissingReason) {
-    ImpedanceDb t;
+TEST_P(ImpedanceRepositories, RefusesAnUnknownSessionANonFiniteFigureAndAMissingReason) {
+    ImpedanceDb t(location());
     const std::int64_t id = t.session(SessionKind::Exercise, "2026-12-01T09:00:00.000Z");
     ImpedanceRepository repo(t.db.connection());
     StoredImpedance imp;
@@ -196,8 +200,8 @@ TEST(ImpedanceRepository, RefusesAnUnknownSessionANonFiniteFigureAndAMissingReas
     EXPECT_FALSE(repo.find(id).has_value());  // nothing was written
 }
 
-TEST(SessionKind, IsStoredAndReadBackWithTheSession) {
-    ImpedanceDb t;
+TEST_P(SessionKinds, IsStoredAndReadBackWithTheSession) {
+    ImpedanceDb t(location());
     const std::int64_t a = t.session(SessionKind::Assessment, "2026-12-01T09:00:00.000Z");
     const std::int64_t e = t.session(SessionKind::Exercise, "2026-12-01T10:00:00.000Z");
     SessionRepository sessions(t.db.connection());
