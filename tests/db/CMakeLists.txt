@@ -13,9 +13,13 @@ add_executable(exorehab_db_tests
   test_impedance_repository.cpp
   test_migration_impedance.cpp
   test_migration_reason.cpp
+  test_engines.cpp
 )
 target_link_libraries(exorehab_db_tests PRIVATE exorehab_db exorehab_pg_test_server
   GTest::gtest_main exorehab_warnings)
-# The instances on the tests' own PostgreSQL server (engine_fixture.h) also carry `server`.
+# Every test here is `db`; the instances on the tests' own PostgreSQL server
+# (engine_fixture.h) are `server` too. (A list given through gtest_discover_tests'
+# PROPERTIES loses its ';' in CMake 3.25, hence the directory's label.)
+set_property(DIRECTORY PROPERTY LABELS db)
 gtest_discover_tests(exorehab_db_tests TEST_FILTER "-*/Postgres" PROPERTIES LABELS db)
-gtest_discover_tests(exorehab_db_tests TEST_FILTER "*/Postgres" PROPERTIES LABELS "db;server")
+gtest_discover_tests(exorehab_db_tests TEST_FILTER "*/Postgres" PROPERTIES LABELS server)

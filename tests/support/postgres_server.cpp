@@ -21,13 +21,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Where initdb and pg_ctl are: EXOREHAB_PG_BINDIR, Debian's folder of version 15, or PATH.
+// Where initdb and pg_ctl are: EXOREHAB_PG_BINDIR when set (only there), else Debian's
+// folder of version 15, else PATH.
 std::string findBinDir() {
     std::vector<std::string> candidates;
-    if (const char* env = std::getenv("EXOREHAB_PG_BINDIR")) candidates.emplace_back(env);
-    candidates.emplace_back("/usr/lib/postgresql/15/bin");
-    if (const char* path = std::getenv("PATH")) {
-        std::stringstream in(path);
+    if (const char* env = std::getenv("EXOREHAB_PG_BINDIR")) {
+        candidates.emplace_back(env);  // set: that folder only
+    } else {
+        candidates.emplace_back("/usr/lib/postgresql/15/bin");
+        std::stringstream in(std::getenv("PATH") ? std::getenv("PATH") : "");
         for (std::string dir; std::getline(in, dir, ':');) candidates.push_back(dir);
     }
     for (const auto& dir : candidates) {
@@ -83,8 +85,8 @@ PostgresServer* PostgresServer::shared(std::string& why_not) {
     const std::string bin = findBinDir();
     if (bin.empty()) {
         missing =
-            "no PostgreSQL server programs (initdb, pg_ctl) in EXOREHAB_PG_BINDIR, "
-            "/usr/lib/postgresql/15/bin or PATH: install Debian's postgresql package "
+            "no PostgreSQL server programs (initdb, pg_ctl) in EXOREHAB_PG_BINDIR (when set), "
+            "else /usr/lib/postgresql/15/bin or PATH: install Debian's postgresql package "
             "(scripts/install-deps.sh) to run the server tests";
         why_not = missing;
         return nullptr;
