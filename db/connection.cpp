@@ -42,6 +42,11 @@ bool Connection::inTransaction() const { return engine_->inTransaction(); }
 
 Connection::Dialect Connection::dialect() const { return engine_->dialect(); }
 
+std::optional<std::string> Connection::clientOption(std::string_view keyword) const {
+    if (keyword == "password") return std::nullopt;
+    return engine_->clientOption(keyword);
+}
+
 sqlite3* Connection::handle() const { return engine::sqliteHandle(*engine_); }
 
 bool Connection::fileHasMoved() const { return engine_->fileHasMoved(); }

@@ -6,6 +6,7 @@
 // sqlite_engine.cpp and pg_engine.cpp).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -58,6 +59,10 @@ class Connection {
     bool isServer() const { return dialect() == Dialect::Postgres; }
     // The file path, or the URI (which never carries a password: such a URI is refused).
     const std::string& path() const { return path_; }
+    // A libpq connection option as in effect on this connection ("keepalives_idle",
+    // "tcp_user_timeout", "sslmode"...): the URI's, else ours, else libpq's default; none
+    // on SQLite. Never "password".
+    std::optional<std::string> clientOption(std::string_view keyword) const;
     // SQLite's handle; nullptr on a server.
     sqlite3* handle() const;
     // Whether the file at path() is no longer the one this connection has open (removed,

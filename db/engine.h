@@ -46,6 +46,8 @@ class ConnectionEngine {
     virtual bool fileHasMoved() const = 0;
     // The engine's own words for the last failure on this connection.
     virtual std::string lastError() const = 0;
+    // A libpq connection option in effect ("keepalives_idle", ...); none on SQLite.
+    virtual std::optional<std::string> clientOption(std::string_view) const { return {}; }
 };
 
 std::unique_ptr<ConnectionEngine> openSqlite(const std::string& path, Connection::Mode mode);

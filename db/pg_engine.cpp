@@ -170,6 +170,14 @@ class PgConnection final : public ConnectionEngine {
     }
     bool fileHasMoved() const override { return false; }
     std::string lastError() const override { return trimmed(PQerrorMessage(conn_)); }
+    std::optional<std::string> clientOption(std::string_view keyword) const override {
+        std::unique_ptr<PQconninfoOption, decltype(&PQconninfoFree)> options(PQconninfo(conn_),
+                                                                             &PQconninfoFree);
+        for (const PQconninfoOption* o = options.get(); o && o->keyword; ++o) {
+            if (keyword == o->keyword && o->val) return std::string(o->val);
+        }
+        return std::nullopt;
+    }
 
     PGconn* conn() const { return conn_; }
     const std::string& uri() const { return uri_; }

@@ -28,8 +28,10 @@ Login& login() {
 
 void addDbOption(CLI::App& cmd, std::string& path, const char* user_option) {
     cmd.add_option("--db", path,
-                   "FILE: the ExoRehab database (default: $XDG_DATA_HOME or "
-                   "~/.local/share, /exorehab/exorehab.sqlite; created on first use)");
+                   "FILE or URI: the ExoRehab database, a file (default: $XDG_DATA_HOME or "
+                   "~/.local/share, /exorehab/exorehab.sqlite; created on first use) or a "
+                   "PostgreSQL server's postgresql://[user@]host[:port]/database (its password "
+                   "from ~/.pgpass or PGSERVICEFILE, never in the URI)");
     cmd.add_option(user_option, login().user,
                    "NAME: who acts (needed once the database has an account)");
     cmd.add_option("--password-fd", login().password_fd,

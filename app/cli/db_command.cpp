@@ -26,6 +26,11 @@ void runDbInit(const std::string& path) {
                                  ? "up to date"
                                  : fmt::format("migrated from version {}", report.version_before);
     fmt::print("{}: schema version {} ({})\n", database.path(), report.version_after, what);
+    if (database.connection().isServer()) {
+        // The server keeps its own pages; SQLite's integrity_check has no counterpart there.
+        fmt::print("integrity check: the server's own (a server database)\n");
+        return;
+    }
     db::Statement check = database.connection().prepare("PRAGMA integrity_check");
     std::string problems;
     while (check.step()) {

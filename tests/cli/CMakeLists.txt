@@ -22,6 +22,15 @@ foreach(case IN LISTS db_cli_cases)
   set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db")
 endforeach()
 
+# The database commands on a PostgreSQL server of the test's own (issue 28); exit 77: no
+# server programs, skipped.
+foreach(case IN ITEMS db_server_subjects_sessions db_server_bad_uris)
+  add_test(NAME cli.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/db_server_cli_test.sh ${case}
+            $<TARGET_FILE:exorehab-cli> ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;db;server" SKIP_RETURN_CODE 77)
+endforeach()
+
 # `run` and `timing-baseline` (the session runtime).
 foreach(case IN ITEMS run_completes run_estop run_nan run_bad_injection timing_baseline
     run_rom_options run_ramp_in run_stall run_stall_refusals run_approach

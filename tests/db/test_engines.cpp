@@ -189,6 +189,16 @@ TEST_P(Engines, TransactionsSavepointsAndTheLastInsertId) {
             throw std::runtime_error("the inner edit failed");
         } catch (const std::runtime_error&) {
         }
+        // A statement the engine refuses inside the savepoint: rolling back to it lets the
+        // outer transaction go on (PostgreSQL would otherwise refuse all until ROLLBACK).
+        try {
+            Transaction inner(c);
+            subjects.add(subjectS2("S2-0004"), deviceLimits());
+            c.exec("INSERT INTO subject (code) VALUES ('no sex, no birth year')");
+            inner.commit();
+        } catch (const DbError&) {
+        }
+        EXPECT_EQ(c.queryInt("SELECT count(*) FROM subject"), 1);
         tx.commit();
     }
     EXPECT_FALSE(c.inTransaction());
@@ -406,7 +416,7 @@ TEST_P(Engines, CommissioningAndStationChecksKeepTheirFigures) {
 
 // The server's schema against SQLite's, table by table: the same columns, NOT NULL where
 // SQLite has it, the same named indexes and triggers (the server has two more, for TRUNCATE).
-class ServerSchema : public OnEachEngine {};
+class ServerSchema : public OnEachEngine {};  // and the server connection's own settings
 INSTANTIATE_TEST_SUITE_P(Engines, ServerSchema, ::testing::Values(Engine::Postgres),
                          test::engineName);
 
@@ -482,6 +492,25 @@ TEST_P(ServerSchema, AReadOnlyConnectionCannotWrite) {
     EXPECT_EQ(c.queryInt("SELECT count(*) FROM subject"), 0);
     const std::string m = messageOf([&] { c.exec("DELETE FROM subject"); });
     EXPECT_NE(m.find("read-only"), std::string::npos) << m;
+}
+
+TEST_P(ServerSchema, KeepalivesAndTheUserTimeoutAreSetUnlessTheUriSetsThem) {
+    Connection ours(location(), Connection::Mode::ReadWrite);
+    EXPECT_EQ(ours.clientOption("keepalives"), std::optional<std::string>("1"));
+    EXPECT_EQ(ours.clientOption("keepalives_idle"), std::optional<std::string>("10"));
+    EXPECT_EQ(ours.clientOption("keepalives_interval"), std::optional<std::string>("5"));
+    EXPECT_EQ(ours.clientOption("keepalives_count"), std::optional<std::string>("3"));
+    EXPECT_EQ(ours.clientOption("tcp_user_timeout"), std::optional<std::string>("30000"));
+    EXPECT_EQ(ours.clientOption("password"), std::nullopt);
+    Connection theirs(location() + "&keepalives_idle=60&tcp_user_timeout=5000",
+                      Connection::Mode::ReadWrite);
+    EXPECT_EQ(theirs.clientOption("keepalives_idle"), std::optional<std::string>("60"));
+    EXPECT_EQ(theirs.clientOption("tcp_user_timeout"), std::optional<std::string>("5000"));
+    EXPECT_EQ(theirs.clientOption("keepalives_count"), std::optional<std::string>("3"));
+    test::TempDir dir;
+    EXPECT_EQ(Connection(dir.file("x.sqlite"), Connection::Mode::ReadWriteCreate)
+                  .clientOption("keepalives"),
+              std::nullopt);
 }
 
 }  // namespace

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# db_server_cli_test.sh CASE CLI WORKDIR: exorehab-cli on a PostgreSQL server of the test's
+# own (initdb and pg_ctl in WORKDIR's socket folder, as `nobody` when run as root), reached
+# by a postgresql:// URI on --db. Exit 77 (skipped, said why) without the server programs.
+set -uo pipefail
+case_name=$1
+cli=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+
+bindir=${EXOREHAB_PG_BINDIR:-/usr/lib/postgresql/15/bin}
+if [[ ! -x $bindir/initdb || ! -x $bindir/pg_ctl ]]; then
+    echo "SKIP: no PostgreSQL server programs in $bindir (Debian's postgresql package)"
+    exit 77
+fi
+as=()
+sock=$(mktemp -d /tmp/exorehab-pgcli-XXXXXX) || exit 1
+if [[ $(id -u) == 0 ]]; then
+    as=(/usr/sbin/runuser -u nobody --)
+    chown nobody: "$sock" || exit 1
+fi
+stop() {
+    "${as[@]}" "$bindir/pg_ctl" stop -w -m immediate -D "$sock/data" >/dev/null 2>&1
+    rm -rf "$sock"
+}
+trap stop EXIT
+"${as[@]}" env LC_ALL=C "$bindir/initdb" -D "$sock/data" -U exorehab -A trust -E UTF8 \
+    --locale=C --no-sync --no-instructions >initdb.log 2>&1 || { cat initdb.log; exit 1; }
+"${as[@]}" "$bindir/pg_ctl" start -w -D "$sock/data" -l "$sock/server.log" \
+    -o "-k $sock -c listen_addresses='' -c fsync=off" >pg_ctl.log 2>&1 ||
+    { cat pg_ctl.log "$sock/server.log"; exit 1; }
+"$bindir/psql" -qX "postgresql:///postgres?host=$sock&user=exorehab" \
+    -c "CREATE DATABASE clinic" >/dev/null || exit 1
+db="postgresql:///clinic?host=$sock&user=exorehab"
+
+fail() { echo "FAIL: $*"; exit 1; }
+run() { "$cli" "$@" --db "$db" >out.txt 2>err.txt || fail "'$*' failed: $(cat err.txt)"; }
+expect_error() {
+    local needle=$1
+    shift
+    if "$cli" "$@" >out.txt 2>err.txt; then fail "'$*' exited 0"; fi
+    grep -qF -- "$needle" err.txt || fail "'$*' did not say '$needle'; stderr: $(cat err.txt)"
+}
+
+case $case_name in
+db_server_subjects_sessions)
+    run db init
+    grep -q "schema version 13 (created)" out.txt || fail "db init: $(cat out.txt)"
+    run db init
+    grep -q "schema version 13 (up to date)" out.txt || fail "db init again: $(cat out.txt)"
+    run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
+    expect_error "already exists" subject add --db "$db" --code S2 --sex F --birth-year 1990 \
+        --mass 60 --height 1.6
+    run subject list
+    grep -q "^S2 " out.txt || fail "subject list: $(cat out.txt)"
+    run session run --subject S2 --exercise paper --duration 2
+    run session list --json
+    grep -q '"status": "completed"' out.txt || fail "not completed: $(cat out.txt)"
+    run session show --id 1 --json
+    samples=$(grep -o '"samples": *[0-9]*' out.txt | head -1 | sed 's/.*: *//')
+    [ "${samples:-0}" -gt 2000 ] || fail "session show: ${samples:-no} samples"
+    run session export --id 1 --csv session.csv
+    # The whole log came back from the server: a CSV row per sample, after two header lines.
+    [ "$(($(wc -l <session.csv) - 2))" -eq "$samples" ] || fail "CSV rows != $samples samples"
+    run audit verify
+    grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
+    ;;
+db_server_bad_uris)
+    expect_error "malformed" db init --db "postgresql://clinic-db/exorehab?nosuch=1"
+    expect_error "expected postgresql://" db init --db "postgresql://clinic-db/exorehab?nosuch=1"
+    expect_error ".pgpass" db init --db "postgresql://station:pw-in-uri@clinic-db/exorehab"
+    grep -q "pw-in-uri" err.txt && fail "the password was repeated: $(cat err.txt)"
+    expect_error "cannot connect to the database server" db init \
+        --db "postgresql:///clinic?host=$sock/nothing-here&user=exorehab"
+    expect_error "check that the server runs" db init \
+        --db "postgresql:///clinic?host=$sock/nothing-here&user=exorehab"
+    ;;
+*)
+    fail "unknown case $case_name"
+    ;;
+esac
+echo "ok: $case_name"
