@@ -1,7 +1,8 @@
 #pragma once
 // Every failure of the persistence layer: a message saying what went wrong and on
 // which file, plus SQLite's primary result code (SQLITE_FULL, SQLITE_IOERR, ...) when
-// SQLite reported it, so callers can tell a full disk from a bad argument.
+// SQLite reported it, so callers can tell a full disk from a bad argument. On a server
+// (db/pg_engine.cpp) it is the code nearest to the SQLSTATE, which the message names.
 #include <stdexcept>
 #include <string>
 

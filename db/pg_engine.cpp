@@ -48,6 +48,24 @@ std::string errorOf(PGconn* conn, const PGresult* result) {
     return text;
 }
 
+// The SQLite primary result code nearest to a server's SQLSTATE, so that the callers that
+// tell a full disk or a busy database from a bad argument (DbError::sqliteCode) keep doing so.
+int sqliteCodeOf(PGconn* conn, const PGresult* result) {
+    constexpr int kError = 1, kBusy = 5, kNoMem = 7, kReadOnly = 8, kIoErr = 10, kFull = 13,
+                  kConstraint = 19;
+    if (PQstatus(conn) == CONNECTION_BAD) return kIoErr;
+    const char* state = result ? PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
+    if (!state) return kError;
+    const std::string_view s(state);
+    if (s == "53100") return kFull;                                  // disk_full
+    if (s == "53200") return kNoMem;                                 // out_of_memory
+    if (s.starts_with("23") || s == "P0001") return kConstraint;     // our triggers' RAISE
+    if (s == "55P03" || s == "40P01" || s == "40001") return kBusy;  // locks, deadlock
+    if (s == "25006") return kReadOnly;                              // read_only_sql_transaction
+    if (s.starts_with("08") || s.starts_with("58")) return kIoErr;   // connection, system
+    return kError;
+}
+
 std::string firstWords(std::string_view sql) {
     const auto end = sql.find_first_of("(\n");
     return std::string(sql.substr(0, end));
@@ -142,7 +160,8 @@ class PgConnection final : public ConnectionEngine {
         const auto status = PQresultStatus(r.get());
         if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
             throw DbError(fmt::format("database '{}': {} failed: {}", uri_, firstWords(sql),
-                                      errorOf(conn_, r.get())));
+                                      errorOf(conn_, r.get())),
+                          sqliteCodeOf(conn_, r.get()));
         }
         changes_ = std::atoi(PQcmdTuples(r.get()));
     }
@@ -222,7 +241,8 @@ bool PgStatement::step() {
         const auto status = PQresultStatus(r.get());
         if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
             throw DbError(fmt::format("database '{}': running '{}': {}", conn_->uri(), sql_,
-                                      errorOf(conn_->conn(), r.get())));
+                                      errorOf(conn_->conn(), r.get())),
+                          sqliteCodeOf(conn_->conn(), r.get()));
         }
         conn_->setChanges(std::atoi(PQcmdTuples(r.get())));
         result_ = std::move(r);

@@ -60,6 +60,26 @@ soup:
       server is issue 28's PostgreSQL). A process that rewrites the whole file can forge
       the audit chain: the chain detects edits, it does not prevent them.
 
+  - name: libpq (PostgreSQL's C client library)
+    kind: library
+    packages: [libpq5, libpq-dev]
+    purpose: >-
+      The server engine of db/ (db/pg_engine.cpp): the same repositories on a PostgreSQL
+      server when --db is a postgresql:// URI (issue 28). SQLite stays the default.
+    trusted: >-
+      Maintained by the PostgreSQL Global Development Group with the server, the reference
+      client every PostgreSQL driver builds on or mirrors; packaged by Debian's PostgreSQL
+      team.
+    relied_on: >-
+      PQconnectdbParams with our keepalive and tcp_user_timeout defaults under the URI's own;
+      PQconninfoParse to refuse a malformed URI or one with a password (credentials from
+      ~/.pgpass or PGSERVICEFILE); PQexecParams with typed parameters (bytea in binary);
+      PQtransactionStatus; SQLSTATE in PQresultErrorField.
+    anomalies: >-
+      A statement's SQL errors surface when it first runs, not when it is prepared. A dead
+      server is seen within about 30 s (tcp_user_timeout), not at once. Not on the real-time
+      thread.
+
   - name: spdlog
     kind: library
     packages: [libspdlog1.10, libspdlog-dev]

@@ -2,6 +2,7 @@
 // refusals (no server needed), then the repositories and the engine's own behaviour on
 // SQLite and on the tests' PostgreSQL server (engine_fixture.h), one test source for both.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <limits>
@@ -218,6 +219,22 @@ TEST_P(Engines, TransactionsSavepointsAndTheLastInsertId) {
     }
     EXPECT_EQ(c.queryInt("SELECT count(*) FROM subject"), 1);
     EXPECT_FALSE(c.fileHasMoved());
+}
+
+TEST_P(Engines, AFailureCarriesTheNearestSqliteCode) {
+    Database db(location());
+    Connection& c = db.connection();
+    auto codeOf = [&](const std::string& sql) {
+        try {
+            c.exec(sql);
+        } catch (const DbError& e) {
+            return e.sqliteCode();
+        }
+        return 0;
+    };
+    EXPECT_EQ(codeOf("INSERT INTO subject (code) VALUES ('x')"), SQLITE_CONSTRAINT);
+    EXPECT_EQ(codeOf("DELETE FROM audit_head"), SQLITE_CONSTRAINT);  // a trigger's refusal
+    EXPECT_EQ(codeOf("SELECT * FROM no_such_table"), SQLITE_ERROR);
 }
 
 SessionStart startOf(std::int64_t subject) {
@@ -492,6 +509,11 @@ TEST_P(ServerSchema, AReadOnlyConnectionCannotWrite) {
     EXPECT_EQ(c.queryInt("SELECT count(*) FROM subject"), 0);
     const std::string m = messageOf([&] { c.exec("DELETE FROM subject"); });
     EXPECT_NE(m.find("read-only"), std::string::npos) << m;
+    try {
+        c.exec("DELETE FROM subject");
+    } catch (const DbError& e) {
+        EXPECT_EQ(e.sqliteCode(), SQLITE_READONLY);
+    }
 }
 
 TEST_P(ServerSchema, KeepalivesAndTheUserTimeoutAreSetUnlessTheUriSetsThem) {
