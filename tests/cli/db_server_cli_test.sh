@@ -65,6 +65,43 @@ db_server_subjects_sessions)
     run audit verify
     grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
     ;;
+db_server_assess_rescue_compact)
+    run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
+    # The assessment: its segments and the impedance fitted from its log, stored on the server.
+    run session assess --subject S2
+    grep -q ": completed:" out.txt || fail "assess did not complete: $(cat out.txt)"
+    grep -q "stored with the session" out.txt || fail "assess stored nothing: $(cat out.txt)"
+    assessed=$(grep "  shoulder:" out.txt)
+    [ -n "$assessed" ] || fail "no shoulder fit: $(cat out.txt)"
+    run session estimate --id 1
+    [ "$(grep "  shoulder:" out.txt)" = "$assessed" ] ||
+        fail "the fit read back differs: $(grep "  shoulder:" out.txt) vs $assessed"
+    # A rescue file (a station's database removed mid-session) imported into the server.
+    lite=station.sqlite
+    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
+    "$cli" subject add --db $lite --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88 \
+        >/dev/null 2>&1 || fail "subject add on the file"
+    "$cli" session run --db $lite --subject S2 --exercise paper --realtime --duration 20 \
+        --config lenient.yaml >run.txt 2>run.err &
+    pid=$!
+    sleep 3
+    rm -f $lite $lite-wal $lite-shm
+    wait $pid && fail "session run exited 0 after its file was removed"
+    rescue=$(ls $lite.rescue-*.sqlite) || fail "no rescue file: $(ls)"
+    run db import-rescue "$rescue"
+    grep -q "as session 2: ended_early" out.txt || fail "import: $(cat out.txt)"
+    grep -q "learned weights stored as version" out.txt || fail "weights: $(cat out.txt)"
+    run session show --id 2 --json
+    samples=$(grep -o '"samples": *[0-9]*' out.txt | head -1 | sed 's/.*: *//')
+    [ "${samples:-0}" -gt 1000 ] || fail "imported session has ${samples:-no} samples"
+    run session export --id 2 --csv before.csv
+    run db compact --batch 7
+    grep -q "0 chunks of older layouts to rewrite in layout 3" out.txt || fail "compact: $(cat out.txt)"
+    run session export --id 2 --csv after.csv
+    cmp -s before.csv after.csv || fail "the export changed"
+    run audit verify
+    grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
+    ;;
 db_server_bad_uris)
     expect_error "malformed" db init --db "postgresql://clinic-db/exorehab?nosuch=1"
     expect_error "expected postgresql://" db init --db "postgresql://clinic-db/exorehab?nosuch=1"
