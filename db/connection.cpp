@@ -43,7 +43,7 @@ bool Connection::inTransaction() const { return engine_->inTransaction(); }
 Connection::Dialect Connection::dialect() const { return engine_->dialect(); }
 
 std::optional<std::string> Connection::clientOption(std::string_view keyword) const {
-    if (keyword == "password") return std::nullopt;
+    if (keyword == "password" || keyword == "sslpassword") return std::nullopt;
     return engine_->clientOption(keyword);
 }
 

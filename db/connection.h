@@ -61,7 +61,7 @@ class Connection {
     const std::string& path() const { return path_; }
     // A libpq connection option as in effect on this connection ("keepalives_idle",
     // "tcp_user_timeout", "sslmode"...): the URI's, else ours, else libpq's default; none
-    // on SQLite. Never "password".
+    // on SQLite. Never "password" or "sslpassword".
     std::optional<std::string> clientOption(std::string_view keyword) const;
     // SQLite's handle; nullptr on a server.
     sqlite3* handle() const;

@@ -319,7 +319,10 @@ void checkServerUri(const std::string& uri) {
     }
     bool has_password = false;
     for (const PQconninfoOption* o = options; o->keyword; ++o) {
-        if (std::strcmp(o->keyword, "password") == 0 && o->val && *o->val) has_password = true;
+        // sslpassword: the client key's; a secret as much as the password.
+        const bool secret =
+            std::strcmp(o->keyword, "password") == 0 || std::strcmp(o->keyword, "sslpassword") == 0;
+        if (secret && o->val && *o->val) has_password = true;
     }
     PQconninfoFree(options);
     if (has_password) {

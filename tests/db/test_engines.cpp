@@ -84,6 +84,7 @@ TEST(ServerUri, AMalformedOneSaysWhatIsExpected) {
 TEST(ServerUri, APasswordIsRefusedAndNeverRepeated) {
     for (const std::string uri : {"postgresql://station:s3cr3t-pw@clinic-db/exorehab",
                                   "postgresql://clinic-db/exorehab?password=s3cr3t-pw",
+                                  "postgresql://clinic-db/exorehab?sslpassword=s3cr3t-pw",
                                   "postgresql://station:s3cr3t-pw@clinic-db/exorehab?nosuch=1"}) {
         const std::string m = messageOf([&] { Connection c(uri, Connection::Mode::ReadWrite); });
         EXPECT_EQ(m.find("s3cr3t-pw"), std::string::npos) << m;
