@@ -102,6 +102,50 @@ db_server_assess_rescue_compact)
     run audit verify
     grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
     ;;
+db_server_dump_restore)
+    # The server backed up as the README says (pg_dump) and restored into a new server
+    # (pg_restore): its chain verifies there, against the head seen before the dump, and its
+    # sessions export the same CSVs.
+    run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
+    run session run --subject S2 --exercise paper --duration 2
+    run session run --subject S2 --exercise paper --duration 2 --reuse-weights
+    run session export --id 1 --csv before-1.csv
+    run session export --id 2 --csv before-2.csv
+    run audit verify
+    grep "^audit head: row " out.txt >witness.txt || fail "no head: $(cat out.txt)"
+    "$bindir/pg_dump" -Fc -f clinic.dump "$db" 2>dump.err || fail "pg_dump: $(cat dump.err)"
+    sock2=$(mktemp -d /tmp/exorehab-pgcli-XXXXXX) || exit 1
+    [[ $(id -u) == 0 ]] && chown nobody: "$sock2"
+    stop_both() {
+        "${as[@]}" "$bindir/pg_ctl" stop -w -m immediate -D "$sock2/data" >/dev/null 2>&1
+        rm -rf "$sock2"
+        stop
+    }
+    trap stop_both EXIT
+    "${as[@]}" env LC_ALL=C "$bindir/initdb" -D "$sock2/data" -U exorehab -A trust -E UTF8 \
+        --locale=C --no-sync --no-instructions >initdb2.log 2>&1 || fail "$(cat initdb2.log)"
+    "${as[@]}" "$bindir/pg_ctl" start -w -D "$sock2/data" -l "$sock2/server.log" \
+        -o "-k $sock2 -c listen_addresses='' -c fsync=off" >pg_ctl2.log 2>&1 ||
+        fail "$(cat pg_ctl2.log "$sock2/server.log")"
+    "$bindir/psql" -qX "postgresql:///postgres?host=$sock2&user=exorehab" \
+        -c "CREATE DATABASE clinic" >/dev/null || fail "CREATE DATABASE on the new server"
+    restored="postgresql:///clinic?host=$sock2&user=exorehab"
+    "$bindir/pg_restore" --exit-on-error -d "$restored" clinic.dump 2>restore.err ||
+        fail "pg_restore: $(cat restore.err)"
+    db=$restored
+    run audit verify --against witness.txt
+    grep -q "1 heads witnessed in witness.txt: each is in the chain" out.txt ||
+        fail "the restored chain: $(cat out.txt)"
+    run db init
+    grep -q "schema version 13 (up to date)" out.txt || fail "db init: $(cat out.txt)"
+    run session export --id 1 --csv after-1.csv
+    run session export --id 2 --csv after-2.csv
+    cmp -s before-1.csv after-1.csv || fail "session 1 exports differently after the restore"
+    cmp -s before-2.csv after-2.csv || fail "session 2 exports differently after the restore"
+    # The restored server goes on: a new session there, and the chain still holds.
+    run session run --subject S2 --exercise paper --duration 1 --reuse-weights
+    run audit verify --against witness.txt
+    ;;
 db_server_bad_uris)
     expect_error "malformed" db init --db "postgresql://clinic-db/exorehab?nosuch=1"
     expect_error "expected postgresql://" db init --db "postgresql://clinic-db/exorehab?nosuch=1"
