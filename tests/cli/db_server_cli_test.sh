@@ -113,6 +113,8 @@ db_server_dump_restore)
     run session export --id 2 --csv before-2.csv
     run audit verify
     grep "^audit head: row " out.txt >witness.txt || fail "no head: $(cat out.txt)"
+    expect_error "backed up with its own tools (pg_dump" db backup --db "$db" --to copy.sqlite
+    [ -e copy.sqlite ] && fail "db backup on a server left a file"
     "$bindir/pg_dump" -Fc -f clinic.dump "$db" 2>dump.err || fail "pg_dump: $(cat dump.err)"
     sock2=$(mktemp -d /tmp/exorehab-pgcli-XXXXXX) || exit 1
     [[ $(id -u) == 0 ]] && chown nobody: "$sock2"
