@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "db/statement.h"
+#include "db/integrity_check.h"
 
 namespace exo::db {
 
@@ -12,10 +12,7 @@ BackupReport backupDatabase(Database& source, const std::string& target) {
     report.path = target;
     report.bytes = static_cast<std::int64_t>(std::filesystem::file_size(target));
     Connection copy(target, Connection::Mode::ReadOnly);
-    Statement check = copy.prepare("PRAGMA integrity_check");
-    while (check.step()) {
-        if (check.getText(0) != "ok") report.integrity_problems.push_back(check.getText(0));
-    }
+    report.integrity_problems = integrityProblems(copy);
     report.schema_version = copy.queryInt("PRAGMA user_version");
     report.sessions = copy.queryInt("SELECT count(*) FROM session");
     report.log_samples =

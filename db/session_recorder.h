@@ -16,7 +16,6 @@
 // far and everything still to come into a rescue file beside the database (rescue_file.h),
 // so nothing of the session is lost.
 #include <atomic>
-#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>

@@ -11,6 +11,7 @@
 #include "app/cli/db_cli.h"
 #include "core/model/plant_params.h"
 #include "db/database_backup.h"
+#include "db/integrity_check.h"
 #include "db/rescue_import.h"
 #include "db/statement.h"
 #include "db/telemetry_chunk_codec.h"
@@ -33,11 +34,9 @@ void runDbInit(const std::string& path) {
         fmt::print("integrity check: the server's own (a server database)\n");
         return;
     }
-    db::Statement check = database.connection().prepare("PRAGMA integrity_check");
     std::string problems;
-    while (check.step()) {
-        if (check.getText(0) != "ok") problems += "\n  " + check.getText(0);
-    }
+    for (const std::string& p : db::integrityProblems(database.connection()))
+        problems += "\n  " + p;
     if (!problems.empty()) {
         throw std::runtime_error(
             fmt::format("{}: integrity check failed:{}", database.path(), problems));

@@ -12,6 +12,7 @@
 #include "core/model/plant_params.h"
 #include "core/runtime/session_types.h"
 #include "db/database.h"
+#include "db/session_repository.h"
 #include "db/subject_repository.h"
 
 namespace exo::db::test {
@@ -90,6 +91,17 @@ inline Subject subjectS2(const std::string& code = "S2-0001") {
     s.body_mass_kg = 95.0;
     s.height_m = 1.88;
     return s;
+}
+
+// A session row of a new subject S2-0001 (the paper's exercise, nn-itsm on the simulator),
+// for the recorder's tests to write into; its id.
+inline std::int64_t beginSession(Database& db) {
+    SessionStart start;
+    start.subject_id = SubjectRepository(db.connection()).add(subjectS2(), deviceLimits());
+    start.exercise_name = "paper";
+    start.controller_kind = "nn-itsm";
+    start.backend = "sim";
+    return SessionRepository(db.connection()).begin(start);
 }
 
 }  // namespace exo::db::test

@@ -19,20 +19,10 @@ namespace {
 
 using test::TempDir;
 
-std::int64_t beginSession(Database& db) {
-    SessionStart start;
-    start.subject_id =
-        SubjectRepository(db.connection()).add(test::subjectS2(), test::deviceLimits());
-    start.exercise_name = "paper";
-    start.controller_kind = "nn-itsm";
-    start.backend = "sim";
-    return SessionRepository(db.connection()).begin(start);
-}
-
 TEST(DatabaseBackup, ACopyTakenWhileASessionRecordsIsOneMomentOfItAndPassesItsChecks) {
     TempDir dir;
     Database db(dir.file("clinic.sqlite"));
-    const std::int64_t id = beginSession(db);
+    const std::int64_t id = test::beginSession(db);
     SessionRecorder recorder(db.openAnotherConnection(), id);
     recorder.start();
     std::uint64_t k = 0;

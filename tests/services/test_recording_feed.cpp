@@ -12,23 +12,13 @@
 namespace exo::services {
 namespace {
 
-std::int64_t beginSession(db::Database& database) {
-    db::SessionStart start;
-    start.subject_id = db::SubjectRepository(database.connection())
-                           .add(db::test::subjectS2(), db::test::deviceLimits());
-    start.exercise_name = "paper";
-    start.controller_kind = "nn-itsm";
-    start.backend = "sim";
-    return db::SessionRepository(database.connection()).begin(start);
-}
-
 // Another station's writer holds the file's write lock, so no chunk can be committed: the
 // consumers still see all 5000 samples at once, the drain comes back, and the recorder keeps
 // two chunks waiting and drops the rest (counted) instead of holding the session up.
 TEST(RecordingFeed, TheConsumersSeeEverySampleWhileTheDiskIsHeldUp) {
     db::test::TempDir dir;
     db::Database database(dir.file("db.sqlite"));
-    const std::int64_t id = beginSession(database);
+    const std::int64_t id = db::test::beginSession(database);
     db::Connection blocker = database.openAnotherConnection();
     blocker.exec("BEGIN IMMEDIATE");
 
@@ -64,7 +54,7 @@ TEST(RecordingFeed, TheConsumersSeeEverySampleWhileTheDiskIsHeldUp) {
 TEST(RecordingFeed, AFreeRunningSessionsFeedWaitsForTheDiskAndLosesNothing) {
     db::test::TempDir dir;
     db::Database database(dir.file("db.sqlite"));
-    const std::int64_t id = beginSession(database);
+    const std::int64_t id = db::test::beginSession(database);
     db::RecorderOptions options;
     options.max_pending_chunks = 1;
     db::SessionRecorder recorder(database.openAnotherConnection(), id, options);
