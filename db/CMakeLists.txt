@@ -19,6 +19,7 @@ add_library(exorehab_db STATIC
   migrations.cpp
   commissioning_repository.cpp
   station_check_repository.cpp
+  station_name.cpp
   database.cpp
   subject_repository.cpp
   exercise_repository.cpp

@@ -22,7 +22,7 @@
 #include "services/accounts/permission_denied.h"
 #include "services/device/commissioning.h"
 #include "services/device/device_homing.h"
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 #include "services/records/device_records.h"
 #include "services/session/session_backend.h"
 #include "services/session/session_json.h"
@@ -95,7 +95,7 @@ void runHome(const DeviceOptions& o) {
     setUpLogging(false);
     services::requireDriveBackend(o.backend);
     OpenedDatabase opened = openDatabaseAs(o.db);
-    const std::string station = services::stationName();
+    const std::string station = db::stationName();
     records::requireCommissioning(opened.database.connection(), opened.actor, station, o.backend);
     const std::string confirmation = confirmNoPatient(o);
     services::HomingRequest request;
@@ -117,7 +117,7 @@ void runHome(const DeviceOptions& o) {
 void runShow(const DeviceOptions& o) {
     setUpLogging(false);
     OpenedDatabase opened = openDatabaseAs(o.db);
-    const std::string station = services::stationName();
+    const std::string station = db::stationName();
     nlohmann::json out;
     out["station"] = station;
     if (!o.backend.empty()) {

@@ -7,7 +7,7 @@
 
 #include "core/model/plant_params.h"
 #include "db/utc_time.h"
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 #include "services/session/config_file.h"
 #include "services/session/run_request.h"
 
@@ -77,7 +77,7 @@ StationCheckResult runStationCheck(const StationCheckOptions& o) {
     const ConfigFile config = readConfigFile(o.config_path);
     const SessionParams& session = config.session;
     StationCheckResult r;
-    r.station = stationName();
+    r.station = db::stationName();
     r.backend = can ? o.backend : std::string();
     r.duration_s = o.duration;
     r.stall_warning_s = session.safety.stall_warning;

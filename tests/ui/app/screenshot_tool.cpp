@@ -30,7 +30,7 @@
 #include "db/weights_repository.h"
 #include "impedance_history.h"
 #include "screenshot_sessions.h"
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 #include "services/records/session_records.h"
 #include "services/records/subject_records.h"
 #include "services/station/station_check.h"
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
     {  // the Device page: this station's commissioning record and a check that found a stall
         db::Connection& c = f.database().connection();
         db::CommissioningRow row;
-        row.station = services::stationName();
+        row.station = db::stationName();
         row.backend = "can:can0";
         row.created_at = "2026-12-24T07:42:10.000Z";
         row.user_id = f.user().actor().user_id;

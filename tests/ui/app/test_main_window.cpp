@@ -17,7 +17,7 @@
 #include <stdexcept>
 
 #include "db/commissioning_repository.h"
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 #include "services/station/station_check_record.h"
 #include "ui/app/device/device_page.h"
 #include "ui/app/exercises/exercises_page.h"
@@ -228,7 +228,7 @@ void UiAppTests::frenchLocaleShowsFrenchLabels() {
 void UiAppTests::devicePageShowsTheRecordAndChecksTheStation() {
     {
         db::CommissioningRow row;
-        row.station = services::stationName();
+        row.station = db::stationName();
         row.backend = "can:can0";
         row.created_at = "2026-12-24T07:42:10.000Z";
         row.user_id = fixture_.user().actor().user_id;
@@ -267,7 +267,7 @@ void UiAppTests::devicePageShowsTheRecordAndChecksTheStation() {
     QVERIFY2(text.contains(QStringLiteral("a session may end early")), qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral("Real-time scheduling:")), qPrintable(text));
     const auto kept =
-        services::latestStationCheck(fixture_.database().connection(), services::stationName());
+        services::latestStationCheck(fixture_.database().connection(), db::stationName());
     QVERIFY(kept.has_value());
     QVERIFY(kept->row.longest_gap_ms >= 60.0);
 }

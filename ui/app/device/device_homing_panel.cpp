@@ -7,7 +7,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 #include "services/records/device_records.h"
 #include "ui/app/accounts/current_user.h"
 #include "ui/app/common/background_task.h"
@@ -90,7 +90,7 @@ void DeviceHomingPanel::home() {
     // commissioning is the administrator's (services/records/device_records.h).
     context_.worker.request<Done>(
         this,
-        [actor = context_.user.actor(), station = services::stationName(),
+        [actor = context_.user.actor(), station = db::stationName(),
          backend](db::Connection& c) {
             records::requireCommissioning(c, actor, station, backend);
             return Done{};
@@ -178,7 +178,7 @@ void DeviceHomingPanel::onHomed(const std::string& backend, HomingOutcome outcom
     progress_->setText(words);
     context_.worker.request<std::int64_t>(
         this,
-        [actor = *actor_, station = services::stationName(), backend, record](db::Connection& c) {
+        [actor = *actor_, station = db::stationName(), backend, record](db::Connection& c) {
             return records::recordCommissioning(c, actor, station, backend, record, "dialog");
         },
         [this, words, ok = record.ok, backend](DbResult<std::int64_t> r) {

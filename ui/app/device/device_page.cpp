@@ -12,7 +12,7 @@
 #include <QVBoxLayout>
 
 #include "core/runtime/realtime_grant.h"
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 #include "ui/app/accounts/current_user.h"
 #include "ui/app/common/background_task.h"
 #include "ui/app/common/database_worker.h"
@@ -67,7 +67,7 @@ DevicePage::DevicePage(AppContext& context, QWidget* parent)
     : QWidget(parent), context_(context), task_(new BackgroundTask(this)) {
     setObjectName(QStringLiteral("devicePage"));
     station_ = wrapped(this, "deviceStationName");
-    station_->setText(tr("Station: %1").arg(QString::fromStdString(services::stationName())));
+    station_->setText(tr("Station: %1").arg(QString::fromStdString(db::stationName())));
 
     auto* commissioning = new QGroupBox(tr("Commissioning"), this);
     record_ = wrapped(commissioning, "deviceCommissioningRecord");
@@ -159,7 +159,7 @@ QString DevicePage::recordText() const { return record_->text(); }
 QString DevicePage::checkText() const { return check_->text(); }
 
 void DevicePage::refresh() {
-    const std::string station = services::stationName();
+    const std::string station = db::stationName();
     context_.worker.request<Records>(
         this,
         [station](db::Connection& c) {

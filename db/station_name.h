@@ -3,8 +3,8 @@
 // sessions and audit rows): $EXOREHAB_STATION when set, else the host's name.
 #include <string>
 
-namespace exo::services {
+namespace exo::db {
 
 std::string stationName();
 
-}  // namespace exo::services
+}  // namespace exo::db

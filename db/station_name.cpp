@@ -1,11 +1,11 @@
-#include "services/device/station_name.h"
+#include "db/station_name.h"
 
 #include <unistd.h>
 
 #include <array>
 #include <cstdlib>
 
-namespace exo::services {
+namespace exo::db {
 
 std::string stationName() {
     if (const char* name = std::getenv("EXOREHAB_STATION"); name != nullptr && *name != '\0') {
@@ -16,4 +16,4 @@ std::string stationName() {
     return "station";
 }
 
-}  // namespace exo::services
+}  // namespace exo::db
