@@ -16,15 +16,18 @@ add_library(exorehab_db STATIC
   pg_engine.cpp
   pg_placeholders.cpp
   pg_schema.cpp
+  pg_station_role.cpp
   migrations.cpp
   commissioning_repository.cpp
   station_check_repository.cpp
   station_name.cpp
+  station_witness.cpp
   database.cpp
   subject_repository.cpp
   exercise_repository.cpp
   exercise_snapshot.cpp
   session_repository.cpp
+  session_locks.cpp
   end_cause_columns.cpp
   telemetry_chunk_codec.cpp
   telemetry_chunk_v3.cpp
@@ -39,6 +42,7 @@ add_library(exorehab_db STATIC
   migration_accounts.cpp
   migration_records.cpp
   migration_end_feel.cpp
+  migration_stations.cpp
   assessment_segments.cpp
   account_repository.cpp
   audit_log.cpp

@@ -7,8 +7,10 @@
 #include <sodium.h>
 #include <nlohmann/json.hpp>
 
+#include "db/advisory_locks.h"
 #include "db/db_error.h"
 #include "db/statement.h"
+#include "db/station_name.h"
 #include "db/transaction.h"
 #include "db/utc_time.h"
 
@@ -19,7 +21,12 @@ const std::string kGenesisHash(64, '0');
 
 constexpr const char* kSelect =
     "SELECT id, t_utc, user_id, user_name, action, object_type, object_id, subject_code, "
-    "changes, prev_hash, hash FROM audit ";
+    "changes, prev_hash, hash, station, clock, hash_format FROM audit ";
+
+// The current UTC time by the server's clock at this moment (not the transaction's start:
+// a row appended after waiting for the chain's lock is later than the one before it).
+constexpr const char* kServerNowSql =
+    R"sql(SELECT to_char(clock_timestamp() AT TIME ZONE 'utc', 'YYYY-MM-DD"T"HH24:MI:SS.MS"Z"'))sql";
 
 AuditRow readRow(const Statement& st) {
     AuditRow r;
@@ -34,6 +41,9 @@ AuditRow readRow(const Statement& st) {
     r.changes = st.getText(8);
     r.prev_hash = st.getText(9);
     r.hash = st.getText(10);
+    r.station = st.getOptionalText(11);
+    r.clock = st.getText(12);
+    r.hash_format = static_cast<int>(st.getInt(13));
     return r;
 }
 
@@ -61,8 +71,15 @@ namespace audit {
 
 std::string rowHash(const AuditRow& row) {
     // Every field but the hash, in a fixed order, as one JSON array: unambiguous (no field
-    // can run into the next) and NULL stays distinct from "".
-    const nlohmann::json content = {
+    // can run into the next) and NULL stays distinct from "". Format 2 puts its number
+    // first, then the station and the clock; format 1 is the array rows had before.
+    nlohmann::json content = nlohmann::json::array();
+    if (row.hash_format >= 2) {
+        content.push_back(row.hash_format);
+        content.push_back(row.station ? nlohmann::json(*row.station) : nlohmann::json());
+        content.push_back(row.clock);
+    }
+    const nlohmann::json fields = {
         row.id,
         row.t_utc,
         row.user_id ? nlohmann::json(*row.user_id) : nlohmann::json(),
@@ -73,6 +90,7 @@ std::string rowHash(const AuditRow& row) {
         row.subject_code ? nlohmann::json(*row.subject_code) : nlohmann::json(),
         row.changes,
         row.prev_hash};
+    for (const nlohmann::json& field : fields) content.push_back(field);
     const std::string text = content.dump();
     std::array<unsigned char, crypto_hash_sha256_BYTES> digest{};
     crypto_hash_sha256(digest.data(), reinterpret_cast<const unsigned char*>(text.data()),
@@ -87,6 +105,13 @@ std::int64_t append(Connection& c, const AuditRecord& record) {
     // Reading the head and writing after it must not interleave with another connection.
     std::optional<Transaction> own;
     if (!c.inTransaction()) own.emplace(c);
+    // Held to the transaction's end: another station's row waits here, then reads the head
+    // this one leaves. (SQLite's BEGIN IMMEDIATE already holds the file's write lock.)
+    if (c.isServer()) {
+        c.prepare("SELECT pg_advisory_xact_lock(CAST(? AS INTEGER), 0)")
+            .bind(1, static_cast<std::int64_t>(AdvisoryLock::AuditChain))
+            .step();
+    }
     AuditRow row;
     {
         Statement head = c.prepare("SELECT last_id, hash FROM audit_head WHERE id = 1");
@@ -94,7 +119,18 @@ std::int64_t append(Connection& c, const AuditRecord& record) {
         row.id = head.getInt(0) + 1;
         row.prev_hash = head.getText(1);
     }
-    row.t_utc = isoUtc(record.at.value_or(std::chrono::system_clock::now()));
+    if (record.at) {
+        row.t_utc = isoUtc(*record.at);
+    } else if (c.isServer()) {
+        Statement now = c.prepare(kServerNowSql);
+        now.step();
+        row.t_utc = now.getText(0);
+        row.clock = "server";
+    } else {
+        row.t_utc = isoUtc(std::chrono::system_clock::now());
+    }
+    row.station = record.station.value_or(stationName());
+    row.hash_format = kAuditHashFormat;
     row.user_id = record.user_id;
     row.user_name = record.user_name;
     row.action = record.action;
@@ -105,7 +141,8 @@ std::int64_t append(Connection& c, const AuditRecord& record) {
     row.hash = rowHash(row);
     c.prepare(
          "INSERT INTO audit (id, t_utc, user_id, user_name, action, object_type, object_id, "
-         "subject_code, changes, prev_hash, hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+         "subject_code, changes, prev_hash, hash, station, clock, hash_format) "
+         "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
         .bind(1, row.id)
         .bind(2, row.t_utc)
         .bind(3, row.user_id)
@@ -117,7 +154,11 @@ std::int64_t append(Connection& c, const AuditRecord& record) {
         .bind(9, row.changes)
         .bind(10, row.prev_hash)
         .bind(11, row.hash)
+        .bind(12, row.station)
+        .bind(13, row.clock)
+        .bind(14, row.hash_format)
         .run();
+    c.noteAuditAppended();
     if (own) own->commit();
     return row.id;
 }

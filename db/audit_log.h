@@ -7,7 +7,11 @@
 // longer ends where its head says. (In the file rather than beside it: it is committed
 // with the row, so a crash cannot leave it out of step, and it travels with every copy
 // and backup of the file.) Someone who rewrites the whole file with its hashes can still
-// forge it: no key is involved; what this catches is any edit of recorded history.
+// forge it: no key is involved; what this catches is any edit of recorded history (and,
+// against heads witnessed elsewhere, db/audit_witness.h, a rewrite after them).
+// On a clinic server (schema 14) several stations append to one chain: the head is read
+// under a transaction-scoped advisory lock, so two stations never chain after one head;
+// times come from the server's clock; each row names its station.
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -27,8 +31,11 @@ struct AuditRecord {
     std::string object_id;
     std::optional<std::string> subject_code;  // the subject the action concerns, if any
     std::string changes = "{}";  // JSON object: {"field": {"old": .., "new": ..}} for edits
-    // When it happened; none: now.
+    // When it happened, by this station's clock (a rescue imported later, a login's
+    // moment); none: now, by the server's clock on a server.
     std::optional<std::chrono::system_clock::time_point> at;
+    // The station that did it; none: this one (db::stationName()).
+    std::optional<std::string> station;
 };
 
 // A record by `user`.
@@ -47,7 +54,14 @@ struct AuditRow {
     std::string changes;
     std::string prev_hash;  // hex; the first row's is 64 zeros
     std::string hash;       // hex SHA-256
+    // Schema 14: none on older rows.
+    std::optional<std::string> station;
+    std::string clock = "station";  // whose clock gave t_utc: "station" or "server"
+    int hash_format = 1;            // 1: rows before schema 14; 2: station and clock hashed too
 };
+
+// The format new rows are hashed with.
+inline constexpr int kAuditHashFormat = 2;
 
 struct AuditVerification {
     bool ok = true;
@@ -65,7 +79,8 @@ struct AuditFilter {
 
 namespace audit {
 
-// The hash every row carries: SHA-256 over its content and prev_hash, as lower-case hex.
+// The hash every row carries: SHA-256 over its content and prev_hash, as lower-case hex, in
+// the row's hash_format (so rows hashed before schema 14 still verify).
 std::string rowHash(const AuditRow& row);
 // Appends one row at the end of the chain; returns its id. Inside the caller's transaction
 // when there is one (so the row commits or rolls back with the action), else in its own.

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -76,12 +77,22 @@ class Connection {
     // pointing to pg_dump (the README's clinic server section).
     void backupTo(const std::string& target) const;
 
+    // Set by audit::append, taken by the outermost Transaction's commit: on a server the
+    // station then keeps the chain's new head (db/station_witness.h); cleared by a rollback.
+    void noteAuditAppended() { audit_appended_ = true; }
+    bool takeAuditAppended() { return std::exchange(audit_appended_, false); }
+    // Why the station's witness of the last head could not be written (empty: it was).
+    const std::string& witnessProblem() const { return witness_problem_; }
+    void setWitnessProblem(std::string why) { witness_problem_ = std::move(why); }
+
     // "LOCATION: what failed: the engine's message", with the current error code.
     [[noreturn]] void fail(std::string_view what, int code) const;
 
   private:
     std::unique_ptr<engine::ConnectionEngine> engine_;
     std::string path_;
+    bool audit_appended_ = false;
+    std::string witness_problem_;
 };
 
 }  // namespace exo::db

@@ -14,6 +14,7 @@
 #include "db/database_location.h"
 #include "db/db_error.h"
 #include "db/migrations.h"
+#include "db/pg_station_role.h"
 #include "db/session_repository.h"
 
 namespace exo::db {
@@ -120,11 +121,8 @@ Database::Database(const std::string& path) : connection_(openCreatingFolder(pat
     if (!connection_.isServer()) narrowToOwner(path);  // only once the file is known to be ours
     connection_.configureForWriting();
     report_.version_after = migrate(connection_);
-    // On a server a `running` session may be another station's, alive: its owner's pid and
-    // boot id mean nothing here. Telling a dead station's session from a live one needs the
-    // stations' locks (issue 28, item 3); until then a server's sessions are left as they are.
-    report_.sessions_interrupted =
-        connection_.isServer() ? 0 : markRunningSessionsInterrupted(connection_);
+    grantStationRole(connection_);  // the owner's open: the stations' privileges, again
+    report_.sessions_interrupted = markRunningSessionsInterrupted(connection_);
 }
 
 Connection Database::openAnotherConnection() const {

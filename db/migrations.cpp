@@ -10,6 +10,7 @@
 #include "db/migration_accounts.h"
 #include "db/migration_end_feel.h"
 #include "db/migration_records.h"
+#include "db/migration_stations.h"
 #include "db/pg_schema.h"
 #include "db/statement.h"
 #include "db/station_check_repository.h"
@@ -197,6 +198,8 @@ const Migration kMigrations[] = {
      addEndFeelRangeAndSegments},  // db/migration_end_feel.cpp
     {13, "the stations' checks before their sessions",
      addStationChecks},  // db/station_check_repository.cpp
+    {14, "the station of each session and audit row, the audit row's clock and hash format",
+     addStations, addStationsPostgres},  // db/migration_stations.cpp
 };
 
 }  // namespace

@@ -10,8 +10,10 @@
 #include "db/db_error.h"
 #include "db/end_cause_columns.h"
 #include "db/session_audit.h"
+#include "db/session_locks.h"
 #include "db/sql_dialect.h"
 #include "db/statement.h"
+#include "db/station_name.h"
 #include "db/transaction.h"
 
 namespace exo::db {
@@ -23,7 +25,7 @@ constexpr const char* kSelect =
     "s.status, s.end_reason, s.timing_json, s.metrics_json, s.initial_weights_id, s.note, "
     "s.end_code, s.end_event, s.end_t, s.end_joint, s.end_value1, s.end_value2, "
     "coalesce(s.user_id, 0), coalesce(a.user_name, ''), coalesce(a.display_name, ''), s.kind, "
-    "s.exercise_delivered_s, s.exercise_planned_s "
+    "s.exercise_delivered_s, s.exercise_planned_s, s.station "
     "FROM session s JOIN subject subj ON subj.id = s.subject_id "
     "LEFT JOIN account a ON a.id = s.user_id ";
 
@@ -57,6 +59,7 @@ SessionRecord readSession(const Statement& st) {
     r.kind = parseSessionKind(st.getText(27));
     const auto delivered = st.getOptionalDouble(28), planned = st.getOptionalDouble(29);
     if (delivered && planned) r.exercise = ExerciseTime{*delivered, *planned};
+    r.station = st.getOptionalText(30);
     return r;
 }
 
@@ -119,13 +122,13 @@ std::int64_t SessionRepository::begin(const SessionStart& s) {
     Statement st = c_.prepare(
         "INSERT INTO session (subject_id, exercise_id, exercise_name, exercise_snapshot, "
         "controller_kind, config_snapshot, backend, realtime, status, initial_weights_id, "
-        "owner_pid, owner_boot_id, user_id, kind) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'running', ?, ?, "
-        "?, ?, ?)");
+        "owner_pid, owner_boot_id, user_id, kind, station) VALUES (?, ?, ?, ?, ?, ?, ?, ?, "
+        "'running', ?, ?, ?, ?, ?, ?)");
     st.bind(1, s.subject_id).bind(2, s.exercise_id).bind(3, s.exercise_name);
     st.bind(4, s.exercise_snapshot).bind(5, s.controller_kind).bind(6, s.config_snapshot);
     st.bind(7, s.backend).bind(8, s.realtime ? 1 : 0).bind(9, s.initial_weights_id);
     st.bind(10, static_cast<std::int64_t>(::getpid())).bind(11, bootId()).bind(12, s.user_id);
-    st.bind(13, toString(s.kind)).run();
+    st.bind(13, toString(s.kind)).bind(14, stationName()).run();
     return c_.lastInsertId();
 }
 
@@ -196,12 +199,17 @@ int markRunningSessionsInterrupted(Connection& c) {
     const std::string this_boot = bootId();
     std::vector<std::int64_t> orphans;
     {
-        Statement st =
-            c.prepare("SELECT id, owner_pid, owner_boot_id FROM session WHERE status = 'running'");
+        Statement st = c.prepare(
+            "SELECT id, owner_pid, owner_boot_id, subject_id FROM session WHERE status = "
+            "'running'");
         while (st.step()) {
             const auto pid = st.getOptionalInt(1);
             const auto boot = st.getOptionalText(2);
-            const bool owner_alive = pid && boot && *boot == this_boot && processIsAlive(*pid);
+            // On a server the owner may be another station, whose pid means nothing here: it
+            // is alive while its connection holds the subject's lock (db/session_locks.h).
+            const bool owner_alive =
+                c.isServer() ? subjectLockHeld(c, st.getInt(3))
+                             : pid && boot && *boot == this_boot && processIsAlive(*pid);
             if (!owner_alive) orphans.push_back(st.getInt(0));
         }
     }

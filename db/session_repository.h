@@ -115,6 +115,7 @@ struct SessionRecord {
     std::int64_t user_id = kBeforeAccountsUserId;
     std::string user_name;
     std::string user_display_name;
+    std::optional<std::string> station;  // where it ran (db::stationName()); none before schema 14
     SessionKind kind = SessionKind::Exercise;  // rows before schema 8: Exercise
     std::optional<ExerciseTime> exercise;      // none before schema 11
 };

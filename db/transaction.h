@@ -4,7 +4,10 @@
 // PostgreSQL has no IMMEDIATE (its writers lock rows, not the database): plain BEGIN.
 // Inside another transaction it is a savepoint, so that an action and its audit row (or a
 // repository's own transaction inside an audited edit) commit or roll back together.
+// On a server, the outermost commit of a transaction that appended audit rows has the
+// station keep the chain's new head (db/station_witness.h).
 #include "db/connection.h"
+#include "db/station_witness.h"
 
 namespace exo::db {
 
@@ -18,6 +21,7 @@ class Transaction {
     }
     ~Transaction() {
         if (!done_) {
+            if (!nested_) connection_.takeAuditAppended();  // those rows are gone
             try {
                 connection_.exec(nested_ ? "ROLLBACK TO nested_transaction; RELEASE "
                                            "nested_transaction"
@@ -32,6 +36,9 @@ class Transaction {
     void commit() {
         connection_.exec(nested_ ? "RELEASE nested_transaction" : "COMMIT");
         done_ = true;
+        if (!nested_ && connection_.takeAuditAppended() && connection_.isServer()) {
+            connection_.setWitnessProblem(keepStationWitness(connection_));
+        }
     }
 
   private:

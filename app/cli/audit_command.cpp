@@ -1,4 +1,5 @@
 // `audit verify|list`: the audit trail.
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "app/cli/db_cli.h"
 #include "db/audit_log.h"
 #include "db/audit_witness.h"
+#include "db/station_witness.h"
 #include "db/utc_time.h"
 #include "services/accounts/permission_denied.h"
 
@@ -47,10 +49,23 @@ void runVerify(const AuditOptions& o) {
         witnesses = db::audit::checkWitnessedHeads(
             database.connection(), db::audit::parseWitnessedHeads(readWitnessFile(o.against)));
     }
+    // On a server, this station's own last head too (db/station_witness.h), when it has one.
+    const auto own_path = db::stationWitnessPath(database.connection());
+    std::optional<db::audit::WitnessCheck> own;
+    if (own_path && std::filesystem::exists(*own_path)) {
+        own = db::audit::checkWitnessedHeads(
+            database.connection(), db::audit::parseWitnessedHeads(readWitnessFile(*own_path)));
+    }
     accounts::require(authenticate(database), accounts::Permission::ViewAudit);
     if (!v.ok) {
         throw std::runtime_error(
             fmt::format("the audit trail of {} does not verify: {}", database.path(), v.problem));
+    }
+    if (own && !own->ok()) {
+        throw std::runtime_error(fmt::format(
+            "the audit trail of {} holds together but disagrees with the last head this "
+            "station wrote ({}): {}; the chain was rewritten after this station saw it",
+            database.path(), *own_path, own->disagreements.front()));
     }
     if (witnesses && !witnesses->ok()) {
         std::string lines;
@@ -67,6 +82,10 @@ void runVerify(const AuditOptions& o) {
         fmt::print("{} heads witnessed in {}: each is in the chain, with its hash\n",
                    witnesses->checked, o.against);
     }
+    if (own) {
+        fmt::print("the last head this station wrote ({}) is in the chain, with its hash\n",
+                   *own_path);
+    }
     fmt::print("{}\n", db::audit::headLine(head));
 }
 
@@ -80,6 +99,9 @@ nlohmann::json rowJson(const db::AuditRow& r) {
             {"object_id", r.object_id},
             {"subject", r.subject_code ? nlohmann::json(*r.subject_code) : nlohmann::json()},
             {"changes", nlohmann::json::parse(r.changes, nullptr, false)},
+            {"station", r.station ? nlohmann::json(*r.station) : nlohmann::json()},
+            {"clock", r.clock},
+            {"hash_format", r.hash_format},
             {"hash", r.hash}};
 }
 

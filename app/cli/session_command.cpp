@@ -79,6 +79,7 @@ void runShow(const SessionOptions& o) {
     nlohmann::json j = listEntry(r);
     j["controller"] = r.controller_kind;
     j["backend"] = r.backend;
+    j["station"] = r.station ? nlohmann::json(*r.station) : nlohmann::json();
     j["realtime"] = r.realtime;
     j["initial_weights_id"] =
         r.initial_weights_id ? nlohmann::json(*r.initial_weights_id) : nlohmann::json();

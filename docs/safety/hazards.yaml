@@ -164,6 +164,9 @@ hazards:
       - >-
         Another PC on the same bus (a second station, a bench tool) sends SYNC, RPDOs, SDO
         or NMT to the same drives.
+      - >-
+        Two stations of one clinic server start a session of the same subject, or on the
+        same drives.
     situation: >-
       Two controllers' torques mix at the drives; one master's stop is undone by the other's
       next command.

@@ -300,6 +300,22 @@ controls:
     where: [hal/can/interface_lock.cpp]
     status: implemented
 
+  - id: RC-64
+    title: One subject and one device in one session across a clinic's stations
+    kind: protective measure
+    description: >-
+      On a clinic server a session takes advisory locks on its subject and on each of its
+      commissioned drives (by serial number) before anything is opened or enabled, held by
+      its connection until it ends and released by the server when a station dies (TCP
+      keepalives, tcp_user_timeout 30 s). A second station is refused before it starts,
+      told where the subject or drive is in use ("subject P-014 is in a session on station
+      'room-2' since 10:31"); a running session whose lock is gone is marked interrupted by
+      the next station that opens the database.
+    hazards: [HAZ-7]
+    requirements: [REQ-10]
+    where: [db/session_locks.cpp, services/session/session_service.cpp, db/session_repository.cpp]
+    status: implemented
+
   - id: RC-23
     title: One master per bus on the wire (listen first)
     kind: protective measure
@@ -453,11 +469,15 @@ controls:
       the same file); `audit verify` names the first row that does not match, or the
       removed last rows. The chain is unkeyed, so each PDF report prints the head of its
       time and `audit verify --against FILE` checks such witnessed heads: a chain rewritten
-      with its hashes recomputed no longer holds them.
+      with its hashes recomputed no longer holds them. On a clinic server the head is read
+      under a transaction-scoped advisory lock (two stations never chain after one head),
+      rows are timed by the server's clock and name their station (hash format 2; format-1
+      rows still verify), and the stations' role may append rows but not UPDATE, DELETE or
+      TRUNCATE them nor move the head (a SECURITY DEFINER trigger does).
     hazards: [HAZ-16, HAZ-15]
     requirements: [REQ-15]
     where: [db/audit_log.cpp, db/migration_accounts.cpp, db/session_audit.cpp,
-            db/audit_witness.cpp]
+            db/audit_witness.cpp, db/migration_stations.cpp, db/pg_station_role.cpp]
     status: implemented
 
   # --- Who acts ---------------------------------------------------------------------------

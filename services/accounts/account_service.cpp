@@ -63,8 +63,16 @@ void checkUserName(const std::string& user_name) {
 }
 
 AccountService::AccountService(db::Connection& connection, Clock clock, PasswordCost cost)
-    : c_(connection), clock_(std::move(clock)), cost_(cost) {
+    : c_(connection),
+      clock_(std::move(clock)),
+      clock_given_(static_cast<bool>(clock_)),
+      cost_(cost) {
     if (!clock_) clock_ = [] { return std::chrono::system_clock::now(); };
+}
+
+std::optional<std::chrono::system_clock::time_point> AccountService::trailTime() const {
+    if (clock_given_) return clock_();
+    return std::nullopt;
 }
 
 bool AccountService::hasAccounts() const {
@@ -75,7 +83,7 @@ namespace {
 
 // Records an account's creation; `by` is the administrator (or the new account itself).
 void recordCreate(db::Connection& c, const db::AuditUser& by, const Actor& created,
-                  std::chrono::system_clock::time_point at) {
+                  std::optional<std::chrono::system_clock::time_point> at) {
     db::AuditRecord r =
         db::auditRecord(by, action::kAccountCreate, db::audit_object::kAccount, created.user_name);
     r.changes = nlohmann::json{{"user_name", {{"old", nullptr}, {"new", created.user_name}}},
@@ -115,7 +123,7 @@ Actor AccountService::createFirstAdmin(const std::string& user_name,
     db::Transaction tx(c_);
     if (hasAccounts()) refuse({AccountProblemCode::FirstAdminExists});  // meanwhile
     const Actor admin = insertAccount(c_, user_name, display_name, Role::Admin, hash);
-    recordCreate(c_, auditUser(admin), admin, clock_());
+    recordCreate(c_, auditUser(admin), admin, trailTime());
     tx.commit();
     return admin;
 }
@@ -128,7 +136,7 @@ Actor AccountService::addAccount(const Actor& by, const std::string& user_name,
     const std::string hash = hashPassword(password, cost_);
     db::Transaction tx(c_);
     const Actor created = insertAccount(c_, user_name, display_name, role, hash);
-    recordCreate(c_, auditUser(by), created, clock_());
+    recordCreate(c_, auditUser(by), created, trailTime());
     tx.commit();
     return created;
 }
@@ -156,7 +164,7 @@ void AccountService::disable(const Actor& by, const std::string& user_name) {
     db::AuditRecord r = db::auditRecord(auditUser(by), action::kAccountDisable,
                                         db::audit_object::kAccount, user_name);
     r.changes = nlohmann::json{{"disabled", {{"old", false}, {"new", true}}}}.dump();
-    r.at = clock_();
+    r.at = trailTime();
     db::audit::append(c_, r);
     tx.commit();
 }
@@ -174,7 +182,7 @@ void AccountService::changePassword(const Actor& by, const std::string& user_nam
     // The trail says that it changed, never what to.
     db::AuditRecord r = db::auditRecord(auditUser(by), action::kAccountPassword,
                                         db::audit_object::kAccount, user_name);
-    r.at = clock_();
+    r.at = trailTime();
     db::audit::append(c_, r);
     tx.commit();
 }
@@ -196,7 +204,7 @@ LoginResult AccountService::login(const std::string& user_name, const std::strin
         r.object_id = name;
         changes["via"] = via;
         r.changes = changes.dump();
-        r.at = now;
+        r.at = trailTime();
         db::audit::append(c_, r);
     };
     LoginResult out;
@@ -272,14 +280,14 @@ LoginResult AccountService::login(const std::string& user_name, const std::strin
 void AccountService::logout(const Actor& actor) {
     db::AuditRecord r = db::auditRecord(auditUser(actor), action::kLogout,
                                         db::audit_object::kAccount, actor.user_name);
-    r.at = clock_();
+    r.at = trailTime();
     db::audit::append(c_, r);
 }
 
 void AccountService::recordLock(const Actor& actor) {
     db::AuditRecord r = db::auditRecord(auditUser(actor), action::kLock, db::audit_object::kAccount,
                                         actor.user_name);
-    r.at = clock_();
+    r.at = trailTime();
     db::audit::append(c_, r);
 }
 

@@ -55,11 +55,10 @@ struct LoginResult {
 
 class AccountService {
   public:
-    // `clock`: the time of lock-outs and trail rows (empty: the system clock); `cost`: the
-    // Argon2id cost of new hashes (kTestCost in tests only).
-    explicit AccountService(
-        db::Connection& connection, Clock clock = [] { return std::chrono::system_clock::now(); },
-        PasswordCost cost = kLoginCost);
+    // `clock`: the time of lock-outs and trail rows (tests); empty: the system clock for
+    // lock-outs, and the trail's own time for its rows (the server's clock on a server).
+    explicit AccountService(db::Connection& connection, Clock clock = {},
+                            PasswordCost cost = kLoginCost);
 
     // Whether any real account exists (the "before accounts" pseudo-user does not count).
     bool hasAccounts() const;
@@ -94,8 +93,12 @@ class AccountService {
     void require(const Actor& actor, Permission p) const;
 
   private:
+    // What the trail rows are timed with: the given clock, else none (the trail's own).
+    std::optional<std::chrono::system_clock::time_point> trailTime() const;
+
     db::Connection& c_;
     Clock clock_;
+    bool clock_given_;
     PasswordCost cost_;
 };
 

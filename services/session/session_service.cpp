@@ -10,9 +10,10 @@
 
 #include "core/runtime/session_runner.h"
 #include "db/commissioning_repository.h"
+#include "db/session_locks.h"
+#include "db/station_name.h"
 #include "hal/can_exo.h"
 #include "services/device/commissioning.h"
-#include "services/device/station_name.h"
 #include "services/session/assessment_session.h"
 #include "services/session/recording_feed.h"
 #include "services/session/run_trajectory.h"
@@ -113,7 +114,7 @@ CommissioningRecord commission(Assembly& a, const ResolvedRun& run, SessionContr
 // no others: a session is refused on a station without one (db/commissioning_repository.h).
 SessionOptions withCommissionedDrives(db::Database& database, SessionOptions options) {
     if (options.backend.rfind("can:", 0) != 0 || options.station_backend) return options;
-    const std::string station = stationName();
+    const std::string station = db::stationName();
     const auto last =
         db::CommissioningRepository(database.connection()).latestGood(station, options.backend);
     if (!last) {
@@ -125,6 +126,17 @@ SessionOptions withCommissionedDrives(db::Database& database, SessionOptions opt
     }
     options.expected_serials = {last->shoulder_serial, last->elbow_serial};
     return options;
+}
+
+// The subject, and on a real interface the commissioned drives (by serial number).
+db::SessionLockRequest lockRequest(const db::Subject& subject, const SessionOptions& options) {
+    db::SessionLockRequest r;
+    r.subject_id = subject.id;
+    r.subject_code = subject.code;
+    for (const std::uint32_t serial : options.expected_serials) {
+        if (serial != 0) r.drive_serials.push_back(serial);
+    }
+    return r;
 }
 
 // The consumers' side of the feed: who asked for a stop written into each event, then the
@@ -307,7 +319,12 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
                                   const SessionOptions& options, SessionControl& control,
                                   SessionListener* listener) {
     const ResolvedRun& run = stored.run;
-    Assembly a = assemble(run, controller, withCommissionedDrives(database, options), listener);
+    const SessionOptions commissioned = withCommissionedDrives(database, options);
+    // Before anything is opened or enabled: on a clinic server, refused while the subject or
+    // a drive is in a session elsewhere; held until the session has ended.
+    const db::SessionLocks locks =
+        db::SessionLocks::take(database.connection(), lockRequest(stored.subject, commissioned));
+    Assembly a = assemble(run, controller, commissioned, listener);
     TelemetryRing telemetry(a.params.telemetry_capacity);
     EventRing events(a.params.event_capacity);
 

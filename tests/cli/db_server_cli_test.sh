@@ -45,9 +45,9 @@ expect_error() {
 case $case_name in
 db_server_subjects_sessions)
     run db init
-    grep -q "schema version 13 (created)" out.txt || fail "db init: $(cat out.txt)"
+    grep -q "schema version 14 (created)" out.txt || fail "db init: $(cat out.txt)"
     run db init
-    grep -q "schema version 13 (up to date)" out.txt || fail "db init again: $(cat out.txt)"
+    grep -q "schema version 14 (up to date)" out.txt || fail "db init again: $(cat out.txt)"
     run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
     expect_error "already exists" subject add --db "$db" --code S2 --sex F --birth-year 1990 \
         --mass 60 --height 1.6
@@ -139,7 +139,7 @@ db_server_dump_restore)
     grep -q "1 heads witnessed in witness.txt: each is in the chain" out.txt ||
         fail "the restored chain: $(cat out.txt)"
     run db init
-    grep -q "schema version 13 (up to date)" out.txt || fail "db init: $(cat out.txt)"
+    grep -q "schema version 14 (up to date)" out.txt || fail "db init: $(cat out.txt)"
     run session export --id 1 --csv after-1.csv
     run session export --id 2 --csv after-2.csv
     cmp -s before-1.csv after-1.csv || fail "session 1 exports differently after the restore"
@@ -157,6 +157,41 @@ db_server_bad_uris)
         --db "postgresql:///clinic?host=$sock/nothing-here&user=exorehab"
     expect_error "check that the server runs" db init \
         --db "postgresql:///clinic?host=$sock/nothing-here&user=exorehab"
+    ;;
+db_server_two_stations)
+    # Two stations (two processes, named by EXOREHAB_STATION) on one server: one subject in
+    # one session at a time, their sessions and audit rows interleaved in one chain.
+    run db init
+    EXOREHAB_STATION=room-1 run subject add --code P-014 --sex M --birth-year 1980 --mass 95 \
+        --height 1.88
+    EXOREHAB_STATION=room-2 run subject add --code P-020 --sex F --birth-year 1990 --mass 60 \
+        --height 1.65
+    EXOREHAB_STATION=room-1 "$cli" session run --db "$db" --subject P-014 --exercise paper \
+        --realtime --duration 6 >room1.txt 2>room1.err &
+    room1=$!
+    for _ in $(seq 1 200); do
+        "$cli" session list --db "$db" --json >list.txt 2>/dev/null
+        grep -q '"status": "running"' list.txt && break
+        sleep 0.05
+    done
+    grep -q '"status": "running"' list.txt || fail "room-1's session never ran: $(cat room1.err)"
+    EXOREHAB_STATION=room-2 expect_error "subject P-014 is in a session on station 'room-1' since" \
+        session run --db "$db" --subject P-014 --exercise paper --duration 1
+    grep -q "P-014" list.txt || fail "list: $(cat list.txt)"
+    EXOREHAB_STATION=room-2 run session run --subject P-020 --exercise paper --duration 2
+    wait $room1 || fail "room-1's session failed: $(cat room1.err)"
+    run session show --id 1 --json
+    grep -q '"station": "room-1"' out.txt || fail "session 1's station: $(grep station out.txt)"
+    run audit list --json
+    grep -q '"station": "room-2"' out.txt || fail "no audit row of room-2"
+    grep -q '"clock": "server"' out.txt || fail "rows not timed by the server's clock"
+    run audit verify
+    grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
+    # A superuser can get past the triggers; the chain names the row it edited.
+    "$bindir/psql" -qX "$db" -c "ALTER TABLE audit DISABLE TRIGGER audit_append_only_update" \
+        -c "UPDATE audit SET changes = '{\"x\": 1}' WHERE id = 2" >/dev/null ||
+        fail "the superuser's edit"
+    expect_error "row 2: its content does not match its hash" audit verify --db "$db"
     ;;
 *)
     fail "unknown case $case_name"

@@ -15,6 +15,8 @@ add_executable(exorehab_db_tests
   test_migration_impedance.cpp
   test_migration_reason.cpp
   test_engines.cpp
+  test_audit_stations.cpp
+  test_session_locks.cpp
 )
 target_link_libraries(exorehab_db_tests PRIVATE exorehab_db exorehab_pg_test_server
   GTest::gtest_main exorehab_warnings)
@@ -22,5 +24,5 @@ target_link_libraries(exorehab_db_tests PRIVATE exorehab_db exorehab_pg_test_ser
 # (engine_fixture.h) are `server` too. (A list given through gtest_discover_tests'
 # PROPERTIES loses its ';' in CMake 3.25, hence the directory's label.)
 set_property(DIRECTORY PROPERTY LABELS db)
-gtest_discover_tests(exorehab_db_tests TEST_FILTER "-*/Postgres" PROPERTIES LABELS db)
-gtest_discover_tests(exorehab_db_tests TEST_FILTER "*/Postgres" PROPERTIES LABELS server)
+gtest_discover_tests(exorehab_db_tests TEST_FILTER "-*/Postgres:*OnServer.*" PROPERTIES LABELS db)
+gtest_discover_tests(exorehab_db_tests TEST_FILTER "*/Postgres:*OnServer.*" PROPERTIES LABELS server)

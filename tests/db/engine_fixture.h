@@ -5,6 +5,7 @@
 // are missing. The Postgres instances carry the CTest label `server` (CMakeLists.txt).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "db_test_support.h"
@@ -29,6 +30,7 @@ class OnEachEngine : public ::testing::TestWithParam<Engine> {
         server_ = exo::test::PostgresServer::shared(why_not);
         if (!server_) GTEST_SKIP() << why_not;
         location_ = server_->createDatabase();
+        ::setenv("XDG_DATA_HOME", dir_.file("data").c_str(), 1);  // the station's witness
     }
     // A file path or a libpq URI, where no database of ours is yet.
     const std::string& location() const { return location_; }
@@ -49,3 +51,31 @@ class OnEachEngine : public ::testing::TestWithParam<Engine> {
         Engines, SUITE,                                                                        \
         ::testing::Values(::exo::db::test::Engine::Sqlite, ::exo::db::test::Engine::Postgres), \
         ::exo::db::test::engineName)
+
+namespace exo::db::test {
+
+// For what only a server has (several stations, roles, advisory locks): a fresh database on
+// the tests' own server, skipped with the reason when the server's programs are missing.
+// Suites derived from it are named ...OnServer (CTest's label `server`, CMakeLists.txt).
+class OnServer : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        std::string why_not;
+        server_ = exo::test::PostgresServer::shared(why_not);
+        if (!server_) GTEST_SKIP() << why_not;
+        location_ = server_->createDatabase();
+        ::setenv("XDG_DATA_HOME", dir_.file("data").c_str(), 1);  // the station's witness
+    }
+    const std::string& location() const { return location_; }
+    const TempDir& dir() const { return dir_; }
+    exo::test::PostgresServer& server() const { return *server_; }
+    // The server's superuser, on its maintenance database.
+    std::string superuserUri() const { return server_->uriOf("postgres"); }
+
+  private:
+    TempDir dir_;
+    exo::test::PostgresServer* server_ = nullptr;
+    std::string location_;
+};
+
+}  // namespace exo::db::test
