@@ -9,7 +9,8 @@ set_tests_properties(bench.smoke PROPERTIES LABELS bench)
 # The session recorder (db/): throughput and storage per 10 minutes of session; the chunk
 # layouts side by side (size, encode and decode rates, what each encoding step buys).
 add_executable(exorehab_db_bench bench_recorder.cpp bench_telemetry_codec.cpp)
-target_link_libraries(exorehab_db_bench PRIVATE exorehab_services benchmark::benchmark exorehab_warnings)
+target_link_libraries(exorehab_db_bench PRIVATE exorehab_services exorehab_pg_test_server
+  benchmark::benchmark exorehab_warnings)
 target_compile_definitions(exorehab_db_bench PRIVATE EXOREHAB_RESOURCE_DIR="${EXOREHAB_RESOURCE_DIR}")
 add_test(NAME bench.db_smoke COMMAND exorehab_db_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.db_smoke PROPERTIES LABELS "bench;db")

@@ -125,9 +125,13 @@ void PostgresServer::start(const std::string& bin) {
             log) != 0) {
         throw std::runtime_error("initdb failed:\n" + readFile(log));
     }
-    const std::string options = "-k " + dir_ +
-                                " -c listen_addresses='' -c fsync=off -c synchronous_commit=off"
-                                " -c full_page_writes=off -c max_connections=30";
+    // Tests need no durability; a benchmark of commits does (EXOREHAB_PG_DURABLE=1: the
+    // server's defaults, every commit flushed).
+    const char* durable = std::getenv("EXOREHAB_PG_DURABLE");
+    const bool fast = durable == nullptr || std::string(durable) != "1";
+    const std::string options =
+        "-k " + dir_ + " -c listen_addresses='' -c max_connections=30" +
+        (fast ? " -c fsync=off -c synchronous_commit=off -c full_page_writes=off" : "");
     if (run({pg_ctl_, "start", "-w", "-t", "60", "-D", data, "-l", dir_ + "/server.log", "-o",
              options},
             log) != 0) {
