@@ -38,6 +38,7 @@ add_library(exorehab_db STATIC
   migration_accounts.cpp
   migration_records.cpp
   migration_end_feel.cpp
+  migration_change_notices.cpp
   assessment_segments.cpp
   account_repository.cpp
   audit_log.cpp

@@ -8,6 +8,7 @@
 #include "db/impedance_reason_schema.h"
 #include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
+#include "db/migration_change_notices.h"
 #include "db/migration_end_feel.h"
 #include "db/migration_records.h"
 #include "db/pg_schema.h"
@@ -197,6 +198,8 @@ const Migration kMigrations[] = {
      addEndFeelRangeAndSegments},  // db/migration_end_feel.cpp
     {13, "the stations' checks before their sessions",
      addStationChecks},  // db/station_check_repository.cpp
+    {14, "the server's change notices to the stations (nothing on SQLite)", addChangeNotices,
+     addChangeNoticesPostgres},  // db/migration_change_notices.cpp
 };
 
 }  // namespace

@@ -45,9 +45,9 @@ expect_error() {
 case $case_name in
 db_server_subjects_sessions)
     run db init
-    grep -q "schema version 13 (created)" out.txt || fail "db init: $(cat out.txt)"
+    grep -q "schema version 14 (created)" out.txt || fail "db init: $(cat out.txt)"
     run db init
-    grep -q "schema version 13 (up to date)" out.txt || fail "db init again: $(cat out.txt)"
+    grep -q "schema version 14 (up to date)" out.txt || fail "db init again: $(cat out.txt)"
     run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
     expect_error "already exists" subject add --db "$db" --code S2 --sex F --birth-year 1990 \
         --mass 60 --height 1.6
@@ -139,7 +139,7 @@ db_server_dump_restore)
     grep -q "1 heads witnessed in witness.txt: each is in the chain" out.txt ||
         fail "the restored chain: $(cat out.txt)"
     run db init
-    grep -q "schema version 13 (up to date)" out.txt || fail "db init: $(cat out.txt)"
+    grep -q "schema version 14 (up to date)" out.txt || fail "db init: $(cat out.txt)"
     run session export --id 1 --csv after-1.csv
     run session export --id 2 --csv after-2.csv
     cmp -s before-1.csv after-1.csv || fail "session 1 exports differently after the restore"

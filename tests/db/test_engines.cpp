@@ -433,7 +433,8 @@ TEST_P(Engines, CommissioningAndStationChecksKeepTheirFigures) {
 }
 
 // The server's schema against SQLite's, table by table: the same columns, NOT NULL where
-// SQLite has it, the same named indexes and triggers (the server has two more, for TRUNCATE).
+// SQLite has it, the same named indexes and triggers (the server has two more, for TRUNCATE,
+// and the change notices to the other stations, schema 14).
 class ServerSchema : public OnEachEngine {};  // and the server connection's own settings
 INSTANTIATE_TEST_SUITE_P(Engines, ServerSchema, ::testing::Values(Engine::Postgres),
                          test::engineName);
@@ -478,6 +479,8 @@ TEST_P(ServerSchema, HasSqlitesColumnsIndexesAndTriggers) {
     std::set<std::string> lite_triggers =
         names(lite.connection(), "SELECT name FROM sqlite_schema WHERE type = 'trigger'");
     lite_triggers.insert({"audit_append_only_truncate", "audit_head_kept_truncate"});
+    lite_triggers.insert({"subject_notify", "exercise_notify", "session_notify",
+                          "session_impedance_notify", "learned_weights_notify", "audit_notify"});
     EXPECT_EQ(names(server.connection(), "SELECT tgname FROM pg_trigger WHERE NOT tgisinternal"),
               lite_triggers);
     EXPECT_EQ(schemaVersion(server.connection()), schemaVersion(lite.connection()));
