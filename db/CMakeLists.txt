@@ -39,6 +39,8 @@ add_library(exorehab_db STATIC
   migration_records.cpp
   migration_end_feel.cpp
   migration_change_notices.cpp
+  change_notice.cpp
+  pg_change_listener.cpp
   assessment_segments.cpp
   account_repository.cpp
   audit_log.cpp

@@ -51,6 +51,8 @@ sqlite3* Connection::handle() const { return engine::sqliteHandle(*engine_); }
 
 bool Connection::fileHasMoved() const { return engine_->fileHasMoved(); }
 
+bool Connection::isLost() { return engine_->isLost(); }
+
 void Connection::fail(std::string_view what, int code) const {
     throw DbError(fmt::format("database '{}': {}: {}", path_, what, engine_->lastError()), code);
 }

@@ -69,6 +69,11 @@ class Connection {
     // renamed or replaced): SQLite's SQLITE_FCNTL_HAS_MOVED. Writes then go to an inode
     // nobody will open again. Always false on a server.
     bool fileHasMoved() const;
+    // Whether a server's connection is gone (the server stopped or restarted, the network
+    // failed): every statement on it fails, a new Connection is needed. Reads what the
+    // server sent meanwhile, without waiting (a closed connection is seen before a
+    // statement fails on it). Always false on SQLite.
+    bool isLost();
     // A consistent copy of the whole database as of one moment, taken while other
     // connections go on writing (SQLite's online backup API, in one read transaction: WAL
     // writers are not held up), into a new file at `target` (mode 0600: health data).

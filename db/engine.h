@@ -1,6 +1,8 @@
 #pragma once
 // The engine behind Connection and Statement (internal to db/): SQLite in sqlite_engine.cpp,
-// PostgreSQL through libpq in pg_engine.cpp. Only these two files call an engine's C API.
+// PostgreSQL through libpq in pg_engine.cpp. Only these two files call an engine's C API,
+// and pg_change_listener.cpp (db/change_listener.h: a server's change notices, over a libpq
+// connection of its own that startPostgres opens).
 // The repositories keep one SQL text with `?` / `?N` placeholders; an engine that needs
 // another spelling rewrites it (pg_engine.cpp: `$N`).
 #include <cstdint>
@@ -12,6 +14,8 @@
 #include <vector>
 
 #include "db/connection.h"
+
+struct pg_conn;  // libpq's PGconn
 
 namespace exo::db::engine {
 
@@ -44,6 +48,8 @@ class ConnectionEngine {
     virtual int changes() const = 0;
     virtual bool inTransaction() const = 0;
     virtual bool fileHasMoved() const = 0;
+    // A server's connection that is gone (reads what arrived first, without waiting).
+    virtual bool isLost() { return false; }
     // The engine's own words for the last failure on this connection.
     virtual std::string lastError() const = 0;
     // A libpq connection option in effect ("keepalives_idle", ...); none on SQLite.
@@ -52,6 +58,9 @@ class ConnectionEngine {
 
 std::unique_ptr<ConnectionEngine> openSqlite(const std::string& path, Connection::Mode mode);
 std::unique_ptr<ConnectionEngine> openPostgres(const std::string& uri, Connection::Mode mode);
+// A libpq connection to `uri` begun without waiting (PQconnectStartParams), with the same
+// checks of the URI (DbError) and options as openPostgres'; the caller PQfinishes it.
+pg_conn* startPostgres(const std::string& uri, const char* application_name);
 // The SQLite statement of an sqlite3_stmt prepared elsewhere (Statement's old constructor).
 std::unique_ptr<StatementEngine> adoptSqliteStatement(const Connection& owner, sqlite3_stmt* stmt);
 // For Connection::handle(): the sqlite3* of an SQLite engine, nullptr for another.

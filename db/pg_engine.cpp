@@ -1,5 +1,6 @@
 // The PostgreSQL engine of Connection and Statement, through libpq (the C client): with
-// sqlite_engine.cpp, the only file that calls a database engine's C API. Connection,
+// sqlite_engine.cpp and pg_change_listener.cpp, the only files that call a database
+// engine's C API. Connection,
 // Statement and Transaction already own the RAII and the transaction model, so libpqxx's
 // own transaction objects would only duplicate them.
 //
@@ -188,6 +189,16 @@ class PgConnection final : public ConnectionEngine {
         return status == PQTRANS_INTRANS || status == PQTRANS_INERROR || status == PQTRANS_ACTIVE;
     }
     bool fileHasMoved() const override { return false; }
+    // An idle connection learns that the server closed it only by reading: the socket is
+    // non-blocking inside libpq, so PQconsumeInput takes what is there and returns. Twice:
+    // the server's last words (57P01, taken as a notice) first, then the end of the stream.
+    bool isLost() override {
+        for (int read = 0; read < 2 && PQstatus(conn_) == CONNECTION_OK && !inTransaction();
+             ++read) {
+            PQconsumeInput(conn_);
+        }
+        return PQstatus(conn_) == CONNECTION_BAD;
+    }
     std::string lastError() const override { return trimmed(PQerrorMessage(conn_)); }
     std::optional<std::string> clientOption(std::string_view keyword) const override {
         std::unique_ptr<PQconninfoOption, decltype(&PQconninfoFree)> options(PQconninfo(conn_),
@@ -335,12 +346,14 @@ void checkServerUri(const std::string& uri) {
 
 void ignoreNotice(void*, const char*) {}
 
-PgConnection::PgConnection(const std::string& uri, Connection::Mode mode) : uri_(uri) {
+// Defaults first, the URI last: libpq keeps the last value of a key word, so whatever the
+// URI sets (its own keepalives, a longer timeout) wins. Keepalives and tcp_user_timeout: a
+// station that dies (or a server gone) is noticed within 30 s, not the kernel's two hours,
+// so that its locks (issue 28) go with it, and a listener's lost connection is seen.
+// `start` is PQconnectdbParams (waits) or PQconnectStartParams (does not).
+PGconn* connectWith(const std::string& uri, const char* application_name,
+                    PGconn* (*start)(const char* const*, const char* const*, int)) {
     checkServerUri(uri);  // well-formed, no password: throws DbError saying what is wrong
-    // Defaults first, the URI last: libpq keeps the last value of a key word, so whatever
-    // the URI sets (its own keepalives, a longer timeout) wins. Keepalives and
-    // tcp_user_timeout: a station that dies (or a server gone) is noticed within 30 s,
-    // not the kernel's two hours, so that its locks (issue 28) go with it.
     const char* keys[] = {"keepalives",
                           "keepalives_idle",
                           "keepalives_interval",
@@ -351,10 +364,15 @@ PgConnection::PgConnection(const std::string& uri, Connection::Mode mode) : uri_
                           "client_encoding",
                           "dbname",
                           nullptr};
-    const char* values[] = {"1",  "10",       "5",    "3",         "30000",
-                            "10", "exorehab", "UTF8", uri.c_str(), nullptr};
-    conn_ = PQconnectdbParams(keys, values, 1);
-    if (!conn_) throw DbError("cannot connect to a database server: libpq is out of memory");
+    const char* values[] = {"1",    "10",        "5",    "3", "30000", "10", application_name,
+                            "UTF8", uri.c_str(), nullptr};
+    PGconn* conn = start(keys, values, 1);
+    if (!conn) throw DbError("cannot connect to a database server: libpq is out of memory");
+    return conn;
+}
+
+PgConnection::PgConnection(const std::string& uri, Connection::Mode mode) : uri_(uri) {
+    conn_ = connectWith(uri, "exorehab", &PQconnectdbParams);
     if (PQstatus(conn_) != CONNECTION_OK) {
         const std::string reason = trimmed(PQerrorMessage(conn_));
         PQfinish(conn_);
@@ -376,6 +394,10 @@ PgConnection::PgConnection(const std::string& uri, Connection::Mode mode) : uri_
 
 std::unique_ptr<ConnectionEngine> openPostgres(const std::string& uri, Connection::Mode mode) {
     return std::make_unique<PgConnection>(uri, mode);
+}
+
+pg_conn* startPostgres(const std::string& uri, const char* application_name) {
+    return connectWith(uri, application_name, &PQconnectStartParams);
 }
 
 }  // namespace exo::db::engine

@@ -15,6 +15,7 @@ add_executable(exorehab_db_tests
   test_migration_impedance.cpp
   test_migration_reason.cpp
   test_engines.cpp
+  test_change_listener.cpp
 )
 target_link_libraries(exorehab_db_tests PRIVATE exorehab_db exorehab_pg_test_server
   GTest::gtest_main exorehab_warnings)

@@ -98,7 +98,7 @@ PostgresServer* PostgresServer::shared(std::string& why_not) {
     }
     server.reset(new PostgresServer());
     try {
-        server->start(bin);
+        server->create(bin);
     } catch (...) {
         server.reset();
         throw;
@@ -106,7 +106,7 @@ PostgresServer* PostgresServer::shared(std::string& why_not) {
     return server.get();
 }
 
-void PostgresServer::start(const std::string& bin) {
+void PostgresServer::create(const std::string& bin) {
     // Short: the socket's path must fit sockaddr_un (107 bytes).
     std::string pattern = "/tmp/exorehab-pg-XXXXXX";
     if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary folder");
@@ -125,16 +125,29 @@ void PostgresServer::start(const std::string& bin) {
             log) != 0) {
         throw std::runtime_error("initdb failed:\n" + readFile(log));
     }
+    start();
+}
+
+void PostgresServer::start() {
+    const std::string log = dir_ + "/commands.log";
     const std::string options = "-k " + dir_ +
                                 " -c listen_addresses='' -c fsync=off -c synchronous_commit=off"
                                 " -c full_page_writes=off -c max_connections=30";
-    if (run({pg_ctl_, "start", "-w", "-t", "60", "-D", data, "-l", dir_ + "/server.log", "-o",
-             options},
+    if (run({pg_ctl_, "start", "-w", "-t", "60", "-D", dir_ + "/data", "-l", dir_ + "/server.log",
+             "-o", options},
             log) != 0) {
         throw std::runtime_error("pg_ctl start failed:\n" + readFile(log) + "\nserver log:\n" +
                                  readFile(dir_ + "/server.log"));
     }
     started_ = true;
+}
+
+void PostgresServer::stop() {
+    const std::string log = dir_ + "/commands.log";
+    if (run({pg_ctl_, "stop", "-w", "-t", "60", "-m", "fast", "-D", dir_ + "/data"}, log) != 0) {
+        throw std::runtime_error("pg_ctl stop failed:\n" + readFile(log));
+    }
+    started_ = false;
 }
 
 std::string PostgresServer::uriOf(const std::string& database) const {

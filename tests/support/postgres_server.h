@@ -22,6 +22,11 @@ class PostgresServer {
     // The URI of a database that does not exist on this server (for error tests).
     std::string uriOf(const std::string& database) const;
     const std::string& socketDir() const { return dir_; }
+    // Stops the server (pg_ctl stop -m fast: every connection is closed) and starts it again
+    // on the same folder and databases, for the tests of a lost connection. Throw
+    // std::runtime_error with the log when pg_ctl fails.
+    void stop();
+    void start();
 
     ~PostgresServer();
     PostgresServer(const PostgresServer&) = delete;
@@ -29,7 +34,7 @@ class PostgresServer {
 
   private:
     PostgresServer() = default;
-    void start(const std::string& bin_dir);
+    void create(const std::string& bin_dir);
 
     std::string dir_;
     std::string pg_ctl_;
