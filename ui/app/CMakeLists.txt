@@ -5,6 +5,7 @@ add_library(exorehab_ui STATIC
   common/background_task.h
   common/database_reads.cpp
   common/database_worker.cpp
+  common/server_changes.cpp
   common/edit_commands.cpp
   common/form_widgets.cpp
   common/scroll_column.cpp

@@ -148,3 +148,18 @@ target_link_libraries(exorehab_ui_impedance_tests PRIVATE exorehab_ui Qt6::Test 
 add_test(NAME ui.impedance COMMAND exorehab_ui_impedance_tests)
 set_tests_properties(ui.impedance PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
+# Live updates between stations on the tests' own PostgreSQL server (issue 28, item 4): a
+# second process's subject on the Subjects page within 1 s, the pages re-read after the
+# server restarts. Skipped (said why) without the server's programs.
+add_executable(exorehab_ui_live_updates_tests test_live_updates.cpp ui_app_fixture.cpp)
+set_target_properties(exorehab_ui_live_updates_tests PROPERTIES AUTOMOC ON)
+target_include_directories(exorehab_ui_live_updates_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exorehab_ui_live_updates_tests PRIVATE exorehab_ui exorehab_services
+  exorehab_pg_test_server Qt6::Test exorehab_warnings)
+target_compile_definitions(exorehab_ui_live_updates_tests PRIVATE
+  EXOREHAB_CLI="$<TARGET_FILE:exorehab-cli>")
+add_dependencies(exorehab_ui_live_updates_tests exorehab-cli)
+add_test(NAME ui.live_updates COMMAND exorehab_ui_live_updates_tests)
+set_tests_properties(ui.live_updates PROPERTIES LABELS "ui;server" TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")

@@ -11,7 +11,7 @@
 
 namespace exo::ui::test {
 
-void UiAppFixture::setUp(Start start) {
+void UiAppFixture::setUp(Start start, const std::string& location) {
     dir_ = std::make_unique<QTemporaryDir>();
     QVERIFY(dir_->isValid());
     const QByteArray root = dir_->path().toLocal8Bit();
@@ -20,7 +20,8 @@ void UiAppFixture::setUp(Start start) {
     qputenv("XDG_CONFIG_HOME", root + "/config");
     // QSettings reads XDG_CONFIG_HOME once per process: point it at this test's folder.
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_->path() + "/config");
-    database_ = std::make_unique<db::Database>(db::defaultDatabasePath());
+    database_ =
+        std::make_unique<db::Database>(location.empty() ? db::defaultDatabasePath() : location);
     worker_ = std::make_unique<DatabaseWorker>(*database_);
     undo_ = std::make_unique<QUndoStack>();
     user_ = std::make_unique<CurrentUser>();

@@ -5,6 +5,7 @@
 // database without an account and nobody logged in).
 #include <array>
 #include <memory>
+#include <string>
 
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -31,8 +32,9 @@ class UiAppFixture {
         LoggedInAdmin,  // an administrator account exists and is logged in: the window opens
         NoAccount,      // an empty database, nobody logged in, no window (first start)
     };
-    void setUp(Start start = Start::LoggedInAdmin);  // call from init()
-    void tearDown();                                 // call from cleanup()
+    // call from init(); `location`: a database server's URI (empty: the default file)
+    void setUp(Start start = Start::LoggedInAdmin, const std::string& location = {});
+    void tearDown();  // call from cleanup()
 
     MainWindow& window() { return *window_; }
     bool hasWindow() const { return window_ != nullptr; }

@@ -9,6 +9,7 @@
 #include "db/db_error.h"
 #include "services/accounts/permission_denied.h"
 #include "ui/app/accounts/account_text.h"
+#include "ui/app/common/server_changes.h"
 
 namespace exo::ui {
 
@@ -37,6 +38,8 @@ void fillError(QString& error, ValidationIssues& issues, bool& busy) {
 }
 
 db::Connection& DatabaseWorker::Link::get() {
+    // A server restarted: a new connection, so the pages' reads (server_changes.h) succeed.
+    if (connection_ && connection_->isLost()) connection_.reset();
     if (!connection_) {
         db::Connection c(path_, db::Connection::Mode::ReadWrite);
         c.configureForWriting();
@@ -52,6 +55,9 @@ DatabaseWorker::DatabaseWorker(db::Database& database, QObject* parent)
     backend_ = new QObject;
     backend_->moveToThread(thread_);
     thread_->start();
+    if (database.connection().isServer()) {
+        server_changes_ = new ServerChanges(database.path(), *this, this);
+    }
 }
 
 DatabaseWorker::~DatabaseWorker() {

@@ -4,7 +4,8 @@
 // job run there; its result comes back queued to the GUI thread, to a callback that is
 // dropped when its receiver is gone. Changes are announced by the typed signals below,
 // to which the models and pages subscribe (Subsurface's notifier): no page refreshes
-// another by hand. The session run keeps its own recorder connection.
+// another by hand. The session run keeps its own recorder connection. On a server, the
+// other stations' changes are announced too (server_changes.h).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -23,6 +24,8 @@
 class QThread;
 
 namespace exo::ui {
+
+class ServerChanges;
 
 // What a request gave: its value, or why it gave none (typed issues for bad input).
 template <typename T>
@@ -51,6 +54,8 @@ class DatabaseWorker : public QObject {
 
     // Requests sent and not yet answered.
     int pending() const { return pending_; }
+    // What hears the other stations' changes on a server; nullptr on a file.
+    ServerChanges* serverChanges() const { return server_changes_; }
 
     enum class Change { Subjects, Exercises, Sessions, Weights, Audit };
     // Emits the change's signal (after a write here, or a session's end, which its own
@@ -88,6 +93,7 @@ class DatabaseWorker : public QObject {
     QObject* backend_ = nullptr;  // lives on thread_
     std::shared_ptr<Link> link_;  // used on thread_ only
     int pending_ = 0;
+    ServerChanges* server_changes_ = nullptr;  // a child: on the GUI thread
 };
 
 // The error parts of a result, for any T (defined in the .cpp for the exception types).

@@ -1,0 +1,131 @@
+// Live updates between stations (issue 28, item 4), on the tests' own PostgreSQL server
+// (label `server`): the GUI over a server URI, a second process (exorehab-cli) adding a
+// subject, the Subjects page listing it within 1 s of that process's exit; and after the
+// server restarts, the listener back and the pages re-read what they show.
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTest>
+
+#include "db/subject_repository.h"
+#include "tests/support/postgres_server.h"
+#include "ui/app/common/server_changes.h"
+#include "ui/app/subjects/subjects_page.h"
+#include "ui/app/window/translation.h"
+#include "ui_app_fixture.h"
+
+namespace exo::ui::test {
+
+class LiveUpdatesTests : public QObject {
+    Q_OBJECT
+  private slots:
+    void init();
+    void cleanup() { fixture_.tearDown(); }
+    void aSubjectAddedOnAnotherStationIsListedWithinASecond();
+    void afterTheServerRestartsThePagesReadAgain();
+
+  private:
+    bool listed(const QString& code) const;
+    exo::test::PostgresServer* server_ = nullptr;
+    std::string uri_;
+    UiAppFixture fixture_;
+};
+
+void LiveUpdatesTests::init() {
+    std::string why_not;
+    server_ = exo::test::PostgresServer::shared(why_not);
+    if (!server_) QSKIP(why_not.c_str());
+    uri_ = server_->createDatabase();
+    fixture_.setUp(UiAppFixture::Start::LoggedInAdmin, uri_);
+    ServerChanges* changes = fixture_.worker().serverChanges();
+    QVERIFY(changes != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 10000);
+    fixture_.settle();
+}
+
+bool LiveUpdatesTests::listed(const QString& code) const {
+    auto* table = fixture_.find<QTableView>(QStringLiteral("subjectTable"));
+    const QAbstractItemModel* model = table->model();
+    for (int row = 0; row < model->rowCount(); ++row) {
+        if (model->index(row, 0).data().toString() == code) return true;
+    }
+    return false;
+}
+
+void LiveUpdatesTests::aSubjectAddedOnAnotherStationIsListedWithinASecond() {
+    QVERIFY(!listed(QStringLiteral("S-OTHER")));
+    QProcess other;
+    other.setProgram(QStringLiteral(EXOREHAB_CLI));
+    other.setArguments(
+        {QStringLiteral("subject"), QStringLiteral("add"), QStringLiteral("--db"),
+         QString::fromStdString(uri_), QStringLiteral("--user"), QString::fromLatin1(kAdminName),
+         QStringLiteral("--password-fd"), QStringLiteral("0"), QStringLiteral("--code"),
+         QStringLiteral("S-OTHER"), QStringLiteral("--sex"), QStringLiteral("F"),
+         QStringLiteral("--birth-year"), QStringLiteral("1970"), QStringLiteral("--mass"),
+         QStringLiteral("60"), QStringLiteral("--height"), QStringLiteral("1.6")});
+    QElapsedTimer since_exit;
+    connect(&other, &QProcess::finished, this, [&since_exit] { since_exit.start(); });
+    other.start();
+    QVERIFY(other.waitForStarted());
+    other.write(QByteArray(kAdminPassword) + '\n');
+    other.closeWriteChannel();
+    QTRY_VERIFY_WITH_TIMEOUT(since_exit.isValid(), 30000);  // the event loop runs meanwhile
+    QVERIFY2(other.exitStatus() == QProcess::NormalExit && other.exitCode() == 0,
+             other.readAllStandardError().constData());
+    QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-OTHER")), 1000);
+    qInfo("listed %lld ms after the other process exited", since_exit.elapsed());
+}
+
+void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
+    ServerChanges* changes = fixture_.worker().serverChanges();
+    QSignalSpy listening(changes, &ServerChanges::listeningChanged);
+    QSignalSpy subjects(&fixture_.worker(), &DatabaseWorker::subjectsChanged);
+    server_->stop();
+    QTRY_VERIFY_WITH_TIMEOUT(!changes->listening(), 10000);
+    // Added while nobody listens (the event loop does not run until the check below): only
+    // the re-read on reconnecting can show it.
+    server_->start();
+    {
+        db::Database other(uri_);
+        db::Subject s;
+        s.code = "S-WHILE-AWAY";
+        s.sex = 'M';
+        s.birth_year = 1980;
+        s.body_mass_kg = 80.0;
+        s.height_m = 1.8;
+        db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 15000);
+    QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-WHILE-AWAY")), 5000);
+    QCOMPARE(listening.count(), 2);                       // lost, then back
+    QVERIFY(subjects.contains(QVariantList{qint64(0)}));  // every page told to re-read
+    // Heard again afterwards: a subject from another connection comes by its notice.
+    subjects.clear();
+    {
+        db::Database other(uri_);
+        db::Subject s;
+        s.code = "S-AFTER";
+        s.sex = 'F';
+        s.birth_year = 1990;
+        s.body_mass_kg = 55.0;
+        s.height_m = 1.6;
+        db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-AFTER")), 1000);
+    QVERIFY(!subjects.contains(QVariantList{qint64(0)}));  // by its id, no re-read of all
+}
+
+}  // namespace exo::ui::test
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("ExoRehab"));
+    QCoreApplication::setApplicationName(QStringLiteral("exorehab-tests"));
+    exo::ui::installTranslation(app, QStringLiteral("en"));
+    exo::ui::test::LiveUpdatesTests tests;
+    return QTest::qExec(&tests, argc, argv);
+}
+
+#include "test_live_updates.moc"
