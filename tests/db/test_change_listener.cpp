@@ -81,7 +81,7 @@ TEST_P(ChangeListenerTest, NothingArrivesAfterARollback) {
     EXPECT_EQ(notices[0].id, id);
 }
 
-TEST_P(ChangeListenerTest, ASessionsNoticeCarriesItsSubject) {
+TEST_P(ChangeListenerTest, ASessionsAndItsFitsNoticesCarryItsSubject) {
     Database db(location());
     ChangeListener listener(location());
     waitListening(listener);
@@ -98,6 +98,14 @@ TEST_P(ChangeListenerTest, ASessionsNoticeCarriesItsSubject) {
         EXPECT_EQ(n.id, session_id);
         EXPECT_EQ(n.subject_id, subject_id);
     }
+    // A fit names its session and, looked up, the session's subject.
+    db.connection().exec(
+        "INSERT INTO session_impedance (session_id, from_assessment, estimator_version) VALUES (" +
+        std::to_string(session_id) + ", 0, 1)");
+    const auto fit = collect(listener, "session_impedance", milliseconds(2000));
+    ASSERT_EQ(fit.size(), 1u);
+    EXPECT_EQ(fit[0].id, session_id);
+    EXPECT_EQ(fit[0].subject_id, subject_id);
     db.connection().exec("DELETE FROM exercise WHERE name = 'paper'");
     const auto removed = collect(listener, "exercise", milliseconds(2000));
     ASSERT_EQ(removed.size(), 1u);

@@ -24,6 +24,7 @@ class LiveUpdatesTests : public QObject {
     void init();
     void cleanup() { fixture_.tearDown(); }
     void aSubjectAddedOnAnotherStationIsListedWithinASecond();
+    void thisStationsOwnChangeRefreshesAFewTimesNotInALoop();
     void afterTheServerRestartsThePagesReadAgain();
 
   private:
@@ -65,17 +66,54 @@ void LiveUpdatesTests::aSubjectAddedOnAnotherStationIsListedWithinASecond() {
          QStringLiteral("S-OTHER"), QStringLiteral("--sex"), QStringLiteral("F"),
          QStringLiteral("--birth-year"), QStringLiteral("1970"), QStringLiteral("--mass"),
          QStringLiteral("60"), QStringLiteral("--height"), QStringLiteral("1.6")});
-    QElapsedTimer since_exit;
-    connect(&other, &QProcess::finished, this, [&since_exit] { since_exit.start(); });
+    // Both moments on one clock: the page's refresh may even come before the exit is seen.
+    QElapsedTimer clock;
+    qint64 exited_ms = -1;
+    qint64 listed_ms = -1;
+    connect(&other, &QProcess::finished, this, [&] { exited_ms = clock.elapsed(); });
+    connect(fixture_.window().subjectsPage(), &SubjectsPage::refreshed, this, [&] {
+        if (listed_ms < 0 && listed(QStringLiteral("S-OTHER"))) listed_ms = clock.elapsed();
+    });
+    clock.start();
     other.start();
     QVERIFY(other.waitForStarted());
     other.write(QByteArray(kAdminPassword) + '\n');
     other.closeWriteChannel();
-    QTRY_VERIFY_WITH_TIMEOUT(since_exit.isValid(), 30000);  // the event loop runs meanwhile
+    QTRY_VERIFY_WITH_TIMEOUT(exited_ms >= 0, 30000);  // the event loop runs meanwhile
     QVERIFY2(other.exitStatus() == QProcess::NormalExit && other.exitCode() == 0,
              other.readAllStandardError().constData());
     QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-OTHER")), 1000);
-    qInfo("listed %lld ms after the other process exited", since_exit.elapsed());
+    qInfo(
+        "the other process exited at %lld ms, the Subjects page listed its subject at %lld ms "
+        "(%lld ms after the exit)",
+        exited_ms, listed_ms, listed_ms - exited_ms);
+}
+
+void LiveUpdatesTests::thisStationsOwnChangeRefreshesAFewTimesNotInALoop() {
+    auto* page = fixture_.window().subjectsPage();
+    QSignalSpy refreshed(page, &SubjectsPage::refreshed);
+    // A write through the worker announced as the pages' edits do; its notices come back too.
+    fixture_.worker().request<qint64>(
+        this,
+        [limits = fixture_.context().device_limits](db::Connection& c) {
+            db::Subject s;
+            s.code = "S-HERE";
+            s.sex = 'F';
+            s.birth_year = 1975;
+            s.body_mass_kg = 70.0;
+            s.height_m = 1.7;
+            return static_cast<qint64>(db::SubjectRepository(c).add(s, limits));
+        },
+        [this](DbResult<qint64> r) {
+            QVERIFY(r.ok());
+            fixture_.worker().announce(DatabaseWorker::Change::Subjects, *r.value);
+        });
+    QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-HERE")), 1000);
+    QTest::qWait(500);
+    const auto settled = refreshed.count();
+    QVERIFY2(settled <= 2, qPrintable(QString::number(settled)));  // its own, its notice's
+    QTest::qWait(500);
+    QCOMPARE(refreshed.count(), settled);
 }
 
 void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
@@ -84,8 +122,10 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     QSignalSpy subjects(&fixture_.worker(), &DatabaseWorker::subjectsChanged);
     server_->stop();
     QTRY_VERIFY_WITH_TIMEOUT(!changes->listening(), 10000);
-    // Added while nobody listens (the event loop does not run until the check below): only
-    // the re-read on reconnecting can show it.
+    QCOMPARE(changes->retryDelayMs(), 1000);
+    QTRY_COMPARE_WITH_TIMEOUT(changes->retryDelayMs(), 2000, 5000);  // the first try failed
+    // Added while nobody listens (the event loop does not run until the check below, and the
+    // next try is 2 s away): only the re-read on reconnecting can show it.
     server_->start();
     {
         db::Database other(uri_);

@@ -31,6 +31,8 @@ class ServerChanges : public QObject {
     ~ServerChanges() override;
 
     bool listening() const { return listening_; }
+    // The wait before the next try while not listening, ms (0: none pending).
+    int retryDelayMs() const { return retry_.isActive() ? retry_.interval() : 0; }
 
   signals:
     // Listening (the pages have just been told to re-read), or the connection was lost.
