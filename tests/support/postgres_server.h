@@ -27,6 +27,7 @@ class PostgresServer {
     // std::runtime_error with the log when pg_ctl fails.
     void stop();
     void start();
+    bool running() const { return started_; }
 
     ~PostgresServer();
     PostgresServer(const PostgresServer&) = delete;

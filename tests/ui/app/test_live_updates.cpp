@@ -22,7 +22,7 @@ class LiveUpdatesTests : public QObject {
     Q_OBJECT
   private slots:
     void init();
-    void cleanup() { fixture_.tearDown(); }
+    void cleanup();
     void aSubjectAddedOnAnotherStationIsListedWithinASecond();
     void thisStationsOwnChangeRefreshesAFewTimesNotInALoop();
     void afterTheServerRestartsThePagesReadAgain();
@@ -44,6 +44,11 @@ void LiveUpdatesTests::init() {
     QVERIFY(changes != nullptr);
     QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 10000);
     fixture_.settle();
+}
+
+void LiveUpdatesTests::cleanup() {
+    fixture_.tearDown();
+    if (server_ && !server_->running()) server_->start();  // a test failed while it was down
 }
 
 bool LiveUpdatesTests::listed(const QString& code) const {
