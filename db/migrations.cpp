@@ -8,6 +8,7 @@
 #include "db/impedance_reason_schema.h"
 #include "db/impedance_schema.h"
 #include "db/migration_accounts.h"
+#include "db/migration_change_notices.h"
 #include "db/migration_end_feel.h"
 #include "db/migration_records.h"
 #include "db/migration_stations.h"
@@ -200,6 +201,8 @@ const Migration kMigrations[] = {
      addStationChecks},  // db/station_check_repository.cpp
     {14, "the station of each session and audit row, the audit row's clock and hash format",
      addStations, addStationsPostgres},  // db/migration_stations.cpp
+    {15, "the server's change notices to the stations (nothing on SQLite)", addChangeNotices,
+     addChangeNoticesPostgres},  // db/migration_change_notices.cpp
 };
 
 }  // namespace
