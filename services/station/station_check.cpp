@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/model/plant_params.h"
-#include "db/utc_time.h"
 #include "db/station_name.h"
+#include "db/utc_time.h"
 #include "services/session/config_file.h"
 #include "services/session/run_request.h"
 

@@ -90,8 +90,7 @@ void DeviceHomingPanel::home() {
     // commissioning is the administrator's (services/records/device_records.h).
     context_.worker.request<Done>(
         this,
-        [actor = context_.user.actor(), station = db::stationName(),
-         backend](db::Connection& c) {
+        [actor = context_.user.actor(), station = db::stationName(), backend](db::Connection& c) {
             records::requireCommissioning(c, actor, station, backend);
             return Done{};
         },
