@@ -7,9 +7,12 @@
 #include <chrono>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 
 #include <fmt/format.h>
 
+#include "core/io/app_paths.h"
+#include "db/database_location.h"
 #include "db/db_error.h"
 #include "db/end_cause_columns.h"
 #include "db/statement.h"
@@ -82,7 +85,22 @@ std::string rescuePathFor(const std::string& database_path, std::int64_t session
     gmtime_r(&now, &utc);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
-    return fmt::format("{}.rescue-{}-{}.sqlite", database_path, session_id, stamp);
+    if (!isServerUri(database_path)) {
+        return fmt::format("{}.rescue-{}-{}.sqlite", database_path, session_id, stamp);
+    }
+    // A server's session has no file to sit beside: the station's data folder keeps it, named
+    // after the server's URI (which carries no password), until `db import-rescue` takes it.
+    std::string base = fileNamePart(database_path.substr(database_path.find("://") + 3));
+    if (base.size() > 120) base.resize(120);
+    std::string dir;
+    try {
+        dir = appDataDir() + "/rescue";
+        std::filesystem::create_directories(dir);
+        std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+    } catch (const std::exception&) {
+        dir = std::filesystem::temp_directory_path().string();  // named in the failure if so
+    }
+    return fmt::format("{}/{}.rescue-{}-{}.sqlite", dir, base, session_id, stamp);
 }
 
 RescueFile::RescueFile(const std::string& path, const RescueHeader& h, std::string_view reason)

@@ -218,6 +218,25 @@ void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueIm
 
 }  // namespace
 
+// The rescue's own session, when it is still in this database: a server that went away
+// before the session could be closed keeps its row (running, or marked interrupted since)
+// with the log committed before, so the rescue's end and weights close that row rather than
+// make a second one. None for a rescue of a lost file, or of another database.
+std::optional<std::int64_t> sessionStillHere(Database& db, Connection& rescue,
+                                             const Subject& subject, std::int64_t lost_id) {
+    Statement from = rescue.prepare("SELECT database_path FROM rescue");
+    if (!db.connection().isServer() || !from.step() || from.getText(0) != db.path()) {
+        return std::nullopt;
+    }
+    Statement st = db.connection().prepare(
+        "SELECT count(*) FROM session s JOIN subject j ON j.id = s.subject_id WHERE s.id = ? "
+        "AND j.code = ? AND s.status IN ('running', 'interrupted')");
+    st.bind(1, lost_id).bind(2, subject.code);
+    st.step();
+    if (st.getInt(0) != 1) return std::nullopt;
+    return lost_id;
+}
+
 RescueImport importRescue(Database& db, const std::string& path,
                           const std::array<JointLimits, kJoints>& limits) {
     Connection rescue = openRescueFile(path);
@@ -237,11 +256,29 @@ RescueImport importRescue(Database& db, const std::string& path,
         session.start.user_id = account->id;
         out.run_by_found = true;
     }
-    session.end.end_reason += fmt::format(
-        " [imported from the rescue file '{}', session {} of "
-        "the lost file]",
-        path, out.lost_session_id);
-    {
+    const auto here = sessionStillHere(db, rescue, subject, out.lost_session_id);
+    if (here) {
+        session.end.end_reason += fmt::format(
+            " [its end from the rescue file '{}': the server went away before it was closed]",
+            path);
+        Transaction tx(db.connection());
+        // Running again for a moment, inside this transaction, so that finish() closes it
+        // as it closes any session (nobody else sees the step).
+        db.connection()
+            .prepare(
+                "UPDATE session SET status = 'running' WHERE id = ? AND status IN "
+                "('running', 'interrupted')")
+            .bind(1, *here)
+            .run();
+        SessionRepository(db.connection()).finish(*here, session.end);
+        tx.commit();
+        out.session_id = *here;
+        out.closed_in_place = true;
+    } else {
+        session.end.end_reason += fmt::format(
+            " [imported from the rescue file '{}', session {} of "
+            "the lost file]",
+            path, out.lost_session_id);
         Transaction tx(db.connection());
         SessionRepository sessions(db.connection());
         out.session_id = sessions.begin(session.start);

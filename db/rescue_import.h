@@ -1,7 +1,9 @@
 #pragma once
 // Bringing a rescue file (rescue_file.h) back into a database: the subject and the exercise
 // found by code and name (or created from the rescue file), the session as a new session
-// with its log, events and end, and its learned weights as the subject's next version.
+// with its log, events and end, and its learned weights as the subject's next version. A
+// server's session whose rescue this is (the server went away before it was closed) is
+// closed in place instead.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -14,6 +16,9 @@ namespace exo::db {
 
 struct RescueImport {
     std::int64_t session_id = 0;  // the new session, in the database
+    // The rescue's session was still in the database (a server that went away before the
+    // session was closed): closed where it is, with its committed log, no new session made.
+    bool closed_in_place = false;
     std::int64_t lost_session_id = 0;
     std::string subject_code;
     bool subject_created = false;

@@ -13,25 +13,12 @@
 
 #include "core/io/app_paths.h"
 #include "db/audit_witness.h"
+#include "db/database_location.h"
 #include "db/statement.h"
 #include "db/station_name.h"
 #include "db/utc_time.h"
 
 namespace exo::db {
-namespace {
-
-// Letters, digits, '.', '-' kept; anything else (a socket path's '/') becomes '_'.
-std::string fileNamePart(const std::string& text) {
-    std::string out;
-    for (const char ch : text) {
-        const bool plain = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
-                           (ch >= '0' && ch <= '9') || ch == '.' || ch == '-';
-        out += plain ? ch : '_';
-    }
-    return out;
-}
-
-}  // namespace
 
 std::optional<std::string> stationWitnessPath(Connection& c) {
     if (!c.isServer()) return std::nullopt;

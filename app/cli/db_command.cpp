@@ -50,13 +50,23 @@ void runImportRescue(const std::string& rescue_path, const std::string& path) {
     db::Database& database = opened.database;
     const db::RescueImport r =
         records::importRescue(database, opened.actor, rescue_path, PlantParams{}.limits);
-    fmt::print("{}: session {} of subject {} ({}{}) imported into {} as session {}: {}\n",
-               rescue_path, r.lost_session_id, r.subject_code, r.exercise_name,
-               r.exercise_created ? ", exercise created" : "", database.path(), r.session_id,
-               r.status);
+    if (r.closed_in_place) {
+        fmt::print("{}: session {} of subject {} ({}) closed in {} from the rescue file: {}\n",
+                   rescue_path, r.session_id, r.subject_code, r.exercise_name, database.path(),
+                   r.status);
+    } else {
+        fmt::print("{}: session {} of subject {} ({}{}) imported into {} as session {}: {}\n",
+                   rescue_path, r.lost_session_id, r.subject_code, r.exercise_name,
+                   r.exercise_created ? ", exercise created" : "", database.path(), r.session_id,
+                   r.status);
+    }
     if (r.subject_created)
         fmt::print("  subject {} created from the rescue file\n", r.subject_code);
-    fmt::print("  {} samples in {} chunks, {} events\n", r.samples, r.chunks, r.events);
+    if (r.closed_in_place) {
+        fmt::print("  its log stays as the server committed it\n");
+    } else {
+        fmt::print("  {} samples in {} chunks, {} events\n", r.samples, r.chunks, r.events);
+    }
     if (r.weights_version) {
         fmt::print("  learned weights stored as version {}\n", *r.weights_version);
     } else if (!r.weights_refused.empty()) {

@@ -74,7 +74,9 @@ void keepInRescue(Database& db, const RescueHeader& header, const SessionEnd& en
     const std::string path = rescuePathFor(db.path(), out.session_id);
     try {
         RescueFile rescue(path, header, out.close_error);
-        rescue.copyCommitted(db.connection(), out.session_id);
+        // A server keeps what it committed (and may be gone now): only the end and the
+        // weights are rescued, to close its row there (db/rescue_import.h).
+        if (!db.connection().isServer()) rescue.copyCommitted(db.connection(), out.session_id);
         finishInRescue(rescue, end, controller, out.session_id, keep_weights);
         out.rescue_path = rescue.path();
     } catch (const DbError& e) {

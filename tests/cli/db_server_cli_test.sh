@@ -193,6 +193,43 @@ db_server_two_stations)
         fail "the superuser's edit"
     expect_error "row 2: its content does not match its hash" audit verify --db "$db"
     ;;
+db_server_lost_mid_session)
+    # The server stopped (pg_ctl stop -m immediate) while a paced session runs: the session
+    # stops smoothly (its recording failed), its end and learned weights go into a rescue file
+    # in the station's data folder; once the server is back, the next open marks the row
+    # interrupted and `db import-rescue` closes that same row with the rescued end and weights.
+    export XDG_DATA_HOME=$work/data
+    run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
+    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
+    "$cli" session run --db "$db" --subject S2 --exercise paper --realtime --duration 20 \
+        --config lenient.yaml >run.txt 2>run.err &
+    pid=$!
+    for _ in $(seq 1 200); do
+        "$cli" session list --db "$db" --json >list.txt 2>/dev/null
+        grep -q '"status": "running"' list.txt && break
+        sleep 0.05
+    done
+    sleep 2
+    "${as[@]}" "$bindir/pg_ctl" stop -w -m immediate -D "$sock/data" >/dev/null 2>&1 ||
+        fail "pg_ctl stop"
+    wait $pid && fail "session run exited 0 although its server went away"
+    grep -q "the arm was returned to rest" run.err || fail "no smooth stop: $(cat run.err)"
+    rescue=$(ls "$XDG_DATA_HOME"/exorehab/rescue/*.rescue-1-*.sqlite) ||
+        fail "no rescue file: $(cat run.err)"
+    "${as[@]}" "$bindir/pg_ctl" start -w -D "$sock/data" -l "$sock/server.log" \
+        -o "-k $sock -c listen_addresses='' -c fsync=off" >pg_ctl.log 2>&1 || fail "pg_ctl start"
+    run db import-rescue "$rescue"
+    grep -q "session 1 of subject S2 (paper) closed in" out.txt || fail "import: $(cat out.txt)"
+    grep -q "learned weights stored as version 1" out.txt || fail "weights: $(cat out.txt)"
+    run session list --json
+    [ "$(grep -c '"id":' out.txt)" -eq 1 ] || fail "a second session row: $(cat out.txt)"
+    grep -q '"status": "ended_early"' out.txt || fail "not closed: $(cat out.txt)"
+    run session show --id 1 --json
+    samples=$(grep -o '"samples": *[0-9]*' out.txt | head -1 | sed 's/.*: *//')
+    [ "${samples:-0}" -gt 1000 ] || fail "its committed log: ${samples:-no} samples"
+    run audit verify
+    grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
+    ;;
 *)
     fail "unknown case $case_name"
     ;;
