@@ -1109,7 +1109,7 @@
         <translation>Vérification de vos droits pour référencer cet appareil…</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+13"/>
         <source>Not homed: %1</source>
         <translation>Non référencé : %1</translation>
     </message>
@@ -3177,7 +3177,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/window/main_window.cpp" line="+42"/>
+        <location filename="../../ui/app/window/main_window.cpp" line="+44"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -3217,7 +3217,7 @@ peak |u|</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+34"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -3517,6 +3517,34 @@ peak |u|</source>
         <location line="+3"/>
         <source>Page %1 of %2</source>
         <translation>Page %1 sur %2</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::ServerStatus</name>
+    <message>
+        <location filename="../../ui/app/window/server_status.cpp" line="+14"/>
+        <source>Clinic server: connecting...</source>
+        <translation>Serveur de la clinique : connexion en cours...</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Clinic server: connected</source>
+        <translation>Serveur de la clinique : connecté</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Changes made on other stations appear here within a second.</source>
+        <translation>Les modifications faites sur les autres postes apparaissent ici en moins d&apos;une seconde.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Clinic server unreachable: trying again</source>
+        <translation>Serveur de la clinique injoignable : nouvel essai en cours</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A session running now stops smoothly when it cannot be recorded; its end and learned weights are kept on this station until they are imported.</source>
+        <translation>Une séance en cours s&apos;arrête en douceur si elle ne peut pas être enregistrée ; sa fin et les poids appris sont gardés sur ce poste jusqu&apos;à leur import.</translation>
     </message>
 </context>
 <context>

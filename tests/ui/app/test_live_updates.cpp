@@ -4,6 +4,7 @@
 // server restarts, the listener back and the pages re-read what they show.
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTableView>
@@ -125,8 +126,12 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     ServerChanges* changes = fixture_.worker().serverChanges();
     QSignalSpy listening(changes, &ServerChanges::listeningChanged);
     QSignalSpy subjects(&fixture_.worker(), &DatabaseWorker::subjectsChanged);
+    auto* status = fixture_.window().findChild<QLabel*>(QStringLiteral("serverStatus"));
+    QVERIFY(status != nullptr);
+    QCOMPARE(status->text(), QStringLiteral("Clinic server: connected"));
     server_->stop();
     QTRY_VERIFY_WITH_TIMEOUT(!changes->listening(), 10000);
+    QCOMPARE(status->text(), QStringLiteral("Clinic server unreachable: trying again"));
     QCOMPARE(changes->retryDelayMs(), 1000);
     QTRY_COMPARE_WITH_TIMEOUT(changes->retryDelayMs(), 2000, 5000);  // the first try failed
     // Added while nobody listens (the event loop does not run until the check below, and the
@@ -143,6 +148,7 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
         db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
     }
     QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 15000);
+    QCOMPARE(status->text(), QStringLiteral("Clinic server: connected"));
     QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-WHILE-AWAY")), 5000);
     QCOMPARE(listening.count(), 2);                       // lost, then back
     QVERIFY(subjects.contains(QVariantList{qint64(0)}));  // every page told to re-read

@@ -19,6 +19,7 @@
 
 #include "ui/app/accounts/current_user.h"
 #include "ui/app/common/database_worker.h"
+#include "ui/app/common/server_changes.h"
 #include "ui/app/device/device_page.h"
 #include "ui/app/exercises/exercises_page.h"
 #include "ui/app/history/history_page.h"
@@ -32,6 +33,7 @@
 #include "ui/app/window/app_icon.h"
 #include "ui/app/window/app_menus.h"
 #include "ui/app/window/app_settings.h"
+#include "ui/app/window/server_status.h"
 #include "ui/app/window/window_access.h"
 
 namespace exo::ui {
@@ -81,6 +83,9 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     // Not in the layout: it floats over the header and tab rows (nothing moves when it shows).
     banner_ = new SessionBanner(*session_, *tabs_, *header_, central);
     setCentralWidget(central);
+    if (const ServerChanges* server = context_.worker.serverChanges()) {
+        statusBar()->addPermanentWidget(new ServerStatus(*server, this));
+    }
     addFileMenu(*this);
     buildEditMenu();
     buildViewMenu();
