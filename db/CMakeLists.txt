@@ -52,6 +52,7 @@ add_library(exorehab_db STATIC
   audit_witness.cpp
   utc_time.cpp
   database_backup.cpp
+  database_copy.cpp
   integrity_check.cpp
   session_audit.cpp
   impedance_schema.cpp

@@ -34,6 +34,9 @@ inline constexpr const char* kAccountDisable = "account.disable";
 inline constexpr const char* kAccountPassword = "account.password";
 inline constexpr const char* kConfigChange = "config.change";
 inline constexpr const char* kDeviceCommission = "device.commission";
+// A station's file copied into a clinic server (db/database_copy.h); its changes say how
+// many rows and what the file's own chain verified to.
+inline constexpr const char* kDatabaseCopy = "database.copy";
 
 }  // namespace exo::db::audit_action
 
@@ -47,5 +50,6 @@ inline constexpr const char* kWeights = "weights";
 inline constexpr const char* kConfig = "config";
 inline constexpr const char* kReport = "report";
 inline constexpr const char* kDevice = "device";
+inline constexpr const char* kDatabase = "database";
 
 }  // namespace exo::db::audit_object
