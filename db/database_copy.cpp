@@ -374,6 +374,19 @@ DatabaseCopy copyDatabase(const std::string& path, Database& database, const Aud
                                       : "audit head: none";
     }
     out.station = sourceStation(from, path);
+    if (from.queryInt("SELECT last_id FROM audit_head WHERE id = 1") > 0) {
+        // The same file (at the same head) copied before: its sessions would be there twice.
+        Statement before = to.prepare(
+            "SELECT id, t_utc FROM audit WHERE action = ? AND changes LIKE ? ORDER BY id");
+        before.bind(1, audit_action::kDatabaseCopy)
+            .bind(2, fmt::format("%\"source_head\":\"{}\"%", out.source_head));
+        if (before.step()) {
+            throw ValidationError(fmt::format(
+                "'{}' was already copied into {} (audit row {}, {}): its {} is there; a file "
+                "copied again would bring its sessions twice",
+                path, to.path(), before.getInt(0), before.getText(1), out.source_head));
+        }
+    }
 
     Transaction tx(to);
     IdMap exercises, accounts, subjects, sessions, weights;

@@ -39,8 +39,10 @@ void checkCopySource(const std::string& from);
 
 // Throws ValidationError when `from` is missing, not an ExoRehab database file, newer than
 // this build, fails SQLite's integrity check or has a running session, when `to` is not a
-// server, or when a merged row clashes (nothing is written then); DbError when the server
-// cannot take it. A source chain that does not verify is copied, and the verdict says so.
+// server, when the server has a database.copy row of the file at its current audit head
+// (copied before: its sessions would be there twice), or when a merged row clashes (nothing
+// is written then); DbError when the server cannot take it. A source chain that does not
+// verify is copied, and the verdict says so.
 DatabaseCopy copyDatabase(const std::string& from, Database& to, const AuditUser& by);
 
 }  // namespace exo::db

@@ -232,6 +232,14 @@ TEST_F(DatabaseCopyOnServer, CopiesEverySessionAsItWasMergingTheIdenticalSubject
     EXPECT_EQ(edited.station, "room-1");
     EXPECT_EQ(edited.object_id, std::to_string(merged));
     EXPECT_EQ(edited.user_id, AccountRepository(s).findByName("tina")->id);
+    // Copied again: refused, its sessions are there already.
+    try {
+        copyDatabase(file, server, AuditUser{});
+        FAIL() << "copied twice";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("was already copied"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(s.queryInt("SELECT count(*) FROM session"), 3);
 }
 
 // verifies: issue 28 item 6
