@@ -32,6 +32,10 @@ void addDbOption(CLI::App& cmd, std::string& path, const char* user_option) {
                    "~/.local/share, /exorehab/exorehab.sqlite; created on first use) or a "
                    "PostgreSQL server's postgresql://[user@]host[:port]/database (its password "
                    "from ~/.pgpass or PGSERVICEFILE, never in the URI)");
+    addLoginOptions(cmd, user_option);
+}
+
+void addLoginOptions(CLI::App& cmd, const char* user_option) {
     cmd.add_option(user_option, login().user,
                    "NAME: who acts (needed once the database has an account)");
     cmd.add_option("--password-fd", login().password_fd,

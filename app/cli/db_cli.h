@@ -16,6 +16,9 @@ namespace exo::cli {
 // Adds --db FILE, and --user NAME (`user_option` names it where --user means something
 // else) and --password-fd N.
 void addDbOption(CLI::App& cmd, std::string& path, const char* user_option = "--user");
+// Only --user NAME (or `user_option`) and --password-fd N: for a command that names its
+// database otherwise (`db copy --to URI`).
+void addLoginOptions(CLI::App& cmd, const char* user_option = "--user");
 // The file at `path` (default: the application-data file); says on stderr when
 // sessions a crash left running were marked interrupted. Logs the user in when the file has
 // accounts; throws std::runtime_error with the reason when that fails.

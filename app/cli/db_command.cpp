@@ -11,11 +11,14 @@
 #include "app/cli/db_cli.h"
 #include "core/model/plant_params.h"
 #include "db/database_backup.h"
+#include "db/database_copy.h"
+#include "db/database_location.h"
 #include "db/integrity_check.h"
 #include "db/rescue_import.h"
 #include "db/statement.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/telemetry_compaction.h"
+#include "services/accounts/permission_denied.h"
 #include "services/records/session_records.h"
 
 namespace exo::cli {
@@ -126,6 +129,40 @@ void runBackup(const std::string& path, const std::string& to) {
     }
 }
 
+void runCopy(const std::string& from, const std::string& to) {
+    if (!db::isServerUri(to)) {
+        throw std::runtime_error(fmt::format(
+            "--to {}: db copy moves a station's file into a clinic server; give the server's "
+            "postgresql://[user@]host[:port]/database URI (a file is copied with `db backup`)",
+            to));
+    }
+    db::checkCopySource(from);  // refused before the server is reached
+    OpenedDatabase opened = openDatabaseAs(to);
+    // It brings accounts, sessions and audit rows: an administrator's (or, on a server
+    // without accounts yet, anyone's).
+    accounts::require(opened.actor, accounts::Permission::ManageAccounts);
+    const db::DatabaseCopy r =
+        db::copyDatabase(from, opened.database, accounts::auditUser(opened.actor));
+    fmt::print(
+        "{}: copied into {} (schema version {}; rows without a station are "
+        "attributed to '{}')\n",
+        from, opened.database.path(), r.source_schema_version, r.station);
+    for (const auto& [table, n] : r.rows) fmt::print("  {}: {}\n", table, n);
+    fmt::print("  log samples: {}\n", r.samples);
+    for (const std::string& w : r.renumbered_weights)
+        fmt::print("  learned weights renumbered: {}\n", w);
+    fmt::print("the file's audit chain: {} ({})\n",
+               r.source_chain.ok ? "holds" : "does NOT hold: " + r.source_chain.problem,
+               r.source_head);
+    fmt::print("recorded on the server's chain as audit row {} (database.copy)\n", r.verdict_row);
+    if (!r.source_chain.ok) {
+        fmt::print(stderr,
+                   "warning: the file's audit chain does not verify ({}); its rows were copied "
+                   "as they are and the server's row {} says so\n",
+                   r.source_chain.problem, r.verdict_row);
+    }
+}
+
 }  // namespace
 
 void addDbCommand(CLI::App& app) {
@@ -171,6 +208,23 @@ CLI::App* backup = db->add_subcommand(
 addDbOption(*backup, *path);
 backup->add_option("--to", *to, "the new file (never overwritten)")->required();
 backup->callback([path, to] { runBackup(*path, *to); });
+
+auto from = std::make_shared<std::string>();
+auto server = std::make_shared<std::string>();
+CLI::App* copy = db->add_subcommand(
+    "copy",
+    "move a station's database file into a clinic server, in one transaction: subjects, "
+    "exercises and accounts merged by code and name (a clash refused, both rows shown), "
+    "sessions with their logs as they are, weights, impedance, the audit trail re-chained "
+    "on the server and a row recording the file's own chain's verdict");
+copy->add_option("--from", *from, "FILE: the station's ExoRehab database file (read only)")
+    ->required();
+copy->add_option("--to", *server,
+                 "URI: the server, postgresql://[user@]host[:port]/database (its password "
+                 "from ~/.pgpass or PGSERVICEFILE)")
+    ->required();
+addLoginOptions(*copy);
+copy->callback([from, server] { runCopy(*from, *server); });
 }  // namespace exo::cli
 
 }  // namespace exo::cli

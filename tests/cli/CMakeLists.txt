@@ -25,7 +25,7 @@ endforeach()
 # The database commands on a PostgreSQL server of the test's own (issue 28); exit 77: no
 # server programs, skipped.
 foreach(case IN ITEMS db_server_subjects_sessions db_server_assess_rescue_compact
-    db_server_bad_uris db_server_dump_restore db_server_two_stations)
+    db_server_bad_uris db_server_dump_restore db_server_two_stations db_server_copy)
   add_test(NAME cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/db_server_cli_test.sh ${case}
             $<TARGET_FILE:exorehab-cli> ${CMAKE_CURRENT_BINARY_DIR}/work-${case})

@@ -193,6 +193,51 @@ db_server_two_stations)
         fail "the superuser's edit"
     expect_error "row 2: its content does not match its hash" audit verify --db "$db"
     ;;
+db_server_copy)
+    # A station's file moved into the server (db copy): its subject merged with the server's
+    # identical one, its session with the same log, its audit rows re-chained on the server
+    # with the verdict row; an administrator's, once the server has accounts.
+    lite=station.sqlite
+    "$cli" subject add --db $lite --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88 \
+        >/dev/null 2>&1 || fail "subject add on the file"
+    "$cli" session run --db $lite --subject S2 --exercise paper --duration 2 >/dev/null 2>&1 ||
+        fail "session run on the file"
+    "$cli" session export --db $lite --id 1 --csv before.csv >/dev/null 2>&1 ||
+        fail "export on the file"
+    run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
+    printf 'clinic-admin-pw\n' >admin.pw
+    "$cli" user add --db "$db" --name root --role admin --display-name Root \
+        --new-password-fd 4 4<admin.pw >/dev/null 2>err.txt || fail "user add: $(cat err.txt)"
+    expect_error "has accounts" db copy --from $lite --to "$db"
+    expect_error "not an ExoRehab database" db copy --from admin.pw --to "$db"
+    expect_error "give the server's postgresql://" db copy --from $lite --to other.sqlite
+    [ -e other.sqlite ] && fail "db copy to a file made it"
+    "$cli" db copy --from $lite --to "$db" --user root --password-fd 3 3<admin.pw >out.txt \
+        2>err.txt || fail "db copy: $(cat err.txt)"
+    grep -q "merged subject: 1" out.txt || fail "S2 not merged: $(cat out.txt)"
+    grep -q "  session: 1" out.txt || fail "no session copied: $(cat out.txt)"
+    grep -q "the file's audit chain: holds" out.txt || fail "verdict: $(cat out.txt)"
+    cp out.txt copy.txt
+    expect_error "was already copied" db copy --from $lite --to "$db" --user root \
+        --password-fd 3 3<admin.pw
+    as_root=(--user root --password-fd 3)
+    "$cli" session export --db "$db" --id 1 --csv after.csv "${as_root[@]}" 3<admin.pw \
+        >/dev/null 2>err.txt || fail "export on the server: $(cat err.txt)"
+    cmp -s before.csv after.csv || fail "the session exports differently on the server"
+    "$cli" audit verify --db "$db" "${as_root[@]}" 3<admin.pw >out.txt 2>err.txt ||
+        fail "audit verify: $(cat err.txt)"
+    grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
+    "$cli" audit list --db "$db" --json --as root --password-fd 3 3<admin.pw >out.txt \
+        2>err.txt || fail "audit list: $(cat err.txt)"
+    grep -q '"action": "database.copy"' out.txt || fail "no database.copy row"
+    grep -q '"action": "session.start"' out.txt || fail "the file's session.start not copied"
+    # Another station's S2 with another birth year: refused, nothing written.
+    other=other-station.sqlite
+    "$cli" subject add --db $other --code S2 --sex M --birth-year 1981 --mass 95 \
+        --height 1.88 >/dev/null 2>&1 || fail "subject add on the other file"
+    expect_error "birth_year: 1981 in the file, 1980 on the server" db copy --from $other \
+        --to "$db" --user root --password-fd 3 3<admin.pw
+    ;;
 *)
     fail "unknown case $case_name"
     ;;
