@@ -34,6 +34,14 @@ trap stop EXIT
 db="postgresql:///clinic?host=$sock&user=exorehab"
 
 fail() { echo "FAIL: $*"; exit 1; }
+# Until `session list` shows a running session (at most 10 s); its list in list.txt.
+wait_for_a_running_session() {
+    for _ in $(seq 1 200); do
+        "$cli" session list --db "$db" --json >list.txt 2>/dev/null
+        grep -q '"status": "running"' list.txt && return 0
+        sleep 0.05
+    done
+}
 run() { "$cli" "$@" --db "$db" >out.txt 2>err.txt || fail "'$*' failed: $(cat err.txt)"; }
 expect_error() {
     local needle=$1
@@ -169,11 +177,7 @@ db_server_two_stations)
     EXOREHAB_STATION=room-1 "$cli" session run --db "$db" --subject P-014 --exercise paper \
         --realtime --duration 6 >room1.txt 2>room1.err &
     room1=$!
-    for _ in $(seq 1 200); do
-        "$cli" session list --db "$db" --json >list.txt 2>/dev/null
-        grep -q '"status": "running"' list.txt && break
-        sleep 0.05
-    done
+    wait_for_a_running_session
     grep -q '"status": "running"' list.txt || fail "room-1's session never ran: $(cat room1.err)"
     EXOREHAB_STATION=room-2 expect_error "subject P-014 is in a session on station 'room-1' since" \
         session run --db "$db" --subject P-014 --exercise paper --duration 1
@@ -204,11 +208,7 @@ db_server_lost_mid_session)
     "$cli" session run --db "$db" --subject S2 --exercise paper --realtime --duration 20 \
         --config lenient.yaml >run.txt 2>run.err &
     pid=$!
-    for _ in $(seq 1 200); do
-        "$cli" session list --db "$db" --json >list.txt 2>/dev/null
-        grep -q '"status": "running"' list.txt && break
-        sleep 0.05
-    done
+    wait_for_a_running_session
     sleep 2
     "${as[@]}" "$bindir/pg_ctl" stop -w -m immediate -D "$sock/data" >/dev/null 2>&1 ||
         fail "pg_ctl stop"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -82,6 +83,15 @@ inline void expectSameSample(const TelemetrySample& a, const TelemetrySample& b)
     EXPECT_EQ(a.state, b.state);
     EXPECT_EQ(a.flags, b.flags);
 }
+
+// This process's station name for the scope (db::stationName() reads $EXOREHAB_STATION).
+class StationName {
+  public:
+    explicit StationName(const char* name) { ::setenv("EXOREHAB_STATION", name, 1); }
+    ~StationName() { ::unsetenv("EXOREHAB_STATION"); }
+    StationName(const StationName&) = delete;
+    StationName& operator=(const StationName&) = delete;
+};
 
 inline Subject subjectS2(const std::string& code = "S2-0001") {
     Subject s;

@@ -25,13 +25,6 @@
 namespace exo::db {
 namespace {
 
-// This process's station name for the scope (db::stationName() reads it).
-class StationName {
-  public:
-    explicit StationName(const char* name) { setenv("EXOREHAB_STATION", name, 1); }
-    ~StationName() { unsetenv("EXOREHAB_STATION"); }
-};
-
 AuditRecord editOf(const std::string& code) {
     AuditRecord r =
         auditRecord(AuditUser{}, audit_action::kSubjectEdit, audit_object::kSubject, code);
@@ -45,7 +38,7 @@ EXO_ON_EACH_ENGINE(AuditStations);
 
 // verifies: RC-34
 TEST_P(AuditStations, NewRowsNameTheirStationAndClockInTheirHash) {
-    const StationName station("room-2");
+    const test::StationName station("room-2");
     Database db(location());
     Connection& c = db.connection();
     audit::append(c, editOf("P-1"));

@@ -23,16 +23,10 @@
 namespace exo::db {
 namespace {
 
-class StationName {
-  public:
-    explicit StationName(const char* name) { setenv("EXOREHAB_STATION", name, 1); }
-    ~StationName() { unsetenv("EXOREHAB_STATION"); }
-};
-
 // A running session of a new subject P-014, opened by station `station`: what the lock's
 // holder writes once it holds the lock.
 std::int64_t runningSessionOf(Database& db, const char* station, std::int64_t& subject_id) {
-    const StationName name(station);
+    const test::StationName name(station);
     SessionStart start;
     subject_id =
         SubjectRepository(db.connection()).add(test::subjectS2("P-014"), test::deviceLimits());
