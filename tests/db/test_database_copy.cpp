@@ -158,7 +158,7 @@ class DatabaseCopyOnServer : public test::OnServer {
     std::vector<std::uint8_t> weights_blob{1, 2, 3, 4, 5};
 };
 
-// verifies: issue 28 item 6
+// Issue 28, item 6.
 TEST_F(DatabaseCopyOnServer, CopiesEverySessionAsItWasMergingTheIdenticalSubject) {
     const std::string file = makeStation();
     Database server(location());
@@ -242,7 +242,7 @@ TEST_F(DatabaseCopyOnServer, CopiesEverySessionAsItWasMergingTheIdenticalSubject
     EXPECT_EQ(s.queryInt("SELECT count(*) FROM session"), 3);
 }
 
-// verifies: issue 28 item 6
+// Issue 28, item 6.
 TEST_F(DatabaseCopyOnServer, AClashingSubjectIsRefusedAndTheServerIsUnchanged) {
     const std::string file = makeStation();
     Database server(location());
@@ -266,7 +266,7 @@ TEST_F(DatabaseCopyOnServer, AClashingSubjectIsRefusedAndTheServerIsUnchanged) {
     EXPECT_EQ(s.queryInt("SELECT count(*) FROM audit"), audit_before);
 }
 
-// verifies: issue 28 item 6
+// Issue 28, item 6.
 TEST_F(DatabaseCopyOnServer, ABrokenSourceChainIsCopiedAndTheVerdictSaysSo) {
     const std::string file = makeStation();
     {
@@ -282,7 +282,7 @@ TEST_F(DatabaseCopyOnServer, ABrokenSourceChainIsCopiedAndTheVerdictSaysSo) {
     EXPECT_NE(changes["source_chain"].get<std::string>().find("row 2"), std::string::npos);
 }
 
-// verifies: issue 28 item 6
+// Issue 28, item 6.
 TEST_F(DatabaseCopyOnServer, RefusesWhatIsNotAStationsFileOrAServer) {
     Database server(location());
     EXPECT_THROW(copyDatabase(dir().file("missing.sqlite"), server, AuditUser{}), ValidationError);
