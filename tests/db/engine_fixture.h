@@ -19,6 +19,18 @@ inline std::string engineName(const ::testing::TestParamInfo<Engine>& info) {
     return info.param == Engine::Sqlite ? "Sqlite" : "Postgres";
 }
 
+// A new database on the tests' own server, its URI in `location`, this station's data folder
+// (its witness of the audit chain, its rescue files) in `dir`; nullptr with `why_not` set when
+// the server's programs are missing.
+inline exo::test::PostgresServer* freshServerDatabase(const TempDir& dir, std::string& location,
+                                                      std::string& why_not) {
+    exo::test::PostgresServer* server = exo::test::PostgresServer::shared(why_not);
+    if (!server) return nullptr;
+    location = server->createDatabase();
+    ::setenv("XDG_DATA_HOME", dir.file("data").c_str(), 1);
+    return server;
+}
+
 class OnEachEngine : public ::testing::TestWithParam<Engine> {
   protected:
     void SetUp() override {
@@ -27,10 +39,8 @@ class OnEachEngine : public ::testing::TestWithParam<Engine> {
             return;
         }
         std::string why_not;
-        server_ = exo::test::PostgresServer::shared(why_not);
+        server_ = freshServerDatabase(dir_, location_, why_not);
         if (!server_) GTEST_SKIP() << why_not;
-        location_ = server_->createDatabase();
-        ::setenv("XDG_DATA_HOME", dir_.file("data").c_str(), 1);  // the station's witness
     }
     // A file path or a libpq URI, where no database of ours is yet.
     const std::string& location() const { return location_; }
@@ -61,10 +71,8 @@ class OnServer : public ::testing::Test {
   protected:
     void SetUp() override {
         std::string why_not;
-        server_ = exo::test::PostgresServer::shared(why_not);
+        server_ = freshServerDatabase(dir_, location_, why_not);
         if (!server_) GTEST_SKIP() << why_not;
-        location_ = server_->createDatabase();
-        ::setenv("XDG_DATA_HOME", dir_.file("data").c_str(), 1);  // the station's witness
     }
     const std::string& location() const { return location_; }
     const TempDir& dir() const { return dir_; }
