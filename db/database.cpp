@@ -125,6 +125,20 @@ Database::Database(const std::string& path) : connection_(openCreatingFolder(pat
     report_.sessions_interrupted = markRunningSessionsInterrupted(connection_);
 }
 
+bool Database::reconnectIfLost() {
+    if (!connection_.isServer() || !connection_.isLost()) return false;
+    Connection again(connection_.path(), Connection::Mode::ReadWrite);
+    const int version = checkOwnershipAndVersion(again);
+    if (version != report_.version_after) {
+        throw DbError(
+            fmt::format("the database server {} came back at schema version {}, not {}: "
+                        "open it again",
+                        connection_.path(), version, report_.version_after));
+    }
+    connection_ = std::move(again);
+    return true;
+}
+
 Connection Database::openAnotherConnection() const {
     Connection c(connection_.path(), Connection::Mode::ReadWrite);
     c.configureForWriting();

@@ -29,6 +29,11 @@ class Database {
     const OpenReport& openReport() const { return report_; }
     // A second connection to the same file, for another thread (the recorder).
     Connection openAnotherConnection() const;
+    // A server whose connection was lost (Connection::isLost: it stopped, the network
+    // failed): connects again and checks that it is still ours, of this build's version.
+    // Returns whether it had to. Throws DbError while the server cannot be reached (this
+    // connection stays the lost one). Nothing on a file, whose connection is never lost.
+    bool reconnectIfLost();
 
   private:
     Connection connection_;

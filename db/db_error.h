@@ -5,10 +5,23 @@
 // (db/pg_engine.cpp) it is the code nearest to the SQLSTATE, which the message names.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "core/validation/validation_issue.h"
 
 namespace exo::db {
+
+// A message on one line: libpq's run over several (for a session's record and the screen).
+inline std::string oneLine(std::string_view message) {
+    std::string out;
+    for (const char c : message) {
+        const bool space = c == '\n' || c == '\t' || c == '\r' || c == ' ';
+        if (space && (out.empty() || out.back() == ' ')) continue;
+        out += space ? ' ' : c;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
 
 class DbError : public std::runtime_error {
   public:

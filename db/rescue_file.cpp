@@ -79,6 +79,13 @@ constexpr const char* kInsertEvent =
 
 }  // namespace
 
+std::string serverRescueFolder() {
+    const std::string dir = appDataDir() + "/rescue";
+    std::filesystem::create_directories(dir);
+    std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+    return dir;
+}
+
 std::string rescuePathFor(const std::string& database_path, std::int64_t session_id) {
     const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     std::tm utc{};
@@ -94,9 +101,7 @@ std::string rescuePathFor(const std::string& database_path, std::int64_t session
     if (base.size() > 120) base.resize(120);
     std::string dir;
     try {
-        dir = appDataDir() + "/rescue";
-        std::filesystem::create_directories(dir);
-        std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+        dir = serverRescueFolder();
     } catch (const std::exception&) {
         dir = std::filesystem::temp_directory_path().string();  // named in the failure if so
     }

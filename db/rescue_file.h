@@ -28,6 +28,10 @@ struct RescueHeader {
     std::string user_name;        // who ran it (an import attributes it to that account)
 };
 
+// Where a station keeps its rescue files of sessions on a server: appDataDir()/rescue (made,
+// 0700, on first use).
+std::string serverRescueFolder();
+
 // "<database>.rescue-<session id>-<UTC time>.sqlite", beside the database; for a server URI,
 // in the station's data folder: appDataDir()/rescue/<the URI as a file name>.rescue-....
 std::string rescuePathFor(const std::string& database_path, std::int64_t session_id);

@@ -1,5 +1,6 @@
 #include "db/rescue_import.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "db/exercise_snapshot.h"
 #include "db/migrations.h"
 #include "db/rescue_file.h"
+#include "db/session_audit.h"
 #include "db/session_repository.h"
 #include "db/statement.h"
 #include "db/subject_repository.h"
@@ -158,9 +160,9 @@ RescuedSession readSession(Connection& c) {
     return r;
 }
 
-std::int64_t subjectFor(Database& db, const Subject& rescued,
+std::int64_t subjectFor(Connection& db, const Subject& rescued,
                         const std::array<JointLimits, kJoints>& limits, bool& created) {
-    SubjectRepository subjects(db.connection());
+    SubjectRepository subjects(db);
     if (auto found = subjects.findByCode(rescued.code)) return found->id;
     created = true;
     return subjects.add(rescued, limits);
@@ -168,10 +170,10 @@ std::int64_t subjectFor(Database& db, const Subject& rescued,
 
 // The stored exercise of that name, or one made from the snapshot; none when the snapshot
 // does not make a valid exercise here (the session keeps its snapshot either way).
-std::optional<std::int64_t> exerciseFor(Database& db, const RescuedSession& r,
+std::optional<std::int64_t> exerciseFor(Connection& db, const RescuedSession& r,
                                         const std::array<JointLimits, kJoints>& limits,
                                         bool& created) {
-    ExerciseRepository exercises(db.connection());
+    ExerciseRepository exercises(db);
     if (auto found = exercises.findByName(r.start.exercise_name)) return found->id;
     try {
         ExerciseRecord record = exerciseFromSnapshotYaml(r.start.exercise_snapshot);
@@ -184,15 +186,59 @@ std::optional<std::int64_t> exerciseFor(Database& db, const RescuedSession& r,
     }
 }
 
-void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueImport& out) {
+// Where the rescued log goes on in a session that already has one: after the server's last
+// chunk. A chunk whose commit reached the server before its connection broke is also in the
+// rescue file (the recorder could not know): it and its events are skipped.
+struct LogContinues {
+    std::int64_t next_seq = 0;
+    std::int64_t committed_end_cycle = 0;  // the first cycle the server has not got
+    bool skip_known_events = false;
+};
+
+LogContinues continuingAfterCommitted(Connection& c, std::int64_t session_id) {
+    Statement st = c.prepare(
+        "SELECT coalesce(max(seq) + 1, 0), coalesce(max(first_cycle + sample_count), 0) FROM "
+        "telemetry_chunk WHERE session_id = ?");
+    st.bind(1, session_id);
+    st.step();
+    return LogContinues{st.getInt(0), st.getInt(1), true};
+}
+
+bool eventKnown(Connection& c, std::int64_t session_id, Statement& rescued) {
+    Statement st = c.prepare(
+        "SELECT count(*) FROM session_event WHERE session_id = ? AND t = ? AND code = ? AND "
+        "value1 = ? AND value2 = ? AND message = ?");
+    st.bind(1, session_id).bind(2, rescued.getDouble(0)).bind(3, rescued.getInt(1));
+    st.bind(4, rescued.getDouble(4)).bind(5, rescued.getDouble(5)).bind(6, rescued.getText(6));
+    st.step();
+    return st.getInt(0) > 0;
+}
+
+SessionEvent eventFrom(Statement& rescued) {
+    SessionEvent e;
+    e.t = rescued.getDouble(0);
+    e.code = static_cast<EventCode>(rescued.getInt(1));
+    e.joint = static_cast<int>(rescued.getOptionalInt(3).value_or(-1));
+    e.values = {rescued.getDouble(4), rescued.getDouble(5)};
+    const std::string text = rescued.getText(6);
+    text.copy(e.message.data(), std::min(text.size(), e.message.size() - 1));
+    return e;
+}
+
+// Copies the rescued log into the session; each copied event that stands for a therapist's
+// command gets its audit row when `audit` is given (the loop wrote none while the server
+// was away).
+void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueImport& out,
+             const LogContinues& at = {}, const SessionAudit* audit = nullptr) {
     Statement read = from.prepare(
         "SELECT seq, first_cycle, sample_count, t_first, t_last, layout_version, data FROM "
         "rescue_chunk ORDER BY seq");
     Statement put = to.prepare(
         "INSERT INTO telemetry_chunk (session_id, seq, first_cycle, sample_count, t_first, "
         "t_last, layout_version, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-    std::int64_t seq = 0;
+    std::int64_t seq = at.next_seq;
     while (read.step()) {
+        if (read.getInt(1) < at.committed_end_cycle) continue;  // the server has it
         const std::vector<std::uint8_t> data = read.getBlob(6);
         put.reset();
         put.bind(1, session_id).bind(2, seq++).bind(3, read.getInt(1)).bind(4, read.getInt(2));
@@ -207,12 +253,14 @@ void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueIm
         "INSERT INTO session_event (session_id, t, code, code_name, joint, value1, value2, "
         "message) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
     while (events.step()) {
+        if (at.skip_known_events && eventKnown(to, session_id, events)) continue;
         add.reset();
         add.bind(1, session_id).bind(2, events.getDouble(0)).bind(3, events.getInt(1));
         add.bind(4, events.getText(2)).bind(5, events.getOptionalInt(3));
         add.bind(6, events.getDouble(4)).bind(7, events.getDouble(5)).bind(8, events.getText(6));
         add.run();
         ++out.events;
+        if (audit != nullptr) auditSessionEvent(to, *audit, session_id, eventFrom(events));
     }
 }
 
@@ -222,13 +270,13 @@ void copyLog(Connection& from, Connection& to, std::int64_t session_id, RescueIm
 // before the session could be closed keeps its row (running, or marked interrupted since)
 // with the log committed before, so the rescue's end and weights close that row rather than
 // make a second one. None for a rescue of a lost file, or of another database.
-std::optional<std::int64_t> sessionStillHere(Database& db, Connection& rescue,
+std::optional<std::int64_t> sessionStillHere(Connection& db, Connection& rescue,
                                              const Subject& subject, std::int64_t lost_id) {
     Statement from = rescue.prepare("SELECT database_path FROM rescue");
-    if (!db.connection().isServer() || !from.step() || from.getText(0) != db.path()) {
+    if (!db.isServer() || !from.step() || from.getText(0) != db.path()) {
         return std::nullopt;
     }
-    Statement st = db.connection().prepare(
+    Statement st = db.prepare(
         "SELECT count(*) FROM session s JOIN subject j ON j.id = s.subject_id WHERE s.id = ? "
         "AND j.code = ? AND s.status IN ('running', 'interrupted')");
     st.bind(1, lost_id).bind(2, subject.code);
@@ -237,7 +285,12 @@ std::optional<std::int64_t> sessionStillHere(Database& db, Connection& rescue,
     return lost_id;
 }
 
-RescueImport importRescue(Database& db, const std::string& path,
+RescueImport importRescue(Database& database, const std::string& path,
+                          const std::array<JointLimits, kJoints>& limits) {
+    return importRescue(database.connection(), path, limits);
+}
+
+RescueImport importRescue(Connection& db, const std::string& path,
                           const std::array<JointLimits, kJoints>& limits) {
     Connection rescue = openRescueFile(path);
     RescueImport out;
@@ -252,25 +305,31 @@ RescueImport importRescue(Database& db, const std::string& path,
     session.start.exercise_id = exerciseFor(db, session, limits, out.exercise_created);
     session.start.initial_weights_id.reset();  // an id of the lost file
     out.run_by = session.user_name;
-    if (const auto account = AccountRepository(db.connection()).findByName(session.user_name)) {
+    if (const auto account = AccountRepository(db).findByName(session.user_name)) {
         session.start.user_id = account->id;
         out.run_by_found = true;
     }
     const auto here = sessionStillHere(db, rescue, subject, out.lost_session_id);
+    std::optional<SessionAudit> who;  // the rescued session's own audit rows, in place
     if (here) {
+        who =
+            SessionAudit{AuditUser{session.start.user_id,
+                                   out.run_by_found ? session.user_name : kBeforeAccountsUserName},
+                         subject.code};
         session.end.end_reason += fmt::format(
-            " [its end from the rescue file '{}': the server went away before it was closed]",
+            " [the server went away before it was closed: the rest of its log, its end and its "
+            "learned weights from the rescue file '{}']",
             path);
-        Transaction tx(db.connection());
+        Transaction tx(db);
+        copyLog(rescue, db, *here, out, continuingAfterCommitted(db, *here), &*who);
         // Running again for a moment, inside this transaction, so that finish() closes it
         // as it closes any session (nobody else sees the step).
-        db.connection()
-            .prepare(
-                "UPDATE session SET status = 'running' WHERE id = ? AND status IN "
-                "('running', 'interrupted')")
+        db.prepare(
+              "UPDATE session SET status = 'running' WHERE id = ? AND status IN "
+              "('running', 'interrupted')")
             .bind(1, *here)
             .run();
-        SessionRepository(db.connection()).finish(*here, session.end);
+        SessionRepository(db).finish(*here, session.end);
         tx.commit();
         out.session_id = *here;
         out.closed_in_place = true;
@@ -279,23 +338,28 @@ RescueImport importRescue(Database& db, const std::string& path,
             " [imported from the rescue file '{}', session {} of "
             "the lost file]",
             path, out.lost_session_id);
-        Transaction tx(db.connection());
-        SessionRepository sessions(db.connection());
+        Transaction tx(db);
+        SessionRepository sessions(db);
         out.session_id = sessions.begin(session.start);
-        copyLog(rescue, db.connection(), out.session_id, out);
+        copyLog(rescue, db, out.session_id, out);
         sessions.finish(out.session_id, session.end);
         tx.commit();
     }
+    std::optional<WeightsRecord> saved;
     Statement weights = rescue.prepare("SELECT controller_kind, blob FROM rescue_weights");
     if (weights.step()) {
         try {
-            out.weights_version = WeightsRepository(db.connection())
-                                      .save(session.start.subject_id, weights.getText(0),
-                                            weights.getBlob(1), out.session_id)
-                                      .version;
+            saved = WeightsRepository(db).save(session.start.subject_id, weights.getText(0),
+                                               weights.getBlob(1), out.session_id);
+            out.weights_version = saved->version;
         } catch (const DbError& e) {
             out.weights_refused = e.what();
         }
+    }
+    // Closed in place: its end in the audit trail as the station would have written it.
+    if (who) {
+        auditSessionEnd(db, *who, out.session_id, out.status, session.end.end_reason,
+                        saved ? &*saved : nullptr);
     }
     return out;
 }

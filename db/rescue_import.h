@@ -44,5 +44,8 @@ Connection openRescueFile(const std::string& path);
 // rescue file is), DbError when the database cannot take it.
 RescueImport importRescue(Database& database, const std::string& rescue_path,
                           const std::array<JointLimits, kJoints>& device_limits);
+// The same on an open connection to the database (a worker thread's).
+RescueImport importRescue(Connection& database, const std::string& rescue_path,
+                          const std::array<JointLimits, kJoints>& device_limits);
 
 }  // namespace exo::db

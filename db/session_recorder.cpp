@@ -144,6 +144,66 @@ void SessionRecorder::onFileMoved(Connection& from) {
          0);
 }
 
+bool SessionRecorder::onServerLost(const Batch& batch, const std::string& libpq_message) {
+    const std::string why = oneLine(libpq_message);
+    const double at_t = batch.samples.empty() ? 0.0 : batch.samples.front().t;
+    const std::string reason = fmt::format(
+        "the clinic server went away at t = {:.3f} s ({}); the session went on, recorded on this "
+        "station",
+        at_t, why);
+    const std::string path = rescuePathFor(connection_.path(), session_id_);
+    try {
+        // Nothing is read from the lost server: what it committed stays there.
+        rescue_ = std::make_unique<RescueFile>(path, *options_.rescue, reason);
+    } catch (const std::exception& e) {
+        fail(fmt::format("recording stopped at t = {:.3f} s: the clinic server went away ({}), "
+                         "and the session could not go on in a rescue file: {}",
+                         at_t, why, e.what()),
+             0);
+        return false;
+    }
+    {
+        std::lock_guard lock(failure_mutex_);
+        server_loss_.lost = true;
+        server_loss_.at_t = at_t;
+        server_loss_.reason = why;
+        server_loss_.rescue_path = path;
+    }
+    server_lost_.store(true, std::memory_order_release);
+    next_server_try_ = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    return true;
+}
+
+void SessionRecorder::tryServerAgain(double t) {
+    if (relock_connection_ || std::chrono::steady_clock::now() < next_server_try_) return;
+    next_server_try_ = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    std::unique_ptr<Connection> again;
+    try {
+        again = std::make_unique<Connection>(connection_.path(), Connection::Mode::ReadWrite);
+    } catch (const DbError&) {
+        return;  // still away: the next try in 2 s
+    }
+    std::string refused;
+    bool relocked = false;
+    try {
+        if (options_.relock) relocks_.emplace(SessionLocks::take(*again, *options_.relock));
+        relocked = options_.relock.has_value();
+    } catch (const DbError& e) {
+        refused = e.what();  // e.g. another station took the subject meanwhile
+    }
+    relock_connection_ = std::move(again);
+    std::lock_guard lock(failure_mutex_);
+    server_loss_.back = true;
+    server_loss_.back_at_t = t;
+    server_loss_.relocked = relocked;
+    server_loss_.relock_refused = refused;
+}
+
+ServerLoss SessionRecorder::serverLoss() const {
+    std::lock_guard lock(failure_mutex_);
+    return server_loss_;
+}
+
 RescueFile* SessionRecorder::rescueAfterStop(Connection& from) {
     if (thread_.joinable() || rescue_ || failed()) return rescue_.get();
     onFileMoved(from);
@@ -194,6 +254,8 @@ void SessionRecorder::commitToRescue(Batch& batch) {
 void SessionRecorder::commit(Batch& batch) {
     if (rescue_) {
         commitToRescue(batch);
+        if (server_lost_.load(std::memory_order_relaxed) && !batch.samples.empty())
+            tryServerAgain(batch.samples.back().t);
         return;
     }
     if (failed() || log_ == nullptr) {
@@ -215,6 +277,14 @@ void SessionRecorder::commit(Batch& batch) {
         events_written_.fetch_add(batch.events.size(), std::memory_order_relaxed);
         if (connection_.fileHasMoved()) onFileMoved(connection_);
     } catch (const DbError& e) {
+        // A server gone: this chunk (whether or not its commit reached the server before the
+        // connection broke: the import skips what the server has) and all after into a rescue
+        // file, and the session goes on.
+        if (options_.go_on_when_server_lost && options_.rescue && connection_.isServer() &&
+            connection_.isLost() && onServerLost(batch, e.what())) {
+            commitToRescue(batch);
+            return;
+        }
         samples_lost_.fetch_add(batch.samples.size(), std::memory_order_relaxed);
         fail(fmt::format("recording stopped at t = {:.3f} s: {} ({} samples committed before "
                          "stay readable)",

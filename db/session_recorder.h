@@ -15,7 +15,13 @@
 // stops smoothly) and, when given a rescue header, writes what the session committed so
 // far and everything still to come into a rescue file beside the database (rescue_file.h),
 // so nothing of the session is lost.
+// On a clinic server a lost connection (the server stopped, the network failed) does not stop
+// the session when `go_on_when_server_lost`: from the failed chunk on, everything goes into a
+// rescue file in the station's data folder, and every 2 s the recorder tries to reach the
+// server again and take the session's locks again (issue 28 item 5); services imports the
+// rescue once the server is back (services/records/pending_rescues.h).
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -31,6 +37,7 @@
 #include "db/connection.h"
 #include "db/rescue_file.h"
 #include "db/session_audit.h"
+#include "db/session_locks.h"
 
 namespace exo::db {
 
@@ -47,6 +54,22 @@ struct RecorderOptions {
     // Who runs it: the therapist's commands among the events (pause, resume, stop, e-stop)
     // go into the audit trail with them; none: not recorded there.
     std::optional<SessionAudit> audit;
+    // On a server: go on into a rescue file when the connection is lost (see above), and
+    // take these locks again once the server is back.
+    bool go_on_when_server_lost = false;
+    std::optional<SessionLockRequest> relock;
+};
+
+// What happened when a server went away under a session that went on.
+struct ServerLoss {
+    bool lost = false;
+    double at_t = 0.0;        // the exercise time of the first sample not committed there
+    std::string reason;       // the server's error
+    std::string rescue_path;  // where the session went on ("" when none could be made)
+    bool back = false;        // reached again before the session ended
+    double back_at_t = 0.0;
+    bool relocked = false;       // and its locks taken again
+    std::string relock_refused;  // why they could not be (another station holds one)
 };
 
 // The reason a recorder gives when the database file moved (it starts with this text).
@@ -96,6 +119,9 @@ class SessionRecorder {
     // Called after stop() when the move is found only then (after the last commit): starts
     // the rescue file from `from`, as the thread would have. Returns it, or nullptr.
     RescueFile* rescueAfterStop(Connection& from);
+    // Whether the server went away while it ran, and what followed (lock-protected).
+    ServerLoss serverLoss() const;
+    bool serverLost() const noexcept { return server_lost_.load(std::memory_order_acquire); }
 
   private:
     // A chunk of samples and the events timed with it: what one commit stores.
@@ -113,6 +139,10 @@ class SessionRecorder {
     void fail(const std::string& reason, int sqlite_code);
     // The file moved: fail, and go on in a rescue file when there is a header.
     void onFileMoved(Connection& from);
+    // The server's connection is lost: go on in a rescue file; false when none can be made.
+    bool onServerLost(const Batch& batch, const std::string& why);
+    // Every 2 s while the server is lost: reach it again and take the locks again.
+    void tryServerAgain(double t);
 
     Connection connection_;
     std::int64_t session_id_;
@@ -136,6 +166,12 @@ class SessionRecorder {
 
     std::atomic<bool> failed_{false};
     std::atomic<bool> file_moved_{false};
+    std::atomic<bool> server_lost_{false};
+    ServerLoss server_loss_;  // under failure_mutex_
+    std::chrono::steady_clock::time_point next_server_try_{};
+    // Once the server is back: the connection that holds the session's locks again.
+    std::unique_ptr<Connection> relock_connection_;
+    std::optional<SessionLocks> relocks_;
     mutable std::mutex failure_mutex_;
     std::string failure_reason_;
     int failure_code_ = 0;

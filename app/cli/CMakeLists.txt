@@ -19,6 +19,7 @@ target_link_libraries(exorehab_cli_commands
 target_sources(exorehab_cli_commands PRIVATE
   db_cli.cpp
   db_command.cpp
+  rescue_lines.cpp
   subject_command.cpp
   exercise_command.cpp
   session_command.cpp

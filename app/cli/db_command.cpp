@@ -9,16 +9,19 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
+#include "app/cli/rescue_lines.h"
 #include "core/model/plant_params.h"
 #include "db/database_backup.h"
 #include "db/database_copy.h"
 #include "db/database_location.h"
 #include "db/integrity_check.h"
+#include "db/rescue_file.h"
 #include "db/rescue_import.h"
 #include "db/statement.h"
 #include "db/telemetry_chunk_codec.h"
 #include "db/telemetry_compaction.h"
 #include "services/accounts/permission_denied.h"
+#include "services/records/pending_rescues.h"
 #include "services/records/session_records.h"
 
 namespace exo::cli {
@@ -48,33 +51,31 @@ void runDbInit(const std::string& path) {
 }
 
 void runImportRescue(const std::string& rescue_path, const std::string& path) {
+    if (rescue_path.empty()) {
+        // The rescues this station kept for its clinic server while it was away.
+        if (!db::isServerUri(path)) {
+            throw std::invalid_argument(
+                "db import-rescue without a RESCUE file imports the rescues this station kept "
+                "for a clinic server: give --db postgresql://..., or the rescue file to import");
+        }
+        OpenedDatabase opened = openDatabaseAs(path);
+        accounts::require(opened.actor, accounts::Permission::RunSession);
+        const std::size_t waiting = records::pendingRescues(opened.database.path()).size();
+        if (waiting == 0) {
+            fmt::print("no rescue file of {} waits in {}\n", opened.database.path(),
+                       db::serverRescueFolder());
+            return;
+        }
+        if (importPendingRescuesSaying(opened.database, opened.actor) > 0)
+            throw std::runtime_error("some rescue files could not be imported (said above)");
+        return;
+    }
     db::openRescueFile(rescue_path);  // refused before any database file is made
     OpenedDatabase opened = openDatabaseAs(path);
     db::Database& database = opened.database;
     const db::RescueImport r =
         records::importRescue(database, opened.actor, rescue_path, PlantParams{}.limits);
-    if (r.closed_in_place) {
-        fmt::print("{}: session {} of subject {} ({}) closed in {} from the rescue file: {}\n",
-                   rescue_path, r.session_id, r.subject_code, r.exercise_name, database.path(),
-                   r.status);
-    } else {
-        fmt::print("{}: session {} of subject {} ({}{}) imported into {} as session {}: {}\n",
-                   rescue_path, r.lost_session_id, r.subject_code, r.exercise_name,
-                   r.exercise_created ? ", exercise created" : "", database.path(), r.session_id,
-                   r.status);
-    }
-    if (r.subject_created)
-        fmt::print("  subject {} created from the rescue file\n", r.subject_code);
-    if (r.closed_in_place) {
-        fmt::print("  its log stays as the server committed it\n");
-    } else {
-        fmt::print("  {} samples in {} chunks, {} events\n", r.samples, r.chunks, r.events);
-    }
-    if (r.weights_version) {
-        fmt::print("  learned weights stored as version {}\n", *r.weights_version);
-    } else if (!r.weights_refused.empty()) {
-        fmt::print("  learned weights not stored: {}\n", r.weights_refused);
-    }
+    printRescueImport(rescue_path, r, database.path());
 }
 
 double megabytes(std::int64_t bytes) { return static_cast<double>(bytes) / 1e6; }
@@ -188,11 +189,11 @@ void addDbCommand(CLI::App& app) {
         "import-rescue",
         "bring back a session kept in a rescue file (written beside the database when its file "
         "was removed or replaced during the session): a new session, its log and events, the "
-        "learned weights as the subject's next version");
-    import
-        ->add_option("RESCUE", *rescue,
-                     "the rescue file, <database>.rescue-<session>-<time>.sqlite")
-        ->required();
+        "learned weights as the subject's next version; or, for a clinic server, the rest of a "
+        "session that went on while the server was away, closing its row there");
+    import->add_option("RESCUE", *rescue,
+                       "the rescue file, <database>.rescue-<session>-<time>.sqlite; none, with a "
+                       "server's --db: every rescue this station kept for that server");
     addDbOption(*import, *path);
     import->callback([rescue, path] { runImportRescue(*rescue, *path);
 });

@@ -54,6 +54,18 @@ void runAssess(AssessOptions o) {
                                       ? std::string()
                                       : "; kept in the rescue file " + r.recorded.rescue_path));
     }
+    if (r.recorded.server_loss.lost) {
+        if (!r.recorded.rescue_imported) {
+            throw std::runtime_error(fmt::format(
+                "the clinic server went away during session {}: it waits in the rescue file {} "
+                "({}), imported by itself before this station's next session",
+                r.recorded.session_id, r.recorded.rescue_path, r.recorded.rescue_not_imported));
+        }
+        fmt::print(
+            "  the clinic server went away at t = {:.3f} s; the session went on and was "
+            "brought into it from the rescue file\n",
+            r.recorded.server_loss.at_t);
+    }
     if (r.recorded.status != db::SessionStatus::Completed) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,
                                              db::toString(r.recorded.status),

@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
 #include "app/cli/impedance_print.h"
+#include "app/cli/rescue_lines.h"
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
@@ -57,6 +58,38 @@ void printStartingWeights(const SessionRunOptions& o, const services::RecordedSe
                    : ": chosen on purpose, although that session did not complete");
 }
 
+// A session that went on while its clinic server was away: what happened, and where it is.
+void printServerLoss(const services::RecordedSession& r, const std::string& uri) {
+    const db::ServerLoss& loss = r.server_loss;
+    const db::RecorderStats& rec = r.recorder;
+    fmt::print(
+        "  the clinic server went away at t = {:.3f} s ({}): the session went on, recorded on "
+        "this station\n  {} samples in {} chunks committed on the server before, {} samples "
+        "in {} chunks after in the rescue file\n",
+        loss.at_t, loss.reason, rec.samples_written, rec.chunks_written, rec.samples_rescued,
+        rec.chunks_rescued);
+    if (loss.back) {
+        fmt::print("  the server was back at t = {:.3f} s: {}\n", loss.back_at_t,
+                   loss.relocked ? "the session's locks were taken again"
+                   : loss.relock_refused.empty()
+                       ? "nothing to lock"
+                       : "its locks could not be taken again: " + loss.relock_refused);
+    }
+    if (r.rescue_imported) {
+        fmt::print(
+            "  brought into the server from the rescue file: session {} closed there with {} "
+            "samples in {} chunks and {} events after its own\n  the file is now {}\n",
+            r.rescue_imported->session_id, r.rescue_imported->samples, r.rescue_imported->chunks,
+            r.rescue_imported->events, r.rescue_path);
+    } else {
+        fmt::print(
+            "  its log, end and learned weights wait in the rescue file {} ({}): they go into "
+            "the server by themselves before this station's next session, or now with: "
+            "exorehab-cli db import-rescue --db {}\n",
+            r.rescue_path, r.rescue_not_imported, uri);
+    }
+}
+
 void runSessionRun(SessionRunOptions o) {
     setUpLogging(false);
     OpenedDatabase opened = openDatabaseAs(o.db);
@@ -64,6 +97,8 @@ void runSessionRun(SessionRunOptions o) {
     accounts::require(opened.actor, accounts::Permission::RunSession);
     o.session.user = accounts::auditUser(opened.actor);
     o.commissioning.applyTo(o.session);
+    // What this station kept for its clinic server while it was away goes in first.
+    importPendingRescuesSaying(database, opened.actor);
     const services::StoredRun stored =
         services::resolveStoredRun(database, o.subject, o.exercise, o.request);
     auto controller = makeController(stored.run.config, stored.run.plant);
@@ -94,6 +129,8 @@ void runSessionRun(SessionRunOptions o) {
                 rec.samples_rescued, rec.chunks_rescued, r.recorded.rescue_path,
                 r.recorded.rescue_path, database.path());
         }
+    } else if (r.recorded.server_loss.lost) {
+        printServerLoss(r.recorded, database.path());
     } else {
         fmt::print("  {} samples in {} chunks recorded", rec.samples_written, rec.chunks_written);
     }
@@ -108,9 +145,13 @@ void runSessionRun(SessionRunOptions o) {
         }
     }
     fmt::print("{}peak ||s|| {:.4f}; RMS error after 10 s {:.5f} / {:.5f} rad\n",
-               r.recorded.file_moved ? "  " : "; ", summary.peak_s_norm,
-               summary.rms_error_after_settle[0], summary.rms_error_after_settle[1]);
-    if (r.recorded.saved_weights) {
+               r.recorded.file_moved || r.recorded.server_loss.lost ? "  " : "; ",
+               summary.peak_s_norm, summary.rms_error_after_settle[0],
+               summary.rms_error_after_settle[1]);
+    if (r.recorded.rescue_imported && r.recorded.rescue_imported->weights_version) {
+        fmt::print("  learned weights saved as version {} (from the rescue file)\n",
+                   *r.recorded.rescue_imported->weights_version);
+    } else if (r.recorded.saved_weights) {
         fmt::print("  learned weights saved as version {}{}\n", r.recorded.saved_weights->version,
                    r.recorded.status == db::SessionStatus::Completed ? ""
                    : r.recorded.status == db::SessionStatus::Stopped
@@ -121,6 +162,11 @@ void runSessionRun(SessionRunOptions o) {
     }
     printSessionImpedance(r);
     if (!r.recorded.close_error.empty()) throw std::runtime_error(r.recorded.close_error);
+    if (r.recorded.server_loss.lost && !r.recorded.rescue_imported) {
+        throw std::runtime_error(
+            fmt::format("session {} is not yet on the server: it waits in the rescue file {}",
+                        r.recorded.session_id, r.recorded.rescue_path));
+    }
     // The therapist's Stop is an end they asked for, not a failure.
     if (!db::ranToItsEnd(r.recorded.status)) {
         throw std::runtime_error(fmt::format("session {} {}: {}", r.recorded.session_id,

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "db/station_name.h"
 #include "ui/app/session/window_freeze.h"
 
 namespace exo::gui {
@@ -15,7 +16,7 @@ bool isEmpty(const char* value) { return value == nullptr || *value == '\0'; }
 
 std::string guiUsage(const std::string& program) {
     return "Usage: exorehab [--db FILE] [--lang en|fr] [--config FILE] [--inject NAME@S]...\n"
-           "                [--idle-lock-minutes M]\n"
+           "                [--idle-lock-minutes M] [--station NAME]\n"
            "\n"
            "ExoRehab: passive-motion rehabilitation sessions on a 2-DOF upper-limb exoskeleton.\n"
            "\n"
@@ -34,6 +35,9 @@ std::string guiUsage(const std::string& program) {
            "  --idle-lock-minutes M  lock the window after M minutes without input (decimals\n"
            "                 allowed, e.g. 0.1 for tests; default: the setting\n"
            "                 security/idle_lock_minutes, 15). A running session goes on.\n"
+           "  --station NAME this station's name in its sessions, locks and audit rows on a\n"
+           "                 clinic server; remembered as the setting station.name (default:\n"
+           "                 $EXOREHAB_STATION, else the host name)\n"
            "  --version      the version and the commit it was built from\n"
            "  --help         this text\n"
            "\n"
@@ -61,6 +65,15 @@ ParsedOptions parseGuiOptions(int argc, char** argv) {
         } else if (arg == "--db" || arg.starts_with("--db=")) {
             if (!value(p.options.db) || p.options.db.empty()) {
                 p.error = "--db needs a FILE or a URI, e.g. --db ~/exorehab-test.sqlite";
+                return p;
+            }
+        } else if (arg == "--station" || arg.starts_with("--station=")) {
+            if (!value(p.options.station)) {
+                p.error = "--station needs a NAME, e.g. --station room-2";
+                return p;
+            }
+            if (std::string problem = db::stationNameProblem(p.options.station); !problem.empty()) {
+                p.error = "--station: " + problem;
                 return p;
             }
         } else if (arg == "--lang" || arg.starts_with("--lang=")) {

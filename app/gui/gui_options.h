@@ -13,6 +13,7 @@ struct GuiOptions {
     std::string db;                           // empty: db::defaultDatabasePath(), the CLI's file
     std::string lang;                         // empty: the system locale
     std::string config;                       // empty: the built-in defaults
+    std::string station;                      // empty: the setting station.name, else the host
     std::vector<std::string> injections;      // --inject NAME@S, repeatable
     std::optional<double> idle_lock_minutes;  // none: the setting (default 15)
 };

@@ -16,6 +16,7 @@
 #include "core/runtime/log_setup.h"
 #include "core/runtime/realtime_setup.h"
 #include "db/database.h"
+#include "db/station_name.h"
 #include "ui/app/accounts/current_user.h"
 #include "ui/app/accounts/sign_in_flow.h"
 #include "ui/app/common/app_context.h"
@@ -92,6 +93,21 @@ int main(int argc, char** argv) {
     std::string path = parsed.options.db;
     const bool given = !path.empty();
     exo::ui::AppSettings settings;
+    // The station's name before the database opens (its sessions, locks and audit rows name it).
+    const std::string station = parsed.options.station.empty()
+                                    ? settings.stationName().toStdString()
+                                    : parsed.options.station;
+    if (!station.empty()) {
+        try {
+            exo::db::setStationName(station);
+        } catch (const std::invalid_argument& e) {  // a setting edited by hand
+            std::fprintf(stderr, "exorehab: the setting station.name: %s\n", e.what());
+            return 1;
+        }
+        if (!parsed.options.station.empty())
+            settings.setStationName(QString::fromStdString(station));
+    }
+    spdlog::info("station {}", exo::db::stationName());
     if (!given) path = settings.database().toStdString();
     const bool remembered = !given && !path.empty();
     std::unique_ptr<exo::db::Database> database;

@@ -3177,7 +3177,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/app/window/main_window.cpp" line="+44"/>
+        <location filename="../../ui/app/window/main_window.cpp" line="+45"/>
         <source>ExoRehab</source>
         <translation>ExoRehab</translation>
     </message>
@@ -3217,7 +3217,7 @@ peak |u|</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
@@ -3285,6 +3285,22 @@ peak |u|</source>
         <location line="+3"/>
         <source>Keep the session running</source>
         <translation>Poursuivre la séance</translation>
+    </message>
+</context>
+<context>
+    <name>exo::ui::PendingRescueImport</name>
+    <message>
+        <location filename="../../ui/app/window/pending_rescue_import.cpp" line="+46"/>
+        <source>A session kept on this station could not go into the clinic server: %1</source>
+        <translation>Une séance gardée sur ce poste n&apos;a pas pu être transférée au serveur de la clinique : %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%n session(s) kept on this station while the clinic server was away went into it.</source>
+        <translation>
+            <numerusform>%n séance gardée sur ce poste pendant l&apos;absence du serveur de la clinique y a été transférée.</numerusform>
+            <numerusform>%n séances gardées sur ce poste pendant l&apos;absence du serveur de la clinique y ont été transférées.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3543,8 +3559,8 @@ peak |u|</source>
     </message>
     <message>
         <location line="+2"/>
-        <source>A session running now stops smoothly when it cannot be recorded; its end and learned weights are kept on this station until they are imported.</source>
-        <translation>Une séance en cours s&apos;arrête en douceur si elle ne peut pas être enregistrée ; sa fin et les poids appris sont gardés sur ce poste jusqu&apos;à leur import.</translation>
+        <source>A session running now goes on: its record is kept on this station and goes into the server by itself when the server is back.</source>
+        <translation>Une séance en cours continue : son enregistrement est gardé sur ce poste et transféré au serveur de lui-même dès son retour.</translation>
     </message>
 </context>
 <context>
@@ -4870,12 +4886,38 @@ peak |u|</source>
         <translation>  (choisis à dessein : cette séance a été %1, elle ne s&apos;est pas terminée)</translation>
     </message>
     <message>
+        <location line="+7"/>
+        <source>The clinic server went away %1 s into the session; the session went on, recorded on this station.</source>
+        <translation>Le serveur de la clinique a été perdu à %1 s de séance ; la séance a continué, enregistrée sur ce poste.</translation>
+    </message>
+    <message>
         <location line="+5"/>
+        <source>The server was back %1 s in; this station held the subject again from then on.</source>
+        <translation>Le serveur est revenu à %1 s ; ce poste a de nouveau réservé le sujet à partir de là.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The server was back %1 s in, but the subject could not be held again: %2</source>
+        <translation>Le serveur est revenu à %1 s, mais le sujet n&apos;a pas pu être réservé de nouveau : %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Its whole record went into the server afterwards: nothing was lost.</source>
+        <translation>Tout son enregistrement a ensuite été transféré au serveur : rien n&apos;a été perdu.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+10"/>
         <source>Learned weights saved as version %1</source>
         <translation>Paramètres appris enregistrés en version %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-6"/>
+        <source>Its record waits on this station and goes into the server by itself when the server is back (%1).</source>
+        <translation>Son enregistrement attend sur ce poste et sera transféré au serveur de lui-même à son retour (%1).</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Learned weights saved as version %1, offered next time as those of a stopped session</source>
         <translation>Paramètres appris enregistrés en version %1, proposés la prochaine fois comme ceux d&apos;une séance arrêtée</translation>
     </message>

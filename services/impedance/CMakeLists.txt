@@ -27,5 +27,5 @@ add_library(exorehab_impedance STATIC
   stored_assessment.cpp)
 target_include_directories(exorehab_impedance PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(exorehab_impedance
-  PUBLIC exorehab_estimate exorehab_services exorehab_db
+  PUBLIC exorehab_estimate exorehab_services exorehab_records exorehab_db
   PRIVATE exorehab_warnings yaml-cpp fmt::fmt)

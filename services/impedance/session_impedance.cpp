@@ -1,6 +1,8 @@
 #include "services/impedance/session_impedance.h"
 
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -10,6 +12,7 @@
 #include "services/impedance/impedance_record.h"
 #include "services/impedance/recorded_run.h"
 #include "services/impedance/run_estimate.h"
+#include "services/records/pending_rescues.h"
 
 namespace exo::services {
 namespace {
@@ -32,6 +35,14 @@ SessionImpedance storeSessionImpedance(db::Database& database, const RecordedSes
     SessionImpedance out;
     if (recorded.file_moved) {
         out.not_estimated.code = NotEstimatedCode::FileMoved;
+        return out;
+    }
+    if (recorded.server_loss.lost && !recorded.rescue_imported) {  // its log is on the station
+        out.not_estimated = {
+            NotEstimatedCode::StoreFailed,
+            fmt::format("its log is not on the clinic server yet (it was away at the end); once "
+                        "it is, `exorehab-cli session estimate --id {}` fits it",
+                        recorded.session_id)};
         return out;
     }
     if (!recorded.close_error.empty()) {  // the file refuses writes: no fit could be kept
@@ -64,12 +75,49 @@ SessionImpedance storeSessionImpedance(db::Database& database, const RecordedSes
     return out;
 }
 
+namespace {
+
+// A session that went on through a lost server: once the server is back (it has a few seconds
+// more), its rescue goes in, with any other this station kept for it, so that its record, its
+// weights and its fit are on the server as if nothing had happened.
+void bringBackFromRescue(db::Database& database, const db::AuditUser& who,
+                         const std::array<JointLimits, kJoints>& limits, RecordedSession& r) {
+    std::string why;
+    for (int attempt = 0; attempt < 5; ++attempt) {
+        if (attempt > 0) std::this_thread::sleep_for(std::chrono::seconds(1));
+        try {
+            database.reconnectIfLost();
+            why.clear();
+            break;
+        } catch (const db::DbError& e) {
+            why = db::oneLine(e.what());
+        }
+    }
+    if (!why.empty()) {
+        r.rescue_not_imported = fmt::format("the server is still away: {}", why);
+        return;
+    }
+    for (records::PendingImport& p :
+         records::importPendingRescues(database.connection(), who, limits)) {
+        if (p.path != r.rescue_path) continue;
+        if (p.imported) r.rescue_imported = std::move(p.imported);
+        if (!p.error.empty()) r.rescue_not_imported = p.error;
+        if (!p.moved_to.empty()) r.rescue_path = p.moved_to;
+    }
+    if (!r.rescue_imported && r.rescue_not_imported.empty())
+        r.rescue_not_imported = "its rescue file was not found among the pending ones";
+}
+
+}  // namespace
+
 RecordedReport runRecordedSessionAndEstimate(db::Database& database, const StoredRun& stored,
                                              const db::WeightsChoice& weights,
                                              Controller& controller, const SessionOptions& options,
                                              SessionControl& control, SessionListener* listener) {
     RecordedReport r =
         runRecordedSession(database, stored, weights, controller, options, control, listener);
+    if (r.recorded.server_loss.lost && !r.recorded.rescue_path.empty())
+        bringBackFromRescue(database, options.user, PlantParams{}.limits, r.recorded);
     SessionImpedance imp =
         storeSessionImpedance(database, r.recorded, stored.run, r.session.segments);
     r.impedance = std::move(imp.stored);

@@ -5,6 +5,7 @@ add_library(exorehab_records STATIC
   subject_records.cpp
   exercise_records.cpp
   session_records.cpp
+  pending_rescues.cpp
   device_records.cpp
 )
 target_include_directories(exorehab_records PUBLIC ${PROJECT_SOURCE_DIR})

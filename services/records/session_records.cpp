@@ -15,13 +15,18 @@ namespace {
 namespace action = db::audit_action;
 using accounts::Permission;
 
-db::AuditRecord sessionRecord(db::Connection& c, const accounts::Actor& actor, const char* what,
+db::AuditRecord sessionRecord(db::Connection& c, const db::AuditUser& who, const char* what,
                               std::int64_t session_id, nlohmann::json changes) {
-    db::AuditRecord r = db::auditRecord(accounts::auditUser(actor), what,
-                                        db::audit_object::kSession, std::to_string(session_id));
+    db::AuditRecord r =
+        db::auditRecord(who, what, db::audit_object::kSession, std::to_string(session_id));
     if (const auto s = db::SessionRepository(c).find(session_id)) r.subject_code = s->subject_code;
     r.changes = changes.dump();
     return r;
+}
+
+db::AuditRecord sessionRecord(db::Connection& c, const accounts::Actor& actor, const char* what,
+                              std::int64_t session_id, nlohmann::json changes) {
+    return sessionRecord(c, accounts::auditUser(actor), what, session_id, std::move(changes));
 }
 
 }  // namespace
@@ -77,13 +82,20 @@ db::RescueImport importRescue(db::Database& database, const accounts::Actor& act
                               const std::string& rescue_path,
                               const std::array<JointLimits, kJoints>& device_limits) {
     accounts::require(actor, Permission::RunSession);
-    db::Connection& c = database.connection();
+    return importRescueAs(database.connection(), accounts::auditUser(actor), rescue_path,
+                          device_limits);
+}
+
+db::RescueImport importRescueAs(db::Connection& c, const db::AuditUser& who,
+                                const std::string& rescue_path,
+                                const std::array<JointLimits, kJoints>& device_limits) {
     db::Transaction tx(c);
-    db::RescueImport r = db::importRescue(database, rescue_path, device_limits);
-    db::audit::append(c, sessionRecord(c, actor, action::kRescueImport, r.session_id,
+    db::RescueImport r = db::importRescue(c, rescue_path, device_limits);
+    db::audit::append(c, sessionRecord(c, who, action::kRescueImport, r.session_id,
                                        {{"path", rescue_path},
                                         {"lost_session_id", r.lost_session_id},
                                         {"samples", r.samples},
+                                        {"closed_in_place", r.closed_in_place},
                                         {"subject_created", r.subject_created},
                                         {"exercise_created", r.exercise_created},
                                         {"run_by", r.run_by},

@@ -40,6 +40,11 @@ void recordReportExport(db::Connection& c, const accounts::Actor& actor, const R
 db::RescueImport importRescue(db::Database& database, const accounts::Actor& actor,
                               const std::string& rescue_path,
                               const std::array<JointLimits, kJoints>& device_limits);
+// The same without a permission check, for the station's own rescue of a session on a server
+// that went away (pending_rescues.h): `who` ran that session, or is logged in now.
+db::RescueImport importRescueAs(db::Connection& c, const db::AuditUser& who,
+                                const std::string& rescue_path,
+                                const std::array<JointLimits, kJoints>& device_limits);
 
 // A change of the safety and device configuration file (its path, old and new text).
 // Throws PermissionDenied for a therapist.

@@ -34,7 +34,8 @@ void startFromChosenWeights(Database& db, const SessionRequest& request, Control
 }
 
 // The runtime's timing figures with the recorder's added under "recorder".
-std::string timingWithRecorder(const std::string& timing_json, const RecorderStats& s) {
+std::string timingWithRecorder(const std::string& timing_json, const RecorderStats& s,
+                               const ServerLoss& loss) {
     nlohmann::json j = timing_json.empty() ? nlohmann::json::object()
                                            : nlohmann::json::parse(timing_json, nullptr, false);
     if (!j.is_object()) j = nlohmann::json{{"runtime_timing_unparsable", timing_json}};
@@ -46,6 +47,15 @@ std::string timingWithRecorder(const std::string& timing_json, const RecorderSta
     if (s.chunks_rescued > 0 || s.samples_rescued > 0) {
         j["recorder"]["samples_rescued"] = s.samples_rescued;
         j["recorder"]["chunks_rescued"] = s.chunks_rescued;
+    }
+    if (loss.lost) {
+        j["server_lost"] = {{"at_t", loss.at_t}, {"reason", loss.reason}, {"back", loss.back}};
+        if (loss.back) {
+            j["server_lost"]["back_at_t"] = loss.back_at_t;
+            j["server_lost"]["locks_taken_again"] = loss.relocked;
+            if (!loss.relock_refused.empty())
+                j["server_lost"]["locks_refused"] = loss.relock_refused;
+        }
     }
     return j.dump();
 }
@@ -126,6 +136,7 @@ RecordedSession recordSession(db::Database& db, const SessionRequest& request,
     recorder_options.rescue =
         RescueHeader{request.subject, start, db.path(), out.session_id, request.user.name};
     recorder_options.audit = who;
+    recorder_options.go_on_when_server_lost = db.connection().isServer();
     SessionOutcome outcome;
     RescueFile* rescue = nullptr;
     std::unique_ptr<SessionRecorder> recorder_owner;  // keeps its rescue file to the end
@@ -151,6 +162,7 @@ RecordedSession recordSession(db::Database& db, const SessionRequest& request,
             out.recorder = feed.stats();
         }
         out.file_moved = recorder.fileMoved();
+        out.server_loss = recorder.serverLoss();
         rescue = recorder.rescue();
         if (outcome.metrics_after_recording)
             outcome.metrics_json = outcome.metrics_after_recording();
@@ -175,12 +187,14 @@ RecordedSession recordSession(db::Database& db, const SessionRequest& request,
     out.end_cause = outcome.end_cause;
     const SessionEnd end{outcome.status,
                          outcome.end_reason,
-                         timingWithRecorder(outcome.timing_json, out.recorder),
+                         timingWithRecorder(outcome.timing_json, out.recorder, out.server_loss),
                          outcome.metrics_json,
                          outcome.end_cause,
                          outcome.exercise};
-    if (out.file_moved) {
-        // Nothing goes to the lost file: whoever opens the path again would not see it.
+    if (out.file_moved || out.server_loss.lost) {
+        // Nothing goes to the lost file: whoever opens the path again would not see it. A lost
+        // server's session goes on in the rescue file to its end (the server may be back by
+        // now, but the rest of its log is in the file: the import brings all of it).
         if (rescue != nullptr) {
             finishInRescue(*rescue, end, controller, out.session_id,
                            request.kind != SessionKind::Assessment);

@@ -14,6 +14,7 @@
 #include "db/audit_user.h"
 #include "db/database.h"
 #include "db/exercise_repository.h"
+#include "db/rescue_import.h"
 #include "db/session_recorder.h"
 #include "db/session_repository.h"
 #include "db/subject_repository.h"
@@ -76,6 +77,14 @@ struct RecordedSession {
     // that keeps it (its log, events, end and learned weights), empty when none could be made.
     bool file_moved = false;
     std::string rescue_path;
+    // On a clinic server: when the server went away while the session ran, the session went
+    // on; from then its log, events, end and learned weights are in the rescue file
+    // (rescue_path), for the server once it is back (services/records/pending_rescues.h).
+    db::ServerLoss server_loss;
+    // After such a session (runRecordedSessionAndEstimate): the rescue imported into the
+    // server, back by then; or why it was not (it waits in the station's data folder).
+    std::optional<db::RescueImport> rescue_imported;
+    std::string rescue_not_imported;
     // Not empty when the session ran but its row could not be closed in the file (a full disk,
     // a failing write): why, in English. Its end, learned weights and log then went into the
     // rescue file (rescue_path, empty when even that failed); its row shows as interrupted,
@@ -88,9 +97,9 @@ struct RecordedSession {
 // are kept in a rescue file (its row shows as `interrupted` on the next open). A recorder that
 // fails ends the session ended_early (the runtime stops it smoothly), unless the runtime
 // aborted it. When the file is removed or replaced while the session runs, the session ends so
-// and
-// whatever it recorded goes into a rescue file (RecordedSession::rescue_path), never into
-// the lost file.
+// and whatever it recorded goes into a rescue file (RecordedSession::rescue_path), never into
+// the lost file. When a clinic server goes away, the session goes on into a rescue file
+// (RecordedSession::server_loss).
 RecordedSession recordSession(db::Database& db, const SessionRequest& request,
                               Controller& controller, TelemetryRing& telemetry, EventRing& events,
                               const SessionBody& body);

@@ -322,8 +322,8 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     const SessionOptions commissioned = withCommissionedDrives(database, options);
     // Before anything is opened or enabled: on a clinic server, refused while the subject or
     // a drive is in a session elsewhere; held until the session has ended.
-    const db::SessionLocks locks =
-        db::SessionLocks::take(database.connection(), lockRequest(stored.subject, commissioned));
+    const db::SessionLockRequest lock_request = lockRequest(stored.subject, commissioned);
+    const db::SessionLocks locks = db::SessionLocks::take(database.connection(), lock_request);
     Assembly a = assemble(run, controller, commissioned, listener);
     TelemetryRing telemetry(a.params.telemetry_capacity);
     EventRing events(a.params.event_capacity);
@@ -342,6 +342,7 @@ RecordedReport runRecordedSession(db::Database& database, const StoredRun& store
     // A free-running one waits, two chunks behind at most, so that its loop (which waits for
     // this thread) runs little ahead of what is stored and a failed recording stops it soon.
     request.recorder.wait_when_behind = !options.realtime;
+    request.recorder.relock = lock_request;  // taken again if the server goes and comes back
     request.recorder.max_pending_chunks =
         options.realtime ? std::max<std::size_t>(
                                4, a.params.telemetry_capacity / request.recorder.samples_per_chunk)

@@ -199,34 +199,79 @@ db_server_two_stations)
     ;;
 db_server_lost_mid_session)
     # The server stopped (pg_ctl stop -m immediate) while a paced session runs: the session
-    # stops smoothly (its recording failed), its end and learned weights go into a rescue file
-    # in the station's data folder; once the server is back, the next open marks the row
-    # interrupted and `db import-rescue` closes that same row with the rescued end and weights.
+    # goes on, recorded on the station (a rescue file in its data folder). The server comes
+    # back before the end: the station takes the session's lock again and, at the end, brings
+    # the rest of the log, the end and the learned weights into the same row, by itself.
+    # Then a server that is still away at the end: the rescue waits, and the next session (or
+    # `db import-rescue --db`) brings it in.
     export XDG_DATA_HOME=$work/data
+    pg_start() {
+        "${as[@]}" "$bindir/pg_ctl" start -w -D "$sock/data" -l "$sock/server.log" \
+            -o "-k $sock -c listen_addresses='' -c fsync=off" >pg_ctl.log 2>&1 ||
+            fail "pg_ctl start: $(cat pg_ctl.log)"
+    }
+    pg_stop() {
+        "${as[@]}" "$bindir/pg_ctl" stop -w -m immediate -D "$sock/data" >/dev/null 2>&1 ||
+            fail "pg_ctl stop"
+    }
     run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
     printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
-    "$cli" session run --db "$db" --subject S2 --exercise paper --realtime --duration 20 \
+    "$cli" session run --db "$db" --subject S2 --exercise paper --realtime --duration 12 \
         --config lenient.yaml >run.txt 2>run.err &
     pid=$!
     wait_for_a_running_session
     sleep 2
-    "${as[@]}" "$bindir/pg_ctl" stop -w -m immediate -D "$sock/data" >/dev/null 2>&1 ||
-        fail "pg_ctl stop"
-    wait $pid && fail "session run exited 0 although its server went away"
-    grep -q "the arm was returned to rest" run.err || fail "no smooth stop: $(cat run.err)"
-    rescue=$(ls "$XDG_DATA_HOME"/exorehab/rescue/*.rescue-1-*.sqlite) ||
-        fail "no rescue file: $(cat run.err)"
-    "${as[@]}" "$bindir/pg_ctl" start -w -D "$sock/data" -l "$sock/server.log" \
-        -o "-k $sock -c listen_addresses='' -c fsync=off" >pg_ctl.log 2>&1 || fail "pg_ctl start"
-    run db import-rescue "$rescue"
-    grep -q "session 1 of subject S2 (paper) closed in" out.txt || fail "import: $(cat out.txt)"
-    grep -q "learned weights stored as version 1" out.txt || fail "weights: $(cat out.txt)"
+    pg_stop
+    sleep 3
+    pg_start
+    # Its lock, taken again within 2 s of the server's return: another station is refused.
+    sleep 3
+    "$cli" subject add --db "$db" --code S3 --sex F --birth-year 1990 --mass 60 --height 1.6 \
+        >/dev/null 2>&1 || fail "subject add after the restart"
+    wait $pid || fail "session run failed although it went on: $(cat run.txt run.err)"
+    grep -q "the clinic server went away at t = " run.txt || fail "no loss said: $(cat run.txt)"
+    grep -q "the session's locks were taken again" run.txt || fail "lock: $(cat run.txt)"
+    grep -q "brought into the server from the rescue file: session 1 closed" run.txt ||
+        fail "not imported by itself: $(cat run.txt)"
+    grep -q "learned weights saved as version 1 (from the rescue file)" run.txt ||
+        fail "weights: $(cat run.txt)"
+    [ -z "$(ls "$XDG_DATA_HOME"/exorehab/rescue/*.sqlite 2>/dev/null)" ] ||
+        fail "a rescue file left pending: $(ls "$XDG_DATA_HOME"/exorehab/rescue)"
+    ls "$XDG_DATA_HOME"/exorehab/rescue/imported/*.rescue-1-*.sqlite >/dev/null ||
+        fail "the imported rescue was not kept aside"
     run session list --json
     [ "$(grep -c '"id":' out.txt)" -eq 1 ] || fail "a second session row: $(cat out.txt)"
-    grep -q '"status": "ended_early"' out.txt || fail "not closed: $(cat out.txt)"
+    grep -q '"status": "completed"' out.txt || fail "not completed: $(cat out.txt)"
+    # Nothing lost: every cycle of the session, once (the server's chunks and the rescue's).
     run session show --id 1 --json
-    samples=$(grep -o '"samples": *[0-9]*' out.txt | head -1 | sed 's/.*: *//')
-    [ "${samples:-0}" -gt 1000 ] || fail "its committed log: ${samples:-no} samples"
+    field() { grep -o "\"$1\": *[0-9]*" out.txt | head -1 | sed 's/.*: *//'; }
+    samples=$(field samples) first=$(field first_cycle) last=$(field last_cycle)
+    [ "${samples:-0}" -ge 12000 ] || fail "only ${samples:-no} samples: $(cat out.txt)"
+    [ $((last - first + 1)) -eq "$samples" ] ||
+        fail "cycles $first..$last in $samples samples: a gap or a repeat"
+    run audit verify
+    grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
+
+    # The server still away at the end: the session completes on the station, and says where.
+    "$cli" session run --db "$db" --subject S3 --exercise paper --realtime --duration 6 \
+        --config lenient.yaml >run2.txt 2>run2.err &
+    pid=$!
+    wait_for_a_running_session
+    sleep 1
+    pg_stop
+    wait $pid && fail "session run exited 0 with its record not on the server"
+    grep -q "is not yet on the server: it waits in the rescue file" run2.err ||
+        fail "not said: $(cat run2.txt run2.err)"
+    # Its id: a server restarted after a crash skips some of a sequence's numbers.
+    id=$(sed -n 's/.*session \([0-9]*\) is not yet on the server.*/\1/p' run2.err)
+    ls "$XDG_DATA_HOME"/exorehab/rescue/*.rescue-"$id"-*.sqlite >/dev/null || fail "no rescue file"
+    pg_start
+    run db import-rescue
+    grep -q "session $id of subject S3 (paper) closed in" out.txt || fail "import: $(cat out.txt)"
+    run db import-rescue
+    grep -q "no rescue file of" out.txt || fail "imported twice: $(cat out.txt)"
+    run session show --id "$id" --json
+    grep -q '"status": "completed"' out.txt || fail "session $id: $(cat out.txt)"
     run audit verify
     grep -q "the chain and its head hold" out.txt || fail "audit verify: $(cat out.txt)"
     ;;

@@ -42,3 +42,9 @@ add_executable(exorehab_accounts_tests
 target_link_libraries(exorehab_accounts_tests PRIVATE exorehab_records exorehab_services
   GTest::gtest_main exorehab_warnings)
 gtest_discover_tests(exorehab_accounts_tests PROPERTIES LABELS services DISCOVERY_TIMEOUT 60)
+
+# A clinic server lost mid-session (issue 28 item 5), on the tests' own PostgreSQL server.
+add_executable(exorehab_server_loss_tests test_server_loss.cpp)
+target_link_libraries(exorehab_server_loss_tests PRIVATE exorehab_records exorehab_services
+  exorehab_pg_test_server GTest::gtest_main exorehab_warnings)
+gtest_discover_tests(exorehab_server_loss_tests PROPERTIES LABELS server DISCOVERY_TIMEOUT 60)

@@ -17,6 +17,7 @@ add_library(exorehab_ui STATIC
   window/app_settings.cpp
   window/main_window.cpp
   window/server_status.cpp
+  window/pending_rescue_import.cpp
   window/manual_dialog.cpp
   window/translation.cpp
   window/window_access.cpp

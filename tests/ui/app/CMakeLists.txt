@@ -119,7 +119,7 @@ set_tests_properties(ui.live_parts PROPERTIES LABELS ui
 
 # The executable's command line: --help, no display, a bad option, a bad idle time.
 foreach(case IN ITEMS help no_display installed_hints version bad_option bad_idle_lock
-  bad_window_freeze remembers_db)
+  bad_window_freeze remembers_db remembers_station)
   add_test(NAME ui.gui_cli.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_cli_test.sh ${case} $<TARGET_FILE:exorehab>
             ${CMAKE_CURRENT_BINARY_DIR}/work-${case})

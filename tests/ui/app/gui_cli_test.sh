@@ -15,6 +15,7 @@ help)
     grep -q -- "--db FILE" out.txt || fail "--db not described"
     grep -q -- "--lang en|fr" out.txt || fail "--lang not described"
     grep -q -- "--idle-lock-minutes M" out.txt || fail "--idle-lock-minutes not described"
+    grep -q -- "--station NAME" out.txt || fail "--station not described"
     ;;
 no_display)
     env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM HOME="$work" XDG_DATA_HOME="$work/data" \
@@ -37,6 +38,19 @@ remembers_db)
     [ -e data/exorehab/exorehab.sqlite ] && fail "the default file was opened, not the remembered one"
     grep -qF "database $work/given.sqlite (remembered from an earlier --db" \
         data/exorehab/logs/exorehab.log || fail "log: $(cat data/exorehab/logs/exorehab.log)"
+    ;;
+remembers_station)
+    # --station names this station and is remembered as the setting station.name.
+    export HOME="$work" XDG_DATA_HOME="$work/data" XDG_CONFIG_HOME="$work/config"
+    export QT_QPA_PLATFORM=offscreen
+    timeout 6 "$app" --db "$work/x.sqlite" --station room-9 >out.txt 2>err.txt
+    grep -rqF "station.name=room-9" config || fail "--station not remembered: $(cat config/*/*)"
+    timeout 6 "$app" >out.txt 2>err.txt
+    [ "$(grep -c "station room-9" data/exorehab/logs/exorehab.log)" -eq 2 ] ||
+        fail "the remembered name not used: $(cat data/exorehab/logs/exorehab.log)"
+    "$app" --station "" >out.txt 2>err.txt && fail "an empty --station was taken"
+    grep -qF -- "--station: a station's name is 1 to 64 characters" err.txt ||
+        fail "stderr: $(cat err.txt)"
     ;;
 installed_hints)
     # Run as an installed user runs it: found on PATH, so the hints say "xvfb-run exorehab".

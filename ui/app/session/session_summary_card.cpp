@@ -115,6 +115,34 @@ void SessionSummaryCard::show(const services::RecordedReport& r) {
                      .arg(w->session_status ? SessionText::status(*w->session_status)
                                             : tr("unknown"));
     }
+    const db::ServerLoss& loss = r.recorded.server_loss;
+    if (loss.lost) {
+        // It went on without the server: what happened, and where its record is now.
+        lines << tr("The clinic server went away %1 s into the session; the session went on, "
+                    "recorded on this station.")
+                     .arg(formatNumber(loss.at_t, 1));
+        if (loss.back) {
+            lines << (loss.relocked
+                          ? tr("The server was back %1 s in; this station held the subject "
+                               "again from then on.")
+                                .arg(formatNumber(loss.back_at_t, 1))
+                          : tr("The server was back %1 s in, but the subject could not be held "
+                               "again: %2")
+                                .arg(formatNumber(loss.back_at_t, 1),
+                                     QString::fromStdString(loss.relock_refused)));
+        }
+        if (r.recorded.rescue_imported) {
+            lines << tr("Its whole record went into the server afterwards: nothing was lost.");
+            if (r.recorded.rescue_imported->weights_version) {
+                lines << tr("Learned weights saved as version %1")
+                             .arg(*r.recorded.rescue_imported->weights_version);
+            }
+        } else {
+            lines << tr("Its record waits on this station and goes into the server by itself "
+                        "when the server is back (%1).")
+                         .arg(QString::fromStdString(r.recorded.rescue_not_imported));
+        }
+    }
     if (r.recorded.saved_weights && status == db::SessionStatus::Completed) {
         lines << tr("Learned weights saved as version %1").arg(r.recorded.saved_weights->version);
     } else if (r.recorded.saved_weights && status == db::SessionStatus::Stopped) {

@@ -9,6 +9,7 @@ const QString kSubject = QStringLiteral("choices/subject");
 const QString kExercise = QStringLiteral("choices/exercise");
 const QString kLanguage = QStringLiteral("ui/language");
 const QString kDatabase = QStringLiteral("database/location");
+const QString kStationName = QStringLiteral("station.name");  // as the README names it
 const QString kIdleLock = QStringLiteral("security/idle_lock_minutes");
 constexpr double kDefaultIdleLockMinutes = 15.0;
 
@@ -32,5 +33,7 @@ QString AppSettings::language() const { return settings_.value(kLanguage).toStri
 void AppSettings::setLanguage(const QString& language) { settings_.setValue(kLanguage, language); }
 QString AppSettings::database() const { return settings_.value(kDatabase).toString(); }
 void AppSettings::setDatabase(const QString& location) { settings_.setValue(kDatabase, location); }
+QString AppSettings::stationName() const { return settings_.value(kStationName).toString(); }
+void AppSettings::setStationName(const QString& name) { settings_.setValue(kStationName, name); }
 
 }  // namespace exo::ui

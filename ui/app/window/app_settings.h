@@ -1,7 +1,7 @@
 #pragma once
 // The window's remembered choices, typed, in one place (QSettings behind it): the window's
 // geometry, the page that was open, the subject and exercise last chosen, the idle time
-// before the lock screen, the language, the database last given with --db.
+// before the lock screen, the language, the database last given with --db, the station's name.
 #include <QByteArray>
 #include <QSettings>
 #include <QString>
@@ -29,6 +29,9 @@ class AppSettings {
     // the default file.
     QString database() const;
     void setDatabase(const QString& location);
+    // The setting station.name: this station's name (empty: none set, the host's name).
+    QString stationName() const;
+    void setStationName(const QString& name);
     void sync() { settings_.sync(); }
 
   private:

@@ -33,6 +33,7 @@
 #include "ui/app/window/app_icon.h"
 #include "ui/app/window/app_menus.h"
 #include "ui/app/window/app_settings.h"
+#include "ui/app/window/pending_rescue_import.h"
 #include "ui/app/window/server_status.h"
 #include "ui/app/window/window_access.h"
 
@@ -85,6 +86,7 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     setCentralWidget(central);
     if (const ServerChanges* server = context_.worker.serverChanges()) {
         statusBar()->addPermanentWidget(new ServerStatus(*server, this));
+        new PendingRescueImport(context_, *server, *statusBar(), this);
     }
     addFileMenu(*this);
     buildEditMenu();

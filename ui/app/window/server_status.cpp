@@ -24,8 +24,8 @@ void ServerStatus::showState(bool listening) {
     }
     setText(tr("Clinic server unreachable: trying again"));
     setToolTip(
-        tr("A session running now stops smoothly when it cannot be recorded; its end and "
-           "learned weights are kept on this station until they are imported."));
+        tr("A session running now goes on: its record is kept on this station and goes into "
+           "the server by itself when the server is back."));
     setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
 }
 
