@@ -443,6 +443,25 @@ controls:
     where: [db/session_recorder.cpp, db/rescue_file.cpp, db/rescue_import.cpp]
     status: implemented
 
+  - id: RC-65
+    title: A lost clinic server neither stops the session nor loses its record
+    kind: protective measure
+    description: >-
+      On a clinic server a commit that fails because the server's connection is lost does not
+      stop the session: that chunk and everything after it (log, events, end, learned
+      weights) go into a rescue file in the station's data folder (mode 0600). Every 2 s the
+      recorder tries the server again and, once it is back, takes the session's locks again
+      or records which station holds one. At the end, and before the station's next session,
+      the rescue is imported into the same row: the server's chunks are kept, a chunk whose
+      commit reached the server before the connection broke is skipped, the therapist's
+      commands and the end get their audit rows. The session's summary and the status bar say
+      so in plain words.
+    hazards: [HAZ-15]
+    requirements: [REQ-14]
+    where: [db/session_recorder.cpp, db/rescue_import.cpp, services/records/pending_rescues.cpp,
+      services/impedance/session_impedance.cpp]
+    status: implemented
+
   - id: RC-33
     title: The log's chunks read back exactly or are refused
     kind: protective measure

@@ -265,7 +265,8 @@ db_import_rescue_bad_input)
     expect_error "no rescue file 'missing.sqlite'" db import-rescue missing.sqlite --db $db
     run db init
     expect_error "it is an ExoRehab database" db import-rescue $db --db other.sqlite
-    expect_error "RESCUE is required" db import-rescue --db $db
+    expect_error "without a RESCUE file imports the rescues this station kept for a clinic server" \
+        db import-rescue --db $db
     ;;
 *)
     fail "unknown case $case_name"

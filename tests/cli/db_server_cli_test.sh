@@ -197,6 +197,7 @@ db_server_two_stations)
         fail "the superuser's edit"
     expect_error "row 2: its content does not match its hash" audit verify --db "$db"
     ;;
+# verifies: RC-65
 db_server_lost_mid_session)
     # The server stopped (pg_ctl stop -m immediate) while a paced session runs: the session
     # goes on, recorded on the station (a rescue file in its data folder). The server comes

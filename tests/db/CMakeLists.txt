@@ -19,6 +19,7 @@ add_executable(exorehab_db_tests
   test_session_locks.cpp
   test_change_listener.cpp
   test_database_copy.cpp
+  test_rescue_on_server.cpp
 )
 target_link_libraries(exorehab_db_tests PRIVATE exorehab_db exorehab_pg_test_server
   GTest::gtest_main exorehab_warnings)

@@ -67,6 +67,7 @@ void pushSeconds(TelemetryRing& t, RecordingFeed& feed, std::uint64_t first, std
     feed.drain();
 }
 
+// verifies: RC-65
 TEST_F(ServerLossOnServer, TheSessionGoesOnAndItsRestComesIntoTheSameRowOnceTheServerIsBack) {
     NnItsmController controller{NnItsmParams{}};
     bool relocked_seen = false;
@@ -135,6 +136,7 @@ TEST_F(ServerLossOnServer, TheSessionGoesOnAndItsRestComesIntoTheSameRowOnceTheS
     EXPECT_TRUE(v.ok) << v.problem;
 }
 
+// verifies: RC-65
 TEST_F(ServerLossOnServer, AServerStillAwayAtTheEndLeavesTheRescuePendingForTheNextImport) {
     NnItsmController controller{NnItsmParams{}};
     const SessionBody body = [&](Controller&, TelemetryRing& t, EventRing&, RecordingFeed& feed) {
