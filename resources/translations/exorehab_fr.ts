@@ -4886,7 +4886,12 @@ peak |u|</source>
         <translation>  (choisis à dessein : cette séance a été %1, elle ne s&apos;est pas terminée)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
+        <source>The clinic server went away before the exercise began; the session went on, recorded on this station.</source>
+        <translation>Le serveur de la clinique a été perdu avant le début de l&apos;exercice ; la séance a continué, enregistrée sur ce poste.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>The clinic server went away %1 s into the session; the session went on, recorded on this station.</source>
         <translation>Le serveur de la clinique a été perdu à %1 s de séance ; la séance a continué, enregistrée sur ce poste.</translation>
     </message>
@@ -5814,7 +5819,7 @@ peak |u|</source>
 <context>
     <name>exorehab</name>
     <message>
-        <location filename="../../app/gui/main.cpp" line="+38"/>
+        <location filename="../../app/gui/main.cpp" line="+39"/>
         <source>ExoRehab cannot open its database</source>
         <translation>ExoRehab ne peut pas ouvrir sa base de données</translation>
     </message>
@@ -5828,7 +5833,7 @@ peak |u|</source>
 %2</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+80"/>
         <source>
 
 ExoRehab remembered this database from an earlier start with --db. To open another, start it with --db FILE or --db postgresql://HOST/DATABASE.</source>

@@ -87,6 +87,16 @@ add_test(NAME ui.impedance_wording COMMAND exorehab_ui_impedance_wording_tests)
 set_tests_properties(ui.impedance_wording PROPERTIES LABELS ui
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
 
+# What the session's summary says of a session that went on through a lost clinic server
+# (issue 28 item 5), in English and French.
+add_executable(exorehab_ui_server_loss_wording_tests test_server_loss_wording.cpp)
+set_target_properties(exorehab_ui_server_loss_wording_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(exorehab_ui_server_loss_wording_tests PRIVATE exorehab_ui Qt6::Test
+  exorehab_warnings)
+add_test(NAME ui.server_loss_wording COMMAND exorehab_ui_server_loss_wording_tests)
+set_tests_properties(ui.server_loss_wording PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=C.UTF-8;LC_ALL=C.UTF-8")
+
 # The Audit page's "what changed" and the account refusals, in English and French.
 add_executable(exorehab_ui_audit_wording_tests test_audit_wording.cpp)
 set_target_properties(exorehab_ui_audit_wording_tests PROPERTIES AUTOMOC ON)

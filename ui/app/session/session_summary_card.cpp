@@ -118,9 +118,13 @@ void SessionSummaryCard::show(const services::RecordedReport& r) {
     const db::ServerLoss& loss = r.recorded.server_loss;
     if (loss.lost) {
         // It went on without the server: what happened, and where its record is now.
-        lines << tr("The clinic server went away %1 s into the session; the session went on, "
-                    "recorded on this station.")
-                     .arg(formatNumber(loss.at_t, 1));
+        // Before t = 0 the arm was still being brought to the exercise's start.
+        lines << (loss.at_t < 0.0
+                      ? tr("The clinic server went away before the exercise began; the session "
+                           "went on, recorded on this station.")
+                      : tr("The clinic server went away %1 s into the session; the session went "
+                           "on, recorded on this station.")
+                            .arg(formatNumber(loss.at_t, 1)));
         if (loss.back) {
             lines << (loss.relocked
                           ? tr("The server was back %1 s in; this station held the subject "
