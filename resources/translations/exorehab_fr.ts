@@ -3217,7 +3217,12 @@ peak |u|</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+30"/>
+        <source>The clinic server is back, but this window could not connect: %1</source>
+        <translation>Le serveur de la clinique est revenu, mais cette fenêtre n&apos;a pas pu s&apos;y connecter : %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>

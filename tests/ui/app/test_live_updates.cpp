@@ -150,7 +150,11 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 15000);
     QCOMPARE(status->text(), QStringLiteral("Clinic server: connected"));
     QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-WHILE-AWAY")), 5000);
-    QCOMPARE(listening.count(), 2);                       // lost, then back
+    QCOMPARE(listening.count(), 2);  // lost, then back
+    // The window's own connection is open again: the Session page reads and starts sessions.
+    QCOMPARE(fixture_.context().database.connection().queryInt(
+                 "SELECT count(*) FROM subject WHERE code = 'S-WHILE-AWAY'"),
+             1);
     QVERIFY(subjects.contains(QVariantList{qint64(0)}));  // every page told to re-read
     // Heard again afterwards: a subject from another connection comes by its notice.
     subjects.clear();

@@ -86,6 +86,20 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     setCentralWidget(central);
     if (const ServerChanges* server = context_.worker.serverChanges()) {
         statusBar()->addPermanentWidget(new ServerStatus(*server, this));
+        // The window's own connection (the Session page's reads, a session's start) is opened
+        // again once the server is heard again, never while it is away: a connect to an
+        // unreachable host could hold the window for its timeout.
+        connect(server, &ServerChanges::listeningChanged, this, [this](bool listening) {
+            if (!listening) return;
+            try {
+                context_.database.reconnectIfLost();
+            } catch (const std::exception& e) {
+                statusBar()->showMessage(
+                    tr("The clinic server is back, but this window could not connect: %1")
+                        .arg(QString::fromUtf8(e.what())),
+                    10000);
+            }
+        });
         new PendingRescueImport(context_, *server, *statusBar(), this);
     }
     addFileMenu(*this);
