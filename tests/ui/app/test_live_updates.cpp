@@ -3,16 +3,19 @@
 // subject, the Subjects page listing it within 1 s of that process's exit; and after the
 // server restarts, the listener back and the pages re-read what they show.
 #include <QApplication>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTest>
 
 #include "db/subject_repository.h"
 #include "tests/support/postgres_server.h"
 #include "ui/app/common/server_changes.h"
+#include "ui/app/session/session_page.h"
 #include "ui/app/subjects/subjects_page.h"
 #include "ui/app/window/translation.h"
 #include "ui_app_fixture.h"
@@ -27,6 +30,7 @@ class LiveUpdatesTests : public QObject {
     void aSubjectAddedOnAnotherStationIsListedWithinASecond();
     void thisStationsOwnChangeRefreshesAFewTimesNotInALoop();
     void afterTheServerRestartsThePagesReadAgain();
+    void theSessionPagesSubjectPickerFollowsAnotherStation();
 
   private:
     bool listed(const QString& code) const;
@@ -120,6 +124,24 @@ void LiveUpdatesTests::thisStationsOwnChangeRefreshesAFewTimesNotInALoop() {
     QVERIFY2(settled <= 2, qPrintable(QString::number(settled)));  // its own, its notice's
     QTest::qWait(500);
     QCOMPARE(refreshed.count(), settled);
+}
+
+// Shown, the Session page's subject picker takes another station's new subject by its notice.
+void LiveUpdatesTests::theSessionPagesSubjectPickerFollowsAnotherStation() {
+    fixture_.window().pages()->setCurrentWidget(fixture_.window().sessionPage());
+    auto* picker = fixture_.find<QComboBox>(QStringLiteral("sessionSubjectPicker"));
+    QVERIFY(picker->findText(QStringLiteral("S-PICKED")) < 0);
+    {
+        db::Database other(uri_);
+        db::Subject s;
+        s.code = "S-PICKED";
+        s.sex = 'F';
+        s.birth_year = 1975;
+        s.body_mass_kg = 62.0;
+        s.height_m = 1.65;
+        db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(picker->findText(QStringLiteral("S-PICKED")) >= 0, 1000);
 }
 
 void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {

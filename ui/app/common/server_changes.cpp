@@ -89,11 +89,13 @@ void ServerChanges::onReady() {
                 connect_deadline_.stop();
                 listening_ = true;
                 backoff_ms_ = kFirstRetryMs;
+                // First said (the window's own connection is opened again on it), then every
+                // page told to re-read.
+                emit listeningChanged(true);
                 for (Change c : {Change::Subjects, Change::Exercises, Change::Sessions,
                                  Change::Weights, Change::Audit}) {
                     worker_.announce(c, 0);
                 }
-                emit listeningChanged(true);
             }
             break;
         case db::ChangeListener::State::Connecting:

@@ -111,6 +111,13 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     connect(summary_, &SessionSummaryCard::saveNoteRequested, this, &SessionPage::saveNote);
     connect(summary_, &SessionSummaryCard::newSessionRequested, this, &SessionPage::backToControls);
     refresh();
+    // Another station's (or another page's) new subject or exercise is in the pickers at once;
+    // never while a session runs (its choices stay as started) or while the server is away.
+    const auto refreshShown = [this] {
+        if (isVisible() && !sessionRunning() && !context_.database.connection().isLost()) refresh();
+    };
+    connect(&context_.worker, &DatabaseWorker::subjectsChanged, this, refreshShown);
+    connect(&context_.worker, &DatabaseWorker::exercisesChanged, this, refreshShown);
 }
 
 SessionPage::~SessionPage() = default;
