@@ -27,7 +27,10 @@ struct DatabaseCopy {
     std::int64_t samples = 0;  // the log's samples copied
     std::string station;       // whom the file's rows without a station are attributed to
     AuditVerification source_chain;
-    std::string source_head;       // "audit head: row N, sha256 ..."
+    std::string source_head;  // "audit head: row N, sha256 ..."
+    // The file's identity, kept in the verdict row: "row 1, sha256 ..." of its chain (empty:
+    // a file with no audit row, which nothing tells apart from another).
+    std::string source_first_row;
     std::int64_t verdict_row = 0;  // the database.copy row on the server
     // Learned weights whose version was taken on the server: "subject S01, kind k: 1 -> 3".
     std::vector<std::string> renumbered_weights;

@@ -239,7 +239,22 @@ TEST_F(DatabaseCopyOnServer, CopiesEverySessionAsItWasMergingTheIdenticalSubject
     } catch (const ValidationError& e) {
         EXPECT_NE(std::string(e.what()).find("was already copied"), std::string::npos) << e.what();
     }
+    // Nor once the file has recorded more: the sessions copied then would come twice.
+    {
+        AuditRecord r = auditRecord(AuditUser{}, audit_action::kSessionNote, audit_object::kSession,
+                                    std::to_string(session_ids[0]));
+        audit::append(station.connection(), r);
+    }
+    try {
+        copyDatabase(file, server, AuditUser{});
+        FAIL() << "copied twice after recording more";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("and has recorded since"), std::string::npos)
+            << e.what();
+    }
     EXPECT_EQ(s.queryInt("SELECT count(*) FROM session"), 3);
+    EXPECT_EQ(changes["source_first_row"], copy.source_first_row);
+    EXPECT_EQ(copy.source_first_row.rfind("row 1, sha256 ", 0), 0u) << copy.source_first_row;
 }
 
 // Issue 28, item 6.
