@@ -281,6 +281,40 @@ TEST_F(DatabaseCopyOnServer, AClashingSubjectIsRefusedAndTheServerIsUnchanged) {
     EXPECT_EQ(s.queryInt("SELECT count(*) FROM audit"), audit_before);
 }
 
+// Issue 28, item 6: the file's weights of a subject the server already has weights of follow
+// the server's versions (never two version 1 of one controller for one subject), and the
+// session that started from them still names them.
+TEST_F(DatabaseCopyOnServer, WeightsOfAMergedSubjectAreNumberedAfterTheServersOwn) {
+    const std::string file = makeStation();
+    Database server(location());
+    Connection& s = server.connection();
+    const std::int64_t merged = SubjectRepository(s).add(subjectA(), test::deviceLimits());
+    s.prepare(
+         "INSERT INTO learned_weights (subject_id, controller_kind, version, session_id, blob) "
+         "VALUES (?, 'nn-itsm', 1, NULL, ?), (?, 'nn-itsm', 2, NULL, ?)")
+        .bind(1, merged)
+        .bind(2, std::span<const std::uint8_t>(weights_blob))
+        .bind(3, merged)
+        .bind(4, std::span<const std::uint8_t>(weights_blob))
+        .run();
+    const DatabaseCopy copy = copyDatabase(file, server, AuditUser{});
+    ASSERT_EQ(copy.renumbered_weights.size(), 1u);
+    EXPECT_NE(copy.renumbered_weights[0].find("nn-itsm: version 1 -> 3"), std::string::npos)
+        << copy.renumbered_weights[0];
+    EXPECT_EQ(s.queryInt(fmt::format(
+                  "SELECT count(*) FROM learned_weights WHERE subject_id = {} AND version = 3 AND "
+                  "session_id IS NOT NULL",
+                  merged)),
+              1);
+    EXPECT_EQ(s.queryInt(fmt::format("SELECT count(DISTINCT version) FROM learned_weights WHERE "
+                                     "subject_id = {}",
+                                     merged)),
+              3);
+    EXPECT_EQ(s.queryInt("SELECT w.version FROM session x JOIN learned_weights w ON w.id = "
+                         "x.initial_weights_id"),
+              3);
+}
+
 // Issue 28, item 6.
 TEST_F(DatabaseCopyOnServer, ABrokenSourceChainIsCopiedAndTheVerdictSaysSo) {
     const std::string file = makeStation();
