@@ -9,9 +9,11 @@
 #include "app/cli/commands.h"
 #include "app/cli/db_cli.h"
 #include "app/cli/impedance_print.h"
+#include "app/cli/rescue_lines.h"
 #include "app/cli/run_options.h"
 #include "core/config/controller_factory.h"
 #include "core/runtime/log_setup.h"
+#include "services/accounts/permission_denied.h"
 #include "services/impedance/impedance_estimate.h"
 #include "services/impedance/impedance_record.h"
 #include "services/impedance/session_impedance.h"
@@ -36,7 +38,13 @@ struct AssessOptions {
 void runAssess(AssessOptions o) {
     setUpLogging(false);
     o.commissioning.applyTo(o.session);
-    db::Database database = openDatabase(o.db);
+    // Run by whoever logged in, as `session run` is: their permission, their name on its rows.
+    OpenedDatabase opened = openDatabaseAs(o.db);
+    db::Database& database = opened.database;
+    accounts::require(opened.actor, accounts::Permission::RunSession);
+    o.session.user = accounts::auditUser(opened.actor);
+    // What this station kept for its clinic server while it was away goes in first.
+    importPendingRescuesSaying(database, opened.actor);
     const services::StoredRun stored =
         services::resolveStoredAssessment(database, o.subject, o.request);
     auto controller = makeController(stored.run.config, stored.run.plant);

@@ -107,6 +107,11 @@ accounts_audit_tamper)
         --inject estop@0.5 --reuse-weights "${as_anna[@]}" 3<anna.pw
     run session export --db $db --id 1 --csv s.csv --json s.json "${as_anna[@]}" 3<anna.pw
     grep -q '"user_name": "anna"' s.json || fail "the session's JSON does not name anna"
+    # An assessment is anna's too, as a session is (it was once the "before accounts" user's).
+    run session assess --db $db --subject S2 "${as_anna[@]}" 3<anna.pw
+    assess_id=$(sed -n 's/^session \([0-9]*\) (S2, passive stretch assessment.*/\1/p' out.txt)
+    run session export --db $db --id "$assess_id" --json a.json "${as_anna[@]}" 3<anna.pw
+    grep -q '"user_name": "anna"' a.json || fail "the assessment does not name anna"
     run report --db $db --session 1 --pdf s.pdf "${as_anna[@]}" 3<anna.pw
     run audit verify --db $db "${as_admin[@]}" 3<admin.pw
     run audit list --db $db --as root --password-fd 3 --subject S2 3<admin.pw
