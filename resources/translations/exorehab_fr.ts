@@ -3747,7 +3747,7 @@ peak |u|</source>
 <context>
     <name>exo::ui::SessionPage</name>
     <message>
-        <location filename="../../ui/app/session/session_page.cpp" line="+49"/>
+        <location filename="../../ui/app/session/session_page.cpp" line="+50"/>
         <source>Session</source>
         <translation>Séance</translation>
     </message>
@@ -3769,12 +3769,27 @@ peak |u|</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+12"/>
+        <source>The clinic server is unreachable. A session goes on: its record is kept on this station and goes into the server by itself when the server is back.</source>
+        <translation>Le serveur de la clinique est injoignable. Une séance continue : son enregistrement est gardé sur ce poste et transféré au serveur de lui-même dès son retour.</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+63"/>
+        <source>The clinic server is unreachable: the subjects and exercises are read again when it is back.</source>
+        <translation>Le serveur de la clinique est injoignable : les sujets et les exercices seront relus à son retour.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The subjects and exercises cannot be read now: %1</source>
+        <translation>Les sujets et les exercices ne peuvent pas être lus pour l&apos;instant : %1</translation>
+    </message>
+    <message>
+        <location line="+46"/>
         <source>Add a subject on the Subjects page first.</source>
         <translation>Ajoutez d&apos;abord un sujet sur la page Sujets.</translation>
     </message>
@@ -3784,7 +3799,7 @@ peak |u|</source>
         <translation>Ajoutez d&apos;abord un exercice sur la page Exercices.</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+54"/>
         <source>unknown</source>
         <translation>inconnue</translation>
     </message>

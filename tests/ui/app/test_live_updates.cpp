@@ -154,6 +154,14 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     server_->stop();
     QTRY_VERIFY_WITH_TIMEOUT(!changes->listening(), 10000);
     QCOMPARE(status->text(), QStringLiteral("Clinic server unreachable: trying again"));
+    auto* notice = fixture_.window().findChild<QLabel*>(QStringLiteral("sessionServerNotice"));
+    QVERIFY(notice != nullptr);
+    QVERIFY(!notice->isHidden());  // the Session page says what happens to a session
+    QVERIFY2(notice->text().contains(QStringLiteral("A session goes on")),
+             qPrintable(notice->text()));
+    // Shown while the server is away, the Session page says so in words and throws nothing.
+    fixture_.window().pages()->setCurrentWidget(fixture_.window().sessionPage());
+    QVERIFY(fixture_.window().sessionPage()->isVisible());
     QCOMPARE(changes->retryDelayMs(), 1000);
     QTRY_COMPARE_WITH_TIMEOUT(changes->retryDelayMs(), 2000, 5000);  // the first try failed
     // Added while nobody listens (the event loop does not run until the check below, and the
@@ -171,6 +179,7 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     }
     QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 15000);
     QCOMPARE(status->text(), QStringLiteral("Clinic server: connected"));
+    QVERIFY(notice->isHidden());
     QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-WHILE-AWAY")), 5000);
     QCOMPARE(listening.count(), 2);  // lost, then back
     // The window's own connection is open again: the Session page reads and starts sessions.

@@ -23,6 +23,7 @@
 #include "ui/app/common/database_reads.h"
 #include "ui/app/common/database_worker.h"
 #include "ui/app/common/scroll_column.h"
+#include "ui/app/common/server_changes.h"
 #include "ui/app/impedance/impedance_result_card.h"
 #include "ui/app/session/approach_estimate.h"
 #include "ui/app/session/assessment_choice.h"
@@ -74,7 +75,22 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     // stop stay outside the scrolling, always in view. Before Start: whether real-time
     // scheduling is in effect for this login, and what to do.
     realtime_ = new RealtimeNotice(this);
+    // On a clinic server, while it is unreachable: what that means for a session, in words,
+    // beside the controls (the status bar's line says only that it is unreachable).
+    server_notice_ = new QLabel(
+        tr("The clinic server is unreachable. A session goes on: its record is kept on this "
+           "station and goes into the server by itself when the server is back."),
+        this);
+    server_notice_->setObjectName(QStringLiteral("sessionServerNotice"));
+    server_notice_->setWordWrap(true);
+    server_notice_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+    server_notice_->hide();
+    if (const ServerChanges* server = context_.worker.serverChanges()) {
+        connect(server, &ServerChanges::listeningChanged, server_notice_,
+                [this](bool listening) { server_notice_->setVisible(!listening); });
+    }
     auto* left_column = new QVBoxLayout;
+    left_column->addWidget(server_notice_);
     left_column->addWidget(realtime_);
     left_column->addWidget(scrollColumn(left_, QStringLiteral("sessionLeftScroll"), this), 1);
     left_column->addWidget(estop_);
@@ -139,8 +155,24 @@ void SessionPage::showEvent(QShowEvent* event) {
 }
 
 void SessionPage::refresh() {
+    // Read first: a clinic server that is away fails the read, and the pickers then keep what
+    // they list (a page shown must never throw out of its event).
+    std::vector<db::Subject> subjects;
+    std::vector<db::ExerciseRecord> exercises;
+    try {
+        DatabaseReads reads(context_.database.connection());
+        subjects = reads.subjects(false);
+        exercises = reads.exercises();
+    } catch (const std::exception& e) {
+        controls_->setStartReason(
+            context_.database.connection().isLost()
+                ? tr("The clinic server is unreachable: the subjects and exercises are read "
+                     "again when it is back.")
+                : tr("The subjects and exercises cannot be read now: %1")
+                      .arg(QString::fromUtf8(e.what())));
+        return;
+    }
     refreshing_ = true;
-    DatabaseReads reads(context_.database.connection());
     QComboBox* subject = controls_->subjectPicker();
     // The first time, the choices of the last session started here (QSettings).
     const QSettings settings;
@@ -149,15 +181,14 @@ void SessionPage::refresh() {
                                      ? settings.value(QStringLiteral("session/subject")).toString()
                                      : subject->currentText();
     subject->clear();
-    for (const db::Subject& s : reads.subjects(false))
-        subject->addItem(QString::fromStdString(s.code));
+    for (const db::Subject& s : subjects) subject->addItem(QString::fromStdString(s.code));
     if (const int i = subject->findText(keep_subject); i >= 0) subject->setCurrentIndex(i);
     QComboBox* exercise = controls_->exercisePicker();
     const QString keep_exercise =
         first ? settings.value(QStringLiteral("session/exercise")).toString()
               : exercise->currentText();
     exercise->clear();
-    for (const db::ExerciseRecord& e : reads.exercises())
+    for (const db::ExerciseRecord& e : exercises)
         exercise->addItem(QString::fromStdString(e.exercise.name));
     AssessmentChoice::addTo(exercise);
     if (const int i = exercise->findText(keep_exercise); i >= 0) exercise->setCurrentIndex(i);
@@ -227,8 +258,14 @@ void SessionPage::refreshOffer() {
         return;
     }
     const auto controller = makeController(stored->run.config, stored->run.plant);
-    const services::WeightsOffer offer =
-        services::offerWeights(context_.database, stored->subject, *controller);
+    services::WeightsOffer offer;
+    try {
+        offer = services::offerWeights(context_.database, stored->subject, *controller);
+    } catch (const std::exception& e) {  // the server went away since the choices were read
+        controls_->setStartReason(QString::fromUtf8(e.what()));
+        controls_->setWeightsChoices({});
+        return;
+    }
     // The offer is a completed session's set; those of newer unfinished sessions follow,
     // marked, to be picked on purpose.
     QList<WeightsItem> items;
