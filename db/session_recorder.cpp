@@ -176,12 +176,15 @@ bool SessionRecorder::onServerLost(const Batch& batch, const std::string& libpq_
 
 void SessionRecorder::tryServerAgain(double t) {
     if (relock_connection_ || std::chrono::steady_clock::now() < next_server_try_) return;
-    next_server_try_ = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     std::unique_ptr<Connection> again;
     try {
         again = std::make_unique<Connection>(connection_.path(), Connection::Mode::ReadWrite);
     } catch (const DbError&) {
-        return;  // still away: the next try in 2 s
+        // Still away. The next try 2 s after this one returned: a host that does not answer
+        // holds each try for the connect timeout, and the chunks that came meanwhile go into
+        // the rescue file first.
+        next_server_try_ = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+        return;
     }
     std::string refused;
     bool relocked = false;

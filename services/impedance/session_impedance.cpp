@@ -1,8 +1,6 @@
 #include "services/impedance/session_impedance.h"
 
-#include <chrono>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -77,21 +75,18 @@ SessionImpedance storeSessionImpedance(db::Database& database, const RecordedSes
 
 namespace {
 
-// A session that went on through a lost server: once the server is back (it has a few seconds
-// more), its rescue goes in, with any other this station kept for it, so that its record, its
-// weights and its fit are on the server as if nothing had happened.
+// A session that went on through a lost server: when the server is back by its end, its
+// rescue goes in, with any other this station kept for it, so that its record, its weights and
+// its fit are on the server as if nothing had happened. One try only: a host that does not
+// answer holds a connect for its timeout (10 s), and the summary must not wait on it; a rescue
+// left waiting goes in when the station hears the server again (pending_rescues.h).
 void bringBackFromRescue(db::Database& database, const db::AuditUser& who,
                          const std::array<JointLimits, kJoints>& limits, RecordedSession& r) {
     std::string why;
-    for (int attempt = 0; attempt < 5; ++attempt) {
-        if (attempt > 0) std::this_thread::sleep_for(std::chrono::seconds(1));
-        try {
-            database.reconnectIfLost();
-            why.clear();
-            break;
-        } catch (const db::DbError& e) {
-            why = db::oneLine(e.what());
-        }
+    try {
+        database.reconnectIfLost();
+    } catch (const db::DbError& e) {
+        why = db::oneLine(e.what());
     }
     if (!why.empty()) {
         r.rescue_not_imported = fmt::format("the server is still away: {}", why);
