@@ -315,6 +315,36 @@ TEST_F(DatabaseCopyOnServer, WeightsOfAMergedSubjectAreNumberedAfterTheServersOw
               3);
 }
 
+// Issue 28, item 6: an account of the same user name that differs (here its role) is a clash
+// as a subject is: refused, both rows named, nothing written. An identical one is merged, its
+// password and lock-out staying the server's.
+TEST_F(DatabaseCopyOnServer, AnAccountThatDiffersIsAClashAndAnIdenticalOneIsMerged) {
+    const std::string file = makeStation();
+    Database server(location());
+    Connection& s = server.connection();
+    AccountRow tina;
+    tina.user_name = "tina";
+    tina.display_name = "Tina T.";
+    tina.role = "admin";
+    const std::int64_t id = AccountRepository(s).insert(tina);
+    try {
+        copyDatabase(file, server, AuditUser{});
+        FAIL() << "a clashing account was copied";
+    } catch (const ValidationError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("account 'tina'"), std::string::npos) << what;
+        EXPECT_NE(what.find("role: 'therapist' in the file, 'admin' on the server"),
+                  std::string::npos)
+            << what;
+    }
+    EXPECT_EQ(s.queryInt("SELECT count(*) FROM session"), 0);
+    s.prepare("UPDATE account SET role = 'therapist' WHERE id = ?").bind(1, id).run();
+    const DatabaseCopy copy = copyDatabase(file, server, AuditUser{});
+    EXPECT_EQ(copy.rows.at("merged account"), 2);  // and the "before accounts" pseudo-user
+    EXPECT_EQ(s.queryInt("SELECT count(*) FROM account WHERE user_name = 'tina'"), 1);
+    EXPECT_EQ(s.queryInt(fmt::format("SELECT count(*) FROM session WHERE user_id = {}", id)), 3);
+}
+
 // Issue 28, item 6.
 TEST_F(DatabaseCopyOnServer, ABrokenSourceChainIsCopiedAndTheVerdictSaysSo) {
     const std::string file = makeStation();
