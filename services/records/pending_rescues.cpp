@@ -53,10 +53,18 @@ class HeldFile {
     int fd_;
 };
 
+// Into rescue/imported/ (0700: health data), with its WAL and shared-memory files: a
+// connection that read it may have left them, and the WAL may hold what the file does not.
 std::string movedAside(const fs::path& file) {
     const fs::path done = file.parent_path() / "imported";
     fs::create_directories(done);
+    fs::permissions(done, fs::perms::owner_all);
     const fs::path to = done / file.filename();
+    for (const char* suffix : {"-wal", "-shm"}) {
+        const fs::path side = file.string() + suffix;
+        std::error_code ec;
+        if (fs::exists(side, ec)) fs::rename(side, to.string() + suffix);
+    }
     fs::rename(file, to);
     return to.string();
 }

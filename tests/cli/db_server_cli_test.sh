@@ -236,7 +236,7 @@ db_server_lost_mid_session)
         fail "not imported by itself: $(cat run.txt)"
     grep -q "learned weights saved as version 1 (from the rescue file)" run.txt ||
         fail "weights: $(cat run.txt)"
-    [ -z "$(ls "$XDG_DATA_HOME"/exorehab/rescue/*.sqlite 2>/dev/null)" ] ||
+    [ -z "$(ls "$XDG_DATA_HOME"/exorehab/rescue/*.sqlite* 2>/dev/null)" ] ||
         fail "a rescue file left pending: $(ls "$XDG_DATA_HOME"/exorehab/rescue)"
     ls "$XDG_DATA_HOME"/exorehab/rescue/imported/*.rescue-1-*.sqlite >/dev/null ||
         fail "the imported rescue was not kept aside"
