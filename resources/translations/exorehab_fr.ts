@@ -3541,6 +3541,14 @@ peak |u|</source>
     </message>
 </context>
 <context>
+    <name>exo::ui::ServerNotice</name>
+    <message>
+        <location filename="../../ui/app/session/server_notice.cpp" line="+8"/>
+        <source>The clinic server is unreachable. A session goes on: its record is kept on this station and goes into the server by itself when the server is back.</source>
+        <translation>Le serveur de la clinique est injoignable. Une séance continue : son enregistrement est gardé sur ce poste et transféré au serveur de lui-même dès son retour.</translation>
+    </message>
+</context>
+<context>
     <name>exo::ui::ServerStatus</name>
     <message>
         <location filename="../../ui/app/window/server_status.cpp" line="+14"/>
@@ -3769,12 +3777,7 @@ peak |u|</source>
         <translation>Événements de sécurité et de séance</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>The clinic server is unreachable. A session goes on: its record is kept on this station and goes into the server by itself when the server is back.</source>
-        <translation>Le serveur de la clinique est injoignable. Une séance continue : son enregistrement est gardé sur ce poste et transféré au serveur de lui-même dès son retour.</translation>
-    </message>
-    <message>
-        <location line="+25"/>
+        <location line="+24"/>
         <source>Events</source>
         <translation>Événements</translation>
     </message>

@@ -60,6 +60,7 @@ add_library(exorehab_ui STATIC
   session/drive_state_text.cpp
   session/estop_button.cpp
   session/realtime_notice.cpp
+  session/server_notice.cpp
   session/session_banner.cpp
   session/session_clock.cpp
   session/session_controls.cpp

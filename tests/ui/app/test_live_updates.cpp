@@ -34,6 +34,8 @@ class LiveUpdatesTests : public QObject {
 
   private:
     bool listed(const QString& code) const;
+    // A subject added through a connection of its own, as another station would.
+    void addSubjectElsewhere(const std::string& code);
     exo::test::PostgresServer* server_ = nullptr;
     std::string uri_;
     UiAppFixture fixture_;
@@ -54,6 +56,17 @@ void LiveUpdatesTests::init() {
 void LiveUpdatesTests::cleanup() {
     fixture_.tearDown();
     if (server_ && !server_->running()) server_->start();  // a test failed while it was down
+}
+
+void LiveUpdatesTests::addSubjectElsewhere(const std::string& code) {
+    db::Database other(uri_);
+    db::Subject s;
+    s.code = code;
+    s.sex = 'F';
+    s.birth_year = 1975;
+    s.body_mass_kg = 62.0;
+    s.height_m = 1.65;
+    db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
 }
 
 bool LiveUpdatesTests::listed(const QString& code) const {
@@ -131,16 +144,7 @@ void LiveUpdatesTests::theSessionPagesSubjectPickerFollowsAnotherStation() {
     fixture_.window().pages()->setCurrentWidget(fixture_.window().sessionPage());
     auto* picker = fixture_.find<QComboBox>(QStringLiteral("sessionSubjectPicker"));
     QVERIFY(picker->findText(QStringLiteral("S-PICKED")) < 0);
-    {
-        db::Database other(uri_);
-        db::Subject s;
-        s.code = "S-PICKED";
-        s.sex = 'F';
-        s.birth_year = 1975;
-        s.body_mass_kg = 62.0;
-        s.height_m = 1.65;
-        db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
-    }
+    addSubjectElsewhere("S-PICKED");
     QTRY_VERIFY_WITH_TIMEOUT(picker->findText(QStringLiteral("S-PICKED")) >= 0, 1000);
 }
 
@@ -167,16 +171,7 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     // Added while nobody listens (the event loop does not run until the check below, and the
     // next try is 2 s away): only the re-read on reconnecting can show it.
     server_->start();
-    {
-        db::Database other(uri_);
-        db::Subject s;
-        s.code = "S-WHILE-AWAY";
-        s.sex = 'M';
-        s.birth_year = 1980;
-        s.body_mass_kg = 80.0;
-        s.height_m = 1.8;
-        db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
-    }
+    addSubjectElsewhere("S-WHILE-AWAY");
     QTRY_VERIFY_WITH_TIMEOUT(changes->listening(), 15000);
     QCOMPARE(status->text(), QStringLiteral("Clinic server: connected"));
     QVERIFY(notice->isHidden());
@@ -189,16 +184,7 @@ void LiveUpdatesTests::afterTheServerRestartsThePagesReadAgain() {
     QVERIFY(subjects.contains(QVariantList{qint64(0)}));  // every page told to re-read
     // Heard again afterwards: a subject from another connection comes by its notice.
     subjects.clear();
-    {
-        db::Database other(uri_);
-        db::Subject s;
-        s.code = "S-AFTER";
-        s.sex = 'F';
-        s.birth_year = 1990;
-        s.body_mass_kg = 55.0;
-        s.height_m = 1.6;
-        db::SubjectRepository(other.connection()).add(s, fixture_.context().device_limits);
-    }
+    addSubjectElsewhere("S-AFTER");
     QTRY_VERIFY_WITH_TIMEOUT(listed(QStringLiteral("S-AFTER")), 1000);
     QVERIFY(!subjects.contains(QVariantList{qint64(0)}));  // by its id, no re-read of all
 }

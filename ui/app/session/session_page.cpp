@@ -23,13 +23,13 @@
 #include "ui/app/common/database_reads.h"
 #include "ui/app/common/database_worker.h"
 #include "ui/app/common/scroll_column.h"
-#include "ui/app/common/server_changes.h"
 #include "ui/app/impedance/impedance_result_card.h"
 #include "ui/app/session/approach_estimate.h"
 #include "ui/app/session/assessment_choice.h"
 #include "ui/app/session/drive_state_text.h"
 #include "ui/app/session/estop_button.h"
 #include "ui/app/session/realtime_notice.h"
+#include "ui/app/session/server_notice.h"
 #include "ui/app/session/session_controls.h"
 #include "ui/app/session/session_event_list.h"
 #include "ui/app/session/session_plots.h"
@@ -75,20 +75,7 @@ SessionPage::SessionPage(AppContext& context, QWidget* parent)
     // stop stay outside the scrolling, always in view. Before Start: whether real-time
     // scheduling is in effect for this login, and what to do.
     realtime_ = new RealtimeNotice(this);
-    // On a clinic server, while it is unreachable: what that means for a session, in words,
-    // beside the controls (the status bar's line says only that it is unreachable).
-    server_notice_ = new QLabel(
-        tr("The clinic server is unreachable. A session goes on: its record is kept on this "
-           "station and goes into the server by itself when the server is back."),
-        this);
-    server_notice_->setObjectName(QStringLiteral("sessionServerNotice"));
-    server_notice_->setWordWrap(true);
-    server_notice_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
-    server_notice_->hide();
-    if (const ServerChanges* server = context_.worker.serverChanges()) {
-        connect(server, &ServerChanges::listeningChanged, server_notice_,
-                [this](bool listening) { server_notice_->setVisible(!listening); });
-    }
+    server_notice_ = new ServerNotice(context_.worker.serverChanges(), this);
     auto* left_column = new QVBoxLayout;
     left_column->addWidget(server_notice_);
     left_column->addWidget(realtime_);

@@ -28,6 +28,7 @@ namespace exo::ui {
 
 class ImpedanceResultCard;
 class RealtimeNotice;
+class ServerNotice;
 class SessionControls;
 class SessionEventList;
 class SessionPlots;
@@ -104,7 +105,7 @@ class SessionPage : public QWidget {
     std::vector<WindowFreeze> freezes_;  // --inject window-freeze:MS@S
     std::function<QString()> start_blocker_;
     RealtimeNotice* realtime_ = nullptr;
-    QLabel* server_notice_ = nullptr;  // shown while a clinic server is unreachable
+    ServerNotice* server_notice_ = nullptr;  // shown while a clinic server is unreachable
 };
 
 }  // namespace exo::ui
