@@ -17,6 +17,12 @@ expect_error() {
 }
 # json_number KEY FILE: the first number after "KEY": in FILE.
 json_number() { grep -o "\"$1\": *[-0-9.e+]*" "$2" | head -1 | sed 's/.*: *//'; }
+# lenient.yaml: timing limits a loaded build machine will not trip. The paced sessions of the
+# cases that use it test the records, not the machine's timing (`cli.run_stall` does that).
+write_lenient_config() {
+    printf 'safety:\n  watchdog_timeout: 5\n  max_control_gap: 1.0\n  max_missed_share: 0.9\n' \
+        >lenient.yaml
+}
 add_s2() { run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88; }
 
 case $case_name in
@@ -202,8 +208,7 @@ db_weights_unfinished)
 # verifies: RC-31
 db_crash_sigkill)
     add_s2
-    # A loaded build machine may starve the application thread: this test is about the kill.
-    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
+    write_lenient_config  # this test is about the kill
     "$cli" session run --db $db --subject S2 --exercise paper --realtime --config lenient.yaml \
         >run.txt 2>&1 &
     pid=$!
@@ -233,7 +238,7 @@ db_crash_sigkill)
 db_removed_mid_session)
     # Tried as a new user would: the file (and its -wal, -shm) deleted during the session.
     add_s2
-    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
+    write_lenient_config
     "$cli" session run --db $db --subject S2 --exercise paper --realtime --duration 20 \
         --config lenient.yaml >run.txt 2>run.err &
     pid=$!

@@ -43,6 +43,12 @@ wait_for_a_running_session() {
     done
 }
 run() { "$cli" "$@" --db "$db" >out.txt 2>err.txt || fail "'$*' failed: $(cat err.txt)"; }
+# lenient.yaml: timing limits a loaded build machine will not trip. The paced sessions of the
+# cases that use it test the records, not the machine's timing (`cli.run_stall` does that).
+write_lenient_config() {
+    printf 'safety:\n  watchdog_timeout: 5\n  max_control_gap: 1.0\n  max_missed_share: 0.9\n' \
+        >lenient.yaml
+}
 expect_error() {
     local needle=$1
     shift
@@ -86,7 +92,7 @@ db_server_assess_rescue_compact)
         fail "the fit read back differs: $(grep "  shoulder:" out.txt) vs $assessed"
     # A rescue file (a station's database removed mid-session) imported into the server.
     lite=station.sqlite
-    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
+    write_lenient_config
     "$cli" subject add --db $lite --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88 \
         >/dev/null 2>&1 || fail "subject add on the file"
     "$cli" session run --db $lite --subject S2 --exercise paper --realtime --duration 20 \
@@ -174,8 +180,9 @@ db_server_two_stations)
         --height 1.88
     EXOREHAB_STATION=room-2 run subject add --code P-020 --sex F --birth-year 1990 --mass 60 \
         --height 1.65
+    write_lenient_config  # two paced sessions at once on two cores
     EXOREHAB_STATION=room-1 "$cli" session run --db "$db" --subject P-014 --exercise paper \
-        --realtime --duration 6 >room1.txt 2>room1.err &
+        --realtime --duration 6 --config lenient.yaml >room1.txt 2>room1.err &
     room1=$!
     wait_for_a_running_session
     grep -q '"status": "running"' list.txt || fail "room-1's session never ran: $(cat room1.err)"
@@ -216,7 +223,7 @@ db_server_lost_mid_session)
             fail "pg_ctl stop"
     }
     run subject add --code S2 --sex M --birth-year 1980 --mass 95 --height 1.88
-    printf 'safety:\n  watchdog_timeout: 5\n' >lenient.yaml
+    write_lenient_config
     "$cli" session run --db "$db" --subject S2 --exercise paper --realtime --duration 12 \
         --config lenient.yaml >run.txt 2>run.err &
     pid=$!
