@@ -300,6 +300,43 @@ std::string sourceStation(Connection& from, const std::string& path) {
     return "file " + std::filesystem::path(path).filename().string();
 }
 
+// The file's identity: its chain's first row (its hash covers that row's time and content),
+// the same however much the file records afterwards. Empty for a file with no audit row.
+std::string firstRowOf(Connection& from) {
+    Statement first = from.prepare("SELECT id, hash FROM audit ORDER BY id LIMIT 1");
+    if (!first.step()) return {};
+    return fmt::format("row {}, sha256 {}", first.getInt(0), first.getText(1));
+}
+
+// The same file copied before: its sessions would be there twice. At the same head, nothing is
+// new; past it, what it recorded since cannot be told apart from what was copied then by db
+// copy alone (it copies a whole file), so it is refused too.
+void refuseACopiedFile(Connection& to, const std::string& path, const DatabaseCopy& out) {
+    if (out.source_first_row.empty()) return;
+    Statement before = to.prepare(
+        "SELECT id, t_utc, changes FROM audit WHERE action = ? AND (changes LIKE ? OR changes "
+        "LIKE ?) ORDER BY id DESC LIMIT 1");
+    before.bind(1, audit_action::kDatabaseCopy)
+        .bind(2, fmt::format("%\"source_head\":\"{}\"%", out.source_head))
+        .bind(3, fmt::format("%\"source_first_row\":\"{}\"%", out.source_first_row));
+    if (!before.step()) return;
+    const auto copied = nlohmann::json::parse(before.getText(2), nullptr, false);
+    const std::string then =
+        copied.is_object() ? copied.value("source_head", std::string()) : std::string();
+    if (then == out.source_head) {
+        throw ValidationError(fmt::format(
+            "'{}' was already copied into {} (audit row {}, {}): its {} is there; a file copied "
+            "again would bring its sessions twice",
+            path, to.path(), before.getInt(0), before.getText(1), out.source_head));
+    }
+    throw ValidationError(fmt::format(
+        "'{}' was already copied into {} (audit row {}, {}, at its {}) and has recorded since "
+        "(now at its {}): db copy moves a whole file once, and a second copy would bring the "
+        "sessions copied then twice. A station that has moved in records on the server (--db "
+        "{}); what this file recorded since stays in it",
+        path, to.path(), before.getInt(0), before.getText(1), then, out.source_head, to.path()));
+}
+
 Connection openSource(const std::string& path, int& version) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
@@ -374,44 +411,8 @@ DatabaseCopy copyDatabase(const std::string& path, Database& database, const Aud
                                       : "audit head: none";
     }
     out.station = sourceStation(from, path);
-    // The file's identity: its chain's first row (its hash covers that row's time and content),
-    // the same however much the file records afterwards.
-    {
-        Statement first = from.prepare("SELECT id, hash FROM audit ORDER BY id LIMIT 1");
-        if (first.step()) {
-            out.source_first_row =
-                fmt::format("row {}, sha256 {}", first.getInt(0), first.getText(1));
-        }
-    }
-    if (!out.source_first_row.empty()) {
-        // The same file copied before: its sessions would be there twice. At the same head,
-        // nothing is new; past it, what it recorded since cannot be told apart from what was
-        // copied then by db copy alone (it copies a whole file), so it is refused too.
-        Statement before = to.prepare(
-            "SELECT id, t_utc, changes FROM audit WHERE action = ? AND (changes LIKE ? OR changes "
-            "LIKE ?) ORDER BY id DESC LIMIT 1");
-        before.bind(1, audit_action::kDatabaseCopy)
-            .bind(2, fmt::format("%\"source_head\":\"{}\"%", out.source_head))
-            .bind(3, fmt::format("%\"source_first_row\":\"{}\"%", out.source_first_row));
-        if (before.step()) {
-            const auto copied = nlohmann::json::parse(before.getText(2), nullptr, false);
-            const std::string then =
-                copied.is_object() ? copied.value("source_head", std::string()) : std::string();
-            if (then == out.source_head) {
-                throw ValidationError(fmt::format(
-                    "'{}' was already copied into {} (audit row {}, {}): its {} is there; a "
-                    "file copied again would bring its sessions twice",
-                    path, to.path(), before.getInt(0), before.getText(1), out.source_head));
-            }
-            throw ValidationError(fmt::format(
-                "'{}' was already copied into {} (audit row {}, {}, at its {}) and has recorded "
-                "since (now at its {}): db copy moves a whole file once, and a second copy would "
-                "bring the sessions copied then twice. A station that has moved in records on "
-                "the server (--db {}); what this file recorded since stays in it",
-                path, to.path(), before.getInt(0), before.getText(1), then, out.source_head,
-                to.path()));
-        }
-    }
+    out.source_first_row = firstRowOf(from);
+    refuseACopiedFile(to, path, out);
 
     Transaction tx(to);
     IdMap exercises, accounts, subjects, sessions, weights;

@@ -82,14 +82,10 @@ namespace {
 // left waiting goes in when the station hears the server again (pending_rescues.h).
 void bringBackFromRescue(db::Database& database, const db::AuditUser& who,
                          const std::array<JointLimits, kJoints>& limits, RecordedSession& r) {
-    std::string why;
     try {
         database.reconnectIfLost();
     } catch (const db::DbError& e) {
-        why = db::oneLine(e.what());
-    }
-    if (!why.empty()) {
-        r.rescue_not_imported = fmt::format("the server is still away: {}", why);
+        r.rescue_not_imported = fmt::format("the server is still away: {}", db::oneLine(e.what()));
         return;
     }
     for (records::PendingImport& p :

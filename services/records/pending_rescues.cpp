@@ -72,8 +72,8 @@ std::string movedAside(const fs::path& file) {
 }  // namespace
 
 std::vector<std::string> pendingRescues(const std::string& database_uri) {
-    std::vector<std::pair<fs::file_time_type, std::string>> found;
     if (!db::isServerUri(database_uri)) return {};
+    std::vector<std::pair<fs::file_time_type, std::string>> found;
     std::error_code ec;
     const fs::path folder = db::serverRescueFolder();
     for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {

@@ -81,6 +81,15 @@ std::vector<Chunk> chunksOf(Connection& c, std::int64_t session) {
     return out;
 }
 
+// The station's therapist's account, in the file (a therapist) or already on the server.
+AccountRow tina(const std::string& role) {
+    AccountRow row;
+    row.user_name = "tina";
+    row.display_name = "Tina T.";
+    row.role = role;
+    return row;
+}
+
 class DatabaseCopyOnServer : public test::OnServer {
   protected:
     // A station's file: subjects S-A and S2-0001, an account, three sessions in layouts
@@ -89,11 +98,7 @@ class DatabaseCopyOnServer : public test::OnServer {
         const std::string path = dir().file("station.sqlite");
         Database db(path);
         Connection& c = db.connection();
-        AccountRow therapist;
-        therapist.user_name = "tina";
-        therapist.display_name = "Tina T.";
-        therapist.role = "therapist";
-        const std::int64_t tina = AccountRepository(c).insert(therapist);
+        const std::int64_t tina_id = AccountRepository(c).insert(tina("therapist"));
         SubjectRepository subjects(c);
         const std::int64_t a = subjects.add(subjectA(), test::deviceLimits());
         const std::int64_t b = subjects.add(test::subjectS2(), test::deviceLimits());
@@ -105,7 +110,7 @@ class DatabaseCopyOnServer : public test::OnServer {
             start.exercise_id = 1;
             start.controller_kind = "nn-itsm";
             start.backend = "sim";
-            start.user_id = tina;
+            start.user_id = tina_id;
             const std::int64_t id = sessions.begin(start);
             session_ids.push_back(id);
             writeLog(c, id, static_cast<std::uint64_t>(layout) * 10000, layout);
@@ -145,7 +150,7 @@ class DatabaseCopyOnServer : public test::OnServer {
             }
         }
         for (int i = 0; i < 3; ++i) {
-            AuditRecord r = auditRecord(AuditUser{tina, "tina"}, audit_action::kSubjectEdit,
+            AuditRecord r = auditRecord(AuditUser{tina_id, "tina"}, audit_action::kSubjectEdit,
                                         audit_object::kSubject, std::to_string(a));
             r.subject_code = "S-A";
             r.at = *parseIsoUtc(fmt::format("2026-0{}-01T10:00:00.123Z", i + 1));
@@ -322,11 +327,7 @@ TEST_F(DatabaseCopyOnServer, AnAccountThatDiffersIsAClashAndAnIdenticalOneIsMerg
     const std::string file = makeStation();
     Database server(location());
     Connection& s = server.connection();
-    AccountRow tina;
-    tina.user_name = "tina";
-    tina.display_name = "Tina T.";
-    tina.role = "admin";
-    const std::int64_t id = AccountRepository(s).insert(tina);
+    const std::int64_t id = AccountRepository(s).insert(tina("admin"));
     try {
         copyDatabase(file, server, AuditUser{});
         FAIL() << "a clashing account was copied";
